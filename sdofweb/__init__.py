@@ -1,0 +1,25 @@
+"""sdofweb: exact responses of the single-degree-of-freedom oscillator m x'' + c x' + k x = P0 sin(ωt).
+
+>>> import numpy as np
+>>> import sdofweb as sw
+>>> osc = sw.Oscillator(m=2.0, c=1.0, k=8.0)
+>>> r = sw.free_response(osc, x0=0.3, v0=0.5, t=np.linspace(0.0, 30.0, 1501))
+>>> round(float(r.x[0]), 12), osc.regime
+(0.3, 'underdamped')
+"""
+
+from sdofweb.frequency import amplification, frequency_response, phase_lag
+from sdofweb.oscillator import REGIMES, Oscillator
+from sdofweb.response import ForcedResponse, Response, forced_response, free_response
+
+__all__ = [
+    "REGIMES",
+    "ForcedResponse",
+    "Oscillator",
+    "Response",
+    "amplification",
+    "forced_response",
+    "free_response",
+    "frequency_response",
+    "phase_lag",
+]

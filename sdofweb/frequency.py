@@ -1,0 +1,93 @@
+"""Frequency response of the oscillator to P0 sin(ωt): receptance, amplification and phase lag."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sdofweb import _checks
+from sdofweb.oscillator import Oscillator
+
+
+def _frequencies(omega: object) -> np.ndarray:
+    try:
+        array = np.asarray(omega, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"omega must be numbers in rad/s, got {type(omega).__name__}") from None
+    if array.size > _checks.MAX_SAMPLES:
+        raise ValueError(f"omega must have at most {_checks.MAX_SAMPLES} values, got {array.size}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError("omega must be finite, got NaN or infinity in omega")
+    if array.size and array.min() < 0.0:
+        raise ValueError(f"omega must be >= 0, got omega = {array.min()!r}")
+    return array
+
+
+def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
+    """Complex receptance H(ω) = X/P0 = 1 / (k − mω² + icω), in m/N.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    omega : array_like
+        Forcing circular frequencies in rad/s, >= 0, any shape (a scalar gives a 0-d array).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shaped like ``omega``. The steady response to P0 sin(ωt) is
+        P0 |H| sin(ωt − ψ) with ψ = −arg H. Exactly at undamped resonance (c = 0 and k = mω²)
+        the response has no steady state and H is complex infinity there.
+
+    Raises
+    ------
+    ValueError
+        If any ω is negative or not finite.
+    """
+    omega = _frequencies(omega)
+    denominator = (osc.k - osc.m * omega * omega) + 1j * (osc.c * omega)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        receptance = 1.0 / denominator
+    return np.where(denominator == 0, complex(np.inf, 0.0), receptance)
+
+
+def amplification(osc: Oscillator, omega: object) -> np.ndarray:
+    """Dynamic amplification factor k|H(ω)| = 1/√((1 − β²)² + (2ζβ)²), dimensionless.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    omega : array_like
+        Forcing circular frequencies in rad/s, >= 0, any shape.
+
+    Returns
+    -------
+    numpy.ndarray
+        Float, shaped like ``omega``; 1 at ω = 0, ``inf`` exactly at undamped resonance.
+    """
+    return osc.k * np.abs(frequency_response(osc, omega))
+
+
+def phase_lag(osc: Oscillator, omega: object) -> np.ndarray:
+    """Phase lag ψ = −arg H(ω) of the steady displacement behind the force, in rad, in [0, π].
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    omega : array_like
+        Forcing circular frequencies in rad/s, >= 0, any shape.
+
+    Returns
+    -------
+    numpy.ndarray
+        Float, shaped like ``omega``: 0 below and π above resonance when c = 0, and π/2 at
+        undamped resonance, where the particular solution −(P0 t / 2mω) cos(ωt) lags by a quarter period.
+    """
+    omega = _frequencies(omega)
+    stiffness_excess = osc.k - osc.m * omega * omega
+    lag = np.arctan2(osc.c * omega, stiffness_excess)
+    return np.where((stiffness_excess == 0) & (osc.c * omega == 0), math.pi / 2, lag)
