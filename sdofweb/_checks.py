@@ -13,7 +13,9 @@ MAX_SAMPLES = 50_000_000
 
 def finite(name: str, value: object) -> float:
     """Return ``value`` as a float, or raise ValueError if it is not a finite real number."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Real, np.floating, np.integer)):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (Real, np.floating, np.integer)
+    ):
         raise ValueError(f"{name} must be a real number, got {value!r}")
     number = float(value)
     if not math.isfinite(number):
@@ -38,9 +40,9 @@ def non_negative(name: str, value: object) -> float:
 
 
 def time_array(t: object) -> np.ndarray:
-    """Return ``t`` as a read-only 1-D float64 array of finite times >= 0, or raise ValueError."""
+    """Return a copy of ``t`` as a 1-D float64 array of finite times >= 0, or raise ValueError."""
     try:
-        array = np.asarray(t, dtype=np.float64)
+        array = np.array(t, dtype=np.float64)  # a copy: results make it read-only
     except (TypeError, ValueError):
         raise ValueError(f"t must be a 1-D array of numbers, got {type(t).__name__}") from None
     if array.ndim != 1:

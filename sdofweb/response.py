@@ -14,6 +14,7 @@ Velocities and accelerations are the exact derivatives of these forms, never fin
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,86 +78,110 @@ class ForcedResponse(Response):
     transient: Response
 
 
-@dataclass(frozen=True)
-class _Kernels:
-    """h, h', h'' of h'' + 2σh' + ωn²h = 0, h(0) = 0, h'(0) = 1 (h in s, h' dimensionless, h'' in 1/s)."""
+def _free_basis(osc: Oscillator, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two real functions B spanning every free response, in a form that never cancels.
 
-    h: np.ndarray
-    dh: np.ndarray
-    ddh: np.ndarray
+    Returns ``(B, K)``: B of shape (2, N); K (3, 2) with h, h', h'' = K @ B, where
+    h = E[p1, p2] is the impulse response per unit mass (h in s, h' dimensionless, h'' in 1/s).
 
-
-def _impulse_kernels(osc: Oscillator, t: np.ndarray) -> tuple[_Kernels, np.ndarray | None]:
-    """The impulse response h = E[p1, p2] and its derivatives, plus e^{p1 t} when p1 is complex."""
+    Underdamped: B = e^{-σt} (cos ωd t, sin ωd t). Critically damped: B = e^{-ωn t} (1, t), the limit
+    of sin(ωd t)/ωd → t. Overdamped: B = e^{p1 t} (1, e^{(p2 - p1) t} - 1) with the slow root p1 and
+    ``expm1``, so that (e^{p1 t} - e^{p2 t})/(p1 - p2) loses nothing as ζ → 1⁺.
+    """
     omega_n, zeta, sigma = osc.omega_n, osc.zeta, osc.sigma
-    if zeta <= 1.0:
+    omega_n2 = osc.k / osc.m
+    if zeta < 1.0:
         omega_d = osc.omega_d
         decay = np.exp(-sigma * t)
-        if omega_d > 0.0:
-            phase = omega_d * t
-            cosine, sine = np.cos(phase), np.sin(phase)
-            sinc = sine / omega_d
-        else:  # the limit ωd → 0 of sin(ωd t)/ωd, reached continuously
-            cosine, sine, sinc = np.ones_like(t), np.zeros_like(t), t
-        h = decay * sinc
-        dh = decay * (cosine - sigma * sinc)
-        ddh = decay * (omega_n * omega_n * (2.0 * zeta * zeta - 1.0) * sinc - 2.0 * sigma * cosine)
-        return _Kernels(h, dh, ddh), decay * (cosine + 1j * sine)
+        phase = omega_d * t
+        basis = np.stack((decay * np.cos(phase), decay * np.sin(phase)))
+        inv = 1.0 / omega_d
+        kernels = np.array(
+            [
+                [0.0, inv],
+                [1.0, -sigma * inv],
+                [-2.0 * sigma, omega_n * omega_n * (2.0 * zeta * zeta - 1.0) * inv],
+            ]
+        )
+        return basis, kernels
+    if zeta == 1.0:
+        decay = np.exp(-sigma * t)
+        basis = np.stack((decay, decay * t))
+        kernels = np.array([[0.0, 1.0], [1.0, -sigma], [-2.0 * sigma, omega_n2]])
+        return basis, kernels
     slow = osc.roots[0].real
-    spread = omega_n * np.sqrt((zeta - 1.0) * (zeta + 1.0))
-    split = np.expm1(-2.0 * spread * t)  # e^{(p2 - p1) t} - 1
-    gap_integral = -split / (2.0 * spread)  # (1 - e^{(p2 - p1) t}) / (p1 - p2), -> t as spread -> 0
+    spread2 = 2.0 * omega_n * np.sqrt((zeta - 1.0) * (zeta + 1.0))  # p1 - p2 > 0
     envelope = np.exp(slow * t)
-    fast_share = 1.0 + split
-    h = envelope * gap_integral
-    dh = envelope * (slow * gap_integral + fast_share)
-    ddh = envelope * (slow * slow * gap_integral - 2.0 * sigma * fast_share)
-    return _Kernels(h, dh, ddh), None
+    basis = np.stack((envelope, envelope * np.expm1(-spread2 * t)))
+    kernels = np.array(
+        [
+            [0.0, -1.0 / spread2],
+            [1.0, 1.0 - slow / spread2],
+            [-2.0 * sigma, -slow * slow / spread2 - 2.0 * sigma],
+        ]
+    )
+    return basis, kernels
+
+
+def _free_coefficients(osc: Oscillator, kernels: np.ndarray, x0: float, v0: float) -> np.ndarray:
+    """Rows x, v, a of the free response from (x0, v0) over the free basis: x = x0 (h' + 2σh) + v0 h."""
+    h, dh, ddh = kernels
+    omega_n2 = osc.k / osc.m
+    return np.stack(
+        (
+            x0 * (dh + 2.0 * osc.sigma * h) + v0 * h,
+            v0 * dh - omega_n2 * x0 * h,
+            v0 * ddh - omega_n2 * x0 * dh,
+        )
+    )
 
 
 def _expm1_ratio(u: np.ndarray) -> np.ndarray:
     """(e^u − 1)/u for complex u without cancellation; 1 at u = 0."""
     re, im = u.real, u.imag
     half_sine = np.sin(0.5 * im)
-    expm1 = (np.expm1(re) * np.cos(im) - 2.0 * half_sine * half_sine) + 1j * (np.exp(re) * np.sin(im))
+    expm1 = (np.expm1(re) * np.cos(im) - 2.0 * half_sine * half_sine) + 1j * (
+        np.exp(re) * np.sin(im)
+    )
     zero = u == 0
     return np.where(zero, 1.0, expm1 / np.where(zero, 1.0, u))
 
 
-def _harmonic_kernel(
-    osc: Oscillator, omega: float, t: np.ndarray, kernels: _Kernels, exp_p1: np.ndarray | None
-) -> np.ndarray:
-    """E[p1, p2, iω](t): the response from rest to e^{iωt}/m, in s², for every regime.
+#: Terms of the Taylor series of E[p1, p2, iω](t) used when every |point| · t <= 1 (error < 1/23!).
+_SERIES_TERMS = 23
 
-    p1 is the root nearer iω. The recursion divides by the wider of the gaps p1 − p2 and p2 − iω
-    (p2 − iω is never less than ωn), and E[p1, iω] is evaluated as e^{iωt} t (e^{u} − 1)/u with
-    u = (p1 − iω) t whenever p1 comes close to iω, so resonance and ζ → 1 lose no digits.
+
+def _harmonic_series(points: tuple[complex, complex, complex], t: np.ndarray) -> np.ndarray:
+    """E[a, b, c](t) = Σ_{n>=2} tⁿ/n! h_{n-2}(a, b, c), h_j the complete homogeneous polynomials."""
+    a, b, c = points
+    pair = [1.0 + 0j]  # h_j(b, c)
+    triple = [1.0 + 0j]  # h_j(a, b, c) = Σ_i a^i h_{j-i}(b, c)
+    for j in range(1, _SERIES_TERMS - 1):
+        pair.append(b * pair[-1] + c**j)
+        triple.append(a * triple[-1] + pair[-1])
+    total = np.zeros(t.shape, dtype=complex)
+    for n in range(_SERIES_TERMS, 1, -1):  # Horner in t
+        total = total * t + triple[n - 2] / math.factorial(n)
+    return total * (t * t)
+
+
+def _harmonic_kernel(
+    osc: Oscillator, omega: float, t: np.ndarray, forcing: np.ndarray, h: np.ndarray
+) -> np.ndarray:
+    """E[p1, p2, iω](t), the response from rest to e^{iωt}/m in s², where steady + transient cancel.
+
+    Within a short window (every |point| · t_end <= 1) the Taylor series; otherwise
+    E[p, iω] = e^{iωt} t (e^u − 1)/u with u = (p − iω) t, and the recursion divides by the wider gap.
     """
     p1, p2 = osc.roots
     z = 1j * omega
-    forcing = np.exp(z * t)
-    t_end = t.max() if t.size else 0.0
-    if abs(p1 - z) * t_end > 1.0:  # far from resonance over this window: no cancellation
-        e_p1 = exp_p1 if exp_p1 is not None else np.exp(p1.real * t)
-        near = (e_p1 - forcing) / (p1 - z)
-    else:
-        near = forcing * t * _expm1_ratio((p1 - z) * t)
-    if exp_p1 is not None:
-        e_p2 = np.conj(exp_p1)
-    else:
-        e_p2 = np.exp(p2.real * t)
-    far = (e_p2 - forcing) / (p2 - z)  # |p2 - iω| >= ωn: no cancellation
+    if max(abs(p1), abs(p2), omega) * t.max() <= 1.0:
+        return _harmonic_series((p1, p2, z), t)
+    near = forcing * t * _expm1_ratio((p1 - z) * t)
     if abs(p1 - p2) >= abs(p2 - z):
+        far = forcing * t * _expm1_ratio((p2 - z) * t)
         return (near - far) / (p1 - p2)
-    return (kernels.h - near) / (p2 - z)
-
-
-def _free(osc: Oscillator, kernels: _Kernels, x0: float, v0: float) -> tuple[np.ndarray, ...]:
-    omega_n2 = osc.k / osc.m
-    x = x0 * (kernels.dh + 2.0 * osc.sigma * kernels.h) + v0 * kernels.h
-    v = v0 * kernels.dh - omega_n2 * x0 * kernels.h
-    a = v0 * kernels.ddh - omega_n2 * x0 * kernels.dh
-    return x, v, a
+    return (h - near) / (p2 - z)
 
 
 def free_response(osc: Oscillator, *, x0: float, v0: float, t: np.ndarray) -> Response:
@@ -187,24 +212,32 @@ def free_response(osc: Oscillator, *, x0: float, v0: float, t: np.ndarray) -> Re
     x0 = _checks.finite("x0", x0)
     v0 = _checks.finite("v0", v0)
     t = _checks.time_array(t)
-    kernels, _ = _impulse_kernels(osc, t)
-    x, v, a = _free(osc, kernels, x0, v0)
-    return Response(t.copy(), x, v, a)
+    basis, kernels = _free_basis(osc, t)
+    return Response(t, *(_free_coefficients(osc, kernels, x0, v0) @ basis))
 
 
-def _steady(osc: Oscillator, P0: float, omega: float, t: np.ndarray) -> tuple[np.ndarray, ...]:
-    phase = omega * t
-    cosine, sine = np.cos(phase), np.sin(phase)
-    if osc.c == 0.0 and osc.k - osc.m * omega * omega == 0.0:
-        growth = -P0 / (2.0 * osc.m * omega)  # the resonant particular solution growth * t cos(ωt)
-        x = growth * t * cosine
-        v = growth * (cosine - phase * sine)
-        a = -growth * omega * (2.0 * sine + phase * cosine)
-        return x, v, a
+def _steady_coefficients(osc: Oscillator, P0: float, omega: float) -> np.ndarray:
+    """Rows x, v, a of the steady state P0 Im(H e^{iωt}) over (cos ωt, sin ωt)."""
     receptance = complex(frequency_response(osc, omega))
-    x = P0 * (receptance.real * sine + receptance.imag * cosine)
-    v = (P0 * omega) * (receptance.real * cosine - receptance.imag * sine)
-    return x, v, -(omega * omega) * x
+    x = P0 * np.array([receptance.imag, receptance.real])
+    v = (P0 * omega) * np.array([receptance.real, -receptance.imag])
+    return np.stack((x, v, -(omega * omega) * x))
+
+
+def _resonant_particular(
+    osc: Oscillator, P0: float, omega: float, t: np.ndarray, forcing: np.ndarray
+):
+    """x, v, a of −(P0 t / 2mω) cos(ωt), the particular solution at undamped resonance."""
+    growth = -P0 / (2.0 * osc.m * omega)
+    cosine, sine = forcing
+    phase = omega * t
+    return np.stack(
+        (
+            growth * t * cosine,
+            growth * (cosine - phase * sine),
+            -growth * omega * (2.0 * sine + phase * cosine),
+        )
+    )
 
 
 def forced_response(
@@ -250,15 +283,39 @@ def forced_response(
     x0 = _checks.finite("x0", x0)
     v0 = _checks.finite("v0", v0)
     t = _checks.time_array(t)
-    kernels, exp_p1 = _impulse_kernels(osc, t)
-    x_free, v_free, a_free = _free(osc, kernels, x0, v0)
-    rest = _harmonic_kernel(osc, omega, t, kernels, exp_p1) if omega > 0.0 else np.zeros_like(t, complex)
-    scale = P0 / osc.m
-    x = x_free + scale * rest.imag
-    v = v_free + (scale * omega) * rest.real
-    a = a_free + (scale * omega) * (kernels.h - omega * rest.imag)
-    x_s, v_s, a_s = _steady(osc, P0, omega, t)
-    steady = Response(t.copy(), x_s, v_s, a_s)
-    x_p0, v_p0, _ = _steady(osc, P0, omega, np.zeros(1))
-    x_t, v_t, a_t = _free(osc, kernels, x0 - x_p0[0], v0 - v_p0[0])
-    return ForcedResponse(t.copy(), x, v, a, steady, Response(t.copy(), x_t, v_t, a_t))
+    basis, kernels = _free_basis(osc, t)
+    phase = omega * t
+    forcing = np.stack((np.cos(phase), np.sin(phase)))
+    if osc.c == 0.0 and osc.k - osc.m * omega * omega == 0.0:  # undamped resonance: no steady state
+        steady = _resonant_particular(osc, P0, omega, t, forcing)
+        x_p0, v_p0 = 0.0, -P0 / (2.0 * osc.m * omega)
+    else:
+        steady_coefficients = _steady_coefficients(osc, P0, omega)
+        steady = steady_coefficients @ forcing
+        x_p0, v_p0 = steady_coefficients[0, 0], steady_coefficients[1, 0]
+    transient = _free_coefficients(osc, kernels, x0 - x_p0, v0 - v_p0) @ basis
+    if _parts_cancel(osc, omega, t):
+        h = kernels[0] @ basis
+        rest = _harmonic_kernel(osc, omega, t, forcing[0] + 1j * forcing[1], h)
+        scale = P0 / osc.m
+        total = _free_coefficients(osc, kernels, x0, v0) @ basis
+        total[0] += scale * rest.imag
+        total[1] += (scale * omega) * rest.real
+        total[2] += (scale * omega) * (h - omega * rest.imag)
+    else:
+        total = transient + steady
+    return ForcedResponse(t, *total, steady=Response(t, *steady), transient=Response(t, *transient))
+
+
+def _parts_cancel(osc: Oscillator, omega: float, t: np.ndarray) -> bool:
+    """Whether steady + transient would lose digits over this window.
+
+    They cancel where the force stays in tune with the free motion for the whole window,
+    |p1 − iω| t_end <= 1 (p1 the root nearer iω), and in windows shorter than 1/max(ωn, ω), where both
+    parts are large beside their sum. Elsewhere the sum is exact to rounding.
+    """
+    if omega == 0.0 or t.size == 0:
+        return False
+    t_end = t.max()
+    p1, p2 = osc.roots
+    return abs(p1 - 1j * omega) * t_end <= 1.0 or max(abs(p2), omega) * t_end <= 1.0
