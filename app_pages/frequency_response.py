@@ -1,0 +1,20 @@
+"""Frequency response: amplification k|H| and phase lag ψ against β, with the paper's family."""
+
+import streamlit as st
+
+from sdofweb import charts, parameters, ui
+
+config = ui.current_config()
+osc = config.oscillator
+
+st.title("Frequency response")
+ui.preset_note(parameters.matching_preset(config))
+st.markdown(
+    r"Steady response to $P_0\sin(\omega t)$: $x_p = \frac{P_0}{k}\,k|H|\,\sin(\omega t - \psi)$"
+    r" with $k|H| = 1/\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}$ and $\beta = \omega/\omega_n$."
+)
+st.plotly_chart(
+    charts.frequency_response_figure(osc, config.omega),
+    key="frequency_chart",
+    config={"displaylogo": False},
+)

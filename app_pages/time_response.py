@@ -1,0 +1,52 @@
+"""Time response: x, v and a against t, the regime, the derived quantities and the solution."""
+
+import dataclasses
+
+import streamlit as st
+
+from sdofweb import charts, derived, latex, parameters, ui
+
+config = ui.current_config()
+osc = config.oscillator
+preset = parameters.matching_preset(config)
+response = config.response()
+resonant = config.forced and osc.c == 0.0 and osc.k == osc.m * config.omega**2
+
+st.title("Time response")
+ui.regime_badge(osc.regime, forced=config.forced, resonant=resonant)
+ui.preset_note(preset)
+
+chart_column, side_column = st.columns([0.7, 0.3])
+with side_column:
+    st.markdown("**Equation of motion**")
+    st.latex(latex.equation_of_motion(config))
+    st.markdown("**Exact solution**")
+    general, numeric = latex.solution(config)
+    st.latex(general)
+    st.latex(numeric)
+    ui.derived_table(derived.derived_quantities(config))
+
+amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
+envelope = None
+if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
+    envelope = (amplitude_phase[0], osc.sigma)
+comparisons = [
+    (
+        f"c = {c:g} N·s/m ({dataclasses.replace(config, c=c).oscillator.regime})",
+        dataclasses.replace(config, c=c).response(),
+    )
+    for c in (preset.comparison_c if preset else ())
+]
+with chart_column:
+    figure = charts.time_response_figure(
+        response, envelope=envelope, parts=config.parts, comparisons=comparisons
+    )
+    st.plotly_chart(figure, key="time_chart", config={"displaylogo": False})
+    if config.parts and not config.forced:
+        st.caption("No force acts (P₀ = 0): the motion is all transient, there is no steady part.")
+    if config.samples_per_period() < 10:
+        st.warning(
+            "More periods than the chart can draw faithfully: shorten the duration to see the "
+            "wave form."
+        )
+    ui.csv_download(response)

@@ -1,0 +1,91 @@
+"""Derived quantities of a configuration, as the time page lists them, and the resonance peak."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from sdofweb.frequency import amplification, frequency_response, phase_lag
+from sdofweb.oscillator import Oscillator
+from sdofweb.parameters import Config
+
+
+def amplification_peak(osc: Oscillator) -> tuple[float, float]:
+    """Frequency and height of the largest dynamic amplification k|H(ω)| over ω >= 0.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+
+    Returns
+    -------
+    tuple of float
+        ``(omega_peak, peak)``: ω in rad/s where k|H| is largest and that largest value
+        (dimensionless). For ζ < 1/√2 the peak is at ωn√(1 − 2ζ²) with height 1/(2ζ√(1 − ζ²));
+        for ζ >= 1/√2 it is at ω = 0 with height 1; undamped, it is ``(ωn, inf)``.
+    """
+    zeta = osc.zeta
+    if osc.c == 0.0:
+        return osc.omega_n, math.inf
+    if 2.0 * zeta * zeta >= 1.0:
+        return 0.0, 1.0
+    omega_peak = osc.omega_n * math.sqrt(1.0 - 2.0 * zeta * zeta)
+    return omega_peak, 1.0 / (2.0 * zeta * math.sqrt((1.0 - zeta) * (1.0 + zeta)))
+
+
+@dataclass(frozen=True)
+class Derived:
+    """One derived quantity for display.
+
+    Attributes
+    ----------
+    symbol : str
+        LaTeX symbol, e.g. ``r"\\omega_n"``.
+    name : str
+        Plain-text name, e.g. ``"natural frequency"``.
+    value : float or None
+        Value in ``unit``; None when it does not apply (e.g. ωd of an overdamped system).
+    unit : str
+        Unit in plain text; ``""`` when dimensionless.
+    """
+
+    symbol: str
+    name: str
+    value: float | None
+    unit: str
+
+
+def derived_quantities(config: Config) -> tuple[Derived, ...]:
+    """The quantities the time page lists for ``config``, in display order.
+
+    Returns
+    -------
+    tuple of Derived
+        ωn, fn, ζ, ωd, c_c, δ, Q, the free amplitude X and phase φ of x0 e^{−σt}…, the static
+        deflection P0/k, the steady amplitude P0|H|, the amplification k|H| and the phase lag ψ
+        at the current forcing frequency.
+    """
+    osc = config.oscillator
+    amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
+    free_amplitude, free_phase = amplitude_phase if amplitude_phase else (None, None)
+    gain = float(amplification(osc, config.omega))
+    receptance = abs(complex(frequency_response(osc, config.omega)))
+    steady = config.P0 * receptance if math.isfinite(receptance) else math.inf
+    return (
+        Derived(r"\omega_n", "natural frequency", osc.omega_n, "rad/s"),
+        Derived(r"f_n", "natural frequency", osc.f_n, "Hz"),
+        Derived(r"\zeta", "damping ratio", osc.zeta, ""),
+        Derived(r"\omega_d", "damped natural frequency", osc.omega_d or None, "rad/s"),
+        Derived(r"c_c", "critical damping", osc.c_critical, "N·s/m"),
+        Derived(r"\delta", "logarithmic decrement", osc.log_decrement, ""),
+        Derived(r"Q", "quality factor", osc.quality_factor, ""),
+        Derived(r"X", "free amplitude", free_amplitude, "m"),
+        Derived(
+            r"\varphi", "free phase", None if free_phase is None else math.degrees(free_phase), "°"
+        ),
+        Derived(r"P_0/k", "static deflection", osc.static_deflection(config.P0), "m"),
+        Derived(r"P_0|H|", "steady amplitude", steady if config.forced else 0.0, "m"),
+        Derived(r"k|H|", "amplification at ω", gain, ""),
+        Derived(r"\psi", "phase lag at ω", math.degrees(float(phase_lag(osc, config.omega))), "°"),
+    )

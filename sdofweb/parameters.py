@@ -1,0 +1,513 @@
+"""The classroom app's configuration: every sidebar quantity, its limits, the presets, the URL form.
+
+This module is the single source of truth for defaults, ranges and presets; the sidebar, the URL
+parser and the tests all read it. It imports neither Streamlit nor Plotly.
+
+>>> config = Config()
+>>> config.m, config.k, config.c, config.oscillator.regime
+(2.0, 8.0, 1.0, 'underdamped')
+>>> parse_query({"m": "3", "k": "<script>"}).ignored
+(Ignored(name='k', reason='k is not a number'),)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from sdofweb.oscillator import Oscillator
+from sdofweb.response import ForcedResponse, Response, forced_response, free_response
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One sidebar quantity: its URL name (also the widget key), label, unit, default and range.
+
+    Attributes
+    ----------
+    name : str
+        URL parameter name and Streamlit widget key, e.g. ``"m"``.
+    label : str
+        Human label with symbol and unit, e.g. ``"Mass m (kg)"``.
+    unit : str
+        Unit in plain text, e.g. ``"kg"``; ``""`` for a ratio.
+    default : float
+        Value on first load (the paper's Fig. 4.1.1 system).
+    minimum, maximum : float
+        Inclusive range accepted by the slider, the exact entry and the URL.
+    step : float
+        Slider step for a linear quantity; step of the exact entry's +/− buttons.
+    log_scale : bool
+        True when the quantity spans decades: its slider steps over :func:`slider_grid`.
+    grid_floor : float
+        Smallest positive value of the logarithmic slider grid (0 itself is also offered when
+        ``minimum`` is 0).
+    """
+
+    name: str
+    label: str
+    unit: str
+    default: float
+    minimum: float
+    maximum: float
+    step: float
+    log_scale: bool = False
+    grid_floor: float = 0.0
+
+    def contains(self, value: float) -> bool:
+        """True when ``value`` is finite and within [minimum, maximum]."""
+        return math.isfinite(value) and self.minimum <= value <= self.maximum
+
+
+#: Every numeric sidebar quantity, by URL name, in sidebar order.
+QUANTITIES: dict[str, Quantity] = {
+    q.name: q
+    for q in (
+        Quantity("m", "Mass m (kg)", "kg", 2.0, 0.01, 1000.0, 0.01, True, 0.01),
+        Quantity("k", "Stiffness k (N/m)", "N/m", 8.0, 0.01, 100_000.0, 0.01, True, 0.01),
+        Quantity("c", "Damping c (N·s/m)", "N·s/m", 1.0, 0.0, 100_000.0, 0.01, True, 0.01),
+        Quantity("zeta", "Damping ratio ζ (–)", "", 0.125, 0.0, 10.0, 0.001, True, 0.001),
+        Quantity("x0", "Initial displacement x₀ (m)", "m", 0.3, -1.0, 1.0, 0.001),
+        Quantity("v0", "Initial velocity v₀ (m/s)", "m/s", 0.5, -10.0, 10.0, 0.01),
+        Quantity("P0", "Force amplitude P₀ (N)", "N", 0.0, 0.0, 100_000.0, 0.01, True, 0.01),
+        Quantity(
+            "omega", "Forcing frequency ω (rad/s)", "rad/s", 1.5, 0.0, 10_000.0, 0.01, True, 0.01
+        ),
+        Quantity("duration", "Duration (s)", "s", 29.98, 0.01, 10_000.0, 0.01, True, 0.01),
+    )
+}
+
+#: How damping is entered: as the coefficient c or as the ratio ζ (the other one is derived).
+DAMPING_MODES = ("c", "zeta")
+
+#: Mantissas of the logarithmic slider grid: ten nice numbers per decade.
+GRID_MANTISSAS = (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0)
+
+#: Samples per period of the fastest motion shown, and the bounds on the number of samples.
+SAMPLES_PER_PERIOD = 60
+MIN_SAMPLES, MAX_SAMPLES = 501, 2001
+
+
+def slider_grid(quantity: Quantity) -> tuple[float, ...]:
+    """The values a logarithmic slider steps over: 0 (if allowed), then 1-1.2-1.5-2-…-8 per decade.
+
+    Parameters
+    ----------
+    quantity : Quantity
+        A quantity with ``log_scale`` set.
+
+    Returns
+    -------
+    tuple of float
+        Increasing values within the quantity's range, in its unit.
+    """
+    values = [0.0] if quantity.minimum == 0.0 else []
+    low = quantity.grid_floor if quantity.minimum == 0.0 else quantity.minimum
+    for exponent in range(math.floor(math.log10(low)), math.ceil(math.log10(quantity.maximum)) + 1):
+        for mantissa in GRID_MANTISSAS:
+            value = float(f"{mantissa}e{exponent}")
+            if low <= value <= quantity.maximum:
+                values.append(value)
+    return tuple(values)
+
+
+def slider_options(quantity: Quantity, value: float) -> tuple[float, ...]:
+    """:func:`slider_grid` with ``value`` inserted in order, so the slider can show an exact value.
+
+    Grid points that print like ``value`` (with :func:`format_number`) are replaced by it.
+    """
+    label = format_number(value)
+    grid = [g for g in slider_grid(quantity) if format_number(g) != label]
+    return tuple(sorted([*grid, float(value)]))
+
+
+def format_number(value: float, digits: int = 6) -> str:
+    """``value`` to at most ``digits`` significant digits, no trailing zeros, e.g. ``"29.98"``."""
+    return f"{value:.{digits}g}"
+
+
+@dataclass(frozen=True)
+class Config:
+    """One configuration of the app: the oscillator, initial conditions, forcing and duration.
+
+    Attributes
+    ----------
+    m : float
+        Mass in kg.
+    k : float
+        Stiffness in N/m.
+    damping_mode : str
+        ``"c"`` when damping is given by ``c``, ``"zeta"`` when given by ``zeta``.
+    c : float
+        Damping coefficient in N·s/m (used when ``damping_mode == "c"``).
+    zeta : float
+        Damping ratio, dimensionless (used when ``damping_mode == "zeta"``).
+    x0 : float
+        Initial displacement in m.
+    v0 : float
+        Initial velocity in m/s.
+    P0 : float
+        Force amplitude in N of P(t) = P0 sin(ωt); 0 for free vibration.
+    omega : float
+        Forcing circular frequency ω in rad/s.
+    duration : float
+        Simulated time span in s, starting at t = 0.
+    parts : bool
+        Whether the time page also draws the steady and transient parts of a forced response.
+    """
+
+    m: float = QUANTITIES["m"].default
+    k: float = QUANTITIES["k"].default
+    damping_mode: str = "c"
+    c: float = QUANTITIES["c"].default
+    zeta: float = QUANTITIES["zeta"].default
+    x0: float = QUANTITIES["x0"].default
+    v0: float = QUANTITIES["v0"].default
+    P0: float = QUANTITIES["P0"].default
+    omega: float = QUANTITIES["omega"].default
+    duration: float = QUANTITIES["duration"].default
+    parts: bool = False
+
+    @property
+    def oscillator(self) -> Oscillator:
+        """The :class:`~sdofweb.oscillator.Oscillator`, damping read as ``damping_mode`` says."""
+        if self.damping_mode == "zeta":
+            return Oscillator.from_zeta(m=self.m, k=self.k, zeta=self.zeta)
+        return Oscillator(m=self.m, c=self.c, k=self.k)
+
+    @property
+    def forced(self) -> bool:
+        """True when a force acts (P0 ≠ 0 and ω > 0); a force of frequency 0 is a static load."""
+        return self.P0 != 0.0
+
+    def times(self) -> np.ndarray:
+        """Evenly spaced times in s from 0 to ``duration``, enough to draw the fastest motion.
+
+        Returns
+        -------
+        numpy.ndarray
+            About :data:`SAMPLES_PER_PERIOD` samples per period of max(ωn, ω), at least
+            :data:`MIN_SAMPLES` and at most :data:`MAX_SAMPLES` points.
+        """
+        return np.linspace(0.0, self.duration, self.sample_count())
+
+    def sample_count(self) -> int:
+        """Number of time samples drawn (see :meth:`times`)."""
+        fastest = max(self.oscillator.omega_n, self.omega if self.forced else 0.0)
+        periods = self.duration * fastest / (2.0 * math.pi)
+        return int(np.clip(math.ceil(SAMPLES_PER_PERIOD * periods) + 1, MIN_SAMPLES, MAX_SAMPLES))
+
+    def samples_per_period(self) -> float:
+        """Samples per period of the fastest motion; below about 10 the drawn curve aliases."""
+        fastest = max(self.oscillator.omega_n, self.omega if self.forced else 0.0)
+        return (self.sample_count() - 1) / (self.duration * fastest / (2.0 * math.pi))
+
+    def response(self) -> Response | ForcedResponse:
+        """The exact response over :meth:`times`: free when P0 = 0, otherwise forced.
+
+        Returns
+        -------
+        Response or ForcedResponse
+            x in m, v in m/s, a in m/s²; a ForcedResponse (with steady and transient parts)
+            when a force acts.
+        """
+        t = self.times()
+        if self.forced:
+            return forced_response(
+                self.oscillator, P0=self.P0, omega=self.omega, t=t, x0=self.x0, v0=self.v0
+            )
+        return free_response(self.oscillator, x0=self.x0, v0=self.v0, t=t)
+
+    def to_query(self) -> dict[str, str]:
+        """The URL query parameters that reproduce this configuration (shortest exact floats)."""
+        inactive = "c" if self.damping_mode == "zeta" else "zeta"
+        query = {"damping_mode": self.damping_mode}
+        for name in QUANTITIES:
+            if name != inactive:
+                query[name] = _exact_text(getattr(self, name))
+        if self.parts:
+            query["parts"] = "1"
+        return query
+
+    def same_system(self, other: Config) -> bool:
+        """True when both describe the same motion (damping compared as c, to 1e-9 relative)."""
+        for name in ("m", "k", "x0", "v0", "P0", "omega", "duration"):
+            if not math.isclose(getattr(self, name), getattr(other, name), rel_tol=1e-9):
+                return False
+        return math.isclose(self.oscillator.c, other.oscillator.c, rel_tol=1e-9, abs_tol=1e-12)
+
+
+def _exact_text(value: float) -> str:
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
+@dataclass(frozen=True)
+class Preset:
+    """A named configuration from the paper or the classroom.
+
+    Attributes
+    ----------
+    key : str
+        Identifier, usable in the URL as ``?preset=<key>``.
+    title : str
+        Name shown in the presets picker.
+    config : Config
+        The values the preset puts in the sidebar.
+    note : str
+        One sentence on what the preset shows.
+    paper_error : str or None
+        One sentence on what the paper's printed script gets wrong, if anything.
+    comparison_c : tuple of float
+        Further damping coefficients in N·s/m whose displacement the time page draws alongside.
+    """
+
+    key: str
+    title: str
+    config: Config
+    note: str
+    paper_error: str | None = None
+    comparison_c: tuple[float, ...] = ()
+
+
+_FIG_612_PERIOD = 2.0 * math.pi / math.sqrt(1000.0 / 100.0)
+
+#: The presets, in picker order. The first is the default configuration.
+PRESETS: tuple[Preset, ...] = (
+    Preset(
+        "fig-4.1.1",
+        "Paper Fig. 4.1.1: lightly damped free vibration",
+        Config(),
+        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: "
+        "displacement, velocity and acceleration decay inside the envelope ±X e^(−σt).",
+        "The paper titles this section free vibration without damping, but its script uses "
+        "c = 1 N·s/m (ζ = 0.125), so the motion it plots decays.",
+    ),
+    Preset(
+        "fig-5.2",
+        "Paper Fig. 5.2: over-, critically and underdamped",
+        Config(m=2.0, k=288.0, c=48.0, x0=0.1, v0=0.0, duration=1.4),
+        "m = 2 kg, k = 288 N/m from x₀ = 0.1 m: the sidebar holds the critical damping "
+        "c = 48 N·s/m, and the chart also draws the paper's c = 288 (overdamped) and "
+        "c = 10 N·s/m (underdamped).",
+        "The paper's script does not run as printed: its plotting loop has an else without an if "
+        "and uses a label3 it never defines.",
+        comparison_c=(288.0, 10.0),
+    ),
+    Preset(
+        "fig-6.1.2",
+        "Paper Fig. 6.1.2: slowly decaying free vibration",
+        Config(m=100.0, k=1000.0, c=25.0, x0=0.01, v0=0.0, duration=15.0 * _FIG_612_PERIOD),
+        "m = 100 kg, k = 1000 N/m, c = 25 N·s/m (ζ = 0.0395) from x₀ = 0.01 m over 15 natural "
+        "periods: the amplitude shrinks by e^(−δ) = 0.78 each cycle.",
+        "The paper titles this forced undamped vibration, but its script computes a free damped "
+        "response with exp(+ζωn t), which grows instead of decaying.",
+    ),
+    Preset(
+        "fig-7.1",
+        "Paper Fig. 7.1: frequency response, ζ = 0.1",
+        Config(
+            m=1.0,
+            k=1.0,
+            damping_mode="zeta",
+            zeta=0.1,
+            x0=0.0,
+            v0=0.0,
+            P0=1.0,
+            omega=1.0,
+            duration=60.0,
+        ),
+        "m = 1 kg, k = 1 N/m, ζ = 0.1 driven at resonance ω = ωn = 1 rad/s: the frequency page "
+        "shows this system over the paper's family ζ = 0.1 … 1.0.",
+        "The paper's script labels the phase plot's axis 'magnitude', and plots arg H from 0 down "
+        "to −180° rather than the phase lag.",
+    ),
+    Preset(
+        "beats",
+        "Classic: beats (undamped, ω near ωn)",
+        Config(m=1.0, k=1.0, c=0.0, x0=0.0, v0=0.0, P0=0.1, omega=0.9, duration=140.0),
+        "No damping and ω = 0.9 ωn: the free and forced parts drift in and out of phase, so the "
+        "amplitude swells and fades with the beat period 2π/|ωn − ω| = 62.8 s.",
+    ),
+    Preset(
+        "resonance",
+        "Classic: undamped resonance (ω = ωn)",
+        Config(m=1.0, k=1.0, c=0.0, x0=0.0, v0=0.0, P0=0.1, omega=1.0, duration=60.0),
+        "No damping and ω = ωn exactly: there is no steady state, and the amplitude grows "
+        "linearly as P₀t/(2mωn).",
+    ),
+    Preset(
+        "light-damping-resonance",
+        "Classic: lightly damped resonance (ζ = 0.05)",
+        Config(
+            m=1.0,
+            k=1.0,
+            damping_mode="zeta",
+            zeta=0.05,
+            x0=0.0,
+            v0=0.0,
+            P0=0.1,
+            omega=1.0,
+            duration=100.0,
+        ),
+        "ζ = 0.05 driven at ω = ωn: the amplitude builds up over a few 1/σ = 20 s to "
+        "Q = 10 times the static deflection, lagging the force by 90°.",
+    ),
+    Preset(
+        "critical-damping",
+        "Classic: critical damping (ζ = 1)",
+        Config(m=1.0, k=1.0, damping_mode="zeta", zeta=1.0, x0=0.1, v0=0.0, duration=10.0),
+        "ζ = 1 exactly: the fastest return to rest without overshoot.",
+    ),
+)
+
+PRESETS_BY_KEY: dict[str, Preset] = {preset.key: preset for preset in PRESETS}
+
+
+def matching_preset(config: Config) -> Preset | None:
+    """The first preset describing the same motion as ``config``, or None."""
+    return next((p for p in PRESETS if p.config.same_system(config)), None)
+
+
+@dataclass(frozen=True)
+class Ignored:
+    """A URL parameter that was not used, and why (a sentence that never quotes raw input)."""
+
+    name: str
+    reason: str
+
+
+@dataclass(frozen=True)
+class ParsedQuery:
+    """The result of :func:`parse_query`.
+
+    Attributes
+    ----------
+    config : Config
+        Defaults, then the preset if one was named, then every valid value from the URL.
+    ignored : tuple of Ignored
+        What was not used, one entry per parameter; unknown parameter names are counted in a
+        single entry named ``"unknown"`` and are never repeated.
+    """
+
+    config: Config
+    ignored: tuple[Ignored, ...]
+
+
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_MAX_TEXT = 40
+
+
+def parse_number(quantity: Quantity, text: str) -> float | Ignored:
+    """Read one URL value for ``quantity``: a float within range, or the reason it is ignored.
+
+    Parameters
+    ----------
+    quantity : Quantity
+        The quantity the value is for.
+    text : str
+        The raw URL value.
+
+    Returns
+    -------
+    float or Ignored
+        The value in the quantity's unit, or an :class:`Ignored` whose reason quotes the value only
+        when it is a well-formed number (so hostile text is never echoed).
+    """
+    name = quantity.name
+    stripped = text.strip()
+    if not stripped:
+        return Ignored(name, f"{name} is empty")
+    if len(stripped) > _MAX_TEXT or not _NUMBER.fullmatch(stripped):
+        lowered = stripped.lower().lstrip("+-")
+        if lowered in ("nan", "inf", "infinity"):
+            return Ignored(name, f"{name} is not finite")
+        return Ignored(name, f"{name} is not a number")
+    value = float(stripped)
+    if not math.isfinite(value):
+        return Ignored(name, f"{name} is not finite")
+    unit = f" {quantity.unit}" if quantity.unit else ""
+    if value < quantity.minimum:
+        return Ignored(
+            name,
+            f"{name} = {format_number(value)} is below the minimum "
+            f"{format_number(quantity.minimum)}{unit}",
+        )
+    if value > quantity.maximum:
+        return Ignored(
+            name,
+            f"{name} = {format_number(value)} is above the maximum "
+            f"{format_number(quantity.maximum)}{unit}",
+        )
+    return value
+
+
+def parse_query(params: Mapping[str, str]) -> ParsedQuery:
+    """Turn URL query parameters into a :class:`Config` and a list of what was ignored.
+
+    Parameters
+    ----------
+    params : Mapping of str to str
+        Query parameters as Streamlit gives them (last value of each name). Any may be missing.
+        ``preset`` names a preset to start from; ``damping_mode`` is ``"c"`` or ``"zeta"``; the
+        numeric names are those of :data:`QUANTITIES`. If ``damping_mode`` is absent, damping is
+        read from ``zeta`` when only ``zeta`` is given, otherwise from ``c``.
+
+    Returns
+    -------
+    ParsedQuery
+        Never raises for any input strings.
+    """
+    ignored: list[Ignored] = []
+    base = Config()
+    preset_key = params.get("preset")
+    if preset_key is not None:
+        if preset_key in PRESETS_BY_KEY:
+            base = PRESETS_BY_KEY[preset_key].config
+        else:
+            ignored.append(Ignored("preset", "preset is not one of the known presets"))
+    values: dict[str, float | str | bool] = {}
+    mode = params.get("damping_mode")
+    if mode is None:
+        if "zeta" in params and "c" not in params:
+            values["damping_mode"] = "zeta"
+        elif "c" in params:
+            values["damping_mode"] = "c"
+    elif mode in DAMPING_MODES:
+        values["damping_mode"] = mode
+    else:
+        ignored.append(Ignored("damping_mode", "damping_mode is neither c nor zeta"))
+    active_mode = values.get("damping_mode", base.damping_mode)
+    for name, quantity in QUANTITIES.items():
+        if name not in params:
+            continue
+        if name in ("c", "zeta") and name != active_mode:
+            ignored.append(Ignored(name, f"{name} is unused: damping is given as {active_mode}"))
+            continue
+        parsed = parse_number(quantity, str(params[name]))
+        if isinstance(parsed, Ignored):
+            ignored.append(parsed)
+        else:
+            values[name] = parsed
+    parts = params.get("parts")
+    if parts is not None:
+        if parts in ("0", "1"):
+            values["parts"] = parts == "1"
+        else:
+            ignored.append(Ignored("parts", "parts is neither 0 nor 1"))
+    known = {"preset", "damping_mode", "parts", *QUANTITIES}
+    unknown = sum(1 for name in params if name not in known)
+    if unknown:
+        plural = "s" if unknown > 1 else ""
+        ignored.append(Ignored("unknown", f"{unknown} unknown parameter{plural}"))
+    config = dataclasses.replace(base, **values)
+    if active_mode == "c" and "c" not in values and base.damping_mode == "zeta":
+        config = dataclasses.replace(config, c=base.oscillator.c)
+    if active_mode == "zeta" and "zeta" not in values and base.damping_mode == "c":
+        config = dataclasses.replace(config, zeta=base.oscillator.zeta)
+    return ParsedQuery(config, tuple(ignored))

@@ -1,0 +1,235 @@
+"""Shared Streamlit pieces: the sidebar, its URL binding, presets, and the rendering helpers.
+
+State lives in ``st.session_state`` under the URL parameter names (``m``, ``k``, ``c``, ``zeta``,
+``x0``, ``v0``, ``P0``, ``omega``, ``duration``, ``damping_mode``, ``parts``), which are also the
+slider keys; each slider's exact-number entry has the key ``<name>_exact`` and the two are kept
+equal by their change callbacks. Every rerun writes the configuration back into the URL.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import streamlit as st
+
+from sdofweb import parameters
+from sdofweb.derived import Derived
+from sdofweb.parameters import QUANTITIES, Config, Preset, Quantity
+from sdofweb.response import Response
+
+_READY = "_sdofweb_ready"
+_IGNORED = "_sdofweb_ignored"
+_DAMPING_LABELS = {"c": "coefficient c", "zeta": "ratio ζ"}
+
+
+def _exact_key(name: str) -> str:
+    return f"{name}_exact"
+
+
+def _set(name: str, value: float) -> None:
+    """Put ``value`` in the slider and its exact entry (allowed before they are drawn)."""
+    st.session_state[name] = float(value)
+    st.session_state[_exact_key(name)] = float(value)
+
+
+def _write_config(config: Config) -> None:
+    for name in QUANTITIES:
+        _set(name, getattr(config, name))
+    st.session_state["damping_mode"] = config.damping_mode
+    st.session_state["parts"] = config.parts
+
+
+def current_config() -> Config:
+    """The configuration in the sidebar (call after :func:`sidebar` in the same run)."""
+    state = st.session_state
+    values = {name: float(state[name]) for name in QUANTITIES}
+    return Config(damping_mode=state["damping_mode"], parts=bool(state["parts"]), **values)
+
+
+def _copy(source: str, target: str) -> None:
+    st.session_state[target] = st.session_state[source]
+
+
+def _switch_damping() -> None:
+    """Keep the motion when damping changes from c to ζ or back (clipped to the new range)."""
+    state = st.session_state
+    critical = 2.0 * math.sqrt(state["m"] * state["k"])
+    if state["damping_mode"] == "zeta":
+        quantity, value = QUANTITIES["zeta"], state["c"] / critical
+    else:
+        quantity, value = QUANTITIES["c"], state["zeta"] * critical
+    _set(quantity.name, min(max(value, quantity.minimum), quantity.maximum))
+
+
+def _apply_preset() -> None:
+    key = st.session_state["preset"]
+    if key is not None:
+        preset_config = parameters.PRESETS_BY_KEY[key].config
+        _write_config(dataclasses.replace(preset_config, parts=st.session_state["parts"]))
+
+
+def _format_option(value: float) -> str:
+    return parameters.format_number(value, 4)
+
+
+def _quantity_input(quantity: Quantity) -> None:
+    """A slider (logarithmic grid where the quantity spans decades) beside an exact entry."""
+    name, exact = quantity.name, _exact_key(quantity.name)
+    slider_column, entry_column = st.columns([0.62, 0.38], vertical_alignment="bottom")
+    with slider_column:
+        if quantity.log_scale:
+            st.select_slider(
+                quantity.label,
+                options=parameters.slider_options(quantity, st.session_state[name]),
+                format_func=_format_option,
+                key=name,
+                on_change=_copy,
+                args=(name, exact),
+            )
+        else:
+            st.slider(
+                quantity.label,
+                min_value=quantity.minimum,
+                max_value=quantity.maximum,
+                step=quantity.step,
+                key=name,
+                on_change=_copy,
+                args=(name, exact),
+            )
+    with entry_column:
+        st.number_input(
+            f"{quantity.label}, exact value",
+            min_value=quantity.minimum,
+            max_value=quantity.maximum,
+            step=quantity.step,
+            format="%g",
+            key=exact,
+            on_change=_copy,
+            args=(exact, name),
+            label_visibility="collapsed",
+        )
+
+
+def _load_url_once() -> None:
+    """On a session's first run, read the URL into the sidebar and remember what was ignored."""
+    if _READY in st.session_state:
+        return
+    parsed = parameters.parse_query(st.query_params.to_dict())
+    _write_config(parsed.config)
+    st.session_state[_IGNORED] = parsed.ignored
+    st.session_state[_READY] = True
+
+
+def sidebar() -> Config:
+    """Draw the shared sidebar, sync the URL, and return the configuration it shows.
+
+    On the first run of a session the URL's values are loaded first, and a short warning names
+    every parameter that was ignored (the reasons quote a value only if it is a valid number).
+    """
+    _load_url_once()
+    ignored = st.session_state.pop(_IGNORED, ())
+    if ignored:
+        reasons = "; ".join(item.reason for item in ignored)
+        st.warning(f"Some link values were ignored, defaults used instead: {reasons}.", icon="⚠️")
+    state = st.session_state
+    state["preset"] = getattr(parameters.matching_preset(current_config()), "key", None)
+    with st.sidebar:
+        st.selectbox(
+            "Preset",
+            options=[preset.key for preset in parameters.PRESETS],
+            format_func=lambda key: parameters.PRESETS_BY_KEY[key].title,
+            index=None,
+            placeholder="Custom values: choose a preset…",
+            key="preset",
+            on_change=_apply_preset,
+        )
+        st.subheader("System")
+        for name in ("m", "k"):
+            _quantity_input(QUANTITIES[name])
+        st.radio(
+            "Damping given as",
+            options=parameters.DAMPING_MODES,
+            format_func=_DAMPING_LABELS.get,
+            key="damping_mode",
+            horizontal=True,
+            on_change=_switch_damping,
+        )
+        _quantity_input(QUANTITIES[state["damping_mode"]])
+        osc = current_config().oscillator
+        if state["damping_mode"] == "c":
+            st.caption(f"ζ = c/c_c = {osc.zeta:.4g}, with c_c = {osc.c_critical:.4g} N·s/m")
+        else:
+            st.caption(f"c = ζ c_c = {osc.c:.4g} N·s/m, with c_c = {osc.c_critical:.4g} N·s/m")
+        st.subheader("Start and forcing")
+        for name in ("x0", "v0", "P0", "omega", "duration"):
+            _quantity_input(QUANTITIES[name])
+        st.caption(f"{state['duration'] / osc.period_n:.3g} natural periods 2π/ωₙ are shown.")
+        st.toggle("Show steady and transient parts", key="parts")
+    config = current_config()
+    query = config.to_query()
+    if st.query_params.to_dict() != query:
+        st.query_params.from_dict(query)
+    return config
+
+
+def preset_note(preset: Preset | None) -> None:
+    """The active preset's note and, if the paper's script is wrong, what it gets wrong."""
+    if preset is None:
+        return
+    st.info(f"**{preset.title}.** {preset.note}", icon="📖")
+    if preset.paper_error:
+        st.caption(f"What the paper's script gets wrong: {preset.paper_error}")
+
+
+def regime_badge(regime: str, *, forced: bool, resonant: bool) -> None:
+    """A coloured badge naming the damping regime (and undamped resonance when it applies)."""
+    colours = {
+        "undamped": "orange",
+        "underdamped": "blue",
+        "critically damped": "green",
+        "overdamped": "violet",
+    }
+    text = f":{colours[regime]}-badge[{regime}]"
+    text += " :gray-badge[forced]" if forced else " :gray-badge[free]"
+    if resonant:
+        text += " :red-badge[undamped resonance: no steady state]"
+    st.markdown(text)
+
+
+def derived_table(quantities: tuple[Derived, ...]) -> None:
+    """A compact markdown table of the derived quantities (values with 4 significant digits)."""
+    rows = ["| | quantity | value |", "|---|---|---|"]
+    for item in quantities:
+        if item.value is None:
+            value = "—"
+        elif math.isinf(item.value):
+            value = "∞"
+        else:
+            value = f"{item.value:.4g} {item.unit}".strip()
+        rows.append(f"| ${item.symbol}$ | {item.name} | {value} |")
+    st.markdown("\n".join(rows))
+
+
+def _csv(t: np.ndarray, x: np.ndarray, v: np.ndarray, a: np.ndarray) -> bytes:
+    table = np.column_stack([t, x, v, a])
+    header = "t (s),x (m),v (m/s),a (m/s^2)\n"
+    return (
+        header + "\n".join(",".join(f"{value:.17g}" for value in row) for row in table)
+    ).encode()
+
+
+def csv_download(response: Response) -> None:
+    """A button that downloads the time series t, x, v, a as CSV (full float64 precision).
+
+    The file is written only when the button is clicked, so a rerun pays nothing for it.
+    """
+    st.download_button(
+        "Download t, x, v, a as CSV",
+        data=lambda: _csv(response.t, response.x, response.v, response.a),
+        file_name="sdof-time-response.csv",
+        mime="text/csv",
+        key="csv",
+        on_click="ignore",
+    )
