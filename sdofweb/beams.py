@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from sdofweb import _checks
+from sdofweb import _checks, elements
 
 _EPS = float(np.finfo(np.float64).eps)
 
@@ -36,9 +36,6 @@ END_CONDITIONS = ("clamped-free", "pinned-pinned", "clamped-clamped", "clamped-p
 
 #: The largest number of modes one call computes.
 MAX_MODES = 500
-
-#: Rayleigh's effective tip mass of a cantilever's own mass, as a fraction of the beam mass.
-CANTILEVER_EFFECTIVE_MASS_FRACTION = 33.0 / 140.0
 
 # Which derivatives vanish at an end: clamped φ = φ' = 0, pinned φ = φ'' = 0, free φ'' = φ''' = 0.
 _VANISHING_DERIVATIVES = {"clamped": (0, 1), "pinned": (0, 2), "free": (2, 3)}
@@ -570,11 +567,6 @@ class TipMassStudy:
             getattr(self, name).flags.writeable = False
 
 
-def cantilever_stiffness(beam: Beam) -> float:
-    """Static tip stiffness 3EI/L³ of a cantilever, in N/m."""
-    return 3.0 * beam.EI / beam.length**3
-
-
 def tip_mass_study(beam: Beam, tip_mass: object) -> TipMassStudy:
     """Compare the exact first frequency of a cantilever with a tip mass against the SDOF model.
 
@@ -607,8 +599,10 @@ def tip_mass_study(beam: Beam, tip_mass: object) -> TipMassStudy:
         raise ValueError("tip_mass must be finite and >= 0 kg")
     ratio = masses / beam.mass
     exact = np.array([tip_mass_beta_l(float(mu)) for mu in ratio]) ** 2 * beam.frequency_scale
-    k = cantilever_stiffness(beam)
-    sdof = np.sqrt(k / (masses + CANTILEVER_EFFECTIVE_MASS_FRACTION * beam.mass))
+    # E·I enters the static stiffness 3EI/L³ only as a product.
+    k = elements.cantilever_stiffness(beam.EI, 1.0, beam.length)
+    effective = [elements.effective_mass(float(mass), beam.mass, "cantilever") for mass in masses]
+    sdof = np.sqrt(k / np.array(effective))
     with np.errstate(divide="ignore"):
         massless = np.sqrt(k / masses)
     return TipMassStudy(
