@@ -1,0 +1,415 @@
+"""Accuracy of the core against a 60-digit mpmath reference, and limits derived by hand.
+
+The reference (tests/reference.py) writes the textbook closed forms in high precision; it shares
+no code with sdofweb. Errors are normwise: max|err| / max|ref| over the time window, for each of
+x, v and a.
+The worst case is printed (``pytest -s``) and shown in the terminal summary.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mpmath
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+from reference import DIGITS, System, condition, normwise_error, receptance, reference, solution
+
+from sdofweb import (
+    Oscillator,
+    amplification,
+    forced_response,
+    free_response,
+    frequency_response,
+    phase_lag,
+)
+
+EPS = np.finfo(np.float64).eps
+TOLERANCE = 1e-12  # worst normwise relative error allowed against the reference
+
+ZETAS = (0.0, 1e-10, 0.3, 1.0 - 1e-12, 1.0, 1.0 + 1e-12, 2.0, 10.0)
+BETAS = (0.001, 0.5, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 3.0, 10.0)
+# (m, k): unit values; an irrational ωn with c² ≠ 4mk in exact arithmetic at "ζ = 1";
+# a stiff light system where ωn = 200, c_critical = 25 and k = mωn² are exact in float64.
+SYSTEMS = ((1.0, 1.0), (3.0, 7.0), (0.0625, 2500.0))
+NATURAL_PERIODS = 20.5
+
+
+def sample_times(end: float, scattered: int = 40) -> tuple[float, ...]:
+    """t = 0, five early times, ``scattered`` pseudo-random times in (0, end), and ``end`` (s)."""
+    inside = np.random.default_rng(20261213).uniform(0.0, end, scattered)
+    early = end * np.geomspace(1e-6, 1e-2, 5)
+    return tuple(np.unique(np.concatenate(([0.0], early, inside, [end]))).tolist())
+
+
+@dataclass(frozen=True)
+class Case:
+    """One accuracy case: a system, its sample times, and whether it is driven."""
+
+    label: str
+    system: System
+    times: tuple[float, ...]
+
+    @property
+    def forced(self) -> bool:
+        return self.system.P0 != 0.0
+
+    def oscillator(self) -> Oscillator:
+        return Oscillator(m=self.system.m, c=self.system.c, k=self.system.k)
+
+    def computed(self):
+        """The core's response at the case's times."""
+        s, t = self.system, np.array(self.times)
+        if self.forced:
+            return forced_response(self.oscillator(), P0=s.P0, omega=s.omega, t=t, x0=s.x0, v0=s.v0)
+        return free_response(self.oscillator(), x0=s.x0, v0=s.v0, t=t)
+
+
+def make_case(m: float, k: float, zeta: float, beta: float | None, window: str = "long") -> Case:
+    """x0 = 0.3 m, v0 = −0.7 ωn m/s, P0 = 0.8 k N; the window in s is one of WINDOWS."""
+    omega_n = math.sqrt(k / m)
+    c = 2.0 * zeta * math.sqrt(k * m)
+    x0, v0 = 0.3, -0.7 * omega_n
+    if beta is None:
+        system = System(m=m, c=c, k=k, x0=x0, v0=v0)
+        label = f"m={m:g} k={k:g} zeta={zeta!r} free"
+    else:
+        system = System(m=m, c=c, k=k, x0=x0, v0=v0, P0=0.8 * k, omega=beta * omega_n)
+        label = f"m={m:g} k={k:g} zeta={zeta!r} beta={beta!r}"
+    fastest = max(omega_n * (zeta + math.sqrt(max(zeta * zeta - 1.0, 0.0))), system.omega, omega_n)
+    end = {
+        "long": NATURAL_PERIODS * 2.0 * math.pi / omega_n,
+        "short": 0.5 / fastest,  # every root and iω times t stays below 1
+        "two periods": 4.0 * math.pi / omega_n,
+    }[window]
+    if window != "long":
+        label += f" window={window}"
+    return Case(label, system, sample_times(end, 40 if window == "long" else 20))
+
+
+CASES = [
+    make_case(m, k, zeta, beta) for m, k in SYSTEMS for zeta in ZETAS for beta in (None, *BETAS)
+]
+# Short windows take other branches of the core (series, cancelling parts): not required, but cheap.
+CASES += [
+    make_case(3.0, 7.0, zeta, beta, window)
+    for window in ("short", "two periods")
+    for zeta in ZETAS
+    for beta in (None, *BETAS)
+]
+
+
+def well_conditioned(case: Case) -> bool:
+    """Whether the steady state itself is well conditioned: (k + mω² + cω)|H| <= 1e4."""
+    s = case.system
+    return condition(s.m, s.c, s.k, s.omega) <= 1e4
+
+
+# Next to undamped resonance (ζ <= 1e-10, |β − 1| <= 1e-9) H changes by O(1) under one rounding
+# of ω, so no float64 steady state can be accurate there; the total response still is.
+STEADY_CASES = [case for case in CASES if case.forced and well_conditioned(case)]
+
+
+@pytest.fixture(scope="module")
+def worst(accuracy_report):
+    """Collects the worst error per check and prints it when the module ends."""
+    found: dict[str, tuple[float, str]] = {}
+    yield found
+    for check, (error, where) in sorted(found.items()):
+        line = f"{check}: worst {error:.2e} at {where}"
+        print(line)
+        accuracy_report.append(line)
+
+
+def record(worst: dict, check: str, errors: dict[str, float], label: str) -> float:
+    quantity = max(errors, key=errors.get)
+    error = errors[quantity]
+    if check not in worst or error > worst[check][0]:
+        worst[check] = (error, f"{label}, quantity {quantity}")
+    return error
+
+
+# --- the reference itself -------------------------------------------------------------------
+
+
+REFERENCE_CHECKS = [
+    System(m=1.0, c=0.0, k=1.0, x0=0.3, v0=-0.7, P0=0.8, omega=1.0),  # undamped resonance
+    System(m=1.0, c=2.0, k=1.0, x0=0.3, v0=-0.7, P0=0.8, omega=0.5),  # exactly critical
+    System(m=3.0, c=0.6 * math.sqrt(21.0), k=7.0, x0=0.3, v0=-0.7, P0=5.6, omega=4.0),
+    System(m=3.0, c=4.0 * math.sqrt(21.0), k=7.0, x0=0.3, v0=-0.7, P0=5.6, omega=0.01),
+    System(m=0.0625, c=25.0 * (1 + 1e-12), k=2500.0, x0=0.3, v0=-140.0, P0=2000.0, omega=200.0),
+    System(m=3.0, c=0.0, k=7.0, x0=0.3, v0=-0.7),
+]
+
+
+@pytest.mark.parametrize("system", REFERENCE_CHECKS)
+def test_reference_derivatives_agree_with_mpmath_diff(system):
+    """The hand-differentiated v and a of the reference equal mpmath.diff of its x(t)."""
+    with mpmath.workdps(DIGITS):
+        at = solution(system)
+        for t in (0.0, 0.7, 5.3, 40.0):
+            (x, v, a), (x_s, v_s, a_s) = at(t)
+            dx = mpmath.diffs(lambda s: at(s)[0][0], mpmath.mpf(t), 2)
+            dx_s = mpmath.diffs(lambda s: at(s)[1][0], mpmath.mpf(t), 2)
+            scale = 1 + abs(x) + abs(v) + abs(a) + abs(x_s) + abs(v_s) + abs(a_s)
+            for hand, numeric in zip((x, v, a, x_s, v_s, a_s), (*dx, *dx_s), strict=True):
+                assert abs(hand - numeric) <= mpmath.mpf(10) ** -40 * scale
+
+
+@pytest.mark.parametrize("system", REFERENCE_CHECKS)
+def test_reference_solves_the_initial_value_problem(system):
+    """x(0) = x0, x'(0) = v0 and m x'' + c x' + k x = P0 sin(ωt) hold to 45 digits."""
+    with mpmath.workdps(DIGITS):
+        at = solution(system)
+        m, c, k = (mpmath.mpf(value) for value in (system.m, system.c, system.k))
+        P0, omega = mpmath.mpf(system.P0), mpmath.mpf(system.omega)
+        tiny = mpmath.mpf(10) ** -45
+        (x, v, _), _ = at(0.0)
+        assert abs(x - system.x0) <= tiny and abs(v - system.v0) <= tiny * (1 + abs(v))
+        for t in (0.0, 1.1, 9.7, 60.0):
+            (x, v, a), (x_s, v_s, a_s) = at(t)
+            force = P0 * mpmath.sin(omega * t)
+            scale = abs(m * a) + abs(c * v) + abs(k * x) + abs(P0)
+            assert abs(m * a + c * v + k * x - force) <= tiny * scale
+            steady_scale = abs(m * a_s) + abs(c * v_s) + abs(k * x_s) + abs(P0)
+            assert abs(m * a_s + c * v_s + k * x_s - force) <= tiny * steady_scale
+
+
+# --- the core against the reference ---------------------------------------------------------
+
+
+@pytest.mark.parametrize("case", CASES, ids=[case.label for case in CASES])
+def test_response_matches_reference(case, worst):
+    """x, v, a within 1e-12 normwise of the exact response, free and forced, x0, v0 nonzero."""
+    exact = reference(case.system, case.times)
+    response = case.computed()
+    errors = {q: normwise_error(getattr(response, q), getattr(exact, q)) for q in "xva"}
+    error = record(worst, "total x, v, a (normwise)", errors, case.label)
+    assert error <= TOLERANCE, (case.label, errors)
+
+
+def test_steady_cases_leave_out_only_the_neighbourhood_of_undamped_resonance():
+    left_out = {" ".join(case.label.split()[2:4]) for case in CASES if case.forced} - {
+        " ".join(case.label.split()[2:4]) for case in STEADY_CASES
+    }
+    assert left_out == {
+        f"zeta={zeta!r} beta={beta!r}"
+        for zeta in (0.0, 1e-10)
+        for beta in (1 - 1e-9, 1.0, 1 + 1e-9)
+    }
+
+
+@pytest.mark.parametrize("case", STEADY_CASES, ids=[case.label for case in STEADY_CASES])
+def test_steady_and_transient_match_reference(case, worst):
+    """.steady is the exact steady state and .transient the exact total minus it.
+
+    Checked where the steady state is well conditioned (see STEADY_CASES). The transient is
+    scaled by the parts' size: it is what is left when the steady state is taken from the total.
+    """
+    exact = reference(case.system, case.times)
+    response = case.computed()
+    steady = {
+        q: normwise_error(getattr(response.steady, q), getattr(exact, q + "_s")) for q in "xva"
+    }
+    record(worst, "steady x, v, a (normwise)", steady, case.label)
+    transient = {}
+    for q in "xva":
+        exact_steady = getattr(exact, q + "_s")
+        exact_transient = getattr(exact, q) - exact_steady
+        scale = max(np.max(np.abs(exact_transient)), np.max(np.abs(exact_steady)))
+        error = np.max(np.abs(getattr(response.transient, q) - exact_transient))
+        transient[q] = float(error / scale)
+    record(worst, "transient x, v, a (normwise, scaled by the parts)", transient, case.label)
+    assert max(steady.values()) <= TOLERANCE, (case.label, steady)
+    assert max(transient.values()) <= TOLERANCE, (case.label, transient)
+
+
+@pytest.mark.parametrize("m, k", SYSTEMS)
+def test_frequency_response_matches_reference(m, k, worst):
+    """H, k|H| and ψ = −arg H within a few roundings times the condition number of H."""
+    omega_n = math.sqrt(k / m)
+    for zeta in ZETAS:
+        osc = Oscillator(m=m, c=2.0 * zeta * math.sqrt(k * m), k=k)
+        omega = np.array([0.0, *(beta * omega_n for beta in BETAS)])
+        H = frequency_response(osc, omega)
+        gain, lag = amplification(osc, omega), phase_lag(osc, omega)
+        for i, w in enumerate(omega.tolist()):
+            exact = receptance(m, osc.c, k, w)
+            kappa = condition(m, osc.c, k, w)
+            if math.isinf(kappa):  # undamped resonance: H is complex infinity, lag a quarter period
+                assert math.isinf(abs(H[i])) and math.isinf(gain[i])
+                assert lag[i] == pytest.approx(math.pi / 2, abs=1e-15)
+                continue
+            bound = 4.0 * kappa * EPS
+            with mpmath.workdps(DIGITS):
+                relative = float(abs(mpmath.mpc(complex(H[i])) - exact) / abs(exact))
+                gain_error = float(abs(gain[i] - k * abs(exact)) / (k * abs(exact)))
+                lag_error = float(abs(lag[i] - abs(mpmath.arg(exact))))  # Im H <= 0
+            label = f"m={m:g} k={k:g} zeta={zeta!r} omega={w!r}"
+            record(
+                worst,
+                "receptance H (relative error / condition number)",
+                {"H": relative / kappa},
+                label,
+            )
+            assert relative <= bound, (label, relative, kappa)
+            assert gain_error <= bound, (label, gain_error, kappa)
+            assert lag_error <= bound, (label, lag_error, kappa)
+
+
+def test_free_amplitude_phase_rebuilds_the_free_response():
+    """X e^{−σt} cos(ωd t − φ) with the returned (X, φ) is the exact free response."""
+    for zeta in (0.0, 1e-10, 0.3, 0.9):
+        case = make_case(3.0, 7.0, zeta, None)
+        osc = case.oscillator()
+        X, phi = osc.free_amplitude_phase(case.system.x0, case.system.v0)
+        t = np.array(case.times)
+        rebuilt = X * np.exp(-osc.sigma * t) * np.cos(osc.omega_d * t - phi)
+        exact = reference(case.system, case.times)
+        assert X >= 0.0 and -math.pi < phi <= math.pi
+        assert normwise_error(rebuilt, exact.x) <= TOLERANCE
+    assert Oscillator.from_zeta(m=3.0, k=7.0, zeta=1.0).free_amplitude_phase(0.3, 0.1) is None
+
+
+# --- limits derived by hand -----------------------------------------------------------------
+
+
+EXACT_RESONANCE = ((1.0, 1.0), (4.0, 36.0), (0.0625, 2500.0))  # k = m ωn² exactly in float64
+
+
+@pytest.mark.parametrize("m, k", EXACT_RESONANCE)
+def test_undamped_resonance_envelope_grows_with_slope_P0_over_2m_omega_n(m, k):
+    """From rest, x = (P0/2k)(sin ωn t − ωn t cos ωn t): |x(nπ/ωn)| = P0 t / (2 m ωn)."""
+    omega_n, P0 = math.sqrt(k / m), 3.0
+    assert k - m * omega_n * omega_n == 0.0  # the float64 forcing frequency is exactly resonant
+    osc = Oscillator(m=m, c=0.0, k=k)
+    n = np.arange(1, 201)
+    t = n * math.pi / omega_n
+    x = forced_response(osc, P0=P0, omega=omega_n, t=t).x
+    slope = P0 / (2.0 * m * omega_n)
+    assert_allclose(x, -((-1.0) ** n) * slope * t, rtol=1e-12)
+    # With x0, v0 nonzero the free part repeats every natural period; the growth does not.
+    x = forced_response(osc, P0=P0, omega=omega_n, t=t, x0=0.2, v0=-0.4 * omega_n).x
+    growth = (x[2:] - x[:-2]) * -((-1.0) ** n[:-2])
+    assert_allclose(growth, slope * 2.0 * math.pi / omega_n, rtol=1e-9)
+
+
+@pytest.mark.parametrize("m, k", EXACT_RESONANCE)
+def test_undamped_resonance_steady_is_the_growing_particular_solution(m, k):
+    """At c = 0, ω = ωn: steady = −(P0 t / 2mωn) cos(ωn t), transient the free rest."""
+    omega_n, P0, x0, v0 = math.sqrt(k / m), -2.0, 0.1, 0.3 * math.sqrt(k / m)
+    osc = Oscillator(m=m, c=0.0, k=k)
+    t = np.linspace(0.0, 40.0 * math.pi / omega_n, 301)
+    r = forced_response(osc, P0=P0, omega=omega_n, t=t, x0=x0, v0=v0)
+    growth = P0 / (2.0 * m * omega_n)
+    assert_allclose(
+        r.steady.x, -growth * t * np.cos(omega_n * t), rtol=0, atol=1e-13 * growth * t[-1]
+    )
+    # the transient meets x(0) = x0 and x'(0) = v0 − v_s(0) = v0 + P0 / (2 m ωn)
+    v_rest = v0 + growth
+    free = x0 * np.cos(omega_n * t) + v_rest / omega_n * np.sin(omega_n * t)
+    assert_allclose(r.transient.x, free, rtol=0, atol=1e-13 * (abs(x0) + abs(v_rest) / omega_n))
+
+
+@pytest.mark.parametrize("c", [1e-310, 5e-324])
+def test_subnormal_damping_at_resonance_is_the_undamped_resonance(c):
+    """c = 1e-310 N·s/m changes x by O(c t/m) ≈ 1e-307: x = (P0/2k)(sin ωn t − ωn t cos ωn t).
+
+    Here H = 1/(icω) overflows float64 although the total response is finite and ordinary.
+    """
+    osc = Oscillator(m=1.0, c=c, k=1.0)
+    t = np.linspace(0.0, 40.0 * math.pi, 201)
+    r = forced_response(osc, P0=1.0, omega=1.0, t=t, x0=0.1)
+    expected = 0.5 * (np.sin(t) - t * np.cos(t)) + 0.1 * np.cos(t)
+    assert normwise_error(r.x, expected) <= TOLERANCE
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.3, 1.0, 4.0])
+def test_zero_forcing_frequency_gives_the_free_response(zeta):
+    """P0 sin(0·t) = 0: the forced response at ω = 0 is the free one and the steady part is zero."""
+    osc = Oscillator.from_zeta(m=3.0, k=7.0, zeta=zeta)
+    t = np.linspace(0.0, 30.0, 257)
+    forced = forced_response(osc, P0=5.0, omega=0.0, t=t, x0=0.3, v0=-0.4)
+    free = free_response(osc, x0=0.3, v0=-0.4, t=t)
+    for q in "xva":
+        assert_allclose(getattr(forced, q), getattr(free, q), rtol=0, atol=1e-15)
+        assert_array_equal(getattr(forced.steady, q), 0.0)
+
+
+def test_static_deflection_and_the_quasi_static_limit():
+    """δst = P0/k, and as β → 0 the steady amplitude tends to it (within β² = 1e-12)."""
+    osc = Oscillator(m=2.0, c=1.0, k=8.0)
+    assert osc.static_deflection(4.0) == 0.5
+    assert osc.static_deflection(-8.0) == -1.0
+    assert amplification(osc, 0.0) == 1.0
+    omega = 1e-6 * osc.omega_n
+    t = np.linspace(0.0, 2.0 * math.pi / omega, 101)
+    steady = forced_response(osc, P0=4.0, omega=omega, t=t).steady
+    assert_allclose(np.hypot(steady.x, steady.v / omega), 0.5, rtol=1e-11)
+    assert_allclose(steady.x, 0.5 * np.sin(omega * t), rtol=0, atol=1e-6)  # lag 2ζβ = 2.5e-7
+
+
+def test_phase_lag_limits():
+    """ψ → 0 as ω → 0, ψ = π/2 at ω = ωn, ψ → π as ω → ∞; undamped 0 / π/2 / π."""
+    damped = Oscillator(m=2.0, c=1.0, k=8.0)  # ωn = 2, ζ = 1/8
+    assert phase_lag(damped, 0.0) == 0.0
+    assert phase_lag(damped, 1e-9) == pytest.approx(1e-9 * 1.0 / 8.0, rel=1e-9)  # ≈ cω/k
+    assert phase_lag(damped, 2.0) == pytest.approx(math.pi / 2, abs=1e-15)
+    assert math.pi - phase_lag(damped, 1e9) == pytest.approx(1.0 / (2.0 * 1e9), rel=1e-6)  # c/mω
+    undamped = Oscillator(m=2.0, c=0.0, k=8.0)
+    assert_array_equal(phase_lag(undamped, [0.0, 0.5, 1.999]), 0.0)
+    assert_array_equal(phase_lag(undamped, [2.001, 10.0, 1e9]), math.pi)
+    assert phase_lag(undamped, 2.0) == pytest.approx(math.pi / 2, abs=1e-15)
+
+
+def test_regime_strings():
+    assert Oscillator(m=1.0, c=0.0, k=1.0).regime == "undamped"
+    assert Oscillator(m=1.0, c=1e-300, k=1.0).regime == "underdamped"
+    assert Oscillator(m=1.0, c=2.0 - 2e-12, k=1.0).regime == "underdamped"
+    assert Oscillator(m=1.0, c=2.0, k=1.0).regime == "critically damped"
+    assert Oscillator.from_zeta(m=3.0, k=7.0, zeta=1.0).regime == "critically damped"
+    assert Oscillator(m=1.0, c=2.0 + 4e-12, k=1.0).regime == "overdamped"
+    assert Oscillator(m=2.0, c=288.0, k=288.0).regime == "overdamped"
+
+
+def test_logarithmic_decrement_quality_factor_and_damped_frequency():
+    """Fig. 4.1.1 (m=2, k=8, c=1): ζ = 1/8, so δ = 2π/√63, Q = 4, ωd = √63/4 by hand."""
+    osc = Oscillator(m=2.0, c=1.0, k=8.0)
+    assert osc.zeta == 0.125 and osc.omega_n == 2.0 and osc.c_critical == 8.0
+    assert osc.log_decrement == pytest.approx(2.0 * math.pi / math.sqrt(63.0), rel=4 * EPS)
+    assert osc.quality_factor == pytest.approx(4.0, rel=4 * EPS)
+    assert osc.omega_d == pytest.approx(math.sqrt(63.0) / 4.0, rel=4 * EPS)
+    assert osc.period_d == pytest.approx(8.0 * math.pi / math.sqrt(63.0), rel=4 * EPS)
+    assert osc.period_n == pytest.approx(math.pi, rel=4 * EPS)
+    assert osc.f_n == pytest.approx(1.0 / math.pi, rel=4 * EPS)
+    assert osc.sigma == pytest.approx(0.25, rel=4 * EPS)
+    light = Oscillator.from_zeta(m=1.0, k=1.0, zeta=0.3)
+    assert light.log_decrement == pytest.approx(0.6 * math.pi / math.sqrt(0.91), rel=8 * EPS)
+    assert light.quality_factor == pytest.approx(1.0 / 0.6, rel=4 * EPS)
+    assert Oscillator(m=1.0, c=0.0, k=1.0).quality_factor == math.inf
+    for zeta in (1.0, 1.0 + 1e-12, 2.0, 10.0):
+        heavy = Oscillator.from_zeta(m=3.0, k=7.0, zeta=zeta)
+        assert heavy.omega_d == 0.0
+        assert heavy.period_d is None and heavy.log_decrement is None
+
+
+@pytest.mark.parametrize("zeta", ZETAS)
+def test_roots_solve_the_characteristic_equation(zeta):
+    """m s² + c s + k = 0 for each root, and s1 + s2 = −c/m, s1 s2 = k/m (Vieta)."""
+    m, k = 3.0, 7.0
+    osc = Oscillator.from_zeta(m=m, k=k, zeta=zeta)
+    s1, s2 = osc.roots
+    for s in (s1, s2):
+        size = m * abs(s) ** 2 + osc.c * abs(s) + k
+        assert abs(m * s * s + osc.c * s + k) <= 8 * EPS * size
+    assert abs(s1 + s2 + osc.c / m) <= 8 * EPS * (abs(s1) + abs(s2))
+    assert abs(s1 * s2 - k / m) <= 8 * EPS * k / m
+
+
+@pytest.mark.parametrize("m, k", [(1.0, 1.0), (3.0, 7.0), (2.0, 288.0)])
+def test_critical_roots_are_exactly_the_double_root_minus_omega_n(m, k):
+    osc = Oscillator.from_zeta(m=m, k=k, zeta=1.0)
+    assert osc.zeta == 1.0
+    assert osc.roots == (complex(-math.sqrt(k / m), 0.0), complex(-math.sqrt(k / m), 0.0))
