@@ -1,0 +1,496 @@
+"""Measured records from CSV text: parse, check and convert to SI units, with one-line messages.
+
+A lab file is read without pandas, entirely in memory (nothing is written to disk):
+
+* text or bytes (UTF-8 with or without BOM, UTF-16 with BOM, else Latin-1), or a binary file
+  object, at most :data:`MAX_BYTES`; the size is checked before anything is decoded or parsed,
+  and a file object is read no further than one byte past the cap;
+* blank lines and lines starting with ``#`` or ``%`` are skipped; leading lines without a single
+  number are a header, whose last line names the columns when it has one name per column;
+* the delimiter is found from the data: tab, semicolon, comma or runs of spaces. With a tab,
+  semicolon or space delimiter a comma inside a number is a decimal comma ("1,5;2,25");
+* columns are chosen by index (0-based) or header name; time in s or ms, the value in the units
+  of :data:`QUANTITY_UNITS`, converted to SI (m, m/s, m/s²; 1 g = 9.80665 m/s²).
+
+Uneven sampling is the normal case for a phone's accelerometer. When the time steps spread by
+more than :data:`UNEVEN_TOLERANCE` of their median, the record is resampled onto a uniform grid at
+the median step by linear interpolation and :attr:`Record.notes` says so; a gap wider than
+:data:`MAX_GAP_STEPS` median steps is rejected instead, since interpolation would invent the
+missing motion. Every problem raises ``ValueError`` with one line saying what to fix; line and
+column numbers in messages count from 1, as an editor or spreadsheet shows them.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sdofweb.elements import STANDARD_GRAVITY
+
+#: The largest file accepted, in bytes (characters for text): 20 MB, about a million rows.
+MAX_BYTES = 20_000_000
+
+#: The fewest samples a record may have.
+MIN_SAMPLES = 8
+
+#: Time steps spreading by more than this fraction of the median step count as uneven sampling.
+UNEVEN_TOLERANCE = 0.01
+
+#: A time step longer than this many median steps is a gap, which is rejected, not interpolated.
+MAX_GAP_STEPS = 5.0
+
+#: Time units and their factors to seconds.
+TIME_UNITS = {"s": 1.0, "ms": 1e-3}
+
+#: For each measured quantity, its units and their factors to SI.
+QUANTITY_UNITS = {
+    "displacement": {"m": 1.0, "mm": 1e-3, "µm": 1e-6},
+    "velocity": {"m/s": 1.0, "mm/s": 1e-3},
+    "acceleration": {"m/s²": 1.0, "g": STANDARD_GRAVITY},
+}
+
+#: The SI unit each quantity is returned in.
+SI_UNITS = {"displacement": "m", "velocity": "m/s", "acceleration": "m/s²"}
+
+_UNIT_ALIASES = {"um": "µm", "μm": "µm", "m/s^2": "m/s²", "m/s2": "m/s²"}
+_COMMENT_PREFIXES = ("#", "%")
+_DELIMITER_NAMES = {"\t": "tab", ";": "semicolon", ",": "comma", " ": "spaces"}
+_SAMPLE_LINES = 50
+
+
+@dataclass(frozen=True)
+class TableLayout:
+    """How a CSV text is laid out, for choosing columns before reading a record.
+
+    Attributes
+    ----------
+    names : tuple of str
+        One name per column: the header's, or "column 1", "column 2", ... without a header.
+    has_header : bool
+        Whether the names come from a header line.
+    delimiter : str
+        ``"\\t"``, ``";"``, ``","`` or ``" "`` (any run of spaces or tabs).
+    decimal_comma : bool
+        Whether a comma inside a number is read as a decimal point.
+    n_rows : int
+        Number of data rows.
+    """
+
+    names: tuple[str, ...]
+    has_header: bool
+    delimiter: str
+    decimal_comma: bool
+    n_rows: int
+
+    def describe(self) -> str:
+        """One line for the page, e.g. "1200 rows, 4 columns, semicolon-delimited, no header"."""
+        parts = [f"{self.n_rows} rows", f"{len(self.names)} columns"]
+        parts.append(f"{_DELIMITER_NAMES[self.delimiter]}-delimited")
+        if self.decimal_comma:
+            parts.append("decimal commas")
+        parts.append("with a header" if self.has_header else "no header")
+        return ", ".join(parts)
+
+
+@dataclass(frozen=True)
+class Record:
+    """A measured record on a uniform time grid, in SI units.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Times in s, uniformly spaced (to :data:`UNEVEN_TOLERANCE` of the step), increasing.
+    y : numpy.ndarray
+        The measured quantity in SI units (see ``unit``), shaped like ``t``.
+    quantity : str
+        ``"displacement"``, ``"velocity"`` or ``"acceleration"``.
+    unit : str
+        The SI unit of ``y``: ``"m"``, ``"m/s"`` or ``"m/s²"``.
+    time_name, value_name : str
+        The names of the columns read.
+    notes : tuple of str
+        What was done to the data beyond unit conversion (e.g. resampling), one sentence each.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    quantity: str
+    unit: str
+    time_name: str
+    value_name: str
+    notes: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        self.t.flags.writeable = False
+        self.y.flags.writeable = False
+
+    @property
+    def dt(self) -> float:
+        """Mean sampling step in s."""
+        return float((self.t[-1] - self.t[0]) / (self.t.size - 1))
+
+    @property
+    def sample_rate(self) -> float:
+        """Samples per second, in Hz."""
+        return 1.0 / self.dt
+
+    @property
+    def resampled(self) -> bool:
+        """Whether uneven sampling was interpolated onto a uniform grid."""
+        return any(note.startswith("uneven sampling") for note in self.notes)
+
+
+@dataclass(frozen=True)
+class _Table:
+    layout: TableLayout
+    rows: list[list[str]]
+    line_numbers: list[int]
+
+
+def _size_text(size: int) -> str:
+    return f"{size / 1e6:.1f} MB"
+
+
+def _too_large(size: int | None) -> ValueError:
+    actual = f" is {_size_text(size)}," if size is not None else " is"
+    return ValueError(
+        f"the file{actual} over the {_size_text(MAX_BYTES)} limit; crop the record or record at a "
+        "lower sample rate"
+    )
+
+
+def _read_text(data: object) -> str:
+    """Decode ``data`` after checking its size, or raise ValueError."""
+    if isinstance(data, str):
+        if len(data) > MAX_BYTES:
+            raise _too_large(len(data))
+        text = data
+    else:
+        if isinstance(data, (bytes, bytearray, memoryview)):
+            size = memoryview(data).nbytes
+            if size > MAX_BYTES:
+                raise _too_large(size)
+            raw = bytes(data)
+        elif callable(getattr(data, "read", None)):
+            size = getattr(data, "size", None)
+            if isinstance(size, int) and size > MAX_BYTES:
+                raise _too_large(size)
+            try:
+                raw = data.read(MAX_BYTES + 1)
+            except (OSError, ValueError) as error:
+                raise ValueError(f"the file could not be read ({error}); upload it again") from None
+            if isinstance(raw, str):
+                raw = raw.encode("utf-8", errors="replace")
+            if not isinstance(raw, bytes):
+                raise ValueError("the file object must return bytes; pass the file's bytes instead")
+            if len(raw) > MAX_BYTES:
+                raise _too_large(None)
+        else:
+            raise ValueError(f"data must be CSV text or bytes, got {type(data).__name__}")
+        text = _decode(raw)
+    if "\x00" in text:
+        raise ValueError("the file is binary (it contains NUL bytes), not text; export it as CSV")
+    return text
+
+
+def _decode(raw: bytes) -> str:
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        try:
+            return raw.decode("utf-16")
+        except UnicodeDecodeError:
+            raise ValueError("the file's UTF-16 text is damaged; export it again as CSV") from None
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        return raw.decode("latin-1")
+
+
+def _number(field: str, decimal_comma: bool) -> float | None:
+    text = field.strip().strip('"').strip()
+    if decimal_comma:
+        text = text.replace(",", ".")
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def _split(lines: list[str], delimiter: str) -> list[list[str]]:
+    if delimiter == " ":
+        return [line.split() for line in lines]
+    try:
+        rows = list(csv.reader(lines, delimiter=delimiter))
+    except csv.Error as error:
+        raise ValueError(f"the file is not readable as CSV ({error}); export it again") from None
+    for row in rows:
+        while row and not row[-1].strip():  # a trailing delimiter, as some exports write
+            row.pop()
+    return rows
+
+
+def _choose_delimiter(sample: list[str]) -> tuple[str, bool]:
+    """The delimiter and decimal-comma rule that split ``sample`` into consistent columns."""
+    fallback = None
+    for delimiter in ("\t", ";", ",", " "):
+        if delimiter != " " and not any(delimiter in line for line in sample):
+            continue
+        decimal_comma = delimiter != ","
+        rows = _split(sample, delimiter)
+        widths = {len(row) for row in rows}
+        if len(widths) == 1 and widths.pop() >= 2:
+            if all(_number(field, decimal_comma) is not None for row in rows for field in row):
+                return delimiter, decimal_comma
+            fallback = fallback or (delimiter, decimal_comma)
+    if fallback is not None:
+        return fallback
+    for delimiter in ("\t", ";", ","):  # ragged rows: split by what is there, report the line
+        if any(delimiter in line for line in sample):
+            return delimiter, delimiter != ","
+    return " ", True
+
+
+def _parse_table(data: object) -> _Table:
+    text = _read_text(data)
+    numbered = [
+        (number, line)
+        for number, line in enumerate(text.splitlines(), start=1)
+        if line.strip() and not line.lstrip().startswith(_COMMENT_PREFIXES)
+    ]
+    if not numbered:
+        raise ValueError("the file is empty; upload a CSV with a time column and a value column")
+    line_numbers = [number for number, _ in numbered]
+    lines = [line for _, line in numbered]
+    delimiter, decimal_comma = _choose_delimiter(lines[-_SAMPLE_LINES:])
+    rows = _split(lines, delimiter)
+    first = next(
+        (
+            i
+            for i, row in enumerate(rows)
+            if any(_number(f, decimal_comma) is not None for f in row)
+        ),
+        None,
+    )
+    if first is None:
+        raise ValueError(
+            "the file holds no numbers; upload the measured columns, not just a header"
+        )
+    width = len(rows[first])
+    if width < 2:
+        raise ValueError(
+            "the file has one column; it needs a time column and a value column separated by "
+            "commas, semicolons, tabs or spaces"
+        )
+    for row, number in zip(rows[first:], line_numbers[first:], strict=True):
+        if len(row) != width:
+            raise ValueError(
+                f"line {number} has {len(row)} columns but line {line_numbers[first]} has {width}; "
+                "fix or delete that line"
+            )
+    header = rows[first - 1] if first > 0 else None
+    has_header = header is not None and len(header) == width
+    if has_header:
+        names = tuple(
+            name.strip().strip('"').strip() or f"column {i + 1}" for i, name in enumerate(header)
+        )
+    else:
+        names = tuple(f"column {i + 1}" for i in range(width))
+    layout = TableLayout(
+        names=names,
+        has_header=has_header,
+        delimiter=delimiter,
+        decimal_comma=decimal_comma,
+        n_rows=len(rows) - first,
+    )
+    return _Table(layout=layout, rows=rows[first:], line_numbers=line_numbers[first:])
+
+
+def table_layout(data: str | bytes) -> TableLayout:
+    """How a CSV text is laid out: its column names, delimiter and number of rows.
+
+    Parameters
+    ----------
+    data : str, bytes or binary file object
+        The file's contents (an upload's bytes or pasted text), at most :data:`MAX_BYTES`.
+
+    Returns
+    -------
+    TableLayout
+        The column names to offer for the time and value columns.
+
+    Raises
+    ------
+    ValueError
+        With one line saying what to fix: too large, empty, binary, no numbers, one column, or a
+        line with a different number of columns.
+    """
+    return _parse_table(data).layout
+
+
+def _column_index(layout: TableLayout, column: object, role: str) -> int:
+    names = layout.names
+    if isinstance(column, (int, np.integer)) and not isinstance(column, bool):
+        if 0 <= column < len(names):
+            return int(column)
+        raise ValueError(
+            f"{role} {column} is out of range; the file has columns 0 to {len(names) - 1}"
+        )
+    if isinstance(column, str):
+        for candidates in (names, [name.casefold() for name in names]):
+            key = column.strip() if candidates is names else column.strip().casefold()
+            if key in candidates:
+                return candidates.index(key)
+        raise ValueError(f"{role} {column!r} is not a column; choose one of: {', '.join(names)}")
+    raise ValueError(f"{role} must be a column index or a header name, got {type(column).__name__}")
+
+
+def _unit(unit: str, table: dict[str, float], role: str) -> float:
+    key = _UNIT_ALIASES.get(unit, unit) if isinstance(unit, str) else unit
+    if key not in table:
+        raise ValueError(f"{role} must be one of {', '.join(table)}; got {unit!r}")
+    return table[key]
+
+
+def _column_values(table: _Table, index: int, role: str) -> np.ndarray:
+    decimal_comma = table.layout.decimal_comma
+    name = table.layout.names[index]
+    values = np.empty(len(table.rows))
+    for i, row in enumerate(table.rows):
+        value = _number(row[index], decimal_comma)
+        if value is None or not math.isfinite(value):
+            field = row[index].strip()
+            where = f"line {table.line_numbers[i]}, column {index + 1} ({name})"
+            if value is not None or field.casefold() in ("", "na", "n/a", "-"):
+                shown = repr(field) if field else "empty"
+                raise ValueError(
+                    f"{where} is {shown}, a missing {role} value; fill it in or delete the row"
+                )
+            raise ValueError(f"{where}: {field!r} is not a number; fix or delete that row")
+        values[i] = value
+    return values
+
+
+def _check_time(table: _Table, t: np.ndarray, unit: str) -> None:
+    steps = np.diff(t)
+    bad = np.flatnonzero(~(steps > 0.0))
+    if bad.size:
+        i = int(bad[0])
+        lines = table.line_numbers
+        verb = "repeats" if steps[i] == 0.0 else "goes back"
+        hint = "sort the rows or choose the time column"
+        if table.layout.delimiter == ",":
+            hint += "; if the file uses decimal commas, separate its columns with ';' or tabs"
+        raise ValueError(
+            f"time {verb} at line {lines[i + 1]} (t = {t[i + 1]:g} {unit} after {t[i]:g} {unit} "
+            f"at line {lines[i]}); time must increase: {hint}"
+        )
+
+
+def _uniform(table: _Table, t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, str]:
+    """Put (t, y) on a uniform grid; return them and a note ("" when already uniform)."""
+    steps = np.diff(t)
+    step = float(np.median(steps))
+    if np.max(np.abs(steps - step)) <= UNEVEN_TOLERANCE * step:
+        return t, y, ""
+    widest = int(np.argmax(steps))
+    if steps[widest] > MAX_GAP_STEPS * step:
+        lines = table.line_numbers
+        raise ValueError(
+            f"the record has a gap of {steps[widest]:g} s between lines {lines[widest]} and "
+            f"{lines[widest + 1]} ({steps[widest] / step:.0f} sampling steps); crop the record "
+            "to one side of the gap or record again"
+        )
+    count = math.floor((t[-1] - t[0]) / step * (1.0 + 1e-12)) + 1
+    grid = t[0] + step * np.arange(count)
+    note = (
+        f"uneven sampling (steps from {steps.min() * 1e3:.4g} to {steps.max() * 1e3:.4g} ms): "
+        f"resampled to a uniform {step * 1e3:.4g} ms step by linear interpolation"
+    )
+    return grid, np.interp(grid, t, y), note
+
+
+def _count_peaks(y: np.ndarray) -> int:
+    middle = y[1:-1]
+    return int(np.count_nonzero((middle > y[:-2]) & (middle >= y[2:])))
+
+
+def read_record(
+    data: str | bytes,
+    *,
+    time_column: int | str = 0,
+    value_column: int | str = 1,
+    quantity: str = "displacement",
+    time_unit: str = "s",
+    value_unit: str | None = None,
+) -> Record:
+    """Read a measured free decay (time and one measured quantity) from CSV text.
+
+    Parameters
+    ----------
+    data : str, bytes or binary file object
+        The file's contents (an upload's bytes or pasted columns), at most :data:`MAX_BYTES`.
+    time_column, value_column : int or str
+        Column index counted from 0, or header name (exact, else ignoring case).
+    quantity : str
+        ``"displacement"``, ``"velocity"`` or ``"acceleration"``.
+    time_unit : str
+        ``"s"`` or ``"ms"``.
+    value_unit : str, optional
+        A unit of ``quantity`` from :data:`QUANTITY_UNITS` (``"um"`` and ``"m/s^2"`` are accepted
+        too); the SI unit when omitted.
+
+    Returns
+    -------
+    Record
+        Times in s and values in SI units on a uniform grid; ``notes`` says if it was resampled.
+
+    Raises
+    ------
+    ValueError
+        With one line saying what to fix: too large, empty, binary, one column, a line with a
+        different number of columns, text in a number or a missing value (naming its line and
+        column), time not increasing, a gap in the sampling, fewer than :data:`MIN_SAMPLES`
+        samples or fewer than two peaks, an unknown column, quantity or unit.
+    """
+    if quantity not in QUANTITY_UNITS:
+        raise ValueError(f"quantity must be one of {', '.join(QUANTITY_UNITS)}; got {quantity!r}")
+    units = QUANTITY_UNITS[quantity]
+    time_factor = _unit(time_unit, TIME_UNITS, "time_unit")
+    value_factor = 1.0 if value_unit is None else _unit(value_unit, units, "value_unit")
+    table = _parse_table(data)
+    time_index = _column_index(table.layout, time_column, "time_column")
+    value_index = _column_index(table.layout, value_column, "value_column")
+    if time_index == value_index:
+        raise ValueError("time_column and value_column are the same column; choose two different")
+    t = _column_values(table, time_index, "time")
+    y = _column_values(table, value_index, quantity)
+    n = table.layout.n_rows
+    if n < MIN_SAMPLES:
+        raise ValueError(
+            f"the record has only {n} samples; a free decay needs at least {MIN_SAMPLES} "
+            "and two full cycles"
+        )
+    # Lab files can hold values near the float64 limits: check for overflow, do not warn.
+    with np.errstate(all="ignore"):
+        _check_time(table, t, time_unit)
+        t = t * time_factor
+        y = y * value_factor
+        if not (np.all(np.isfinite(np.diff(t))) and np.all(np.isfinite(y))):
+            raise ValueError("the values are too large for float64; check the columns and units")
+        t, y, note = _uniform(table, t, y)
+    if _count_peaks(y) < 2:
+        raise ValueError(
+            "the record holds fewer than two peaks; record at least two full cycles of the decay"
+        )
+    names = table.layout.names
+    return Record(
+        t=t,
+        y=y,
+        quantity=quantity,
+        unit=SI_UNITS[quantity],
+        time_name=names[time_index],
+        value_name=names[value_index],
+        notes=(note,) if note else (),
+    )
