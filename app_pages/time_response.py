@@ -16,30 +16,23 @@ st.title("Time response")
 ui.regime_badge(osc.regime, forced=config.forced, resonant=resonant)
 ui.preset_note(preset)
 
-chart_column, side_column = st.columns([0.7, 0.3])
+ui.equations(latex.equation_of_motion(config), *latex.solution(config))
+chart_column, side_column = st.columns([0.72, 0.28])
 with side_column:
-    st.markdown("**Equation of motion**")
-    st.latex(latex.equation_of_motion(config))
-    st.markdown("**Exact solution**")
-    general, numeric = latex.solution(config)
-    st.latex(general)
-    st.latex(numeric)
     ui.derived_table(derived.derived_quantities(config))
 
 amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
 envelope = None
 if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
     envelope = (amplitude_phase[0], osc.sigma)
+others = [dataclasses.replace(config, c=c) for c in (preset.comparison_c if preset else ())]
 comparisons = [
-    (
-        f"c = {c:g} N·s/m ({dataclasses.replace(config, c=c).oscillator.regime})",
-        dataclasses.replace(config, c=c).response(),
-    )
-    for c in (preset.comparison_c if preset else ())
+    (f"x, c = {other.c:g} N·s/m ({other.oscillator.regime})", other.response()) for other in others
 ]
+name = f"x, c = {osc.c:.4g} N·s/m ({osc.regime})" if comparisons else "displacement x"
 with chart_column:
     figure = charts.time_response_figure(
-        response, envelope=envelope, parts=config.parts, comparisons=comparisons
+        response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
     )
     st.plotly_chart(figure, key="time_chart", config={"displaylogo": False})
     if config.parts and not config.forced:

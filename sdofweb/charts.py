@@ -50,8 +50,22 @@ _PANELS = (  # (name, axis suffix, y domain, axis title, hover unit)
 )
 
 
+#: Tick values of the β axis: a 1-2-5 sequence reads better than Plotly's minor log labels.
+_LOG_TICKS = np.array([m * 10.0**e for e in range(-4, 5) for m in (1.0, 2.0, 5.0)])
+
+
+def _axis(title: str, **settings: object) -> dict:
+    """An axis with a projector-sized title and tick labels."""
+    return {
+        "title": {"text": title, "font": {"size": FONT_SIZE}},
+        "tickfont": {"size": FONT_SIZE - 2},
+        **settings,
+    }
+
+
 def _base_layout(height: int) -> dict:
     return {
+        "template": {},  # Streamlit's theme supplies one; Plotly's default would add 6.5 kB
         "height": height,
         "font": {"size": FONT_SIZE},
         "paper_bgcolor": "rgba(0,0,0,0)",
@@ -93,6 +107,7 @@ def time_response_figure(
     envelope: tuple[float, float] | None = None,
     parts: bool = False,
     comparisons: Sequence[tuple[str, Response]] = (),
+    name: str = "displacement x",
     height: int = 700,
 ) -> go.Figure:
     """x, v and a against t, stacked over one shared time axis.
@@ -108,6 +123,8 @@ def time_response_figure(
         Draw the steady and transient displacements too (only for a ForcedResponse).
     comparisons : sequence of (str, Response)
         Further displacements drawn dashed on the displacement panel, each with its legend name.
+    name : str
+        Legend name of the displacement (say which system it is when comparisons are drawn).
     height : int
         Figure height in px.
 
@@ -118,18 +135,18 @@ def time_response_figure(
     """
     time = _time_axis(response.t)
     traces = []
-    for name, suffix, _domain, title, unit in _PANELS:
+    for panel, suffix, _domain, title, unit in _PANELS:
         traces.append(
             dict(
                 type="scatter",
                 **time,
-                y=getattr(response, name),
+                y=getattr(response, panel),
                 xaxis=f"x{suffix}",
                 yaxis=f"y{suffix}",
                 mode="lines",
-                name=title.split(" (")[0],
-                line={"color": COLOURS[name], "width": 2.5},
-                hovertemplate=f"t = %{{x:.4g}} s<br>{name} = %{{y:.4g}} {unit}<extra></extra>",
+                name=name if panel == "x" else title.split(" (")[0],
+                line={"color": COLOURS[panel], "width": 2.5},
+                hovertemplate=f"t = %{{x:.4g}} s<br>{panel} = %{{y:.4g}} {unit}<extra></extra>",
             )
         )
     if envelope is not None and response.t.size:
@@ -183,20 +200,16 @@ def time_response_figure(
     layout = _base_layout(height)
     for _name, suffix, domain, title, _unit in _PANELS:
         bottom = suffix == "3"
-        layout[f"xaxis{suffix}"] = {
-            "anchor": f"y{suffix}",
-            "showticklabels": bottom,
-            "title": {"text": "time t (s)"} if bottom else None,
+        layout[f"xaxis{suffix}"] = _axis(
+            "time t (s)" if bottom else "",
+            anchor=f"y{suffix}",
+            showticklabels=bottom,
+            zeroline=False,
             **({} if suffix == "" else {"matches": "x"}),
-            "zeroline": False,
-        }
-        layout[f"yaxis{suffix}"] = {
-            "domain": domain,
-            "anchor": f"x{suffix}",
-            "title": {"text": title, "font": {"size": FONT_SIZE - 2}},
-            "zeroline": True,
-            "exponentformat": "power",
-        }
+        )
+        layout[f"yaxis{suffix}"] = _axis(
+            title, domain=domain, anchor=f"x{suffix}", zeroline=True, exponentformat="power"
+        )
     return _figure(traces, layout)
 
 
@@ -361,28 +374,32 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
     layout = _base_layout(height)
     log_range = [math.log10(low), math.log10(high)]
     layout.update(
-        xaxis={"type": "log", "anchor": "y", "showticklabels": False, "range": log_range},
-        xaxis2={
-            "type": "log",
-            "anchor": "y2",
-            "matches": "x",
-            "range": log_range,
-            "title": {"text": "frequency ratio β = ω/ωₙ"},
-        },
-        yaxis={
-            "type": "log",
-            "domain": (0.47, 1.0),
-            "anchor": "x",
-            "exponentformat": "power",
-            "title": {"text": "amplification k|H| (–)"},
-        },
-        yaxis2={
-            "domain": (0.0, 0.40),
-            "anchor": "x2",
-            "range": [-5, 185],
-            "tickvals": [0, 45, 90, 135, 180],
-            "title": {"text": "phase lag ψ (°)"},
-        },
+        xaxis=_axis(
+            "", type="log", anchor="y", showticklabels=False, range=log_range, tickvals=_LOG_TICKS
+        ),
+        xaxis2=_axis(
+            "frequency ratio β = ω/ωₙ",
+            type="log",
+            anchor="y2",
+            matches="x",
+            range=log_range,
+            tickvals=_LOG_TICKS,
+        ),
+        yaxis=_axis(
+            "amplification k|H| (–)",
+            type="log",
+            domain=(0.47, 1.0),
+            anchor="x",
+            dtick=1,
+            exponentformat="power",
+        ),
+        yaxis2=_axis(
+            "phase lag ψ (°)",
+            domain=(0.0, 0.40),
+            anchor="x2",
+            range=[-5, 185],
+            tickvals=[0, 45, 90, 135, 180],
+        ),
         shapes=shapes,
         annotations=annotations,
     )

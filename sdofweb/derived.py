@@ -76,16 +76,16 @@ def derived_quantities(config: Config) -> tuple[Derived, ...]:
         Derived(r"\omega_n", "natural frequency", osc.omega_n, "rad/s"),
         Derived(r"f_n", "natural frequency", osc.f_n, "Hz"),
         Derived(r"\zeta", "damping ratio", osc.zeta, ""),
-        Derived(r"\omega_d", "damped natural frequency", osc.omega_d or None, "rad/s"),
+        Derived(r"\omega_d", "damped frequency", osc.omega_d or None, "rad/s"),
         Derived(r"c_c", "critical damping", osc.c_critical, "N·s/m"),
-        Derived(r"\delta", "logarithmic decrement", osc.log_decrement, ""),
+        Derived(r"\delta", "log decrement", osc.log_decrement, ""),
         Derived(r"Q", "quality factor", osc.quality_factor, ""),
         Derived(r"X", "free amplitude", free_amplitude, "m"),
         Derived(
             r"\varphi", "free phase", None if free_phase is None else math.degrees(free_phase), "°"
         ),
         Derived(r"P_0/k", "static deflection", osc.static_deflection(config.P0), "m"),
-        Derived(r"P_0|H|", "steady amplitude", steady if config.forced else 0.0, "m"),
-        Derived(r"k|H|", "amplification at ω", gain, ""),
+        Derived(r"P_0\lvert H\rvert", "steady amplitude", steady if config.forced else 0.0, "m"),
+        Derived(r"k\lvert H\rvert", "amplification at ω", gain, ""),
         Derived(r"\psi", "phase lag at ω", math.degrees(float(phase_lag(osc, config.omega))), "°"),
     )

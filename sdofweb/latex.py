@@ -64,6 +64,11 @@ def equation_of_motion(config: Config) -> str:
 
 def _complementary(config: Config, x_start: float, v_start: float) -> tuple[str, str]:
     """General form and numbers of the free motion starting from x_start (m), v_start (m/s)."""
+    general, numbers = _free_motion(config, x_start, v_start)
+    return general, "0" if x_start == 0.0 and v_start == 0.0 else numbers
+
+
+def _free_motion(config: Config, x_start: float, v_start: float) -> tuple[str, str]:
     osc = config.oscillator
     if osc.zeta < 1.0:
         amplitude, phase = osc.free_amplitude_phase(x_start, v_start)
@@ -120,5 +125,7 @@ def solution(config: Config) -> tuple[str, str]:
         general += r" - \frac{P_0 t}{2 m \omega}\cos(\omega t)"
         growth = config.P0 / (2.0 * osc.m * config.omega)
         particular = _sum([(-growth, f"t\\cos({number(config.omega)}\\,t)")])
+    if numbers == "0":
+        return f"x(t) = {general}", f"x(t) = {particular}"
     joined = f"- {particular[1:]}" if particular.startswith("-") else f"+ {particular}"
     return f"x(t) = {general}", f"x(t) = {numbers} {joined}"

@@ -94,6 +94,7 @@ def _quantity_input(quantity: Quantity) -> None:
                 min_value=quantity.minimum,
                 max_value=quantity.maximum,
                 step=quantity.step,
+                format="%g",
                 key=name,
                 on_change=_copy,
                 args=(name, exact),
@@ -132,7 +133,10 @@ def sidebar() -> Config:
     ignored = st.session_state.pop(_IGNORED, ())
     if ignored:
         reasons = "; ".join(item.reason for item in ignored)
-        st.warning(f"Some link values were ignored, defaults used instead: {reasons}.", icon="⚠️")
+        st.warning(
+            f"Some link values were ignored, defaults used instead: {reasons}.",
+            icon=":material/warning:",
+        )
     state = st.session_state
     state["preset"] = getattr(parameters.matching_preset(current_config()), "key", None)
     with st.sidebar:
@@ -178,7 +182,7 @@ def preset_note(preset: Preset | None) -> None:
     """The active preset's note and, if the paper's script is wrong, what it gets wrong."""
     if preset is None:
         return
-    st.info(f"**{preset.title}.** {preset.note}", icon="📖")
+    st.info(f"**{preset.title}.** {preset.note}", icon=":material/menu_book:")
     if preset.paper_error:
         st.caption(f"What the paper's script gets wrong: {preset.paper_error}")
 
@@ -198,6 +202,14 @@ def regime_badge(regime: str, *, forced: bool, resonant: bool) -> None:
     st.markdown(text)
 
 
+def equations(motion: str, general: str, numeric: str) -> None:
+    """The equation of motion and the solution (general form, then with numbers), as LaTeX."""
+    st.latex(rf"\text{{equation of motion:}}\quad {motion}")
+    general_side = general.removeprefix("x(t) = ")
+    numeric_side = numeric.removeprefix("x(t) = ")
+    st.latex(rf"\begin{{aligned}} x(t) &= {general_side} \\ &= {numeric_side} \end{{aligned}}")
+
+
 def derived_table(quantities: tuple[Derived, ...]) -> None:
     """A compact markdown table of the derived quantities (values with 4 significant digits)."""
     rows = ["| | quantity | value |", "|---|---|---|"]
@@ -207,7 +219,8 @@ def derived_table(quantities: tuple[Derived, ...]) -> None:
         elif math.isinf(item.value):
             value = "∞"
         else:
-            value = f"{item.value:.4g} {item.unit}".strip()
+            separator = "" if item.unit == "°" else " "
+            value = f"{item.value:.4g}{separator}{item.unit}".strip()
         rows.append(f"| ${item.symbol}$ | {item.name} | {value} |")
     st.markdown("\n".join(rows))
 
