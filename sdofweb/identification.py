@@ -1,0 +1,497 @@
+"""Identify an oscillator from a measured free decay: log decrement, then a least-squares fit.
+
+A lightly damped free decay, with the time t measured from the start of the analysed window, is
+
+    y(t) = A e^{−σt} cos(ωd t − φ) + y_off,      σ = ζ ωn,   ωd = ωn √(1 − ζ²).
+
+The same form holds whether y is a displacement, a velocity or an acceleration: differentiating
+it changes A and φ but not σ or ωd, so ζ and ωn come out the same from any of the three (an
+accelerometer's gravity reading is the offset y_off).
+
+Two estimates are made. The first is the classroom one: find the peaks, take the logarithmic
+decrement over n cycles δ = (1/n) ln(x_0 / x_n), then ζ = δ / √(4π² + δ²), ωd = 2π / T_d from the
+peak spacing and ωn = ωd / √(1 − ζ²). The second starts from it and fits the damped sinusoid
+with offset to every sample by nonlinear least squares, which uses all the data rather than two
+peaks, and gives standard errors from the Jacobian and the residual variance.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+from scipy.signal import find_peaks
+
+from sdofweb import _checks
+from sdofweb.oscillator import Oscillator
+
+#: Ways to remove a baseline before the peaks are found: nothing, the mean, or a straight line.
+DETRENDS = ("none", "mean", "linear")
+
+#: The fewest samples an analysed window may have.
+MIN_WINDOW_SAMPLES = 8
+
+#: A peak must stand out of the noise by this many noise standard deviations (its prominence).
+NOISE_PROMINENCE = 6.0
+
+_TWO_PI = 2.0 * math.pi
+
+
+def _read_only(*arrays: np.ndarray) -> None:
+    for array in arrays:
+        array.flags.writeable = False
+
+
+@dataclass(frozen=True)
+class Decrement:
+    """The logarithmic-decrement estimate from the peaks.
+
+    Attributes
+    ----------
+    peak_times : numpy.ndarray
+        Times of the peaks used, in s (refined between samples by a parabola).
+    peak_heights : numpy.ndarray
+        Their heights above the baseline, in the unit of the record.
+    n_cycles : int
+        Number of cycles n between the first and the last peak used.
+    log_decrement : float
+        δ = (1/n) ln(x_0 / x_n), dimensionless.
+    zeta : float
+        δ / √(4π² + δ²), dimensionless.
+    omega_d : float
+        2π n / (t_n − t_0), in rad/s.
+    omega_n : float
+        ωd / √(1 − ζ²), in rad/s.
+    """
+
+    peak_times: np.ndarray
+    peak_heights: np.ndarray
+    n_cycles: int
+    log_decrement: float
+    zeta: float
+    omega_d: float
+    omega_n: float
+
+    def __post_init__(self) -> None:
+        _read_only(self.peak_times, self.peak_heights)
+
+
+@dataclass(frozen=True)
+class DecayFit:
+    """The least-squares fit y = A e^{−σt} cos(ωd t − φ) + y_off, t from the window's start.
+
+    Every value has a standard error (``*_se``) from the covariance s² (JᵀJ)⁻¹, with J the
+    Jacobian at the solution and s² the residual variance; they assume white, uncorrelated noise.
+
+    Attributes
+    ----------
+    amplitude, amplitude_se : float
+        A >= 0 and its standard error, in the unit of the record.
+    sigma, sigma_se : float
+        Decay rate σ = ζ ωn in 1/s.
+    omega_d, omega_d_se : float
+        Damped natural frequency in rad/s.
+    phase, phase_se : float
+        φ in rad, in (−π, π].
+    offset, offset_se : float
+        y_off above the removed baseline, in the unit of the record.
+    zeta, zeta_se : float
+        Damping ratio σ / √(σ² + ωd²), dimensionless.
+    omega_n, omega_n_se : float
+        Natural frequency √(σ² + ωd²) in rad/s.
+    rms_residual : float
+        Root-mean-square residual, in the unit of the record.
+    """
+
+    amplitude: float
+    amplitude_se: float
+    sigma: float
+    sigma_se: float
+    omega_d: float
+    omega_d_se: float
+    phase: float
+    phase_se: float
+    offset: float
+    offset_se: float
+    zeta: float
+    zeta_se: float
+    omega_n: float
+    omega_n_se: float
+    rms_residual: float
+
+    @property
+    def f_n(self) -> float:
+        """Natural frequency ωn / 2π, in Hz."""
+        return self.omega_n / _TWO_PI
+
+
+@dataclass(frozen=True)
+class Identification:
+    """A free decay's data, the two estimates and the fit's curve and residuals.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Times of the analysed window, in s.
+    y : numpy.ndarray
+        The measured values there, in the record's unit.
+    baseline : numpy.ndarray
+        What the detrend option removed before the peaks were found (zero, the mean or a
+        straight line), shaped like ``t``.
+    fitted : numpy.ndarray
+        The fitted curve including the baseline, directly comparable with ``y``.
+    residuals : numpy.ndarray
+        y − fitted.
+    decrement : Decrement
+        The peak / logarithmic-decrement estimate.
+    fit : DecayFit
+        The least-squares estimate with standard errors.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    baseline: np.ndarray
+    fitted: np.ndarray
+    residuals: np.ndarray
+    decrement: Decrement
+    fit: DecayFit
+
+    def __post_init__(self) -> None:
+        _read_only(self.t, self.y, self.baseline, self.fitted, self.residuals)
+
+
+def _signal(t: object, y: object) -> tuple[np.ndarray, np.ndarray]:
+    try:
+        times = np.asarray(t, dtype=np.float64)
+        values = np.asarray(y, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("t and y must be arrays of numbers (s and the record's unit)") from None
+    if times.ndim != 1 or values.shape != times.shape:
+        raise ValueError(
+            f"t and y must be 1-D and the same length, got {times.shape}, {values.shape}"
+        )
+    if not (np.all(np.isfinite(times)) and np.all(np.isfinite(values))):
+        raise ValueError("t and y must be finite, got NaN or infinity")
+    if times.size > 1 and not np.all(np.diff(times) > 0):
+        raise ValueError("t must increase strictly")
+    return times, values
+
+
+def _window(t: np.ndarray, y: np.ndarray, t_start: float | None, t_end: float | None):
+    start = t[0] if t_start is None else _checks.finite("t_start", t_start)
+    end = t[-1] if t_end is None else _checks.finite("t_end", t_end)
+    inside = (t >= start) & (t <= end)
+    count = int(np.count_nonzero(inside))
+    if count < MIN_WINDOW_SAMPLES:
+        raise ValueError(
+            f"the window {start:g} s to {end:g} s holds {count} samples; widen it to at least "
+            f"{MIN_WINDOW_SAMPLES} samples and two full cycles"
+        )
+    return t[inside].copy(), y[inside].copy()
+
+
+def _baseline(t: np.ndarray, y: np.ndarray, detrend: str) -> np.ndarray:
+    if detrend not in DETRENDS:
+        raise ValueError(f"detrend must be one of {', '.join(DETRENDS)}; got {detrend!r}")
+    if detrend == "none":
+        return np.zeros_like(y)
+    if detrend == "mean":
+        return np.full_like(y, y.mean())
+    design = np.column_stack([np.ones_like(t), t - t[0]])
+    return design @ np.linalg.lstsq(design, y, rcond=None)[0]
+
+
+def _noise_level(z: np.ndarray) -> float:
+    """Noise standard deviation from the median absolute second difference (robust to signal)."""
+    second = np.diff(z, 2)
+    return float(np.median(np.abs(second - np.median(second))) / 0.6745 / math.sqrt(6.0))
+
+
+def _dominant_period(t: np.ndarray, z: np.ndarray) -> float:
+    """Period in s of the strongest spectral line (zero-padded FFT, DC excluded)."""
+    step = (t[-1] - t[0]) / (t.size - 1)
+    size = 8 * int(2 ** math.ceil(math.log2(z.size)))
+    spectrum = np.abs(np.fft.rfft(z - z.mean(), size))
+    spectrum[0] = 0.0
+    line = int(np.argmax(spectrum))
+    if line == 0:
+        raise ValueError("the record does not oscillate; choose the column of the free decay")
+    return size * step / line
+
+
+def _peaks(t: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Peak times and heights of z, one per cycle, standing out of the noise."""
+    step = (t[-1] - t[0]) / (t.size - 1)
+    period = _dominant_period(t, z)
+    noise = _noise_level(z)
+    prominence = max(NOISE_PROMINENCE * noise, 1e-3 * float(np.max(np.abs(z))))
+    distance = max(1, int(0.6 * period / step))
+    index, _ = find_peaks(z, prominence=prominence, distance=distance, height=3.0 * noise)
+    index = index[(index > 0) & (index < z.size - 1) & (z[index] > 0.0)]
+    if index.size < 2:
+        raise ValueError(
+            "found fewer than two clear peaks in the window; widen the time window, choose the "
+            "decaying column, or record more cycles"
+        )
+    left, centre, right = z[index - 1], z[index], z[index + 1]
+    curvature = left - 2.0 * centre + right
+    # The vertex of the parabola through the three samples, in steps from the middle one.
+    shift = np.divide(
+        0.5 * (left - right), curvature, out=np.zeros_like(z[index]), where=curvature < 0
+    )
+    return t[index] + shift * step, centre - 0.25 * (left - right) * shift
+
+
+def _decrement(t: np.ndarray, z: np.ndarray, n_cycles: int | None) -> Decrement:
+    times, heights = _peaks(t, z)
+    spacing = float(np.median(np.diff(times)))
+    cycle = np.rint((times - times[0]) / spacing).astype(int)
+    if n_cycles is None:
+        last = int(np.argmax(cycle))
+    else:
+        if (
+            isinstance(n_cycles, bool)
+            or not isinstance(n_cycles, (int, np.integer))
+            or n_cycles < 1
+        ):
+            raise ValueError(f"n_cycles must be a whole number >= 1, got {n_cycles!r}")
+        matches = np.flatnonzero(cycle == n_cycles)
+        if not matches.size:
+            raise ValueError(
+                f"no clear peak {n_cycles} cycles after the first; choose n_cycles <= {cycle.max()}"
+            )
+        last = int(matches[0])
+    n = int(cycle[last])
+    if n < 1:
+        raise ValueError("found fewer than two clear peaks in the window; widen the time window")
+    delta = math.log(heights[0] / heights[last]) / n
+    omega_d = _TWO_PI * n / (times[last] - times[0])
+    zeta = delta / math.hypot(_TWO_PI, delta)
+    omega_n = omega_d / math.sqrt((1.0 - zeta) * (1.0 + zeta)) if abs(zeta) < 1.0 else math.nan
+    return Decrement(
+        peak_times=times[: last + 1],
+        peak_heights=heights[: last + 1],
+        n_cycles=n,
+        log_decrement=delta,
+        zeta=zeta,
+        omega_d=omega_d,
+        omega_n=omega_n,
+    )
+
+
+def _model(p: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """e^{−στ}(a cos ωτ + b sin ωτ) + off and its Jacobian, p = (a, b, σ, ω, off)."""
+    a, b, sigma, omega, offset = p
+    envelope = np.exp(-sigma * tau)
+    cos, sin = np.cos(omega * tau), np.sin(omega * tau)
+    oscillation = envelope * (a * cos + b * sin)
+    jacobian = np.column_stack(
+        [
+            envelope * cos,
+            envelope * sin,
+            -tau * oscillation,
+            tau * envelope * (b * cos - a * sin),
+            np.ones_like(tau),
+        ]
+    )
+    return oscillation + offset, jacobian
+
+
+def _fit(tau: np.ndarray, z: np.ndarray, decrement: Decrement) -> tuple[DecayFit, np.ndarray]:
+    sigma0 = decrement.log_decrement * decrement.omega_d / _TWO_PI
+    omega0 = decrement.omega_d
+    envelope = np.exp(-sigma0 * tau)
+    design = np.column_stack([envelope * np.cos(omega0 * tau), envelope * np.sin(omega0 * tau)])
+    design = np.column_stack([design, np.ones_like(tau)])
+    a0, b0, offset0 = np.linalg.lstsq(design, z, rcond=None)[0]
+    with np.errstate(over="ignore", invalid="ignore"):
+        solution = least_squares(
+            lambda p: _model(p, tau)[0] - z,
+            np.array([a0, b0, sigma0, omega0, offset0]),
+            jac=lambda p: _model(p, tau)[1],
+            method="lm",
+            x_scale="jac",
+        )
+    p = solution.x
+    if not (solution.success and np.all(np.isfinite(p))):
+        raise ValueError(
+            "the damped-sinusoid fit did not converge; crop the window to the free decay"
+        )
+    curve, jacobian = _model(p, tau)
+    residuals = z - curve
+    dof = tau.size - p.size
+    variance = float(residuals @ residuals) / dof if dof > 0 else math.inf
+    _, singular, vt = np.linalg.svd(jacobian, full_matrices=False)
+    keep = singular > np.finfo(float).eps * max(jacobian.shape) * singular[0]
+    covariance = (vt[keep].T / singular[keep] ** 2) @ vt[keep] * variance
+    a, b, sigma, omega_d, offset = p
+    if sigma < 0.0:
+        raise ValueError(
+            f"the record grows instead of decaying (σ = {sigma:.3g} 1/s); crop the window to "
+            "the free decay after release"
+        )
+    amplitude = math.hypot(a, b)
+    omega_n = math.hypot(sigma, omega_d)
+    gradients = {  # of each reported value with respect to (a, b, σ, ω, off)
+        "amplitude": [a / amplitude, b / amplitude, 0, 0, 0],
+        "phase": [-b / amplitude**2, a / amplitude**2, 0, 0, 0],
+        "omega_n": [0, 0, sigma / omega_n, omega_d / omega_n, 0],
+        "zeta": [0, 0, omega_d**2 / omega_n**3, -sigma * omega_d / omega_n**3, 0],
+    }
+    errors = {
+        name: math.sqrt(max(float(np.array(g) @ covariance @ np.array(g)), 0.0))
+        for name, g in gradients.items()
+    }
+    diagonal = np.sqrt(np.maximum(np.diag(covariance), 0.0))
+    fit = DecayFit(
+        amplitude=amplitude,
+        amplitude_se=errors["amplitude"],
+        sigma=float(sigma),
+        sigma_se=float(diagonal[2]),
+        omega_d=float(omega_d),
+        omega_d_se=float(diagonal[3]),
+        phase=math.atan2(b, a),
+        phase_se=errors["phase"],
+        offset=float(offset),
+        offset_se=float(diagonal[4]),
+        zeta=sigma / omega_n,
+        zeta_se=errors["zeta"],
+        omega_n=omega_n,
+        omega_n_se=errors["omega_n"],
+        rms_residual=math.sqrt(float(residuals @ residuals) / tau.size),
+    )
+    return fit, curve
+
+
+def identify_free_decay(
+    t: object,
+    y: object,
+    *,
+    t_start: float | None = None,
+    t_end: float | None = None,
+    detrend: str = "mean",
+    n_cycles: int | None = None,
+) -> Identification:
+    """Identify ζ, ωd and ωn from a measured free decay, by decrement and by least squares.
+
+    Parameters
+    ----------
+    t : array_like
+        Times in s, one-dimensional, strictly increasing, uniformly sampled (as
+        :func:`sdofweb.measurement.read_record` returns them).
+    y : array_like
+        Displacement, velocity or acceleration at those times, in any one unit.
+    t_start, t_end : float, optional
+        The time window to analyse, in s; the whole record by default. Crop off anything
+        before the release (the hit or the hand) and the noise floor at the end.
+    detrend : str
+        Baseline removed before the peaks are found: ``"none"``, ``"mean"`` (default) or
+        ``"linear"`` (for a drifting sensor). The fit still has its own offset.
+    n_cycles : int, optional
+        Cycles n for δ = (1/n) ln(x_0/x_n); by default from the first to the last clear peak.
+
+    Returns
+    -------
+    Identification
+        The window's data, both estimates, the fitted curve and the residuals.
+
+    Raises
+    ------
+    ValueError
+        With one line saying what to fix: bad arrays, a window with too few samples, no
+        oscillation, fewer than two clear peaks, a fit that does not converge, or a record that
+        grows instead of decaying.
+    """
+    times, values = _signal(t, y)
+    times, values = _window(times, values, t_start, t_end)
+    baseline = _baseline(times, values, detrend)
+    centred = values - baseline
+    decrement = _decrement(times, centred, n_cycles)
+    fit, curve = _fit(times - times[0], centred, decrement)
+    fitted = baseline + curve
+    return Identification(
+        t=times,
+        y=values,
+        baseline=baseline,
+        fitted=fitted,
+        residuals=values - fitted,
+        decrement=decrement,
+        fit=fit,
+    )
+
+
+def oscillator_from_mass(m: float, omega_n: float, zeta: float) -> Oscillator:
+    """The oscillator of a known mass with an identified natural frequency and damping ratio.
+
+    Parameters
+    ----------
+    m : float
+        Mass in kg, > 0.
+    omega_n : float
+        Natural frequency in rad/s, > 0.
+    zeta : float
+        Damping ratio (dimensionless), >= 0.
+
+    Returns
+    -------
+    Oscillator
+        With k = m ωn² in N/m and c = 2ζ√(k m) in N·s/m.
+    """
+    m = _checks.positive("m", m)
+    omega_n = _checks.positive("omega_n", omega_n)
+    return Oscillator.from_zeta(m=m, k=m * omega_n * omega_n, zeta=zeta)
+
+
+@dataclass(frozen=True)
+class AddedMass:
+    """Mass and stiffness found by the added-mass method.
+
+    Attributes
+    ----------
+    m : float
+        The system's own (effective) mass in kg.
+    k : float
+        Its stiffness in N/m.
+    """
+
+    m: float
+    k: float
+
+
+def added_mass_method(f1: float, f2: float, delta_m: float) -> AddedMass:
+    """Mass and stiffness from two natural frequencies, without and with an added mass.
+
+    With f1² = k / (4π² m) and f2² = k / (4π² (m + Δm)), dividing gives f1²/f2² = (m + Δm)/m, so
+    m = Δm f2² / (f1² − f2²) and k = 4π² f1² m.
+
+    Parameters
+    ----------
+    f1 : float
+        Natural frequency of the system as it is, in Hz, > f2.
+    f2 : float
+        Natural frequency with the mass Δm added, in Hz, > 0.
+    delta_m : float
+        The added mass Δm in kg, > 0.
+
+    Returns
+    -------
+    AddedMass
+        m in kg and k in N/m.
+
+    Raises
+    ------
+    ValueError
+        If a value is not finite and positive, or f2 >= f1 (adding mass must lower the frequency).
+    """
+    f1 = _checks.positive("f1", f1)
+    f2 = _checks.positive("f2", f2)
+    delta_m = _checks.positive("delta_m", delta_m)
+    if f2 >= f1:
+        raise ValueError(
+            f"f2 = {f2!r} Hz must be below f1 = {f1!r} Hz: adding mass lowers the frequency"
+        )
+    ratio = (f2 / f1) ** 2
+    m = delta_m * ratio / ((1.0 - f2 / f1) * (1.0 + f2 / f1))
+    return AddedMass(m=m, k=(_TWO_PI * f1) ** 2 * m)
