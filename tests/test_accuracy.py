@@ -81,7 +81,7 @@ def make_case(m: float, k: float, zeta: float, beta: float | None, window: str =
     fastest = max(omega_n * (zeta + math.sqrt(max(zeta * zeta - 1.0, 0.0))), system.omega, omega_n)
     end = {
         "long": NATURAL_PERIODS * 2.0 * math.pi / omega_n,
-        "short": 0.5 / fastest,  # every root and iω times t stays below 1
+        "short": 0.99 / fastest,  # every root and iω times t stays below 1
         "two periods": 4.0 * math.pi / omega_n,
     }[window]
     if window != "long":
