@@ -172,6 +172,11 @@ def _signal(t: object, y: object) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(
             f"t and y must be 1-D and the same length, got {times.shape}, {values.shape}"
         )
+    if times.size < MIN_WINDOW_SAMPLES:
+        raise ValueError(
+            f"the record holds {times.size} samples; a free decay needs at least "
+            f"{MIN_WINDOW_SAMPLES} and two full cycles"
+        )
     if not (np.all(np.isfinite(times)) and np.all(np.isfinite(values))):
         raise ValueError("t and y must be finite, got NaN or infinity")
     if times.size > 1 and not np.all(np.diff(times) > 0):
