@@ -1,4 +1,4 @@
-"""sdofweb: exact responses of the single-degree-of-freedom oscillator m x'' + c x' + k x = P0 sin(ωt).
+"""sdofweb: exact responses of the oscillator m x'' + c x' + k x = P0 sin(ωt).
 
 >>> import numpy as np
 >>> import sdofweb as sw

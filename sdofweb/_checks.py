@@ -19,7 +19,7 @@ def finite(name: str, value: object) -> float:
         raise ValueError(f"{name} must be a real number, got {value!r}")
     number = float(value)
     if not math.isfinite(number):
-        raise ValueError(f"{name} must be finite, got {value!r}")
+        raise ValueError(f"{name} must be finite, got {number!r}")
     return number
 
 
@@ -27,7 +27,7 @@ def positive(name: str, value: object) -> float:
     """Return ``value`` as a float, or raise ValueError unless it is finite and > 0."""
     number = finite(name, value)
     if number <= 0.0:
-        raise ValueError(f"{name} must be > 0, got {value!r}")
+        raise ValueError(f"{name} must be > 0, got {number!r}")
     return number
 
 
@@ -35,7 +35,7 @@ def non_negative(name: str, value: object) -> float:
     """Return ``value`` as a float, or raise ValueError unless it is finite and >= 0."""
     number = finite(name, value)
     if number < 0.0:
-        raise ValueError(f"{name} must be >= 0, got {value!r}")
+        raise ValueError(f"{name} must be >= 0, got {number!r}")
     return number
 
 
@@ -52,5 +52,5 @@ def time_array(t: object) -> np.ndarray:
     if not np.all(np.isfinite(array)):
         raise ValueError("t must be finite, got NaN or infinity in t")
     if array.size and array.min() < 0.0:
-        raise ValueError(f"t must be >= 0, got t = {array.min()!r}")
+        raise ValueError(f"t must be >= 0, got t = {float(array.min())!r}")
     return array

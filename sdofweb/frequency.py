@@ -20,7 +20,7 @@ def _frequencies(omega: object) -> np.ndarray:
     if not np.all(np.isfinite(array)):
         raise ValueError("omega must be finite, got NaN or infinity in omega")
     if array.size and array.min() < 0.0:
-        raise ValueError(f"omega must be >= 0, got omega = {array.min()!r}")
+        raise ValueError(f"omega must be >= 0, got omega = {float(array.min())!r}")
     return array
 
 
@@ -39,7 +39,8 @@ def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
     numpy.ndarray
         Complex, shaped like ``omega``. The steady response to P0 sin(ωt) is
         P0 |H| sin(ωt − ψ) with ψ = −arg H. Exactly at undamped resonance (c = 0 and k = mω²)
-        the response has no steady state and H is complex infinity there.
+        the response has no steady state and H is complex infinity there; so it is where c is so
+        small (below about 1e-300 N·s/m) that |H| at resonance exceeds the float64 range.
 
     Raises
     ------
@@ -48,9 +49,9 @@ def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
     """
     omega = _frequencies(omega)
     denominator = (osc.k - osc.m * omega * omega) + 1j * (osc.c * omega)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         receptance = 1.0 / denominator
-    return np.where(denominator == 0, complex(np.inf, 0.0), receptance)
+    return np.where(np.isfinite(receptance), receptance, complex(np.inf, 0.0))
 
 
 def amplification(osc: Oscillator, omega: object) -> np.ndarray:
@@ -85,7 +86,8 @@ def phase_lag(osc: Oscillator, omega: object) -> np.ndarray:
     -------
     numpy.ndarray
         Float, shaped like ``omega``: 0 below and π above resonance when c = 0, and π/2 at
-        undamped resonance, where the particular solution −(P0 t / 2mω) cos(ωt) lags by a quarter period.
+        undamped resonance, where the particular solution −(P0 t / 2mω) cos(ωt) lags by a quarter
+        period.
     """
     omega = _frequencies(omega)
     stiffness_excess = osc.k - osc.m * omega * omega

@@ -157,7 +157,18 @@ class Oscillator:
         return math.inf if self.c == 0.0 else 1.0 / (2.0 * self.zeta)
 
     def static_deflection(self, P0: float) -> float:
-        """Static deflection P0 / k, in m, of a force amplitude ``P0`` in N."""
+        """Static deflection under a constant force.
+
+        Parameters
+        ----------
+        P0 : float
+            Force in N (any sign).
+
+        Returns
+        -------
+        float
+            P0 / k, in m: the amplitude the force would produce if applied slowly.
+        """
         return _checks.finite("P0", P0) / self.k
 
     def free_amplitude_phase(self, x0: float, v0: float) -> tuple[float, float] | None:

@@ -84,9 +84,9 @@ def _free_basis(osc: Oscillator, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     Returns ``(B, K)``: B of shape (2, N); K (3, 2) with h, h', h'' = K @ B, where
     h = E[p1, p2] is the impulse response per unit mass (h in s, h' dimensionless, h'' in 1/s).
 
-    Underdamped: B = e^{-σt} (cos ωd t, sin ωd t). Critically damped: B = e^{-ωn t} (1, t), the limit
-    of sin(ωd t)/ωd → t. Overdamped: B = e^{p1 t} (1, e^{(p2 - p1) t} - 1) with the slow root p1 and
-    ``expm1``, so that (e^{p1 t} - e^{p2 t})/(p1 - p2) loses nothing as ζ → 1⁺.
+    Underdamped: B = e^{-σt} (cos ωd t, sin ωd t). Critically damped: B = e^{-ωn t} (1, t), the
+    limit of sin(ωd t)/ωd → t. Overdamped: B = e^{p1 t} (1, e^{(p2 - p1) t} - 1) with the slow root
+    p1 and ``expm1``, so that (e^{p1 t} - e^{p2 t})/(p1 - p2) loses nothing as ζ → 1⁺.
     """
     omega_n, zeta, sigma = osc.omega_n, osc.zeta, osc.sigma
     omega_n2 = osc.k / osc.m
@@ -124,7 +124,7 @@ def _free_basis(osc: Oscillator, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 
 
 def _free_coefficients(osc: Oscillator, kernels: np.ndarray, x0: float, v0: float) -> np.ndarray:
-    """Rows x, v, a of the free response from (x0, v0) over the free basis: x = x0 (h' + 2σh) + v0 h."""
+    """Rows x, v, a of the free response from (x0, v0): x = x0 (h' + 2σh) + v0 h over the basis."""
     h, dh, ddh = kernels
     omega_n2 = osc.k / osc.m
     return np.stack(
@@ -137,14 +137,15 @@ def _free_coefficients(osc: Oscillator, kernels: np.ndarray, x0: float, v0: floa
 
 
 def _expm1_ratio(u: np.ndarray) -> np.ndarray:
-    """(e^u − 1)/u for complex u without cancellation; 1 at u = 0."""
+    """(e^u − 1)/u for complex u, without cancellation or overflow (a Taylor polynomial near 0)."""
     re, im = u.real, u.imag
     half_sine = np.sin(0.5 * im)
     expm1 = (np.expm1(re) * np.cos(im) - 2.0 * half_sine * half_sine) + 1j * (
         np.exp(re) * np.sin(im)
     )
-    zero = u == 0
-    return np.where(zero, 1.0, expm1 / np.where(zero, 1.0, u))
+    small = np.abs(u) < 1e-4  # there 1 + u/2 + u²/6 + u³/24 is exact to 1e-18
+    series = 1.0 + u * (0.5 + u * (1.0 / 6.0 + u / 24.0))
+    return np.where(small, series, expm1 / np.where(small, 1.0, u))
 
 
 #: Terms of the Taylor series of E[p1, p2, iω](t) used when every |point| · t <= 1 (error < 1/23!).
@@ -171,7 +172,8 @@ def _harmonic_kernel(
     """E[p1, p2, iω](t), the response from rest to e^{iωt}/m in s², where steady + transient cancel.
 
     Within a short window (every |point| · t_end <= 1) the Taylor series; otherwise
-    E[p, iω] = e^{iωt} t (e^u − 1)/u with u = (p − iω) t, and the recursion divides by the wider gap.
+    E[p, iω] = e^{iωt} t (e^u − 1)/u with u = (p − iω) t, and the recursion divides by the wider
+    gap.
     """
     p1, p2 = osc.roots
     z = 1j * omega
@@ -271,7 +273,8 @@ def forced_response(
     ForcedResponse
         The total x (m), v (m/s), a (m/s²) shaped like ``t``, exact through resonance and critical
         damping, with ``steady`` and ``transient`` parts whose sum is the total. At undamped
-        resonance (c = 0, ω = ωn) ``steady`` is the growing particular solution −(P0 ωn t / 2k) cos(ωn t).
+        resonance (c = 0, ω = ωn) ``steady`` is the growing particular solution
+        −(P0 ωn t / 2k) cos(ωn t).
 
     Raises
     ------
@@ -286,7 +289,7 @@ def forced_response(
     basis, kernels = _free_basis(osc, t)
     phase = omega * t
     forcing = np.stack((np.cos(phase), np.sin(phase)))
-    if osc.c == 0.0 and osc.k - osc.m * omega * omega == 0.0:  # undamped resonance: no steady state
+    if not np.isfinite(frequency_response(osc, omega)):  # undamped resonance: no steady state
         steady = _resonant_particular(osc, P0, omega, t, forcing)
         x_p0, v_p0 = 0.0, -P0 / (2.0 * osc.m * omega)
     else:
@@ -311,7 +314,8 @@ def _parts_cancel(osc: Oscillator, omega: float, t: np.ndarray) -> bool:
     """Whether steady + transient would lose digits over this window.
 
     They cancel where the force stays in tune with the free motion for the whole window,
-    |p1 − iω| t_end <= 1 (p1 the root nearer iω), and in windows shorter than 1/max(ωn, ω), where both
+    |p1 − iω| t_end <= 1 (p1 the root nearer iω), and in windows shorter than 1/max(ωn, ω), where
+    both
     parts are large beside their sum. Elsewhere the sum is exact to rounding.
     """
     if omega == 0.0 or t.size == 0:
