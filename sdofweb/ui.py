@@ -44,8 +44,12 @@ def _write_config(config: Config) -> None:
 def current_config() -> Config:
     """The configuration in the sidebar (call after :func:`sidebar` in the same run)."""
     state = st.session_state
-    values = {name: float(state[name]) for name in QUANTITIES}
-    return Config(damping_mode=state["damping_mode"], parts=bool(state["parts"]), **values)
+    mode = state["damping_mode"]
+    inactive = "c" if mode == "zeta" else "zeta"  # its widget is not drawn, so its state is gone
+    values = {name: float(state[name]) for name in QUANTITIES if name != inactive}
+    config = Config(damping_mode=mode, parts=bool(state["parts"]), **values)
+    osc = config.oscillator
+    return dataclasses.replace(config, **{inactive: osc.zeta if mode == "c" else osc.c})
 
 
 def _copy(source: str, target: str) -> None:
