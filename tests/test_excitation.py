@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import mpmath
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -20,20 +21,42 @@ def normwise(actual, expected):
     return float(np.max(np.abs(actual - expected)) / np.max(np.abs(expected)))
 
 
-def step_closed_form(m, k, zeta, force, t):
+def two_root_forms(osc, t):
+    """e^{r1 t}, e^{r2 t}, r1, r2 evaluated with 40 digits (for ζ within 1e-6 of 1, not equal)."""
+    mpmath.mp.dps = 40
+    m, c, k = (mpmath.mpf(value) for value in (osc.m, osc.c, osc.k))
+    root = mpmath.sqrt(mpmath.mpc(c * c - 4 * m * k))
+    r1, r2 = (-c + root) / (2 * m), (-c - root) / (2 * m)
+    e1 = [mpmath.exp(r1 * mpmath.mpf(time)) for time in t]
+    e2 = [mpmath.exp(r2 * mpmath.mpf(time)) for time in t]
+    return e1, e2, r1, r2
+
+
+def to_float(values):
+    return np.array([float(mpmath.re(value)) for value in values])
+
+
+def step_closed_form(m, k, zeta, force, t, osc=None):
     """x, v, a of m x'' + c x' + k x = F·1(t) from rest, written out per regime."""
     wn = math.sqrt(k / m)
     s = zeta * wn
     static = force / k
-    if zeta < 1.0 - 1e-6:
+    if osc is not None and 0 < abs(osc.zeta - 1.0) < 1e-6:
+        # (F/k)(1 + (r2 e^{r1 t} − r1 e^{r2 t})/(r1 − r2)) and its derivatives, in 40 digits
+        e1, e2, r1, r2 = two_root_forms(osc, t)
+        g = mpmath.mpf(static) / (r1 - r2)
+        x = to_float(
+            [mpmath.mpf(static) + g * (r2 * a - r1 * b) for a, b in zip(e1, e2, strict=True)]
+        )
+        v = to_float([g * r1 * r2 * (a - b) for a, b in zip(e1, e2, strict=True)])
+        a = to_float([g * r1 * r2 * (r1 * a - r2 * b) for a, b in zip(e1, e2, strict=True)])
+    elif zeta < 1.0:
         wd = wn * math.sqrt(1 - zeta**2)
         e, c, si = np.exp(-s * t), np.cos(wd * t), np.sin(wd * t)
         x = static * (1 - e * (c + s / wd * si))
         v = static * e * (wn**2 / wd) * si
         a = static * wn**2 * e * (c - s / wd * si)
-    elif (
-        zeta <= 1.0 + 1e-6
-    ):  # critical: (F/k)(1 − (1 + ωn t) e^{−ωn t}); 1e-12 away differs by 1e-24
+    elif zeta == 1.0:  # critical: (F/k)(1 − (1 + ωn t) e^{−ωn t})
         e = np.exp(-wn * t)
         x = static * (1 - (1 + wn * t) * e)
         v = static * wn**2 * t * e
@@ -54,7 +77,7 @@ def test_step_response_matches_closed_form(zeta):
     osc = sw.Oscillator.from_zeta(m=m, k=k, zeta=zeta)
     t = np.linspace(0.0, 30.0, 3001)
     r = ex.excitation_response(osc, ex.step_force(t, amplitude=force))
-    x, v, a = step_closed_form(m, k, zeta, force, t)
+    x, v, a = step_closed_form(m, k, zeta, force, t, osc)
     assert normwise(r.x, x) < 1e-12
     assert normwise(r.v, v) < 1e-12
     assert normwise(r.a, a) < 1e-12
@@ -76,11 +99,16 @@ def test_exact_impulse_gives_the_impulse_response(zeta):
     r = ex.excitation_response(osc, ex.impulse_force(t, area=area))
     wn = math.sqrt(k / m)
     s = zeta * wn
-    if zeta < 1 - 1e-6:  # (I / m ωd) e^{−σt} sin ωd t
+    if 0 < abs(osc.zeta - 1) < 1e-6:  # (I/m)(e^{r1 t} − e^{r2 t})/(r1 − r2), in 40 digits
+        e1, e2, r1, r2 = two_root_forms(osc, t)
+        g = mpmath.mpf(area) / m / (r1 - r2)
+        x = to_float([g * (a - b) for a, b in zip(e1, e2, strict=True)])
+        v = to_float([g * (r1 * a - r2 * b) for a, b in zip(e1, e2, strict=True)])
+    elif zeta < 1:  # (I / m ωd) e^{−σt} sin ωd t
         wd = wn * math.sqrt(1 - zeta**2)
         x = area / (m * wd) * np.exp(-s * t) * np.sin(wd * t)
         v = area / m * np.exp(-s * t) * (np.cos(wd * t) - s / wd * np.sin(wd * t))
-    elif zeta <= 1 + 1e-6:  # (I/m) t e^{−ωn t}
+    elif zeta == 1:  # (I/m) t e^{−ωn t}
         x = area / m * t * np.exp(-wn * t)
         v = area / m * (1 - wn * t) * np.exp(-wn * t)
     else:
@@ -149,7 +177,7 @@ def test_periodic_wave_matches_its_fourier_series_steady_state(wave, series):
     steady = ex.periodic_steady_response(
         osc, series(amplitude=2.0, period=3.0, harmonics=harmonics), t[last]
     )
-    assert normwise(r.x[last], steady.x) < 2e-8
+    assert normwise(r.x[last], steady.x) < 1e-10  # measured 1.5e-11 and 1.9e-11
 
 
 def test_fourier_series_of_the_waves_converge_to_the_waves():
