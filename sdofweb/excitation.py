@@ -559,7 +559,18 @@ class FourierSeries:
         return np.hypot(self.cosine, self.sine)
 
     def evaluate(self, t: object) -> np.ndarray:
-        """The partial sum at times ``t`` (s), in N."""
+        """The partial sum of the series.
+
+        Parameters
+        ----------
+        t : array_like
+            Times in s, one-dimensional, >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            The force in N, shaped like ``t``.
+        """
         phase = np.multiply.outer(_checks.time_array(t), self.omega * self.orders)
         return self.mean + np.cos(phase) @ self.cosine + np.sin(phase) @ self.sine
 
