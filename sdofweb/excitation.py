@@ -25,7 +25,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import integrate, linalg, signal
 
 from sdofweb import _checks
 from sdofweb.frequency import frequency_response
@@ -450,6 +449,8 @@ def discretise(osc: Oscillator, step: float) -> Discretisation:
     ValueError
         If ``step`` is not finite and > 0.
     """
+    from scipy import linalg  # deferred: importing scipy.linalg takes about 0.3 s
+
     step = _checks.positive("step", step)
     augmented = np.zeros((4, 4))
     augmented[0, 1] = 1.0
@@ -517,6 +518,8 @@ def excitation_response(
 
 def _sum_powers(osc: Oscillator, step: float, inputs: np.ndarray) -> np.ndarray:
     """Σ_{j<=n} Φ^{n−j} w_j for each n, by Φ^j = λ2^j I + D_j h(Δt)(A − p2 I), 2 × n."""
+    from scipy import signal  # deferred: importing scipy.signal takes about 0.7 s
+
     p1, p2 = osc.roots
     if p1.imag == 0.0:
         p1, p2 = p1.real, p2.real
@@ -788,6 +791,8 @@ def random_response_spectra(
     ValueError
         If the arguments do not belong together or ``segment`` is out of range.
     """
+    from scipy import signal  # deferred: importing scipy.signal takes about 0.7 s
+
     if not isinstance(forcing, RandomForcing):
         raise ValueError(f"forcing must be a RandomForcing, got {type(forcing).__name__}")
     if response.t.shape != forcing.t.shape:
@@ -824,6 +829,7 @@ def _hold_power(frequency: np.ndarray | float, step: float) -> np.ndarray | floa
 
 def _band_variance(osc: Oscillator, psd_level: float, bandwidth: float, step: float) -> float:
     """∫_0^bandwidth |H(2πf)|² sinc⁴(fΔt) S df in m², by quadrature split around the peak."""
+    from scipy import integrate  # deferred, like scipy.signal
 
     def density(frequency: float) -> float:
         receptance = complex(frequency_response(osc, 2.0 * math.pi * frequency))

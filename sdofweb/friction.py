@@ -15,7 +15,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize
 
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
@@ -77,6 +76,8 @@ def _time_to_stop(osc: Oscillator, offset: float, velocity: float) -> float:
         return math.atan2(abs(velocity), math.copysign(1.0, velocity) * quadrature) / omega_d
     if velocity == 0.0:
         return math.inf  # from rest the velocity keeps its sign: the mass creeps to the centre
+    from scipy import optimize  # deferred: importing scipy.optimize takes about 0.5 s
+
     # v = v0 h' − ωn² y0 h vanishes where g(τ) = h'(τ) − q h(τ) does, q = ωn² y0 / v0; g(0) = 1
     # and g decreases through zero at most once, iff q exceeds the slow root.
     ratio = omega_n2 * offset / velocity
