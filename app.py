@@ -1,6 +1,9 @@
 """sdofweb: the Streamlit entry point (`streamlit run app.py`).
 
 The sidebar is built here, before the page runs, so its widgets keep their values across pages.
+The pages live in ``app_pages/``: a folder named ``pages/`` beside this file would make Streamlit
+run a session's first script run in its legacy multipage mode. The pages have no icons: a page
+icon becomes the favicon, which Streamlit fetches from the internet.
 """
 
 import streamlit as st
@@ -10,17 +13,8 @@ from sdofweb import ui
 st.set_page_config(page_title="sdofweb: SDOF vibrations", layout="wide")
 navigation = st.navigation(
     [
-        st.Page(
-            "app_pages/time_response.py",
-            title="Time response",
-            icon=":material/show_chart:",
-            default=True,
-        ),
-        st.Page(
-            "app_pages/frequency_response.py",
-            title="Frequency response",
-            icon=":material/equalizer:",
-        ),
+        st.Page("app_pages/time_response.py", title="Time response", default=True),
+        st.Page("app_pages/frequency_response.py", title="Frequency response"),
     ]
 )
 ui.sidebar()
