@@ -7,6 +7,8 @@ import math
 import mpmath
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 from scipy.linalg import expm
@@ -81,6 +83,23 @@ def test_step_response_matches_closed_form(zeta):
     assert normwise(r.x, x) < 1e-12
     assert normwise(r.v, v) < 1e-12
     assert normwise(r.a, a) < 1e-12
+
+
+@given(
+    st.floats(0.0, 5.0),
+    st.floats(1e-3, 1.0),
+    st.floats(0.1, 100.0),
+    st.integers(2, 3000),
+)
+def test_step_response_is_static_deflection_less_the_free_response(zeta, omega_dt, k, samples):
+    # x(t) = (F/k)(1 − x_free(t)), x_free from x0 = 1, v0 = 0: the project's exact free response
+    osc = sw.Oscillator.from_zeta(m=1.0, k=k, zeta=zeta)
+    t = np.arange(samples) * (omega_dt / osc.omega_n)
+    r = ex.excitation_response(osc, ex.step_force(t, amplitude=2.0))
+    free = sw.free_response(osc, x0=1.0, v0=0.0, t=t)
+    scale = 2.0 / k
+    assert np.max(np.abs(r.x - scale * (1 - free.x))) < 1e-12 * scale
+    assert np.max(np.abs(r.v + scale * free.v)) < 1e-12 * scale * osc.omega_n
 
 
 def test_delayed_step_is_the_shifted_step():
