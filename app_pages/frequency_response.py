@@ -2,7 +2,7 @@
 
 import streamlit as st
 
-from sdofweb import charts, parameters, ui
+from sdofweb import charts, derived, parameters, ui
 
 config = ui.current_config()
 osc = config.oscillator
@@ -13,8 +13,9 @@ st.markdown(
     r"Steady response to $P_0\sin(\omega t)$: $x_p = \frac{P_0}{k}\,k|H|\,\sin(\omega t - \psi)$"
     r" with $k|H| = 1/\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}$ and $\beta = \omega/\omega_n$."
 )
+ui.forcing_summary(config, derived.amplification_peak(osc))
 st.plotly_chart(
     charts.frequency_response_figure(osc, config.omega),
     key="frequency_chart",
-    config={"displaylogo": False},
+    config=ui.CHART_CONFIG,
 )

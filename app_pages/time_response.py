@@ -34,7 +34,7 @@ with chart_column:
     figure = charts.time_response_figure(
         response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
     )
-    st.plotly_chart(figure, key="time_chart", config={"displaylogo": False})
+    st.plotly_chart(figure, key="time_chart", config=ui.CHART_CONFIG)
     if config.parts and not config.forced:
         st.caption("No force acts (P₀ = 0): the motion is all transient, there is no steady part.")
     if config.samples_per_period() < 10:

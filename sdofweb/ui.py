@@ -15,7 +15,7 @@ import numpy as np
 import streamlit as st
 
 from sdofweb import parameters
-from sdofweb.derived import Derived
+from sdofweb.derived import Derived, derived_quantities
 from sdofweb.parameters import QUANTITIES, Config, Preset, Quantity
 from sdofweb.response import Response
 
@@ -214,6 +214,25 @@ def equations(motion: str, general: str, numeric: str) -> None:
     st.latex(rf"\begin{{aligned}} x(t) &= {general_side} \\ &= {numeric_side} \end{{aligned}}")
 
 
+def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
+    """One line: amplification and phase lag at the current ω, the steady amplitude, the peak."""
+    osc = config.oscillator
+    values = {item.name: item.value for item in derived_quantities(config)}
+    omega_peak, height = peak
+    if math.isinf(height):
+        peak_text = f"unbounded at ω = ωₙ = {osc.omega_n:.4g} rad/s (no damping)"
+    elif omega_peak == 0.0:
+        peak_text = "none: k|H| falls from 1 at ω = 0 (ζ ≥ 1/√2)"
+    else:
+        peak_text = f"k|H| = {height:.4g} at ω = {omega_peak:.4g} rad/s"
+    steady = values["steady amplitude"]
+    st.markdown(
+        f"At ω = {config.omega:.4g} rad/s (β = {config.omega / osc.omega_n:.4g}): "
+        f"k|H| = {values['amplification at ω']:.4g}, ψ = {values['phase lag at ω']:.4g}°, "
+        f"steady amplitude P₀|H| = {steady:.4g} m. Resonance peak: {peak_text}."
+    )
+
+
 def derived_table(quantities: tuple[Derived, ...]) -> None:
     """A compact markdown table of the derived quantities (values with 4 significant digits)."""
     rows = ["| | quantity | value |", "|---|---|---|"]
@@ -229,12 +248,16 @@ def derived_table(quantities: tuple[Derived, ...]) -> None:
     st.markdown("\n".join(rows))
 
 
-def _csv(t: np.ndarray, x: np.ndarray, v: np.ndarray, a: np.ndarray) -> bytes:
-    table = np.column_stack([t, x, v, a])
+#: Plotly configuration of every chart: no logo, and a toolbar PNG at twice the screen resolution.
+CHART_CONFIG = {"displaylogo": False, "toImageButtonOptions": {"scale": 2}}
+
+
+def time_series_csv(response: Response) -> bytes:
+    """t (s), x (m), v (m/s), a (m/s²) as CSV with a header row, every float round-trip exact."""
+    table = np.column_stack([response.t, response.x, response.v, response.a])
     header = "t (s),x (m),v (m/s),a (m/s^2)\n"
-    return (
-        header + "\n".join(",".join(f"{value:.17g}" for value in row) for row in table)
-    ).encode()
+    rows = (",".join(repr(float(value)) for value in row) for row in table)
+    return (header + "\n".join(rows)).encode()
 
 
 def csv_download(response: Response) -> None:
@@ -244,7 +267,7 @@ def csv_download(response: Response) -> None:
     """
     st.download_button(
         "Download t, x, v, a as CSV",
-        data=lambda: _csv(response.t, response.x, response.v, response.a),
+        data=lambda: time_series_csv(response),
         file_name="sdof-time-response.csv",
         mime="text/csv",
         key="csv",

@@ -241,3 +241,22 @@ def test_url_garbage_never_raises_and_never_reaches_the_page_unescaped(query):
 def test_csv_download_is_offered():
     at = start()
     assert at.get("download_button")
+
+
+def test_csv_holds_the_time_series_exactly():
+    from sdofweb import ui
+
+    response = parameters.Config(P0=1.0, omega=3.0).response()
+    text = ui.time_series_csv(response).decode()
+    assert text.splitlines()[0] == "t (s),x (m),v (m/s),a (m/s^2)"
+    table = np.loadtxt(text.splitlines()[1:], delimiter=",")
+    for column, name in enumerate("txva"):
+        np.testing.assert_array_equal(table[:, column], getattr(response, name))
+
+
+def test_frequency_page_states_the_numbers_at_the_forcing_frequency():
+    at = start({"m": "1", "k": "1", "c": "0.2", "omega": "1", "P0": "2"}, page=PAGES[1])
+    (line,) = [m.value for m in at.markdown if m.value.startswith("At ω")]
+    # ζ = 0.1 at β = 1: k|H| = 1/(2ζ) = 5, ψ = 90°, P0|H| = 2·5/1 m; peak 1/(2ζ sqrt(1 − ζ²)).
+    assert "k|H| = 5," in line and "ψ = 90°" in line and "P₀|H| = 10 m" in line
+    assert "k|H| = 5.025 at ω = 0.9899 rad/s" in line

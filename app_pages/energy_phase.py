@@ -1,0 +1,36 @@
+"""Energy and the phase plane: KE, PE, dissipated and input energy, the balance, x against v."""
+
+import streamlit as st
+
+from sdofweb import charts_teaching, energy, parameters, ui
+
+config = ui.current_config()
+osc = config.oscillator
+P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
+t = config.times()
+st.title("Energy and phase plane")
+ui.preset_note(parameters.matching_preset(config))
+
+balance = energy.energy_balance(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+columns = st.columns(3)
+columns[0].metric("initial energy E₀", f"{balance.initial:.5g} J")
+columns[1].metric(f"dissipated by t = {t[-1]:.4g} s", f"{balance.dissipated[-1]:.5g} J")
+columns[2].metric("balance residual / largest energy", f"{balance.relative_residual:.1e}")
+st.caption(
+    "KE + PE + D − W = E₀ holds exactly: D = ∫cv²dt and W = ∫P v dt are integrated from the exact "
+    "velocity (Gauss–Legendre), separately from KE and PE, so the residual shows rounding only."
+)
+st.plotly_chart(charts_teaching.energy_figure(balance), key="energy_chart")
+
+st.subheader("Phase portrait")
+response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+ellipse = None
+steady_exists = not (osc.c == 0.0 and osc.k == osc.m * omega * omega)
+if config.forced and omega > 0.0 and steady_exists:
+    ellipse = energy.steady_ellipse(osc, P0=P0, omega=omega)
+    st.caption("With damping the trajectory winds onto the steady-state ellipse.")
+elif not config.forced and osc.c > 0.0:
+    st.caption("Damped free vibration spirals into the origin: each turn loses energy to c.")
+elif not config.forced:
+    st.caption("Without damping the energy is constant: the trajectory is a closed ellipse.")
+st.plotly_chart(charts_teaching.phase_portrait_figure(response, ellipse=ellipse), key="phase_chart")
