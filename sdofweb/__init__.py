@@ -6,7 +6,15 @@
 >>> r = sw.free_response(osc, x0=0.3, v0=0.5, t=np.linspace(0.0, 30.0, 1501))
 >>> round(float(r.x[0]), 12), osc.regime
 (0.3, 'underdamped')
+
+The models beyond the linear oscillator live in submodules, imported on first use so that
+``import sdofweb`` stays fast: ``sdofweb.elements`` (stiffness from geometry),
+``sdofweb.friction`` (Coulomb damping), ``sdofweb.hysteretic``, ``sdofweb.excitation`` (any forcing,
+exact discretisation), ``sdofweb.measurement`` and ``sdofweb.identification`` (measured free
+decays) and ``sdofweb.beams``.
 """
+
+import importlib
 
 from sdofweb.frequency import amplification, frequency_response, phase_lag
 from sdofweb.oscillator import REGIMES, Oscillator
@@ -23,3 +31,23 @@ __all__ = [
     "frequency_response",
     "phase_lag",
 ]
+
+_SUBMODULES = frozenset(
+    {
+        "beams",
+        "elements",
+        "examples",
+        "excitation",
+        "friction",
+        "hysteretic",
+        "identification",
+        "measurement",
+    }
+)
+
+
+def __getattr__(name: str):
+    """Import the model submodules on first attribute access (``sdofweb.beams`` …)."""
+    if name in _SUBMODULES:
+        return importlib.import_module(f"sdofweb.{name}")
+    raise AttributeError(f"module 'sdofweb' has no attribute {name!r}")

@@ -54,3 +54,18 @@ def time_array(t: object) -> np.ndarray:
     if array.size and array.min() < 0.0:
         raise ValueError(f"t must be >= 0, got t = {float(array.min())!r}")
     return array
+
+
+def frequency_array(omega: object) -> np.ndarray:
+    """Return ``omega`` as a float64 array of any shape of finite frequencies >= 0, or raise."""
+    try:
+        array = np.asarray(omega, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"omega must be numbers in rad/s, got {type(omega).__name__}") from None
+    if array.size > MAX_SAMPLES:
+        raise ValueError(f"omega must have at most {MAX_SAMPLES} values, got {array.size}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError("omega must be finite, got NaN or infinity in omega")
+    if array.size and array.min() < 0.0:
+        raise ValueError(f"omega must be >= 0, got omega = {float(array.min())!r}")
+    return array

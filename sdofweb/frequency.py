@@ -10,20 +10,6 @@ from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
 
 
-def _frequencies(omega: object) -> np.ndarray:
-    try:
-        array = np.asarray(omega, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"omega must be numbers in rad/s, got {type(omega).__name__}") from None
-    if array.size > _checks.MAX_SAMPLES:
-        raise ValueError(f"omega must have at most {_checks.MAX_SAMPLES} values, got {array.size}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError("omega must be finite, got NaN or infinity in omega")
-    if array.size and array.min() < 0.0:
-        raise ValueError(f"omega must be >= 0, got omega = {float(array.min())!r}")
-    return array
-
-
 def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
     """Complex receptance H(ω) = X/P0 = 1 / (k − mω² + icω), in m/N.
 
@@ -47,7 +33,7 @@ def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
     ValueError
         If any ω is negative or not finite.
     """
-    omega = _frequencies(omega)
+    omega = _checks.frequency_array(omega)
     denominator = (osc.k - osc.m * omega * omega) + 1j * (osc.c * omega)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         receptance = 1.0 / denominator
@@ -89,7 +75,7 @@ def phase_lag(osc: Oscillator, omega: object) -> np.ndarray:
         undamped resonance, where the particular solution −(P0 t / 2mω) cos(ωt) lags by a quarter
         period.
     """
-    omega = _frequencies(omega)
+    omega = _checks.frequency_array(omega)
     stiffness_excess = osc.k - osc.m * omega * omega
     lag = np.arctan2(osc.c * omega, stiffness_excess)
     return np.where((stiffness_excess == 0) & (osc.c * omega == 0), math.pi / 2, lag)

@@ -14,7 +14,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from sdofweb import _checks
-from sdofweb.frequency import _frequencies
 
 
 def hysteretic_receptance(*, m: float, k: float, eta: float, omega: object) -> np.ndarray:
@@ -46,7 +45,7 @@ def hysteretic_receptance(*, m: float, k: float, eta: float, omega: object) -> n
     m = _checks.positive("m", m)
     k = _checks.positive("k", k)
     eta = _checks.non_negative("eta", eta)
-    omega = _frequencies(omega)
+    omega = _checks.frequency_array(omega)
     denominator = (k - m * omega * omega) + 1j * (eta * k)
     with np.errstate(divide="ignore", invalid="ignore"):
         receptance = 1.0 / denominator
@@ -78,7 +77,7 @@ def hysteretic_equivalent_damping(*, k: float, eta: float, omega: object) -> np.
     """
     k = _checks.positive("k", k)
     eta = _checks.non_negative("eta", eta)
-    omega = _frequencies(omega)
+    omega = _checks.frequency_array(omega)
     if omega.size and omega.min() == 0.0:
         raise ValueError("omega must be > 0 for an equivalent viscous damping, got omega = 0.0")
     return eta * k / omega
