@@ -28,6 +28,8 @@ QUADRATURE_NODES = 10
 #: Largest rate × sub-interval length (dimensionless) integrated by one Gauss–Legendre rule; the
 #: rule's error on e^{λτ} over such a sub-interval is far below float64 rounding.
 MAX_PHASE_PER_INTERVAL = 2.0
+#: Most quadrature sub-intervals one energy balance uses (memory: 10 nodes each).
+MAX_INTERVALS = 200_000
 
 
 def motion(
@@ -115,18 +117,35 @@ class EnergyBalance:
 
 
 def _quadrature_grid(osc: Oscillator, omega: float, t: np.ndarray):
-    """Nodes (s), weights (s) and the sample each sub-interval ends at, covering [0, t[-1]]."""
+    """Nodes (s), weights (s) and the sample each sub-interval ends at, covering [0, t[-1]].
+
+    Sub-intervals are no longer than MAX_PHASE_PER_INTERVAL over the rate the integrand keeps for
+    the whole window (ω, ωd and the slow decay rate). A faster decay rate r (the fast root of an
+    overdamped system) only matters while e^{−rt} is above rounding, so extra edges at multiples of
+    MAX_PHASE_PER_INTERVAL / r are added over the first 40/r seconds only.
+    """
+    slow, fast = sorted(abs(root.real) for root in osc.roots)
+    rate = max(omega, osc.omega_d, slow)
     edges = np.concatenate(([0.0], t))
+    if fast > rate:
+        early = np.arange(1, 21) * (MAX_PHASE_PER_INTERVAL / fast)
+        edges = np.union1d(edges, early[early < edges[-1]])
     lengths = np.diff(edges)
-    rate = max(abs(osc.roots[0]), abs(osc.roots[1]), omega)
     pieces = np.maximum(1, np.ceil(lengths * rate / MAX_PHASE_PER_INTERVAL)).astype(np.int64)
-    owner = np.repeat(np.arange(t.size), pieces)
-    within = np.arange(owner.size) - np.repeat(np.cumsum(pieces) - pieces, pieces)
-    width = lengths[owner] / pieces[owner]
-    start = edges[owner] + within * width
+    if pieces.sum() > MAX_INTERVALS:
+        raise ValueError(
+            f"t spans {rate * edges[-1] / (2 * math.pi):.3g} periods of the fastest motion: "
+            f"too many to integrate the energy (at most {MAX_INTERVALS} sub-intervals)"
+        )
+    piece_owner = np.repeat(np.arange(lengths.size), pieces)
+    within = np.arange(piece_owner.size) - np.repeat(np.cumsum(pieces) - pieces, pieces)
+    width = lengths[piece_owner] / pieces[piece_owner]
+    start = edges[piece_owner] + within * width
     unit_nodes, unit_weights = np.polynomial.legendre.leggauss(QUADRATURE_NODES)
     nodes = start[:, None] + 0.5 * width[:, None] * (unit_nodes + 1.0)
     weights = 0.5 * width[:, None] * unit_weights
+    # Each sub-interval counts towards the first sample at or after its right end.
+    owner = np.searchsorted(t, edges[1:][piece_owner], side="left")
     return nodes, weights, owner
 
 
@@ -167,8 +186,9 @@ def energy_balance(
     Raises
     ------
     ValueError
-        If ``t`` is not a non-decreasing finite one-dimensional array of times >= 0, or another
-        argument is invalid.
+        If ``t`` is not a non-decreasing finite one-dimensional array of times >= 0, spans more
+        than about :data:`MAX_INTERVALS` / 3 periods of the fastest motion, or another argument
+        is invalid.
     """
     t = _checks.time_array(t)
     if t.size > 1 and np.any(np.diff(t) < 0.0):

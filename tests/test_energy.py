@@ -141,3 +141,17 @@ def test_bad_input_names_the_parameter():
         energy_balance(osc, t=np.array([1.0, 0.5]), x0=0.1, v0=0.0)
     with pytest.raises(ValueError, match="x0"):
         energy_balance(osc, t=np.array([1.0]), x0=math.nan, v0=0.0)
+
+
+def test_stiff_overdamped_needs_no_dense_grid():
+    # Fast root −c/m ≈ −1e7 1/s: only the first microseconds are refined; all E0 is dissipated.
+    osc = sw.Oscillator(m=0.01, c=1e5, k=1e5)
+    balance = energy_balance(osc, t=np.linspace(0.0, 29.98, 2001), x0=0.3, v0=0.5)
+    assert balance.relative_residual < 1e-12
+    assert balance.dissipated[-1] == pytest.approx(0.5 * 0.01 * 0.25 + 0.5 * 1e5 * 0.09, rel=1e-6)
+
+
+def test_too_many_periods_is_refused():
+    osc = sw.Oscillator(m=1.0, c=0.1, k=1.0)
+    with pytest.raises(ValueError, match="periods"):
+        energy_balance(osc, t=np.array([0.0, 1e4]), x0=0.1, v0=0.0, P0=1.0, omega=1e4)
