@@ -11,7 +11,11 @@ t = config.times()
 st.title("Energy and phase plane")
 ui.preset_note(parameters.matching_preset(config))
 
-balance = energy.energy_balance(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+try:
+    balance = energy.energy_balance(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+except ValueError as problem:
+    st.warning(f"The energy balance is not drawn: {problem}. Shorten the duration.")
+    st.stop()
 columns = st.columns(3)
 columns[0].metric("initial energy E₀", f"{balance.initial:.5g} J")
 columns[1].metric(f"dissipated by t = {t[-1]:.4g} s", f"{balance.dissipated[-1]:.5g} J")
