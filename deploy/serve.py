@@ -1,0 +1,442 @@
+"""Serve sdofweb to a class: K Streamlit processes on loopback ports, Debian's nginx in front.
+
+    python deploy/serve.py --processes 2 --listen 0.0.0.0 --port 8080
+
+Each app process runs ``streamlit run app.py`` on its own loopback port with every option of
+``deploy/config.toml`` as a command-line flag and one cookie secret shared by all (passed in the
+environment as ``STREAMLIT_SERVER_COOKIE_SECRET``, so that it never shows in ``ps``). nginx runs
+in the foreground with a configuration generated into a private run folder (no system service, no
+file outside that folder). Session affinity: the first response to a visitor without a routing
+cookie sets ``sdofweb_route`` to a random value, and nginx picks the process with
+``hash $sdofweb_route consistent``, so the page, its websocket ``/_stcore/stream``, its uploads
+``/_stcore/upload_file/...`` and its media files (all kept in the memory of the process that owns
+the session) reach the same process. When that process is down, nginx passes the request to
+another one. A process that dies is started again on the same port (unless ``--no-restart``).
+
+The run folder holds ``nginx.conf``, the logs (``app-<i>.log``, ``nginx-error.log``,
+``nginx-access.log``) and ``serve.json`` (URL, ports and process ids) for tools such as
+``bench/classroom.py``. Stop with Ctrl-C or SIGTERM: everything started is stopped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+import urllib.request
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+DEFAULT_CONFIG = REPO / "deploy" / "config.toml"
+ROUTE_COOKIE = "sdofweb_route"
+NGINX = "nginx"
+HEALTH_TIMEOUT_S = 60.0
+
+
+def load_config(path: Path = DEFAULT_CONFIG) -> dict[str, dict[str, object]]:
+    """Read a Streamlit configuration file (TOML sections of options).
+
+    Parameters
+    ----------
+    path : Path
+        The ``config.toml`` to read.
+
+    Returns
+    -------
+    dict
+        ``{section: {option: value}}`` as written in the file.
+    """
+    with path.open("rb") as file:
+        return tomllib.load(file)
+
+
+def _flag_value(value: object) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+def streamlit_flags(config: dict[str, dict[str, object]]) -> list[str]:
+    """Turn a configuration into ``streamlit run`` flags (``--server.maxUploadSize 20``, ...).
+
+    Parameters
+    ----------
+    config : dict
+        ``{section: {option: value}}``, as returned by :func:`load_config`.
+
+    Returns
+    -------
+    list of str
+        Flag and value pairs, flattened, in the file's order.
+    """
+    flags: list[str] = []
+    for section, options in config.items():
+        for option, value in options.items():
+            flags += [f"--{section}.{option}", _flag_value(value)]
+    return flags
+
+
+def free_port(host: str = "127.0.0.1") -> int:
+    """A TCP port that was free on ``host`` a moment ago."""
+    with socket.socket() as probe:
+        probe.bind((host, 0))
+        return probe.getsockname()[1]
+
+
+def wait_healthy(url: str, process: subprocess.Popen | None, timeout_s: float) -> None:
+    """Poll ``url/_stcore/health`` until it answers ``ok``.
+
+    Raises
+    ------
+    RuntimeError
+        If ``process`` exits first or no answer comes within ``timeout_s`` seconds.
+    """
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if process is not None and process.poll() is not None:
+            raise RuntimeError(f"{process.args[0]} exited with code {process.returncode}")
+        try:
+            with urllib.request.urlopen(f"{url}/_stcore/health", timeout=2) as reply:
+                if reply.read().decode() == "ok":
+                    return
+        except OSError:
+            time.sleep(0.1)
+    raise RuntimeError(f"{url}/_stcore/health did not answer ok within {timeout_s} s")
+
+
+def start_app(
+    port: int,
+    *,
+    flags: list[str],
+    cookie_secret: str,
+    log_path: Path | None = None,
+    extra_flags: tuple[str, ...] = (),
+) -> subprocess.Popen:
+    """Start one ``streamlit run app.py`` on ``127.0.0.1:port`` (not waiting for it).
+
+    Parameters
+    ----------
+    port : int
+        Loopback TCP port for this process.
+    flags : list of str
+        Configuration flags (:func:`streamlit_flags`).
+    cookie_secret : str
+        The secret shared by all processes of one deployment.
+    log_path : Path, optional
+        File for the process's output (default: discarded).
+    extra_flags : tuple of str
+        More flags, after ``flags`` so that they take precedence.
+    """
+    env = {**os.environ, "STREAMLIT_SERVER_COOKIE_SECRET": cookie_secret}
+    command = [sys.executable, "-m", "streamlit", "run", "app.py", *flags, *extra_flags]
+    command += ["--server.address", "127.0.0.1", "--server.port", str(port)]
+    output = log_path.open("ab") if log_path else subprocess.DEVNULL
+    try:
+        return subprocess.Popen(command, cwd=REPO, env=env, stdout=output, stderr=subprocess.STDOUT)
+    finally:
+        if log_path:
+            output.close()
+
+
+def nginx_config(
+    app_ports: list[int],
+    *,
+    listen: str,
+    port: int,
+    run_dir: Path,
+    max_upload_mb: int,
+    expose_upstream: bool = False,
+) -> str:
+    """The nginx configuration: affinity by routing cookie, websocket upgrade, upload cap.
+
+    Parameters
+    ----------
+    app_ports : list of int
+        Loopback ports of the app processes.
+    listen : str
+        Address nginx listens on (``0.0.0.0`` for a classroom network).
+    port : int
+        Port nginx listens on.
+    run_dir : Path
+        Folder for the pid file, logs and temporary files.
+    max_upload_mb : int
+        ``server.maxUploadSize`` of the apps, in MB; the request body limit adds 1 MB for the
+        multipart envelope.
+    expose_upstream : bool
+        Add a response header ``X-Sdofweb-Upstream`` naming the process that answered (for
+        tests and diagnosis; leave off in class).
+    """
+    servers = "\n".join(
+        f"        server 127.0.0.1:{app_port} max_fails=1 fail_timeout=5s;"
+        for app_port in app_ports
+    )
+    upstream_header = (
+        "            add_header X-Sdofweb-Upstream $upstream_addr always;\n"
+        if expose_upstream
+        else ""
+    )
+    temp = "\n".join(
+        f"    {kind}_temp_path {run_dir / kind};"
+        for kind in ("client_body", "proxy", "fastcgi", "uwsgi", "scgi")
+    )
+    return f"""# Generated by deploy/serve.py; edits are lost on the next start.
+daemon off;
+worker_processes 1;
+pid {run_dir / "nginx.pid"};
+error_log {run_dir / "nginx-error.log"} warn;
+
+events {{
+    worker_connections 4096;
+}}
+
+http {{
+    access_log {run_dir / "nginx-access.log"} combined buffer=64k flush=5s;
+{temp}
+    server_tokens off;
+
+    # Websocket upgrade for /_stcore/stream; plain keep-alive to the apps otherwise.
+    map $http_upgrade $connection_upgrade {{
+        default upgrade;
+        ""      "";
+    }}
+
+    # Session affinity. A visitor without the routing cookie gets a random route (the request
+    # id) and a cookie holding it; every later request of that browser (page, websocket,
+    # uploads, media) hashes to the same process.
+    map $cookie_{ROUTE_COOKIE} $sdofweb_route {{
+        ""      $request_id;
+        default $cookie_{ROUTE_COOKIE};
+    }}
+    map $cookie_{ROUTE_COOKIE} $sdofweb_route_cookie {{
+        ""      "{ROUTE_COOKIE}=$request_id; Path=/; HttpOnly; SameSite=Lax";
+        default "";
+    }}
+
+    upstream sdofweb_apps {{
+        hash $sdofweb_route consistent;
+{servers}
+        keepalive 16;
+    }}
+
+    server {{
+        listen {listen}:{port};
+        client_max_body_size {max_upload_mb + 1}m;
+
+        location / {{
+            proxy_pass http://sdofweb_apps;
+            proxy_http_version 1.1;
+            proxy_set_header Upgrade $http_upgrade;
+            proxy_set_header Connection $connection_upgrade;
+            proxy_set_header Host $http_host;
+            proxy_set_header X-Forwarded-For $proxy_add_x_forwarded_for;
+            proxy_set_header X-Forwarded-Proto $scheme;
+            proxy_connect_timeout 2s;
+            proxy_read_timeout 1h;
+            proxy_send_timeout 1h;
+            proxy_next_upstream error timeout http_502 http_503;
+            add_header Set-Cookie $sdofweb_route_cookie always;
+{upstream_header}        }}
+    }}
+}}
+"""
+
+
+@dataclass
+class Deployment:
+    """K app processes and nginx, started and stopped together.
+
+    Parameters
+    ----------
+    processes : int
+        Number of app processes (K).
+    listen, port : str, int
+        Where nginx listens.
+    config_path : Path
+        Streamlit configuration passed to every app process as flags.
+    cookie_secret : str, optional
+        Shared cookie secret (default: a fresh random one).
+    extra_flags : tuple of str
+        More Streamlit flags for every process (e.g. a shorter ``disconnectedSessionTTL``).
+    expose_upstream : bool
+        See :func:`nginx_config`.
+    run_dir : Path, optional
+        Folder for configuration, logs and ``serve.json`` (default: a new temporary folder).
+    """
+
+    processes: int = 2
+    listen: str = "127.0.0.1"
+    port: int = 8080
+    config_path: Path = DEFAULT_CONFIG
+    cookie_secret: str = field(default_factory=lambda: secrets.token_urlsafe(32))
+    extra_flags: tuple[str, ...] = ()
+    expose_upstream: bool = False
+    run_dir: Path | None = None
+    app_ports: list[int] = field(default_factory=list)
+    apps: list[subprocess.Popen] = field(default_factory=list)
+    nginx: subprocess.Popen | None = None
+
+    @property
+    def url(self) -> str:
+        """The address students open (loopback when nginx listens on all addresses)."""
+        host = "127.0.0.1" if self.listen in ("0.0.0.0", "*") else self.listen
+        return f"http://{host}:{self.port}"
+
+    def _start_app(self, index: int) -> subprocess.Popen:
+        return start_app(
+            self.app_ports[index],
+            flags=streamlit_flags(load_config(self.config_path)),
+            cookie_secret=self.cookie_secret,
+            log_path=self.run_dir / f"app-{index}.log",
+            extra_flags=self.extra_flags,
+        )
+
+    def start(self) -> None:
+        """Start the app processes, wait until each is healthy, then start nginx."""
+        if shutil.which(NGINX) is None:
+            raise RuntimeError("nginx not found: apt-get install -y nginx")
+        if self.run_dir is None:
+            self.run_dir = Path(tempfile.mkdtemp(prefix="sdofweb-serve-"))
+        self.run_dir.chmod(0o755)  # nginx workers (user nobody when started as root) read it
+        config = load_config(self.config_path)
+        self.app_ports = [free_port() for _ in range(self.processes)]
+        self.apps = [self._start_app(index) for index in range(self.processes)]
+        for app_port, process in zip(self.app_ports, self.apps, strict=True):
+            wait_healthy(f"http://127.0.0.1:{app_port}", process, HEALTH_TIMEOUT_S)
+        conf = self.run_dir / "nginx.conf"
+        conf.write_text(
+            nginx_config(
+                self.app_ports,
+                listen=self.listen,
+                port=self.port,
+                run_dir=self.run_dir,
+                max_upload_mb=int(config.get("server", {}).get("maxUploadSize", 200)),
+                expose_upstream=self.expose_upstream,
+            )
+        )
+        self.nginx = subprocess.Popen(
+            [NGINX, "-p", str(self.run_dir), "-c", str(conf)],
+            stdout=subprocess.DEVNULL,
+            stderr=(self.run_dir / "nginx-stderr.log").open("ab"),
+        )
+        wait_healthy(self.url, self.nginx, HEALTH_TIMEOUT_S)
+        self.write_state()
+
+    def write_state(self) -> None:
+        """Write ``serve.json``: URL, app ports and the process ids of apps and nginx."""
+        state = {
+            "url": self.url,
+            "app_ports": self.app_ports,
+            "app_pids": [process.pid for process in self.apps],
+            "nginx_pid": self.nginx.pid if self.nginx else None,
+        }
+        (self.run_dir / "serve.json").write_text(json.dumps(state, indent=2))
+
+    def restart_dead_apps(self) -> list[int]:
+        """Start again, on the same port, every app process that has exited; their indices."""
+        restarted = [index for index, process in enumerate(self.apps) if process.poll() is not None]
+        for index in restarted:
+            self.apps[index] = self._start_app(index)
+        if restarted:
+            self.write_state()
+        return restarted
+
+    def stop(self) -> None:
+        """Stop nginx and every app process (SIGTERM, then SIGKILL after 10 s)."""
+        running = [p for p in [self.nginx, *self.apps] if p is not None and p.poll() is None]
+        for process in running:
+            process.terminate()
+        for process in running:
+            try:
+                process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
+
+
+def _parse_args(argv: list[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--processes", "-k", type=int, default=2, help="app processes (K)")
+    parser.add_argument("--listen", default="127.0.0.1", help="nginx address (0.0.0.0: LAN)")
+    parser.add_argument("--port", type=int, default=8080, help="nginx port")
+    parser.add_argument("--config", type=Path, default=DEFAULT_CONFIG, help="Streamlit config")
+    parser.add_argument(
+        "--cookie-secret-file",
+        type=Path,
+        help="file holding the shared cookie secret (default: a fresh random secret)",
+    )
+    parser.add_argument("--run-dir", type=Path, help="folder for nginx.conf, logs, serve.json")
+    parser.add_argument("--no-restart", action="store_true", help="leave dead processes dead")
+    parser.add_argument(
+        "--expose-upstream",
+        action="store_true",
+        help="add an X-Sdofweb-Upstream response header (tests and diagnosis only)",
+    )
+    parser.add_argument(
+        "--streamlit-flag",
+        action="append",
+        default=[],
+        metavar="FLAG=VALUE",
+        help="extra Streamlit option for every process, e.g. server.disconnectedSessionTTL=10",
+    )
+    return parser.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Start the deployment and keep it running until SIGINT or SIGTERM."""
+    args = _parse_args(argv)
+    extra: list[str] = []
+    for item in args.streamlit_flag:
+        name, _, value = item.partition("=")
+        extra += [f"--{name.removeprefix('--')}", value]
+    deployment = Deployment(
+        processes=args.processes,
+        listen=args.listen,
+        port=args.port,
+        config_path=args.config,
+        extra_flags=tuple(extra),
+        expose_upstream=args.expose_upstream,
+        run_dir=args.run_dir,
+    )
+    if args.cookie_secret_file:
+        deployment.cookie_secret = args.cookie_secret_file.read_text().strip()
+    if args.run_dir:
+        args.run_dir.mkdir(parents=True, exist_ok=True)
+
+    def _stop(signum, frame):
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, _stop)
+    try:
+        deployment.start()
+        print(
+            f"sdofweb: {args.processes} app processes on ports {deployment.app_ports}, "
+            f"nginx on {args.listen}:{args.port}; open {deployment.url}\n"
+            f"run folder: {deployment.run_dir}",
+            flush=True,
+        )
+        while True:
+            time.sleep(1.0)
+            if deployment.nginx.poll() is not None:
+                print("sdofweb: nginx exited; stopping", file=sys.stderr, flush=True)
+                return 1
+            if not args.no_restart:
+                for index in deployment.restart_dead_apps():
+                    print(f"sdofweb: app process {index} died; restarted", flush=True)
+    except KeyboardInterrupt:
+        return 0
+    finally:
+        deployment.stop()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
