@@ -21,6 +21,7 @@ from sdofweb.response import Response
 
 _READY = "_sdofweb_ready"
 _IGNORED = "_sdofweb_ignored"
+_NOTICE = "_sdofweb_notice"
 _DAMPING_LABELS = {"c": "coefficient c", "zeta": "ratio ζ"}
 
 
@@ -117,6 +118,33 @@ def _quantity_input(quantity: Quantity) -> None:
         )
 
 
+def send_to_sidebar(**values: float) -> None:
+    """Load quantities computed on a page (e.g. ``m``, ``c``, ``k``) into the shared sidebar.
+
+    Use it as a button's ``on_click`` callback, so that the sidebar is drawn with the new values in
+    the same rerun. Values beyond a slider's range are clipped to it, and the sidebar says so; a
+    damping coefficient ``c`` switches the damping entry to c.
+
+    Parameters
+    ----------
+    **values : float
+        Sidebar quantities by their URL names, in the sidebar's units (kg, N/m, N·s/m, ...).
+    """
+    clipped = []
+    for name, value in values.items():
+        quantity = QUANTITIES[name]
+        kept = min(max(float(value), quantity.minimum), quantity.maximum)
+        if kept != float(value):
+            clipped.append(f"{name} = {parameters.format_number(float(value), 4)} became {kept:g}")
+        _set(name, kept)
+    if "c" in values:
+        st.session_state["damping_mode"] = "c"
+    if clipped:
+        st.session_state[_NOTICE] = (
+            "Beyond the sidebar's range, so clipped to it: " + "; ".join(clipped) + "."
+        )
+
+
 def _load_url_once() -> None:
     """On a session's first run, read the URL into the sidebar and remember what was ignored."""
     if _READY in st.session_state:
@@ -141,6 +169,9 @@ def sidebar() -> Config:
             f"Some link values were ignored, defaults used instead: {reasons}.",
             icon=":material/warning:",
         )
+    notice = st.session_state.pop(_NOTICE, None)
+    if notice:
+        st.info(notice, icon=":material/info:")
     state = st.session_state
     state["preset"] = getattr(parameters.matching_preset(current_config()), "key", None)
     with st.sidebar:
