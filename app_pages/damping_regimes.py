@@ -33,7 +33,12 @@ with plane_column:
     locus = phenomena.root_locus(osc)
     st.plotly_chart(charts_teaching.root_locus_figure(locus, osc), key="locus_chart")
     s1, s2 = osc.roots
-    st.markdown(f"s₁ = {s1:.5g} 1/s, s₂ = {s2:.5g} 1/s; c_c = {osc.c_critical:.5g} N·s/m.")
+    roots = (
+        f"s = {s1.real:.5g} ± {s1.imag:.5g} i"
+        if s1.imag
+        else f"s₁ = {s1.real:.5g}, s₂ = {s2.real:.5g}"
+    )
+    st.markdown(f"{roots} (1/s); c_c = {osc.c_critical:.5g} N·s/m.")
 
 st.subheader("Logarithmic decrement read off the peaks")
 if osc.regime == "underdamped" and (config.x0 or config.v0):
