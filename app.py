@@ -12,10 +12,18 @@ from sdofweb import ui
 
 st.set_page_config(page_title="sdofweb: SDOF vibrations", layout="wide")
 navigation = st.navigation(
-    [
-        st.Page("app_pages/time_response.py", title="Time response", default=True),
-        st.Page("app_pages/frequency_response.py", title="Frequency response"),
-    ]
+    {
+        "Response": [
+            st.Page("app_pages/time_response.py", title="Time response", default=True),
+            st.Page("app_pages/frequency_response.py", title="Frequency response"),
+        ],
+        "Phenomena": [
+            st.Page("app_pages/damping_regimes.py", title="Damping regimes"),
+            st.Page("app_pages/forced_vibration.py", title="Forced vibration"),
+            st.Page("app_pages/energy_phase.py", title="Energy and phase plane"),
+            st.Page("app_pages/animation.py", title="Animation"),
+        ],
+    }
 )
 ui.sidebar()
 navigation.run()

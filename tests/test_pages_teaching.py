@@ -13,7 +13,7 @@ from streamlit.testing.v1 import AppTest
 from sdofweb.parameters import PRESETS
 
 ROOT = Path(__file__).resolve().parent.parent
-ENTRY = str(ROOT / "tests" / "teaching_app.py")
+ENTRY = str(ROOT / "app.py")
 PAGES = ("damping_regimes", "forced_vibration", "energy_phase", "animation")
 
 

@@ -1,0 +1,43 @@
+"""Every page in app.py's navigation runs under AppTest on the defaults and with every sidebar
+quantity at its minimum, then at its maximum: no exception, no error, a page title.
+
+The pages are read from app.py itself, so a page is tested the day it is added.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+from streamlit.testing.v1 import AppTest
+
+from sdofweb.parameters import QUANTITIES
+
+ROOT = Path(__file__).resolve().parent.parent
+APP = ROOT / "app.py"
+PAGES = re.findall(r'st\.Page\(\s*"(app_pages/[^"]+\.py)"', APP.read_text())
+ENDS = {
+    "defaults": {},
+    "all at minimum": {name: repr(q.minimum) for name, q in QUANTITIES.items()},
+    "all at maximum": {name: repr(q.maximum) for name, q in QUANTITIES.items()},
+}
+
+
+def test_navigation_lists_every_page_file():
+    assert sorted(PAGES) == sorted(
+        str(path.relative_to(ROOT)) for path in (ROOT / "app_pages").glob("*.py")
+    )
+
+
+@pytest.mark.parametrize("ends", ENDS, ids=list(ENDS))
+@pytest.mark.parametrize("page", PAGES)
+def test_page_runs(page, ends):
+    at = AppTest.from_file(str(APP), default_timeout=60)
+    for name, value in ENDS[ends].items():
+        at.query_params[name] = value
+    at.run()
+    at.switch_page(page).run()
+    assert not at.exception, [e.value for e in at.exception]
+    assert not at.error, [e.value for e in at.error]
+    assert at.title, f"{page} shows no title"
