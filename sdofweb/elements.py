@@ -507,6 +507,95 @@ def effective_mass(attached_mass: float, element_mass: float, element: str = "ca
     return total
 
 
+def prismatic_mass(density: float, area: float, length: float) -> float:
+    """Mass ρ A l of a straight prismatic element (rod, beam, shaft), in kg.
+
+    Parameters
+    ----------
+    density : float
+        ρ in kg/m³, > 0.
+    area : float
+        Cross-section area A in m², > 0.
+    length : float
+        Length l in m, > 0.
+
+    Returns
+    -------
+    float
+        ρ A l in kg.
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not finite and > 0.
+    """
+    density = _checks.positive("density", density)
+    area = _checks.positive("area", area)
+    return density * area * _checks.positive("length", length)
+
+
+def shaft_polar_inertia(density: float, polar_moment: float, length: float) -> float:
+    """Polar mass moment of inertia ρ J l of a round shaft about its axis, in kg·m².
+
+    Parameters
+    ----------
+    density : float
+        ρ in kg/m³, > 0.
+    polar_moment : float
+        Polar second moment of area J in m⁴ (π d⁴ / 32 for a solid circle), > 0. For a circle or
+        a tube it equals the torsion constant of :func:`circular_section` and :func:`tube_section`;
+        for a rectangle it does not (use I_x + I_y there).
+    length : float
+        Length l in m, > 0.
+
+    Returns
+    -------
+    float
+        ρ J l in kg·m² (m d² / 8 for a solid shaft of mass m and diameter d).
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not finite and > 0.
+    """
+    density = _checks.positive("density", density)
+    polar_moment = _checks.positive("polar_moment", polar_moment)
+    return density * polar_moment * _checks.positive("length", length)
+
+
+def coil_spring_mass(
+    density: float, wire_diameter: float, coil_diameter: float, active_coils: float
+) -> float:
+    """Mass of the active turns of a helical spring, ρ (π d² / 4)(π D n), in kg.
+
+    Parameters
+    ----------
+    density : float
+        ρ of the wire in kg/m³, > 0.
+    wire_diameter : float
+        Wire diameter d in m, > 0.
+    coil_diameter : float
+        Mean coil diameter D in m, > 0.
+    active_coils : float
+        Number of active turns n, > 0.
+
+    Returns
+    -------
+    float
+        ρ × wire area π d² / 4 × wire length π D n, in kg (the helix angle is neglected).
+
+    Raises
+    ------
+    ValueError
+        If a parameter is not finite and > 0.
+    """
+    density = _checks.positive("density", density)
+    wire = _checks.positive("wire_diameter", wire_diameter)
+    coil = _checks.positive("coil_diameter", coil_diameter)
+    turns = _checks.positive("active_coils", active_coils)
+    return density * (math.pi * wire * wire / 4.0) * (math.pi * coil * turns)
+
+
 def _modulus_section_length(
     element: str,
     factor: float,
