@@ -69,10 +69,16 @@ def _line(x, y, name: str, colour: str, hover: str, *, dash="solid", width=2.5, 
 
 
 def _figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -> go.Figure:
-    spec = {"data": traces, "layout": layout}
-    if frames is not None:
-        spec["frames"] = frames
-    return go.Figure(spec, _validate=False)
+    """A Figure from plain dicts without Plotly's per-property validation.
+
+    Plotly validates frames even when the figure is built with ``_validate=False`` (0.6 s for 120
+    frames here), so they are attached as unvalidated Frame objects (45 ms). The tests rebuild every
+    figure with validation on, so a misspelt property still fails there.
+    """
+    figure = go.Figure({"data": traces, "layout": layout}, _validate=False)
+    if frames:
+        figure._frame_objs = tuple(go.Frame(frame, _validate=False) for frame in frames)
+    return figure
 
 
 def _x_hover(label: str) -> str:

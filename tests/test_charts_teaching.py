@@ -6,6 +6,7 @@ import numpy as np
 import plotly.graph_objects as go
 import pytest
 from numpy.testing import assert_allclose
+from plotly_spec import decode
 
 import sdofweb as sw
 from sdofweb import charts_teaching as ct
@@ -138,17 +139,20 @@ def test_animation_figure_frames_follow_the_motion():
     spec = _check(fig)
     size = len(fig.to_json())
     assert size < 400_000, size
-    assert len(fig.frames) == t.size == mech.MAX_FRAMES
+    assert len(spec["frames"]) == t.size == mech.MAX_FRAMES
     rest = mech.layout_for(r.x).rest_length
     for i in (0, 17, t.size - 1):
-        frame = fig.frames[i]
-        assert list(frame.traces) == [2, 3, 4, 5, 7]
-        spring, piston, block, arrow, cursor = frame.data
-        assert_allclose(block.x[0] - rest, r.x[i], atol=1e-15)  # mass block at x
-        assert spring.x[-1] == pytest.approx(rest + r.x[i])  # spring end on the block
-        assert piston.x[0] == pytest.approx(rest + r.x[i])
-        assert (cursor.x[0], cursor.y[0]) == (t[i], r.x[i])
-        assert arrow.x[1] - arrow.x[0] == pytest.approx(
+        frame = spec["frames"][i]  # as validated by a rebuild with Plotly's checks on
+        assert list(frame["traces"]) == [2, 3, 4, 5, 7]
+        spring, piston, block, arrow, cursor = (
+            {axis: decode(trace[axis]) for axis in ("x", "y") if axis in trace}
+            for trace in frame["data"]
+        )
+        assert_allclose(block["x"][0] - rest, r.x[i], atol=1e-15)  # mass block at x
+        assert spring["x"][-1] == pytest.approx(rest + r.x[i])  # spring end on the block
+        assert piston["x"][0] == pytest.approx(rest + r.x[i])
+        assert (cursor["x"][0], cursor["y"][0]) == (t[i], r.x[i])
+        assert arrow["x"][1] - arrow["x"][0] == pytest.approx(
             fraction[i] * mech.layout_for(r.x).arrow_length
         )
     buttons = spec["layout"]["updatemenus"][0]["buttons"]
