@@ -613,3 +613,49 @@ def tip_mass_study(beam: Beam, tip_mass: object) -> TipMassStudy:
         omega_massless_beam=massless,
         relative_error=(sdof - exact) / exact,
     )
+
+
+def sdof_valid_from(tolerance: float, *, massless_beam: bool = False) -> float:
+    """The tip-mass ratio M/m_beam from which a one-degree-of-freedom estimate is good enough.
+
+    The relative error of :func:`tip_mass_study`'s estimates depends on M/m_beam alone (the beam's
+    EI, ρA and L scale both frequencies alike) and falls as M grows, so beyond the ratio returned
+    the estimate's error stays within ``tolerance``.
+
+    Parameters
+    ----------
+    tolerance : float
+        Largest acceptable relative error of the first frequency (dimensionless, e.g. 0.01), > 0.
+    massless_beam : bool
+        Judge √(k/M), which ignores the beam's mass, instead of √(k/m_eff) with
+        m_eff = M + (33/140) m_beam.
+
+    Returns
+    -------
+    float
+        M/m_beam (dimensionless); 0.0 when the estimate is within ``tolerance`` even without a tip
+        mass (√(k/m_eff) is +1.46 % off at M = 0).
+
+    Raises
+    ------
+    ValueError
+        If ``tolerance`` is not finite and > 0.
+    """
+    tolerance = _checks.positive("tolerance", tolerance)
+    unit = Beam(EI=1.0, mass_per_length=1.0, length=1.0)  # m_beam = 1 kg, so M is M/m_beam
+
+    def excess(log_ratio: float) -> float:
+        study = tip_mass_study(unit, math.exp(log_ratio))
+        estimate = study.omega_massless_beam if massless_beam else study.omega_sdof
+        return float(estimate[0] / study.omega_exact[0] - 1.0) - tolerance
+
+    if not massless_beam and float(tip_mass_study(unit, 0.0).relative_error[0]) <= tolerance:
+        return 0.0
+    low, high = math.log(1e-12), 0.0
+    while excess(high) > 0.0:
+        low, high = high, high + 4.0
+        if high > 700.0:
+            raise ValueError(f"tolerance = {tolerance!r} is too small to reach in float64")
+    if excess(low) <= 0.0:
+        return 0.0
+    return math.exp(brentq(excess, low, high, xtol=1e-13, rtol=4 * _EPS))

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -327,6 +328,56 @@ def table_layout(data: str | bytes) -> TableLayout:
         line with a different number of columns.
     """
     return _parse_table(data).layout
+
+
+_TIME_WORDS = ("t", "time", "timestamp", "zeit", "temps")
+_QUANTITY_WORDS = {"acc": "acceleration", "vel": "velocity", "disp": "displacement"}
+
+
+def _name_tokens(name: str) -> list[str]:
+    return [token for token in re.split(r"[\s_()\[\],;:]+", name.casefold()) if token]
+
+
+def suggested_read_options(layout: TableLayout) -> dict[str, int | str]:
+    """Columns, quantity and units guessed from the column names, as a page's first choice.
+
+    The time column is the first named "t" or "time" (in ms when its name has the token "ms"),
+    else column 0; the value column is the first other column. Its quantity and unit come from a
+    unit token in its name ("mm", "mm/s", "g", "m/s^2", ...), else from a word starting with
+    "acc", "vel" or "disp"; a displacement in m when the name says nothing.
+
+    Parameters
+    ----------
+    layout : TableLayout
+        From :func:`table_layout`.
+
+    Returns
+    -------
+    dict
+        Keyword arguments for :func:`read_record`: ``time_column`` and ``value_column`` (0-based
+        indices), ``quantity``, ``time_unit`` and ``value_unit``.
+    """
+    tokens = [_name_tokens(name) for name in layout.names]
+    time_index = next((i for i, words in enumerate(tokens) if words and words[0] in _TIME_WORDS), 0)
+    value_index = 1 if time_index == 0 else 0
+    words = [_UNIT_ALIASES.get(word, word) for word in tokens[value_index]]
+    quantity, unit = "displacement", "m"
+    by_unit = {u: q for q, units in QUANTITY_UNITS.items() for u in units}
+    by_word = (
+        q for word in words for prefix, q in _QUANTITY_WORDS.items() if word.startswith(prefix)
+    )
+    if any(word in by_unit for word in words):
+        unit = next(word for word in words if word in by_unit)
+        quantity = by_unit[unit]
+    elif (found := next(by_word, None)) is not None:
+        quantity, unit = found, SI_UNITS[found]
+    return {
+        "time_column": time_index,
+        "value_column": value_index,
+        "quantity": quantity,
+        "time_unit": "ms" if "ms" in tokens[time_index] else "s",
+        "value_unit": unit,
+    }
 
 
 def _column_index(layout: TableLayout, column: object, role: str) -> int:
