@@ -596,6 +596,128 @@ def coil_spring_mass(
     return density * (math.pi * wire * wire / 4.0) * (math.pi * coil * turns)
 
 
+#: The stiffness of each element of :data:`EFFECTIVE_MASS_FACTORS` as a formula to show.
+STIFFNESS_FORMULAS: dict[str, str] = {
+    "axial rod": "k = EA/l",
+    "cantilever": "k = 3EI/l³",
+    "simply supported": "k = 48EI/l³",
+    "fixed-fixed": "k = 192EI/l³",
+    "torsional shaft": "k_t = GJ/l",
+    "coil spring": "k = Gd⁴/(8D³n)",
+}
+
+
+@dataclass(frozen=True)
+class ElementModel:
+    """An element reduced to the single-degree-of-freedom model: its stiffness and its own mass.
+
+    Attributes
+    ----------
+    element : str
+        A key of :data:`EFFECTIVE_MASS_FACTORS`.
+    stiffness : float
+        k in N/m (k_t in N·m/rad for the torsional shaft).
+    own_mass : float
+        The element's mass in kg (its polar mass moment of inertia in kg·m² for the shaft).
+    """
+
+    element: str
+    stiffness: float
+    own_mass: float
+
+    @property
+    def mass_factor(self) -> float:
+        """Share of the own mass that moves with the attached mass (Rayleigh), dimensionless."""
+        return EFFECTIVE_MASS_FACTORS[self.element]
+
+    def model_mass(self, attached_mass: float) -> float:
+        """Mass of the model: the attached mass plus this element's share of its own mass.
+
+        Parameters
+        ----------
+        attached_mass : float
+            Mass at the load point in kg (a disc's inertia in kg·m² for the shaft), >= 0.
+
+        Returns
+        -------
+        float
+            :func:`effective_mass` in kg (kg·m² for the shaft).
+        """
+        return effective_mass(attached_mass, self.own_mass, self.element)
+
+
+def element_model(
+    element: str,
+    material: Material,
+    *,
+    section: Section | None = None,
+    length: float | None = None,
+    wire_diameter: float | None = None,
+    coil_diameter: float | None = None,
+    active_coils: float | None = None,
+) -> ElementModel:
+    """Stiffness and own mass of an element of the given material and geometry.
+
+    Parameters
+    ----------
+    element : str
+        A key of :data:`EFFECTIVE_MASS_FACTORS`.
+    material : Material
+        E (rod and beams), G (shaft and coil spring) and ρ.
+    section : Section, optional
+        The cross-section of a rod, beam or shaft (for the shaft a circle or a tube, whose
+        torsion constant is also its polar moment).
+    length : float, optional
+        Length or span l in m, > 0, of a rod, beam or shaft.
+    wire_diameter : float, optional
+        Wire diameter d in m of a coil spring (see :func:`coil_spring_stiffness`).
+    coil_diameter : float, optional
+        Mean coil diameter D in m of a coil spring.
+    active_coils : float, optional
+        n of a coil spring.
+
+    Returns
+    -------
+    ElementModel
+        k from the element's formula in :data:`STIFFNESS_FORMULAS`; own mass ρ A l
+        (:func:`prismatic_mass`), ρ J l (:func:`shaft_polar_inertia`) or
+        :func:`coil_spring_mass`.
+
+    Raises
+    ------
+    ValueError
+        If ``element`` is unknown, the geometry it needs is missing, or a value is out of range.
+    """
+    if element not in EFFECTIVE_MASS_FACTORS:
+        raise ValueError(
+            f"element must be one of {sorted(EFFECTIVE_MASS_FACTORS)}, got {element!r}"
+        )
+    if element == "coil spring":
+        geometry = (wire_diameter, coil_diameter, active_coils)
+        if None in geometry:
+            raise ValueError("a coil spring needs wire_diameter, coil_diameter and active_coils")
+        stiffness = coil_spring_stiffness(material.shear_modulus, *geometry)
+        return ElementModel(element, stiffness, coil_spring_mass(material.density, *geometry))
+    if section is None or length is None:
+        raise ValueError(f"a {element} needs a section and a length")
+    if element == "torsional shaft":
+        stiffness = torsional_shaft_stiffness(
+            material.shear_modulus, section.torsion_constant, length
+        )
+        inertia = shaft_polar_inertia(material.density, section.torsion_constant, length)
+        return ElementModel(element, stiffness, inertia)
+    beams = {
+        "cantilever": cantilever_stiffness,
+        "simply supported": simply_supported_stiffness,
+        "fixed-fixed": fixed_fixed_stiffness,
+    }
+    if element == "axial rod":
+        stiffness = axial_rod_stiffness(material.youngs_modulus, section.area, length)
+    else:
+        stiffness = beams[element](material.youngs_modulus, section.second_moment, length)
+    return ElementModel(element, stiffness, prismatic_mass(material.density, section.area, length))
+
+
 def _modulus_section_length(
     element: str,
     factor: float,

@@ -57,3 +57,66 @@ def test_coil_spring_mass_against_a_40_digit_evaluation():
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+STEEL = el.MATERIALS["steel"]
+
+
+def test_element_model_of_the_steel_cantilever_by_hand():
+    # 20 mm x 5 mm x 300 mm steel bar: k = 14375/3 N/m, mass 0.234 kg (see test_elements).
+    model = el.element_model(
+        "cantilever", STEEL, section=el.rectangular_section(0.02, 0.005), length=0.3
+    )
+    assert_allclose(model.stiffness, 14375 / 3, rtol=1e-14)
+    assert_allclose(model.own_mass, 0.234, rtol=1e-14)
+    assert model.mass_factor == 33 / 140
+    assert_allclose(model.model_mass(2.0), 2.0 + 33 / 140 * 0.234, rtol=1e-15)
+
+
+def test_element_model_of_a_coil_spring_and_a_shaft_by_hand():
+    # Coil: G = 79.3 GPa, d = 2 mm, D = 20 mm, n = 10: 1982.5 N/m (worked in test_elements).
+    coil = el.element_model(
+        "coil spring", STEEL, wire_diameter=2e-3, coil_diameter=20e-3, active_coils=10.0
+    )
+    assert_allclose(coil.stiffness, 1982.5, rtol=1e-14)
+    assert_allclose(coil.own_mass, 0.0153966, rtol=1e-5)
+    # Shaft d = 20 mm, l = 1 m: k_t = 79.3e9 * pi * 0.02**4 / 32 = 1245.6415 N m/rad;
+    # inertia = m d^2 / 8 with m = 7800 * pi * 1e-4 * 1 = 2.4504 kg: 1.22522e-4 kg m^2.
+    shaft = el.element_model("torsional shaft", STEEL, section=el.circular_section(0.02), length=1)
+    assert_allclose(shaft.stiffness, 1245.6415, rtol=1e-7)
+    assert_allclose(shaft.own_mass, 7800 * math.pi * 1e-4 * 0.02**2 / 8, rtol=1e-14)
+    assert shaft.mass_factor == 1 / 3
+
+
+@pytest.mark.parametrize(
+    ("element", "factor"),
+    [("axial rod", 1.0), ("simply supported", 16.0), ("fixed-fixed", 64.0)],
+)
+def test_element_model_other_elements_scale_the_cantilever(element, factor):
+    # EA/l over 3EI/l^3 for A = 1e-4, I = 1e-8/12... checked by ratio: 48/3 = 16, 192/3 = 64.
+    section, length = el.rectangular_section(0.01, 0.01), 0.5
+    cantilever = el.element_model("cantilever", STEEL, section=section, length=length)
+    model = el.element_model(element, STEEL, section=section, length=length)
+    if element == "axial rod":
+        # 207e9 * 1e-4 / 0.5 = 4.14e7 N/m by hand.
+        assert_allclose(model.stiffness, 4.14e7, rtol=1e-14)
+    else:
+        assert_allclose(model.stiffness / cantilever.stiffness, factor, rtol=1e-14)
+    assert model.own_mass == cantilever.own_mass
+
+
+def test_every_element_has_a_formula():
+    assert set(el.STIFFNESS_FORMULAS) == set(el.EFFECTIVE_MASS_FACTORS)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"element": "spring"}, "element must be one of"),
+        ({"element": "coil spring", "wire_diameter": 1e-3}, "coil spring needs"),
+        ({"element": "cantilever", "length": 1.0}, "needs a section"),
+    ],
+)
+def test_element_model_refuses_missing_geometry(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        el.element_model(material=STEEL, **kwargs)
