@@ -1,0 +1,129 @@
+"""Beams: natural frequencies, mode shapes, the tip-mass study and a beam's frequency response."""
+
+import dataclasses
+
+import numpy as np
+import streamlit as st
+
+from sdofweb import beams, charts_lab, elements, ui, ui_lab
+from sdofweb.frequency import frequency_response
+from sdofweb.oscillator import Oscillator
+
+config = ui.current_config()
+st.title("Beams: natural frequencies and mode shapes")
+st.markdown(
+    "A uniform Euler–Bernoulli beam vibrates in modes φ_r(x) at ω_r = (β_r L)² √(EI/(ρA L⁴)), "
+    "β_r L the roots of its frequency equation. Each mode is an oscillator of its own; one mass "
+    "on one spring is the first of them."
+)
+ends_column, material_column, section_column, length_column = st.columns(4)
+ends = ends_column.selectbox("Ends at x = 0 and x = L", beams.END_CONDITIONS, key="beam_ends")
+material = elements.MATERIALS[
+    material_column.selectbox("Material", list(elements.MATERIALS), key="beam_material")
+]
+shape = section_column.selectbox("Section", ["rectangle", "circle", "tube"], key="beam_section")
+length = length_column.number_input(
+    "Length L (m)", min_value=0.01, max_value=100.0, value=0.5, format="%g", key="beam_length"
+)
+section = ui_lab.section_input(shape)
+beam = beams.Beam.from_section(
+    E=material.youngs_modulus,
+    I=section.second_moment,
+    rho=material.density,
+    A=section.area,
+    length=length,
+    ends=ends,
+)
+st.caption(
+    f"{material.note}. EI = {beam.EI:.5g} N·m², ρA = {beam.mass_per_length:.5g} kg/m, "
+    f"beam mass m_beam = {beam.mass:.5g} kg."
+)
+
+count = st.slider("Modes shown", 1, 8, 5, key="beam_modes")
+shapes = beams.mode_shapes(beam, np.linspace(0.0, length, 201), count)
+rows = ["| mode r | β_r L (full precision) | ω_r (rad/s) | f_r (Hz) |", "|---|---|---|---|"]
+for r, (root, omega) in enumerate(zip(shapes.beta_l, shapes.omega, strict=True), start=1):
+    rows.append(f"| {r} | {float(root)!r} | {omega:.6g} | {omega / (2 * np.pi):.6g} |")
+table_column, animation_column = st.columns([0.4, 0.6])
+table_column.markdown("\n".join(rows))
+if ends == "free-free":
+    table_column.caption(
+        "Free-free beams also move as rigid bodies (two modes at 0 Hz), not listed."
+    )
+with animation_column:
+    mode = st.radio("Animate mode", range(1, count + 1), horizontal=True, key="beam_animate")
+    st.plotly_chart(charts_lab.mode_animation_figure(shapes, mode, ends), key="beam_animation")
+st.plotly_chart(charts_lab.mode_shapes_figure(shapes, ends), key="beam_shapes")
+
+st.subheader("Cantilever with a tip mass M: the beam as one spring and one mass")
+cantilever = dataclasses.replace(beam, ends="clamped-free")
+if ends != "clamped-free":
+    st.caption("This study uses the same beam clamped at x = 0 and free at x = L.")
+mass_column, tolerance_column = st.columns(2)
+tip = mass_column.number_input("Tip mass M (kg)", 0.0, 1e4, 0.5, format="%g", key="tip_mass")
+tolerance = tolerance_column.select_slider(
+    "Good enough when the error is below",
+    [0.001, 0.002, 0.005, 0.01, 0.02, 0.05],
+    value=0.01,
+    format_func=lambda v: f"{100 * v:g} %",
+    key="tolerance",
+)
+study = beams.tip_mass_study(cantilever, np.geomspace(1e-3, 1e3, 121) * cantilever.mass)
+now = beams.tip_mass_study(cantilever, tip)
+k = elements.cantilever_stiffness(cantilever.EI, 1.0, length)
+m_eff = elements.effective_mass(tip, cantilever.mass, "cantilever")
+exact_metric, sdof_metric, error_metric = st.columns(3)
+exact_metric.metric("f₁ exact", f"{now.omega_exact[0] / (2 * np.pi):.6g} Hz")
+sdof_metric.metric("f₁ one-DOF, √(k/m_eff)/2π", f"{now.omega_sdof[0] / (2 * np.pi):.6g} Hz")
+error_metric.metric("error of the one-DOF f₁", f"{100 * now.relative_error[0]:+.4f} %")
+figure = charts_lab.tip_mass_figure(
+    study,
+    tolerance=tolerance,
+    valid_from=beams.sdof_valid_from(tolerance),
+    massless_valid_from=beams.sdof_valid_from(tolerance, massless_beam=True),
+    current_ratio=float(now.mass_ratio[0]),
+)
+st.plotly_chart(figure, key="tip_mass_chart", config=ui.CHART_CONFIG)
+st.button(
+    f"Load k = 3EI/L³ = {k:.5g} N/m and m_eff = {m_eff:.5g} kg into the sidebar",
+    key="beam_to_sidebar",
+    on_click=ui.send_to_sidebar,
+    kwargs={"m": m_eff, "k": k},
+)
+
+st.subheader("The beam's frequency response at a point")
+st.markdown(
+    "The paper's conclusion: *at resonance the amplitude of the beam is largest and failure "
+    "follows*. A beam has a resonance at every ω_r, not only the one a one-DOF model knows."
+)
+point = 1.0 if ends.endswith("free") else 0.37
+ui_lab.reset_on_change("beam_point", ends, {"x_in": point, "x_out": point})
+force_column, read_column, zeta_column = st.columns(3)
+x_in = force_column.slider("Force at x/L", 0.0, 1.0, step=0.01, key="x_in")
+x_out = read_column.slider("Response read at x/L", 0.0, 1.0, step=0.01, key="x_out")
+zeta = zeta_column.number_input(
+    "Modal damping ratio ζ", 0.0, 0.5, 0.02, format="%g", key="beam_zeta"
+)
+natural = beams.natural_frequencies(beam, count)
+omega = charts_lab.resonance_grid(natural, zeta, natural[0] / 10.0, 1.3 * natural[-1])
+response = beams.receptance(
+    beam, np.append(omega, config.omega), x_out=x_out * length, x_in=x_in * length, zeta=zeta
+)
+forcing = (config.omega, complex(response[-1]))
+sdof = None
+if ends == "clamped-free" and x_in == x_out == 1.0:
+    single = Oscillator.from_zeta(m=elements.effective_mass(0.0, beam.mass), k=k, zeta=zeta)
+    sdof = frequency_response(single, omega)
+label = f"beam: modal sum of 30 modes, ζ = {zeta:g}"
+st.plotly_chart(
+    charts_lab.beam_receptance_figure(
+        omega, response[:-1], natural=natural, forcing=forcing, label=label, sdof=sdof
+    ),
+    key="beam_receptance_chart",
+    config=ui.CHART_CONFIG,
+)
+nearest = int(np.argmin(np.abs(natural / config.omega - 1.0))) if config.omega > 0 else 0
+st.caption(
+    f"Sidebar forcing ω = {config.omega:.4g} rad/s: |α| = {abs(forcing[1]):.4g} m/N; the nearest "
+    f"resonance is mode {nearest + 1} at ω = {natural[nearest]:.5g} rad/s."
+)

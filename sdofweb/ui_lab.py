@@ -1,0 +1,225 @@
+"""Streamlit pieces of the lab pages: where a record comes from, how it is read, per-session memos.
+
+Nothing a visitor uploads or pastes is written to disk or shared between sessions: the bytes stay
+in the upload widget (Streamlit keeps them in memory for the session), and what is computed from
+them is memoised in ``st.session_state``, one entry per slot, which ends with the session.
+(``st.cache_data`` would share the results with every session and keep them after this one.)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TypeVar
+
+import streamlit as st
+
+from sdofweb import elements, examples, identification
+from sdofweb.examples import Example
+from sdofweb.identification import DecayFit
+from sdofweb.measurement import (
+    MAX_BYTES,
+    QUANTITY_UNITS,
+    TIME_UNITS,
+    TableLayout,
+    suggested_read_options,
+)
+from sdofweb.oscillator import Oscillator
+
+T = TypeVar("T")
+
+#: Where the record comes from, by the value of the ``source`` widget.
+SOURCES = {"example": "Try an example", "upload": "Upload a file", "paste": "Paste columns"}
+
+_PASTE_PLACEHOLDER = "time_s,displacement_mm\n0.000,3.975\n0.002,3.987\n0.004,3.927\n…"
+
+
+@dataclass(frozen=True)
+class Source:
+    """A record's raw contents and what it is.
+
+    Attributes
+    ----------
+    data : bytes or str
+        The file's bytes or the pasted text, for :mod:`sdofweb.measurement`.
+    identity : str
+        Changes when another file or example is chosen (not when pasted text is edited).
+    example : Example or None
+        The shipped example, with its true parameters, when one is chosen.
+    """
+
+    data: bytes | str
+    identity: str
+    example: Example | None
+
+
+def attempt(compute: Callable[[], T]) -> T:
+    """``compute()``, or its ValueError's one-line message as a warning and the page stops there."""
+    try:
+        return compute()
+    except ValueError as error:
+        st.warning(str(error), icon=":material/warning:")
+        st.stop()
+
+
+def fingerprint(data: bytes | str) -> str:
+    """A digest of a record's contents, to key memos by (about 10 ms for 20 MB)."""
+    raw = data.encode("utf-8", "surrogatepass") if isinstance(data, str) else bytes(data)
+    return hashlib.sha256(raw).hexdigest()
+
+
+def session_memo(slot: str, key: object, compute: Callable[[], T]) -> T:
+    """``compute()`` once per ``key`` for this session: the last result is kept in ``slot``.
+
+    A ValueError from ``compute`` propagates and nothing is kept.
+    """
+    held = st.session_state.get(slot)
+    if held is not None and held[0] == key:
+        return held[1]
+    value = compute()
+    st.session_state[slot] = (key, value)
+    return value
+
+
+def reset_on_change(tag: str, identity: object, defaults: dict[str, object]) -> None:
+    """Put ``defaults`` into the widgets' state when ``identity`` differs from the last run's."""
+    marker = f"_lab_reset_{tag}"
+    if st.session_state.get(marker) != identity:
+        st.session_state[marker] = identity
+        for key, value in defaults.items():
+            st.session_state[key] = value
+
+
+def record_source() -> Source | None:
+    """The source picker and its input: an example, an uploaded file or pasted columns.
+
+    Returns
+    -------
+    Source or None
+        None (with a hint shown) while nothing has been uploaded or pasted.
+    """
+    choice = st.radio("Data", list(SOURCES), format_func=SOURCES.get, key="source", horizontal=True)
+    if choice == "example":
+        titles = {name: examples.load_example(name).title for name in examples.example_names()}
+        name = st.selectbox("Example record", list(titles), format_func=titles.get, key="example")
+        example = examples.load_example(name)
+        st.caption(f"{example.description} The true system is shown after identification.")
+        return Source(example.data, f"example:{name}", example)
+    if choice == "upload":
+        upload = st.file_uploader(
+            f"CSV or text file of time and one measured quantity (at most {MAX_BYTES / 1e6:g} MB)",
+            type=["csv", "txt"],
+            key="upload",
+        )
+        st.caption(
+            f"Uploads are capped at {MAX_BYTES / 1e6:g} MB (about a million rows). The file is "
+            "kept in this browser session's memory only, never written to disk, and is gone when "
+            "the session ends."
+        )
+        if upload is None:
+            st.info(
+                "Choose a file: comma, semicolon, tab or space separated, with or without a header."
+            )
+            return None
+        return Source(upload.getvalue(), f"upload:{upload.file_id}", None)
+    text = st.text_area(
+        "Paste columns (from a spreadsheet or a text file)",
+        key="paste",
+        height=180,
+        placeholder=_PASTE_PLACEHOLDER,
+    )
+    if not text.strip():
+        st.info("Paste a time column and a value column, one sample per line.")
+        return None
+    return Source(text, "paste", None)
+
+
+def read_controls(layout: TableLayout, source: Source) -> dict[str, int | str]:
+    """Column, unit and quantity choices, set to the example's or guessed from the header.
+
+    Returns
+    -------
+    dict
+        Keyword arguments for :func:`sdofweb.measurement.read_record`.
+    """
+    names = layout.names
+    if source.example is not None:
+        defaults = dict(source.example.read_options)
+        for role in ("time_column", "value_column"):
+            if isinstance(defaults[role], str):
+                defaults[role] = names.index(defaults[role])
+    else:
+        defaults = suggested_read_options(layout)
+    reset_on_change("read", (source.identity, names), defaults)
+    columns = st.columns(5)
+    chosen = {
+        "time_column": columns[0].selectbox(
+            "Time column", range(len(names)), format_func=names.__getitem__, key="time_column"
+        ),
+        "value_column": columns[1].selectbox(
+            "Measured column", range(len(names)), format_func=names.__getitem__, key="value_column"
+        ),
+        "time_unit": columns[2].selectbox("Time in", list(TIME_UNITS), key="time_unit"),
+        "quantity": columns[3].selectbox("Measured quantity", list(QUANTITY_UNITS), key="quantity"),
+    }
+    units = list(QUANTITY_UNITS[chosen["quantity"]])
+    if st.session_state.get("value_unit") not in units:
+        st.session_state["value_unit"] = units[0]
+    chosen["value_unit"] = columns[4].selectbox("Measured in", units, key="value_unit")
+    return chosen
+
+
+def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
+    """The mass entry (known m, or the added-mass method) and the oscillator it gives with the fit.
+
+    Stops the page with a hint while the added-mass method still lacks f₂ or Δm.
+    """
+    example = source.example
+    reset_on_change("mass", source.identity, {"known_m": example.truth["m"] if example else 1.0})
+    method = st.radio(
+        "Mass from",
+        ["known", "added"],
+        format_func={"known": "a known mass m", "added": "the added-mass method (f₁, f₂, Δm)"}.get,
+        key="mass_method",
+        horizontal=True,
+    )
+    if method == "known":
+        m = st.number_input("Mass m (kg)", min_value=1e-6, format="%g", key="known_m")
+        return attempt(lambda: identification.oscillator_from_mass(m, fit.omega_n, fit.zeta))
+    f1_column, f2_column, mass_column = st.columns(3)
+    f1 = f1_column.number_input(
+        "f₁ as it is (Hz; empty: this record's)", value=None, format="%g", key="f1"
+    )
+    f1 = fit.f_n if f1 is None else f1
+    f2 = f2_column.number_input("f₂ with Δm added (Hz)", value=None, format="%g", key="f2")
+    delta_m = mass_column.number_input("Added mass Δm (kg)", value=None, format="%g", key="delta_m")
+    if f2 is None or delta_m is None:
+        st.info(f"Add a known mass Δm, measure f₂ again and enter both (f₁ = {f1:.5g} Hz).")
+        st.stop()
+    m = attempt(lambda: identification.added_mass_method(f1, f2, delta_m)).m
+    return attempt(lambda: identification.oscillator_from_mass(m, 2.0 * math.pi * f1, fit.zeta))
+
+
+def section_input(shape: str) -> elements.Section:
+    """Entries for a ``"rectangle"``, ``"circle"`` or ``"tube"`` section in mm, and the section."""
+    first, second = st.columns(2)
+    if shape == "rectangle":
+        width = first.number_input("Width b (mm)", 0.1, 1000.0, 25.0, format="%g", key="beam_b")
+        depth = second.number_input(
+            "Depth h (mm), in the bending direction", 0.1, 1000.0, 5.0, format="%g", key="beam_h"
+        )
+        return attempt(lambda: elements.rectangular_section(width / 1e3, depth / 1e3))
+    if shape == "circle":
+        diameter = first.number_input(
+            "Diameter d (mm)", 0.1, 1000.0, 10.0, format="%g", key="beam_d"
+        )
+        return attempt(lambda: elements.circular_section(diameter / 1e3))
+    outer = first.number_input(
+        "Outer diameter D (mm)", 0.1, 1000.0, 20.0, format="%g", key="beam_D"
+    )
+    inner = second.number_input(
+        "Inner diameter (mm)", 0.0, 1000.0, 16.0, format="%g", key="beam_di"
+    )
+    return attempt(lambda: elements.tube_section(outer / 1e3, inner / 1e3))
