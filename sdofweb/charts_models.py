@@ -22,13 +22,9 @@ from sdofweb.friction import DecayComparison, FrictionResponse
 from sdofweb.hysteretic import DampingLoop
 from sdofweb.response import Response
 
-#: Most points drawn per trace; longer records are thinned to every n-th sample for the screen.
-MAX_POINTS = 2000
-
-
-def _thin(size: int) -> slice:
-    """Every n-th sample, so that at most about :data:`MAX_POINTS` are drawn."""
-    return slice(None, None, max(1, math.ceil(size / MAX_POINTS)))
+#: Most samples of a record drawn: a longer record is drawn from its start to this many samples
+#: (thinning it instead would alias a lightly damped response into false beats).
+MAX_POINTS = 2048
 
 
 def _finite(values: np.ndarray) -> np.ndarray:
@@ -370,8 +366,8 @@ def loops_figure(loops: Sequence[tuple[str, DampingLoop]], *, height: int = 520)
 
 def _force_path(forcing: Forcing) -> tuple[np.ndarray, np.ndarray]:
     """Times and forces that draw each jump as a vertical step: (t, f(t⁻)), (t, f(t⁺)) pairs."""
-    keep = _thin(forcing.t.size)
-    t, before, after = forcing.t[keep], forcing.before[keep], forcing.after[keep]
+    shown = slice(0, MAX_POINTS)
+    t, before, after = forcing.t[shown], forcing.before[shown], forcing.after[shown]
     return np.repeat(t, 2), np.column_stack((before, after)).ravel()
 
 
@@ -388,6 +384,7 @@ def excitation_figure(
     ----------
     forcing : Forcing
         The force (N), drawn with its jumps; exact impulses are drawn as stems labelled in N·s.
+        Of a record longer than :data:`MAX_POINTS` samples, the first :data:`MAX_POINTS` are drawn.
     response : Response
         The response to it (t in s, x in m).
     steady : HarmonicResponse, optional
@@ -402,7 +399,7 @@ def excitation_figure(
         then the impulse stems if any.
     """
     path_t, path_f = _force_path(forcing)
-    keep = _thin(response.t.size)
+    keep = slice(0, MAX_POINTS)
     traces = [
         _line(path_t, path_f, "force f(t)", COLOURS["forcing"], "t = %{x:.4g} s<br>f = %{y:.4g} N"),
         _line(
@@ -416,7 +413,6 @@ def excitation_figure(
         ),
     ]
     if steady is not None:
-        keep = _thin(steady.t.size)
         traces.append(
             _line(
                 steady.t[keep],
@@ -429,7 +425,7 @@ def excitation_figure(
                 yaxis="y2",
             )
         )
-    kicks = np.flatnonzero(forcing.impulses)
+    kicks = np.flatnonzero(forcing.impulses[keep])
     if kicks.size:
         traces.append(
             {

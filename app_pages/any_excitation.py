@@ -1,0 +1,133 @@
+"""Any excitation: pulses, ramps, periodic and random forcing, and the exact sampled response."""
+
+import numpy as np
+import streamlit as st
+
+from sdofweb import charts_models, ui
+from sdofweb import excitation as ex
+from sdofweb.excitation import FourierSeries
+from sdofweb.oscillator import Oscillator
+
+KINDS = ("step", "impulse", "rectangular pulse", "ramp", "square wave", "sawtooth", "harmonic")
+KINDS += ("random",)
+RANDOM_SAMPLES = 2**14  # record length; 2.5 samples per cycle of the band edge, ≥ 20 per period
+SERIES = {"square wave": ex.square_wave_series, "sawtooth": ex.sawtooth_series}
+LABELS = {"impulse": "impulse I (N·s)", "ramp": "slope (N/s)"}
+WAVES = {"square wave": ex.square_wave, "sawtooth": ex.sawtooth_wave}
+
+
+def number(column, label: str, value: float, key: str, low: float = -1e6) -> float:
+    return column.number_input(label, low, 1e6, value, format="%g", key=key)
+
+
+@st.cache_data(max_entries=16, show_spinner=False)
+def random_record(m: float, c: float, k: float, rms: float, band: float, seed: int):
+    osc = Oscillator(m=m, c=c, k=k)
+    t = np.arange(RANDOM_SAMPLES) / (2.5 * max(band, 8.0) * osc.f_n)
+    forcing = ex.random_force(t, rms=rms, bandwidth=band * osc.f_n, seed=seed)
+    response = ex.excitation_response(osc, forcing)
+    return forcing, response, ex.random_response_spectra(osc, forcing, response)
+
+
+config = ui.current_config()
+osc = config.oscillator
+st.title("Any excitation")
+st.latex(r"m\ddot x + c\dot x + kx = f(t)")
+kind = st.selectbox("Forcing", KINDS, key="ex_kind")
+left, middle, right, last = st.columns(4, vertical_alignment="bottom")
+series = steady = spectra = None
+try:
+    if kind == "random":
+        rms = number(left, "RMS force (N)", 1.0, "ex_rms", 0.0)
+        band = number(middle, "band edge f_max / fₙ (–)", 4.0, "ex_band", 0.01)
+        seed = int(right.number_input("seed", 0, 2**31, 0, key="ex_seed"))
+        forcing, response, spectra = random_record(osc.m, osc.c, osc.k, rms, band, seed)
+    else:
+        t = config.times()
+        amplitude = number(left, LABELS.get(kind, "F₀ (N)"), 1.0, "ex_F")
+        start = 1.0 if kind in ("step", "impulse", "rectangular pulse", "ramp") else 0.0
+        if start:
+            start = number(middle, "starts at t₀ (s)", 1.0, "ex_start", 0.0)
+        if kind == "step":
+            forcing = ex.step_force(t, amplitude=amplitude, start=start)
+        elif kind == "impulse":
+            forcing = ex.impulse_force(t, area=amplitude, time=start)
+        elif kind == "rectangular pulse":
+            width = number(right, "lasting (s)", 2.0, "ex_width", 0.0)
+            forcing = ex.rectangular_pulse(t, amplitude=amplitude, start=start, duration=width)
+        elif kind == "ramp":
+            rise = number(right, "rising for (s)", 4.0, "ex_rise", 0.0)
+            forcing = ex.ramp_force(t, slope=amplitude, start=start, duration=rise)
+        elif kind == "harmonic":
+            forcing = ex.harmonic_force(t, amplitude=amplitude, omega=config.omega)
+            if config.omega <= 0.0:
+                raise ValueError("a harmonic force needs a frequency ω > 0 (set it in the sidebar)")
+            one = np.ones(1)
+            series = FourierSeries(config.omega, one.astype(int), 0.0, 0 * one, amplitude * one)
+        else:
+            period = number(middle, "period T (s)", 9.0, "ex_period", 0.0)
+            count = int(right.number_input("harmonics (–)", 1, 500, 15, key="ex_harmonics"))
+            forcing = WAVES[kind](t, amplitude=amplitude, period=period)
+            series = SERIES[kind](amplitude=amplitude, period=period, harmonics=count)
+        from_rest = last.toggle("start from rest", value=True, key="ex_rest")
+        x0, v0 = (0.0, 0.0) if from_rest else (config.x0, config.v0)
+        response = ex.excitation_response(osc, forcing, x0=x0, v0=v0)
+        if series is not None:
+            steady = ex.periodic_steady_response(osc, series, t)
+except ValueError as error:
+    st.warning(f"No response for these values: {error}.")
+    st.stop()
+
+figure = charts_models.excitation_figure(forcing, response, steady=steady)
+st.plotly_chart(figure, key="excitation_chart", config=ui.CHART_CONFIG)
+step = forcing.step
+if spectra is None:
+    peak = int(np.argmax(np.abs(response.x)))
+    if kind == "impulse":
+        scale = f"the impulse is a velocity jump I/m = {amplitude / osc.m:.4g} m/s"
+    else:
+        scale = f"the static deflection max|f|/k = {np.max(np.abs(forcing.after)) / osc.k:.4g} m"
+    st.caption(
+        f"Exact for a force linear between samples Δt = {step:.3g} s apart; a jump between two "
+        f"samples is spread over that interval. Largest |x| = {abs(response.x[peak]):.4g} m at "
+        f"t = {response.t[peak]:.4g} s; {scale}."
+    )
+if steady is not None:
+    st.subheader("Harmonic by harmonic")
+    figure = charts_models.harmonics_figure(steady, omega_n=osc.omega_n)
+    st.plotly_chart(figure, key="harmonics_chart", config=ui.CHART_CONFIG)
+    top = int(np.argmax(steady.amplitudes))
+    coefficients = {
+        "square wave": "b_j = 4F₀/(jπ) for odd j, 0 for even j",
+        "sawtooth": "b_j = −2F₀/(jπ) for every j",
+        "harmonic": "the one harmonic b₁ = F₀",
+    }
+    st.markdown(
+        f"Fourier series f(t) = Σ b_j sin(jωt), ω = 2π/T = {steady.omegas[0]:.4g} rad/s, "
+        f"{coefficients[kind]}. Each harmonic is answered at its own frequency: X_j = |H(jω)| F_j, "
+        f"lagging by ψ_j. The largest is harmonic **j = {steady.orders[top]}** (jω = "
+        f"{steady.omegas[top]:.4g} rad/s against ωₙ = {osc.omega_n:.4g} rad/s): X_j = "
+        f"{steady.amplitudes[top]:.4g} m from F_j = {steady.force_amplitudes[top]:.4g} N. The "
+        "dashed curve above is their sum, which the exact response approaches once the transient "
+        "has decayed."
+    )
+if spectra is not None:
+    st.subheader("Spectra: measured against predicted")
+    record = forcing.t[-1] + step
+    figure = charts_models.random_psd_figure(spectra, f_n=osc.f_n, bandwidth=forcing.bandwidth)
+    st.plotly_chart(figure, key="psd_chart", config=ui.CHART_CONFIG)
+    columns = st.columns(3)
+    columns[0].metric("RMS x, this record", f"{spectra.rms:.4g} m")
+    columns[1].metric("RMS x, theory √∫|H|²S_f df", f"{spectra.rms_theory:.4g} m")
+    columns[2].metric("difference", f"{100 * spectra.rms_error:+.2f} %")
+    if osc.c == 0.0:
+        st.warning("Without damping the response to noise covering fₙ grows without bound.")
+    st.markdown(
+        f"Band-limited white noise 0 < f ≤ {forcing.bandwidth:.4g} Hz, RMS {forcing.rms:g} N, seed "
+        f"{forcing.seed} (the same seed gives the same realisation). Record: {forcing.t.size} "
+        f"samples, Δt = {step:.3g} s, {record:.4g} s = {record * osc.sigma:.3g} decay times "
+        f"1/(ζωₙ); the first {min(forcing.t.size, charts_models.MAX_POINTS)} samples are drawn "
+        f"above. The RMS differs from theory by {100 * abs(spectra.rms_error):.2g} %; over the "
+        f"band the Welch PSD is within a typical factor {10**spectra.psd_error:.3g} of |H|²S_f "
+        "(the scatter of one finite record: change the seed to see another)."
+    )
