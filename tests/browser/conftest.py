@@ -1,7 +1,8 @@
 """Fixtures for the browser tests: one Streamlit server for the session and Debian's Chromium.
 
-The tests need ``/usr/bin/chromium`` (Debian package ``chromium``). Without it they are skipped with a
-message; with ``SDOFWEB_REQUIRE_BROWSER=1`` (set by ``.ci/run``) a missing browser is an error instead.
+The tests need ``/usr/bin/chromium`` (Debian package ``chromium``). Without it they are skipped
+with a message; with ``SDOFWEB_REQUIRE_BROWSER=1`` (set by ``.ci/run``) a missing browser is an
+error instead.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import sys
 import time
 import urllib.request
 from pathlib import Path
+from urllib.parse import urlsplit
 
 import pytest
 
@@ -114,16 +116,43 @@ def app_url():
             process.kill()
 
 
+#: Streamlit's client first asks for these under the page's own path (``/<page>/_stcore/health``) to
+#: find the server's base path, and logs the expected 404 before it falls back to ``/_stcore/...``.
+_BASE_PATH_PROBES = ("/_stcore/health", "/_stcore/host-config")
+
+
+def _is_base_path_probe(message) -> bool:
+    path = urlsplit(message.location.get("url", "")).path
+    return (
+        message.text.startswith("Failed to load resource")
+        and path.endswith(_BASE_PATH_PROBES)
+        and not path.startswith("/_stcore/")
+    )
+
+
+def watch_errors(page) -> list[str]:
+    """Start recording the page's JavaScript errors and console errors; return the live list."""
+    errors: list[str] = []
+    page.on("pageerror", lambda error: errors.append(f"pageerror: {error}"))
+
+    def on_console(message) -> None:
+        if message.type == "error" and not _is_base_path_probe(message):
+            errors.append(f"console: {message.text} at {message.location.get('url')}")
+
+    page.on("console", on_console)
+    return errors
+
+
+@pytest.fixture(name="watch_errors", scope="session")
+def watch_errors_fixture():
+    """The function :func:`watch_errors`, for pages a test opens itself."""
+    return watch_errors
+
+
 @pytest.fixture
 def console_errors(page):
     """JavaScript errors and console errors logged by the page during the test."""
-    errors: list[str] = []
-    page.on("pageerror", lambda error: errors.append(f"pageerror: {error}"))
-    page.on(
-        "console",
-        lambda msg: errors.append(f"console: {msg.text}") if msg.type == "error" else None,
-    )
-    return errors
+    return watch_errors(page)
 
 
 @pytest.fixture(scope="session")
