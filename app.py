@@ -13,6 +13,10 @@ from sdofweb import ui
 st.set_page_config(page_title="sdofweb: SDOF vibrations", layout="wide")
 navigation = st.navigation(
     {
+        "Learn": [
+            st.Page("app_pages/guide.py", title="Guide"),
+            st.Page("app_pages/exercises.py", title="Exercises"),
+        ],
         "Response": [
             st.Page("app_pages/time_response.py", title="Time response", default=True),
             st.Page("app_pages/frequency_response.py", title="Frequency response"),
@@ -25,5 +29,7 @@ navigation = st.navigation(
         ],
     }
 )
+ui.follow_link()
+ui.learning_aids(navigation.url_path or "time_response")  # the default page's url_path is ""
 ui.sidebar()
 navigation.run()

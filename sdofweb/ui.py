@@ -14,7 +14,7 @@ import math
 import numpy as np
 import streamlit as st
 
-from sdofweb import parameters
+from sdofweb import guide, parameters
 from sdofweb.derived import Derived, derived_quantities
 from sdofweb.parameters import QUANTITIES, Config, Preset, Quantity
 from sdofweb.response import Response
@@ -22,6 +22,7 @@ from sdofweb.response import Response
 _READY = "_sdofweb_ready"
 _IGNORED = "_sdofweb_ignored"
 _NOTICE = "_sdofweb_notice"
+_WRITTEN = "_sdofweb_written"
 _DAMPING_LABELS = {"c": "coefficient c", "zeta": "ratio ζ"}
 
 
@@ -210,6 +211,7 @@ def sidebar() -> Config:
     query = config.to_query()
     if st.query_params.to_dict() != query:
         st.query_params.from_dict(query)
+    st.session_state[_WRITTEN] = query
     return config
 
 
@@ -304,3 +306,49 @@ def csv_download(response: Response) -> None:
         key="csv",
         on_click="ignore",
     )
+
+
+def follow_link() -> None:
+    """Reload the sidebar from the URL when a link was followed within this session.
+
+    The sidebar reads the URL on a session's first run only, then writes its values into it; a
+    non-empty URL that differs from what it wrote last comes from a link (the Guide's page links),
+    so the next :func:`sidebar` reads it again. An empty one comes from a page switch, which clears
+    the URL, and is left alone. Call it before :func:`sidebar`.
+    """
+    written, current = st.session_state.get(_WRITTEN), st.query_params.to_dict()
+    if written is not None and current and current != written:  # a page switch clears the URL
+        st.session_state.pop(_READY, None)
+
+
+def learning_aids(page_name: str) -> None:
+    """Collapsed sidebar boxes: what to notice on the page ``page_name``, and the glossary.
+
+    Parameters
+    ----------
+    page_name : str
+        The page's file name without ``.py`` (its URL path), a key of :data:`guide.NOTICES`.
+    """
+    with st.sidebar:
+        notices = guide.NOTICES.get(page_name, ())
+        if notices:
+            with st.expander("What to notice on this page", icon=":material/visibility:"):
+                st.markdown("\n".join(f"- {text}" for text in notices))
+        with st.expander("Glossary of symbols", icon=":material/menu_book:"):
+            st.markdown(guide.glossary_markdown())
+
+
+def chart(figure, *, key: str, caption: str) -> None:
+    """Draw a Plotly figure with :data:`CHART_CONFIG`, and below it its text alternative.
+
+    Parameters
+    ----------
+    figure : plotly.graph_objects.Figure
+        The chart.
+    key : str
+        Streamlit element key.
+    caption : str
+        What the chart shows, with its key numbers and units, for readers who cannot see it.
+    """
+    st.plotly_chart(figure, key=key, config=CHART_CONFIG)
+    st.caption(caption)
