@@ -104,8 +104,11 @@ x_out = read_column.slider("Response read at x/L", 0.0, 1.0, step=0.01, key="x_o
 zeta = zeta_column.number_input(
     "Modal damping ratio ζ", 0.0, 0.5, 0.02, format="%g", key="beam_zeta"
 )
-natural = beams.natural_frequencies(beam, count)
-omega = charts_lab.resonance_grid(natural, zeta, natural[0] / 10.0, 1.3 * natural[-1])
+natural = beams.natural_frequencies(beam, 30)
+low = min(natural[0] / 10.0, config.omega / 2.0) if config.omega > 0 else natural[0] / 10.0
+high = max(1.3 * natural[count - 1], 2.0 * config.omega)
+natural = natural[natural <= high]
+omega = charts_lab.resonance_grid(natural, zeta, low, high)
 response = beams.receptance(
     beam, np.append(omega, config.omega), x_out=x_out * length, x_in=x_in * length, zeta=zeta
 )

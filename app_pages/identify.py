@@ -6,10 +6,11 @@ from sdofweb import charts_lab, identification, measurement, ui, ui_lab
 
 st.title("Lab: identify from a free decay")
 st.markdown(
-    "Record a free decay (displacement, velocity or acceleration) and let it go. The peaks give "
-    "the logarithmic decrement δ = (1/n) ln(x₀/xₙ) over n cycles, hence ζ, ω_d and ω_n; a "
-    "least-squares fit of A e^(−σt) cos(ω_d t − φ) + offset to every sample refines them, with "
-    "standard errors. The same ζ and ω_n come out of any of the three quantities."
+    "Record a free decay (displacement, velocity or acceleration). The peaks give the logarithmic "
+    r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles, hence ζ, $\omega_d$ and "
+    r"$\omega_n$; a least-squares fit of $A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to "
+    "every sample refines them, with standard errors. The same ζ and ωₙ come out of any of the "
+    "three quantities."
 )
 source = ui_lab.record_source()
 if source is None:
@@ -87,7 +88,7 @@ example = source.example
 system = ui_lab.system_from_mass(fit, source)
 mass_metric, stiffness_metric, damping_metric = st.columns(3)
 mass_metric.metric("mass m", f"{system.m:.5g} kg")
-stiffness_metric.metric("stiffness k = m ω_n²", f"{system.k:.5g} N/m")
+stiffness_metric.metric("stiffness k = m ωₙ²", f"{system.k:.5g} N/m")
 damping_metric.metric("damping c = 2ζ√(km)", f"{system.c:.5g} N·s/m")
 st.button(
     "Load m, c, k into the sidebar",
@@ -101,7 +102,7 @@ if example is not None:
         lines = ["| quantity | true | identified | error |", "|---|---|---|---|"]
         for name, true, found in (
             ("ζ (–)", truth["zeta"], fit.zeta),
-            ("ω_n (rad/s)", truth["omega_n"], fit.omega_n),
+            ("ωₙ (rad/s)", truth["omega_n"], fit.omega_n),
             ("k (N/m)", truth["k"], system.k),
             ("c (N·s/m)", truth["c"], system.c),
         ):

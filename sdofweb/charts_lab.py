@@ -96,29 +96,38 @@ def identification_rows(result: Identification) -> list[tuple[str, str, str]]:
     Returns
     -------
     list of tuple of str
-        Rows for ζ, ωd, ωn, fₙ, σ and δ; "—" where an estimate does not give the quantity.
+        Rows for ζ, ωd, ωn, fₙ, σ and δ (names with inline LaTeX, for Markdown); "—" where an
+        estimate does not give the quantity.
     """
     peaks, fit = result.decrement, result.fit
     return [
-        ("damping ratio ζ (–)", f"{peaks.zeta:.5g}", value_with_error(fit.zeta, fit.zeta_se)),
         (
-            "damped natural frequency ω_d (rad/s)",
+            "damping ratio $\\zeta$ (–)",
+            f"{peaks.zeta:.5g}",
+            value_with_error(fit.zeta, fit.zeta_se),
+        ),
+        (
+            "damped natural frequency $\\omega_d$ (rad/s)",
             f"{peaks.omega_d:.6g}",
             value_with_error(fit.omega_d, fit.omega_d_se),
         ),
         (
-            "natural frequency ω_n (rad/s)",
+            "natural frequency $\\omega_n$ (rad/s)",
             f"{peaks.omega_n:.6g}",
             value_with_error(fit.omega_n, fit.omega_n_se),
         ),
         (
-            "natural frequency f_n (Hz)",
+            "natural frequency $f_n$ (Hz)",
             f"{peaks.omega_n / _TWO_PI:.6g}",
             value_with_error(fit.f_n, fit.omega_n_se / _TWO_PI),
         ),
-        ("decay rate σ = ζω_n (1/s)", "—", value_with_error(fit.sigma, fit.sigma_se)),
         (
-            f"log decrement δ over n = {peaks.n_cycles} cycles (–)",
+            "decay rate $\\sigma = \\zeta\\omega_n$ (1/s)",
+            "—",
+            value_with_error(fit.sigma, fit.sigma_se),
+        ),
+        (
+            f"log decrement $\\delta$ over n = {peaks.n_cycles} cycles (–)",
             f"{peaks.log_decrement:.5g}",
             "—",
         ),
@@ -304,7 +313,7 @@ def mode_animation_figure(
     """One mode shape vibrating, φ_r(x) cos θ over :data:`ANIMATION_CYCLES` cycles, in the browser.
 
     The motion is slowed down to ``FRAMES_PER_CYCLE · frame_ms`` per cycle; the frames play in the
-    browser (play, pause, or drag the phase slider) without asking the server.
+    browser (play and pause buttons) without asking the server.
 
     Parameters
     ----------
@@ -361,23 +370,6 @@ def mode_animation_figure(
         {"label": "▶ play (slowed down)", "method": "animate", "args": [None, play]},
         {"label": "❚❚ pause", "method": "animate", "args": [[None], still]},
     ]
-    slider = {
-        "active": 0,
-        "currentvalue": {"prefix": "phase θ = ", "suffix": "°", "font": {"size": FONT_SIZE - 2}},
-        "pad": {"t": 50},
-        "len": 0.9,
-        "x": 0.05,
-        "y": 0.0,
-        "yanchor": "top",
-        "steps": [
-            {
-                "label": f"{math.degrees(p) % 360:.0f}",
-                "method": "animate",
-                "args": [[f"{i}"], still],
-            }
-            for i, p in enumerate(phases)
-        ],
-    }
     reach = 1.15 * float(np.max(np.abs(phi)))
     layout = _layout(
         height,
@@ -388,7 +380,7 @@ def mode_animation_figure(
                 "type": "buttons",
                 "direction": "left",
                 "x": 0.0,
-                "y": -0.12,
+                "y": -0.25,
                 "xanchor": "left",
                 "yanchor": "top",
                 "showactive": False,
@@ -396,10 +388,8 @@ def mode_animation_figure(
                 "font": {"size": FONT_SIZE - 2},
             }
         ],
-        sliders=[slider],
     )
-    layout["margin"]["b"] = 170
-    layout["sliders"][0]["pad"]["t"] = 90
+    layout["margin"]["b"] = 130
     return _figure(traces, layout, frames)
 
 
@@ -435,6 +425,10 @@ def tip_mass_figure(
         3 and 4 their relative errors in % (lower panel, logarithmic).
     """
     ratio = study.mass_ratio
+    massless_error = study.omega_massless_beam / study.omega_exact - 1.0
+    errors = [100.0 * np.abs(study.relative_error), 100.0 * np.abs(massless_error)]
+    positive = np.concatenate(errors)
+    band_floor = float(np.min(positive[positive > 0.0], initial=100.0 * tolerance)) / 3.0
     hover_f = (
         "M/m<sub>beam</sub> = %{x:.4g}<br>f<sub>1</sub> = %{y:.5g} Hz"
         "<extra>%{fullData.name}</extra>"
@@ -471,7 +465,7 @@ def tip_mass_figure(
         ),
         _line(
             ratio,
-            100.0 * np.abs(study.relative_error),
+            errors[0],
             "error of m<sub>eff</sub> estimate",
             COLOURS["v"],
             hover_e,
@@ -483,7 +477,7 @@ def tip_mass_figure(
         ),
         _line(
             ratio,
-            100.0 * np.abs(study.omega_massless_beam / study.omega_exact - 1.0),
+            errors[1],
             "error ignoring the beam's mass",
             COLOURS["a"],
             hover_e,
@@ -501,7 +495,7 @@ def tip_mass_figure(
             "yref": "y2",
             "x0": 0,
             "x1": 1,
-            "y0": 1e-12,
+            "y0": band_floor,
             "y1": 100.0 * tolerance,
             "fillcolor": _GOOD,
             "line": {"width": 0},
@@ -565,7 +559,9 @@ def tip_mass_figure(
         height,
         xaxis=_axis("", type="log", anchor="y", showticklabels=False),
         yaxis=_axis("first natural frequency f₁ (Hz)", type="log", domain=[0.5, 1.0]),
-        xaxis2=_axis("tip mass over beam mass M/m_beam (–)", type="log", anchor="y2", matches="x"),
+        xaxis2=_axis(
+            "tip mass over beam mass M/m<sub>beam</sub> (–)", type="log", anchor="y2", matches="x"
+        ),
         yaxis2=_axis(
             "error of the estimate (%)",
             type="log",
