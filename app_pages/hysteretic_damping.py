@@ -16,7 +16,7 @@ m, k, omega, sidebar = config.m, config.k, config.omega, config.oscillator
 st.title("Hysteretic (structural) damping")
 st.latex(r"m\ddot x + k(1 + i\eta)\,x = P_0 e^{i\omega t}")
 left, right = st.columns([0.35, 0.65], vertical_alignment="bottom")
-eta = left.number_input("loss factor η (–)", 0.0, 10.0, 0.25, step=0.01, format="%g", key="hy_eta")
+eta = left.number_input("loss factor η (–)", 0.0, 10.0, 0.5, step=0.01, format="%g", key="hy_eta")
 match = right.radio("Viscous damping drawn beside it", MATCHES, horizontal=True, key="hy_match")
 try:
     omega_n = Oscillator(m=m, c=0.0, k=k).omega_n
@@ -85,7 +85,8 @@ structural_loop, viscous_loop = loops[0][1], loops[1][1]
 st.markdown(
     f"Steady motion under P₀ sin ωt{force_note}, ω = {omega:.4g} rad/s. Each loop's area is the "
     f"energy lost per cycle: hysteretic πηkX² = π × {eta:g} × {k:.4g} × "
-    f"{P0 * abs(at_omega):.4g}² = **{structural_loop.energy_per_cycle:.4g} J**, whatever ω; "
+    f"{P0 * abs(at_omega):.4g}² = **{structural_loop.energy_per_cycle:.4g} J** (at a given X "
+    "the same at every ω); "
     f"viscous πcωX² = **{viscous_loop.energy_per_cycle:.4g} J**. A damper c_eq = "
     f"{c_eq:.4g} N·s/m would give the hysteretic loop exactly, at this ω only."
 )

@@ -51,8 +51,8 @@ with inputs:
     else:
         material = el.MATERIALS[choice]
         st.caption(material.note)
-    left, right = st.columns(2)
     if name == "coil spring":
+        left, right = st.columns(2)
         geometry = {
             "wire_diameter": number("wire diameter d (mm)", 2.0, "el_wire", left),
             "coil_diameter": number("mean coil diameter D (mm)", 20.0, "el_coil", right),
@@ -61,6 +61,7 @@ with inputs:
     else:
         shapes = list(SECTIONS)[1:] if name == "torsional shaft" else list(SECTIONS)
         shape = st.radio("Section", shapes, horizontal=True, key="el_shape")
+        left, right = st.columns(2)
         if shape == "rectangular":
             size = (number("width b (mm)", 20.0, "el_b", left),)
             size += (number("depth h, bending direction (mm)", 5.0, "el_h", right),)
@@ -128,9 +129,10 @@ if model is not None:
     )
 
 st.subheader("Springs in series and in parallel")
+editor, chart = st.columns([0.3, 0.7], gap="large")
 column = {"k (N/m)": st.column_config.NumberColumn("stiffness k (N/m)", format="%g")}
 springs = {"k (N/m)": [2000.0, 3000.0, 6000.0]}
-table = st.data_editor(springs, num_rows="dynamic", key="el_springs", column_config=column)
+table = editor.data_editor(springs, num_rows="dynamic", key="el_springs", column_config=column)
 values = [  # a new row is empty (None or NaN) until it is filled in
     value
     for value in table["k (N/m)"]
@@ -139,11 +141,11 @@ values = [  # a new row is empty (None or NaN) until it is filled in
 try:
     series, parallel = el.springs_in_series(values), el.springs_in_parallel(values)
 except ValueError as error:
-    st.warning(f"Each spring needs a stiffness > 0 N/m (empty rows are skipped): {error}.")
+    editor.warning(f"Each spring needs a stiffness > 0 N/m (empty rows are skipped): {error}.")
 else:
-    st.markdown(
-        f"Series (the same force through each): 1/k = Σ 1/kᵢ, **k = {series:.5g} N/m**. "
+    editor.markdown(
+        f"Series (the same force through each): 1/k = Σ 1/kᵢ, **k = {series:.5g} N/m**.  \n"
         f"Parallel (the same deflection of each): k = Σ kᵢ = **{parallel:.5g} N/m**."
     )
     figure = charts_models.springs_figure(values, series=series, parallel=parallel)
-    st.plotly_chart(figure, key="springs_chart", config=ui.CHART_CONFIG)
+    chart.plotly_chart(figure, key="springs_chart", config=ui.CHART_CONFIG)

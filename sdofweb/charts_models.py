@@ -15,8 +15,9 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
+from sdofweb import charts
 from sdofweb.charts import COLOURS, FONT_SIZE
-from sdofweb.charts_teaching import _axis, _figure, _layout, _line
+from sdofweb.charts_teaching import _figure, _layout, _line
 from sdofweb.excitation import Forcing, HarmonicResponse, RandomResponseSpectra
 from sdofweb.friction import DecayComparison, FrictionResponse
 from sdofweb.hysteretic import DampingLoop
@@ -27,13 +28,24 @@ from sdofweb.response import Response
 MAX_POINTS = 2048
 
 
+def _axis(title: str, **settings: object) -> dict:
+    """An axis with projector-sized title and tick labels (Streamlit's theme would shrink them)."""
+    return charts._axis(title, automargin=True, **settings)
+
+
 def _finite(values: np.ndarray) -> np.ndarray:
     """NaN (a gap in the curve) where a value is infinite: JSON and plotly.js have no infinity."""
     return np.where(np.isfinite(values), values, np.nan)
 
 
-def _vertical(x: float, colour: str, text: str, *, xref: str = "x") -> tuple[dict, dict]:
-    """A dotted vertical line across the plot at ``x`` and its label at the top."""
+def _vertical(
+    x: float, colour: str, text: str, *, xref: str = "x", log: bool = False
+) -> tuple[dict, dict]:
+    """A dotted vertical line across the plot at ``x`` and its label at the top.
+
+    On a logarithmic axis (``log``) an annotation is placed by log10 of its position, a shape by
+    the position itself.
+    """
     line = {
         "type": "line",
         "xref": xref,
@@ -45,7 +57,7 @@ def _vertical(x: float, colour: str, text: str, *, xref: str = "x") -> tuple[dic
         "line": {"color": colour, "dash": "dot", "width": 2},
     }
     label = {
-        "x": x,
+        "x": math.log10(x) if log else x,
         "y": 1.0,
         "xref": xref,
         "yref": "paper",
@@ -61,7 +73,7 @@ def _vertical(x: float, colour: str, text: str, *, xref: str = "x") -> tuple[dic
 def springs_figure(
     stiffnesses: Sequence[float], *, series: float, parallel: float, height: int = 420
 ) -> go.Figure:
-    """Each spring's stiffness beside the series and parallel equivalents, on a log scale.
+    """Each spring's stiffness beside the series and parallel equivalents.
 
     Parameters
     ----------
@@ -92,22 +104,18 @@ def springs_figure(
             "y": y,
             "name": name,
             "marker": {"color": colour, "pattern": {"shape": pattern}},
-            "text": [f"{value:.4g} N/m" for value in y],
+            "texttemplate": "%{y:.5~g} N/m",
             "textposition": "outside",
             "hovertemplate": "%{x}: %{y:.6g} N/m<extra></extra>",
         }
         for x, y, name, colour, pattern in bars
     ]
-    low, high = min(series, *stiffnesses), max(parallel, *stiffnesses)
     layout = _layout(
         height,
         xaxis=_axis("spring (–)", type="category"),
-        yaxis=_axis(
-            "stiffness k (N/m)",
-            type="log",
-            range=[math.log10(low) - 0.5, math.log10(high) + 0.7],
-        ),
+        yaxis=_axis("stiffness k (N/m)", rangemode="tozero"),
         showlegend=True,
+        uniformtext={"minsize": FONT_SIZE - 4, "mode": "show"},
     )
     return _figure(traces, layout)
 
@@ -302,7 +310,9 @@ def hysteretic_frequency_figure(
     layout = _layout(
         height,
         xaxis=_axis("", anchor="y", showticklabels=False),
-        yaxis=_axis("amplification k|H| (–)", type="log", domain=[0.45, 1.0]),
+        yaxis=_axis(
+            "amplification k|H| (–)", type="log", domain=[0.45, 1.0], tickvals=charts._LOG_TICKS
+        ),
         xaxis2=_axis("forcing frequency ω (rad/s)", anchor="y2", matches="x"),
         yaxis2=_axis(
             "phase lag ψ (°)", domain=[0.0, 0.36], range=[0.0, 180.0], dtick=45, zeroline=True
@@ -474,9 +484,10 @@ def random_psd_figure(
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: the measured (Welch) response PSD, then the prediction; f = 0 left out.
+        Traces: the measured (Welch) response PSD, then the prediction, over
+        0 < f <= 2 × bandwidth.
     """
-    positive = spectra.frequency > 0.0
+    positive = (spectra.frequency > 0.0) & (spectra.frequency <= 2.0 * bandwidth)
     f = spectra.frequency[positive]
     traces = [
         _line(
@@ -500,19 +511,18 @@ def random_psd_figure(
         (f_n, COLOURS["family"], "f_n"),
         (bandwidth, COLOURS["a"], "band edge"),
     ):
-        line, label = _vertical(x, colour, text)
+        line, label = _vertical(x, colour, text, log=True)
         shapes.append(line)
         annotations.append(label)
-    floor = np.nanmax(spectra.predicted_psd[positive]) * 1e-8 if f.size else 1e-30
+    finite = spectra.predicted_psd[positive][np.isfinite(spectra.predicted_psd[positive])]
+    top = float(np.max(finite, initial=0.0))
+    yaxis = {"type": "log", "exponentformat": "power", "dtick": 1}
+    if top > 0.0:  # six decades below the peak: the Welch leakage beyond the band is not shown
+        yaxis["range"] = [math.log10(top) - 6.0, math.log10(top) + 0.5]
     layout = _layout(
         height,
-        xaxis=_axis("frequency f (Hz)", type="log"),
-        yaxis=_axis(
-            "displacement PSD (m²/Hz)",
-            type="log",
-            range=[math.log10(floor), None] if floor > 0.0 else None,
-            exponentformat="power",
-        ),
+        xaxis=_axis("frequency f (Hz)", type="log", tickvals=charts._LOG_TICKS),
+        yaxis=_axis("displacement PSD (m²/Hz)", **yaxis),
         shapes=shapes,
         annotations=annotations,
     )
