@@ -80,9 +80,11 @@ APP_PAGES = _app_pages()
 
 
 def _wait_for_run(page: Page) -> None:
-    """The page's title is drawn and the script has finished its run."""
+    """The page's title is drawn (so a run has started) and the script has finished its run."""
     expect(page.locator("[data-testid=stMain] h1").first).to_be_visible(timeout=TIMEOUT_MS)
-    expect(page.get_by_test_id("stStatusWidget")).to_have_count(0, timeout=TIMEOUT_MS)
+    expect(page.get_by_test_id("stApp")).to_have_attribute(
+        "data-test-script-state", "notRunning", timeout=TIMEOUT_MS
+    )
 
 
 def _open(page: Page, url: str) -> None:
@@ -284,6 +286,12 @@ def _visit(page: Page, path: str, title: str, screenshot: Path) -> None:
     assert page.locator("[data-testid=stMain] [data-testid=stMarkdown]").count() > 0
     if page.get_by_test_id("stPlotlyChart").count():
         page.wait_for_function(CHARTS_DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+    _photograph(page, screenshot)
+
+
+def _photograph(page: Page, path: Path) -> None:
+    """Screenshot the whole page: the window is made as tall as the main column's content (the
+    main column scrolls by itself, so a full-page screenshot alone would stop at the window)."""
     height = page.evaluate(
         "() => Math.max(...[...document.querySelectorAll('[data-testid=stMain], "
         "[data-testid=stMainBlockContainer]')].map(e => e.scrollHeight))"
@@ -291,7 +299,7 @@ def _visit(page: Page, path: str, title: str, screenshot: Path) -> None:
     page.set_viewport_size({"width": 1600, "height": max(1000, min(int(height) + 120, 8000))})
     if page.get_by_test_id("stPlotlyChart").count():
         page.wait_for_function(CHARTS_DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
-    page.screenshot(path=screenshot, full_page=True)
+    page.screenshot(path=path, full_page=True)
 
 
 @pytest.mark.parametrize(("path", "name"), APP_PAGES, ids=[name for _, name in APP_PAGES])
@@ -336,7 +344,7 @@ def test_time_page_in_dark_theme(browser, app_url, artifacts_dir, watch_errors):
         )
         channels = [float(v) for v in fill[fill.index("(") + 1 : -1].split(",")[:3]]
         assert sum(channels) / 3 > 150, f"axis titles are too dark on a dark page: {fill}"
-        page.screenshot(path=artifacts_dir / "time_response_dark.png", full_page=True)
+        _photograph(page, artifacts_dir / "time_response_dark.png")
         assert errors == []
     finally:
         context.close()
