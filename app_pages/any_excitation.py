@@ -39,7 +39,7 @@ series = steady = spectra = None
 try:
     if kind == "random":
         rms = number(left, "RMS force (N)", 1.0, "ex_rms", 0.0)
-        band = number(middle, "band edge f_max / fₙ (–)", 4.0, "ex_band", 0.01)
+        band = middle.number_input("band edge f_max/fₙ (–)", 0.01, 100.0, 4.0, key="ex_band")
         seed = int(right.number_input("seed", 0, 2**31, 0, key="ex_seed"))
         forcing, response, spectra = random_record(osc.m, osc.c, osc.k, rms, band, seed)
     else:
@@ -122,6 +122,11 @@ if spectra is not None:
     columns[2].metric("difference", f"{100 * spectra.rms_error:+.2f} %")
     if osc.c == 0.0:
         st.warning("Without damping the response to noise covering fₙ grows without bound.")
+    elif record * osc.sigma < 20.0:
+        st.warning(
+            f"The record spans only {record * osc.sigma:.2g} decay times 1/(ζωₙ): the start from "
+            "rest still weighs on it, so expect the RMS below theory. Add damping in the sidebar."
+        )
     st.markdown(
         f"Band-limited white noise 0 < f ≤ {forcing.bandwidth:.4g} Hz, RMS {forcing.rms:g} N, seed "
         f"{forcing.seed} (the same seed gives the same realisation). Record: {forcing.t.size} "
