@@ -10,6 +10,10 @@ from sdofweb.frequency import frequency_response
 from sdofweb.oscillator import Oscillator
 
 config = ui.current_config()
+# Parameters only (nothing a visitor uploads), so results can be shared between sessions.
+receptance = st.cache_data(max_entries=64)(beams.receptance)
+sdof_valid_from = st.cache_data(max_entries=32)(beams.sdof_valid_from)
+tip_mass_study = st.cache_data(max_entries=32)(beams.tip_mass_study)
 st.title("Beams: natural frequencies and mode shapes")
 st.markdown(
     "A uniform Euler–Bernoulli beam vibrates in modes φ_r(x) at ω_r = (β_r L)² √(EI/(ρA L⁴)), "
@@ -68,7 +72,7 @@ tolerance = tolerance_column.select_slider(
     format_func=lambda v: f"{100 * v:g} %",
     key="tolerance",
 )
-study = beams.tip_mass_study(cantilever, np.geomspace(1e-3, 1e3, 121) * cantilever.mass)
+study = tip_mass_study(cantilever, np.geomspace(1e-3, 1e3, 121) * cantilever.mass)
 now = beams.tip_mass_study(cantilever, tip)
 k = elements.cantilever_stiffness(cantilever.EI, 1.0, length)
 m_eff = elements.effective_mass(tip, cantilever.mass, "cantilever")
@@ -79,8 +83,8 @@ error_metric.metric("error of the one-DOF f₁", f"{100 * now.relative_error[0]:
 figure = charts_lab.tip_mass_figure(
     study,
     tolerance=tolerance,
-    valid_from=beams.sdof_valid_from(tolerance),
-    massless_valid_from=beams.sdof_valid_from(tolerance, massless_beam=True),
+    valid_from=sdof_valid_from(tolerance),
+    massless_valid_from=sdof_valid_from(tolerance, massless_beam=True),
     current_ratio=float(now.mass_ratio[0]),
 )
 st.plotly_chart(figure, key="tip_mass_chart", config=ui.CHART_CONFIG)
@@ -109,10 +113,9 @@ low = min(natural[0] / 10.0, config.omega / 2.0) if config.omega > 0 else natura
 high = max(1.3 * natural[count - 1], 2.0 * config.omega)
 natural = natural[natural <= high]
 omega = charts_lab.resonance_grid(natural, zeta, low, high)
-response = beams.receptance(
-    beam, np.append(omega, config.omega), x_out=x_out * length, x_in=x_in * length, zeta=zeta
-)
-forcing = (config.omega, complex(response[-1]))
+points = {"x_out": x_out * length, "x_in": x_in * length, "zeta": zeta}
+response = receptance(beam, omega, **points)
+forcing = (config.omega, complex(receptance(beam, config.omega, **points)))
 sdof = None
 if ends == "clamped-free" and x_in == x_out == 1.0:
     single = Oscillator.from_zeta(m=elements.effective_mass(0.0, beam.mass), k=k, zeta=zeta)
@@ -120,7 +123,7 @@ if ends == "clamped-free" and x_in == x_out == 1.0:
 label = f"beam: modal sum of 30 modes, ζ = {zeta:g}"
 st.plotly_chart(
     charts_lab.beam_receptance_figure(
-        omega, response[:-1], natural=natural, forcing=forcing, label=label, sdof=sdof
+        omega, response, natural=natural, forcing=forcing, label=label, sdof=sdof
     ),
     key="beam_receptance_chart",
     config=ui.CHART_CONFIG,
