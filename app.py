@@ -27,6 +27,16 @@ navigation = st.navigation(
             st.Page("app_pages/energy_phase.py", title="Energy and phase plane"),
             st.Page("app_pages/animation.py", title="Animation"),
         ],
+        "Models": [
+            st.Page("app_pages/stiffness_elements.py", title="Stiffness elements"),
+            st.Page("app_pages/dry_friction.py", title="Dry friction"),
+            st.Page("app_pages/hysteretic_damping.py", title="Hysteretic damping"),
+            st.Page("app_pages/any_excitation.py", title="Any excitation"),
+        ],
+        "Lab": [
+            st.Page("app_pages/identify.py", title="Identify from a free decay"),
+            st.Page("app_pages/beams.py", title="Beams and mode shapes"),
+        ],
     }
 )
 ui.follow_link()
