@@ -457,9 +457,17 @@ def excitation_figure(
         yaxis2=_axis("displacement x (m)", domain=[0.0, 0.5], zeroline=True),
         bargap=0.0,
     )
-    if kicks.size:
+    if kicks.size:  # both axes symmetric about 0, so that the stems rise from f = 0
+        force_reach = 1.15 * float(np.max(np.abs(path_f), initial=0.0)) or 1.0
+        kick_reach = 1.15 * float(np.max(np.abs(forcing.impulses[keep])))
+        layout["yaxis"]["range"] = [-force_reach, force_reach]
         layout["yaxis3"] = _axis(
-            "impulse (N·s)", overlaying="y", side="right", rangemode="tozero", showgrid=False
+            "impulse (N·s)",
+            overlaying="y",
+            side="right",
+            range=[-kick_reach, kick_reach],
+            showgrid=False,
+            zeroline=False,
         )
         layout["margin"]["r"] = 90
     return _figure(traces, layout)
