@@ -121,7 +121,8 @@ class StreamlitSession:
         self.page_script_hash = ""
         self.query_string = ""
         self.widgets: dict[str, WidgetState] = {}  # by user key, as last drawn or set
-        self.http_headers: dict[str, str] = {}
+        self.http_headers: dict[str, str] = {}  # of the page, lower-case names
+        self.upgrade_headers: dict[str, str] = {}  # of the websocket handshake's response
         self._cookies = http.cookiejar.CookieJar()
         self._ws = None
         self._reader: asyncio.Task | None = None
@@ -174,7 +175,15 @@ class StreamlitSession:
             open_timeout=self.timeout_s,
             ping_interval=None,
         )
+        self.upgrade_headers = {k.lower(): v for k, v in self._ws.response.headers.raw_items()}
         self._reader = asyncio.create_task(self._read_forever())
+
+    async def reload(self) -> None:
+        """Reload the tab: same cookies, a new page and session, widgets back to their start."""
+        await self.close()
+        self.session_id, self.page_script_hash, self.query_string = None, "", ""
+        self.widgets = {}
+        await self.open()
 
     async def close(self) -> None:
         """Close the websocket as a closing tab does (the server keeps the session for a TTL)."""

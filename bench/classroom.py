@@ -1,0 +1,472 @@
+"""A whole class at once: N real Streamlit sessions dragging sliders, measured on the server.
+
+    python bench/classroom.py                                  # 60 sessions, one app process
+    python bench/classroom.py --processes 2                    # the same, then K=2 behind nginx
+    python bench/classroom.py --url http://127.0.0.1:8080 --pid 1234 --pid 1235
+    python bench/classroom.py --sessions 5 --duration 6        # a smoke run
+
+Each session speaks Streamlit's own websocket protocol (``bench/streamlit_session.py``): it loads
+the page, runs the script once (the page load), then moves the ``x0`` or ``v0`` slider every
+``--interval`` seconds (each session at its own random phase) for ``--duration`` seconds, sending
+the state of every widget as the browser does. Latency is measured from sending ``rerun_script``
+to receiving ``script_finished``; a rerun counts as completed when it finished successfully, drew
+no exception and the page shows the value sent. Server CPU and RSS are read from ``/proc`` before
+the sessions open, while they run and after they close; after closing, the bench waits for
+Streamlit's disconnected-session time ``server.disconnectedSessionTTL`` (default 120 s; the
+app process this bench starts gets ``--ttl``, 10 s by default) and opens one more session, because
+the session store drops expired sessions only when it is next written to.
+
+Everything runs on loopback and stops by itself: a hard cap (``--hard-cap``, default: the phases'
+sum plus two minutes) ends the run, and every process the bench started, whatever happens.
+Exit status 0 when every rerun completed, 1 otherwise, 2 when the hard cap was hit.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import math
+import os
+import random
+import signal
+import statistics
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+sys.path[:0] = [str(HERE), str(REPO / "deploy")]
+
+import serve  # noqa: E402  (deploy/serve.py: configuration flags, process start, nginx)
+from streamlit_session import SessionError, StreamlitSession  # noqa: E402
+
+CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
+DRIVEN_SLIDERS = {"x0": (-1.0, 1.0, 0.001), "v0": (-10.0, 10.0, 0.01)}  # key: min, max, step
+
+
+class HardCapReached(Exception):
+    """The run took longer than its hard time cap."""
+
+
+# -- the server, seen from /proc ------------------------------------------------------------
+
+
+def cpu_seconds(pids: list[int]) -> float:
+    """User plus system CPU time of the processes, in seconds (0 for a process that is gone)."""
+    total = 0
+    for pid in pids:
+        try:
+            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        total += int(fields[11]) + int(fields[12])  # utime, stime (fields 14 and 15 of stat)
+    return total / CLOCK_TICKS
+
+
+def rss_mb(pids: list[int]) -> float:
+    """Resident set size of the processes added up, in MB (10^6 bytes)."""
+    total_kb = 0
+    for pid in pids:
+        try:
+            status = Path(f"/proc/{pid}/status").read_text()
+        except OSError:
+            continue
+        for line in status.splitlines():
+            if line.startswith("VmRSS:"):
+                total_kb += int(line.split()[1])
+    return total_kb * 1024 / 1e6
+
+
+@dataclass
+class Sampler:
+    """Samples CPU use and RSS of the server processes once a second in the background."""
+
+    pids: list[int]
+    cpu_percent: list[float] = field(default_factory=list)
+    rss: list[float] = field(default_factory=list)
+
+    async def run(self) -> None:
+        """Sample until cancelled (CPU in % of one core)."""
+        last_cpu, last_time = cpu_seconds(self.pids), time.perf_counter()
+        while True:
+            await asyncio.sleep(1.0)
+            cpu, now = cpu_seconds(self.pids), time.perf_counter()
+            self.cpu_percent.append(100.0 * (cpu - last_cpu) / (now - last_time))
+            self.rss.append(rss_mb(self.pids))
+            last_cpu, last_time = cpu, now
+
+
+# -- one student ----------------------------------------------------------------------------
+
+
+@dataclass
+class StudentLog:
+    """What one session did."""
+
+    page_load_s: float | None = None
+    latencies_s: list[float] = field(default_factory=list)
+    scheduled: int = 0
+    in_flight: bool = False
+    failures: list[str] = field(default_factory=list)
+
+
+async def student(
+    index: int,
+    url: str,
+    *,
+    start_at: float,
+    drive_from: float,
+    drive_until: float,
+    interval: float,
+    timeout_s: float,
+    log: StudentLog,
+    closing: asyncio.Event,
+) -> None:
+    """Open a session at ``start_at``, drag sliders from ``drive_from`` to ``drive_until``."""
+    rng = random.Random(index)
+    session = StreamlitSession(url, timeout_s=timeout_s)
+    await asyncio.sleep(max(0.0, start_at - time.perf_counter()))
+    try:
+        await session.open()
+        page = await session.rerun()
+        log.page_load_s = page.latency_s
+        if not page.ok:
+            log.failures.append(f"page load: status {page.status}, {page.exceptions}")
+            return
+        first_at = drive_from + rng.uniform(0.0, interval)
+        log.scheduled = max(0, math.ceil((drive_until - first_at) / interval))
+        for step in range(log.scheduled):
+            # a student whose last move is still being drawn waits for it (as the tab does);
+            # moves that would start after the end of the drive are missed, not sent late
+            await asyncio.sleep(max(0.0, first_at + step * interval - time.perf_counter()))
+            if time.perf_counter() >= drive_until:
+                break
+            key = "x0" if step % 2 == 0 else "v0"
+            low, high, grid = DRIVEN_SLIDERS[key]
+            value = round(rng.uniform(low, high) / grid) * grid
+            log.in_flight = True
+            result = await session.set_slider(key, value)
+            log.in_flight = False
+            shown = session.slider_value(key)
+            if result.ok and abs(shown - value) <= grid / 2:
+                log.latencies_s.append(result.latency_s)
+            else:
+                log.failures.append(
+                    f"{key}={value:g}: status {result.status}, shown {shown:g}, "
+                    f"exceptions {result.exceptions}"
+                )
+    except (SessionError, OSError, TimeoutError) as error:
+        log.failures.append(f"{type(error).__name__}: {error}")
+    finally:
+        await closing.wait()
+        await session.close()
+
+
+# -- one run --------------------------------------------------------------------------------
+
+
+def _percentile(values: list[float], fraction: float) -> float:
+    if not values:
+        return float("nan")
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(fraction * len(ordered)))]
+
+
+@dataclass
+class Report:
+    """The figures of one run (times in s, CPU in % of one core, memory in MB)."""
+
+    label: str
+    sessions: int
+    interval_s: float
+    duration_s: float
+    reruns_scheduled: int
+    reruns_completed: int
+    failures: list[str]
+    page_load_median_s: float
+    page_load_max_s: float
+    latency_median_s: float
+    latency_p95_s: float
+    latency_max_s: float
+    reruns_per_s: float
+    cpu_percent_mean: float
+    cpu_seconds_per_rerun: float
+    rss_before_mb: float
+    rss_sessions_open_mb: float
+    rss_peak_mb: float
+    rss_after_close_mb: float
+    rss_after_ttl_mb: float | None
+    per_session_mb: float
+    load_average: tuple[float, float, float]
+
+    @property
+    def all_completed(self) -> bool:
+        """Every scheduled rerun completed and nothing failed."""
+        return not self.failures and self.reruns_completed == self.reruns_scheduled
+
+    def text(self) -> str:
+        """A short human-readable summary."""
+        ttl = "not waited" if self.rss_after_ttl_mb is None else f"{self.rss_after_ttl_mb:.1f} MB"
+        lines = [
+            f"== {self.label}: {self.sessions} sessions, a slider move every {self.interval_s:g} s"
+            f" each, for {self.duration_s:g} s",
+            f"reruns completed      {self.reruns_completed} of {self.reruns_scheduled}"
+            f" ({self.reruns_per_s:.1f}/s), failures: {len(self.failures)}",
+            f"latency               median {self.latency_median_s * 1e3:.0f} ms, p95"
+            f" {self.latency_p95_s * 1e3:.0f} ms, max {self.latency_max_s * 1e3:.0f} ms",
+            f"page load             median {self.page_load_median_s * 1e3:.0f} ms,"
+            f" max {self.page_load_max_s * 1e3:.0f} ms",
+            f"server CPU            {self.cpu_percent_mean:.0f} % of one core during the drive,"
+            f" {self.cpu_seconds_per_rerun * 1e3:.0f} ms CPU per rerun",
+            f"server RSS            before {self.rss_before_mb:.1f} MB, sessions open"
+            f" {self.rss_sessions_open_mb:.1f} MB, peak {self.rss_peak_mb:.1f} MB,"
+            f" after close {self.rss_after_close_mb:.1f} MB, after the TTL {ttl}",
+            f"memory per session    {self.per_session_mb:.2f} MB",
+            "load average          " + " ".join(f"{x:.2f}" for x in self.load_average),
+            f"verdict               {'all reruns completed' if self.all_completed else 'FAILED'}",
+        ]
+        lines += [f"  failure: {failure}" for failure in self.failures[:10]]
+        return "\n".join(lines)
+
+
+async def classroom(
+    url: str,
+    pids: list[int],
+    *,
+    label: str,
+    sessions: int,
+    interval: float,
+    duration: float,
+    ramp: float,
+    ttl: float | None,
+    timeout_s: float,
+) -> Report:
+    """Run the class against ``url``; ``pids`` are the server processes to watch."""
+    warm = StreamlitSession(url, timeout_s=timeout_s)  # imports and caches, as the teacher's tab
+    await warm.open()
+    await warm.rerun()
+    for value in (0.1, 0.2, 0.3):
+        await warm.set_slider("x0", value)
+    await warm.close()
+    await asyncio.sleep(1.0)
+    rss_before = rss_mb(pids)
+
+    logs = [StudentLog() for _ in range(sessions)]
+    closing = asyncio.Event()
+    now = time.perf_counter()
+    drive_from = now + ramp + 1.0
+    drive_until = drive_from + duration
+    tasks = [
+        asyncio.create_task(
+            student(
+                index,
+                url,
+                start_at=now + ramp * index / max(1, sessions),
+                drive_from=drive_from,
+                drive_until=drive_until,
+                interval=interval,
+                timeout_s=timeout_s,
+                log=log,
+                closing=closing,
+            )
+        )
+        for index, log in enumerate(logs)
+    ]
+    await asyncio.sleep(max(0.0, drive_from - time.perf_counter()))
+    sampler = Sampler(pids)
+    sampling = asyncio.create_task(sampler.run())
+    cpu_start, drive_start = cpu_seconds(pids), time.perf_counter()
+    await asyncio.sleep(max(0.0, drive_until - time.perf_counter()))
+    # let the last reruns end (bounded by the rerun timeout)
+    settle_until = time.perf_counter() + timeout_s
+    while time.perf_counter() < settle_until and any(log.in_flight for log in logs):
+        await asyncio.sleep(0.05)
+    cpu_used, drive_wall = cpu_seconds(pids) - cpu_start, time.perf_counter() - drive_start
+    sampling.cancel()
+    await asyncio.sleep(1.0)
+    rss_open = rss_mb(pids)
+    closing.set()
+    await asyncio.gather(*tasks, return_exceptions=True)
+    await asyncio.sleep(2.0)
+    rss_closed = rss_mb(pids)
+    rss_ttl = None
+    if ttl is not None:
+        await asyncio.sleep(ttl + 2.0)
+        probe = StreamlitSession(url, timeout_s=timeout_s)  # a write to the session store
+        await probe.open()
+        await probe.rerun()
+        await probe.close()
+        await asyncio.sleep(3.0)
+        rss_ttl = rss_mb(pids)
+
+    latencies = [x for log in logs for x in log.latencies_s]
+    page_loads = [log.page_load_s for log in logs if log.page_load_s is not None]
+    failures = [f"session {i}: {f}" for i, log in enumerate(logs) for f in log.failures]
+    failures += [f"session {i}: never loaded" for i, log in enumerate(logs) if not log.page_load_s]
+    return Report(
+        label=label,
+        sessions=sessions,
+        interval_s=interval,
+        duration_s=duration,
+        reruns_scheduled=sum(log.scheduled for log in logs),
+        reruns_completed=len(latencies),
+        failures=failures,
+        page_load_median_s=statistics.median(page_loads) if page_loads else float("nan"),
+        page_load_max_s=max(page_loads, default=float("nan")),
+        latency_median_s=statistics.median(latencies) if latencies else float("nan"),
+        latency_p95_s=_percentile(latencies, 0.95),
+        latency_max_s=max(latencies, default=float("nan")),
+        reruns_per_s=len(latencies) / drive_wall,
+        cpu_percent_mean=100.0 * cpu_used / drive_wall,
+        cpu_seconds_per_rerun=cpu_used / max(1, len(latencies)),
+        rss_before_mb=rss_before,
+        rss_sessions_open_mb=rss_open,
+        rss_peak_mb=max(sampler.rss, default=rss_open),
+        rss_after_close_mb=rss_closed,
+        rss_after_ttl_mb=rss_ttl,
+        per_session_mb=(rss_open - rss_before) / sessions,
+        load_average=os.getloadavg(),
+    )
+
+
+# -- servers the bench starts ---------------------------------------------------------------
+
+
+def _ttl_flags(ttl: float) -> tuple[str, ...]:
+    return ("--server.disconnectedSessionTTL", str(int(ttl)))
+
+
+def start_single(ttl: float, stack: list) -> tuple[str, list[int]]:
+    """One app process with the production configuration; its URL and pid."""
+    port = serve.free_port()
+    process = serve.start_app(
+        port,
+        flags=serve.streamlit_flags(serve.load_config()),
+        cookie_secret="bench",
+        extra_flags=_ttl_flags(ttl),
+    )
+
+    def _stop() -> None:
+        process.terminate()
+        try:
+            process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            process.kill()
+
+    stack.append(_stop)
+    url = f"http://127.0.0.1:{port}"
+    serve.wait_healthy(url, process, serve.HEALTH_TIMEOUT_S)
+    return url, [process.pid]
+
+
+def start_deployment(processes: int, ttl: float, stack: list) -> tuple[str, list[int]]:
+    """K app processes behind nginx; the URL and the pids of the apps and of nginx's processes."""
+    deployment = serve.Deployment(
+        processes=processes, port=serve.free_port(), extra_flags=_ttl_flags(ttl)
+    )
+    stack.append(deployment.stop)
+    deployment.start()
+    children = Path(f"/proc/{deployment.nginx.pid}/task/{deployment.nginx.pid}/children")
+    nginx_pids = [deployment.nginx.pid, *map(int, children.read_text().split())]
+    return deployment.url, [process.pid for process in deployment.apps] + nginx_pids
+
+
+def _parse_args(argv: list[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--sessions", type=int, default=60, help="sessions (students)")
+    parser.add_argument("--interval", type=float, default=2.0, help="s between slider moves")
+    parser.add_argument("--duration", type=float, default=60.0, help="s of slider moves")
+    parser.add_argument("--ramp", type=float, default=10.0, help="s over which sessions open")
+    parser.add_argument("--url", help="drive this server instead of starting one")
+    parser.add_argument("--pid", type=int, action="append", default=[], help="server pid (--url)")
+    parser.add_argument(
+        "--processes",
+        type=int,
+        default=0,
+        help="also run against K app processes behind nginx (deploy/serve.py) and print the gain",
+    )
+    parser.add_argument(
+        "--ttl",
+        type=float,
+        default=10.0,
+        help="server.disconnectedSessionTTL (s) for servers the bench starts; with --url, the "
+        "server's own TTL to wait for (negative: do not wait)",
+    )
+    parser.add_argument("--timeout", type=float, default=30.0, help="s one rerun may take")
+    parser.add_argument("--hard-cap", type=float, help="s after which the run is ended")
+    parser.add_argument("--json", type=Path, help="write the figures to this file")
+    return parser.parse_args(argv)
+
+
+def _gain(one: Report, many: Report) -> str:
+    return (
+        f"== gain of {many.label} over {one.label}: p95 {one.latency_p95_s * 1e3:.0f} ->"
+        f" {many.latency_p95_s * 1e3:.0f} ms ({one.latency_p95_s / many.latency_p95_s:.2f}x),"
+        f" median {one.latency_median_s * 1e3:.0f} -> {many.latency_median_s * 1e3:.0f} ms"
+        f" ({one.latency_median_s / many.latency_median_s:.2f}x), reruns completed"
+        f" {one.reruns_completed} -> {many.reruns_completed}"
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the bench; see the module docstring."""
+    args = _parse_args(argv)
+    ttl = None if args.ttl < 0 else args.ttl
+    runs = 1 + (args.processes > 0)
+    per_run = args.ramp + args.duration + 3 * args.timeout + (ttl or 0) + 30
+    hard_cap = args.hard_cap or runs * per_run + 120
+
+    def _cap(signum, frame):
+        raise HardCapReached(f"hard time cap of {hard_cap:.0f} s reached")
+
+    signal.signal(signal.SIGALRM, _cap)
+    signal.setitimer(signal.ITIMER_REAL, hard_cap)
+    # last resort if cleanup itself hangs: end the process 30 s after the cap
+    last_resort = threading.Timer(hard_cap + 30, os._exit, args=(2,))
+    last_resort.daemon = True
+    last_resort.start()
+    cleanup: list = []
+    reports: list[Report] = []
+    kwargs = dict(
+        sessions=args.sessions,
+        interval=args.interval,
+        duration=args.duration,
+        ramp=args.ramp,
+        timeout_s=args.timeout,
+    )
+    try:
+        if args.url:
+            url, pids, label = args.url, args.pid, f"server at {args.url}"
+        else:
+            url, pids = start_single(ttl or 0, cleanup)
+            label = "one app process"
+        reports.append(asyncio.run(classroom(url, pids, label=label, ttl=ttl, **kwargs)))
+        print(reports[-1].text(), flush=True)
+        if args.processes:
+            while cleanup:
+                cleanup.pop()()
+            url, pids = start_deployment(args.processes, ttl or 0, cleanup)
+            label = f"{args.processes} app processes behind nginx"
+            reports.append(asyncio.run(classroom(url, pids, label=label, ttl=ttl, **kwargs)))
+            print(reports[-1].text(), flush=True)
+            print(_gain(reports[0], reports[1]), flush=True)
+    except HardCapReached as error:
+        print(f"bench stopped: {error}", file=sys.stderr)
+        return 2
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        for stop in reversed(cleanup):
+            stop()
+        if args.json:
+            args.json.write_text(json.dumps([asdict(report) for report in reports], indent=2))
+        last_resort.cancel()
+    return 0 if all(report.all_completed for report in reports) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
