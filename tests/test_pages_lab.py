@@ -16,7 +16,7 @@ from sdofweb import beams, charts_lab, examples, identification, measurement
 from sdofweb.measurement import MAX_BYTES
 
 ROOT = Path(__file__).resolve().parent.parent
-ENTRY = str(ROOT / "tests" / "lab_app.py")
+ENTRY = str(ROOT / "app.py")
 IDENTIFY = str(ROOT / "app_pages" / "identify.py")
 BEAMS = str(ROOT / "app_pages" / "beams.py")
 

@@ -16,7 +16,7 @@ from sdofweb import excitation as ex
 from sdofweb.parameters import PRESETS, QUANTITIES
 
 ROOT = Path(__file__).resolve().parent.parent
-ENTRY = str(ROOT / "tests" / "models_app.py")
+ENTRY = str(ROOT / "app.py")
 PAGES = ("stiffness_elements", "dry_friction", "hysteretic_damping", "any_excitation")
 G = 9.80665
 

@@ -1,25 +1,15 @@
 """The lab page in Chromium: a CSV uploaded through the file picker is identified; 21 MB is refused.
 
-The server runs ``tests/lab_app.py`` (app.py's sidebar and navigation plus the lab pages) with the
-repository's ``.streamlit/config.toml``, so the upload cap tested is the app's own.
+The shared server runs app.py with the repository's ``.streamlit/config.toml``, so the upload cap
+tested is the app's own.
 """
 
 from __future__ import annotations
 
-import socket
-import subprocess
-import sys
-import time
-import urllib.request
-from pathlib import Path
-
 import numpy as np
-import pytest
 from playwright.sync_api import expect
 
 from sdofweb import charts_lab, identification, measurement
-
-REPO = Path(__file__).resolve().parents[2]
 
 T = np.arange(600) * 0.005  # s
 X = 0.003 * np.exp(-0.6 * T) * np.cos(2 * np.pi * 4.0 * T)  # m
@@ -28,44 +18,15 @@ CSV = "time_s,displacement_mm\n" + "".join(
 )
 
 
-@pytest.fixture(scope="module")
-def lab_url():
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    process = subprocess.Popen(
-        [sys.executable, "-m", "streamlit", "run", "tests/lab_app.py", "--server.port", str(port)],
-        cwd=REPO,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-    base_url = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.monotonic() + 30.0
-        while True:
-            try:
-                with urllib.request.urlopen(f"{base_url}/_stcore/health", timeout=1) as reply:
-                    if reply.read() == b"ok":
-                        break
-            except OSError:
-                if time.monotonic() > deadline or process.poll() is not None:
-                    raise RuntimeError("the lab test app did not start") from None
-                time.sleep(0.1)
-        yield base_url
-    finally:
-        process.terminate()
-        process.wait(timeout=10)
-
-
-def _upload_page(page, lab_url):
-    page.goto(f"{lab_url}/identify")
+def _upload_page(page, app_url):
+    page.goto(f"{app_url}/identify")
     expect(page.get_by_text("Lab: identify from a free decay").first).to_be_visible(timeout=20_000)
     page.get_by_text("Upload a file", exact=True).click()
     return page.locator("[data-testid=stFileUploaderDropzoneInput]")
 
 
-def test_uploaded_csv_is_identified(page, lab_url, console_errors, artifacts_dir):
-    picker = _upload_page(page, lab_url)
+def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir):
+    picker = _upload_page(page, app_url)
     picker.set_input_files({"name": "rig.csv", "mimeType": "text/csv", "buffer": CSV.encode()})
     record = measurement.read_record(CSV, time_column=0, value_column=1, value_unit="mm")
     fit = identification.identify_free_decay(record.t, record.y).fit
@@ -87,8 +48,8 @@ def test_uploaded_csv_is_identified(page, lab_url, console_errors, artifacts_dir
     assert console_errors == []
 
 
-def test_over_the_upload_cap_is_refused_in_the_browser(page, lab_url, tmp_path):
-    picker = _upload_page(page, lab_url)
+def test_over_the_upload_cap_is_refused_in_the_browser(page, app_url, tmp_path):
+    picker = _upload_page(page, app_url)
     huge = tmp_path / "huge.csv"  # a file on the browser's side, 21 MB
     huge.write_bytes(b"0.001,0.5\n" * 2_100_000)
     picker.set_input_files(huge)
