@@ -9,7 +9,8 @@ st.title("Exercises: predict, then check")
 st.markdown(
     "Work the answer out on paper, type it, then check it: the chart and the worked solution "
     "appear once you have answered. The seed makes your system: the same seed always gives the "
-    "same numbers, so your teacher can give everyone their own."
+    "same numbers, so your teacher can give everyone their own. The sidebar's system is not used "
+    "here; a link under the solution opens yours in the app."
 )
 kinds = list(exercises.KINDS)
 choice_column, seed_column = st.columns([0.7, 0.3], vertical_alignment="bottom")
@@ -48,7 +49,7 @@ if not st.session_state.get(f"checked-{stem}"):
     st.stop()
 
 for answer, given in zip(exercise.answers, typed, strict=True):
-    key_text = answer.value if answer.choices else f"{answer.value:.4g} {answer.unit}".strip()
+    key_text = answer.value if answer.choices else answer.with_unit(answer.value)
     if given is None:
         st.warning(
             f"**No answer read** for {answer.label}: type one plain number such as 0.125 or "
@@ -61,7 +62,7 @@ for answer, given in zip(exercise.answers, typed, strict=True):
         detail = f"you chose {given}; the key is {key_text}"
     else:
         error = exercises.relative_error(given, answer.value)
-        detail = f"you gave {given:.4g}, the key is {key_text} ({error:+.2%} off)"
+        detail = f"you gave {answer.with_unit(given)}, the key is {key_text} ({error:+.2%} off)"
     message = f"**{verdict}** — {answer.label}: {detail}; accepted {answer.tolerance_text}."
     if verdict == "Right":
         st.success(message, icon=":material/check_circle:")

@@ -38,6 +38,11 @@ MIN_DEFLECTION, MAX_DEFLECTION = 0.5e-3, 30e-3
 REGIME_CHOICES = ("underdamped", "critically damped", "overdamped")
 
 
+def _spaced(unit: str) -> str:
+    """The unit as written after a number: ``" mm"``, but ``"°"`` with no space."""
+    return unit if unit in ("", "°") else f" {unit}"
+
+
 @dataclass(frozen=True)
 class Answer:
     """One quantity the student predicts.
@@ -65,6 +70,10 @@ class Answer:
     choices: tuple[str, ...] = ()
     absolute_tolerance: float = 0.0
 
+    def with_unit(self, value: float) -> str:
+        """``value`` to 4 significant digits with the unit, e.g. ``"14 mm"`` or ``"6.599°"``."""
+        return f"{value:.4g}{_spaced(self.unit)}"
+
     @property
     def tolerance_text(self) -> str:
         """The tolerance as the student reads it, e.g. ``"within 1 %"``."""
@@ -72,7 +81,7 @@ class Answer:
             return "one choice"
         text = f"within {RELATIVE_TOLERANCE:.0%}".replace("%", " %")
         if self.absolute_tolerance:
-            text += f" or {format_number(self.absolute_tolerance)} {self.unit}".rstrip()
+            text += f" or {format_number(self.absolute_tolerance)}{_spaced(self.unit)}"
         return text
 
     def check(self, given: float | str | None) -> bool:
@@ -369,7 +378,8 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
             rf"{_tex(osc.zeta)}",
             rf"X = \frac{{P_0/k}}{{\sqrt{{(1-\beta^2)^2 + (2\zeta\beta)^2}}}} = "
             rf"\frac{{{_tex(P0)}/{_tex(k)}}}{{\sqrt{{({_tex(1 - ratio**2)})^2 + "
-            rf"({_tex(2 * osc.zeta * ratio)})^2}}}} = {_tex(amplitude_mm)}\ \mathrm{{mm}}",
+            rf"({_tex(2 * osc.zeta * ratio)})^2}}}} = {_tex(amplitude_mm / 1000.0)}\ \mathrm{{m}}"
+            rf" = {_tex(amplitude_mm)}\ \mathrm{{mm}}",
             rf"\psi = \operatorname{{atan2}}(2\zeta\beta,\ 1-\beta^2) = "
             rf"\operatorname{{atan2}}({_tex(2 * osc.zeta * ratio)},\ {_tex(1 - ratio**2)}) = "
             rf"{_tex(lag)}^\circ",

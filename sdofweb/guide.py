@@ -91,10 +91,17 @@ STEPS: tuple[Step, ...] = (
         "The elements: spring, mass, damper",
         "§1.2, §3.1",
         "The spring stores potential energy ½kx², the mass stores kinetic energy ½mv², and the "
-        "damper turns energy into heat at the rate cv². Without a damper the two stores trade "
-        "energy for ever; with one, the total falls cycle by cycle.",
+        "damper turns energy into heat, at the rate cv² for a viscous one. Without a damper the "
+        "two stores trade energy for ever; with one, the total falls cycle by cycle.",
         r"E = \tfrac12 m v^2 + \tfrac12 k x^2,\qquad \frac{dE}{dt} = -c\,v^2",
-        (Link("Energy of the paper's Fig. 4.1.1 system", "energy_phase", {"preset": "fig-4.1.1"}),),
+        (
+            Link(
+                "Energy of the paper's Fig. 4.1.1 system", "energy_phase", {"preset": "fig-4.1.1"}
+            ),
+            Link("Stiffness of rods, beams and coil springs", "stiffness_elements"),
+            Link("Dry-friction damping", "dry_friction"),
+            Link("Hysteretic damping", "hysteretic_damping"),
+        ),
     ),
     Step(
         "Free vibration without damping",
@@ -166,6 +173,7 @@ STEPS: tuple[Step, ...] = (
                 "forced_vibration",
                 {"preset": "light-damping-resonance"},
             ),
+            Link("Other forces: steps, pulses, periodic and random", "any_excitation"),
         ),
     ),
     Step(
@@ -178,6 +186,8 @@ STEPS: tuple[Step, ...] = (
         r"\qquad \zeta = \frac{\delta}{\sqrt{4\pi^2 + \delta^2}}",
         (
             Link("Read δ off the peaks, Fig. 6.1.2", "damping_regimes", {"preset": "fig-6.1.2"}),
+            Link("Identify ζ and ωn from a measured free decay", "identify"),
+            Link("Beams: a cantilever as one spring and one mass", "beams"),
             Link("Exercises that check your answers", "exercises"),
         ),
     ),

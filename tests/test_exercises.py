@@ -132,7 +132,7 @@ def test_right_is_called_right_and_five_percent_off_wrong(kind):
 
 def test_the_phase_lag_accepts_half_a_degree():
     answer = make_exercise("steady_state", 0).answers[1]
-    assert answer.unit == "°" and answer.tolerance_text == "within 1 % or 0.5 °"
+    assert answer.unit == "°" and answer.tolerance_text == "within 1 % or 0.5°"
     assert answer.check(answer.value + 0.49) and not answer.check(
         answer.value + 0.51 + 0.01 * answer.value
     )

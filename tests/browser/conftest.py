@@ -160,3 +160,27 @@ def artifacts_dir() -> Path:
     """Folder for screenshots (ignored by git)."""
     ARTIFACTS.mkdir(exist_ok=True)
     return ARTIFACTS
+
+
+#: A phone held upright (CSS pixels), and a 1280×900 screen at 200 % browser zoom: zooming halves
+#: the CSS viewport, which is what the layout sees (the doubled pixel ratio keeps text sharp).
+PHONE_VIEWPORT = {"width": 390, "height": 844}
+ZOOMED_VIEWPORT = {"width": 640, "height": 450}
+
+
+@pytest.fixture
+def phone_page(browser):
+    """A page 390×844 CSS px wide, touch enabled, at device pixel ratio 2."""
+    context = browser.new_context(
+        viewport=PHONE_VIEWPORT, device_scale_factor=2, has_touch=True, is_mobile=True
+    )
+    yield context.new_page()
+    context.close()
+
+
+@pytest.fixture
+def zoomed_page(browser):
+    """A page as a 1280×900 window shows it at 200 % zoom (640×450 CSS px, pixel ratio 2)."""
+    context = browser.new_context(viewport=ZOOMED_VIEWPORT, device_scale_factor=2)
+    yield context.new_page()
+    context.close()
