@@ -15,27 +15,14 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
+from sdofweb import charts_base as base
 from sdofweb.derived import amplification_peak
 from sdofweb.frequency import amplification, phase_lag
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import ForcedResponse, Response
 
-#: Okabe–Ito colours (readable by colour-blind viewers), by role; none is black or yellow, so each
-#: stays visible on both light and dark backgrounds.
-COLOURS = {
-    "x": "#0072B2",  # blue
-    "v": "#D55E00",  # vermillion
-    "a": "#009E73",  # bluish green
-    "envelope": "#E69F00",  # orange
-    "steady": "#56B4E9",  # sky blue
-    "transient": "#CC79A7",  # reddish purple
-    "family": "#999999",  # grey
-    "forcing": "#E69F00",  # orange
-}
 #: Dash styles of the comparison curves (Fig. 5.2's other dampings).
 COMPARISON_DASHES = ("dash", "dot", "dashdot")
-#: Font size in px of every text in the figures: readable on a projector.
-FONT_SIZE = 18
 #: Damping ratios of the paper's Fig. 7.1 family.
 FAMILY_ZETAS = tuple(round(0.1 * i, 1) for i in range(1, 11))
 #: Points per family curve; the current system gets twice as many plus its peak.
@@ -48,48 +35,6 @@ _PANELS = (  # (name, axis suffix, y domain, axis title, hover unit)
     ("v", "2", (0.36, 0.64), "velocity v (m/s)", "m/s"),
     ("a", "3", (0.0, 0.30), "acceleration a (m/s²)", "m/s²"),
 )
-
-
-#: Tick values of the β axis: a 1-2-5 sequence reads better than Plotly's minor log labels.
-_LOG_TICKS = np.array([m * 10.0**e for e in range(-4, 5) for m in (1.0, 2.0, 5.0)])
-
-
-def _axis(title: str, **settings: object) -> dict:
-    """An axis with a projector-sized title and tick labels."""
-    return {
-        "title": {"text": title, "font": {"size": FONT_SIZE}},
-        "tickfont": {"size": FONT_SIZE - 2},
-        **settings,
-    }
-
-
-def _base_layout(height: int) -> dict:
-    return {
-        "template": {},  # Streamlit's theme supplies one; Plotly's default would add 6.5 kB
-        "height": height,
-        "font": {"size": FONT_SIZE},
-        "paper_bgcolor": "rgba(0,0,0,0)",
-        "plot_bgcolor": "rgba(0,0,0,0)",
-        "margin": {"l": 90, "r": 30, "t": 70, "b": 70},
-        "legend": {
-            "orientation": "h",
-            "x": 0.0,
-            "y": 1.02,
-            "xanchor": "left",
-            "yanchor": "bottom",
-            "font": {"size": FONT_SIZE - 2},
-        },
-        "hovermode": "closest",
-        "hoverlabel": {"font": {"size": FONT_SIZE - 2}},
-    }
-
-
-def _figure(traces: list[dict], layout: dict) -> go.Figure:
-    """A Figure from plain dicts without Plotly's per-property validation (8× faster here).
-
-    The tests rebuild every figure with validation on, so a misspelt property still fails there.
-    """
-    return go.Figure({"data": traces, "layout": layout}, _validate=False)
 
 
 def _time_axis(t: np.ndarray) -> dict:
@@ -145,7 +90,7 @@ def time_response_figure(
                 yaxis=f"y{suffix}",
                 mode="lines",
                 name=name if panel == "x" else title.split(" (")[0],
-                line={"color": COLOURS[panel], "width": 2.5},
+                line={"color": base.COLOURS[panel], "width": 2.5},
                 hovertemplate=f"t = %{{x:.4g}} s<br>{panel} = %{{y:.4g}} {unit}<extra></extra>",
             )
         )
@@ -163,7 +108,7 @@ def time_response_figure(
                     name="envelope ±X e<sup>−σt</sup>",
                     legendgroup="envelope",
                     showlegend=show,
-                    line={"color": COLOURS["envelope"], "width": 2, "dash": "dash"},
+                    line={"color": base.COLOURS["envelope"], "width": 2, "dash": "dash"},
                     hovertemplate="t = %{x:.4g} s<br>±X e<sup>−σt</sup> = %{y:.4g} m"
                     "<extra></extra>",
                 )
@@ -177,7 +122,7 @@ def time_response_figure(
                     y=getattr(response, part).x,
                     mode="lines",
                     name=f"{part} part of x",
-                    line={"color": COLOURS[part], "width": 2, "dash": "dot"},
+                    line={"color": base.COLOURS[part], "width": 2, "dash": "dot"},
                     hovertemplate=f"t = %{{x:.4g}} s<br>{part} x = %{{y:.4g}} m<extra></extra>",
                 )
             )
@@ -190,27 +135,29 @@ def time_response_figure(
                 mode="lines",
                 name=label,
                 line={
-                    "color": COLOURS["transient"] if dash == "dash" else COLOURS["steady"],
+                    "color": base.COLOURS["transient"]
+                    if dash == "dash"
+                    else base.COLOURS["steady"],
                     "width": 2,
                     "dash": dash,
                 },
                 hovertemplate=f"t = %{{x:.4g}} s<br>x = %{{y:.4g}} m<extra>{label}</extra>",
             )
         )
-    layout = _base_layout(height)
+    layout = base.layout(height)
     for _name, suffix, domain, title, _unit in _PANELS:
         bottom = suffix == "3"
-        layout[f"xaxis{suffix}"] = _axis(
+        layout[f"xaxis{suffix}"] = base.axis(
             "time t (s)" if bottom else "",
             anchor=f"y{suffix}",
             showticklabels=bottom,
             zeroline=False,
             **({} if suffix == "" else {"matches": "x"}),
         )
-        layout[f"yaxis{suffix}"] = _axis(
+        layout[f"yaxis{suffix}"] = base.axis(
             title, domain=domain, anchor=f"x{suffix}", zeroline=True, exponentformat="power"
         )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 @functools.lru_cache(maxsize=4)
@@ -268,7 +215,7 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
                     name="paper's family ζ = 0.1 … 1.0",
                     legendgroup="family",
                     showlegend=panel == 0 and zeta == FAMILY_ZETAS[0],
-                    line={"color": COLOURS["family"], "width": 1.3},
+                    line={"color": base.COLOURS["family"], "width": 1.3},
                     hovertemplate=f"β = %{{x:.3g}}<br>%{{y:.3g}}{unit}<extra>ζ = {zeta:g}</extra>",
                 )
             )
@@ -295,7 +242,7 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
                 name=name,
                 legendgroup="system",
                 showlegend=suffix == "",
-                line={"color": COLOURS["x"], "width": 3.5},
+                line={"color": base.COLOURS["x"], "width": 3.5},
                 hovertemplate=(
                     f"β = %{{x:.4g}} (ω = %{{customdata:.4g}} rad/s)<br>{label} = %{{y:.4g}}{unit}"
                     "<extra>this system</extra>"
@@ -319,10 +266,10 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
                     legendgroup="forcing",
                     showlegend=suffix == "",
                     marker={
-                        "color": COLOURS["forcing"],
+                        "color": base.COLOURS["forcing"],
                         "size": 14,
                         "symbol": "diamond",
-                        "line": {"width": 1.5, "color": COLOURS["v"]},
+                        "line": {"width": 1.5, "color": base.COLOURS["v"]},
                     },
                     hovertemplate=f"forcing β = %{{x:.4g}}<br>%{{y:.4g}}{unit}<extra></extra>",
                 )
@@ -336,7 +283,7 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
                     "x1": beta_now,
                     "y0": 0,
                     "y1": 1,
-                    "line": {"color": COLOURS["forcing"], "width": 2, "dash": "dash"},
+                    "line": {"color": base.COLOURS["forcing"], "width": 2, "dash": "dash"},
                 }
             )
     if osc.c == 0.0:
@@ -353,7 +300,7 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
                 y=np.array([peak]),
                 mode="markers",
                 name="resonance peak",
-                marker={"color": COLOURS["x"], "size": 12, "symbol": "star"},
+                marker={"color": base.COLOURS["x"], "size": 12, "symbol": "star"},
                 hovertemplate="peak β = %{x:.4g}<br>k|H| = %{y:.4g}<extra></extra>",
             )
         )
@@ -367,25 +314,30 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
             "xanchor": "right",
             "yanchor": "top",
             "showarrow": False,
-            "font": {"size": FONT_SIZE - 2},
+            "font": {"size": base.FONT_SIZE - 2},
             "bgcolor": "rgba(128,128,128,0.15)",
         }
     )
-    layout = _base_layout(height)
+    layout = base.layout(height)
     log_range = [math.log10(low), math.log10(high)]
     layout.update(
-        xaxis=_axis(
-            "", type="log", anchor="y", showticklabels=False, range=log_range, tickvals=_LOG_TICKS
+        xaxis=base.axis(
+            "",
+            type="log",
+            anchor="y",
+            showticklabels=False,
+            range=log_range,
+            tickvals=base.LOG_TICKS,
         ),
-        xaxis2=_axis(
+        xaxis2=base.axis(
             "frequency ratio β = ω/ωₙ",
             type="log",
             anchor="y2",
             matches="x",
             range=log_range,
-            tickvals=_LOG_TICKS,
+            tickvals=base.LOG_TICKS,
         ),
-        yaxis=_axis(
+        yaxis=base.axis(
             "amplification k|H| (–)",
             type="log",
             domain=(0.47, 1.0),
@@ -393,7 +345,7 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
             dtick=1,
             exponentformat="power",
         ),
-        yaxis2=_axis(
+        yaxis2=base.axis(
             "phase lag ψ (°)",
             domain=(0.0, 0.40),
             anchor="x2",
@@ -403,4 +355,4 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
         shapes=shapes,
         annotations=annotations,
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)

@@ -15,9 +15,9 @@ import math
 import numpy as np
 import plotly.graph_objects as go
 
+from sdofweb import charts_base as base
 from sdofweb.beams import ModeShapes, TipMassStudy
-from sdofweb.charts import COLOURS, FONT_SIZE
-from sdofweb.charts_teaching import DASHES, FAMILY_COLOURS, _axis, _figure, _layout, _line
+from sdofweb.charts_base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.identification import Identification
 from sdofweb.measurement import Record
 
@@ -192,9 +192,9 @@ def decay_figure(record: Record, result: Identification, *, height: int = 720) -
     peak_y = np.interp(peaks.peak_times, result.t, result.baseline) + peaks.peak_heights
     fit = result.fit
     traces = [
-        _line(whole_t, whole_y, "whole record", COLOURS["family"], hover, width=1.5),
-        _line(window_t, window_y, "analysed window", COLOURS["x"], hover, width=2),
-        _line(
+        base.line(whole_t, whole_y, "whole record", COLOURS["family"], hover, width=1.5),
+        base.line(window_t, window_y, "analysed window", COLOURS["x"], hover, width=2),
+        base.line(
             fit_t,
             fit_y,
             f"fit A e<sup>−σt</sup> cos(ω<sub>d</sub>t − φ) + offset, ζ = {fit.zeta:.4g}",
@@ -213,7 +213,7 @@ def decay_figure(record: Record, result: Identification, *, height: int = 720) -
             "hovertemplate": f"peak at t = %{{x:.5g}} s<br>{quantity} = %{{y:.5g}} {unit}"
             "<extra></extra>",
         },
-        _line(
+        base.line(
             residual_t,
             residual_y,
             f"residual: data − fit (rms {fit.rms_residual:.3g} {unit})",
@@ -236,15 +236,15 @@ def decay_figure(record: Record, result: Identification, *, height: int = 720) -
         "line": {"width": 0},
         "layer": "below",
     }
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("", anchor="y", showticklabels=False),
-        yaxis=_axis(f"{quantity} ({unit})", domain=[0.34, 1.0], zeroline=True),
-        xaxis2=_axis("time t (s)", anchor="y2", matches="x"),
-        yaxis2=_axis(f"residual ({unit})", domain=[0.0, 0.26], zeroline=True),
+        xaxis=base.axis("", anchor="y", showticklabels=False),
+        yaxis=base.axis(f"{quantity} ({unit})", domain=[0.34, 1.0], zeroline=True),
+        xaxis2=base.axis("time t (s)", anchor="y2", matches="x"),
+        yaxis2=base.axis(f"residual ({unit})", domain=[0.0, 0.26], zeroline=True),
         shapes=[window],
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def _support_trace(ends: str, length: float) -> dict:
@@ -287,7 +287,7 @@ def mode_shapes_figure(shapes: ModeShapes, ends: str, *, height: int = 520) -> g
         zip(shapes.phi, shapes.beta_l, shapes.omega, strict=True)
     ):
         traces.append(
-            _line(
+            base.line(
                 shapes.x,
                 phi,
                 f"mode {r + 1}: f = {omega / _TWO_PI:.4g} Hz (β L = {beta_l:.5f})",
@@ -299,12 +299,12 @@ def mode_shapes_figure(shapes: ModeShapes, ends: str, *, height: int = 520) -> g
             )
         )
     traces.append(_support_trace(ends, float(shapes.x[-1])))
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("position along the beam x (m)"),
-        yaxis=_axis("mass-normalised mode shape φ(x) (1/√kg)", zeroline=True),
+        xaxis=base.axis("position along the beam x (m)"),
+        yaxis=base.axis("mass-normalised mode shape φ(x) (1/√kg)", zeroline=True),
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def mode_animation_figure(
@@ -342,12 +342,12 @@ def mode_animation_figure(
     count = FRAMES_PER_CYCLE * ANIMATION_CYCLES + 1
     phases = np.arange(count) * (_TWO_PI / FRAMES_PER_CYCLE)
     traces = [
-        _line(
+        base.line(
             x, np.zeros_like(x), "beam at rest", COLOURS["family"], hover, dash="dash", width=1.5
         ),
-        _line(x, phi, "extreme shapes ±φ", COLOURS["steady"], extreme, dash="dot", width=1.5),
-        _line(x, -phi, "extreme shapes ±φ", COLOURS["steady"], extreme, dash="dot", width=1.5),
-        _line(x, phi, f"mode {mode} vibrating at {f:.4g} Hz", COLOURS["x"], hover, width=5),
+        base.line(x, phi, "extreme shapes ±φ", COLOURS["steady"], extreme, dash="dot", width=1.5),
+        base.line(x, -phi, "extreme shapes ±φ", COLOURS["steady"], extreme, dash="dot", width=1.5),
+        base.line(x, phi, f"mode {mode} vibrating at {f:.4g} Hz", COLOURS["x"], hover, width=5),
         _support_trace(ends, float(x[-1])),
     ]
     traces[2]["showlegend"] = False
@@ -371,10 +371,10 @@ def mode_animation_figure(
         {"label": "❚❚ pause", "method": "animate", "args": [[None], still]},
     ]
     reach = 1.15 * float(np.max(np.abs(phi)))
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("position along the beam x (m)"),
-        yaxis=_axis("deflection φ(x) cos θ (1/√kg)", range=[-reach, reach], zeroline=False),
+        xaxis=base.axis("position along the beam x (m)"),
+        yaxis=base.axis("deflection φ(x) cos θ (1/√kg)", range=[-reach, reach], zeroline=False),
         updatemenus=[
             {
                 "type": "buttons",
@@ -390,7 +390,7 @@ def mode_animation_figure(
         ],
     )
     layout["margin"]["b"] = 130
-    return _figure(traces, layout, frames)
+    return base.figure(traces, layout, frames)
 
 
 def tip_mass_figure(
@@ -437,7 +437,7 @@ def tip_mass_figure(
     effective = "one-DOF, k = 3EI/L³, m<sub>eff</sub> = M + 33/140 m<sub>beam</sub>"
     massless = "one-DOF ignoring the beam's mass, m = M"
     traces = [
-        _line(
+        base.line(
             ratio,
             study.omega_exact / _TWO_PI,
             "exact (beam frequency equation)",
@@ -445,7 +445,7 @@ def tip_mass_figure(
             hover_f,
             width=4,
         ),
-        _line(
+        base.line(
             ratio,
             study.omega_sdof / _TWO_PI,
             effective,
@@ -454,7 +454,7 @@ def tip_mass_figure(
             dash="dash",
             width=3,
         ),
-        _line(
+        base.line(
             ratio,
             study.omega_massless_beam / _TWO_PI,
             massless,
@@ -463,7 +463,7 @@ def tip_mass_figure(
             dash="dot",
             width=3,
         ),
-        _line(
+        base.line(
             ratio,
             errors[0],
             "error of m<sub>eff</sub> estimate",
@@ -475,7 +475,7 @@ def tip_mass_figure(
             yaxis="y2",
             showlegend=False,
         ),
-        _line(
+        base.line(
             ratio,
             errors[1],
             "error ignoring the beam's mass",
@@ -555,14 +555,14 @@ def tip_mass_figure(
                 "bgcolor": "rgba(128,128,128,0.12)",
             }
         )
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("", type="log", anchor="y", showticklabels=False),
-        yaxis=_axis("first natural frequency f₁ (Hz)", type="log", domain=[0.5, 1.0]),
-        xaxis2=_axis(
+        xaxis=base.axis("", type="log", anchor="y", showticklabels=False),
+        yaxis=base.axis("first natural frequency f₁ (Hz)", type="log", domain=[0.5, 1.0]),
+        xaxis2=base.axis(
             "tip mass over beam mass M/m<sub>beam</sub> (–)", type="log", anchor="y2", matches="x"
         ),
-        yaxis2=_axis(
+        yaxis2=base.axis(
             "error of the estimate (%)",
             type="log",
             domain=[0.0, 0.42],
@@ -571,7 +571,7 @@ def tip_mass_figure(
         shapes=shapes,
         annotations=annotations,
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def beam_receptance_figure(
@@ -614,11 +614,11 @@ def beam_receptance_figure(
     )
     hertz = omega / _TWO_PI
     traces = [
-        _line(omega, np.abs(receptance), label, COLOURS["x"], hover, width=3, customdata=hertz)
+        base.line(omega, np.abs(receptance), label, COLOURS["x"], hover, width=3, customdata=hertz)
     ]
     if sdof is not None:
         traces.append(
-            _line(
+            base.line(
                 omega,
                 np.abs(sdof),
                 "one-DOF model (one resonance only)",
@@ -686,12 +686,12 @@ def beam_receptance_figure(
                 "line": {"color": COLOURS["forcing"], "width": 2.5, "dash": "dash"},
             }
         )
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("forcing frequency ω (rad/s)", type="log"),
-        yaxis=_axis("receptance |α| = |X/F| (m/N)", type="log", exponentformat="power"),
+        xaxis=base.axis("forcing frequency ω (rad/s)", type="log"),
+        yaxis=base.axis("receptance |α| = |X/F| (m/N)", type="log", exponentformat="power"),
         shapes=shapes,
         annotations=annotations,
     )
     layout["margin"]["t"] = 110
-    return _figure(traces, layout)
+    return base.figure(traces, layout)

@@ -1,7 +1,7 @@
 """Plotly figures of the model pages: springs, dry friction, hysteretic damping, any excitation.
 
 Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
-:data:`sdofweb.charts.COLOURS` and :data:`sdofweb.charts_teaching.FAMILY_COLOURS`), paired with
+:data:`sdofweb.charts_base.COLOURS` and :data:`sdofweb.charts_base.FAMILY_COLOURS`), paired with
 line dashes or marker symbols so that no curve is told apart by colour alone. Every axis title
 carries its unit and every hover its units. Figures are built from plain dicts without Plotly's
 per-property validation (the tests rebuild them with validation on).
@@ -15,9 +15,8 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb import charts
-from sdofweb.charts import COLOURS, FONT_SIZE
-from sdofweb.charts_teaching import _figure, _layout, _line
+from sdofweb import charts_base as base
+from sdofweb.charts_base import COLOURS, FONT_SIZE
 from sdofweb.excitation import Forcing, HarmonicResponse, RandomResponseSpectra
 from sdofweb.friction import DecayComparison, FrictionResponse
 from sdofweb.hysteretic import DampingLoop
@@ -26,11 +25,6 @@ from sdofweb.response import Response
 #: Most samples of a record drawn: a longer record is drawn from its start to this many samples
 #: (thinning it instead would alias a lightly damped response into false beats).
 MAX_POINTS = 2048
-
-
-def _axis(title: str, **settings: object) -> dict:
-    """An axis with projector-sized title and tick labels (Streamlit's theme would shrink them)."""
-    return charts._axis(title, automargin=True, **settings)
 
 
 def _finite(values: np.ndarray) -> np.ndarray:
@@ -110,14 +104,14 @@ def springs_figure(
         }
         for x, y, name, colour, pattern in bars
     ]
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("spring (–)", type="category"),
-        yaxis=_axis("stiffness k (N/m)", rangemode="tozero"),
+        xaxis=base.axis("spring (–)", type="category"),
+        yaxis=base.axis("stiffness k (N/m)", rangemode="tozero"),
         showlegend=True,
         uniformtext={"minsize": FONT_SIZE - 4, "mode": "show"},
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def friction_figure(motion: FrictionResponse, *, dead_band: float, height: int = 480) -> go.Figure:
@@ -142,7 +136,7 @@ def friction_figure(motion: FrictionResponse, *, dead_band: float, height: int =
     end = float(t[-1]) if t.size else 0.0
     shown = motion.stop_times <= end
     traces = [
-        _line(t, motion.x, "displacement x", COLOURS["x"], "t = %{x:.4g} s<br>x = %{y:.4g} m"),
+        base.line(t, motion.x, "displacement x", COLOURS["x"], "t = %{x:.4g} s<br>x = %{y:.4g} m"),
         {
             "type": "scatter",
             "x": motion.stop_times[shown],
@@ -168,7 +162,7 @@ def friction_figure(motion: FrictionResponse, *, dead_band: float, height: int =
     edges = np.array([0.0, end])
     for sign, show in ((1.0, True), (-1.0, False)):
         traces.append(
-            _line(
+            base.line(
                 edges,
                 np.full(2, sign * dead_band),
                 "sticking band |x| ≤ F_s/k",
@@ -180,10 +174,10 @@ def friction_figure(motion: FrictionResponse, *, dead_band: float, height: int =
                 showlegend=show,
             )
         )
-    layout = _layout(
-        height, xaxis=_axis("time t (s)"), yaxis=_axis("displacement x (m)", zeroline=True)
+    layout = base.layout(
+        height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def decay_figure(comparison: DecayComparison, *, loss_per_cycle: float, height: int = 420):
@@ -205,7 +199,7 @@ def decay_figure(comparison: DecayComparison, *, loss_per_cycle: float, height: 
     """
     cycles = comparison.cycles
     traces = [
-        _line(
+        base.line(
             cycles,
             comparison.coulomb,
             f"dry friction: straight line, −4F/k = −{loss_per_cycle:.3g} m per cycle",
@@ -214,7 +208,7 @@ def decay_figure(comparison: DecayComparison, *, loss_per_cycle: float, height: 
             mode="lines+markers",
             marker={"symbol": "square", "size": 9},
         ),
-        _line(
+        base.line(
             cycles,
             comparison.viscous,
             f"equivalent viscous c_eq = {comparison.c_equivalent:.3g} N·s/m: exponential",
@@ -225,12 +219,12 @@ def decay_figure(comparison: DecayComparison, *, loss_per_cycle: float, height: 
             marker={"symbol": "circle-open", "size": 10},
         ),
     ]
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("cycles n after release (–)", dtick=1 if cycles.size <= 16 else None),
-        yaxis=_axis("amplitude after n cycles (m)", rangemode="tozero"),
+        xaxis=base.axis("cycles n after release (–)", dtick=1 if cycles.size <= 16 else None),
+        yaxis=base.axis("amplitude after n cycles (m)", rangemode="tozero"),
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def hysteretic_frequency_figure(
@@ -284,7 +278,7 @@ def hysteretic_frequency_figure(
                 values = np.degrees(-np.angle(receptance))
                 hover = "ω = %{x:.4g} rad/s<br>ψ = %{y:.4g}°"
             traces.append(
-                _line(
+                base.line(
                     omega,
                     values,
                     name,
@@ -307,20 +301,20 @@ def hysteretic_frequency_figure(
             shapes.append(line)
             if xref == "x":
                 annotations.append(label)
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("", anchor="y", showticklabels=False),
-        yaxis=_axis(
-            "amplification k|H| (–)", type="log", domain=[0.45, 1.0], tickvals=charts._LOG_TICKS
+        xaxis=base.axis("", anchor="y", showticklabels=False),
+        yaxis=base.axis(
+            "amplification k|H| (–)", type="log", domain=[0.45, 1.0], tickvals=base.LOG_TICKS
         ),
-        xaxis2=_axis("forcing frequency ω (rad/s)", anchor="y2", matches="x"),
-        yaxis2=_axis(
+        xaxis2=base.axis("forcing frequency ω (rad/s)", anchor="y2", matches="x"),
+        yaxis2=base.axis(
             "phase lag ψ (°)", domain=[0.0, 0.36], range=[0.0, 180.0], dtick=45, zeroline=True
         ),
         shapes=shapes,
         annotations=annotations,
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def loops_figure(loops: Sequence[tuple[str, DampingLoop]], *, height: int = 520) -> go.Figure:
@@ -340,7 +334,7 @@ def loops_figure(loops: Sequence[tuple[str, DampingLoop]], *, height: int = 520)
     """
     styles = ((COLOURS["v"], "solid"), (COLOURS["x"], "dash"), (COLOURS["a"], "dot"))
     traces = [
-        _line(
+        base.line(
             loop.x,
             loop.force,
             name,
@@ -356,7 +350,7 @@ def loops_figure(loops: Sequence[tuple[str, DampingLoop]], *, height: int = 520)
         first = loops[0][1]
         ends = np.array([np.argmin(first.x), np.argmax(first.x)])
         traces.append(
-            _line(
+            base.line(
                 first.x[ends],
                 first.elastic_force[ends],
                 "spring force k x alone (no loss)",
@@ -366,12 +360,12 @@ def loops_figure(loops: Sequence[tuple[str, DampingLoop]], *, height: int = 520)
                 width=2,
             )
         )
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("displacement x (m)", zeroline=True),
-        yaxis=_axis("element force, spring + damping (N)", zeroline=True),
+        xaxis=base.axis("displacement x (m)", zeroline=True),
+        yaxis=base.axis("element force, spring + damping (N)", zeroline=True),
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def _force_path(forcing: Forcing) -> tuple[np.ndarray, np.ndarray]:
@@ -411,8 +405,10 @@ def excitation_figure(
     path_t, path_f = _force_path(forcing)
     keep = slice(0, MAX_POINTS)
     traces = [
-        _line(path_t, path_f, "force f(t)", COLOURS["forcing"], "t = %{x:.4g} s<br>f = %{y:.4g} N"),
-        _line(
+        base.line(
+            path_t, path_f, "force f(t)", COLOURS["forcing"], "t = %{x:.4g} s<br>f = %{y:.4g} N"
+        ),
+        base.line(
             response.t[keep],
             response.x[keep],
             "displacement x (exact discretisation)",
@@ -424,7 +420,7 @@ def excitation_figure(
     ]
     if steady is not None:
         traces.append(
-            _line(
+            base.line(
                 steady.t[keep],
                 steady.x[keep],
                 f"steady response from {steady.orders.size} harmonics",
@@ -449,19 +445,19 @@ def excitation_figure(
                 "hovertemplate": "t = %{x:.4g} s<br>impulse = %{y:.4g} N·s<extra></extra>",
             }
         )
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("", anchor="y", showticklabels=False),
-        yaxis=_axis("force f (N)", domain=[0.58, 1.0], zeroline=True),
-        xaxis2=_axis("time t (s)", anchor="y2", matches="x"),
-        yaxis2=_axis("displacement x (m)", domain=[0.0, 0.5], zeroline=True),
+        xaxis=base.axis("", anchor="y", showticklabels=False),
+        yaxis=base.axis("force f (N)", domain=[0.58, 1.0], zeroline=True),
+        xaxis2=base.axis("time t (s)", anchor="y2", matches="x"),
+        yaxis2=base.axis("displacement x (m)", domain=[0.0, 0.5], zeroline=True),
         bargap=0.0,
     )
     if kicks.size:  # both axes symmetric about 0, so that the stems rise from f = 0
         force_reach = 1.15 * float(np.max(np.abs(path_f), initial=0.0)) or 1.0
         kick_reach = 1.15 * float(np.max(np.abs(forcing.impulses[keep])))
         layout["yaxis"]["range"] = [-force_reach, force_reach]
-        layout["yaxis3"] = _axis(
+        layout["yaxis3"] = base.axis(
             "impulse (N·s)",
             overlaying="y",
             side="right",
@@ -470,7 +466,7 @@ def excitation_figure(
             zeroline=False,
         )
         layout["margin"]["r"] = 90
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def random_psd_figure(
@@ -498,14 +494,14 @@ def random_psd_figure(
     positive = (spectra.frequency > 0.0) & (spectra.frequency <= 2.0 * bandwidth)
     f = spectra.frequency[positive]
     traces = [
-        _line(
+        base.line(
             f,
             spectra.response_psd[positive],
             "response PSD S_x (Welch, this record)",
             COLOURS["x"],
             "f = %{x:.4g} Hz<br>S_x = %{y:.4g} m²/Hz<extra>Welch</extra>",
         ),
-        _line(
+        base.line(
             f,
             spectra.predicted_psd[positive],
             "|H|² × force PSD S_f (prediction)",
@@ -527,14 +523,14 @@ def random_psd_figure(
     yaxis = {"type": "log", "exponentformat": "power", "dtick": 1}
     if top > 0.0:  # six decades below the peak: the Welch leakage beyond the band is not shown
         yaxis["range"] = [math.log10(top) - 6.0, math.log10(top) + 0.5]
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("frequency f (Hz)", type="log", tickvals=charts._LOG_TICKS),
-        yaxis=_axis("displacement PSD (m²/Hz)", **yaxis),
+        xaxis=base.axis("frequency f (Hz)", type="log", tickvals=base.LOG_TICKS),
+        yaxis=base.axis("displacement PSD (m²/Hz)", **yaxis),
         shapes=shapes,
         annotations=annotations,
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def harmonics_figure(response: HarmonicResponse, *, omega_n: float, height: int = 560) -> go.Figure:
@@ -582,14 +578,14 @@ def harmonics_figure(response: HarmonicResponse, *, omega_n: float, height: int 
             shapes.append(line)
             if xref == "x":
                 annotations.append(label)
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("", anchor="y", showticklabels=False),
-        yaxis=_axis("force amplitude F_j (N)", domain=[0.56, 1.0], rangemode="tozero"),
-        xaxis2=_axis("harmonic number j (frequency jω) (–)", anchor="y2", matches="x", dtick=1),
-        yaxis2=_axis("displacement amplitude X_j (m)", domain=[0.0, 0.44], rangemode="tozero"),
+        xaxis=base.axis("", anchor="y", showticklabels=False),
+        yaxis=base.axis("force amplitude F_j (N)", domain=[0.56, 1.0], rangemode="tozero"),
+        xaxis2=base.axis("harmonic number j (frequency jω) (–)", anchor="y2", matches="x", dtick=1),
+        yaxis2=base.axis("displacement amplitude X_j (m)", domain=[0.0, 0.44], rangemode="tozero"),
         shapes=shapes,
         annotations=annotations,
         bargap=0.35,
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)

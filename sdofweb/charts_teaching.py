@@ -2,7 +2,7 @@
 transmissibility, energy, the phase plane and the animated mass-spring-damper.
 
 Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
-:data:`sdofweb.charts.COLOURS`), every axis title carries its unit and every hover its units.
+:data:`sdofweb.charts_base.COLOURS`), every axis title carries its unit and every hover its units.
 Figures are built from plain dicts without Plotly's per-property validation (the tests rebuild
 them with validation on).
 """
@@ -15,70 +15,14 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
+from sdofweb import charts_base as base
 from sdofweb import mechanism as mech
-from sdofweb.charts import COLOURS, FONT_SIZE
+from sdofweb.charts_base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
 from sdofweb.phenomena import DecrementReading, RegimeCurve, RootLocus
 from sdofweb.response import ForcedResponse, Response
 from sdofweb.transmissibility import transmissibility, unbalance_ratio
-
-#: Okabe–Ito colours for a family of curves, in drawing order (no yellow or black: both vanish on
-#: one of the light and dark themes).
-FAMILY_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#999999")
-DASHES = ("solid", "dash", "dot", "dashdot", "longdash", "longdashdot", "solid")
-
-
-def _layout(height: int, **extra) -> dict:
-    layout = {
-        "height": height,
-        "font": {"size": FONT_SIZE},
-        "paper_bgcolor": "rgba(0,0,0,0)",
-        "plot_bgcolor": "rgba(0,0,0,0)",
-        "margin": {"l": 90, "r": 30, "t": 60, "b": 70},
-        "legend": {
-            "orientation": "h",
-            "x": 0.0,
-            "y": 1.02,
-            "xanchor": "left",
-            "yanchor": "bottom",
-            "font": {"size": FONT_SIZE - 2},
-        },
-        "hovermode": "closest",
-        "hoverlabel": {"font": {"size": FONT_SIZE - 2}},
-    }
-    layout.update(extra)
-    return layout
-
-
-def _axis(title: str, **extra) -> dict:
-    return {"title": {"text": title}, "automargin": True, "showgrid": True, **extra}
-
-
-def _line(x, y, name: str, colour: str, hover: str, *, dash="solid", width=2.5, **extra) -> dict:
-    return {
-        "type": "scatter",
-        "x": x,
-        "y": y,
-        "mode": "lines",
-        "name": name,
-        "line": {"color": colour, "width": width, "dash": dash},
-        "hovertemplate": hover,
-        **extra,
-    }
-
-
-def _figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -> go.Figure:
-    """A Figure from plain dicts without Plotly's per-property validation.
-
-    Plotly validates frames even when the figure is built with ``_validate=False`` (0.6 s for 120
-    frames here), so they are attached as unvalidated Frame objects (45 ms). The tests rebuild every
-    figure with validation on, so a misspelt property still fails there.
-    """
-    figure = go.Figure({"data": traces, "layout": layout}, _validate=False)
-    if frames:
-        figure._frame_objs = tuple(go.Frame(frame, _validate=False) for frame in frames)
-    return figure
 
 
 def _x_hover(label: str) -> str:
@@ -101,7 +45,7 @@ def regimes_figure(curves: Sequence[RegimeCurve], *, height: int = 480) -> go.Fi
         One trace per curve, in order: x in m against t in s.
     """
     traces = [
-        _line(
+        base.line(
             c.response.t,
             c.response.x,
             c.label,
@@ -111,10 +55,10 @@ def regimes_figure(curves: Sequence[RegimeCurve], *, height: int = 480) -> go.Fi
         )
         for i, c in enumerate(curves)
     ]
-    layout = _layout(
-        height, xaxis=_axis("time t (s)"), yaxis=_axis("displacement x (m)", zeroline=True)
+    layout = base.layout(
+        height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -> go.Figure:
@@ -142,7 +86,7 @@ def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -
     c_values = np.concatenate((locus.c, [np.nan], locus.c))
     current = np.array(osc.roots)
     traces = [
-        _line(
+        base.line(
             omega_n * np.cos(angle),
             omega_n * np.sin(angle),
             f"circle |s| = ωn = {omega_n:.4g} rad/s",
@@ -151,7 +95,7 @@ def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -
             dash="dot",
             width=1.5,
         ),
-        _line(
+        base.line(
             branches.real,
             branches.imag,
             f"roots as c runs 0 → {locus.c[-1]:.3g} N·s/m",
@@ -179,10 +123,10 @@ def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -
         },
     ]
     left = min(-2.5 * omega_n, 1.15 * float(current.real.min()))
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("real part Re s (1/s)", range=[left, 0.4 * omega_n], zeroline=True),
-        yaxis=_axis(
+        xaxis=base.axis("real part Re s (1/s)", range=[left, 0.4 * omega_n], zeroline=True),
+        yaxis=base.axis(
             "imaginary part Im s (rad/s)",
             range=[-1.3 * omega_n, 1.3 * omega_n],
             zeroline=True,
@@ -190,7 +134,7 @@ def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -
             scaleratio=1.0,
         ),
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def decrement_figure(
@@ -215,7 +159,7 @@ def decrement_figure(
     """
     measured = np.concatenate((reading.measured, [np.nan]))[: reading.peak_t.size]
     traces = [
-        _line(response.t, response.x, "displacement x", COLOURS["x"], _x_hover("x")),
+        base.line(response.t, response.x, "displacement x", COLOURS["x"], _x_hover("x")),
         {
             "type": "scatter",
             "x": reading.peak_t,
@@ -228,10 +172,10 @@ def decrement_figure(
             "<br>ln(x_i/x_i+1) = %{customdata:.6g}<extra>peak</extra>",
         },
     ]
-    layout = _layout(
-        height, xaxis=_axis("time t (s)"), yaxis=_axis("displacement x (m)", zeroline=True)
+    layout = base.layout(
+        height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def forced_figure(
@@ -267,8 +211,8 @@ def forced_figure(
     """
     t = response.t
     traces = [
-        _line(t, response.x, "total x = steady + transient", COLOURS["x"], _x_hover("total")),
-        _line(
+        base.line(t, response.x, "total x = steady + transient", COLOURS["x"], _x_hover("total")),
+        base.line(
             t,
             response.steady.x,
             "steady state x_p",
@@ -277,7 +221,7 @@ def forced_figure(
             dash="dash",
             width=2,
         ),
-        _line(
+        base.line(
             t,
             response.transient.x,
             "transient (free) part",
@@ -286,7 +230,7 @@ def forced_figure(
             dash="dot",
             width=2,
         ),
-        _line(
+        base.line(
             t,
             P0 * np.sin(omega * t),
             f"force P = {P0:.3g} sin({omega:.3g} t) N (right axis)",
@@ -301,7 +245,7 @@ def forced_figure(
         values, name = envelope
         for sign, show in ((1.0, True), (-1.0, False)):
             traces.append(
-                _line(
+                base.line(
                     t,
                     sign * values,
                     name,
@@ -341,11 +285,13 @@ def forced_figure(
         for time, label in events
     ]
     x_extent = float(np.max(np.abs(response.x), initial=0.0)) or 1.0
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("time t (s)"),
-        yaxis=_axis("displacement x (m)", zeroline=True, range=[-1.15 * x_extent, 1.15 * x_extent]),
-        yaxis2=_axis(
+        xaxis=base.axis("time t (s)"),
+        yaxis=base.axis(
+            "displacement x (m)", zeroline=True, range=[-1.15 * x_extent, 1.15 * x_extent]
+        ),
+        yaxis2=base.axis(
             "force P (N)",
             overlaying="y",
             side="right",
@@ -356,7 +302,7 @@ def forced_figure(
         annotations=annotations,
     )
     layout["margin"]["r"] = 90
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def phase_lag_figure(
@@ -387,7 +333,7 @@ def phase_lag_figure(
     force_peak = 0.5 * math.pi / omega
     x_peak = force_peak + lag / omega
     traces = [
-        _line(
+        base.line(
             t,
             np.sin(omega * t),
             "force P/P₀",
@@ -395,7 +341,7 @@ def phase_lag_figure(
             "t = %{x:.4g} s<br>P/P₀ = %{y:.3f}<br>P = %{customdata:.4g} N<extra>force</extra>",
             customdata=P0 * np.sin(omega * t),
         ),
-        _line(
+        base.line(
             t,
             np.sin(omega * t - lag),
             "steady displacement x_p/X",
@@ -418,12 +364,12 @@ def phase_lag_figure(
             "hovertemplate": "t = %{x:.4g} s<extra>peak</extra>",
         },
     ]
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("time t (s)"),
-        yaxis=_axis("normalised P/P₀ and x_p/X (–)", range=[-1.25, 1.25], zeroline=True),
+        xaxis=base.axis("time t (s)"),
+        yaxis=base.axis("normalised P/P₀ and x_p/X (–)", range=[-1.25, 1.25], zeroline=True),
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def transmissibility_figure(
@@ -465,7 +411,7 @@ def transmissibility_figure(
     for suffix, ratio, label in panels:
         for i, zeta in enumerate(zetas):
             traces.append(
-                _line(
+                base.line(
                     beta,
                     np.where(np.isfinite(v := ratio(zeta, beta)), v, np.nan),
                     f"ζ = {zeta:g}",
@@ -481,7 +427,7 @@ def transmissibility_figure(
     for suffix, ratio, label in panels:
         values = ratio(zeta_now, beta)
         traces.append(
-            _line(
+            base.line(
                 beta,
                 np.where(np.isfinite(values), values, np.nan),
                 f"this system, ζ = {zeta_now:.3g}",
@@ -532,18 +478,18 @@ def transmissibility_figure(
             "font": {"size": FONT_SIZE - 2},
         }
     ]
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("", anchor="y", showticklabels=False, range=list(beta_range)),
-        yaxis=_axis(
+        xaxis=base.axis("", anchor="y", showticklabels=False, range=list(beta_range)),
+        yaxis=base.axis(
             "transmissibility |X/Y| (–)", type="log", domain=[0.55, 1.0], range=[-1.5, 1.3]
         ),
-        xaxis2=_axis("frequency ratio β = ω/ωn (–)", anchor="y2", matches="x"),
-        yaxis2=_axis("unbalance m X/(m₀ e) (–)", domain=[0.0, 0.45], range=[0.0, 5.0]),
+        xaxis2=base.axis("frequency ratio β = ω/ωn (–)", anchor="y2", matches="x"),
+        yaxis2=base.axis("unbalance m X/(m₀ e) (–)", domain=[0.0, 0.45], range=[0.0, 5.0]),
         shapes=shapes,
         annotations=annotations,
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
@@ -573,11 +519,11 @@ def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
         (np.full_like(t, balance.initial), "initial energy E₀", COLOURS["family"], "dot", 2),
     )
     traces = [
-        _line(t, values, name, colour, hover + name + "</extra>", dash=dash, width=width)
+        base.line(t, values, name, colour, hover + name + "</extra>", dash=dash, width=width)
         for values, name, colour, dash, width in curves
     ]
     traces.append(
-        _line(
+        base.line(
             t,
             balance.residual,
             f"residual KE + PE + D − W − E₀ (max {balance.relative_residual:.1e} of the scale)",
@@ -588,14 +534,14 @@ def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
             yaxis="y2",
         )
     )
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("", anchor="y", showticklabels=False),
-        yaxis=_axis("energy (J)", domain=[0.35, 1.0], zeroline=True),
-        xaxis2=_axis("time t (s)", anchor="y2", matches="x"),
-        yaxis2=_axis("residual (J)", domain=[0.0, 0.24], exponentformat="power"),
+        xaxis=base.axis("", anchor="y", showticklabels=False),
+        yaxis=base.axis("energy (J)", domain=[0.35, 1.0], zeroline=True),
+        xaxis2=base.axis("time t (s)", anchor="y2", matches="x"),
+        yaxis2=base.axis("residual (J)", domain=[0.0, 0.24], exponentformat="power"),
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def phase_portrait_figure(
@@ -622,7 +568,7 @@ def phase_portrait_figure(
     """
     hover = "x = %{x:.4g} m<br>v = %{y:.4g} m/s"
     traces = [
-        _line(
+        base.line(
             response.x,
             response.v,
             "trajectory (x(t), v(t))",
@@ -642,7 +588,7 @@ def phase_portrait_figure(
     ]
     if ellipse is not None:
         traces.append(
-            _line(
+            base.line(
                 *ellipse,
                 "steady-state limit ellipse (x/X)² + (v/ωX)² = 1",
                 COLOURS["forcing"],
@@ -651,12 +597,12 @@ def phase_portrait_figure(
                 width=3,
             )
         )
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis("displacement x (m)", zeroline=True),
-        yaxis=_axis("velocity v (m/s)", zeroline=True),
+        xaxis=base.axis("displacement x (m)", zeroline=True),
+        yaxis=base.axis("velocity v (m/s)", zeroline=True),
     )
-    return _figure(traces, layout)
+    return base.figure(traces, layout)
 
 
 def _speed_buttons(step: float) -> list[dict]:
@@ -761,7 +707,7 @@ def animation_figure(
         part(piston_x[0], piston_y, "dashpot piston c", COLOURS["transient"]),
         part(block_x[0], block_y, "mass m", COLOURS["a"], fill="toself", fillcolor=COLOURS["a"]),
         part(arrow_x[0], arrow_y[0], "force P(t)", COLOURS["forcing"], width=4),
-        _line(
+        base.line(
             curve.t,
             curve.x,
             "displacement x(t)",
@@ -825,15 +771,15 @@ def animation_figure(
     }
     g = layout_geometry
     right = g.rest_length + g.amplitude + g.block_width + g.arrow_length + 0.3 * g.amplitude
-    layout = _layout(
+    layout = base.layout(
         height,
-        xaxis=_axis(
+        xaxis=base.axis(
             "position of the parts from the wall (m)",
             range=[-0.4 * g.amplitude, right],
             anchor="y",
             zeroline=False,
         ),
-        yaxis=_axis(
+        yaxis=base.axis(
             "",
             range=[-1.0 * g.amplitude, 1.0 * g.amplitude],
             domain=[0.52, 1.0],
@@ -843,8 +789,8 @@ def animation_figure(
             showgrid=False,
             zeroline=False,
         ),
-        xaxis2=_axis("time t (s)", anchor="y2"),
-        yaxis2=_axis("displacement x (m)", domain=[0.0, 0.36], zeroline=True),
+        xaxis2=base.axis("time t (s)", anchor="y2"),
+        yaxis2=base.axis("displacement x (m)", domain=[0.0, 0.36], zeroline=True),
         updatemenus=[
             {
                 "type": "buttons",
@@ -861,4 +807,4 @@ def animation_figure(
         sliders=[slider],
     )
     layout["margin"]["b"] = 140
-    return _figure(traces, layout, frames)
+    return base.figure(traces, layout, frames)

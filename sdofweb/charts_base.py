@@ -1,0 +1,156 @@
+"""The look shared by every figure: Okabe–Ito colours, projector-sized fonts, axes, lines, figures.
+
+Plotly only; no Streamlit. Figures are built from plain dicts without Plotly's per-property
+validation (8× faster here); the tests rebuild each figure with validation on, so a misspelt
+property still fails there.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import plotly.graph_objects as go
+
+#: Okabe–Ito colours (readable by colour-blind viewers), by role; none is black or yellow, so each
+#: stays visible on both light and dark backgrounds.
+COLOURS = {
+    "x": "#0072B2",  # blue
+    "v": "#D55E00",  # vermillion
+    "a": "#009E73",  # bluish green
+    "envelope": "#E69F00",  # orange
+    "steady": "#56B4E9",  # sky blue
+    "transient": "#CC79A7",  # reddish purple
+    "family": "#999999",  # grey
+    "forcing": "#E69F00",  # orange
+}
+#: Okabe–Ito colours for a family of curves, in drawing order (no yellow or black: both vanish on
+#: one of the light and dark themes).
+FAMILY_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#999999")
+#: Dash styles paired with FAMILY_COLOURS, so that colour is never the only cue.
+DASHES = ("solid", "dash", "dot", "dashdot", "longdash", "longdashdot", "solid")
+#: Font size in px of every text in the figures: readable on a projector.
+FONT_SIZE = 18
+#: Tick values of a log axis: a 1-2-5 sequence reads better than Plotly's minor log labels.
+LOG_TICKS = np.array([m * 10.0**e for e in range(-4, 5) for m in (1.0, 2.0, 5.0)])
+
+
+def axis(title: str, **settings: object) -> dict:
+    """An axis with projector-sized title and tick labels (Streamlit's theme would shrink them).
+
+    Parameters
+    ----------
+    title : str
+        Axis title with its unit, e.g. ``"time t (s)"``.
+    **settings
+        Further Plotly axis properties.
+
+    Returns
+    -------
+    dict
+        The axis layout.
+    """
+    return {
+        "title": {"text": title, "font": {"size": FONT_SIZE}},
+        "tickfont": {"size": FONT_SIZE - 2},
+        "automargin": True,
+        "showgrid": True,
+        **settings,
+    }
+
+
+def layout(height: int, **extra: object) -> dict:
+    """A transparent layout (Streamlit's light or dark theme shows through) with a top legend.
+
+    Parameters
+    ----------
+    height : int
+        Figure height in px.
+    **extra
+        Further layout properties (axes, annotations...).
+
+    Returns
+    -------
+    dict
+        The layout.
+    """
+    return {
+        "template": {},  # Streamlit's theme supplies one; Plotly's default would add 6.5 kB
+        "height": height,
+        "font": {"size": FONT_SIZE},
+        "paper_bgcolor": "rgba(0,0,0,0)",
+        "plot_bgcolor": "rgba(0,0,0,0)",
+        "margin": {"l": 90, "r": 30, "t": 70, "b": 70},
+        "legend": {
+            "orientation": "h",
+            "x": 0.0,
+            "y": 1.02,
+            "xanchor": "left",
+            "yanchor": "bottom",
+            "font": {"size": FONT_SIZE - 2},
+        },
+        "hovermode": "closest",
+        "hoverlabel": {"font": {"size": FONT_SIZE - 2}},
+        **extra,
+    }
+
+
+def line(x, y, name: str, colour: str, hover: str, *, dash="solid", width=2.5, **extra) -> dict:
+    """A line trace.
+
+    Parameters
+    ----------
+    x, y : array_like
+        Coordinates, in the units of the axes.
+    name : str
+        Legend entry naming the physics.
+    colour : str
+        Line colour (one of COLOURS or FAMILY_COLOURS).
+    hover : str
+        Hover template with units.
+    dash : str, optional
+        Plotly dash style.
+    width : float, optional
+        Line width in px.
+    **extra
+        Further trace properties.
+
+    Returns
+    -------
+    dict
+        The scatter trace.
+    """
+    return {
+        "type": "scatter",
+        "x": x,
+        "y": y,
+        "mode": "lines",
+        "name": name,
+        "line": {"color": colour, "width": width, "dash": dash},
+        "hovertemplate": hover,
+        **extra,
+    }
+
+
+def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -> go.Figure:
+    """A Figure from plain dicts without Plotly's per-property validation.
+
+    Plotly validates frames even when the figure is built with ``_validate=False`` (0.6 s for 120
+    frames here), so they are attached as unvalidated Frame objects (45 ms).
+
+    Parameters
+    ----------
+    traces : list of dict
+        The traces.
+    layout : dict
+        The layout.
+    frames : list of dict, optional
+        Animation frames.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
+    built = go.Figure({"data": traces, "layout": layout}, _validate=False)
+    if frames:
+        built._frame_objs = tuple(go.Frame(frame, _validate=False) for frame in frames)
+    return built
