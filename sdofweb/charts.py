@@ -342,8 +342,7 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
             type="log",
             domain=(0.47, 1.0),
             anchor="x",
-            dtick=1,
-            exponentformat="power",
+            tickvals=base.LOG_TICKS,  # 1-2-5 labels, so the peak region has labels too
         ),
         yaxis2=base.axis(
             "phase lag ψ (°)",
