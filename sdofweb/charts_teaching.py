@@ -297,6 +297,8 @@ def forced_figure(
             side="right",
             showgrid=False,
             range=[-1.15 * abs(P0), 1.15 * abs(P0)] if P0 else None,
+            tickvals=abs(P0) * np.array([-1.0, -0.5, 0.0, 0.5, 1.0]) if P0 else None,
+            tickformat=".3~g",  # ±P0 itself is labelled: the force amplitude reads off the axis
         ),
         shapes=shapes,
         annotations=annotations,
