@@ -29,6 +29,9 @@ FAMILY_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E
 DASHES = ("solid", "dash", "dot", "dashdot", "longdash", "longdashdot", "solid")
 #: Font size in px of every text in the figures: readable on a projector.
 FONT_SIZE = 18
+#: Height in px kept free at the top of every figure for Plotly's toolbar (26 px high, 2 px from
+#: the top), so that the legend below it is never covered.
+TOOLBAR_HEIGHT = 30
 #: Tick values of a log axis: a 1-2-5 sequence reads better than Plotly's minor log labels.
 LOG_TICKS = np.array([m * 10.0**e for e in range(-4, 5) for m in (1.0, 2.0, 5.0)])
 
@@ -60,6 +63,10 @@ def axis(title: str, **settings: object) -> dict:
 def layout(height: int, **extra: object) -> dict:
     """A transparent layout (Streamlit's light or dark theme shows through) with a top legend.
 
+    The legend hangs from :data:`TOOLBAR_HEIGHT` below the figure's top, under the toolbar, and
+    the plot area starts below the legend however many rows it wraps into (on a phone, several).
+    The left margin is small: axis titles and tick labels widen it as far as they need.
+
     Parameters
     ----------
     height : int
@@ -78,13 +85,14 @@ def layout(height: int, **extra: object) -> dict:
         "font": {"size": FONT_SIZE},
         "paper_bgcolor": "rgba(0,0,0,0)",
         "plot_bgcolor": "rgba(0,0,0,0)",
-        "margin": {"l": 90, "r": 30, "t": 70, "b": 70},
+        "margin": {"l": 40, "r": 20, "t": 70, "b": 70},
         "legend": {
             "orientation": "h",
             "x": 0.0,
-            "y": 1.02,
+            "y": 1.0 - TOOLBAR_HEIGHT / height,
+            "yref": "container",
             "xanchor": "left",
-            "yanchor": "bottom",
+            "yanchor": "top",
             "font": {"size": FONT_SIZE - 2},
         },
         "hovermode": "closest",
