@@ -9,10 +9,11 @@ st.slider, one Plotly line chart of 1,000 points) that it writes to a temporary 
 Chromium tab per page it focuses a slider and presses ArrowRight, then ArrowLeft, and so on, and
 records for each press, with the page's own clock:
 
-* key press to chart updated: from the keydown event to the moment the first chart's rendered data
+* key press to chart updated: from the keydown event to the moment the charts' rendered data
   (``_fullData[i].y``) differs from what it was before the press (seen by a MutationObserver on the
-  main column, with a 10 ms poll as a fallback). It includes Streamlit's slider debounce, the
-  server's rerun, the transfer and Plotly's redraw.
+  main column, with a 10 ms poll as a fallback). It includes the server's rerun, the transfer and
+  Plotly's redraw. Where the slider changes no chart, the row says so and gives the key press to
+  the run's ``script_finished`` message instead.
 * server time of the rerun: from the websocket message that asks for the rerun (a BackMsg with
   ``rerun_script``) leaving the page to the ``script_finished`` ForwardMsg arriving. The page's
   WebSocket is wrapped by an init script that timestamps every frame; the frames are decoded with
@@ -20,7 +21,8 @@ records for each press, with the page's own clock:
 * bytes of each chart's JSON: the length of ``plotly_chart.spec`` in the ForwardMsgs the rerun
   received.
 
-The time page is measured on the mass slider (a select_slider), the bare app on its only slider.
+The pages are measured on the mass slider (a select_slider), the bare app on its only slider; the
+bare app's presses alternate with the time page's, so that a change of load falls on both alike.
 Every page of the app's navigation (read from the sidebar's links) gets one row; a page that draws
 no chart with the default values is opened once more with a driven, lightly damped system, and if
 it still draws none, its row gives the key press to script finished instead.
@@ -65,6 +67,8 @@ CHROMIUM_ARGS = [
 ]
 TIMEOUT_MS = 60_000
 WARM_UP_PRESSES = 2
+#: How long to wait, after the run's end, for a chart that might not change at all.
+UNCHANGED_CHART_MS = 3_000
 MASS_LABEL = "Mass m (kg)"
 BARE_LABEL = "Frequency ω (rad/s)"
 #: A driven, lightly damped system, for pages that draw nothing while no force acts.
@@ -122,12 +126,11 @@ INIT_SCRIPT = """
 })();
 """
 
-#: A number that changes when the first chart's rendered data changes.
+#: A number that changes when any chart's rendered data changes.
 FINGERPRINT_JS = """() => {
-    const plot = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
-    if (!plot || !plot._fullData) return null;
+    const plots = document.querySelectorAll('[data-testid=stPlotlyChart] .js-plotly-plot');
     let sum = 0, count = 0;
-    for (const trace of plot._fullData) {
+    for (const trace of [...plots].flatMap(plot => plot._fullData || [])) {
         const y = trace.y || [];
         count += y.length;
         for (let i = 0; i < y.length; i += 1) {
@@ -138,8 +141,7 @@ FINGERPRINT_JS = """() => {
     return `${count}:${sum}`;
 }"""
 
-#: Starts watching: ``window.__updated`` resolves with the time the first chart's data changed,
-#: ``window.__finished`` with the time the next script run ended.
+#: Starts watching: ``window.__updated`` resolves with the time a chart's data changed.
 WATCH_JS = (
     """() => {
     const fingerprint = """
@@ -160,19 +162,6 @@ WATCH_JS = (
         observer.observe(document.querySelector('[data-testid=stMain]') || document.body,
                          {subtree: true, childList: true, attributes: true});
         const timer = setInterval(check, 10);
-    });
-    const app = document.querySelector('[data-testid=stApp]');
-    window.__finished = new Promise(resolve => {
-        let ran = false;
-        const observer = new MutationObserver(() => {
-            const state = app.getAttribute('data-test-script-state');
-            if (state === 'running') ran = true;
-            if (ran && state === 'notRunning') {
-                observer.disconnect();
-                resolve(performance.now());
-            }
-        });
-        observer.observe(app, {attributes: true, attributeFilter: ['data-test-script-state']});
     });
 }"""
 )
@@ -312,40 +301,47 @@ def _take_frames(page: Page) -> list[dict]:
     return page.evaluate("() => window.__frames.splice(0, window.__frames.length)")
 
 
-def _settle(page: Page, promise: str) -> float:
-    """Await one of the watcher's promises, failing after TIMEOUT_MS instead of hanging."""
-    timeout = f"new Promise(resolve => setTimeout(() => resolve(null), {TIMEOUT_MS}))"
-    value = page.evaluate(f"() => Promise.race([{promise}, {timeout}])")
-    if value is None:
-        raise TimeoutError(f"{promise} did not resolve within {TIMEOUT_MS} ms")
-    return value
+def _settle(page: Page, promise: str, timeout_ms: int) -> float | None:
+    """Await one of the watcher's promises for at most ``timeout_ms``; None if it did not settle."""
+    timeout = f"new Promise(resolve => setTimeout(() => resolve(null), {timeout_ms}))"
+    return page.evaluate(f"() => Promise.race([{promise}, {timeout}])")
 
 
-def _measure(page: Page, label: str, presses: int, row: Row) -> None:
-    """Press the slider's arrow keys ``presses`` times (after a warm-up) and fill ``row``."""
+def _messages_until_finished(page: Page) -> list:
+    """The messages of the rerun in progress, up to its ``script_finished`` (times are the
+    page's own, so how often this looks does not matter)."""
+    messages = []
+    while not any(m.WhichOneof("type") == "script_finished" for _, d, m in messages if d == "in"):
+        page.wait_for_function("() => window.__frames.length > 0", polling=10, timeout=TIMEOUT_MS)
+        messages += _decode(_take_frames(page))
+    return messages
+
+
+def _press(page: Page, label: str, key: str, row: Row, *, record: bool) -> None:
+    """Press ``key`` on the slider, wait for the chart and the end of the run, fill ``row``."""
+    page.bring_to_front()  # a background tab's timers are throttled
     slider = page.get_by_role("slider", name=label)
     slider.focus()
-    charted = page.get_by_test_id("stPlotlyChart").count() > 0
-    row.charted = charted
-    for press in range(WARM_UP_PRESSES + presses):
-        _take_frames(page)
-        page.evaluate(WATCH_JS)
-        slider.press("ArrowRight" if press % 2 == 0 else "ArrowLeft")
-        updated = _settle(page, "window.__updated") if charted else None
-        finished = _settle(page, "window.__finished")
-        page.wait_for_function(CHARTS_DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
-        key_time = page.evaluate("() => window.__keyT")
-        messages = _decode(_take_frames(page))
-        server = _server_ms(messages)
-        if press < WARM_UP_PRESSES:
-            continue
-        if not charted:
-            updated = finished
-        row.to_chart_ms.append(updated - key_time)
-        if server is not None:
-            row.server_ms.append(server)
-        for name, size in _chart_specs(messages).items():
-            row.chart_bytes[name] = max(size, row.chart_bytes.get(name, 0))
+    _take_frames(page)
+    page.evaluate(WATCH_JS)
+    slider.press(key)
+    messages = _messages_until_finished(page)
+    # The charts may redraw after script_finished arrives; one that the slider does not change
+    # never does, and then the run's end is the reading.
+    updated = _settle(page, "window.__updated", UNCHANGED_CHART_MS) if row.charted else None
+    page.wait_for_function(CHARTS_DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+    if row.charted and updated is None:
+        row.note = f"charts unchanged by {label!r}: key press to script finished"
+    if not record:
+        return
+    if updated is None:
+        updated = next(t for t, _, m in messages if m.WhichOneof("type") == "script_finished")
+    row.to_chart_ms.append(updated - page.evaluate("() => window.__keyT"))
+    server = _server_ms(messages)
+    if server is not None:
+        row.server_ms.append(server)
+    for name, size in _chart_specs(messages).items():
+        row.chart_bytes[name] = max(size, row.chart_bytes.get(name, 0))
 
 
 def _open(page: Page, url: str) -> list:
@@ -379,24 +375,31 @@ def _nav_links(page: Page) -> list[tuple[str, str]]:
     return found
 
 
-def _measure_page(context, base_url: str, path: str, name: str, label: str, presses: int) -> Row:
+def _prepare(context, base_url: str, path: str, name: str, label: str) -> tuple[Page, Row]:
+    """A tab on the page, opened and drawn, and its row with the first run's chart sizes."""
     page = context.new_page()
-    try:
-        row = Row(name)
-        messages = _open(page, f"{base_url}/{path}")
-        if page.get_by_test_id("stPlotlyChart").count() == 0:
-            messages = _open(page, f"{base_url}/{path}?{FORCED_QUERY}")
-            row.note = "driven system" if page.get_by_test_id("stPlotlyChart").count() else ""
-        row.chart_bytes = _chart_specs(messages)
-        if page.get_by_role("slider", name=label).count() == 0:
-            row.note = f"no slider {label!r}"
-            return row
-        _measure(page, label, presses, row)
-        if not row.charted:
-            row.note = "no chart: key press to script finished"
-        return row
-    finally:
-        page.close()
+    row = Row(name)
+    messages = _open(page, f"{base_url}/{path}")
+    if page.get_by_test_id("stPlotlyChart").count() == 0:
+        messages = _open(page, f"{base_url}/{path}?{FORCED_QUERY}")
+        row.note = "driven system" if page.get_by_test_id("stPlotlyChart").count() else ""
+    row.chart_bytes = _chart_specs(messages)
+    row.charted = page.get_by_test_id("stPlotlyChart").count() > 0
+    if not row.charted:
+        row.note = "no chart: key press to script finished"
+    if page.get_by_role("slider", name=label).count() == 0:
+        row.note = f"no slider {label!r}"
+    return page, row
+
+
+def _measure(tabs: list[tuple[Page, Row, str]], presses: int) -> None:
+    """Press ArrowRight, ArrowLeft, ... on each tab in turn, so that a change of the machine's
+    load falls on every tab alike."""
+    for press in range(WARM_UP_PRESSES + presses):
+        key = "ArrowRight" if press % 2 == 0 else "ArrowLeft"
+        for page, row, label in tabs:
+            if not row.note.startswith("no slider"):
+                _press(page, label, key, row, record=press >= WARM_UP_PRESSES)
 
 
 def _print_table(rows: list[Row], bare: Row, load_before, load_after) -> None:
@@ -459,19 +462,24 @@ def main() -> None:
                 pages = _nav_links(scout)
                 scout.close()
                 wanted = set(filter(None, options.pages.split(",")))
-                _measure_page(context, bare_url, "", "bare app", BARE_LABEL, 0)  # warm-up
-                bare_row = _measure_page(
-                    context, bare_url, "", "bare app", BARE_LABEL, options.presses
-                )
+                bare_tab, bare_row = _prepare(context, bare_url, "", "bare app", BARE_LABEL)
                 rows = []
+                pages.sort(key=lambda link: link[0] != "")  # the time page (default) first
                 for path, _title in pages:
                     name = path or "time_response"
                     if wanted and name not in wanted:
                         continue
                     print(f"measuring {name} …", file=sys.stderr)
-                    rows.append(
-                        _measure_page(context, app_url, path, name, MASS_LABEL, options.presses)
-                    )
+                    page, row = _prepare(context, app_url, path, name, MASS_LABEL)
+                    if not rows:  # the time page (or the first one asked for) beside the bare app
+                        _measure(
+                            [(bare_tab, bare_row, BARE_LABEL), (page, row, MASS_LABEL)],
+                            options.presses,
+                        )
+                    else:
+                        _measure([(page, row, MASS_LABEL)], options.presses)
+                    rows.append(row)
+                    page.close()
                 browser.close()
         finally:
             _stop(app)
