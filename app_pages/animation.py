@@ -3,7 +3,7 @@
 import numpy as np
 import streamlit as st
 
-from sdofweb import charts_teaching, energy, mechanism, parameters, ui
+from sdofweb import captions, charts_teaching, energy, mechanism, parameters, ui
 
 config = ui.current_config()
 osc = config.oscillator
@@ -17,7 +17,8 @@ response = energy.motion(osc, t=frames, **kwargs)
 curve = energy.motion(osc, t=np.linspace(0.0, frames[-1], 1001), **kwargs)
 force = np.sin(omega * frames) if P0 else np.zeros_like(frames)
 figure = charts_teaching.animation_figure(response, force_fraction=force, curve=curve)
-st.plotly_chart(figure, key="animation_chart")
+caption = captions.animation(curve.x, osc.omega_n, float(frames[-1]))
+ui.chart(figure, key="animation_chart", caption=caption)
 if frames[-1] < config.duration:
     st.caption(
         f"The animation covers the first {frames[-1]:.4g} s of the {config.duration:.4g} s "

@@ -2,7 +2,7 @@
 
 import streamlit as st
 
-from sdofweb import charts_teaching, energy, parameters, phenomena, ui
+from sdofweb import captions, charts_teaching, energy, parameters, phenomena, ui
 
 config = ui.current_config()
 osc = config.oscillator
@@ -27,24 +27,20 @@ with regimes_column:
     curves = phenomena.damping_regimes(
         config.m, config.k, x0=config.x0, v0=config.v0, t=t, zetas=zetas
     )
-    st.plotly_chart(charts_teaching.regimes_figure(curves), key="regimes_chart")
+    figure = charts_teaching.regimes_figure(curves)
+    ui.chart(figure, key="regimes_chart", caption=captions.damping_regimes(curves))
 with plane_column:
     st.subheader("Roots of m s² + c s + k = 0")
     locus = phenomena.root_locus(osc)
-    st.plotly_chart(charts_teaching.root_locus_figure(locus, osc), key="locus_chart")
-    s1, s2 = osc.roots
-    roots = (
-        f"s = {s1.real:.5g} ± {s1.imag:.5g} i"
-        if s1.imag
-        else f"s₁ = {s1.real:.5g}, s₂ = {s2.real:.5g}"
-    )
-    st.markdown(f"{roots} (1/s); c_c = {osc.c_critical:.5g} N·s/m.")
+    figure = charts_teaching.root_locus_figure(locus, osc)
+    ui.chart(figure, key="locus_chart", caption=captions.roots(osc))
 
 st.subheader("Logarithmic decrement read off the peaks")
 if osc.regime == "underdamped" and (config.x0 or config.v0):
     reading = phenomena.log_decrement_reading(osc, t=t, x0=config.x0, v0=config.v0)
     free = energy.motion(osc, t=t, x0=config.x0, v0=config.v0)
-    st.plotly_chart(charts_teaching.decrement_figure(free, reading), key="decrement_chart")
+    figure = charts_teaching.decrement_figure(free, reading)
+    ui.chart(figure, key="decrement_chart", caption=captions.decrement(reading))
     measured, exact = st.columns(2)
     if reading.measured.size:
         measured.metric("δ measured, ln(x₁/x₂)", f"{reading.measured[0]:.6g}")

@@ -2,7 +2,7 @@
 
 import streamlit as st
 
-from sdofweb import charts_teaching, energy, parameters, ui
+from sdofweb import captions, charts_teaching, energy, parameters, ui
 
 config = ui.current_config()
 osc = config.oscillator
@@ -24,7 +24,8 @@ st.caption(
     "KE + PE + D − W = E₀ holds exactly: D = ∫cv²dt and W = ∫P v dt are integrated from the exact "
     "velocity (Gauss–Legendre), separately from KE and PE, so the residual shows rounding only."
 )
-st.plotly_chart(charts_teaching.energy_figure(balance), key="energy_chart")
+figure = charts_teaching.energy_figure(balance)
+ui.chart(figure, key="energy_chart", caption=captions.energy_balance(balance))
 
 st.subheader("Phase portrait")
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
@@ -32,9 +33,6 @@ ellipse = None
 steady_exists = not (osc.c == 0.0 and osc.k == osc.m * omega * omega)
 if config.forced and omega > 0.0 and steady_exists:
     ellipse = energy.steady_ellipse(osc, P0=P0, omega=omega)
-    st.caption("With damping the trajectory winds onto the steady-state ellipse.")
-elif not config.forced and osc.c > 0.0:
-    st.caption("Damped free vibration spirals into the origin: each turn loses energy to c.")
-elif not config.forced:
-    st.caption("Without damping the energy is constant: the trajectory is a closed ellipse.")
-st.plotly_chart(charts_teaching.phase_portrait_figure(response, ellipse=ellipse), key="phase_chart")
+figure = charts_teaching.phase_portrait_figure(response, ellipse=ellipse)
+caption = captions.phase_portrait(config.x0, config.v0, osc, forced=config.forced and omega > 0)
+ui.chart(figure, key="phase_chart", caption=caption)

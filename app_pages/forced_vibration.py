@@ -4,7 +4,7 @@ import math
 
 import streamlit as st
 
-from sdofweb import charts_teaching, energy, parameters, phenomena, transmissibility, ui
+from sdofweb import captions, charts_teaching, energy, parameters, phenomena, transmissibility, ui
 
 config = ui.current_config()
 osc = config.oscillator
@@ -18,7 +18,7 @@ if not config.forced or omega == 0.0:
 t = config.times()
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
 at_resonance = math.isclose(omega, osc.omega_n, rel_tol=1e-9)
-envelope, events, facts = None, [], []
+envelope, events, facts, period = None, [], [], None
 if osc.c == 0.0 and omega == osc.omega_n:
     envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "linear growth P₀t/(2mωn)")
     facts.append(
@@ -44,7 +44,8 @@ if envelope is not None and (config.x0 or config.v0):
 figure = charts_teaching.forced_figure(
     response, P0=P0, omega=omega, envelope=envelope, events=events
 )
-st.plotly_chart(figure, key="forced_chart")
+caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
+ui.chart(figure, key="forced_chart", caption=caption)
 for fact in facts:
     st.markdown(fact)
 
@@ -55,7 +56,7 @@ if not (osc.c == 0.0 and omega == osc.omega_n):
     columns[1].metric("phase lag ψ", f"{math.degrees(lag):.4g}°")
     columns[2].metric("time lag ψ/ω", f"{lag / omega:.4g} s")
     lag_figure = charts_teaching.phase_lag_figure(amplitude=amplitude, lag=lag, omega=omega, P0=P0)
-    st.plotly_chart(lag_figure, key="lag_chart")
+    ui.chart(lag_figure, key="lag_chart", caption=captions.phase_lag(amplitude, lag, omega))
 
 st.subheader("Base excitation, force transmitted, rotating unbalance")
 st.caption(
@@ -70,4 +71,5 @@ family = charts_teaching.transmissibility_figure(
     beta_now=beta,
     beta_range=(0.05, max(5.0, 1.2 * beta)),
 )
-st.plotly_chart(family, key="transmissibility_chart")
+caption = captions.transmissibility_family(transmissibility.FAMILY_ZETAS, osc.zeta, beta)
+ui.chart(family, key="transmissibility_chart", caption=caption)

@@ -2,7 +2,7 @@
 
 import streamlit as st
 
-from sdofweb import charts, derived, parameters, ui
+from sdofweb import captions, charts, derived, parameters, ui
 
 config = ui.current_config()
 osc = config.oscillator
@@ -14,8 +14,8 @@ st.markdown(
     r" with $k|H| = 1/\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}$ and $\beta = \omega/\omega_n$."
 )
 ui.forcing_summary(config, derived.amplification_peak(osc))
-st.plotly_chart(
+ui.chart(
     charts.frequency_response_figure(osc, config.omega),
     key="frequency_chart",
-    config=ui.CHART_CONFIG,
+    caption=captions.frequency_response(osc, config.omega, charts.FAMILY_ZETAS),
 )

@@ -4,7 +4,7 @@ import dataclasses
 
 import streamlit as st
 
-from sdofweb import charts, derived, latex, parameters, ui
+from sdofweb import captions, charts, derived, latex, parameters, ui
 
 config = ui.current_config()
 osc = config.oscillator
@@ -34,7 +34,8 @@ with chart_column:
     figure = charts.time_response_figure(
         response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
     )
-    st.plotly_chart(figure, key="time_chart", config=ui.CHART_CONFIG)
+    caption = captions.time_response(config, [other.c for other in others])
+    ui.chart(figure, key="time_chart", caption=caption)
     if config.parts and not config.forced:
         st.caption("No force acts (P₀ = 0): the motion is all transient, there is no steady part.")
     if config.samples_per_period() < 10:
