@@ -79,24 +79,30 @@ except ValueError as error:
     st.stop()
 
 figure = charts_models.excitation_figure(forcing, response, steady=steady)
-st.plotly_chart(figure, key="excitation_chart", config=ui.CHART_CONFIG)
-step = forcing.step
-if spectra is None:
-    peak = int(np.argmax(np.abs(response.x)))
-    if kind == "impulse":
-        scale = f"the impulse is a velocity jump I/m = {amplitude / osc.m:.4g} m/s"
-    else:
-        scale = f"the static deflection max|f|/k = {np.max(np.abs(forcing.after)) / osc.k:.4g} m"
-    st.caption(
-        f"Exact for a force linear between samples Δt = {step:.3g} s apart; a jump between two "
-        f"samples is spread over that interval. Largest |x| = {abs(response.x[peak]):.4g} m at "
-        f"t = {response.t[peak]:.4g} s; {scale}."
-    )
+step, peak = forcing.step, int(np.argmax(np.abs(response.x)))
+if kind == "impulse":
+    scale = f"the impulse is a velocity jump I/m = {amplitude / osc.m:.4g} m/s"
+elif spectra is None:
+    scale = f"the static deflection max|f|/k = {np.max(np.abs(forcing.after)) / osc.k:.4g} m"
+else:
+    scale = f"RMS force {forcing.rms:g} N, RMS x {spectra.rms:.4g} m"
+ui.chart(
+    figure,
+    key="excitation_chart",
+    caption=f"The force f(t) and the exact x(t), for a force linear between samples Δt = "
+    f"{step:.3g} s apart (a jump between two samples is spread over that interval). Largest "
+    f"|x| = {abs(response.x[peak]):.4g} m at t = {response.t[peak]:.4g} s; {scale}.",
+)
 if steady is not None:
     st.subheader("Harmonic by harmonic")
     figure = charts_models.harmonics_figure(steady, omega_n=osc.omega_n)
-    st.plotly_chart(figure, key="harmonics_chart", config=ui.CHART_CONFIG)
     top = int(np.argmax(steady.amplitudes))
+    caption = (
+        f"Force and response amplitude of each harmonic j against jω: the largest X_j = "
+        f"{steady.amplitudes[top]:.4g} m at jω = {steady.omegas[top]:.4g} rad/s (ωₙ = "
+        f"{osc.omega_n:.4g} rad/s)."
+    )
+    ui.chart(figure, key="harmonics_chart", caption=caption)
     coefficients = {
         "square wave": "b_j = 4F₀/(jπ) for odd j, 0 for even j",
         "sawtooth": "b_j = −2F₀/(jπ) for every j",
@@ -115,7 +121,11 @@ if spectra is not None:
     st.subheader("Spectra: measured against predicted")
     record = forcing.t[-1] + step
     figure = charts_models.random_psd_figure(spectra, f_n=osc.f_n, bandwidth=forcing.bandwidth)
-    st.plotly_chart(figure, key="psd_chart", config=ui.CHART_CONFIG)
+    caption = (
+        f"PSD of x, measured (Welch) and |H|²S_f predicted, for 0 < f ≤ {forcing.bandwidth:.4g} "
+        f"Hz, fₙ = {osc.f_n:.4g} Hz: RMS x {spectra.rms:.4g} m against {spectra.rms_theory:.4g} m."
+    )
+    ui.chart(figure, key="psd_chart", caption=caption)
     columns = st.columns(3)
     columns[0].metric("RMS x, this record", f"{spectra.rms:.4g} m")
     columns[1].metric("RMS x, theory √∫|H|²S_f df", f"{spectra.rms_theory:.4g} m")

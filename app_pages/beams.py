@@ -56,8 +56,15 @@ if ends == "free-free":
     )
 with animation_column:
     mode = st.radio("Animate mode", range(1, count + 1), horizontal=True, key="beam_animate")
-    st.plotly_chart(charts_lab.mode_animation_figure(shapes, mode, ends), key="beam_animation")
-st.plotly_chart(charts_lab.mode_shapes_figure(shapes, ends), key="beam_shapes")
+    ui.chart(
+        charts_lab.mode_animation_figure(shapes, mode, ends),
+        key="beam_animation",
+        caption=f"Mode {mode} of the {ends} beam, L = {length:g} m, vibrating at f = "
+        f"{shapes.omega[mode - 1] / (2 * np.pi):.4g} Hz.",
+    )
+frequencies = ", ".join(f"{omega / (2 * np.pi):.4g}" for omega in shapes.omega)
+caption = f"Mode shapes φ_r along x (m) of the first {count} modes: f = {frequencies} Hz."
+ui.chart(charts_lab.mode_shapes_figure(shapes, ends), key="beam_shapes", caption=caption)
 
 st.subheader("Cantilever with a tip mass M: the beam as one spring and one mass")
 cantilever = dataclasses.replace(beam, ends="clamped-free")
@@ -87,7 +94,12 @@ figure = charts_lab.tip_mass_figure(
     massless_valid_from=sdof_valid_from(tolerance, massless_beam=True),
     current_ratio=float(now.mass_ratio[0]),
 )
-st.plotly_chart(figure, key="tip_mass_chart", config=ui.CHART_CONFIG)
+caption = (
+    f"f₁ exact and one-DOF, and the one-DOF error, against M/m_beam (m_beam = "
+    f"{cantilever.mass:.4g} kg): at M = {tip:g} kg the error is {100 * now.relative_error[0]:+.4g} "
+    f"%; below {100 * tolerance:g} % from M/m_beam = {sdof_valid_from(tolerance):.4g}."
+)
+ui.chart(figure, key="tip_mass_chart", caption=caption)
 st.button(
     f"Load k = 3EI/L³ = {k:.5g} N/m and m_eff = {m_eff:.5g} kg into the sidebar",
     key="beam_to_sidebar",
@@ -121,15 +133,13 @@ if ends == "clamped-free" and x_in == x_out == 1.0:
     single = Oscillator.from_zeta(m=elements.effective_mass(0.0, beam.mass), k=k, zeta=zeta)
     sdof = frequency_response(single, omega)
 label = f"beam: modal sum of 30 modes, ζ = {zeta:g}"
-st.plotly_chart(
+nearest = int(np.argmin(np.abs(natural / config.omega - 1.0))) if config.omega > 0 else 0
+ui.chart(
     charts_lab.beam_receptance_figure(
         omega, response, natural=natural, forcing=forcing, label=label, sdof=sdof
     ),
     key="beam_receptance_chart",
-    config=ui.CHART_CONFIG,
-)
-nearest = int(np.argmin(np.abs(natural / config.omega - 1.0))) if config.omega > 0 else 0
-st.caption(
-    f"Sidebar forcing ω = {config.omega:.4g} rad/s: |α| = {abs(forcing[1]):.4g} m/N; the nearest "
-    f"resonance is mode {nearest + 1} at ω = {natural[nearest]:.5g} rad/s."
+    caption=f"Receptance |α| against ω with a resonance at each ω_r. Sidebar forcing ω = "
+    f"{config.omega:.4g} rad/s: |α| = {abs(forcing[1]):.4g} m/N; the nearest resonance is mode "
+    f"{nearest + 1} at ω = {natural[nearest]:.5g} rad/s.",
 )

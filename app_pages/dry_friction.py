@@ -40,8 +40,6 @@ except ValueError as error:
     st.stop()
 
 dead_band = F_s / k
-figure = charts_models.friction_figure(motion, dead_band=dead_band)
-st.plotly_chart(figure, key="friction_chart", config=ui.CHART_CONFIG)
 stops = ", ".join(f"{time:.4g}" for time in motion.stop_times[:LISTED_STOPS])
 more = f" … ({motion.stop_times.size} in all)" if motion.stop_times.size > LISTED_STOPS else ""
 if motion.rest_time == 0.0:
@@ -59,7 +57,10 @@ else:
     )
     if motion.rest_time > config.duration:
         rest += " That is beyond the window drawn: lengthen the duration in the sidebar."
-st.markdown(f"Stops (v = 0) at t = {stops or 'none'}{more} s. {rest}")
+figure = charts_models.friction_figure(motion, dead_band=dead_band)
+caption = f"x(t) under friction F = {F:g} N, sticking band |x| ≤ F_s/k = {dead_band:.4g} m. "
+caption += f"Stops (v = 0) at t = {stops or 'none'}{more} s. {rest}"
+ui.chart(figure, key="friction_chart", caption=caption)
 
 st.subheader("Amplitude per cycle: dry friction against its equivalent viscous damping")
 start, since = (abs(x0), "x₀") if v0 == 0.0 else (None, "the first stop")
@@ -76,7 +77,11 @@ except ValueError as error:
     st.warning(f"No viscous equivalent: {error}.")
     st.stop()
 figure = charts_models.decay_figure(decay, loss_per_cycle=loss)
-st.plotly_chart(figure, key="decay_chart", config=ui.CHART_CONFIG)
+caption = (
+    f"Amplitude after n cycles from X₀ = {start:.4g} m: friction takes {loss:.4g} m off each; "
+    f"the damper c_eq = {decay.c_equivalent:.4g} N·s/m the same fraction of each."
+)
+ui.chart(figure, key="decay_chart", caption=caption)
 st.markdown(
     f"Released from rest at X₀ = {start:.4g} m ({since}), c = 0, F_s = F. A cycle of amplitude X "
     f"loses 4FX to friction and πcωX² to a damper, so c_eq = 4F/(πωₙX₀) = "

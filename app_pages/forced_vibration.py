@@ -71,5 +71,5 @@ family = charts_teaching.transmissibility_figure(
     beta_now=beta,
     beta_range=(0.05, max(5.0, 1.2 * beta)),
 )
-caption = captions.transmissibility_family(transmissibility.FAMILY_ZETAS, osc.zeta, beta)
+caption = captions.transmissibility_family(transmissibility.FAMILY_ZETAS, osc, omega)
 ui.chart(family, key="transmissibility_chart", caption=caption)

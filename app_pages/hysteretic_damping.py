@@ -46,7 +46,12 @@ figure = charts_models.hysteretic_frequency_figure(
     omega_now=omega if omega > 0.0 else None,
     omega_n=omega_n,
 )
-st.plotly_chart(figure, key="hysteretic_chart", config=ui.CHART_CONFIG)
+resonant = f"{1 / eta:.4g}" if eta else "unbounded"
+caption = (
+    f"k|H| and ψ against ω for hysteretic η = {eta:g} and {label}; at ωn = {omega_n:.4g} rad/s "
+    f"the hysteretic k|H| = 1/η = {resonant}, its lag 90°."
+)
+ui.chart(figure, key="hysteretic_chart", caption=caption)
 
 st.subheader("At the forcing frequency")
 if omega == 0.0:
@@ -79,9 +84,14 @@ try:
 except ValueError as error:
     st.warning(f"No steady state at this frequency: {error}.")
     st.stop()
-st.plotly_chart(charts_models.loops_figure(loops), key="loop_chart", config=ui.CHART_CONFIG)
-force_note = "" if config.P0 > 0.0 else " (P₀ = 0 in the sidebar, so drawn for P₀ = 1 N)"
 structural_loop, viscous_loop = loops[0][1], loops[1][1]
+caption = (
+    f"Element force against x over one steady cycle, X = {P0 * abs(at_omega):.4g} m: loop areas "
+    f"{structural_loop.energy_per_cycle:.4g} J hysteretic, {viscous_loop.energy_per_cycle:.4g} J "
+    "viscous."
+)
+ui.chart(charts_models.loops_figure(loops), key="loop_chart", caption=caption)
+force_note = "" if config.P0 > 0.0 else " (P₀ = 0 in the sidebar, so drawn for P₀ = 1 N)"
 st.markdown(
     f"Steady motion under P₀ sin ωt{force_note}, ω = {omega:.4g} rad/s. Each loop's area is the "
     f"energy lost per cycle: hysteretic πηkX² = π × {eta:g} × {k:.4g} × "

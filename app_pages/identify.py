@@ -70,7 +70,11 @@ result = ui_lab.attempt(
     )
 )
 fit = result.fit
-st.plotly_chart(charts_lab.decay_figure(record, result), key="decay_chart", config=ui.CHART_CONFIG)
+caption = (
+    f"The record, the window analysed and the fit: ζ = {fit.zeta:.4g}, ωn = {fit.omega_n:.4g} "
+    f"rad/s, ωd = {fit.omega_d:.4g} rad/s; residual rms {fit.rms_residual:.3g} {record.unit}."
+)
+ui.chart(charts_lab.decay_figure(record, result), key="decay_chart", caption=caption)
 rows = ["| quantity | from the peaks | least-squares fit ± standard error |", "|---|---|---|"]
 rows += [
     f"| {name} | {peaks} | {fitted} |"

@@ -148,4 +148,10 @@ else:
         f"Parallel (the same deflection of each): k = Σ kᵢ = **{parallel:.5g} N/m**."
     )
     figure = charts_models.springs_figure(values, series=series, parallel=parallel)
-    chart.plotly_chart(figure, key="springs_chart", config=ui.CHART_CONFIG)
+    with chart:
+        ui.chart(
+            figure,
+            key="springs_chart",
+            caption=f"Bars: the springs k = {', '.join(f'{value:.4g}' for value in values)} N/m, "
+            f"in series {series:.4g} N/m, in parallel {parallel:.4g} N/m.",
+        )

@@ -251,29 +251,31 @@ def phase_lag(amplitude: float, lag: float, omega: float) -> str:
     )
 
 
-def transmissibility_family(zetas: Sequence[float], zeta: float, beta: float) -> str:
+def transmissibility_family(zetas: Sequence[float], osc: Oscillator, omega: float) -> str:
     """Caption of the transmissibility and rotating-unbalance chart.
 
     Parameters
     ----------
     zetas : sequence of float
         The family's damping ratios (dimensionless).
-    zeta : float
-        The current ζ.
-    beta : float
-        The current β = ω/ωn.
+    osc : Oscillator
+        The current system.
+    omega : float
+        The forcing frequency in rad/s.
 
     Returns
     -------
     str
-        Both ratios at the current β and ζ, and the isolation threshold β = √2.
+        Both ratios at the current β = ω/ωn and ζ, and the isolation threshold β = √2.
     """
-    ratio = float(transmissibility.transmissibility(zeta, beta))
-    unbalance = float(transmissibility.unbalance_ratio(zeta, beta))
+    beta = omega / osc.omega_n
+    ratio = float(transmissibility.transmissibility(osc.zeta, beta))
+    unbalance = float(transmissibility.unbalance_ratio(osc.zeta, beta))
     return (
         f"|X/Y| (top) and m X/(m₀ e) (bottom) against β for ζ = {_n(zetas[0])}…{_n(zetas[-1])}; "
-        f"at β = {_n(beta)} with ζ = {_n(zeta)}: |X/Y| = {_n(ratio)}, m X/(m₀ e) = "
-        f"{_n(unbalance)}. Every curve has |X/Y| = 1 at β = √2 = 1.414 and isolates beyond."
+        f"at ω = {_n(omega)} rad/s (β = {_n(beta)}) with ζ = {_n(osc.zeta)}: |X/Y| = "
+        f"{_n(ratio)}, m X/(m₀ e) = {_n(unbalance)}. Every curve has |X/Y| = 1 at β = √2 and "
+        f"isolates beyond, from ω = {_n(math.sqrt(2.0) * osc.omega_n)} rad/s."
     )
 
 
