@@ -19,7 +19,10 @@ records for each press, with the page's own clock:
   WebSocket is wrapped by an init script that timestamps every frame; the frames are decoded with
   Streamlit's own protobuf classes. No change to the app is needed.
 * bytes of each chart's JSON: the length of ``plotly_chart.spec`` in the ForwardMsgs the rerun
-  received.
+  received, and how many ForwardMsgs (one websocket frame each) a rerun sends.
+
+The server time is seen from the page, so it also holds the page's own work on the messages that
+arrive before ``script_finished`` (their handlers run on the page's main thread).
 
 The pages are measured on the mass slider (a select_slider), the bare app on its only slider; the
 bare app's presses alternate with the time page's, so that a change of load falls on both alike.
@@ -179,6 +182,7 @@ class Row:
     name: str
     to_chart_ms: list[float] = field(default_factory=list)
     server_ms: list[float] = field(default_factory=list)
+    messages: list[int] = field(default_factory=list)
     chart_bytes: dict[str, int] = field(default_factory=dict)
     charted: bool = True
     note: str = ""
@@ -340,6 +344,7 @@ def _press(page: Page, label: str, key: str, row: Row, *, record: bool) -> None:
     server = _server_ms(messages)
     if server is not None:
         row.server_ms.append(server)
+    row.messages.append(sum(direction == "in" for _, direction, _ in messages))
     for name, size in _chart_specs(messages).items():
         row.chart_bytes[name] = max(size, row.chart_bytes.get(name, 0))
 
@@ -414,7 +419,10 @@ def _print_table(rows: list[Row], bare: Row, load_before, load_after) -> None:
     print(f"load average after:  {load_after[0]:.2f} {load_after[1]:.2f} {load_after[2]:.2f}")
     print(f"presses per page: {len(bare.to_chart_ms)} (after {WARM_UP_PRESSES} warm-up presses)")
     print()
-    header = "page                    key→chart ms  p95 ms  server ms  ratio  largest chart JSON"
+    header = (
+        "page                    key→chart ms  p95 ms  server ms  messages  ratio"
+        "  largest chart JSON"
+    )
     print(header)
     print("-" * len(header))
     bare_median = statistics.median(bare.to_chart_ms) if bare.to_chart_ms else float("nan")
@@ -426,8 +434,8 @@ def _print_table(rows: list[Row], bare: Row, load_before, load_after) -> None:
         flag = "  over 150 kB" if largest > 150_000 else ""
         print(
             f"{row.name:<24}{median(row.to_chart_ms)}      {p95(row.to_chart_ms)}  "
-            f"{median(row.server_ms)}   {ratio:5.2f}  {largest / 1000:7.1f} kB{flag}"
-            + (f"  ({row.note})" if row.note else "")
+            f"{median(row.server_ms)}   {median(row.messages)}  {ratio:5.2f}"
+            f"  {largest / 1000:7.1f} kB{flag}" + (f"  ({row.note})" if row.note else "")
         )
     print()
     print("chart JSON per chart (kB):")
