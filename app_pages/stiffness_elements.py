@@ -152,6 +152,6 @@ else:
         ui.chart(
             figure,
             key="springs_chart",
-            caption=f"Bars: the springs k = {', '.join(f'{value:.4g}' for value in values)} N/m, "
-            f"in series {series:.4g} N/m, in parallel {parallel:.4g} N/m.",
+            caption=f"Bars: the springs k = {', '.join(f'{value:.5g}' for value in values)} N/m, "
+            f"in series {series:.5g} N/m, in parallel {parallel:.5g} N/m.",
         )
