@@ -90,7 +90,7 @@ scalar_or_array = st.one_of(extreme_floats, float_arrays())
 
 # No shrinking: the derandomised first failing example is reported as found (shrinking every
 # known failure would take minutes), and it reproduces.
-FAST = [Phase.explicit, Phase.reuse, Phase.generate]
+FAST = [Phase.explicit, Phase.generate]
 MEMORY_HEADROOM = 2 * 1024**3  # bytes of address space a fuzzed call may add
 
 
@@ -384,6 +384,9 @@ def _draw_kwargs(data, function: Callable) -> dict:
 # bugs; run ``pytest tests/test_fuzz_core.py --runxfail -k NAME`` for the drawn arguments). An
 # entry that passes again shows as XPASS: delete it then.
 KNOWN_CORE_BUGS: dict[str, str] = {
+    "derived.derived_quantities": "returns NaN or infinity in a Derived value",
+    "elements.prismatic_mass": "returns inf (overflow) for 1e300 inputs",
+    "mechanism.animation_times": "OverflowError: cannot convert float infinity to integer",
     "beams.natural_frequencies": "ZeroDivisionError: float division by zero",
     "beams.mode_shapes": "ZeroDivisionError: float division by zero",
     "beams.rigid_body_modes": "ZeroDivisionError: float division by zero",
@@ -391,10 +394,8 @@ KNOWN_CORE_BUGS: dict[str, str] = {
     "beams.tip_mass_beta_l": "RuntimeError: Failed to converge after 100 iterations.",
     "beams.tip_mass_study": "ZeroDivisionError: float division by zero",
     "derived.amplification_peak": "AssertionError: returns NaN or infinity in ['result']",
-    "elements.rectangular_section": "OverflowError: (34, 'Numerical result out of range')",
     "elements.circular_section": "AssertionError: returns NaN or infinity in ['area', 'second_mom…",
     "elements.tube_section": "AssertionError: returns NaN or infinity in ['second_moment', 'torsi…",
-    "elements.natural_frequency_from_deflection": "AssertionError: returns NaN or infinity in ['r…",
     "energy.motion": "RuntimeWarning: overflow encountered in multiply",
     "energy.energy_balance": "ZeroDivisionError: float division by zero",
     "energy.steady_amplitude_phase": "TypeError: only 0-dimensional arrays can be converted to Py…",
@@ -409,7 +410,6 @@ KNOWN_CORE_BUGS: dict[str, str] = {
     "frequency.frequency_response": "RuntimeWarning: overflow encountered in multiply",
     "frequency.amplification": "AssertionError: returns NaN or infinity in ['result']",
     "friction.coulomb_free_response": "RuntimeWarning: invalid value encountered in multiply",
-    "hysteretic.hysteretic_equivalent_damping": "RuntimeWarning: overflow encountered in divide",
     "hysteretic.damping_loop": "RuntimeWarning: overflow encountered in divide",
     "identification.added_mass_method": "OverflowError: (34, 'Numerical result out of range')",
     "latex.solution": "RuntimeWarning: invalid value encountered in multiply",
@@ -422,7 +422,6 @@ KNOWN_CORE_BUGS: dict[str, str] = {
     "mechanism.force_arrow": "RuntimeWarning: overflow encountered in multiply",
     "mechanism.wall": "ZeroDivisionError: float division by zero",
     "parameters.slider_options": "AssertionError: returns NaN or infinity in ['result']",
-    "phenomena.damping_regimes": "RuntimeWarning: invalid value encountered in multiply",
     "phenomena.root_locus": "MemoryError: Unable to allocate 3.73 GiB for an array with shape (50…",
     "phenomena.extrema": "RuntimeWarning: invalid value encountered in multiply",
     "phenomena.log_decrement_reading": "RuntimeWarning: overflow encountered in multiply",
@@ -433,8 +432,6 @@ KNOWN_CORE_BUGS: dict[str, str] = {
     "phenomena.buildup_time": "AssertionError: returns NaN or infinity in ['result']",
     "response.free_response": "RuntimeWarning: invalid value encountered in multiply",
     "response.forced_response": "RuntimeWarning: overflow encountered in multiply",
-    "transmissibility.transmissibility": "RuntimeWarning: overflow encountered in scalar multiply",
-    "transmissibility.unbalance_ratio": "RuntimeWarning: overflow encountered in multiply",
     "transmissibility.base_excitation_response": "ZeroDivisionError: float division by zero",
 }
 
@@ -446,7 +443,7 @@ def _marked(label: str, function: Callable):
 
 
 @pytest.mark.parametrize(("label", "function"), [_marked(label, fn) for label, fn in TARGETS])
-@settings(max_examples=20, phases=FAST)
+@settings(max_examples=20, phases=FAST, database=None)
 @given(data=st.data())
 def test_public_function_returns_finite_numbers_or_raises_value_error(label, function, data):
     kwargs = _draw_kwargs(data, function)
@@ -459,7 +456,7 @@ OSCILLATOR_PROPERTIES = sorted(
 
 
 @pytest.mark.xfail(reason="core bug: Oscillator.static_deflection(1e300) overflows to inf silently")
-@settings(max_examples=100, phases=FAST)
+@settings(max_examples=100, phases=FAST, database=None)
 @given(osc=oscillators, P0=extreme_floats, x0=extreme_floats, v0=extreme_floats)
 def test_oscillator_properties_and_methods(osc, P0, x0, v0):
     for name in OSCILLATOR_PROPERTIES:
@@ -471,14 +468,14 @@ def test_oscillator_properties_and_methods(osc, P0, x0, v0):
     _check_outcome("Oscillator.free_amplitude_phase", lambda: osc.free_amplitude_phase(x0, v0))
 
 
-@settings(max_examples=100, phases=FAST)
+@settings(max_examples=100, phases=FAST, database=None)
 @given(m=extreme_floats, k=extreme_floats, zeta=extreme_floats)
 def test_oscillator_from_zeta(m, k, zeta):
     _check_outcome("Oscillator.from_zeta", lambda: Oscillator.from_zeta(m=m, k=k, zeta=zeta))
 
 
 @pytest.mark.xfail(reason="core bug: Config.samples_per_period returns inf or NaN at extremes")
-@settings(max_examples=30, phases=FAST)
+@settings(max_examples=30, phases=FAST, database=None)
 @given(config=BY_NAME["config"])
 def test_config_methods(config):
     for name in ("times", "sample_count", "samples_per_period", "response", "to_query"):
@@ -486,7 +483,7 @@ def test_config_methods(config):
 
 
 @pytest.mark.xfail(reason="core bug: FourierSeries.evaluate overflows (RuntimeWarning) at 1e300")
-@settings(max_examples=30, phases=FAST)
+@settings(max_examples=30, phases=FAST, database=None)
 @given(series=BY_NAME["series"], t=times)
 def test_fourier_series_evaluate(series, t):
     _check_outcome("FourierSeries.evaluate", lambda: series.evaluate(t))
