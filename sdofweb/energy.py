@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sdofweb import _checks
-from sdofweb.frequency import frequency_response
+from sdofweb.frequency import frequency_response, phase_lag
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response, forced_response, free_response
 
@@ -240,7 +240,7 @@ def steady_amplitude_phase(osc: Oscillator, *, P0: float, omega: float) -> tuple
     receptance = complex(frequency_response(osc, omega))
     if not math.isfinite(abs(receptance)):
         raise ValueError(f"omega = {omega!r} is the undamped natural frequency: no steady state")
-    return abs(P0) * abs(receptance), -math.atan2(receptance.imag, receptance.real)
+    return abs(P0) * abs(receptance), float(phase_lag(osc, omega))
 
 
 def steady_ellipse(

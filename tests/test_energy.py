@@ -155,3 +155,9 @@ def test_too_many_periods_is_refused():
     osc = sw.Oscillator(m=1.0, c=0.1, k=1.0)
     with pytest.raises(ValueError, match="periods"):
         energy_balance(osc, t=np.array([0.0, 1e4]), x0=0.1, v0=0.0, P0=1.0, omega=1e4)
+
+
+def test_steady_phase_lag_below_undamped_resonance_is_plus_zero():
+    """Regression: ψ was −0.0 (shown as "−0°") for c = 0 below resonance."""
+    _, psi = steady_amplitude_phase(sw.Oscillator(m=1.0, c=0.0, k=4.0), P0=1.0, omega=1.0)
+    assert psi == 0.0 and math.copysign(1.0, psi) == 1.0
