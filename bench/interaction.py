@@ -373,6 +373,9 @@ def _percentile(values: list[float], fraction: float) -> float:
 def _nav_links(page: Page) -> list[tuple[str, str]]:
     links = page.get_by_test_id("stSidebarNav").locator("a")
     links.first.wait_for(timeout=TIMEOUT_MS)
+    more = page.get_by_test_id("stSidebarNavViewButton")
+    if more.count() and "more" in more.inner_text().lower():
+        more.click()  # the sidebar folds a long navigation
     found = []
     for i in range(links.count()):
         path = urlsplit(links.nth(i).get_attribute("href")).path.strip("/")
@@ -380,8 +383,9 @@ def _nav_links(page: Page) -> list[tuple[str, str]]:
     return found
 
 
-def _prepare(context, base_url: str, path: str, name: str, label: str) -> tuple[Page, Row]:
-    """A tab on the page, opened and drawn, and its row with the first run's chart sizes."""
+def _prepare(context, base_url: str, path: str, name: str, label: str) -> tuple[Page, Row, str]:
+    """A tab on the page, opened and drawn, its row with the first run's chart sizes, and the
+    label of the slider to press (``label``, or the page's first slider if it has no such one)."""
     page = context.new_page()
     row = Row(name)
     messages = _open(page, f"{base_url}/{path}")
@@ -393,8 +397,11 @@ def _prepare(context, base_url: str, path: str, name: str, label: str) -> tuple[
     if not row.charted:
         row.note = "no chart: key press to script finished"
     if page.get_by_role("slider", name=label).count() == 0:
-        row.note = f"no slider {label!r}"
-    return page, row
+        row.note = "no slider at all"
+        if page.get_by_role("slider").count():
+            label = page.get_by_role("slider").first.get_attribute("aria-label")
+            row.note = f"slider {label!r}" + (f"; {row.note}" if row.charted else "")
+    return page, row, label
 
 
 def _measure(tabs: list[tuple[Page, Row, str]], presses: int) -> None:
@@ -403,7 +410,7 @@ def _measure(tabs: list[tuple[Page, Row, str]], presses: int) -> None:
     for press in range(WARM_UP_PRESSES + presses):
         key = "ArrowRight" if press % 2 == 0 else "ArrowLeft"
         for page, row, label in tabs:
-            if not row.note.startswith("no slider"):
+            if row.note != "no slider at all":
                 _press(page, label, key, row, record=press >= WARM_UP_PRESSES)
 
 
@@ -470,7 +477,7 @@ def main() -> None:
                 pages = _nav_links(scout)
                 scout.close()
                 wanted = set(filter(None, options.pages.split(",")))
-                bare_tab, bare_row = _prepare(context, bare_url, "", "bare app", BARE_LABEL)
+                bare_tab, bare_row, _ = _prepare(context, bare_url, "", "bare app", BARE_LABEL)
                 rows = []
                 pages.sort(key=lambda link: link[0] != "")  # the time page (default) first
                 for path, _title in pages:
@@ -478,14 +485,14 @@ def main() -> None:
                     if wanted and name not in wanted:
                         continue
                     print(f"measuring {name} …", file=sys.stderr)
-                    page, row = _prepare(context, app_url, path, name, MASS_LABEL)
+                    page, row, label = _prepare(context, app_url, path, name, MASS_LABEL)
                     if not rows:  # the time page (or the first one asked for) beside the bare app
                         _measure(
-                            [(bare_tab, bare_row, BARE_LABEL), (page, row, MASS_LABEL)],
+                            [(bare_tab, bare_row, BARE_LABEL), (page, row, label)],
                             options.presses,
                         )
                     else:
-                        _measure([(page, row, MASS_LABEL)], options.presses)
+                        _measure([(page, row, label)], options.presses)
                     rows.append(row)
                     page.close()
                 browser.close()
