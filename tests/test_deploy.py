@@ -8,6 +8,7 @@ Sessions are driven with Streamlit's own websocket protocol (``bench/streamlit_s
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import os
 import shutil
 import signal
@@ -125,7 +126,10 @@ def test_generated_nginx_config_is_valid(deployment):
 
 
 def _run(coroutine):
-    return asyncio.run(asyncio.wait_for(coroutine, 60))
+    """Run a scenario to completion in a thread of its own: after a browser test, Playwright's
+    sync API leaves an event loop running in this thread, where asyncio.run() is refused."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(asyncio.run, asyncio.wait_for(coroutine, 60)).result()
 
 
 async def _sessions_on_both(url: str, per_process: int = 2) -> dict[str, list[StreamlitSession]]:
