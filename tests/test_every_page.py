@@ -41,3 +41,33 @@ def test_page_runs(page, ends):
     assert not at.exception, [e.value for e in at.exception]
     assert not at.error, [e.value for e in at.error]
     assert at.title, f"{page} shows no title"
+
+
+HOSTILE = "<script>alert(1)</script>"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_survives_a_hostile_link(page):
+    """Every parameter hostile or broken: the page runs, warns, and shows none of it unescaped."""
+    at = AppTest.from_file(str(APP), default_timeout=60)
+    values = [HOSTILE, "nan", "-inf", "1e999", "", "１２", "0x10", "1_000", "%00"]
+    for i, name in enumerate([*QUANTITIES, "damping_mode", "preset", "parts", HOSTILE]):
+        at.query_params[name] = values[i % len(values)]
+    at.run()
+    at.switch_page(page).run()
+    assert not at.exception, [e.value for e in at.exception]
+    shown = [
+        str(getattr(element, "value", "") or getattr(element, "body", ""))
+        for kind in ("markdown", "caption", "warning", "info", "error", "latex", "text", "title")
+        for element in at.get(kind)
+    ]
+    assert not any("<script" in text.lower() for text in shown)
+
+
+def test_no_raw_html_from_the_app():
+    """Nothing in the app renders raw HTML: no unsafe_allow_html, st.html or components."""
+    sources = [APP, *(ROOT / "app_pages").glob("*.py"), *(ROOT / "sdofweb").glob("*.py")]
+    for source in sources:
+        text = source.read_text()
+        for forbidden in ("unsafe_allow_html", "st.html(", "components.html", "components.v1"):
+            assert forbidden not in text, f"{source.name} uses {forbidden}"
