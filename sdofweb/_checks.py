@@ -1,49 +1,124 @@
-"""Input validation shared by the core: every failure is a ValueError naming the parameter."""
+"""Input validation shared by the core: every failure is a ValueError naming the parameter.
+
+The range policy, one for the whole core: every physical input, in SI units, is limited to
+``|value| <= MAX_MAGNITUDE`` (1e30, far beyond any physical system, and small enough that every
+product the formulas form stays inside float64); a quantity that must be > 0 and is divided by
+(m, k, lengths, EI, periods, ...) must also be ``>= MIN_POSITIVE`` (1e-30). Quantities that may be
+0, damping c above all, have no lower bound: subnormal damping is the undamped oscillator.
+Integer counts (harmonics, points, modes, n) are at most ``MAX_COUNT``; time and frequency arrays
+at most ``MAX_SAMPLES`` values, checked before anything is copied.
+"""
 
 from __future__ import annotations
 
 import math
-from numbers import Real
+from numbers import Integral, Real
 
 import numpy as np
 
 #: The largest number of time samples one call accepts; beyond this a call would exhaust memory.
 MAX_SAMPLES = 50_000_000
 
+#: The largest magnitude of any physical input, in SI units (s, m, kg, N, rad/s, Pa, ...).
+MAX_MAGNITUDE = 1e30
+
+#: The smallest value of a quantity that must be > 0 and is divided by (m, k, lengths, EI, ...).
+MIN_POSITIVE = 1e-30
+
+#: The largest integer count (harmonics, points, modes, cycles, n) one call accepts.
+MAX_COUNT = 100_000
+
+
+def _in_range(name: str, number: float) -> float:
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be finite, got {number!r}")
+    if abs(number) > MAX_MAGNITUDE:
+        raise ValueError(f"{name} must be within ±{MAX_MAGNITUDE:g} (SI units), got {number!r}")
+    return number
+
 
 def finite(name: str, value: object) -> float:
-    """Return ``value`` as a float, or raise ValueError if it is not a finite real number."""
+    """Return ``value`` as a float, or raise ValueError unless it is a real number in range.
+
+    In range means finite and ``|value| <= MAX_MAGNITUDE`` (1e30 in SI units).
+    """
     if isinstance(value, (bool, np.bool_)) or not isinstance(
         value, (Real, np.floating, np.integer)
     ):
         raise ValueError(f"{name} must be a real number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise ValueError(f"{name} must be finite, got {number!r}")
-    return number
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond float64
+        raise ValueError(f"{name} must be finite, got {value!r}") from None
+    return _in_range(name, number)
 
 
 def positive(name: str, value: object) -> float:
-    """Return ``value`` as a float, or raise ValueError unless it is finite and > 0."""
+    """Return ``value`` as a float, or raise ValueError unless 1e-30 <= value <= 1e30 (SI units)."""
     number = finite(name, value)
     if number <= 0.0:
         raise ValueError(f"{name} must be > 0, got {number!r}")
+    if number < MIN_POSITIVE:
+        raise ValueError(f"{name} must be >= {MIN_POSITIVE:g} (SI units), got {number!r}")
     return number
 
 
 def non_negative(name: str, value: object) -> float:
-    """Return ``value`` as a float, or raise ValueError unless it is finite and >= 0."""
+    """Return ``value`` as a float, or raise ValueError unless 0 <= value <= MAX_MAGNITUDE.
+
+    No lower bound beyond 0: a subnormal value (damping 1e-310 N·s/m) is accepted.
+    """
     number = finite(name, value)
     if number < 0.0:
         raise ValueError(f"{name} must be >= 0, got {number!r}")
     return number
 
 
+def count(name: str, value: object, minimum: int = 0, maximum: int = MAX_COUNT) -> int:
+    """Return ``value`` as an int, or raise ValueError unless it is an integer in [min, max]."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Integral, np.integer)):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    number = int(value)
+    if number < minimum:
+        raise ValueError(f"{name} must be >= {minimum}, got {number!r}")
+    if number > maximum:
+        raise ValueError(f"{name} must be <= {maximum}, got {number!r}")
+    return number
+
+
+def _number_array(name: str, values: object, what: str) -> np.ndarray:
+    """``values`` as a float64 array, its size checked before any copy or conversion."""
+    if isinstance(values, np.ndarray) and values.size > MAX_SAMPLES:
+        raise ValueError(f"{name} must have at most {MAX_SAMPLES} values, got {values.size}")
+    try:
+        array = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"{name} must be {what}, got {type(values).__name__}") from None
+    if array.size > MAX_SAMPLES:
+        raise ValueError(f"{name} must have at most {MAX_SAMPLES} values, got {array.size}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite, got NaN or infinity in {name}")
+    if array.size and float(np.max(np.abs(array))) > MAX_MAGNITUDE:
+        raise ValueError(
+            f"{name} must be within ±{MAX_MAGNITUDE:g} (SI units), "
+            f"got {name} = {float(array.flat[np.argmax(np.abs(array))])!r}"
+        )
+    if array.size and array.min() < 0.0:
+        raise ValueError(f"{name} must be >= 0, got {name} = {float(array.min())!r}")
+    return array
+
+
 def time_array(t: object) -> np.ndarray:
-    """Return a copy of ``t`` as a 1-D float64 array of finite times >= 0, or raise ValueError."""
+    """Return a copy of ``t`` as a 1-D float64 array of times in [0, MAX_MAGNITUDE], or raise.
+
+    The size is checked before the copy, so a broadcast view of 10^12 samples is refused
+    without allocating it.
+    """
+    if isinstance(t, np.ndarray) and t.size > MAX_SAMPLES:
+        raise ValueError(f"t must have at most {MAX_SAMPLES} samples, got {t.size}")
     try:
         array = np.array(t, dtype=np.float64)  # a copy: results make it read-only
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(f"t must be a 1-D array of numbers, got {type(t).__name__}") from None
     if array.ndim != 1:
         raise ValueError(f"t must be one-dimensional, got an array of shape {array.shape}")
@@ -53,19 +128,11 @@ def time_array(t: object) -> np.ndarray:
         raise ValueError("t must be finite, got NaN or infinity in t")
     if array.size and array.min() < 0.0:
         raise ValueError(f"t must be >= 0, got t = {float(array.min())!r}")
+    if array.size and array.max() > MAX_MAGNITUDE:
+        raise ValueError(f"t must be <= {MAX_MAGNITUDE:g} s, got t = {float(array.max())!r}")
     return array
 
 
 def frequency_array(omega: object) -> np.ndarray:
-    """Return ``omega`` as a float64 array of any shape of finite frequencies >= 0, or raise."""
-    try:
-        array = np.asarray(omega, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"omega must be numbers in rad/s, got {type(omega).__name__}") from None
-    if array.size > MAX_SAMPLES:
-        raise ValueError(f"omega must have at most {MAX_SAMPLES} values, got {array.size}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError("omega must be finite, got NaN or infinity in omega")
-    if array.size and array.min() < 0.0:
-        raise ValueError(f"omega must be >= 0, got omega = {float(array.min())!r}")
-    return array
+    """Return ``omega`` as a float64 array, any shape, of frequencies in [0, 1e30] rad/s."""
+    return _number_array("omega", omega, "numbers in rad/s")

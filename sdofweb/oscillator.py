@@ -15,6 +15,8 @@ REGIMES = ("undamped", "underdamped", "critically damped", "overdamped")
 class Oscillator:
     """A mass on a linear spring with a viscous damper.
 
+    Every input is limited to |value| <= 1e30 in SI units; m and k >= 1e-30.
+
     Parameters
     ----------
     m : float
@@ -27,8 +29,8 @@ class Oscillator:
     Raises
     ------
     ValueError
-        If a parameter is not finite, m <= 0, k <= 0 or c < 0, naming the parameter and its value;
-        also if the natural frequency or the critical damping overflows float64.
+        If a parameter is not finite or out of that range, m <= 0, k <= 0 or c < 0, naming the
+        parameter and its value.
 
     Examples
     --------
@@ -45,14 +47,7 @@ class Oscillator:
         object.__setattr__(self, "m", _checks.positive("m", self.m))
         object.__setattr__(self, "c", _checks.non_negative("c", self.c))
         object.__setattr__(self, "k", _checks.positive("k", self.k))
-        for name in ("omega_n", "c_critical"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0.0):
-                raise ValueError(
-                    f"m = {self.m!r} and k = {self.k!r} give {name} = {value!r}, outside float64"
-                )
-        if not math.isfinite(self.zeta):
-            raise ValueError(f"c = {self.c!r} gives zeta = {self.zeta!r}, outside float64")
+        # In range, ωn is in [1e-30, 1e30] rad/s and ζ <= 5e59: nothing derived can overflow.
 
     @classmethod
     def from_zeta(cls, *, m: float, k: float, zeta: float) -> Oscillator:

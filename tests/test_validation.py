@@ -65,10 +65,26 @@ def test_from_zeta_rejects_non_finite_and_non_numbers(name, value):
         Oscillator.from_zeta(**params)
 
 
-@pytest.mark.parametrize("m, k", [(1e-300, 1e300), (1e300, 1e300)])
-def test_oscillator_rejects_frequencies_outside_float64(m, k):
-    with pytest.raises(ValueError, match=r"m = .* and k = .*outside float64"):
+@pytest.mark.parametrize(
+    "m, k, message",
+    [
+        (1e-300, 1e300, r"m must be >= 1e-30 \(SI units\), got 1e-300"),
+        (1e300, 1e300, r"m must be within ±1e\+30 \(SI units\), got 1e\+300"),
+        (1.0, 1e31, r"k must be within ±1e\+30 \(SI units\), got 1e\+31"),
+        (1.0, 1e-31, r"k must be >= 1e-30 \(SI units\), got 1e-31"),
+    ],
+)
+def test_oscillator_rejects_parameters_outside_the_stated_range(m, k, message):
+    # Beyond |value| <= 1e30 and m, k >= 1e-30 the natural frequency could leave float64.
+    with pytest.raises(ValueError, match=message):
         Oscillator(m=m, c=0.0, k=k)
+
+
+def test_the_range_edges_are_accepted_and_subnormal_damping_too():
+    for m, k in [(1e-30, 1e30), (1e30, 1e-30), (1e30, 1e30), (1e-30, 1e-30)]:
+        osc = Oscillator(m=m, c=5e-324, k=k)
+        assert osc.regime == "underdamped"
+        assert math.isclose(osc.omega_n, math.sqrt(k) / math.sqrt(m))
 
 
 def test_oscillator_accepts_numpy_scalars_and_integers_and_is_frozen():
