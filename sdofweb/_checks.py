@@ -12,6 +12,8 @@ at most ``MAX_SAMPLES`` values, checked before anything is copied.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
 from numbers import Integral, Real
 
 import numpy as np
@@ -86,8 +88,8 @@ def count(name: str, value: object, minimum: int = 0, maximum: int = MAX_COUNT) 
     return number
 
 
-def _number_array(name: str, values: object, what: str) -> np.ndarray:
-    """``values`` as a float64 array, its size checked before any copy or conversion."""
+def _number_array(name: str, values: object, what: str, *, signed: bool = False) -> np.ndarray:
+    """``values`` as a float64 array in range (>= 0 unless ``signed``), its size checked first."""
     if isinstance(values, np.ndarray) and values.size > MAX_SAMPLES:
         raise ValueError(f"{name} must have at most {MAX_SAMPLES} values, got {values.size}")
     try:
@@ -103,9 +105,14 @@ def _number_array(name: str, values: object, what: str) -> np.ndarray:
             f"{name} must be within ±{MAX_MAGNITUDE:g} (SI units), "
             f"got {name} = {float(array.flat[np.argmax(np.abs(array))])!r}"
         )
-    if array.size and array.min() < 0.0:
+    if not signed and array.size and array.min() < 0.0:
         raise ValueError(f"{name} must be >= 0, got {name} = {float(array.min())!r}")
     return array
+
+
+def finite_array(name: str, values: object, what: str = "numbers") -> np.ndarray:
+    """Return ``values`` as a float64 array, any shape, of numbers within ±1e30, or raise."""
+    return _number_array(name, values, what, signed=True)
 
 
 def time_array(t: object) -> np.ndarray:
@@ -136,3 +143,24 @@ def time_array(t: object) -> np.ndarray:
 def frequency_array(omega: object) -> np.ndarray:
     """Return ``omega`` as a float64 array, any shape, of frequencies in [0, 1e30] rad/s."""
     return _number_array("omega", omega, "numbers in rad/s")
+
+
+def in_float64(what: str, *values: object) -> None:
+    """Raise ValueError unless every number in ``values`` is finite.
+
+    For results that can still leave float64 for inputs inside the stated range (a steady
+    amplitude P0/(cω) with subnormal damping): ``what`` names the combination of inputs.
+    """
+    for value in values:
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"{what} give a result out of float64 range")
+
+
+@contextmanager
+def float64_range(what: str) -> Iterator[None]:
+    """A block in which a float64 overflow raises ValueError saying ``what`` is out of range."""
+    try:
+        with np.errstate(over="raise", invalid="raise"):
+            yield
+    except FloatingPointError:
+        raise ValueError(f"{what} give a result out of float64 range") from None

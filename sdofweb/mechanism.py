@@ -34,10 +34,13 @@ class Layout:
     Attributes
     ----------
     amplitude : float
-        Largest |x| of the animated motion in m (> 0).
+        Largest |x| of the animated motion in m, in [1e-30, 1e30].
     """
 
     amplitude: float
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "amplitude", _checks.positive("amplitude", self.amplitude))
 
     @property
     def rest_length(self) -> float:
@@ -72,7 +75,7 @@ class Layout:
 
 def layout_for(x: np.ndarray) -> Layout:
     """The :class:`Layout` for a motion x (m): scaled by max |x|, or 1 m when x is all zero."""
-    largest = float(np.max(np.abs(x), initial=0.0))
+    largest = float(np.max(np.abs(_checks.finite_array("x", x, "displacements in m")), initial=0.0))
     return Layout(largest if largest > 0.0 else 1.0)
 
 
@@ -93,7 +96,7 @@ def spring(layout: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         coils stretched uniformly between two straight leads of fixed length; py of shape
         (2·COILS + 3,) in m, the same for every frame.
     """
-    x = np.atleast_1d(np.asarray(x, dtype=np.float64))
+    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
     lead = 0.1 * layout.rest_length
     end = layout.rest_length + x
     fractions = np.linspace(0.0, 1.0, 2 * COILS + 1)
@@ -107,7 +110,13 @@ def spring(layout: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def damper_cylinder(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
-    """The dashpot's fixed part: a rod from the wall and an open cylinder, in m."""
+    """The dashpot's fixed part: a rod from the wall and an open cylinder, in m.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(px, py)`` of shape (7,) in m: one polyline whose two strokes a NaN separates.
+    """
     length, y, half = layout.rest_length, layout.damper_y, 0.1 * layout.block_height
     open_end, bottom = 0.72 * length, 0.12 * length
     px = np.array([0.0, bottom, np.nan, open_end, bottom, bottom, open_end])
@@ -124,7 +133,7 @@ def damper_piston(layout: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray
         px of shape (n, 4) in m (block face, plate, plate top, plate bottom) and py of shape (4,).
         The plate sits at 0.45 rest_length + x, inside the cylinder for |x| <= A.
     """
-    x = np.atleast_1d(np.asarray(x, dtype=np.float64))
+    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
     face = layout.rest_length + x
     plate = 0.45 * layout.rest_length + x
     px = np.stack((face, plate, plate, plate), axis=1)
@@ -140,7 +149,7 @@ def block(layout: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     tuple of numpy.ndarray
         px of shape (n, 5) in m and py of shape (5,) in m.
     """
-    x = np.atleast_1d(np.asarray(x, dtype=np.float64))
+    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
     left = layout.rest_length + x
     right = left + layout.block_width
     px = np.stack((left, right, right, left, left), axis=1)
@@ -168,8 +177,9 @@ def force_arrow(
         px and py of shape (n, 5) in m: tail, tip, upper head, tip, lower head. The arrow's
         signed length is ``force_fraction × arrow_length``; it shrinks to a point when P = 0.
     """
-    x = np.atleast_1d(np.asarray(x, dtype=np.float64))
-    length = np.atleast_1d(np.asarray(force_fraction, dtype=np.float64)) * layout.arrow_length
+    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
+    fraction = _checks.finite_array("force_fraction", force_fraction)
+    length = np.atleast_1d(fraction) * layout.arrow_length
     tail = layout.rest_length + x + layout.block_width
     tip = tail + length
     back, spread = tip - 0.3 * length, 0.18 * np.abs(length)

@@ -136,7 +136,8 @@ def root_locus(osc: Oscillator, *, c_max: float | None = None, points: int = 241
     c_max : float, optional
         Largest damping coefficient in N·s/m; default max(4 c_critical, 1.25 c).
     points : int, optional
-        Number of damping values, spaced so that as many lie below c_critical as above.
+        Number of damping values, spaced so that as many lie below c_critical as above;
+        1 to :data:`sdofweb._checks.MAX_COUNT`.
 
     Returns
     -------
@@ -145,7 +146,7 @@ def root_locus(osc: Oscillator, *, c_max: float | None = None, points: int = 241
     """
     critical = osc.c_critical
     c_max = max(4.0 * critical, 1.25 * osc.c) if c_max is None else _checks.positive("c_max", c_max)
-    half = max(points // 2, 2)
+    half = max(_checks.count("points", points, minimum=1) // 2, 2)
     below = critical * (1.0 - np.cos(np.linspace(0.0, 0.5 * math.pi, half)[:-1]))  # dense near c_c
     above = np.geomspace(critical, max(c_max, critical), half)[1:]
     c = np.concatenate((below, [critical], above))
@@ -534,7 +535,11 @@ def resonance_envelope(osc: Oscillator, *, P0: float, t: np.ndarray) -> np.ndarr
 
 
 def steady_resonant_amplitude(osc: Oscillator, *, P0: float) -> float:
-    """Steady amplitude P0 |H(ωn)| = P0/(c ωn) at ω = ωn, in m; ``inf`` when c = 0."""
+    """Steady amplitude P0 |H(ωn)| = P0/(c ωn) at ω = ωn, in m.
+
+    ``inf`` when c = 0 (no steady state), and where c is so small that P0/(c ωn) passes float64,
+    as :func:`sdofweb.frequency.frequency_response` is there.
+    """
     return abs(_checks.finite("P0", P0)) * abs(complex(frequency_response(osc, osc.omega_n)))
 
 
@@ -551,7 +556,8 @@ def buildup_time(osc: Oscillator, fraction: float = 0.95) -> float:
     Returns
     -------
     float
-        Build-up time in s; ``inf`` when c = 0.
+        Build-up time in s; ``inf`` when c = 0, and where c is so small (subnormal σ) that the
+        time passes float64.
     """
     fraction = _checks.positive("fraction", fraction)
     if fraction >= 1.0:

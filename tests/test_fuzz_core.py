@@ -65,6 +65,10 @@ extreme_floats = st.one_of(
     st.sampled_from(EXTREMES), st.floats(allow_nan=True, allow_infinity=True, width=64)
 )
 positive_extremes = st.sampled_from([x for x in EXTREMES if x > 0 and math.isfinite(x)])
+# The edges of the stated input range (sdofweb._checks): where overflow would show first. Mixed
+# into the physical parameters so that not nearly every drawn system is refused.
+range_edges = st.sampled_from([_checks.MIN_POSITIVE, 1e-12, 1.0, 1e12, _checks.MAX_MAGNITUDE])
+physical_positives = st.one_of(positive_extremes, range_edges)
 small_ints = st.one_of(
     st.sampled_from([-(2**63), -1, 0, 1, 2, 3, 7, 10**9, 2**63]), st.integers(-5, 50)
 )
@@ -116,7 +120,7 @@ def _oscillator(m: float, c: float, k: float) -> Oscillator:
 
 
 oscillators = st.builds(
-    _oscillator, positive_extremes, st.one_of(st.just(0.0), positive_extremes), positive_extremes
+    _oscillator, physical_positives, st.one_of(st.just(0.0), physical_positives), physical_positives
 )
 
 
@@ -185,9 +189,9 @@ BY_NAME: dict[str, st.SearchStrategy] = {
     "layout": _built(_lazy("mechanism", "Layout"), amplitude=extreme_floats),
     "beam": _built(
         _lazy("beams", "Beam"),
-        EI=positive_extremes,
-        mass_per_length=positive_extremes,
-        length=positive_extremes,
+        EI=physical_positives,
+        mass_per_length=physical_positives,
+        length=physical_positives,
     ),
     "forcing": _built(
         _lazy("excitation", "step_force"),
@@ -203,8 +207,8 @@ BY_NAME: dict[str, st.SearchStrategy] = {
     ),
     "config": _built(
         _config,
-        m=positive_extremes,
-        k=positive_extremes,
+        m=physical_positives,
+        k=physical_positives,
         c=extreme_floats,
         x0=extreme_floats,
         v0=extreme_floats,
@@ -267,10 +271,23 @@ def _strategy(function: Callable, parameter: inspect.Parameter) -> st.SearchStra
 
 # Infinities a docstring promises (the physics has them), by function and field name.
 ALLOWED_INFINITIES: dict[str, set[str]] = {
+    "frequency.frequency_response": {"result"},  # complex inf at exact undamped resonance
+    "frequency.amplification": {"result"},
+    "derived.amplification_peak": {"result"},  # (ωn, inf) undamped
+    "beams.tip_mass_study": {"omega_massless_beam"},  # √(k/M), infinite at M = 0
+    "exercises.relative_error": {"result"},  # inf for a key of 0
+    "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
+    "phenomena.score_return": {"settling_time"},
+    "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0
+    "phenomena.buildup_time": {"result"},  # −ln(1 − fraction)/σ: inf when c = 0
     "Oscillator.quality_factor": {"result"},
     "Oscillator.period_d": {"result"},
     "Oscillator.log_decrement": {"result"},
 }
+
+# Polylines whose strokes a NaN separates (Plotly's gap), as their docstrings say: NaN is allowed
+# in their results, an infinity is not.
+POLYLINE_GAPS = {"mechanism.damper_cylinder", "mechanism.wall"}
 
 # Parameters that are not numbers to fuzz but data of a fixed type.
 _FLOAT_NAMES = {None}
@@ -367,6 +384,11 @@ def _check_outcome(label: str, call: Callable[[], object]) -> None:
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
+    if label in POLYLINE_GAPS:
+        result = [
+            np.nan_to_num(np.asarray(part), nan=0.0, posinf=np.inf, neginf=-np.inf)
+            for part in result
+        ]
     bad = set(_infinite_fields(result)) - ALLOWED_INFINITIES.get(label, set())
     assert not bad, f"{label} returned NaN or infinity in {sorted(bad)}"
 
