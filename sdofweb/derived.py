@@ -23,10 +23,11 @@ def amplification_peak(osc: Oscillator) -> tuple[float, float]:
     tuple of float
         ``(omega_peak, peak)``: ω in rad/s where k|H| is largest and that largest value
         (dimensionless). For ζ < 1/√2 the peak is at ωn√(1 − 2ζ²) with height 1/(2ζ√(1 − ζ²));
-        for ζ >= 1/√2 it is at ω = 0 with height 1; undamped, it is ``(ωn, inf)``.
+        for ζ >= 1/√2 it is at ω = 0 with height 1; undamped, it is ``(ωn, inf)``, and the height
+        is ``inf`` too where ζ is so small (below about 1e-308) that it passes float64.
     """
     zeta = osc.zeta
-    if osc.c == 0.0:
+    if zeta == 0.0:  # c = 0, or subnormal beside c_critical
         return osc.omega_n, math.inf
     if 2.0 * zeta * zeta >= 1.0:
         return 0.0, 1.0

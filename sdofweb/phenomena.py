@@ -292,6 +292,19 @@ class ReturnScore:
     feedback: str
 
 
+#: Extrema stepped over from the closed-form estimate before the settling search gives up.
+_MAX_STEPS = 1000
+
+
+def _walk(n: int, step: int, keep_going) -> int:
+    """Step n by ``step`` while ``keep_going(n)``; a bounded search (ValueError past _MAX_STEPS)."""
+    for _ in range(_MAX_STEPS):
+        if not keep_going(n):
+            return n
+        n += step
+    raise ValueError("this oscillator's settling time cannot be resolved in float64")
+
+
 def _underdamped_return(osc: Oscillator, x0: float, v0: float, band: float):
     """(overshoot fraction, settling time in s) from the closed-form extremum times.
 
@@ -310,8 +323,7 @@ def _underdamped_return(osc: Oscillator, x0: float, v0: float, band: float):
         return free_response(osc, x0=x0, v0=v0, t=np.atleast_1d(times)).x
 
     first = math.floor((alpha - phi) / math.pi) + 1  # first extremum after t = 0
-    while time(first) <= 0.0:
-        first += 1
+    first = _walk(first, 1, lambda n: time(n) <= 0.0)
     first_x, second_x = x_at([time(first), time(first + 1)])
     excursion = max(abs(x0), abs(first_x))
     reference = math.copysign(1.0, x0 if x0 != 0.0 else v0)
@@ -320,11 +332,11 @@ def _underdamped_return(osc: Oscillator, x0: float, v0: float, band: float):
     last = first - 1
     if peak_scale > level:
         limit = math.log(peak_scale / level) / sigma
+        if not limit <= _checks.MAX_MAGNITUDE:  # beyond every time the core accepts
+            return overshoot, math.inf
         last = max(first - 1, math.ceil((omega_d * limit - phi + alpha) / math.pi) - 1)
-        while last >= first and abs(x_at(time(last))[0]) <= level:
-            last -= 1
-        while abs(x_at(time(last + 1))[0]) > level:
-            last += 1
+        last = _walk(last, -1, lambda n: n >= first and abs(x_at(time(n))[0]) <= level)
+        last = _walk(last, 1, lambda n: abs(x_at(time(n + 1))[0]) > level)
     if last >= first:
         low, high = time(last), time(last + 1)
     elif abs(x0) > level:
@@ -378,7 +390,8 @@ def return_to_rest(osc: Oscillator, *, x0: float, v0: float, band: float = SETTL
     tuple of float
         ``(overshoot_fraction, settling_time)``: the largest excursion past equilibrium, away from
         the starting side (the side of x0, or of v0 when x0 = 0), over the largest excursion; and
-        the last time in s at which |x| > band × the largest excursion (``inf`` when c = 0). Both
+        the last time in s at which |x| > band × the largest excursion (``inf`` when c = 0, or
+        when that time passes 1e30 s, the largest time the core accepts). Both
         are exact: extrema are the exact zeros of v and the crossing is bisected on the exact x.
 
     Raises

@@ -153,17 +153,25 @@ _SERIES_TERMS = 23
 
 
 def _harmonic_series(points: tuple[complex, complex, complex], t: np.ndarray) -> np.ndarray:
-    """E[a, b, c](t) = Σ_{n>=2} tⁿ/n! h_{n-2}(a, b, c), h_j the complete homogeneous polynomials."""
-    a, b, c = points
+    """E[a, b, c](t) = Σ_{n>=2} tⁿ/n! h_{n-2}(a, b, c), h_j the complete homogeneous polynomials.
+
+    Evaluated in τ = t / t_end with the points scaled by t_end (each |point| t_end <= 1), so that
+    no power of a large root is formed: h_j(aT, bT, cT) = T^j h_j(a, b, c).
+    """
+    window = float(t.max())
+    if window == 0.0:
+        return np.zeros(t.shape, dtype=complex)
+    a, b, c = (point * window for point in points)
     pair = [1.0 + 0j]  # h_j(b, c)
     triple = [1.0 + 0j]  # h_j(a, b, c) = Σ_i a^i h_{j-i}(b, c)
     for j in range(1, _SERIES_TERMS - 1):
         pair.append(b * pair[-1] + c**j)
         triple.append(a * triple[-1] + pair[-1])
+    tau = t / window
     total = np.zeros(t.shape, dtype=complex)
-    for n in range(_SERIES_TERMS, 1, -1):  # Horner in t
-        total = total * t + triple[n - 2] / math.factorial(n)
-    return total * (t * t)
+    for n in range(_SERIES_TERMS, 1, -1):  # Horner in τ
+        total = total * tau + triple[n - 2] / math.factorial(n)
+    return total * (tau * tau) * window * window
 
 
 def _harmonic_kernel(
@@ -188,6 +196,8 @@ def _harmonic_kernel(
 
 def free_response(osc: Oscillator, *, x0: float, v0: float, t: np.ndarray) -> Response:
     """Exact free response of m x'' + c x' + k x = 0.
+
+    Every input is limited to |value| <= 1e30 in SI units; m and k >= 1e-30.
 
     Parameters
     ----------
@@ -253,6 +263,8 @@ def forced_response(
 ) -> ForcedResponse:
     """Exact response of m x'' + c x' + k x = P0 sin(ωt) with x(0) = x0, x'(0) = v0.
 
+    Every input is limited to |value| <= 1e30 in SI units; m and k >= 1e-30.
+
     Parameters
     ----------
     osc : Oscillator
@@ -279,13 +291,22 @@ def forced_response(
     Raises
     ------
     ValueError
-        If P0, x0 or v0 is not finite, ω is negative or not finite, or ``t`` is invalid.
+        If P0, x0 or v0 is not finite, ω is negative or not finite, or ``t`` is invalid; also
+        where the steady state itself leaves float64 (P0 |H| ω² beyond 1e308, possible only
+        within a subnormal damping of resonance), saying the combination is out of range.
     """
     P0 = _checks.finite("P0", P0)
     omega = _checks.non_negative("omega", omega)
     x0 = _checks.finite("x0", x0)
     v0 = _checks.finite("v0", v0)
     t = _checks.time_array(t)
+    with _checks.float64_range(f"P0 = {P0!r}, omega = {omega!r} and {osc}"):
+        return _forced(osc, P0, omega, t, x0, v0)
+
+
+def _forced(
+    osc: Oscillator, P0: float, omega: float, t: np.ndarray, x0: float, v0: float
+) -> ForcedResponse:
     basis, kernels = _free_basis(osc, t)
     phase = omega * t
     forcing = np.stack((np.cos(phase), np.sin(phase)))
@@ -307,6 +328,7 @@ def forced_response(
         total[2] += (scale * omega) * (h - omega * rest.imag)
     else:
         total = transient + steady
+    _checks.in_float64("the response", total, steady, transient)
     return ForcedResponse(t, *total, steady=Response(t, *steady), transient=Response(t, *transient))
 
 

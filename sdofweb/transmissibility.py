@@ -134,8 +134,9 @@ def base_excitation_response(
     Y = _checks.finite("Y", Y)
     unit = forced_response(osc, P0=1.0, omega=omega, t=t)
     free = free_response(osc, x0=x0, v0=v0, t=t)
-    jerk = (-osc.c * unit.a - osc.k * unit.v + omega * np.cos(omega * unit.t)) / osc.m
-    x = free.x + Y * (osc.k * unit.x + osc.c * unit.v)
-    v = free.v + Y * (osc.k * unit.v + osc.c * unit.a)
-    a = free.a + Y * (osc.k * unit.a + osc.c * jerk)
+    with _checks.float64_range(f"Y = {Y!r}, omega = {omega!r} and {osc}"):
+        jerk = (-osc.c * unit.a - osc.k * unit.v + omega * np.cos(omega * unit.t)) / osc.m
+        x = free.x + Y * (osc.k * unit.x + osc.c * unit.v)
+        v = free.v + Y * (osc.k * unit.v + osc.c * unit.a)
+        a = free.a + Y * (osc.k * unit.a + osc.c * jerk)
     return Response(unit.t, x, v, a)
