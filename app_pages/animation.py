@@ -9,7 +9,7 @@ config = ui.current_config()
 osc = config.oscillator
 P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
 st.title("Animation")
-ui.preset_note(parameters.matching_preset(config))
+ui.preset_note(parameters.matching_preset(config), page="animation")
 
 frames = mechanism.animation_times(config.duration, max(osc.omega_n, omega))
 kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0, "omega": omega}

@@ -11,7 +11,7 @@ t = config.times()
 
 st.title("Damping regimes")
 ui.regime_badge(osc.regime, forced=False, resonant=False)
-ui.preset_note(preset)
+ui.preset_note(preset, page="damping_regimes")
 if config.forced:
     st.caption("This page shows free vibration: the force P₀ sin ωt is left out here.")
 

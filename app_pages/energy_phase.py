@@ -9,7 +9,7 @@ osc = config.oscillator
 P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
 t = config.times()
 st.title("Energy and phase plane")
-ui.preset_note(parameters.matching_preset(config))
+ui.preset_note(parameters.matching_preset(config), page="energy_phase")
 
 try:
     balance = energy.energy_balance(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)

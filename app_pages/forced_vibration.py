@@ -10,9 +10,18 @@ config = ui.current_config()
 osc = config.oscillator
 omega, P0 = config.omega, config.P0
 st.title("Forced vibration")
-ui.preset_note(parameters.matching_preset(config))
+ui.preset_note(parameters.matching_preset(config), page="forced_vibration")
 if not config.forced or omega == 0.0:
-    st.info("Set a force amplitude P₀ > 0 and a frequency ω > 0 in the sidebar (or pick a preset).")
+    st.info(
+        "No force acts: set P₀ > 0 and ω > 0 in the sidebar, pick a preset, or drive this system."
+    )
+    static = 0.5 * abs(config.x0) or 0.05  # m: a static deflection P0/k comparable to the motion
+    st.button(
+        f"Drive it: P₀ = k · {static:.3g} m at ω = 0.9 ωn",
+        on_click=ui.send_to_sidebar,
+        kwargs={"P0": osc.k * static, "omega": 0.9 * osc.omega_n},
+        key="drive",
+    )
     st.stop()
 
 t = config.times()

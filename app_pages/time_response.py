@@ -14,7 +14,7 @@ resonant = config.forced and osc.c == 0.0 and osc.k == osc.m * config.omega**2
 
 st.title("Time response")
 ui.regime_badge(osc.regime, forced=config.forced, resonant=resonant)
-ui.preset_note(preset)
+ui.preset_note(preset, page="time_response")
 
 ui.equations(latex.equation_of_motion(config), *latex.solution(config))
 chart_column, side_column = st.columns([0.72, 0.28])

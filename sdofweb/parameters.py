@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import ForcedResponse, Response, forced_response, free_response
 
@@ -121,6 +122,7 @@ def slider_options(quantity: Quantity, value: float) -> tuple[float, ...]:
 
     Grid points that print like ``value`` (with :func:`format_number`) are replaced by it.
     """
+    value = _checks.finite(quantity.name, value)
     label = format_number(value)
     grid = [g for g in slider_grid(quantity) if format_number(g) != label]
     return tuple(sorted([*grid, float(value)]))
@@ -265,6 +267,8 @@ class Preset:
         One sentence on what the paper's printed script gets wrong, if anything.
     comparison_c : tuple of float
         Further damping coefficients in N·s/m whose displacement the time page draws alongside.
+    page : str
+        File name (without ``.py``) of the page that shows what the note describes.
     """
 
     key: str
@@ -273,6 +277,7 @@ class Preset:
     note: str
     paper_error: str | None = None
     comparison_c: tuple[float, ...] = ()
+    page: str = "time_response"
 
 
 _FIG_612_PERIOD = 2.0 * math.pi / math.sqrt(1000.0 / 100.0)
@@ -298,6 +303,7 @@ PRESETS: tuple[Preset, ...] = (
         "The paper's script does not run as printed: its plotting loop has an else without an if "
         "and uses a label3 it never defines.",
         comparison_c=(288.0, 10.0),
+        page="damping_regimes",
     ),
     Preset(
         "fig-6.1.2",
@@ -326,6 +332,7 @@ PRESETS: tuple[Preset, ...] = (
         "shows this system over the paper's family ζ = 0.1 … 1.0.",
         "The paper's script labels the phase plot's axis 'magnitude', and plots arg H from 0 down "
         "to −180° rather than the phase lag.",
+        page="frequency_response",
     ),
     Preset(
         "beats",
@@ -333,6 +340,7 @@ PRESETS: tuple[Preset, ...] = (
         Config(m=1.0, k=1.0, c=0.0, x0=0.0, v0=0.0, P0=0.1, omega=0.9, duration=140.0),
         "No damping and ω = 0.9 ωn: the free and forced parts drift in and out of phase, so the "
         "amplitude swells and fades with the beat period 2π/|ωn − ω| = 62.8 s.",
+        page="forced_vibration",
     ),
     Preset(
         "resonance",
@@ -340,6 +348,7 @@ PRESETS: tuple[Preset, ...] = (
         Config(m=1.0, k=1.0, c=0.0, x0=0.0, v0=0.0, P0=0.1, omega=1.0, duration=60.0),
         "No damping and ω = ωn exactly: there is no steady state, and the amplitude grows "
         "linearly as P₀t/(2mωn).",
+        page="forced_vibration",
     ),
     Preset(
         "light-damping-resonance",
@@ -357,6 +366,7 @@ PRESETS: tuple[Preset, ...] = (
         ),
         "ζ = 0.05 driven at ω = ωn: the amplitude builds up over a few 1/σ = 20 s to "
         "Q = 10 times the static deflection, lagging the force by 90°.",
+        page="forced_vibration",
     ),
     Preset(
         "critical-damping",

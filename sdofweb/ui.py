@@ -215,9 +215,17 @@ def sidebar() -> Config:
     return config
 
 
-def preset_note(preset: Preset | None) -> None:
-    """The active preset's note and, if the paper's script is wrong, what it gets wrong."""
+def preset_note(preset: Preset | None, *, page: str) -> None:
+    """The active preset's note and what the paper's script gets wrong, on the preset's own page.
+
+    Elsewhere the note would describe a chart that is not there: the page names the preset and
+    links to its page instead.
+    """
     if preset is None:
+        return
+    if page != preset.page:
+        st.caption(f"Preset: {preset.title}.")
+        st.page_link(f"app_pages/{preset.page}.py", label="Open the page this preset is for")
         return
     st.info(f"**{preset.title}.** {preset.note}", icon=":material/menu_book:")
     if preset.paper_error:

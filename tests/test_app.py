@@ -72,9 +72,13 @@ def test_every_preset_runs_and_states_its_note(page):
         at.selectbox(key="preset").set_value(preset.key).run()
         assert_healthy(at)
         assert at.session_state["preset"] == preset.key
-        assert any(preset.note in info.value for info in at.info)
-        if preset.paper_error:
-            assert any(preset.paper_error in caption.value for caption in at.caption)
+        if page == f"app_pages/{preset.page}.py":  # the note stands on the preset's own page
+            assert any(preset.note in info.value for info in at.info)
+            if preset.paper_error:
+                assert any(preset.paper_error in caption.value for caption in at.caption)
+        else:  # elsewhere the page names the preset and links to its page
+            assert not any(preset.note in info.value for info in at.info)
+            assert any(preset.title in caption.value for caption in at.caption)
         for name in QUANTITIES:
             if name not in ("c", "zeta") or name == preset.config.damping_mode:
                 assert at.session_state[name] == getattr(preset.config, name), name

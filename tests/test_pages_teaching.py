@@ -149,3 +149,19 @@ def test_animation_frames_follow_the_response():
     X, phi = math.hypot(0.3, (0.5 + sigma * 0.3) / wd), math.atan2((0.5 + sigma * 0.3) / wd, 0.3)
     assert x == pytest.approx(X * math.exp(-sigma * t) * math.cos(wd * t - phi), rel=1e-12)
     assert "first" in body(at)  # the window is shortened: said so
+
+
+def test_forced_page_without_a_force_offers_to_drive_the_system():
+    at = start("forced_vibration")
+    assert not at.get("plotly_chart")
+    at.button(key="drive").click().run()
+    healthy(at)
+    assert at.session_state["P0"] == pytest.approx(8.0 * 0.15)  # k · x0/2 for Fig. 4.1.1
+    assert at.session_state["omega"] == pytest.approx(0.9 * 2.0)
+    assert len(at.get("plotly_chart")) >= 1
+
+
+def test_preset_note_only_on_its_own_page():
+    at = start("energy_phase")  # the default Fig. 4.1.1 preset belongs to the time page
+    assert not at.info or all("Fig. 4.1.1" not in info.value for info in at.info)
+    assert any("Preset: Paper Fig. 4.1.1" in caption.value for caption in at.caption)
