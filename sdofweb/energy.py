@@ -234,13 +234,17 @@ def steady_amplitude_phase(osc: Oscillator, *, P0: float, omega: float) -> tuple
     Raises
     ------
     ValueError
-        At undamped resonance (c = 0, ω = ωn), where no steady state exists.
+        At undamped resonance (c = 0, ω = ωn), where no steady state exists, and where X
+        leaves float64 (within a subnormal damping of resonance).
     """
     P0 = _checks.finite("P0", P0)
+    omega = _checks.non_negative("omega", omega)
     receptance = complex(frequency_response(osc, omega))
     if not math.isfinite(abs(receptance)):
         raise ValueError(f"omega = {omega!r} is the undamped natural frequency: no steady state")
-    return abs(P0) * abs(receptance), float(phase_lag(osc, omega))
+    amplitude = abs(P0) * abs(receptance)
+    _checks.in_float64(f"P0 = {P0!r}, omega = {omega!r} and {osc}", amplitude)
+    return amplitude, float(phase_lag(osc, omega))
 
 
 def steady_ellipse(
@@ -266,5 +270,7 @@ def steady_ellipse(
         θ from 0 to 2π.
     """
     amplitude, _ = steady_amplitude_phase(osc, P0=P0, omega=omega)
-    theta = np.linspace(0.0, 2.0 * math.pi, points)
-    return amplitude * np.sin(theta), (omega * amplitude) * np.cos(theta)
+    theta = np.linspace(0.0, 2.0 * math.pi, _checks.count("points", points))
+    velocity_amplitude = omega * amplitude
+    _checks.in_float64(f"P0 = {P0!r}, omega = {omega!r} and {osc}", velocity_amplitude)
+    return amplitude * np.sin(theta), velocity_amplitude * np.cos(theta)

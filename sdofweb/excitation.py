@@ -574,15 +574,25 @@ class FourierSeries:
         numpy.ndarray
             The force in N, shaped like ``t``.
         """
-        phase = np.multiply.outer(_checks.time_array(t), self.omega * self.orders)
+        phase = np.multiply.outer(_time_harmonic_grid(t, self.orders), self.omega * self.orders)
         return self.mean + np.cos(phase) @ self.cosine + np.sin(phase) @ self.sine
 
 
 def _harmonics(period: float, harmonics: int) -> tuple[float, np.ndarray]:
     period = _checks.positive("period", period)
-    if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) or harmonics < 1:
-        raise ValueError(f"harmonics must be a whole number >= 1, got {harmonics!r}")
-    return 2.0 * math.pi / period, np.arange(1, int(harmonics) + 1)
+    harmonics = _checks.count("harmonics", harmonics, minimum=1)
+    return 2.0 * math.pi / period, np.arange(1, harmonics + 1)
+
+
+def _time_harmonic_grid(t: object, orders: np.ndarray) -> np.ndarray:
+    """``t`` checked, and refused if the (times × harmonics) grid passes MAX_SAMPLES values."""
+    t = _checks.time_array(t)
+    if t.size * orders.size > _checks.MAX_SAMPLES:
+        raise ValueError(
+            f"t and harmonics must give at most {_checks.MAX_SAMPLES} samples × harmonics, "
+            f"got {t.size} × {orders.size}"
+        )
+    return t
 
 
 def square_wave_series(*, amplitude: float, period: float, harmonics: int) -> FourierSeries:
@@ -699,20 +709,23 @@ def periodic_steady_response(osc: Oscillator, series: FourierSeries, t: object) 
     ------
     ValueError
         If ``t`` is invalid, or a harmonic falls exactly on the natural frequency of an undamped
-        oscillator (no steady state exists).
+        oscillator (no steady state exists), or the steady state leaves float64 (a harmonic
+        within a subnormal damping of resonance).
     """
-    t = _checks.time_array(t)
+    t = _time_harmonic_grid(t, series.orders)
     omegas = series.omega * series.orders
     receptance = frequency_response(osc, omegas)
     if np.any(np.isinf(receptance)):
         order = int(series.orders[np.isinf(receptance)][0])
         raise ValueError(f"harmonic {order} is at the undamped natural frequency: no steady state")
-    phasors = (series.sine + 1j * series.cosine) * receptance  # x_j = Im(phasor e^{ijωt})
-    phase = np.multiply.outer(t, omegas)
-    cosine, sine = np.cos(phase), np.sin(phase)
-    static = series.mean / osc.k
-    x = static + sine @ phasors.real + cosine @ phasors.imag
-    v = cosine @ (omegas * phasors.real) - sine @ (omegas * phasors.imag)
+    with _checks.float64_range(f"this forcing series and {osc}"):
+        phasors = (series.sine + 1j * series.cosine) * receptance  # x_j = Im(phasor e^{ijωt})
+        phase = np.multiply.outer(t, omegas)
+        cosine, sine = np.cos(phase), np.sin(phase)
+        static = series.mean / osc.k
+        x = static + sine @ phasors.real + cosine @ phasors.imag
+        v = cosine @ (omegas * phasors.real) - sine @ (omegas * phasors.imag)
+        _checks.in_float64(f"this forcing series and {osc}", x, v)
     return HarmonicResponse(
         t.copy(),
         x,

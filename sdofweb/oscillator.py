@@ -148,8 +148,9 @@ class Oscillator:
 
     @property
     def quality_factor(self) -> float:
-        """Quality factor Q = 1 / (2ζ) (dimensionless); ``math.inf`` when c = 0."""
-        return math.inf if self.c == 0.0 else 1.0 / (2.0 * self.zeta)
+        """Quality factor Q = 1 / (2ζ) (dimensionless); ``math.inf`` when c = 0 or ζ underflows."""
+        zeta = self.zeta
+        return math.inf if zeta == 0.0 else 1.0 / (2.0 * zeta)
 
     def static_deflection(self, P0: float) -> float:
         """Static deflection under a constant force.

@@ -69,6 +69,7 @@ positive_extremes = st.sampled_from([x for x in EXTREMES if x > 0 and math.isfin
 # into the physical parameters so that not nearly every drawn system is refused.
 range_edges = st.sampled_from([_checks.MIN_POSITIVE, 1e-12, 1.0, 1e12, _checks.MAX_MAGNITUDE])
 physical_positives = st.one_of(positive_extremes, range_edges)
+physical_floats = st.one_of(extreme_floats, range_edges, range_edges.map(lambda x: -x))
 small_ints = st.one_of(
     st.sampled_from([-(2**63), -1, 0, 1, 2, 3, 7, 10**9, 2**63]), st.integers(-5, 50)
 )
@@ -201,8 +202,8 @@ BY_NAME: dict[str, st.SearchStrategy] = {
     ),
     "series": _built(
         _lazy("excitation", "square_wave_series"),
-        amplitude=extreme_floats,
-        period=extreme_floats,
+        amplitude=physical_floats,
+        period=physical_floats,
         harmonics=st.integers(1, 20),
     ),
     "config": _built(
@@ -244,10 +245,35 @@ BY_NAME.update(
         ),
     }
 )
+COLUMN_NAMES = st.one_of(
+    st.sampled_from(["t", "time", "time ms", "t (s)", "x mm", "acc g", "vel mm/s", "disp", "a"]),
+    st.text(alphabet="abcdefghijklmnopqrstuvwxyz _/^()", min_size=1, max_size=10),
+)
+
+
+def _csv(names: list[str], rows: list[list[float]]) -> str:
+    return "\n".join([",".join(names), *(",".join(repr(v) for v in row) for row in rows)])
+
+
+# CSV tables with named columns: random bytes are nearly all refused by table_layout.
+csv_tables = st.integers(2, 4).flatmap(
+    lambda columns: st.builds(
+        _csv,
+        st.lists(COLUMN_NAMES, min_size=columns, max_size=columns),
+        st.lists(
+            st.lists(st.floats(-1e6, 1e6, allow_nan=False), min_size=columns, max_size=columns),
+            min_size=2,
+            max_size=8,
+        ),
+    )
+)
+
 # The same parameter name meaning another thing in one function.
 BY_FUNCTION: dict[str, dict[str, st.SearchStrategy]] = {
     "suggested_read_options": {
-        "layout": _built(_lazy("measurement", "table_layout"), data=BY_NAME["data"])
+        "layout": _built(
+            _lazy("measurement", "table_layout"), data=st.one_of(BY_NAME["data"], csv_tables)
+        )
     },
 }
 QUANTITY_NAMES = {"quantity"}  # a parameters.Quantity, or a label string in measurement
@@ -405,57 +431,7 @@ def _draw_kwargs(data, function: Callable) -> dict:
 # Core functions that fail the contract today, with the first failure found (reported as core
 # bugs; run ``pytest tests/test_fuzz_core.py --runxfail -k NAME`` for the drawn arguments). An
 # entry that passes again shows as XPASS: delete it then.
-KNOWN_CORE_BUGS: dict[str, str] = {
-    "derived.derived_quantities": "returns NaN or infinity in a Derived value",
-    "elements.prismatic_mass": "returns inf (overflow) for 1e300 inputs",
-    "mechanism.animation_times": "OverflowError: cannot convert float infinity to integer",
-    "beams.natural_frequencies": "ZeroDivisionError: float division by zero",
-    "beams.mode_shapes": "ZeroDivisionError: float division by zero",
-    "beams.rigid_body_modes": "ZeroDivisionError: float division by zero",
-    "beams.receptance": "ZeroDivisionError: float division by zero",
-    "beams.tip_mass_beta_l": "RuntimeError: Failed to converge after 100 iterations.",
-    "beams.tip_mass_study": "ZeroDivisionError: float division by zero",
-    "derived.amplification_peak": "AssertionError: returns NaN or infinity in ['result']",
-    "elements.circular_section": "AssertionError: returns NaN or infinity in ['area', 'second_mom…",
-    "elements.tube_section": "AssertionError: returns NaN or infinity in ['second_moment', 'torsi…",
-    "energy.motion": "RuntimeWarning: overflow encountered in multiply",
-    "energy.energy_balance": "ZeroDivisionError: float division by zero",
-    "energy.steady_amplitude_phase": "TypeError: only 0-dimensional arrays can be converted to Py…",
-    "energy.steady_ellipse": "RuntimeWarning: overflow encountered in multiply",
-    "excitation.discretise": "RuntimeWarning: overflow encountered in multiply",
-    "excitation.excitation_response": "AssertionError: returns NaN or infinity in ['a', 'v', 'x']",
-    "excitation.square_wave_series": "MemoryError: Unable to allocate 7.45 GiB for an array with …",
-    "excitation.sawtooth_series": "AssertionError: returns NaN or infinity in ['omega']",
-    "excitation.periodic_steady_response": "RuntimeWarning: overflow encountered in multiply",
-    "excitation.random_response_spectra": "RuntimeWarning: invalid value encountered in multiply",
-    "exercises.relative_error": "AssertionError: returns NaN or infinity in ['result']",
-    "frequency.frequency_response": "RuntimeWarning: overflow encountered in multiply",
-    "frequency.amplification": "AssertionError: returns NaN or infinity in ['result']",
-    "friction.coulomb_free_response": "RuntimeWarning: invalid value encountered in multiply",
-    "hysteretic.damping_loop": "RuntimeWarning: overflow encountered in divide",
-    "identification.added_mass_method": "OverflowError: (34, 'Numerical result out of range')",
-    "latex.solution": "RuntimeWarning: invalid value encountered in multiply",
-    "measurement.suggested_read_options": "(harness) almost every random file is refused, so few …",
-    "mechanism.layout_for": "AssertionError: returns NaN or infinity in ['amplitude']",
-    "mechanism.spring": "AssertionError: returns NaN or infinity in ['result']",
-    "mechanism.damper_cylinder": "AssertionError: returns NaN or infinity in ['result']",
-    "mechanism.damper_piston": "RuntimeWarning: overflow encountered in add",
-    "mechanism.block": "AssertionError: returns NaN or infinity in ['result']",
-    "mechanism.force_arrow": "RuntimeWarning: overflow encountered in multiply",
-    "mechanism.wall": "ZeroDivisionError: float division by zero",
-    "parameters.slider_options": "AssertionError: returns NaN or infinity in ['result']",
-    "phenomena.root_locus": "MemoryError: Unable to allocate 3.73 GiB for an array with shape (50…",
-    "phenomena.extrema": "RuntimeWarning: invalid value encountered in multiply",
-    "phenomena.log_decrement_reading": "RuntimeWarning: overflow encountered in multiply",
-    "phenomena.return_to_rest": "AssertionError: returns NaN or infinity in ['result']",
-    "phenomena.score_return": "AssertionError: returns NaN or infinity in ['settling_time']",
-    "phenomena.resonance_envelope": "RuntimeWarning: overflow encountered in divide",
-    "phenomena.steady_resonant_amplitude": "AssertionError: returns NaN or infinity in ['result']",
-    "phenomena.buildup_time": "AssertionError: returns NaN or infinity in ['result']",
-    "response.free_response": "RuntimeWarning: invalid value encountered in multiply",
-    "response.forced_response": "RuntimeWarning: overflow encountered in multiply",
-    "transmissibility.base_excitation_response": "ZeroDivisionError: float division by zero",
-}
+KNOWN_CORE_BUGS: dict[str, str] = {}
 
 
 def _marked(label: str, function: Callable):
@@ -477,7 +453,6 @@ OSCILLATOR_PROPERTIES = sorted(
 )
 
 
-@pytest.mark.xfail(reason="core bug: Oscillator.static_deflection(1e300) overflows to inf silently")
 @settings(max_examples=100, phases=FAST, database=None)
 @given(osc=oscillators, P0=extreme_floats, x0=extreme_floats, v0=extreme_floats)
 def test_oscillator_properties_and_methods(osc, P0, x0, v0):
@@ -496,7 +471,6 @@ def test_oscillator_from_zeta(m, k, zeta):
     _check_outcome("Oscillator.from_zeta", lambda: Oscillator.from_zeta(m=m, k=k, zeta=zeta))
 
 
-@pytest.mark.xfail(reason="core bug: Config.samples_per_period returns inf or NaN at extremes")
 @settings(max_examples=30, phases=FAST, database=None)
 @given(config=BY_NAME["config"])
 def test_config_methods(config):
@@ -504,7 +478,6 @@ def test_config_methods(config):
         _check_outcome(f"Config.{name}", getattr(config, name))
 
 
-@pytest.mark.xfail(reason="core bug: FourierSeries.evaluate overflows (RuntimeWarning) at 1e300")
 @settings(max_examples=30, phases=FAST, database=None)
 @given(series=BY_NAME["series"], t=times)
 def test_fourier_series_evaluate(series, t):
@@ -558,12 +531,6 @@ def test_more_samples_than_the_limit_is_a_value_error(monkeypatch, name, call):
         call(np.broadcast_to(np.float64(0.5), (10**6,)))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=MemoryError,
-    reason="core bug: _checks.time_array copies t before checking its size, so a broadcast "
-    "view far beyond MAX_SAMPLES raises MemoryError instead of ValueError",
-)
 def test_a_huge_view_of_time_samples_is_refused_before_it_is_copied():
     huge = np.broadcast_to(np.float64(0.0), (10**12,))  # 8 TB if copied; 0 bytes as a view
     with pytest.raises(ValueError, match="at most"):
