@@ -81,42 +81,43 @@ def _format_option(value: float) -> str:
 
 
 def _quantity_input(quantity: Quantity) -> None:
-    """A slider (logarithmic grid where the quantity spans decades) beside an exact entry."""
+    """A slider (logarithmic grid where the quantity spans decades) with an exact entry below it.
+
+    No columns: each column is a message of its own to the browser, and the sidebar's eight
+    quantities in columns cost a rerun 24 more messages.
+    """
     name, exact = quantity.name, _exact_key(quantity.name)
-    slider_column, entry_column = st.columns([0.62, 0.38], vertical_alignment="bottom")
-    with slider_column:
-        if quantity.log_scale:
-            st.select_slider(
-                quantity.label,
-                options=parameters.slider_options(quantity, st.session_state[name]),
-                format_func=_format_option,
-                key=name,
-                on_change=_copy,
-                args=(name, exact),
-            )
-        else:
-            st.slider(
-                quantity.label,
-                min_value=quantity.minimum,
-                max_value=quantity.maximum,
-                step=quantity.step,
-                format="%g",
-                key=name,
-                on_change=_copy,
-                args=(name, exact),
-            )
-    with entry_column:
-        st.number_input(
-            f"{quantity.label}, exact value",
+    if quantity.log_scale:
+        st.select_slider(
+            quantity.label,
+            options=parameters.slider_options(quantity, st.session_state[name]),
+            format_func=_format_option,
+            key=name,
+            on_change=_copy,
+            args=(name, exact),
+        )
+    else:
+        st.slider(
+            quantity.label,
             min_value=quantity.minimum,
             max_value=quantity.maximum,
             step=quantity.step,
             format="%g",
-            key=exact,
+            key=name,
             on_change=_copy,
-            args=(exact, name),
-            label_visibility="collapsed",
+            args=(name, exact),
         )
+    st.number_input(
+        f"{quantity.label}, exact value",
+        min_value=quantity.minimum,
+        max_value=quantity.maximum,
+        step=quantity.step,
+        format="%g",
+        key=exact,
+        on_change=_copy,
+        args=(exact, name),
+        label_visibility="collapsed",
+    )
 
 
 def send_to_sidebar(**values: float) -> None:
