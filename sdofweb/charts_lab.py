@@ -21,12 +21,16 @@ from sdofweb.charts_base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.identification import Identification
 from sdofweb.measurement import Record
 
-#: Points per drawn trace of a measured record (a screen shows about this many).
-MAX_POINTS = 2000
+#: Points per drawn trace of a measured record (a chart's width in px shows fewer): the decay
+#: figure's four traces of 1200 points each send about 125 kB to the browser.
+MAX_POINTS = 1200
 
 #: Frames of one cycle of the mode-shape animation, and the cycles played per press of play.
 FRAMES_PER_CYCLE = 24
 ANIMATION_CYCLES = 3
+#: Points along the beam per animation frame at most (each frame is sent; 101 points draw the
+#: eighth mode with about 13 points per half wave).
+ANIMATION_POINTS = 101
 
 _TWO_PI = 2.0 * math.pi
 _GOOD = "rgba(0,158,115,0.14)"  # bluish green, translucent: "the one-DOF model is good here"
@@ -59,6 +63,16 @@ def thin(t: np.ndarray, y: np.ndarray, max_points: int = MAX_POINTS) -> tuple[np
         index += sorted((start + int(np.argmin(bucket)), start + int(np.argmax(bucket))))
     index = np.array(index)
     return t[index], y[index]
+
+
+def _log_ticks(values: np.ndarray) -> dict:
+    """Tick settings of a log axis spanning the positive ``values``: labelled 1-2-5 over up to
+    three decades, else as powers of ten, one label a decade over up to six, then fewer."""
+    positive = values[np.isfinite(values) & (values > 0.0)]
+    low, high = float(np.min(positive)), float(np.max(positive))
+    if high <= 10**3.5 * low and base.LOG_TICKS[0] <= low and high <= base.LOG_TICKS[-1]:
+        return {"tickvals": base.LOG_TICKS}
+    return {"dtick": max(1, math.ceil(math.log10(high / low) / 6.0)), "exponentformat": "power"}
 
 
 def value_with_error(value: float, error: float) -> str:
@@ -334,8 +348,9 @@ def mode_animation_figure(
         Traces 0 beam at rest, 1 and 2 the extreme shapes ±φ_r, 3 the moving beam, 4 supports;
         ``FRAMES_PER_CYCLE · ANIMATION_CYCLES + 1`` frames updating trace 3.
     """
-    phi = shapes.phi[mode - 1]
-    x = shapes.x
+    drawn = np.unique(np.linspace(0, shapes.x.size - 1, ANIMATION_POINTS).round().astype(int))
+    phi = shapes.phi[mode - 1][drawn]
+    x = shapes.x[drawn]
     f = shapes.omega[mode - 1] / _TWO_PI
     hover = "x = %{x:.4g} m<br>φ cos θ = %{y:.4g} 1/√kg<extra></extra>"
     extreme = "x = %{x:.4g} m<br>±φ = %{y:.4g} 1/√kg<extra></extra>"
@@ -380,16 +395,17 @@ def mode_animation_figure(
                 "type": "buttons",
                 "direction": "left",
                 "x": 0.0,
-                "y": -0.25,
+                "y": 0.0,
                 "xanchor": "left",
                 "yanchor": "top",
+                "pad": {"t": 80},  # in px below the plot area: under the x-axis title
                 "showactive": False,
                 "buttons": buttons,
                 "font": {"size": FONT_SIZE - 2},
             }
         ],
     )
-    layout["margin"]["b"] = 130
+    layout["margin"]["b"] = 125
     return base.figure(traces, layout, frames)
 
 
@@ -557,16 +573,25 @@ def tip_mass_figure(
         )
     layout = base.layout(
         height,
-        xaxis=base.axis("", type="log", anchor="y", showticklabels=False),
-        yaxis=base.axis("first natural frequency f₁ (Hz)", type="log", domain=[0.5, 1.0]),
+        xaxis=base.axis("", type="log", anchor="y", showticklabels=False, **_log_ticks(ratio)),
+        yaxis=base.axis(
+            "first natural frequency f₁ (Hz)",
+            type="log",
+            domain=[0.5, 1.0],
+            **_log_ticks(np.concatenate([trace["y"] for trace in traces[:3]])),
+        ),
         xaxis2=base.axis(
-            "tip mass over beam mass M/m<sub>beam</sub> (–)", type="log", anchor="y2", matches="x"
+            "tip mass over beam mass M/m<sub>beam</sub> (–)",
+            type="log",
+            anchor="y2",
+            matches="x",
+            **_log_ticks(ratio),
         ),
         yaxis2=base.axis(
             "error of the estimate (%)",
             type="log",
             domain=[0.0, 0.42],
-            exponentformat="power",
+            **_log_ticks(positive),
         ),
         shapes=shapes,
         annotations=annotations,

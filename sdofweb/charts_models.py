@@ -33,12 +33,13 @@ def _finite(values: np.ndarray) -> np.ndarray:
 
 
 def _vertical(
-    x: float, colour: str, text: str, *, xref: str = "x", log: bool = False
+    x: float, colour: str, text: str, *, xref: str = "x", log: bool = False, side: str = "right"
 ) -> tuple[dict, dict]:
-    """A dotted vertical line across the plot at ``x`` and its label at the top.
+    """A dotted vertical line across the plot at ``x`` and its label just above the plot area.
 
-    On a logarithmic axis (``log``) an annotation is placed by log10 of its position, a shape by
-    the position itself.
+    Above the plot area the label never covers a curve; ``side`` ("left" or "right") is the
+    side of the line it stands on. On a logarithmic axis (``log``) an annotation is placed by
+    log10 of its position, a shape by the position itself.
     """
     line = {
         "type": "line",
@@ -57,9 +58,9 @@ def _vertical(
         "yref": "paper",
         "text": text,
         "showarrow": False,
-        "xanchor": "left",
-        "yanchor": "top",
-        "font": {"size": FONT_SIZE - 2},
+        "xanchor": "right" if side == "left" else "left",
+        "yanchor": "bottom",
+        "font": {"size": FONT_SIZE - 2, "color": colour},
     }
     return line, label
 
@@ -293,11 +294,11 @@ def hysteretic_frequency_figure(
             )
     shapes, annotations = [], []
     marks = [(omega_n, COLOURS["family"], "ωn")]
-    if omega_now is not None:
-        marks.append((omega_now, COLOURS["a"], "ω"))
-    for x, colour, text in marks:
+    if omega_now is not None:  # the lower frequency labelled on its left, the higher on its right
+        marks.insert(omega_now > omega_n, (omega_now, COLOURS["a"], "ω"))
+    for (x, colour, text), side in zip(marks, ("left", "right"), strict=False):
         for xref in ("x", "x2"):
-            line, label = _vertical(x, colour, text, xref=xref)
+            line, label = _vertical(x, colour, text, xref=xref, side=side)
             shapes.append(line)
             if xref == "x":
                 annotations.append(label)

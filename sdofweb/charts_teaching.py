@@ -17,6 +17,7 @@ import plotly.graph_objects as go
 
 from sdofweb import charts_base as base
 from sdofweb import mechanism as mech
+from sdofweb.charts import _time_axis
 from sdofweb.charts_base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -24,9 +25,21 @@ from sdofweb.phenomena import DecrementReading, RegimeCurve, RootLocus
 from sdofweb.response import ForcedResponse, Response
 from sdofweb.transmissibility import transmissibility, unbalance_ratio
 
+#: Points per curve of the transmissibility family, evenly spread over the β range drawn ...
+TRANSMISSIBILITY_POINTS = 160
+#: ... and added within ±RESONANCE_BAND of β = 1, where the lightly damped curves peak, 0.01 apart.
+RESONANCE_BAND = 0.3
+
 
 def _x_hover(label: str) -> str:
     return f"t = %{{x:.4g}} s<br>x = %{{y:.4g}} m<extra>{label}</extra>"
+
+
+def _on_time_axis(trace: dict, t: np.ndarray) -> dict:
+    """``trace`` against ``t`` (s): by ``x0`` and ``dx`` when evenly spaced (half the JSON)."""
+    del trace["x"]
+    trace.update(_time_axis(t))
+    return trace
 
 
 def regimes_figure(curves: Sequence[RegimeCurve], *, height: int = 480) -> go.Figure:
@@ -257,6 +270,7 @@ def forced_figure(
                     showlegend=show,
                 )
             )
+    traces = [_on_time_axis(trace, t) for trace in traces]
     shapes = [
         {
             "type": "line",
@@ -403,8 +417,17 @@ def transmissibility_figure(
         Top panel (y): |X/Y| = force transmissibility, log scale; bottom panel (y2):
         m X/(m0 e). Family traces first (top, then bottom), then the current system's two curves.
     """
-    beta = np.linspace(*beta_range, 400)
-    beta = np.unique(np.concatenate((beta, [math.sqrt(2.0)], [beta_now] if beta_now else [])))
+    low, high = beta_range
+    band = np.linspace(1.0 - RESONANCE_BAND, 1.0 + RESONANCE_BAND, 61)
+    beta = np.concatenate(
+        (
+            np.linspace(low, high, TRANSMISSIBILITY_POINTS),
+            band[(band > low) & (band < high)],
+            [math.sqrt(2.0)],
+            [beta_now] if beta_now else [],
+        )
+    )
+    beta = np.unique(beta)
     traces = []
     panels = (
         ("", transmissibility, "|X/Y| = F_T/P₀"),
@@ -518,22 +541,39 @@ def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
         (balance.mechanical, "KE + PE", COLOURS["x"], "solid", 3.5),
         (balance.dissipated, "dissipated by the damper ∫cv²dt", COLOURS["transient"], "dash", 3),
         (balance.input_work, "work done by the force ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
-        (np.full_like(t, balance.initial), "initial energy E₀", COLOURS["family"], "dot", 2),
     )
     traces = [
-        base.line(t, values, name, colour, hover + name + "</extra>", dash=dash, width=width)
+        _on_time_axis(
+            base.line(t, values, name, colour, hover + name + "</extra>", dash=dash, width=width),
+            t,
+        )
         for values, name, colour, dash, width in curves
     ]
+    ends = t[[0, -1]]
     traces.append(
         base.line(
+            ends,
+            np.full(2, balance.initial),
+            "initial energy E₀",
+            COLOURS["family"],
+            hover + "initial energy E₀</extra>",
+            dash="dot",
+            width=2,
+        )
+    )
+    traces.append(
+        _on_time_axis(
+            base.line(
+                t,
+                balance.residual,
+                f"residual KE + PE + D − W − E₀ (max {balance.relative_residual:.1e} of the scale)",
+                COLOURS["steady"],
+                "t = %{x:.4g} s<br>residual = %{y:.3e} J<extra></extra>",
+                width=1.5,
+                xaxis="x2",
+                yaxis="y2",
+            ),
             t,
-            balance.residual,
-            f"residual KE + PE + D − W − E₀ (max {balance.relative_residual:.1e} of the scale)",
-            COLOURS["steady"],
-            "t = %{x:.4g} s<br>residual = %{y:.3e} J<extra></extra>",
-            width=1.5,
-            xaxis="x2",
-            yaxis="y2",
         )
     )
     layout = base.layout(

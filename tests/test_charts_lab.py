@@ -112,7 +112,13 @@ def test_decay_figure_draws_the_cores_window_fit_and_peaks():
     assert f"n = {result.decrement.n_cycles} cycles" in peaks["name"]
     shape = spec["layout"]["shapes"][0]
     assert (shape["x0"], shape["x1"]) == (result.t[0], result.t[-1])
-    assert decode(whole["x"]).size == record.t.size  # 1501 samples: drawn as they are
+    # The whole record (1501 samples) is drawn thinned: each point drawn is a sample, peaks kept.
+    whole_t, whole_y = decode(whole["x"]), decode(whole["y"])
+    assert whole_t.size <= charts_lab.MAX_POINTS < record.t.size
+    drawn = np.searchsorted(record.t, whole_t)
+    np.testing.assert_array_equal(record.t[drawn], whole_t)
+    np.testing.assert_array_equal(record.y[drawn], whole_y)
+    assert (whole_y.min(), whole_y.max()) == (record.y.min(), record.y.max())
 
 
 def test_identification_rows_show_both_estimates():

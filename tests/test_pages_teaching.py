@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from plotly_spec import decode, figure
+from plotly_spec import decode, figure, trace_xy
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.parameters import PRESETS
@@ -109,7 +109,7 @@ def test_undamped_resonance_slope():
     healthy(at)
     assert "P₀/(2mωn) = 0.05 m/s" in body(at)
     forced = chart_list(at)[0]
-    t, envelope = decode(forced["data"][0]["x"]), decode(forced["data"][4]["y"])
+    (t, _), envelope = trace_xy(forced["data"][0]), decode(forced["data"][4]["y"])
     assert np.allclose(envelope, 0.05 * t, rtol=1e-12)
 
 
