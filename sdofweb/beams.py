@@ -589,22 +589,21 @@ def tip_mass_study(beam: Beam, tip_mass: object) -> TipMassStudy:
     """
     if beam.ends != "clamped-free":
         raise ValueError(f"a tip mass needs a clamped-free beam; this beam is {beam.ends}")
-    try:
-        masses = np.atleast_1d(np.asarray(tip_mass, dtype=np.float64)).ravel()
-    except (TypeError, ValueError):
-        raise ValueError(f"tip_mass must be numbers in kg, got {type(tip_mass).__name__}") from None
-    if masses.size > 100_000:
-        raise ValueError(f"tip_mass must have at most 100000 values, got {masses.size}")
-    if not np.all(np.isfinite(masses)) or (masses.size and masses.min() < 0.0):
-        raise ValueError("tip_mass must be finite and >= 0 kg")
+    masses = np.atleast_1d(_checks.finite_array("tip_mass", tip_mass, "numbers in kg")).ravel()
+    if masses.size > _checks.MAX_COUNT:
+        raise ValueError(
+            f"tip_mass must have at most {_checks.MAX_COUNT} values, got {masses.size}"
+        )
+    if masses.size and masses.min() < 0.0:
+        raise ValueError(f"tip_mass must be finite and >= 0 kg, got {float(masses.min())!r}")
     ratio = masses / beam.mass
     exact = np.array([tip_mass_beta_l(float(mu)) for mu in ratio]) ** 2 * beam.frequency_scale
     # E·I enters the static stiffness 3EI/L³ only as a product.
     k = elements.cantilever_stiffness(beam.EI, 1.0, beam.length)
     effective = [elements.effective_mass(float(mass), beam.mass, "cantilever") for mass in masses]
     sdof = np.sqrt(k / np.array(effective))
-    with np.errstate(divide="ignore"):
-        massless = np.sqrt(k / masses)
+    with np.errstate(divide="ignore"):  # √k/√M, not √(k/M): k/M can pass float64 for tiny M
+        massless = math.sqrt(k) / np.sqrt(masses)
     return TipMassStudy(
         tip_mass=masses,
         mass_ratio=ratio,

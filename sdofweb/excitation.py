@@ -452,15 +452,22 @@ def discretise(osc: Oscillator, step: float) -> Discretisation:
     from scipy import linalg  # deferred: importing scipy.linalg takes about 0.3 s
 
     step = _checks.positive("step", step)
+    # In the balanced state (x, v/ωn) the system matrix is [[0, ωn], [−ωn, −2σ]] and the input
+    # (0, 1/(m ωn)): no entry is ωn² or 1/m, whose spread (up to 1e60 in range) defeats expm.
+    omega_n = osc.omega_n
     augmented = np.zeros((4, 4))
-    augmented[0, 1] = 1.0
-    augmented[1, 0] = -osc.k / osc.m
-    augmented[1, 1] = -osc.c / osc.m
-    augmented[1, 2] = 1.0 / osc.m
+    augmented[0, 1] = omega_n
+    augmented[1, 0] = -omega_n
+    augmented[1, 1] = -2.0 * osc.sigma
+    augmented[1, 2] = 1.0  # the input is linear in B: scaled by 1/(m ωn) below
     augmented[2, 3] = 1.0
     exponential = linalg.expm(augmented * step)
-    end_gain = exponential[:2, 3] / step
-    return Discretisation(step, exponential[:2, :2], exponential[:2, 2] - end_gain, end_gain)
+    unbalance = np.array([1.0, omega_n])
+    transition = exponential[:2, :2] * np.outer(unbalance, 1.0 / unbalance)
+    input_gain = unbalance / (osc.m * omega_n)
+    end_gain = exponential[:2, 3] * input_gain / step
+    start_gain = exponential[:2, 2] * input_gain - end_gain
+    return Discretisation(step, transition, start_gain, end_gain)
 
 
 def excitation_response(

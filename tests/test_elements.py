@@ -206,7 +206,8 @@ def test_materials_are_consistent_with_isotropic_elasticity():
         (lambda: el.cantilever_stiffness(1.0, 0.0, 1.0), "second_moment"),
         (lambda: el.simply_supported_stiffness(1.0, 1.0, 0.0), "length"),
         (lambda: el.fixed_fixed_stiffness(1.0, 1.0, "1"), "length"),
-        (lambda: el.fixed_fixed_stiffness(1e300, 1e300, 1.0), "stiffness"),
+        # 1e300 Pa is beyond the stated input range (|value| <= 1e30 SI), refused by name.
+        (lambda: el.fixed_fixed_stiffness(1e300, 1e300, 1.0), "youngs_modulus"),
         (lambda: el.torsional_shaft_stiffness(0.0, 1.0, 1.0), "shear_modulus"),
         (lambda: el.torsional_shaft_stiffness(1.0, 0.0, 1.0), "torsion_constant"),
         (lambda: el.coil_spring_stiffness(1.0, 0.01, 0.01, 5), "coil_diameter"),
@@ -215,7 +216,7 @@ def test_materials_are_consistent_with_isotropic_elasticity():
         (lambda: el.springs_in_series([]), "stiffnesses"),
         (lambda: el.springs_in_series(5.0), "stiffnesses"),
         (lambda: el.springs_in_parallel([1.0, 0.0]), "stiffnesses[1]"),
-        (lambda: el.springs_in_parallel([1e308, 1e308]), "stiffness"),
+        (lambda: el.springs_in_parallel([1e308, 1e308]), "stiffnesses[0] must be within"),
         (lambda: el.static_deflection(0.0, 1.0), "m"),
         (lambda: el.static_deflection(1.0, -1.0), "k"),
         (lambda: el.static_deflection(1.0, 1.0, g=0.0), "g"),
