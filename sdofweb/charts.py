@@ -37,15 +37,6 @@ _PANELS = (  # (name, axis suffix, y domain, axis title, hover unit)
 )
 
 
-def _time_axis(t: np.ndarray) -> dict:
-    """``x0``/``dx`` for an evenly spaced ``t`` (s), otherwise the array itself."""
-    if t.size >= 2:
-        step = (t[-1] - t[0]) / (t.size - 1)
-        if np.allclose(np.diff(t), step, rtol=1e-9, atol=0.0):
-            return {"x0": float(t[0]), "dx": float(step)}
-    return {"x": t}
-
-
 def time_response_figure(
     response: Response,
     *,
@@ -78,7 +69,7 @@ def time_response_figure(
     plotly.graph_objects.Figure
         The first three traces are x, v and a, in that order.
     """
-    time = _time_axis(response.t)
+    time = base.time_axis(response.t)
     traces = []
     for panel, suffix, _domain, title, unit in _PANELS:
         traces.append(
@@ -102,7 +93,7 @@ def time_response_figure(
             traces.append(
                 dict(
                     type="scatter",
-                    **_time_axis(t_env),
+                    **base.time_axis(t_env),
                     y=sign * upper,
                     mode="lines",
                     name="envelope ±X e<sup>−σt</sup>",
@@ -130,7 +121,7 @@ def time_response_figure(
         traces.append(
             dict(
                 type="scatter",
-                **_time_axis(other.t),
+                **base.time_axis(other.t),
                 y=other.x,
                 mode="lines",
                 name=label,

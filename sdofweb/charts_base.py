@@ -101,6 +101,26 @@ def layout(height: int, **extra: object) -> dict:
     }
 
 
+def time_axis(t: np.ndarray) -> dict:
+    """A trace's time coordinates: ``x0``/``dx`` for an evenly spaced ``t``, else ``t`` itself.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Times in s.
+
+    Returns
+    -------
+    dict
+        ``{"x0", "dx"}`` (half the JSON of a time array) or ``{"x": t}``.
+    """
+    if t.size >= 2:
+        step = (t[-1] - t[0]) / (t.size - 1)
+        if np.allclose(np.diff(t), step, rtol=1e-9, atol=0.0):
+            return {"x0": float(t[0]), "dx": float(step)}
+    return {"x": t}
+
+
 def line(x, y, name: str, colour: str, hover: str, *, dash="solid", width=2.5, **extra) -> dict:
     """A line trace.
 

@@ -17,7 +17,6 @@ import plotly.graph_objects as go
 
 from sdofweb import charts_base as base
 from sdofweb import mechanism as mech
-from sdofweb.charts import _time_axis
 from sdofweb.charts_base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -38,7 +37,7 @@ def _x_hover(label: str) -> str:
 def _on_time_axis(trace: dict, t: np.ndarray) -> dict:
     """``trace`` against ``t`` (s): by ``x0`` and ``dx`` when evenly spaced (half the JSON)."""
     del trace["x"]
-    trace.update(_time_axis(t))
+    trace.update(base.time_axis(t))
     return trace
 
 
