@@ -12,6 +12,12 @@ The models beyond the linear oscillator live in submodules, imported on first us
 ``sdofweb.friction`` (Coulomb damping), ``sdofweb.hysteretic``, ``sdofweb.excitation`` (any forcing,
 exact discretisation), ``sdofweb.measurement`` and ``sdofweb.identification`` (measured free
 decays) and ``sdofweb.beams``.
+
+Input range, the same for every function of the core: every input is limited to |value| <= 1e30 in
+SI units; m, k and every other quantity that must be > 0 and is divided by (lengths, EI, periods,
+time steps) >= 1e-30; damping c and other quantities that may be 0 have no lower bound (subnormal
+damping is the undamped oscillator); integer counts at most 100000. Outside it a ValueError names
+the parameter and the bound (``sdofweb._checks``).
 """
 
 import importlib

@@ -460,12 +460,12 @@ def discretise(osc: Oscillator, step: float) -> Discretisation:
     augmented[1, 0] = -omega_n
     augmented[1, 1] = -2.0 * osc.sigma
     augmented[1, 2] = 1.0  # the input is linear in B: scaled by 1/(m ωn) below
-    augmented[2, 3] = 1.0
+    augmented[2, 3] = 1.0 / step  # the ramp in units of Δt: its column of the exponential / Δt
     exponential = linalg.expm(augmented * step)
     unbalance = np.array([1.0, omega_n])
     transition = exponential[:2, :2] * np.outer(unbalance, 1.0 / unbalance)
     input_gain = unbalance / (osc.m * omega_n)
-    end_gain = exponential[:2, 3] * input_gain / step
+    end_gain = exponential[:2, 3] * input_gain
     start_gain = exponential[:2, 2] * input_gain - end_gain
     return Discretisation(step, transition, start_gain, end_gain)
 

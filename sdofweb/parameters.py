@@ -198,16 +198,28 @@ class Config:
         """
         return np.linspace(0.0, self.duration, self.sample_count())
 
+    def _span(self) -> tuple[float, float]:
+        """The duration in s and the fastest circular frequency in rad/s, both range-checked."""
+        duration = _checks.positive("duration", self.duration)
+        omega = _checks.non_negative("omega", self.omega) if self.forced else 0.0
+        return duration, max(self.oscillator.omega_n, omega)
+
     def sample_count(self) -> int:
-        """Number of time samples drawn (see :meth:`times`)."""
-        fastest = max(self.oscillator.omega_n, self.omega if self.forced else 0.0)
-        periods = self.duration * fastest / (2.0 * math.pi)
+        """Number of time samples drawn (see :meth:`times`).
+
+        Raises
+        ------
+        ValueError
+            If the duration, ω or the oscillator's parameters are out of range.
+        """
+        duration, fastest = self._span()
+        periods = duration * fastest / (2.0 * math.pi)
         return int(np.clip(math.ceil(SAMPLES_PER_PERIOD * periods) + 1, MIN_SAMPLES, MAX_SAMPLES))
 
     def samples_per_period(self) -> float:
         """Samples per period of the fastest motion; below about 10 the drawn curve aliases."""
-        fastest = max(self.oscillator.omega_n, self.omega if self.forced else 0.0)
-        return (self.sample_count() - 1) / (self.duration * fastest / (2.0 * math.pi))
+        duration, fastest = self._span()
+        return (self.sample_count() - 1) / (duration * fastest / (2.0 * math.pi))
 
     def response(self) -> Response | ForcedResponse:
         """The exact response over :meth:`times`: free when P0 = 0, otherwise forced.

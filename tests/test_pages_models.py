@@ -129,7 +129,8 @@ def test_torsional_shaft_sends_its_stiffness_and_inertia():
         ({"el_length": 0.0}, "length"),
         ({"el_material": "custom", "el_E": 0.0}, "youngs_modulus"),
         ({"el_element": "helical coil spring", "el_coil": 1.0}, "coil_diameter"),
-        ({"el_b": 1e6, "el_h": 1e6, "el_length": 1e-200}, "outside float64"),
+        # 1e-200 m is below the stated range (lengths >= 1e-30 m): refused by name.
+        ({"el_b": 1e6, "el_h": 1e6, "el_length": 1e-200}, "length must be >= 1e-30"),
     ],
 )
 def test_impossible_elements_warn(settings, message):
