@@ -575,4 +575,5 @@ def buildup_time(osc: Oscillator, fraction: float = 0.95) -> float:
     fraction = _checks.positive("fraction", fraction)
     if fraction >= 1.0:
         raise ValueError(f"fraction must be < 1, got {fraction!r}")
-    return math.inf if osc.c == 0.0 else -math.log1p(-fraction) / osc.sigma
+    sigma = osc.sigma  # 0.0 when c = 0 or c/2m underflows
+    return math.inf if sigma == 0.0 else -math.log1p(-fraction) / sigma
