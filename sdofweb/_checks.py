@@ -115,6 +115,11 @@ def finite_array(name: str, values: object, what: str = "numbers") -> np.ndarray
     return _number_array(name, values, what, signed=True)
 
 
+def non_negative_array(name: str, values: object, what: str = "numbers") -> np.ndarray:
+    """Return ``values`` as a float64 array, any shape, of numbers in [0, 1e30], or raise."""
+    return _number_array(name, values, what)
+
+
 def time_array(t: object) -> np.ndarray:
     """Return a copy of ``t`` as a 1-D float64 array of times in [0, MAX_MAGNITUDE], or raise.
 
@@ -142,7 +147,7 @@ def time_array(t: object) -> np.ndarray:
 
 def frequency_array(omega: object) -> np.ndarray:
     """Return ``omega`` as a float64 array, any shape, of frequencies in [0, 1e30] rad/s."""
-    return _number_array("omega", omega, "numbers in rad/s")
+    return non_negative_array("omega", omega, "numbers in rad/s")
 
 
 def in_float64(what: str, *values: object) -> None:

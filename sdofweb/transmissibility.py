@@ -24,12 +24,7 @@ FAMILY_ZETAS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0)
 
 
 def _ratios(zeta: object, beta: object) -> tuple[np.ndarray, np.ndarray]:
-    zeta = np.asarray(zeta, dtype=np.float64)
-    beta = np.asarray(beta, dtype=np.float64)
-    for name, value in (("zeta", zeta), ("beta", beta)):
-        if not np.all(np.isfinite(value)) or (value.size and value.min() < 0.0):
-            raise ValueError(f"{name} must be finite and >= 0, got {name} = {value!r}")
-    return zeta, beta
+    return _checks.non_negative_array("zeta", zeta), _checks.non_negative_array("beta", beta)
 
 
 def _denominator(zeta: np.ndarray, beta: np.ndarray) -> np.ndarray:
