@@ -337,8 +337,7 @@ def _parts_cancel(osc: Oscillator, omega: float, t: np.ndarray) -> bool:
 
     They cancel where the force stays in tune with the free motion for the whole window,
     |p1 − iω| t_end <= 1 (p1 the root nearer iω), and in windows shorter than 1/max(ωn, ω), where
-    both
-    parts are large beside their sum. Elsewhere the sum is exact to rounding.
+    both parts are large beside their sum. Elsewhere the sum is exact to rounding.
     """
     if omega == 0.0 or t.size == 0:
         return False
