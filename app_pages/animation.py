@@ -3,7 +3,8 @@
 import numpy as np
 import streamlit as st
 
-from sdofweb import captions, charts_teaching, energy, mechanism, parameters, ui
+from sdofweb import captions, energy, mechanism, parameters, ui
+from sdofweb.charts import teaching as charts_teaching
 
 config = ui.current_config()
 osc = config.oscillator

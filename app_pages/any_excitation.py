@@ -3,8 +3,9 @@
 import numpy as np
 import streamlit as st
 
-from sdofweb import charts_models, ui
 from sdofweb import excitation as ex
+from sdofweb import ui
+from sdofweb.charts import models as charts_models
 from sdofweb.excitation import FourierSeries
 from sdofweb.oscillator import Oscillator
 

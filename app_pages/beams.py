@@ -5,9 +5,11 @@ import dataclasses
 import numpy as np
 import streamlit as st
 
-from sdofweb import beams, charts_lab, elements, ui, ui_lab
+from sdofweb import beams, elements, ui
+from sdofweb.charts import lab as charts_lab
 from sdofweb.frequency import frequency_response
 from sdofweb.oscillator import Oscillator
+from sdofweb.ui import lab as ui_lab
 
 config = ui.current_config()
 # Parameters only (nothing a visitor uploads), so results can be shared between sessions.

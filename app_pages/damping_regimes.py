@@ -2,7 +2,8 @@
 
 import streamlit as st
 
-from sdofweb import captions, charts_teaching, energy, parameters, phenomena, ui
+from sdofweb import captions, energy, parameters, phenomena, ui
+from sdofweb.charts import teaching as charts_teaching
 
 config = ui.current_config()
 osc = config.oscillator

@@ -4,7 +4,8 @@ import math
 
 import streamlit as st
 
-from sdofweb import charts_models, friction, ui
+from sdofweb import friction, ui
+from sdofweb.charts import models as charts_models
 from sdofweb.oscillator import Oscillator
 
 MOST_HALF_CYCLES = 2000  # beyond this, a very small F on a stiff spring: refuse, it teaches nothing

@@ -4,7 +4,8 @@ import math
 
 import streamlit as st
 
-from sdofweb import captions, charts_teaching, energy, parameters, phenomena, transmissibility, ui
+from sdofweb import captions, energy, parameters, phenomena, transmissibility, ui
+from sdofweb.charts import teaching as charts_teaching
 
 config = ui.current_config()
 osc = config.oscillator

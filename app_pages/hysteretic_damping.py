@@ -5,7 +5,8 @@ import math
 import numpy as np
 import streamlit as st
 
-from sdofweb import charts_models, hysteretic, ui
+from sdofweb import hysteretic, ui
+from sdofweb.charts import models as charts_models
 from sdofweb.frequency import frequency_response
 from sdofweb.oscillator import Oscillator
 

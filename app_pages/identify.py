@@ -2,7 +2,9 @@
 
 import streamlit as st
 
-from sdofweb import charts_lab, identification, measurement, ui, ui_lab
+from sdofweb import identification, measurement, ui
+from sdofweb.charts import lab as charts_lab
+from sdofweb.ui import lab as ui_lab
 
 st.title("Lab: identify from a free decay")
 st.markdown(

@@ -5,8 +5,9 @@ from fractions import Fraction
 
 import streamlit as st
 
-from sdofweb import charts_models, ui
 from sdofweb import elements as el
+from sdofweb import ui
+from sdofweb.charts import models as charts_models
 from sdofweb.oscillator import Oscillator
 
 MM = 1e-3  # m per mm

@@ -9,7 +9,8 @@ import plotly.graph_objects as go
 import pytest
 from plotly_spec import decode
 
-from sdofweb import beams, charts_lab, examples, identification, measurement
+from sdofweb import beams, examples, identification, measurement
+from sdofweb.charts import lab as charts_lab
 
 CANTILEVER = beams.Beam(EI=53.9, mass_per_length=0.975, length=0.5)
 

@@ -10,10 +10,10 @@ import pytest
 from numpy.testing import assert_allclose
 
 import sdofweb as sw
-from sdofweb import charts_models as cm
 from sdofweb import excitation as ex
 from sdofweb import friction as fr
 from sdofweb import hysteretic as hy
+from sdofweb.charts import models as cm
 
 OSC = sw.Oscillator(m=2.0, c=1.0, k=8.0)
 UNITS = (" s", " m", " N", "N/m", " Hz", "rad/s", "m²/Hz", "°", "N·s")

@@ -9,11 +9,11 @@ from numpy.testing import assert_allclose
 from plotly_spec import decode
 
 import sdofweb as sw
-from sdofweb import charts_teaching as ct
 from sdofweb import energy as en
 from sdofweb import mechanism as mech
 from sdofweb import phenomena as ph
 from sdofweb import transmissibility as tr
+from sdofweb.charts import teaching as ct
 
 OSC = sw.Oscillator(m=2.0, c=1.0, k=8.0)
 T = np.linspace(0.0, 29.98, 1500)

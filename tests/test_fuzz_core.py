@@ -32,7 +32,7 @@ from sdofweb.oscillator import Oscillator
 
 # Plotly and Streamlit layers, and the charts' text alternatives (sentences about result objects
 # the core made), are tested elsewhere.
-NOT_CORE = {"charts", "charts_teaching", "ui", "captions"}
+NOT_CORE = {"charts", "ui", "captions"}
 CORE_MODULES = sorted(
     info.name
     for info in pkgutil.iter_modules(sdofweb.__path__)

@@ -12,7 +12,8 @@ import pytest
 from plotly_spec import decode, figure
 from streamlit.testing.v1 import AppTest
 
-from sdofweb import beams, charts_lab, examples, identification, measurement
+from sdofweb import beams, examples, identification, measurement
+from sdofweb.charts import lab as charts_lab
 from sdofweb.measurement import MAX_BYTES
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -1,7 +1,7 @@
 """Plotly figures of the lab pages: a measured free decay and its fit, the beam behind the spring.
 
 Core results in, ``go.Figure`` out; no Streamlit. The palette, fonts and layout are those of
-:mod:`sdofweb.charts` and :mod:`sdofweb.charts_teaching` (Okabe–Ito colours with line styles,
+:mod:`sdofweb.charts` and :mod:`sdofweb.charts.teaching` (Okabe–Ito colours with line styles,
 projector-sized fonts, transparent backgrounds); every axis title carries its unit and every hover
 its units. Measured records can hold a million samples: they are drawn thinned to the largest and
 smallest sample of each of about :data:`MAX_POINTS` / 2 buckets, which keeps every peak on screen.
@@ -15,9 +15,9 @@ import math
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb import charts_base as base
 from sdofweb.beams import ModeShapes, TipMassStudy
-from sdofweb.charts_base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
+from sdofweb.charts import base
+from sdofweb.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.identification import Identification
 from sdofweb.measurement import Record
 

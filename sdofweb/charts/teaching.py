@@ -2,7 +2,7 @@
 transmissibility, energy, the phase plane and the animated mass-spring-damper.
 
 Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
-:data:`sdofweb.charts_base.COLOURS`), every axis title carries its unit and every hover its units.
+:data:`sdofweb.charts.base.COLOURS`), every axis title carries its unit and every hover its units.
 Figures are built from plain dicts without Plotly's per-property validation (the tests rebuild
 them with validation on).
 """
@@ -15,9 +15,9 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb import charts_base as base
 from sdofweb import mechanism as mech
-from sdofweb.charts_base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
+from sdofweb.charts import base
+from sdofweb.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
 from sdofweb.phenomena import DecrementReading, RegimeCurve, RootLocus

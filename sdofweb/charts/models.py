@@ -1,7 +1,7 @@
 """Plotly figures of the model pages: springs, dry friction, hysteretic damping, any excitation.
 
 Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
-:data:`sdofweb.charts_base.COLOURS` and :data:`sdofweb.charts_base.FAMILY_COLOURS`), paired with
+:data:`sdofweb.charts.base.COLOURS` and :data:`sdofweb.charts.base.FAMILY_COLOURS`), paired with
 line dashes or marker symbols so that no curve is told apart by colour alone. Every axis title
 carries its unit and every hover its units. Figures are built from plain dicts without Plotly's
 per-property validation (the tests rebuild them with validation on).
@@ -15,8 +15,8 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb import charts_base as base
-from sdofweb.charts_base import COLOURS, FONT_SIZE
+from sdofweb.charts import base
+from sdofweb.charts.base import COLOURS, FONT_SIZE
 from sdofweb.excitation import Forcing, HarmonicResponse, RandomResponseSpectra
 from sdofweb.friction import DecayComparison, FrictionResponse
 from sdofweb.hysteretic import DampingLoop

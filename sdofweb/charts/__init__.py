@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb import charts_base as base
+from sdofweb.charts import base
 from sdofweb.derived import amplification_peak
 from sdofweb.frequency import amplification, phase_lag
 from sdofweb.oscillator import Oscillator
