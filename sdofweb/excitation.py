@@ -34,6 +34,12 @@ from sdofweb.response import Response, free_response
 #: Two times closer than this fraction of the sample interval count as the same instant.
 _INSTANT = 1e-6
 
+#: The largest ωn Δt, in rad, of one sample interval :func:`discretise` accepts (160 000 periods).
+MAX_STEP_PHASE = 1e6
+
+#: The largest c Δt / m of one sample interval :func:`discretise` accepts.
+MAX_STEP_DECAY = 1e30
+
 
 @dataclass(frozen=True)
 class Forcing:
@@ -436,7 +442,7 @@ def discretise(osc: Oscillator, step: float) -> Discretisation:
     osc : Oscillator
         The system.
     step : float
-        Sample interval Δt in s, > 0.
+        Sample interval Δt in s, > 0, with ωn Δt <= 1e6 rad and c Δt / m <= 1e30.
 
     Returns
     -------
@@ -447,11 +453,24 @@ def discretise(osc: Oscillator, step: float) -> Discretisation:
     Raises
     ------
     ValueError
-        If ``step`` is not finite and > 0.
+        If ``step`` is not finite and > 0, or spans more than ``MAX_STEP_PHASE`` radians of the
+        natural frequency (the rounding of the exponential, about 1e-16 ωnΔt, then swamps the
+        phase from one sample to the next), or more than ``MAX_STEP_DECAY`` of c/m (the
+        exponential's scaling and squaring overflows).
     """
     from scipy import linalg  # deferred: importing scipy.linalg takes about 0.3 s
 
     step = _checks.positive("step", step)
+    if osc.omega_n * step > MAX_STEP_PHASE:
+        raise ValueError(
+            f"step must be at most {MAX_STEP_PHASE:g}/ωn = {MAX_STEP_PHASE / osc.omega_n!r} s "
+            f"(ωn = {osc.omega_n!r} rad/s), got {step!r}"
+        )
+    if 2.0 * osc.sigma * step > MAX_STEP_DECAY:
+        raise ValueError(
+            f"step must be at most {MAX_STEP_DECAY:g} m/c = {MAX_STEP_DECAY / (2.0 * osc.sigma)!r}"
+            f" s (c/m = {2.0 * osc.sigma!r} 1/s), got {step!r}"
+        )
     # In the balanced state (x, v/ωn) the system matrix is [[0, ωn], [−ωn, −2σ]] and the input
     # (0, 1/(m ωn)): no entry is ωn² or 1/m, whose spread (up to 1e60 in range) defeats expm.
     omega_n = osc.omega_n
@@ -497,7 +516,8 @@ def excitation_response(
     Raises
     ------
     ValueError
-        If x0 or v0 is not finite or ``forcing`` is not a Forcing.
+        If x0 or v0 is not finite, ``forcing`` is not a Forcing, or its sample interval is
+        beyond the range of :func:`discretise`.
     """
     if not isinstance(forcing, Forcing):
         raise ValueError(f"forcing must be a Forcing, got {type(forcing).__name__}")

@@ -375,3 +375,25 @@ def test_single_sample_and_empty_grids():
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+@pytest.mark.parametrize(
+    ("osc", "step", "name"),
+    [
+        (sw.Oscillator(m=1e-30, c=0.0, k=1e30), 2.5, "ωn"),  # ωnΔt = 2.5e30: was NaN
+        (sw.Oscillator(m=1.0, c=0.0, k=1.0), 1.0000001e6, "ωn"),
+        (sw.Oscillator(m=1e-30, c=1e30, k=1e-30), 1.0, "c/m"),  # cΔt/m = 1e60: was NaN
+    ],
+)
+def test_a_step_beyond_the_exponential_s_range_is_refused(osc, step, name):
+    with pytest.raises(ValueError, match=f"step must be at most .*{name}"):
+        ex.discretise(osc, step)
+
+
+def test_discretisation_at_the_largest_step_phase():
+    """ωnΔt = 1e6 rad, undamped, m = k = 1: Φ is the rotation by 1e6 rad and a unit constant
+    force leaves x = 1 − cos ωnΔt, v = sin ωnΔt (by hand), the angle taken from mpmath."""
+    hold = ex.discretise(sw.Oscillator(m=1.0, c=0.0, k=1.0), ex.MAX_STEP_PHASE)
+    cos, sin = float(mpmath.cos(10**6)), float(mpmath.sin(10**6))
+    assert_allclose(hold.transition, [[cos, sin], [-sin, cos]], rtol=0, atol=1e-7)
+    assert_allclose(hold.start_gain + hold.end_gain, [1.0 - cos, sin], rtol=0, atol=1e-7)

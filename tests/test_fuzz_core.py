@@ -8,6 +8,12 @@ The contract: a call returns finite numbers (no NaN or infinity anywhere in the 
 where the docstring promises an infinity: ``ALLOWED_INFINITIES``) or raises ValueError. numpy
 warnings are errors (``error::RuntimeWarning`` in pyproject.toml), so a silent overflow fails.
 The size limit ``sdofweb._checks.MAX_SAMPLES`` is tested by lowering it, never by allocating it.
+
+A wider search than CI's: ``SDOFWEB_FUZZ_SCALE=30`` multiplies every example count by 30, and
+``SDOFWEB_FUZZ_SEED=N`` draws from seed N instead of the derandomised default (the profile in
+conftest.py), for example::
+
+    SDOFWEB_FUZZ_SCALE=30 SDOFWEB_FUZZ_SEED=7 python -m pytest tests/test_fuzz_core.py -x
 """
 
 from __future__ import annotations
@@ -16,6 +22,7 @@ import dataclasses
 import importlib
 import inspect
 import math
+import os
 import pkgutil
 import resource
 import signal
@@ -23,7 +30,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 import pytest
-from hypothesis import Phase, assume, given, settings
+from hypothesis import Phase, assume, given, seed, settings
 from hypothesis import strategies as st
 
 import sdofweb
@@ -96,6 +103,21 @@ scalar_or_array = st.one_of(extreme_floats, float_arrays())
 # No shrinking: the derandomised first failing example is reported as found (shrinking every
 # known failure would take minutes), and it reproduces.
 FAST = [Phase.explicit, Phase.generate]
+FUZZ_SCALE = int(os.environ.get("SDOFWEB_FUZZ_SCALE", "1"))
+FUZZ_SEED = os.environ.get("SDOFWEB_FUZZ_SEED")
+
+
+def fuzz(max_examples: int) -> Callable:
+    """Hypothesis settings for a fuzz test: ``max_examples`` times SDOFWEB_FUZZ_SCALE, no
+    shrinking, no database, and the seed SDOFWEB_FUZZ_SEED where it is set."""
+
+    def decorate(test: Callable) -> Callable:
+        test = settings(max_examples=max_examples * FUZZ_SCALE, phases=FAST, database=None)(test)
+        return test if FUZZ_SEED is None else seed(int(FUZZ_SEED))(test)
+
+    return decorate
+
+
 MEMORY_HEADROOM = 2 * 1024**3  # bytes of address space a fuzzed call may add
 
 
@@ -441,7 +463,7 @@ def _marked(label: str, function: Callable):
 
 
 @pytest.mark.parametrize(("label", "function"), [_marked(label, fn) for label, fn in TARGETS])
-@settings(max_examples=20, phases=FAST, database=None)
+@fuzz(max_examples=20)
 @given(data=st.data())
 def test_public_function_returns_finite_numbers_or_raises_value_error(label, function, data):
     kwargs = _draw_kwargs(data, function)
@@ -453,7 +475,7 @@ OSCILLATOR_PROPERTIES = sorted(
 )
 
 
-@settings(max_examples=100, phases=FAST, database=None)
+@fuzz(max_examples=100)
 @given(osc=oscillators, P0=extreme_floats, x0=extreme_floats, v0=extreme_floats)
 def test_oscillator_properties_and_methods(osc, P0, x0, v0):
     for name in OSCILLATOR_PROPERTIES:
@@ -465,20 +487,20 @@ def test_oscillator_properties_and_methods(osc, P0, x0, v0):
     _check_outcome("Oscillator.free_amplitude_phase", lambda: osc.free_amplitude_phase(x0, v0))
 
 
-@settings(max_examples=100, phases=FAST, database=None)
+@fuzz(max_examples=100)
 @given(m=extreme_floats, k=extreme_floats, zeta=extreme_floats)
 def test_oscillator_from_zeta(m, k, zeta):
     _check_outcome("Oscillator.from_zeta", lambda: Oscillator.from_zeta(m=m, k=k, zeta=zeta))
 
 
-@settings(max_examples=30, phases=FAST, database=None)
+@fuzz(max_examples=30)
 @given(config=BY_NAME["config"])
 def test_config_methods(config):
     for name in ("times", "sample_count", "samples_per_period", "response", "to_query"):
         _check_outcome(f"Config.{name}", getattr(config, name))
 
 
-@settings(max_examples=30, phases=FAST, database=None)
+@fuzz(max_examples=30)
 @given(series=BY_NAME["series"], t=times)
 def test_fourier_series_evaluate(series, t):
     _check_outcome("FourierSeries.evaluate", lambda: series.evaluate(t))
