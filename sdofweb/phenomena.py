@@ -348,24 +348,49 @@ def _underdamped_return(osc: Oscillator, x0: float, v0: float, band: float):
     return overshoot, float(settle[0])
 
 
+def _aperiodic_turn(osc: Oscillator, x0: float, v0: float) -> float | None:
+    """The time in s of the one zero of v for t > 0 when ζ >= 1, or None if v has none.
+
+    Overdamped, x = A e^{p1 t} + B e^{p2 t} with A = (v0 − p2 x0)/(p1 − p2) and
+    B = (p1 x0 − v0)/(p1 − p2), so v = 0 where e^{(p1 − p2) t} = (v0 − p1 x0) p2 / ((v0 − p2 x0) p1)
+    (taken in logarithms: p2 up to 1e60 1/s). Critically damped, x = (x0 + (v0 + ωn x0) t) e^{−ωn t}
+    and v = 0 at t = v0 / (ωn (v0 + ωn x0)). In closed form because a sampled v can lose the slow
+    mode (1e-24 of v0 for ζ = 5e11) and miss the zero.
+    """
+    p1, p2 = osc.roots[0].real, osc.roots[1].real
+    if p1 == p2:
+        rate = -p1
+        ahead = v0 + rate * x0
+        if v0 == 0.0 or ahead == 0.0 or (v0 > 0.0) != (ahead > 0.0):
+            return None
+        turn = v0 / (rate * ahead)
+        return turn if turn > 0.0 else None
+    slow_part, fast_part = v0 - p1 * x0, v0 - p2 * x0
+    if slow_part == 0.0 or fast_part == 0.0 or (slow_part > 0.0) != (fast_part > 0.0):
+        return None
+    log_ratio = math.log(abs(slow_part)) + math.log(-p2) - math.log(abs(fast_part)) - math.log(-p1)
+    turn = log_ratio / (p1 - p2)
+    return turn if turn > 0.0 else None
+
+
 def _aperiodic_return(osc: Oscillator, x0: float, v0: float, band: float):
     """(overshoot fraction, settling time in s) for ζ >= 1: v has at most one zero for t > 0."""
-    slow, fast = abs(osc.roots[0].real), abs(osc.roots[1].real)
-    horizon = 60.0 / slow
-    grid = np.concatenate(([0.0], np.geomspace(1e-6 / fast, horizon, 600)))
-    turn = extrema(osc, t=grid, x0=x0, v0=v0)
-    excursion = max([abs(x0), *np.abs(turn.x)])
-    reference = math.copysign(1.0, x0 if x0 != 0.0 else v0)
-    overshoot = max([0.0, *(-reference * turn.x)]) / excursion
-    level = band * excursion
+    horizon = 60.0 / abs(osc.roots[0].real)
 
     def x_at(times):
         return free_response(osc, x0=x0, v0=v0, t=np.atleast_1d(times)).x
 
-    if turn.t.size and abs(turn.x[0]) > level:
-        low, high = float(turn.t[0]), horizon
+    turn = _aperiodic_turn(osc, x0, v0)
+    turn_x = None if turn is None else float(x_at(turn)[0])
+    excursion = max(abs(x0), 0.0 if turn_x is None else abs(turn_x))
+    reference = math.copysign(1.0, x0 if x0 != 0.0 else v0)
+    overshoot = 0.0 if turn_x is None else max(0.0, -reference * turn_x) / excursion
+    level = band * excursion
+
+    if turn_x is not None and abs(turn_x) > level:
+        low, high = turn, horizon
     elif abs(x0) > level:
-        low, high = 0.0, float(turn.t[0]) if turn.t.size else horizon
+        low, high = 0.0, horizon if turn is None else turn
     else:
         return overshoot, 0.0
     side = math.copysign(1.0, x_at(low)[0])
@@ -390,8 +415,9 @@ def return_to_rest(osc: Oscillator, *, x0: float, v0: float, band: float = SETTL
     tuple of float
         ``(overshoot_fraction, settling_time)``: the largest excursion past equilibrium, away from
         the starting side (the side of x0, or of v0 when x0 = 0), over the largest excursion; and
-        the last time in s at which |x| > band × the largest excursion (``inf`` when c = 0, or
-        when that time passes 1e30 s, the largest time the core accepts). Both
+        the last time in s at which |x| > band × the largest excursion (``inf`` when c = 0 or
+        c/2m underflows to 0, or when that time passes 1e30 s, the largest time the core
+        accepts). Both
         are exact: extrema are the exact zeros of v and the crossing is bisected on the exact x.
 
     Raises
@@ -403,8 +429,12 @@ def return_to_rest(osc: Oscillator, *, x0: float, v0: float, band: float = SETTL
     band = _checks.positive("band", band)
     if x0 == 0.0 and v0 == 0.0:
         raise ValueError("x0 and v0 are both 0: the mass is already at rest")
-    if osc.c == 0.0:
+    if osc.sigma == 0.0:  # c = 0, or c/2m below the smallest float64: the undamped limit
         return 1.0, math.inf
+    # Both results are the same for (s x0, s v0), s > 0: scaled by a power of 2 (exactly) so that
+    # the larger is about 1, a subnormal start does not underflow to x = 0.
+    _, exponent = math.frexp(max(abs(x0), abs(v0)))
+    x0, v0 = math.ldexp(x0, -exponent), math.ldexp(v0, -exponent)
     if osc.zeta < 1.0:
         return _underdamped_return(osc, x0, v0, band)
     return _aperiodic_return(osc, x0, v0, band)

@@ -146,6 +146,38 @@ def test_undamped_never_settles_and_rest_is_refused():
         return_to_rest(sw.Oscillator(m=1.0, c=1.0, k=1.0), x0=0.0, v0=0.0)
 
 
+@pytest.mark.parametrize(
+    ("m", "c", "k", "x0", "v0"),
+    [
+        (1e30, 2.2250738585072014e-308, 1.0, -1.677063536426925, 2.2250738585072014e-308),
+        (1.0, 5e-324, 1e12, -1e-300, 1e4),
+    ],
+)
+def test_a_decay_rate_below_float64_is_the_undamped_limit(m, c, k, x0, v0):
+    # c/2m underflows to 0 (was a ZeroDivisionError): the settling time of c -> 0 is infinite.
+    osc = sw.Oscillator(m=m, c=c, k=k)
+    assert return_to_rest(osc, x0=x0, v0=v0) == (1.0, math.inf)
+    assert score_return(osc, x0=x0, v0=v0).settling_time == math.inf
+
+
+@pytest.mark.parametrize(
+    ("m", "c", "k", "x0", "v0"),
+    [
+        (1e12, 1e12, 1e-12, -0.0, -1.0),  # the sampled v lost the slow mode: no turn was found
+        (1.0, 1e12, 1.0, 0.0, 5e-324),  # the turn underflowed to x = 0
+    ],
+)
+def test_extreme_overdamping_creeps_back_on_the_slow_mode(m, c, k, x0, v0):
+    # ζ = 5e11 (was a ZeroDivisionError). After the turn, x = A e^{p1 t} with the slow root
+    # p1 = −k/c to 1e-24, and the turn is at |x| = |A| to 1e-22: the 2 % band is reached at
+    # t = ln 50 · c/k (by hand). The result does not depend on the scale of (x0, v0).
+    osc = sw.Oscillator(m=m, c=c, k=k)
+    overshoot, settling = return_to_rest(osc, x0=x0, v0=v0)
+    assert overshoot == 0.0
+    assert settling == pytest.approx(math.log(50.0) * c / k, rel=1e-12)
+    assert score_return(osc, x0=x0, v0=v0).settling_time == settling
+
+
 # --- beats ----------------------------------------------------------------------------------------
 
 
