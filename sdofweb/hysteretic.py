@@ -62,7 +62,7 @@ def hysteretic_equivalent_damping(*, k: float, eta: float, omega: object) -> np.
     eta : float
         Loss factor η (dimensionless), >= 0.
     omega : array_like
-        Circular frequencies in rad/s, > 0, any shape.
+        Circular frequencies in rad/s, in [1e-30, 1e30], any shape.
 
     Returns
     -------
@@ -73,13 +73,16 @@ def hysteretic_equivalent_damping(*, k: float, eta: float, omega: object) -> np.
     Raises
     ------
     ValueError
-        If k is not finite and > 0, η not finite and >= 0, or an ω is not finite and > 0.
+        If k is not finite and > 0, η not finite and >= 0, or an ω is outside [1e-30, 1e30].
     """
     k = _checks.positive("k", k)
     eta = _checks.non_negative("eta", eta)
     omega = _checks.frequency_array(omega)
-    if omega.size and omega.min() == 0.0:
-        raise ValueError("omega must be > 0 for an equivalent viscous damping, got omega = 0.0")
+    if omega.size and omega.min() < _checks.MIN_POSITIVE:
+        raise ValueError(
+            f"omega must be >= {_checks.MIN_POSITIVE:g} rad/s for an equivalent viscous damping "
+            f"(it divides), got omega = {float(omega.min())!r}"
+        )
     return eta * k / omega
 
 
@@ -136,7 +139,7 @@ def damping_loop(
     c : float, optional
         Viscous coefficient in N·s/m, >= 0 (default 0).
     samples : int, optional
-        Points on the loop, >= 3 (default 401).
+        Points on the loop, 3 to ``MAX_COUNT`` (100 000) (default 401).
 
     Returns
     -------
@@ -153,9 +156,8 @@ def damping_loop(
     omega = _checks.positive("omega", omega)
     eta = _checks.non_negative("eta", eta)
     c = _checks.non_negative("c", c)
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 3:
-        raise ValueError(f"samples must be a whole number >= 3, got {samples!r}")
-    phase = np.linspace(0.0, 2.0 * math.pi, int(samples))
+    samples = _checks.count("samples", samples, minimum=3)
+    phase = np.linspace(0.0, 2.0 * math.pi, samples)
     x = amplitude * np.sin(phase)
     loss_stiffness = eta * k + c * omega  # N/m: the damping force per unit of X cos(ωt)
     elastic = k * x

@@ -92,11 +92,16 @@ def test_viscous_loop_of_the_projects_steady_response():
         (lambda: hy.hysteretic_receptance(m=1.0, k=1.0, eta=0.1, omega=[1.0, -1.0]), "omega"),
         (lambda: hy.hysteretic_receptance(m=1.0, k=1.0, eta=0.1, omega="fast"), "omega"),
         (lambda: hy.hysteretic_equivalent_damping(k=1.0, eta=0.1, omega=0.0), "omega"),
+        # a subnormal ω: ηk/ω overflowed
+        (lambda: hy.hysteretic_equivalent_damping(k=0.6745, eta=2.5, omega=5e-324), "omega"),
+        (lambda: hy.hysteretic_equivalent_damping(k=1.0, eta=0.1, omega=[1.0, 9e-31]), "1e-30"),
         (lambda: hy.hysteretic_equivalent_damping(k=1.0, eta=math.nan, omega=1.0), "eta"),
         (lambda: hy.damping_loop(k=1.0, amplitude=-1.0, omega=1.0), "amplitude"),
         (lambda: hy.damping_loop(k=1.0, amplitude=1.0, omega=0.0), "omega"),
         (lambda: hy.damping_loop(k=1.0, amplitude=1.0, omega=1.0, c=-1.0), "c"),
         (lambda: hy.damping_loop(k=1.0, amplitude=1.0, omega=1.0, samples=2), "samples"),
+        # 10^9 points allocated 8 GB
+        (lambda: hy.damping_loop(k=1.0, amplitude=0.0, omega=1.0, samples=10**9), "samples"),
         (lambda: hy.damping_loop(k=0.0, amplitude=1.0, omega=1.0), "k"),
     ],
 )
@@ -108,3 +113,9 @@ def test_bad_input_names_the_parameter(call, name):
 def test_undamped_resonance_is_complex_infinity():
     value = complex(hy.hysteretic_receptance(m=1.0, k=4.0, eta=0.0, omega=2.0))
     assert math.isinf(value.real)
+
+
+def test_equivalent_damping_at_the_edges_of_the_range():
+    # ηk/ω with every input at its limit: 1e30 · 1e30 / 1e-30 = 1e90 N·s/m, finite (by hand).
+    c_eq = float(hy.hysteretic_equivalent_damping(k=1e30, eta=1e30, omega=1e-30))
+    assert c_eq == pytest.approx(1e90, rel=1e-15)
