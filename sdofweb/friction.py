@@ -18,7 +18,7 @@ import numpy as np
 
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
-from sdofweb.response import free_response
+from sdofweb.response import free_response, velocity_zero_time
 
 #: The most stops one response computes before refusing (the friction is then too small to matter).
 MAX_STOPS = 100_000
@@ -62,38 +62,6 @@ class FrictionResponse:
     def __post_init__(self) -> None:
         for name in ("t", "x", "v", "a", "stop_times", "stop_positions"):
             getattr(self, name).flags.writeable = False
-
-
-def _time_to_stop(osc: Oscillator, offset: float, velocity: float) -> float:
-    """Time, in s, until the velocity of the free motion from (offset, velocity) first vanishes."""
-    omega_n2 = osc.k / osc.m
-    if osc.zeta < 1.0:
-        omega_d = osc.omega_d
-        if velocity == 0.0:
-            return math.pi / omega_d
-        # v ∝ v0 cos θ − B sin θ with θ = ωd τ: its first zero lies in (0, π)
-        quadrature = (osc.sigma * velocity + omega_n2 * offset) / omega_d
-        return math.atan2(abs(velocity), math.copysign(1.0, velocity) * quadrature) / omega_d
-    if velocity == 0.0:
-        return math.inf  # from rest the velocity keeps its sign: the mass creeps to the centre
-    from scipy import optimize  # deferred: importing scipy.optimize takes about 0.5 s
-
-    # v = v0 h' − ωn² y0 h vanishes where g(τ) = h'(τ) − q h(τ) does, q = ωn² y0 / v0; g(0) = 1
-    # and g decreases through zero at most once, iff q exceeds the slow root.
-    ratio = omega_n2 * offset / velocity
-    if ratio <= osc.roots[0].real:
-        return math.inf
-
-    def gap(tau: float) -> float:
-        unit = free_response(osc, x0=0.0, v0=1.0, t=np.array([tau]))
-        return float(unit.v[0] - ratio * unit.x[0])
-
-    upper = 1.0 / osc.omega_n
-    while gap(upper) > 0.0:
-        upper *= 2.0
-        if upper * osc.omega_n > 1e6:
-            return math.inf
-    return optimize.brentq(gap, 0.0, upper, xtol=1e-300, rtol=4 * np.finfo(float).eps)
 
 
 def coulomb_free_response(
@@ -156,7 +124,7 @@ def coulomb_free_response(
         direction = math.copysign(1.0, v) if v != 0.0 else -math.copysign(1.0, x)
         centre = -direction * friction / k
         offset = x - centre
-        duration = _time_to_stop(osc, offset, v)
+        duration = velocity_zero_time(osc, x0=offset, v0=v)
         starts.append(time)
         centres.append(centre)
         offsets.append(offset)

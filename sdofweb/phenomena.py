@@ -17,7 +17,7 @@ from sdofweb import _checks
 from sdofweb.energy import motion
 from sdofweb.frequency import frequency_response
 from sdofweb.oscillator import Oscillator
-from sdofweb.response import Response, free_response
+from sdofweb.response import Response, free_response, velocity_zero_time
 
 #: Damping ratios of the three regimes drawn side by side: under-, critically and overdamped.
 REGIME_ZETAS = (0.2, 1.0, 2.0)
@@ -348,31 +348,6 @@ def _underdamped_return(osc: Oscillator, x0: float, v0: float, band: float):
     return overshoot, float(settle[0])
 
 
-def _aperiodic_turn(osc: Oscillator, x0: float, v0: float) -> float | None:
-    """The time in s of the one zero of v for t > 0 when ζ >= 1, or None if v has none.
-
-    Overdamped, x = A e^{p1 t} + B e^{p2 t} with A = (v0 − p2 x0)/(p1 − p2) and
-    B = (p1 x0 − v0)/(p1 − p2), so v = 0 where e^{(p1 − p2) t} = (v0 − p1 x0) p2 / ((v0 − p2 x0) p1)
-    (taken in logarithms: p2 up to 1e60 1/s). Critically damped, x = (x0 + (v0 + ωn x0) t) e^{−ωn t}
-    and v = 0 at t = v0 / (ωn (v0 + ωn x0)). In closed form because a sampled v can lose the slow
-    mode (1e-24 of v0 for ζ = 5e11) and miss the zero.
-    """
-    p1, p2 = osc.roots[0].real, osc.roots[1].real
-    if p1 == p2:
-        rate = -p1
-        ahead = v0 + rate * x0
-        if v0 == 0.0 or ahead == 0.0 or (v0 > 0.0) != (ahead > 0.0):
-            return None
-        turn = v0 / (rate * ahead)
-        return turn if turn > 0.0 else None
-    slow_part, fast_part = v0 - p1 * x0, v0 - p2 * x0
-    if slow_part == 0.0 or fast_part == 0.0 or (slow_part > 0.0) != (fast_part > 0.0):
-        return None
-    log_ratio = math.log(abs(slow_part)) + math.log(-p2) - math.log(abs(fast_part)) - math.log(-p1)
-    turn = log_ratio / (p1 - p2)
-    return turn if turn > 0.0 else None
-
-
 def _aperiodic_return(osc: Oscillator, x0: float, v0: float, band: float):
     """(overshoot fraction, settling time in s) for ζ >= 1: v has at most one zero for t > 0."""
     horizon = 60.0 / abs(osc.roots[0].real)
@@ -380,7 +355,8 @@ def _aperiodic_return(osc: Oscillator, x0: float, v0: float, band: float):
     def x_at(times):
         return free_response(osc, x0=x0, v0=v0, t=np.atleast_1d(times)).x
 
-    turn = _aperiodic_turn(osc, x0, v0)
+    turn = velocity_zero_time(osc, x0=x0, v0=v0)
+    turn = None if math.isinf(turn) else turn
     turn_x = None if turn is None else float(x_at(turn)[0])
     excursion = max(abs(x0), 0.0 if turn_x is None else abs(turn_x))
     reference = math.copysign(1.0, x0 if x0 != 0.0 else v0)

@@ -228,6 +228,59 @@ def free_response(osc: Oscillator, *, x0: float, v0: float, t: np.ndarray) -> Re
     return Response(t, *(_free_coefficients(osc, kernels, x0, v0) @ basis))
 
 
+def velocity_zero_time(osc: Oscillator, *, x0: float, v0: float) -> float:
+    """The first time t > 0 at which the free velocity from (x0, v0) vanishes, in s.
+
+    Underdamped, v ∝ v0 cos θ − B sin θ with θ = ωd t and B = (σ v0 + ωn² x0)/ωd: its first zero
+    lies in (0, π/ωd] (π/ωd from rest). Overdamped, x = A e^{p1 t} + B e^{p2 t} with
+    A = (v0 − p2 x0)/(p1 − p2), B = (p1 x0 − v0)/(p1 − p2), so v = 0 where
+    e^{(p1 − p2) t} = (v0 − p1 x0) p2 / ((v0 − p2 x0) p1), taken in logarithms (p2 reaches 1e60
+    1/s). Critically damped, x = (x0 + (v0 + ωn x0) t) e^{−ωn t}, v = 0 at t = v0/(ωn (v0 + ωn x0)).
+    In closed form: a sampled velocity can lose the slow mode (1e-24 of v0 at ζ = 5e11).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    x0 : float
+        Initial displacement in m.
+    v0 : float
+        Initial velocity in m/s.
+
+    Returns
+    -------
+    float
+        The time in s; ``inf`` when ζ >= 1 and the velocity keeps its sign for every t > 0.
+
+    Raises
+    ------
+    ValueError
+        If x0 or v0 is not finite or beyond ±1e30.
+    """
+    x0, v0 = _checks.finite("x0", x0), _checks.finite("v0", v0)
+    if osc.zeta < 1.0:
+        omega_d = osc.omega_d
+        if v0 == 0.0:
+            return math.pi / omega_d
+        quadrature = (osc.sigma * v0 + osc.k / osc.m * x0) / omega_d
+        return math.atan2(abs(v0), math.copysign(1.0, v0) * quadrature) / omega_d
+    if v0 == 0.0:
+        return math.inf  # from rest the velocity keeps its sign: the mass creeps back
+    p1, p2 = osc.roots[0].real, osc.roots[1].real
+    if p1 == p2:
+        ahead = v0 + osc.omega_n * x0
+        if ahead == 0.0 or (v0 > 0.0) != (ahead > 0.0):
+            return math.inf
+        turn = v0 / (osc.omega_n * ahead)
+    else:
+        slow_part, fast_part = v0 - p1 * x0, v0 - p2 * x0
+        if slow_part == 0.0 or fast_part == 0.0 or (slow_part > 0.0) != (fast_part > 0.0):
+            return math.inf
+        logs = math.log(abs(slow_part)) + math.log(-p2) - math.log(abs(fast_part)) - math.log(-p1)
+        turn = logs / (p1 - p2)
+    return turn if turn > 0.0 else math.inf
+
+
 def _steady_coefficients(osc: Oscillator, P0: float, omega: float) -> np.ndarray:
     """Rows x, v, a of the steady state P0 Im(H e^{iωt}) over (cos ωt, sin ωt)."""
     receptance = complex(frequency_response(osc, omega))

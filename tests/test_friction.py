@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import assume, given
@@ -13,6 +14,7 @@ from scipy.integrate import simpson, solve_ivp
 
 import sdofweb as sw
 from sdofweb import friction as fr
+from sdofweb.response import velocity_zero_time
 
 
 def test_hand_derived_rest_position_and_stops():
@@ -229,3 +231,41 @@ def test_equivalent_damping_by_hand_and_decay_comparison():
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call(sw.Oscillator(m=1.0, c=0.0, k=1.0))
+
+
+def _velocity_zero_by_mpmath(m, c, k, y0, v0, guess):
+    """The zero of v = A p1 e^{p1 t} + B p2 e^{p2 t} (overdamped free motion), at 120 digits
+    (c² − 4mk spans 70 decades for ζ = 4e20)."""
+    with mpmath.workdps(120):
+        m, c, k, y0, v0 = (mpmath.mpf(value) for value in (m, c, k, y0, v0))
+        root = mpmath.sqrt(c * c - 4 * m * k)
+        p1, p2 = (-c + root) / (2 * m), (-c - root) / (2 * m)
+        a, b = (v0 - p2 * y0) / (p1 - p2), (p1 * y0 - v0) / (p1 - p2)
+        velocity = lambda t: a * p1 * mpmath.exp(p1 * t) + b * p2 * mpmath.exp(p2 * t)  # noqa: E731
+        low, high = mpmath.mpf(guess) / 2, mpmath.mpf(guess) * 2  # v changes sign inside
+        assert velocity(low) * velocity(high) < 0
+        for _ in range(200):  # bisection, to 2^-200 of the bracket
+            middle = (low + high) / 2
+            low, high = (middle, high) if velocity(low) * velocity(middle) > 0 else (low, middle)
+        return float(low)
+
+
+def test_extreme_overdamping_stops_at_the_closed_form_time():
+    # ζ = 4e20: the root finder on the sampled velocity did not converge (RuntimeError).
+    osc = sw.Oscillator(m=1e-12, c=1e30, k=2.5)
+    friction = 2.511409860360152e16
+    r = fr.coulomb_free_response(
+        osc, friction=friction, x0=0.5, v0=0.1, t=np.linspace(0.0, 1e6, 50)
+    )
+    expected = _velocity_zero_by_mpmath(1e-12, 1e30, 2.5, 0.5 + friction / 2.5, 0.1, 2.9e-41)
+    assert r.stop_times == pytest.approx([expected], rel=1e-12)
+    assert r.rest_time == r.stop_times[0]  # k |x| <= F there: it sticks
+    assert np.all(np.isfinite(r.x)) and np.all(np.isfinite(r.v))
+
+
+def test_velocity_zero_of_the_slow_mode_at_zeta_5e11():
+    # v = 0 at 55 s, where the sampled velocity had lost the slow mode (1e-24 of v0).
+    osc = sw.Oscillator(m=1e12, c=1e12, k=1e-12)
+    expected = _velocity_zero_by_mpmath(1e12, 1e12, 1e-12, 0.0, -1.0, 55.0)
+    assert velocity_zero_time(osc, x0=-0.0, v0=-1.0) == pytest.approx(expected, rel=1e-13)
+    assert velocity_zero_time(osc, x0=1.0, v0=0.0) == math.inf  # creeps from rest
