@@ -327,7 +327,8 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
     "phenomena.score_return": {"settling_time"},
     "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0
-    "phenomena.buildup_time": {"result"},  # −ln(1 − fraction)/σ: inf when c = 0
+    "phenomena.buildup_time": {"result"},
+    "response.velocity_zero_time": {"result"},  # inf when ζ >= 1 and v keeps its sign  # −ln(1 − fraction)/σ: inf when c = 0
     "Oscillator.quality_factor": {"result"},
     "Oscillator.period_d": {"result"},
     "Oscillator.log_decrement": {"result"},
