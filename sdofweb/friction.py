@@ -249,7 +249,7 @@ def coulomb_decay_comparison(
     x0 : float
         Initial displacement in m, released from rest, > 0.
     cycles : int
-        Number of cycles to compare, >= 1.
+        Number of cycles to compare, 1 to ``MAX_COUNT`` (100 000).
 
     Returns
     -------
@@ -263,11 +263,10 @@ def coulomb_decay_comparison(
     """
     osc = Oscillator(m=m, c=0.0, k=k)
     x0 = _checks.positive("x0", x0)
-    if isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer)) or cycles < 1:
-        raise ValueError(f"cycles must be a whole number >= 1, got {cycles!r}")
+    cycles = _checks.count("cycles", cycles, minimum=1)
     motion = coulomb_free_response(osc, friction=friction, x0=x0, v0=0.0, t=np.array([]))
     troughs_and_peaks = np.abs(np.concatenate(([x0], motion.stop_positions)))
-    counts = np.arange(int(cycles) + 1)
+    counts = np.arange(cycles + 1)
     coulomb = np.where(
         2 * counts < troughs_and_peaks.size,
         troughs_and_peaks[np.minimum(2 * counts, troughs_and_peaks.size - 1)],

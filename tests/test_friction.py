@@ -269,3 +269,9 @@ def test_velocity_zero_of_the_slow_mode_at_zeta_5e11():
     expected = _velocity_zero_by_mpmath(1e12, 1e12, 1e-12, 0.0, -1.0, 55.0)
     assert velocity_zero_time(osc, x0=-0.0, v0=-1.0) == pytest.approx(expected, rel=1e-13)
     assert velocity_zero_time(osc, x0=1.0, v0=0.0) == math.inf  # creeps from rest
+
+
+def test_a_cycle_count_beyond_the_limit_is_refused_by_name():
+    # 2^63 cycles gave an IndexError (np.arange of a float)
+    with pytest.raises(ValueError, match="cycles must be <= 100000"):
+        fr.coulomb_decay_comparison(m=2710.0, k=2710.0, friction=2710.0, x0=2710.0, cycles=2**63)

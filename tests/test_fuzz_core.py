@@ -30,7 +30,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 import pytest
-from hypothesis import Phase, assume, given, seed, settings
+from hypothesis import HealthCheck, Phase, assume, given, seed, settings
 from hypothesis import strategies as st
 
 import sdofweb
@@ -112,7 +112,13 @@ def fuzz(max_examples: int) -> Callable:
     shrinking, no database, and the seed SDOFWEB_FUZZ_SEED where it is set."""
 
     def decorate(test: Callable) -> Callable:
-        test = settings(max_examples=max_examples * FUZZ_SCALE, phases=FAST, database=None)(test)
+        test = settings(
+            max_examples=max_examples * FUZZ_SCALE,
+            phases=FAST,
+            database=None,
+            # refused builds are discarded by assume(): on some seeds most draws are
+            suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+        )(test)
         return test if FUZZ_SEED is None else seed(int(FUZZ_SEED))(test)
 
     return decorate
@@ -327,8 +333,8 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
     "phenomena.score_return": {"settling_time"},
     "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0
-    "phenomena.buildup_time": {"result"},
-    "response.velocity_zero_time": {"result"},  # inf when ζ >= 1 and v keeps its sign  # −ln(1 − fraction)/σ: inf when c = 0
+    "phenomena.buildup_time": {"result"},  # −ln(1 − fraction)/σ: inf when c = 0
+    "response.velocity_zero_time": {"result"},  # inf when ζ >= 1 and v keeps its sign
     "Oscillator.quality_factor": {"result"},
     "Oscillator.period_d": {"result"},
     "Oscillator.log_decrement": {"result"},
