@@ -435,7 +435,8 @@ def receptance(
     beam : Beam
         The beam.
     omega : array_like
-        Circular frequencies in rad/s, >= 0 (> 0 for a free-free beam), any shape.
+        Circular frequencies in rad/s, 0 to 1e30 (``_checks.MAX_MAGNITUDE``); 1e-30 to 1e30
+        for a free-free beam, whose rigid-body terms divide by ω². Any shape.
     x_out : float
         Where the displacement is read, in m within [0, L].
     x_in : float
@@ -455,20 +456,18 @@ def receptance(
     Raises
     ------
     ValueError
-        If a frequency is negative or not finite (or zero for a free-free beam), a position
-        leaves the beam, ζ < 0, or ``n_modes`` is out of range.
+        If a frequency is negative, beyond 1e30 rad/s or not finite (or below 1e-30 rad/s for a
+        free-free beam), a position leaves the beam, ζ < 0, or ``n_modes`` is out of range.
     """
     zeta = _checks.non_negative("zeta", zeta)
     x_out = _checks.finite("x_out", x_out)
     x_in = _checks.finite("x_in", x_in)
-    try:
-        frequencies = np.asarray(omega, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"omega must be numbers in rad/s, got {type(omega).__name__}") from None
-    if frequencies.size > _checks.MAX_SAMPLES:
-        raise ValueError(f"omega must have at most {_checks.MAX_SAMPLES} values")
-    if not np.all(np.isfinite(frequencies)) or (frequencies.size and frequencies.min() < 0.0):
-        raise ValueError("omega must be finite and >= 0 rad/s")
+    frequencies = _checks.frequency_array(omega)
+    if beam.ends == "free-free" and frequencies.size and frequencies.min() < _checks.MIN_POSITIVE:
+        raise ValueError(
+            f"omega must be >= {_checks.MIN_POSITIVE:g} rad/s for a free-free beam (a free body "
+            f"has no static stiffness), got omega = {float(frequencies.min())!r}"
+        )
     shapes = mode_shapes(beam, [x_out, x_in], n_modes)
     numerators = shapes.phi[:, 0] * shapes.phi[:, 1]
     w = frequencies[..., np.newaxis]
@@ -478,10 +477,6 @@ def receptance(
     terms = np.where(denominators == 0, complex(np.inf, 0.0), terms)
     result = terms.sum(axis=-1)
     if beam.ends == "free-free":
-        if frequencies.size and frequencies.min() == 0.0:
-            raise ValueError(
-                "omega must be > 0 rad/s for a free-free beam: a free body has no static stiffness"
-            )
         rigid = rigid_body_modes(beam, [x_out, x_in])
         result = result - (rigid[:, 0] @ rigid[:, 1]) / (frequencies * frequencies)
     return result

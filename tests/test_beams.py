@@ -282,11 +282,11 @@ def test_undamped_receptance_is_infinite_exactly_at_resonance():
         ),
         (
             lambda: beams.receptance(Beam(1, 1, 1), -1.0, x_out=0.5, x_in=0.5, zeta=0.1),
-            "omega must be finite and >= 0",
+            "omega must be >= 0, got omega = -1.0",
         ),
         (
             lambda: beams.receptance(Beam(1, 1, 1, "free-free"), 0.0, x_out=0, x_in=0, zeta=0.1),
-            "omega must be > 0 rad/s for a free-free beam",
+            "omega must be >= 1e-30 rad/s for a free-free beam",
         ),
         (lambda: beams.tip_mass_study(Beam(1, 1, 1, "pinned-pinned"), [1.0]), "clamped-free"),
         (lambda: beams.tip_mass_study(Beam(1, 1, 1), [-1.0]), "tip_mass must be finite and >= 0"),
@@ -296,3 +296,25 @@ def test_bad_input_names_what_to_fix(call, fragment):
     with pytest.raises(ValueError, match=None) as error:
         call()
     assert fragment in str(error.value)
+
+
+def test_a_frequency_beyond_the_input_range_is_refused_by_name():
+    # ω = 6.4e196 rad/s overflowed ω² in the modal denominators (a RuntimeWarning)
+    beam = Beam(EI=1e-12, mass_per_length=1.0, length=1.0)
+    with pytest.raises(ValueError, match=r"omega must be within ±1e\+30"):
+        beams.receptance(beam, 6.360349966847885e196, x_out=5e-324, x_in=-0.0, zeta=-0.0)
+
+
+def test_receptance_at_the_top_of_the_frequency_range_is_the_mass_line_of_its_modes():
+    # ω ≫ every ω_r: each mode is a mass line −φ_r(L)²/ω², and a cantilever's mass-normalised
+    # modes all have φ_r(L)² = 4/(ρA L) at the free end, so five modes give −20/(ρA L ω²).
+    beam = Beam(EI=1.0, mass_per_length=2.0, length=0.5)
+    alpha = beams.receptance(beam, 1e30, x_out=0.5, x_in=0.5, zeta=0.1, n_modes=5)
+    assert complex(alpha).real == pytest.approx(-20.0 / (2.0 * 0.5 * 1e60), rel=1e-12)
+
+
+def test_a_free_free_frequency_whose_square_underflows_is_refused_by_name():
+    # ω = 5e-324 rad/s: the rigid-body terms −φφ/ω² divided by zero
+    beam = Beam(EI=1.0, mass_per_length=1.0, length=1.0, ends="free-free")
+    with pytest.raises(ValueError, match="omega must be >= 1e-30 rad/s for a free-free beam"):
+        beams.receptance(beam, 5e-324, x_out=0.0, x_in=1.0, zeta=0.0)
