@@ -544,7 +544,30 @@ def parse_answer(text: str) -> float | None:
 
 
 def relative_error(given: float, key: float) -> float:
-    """(given − key) / |key|, dimensionless (``inf`` if the key is 0 and given is not)."""
+    """Relative error of an answer against its key.
+
+    Parameters
+    ----------
+    given : float
+        The answer, finite, in the key's unit.
+    key : float
+        The right value, finite.
+
+    Returns
+    -------
+    float
+        (given − key) / |key|, dimensionless; ``inf`` if the key is 0 and given is not, and ±inf
+        where the error passes float64 (an answer of 1e300 against a key of 1e-30).
+
+    Raises
+    ------
+    ValueError
+        If ``given`` or ``key`` is NaN or infinite.
+    """
+    given, key = float(given), float(key)
+    for name, value in (("given", given), ("key", key)):
+        if not math.isfinite(value):
+            raise ValueError(f"{name} must be finite, got {value!r}")
     if key == 0.0:
         return 0.0 if given == 0.0 else math.inf
     return (given - key) / abs(key)

@@ -556,10 +556,14 @@ def resonance_envelope(osc: Oscillator, *, P0: float, t: np.ndarray) -> np.ndarr
 def steady_resonant_amplitude(osc: Oscillator, *, P0: float) -> float:
     """Steady amplitude P0 |H(ωn)| = P0/(c ωn) at ω = ωn, in m.
 
-    ``inf`` when c = 0 (no steady state), and where c is so small that P0/(c ωn) passes float64,
-    as :func:`sdofweb.frequency.frequency_response` is there.
+    0 when P0 = 0 (no force, whatever c); otherwise ``inf`` when c = 0 (no steady state), and
+    where c is so small that P0/(c ωn) passes float64, as
+    :func:`sdofweb.frequency.frequency_response` is there.
     """
-    return abs(_checks.finite("P0", P0)) * abs(complex(frequency_response(osc, osc.omega_n)))
+    force = abs(_checks.finite("P0", P0))
+    if force == 0.0:  # 0 · inf is NaN at undamped resonance
+        return 0.0
+    return force * abs(complex(frequency_response(osc, osc.omega_n)))
 
 
 def buildup_time(osc: Oscillator, fraction: float = 0.95) -> float:

@@ -257,3 +257,21 @@ def test_every_exercise_system_fits_the_sidebar(kind):
         parsed = parameters.parse_query(config.to_query())
         assert parsed.ignored == (), (seed, parsed.ignored)
         assert parsed.config == config
+
+
+def test_relative_error_by_hand_and_beyond_float64():
+    assert exercises.relative_error(1.5, -2.0) == 1.75  # (1.5 + 2)/2
+    assert exercises.relative_error(-3.0, 0.0) == math.inf
+    assert exercises.relative_error(0.0, 0.0) == 0.0
+    # 1e300 against 1e-30: about 1e330, and (−1.7e308 − 1.7e308)/1.7e308 overflows first
+    assert exercises.relative_error(1e300, 1e-30) == math.inf
+    assert exercises.relative_error(-1.7e308, 1.7e308) == -math.inf
+
+
+@pytest.mark.parametrize(
+    ("given", "key", "name"), [(-0.0, math.inf, "key"), (math.nan, 1.0, "given")]
+)
+def test_relative_error_of_a_non_finite_number_is_refused_by_name(given, key, name):
+    # (−0 − inf)/inf was NaN
+    with pytest.raises(ValueError, match=f"{name} must be finite"):
+        exercises.relative_error(given, key)

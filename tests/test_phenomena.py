@@ -250,3 +250,10 @@ def test_resonance_envelope_joins_the_undamped_limit():
         resonance_envelope(tiny, P0=1.0, t=t), resonance_envelope(undamped, P0=1.0, t=t), rtol=1e-12
     )
     assert buildup_time(undamped) == math.inf
+
+
+def test_no_force_has_no_steady_amplitude_even_undamped():
+    # P0 = 0 with c = 0 gave 0 · inf = NaN; without a force nothing moves: 0 m.
+    osc = sw.Oscillator(m=1.0, c=0.0, k=1e-30)
+    assert steady_resonant_amplitude(osc, P0=-0.0) == 0.0
+    assert steady_resonant_amplitude(osc, P0=2.0) == math.inf
