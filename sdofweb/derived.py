@@ -65,7 +65,10 @@ def derived_quantities(config: Config) -> tuple[Derived, ...]:
     tuple of Derived
         ωn, fn, ζ, ωd, c_c, δ, Q, the free amplitude X and phase φ of x0 e^{−σt}…, the static
         deflection P0/k, the steady amplitude P0|H|, the amplification k|H| and the phase lag ψ
-        at the current forcing frequency.
+        at the current forcing frequency. Three values can be ``math.inf``, never NaN: Q when
+        c = 0 (or ζ underflows), and P0|H| and k|H| at undamped resonance, where there is no
+        steady state (and near it where c is so small that |H| or P0|H| passes float64; see
+        :func:`~sdofweb.frequency.frequency_response`).
     """
     osc = config.oscillator
     amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)

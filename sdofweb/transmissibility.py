@@ -47,10 +47,12 @@ def transmissibility(zeta: object, beta: object) -> np.ndarray:
     numpy.ndarray
         |X/Y| for base motion y = Y sin(ωt), which is also the ratio of the force amplitude
         passed to the base to P0 for a harmonic force on the mass. Equal to 1 at β = √2 for every
-        ζ; ``inf`` at β = 1 when ζ = 0.
+        ζ; ``inf`` at undamped resonance (ζ = 0, β = 1), where the response has no steady state,
+        as :func:`sdofweb.frequency.amplification` is, and where ζ is so small (below about
+        1e-308) that the peak 1/(2ζ) passes the float64 range.
     """
     zeta, beta = _ratios(zeta, beta)
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", over="ignore"):
         return np.hypot(1.0, 2.0 * zeta * beta) / _denominator(zeta, beta)
 
 
@@ -70,10 +72,12 @@ def unbalance_ratio(zeta: object, beta: object) -> np.ndarray:
     -------
     numpy.ndarray
         m X/(m0 e) with m the total mass (kg), m0 the unbalanced mass (kg) and e its eccentricity
-        (m); 0 at β = 0, → 1 as β → ∞, peak 1/(2ζ√(1 − ζ²)) at β = 1/√(1 − 2ζ²) for ζ < 1/√2.
+        (m); 0 at β = 0, → 1 as β → ∞, peak 1/(2ζ√(1 − ζ²)) at β = 1/√(1 − 2ζ²) for ζ < 1/√2;
+        ``inf`` at undamped resonance (ζ = 0, β = 1), like :func:`transmissibility`, and where ζ
+        is so small (below about 1e-308) that the peak passes the float64 range.
     """
     zeta, beta = _ratios(zeta, beta)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", over="ignore"):
         return np.where(beta == 0.0, 0.0, beta * beta / _denominator(zeta, beta))
 
 

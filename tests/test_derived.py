@@ -64,3 +64,27 @@ def test_quantities_that_do_not_apply_are_none():
     assert values[r"P_0\lvert H\rvert"] == math.inf and values["Q"] == math.inf
     assert values[r"\psi"] == pytest.approx(90.0)
     assert np.isfinite(values["P_0/k"])
+
+
+@pytest.mark.parametrize(
+    ("m", "k", "omega_n"), [(1e-30, 1e-12, 1e9), (1.0, 1e-30, 1e-15), (1e-12, 1e-30, 1e-9)]
+)
+def test_undamped_extremes_have_an_infinite_quality_factor_and_no_nan(m, k, omega_n):
+    # The fuzz's inputs at the edges of the input range: Q = 1/(2ζ) is ∞ for c = 0 (the table
+    # shows ∞); every other value is finite: ωn = √(k/m), c_c = 2√(km), δ = 0, at rest X = 0.
+    config = Config(m=m, k=k, c=0.0, x0=0.0, v0=0.0, P0=0.0, omega=0.0, duration=0.0)
+    values = {item.symbol: item.value for item in derived_quantities(config)}
+    assert values.pop("Q") == math.inf
+    assert values[r"\omega_n"] == pytest.approx(omega_n, rel=1e-15)
+    assert values["c_c"] == pytest.approx(2.0 * omega_n * m, rel=1e-15)
+    assert values[r"\delta"] == 0.0 and values[r"\zeta"] == 0.0 and values["X"] == 0.0
+    assert values[r"k\lvert H\rvert"] == 1.0  # static at ω = 0
+    assert all(value is None or math.isfinite(value) for value in values.values())
+
+
+def test_steady_amplitude_beyond_float64_is_infinite_not_nan():
+    # c = 1e-300 at resonance: |H| = 1/(cωn) = 1e300 m/N, so P0|H| = 1e330 m passes float64.
+    config = Config(m=1.0, k=1.0, c=1e-300, P0=1e30, omega=1.0)
+    values = {item.symbol: item.value for item in derived_quantities(config)}
+    assert values[r"k\lvert H\rvert"] == pytest.approx(1e300, rel=1e-15)
+    assert values[r"P_0\lvert H\rvert"] == math.inf

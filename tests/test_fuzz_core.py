@@ -5,8 +5,9 @@ builders and the Streamlit layer), so a function added later is fuzzed the day i
 argument is drawn by its parameter name: floats from zero, subnormals, 1e-300, 1e300, NaN, ±inf
 and negatives; arrays holding such values; oscillators, beams and forcings built from them.
 The contract: a call returns finite numbers (no NaN or infinity anywhere in the result, except
-where the docstring promises an infinity: ``ALLOWED_INFINITIES``) or raises ValueError. numpy
-warnings are errors (``error::RuntimeWarning`` in pyproject.toml), so a silent overflow fails.
+where the docstring promises an infinity: ``ALLOWED_INFINITIES``; a NaN never) or raises
+ValueError. numpy warnings are errors (``error::RuntimeWarning`` in pyproject.toml), so a silent
+overflow fails.
 The size limit ``sdofweb._checks.MAX_SAMPLES`` is tested by lowering it, never by allocating it.
 
 A wider search than CI's: ``SDOFWEB_FUZZ_SCALE=30`` multiplies every example count by 30, and
@@ -323,11 +324,15 @@ def _strategy(function: Callable, parameter: inspect.Parameter) -> st.SearchStra
     return BY_NAME.get(parameter.name, extreme_floats)
 
 
-# Infinities a docstring promises (the physics has them), by function and field name.
+# Infinities a docstring promises (the physics has them), by function and field name. A NaN is
+# never allowed.
 ALLOWED_INFINITIES: dict[str, set[str]] = {
     "frequency.frequency_response": {"result"},  # complex inf at exact undamped resonance
     "frequency.amplification": {"result"},
     "derived.amplification_peak": {"result"},  # (ωn, inf) undamped
+    "derived.derived_quantities": {"value"},  # Q when c = 0; P0|H| and k|H| at undamped resonance
+    "transmissibility.transmissibility": {"result"},  # inf at ζ = 0, β = 1
+    "transmissibility.unbalance_ratio": {"result"},
     "beams.tip_mass_study": {"omega_massless_beam"},  # √(k/M), infinite at M = 0
     "exercises.relative_error": {"result"},  # inf for a key of 0
     "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
@@ -391,30 +396,34 @@ def _fuzzable_parameters(function: Callable) -> list[inspect.Parameter]:
     ]
 
 
-def _infinite_fields(value, path: str = "result") -> list[str]:
-    """Paths of every NaN or infinity inside a result (numbers, arrays, dataclasses, tuples)."""
+def _non_finite_fields(value, path: str = "result", *, nan_only: bool = False) -> list[str]:
+    """Paths of every NaN or infinity (only NaN with ``nan_only``) inside a result (numbers,
+    arrays, dataclasses, mappings, tuples)."""
+
+    def fields(item, where: str) -> list[str]:
+        return _non_finite_fields(item, where, nan_only=nan_only)
+
     if isinstance(value, (bool, np.bool_, str, bytes, type(None))):
         return []
     if isinstance(value, (int, np.integer)):
         return []
     if isinstance(value, (float, complex, np.floating, np.complexfloating)):
-        return [] if np.isfinite(value) else [path]
+        value = np.asarray(value)
     if isinstance(value, np.ndarray):
-        if value.dtype.kind in "fc" and not np.all(np.isfinite(value)):
-            return [path]
+        if value.dtype.kind in "fc":
+            bad = np.isnan(value) if nan_only else ~np.isfinite(value)
+            return [path] if np.any(bad) else []
         if value.dtype.kind == "O":
-            return [p for i, v in enumerate(value.flat) for p in _infinite_fields(v, path)]
+            return [p for v in value.flat for p in fields(v, path)]
         return []
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return [
-            p
-            for f in dataclasses.fields(value)
-            for p in _infinite_fields(getattr(value, f.name), f.name)
+            p for f in dataclasses.fields(value) for p in fields(getattr(value, f.name), f.name)
         ]
     if isinstance(value, Mapping):
-        return [p for k, v in value.items() for p in _infinite_fields(v, str(k))]
+        return [p for k, v in value.items() for p in fields(v, str(k))]
     if isinstance(value, (tuple, list)):
-        return [p for v in value for p in _infinite_fields(v, path)]
+        return [p for v in value for p in fields(v, path)]
     return []
 
 
@@ -444,8 +453,10 @@ def _check_outcome(label: str, call: Callable[[], object]) -> None:
             np.nan_to_num(np.asarray(part), nan=0.0, posinf=np.inf, neginf=-np.inf)
             for part in result
         ]
-    bad = set(_infinite_fields(result)) - ALLOWED_INFINITIES.get(label, set())
-    assert not bad, f"{label} returned NaN or infinity in {sorted(bad)}"
+    nan = _non_finite_fields(result, nan_only=True)
+    assert not nan, f"{label} returned NaN in {sorted(set(nan))}"  # never promised
+    bad = set(_non_finite_fields(result)) - ALLOWED_INFINITIES.get(label, set())
+    assert not bad, f"{label} returned an infinity in {sorted(bad)}"
 
 
 def _draw_kwargs(data, function: Callable) -> dict:

@@ -41,6 +41,18 @@ def test_unbalance_limits():
     )
 
 
+@pytest.mark.parametrize("ratio", [transmissibility, unbalance_ratio])
+def test_undamped_resonance_is_infinite_like_the_amplification(ratio):
+    # No steady state at ζ = 0, β = 1: inf, as k|H| is at ω = ωn with c = 0.
+    assert sw.amplification(sw.Oscillator(m=1.0, c=0.0, k=1.0), 1.0) == math.inf
+    assert ratio(0.0, 1.0) == math.inf
+    # At β = 1 both are √(1 + 4ζ²)/(2ζ) and 1/(2ζ) (hand): 5e299 at ζ = 1e-300, and beyond
+    # float64 (about 1e323) at the subnormal ζ = 5e-324, which overflowed with a RuntimeWarning.
+    assert ratio(1e-300, 1.0) == pytest.approx(5e299, rel=1e-15)
+    assert ratio(5e-324, 1.0) == math.inf
+    assert ratio(0.0, 1.0 + 2.0**-52) == pytest.approx(2.0**51, rel=1e-12)
+
+
 def test_peaks_by_hand_for_zeta_0_2():
     zeta = 0.2
     # Unbalance: d/dβ [β⁴/((1 − β²)² + (2ζβ)²)] = 0 gives β² = 1/(1 − 2ζ²), height 1/(2ζ√(1 − ζ²)).
