@@ -235,8 +235,9 @@ def velocity_zero_time(osc: Oscillator, *, x0: float, v0: float) -> float:
     lies in (0, π/ωd] (π/ωd from rest). Overdamped, x = A e^{p1 t} + B e^{p2 t} with
     A = (v0 − p2 x0)/(p1 − p2), B = (p1 x0 − v0)/(p1 − p2), so v = 0 where
     e^{(p1 − p2) t} = (v0 − p1 x0) p2 / ((v0 − p2 x0) p1), taken in logarithms (p2 reaches 1e60
-    1/s). Critically damped, x = (x0 + (v0 + ωn x0) t) e^{−ωn t}, v = 0 at t = v0/(ωn (v0 + ωn x0)).
-    In closed form: a sampled velocity can lose the slow mode (1e-24 of v0 at ζ = 5e11).
+    1/s), through log1p where that ratio is near 1. Critically damped,
+    x = (x0 + (v0 + ωn x0) t) e^{−ωn t}, v = 0 at t = v0/(ωn (v0 + ωn x0)). In closed form: a
+    sampled velocity can lose the slow mode (1e-24 of v0 at ζ = 5e11).
 
     Parameters
     ----------
@@ -250,7 +251,8 @@ def velocity_zero_time(osc: Oscillator, *, x0: float, v0: float) -> float:
     Returns
     -------
     float
-        The time in s; ``inf`` when ζ >= 1 and the velocity keeps its sign for every t > 0.
+        The time in s; ``inf`` when ζ >= 1 and the velocity keeps its sign for every t > 0, and
+        0.0 where the turn comes sooner than float64 resolves (below about 1e-323 s).
 
     Raises
     ------
@@ -273,11 +275,20 @@ def velocity_zero_time(osc: Oscillator, *, x0: float, v0: float) -> float:
             return math.inf
         turn = v0 / (osc.omega_n * ahead)
     else:
-        slow_part, fast_part = v0 - p1 * x0, v0 - p2 * x0
-        if slow_part == 0.0 or fast_part == 0.0 or (slow_part > 0.0) != (fast_part > 0.0):
+        # The ratio is R = (x0 − v0/p1)/(x0 − v0/p2); as p1 p2 = k/m, R − 1 is
+        # v0 (p1 − p2)(m/k)/(x0 − v0/p2), and log1p keeps the turn where R is within rounding
+        # of 1 (a faint v0 against the spring's pull), which the difference of logs lost.
+        fast_part = x0 - v0 / p2
+        if fast_part == 0.0:
+            return math.inf  # the fast mode alone: the velocity keeps its sign
+        excess = v0 * (p1 - p2) * (osc.m / osc.k) / fast_part
+        if not excess > 0.0:
             return math.inf
-        logs = math.log(abs(slow_part)) + math.log(-p2) - math.log(abs(fast_part)) - math.log(-p1)
-        turn = logs / (p1 - p2)
+        if excess < 1.0:
+            logs = math.log1p(excess)
+        else:
+            logs = math.log(abs(x0 - v0 / p1)) - math.log(abs(fast_part))
+        return logs / (p1 - p2)
     return turn if turn > 0.0 else math.inf
 
 

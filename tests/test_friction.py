@@ -271,6 +271,27 @@ def test_velocity_zero_of_the_slow_mode_at_zeta_5e11():
     assert velocity_zero_time(osc, x0=1.0, v0=0.0) == math.inf  # creeps from rest
 
 
+def test_a_faint_push_against_the_spring_turns_at_once():
+    # ζ = 5e38, v0 = 1e-250 m/s from y0 = 7e4 m: the ratio of the modes is 1 + 1e-237, which the
+    # difference of logs lost (inf). The turn comes at t |p2| ≈ 1e-237, where v is still linear:
+    # v = v0 + a0 t with a0 = −(c v0 + k y0)/m, so t = m v0/(c v0 + k y0) (hand).
+    osc = sw.Oscillator(m=1e-30, c=1e30, k=1e12)
+    expected = 1e-30 * 1e-250 / (1e30 * 1e-250 + 1e12 * 7e4)
+    assert velocity_zero_time(osc, x0=7e4, v0=1e-250) == pytest.approx(expected, rel=1e-14)
+
+
+def test_a_turn_sooner_than_float64_resolves_is_a_stop_at_zero():
+    # The fuzz's case: the turn at m v0/(k F/k) ≈ 1.4e-347 s rounds to 0; the mass sticks at once
+    # where it started (k |x0| = 0 <= F). rest_time was inf.
+    osc = sw.Oscillator(m=1e-30, c=1e30, k=1e12)
+    r = fr.coulomb_free_response(
+        osc, friction=7.002517927378231e16, x0=0.0, v0=1e-300, t=np.linspace(0.0, 1.0, 5)
+    )
+    assert r.rest_time == 0.0 and list(r.stop_times) == [0.0]
+    assert r.stop_positions == pytest.approx([0.0], abs=1e-300)
+    assert np.all(r.x == r.stop_positions[0]) and np.all(r.v == 0.0)
+
+
 def test_a_cycle_count_beyond_the_limit_is_refused_by_name():
     # 2^63 cycles gave an IndexError (np.arange of a float)
     with pytest.raises(ValueError, match="cycles must be <= 100000"):
