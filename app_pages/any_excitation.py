@@ -8,6 +8,7 @@ from sdofweb import ui
 from sdofweb.charts import models as charts_models
 from sdofweb.excitation import FourierSeries
 from sdofweb.oscillator import Oscillator
+from sdofweb.ui import models as ui_models
 
 KINDS = ("step", "impulse", "rectangular pulse", "ramp", "square wave", "sawtooth", "harmonic")
 KINDS += ("random",)
@@ -95,55 +96,6 @@ ui.chart(
     f"|x| = {abs(response.x[peak]):.4g} m at t = {response.t[peak]:.4g} s; {scale}.",
 )
 if steady is not None:
-    st.subheader("Harmonic by harmonic")
-    figure = charts_models.harmonics_figure(steady, omega_n=osc.omega_n)
-    top = int(np.argmax(steady.amplitudes))
-    caption = (
-        f"Force and response amplitude of each harmonic j against jω: the largest X_j = "
-        f"{steady.amplitudes[top]:.4g} m at jω = {steady.omegas[top]:.4g} rad/s (ωₙ = "
-        f"{osc.omega_n:.4g} rad/s)."
-    )
-    ui.chart(figure, key="harmonics_chart", caption=caption)
-    coefficients = {
-        "square wave": "b_j = 4F₀/(jπ) for odd j, 0 for even j",
-        "sawtooth": "b_j = −2F₀/(jπ) for every j",
-        "harmonic": "the one harmonic b₁ = F₀",
-    }
-    st.markdown(
-        f"Fourier series f(t) = Σ b_j sin(jωt), ω = 2π/T = {steady.omegas[0]:.4g} rad/s, "
-        f"{coefficients[kind]}. Each harmonic is answered at its own frequency: X_j = |H(jω)| F_j, "
-        f"lagging by ψ_j. The largest is harmonic **j = {steady.orders[top]}** (jω = "
-        f"{steady.omegas[top]:.4g} rad/s against ωₙ = {osc.omega_n:.4g} rad/s): X_j = "
-        f"{steady.amplitudes[top]:.4g} m from F_j = {steady.force_amplitudes[top]:.4g} N. The "
-        "dashed curve above is their sum, which the exact response approaches once the transient "
-        "has decayed."
-    )
+    ui_models.show_harmonics(steady, kind, osc)
 if spectra is not None:
-    st.subheader("Spectra: measured against predicted")
-    record = forcing.t[-1] + step
-    figure = charts_models.random_psd_figure(spectra, f_n=osc.f_n, bandwidth=forcing.bandwidth)
-    caption = (
-        f"PSD of x, measured (Welch) and |H|²S_f predicted, for 0 < f ≤ {forcing.bandwidth:.4g} "
-        f"Hz, fₙ = {osc.f_n:.4g} Hz: RMS x {spectra.rms:.4g} m against {spectra.rms_theory:.4g} m."
-    )
-    ui.chart(figure, key="psd_chart", caption=caption)
-    columns = st.columns(3)
-    columns[0].metric("RMS x, this record", f"{spectra.rms:.4g} m")
-    columns[1].metric("RMS x, theory √∫|H|²S_f df", f"{spectra.rms_theory:.4g} m")
-    columns[2].metric("difference", f"{100 * spectra.rms_error:+.2f} %")
-    if osc.c == 0.0:
-        st.warning("Without damping the response to noise covering fₙ grows without bound.")
-    elif record * osc.sigma < 20.0:
-        st.warning(
-            f"The record spans only {record * osc.sigma:.2g} decay times 1/(ζωₙ): the start from "
-            "rest still weighs on it, so expect the RMS below theory. Add damping in the sidebar."
-        )
-    st.markdown(
-        f"Band-limited white noise 0 < f ≤ {forcing.bandwidth:.4g} Hz, RMS {forcing.rms:g} N, seed "
-        f"{forcing.seed} (the same seed gives the same realisation). Record: {forcing.t.size} "
-        f"samples, Δt = {step:.3g} s, {record:.4g} s = {record * osc.sigma:.3g} decay times "
-        f"1/(ζωₙ); the first {min(forcing.t.size, charts_models.MAX_POINTS)} samples are drawn "
-        f"above. The RMS differs from theory by {100 * abs(spectra.rms_error):.2g} %; over the "
-        f"band the Welch PSD is within a typical factor {10**spectra.psd_error:.3g} of |H|²S_f "
-        "(the scatter of one finite record: change the seed to see another)."
-    )
+    ui_models.show_spectra(spectra, forcing, osc)
