@@ -131,12 +131,13 @@ def _quadrature_grid(osc: Oscillator, omega: float, t: np.ndarray):
         early = np.arange(1, 21) * (MAX_PHASE_PER_INTERVAL / fast)
         edges = np.union1d(edges, early[early < edges[-1]])
     lengths = np.diff(edges)
-    pieces = np.maximum(1, np.ceil(lengths * rate / MAX_PHASE_PER_INTERVAL)).astype(np.int64)
-    if pieces.sum() > MAX_INTERVALS:
+    pieces = np.maximum(1.0, np.ceil(lengths * rate / MAX_PHASE_PER_INTERVAL))
+    if pieces.sum() > MAX_INTERVALS:  # counted before the cast: 1e40 pieces leave int64
         raise ValueError(
             f"t spans {rate * edges[-1] / (2 * math.pi):.3g} periods of the fastest motion: "
             f"too many to integrate the energy (at most {MAX_INTERVALS} sub-intervals)"
         )
+    pieces = pieces.astype(np.int64)
     piece_owner = np.repeat(np.arange(lengths.size), pieces)
     within = np.arange(piece_owner.size) - np.repeat(np.cumsum(pieces) - pieces, pieces)
     width = lengths[piece_owner] / pieces[piece_owner]

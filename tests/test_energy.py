@@ -157,6 +157,14 @@ def test_too_many_periods_is_refused():
         energy_balance(osc, t=np.array([0.0, 1e4]), x0=0.1, v0=0.0, P0=1.0, omega=1e4)
 
 
+def test_a_span_of_1e40_sub_intervals_is_refused_before_counting_them_in_int64():
+    # ζ = 5e8, slow rate k/c = 1e12 1/s over 4.2e28 s: ceil(1e40 pieces) was cast to int64
+    # (invalid value encountered in cast). The message counts rate × t / 2π = 6.73e39 (hand).
+    osc = sw.Oscillator(m=1e-30, c=1.0, k=1e12)
+    with pytest.raises(ValueError, match=r"t spans 6\.73e\+39 periods"):
+        energy_balance(osc, t=np.array([4.22578395e28]), x0=1.0, v0=1.0)
+
+
 def test_steady_phase_lag_below_undamped_resonance_is_plus_zero():
     """Regression: ψ was −0.0 (shown as "−0°") for c = 0 below resonance."""
     _, psi = steady_amplitude_phase(sw.Oscillator(m=1.0, c=0.0, k=4.0), P0=1.0, omega=1.0)
