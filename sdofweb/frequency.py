@@ -53,9 +53,13 @@ def amplification(osc: Oscillator, omega: object) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        Float, shaped like ``omega``; 1 at ω = 0, ``inf`` exactly at undamped resonance.
+        Float, shaped like ``omega``; 1 at ω = 0, ``inf`` exactly at undamped resonance, and
+        where ζ is so small (below about 1e-308) that k|H| near resonance, about 1/(2ζ), passes
+        float64.
     """
-    return osc.k * np.abs(frequency_response(osc, omega))
+    receptance = np.abs(frequency_response(osc, omega))
+    with np.errstate(over="ignore"):  # k |H| beyond float64 is inf, as |H| itself is
+        return osc.k * receptance
 
 
 def phase_lag(osc: Oscillator, omega: object) -> np.ndarray:

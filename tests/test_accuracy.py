@@ -326,6 +326,17 @@ def test_subnormal_damping_at_resonance_is_the_undamped_resonance(c):
     assert normwise_error(r.x, expected) <= TOLERANCE
 
 
+def test_amplification_beyond_float64_near_resonance_is_infinite():
+    """k|H(ωn)| = 1/(2ζ): with m = k = 1e12 and c = 7.4e-309, ζ = c/(2√(km)) = 3.7e-321 and the
+    peak, 1.3e320, passes float64 (k·|H| overflowed with a RuntimeWarning); at c = 1e-290 it is
+    1/(2ζ) = 1e302, and off resonance, at β = 2, 1/|1 − β²| = 1/3 (hand)."""
+    tiny = Oscillator(m=1e12, c=7.41691286169067e-309, k=1e12)
+    assert_array_equal(amplification(tiny, [1.0]), [math.inf])
+    assert float(amplification(tiny, 2.0)) == pytest.approx(1.0 / 3.0, rel=1e-15)
+    small = Oscillator(m=1e12, c=1e-290, k=1e12)
+    assert float(amplification(small, 1.0)) == pytest.approx(1e302, rel=1e-15)
+
+
 @pytest.mark.parametrize("zeta", [0.0, 0.3, 1.0, 4.0])
 def test_zero_forcing_frequency_gives_the_free_response(zeta):
     """P0 sin(0·t) = 0: the forced response at ω = 0 is the free one and the steady part is zero."""
