@@ -22,36 +22,13 @@ st.markdown(
     "β_r L the roots of its frequency equation. Each mode is an oscillator of its own; one mass "
     "on one spring is the first of them."
 )
-ends_column, material_column, section_column, length_column = st.columns(4)
-ends = ends_column.selectbox("Ends at x = 0 and x = L", beams.END_CONDITIONS, key="beam_ends")
-material = elements.MATERIALS[
-    material_column.selectbox("Material", list(elements.MATERIALS), key="beam_material")
-]
-shape = section_column.selectbox("Section", ["rectangle", "circle", "tube"], key="beam_section")
-length = length_column.number_input(
-    "Length L (m)", min_value=0.01, max_value=100.0, value=0.5, format="%g", key="beam_length"
-)
-section = ui_lab.section_input(shape)
-beam = beams.Beam.from_section(
-    E=material.youngs_modulus,
-    I=section.second_moment,
-    rho=material.density,
-    A=section.area,
-    length=length,
-    ends=ends,
-)
-st.caption(
-    f"{material.note}. EI = {beam.EI:.5g} N·m², ρA = {beam.mass_per_length:.5g} kg/m, "
-    f"beam mass m_beam = {beam.mass:.5g} kg."
-)
+beam = ui_lab.beam_entries()
+ends, length = beam.ends, beam.length
 
 count = st.slider("Modes shown", 1, 8, 5, key="beam_modes")
 shapes = beams.mode_shapes(beam, np.linspace(0.0, length, 201), count)
-rows = ["| mode r | β_r L (full precision) | ω_r (rad/s) | f_r (Hz) |", "|---|---|---|---|"]
-for r, (root, omega) in enumerate(zip(shapes.beta_l, shapes.omega, strict=True), start=1):
-    rows.append(f"| {r} | {float(root)!r} | {omega:.6g} | {omega / (2 * np.pi):.6g} |")
 table_column, animation_column = st.columns([0.4, 0.6])
-table_column.markdown("\n".join(rows))
+table_column.markdown(ui_lab.mode_table(shapes))
 if ends == "free-free":
     table_column.caption(
         "Free-free beams also move as rigid bodies (two modes at 0 Hz), not listed."
@@ -72,15 +49,7 @@ st.subheader("Cantilever with a tip mass M: the beam as one spring and one mass"
 cantilever = dataclasses.replace(beam, ends="clamped-free")
 if ends != "clamped-free":
     st.caption("This study uses the same beam clamped at x = 0 and free at x = L.")
-mass_column, tolerance_column = st.columns(2)
-tip = mass_column.number_input("Tip mass M (kg)", 0.0, 1e4, 0.5, format="%g", key="tip_mass")
-tolerance = tolerance_column.select_slider(
-    "Good enough when the error is below",
-    [0.001, 0.002, 0.005, 0.01, 0.02, 0.05],
-    value=0.01,
-    format_func=lambda v: f"{100 * v:g} %",
-    key="tolerance",
-)
+tip, tolerance = ui_lab.tip_mass_entries()
 study = tip_mass_study(cantilever, np.geomspace(1e-3, 1e3, 121) * cantilever.mass)
 now = beams.tip_mass_study(cantilever, tip)
 k = elements.cantilever_stiffness(cantilever.EI, 1.0, length)
@@ -114,14 +83,7 @@ st.markdown(
     "The paper's conclusion: *at resonance the amplitude of the beam is largest and failure "
     "follows*. A beam has a resonance at every ω_r, not only the one a one-DOF model knows."
 )
-point = 1.0 if ends.endswith("free") else 0.37
-ui_lab.reset_on_change("beam_point", ends, {"x_in": point, "x_out": point})
-force_column, read_column, zeta_column = st.columns(3)
-x_in = force_column.slider("Force at x/L", 0.0, 1.0, step=0.01, key="x_in")
-x_out = read_column.slider("Response read at x/L", 0.0, 1.0, step=0.01, key="x_out")
-zeta = zeta_column.number_input(
-    "Modal damping ratio ζ", 0.0, 0.5, 0.02, format="%g", key="beam_zeta"
-)
+x_in, x_out, zeta = ui_lab.receptance_entries(ends)
 natural = beams.natural_frequencies(beam, 30)
 low = min(natural[0] / 10.0, config.omega / 2.0) if config.omega > 0 else natural[0] / 10.0
 high = max(1.3 * natural[count - 1], 2.0 * config.omega)

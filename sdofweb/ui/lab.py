@@ -1,4 +1,5 @@
-"""Streamlit pieces of the lab pages: where a record comes from, how it is read, per-session memos.
+"""Streamlit pieces of the lab pages: where a record comes from, how it is read, per-session memos,
+and the beam page's entries.
 
 Nothing a visitor uploads or pastes is written to disk or shared between sessions: the bytes stay
 in the upload widget (Streamlit keeps them in memory for the session), and what is computed from
@@ -16,7 +17,7 @@ from typing import TypeVar
 
 import streamlit as st
 
-from sdofweb import elements, examples, identification
+from sdofweb import beams, elements, examples, identification
 from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
 from sdofweb.measurement import (
@@ -223,3 +224,112 @@ def section_input(shape: str) -> elements.Section:
         "Inner diameter (mm)", 0.0, 1000.0, 16.0, format="%g", key="beam_di"
     )
     return attempt(lambda: elements.tube_section(outer / 1e3, inner / 1e3))
+
+
+def beam_entries() -> beams.Beam:
+    """Entries for a beam's ends, material, section and length, and the beam they make.
+
+    Shows the material's note and the beam's EI, ρA and mass under the entries.
+
+    Returns
+    -------
+    Beam
+        The uniform Euler–Bernoulli beam entered.
+    """
+    ends_column, material_column, section_column, length_column = st.columns(4)
+    ends = ends_column.selectbox("Ends at x = 0 and x = L", beams.END_CONDITIONS, key="beam_ends")
+    material = elements.MATERIALS[
+        material_column.selectbox("Material", list(elements.MATERIALS), key="beam_material")
+    ]
+    shape = section_column.selectbox("Section", ["rectangle", "circle", "tube"], key="beam_section")
+    length = length_column.number_input(
+        "Length L (m)", min_value=0.01, max_value=100.0, value=0.5, format="%g", key="beam_length"
+    )
+    section = section_input(shape)
+    beam = beams.Beam.from_section(
+        E=material.youngs_modulus,
+        I=section.second_moment,
+        rho=material.density,
+        A=section.area,
+        length=length,
+        ends=ends,
+    )
+    st.caption(
+        f"{material.note}. EI = {beam.EI:.5g} N·m², ρA = {beam.mass_per_length:.5g} kg/m, "
+        f"beam mass m_beam = {beam.mass:.5g} kg."
+    )
+    return beam
+
+
+def mode_table(shapes: beams.ModeShapes) -> str:
+    """A Markdown table of the modes: β_r L to full precision, ω_r in rad/s and f_r in Hz.
+
+    Parameters
+    ----------
+    shapes : ModeShapes
+        The modes, in order.
+
+    Returns
+    -------
+    str
+        The table, one row per mode.
+    """
+    rows = ["| mode r | β_r L (full precision) | ω_r (rad/s) | f_r (Hz) |", "|---|---|---|---|"]
+    for r, (root, omega) in enumerate(zip(shapes.beta_l, shapes.omega, strict=True), start=1):
+        rows.append(f"| {r} | {float(root)!r} | {omega:.6g} | {omega / (2 * math.pi):.6g} |")
+    return "\n".join(rows)
+
+
+def tip_mass_entries() -> tuple[float, float]:
+    """The cantilever's tip mass and the error below which the one-DOF model is good enough.
+
+    Returns
+    -------
+    tip_mass : float
+        The tip mass M in kg.
+    tolerance : float
+        The relative error of the one-DOF f₁ accepted, as a fraction (0.01 is 1 %).
+    """
+    mass_column, tolerance_column = st.columns(2)
+    tip_mass = mass_column.number_input(
+        "Tip mass M (kg)", 0.0, 1e4, 0.5, format="%g", key="tip_mass"
+    )
+    tolerance = tolerance_column.select_slider(
+        "Good enough when the error is below",
+        [0.001, 0.002, 0.005, 0.01, 0.02, 0.05],
+        value=0.01,
+        format_func=lambda v: f"{100 * v:g} %",
+        key="tolerance",
+    )
+    return tip_mass, tolerance
+
+
+def receptance_entries(ends: str) -> tuple[float, float, float]:
+    """Where the force acts and the response is read along the beam, and the modal damping.
+
+    Both points go to the free end (x/L = 1) of a beam free at x = L, else to x/L = 0.37, each
+    time the end conditions change.
+
+    Parameters
+    ----------
+    ends : str
+        The beam's end conditions, one of :data:`sdofweb.beams.END_CONDITIONS`.
+
+    Returns
+    -------
+    x_in : float
+        The force's position as a fraction x/L of the length.
+    x_out : float
+        The response's position as a fraction x/L of the length.
+    zeta : float
+        The modal damping ratio ζ, the same for every mode.
+    """
+    point = 1.0 if ends.endswith("free") else 0.37
+    reset_on_change("beam_point", ends, {"x_in": point, "x_out": point})
+    force_column, read_column, zeta_column = st.columns(3)
+    x_in = force_column.slider("Force at x/L", 0.0, 1.0, step=0.01, key="x_in")
+    x_out = read_column.slider("Response read at x/L", 0.0, 1.0, step=0.01, key="x_out")
+    zeta = zeta_column.number_input(
+        "Modal damping ratio ζ", 0.0, 0.5, 0.02, format="%g", key="beam_zeta"
+    )
+    return x_in, x_out, zeta
