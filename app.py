@@ -42,4 +42,5 @@ navigation = st.navigation(
 ui.follow_link()
 ui.learning_aids(navigation.url_path or "time_response")  # the default page's url_path is ""
 ui.sidebar()
+ui.release_memory()
 navigation.run()

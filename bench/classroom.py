@@ -13,8 +13,10 @@ to receiving ``script_finished``; a rerun counts as completed when it finished s
 no exception and the page shows the value sent. Server CPU and RSS are read from ``/proc`` before
 the sessions open, while they run and after they close; after closing, the bench waits for
 Streamlit's disconnected-session time ``server.disconnectedSessionTTL`` (default 120 s; the
-app process this bench starts gets ``--ttl``, 10 s by default) and opens one more session, because
-the session store drops expired sessions only when it is next written to.
+app process this bench starts gets ``--ttl``, 10 s by default), then lets two more visitors come
+and go 12 s apart: the session store drops expired sessions only when it is next written to (the
+first visitor's leaving), and the app gives memory back on a rerun at most every 10 s
+(``sdofweb.ui.release_memory``; the second visitor).
 
 Everything runs on loopback and stops by itself: a hard cap (``--hard-cap``, default: the phases'
 sum plus two minutes) ends the run, and every process the bench started, whatever happens.
@@ -46,6 +48,7 @@ import serve  # noqa: E402  (deploy/serve.py: configuration flags, process start
 from streamlit_session import SessionError, StreamlitSession  # noqa: E402
 
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
+RELEASE_PAUSE_S = 12.0  # s between the two visitors after the TTL (see classroom())
 DRIVEN_SLIDERS = {"x0": (-1.0, 1.0, 0.001), "v0": (-10.0, 10.0, 0.01)}  # key: min, max, step
 
 
@@ -245,8 +248,13 @@ async def classroom(
     ramp: float,
     ttl: float | None,
     timeout_s: float,
+    backends: list[str] | None = None,
 ) -> Report:
-    """Run the class against ``url``; ``pids`` are the server processes to watch."""
+    """Run the class against ``url``; ``pids`` are the server processes to watch.
+
+    ``backends`` are the app processes' own URLs, which the visitors after the TTL open one by
+    one (default: ``url``): each process drops its expired sessions only when it is written to.
+    """
     warm = StreamlitSession(url, timeout_s=timeout_s)  # imports and caches, as the teacher's tab
     await warm.open()
     await warm.rerun()
@@ -297,10 +305,16 @@ async def classroom(
     rss_ttl = None
     if ttl is not None:
         await asyncio.sleep(ttl + 2.0)
-        probe = StreamlitSession(url, timeout_s=timeout_s)  # a write to the session store
-        await probe.open()
-        await probe.rerun()
-        await probe.close()
+        # two later visitors: the first one's leaving is a write to the session store, which
+        # drops the expired sessions; the second one's page load comes after the app's
+        # memory-release interval (sdofweb.ui.RELEASE_INTERVAL_S)
+        for pause_s in (0.0, RELEASE_PAUSE_S):
+            await asyncio.sleep(pause_s)
+            for backend in backends or [url]:
+                probe = StreamlitSession(backend, timeout_s=timeout_s)
+                await probe.open()
+                await probe.rerun()
+                await probe.close()
         await asyncio.sleep(3.0)
         rss_ttl = rss_mb(pids)
 
@@ -341,7 +355,7 @@ def _ttl_flags(ttl: float) -> tuple[str, ...]:
     return ("--server.disconnectedSessionTTL", str(int(ttl)))
 
 
-def start_single(ttl: float, stack: list) -> tuple[str, list[int]]:
+def start_single(ttl: float, stack: list) -> tuple[str, list[int], list[str]]:
     """One app process with the production configuration; its URL and pid."""
     port = serve.free_port()
     process = serve.start_app(
@@ -361,11 +375,11 @@ def start_single(ttl: float, stack: list) -> tuple[str, list[int]]:
     stack.append(_stop)
     url = f"http://127.0.0.1:{port}"
     serve.wait_healthy(url, process, serve.HEALTH_TIMEOUT_S)
-    return url, [process.pid]
+    return url, [process.pid], [url]
 
 
-def start_deployment(processes: int, ttl: float, stack: list) -> tuple[str, list[int]]:
-    """K app processes behind nginx; the URL and the pids of the apps and of nginx's processes."""
+def start_deployment(processes: int, ttl: float, stack: list) -> tuple[str, list[int], list[str]]:
+    """K app processes behind nginx: the URL, the pids of the apps and nginx, the apps' URLs."""
     deployment = serve.Deployment(
         processes=processes, port=serve.free_port(), extra_flags=_ttl_flags(ttl)
     )
@@ -373,7 +387,8 @@ def start_deployment(processes: int, ttl: float, stack: list) -> tuple[str, list
     deployment.start()
     children = Path(f"/proc/{deployment.nginx.pid}/task/{deployment.nginx.pid}/children")
     nginx_pids = [deployment.nginx.pid, *map(int, children.read_text().split())]
-    return deployment.url, [process.pid for process in deployment.apps] + nginx_pids
+    backends = [f"http://127.0.0.1:{port}" for port in deployment.app_ports]
+    return deployment.url, [process.pid for process in deployment.apps] + nginx_pids, backends
 
 
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -418,7 +433,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parse_args(argv)
     ttl = None if args.ttl < 0 else args.ttl
     runs = 1 + (args.processes > 0)
-    per_run = args.ramp + args.duration + 3 * args.timeout + (ttl or 0) + 30
+    per_run = args.ramp + args.duration + 3 * args.timeout + (ttl or 0) + RELEASE_PAUSE_S + 30
     hard_cap = args.hard_cap or runs * per_run + 120
 
     def _cap(signum, frame):
@@ -441,18 +456,23 @@ def main(argv: list[str] | None = None) -> int:
     )
     try:
         if args.url:
-            url, pids, label = args.url, args.pid, f"server at {args.url}"
+            url, pids, backends = args.url, args.pid, [args.url]
+            label = f"server at {args.url}"
         else:
-            url, pids = start_single(ttl or 0, cleanup)
+            url, pids, backends = start_single(ttl or 0, cleanup)
             label = "one app process"
-        reports.append(asyncio.run(classroom(url, pids, label=label, ttl=ttl, **kwargs)))
+        reports.append(
+            asyncio.run(classroom(url, pids, label=label, ttl=ttl, backends=backends, **kwargs))
+        )
         print(reports[-1].text(), flush=True)
         if args.processes:
             while cleanup:
                 cleanup.pop()()
-            url, pids = start_deployment(args.processes, ttl or 0, cleanup)
+            url, pids, backends = start_deployment(args.processes, ttl or 0, cleanup)
             label = f"{args.processes} app processes behind nginx"
-            reports.append(asyncio.run(classroom(url, pids, label=label, ttl=ttl, **kwargs)))
+            reports.append(
+                asyncio.run(classroom(url, pids, label=label, ttl=ttl, backends=backends, **kwargs))
+            )
             print(reports[-1].text(), flush=True)
             print(_gain(reports[0], reports[1]), flush=True)
     except HardCapReached as error:

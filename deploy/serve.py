@@ -41,6 +41,16 @@ DEFAULT_CONFIG = REPO / "deploy" / "config.toml"
 ROUTE_COOKIE = "sdofweb_route"
 NGINX = "nginx"
 HEALTH_TIMEOUT_S = 60.0
+# glibc malloc for the app processes (an operator's own setting in the environment wins). Every
+# rerun runs on its own thread, and by default each thread may get a malloc arena of its own and
+# freed arrays stay in the heap, so the memory of a class that has left is not given back.
+# Two arenas, blocks of 64 kB and more (a chart's arrays) mapped on their own and returned when
+# freed, and free memory at the top of the heap returned above 128 kB.
+MALLOC_ENVIRONMENT = {
+    "MALLOC_ARENA_MAX": "2",
+    "MALLOC_MMAP_THRESHOLD_": "65536",
+    "MALLOC_TRIM_THRESHOLD_": "131072",
+}
 
 
 def load_config(path: Path = DEFAULT_CONFIG) -> dict[str, dict[str, object]]:
@@ -137,7 +147,7 @@ def start_app(
     extra_flags : tuple of str
         More flags, after ``flags`` so that they take precedence.
     """
-    env = {**os.environ, "STREAMLIT_SERVER_COOKIE_SECRET": cookie_secret}
+    env = {**MALLOC_ENVIRONMENT, **os.environ, "STREAMLIT_SERVER_COOKIE_SECRET": cookie_secret}
     command = [sys.executable, "-m", "streamlit", "run", "app.py", *flags, *extra_flags]
     command += ["--server.address", "127.0.0.1", "--server.port", str(port)]
     output = log_path.open("ab") if log_path else subprocess.DEVNULL

@@ -238,3 +238,11 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
             await session.close()
 
     _run(scenario())
+
+
+def test_app_processes_run_with_the_malloc_settings(deployment):
+    for process in deployment.apps:
+        environ = Path(f"/proc/{process.pid}/environ").read_bytes().split(b"\0")
+        settings = dict(item.decode().split("=", 1) for item in environ if b"=" in item)
+        for name, value in serve.MALLOC_ENVIRONMENT.items():
+            assert settings[name] == os.environ.get(name, value)

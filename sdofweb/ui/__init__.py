@@ -8,8 +8,13 @@ equal by their change callbacks. Every rerun writes the configuration back into 
 
 from __future__ import annotations
 
+import ctypes
 import dataclasses
+import gc
 import math
+import sys
+import threading
+import time
 
 import numpy as np
 import streamlit as st
@@ -24,6 +29,10 @@ _IGNORED = "_sdofweb_ignored"
 _NOTICE = "_sdofweb_notice"
 _WRITTEN = "_sdofweb_written"
 _DAMPING_LABELS = {"c": "coefficient c", "zeta": "ratio ζ"}
+RELEASE_INTERVAL_S = 10.0
+_release_lock = threading.Lock()
+_last_release_s = time.monotonic()
+_MALLOC_TRIM = getattr(ctypes.CDLL(None), "malloc_trim", None) if sys.platform == "linux" else None
 
 
 def _exact_key(name: str) -> str:
@@ -361,3 +370,27 @@ def chart(figure, *, key: str, caption: str) -> None:
     """
     st.plotly_chart(figure, key=key, config=CHART_CONFIG)
     st.caption(caption)
+
+
+def release_memory() -> None:
+    """Collect garbage and give freed heap memory back, at most every ``RELEASE_INTERVAL_S``.
+
+    Streamlit's collection after every rerun (``runner.postScriptGC``) is off in production: it
+    took 40 % of the server's CPU under classroom load. Without any, the reference cycles of
+    sessions that have expired wait for a full collection that an idle server never reaches. And
+    glibc's ``malloc`` keeps the freed pages inside its heap unless asked (``malloc_trim``; other
+    C libraries have no such call and skip that step). One call costs about 0.1 s of CPU, so about
+    1 % of a core at this interval. Called from ``app.py`` on every rerun.
+    """
+    global _last_release_s
+    if time.monotonic() - _last_release_s < RELEASE_INTERVAL_S:
+        return
+    if not _release_lock.acquire(blocking=False):
+        return  # another session's rerun is at it
+    try:
+        _last_release_s = time.monotonic()
+        gc.collect()
+        if _MALLOC_TRIM is not None:
+            _MALLOC_TRIM(0)
+    finally:
+        _release_lock.release()
