@@ -125,6 +125,15 @@ def test_generated_nginx_config_is_valid(deployment):
     assert check.returncode == 0, check.stderr
 
 
+def test_app_processes_run_with_the_malloc_settings(deployment):
+    """Read before any test kills a process (a restarted one has a new pid)."""
+    for process in deployment.apps:
+        environ = Path(f"/proc/{process.pid}/environ").read_bytes().split(b"\0")
+        settings = dict(item.decode().split("=", 1) for item in environ if b"=" in item)
+        for name, value in serve.MALLOC_ENVIRONMENT.items():
+            assert settings[name] == os.environ.get(name, value)
+
+
 def _run(coroutine):
     """Run a scenario to completion in a thread of its own: after a browser test, Playwright's
     sync API leaves an event loop running in this thread, where asyncio.run() is refused."""
@@ -238,11 +247,3 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
             await session.close()
 
     _run(scenario())
-
-
-def test_app_processes_run_with_the_malloc_settings(deployment):
-    for process in deployment.apps:
-        environ = Path(f"/proc/{process.pid}/environ").read_bytes().split(b"\0")
-        settings = dict(item.decode().split("=", 1) for item in environ if b"=" in item)
-        for name, value in serve.MALLOC_ENVIRONMENT.items():
-            assert settings[name] == os.environ.get(name, value)
