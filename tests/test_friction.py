@@ -292,6 +292,19 @@ def test_a_turn_sooner_than_float64_resolves_is_a_stop_at_zero():
     assert np.all(r.x == r.stop_positions[0]) and np.all(r.v == 0.0)
 
 
+def test_overdamped_after_its_first_stop_creeps_for_ever():
+    # ζ = 5e29: v0 = 1e-12 m/s turns at ln(1 + v0 c/(k y0))/(c/m) = ln(1 + 1e6)/1e42 s (hand,
+    # slow root −k/c, fast −c/m), where k |x| = 1e12 N > F; from rest it creeps towards the
+    # edge of the stick band x = F/k = 1e-24 m and never reaches it: rest_time is inf, as
+    # FrictionResponse says.
+    osc = sw.Oscillator(m=1e-12, c=1e30, k=1e12)
+    r = fr.coulomb_free_response(osc, friction=1e-12, x0=1.0, v0=1e-12, t=np.array([]))
+    assert r.stop_times == pytest.approx([math.log1p(1e6) / 1e42], rel=1e-14)
+    assert r.stop_positions == pytest.approx([1.0], rel=1e-15)
+    assert r.final_position == pytest.approx(1e-24, rel=1e-15)
+    assert r.rest_time == math.inf
+
+
 def test_a_cycle_count_beyond_the_limit_is_refused_by_name():
     # 2^63 cycles gave an IndexError (np.arange of a float)
     with pytest.raises(ValueError, match="cycles must be <= 100000"):

@@ -340,6 +340,7 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0
     "phenomena.buildup_time": {"result"},  # −ln(1 − fraction)/σ: inf when c = 0
     "response.velocity_zero_time": {"result"},  # inf when ζ >= 1 and v keeps its sign
+    "friction.coulomb_free_response": {"rest_time"},  # inf when it creeps to rest (ζ >= 1)
     "Oscillator.quality_factor": {"result"},
     "Oscillator.period_d": {"result"},
     "Oscillator.log_decrement": {"result"},
