@@ -264,3 +264,10 @@ def test_frequency_page_states_the_numbers_at_the_forcing_frequency():
     # ζ = 0.1 at β = 1: k|H| = 1/(2ζ) = 5, ψ = 90°, P0|H| = 2·5/1 m; peak 1/(2ζ sqrt(1 − ζ²)).
     assert "k|H| = 5," in line and "ψ = 90°" in line and "P₀|H| = 10 m" in line
     assert "k|H| = 5.025 at ω = 0.9899 rad/s" in line
+
+
+def test_frequency_page_shows_undamped_resonance_as_infinity():
+    at = start({"m": "1", "k": "1", "c": "0", "omega": "1", "P0": "2"}, page=PAGES[1])
+    assert not at.exception
+    (line,) = [m.value for m in at.markdown if m.value.startswith("At ω")]
+    assert "k|H| = ∞," in line and "P₀|H| = ∞." in line and "inf" not in line

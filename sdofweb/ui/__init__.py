@@ -265,6 +265,11 @@ def equations(motion: str, general: str, numeric: str) -> None:
     st.latex(rf"\begin{{aligned}} x(t) &= {general_side} \\ &= {numeric_side} \end{{aligned}}")
 
 
+def _shown(value: float, unit: str = "") -> str:
+    """A value with 4 significant digits and its unit, or ∞."""
+    return "∞" if math.isinf(value) else f"{value:.4g}{unit}"
+
+
 def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
     """One line: amplification and phase lag at the current ω, the steady amplitude, the peak."""
     osc = config.oscillator
@@ -279,8 +284,8 @@ def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
     steady = values["steady amplitude"]
     st.markdown(
         f"At ω = {config.omega:.4g} rad/s (β = {config.omega / osc.omega_n:.4g}): "
-        f"k|H| = {values['amplification at ω']:.4g}, ψ = {values['phase lag at ω']:.4g}°, "
-        f"steady amplitude P₀|H| = {steady:.4g} m. Resonance peak: {peak_text}."
+        f"k|H| = {_shown(values['amplification at ω'])}, ψ = {values['phase lag at ω']:.4g}°, "
+        f"steady amplitude P₀|H| = {_shown(steady, ' m')}. Resonance peak: {peak_text}."
     )
 
 
@@ -290,11 +295,9 @@ def derived_table(quantities: tuple[Derived, ...]) -> None:
     for item in quantities:
         if item.value is None:
             value = "—"
-        elif math.isinf(item.value):
-            value = "∞"
         else:
             separator = "" if item.unit == "°" else " "
-            value = f"{item.value:.4g}{separator}{item.unit}".strip()
+            value = _shown(item.value, f"{separator}{item.unit}").strip()
         rows.append(f"| ${item.symbol}$ | {item.name} | {value} |")
     st.markdown("\n".join(rows))
 
