@@ -1,4 +1,5 @@
-"""A short smoke run of the classroom load bench: three sessions for three seconds, one process."""
+"""A short smoke run of the classroom load bench: three sessions for three seconds, one process,
+and the two visitors after a 1 s session TTL."""
 
 import json
 import subprocess
@@ -23,7 +24,7 @@ def test_classroom_bench_runs_a_tiny_class_and_stops_by_itself(tmp_path):
             "--ramp",
             "1",
             "--ttl",
-            "-1",
+            "1",
             "--timeout",
             "20",
             "--hard-cap",
@@ -42,4 +43,5 @@ def test_classroom_bench_runs_a_tiny_class_and_stops_by_itself(tmp_path):
     assert report["reruns_completed"] == report["reruns_scheduled"] >= 6
     assert 0 < report["latency_median_s"] <= report["latency_p95_s"] <= report["latency_max_s"]
     assert report["rss_before_mb"] > 10 and report["cpu_seconds_per_rerun"] > 0
+    assert report["rss_after_ttl_mb"] > 10  # the visitors after the TTL came and went
     assert "reruns completed" in run.stdout
