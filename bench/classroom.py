@@ -252,15 +252,17 @@ async def classroom(
 ) -> Report:
     """Run the class against ``url``; ``pids`` are the server processes to watch.
 
-    ``backends`` are the app processes' own URLs, which the visitors after the TTL open one by
-    one (default: ``url``): each process drops its expired sessions only when it is written to.
+    ``backends`` are the app processes' own URLs (default: ``url``). The teacher's tab before the
+    class and the visitors after the TTL open each of them: every process imports the app on its
+    first session, and drops its expired sessions only when its session store is written to.
     """
-    warm = StreamlitSession(url, timeout_s=timeout_s)  # imports and caches, as the teacher's tab
-    await warm.open()
-    await warm.rerun()
-    for value in (0.1, 0.2, 0.3):
-        await warm.set_slider("x0", value)
-    await warm.close()
+    for backend in backends or [url]:  # imports and caches in every process, as the teacher's tab
+        warm = StreamlitSession(backend, timeout_s=timeout_s)
+        await warm.open()
+        await warm.rerun()
+        for value in (0.1, 0.2, 0.3):
+            await warm.set_slider("x0", value)
+        await warm.close()
     await asyncio.sleep(1.0)
     rss_before = rss_mb(pids)
 
