@@ -33,7 +33,6 @@ import os
 import random
 import signal
 import statistics
-import subprocess
 import sys
 import threading
 import time
@@ -367,14 +366,7 @@ def start_single(ttl: float, stack: list) -> tuple[str, list[int], list[str]]:
         extra_flags=_ttl_flags(ttl),
     )
 
-    def _stop() -> None:
-        process.terminate()
-        try:
-            process.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            process.kill()
-
-    stack.append(_stop)
+    stack.append(lambda: serve.stop_processes(process))
     url = f"http://127.0.0.1:{port}"
     serve.wait_healthy(url, process, serve.HEALTH_TIMEOUT_S)
     return url, [process.pid], [url]

@@ -39,14 +39,11 @@ from __future__ import annotations
 import argparse
 import base64
 import os
-import socket
 import statistics
 import subprocess
 import sys
 import tempfile
 import textwrap
-import time
-import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -54,6 +51,9 @@ from urllib.parse import urlsplit
 from playwright.sync_api import Page, sync_playwright
 from streamlit.proto.BackMsg_pb2 import BackMsg
 from streamlit.proto.ForwardMsg_pb2 import ForwardMsg
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "deploy"))
+import serve
 
 REPO = Path(__file__).resolve().parents[1]
 CHROMIUM = "/usr/bin/chromium"
@@ -188,14 +188,8 @@ class Row:
     note: str = ""
 
 
-def _free_port() -> int:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return probe.getsockname()[1]
-
-
 def _start_streamlit(script: Path, cwd: Path) -> tuple[subprocess.Popen, str]:
-    port = _free_port()
+    port = serve.free_port()
     process = subprocess.Popen(
         [
             sys.executable,
@@ -219,26 +213,12 @@ def _start_streamlit(script: Path, cwd: Path) -> tuple[subprocess.Popen, str]:
         stderr=subprocess.DEVNULL,
     )
     url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        if process.poll() is not None:
-            raise RuntimeError(f"streamlit run {script} exited with {process.returncode}")
-        try:
-            with urllib.request.urlopen(f"{url}/_stcore/health", timeout=1) as reply:
-                if reply.read() == b"ok":
-                    return process, url
-        except OSError:
-            time.sleep(0.1)
-    process.kill()
-    raise RuntimeError(f"streamlit run {script} did not answer on {url}")
-
-
-def _stop(process: subprocess.Popen) -> None:
-    process.terminate()
     try:
-        process.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        process.kill()
+        serve.wait_healthy(url, process, timeout_s=60)
+    except RuntimeError:
+        serve.stop_processes(process)
+        raise
+    return process, url
 
 
 def _wait_for_run(page: Page) -> None:
@@ -497,8 +477,7 @@ def main() -> None:
                     page.close()
                 browser.close()
         finally:
-            _stop(app)
-            _stop(bare)
+            serve.stop_processes(app, bare)
     _print_table(rows, bare_row, load_before, os.getloadavg())
 
 

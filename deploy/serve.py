@@ -124,6 +124,19 @@ def wait_healthy(url: str, process: subprocess.Popen | None, timeout_s: float) -
     raise RuntimeError(f"{url}/_stcore/health did not answer ok within {timeout_s} s")
 
 
+def stop_processes(*processes: subprocess.Popen | None, grace_s: float = 10.0) -> None:
+    """SIGTERM to every process still running, then SIGKILL to any not gone after ``grace_s`` s."""
+    running = [p for p in processes if p is not None and p.poll() is None]
+    for process in running:
+        process.terminate()
+    for process in running:
+        try:
+            process.wait(timeout=grace_s)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait()
+
+
 def start_app(
     port: int,
     *,
@@ -362,15 +375,7 @@ class Deployment:
 
     def stop(self) -> None:
         """Stop nginx and every app process (SIGTERM, then SIGKILL after 10 s)."""
-        running = [p for p in [self.nginx, *self.apps] if p is not None and p.poll() is None]
-        for process in running:
-            process.terminate()
-        for process in running:
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait()
+        stop_processes(self.nginx, *self.apps)
 
 
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:

@@ -8,11 +8,8 @@ error instead.
 from __future__ import annotations
 
 import os
-import socket
 import subprocess
 import sys
-import time
-import urllib.request
 from pathlib import Path
 from urllib.parse import urlsplit
 
@@ -20,6 +17,9 @@ import pytest
 
 CHROMIUM = Path("/usr/bin/chromium")
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "deploy"))
+import serve  # noqa: E402  (deploy/serve.py: free ports, health checks, stopping processes)
+
 ARTIFACTS = REPO / "test-artifacts"
 CHROMIUM_ARGS = [
     "--headless",
@@ -60,30 +60,10 @@ def browser_context_args(browser_context_args):
     return {**browser_context_args, "viewport": {"width": 1600, "height": 1000}}
 
 
-def _free_port() -> int:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return probe.getsockname()[1]
-
-
-def _wait_healthy(base_url: str, process: subprocess.Popen, timeout_s: float = 30.0) -> None:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if process.poll() is not None:
-            raise RuntimeError(f"streamlit exited with code {process.returncode}")
-        try:
-            with urllib.request.urlopen(f"{base_url}/_stcore/health", timeout=1) as reply:
-                if reply.read().decode() == "ok":
-                    return
-        except OSError:
-            time.sleep(0.1)
-    raise RuntimeError(f"streamlit did not answer {base_url}/_stcore/health in {timeout_s} s")
-
-
 @pytest.fixture(scope="session")
 def app_url():
     """Base URL of a Streamlit server running app.py on a free loopback port."""
-    port = _free_port()
+    port = serve.free_port()
     process = subprocess.Popen(
         [
             sys.executable,
@@ -106,14 +86,10 @@ def app_url():
     )
     base_url = f"http://127.0.0.1:{port}"
     try:
-        _wait_healthy(base_url, process)
+        serve.wait_healthy(base_url, process, timeout_s=30)
         yield base_url
     finally:
-        process.terminate()
-        try:
-            process.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            process.kill()
+        serve.stop_processes(process)
 
 
 #: Streamlit's client first asks for these under the page's own path (``/<page>/_stcore/health``) to
