@@ -18,6 +18,7 @@ from __future__ import annotations
 import statistics
 import time
 import tracemalloc
+from functools import partial
 
 import mpmath
 import numpy as np
@@ -34,7 +35,9 @@ def naive_free(osc, x0, v0, t):
     decay, cosine, sine = np.exp(-sigma * t), np.cos(omega_d * t), np.sin(omega_d * t)
     a_cos, b_sin = x0, (v0 + sigma * x0) / omega_d
     x = decay * (a_cos * cosine + b_sin * sine)
-    v = decay * ((omega_d * b_sin - sigma * a_cos) * cosine - (omega_d * a_cos + sigma * b_sin) * sine)
+    v = decay * (
+        (omega_d * b_sin - sigma * a_cos) * cosine - (omega_d * a_cos + sigma * b_sin) * sine
+    )
     a = -2.0 * sigma * v - omega_d**2 * x - sigma**2 * x
     return x, v, a
 
@@ -136,13 +139,12 @@ def main():
     memory = []
     for n_points in (1_000, 10_000, 100_000, 1_000_000):
         t = np.linspace(0.0, T_END, n_points)
-        free = median_ms(lambda: sw.free_response(osc, x0=X0, v0=V0, t=t), n_points)
-        naive_f = median_ms(lambda: naive_free(osc, X0, V0, t), n_points)
-        forced = median_ms(
-            lambda: sw.forced_response(osc, P0=P0, omega=OMEGA, t=t, x0=X0, v0=V0), n_points
-        )
-        naive = median_ms(lambda: naive_forced(osc, P0, OMEGA, X0, V0, t), n_points)
-        dop = median_ms(lambda: dop853_forced(osc, P0, OMEGA, X0, V0, t), 1e7)
+        forced_call = partial(sw.forced_response, osc, P0=P0, omega=OMEGA, t=t, x0=X0, v0=V0)
+        free = median_ms(partial(sw.free_response, osc, x0=X0, v0=V0, t=t), n_points)
+        naive_f = median_ms(partial(naive_free, osc, X0, V0, t), n_points)
+        forced = median_ms(forced_call, n_points)
+        naive = median_ms(partial(naive_forced, osc, P0, OMEGA, X0, V0, t), n_points)
+        dop = median_ms(partial(dop853_forced, osc, P0, OMEGA, X0, V0, t), 1e7)
         print(
             f"{n_points:>8} {free:>8.3f} {naive_f:>10.3f} {forced:>8.3f} {naive:>12.3f} "
             f"{dop:>9.2f} {forced / naive:>12.2f} {dop / forced:>13.1f}"
@@ -150,8 +152,8 @@ def main():
         memory.append(
             (
                 n_points,
-                peak_mb(lambda: sw.forced_response(osc, P0=P0, omega=OMEGA, t=t, x0=X0, v0=V0)),
-                peak_mb(lambda: naive_forced(osc, P0, OMEGA, X0, V0, t)),
+                peak_mb(forced_call),
+                peak_mb(partial(naive_forced, osc, P0, OMEGA, X0, V0, t)),
             )
         )
 
