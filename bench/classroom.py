@@ -16,7 +16,7 @@ Streamlit's disconnected-session time ``server.disconnectedSessionTTL`` (default
 app process this bench starts gets ``--ttl``, 10 s by default), then lets two more visitors come
 and go 12 s apart: the session store drops expired sessions only when it is next written to (the
 first visitor's leaving), and the app gives memory back on a rerun at most every 10 s
-(``sdofweb.ui.release_memory``; the second visitor).
+(``sdofweb.app.ui.release_memory``; the second visitor).
 
 Everything runs on loopback and stops by itself: a hard cap (``--hard-cap``, default: the phases'
 sum plus two minutes) ends the run, and every process the bench started, whatever happens.
@@ -308,7 +308,7 @@ async def classroom(
         await asyncio.sleep(ttl + 2.0)
         # two later visitors: the first one's leaving is a write to the session store, which
         # drops the expired sessions; the second one's page load comes after the app's
-        # memory-release interval (sdofweb.ui.RELEASE_INTERVAL_S)
+        # memory-release interval (sdofweb.app.ui.RELEASE_INTERVAL_S)
         for pause_s in (0.0, RELEASE_PAUSE_S):
             await asyncio.sleep(pause_s)
             for backend in backends or [url]:

@@ -22,7 +22,7 @@ the parameter and the bound (``sdofweb._checks``).
 
 import importlib
 
-from sdofweb.frequency import amplification, frequency_response, phase_lag
+from sdofweb.frequency import amplification, amplification_peak, frequency_response, phase_lag
 from sdofweb.oscillator import REGIMES, Oscillator
 from sdofweb.response import ForcedResponse, Response, forced_response, free_response
 
@@ -32,6 +32,7 @@ __all__ = [
     "Oscillator",
     "Response",
     "amplification",
+    "amplification_peak",
     "forced_response",
     "free_response",
     "frequency_response",

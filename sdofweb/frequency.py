@@ -83,3 +83,28 @@ def phase_lag(osc: Oscillator, omega: object) -> np.ndarray:
     stiffness_excess = osc.k - osc.m * omega * omega
     lag = np.arctan2(osc.c * omega, stiffness_excess)
     return np.where((stiffness_excess == 0) & (osc.c * omega == 0), math.pi / 2, lag)
+
+
+def amplification_peak(osc: Oscillator) -> tuple[float, float]:
+    """Frequency and height of the largest dynamic amplification k|H(ω)| over ω >= 0.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+
+    Returns
+    -------
+    tuple of float
+        ``(omega_peak, peak)``: ω in rad/s where k|H| is largest and that largest value
+        (dimensionless). For ζ < 1/√2 the peak is at ωn√(1 − 2ζ²) with height 1/(2ζ√(1 − ζ²));
+        for ζ >= 1/√2 it is at ω = 0 with height 1; undamped, it is ``(ωn, inf)``, and the height
+        is ``inf`` too where ζ is so small (below about 1e-308) that it passes float64.
+    """
+    zeta = osc.zeta
+    if zeta == 0.0:  # c = 0, or subnormal beside c_critical
+        return osc.omega_n, math.inf
+    if 2.0 * zeta * zeta >= 1.0:
+        return 0.0, 1.0
+    omega_peak = osc.omega_n * math.sqrt(1.0 - 2.0 * zeta * zeta)
+    return omega_peak, 1.0 / (2.0 * zeta * math.sqrt((1.0 - zeta) * (1.0 + zeta)))

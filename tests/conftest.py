@@ -1,7 +1,27 @@
-"""Shared test configuration: a derandomised hypothesis profile so that CI failures reproduce."""
+"""Shared test configuration: a marker per test folder, and a derandomised hypothesis profile so
+that CI failures reproduce.
+
+The folders follow the code: ``core`` (numpy/scipy only), ``app`` (the app layer, pages under
+AppTest), ``browser`` (headless Chromium) and ``deploy`` (nginx, the load bench). Each test gets
+its folder's marker, so ``python -m pytest -m core`` runs the core alone.
+"""
+
+from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
+
+TESTS = Path(__file__).resolve().parent
+FOLDERS = ("core", "app", "browser", "deploy")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark each test with its folder; a test outside the four folders is an error."""
+    for item in items:
+        folder = Path(item.path).resolve().relative_to(TESTS).parts[0]
+        if folder not in FOLDERS:
+            raise pytest.UsageError(f"{item.nodeid}: tests live in one of {FOLDERS}")
+        item.add_marker(folder)
 
 settings.register_profile(
     "sdofweb",

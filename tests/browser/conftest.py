@@ -7,6 +7,7 @@ error instead.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import subprocess
 import sys
@@ -60,9 +61,9 @@ def browser_context_args(browser_context_args):
     return {**browser_context_args, "viewport": {"width": 1600, "height": 1000}}
 
 
-@pytest.fixture(scope="session")
-def app_url():
-    """Base URL of a Streamlit server running app.py on a free loopback port."""
+@contextlib.contextmanager
+def streamlit_server():
+    """A new Streamlit process running app.py on a free loopback port; yields its base URL."""
     port = serve.free_port()
     process = subprocess.Popen(
         [
@@ -90,6 +91,20 @@ def app_url():
         yield base_url
     finally:
         serve.stop_processes(process)
+
+
+@pytest.fixture(scope="session")
+def app_url():
+    """Base URL of the Streamlit server the browser tests share."""
+    with streamlit_server() as base_url:
+        yield base_url
+
+
+@pytest.fixture
+def fresh_app_url():
+    """Base URL of a Streamlit process of its own that no request has reached yet."""
+    with streamlit_server() as base_url:
+        yield base_url
 
 
 #: Streamlit's client first asks for these under the page's own path (``/<page>/_stcore/health``) to

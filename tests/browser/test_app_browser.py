@@ -7,13 +7,14 @@ Float64Array), the derived-quantities table, the sliders' values and the address
 
 from __future__ import annotations
 
-import ast
 import math
 from pathlib import Path
 from urllib.parse import parse_qs, urlsplit
 
 import pytest
 from playwright.sync_api import Page, expect
+
+from sdofweb.app.ui import shell
 
 REPO = Path(__file__).resolve().parents[2]
 TIMEOUT_MS = 30_000
@@ -58,25 +59,13 @@ DERIVED_JS = """() => {
 }"""
 
 
-def _app_pages() -> list[tuple[str, str]]:
-    """(url path, page name) of every ``st.Page`` in app.py, the default page at path ``""``.
-
-    Only names the tests; the test that opens the sidebar checks that the browser lists exactly
-    these pages, and visits any page this reading of app.py missed.
-    """
-    pages = []
-    for node in ast.walk(ast.parse((REPO / "app.py").read_text())):
-        if not (isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "Page"):
-            continue
-        keywords = {k.arg: k.value for k in node.keywords}
-        name = Path(ast.literal_eval(node.args[0])).stem
-        url_path = ast.literal_eval(keywords["url_path"]) if "url_path" in keywords else name
-        default = "default" in keywords and ast.literal_eval(keywords["default"])
-        pages.append(("" if default else url_path, name))
-    return pages
-
-
-APP_PAGES = _app_pages()
+#: (url path, page name) of every page, the default page at path ``""``. Only names the tests; the
+#: test that opens the sidebar checks that the browser lists exactly these pages, and visits any
+#: page this list missed.
+APP_PAGES = [
+    ("" if entry.path == shell.DEFAULT_PAGE else entry.url_path, entry.url_path)
+    for entry in shell.PAGES
+]
 
 
 def _wait_for_run(page: Page) -> None:

@@ -10,7 +10,7 @@ import numpy as np
 from playwright.sync_api import expect
 
 from sdofweb import identification, measurement
-from sdofweb.charts import lab as charts_lab
+from sdofweb.app.charts import lab as charts_lab
 
 T = np.arange(600) * 0.005  # s
 X = 0.003 * np.exp(-0.6 * T) * np.cos(2 * np.pi * 4.0 * T)  # m

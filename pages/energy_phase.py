@@ -1,0 +1,44 @@
+"""Energy and the phase plane: KE, PE, dissipated and input energy, the balance, x against v."""
+
+import streamlit as st
+
+from sdofweb import energy
+from sdofweb.app import parameters, ui
+from sdofweb.app.charts import teaching as charts_teaching
+from sdofweb.app.content import captions
+from sdofweb.app.ui import shell
+
+shell.ensure()
+
+config = ui.current_config()
+osc = config.oscillator
+P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
+t = config.times()
+st.title("Energy and phase plane")
+ui.preset_note(parameters.matching_preset(config), page="energy_phase")
+
+try:
+    balance = energy.energy_balance(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+except ValueError as problem:
+    st.warning(f"The energy balance is not drawn: {problem}. Shorten the duration.")
+    st.stop()
+columns = st.columns(3)
+columns[0].metric("initial energy E₀", f"{balance.initial:.5g} J")
+columns[1].metric(f"dissipated by t = {t[-1]:.4g} s", f"{balance.dissipated[-1]:.5g} J")
+columns[2].metric("balance residual / largest energy", f"{balance.relative_residual:.1e}")
+st.caption(
+    "KE + PE + D − W = E₀ holds exactly: D = ∫cv²dt and W = ∫P v dt are integrated from the exact "
+    "velocity (Gauss–Legendre), separately from KE and PE, so the residual shows rounding only."
+)
+figure = charts_teaching.energy_figure(balance)
+ui.chart(figure, key="energy_chart", caption=captions.energy_balance(balance))
+
+st.subheader("Phase portrait")
+response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+ellipse = None
+steady_exists = not (osc.c == 0.0 and osc.k == osc.m * omega * omega)
+if config.forced and omega > 0.0 and steady_exists:
+    ellipse = energy.steady_ellipse(osc, P0=P0, omega=omega)
+figure = charts_teaching.phase_portrait_figure(response, ellipse=ellipse)
+caption = captions.phase_portrait(config.x0, config.v0, osc, forced=config.forced and omega > 0)
+ui.chart(figure, key="phase_chart", caption=caption)

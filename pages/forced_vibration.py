@@ -1,0 +1,90 @@
+"""Forced vibration: transient, steady, total; beats, resonance build-up, lag, transmissibility."""
+
+import math
+
+import streamlit as st
+
+from sdofweb import energy, phenomena, transmissibility
+from sdofweb.app import parameters, ui
+from sdofweb.app.charts import teaching as charts_teaching
+from sdofweb.app.content import captions
+from sdofweb.app.ui import shell
+
+shell.ensure()
+
+config = ui.current_config()
+osc = config.oscillator
+omega, P0 = config.omega, config.P0
+st.title("Forced vibration")
+ui.preset_note(parameters.matching_preset(config), page="forced_vibration")
+if not config.forced or omega == 0.0:
+    st.info(
+        "No force acts: set P₀ > 0 and ω > 0 in the sidebar, pick a preset, or drive this system."
+    )
+    static = 0.5 * abs(config.x0) or 0.05  # m: a static deflection P0/k comparable to the motion
+    st.button(
+        f"Drive it: P₀ = k · {static:.3g} m at ω = 0.9 ωn",
+        on_click=ui.send_to_sidebar,
+        kwargs={"P0": osc.k * static, "omega": 0.9 * osc.omega_n},
+        key="drive",
+    )
+    st.stop()
+
+t = config.times()
+response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+at_resonance = math.isclose(omega, osc.omega_n, rel_tol=1e-9)
+envelope, events, facts, period = None, [], [], None
+if osc.c == 0.0 and omega == osc.omega_n:
+    envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "linear growth P₀t/(2mωn)")
+    facts.append(
+        f"Undamped resonance: no steady state; the amplitude grows at P₀/(2mωn) = "
+        f"{P0 / (2 * osc.m * osc.omega_n):.4g} m/s."
+    )
+elif osc.c == 0.0:
+    period = phenomena.beat_period(osc, omega)
+    envelope = (phenomena.beat_envelope(osc, P0=P0, omega=omega, t=t), "beat envelope")
+    events = [((j + 0.5) * period, "amplitude max") for j in range(int(t[-1] / period + 0.5))]
+    facts.append(f"Beat period 2π/|ωn − ω| = {period:.4g} s, the time between amplitude maxima.")
+elif at_resonance and osc.zeta < 0.3:
+    envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "build-up P₀|H|(1 − e^(−σt))")
+    t95 = phenomena.buildup_time(osc)
+    events = [(t95, "95 %")] if t95 <= t[-1] else []
+    facts.append(
+        f"Build-up to P₀|H| = {phenomena.steady_resonant_amplitude(osc, P0=P0):.4g} m; "
+        f"95 % of it after ln 20/σ = {t95:.4g} s."
+    )
+if envelope is not None and (config.x0 or config.v0):
+    envelope = None
+    facts.append("The envelope drawn assumes a start from rest: set x₀ = v₀ = 0 to see it.")
+figure = charts_teaching.forced_figure(
+    response, P0=P0, omega=omega, envelope=envelope, events=events
+)
+caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
+ui.chart(figure, key="forced_chart", caption=caption)
+for fact in facts:
+    st.markdown(fact)
+
+if not (osc.c == 0.0 and omega == osc.omega_n):
+    amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
+    columns = st.columns(3)
+    columns[0].metric("steady amplitude X = P₀|H|", f"{amplitude:.4g} m")
+    columns[1].metric("phase lag ψ", f"{math.degrees(lag):.4g}°")
+    columns[2].metric("time lag ψ/ω", f"{lag / omega:.4g} s")
+    lag_figure = charts_teaching.phase_lag_figure(amplitude=amplitude, lag=lag, omega=omega, P0=P0)
+    ui.chart(lag_figure, key="lag_chart", caption=captions.phase_lag(amplitude, lag, omega))
+
+st.subheader("Base excitation, force transmitted, rotating unbalance")
+st.caption(
+    "Top: |X/Y| for a base moving as Y sin ωt, equal to the ratio of the force passed to the base "
+    "to P₀. Bottom: a rotating unbalance m₀ at radius e drives with m₀eω²: m X/(m₀ e) = "
+    "β²/|1 − β² + 2iζβ| (the motion relative to a moving base has the same curve)."
+)
+beta = omega / osc.omega_n
+family = charts_teaching.transmissibility_figure(
+    transmissibility.FAMILY_ZETAS,
+    zeta_now=osc.zeta,
+    beta_now=beta,
+    beta_range=(0.05, max(5.0, 1.2 * beta)),
+)
+caption = captions.transmissibility_family(transmissibility.FAMILY_ZETAS, osc, omega)
+ui.chart(family, key="transmissibility_chart", caption=caption)

@@ -1,0 +1,26 @@
+"""Frequency response: amplification k|H| and phase lag ψ against β, with the paper's family."""
+
+import streamlit as st
+
+from sdofweb.app import charts, parameters, ui
+from sdofweb.app.content import captions
+from sdofweb.app.ui import shell
+from sdofweb.frequency import amplification_peak
+
+shell.ensure()
+
+config = ui.current_config()
+osc = config.oscillator
+
+st.title("Frequency response")
+ui.preset_note(parameters.matching_preset(config), page="frequency_response")
+st.markdown(
+    r"Steady response to $P_0\sin(\omega t)$: $x_p = \frac{P_0}{k}\,k|H|\,\sin(\omega t - \psi)$"
+    r" with $k|H| = 1/\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}$ and $\beta = \omega/\omega_n$."
+)
+ui.forcing_summary(config, amplification_peak(osc))
+ui.chart(
+    charts.frequency_response_figure(osc, config.omega),
+    key="frequency_chart",
+    caption=captions.frequency_response(osc, config.omega, charts.FAMILY_ZETAS),
+)

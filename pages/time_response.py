@@ -1,0 +1,50 @@
+"""Time response: x, v and a against t, the regime, the derived quantities and the solution."""
+
+import dataclasses
+
+import streamlit as st
+
+from sdofweb.app import charts, derived, parameters, ui
+from sdofweb.app.content import captions, latex
+from sdofweb.app.ui import shell
+
+shell.ensure()
+
+config = ui.current_config()
+osc = config.oscillator
+preset = parameters.matching_preset(config)
+response = config.response()
+resonant = config.forced and osc.c == 0.0 and osc.k == osc.m * config.omega**2
+
+st.title("Time response")
+ui.regime_badge(osc.regime, forced=config.forced, resonant=resonant)
+ui.preset_note(preset, page="time_response")
+
+ui.equations(latex.equation_of_motion(config), *latex.solution(config))
+chart_column, side_column = st.columns([0.72, 0.28])
+with side_column:
+    ui.derived_table(derived.derived_quantities(config))
+
+amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
+envelope = None
+if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
+    envelope = (amplitude_phase[0], osc.sigma)
+others = [dataclasses.replace(config, c=c) for c in (preset.comparison_c if preset else ())]
+comparisons = [
+    (f"x, c = {other.c:g} N·s/m ({other.oscillator.regime})", other.response()) for other in others
+]
+name = f"x, c = {osc.c:.4g} N·s/m ({osc.regime})" if comparisons else "displacement x"
+with chart_column:
+    figure = charts.time_response_figure(
+        response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
+    )
+    caption = captions.time_response(config, [other.c for other in others])
+    ui.chart(figure, key="time_chart", caption=caption)
+    if config.parts and not config.forced:
+        st.caption("No force acts (P₀ = 0): the motion is all transient, there is no steady part.")
+    if config.samples_per_period() < 10:
+        st.warning(
+            "More periods than the chart can draw faithfully: shorten the duration to see the "
+            "wave form."
+        )
+    ui.csv_download(response)

@@ -1,0 +1,15 @@
+"""The classroom app built on the core: what the pages show, drawn with Plotly and Streamlit.
+
+Installed with the ``app`` extra (``pip install "sdofweb[app]"``). Its layers, from the bottom:
+
+- :mod:`sdofweb.app.parameters`: the sidebar's quantities, their limits, the presets and the
+  URL form of a configuration (numpy only);
+- :mod:`sdofweb.app.derived` and :mod:`sdofweb.app.content`: the derived-quantity table, the
+  teaching text, captions, equations and exercises (numpy only);
+- :mod:`sdofweb.app.mechanism`: the geometry of the drawn mass, spring and damper (numpy only);
+- :mod:`sdofweb.app.charts`: Plotly figures, no Streamlit;
+- :mod:`sdofweb.app.ui`: the only modules that import Streamlit.
+
+The core (every ``sdofweb`` module outside this package) never imports from here; the
+``[tool.importlinter]`` contracts in ``pyproject.toml`` hold the direction in the tests.
+"""

@@ -1,0 +1,347 @@
+"""Plotly figures of the oscillator's responses: core results in, ``go.Figure`` out.
+
+Figures are plain ``go.Figure`` objects with axis domains (cheaper to build than
+``make_subplots``), numpy arrays in every trace (Plotly encodes them as base64), uniformly sampled
+traces given by ``x0`` and ``dx`` instead of a repeated time array, transparent backgrounds and no
+fixed font colour, so that they follow the host's light or dark theme. Colours: Okabe–Ito.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import plotly.graph_objects as go
+
+from sdofweb.app.charts import base
+from sdofweb.frequency import amplification, amplification_peak, phase_lag
+from sdofweb.oscillator import Oscillator
+from sdofweb.response import ForcedResponse, Response
+
+#: Dash styles of the comparison curves (Fig. 5.2's other dampings).
+COMPARISON_DASHES = ("dash", "dot", "dashdot")
+#: Damping ratios of the paper's Fig. 7.1 family.
+FAMILY_ZETAS = tuple(round(0.1 * i, 1) for i in range(1, 11))
+#: Points per family curve; the current system gets twice as many plus its peak.
+FAMILY_POINTS = 200
+#: Default β range of the frequency figure (the paper's logspace(−1, 1)).
+BETA_RANGE = (0.1, 10.0)
+
+_PANELS = (  # (name, axis suffix, y domain, axis title, hover unit)
+    ("x", "", (0.70, 1.0), "displacement x (m)", "m"),
+    ("v", "2", (0.36, 0.64), "velocity v (m/s)", "m/s"),
+    ("a", "3", (0.0, 0.30), "acceleration a (m/s²)", "m/s²"),
+)
+
+
+def time_response_figure(
+    response: Response,
+    *,
+    envelope: tuple[float, float] | None = None,
+    parts: bool = False,
+    comparisons: Sequence[tuple[str, Response]] = (),
+    name: str = "displacement x",
+    height: int = 700,
+) -> go.Figure:
+    """x, v and a against t, stacked over one shared time axis.
+
+    Parameters
+    ----------
+    response : Response or ForcedResponse
+        The motion drawn: t in s, x in m, v in m/s, a in m/s².
+    envelope : tuple of float, optional
+        ``(X, sigma)``: amplitude X in m and decay rate σ in 1/s of the free decay envelope
+        ±X e^{−σt}, drawn on the displacement panel.
+    parts : bool
+        Draw the steady and transient displacements too (only for a ForcedResponse).
+    comparisons : sequence of (str, Response)
+        Further displacements drawn dashed on the displacement panel, each with its legend name.
+    name : str
+        Legend name of the displacement (say which system it is when comparisons are drawn).
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The first three traces are x, v and a, in that order.
+    """
+    time = base.time_axis(response.t)
+    traces = []
+    for panel, suffix, _domain, title, unit in _PANELS:
+        traces.append(
+            dict(
+                type="scatter",
+                **time,
+                y=getattr(response, panel),
+                xaxis=f"x{suffix}",
+                yaxis=f"y{suffix}",
+                mode="lines",
+                name=name if panel == "x" else title.split(" (")[0],
+                line={"color": base.COLOURS[panel], "width": 2.5},
+                hovertemplate=f"t = %{{x:.4g}} s<br>{panel} = %{{y:.4g}} {unit}<extra></extra>",
+            )
+        )
+    if envelope is not None and response.t.size:
+        amplitude, sigma = envelope
+        t_env = np.linspace(response.t[0], response.t[-1], 201)
+        upper = amplitude * np.exp(-sigma * t_env)
+        for sign, show in ((1.0, True), (-1.0, False)):
+            traces.append(
+                dict(
+                    type="scatter",
+                    **base.time_axis(t_env),
+                    y=sign * upper,
+                    mode="lines",
+                    name="envelope ±X e<sup>−σt</sup>",
+                    legendgroup="envelope",
+                    showlegend=show,
+                    line={"color": base.COLOURS["envelope"], "width": 2, "dash": "dash"},
+                    hovertemplate="t = %{x:.4g} s<br>±X e<sup>−σt</sup> = %{y:.4g} m"
+                    "<extra></extra>",
+                )
+            )
+    if parts and isinstance(response, ForcedResponse):
+        for part in ("steady", "transient"):
+            traces.append(
+                dict(
+                    type="scatter",
+                    **time,
+                    y=getattr(response, part).x,
+                    mode="lines",
+                    name=f"{part} part of x",
+                    line={"color": base.COLOURS[part], "width": 2, "dash": "dot"},
+                    hovertemplate=f"t = %{{x:.4g}} s<br>{part} x = %{{y:.4g}} m<extra></extra>",
+                )
+            )
+    for (label, other), dash in zip(comparisons, COMPARISON_DASHES, strict=False):
+        traces.append(
+            dict(
+                type="scatter",
+                **base.time_axis(other.t),
+                y=other.x,
+                mode="lines",
+                name=label,
+                line={
+                    "color": base.COLOURS["transient"]
+                    if dash == "dash"
+                    else base.COLOURS["steady"],
+                    "width": 2,
+                    "dash": dash,
+                },
+                hovertemplate=f"t = %{{x:.4g}} s<br>x = %{{y:.4g}} m<extra>{label}</extra>",
+            )
+        )
+    layout = base.layout(height)
+    for _name, suffix, domain, title, _unit in _PANELS:
+        bottom = suffix == "3"
+        layout[f"xaxis{suffix}"] = base.axis(
+            "time t (s)" if bottom else "",
+            anchor=f"y{suffix}",
+            showticklabels=bottom,
+            zeroline=False,
+            **({} if suffix == "" else {"matches": "x"}),
+        )
+        layout[f"yaxis{suffix}"] = base.axis(
+            title, domain=domain, anchor=f"x{suffix}", zeroline=True, exponentformat="power"
+        )
+    return base.figure(traces, layout)
+
+
+@functools.lru_cache(maxsize=4)
+def _family(
+    beta_low: float, beta_high: float
+) -> tuple[np.ndarray, tuple[tuple[np.ndarray, ...], ...]]:
+    """β grid and (k|H|, ψ in degrees) for each ζ of :data:`FAMILY_ZETAS`, as float32."""
+    beta = np.geomspace(beta_low, beta_high, FAMILY_POINTS)
+    curves = []
+    for zeta in FAMILY_ZETAS:
+        unit = Oscillator.from_zeta(m=1.0, k=1.0, zeta=zeta)  # ωn = 1 rad/s, so ω = β
+        curves.append(
+            (
+                amplification(unit, beta).astype(np.float32),
+                np.degrees(phase_lag(unit, beta)).astype(np.float32),
+            )
+        )
+    return beta.astype(np.float32), tuple(curves)
+
+
+def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 700) -> go.Figure:
+    """Dynamic amplification k|H| (log-log) and phase lag ψ (0–180°) against β = ω/ωn.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The current system, drawn on top of the paper's family ζ = 0.1 … 1.0.
+    omega : float
+        Current forcing frequency in rad/s, marked on both panels.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: the family's amplification curves, the family's phase curves, then the current
+        system's amplification and phase (named ``"this system …"``) and the forcing markers.
+    """
+    beta_now = omega / osc.omega_n
+    low = min(BETA_RANGE[0], beta_now / 2.0) if beta_now > 0 else BETA_RANGE[0]
+    high = max(BETA_RANGE[1], beta_now * 2.0)
+    family_beta, family = _family(low, high)
+    traces = []
+    for panel, suffix in ((0, ""), (1, "2")):
+        for zeta, curve in zip(FAMILY_ZETAS, family, strict=True):
+            unit = "" if panel == 0 else "°"
+            traces.append(
+                dict(
+                    type="scatter",
+                    x=family_beta,
+                    y=curve[panel],
+                    xaxis=f"x{suffix}",
+                    yaxis=f"y{suffix}",
+                    mode="lines",
+                    name="paper's family ζ = 0.1 … 1.0",
+                    legendgroup="family",
+                    showlegend=panel == 0 and zeta == FAMILY_ZETAS[0],
+                    line={"color": base.COLOURS["family"], "width": 1.3},
+                    hovertemplate=f"β = %{{x:.3g}}<br>%{{y:.3g}}{unit}<extra>ζ = {zeta:g}</extra>",
+                )
+            )
+    omega_peak, peak = amplification_peak(osc)
+    beta = np.geomspace(low, high, 2 * FAMILY_POINTS)
+    extra = [beta_now] if low < beta_now < high else []
+    if osc.c > 0.0 and omega_peak > 0.0:
+        extra.append(omega_peak / osc.omega_n)  # so that a sharp peak is drawn at its full height
+    beta = np.unique(np.concatenate([beta, extra]))
+    gain = amplification(osc, beta * osc.omega_n)
+    gain = np.where(np.isfinite(gain), gain, np.nan)
+    lag = np.degrees(phase_lag(osc, beta * osc.omega_n))
+    name = f"this system, ζ = {osc.zeta:.3g}"
+    for suffix, values, unit, label in (("", gain, "", "k|H|"), ("2", lag, "°", "ψ")):
+        traces.append(
+            dict(
+                type="scatter",
+                x=beta,
+                y=values,
+                customdata=beta * osc.omega_n,
+                xaxis=f"x{suffix}",
+                yaxis=f"y{suffix}",
+                mode="lines",
+                name=name,
+                legendgroup="system",
+                showlegend=suffix == "",
+                line={"color": base.COLOURS["x"], "width": 3.5},
+                hovertemplate=(
+                    f"β = %{{x:.4g}} (ω = %{{customdata:.4g}} rad/s)<br>{label} = %{{y:.4g}}{unit}"
+                    "<extra>this system</extra>"
+                ),
+            )
+        )
+    gain_now = float(amplification(osc, omega))
+    lag_now = math.degrees(float(phase_lag(osc, omega)))
+    shapes, annotations = [], []
+    if beta_now > 0.0:
+        for suffix, value, unit in (("", gain_now, ""), ("2", lag_now, "°")):
+            traces.append(
+                dict(
+                    type="scatter",
+                    x=np.array([beta_now]),
+                    y=np.array([value if math.isfinite(value) else np.nan]),
+                    xaxis=f"x{suffix}",
+                    yaxis=f"y{suffix}",
+                    mode="markers",
+                    name=f"forcing ω = {omega:.4g} rad/s (β = {beta_now:.3g})",
+                    legendgroup="forcing",
+                    showlegend=suffix == "",
+                    marker={
+                        "color": base.COLOURS["forcing"],
+                        "size": 14,
+                        "symbol": "diamond",
+                        "line": {"width": 1.5, "color": base.COLOURS["v"]},
+                    },
+                    hovertemplate=f"forcing β = %{{x:.4g}}<br>%{{y:.4g}}{unit}<extra></extra>",
+                )
+            )
+            shapes.append(
+                {
+                    "type": "line",
+                    "xref": f"x{suffix}",
+                    "yref": f"y{suffix} domain",
+                    "x0": beta_now,
+                    "x1": beta_now,
+                    "y0": 0,
+                    "y1": 1,
+                    "line": {"color": base.COLOURS["forcing"], "width": 2, "dash": "dash"},
+                }
+            )
+    if osc.c == 0.0:
+        peak_text = "undamped: k|H| is unbounded at β = 1"
+    elif omega_peak == 0.0:
+        peak_text = f"no resonance peak: ζ = {osc.zeta:.3g} ≥ 1/√2, so k|H| ≤ 1"
+    else:
+        beta_peak = omega_peak / osc.omega_n
+        peak_text = f"peak k|H| = {peak:.4g} at β = {beta_peak:.4g} (ω = {omega_peak:.4g} rad/s)"
+        traces.append(
+            dict(
+                type="scatter",
+                x=np.array([beta_peak]),
+                y=np.array([peak]),
+                mode="markers",
+                name="resonance peak",
+                marker={"color": base.COLOURS["x"], "size": 12, "symbol": "star"},
+                hovertemplate="peak β = %{x:.4g}<br>k|H| = %{y:.4g}<extra></extra>",
+            )
+        )
+    annotations.append(
+        {
+            "text": peak_text,
+            "xref": "paper",
+            "yref": "paper",
+            "x": 1.0,
+            "y": 1.0,
+            "xanchor": "right",
+            "yanchor": "top",
+            "showarrow": False,
+            "font": {"size": base.FONT_SIZE - 2},
+            "bgcolor": "rgba(128,128,128,0.15)",
+        }
+    )
+    layout = base.layout(height)
+    log_range = [math.log10(low), math.log10(high)]
+    layout.update(
+        xaxis=base.axis(
+            "",
+            type="log",
+            anchor="y",
+            showticklabels=False,
+            range=log_range,
+            tickvals=base.LOG_TICKS,
+        ),
+        xaxis2=base.axis(
+            "frequency ratio β = ω/ωₙ",
+            type="log",
+            anchor="y2",
+            matches="x",
+            range=log_range,
+            tickvals=base.LOG_TICKS,
+        ),
+        yaxis=base.axis(
+            "amplification k|H| (–)",
+            type="log",
+            domain=(0.47, 1.0),
+            anchor="x",
+            tickvals=base.LOG_TICKS,  # 1-2-5 labels, so the peak region has labels too
+        ),
+        yaxis2=base.axis(
+            "phase lag ψ (°)",
+            domain=(0.0, 0.40),
+            anchor="x2",
+            range=[-5, 185],
+            tickvals=[0, 45, 90, 135, 180],
+        ),
+        shapes=shapes,
+        annotations=annotations,
+    )
+    return base.figure(traces, layout)

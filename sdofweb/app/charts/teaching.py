@@ -1,0 +1,850 @@
+"""Plotly figures of the teaching pages: damping regimes, the s-plane, forced phenomena,
+transmissibility, energy, the phase plane and the animated mass-spring-damper.
+
+Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
+:data:`sdofweb.app.charts.base.COLOURS`), every axis title carries its unit and every hover its
+units. Figures are built from plain dicts without Plotly's per-property validation (the tests
+rebuild them with validation on)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import plotly.graph_objects as go
+
+from sdofweb.app import mechanism as mech
+from sdofweb.app.charts import base
+from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
+from sdofweb.energy import EnergyBalance
+from sdofweb.oscillator import Oscillator
+from sdofweb.phenomena import DecrementReading, RegimeCurve, RootLocus
+from sdofweb.response import ForcedResponse, Response
+from sdofweb.transmissibility import transmissibility, unbalance_ratio
+
+#: Points per curve of the transmissibility family, evenly spread over the β range drawn ...
+TRANSMISSIBILITY_POINTS = 160
+#: ... and added within ±RESONANCE_BAND of β = 1, where the lightly damped curves peak, 0.01 apart.
+RESONANCE_BAND = 0.3
+
+
+def _x_hover(label: str) -> str:
+    return f"t = %{{x:.4g}} s<br>x = %{{y:.4g}} m<extra>{label}</extra>"
+
+
+def _on_time_axis(trace: dict, t: np.ndarray) -> dict:
+    """``trace`` against ``t`` (s): by ``x0`` and ``dx`` when evenly spaced (half the JSON)."""
+    del trace["x"]
+    trace.update(base.time_axis(t))
+    return trace
+
+
+def regimes_figure(curves: Sequence[RegimeCurve], *, height: int = 480) -> go.Figure:
+    """Displacements of the under-, critically and overdamped systems overlaid against time.
+
+    Parameters
+    ----------
+    curves : sequence of RegimeCurve
+        From :func:`sdofweb.phenomena.damping_regimes`; each legend names its regime, ζ and c.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        One trace per curve, in order: x in m against t in s.
+    """
+    traces = [
+        base.line(
+            c.response.t,
+            c.response.x,
+            c.label,
+            FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
+            _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
+            dash=DASHES[i % len(DASHES)],
+        )
+        for i, c in enumerate(curves)
+    ]
+    layout = base.layout(
+        height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
+    )
+    return base.figure(traces, layout)
+
+
+def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -> go.Figure:
+    """The s-plane: the roots' locus as c grows, the circle |s| = ωn and the current roots.
+
+    Parameters
+    ----------
+    locus : RootLocus
+        From :func:`sdofweb.phenomena.root_locus`.
+    osc : Oscillator
+        The current system, whose roots are marked.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: the circle |s| = ωn, the locus (both branches, c in the hover), the double root at
+        c = c_c, the current roots (Re s in 1/s, Im s in rad/s).
+    """
+    omega_n = locus.omega_n
+    angle = np.linspace(0.0, 2.0 * math.pi, 181)
+    hover = "Re s = %{x:.4g} 1/s<br>Im s = %{y:.4g} rad/s"
+    branches = np.concatenate((locus.first, [np.nan], locus.second))
+    c_values = np.concatenate((locus.c, [np.nan], locus.c))
+    current = np.array(osc.roots)
+    traces = [
+        base.line(
+            omega_n * np.cos(angle),
+            omega_n * np.sin(angle),
+            f"circle |s| = ωn = {omega_n:.4g} rad/s",
+            COLOURS["family"],
+            hover + "<extra>|s| = ωn</extra>",
+            dash="dot",
+            width=1.5,
+        ),
+        base.line(
+            branches.real,
+            branches.imag,
+            f"roots as c runs 0 → {locus.c[-1]:.3g} N·s/m",
+            COLOURS["x"],
+            hover + "<br>c = %{customdata:.4g} N·s/m<extra>root locus</extra>",
+            customdata=c_values,
+        ),
+        {
+            "type": "scatter",
+            "x": np.array([-omega_n]),
+            "y": np.array([0.0]),
+            "mode": "markers",
+            "name": f"c = c_c = {locus.c_critical:.4g} N·s/m: double root −ωn",
+            "marker": {"color": COLOURS["a"], "size": 14, "symbol": "x-thin", "line": {"width": 3}},
+            "hovertemplate": hover + "<extra>critical damping</extra>",
+        },
+        {
+            "type": "scatter",
+            "x": current.real,
+            "y": current.imag,
+            "mode": "markers",
+            "name": f"this system: c = {osc.c:.4g} N·s/m, ζ = {osc.zeta:.3g}",
+            "marker": {"color": COLOURS["v"], "size": 16, "symbol": "circle"},
+            "hovertemplate": hover + "<extra>current roots</extra>",
+        },
+    ]
+    left = min(-2.5 * omega_n, 1.15 * float(current.real.min()))
+    layout = base.layout(
+        height,
+        xaxis=base.axis("real part Re s (1/s)", range=[left, 0.4 * omega_n], zeroline=True),
+        yaxis=base.axis(
+            "imaginary part Im s (rad/s)",
+            range=[-1.3 * omega_n, 1.3 * omega_n],
+            zeroline=True,
+            scaleanchor="x",
+            scaleratio=1.0,
+        ),
+    )
+    return base.figure(traces, layout)
+
+
+def decrement_figure(
+    response: Response, reading: DecrementReading, *, height: int = 460
+) -> go.Figure:
+    """The free response with its successive positive peaks marked, δ per pair in the hover.
+
+    Parameters
+    ----------
+    response : Response
+        The plotted free response (t in s, x in m).
+    reading : DecrementReading
+        From :func:`sdofweb.phenomena.log_decrement_reading` on the same response.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: displacement x, then the peaks (customdata: the δ measured from this peak to the
+        next, NaN for the last).
+    """
+    measured = np.concatenate((reading.measured, [np.nan]))[: reading.peak_t.size]
+    traces = [
+        base.line(response.t, response.x, "displacement x", COLOURS["x"], _x_hover("x")),
+        {
+            "type": "scatter",
+            "x": reading.peak_t,
+            "y": reading.peak_x,
+            "customdata": measured,
+            "mode": "markers",
+            "name": "peaks x_i (exact zeros of v)",
+            "marker": {"color": COLOURS["v"], "size": 12, "symbol": "triangle-down"},
+            "hovertemplate": "t_i = %{x:.5g} s<br>x_i = %{y:.5g} m"
+            "<br>ln(x_i/x_i+1) = %{customdata:.6g}<extra>peak</extra>",
+        },
+    ]
+    layout = base.layout(
+        height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
+    )
+    return base.figure(traces, layout)
+
+
+def forced_figure(
+    response: ForcedResponse,
+    *,
+    P0: float,
+    omega: float,
+    envelope: tuple[np.ndarray, str] | None = None,
+    events: Sequence[tuple[float, str]] = (),
+    height: int = 520,
+) -> go.Figure:
+    """Total, steady and transient displacement on one time axis, with the force on a second axis.
+
+    Parameters
+    ----------
+    response : ForcedResponse
+        The response to P0 sin(ωt) (t in s, x in m).
+    P0 : float
+        Force amplitude in N.
+    omega : float
+        Forcing frequency in rad/s.
+    envelope : tuple, optional
+        ``(values, name)``: an envelope in m sampled at ``response.t``, drawn as ±values.
+    events : sequence of (float, str)
+        Times in s marked by vertical dotted lines with a label (beat maxima, 95 % build-up...).
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: total x, steady x, transient x, force P(t) (right axis, N), then ± envelope.
+    """
+    t = response.t
+    traces = [
+        base.line(t, response.x, "total x = steady + transient", COLOURS["x"], _x_hover("total")),
+        base.line(
+            t,
+            response.steady.x,
+            "steady state x_p",
+            COLOURS["steady"],
+            _x_hover("steady"),
+            dash="dash",
+            width=2,
+        ),
+        base.line(
+            t,
+            response.transient.x,
+            "transient (free) part",
+            COLOURS["transient"],
+            _x_hover("transient"),
+            dash="dot",
+            width=2,
+        ),
+        base.line(
+            t,
+            P0 * np.sin(omega * t),
+            f"force P = {P0:.3g} sin({omega:.3g} t) N (right axis)",
+            COLOURS["forcing"],
+            "t = %{x:.4g} s<br>P = %{y:.4g} N<extra>force</extra>",
+            width=1.5,
+            yaxis="y2",
+            opacity=0.7,
+        ),
+    ]
+    if envelope is not None:
+        values, name = envelope
+        for sign, show in ((1.0, True), (-1.0, False)):
+            traces.append(
+                base.line(
+                    t,
+                    sign * values,
+                    name,
+                    COLOURS["v"],
+                    "t = %{x:.4g} s<br>envelope = %{y:.4g} m<extra></extra>",
+                    dash="dash",
+                    width=2,
+                    legendgroup="envelope",
+                    showlegend=show,
+                )
+            )
+    traces = [_on_time_axis(trace, t) for trace in traces]
+    shapes = [
+        {
+            "type": "line",
+            "xref": "x",
+            "yref": "paper",
+            "x0": time,
+            "x1": time,
+            "y0": 0,
+            "y1": 1,
+            "line": {"color": COLOURS["a"], "dash": "dot", "width": 2},
+        }
+        for time, _ in events
+    ]
+    annotations = [
+        {
+            "x": time,
+            "y": 1.0,
+            "xref": "x",
+            "yref": "paper",
+            "text": label,
+            "showarrow": False,
+            "yanchor": "top",
+            "xanchor": "left",
+            "font": {"size": FONT_SIZE - 2},
+        }
+        for time, label in events
+    ]
+    x_extent = float(np.max(np.abs(response.x), initial=0.0)) or 1.0
+    layout = base.layout(
+        height,
+        xaxis=base.axis("time t (s)"),
+        yaxis=base.axis(
+            "displacement x (m)", zeroline=True, range=[-1.15 * x_extent, 1.15 * x_extent]
+        ),
+        yaxis2=base.axis(
+            "force P (N)",
+            overlaying="y",
+            side="right",
+            showgrid=False,
+            range=[-1.15 * abs(P0), 1.15 * abs(P0)] if P0 else None,
+            tickvals=abs(P0) * np.array([-1.0, -0.5, 0.0, 0.5, 1.0]) if P0 else None,
+            tickformat=".3~g",  # ±P0 itself is labelled: the force amplitude reads off the axis
+        ),
+        shapes=shapes,
+        annotations=annotations,
+    )
+    layout["margin"]["r"] = 90
+    return base.figure(traces, layout)
+
+
+def phase_lag_figure(
+    *, amplitude: float, lag: float, omega: float, P0: float, height: int = 420
+) -> go.Figure:
+    """Two forcing periods of P/P0 and x_p/X together, with the time lag ψ/ω marked.
+
+    Parameters
+    ----------
+    amplitude : float
+        Steady amplitude X in m.
+    lag : float
+        Phase lag ψ in rad, in [0, π].
+    omega : float
+        Forcing frequency in rad/s, > 0.
+    P0 : float
+        Force amplitude in N.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: P/P0, x_p/X (both dimensionless, the hover giving N and m), then the lag segment
+        from the force's peak at t = π/(2ω) to the displacement's at (π/2 + ψ)/ω.
+    """
+    t = np.linspace(0.0, 4.0 * math.pi / omega, 401)
+    force_peak = 0.5 * math.pi / omega
+    x_peak = force_peak + lag / omega
+    traces = [
+        base.line(
+            t,
+            np.sin(omega * t),
+            "force P/P₀",
+            COLOURS["forcing"],
+            "t = %{x:.4g} s<br>P/P₀ = %{y:.3f}<br>P = %{customdata:.4g} N<extra>force</extra>",
+            customdata=P0 * np.sin(omega * t),
+        ),
+        base.line(
+            t,
+            np.sin(omega * t - lag),
+            "steady displacement x_p/X",
+            COLOURS["x"],
+            "t = %{x:.4g} s<br>x_p/X = %{y:.3f}<br>x_p = %{customdata:.4g} m<extra>steady</extra>",
+            customdata=amplitude * np.sin(omega * t - lag),
+        ),
+        {
+            "type": "scatter",
+            "x": np.array([force_peak, x_peak]),
+            "y": np.array([1.08, 1.08]),
+            "mode": "lines+markers",
+            "name": f"lag ψ/ω = {lag / omega:.3g} s (ψ = {math.degrees(lag):.1f}°)",
+            "line": {"color": COLOURS["v"], "width": 3},
+            "marker": {
+                "symbol": "line-ns",
+                "size": 14,
+                "line": {"width": 3, "color": COLOURS["v"]},
+            },
+            "hovertemplate": "t = %{x:.4g} s<extra>peak</extra>",
+        },
+    ]
+    layout = base.layout(
+        height,
+        xaxis=base.axis("time t (s)"),
+        yaxis=base.axis("normalised P/P₀ and x_p/X (–)", range=[-1.25, 1.25], zeroline=True),
+    )
+    return base.figure(traces, layout)
+
+
+def transmissibility_figure(
+    zetas: Sequence[float],
+    *,
+    zeta_now: float,
+    beta_now: float | None = None,
+    beta_range: tuple[float, float] = (0.05, 5.0),
+    height: int = 720,
+) -> go.Figure:
+    """Displacement/force transmissibility and the rotating-unbalance ratio against β, per ζ.
+
+    Parameters
+    ----------
+    zetas : sequence of float
+        The family of damping ratios (dimensionless).
+    zeta_now : float
+        The current system's ζ, drawn thick on both panels.
+    beta_now : float, optional
+        The current β = ω/ωn, marked on both panels.
+    beta_range : tuple of float
+        β range drawn (dimensionless).
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Top panel (y): |X/Y| = force transmissibility, log scale; bottom panel (y2):
+        m X/(m0 e). Family traces first (top, then bottom), then the current system's two curves.
+    """
+    low, high = beta_range
+    band = np.linspace(1.0 - RESONANCE_BAND, 1.0 + RESONANCE_BAND, 61)
+    beta = np.concatenate(
+        (
+            np.linspace(low, high, TRANSMISSIBILITY_POINTS),
+            band[(band > low) & (band < high)],
+            [math.sqrt(2.0)],
+            [beta_now] if beta_now else [],
+        )
+    )
+    beta = np.unique(beta)
+    traces = []
+    panels = (
+        ("", transmissibility, "|X/Y| = F_T/P₀"),
+        ("2", unbalance_ratio, "m X/(m₀ e)"),
+    )
+    for suffix, ratio, label in panels:
+        for i, zeta in enumerate(zetas):
+            traces.append(
+                base.line(
+                    beta,
+                    np.where(np.isfinite(v := ratio(zeta, beta)), v, np.nan),
+                    f"ζ = {zeta:g}",
+                    FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
+                    f"β = %{{x:.3g}}<br>{label} = %{{y:.4g}}<extra>ζ = {zeta:g}</extra>",
+                    width=1.5,
+                    xaxis=f"x{suffix}",
+                    yaxis=f"y{suffix}",
+                    legendgroup=f"zeta{i}",
+                    showlegend=suffix == "",
+                )
+            )
+    for suffix, ratio, label in panels:
+        values = ratio(zeta_now, beta)
+        traces.append(
+            base.line(
+                beta,
+                np.where(np.isfinite(values), values, np.nan),
+                f"this system, ζ = {zeta_now:.3g}",
+                COLOURS["v"],
+                f"β = %{{x:.4g}}<br>{label} = %{{y:.4g}}<extra>this system</extra>",
+                width=4,
+                xaxis=f"x{suffix}",
+                yaxis=f"y{suffix}",
+                legendgroup="now",
+                showlegend=suffix == "",
+            )
+        )
+    shapes = [
+        {
+            "type": "line",
+            "xref": "x",
+            "yref": "paper",
+            "x0": math.sqrt(2.0),
+            "x1": math.sqrt(2.0),
+            "y0": 0.55,
+            "y1": 1.0,
+            "line": {"color": COLOURS["family"], "dash": "dot"},
+        }
+    ]
+    if beta_now:
+        shapes.append(
+            {
+                "type": "line",
+                "xref": "x",
+                "yref": "paper",
+                "x0": beta_now,
+                "x1": beta_now,
+                "y0": 0,
+                "y1": 1,
+                "line": {"color": COLOURS["v"], "dash": "dash", "width": 2},
+            }
+        )
+    annotations = [
+        {
+            "x": math.sqrt(2.0),
+            "y": 1.0,
+            "xref": "x",
+            "yref": "paper",
+            "text": "β = √2: |X/Y| = 1 for all ζ",
+            "showarrow": False,
+            "xanchor": "left",
+            "yanchor": "top",
+            "font": {"size": FONT_SIZE - 2},
+        }
+    ]
+    layout = base.layout(
+        height,
+        xaxis=base.axis("", anchor="y", showticklabels=False, range=list(beta_range)),
+        yaxis=base.axis(
+            "transmissibility |X/Y| (–)", type="log", domain=[0.55, 1.0], range=[-1.5, 1.3]
+        ),
+        xaxis2=base.axis("frequency ratio β = ω/ωn (–)", anchor="y2", matches="x"),
+        yaxis2=base.axis("unbalance m X/(m₀ e) (–)", domain=[0.0, 0.45], range=[0.0, 5.0]),
+        shapes=shapes,
+        annotations=annotations,
+    )
+    return base.figure(traces, layout)
+
+
+def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
+    """Energies against time, and the balance residual KE + PE + D − W − E0 below.
+
+    Parameters
+    ----------
+    balance : EnergyBalance
+        From :func:`sdofweb.energy.energy_balance`.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Top panel traces: kinetic, potential, KE + PE, dissipated D, input work W, initial E0
+        (all J); bottom panel: the residual in J.
+    """
+    t = balance.t
+    hover = "t = %{x:.4g} s<br>%{y:.5g} J<extra>"
+    curves = (
+        (balance.kinetic, "kinetic ½mv²", COLOURS["v"], "solid", 2),
+        (balance.potential, "potential ½kx²", COLOURS["a"], "solid", 2),
+        (balance.mechanical, "KE + PE", COLOURS["x"], "solid", 3.5),
+        (balance.dissipated, "dissipated by the damper ∫cv²dt", COLOURS["transient"], "dash", 3),
+        (balance.input_work, "work done by the force ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
+    )
+    traces = [
+        _on_time_axis(
+            base.line(t, values, name, colour, hover + name + "</extra>", dash=dash, width=width),
+            t,
+        )
+        for values, name, colour, dash, width in curves
+    ]
+    ends = t[[0, -1]]
+    traces.append(
+        base.line(
+            ends,
+            np.full(2, balance.initial),
+            "initial energy E₀",
+            COLOURS["family"],
+            hover + "initial energy E₀</extra>",
+            dash="dot",
+            width=2,
+        )
+    )
+    traces.append(
+        _on_time_axis(
+            base.line(
+                t,
+                balance.residual,
+                f"residual KE + PE + D − W − E₀ (max {balance.relative_residual:.1e} of the scale)",
+                COLOURS["steady"],
+                "t = %{x:.4g} s<br>residual = %{y:.3e} J<extra></extra>",
+                width=1.5,
+                xaxis="x2",
+                yaxis="y2",
+            ),
+            t,
+        )
+    )
+    layout = base.layout(
+        height,
+        xaxis=base.axis("", anchor="y", showticklabels=False),
+        yaxis=base.axis("energy (J)", domain=[0.35, 1.0], zeroline=True),
+        xaxis2=base.axis("time t (s)", anchor="y2", matches="x"),
+        yaxis2=base.axis("residual (J)", domain=[0.0, 0.24], exponentformat="power"),
+    )
+    return base.figure(traces, layout)
+
+
+def phase_portrait_figure(
+    response: Response,
+    *,
+    ellipse: tuple[np.ndarray, np.ndarray] | None = None,
+    height: int = 520,
+) -> go.Figure:
+    """The phase portrait: velocity against displacement, start marked, limit ellipse optional.
+
+    Parameters
+    ----------
+    response : Response
+        The motion (x in m, v in m/s).
+    ellipse : tuple of numpy.ndarray, optional
+        ``(x, v)`` of the steady-state limit cycle, from :func:`sdofweb.energy.steady_ellipse`.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: the trajectory (t in customdata), the start point, then the ellipse if given.
+    """
+    hover = "x = %{x:.4g} m<br>v = %{y:.4g} m/s"
+    traces = [
+        base.line(
+            response.x,
+            response.v,
+            "trajectory (x(t), v(t))",
+            COLOURS["x"],
+            hover + "<br>t = %{customdata:.4g} s<extra>trajectory</extra>",
+            customdata=response.t,
+        ),
+        {
+            "type": "scatter",
+            "x": response.x[:1],
+            "y": response.v[:1],
+            "mode": "markers",
+            "name": "start (x₀, v₀)",
+            "marker": {"color": COLOURS["v"], "size": 14},
+            "hovertemplate": hover + "<extra>start</extra>",
+        },
+    ]
+    if ellipse is not None:
+        traces.append(
+            base.line(
+                *ellipse,
+                "steady-state limit ellipse (x/X)² + (v/ωX)² = 1",
+                COLOURS["forcing"],
+                hover + "<extra>limit cycle</extra>",
+                dash="dash",
+                width=3,
+            )
+        )
+    layout = base.layout(
+        height,
+        xaxis=base.axis("displacement x (m)", zeroline=True),
+        yaxis=base.axis("velocity v (m/s)", zeroline=True),
+    )
+    return base.figure(traces, layout)
+
+
+def _speed_buttons(step: float) -> list[dict]:
+    """Play buttons at real time (when a frame can last that long) and at ¼ of it, and pause."""
+    real_ms = 1000.0 * step
+    normal_ms = max(real_ms, 40.0)
+    speeds = ((normal_ms, real_ms / normal_ms), (4.0 * normal_ms, real_ms / (4.0 * normal_ms)))
+    buttons = []
+    for duration, speed in speeds:
+        label = "1× real time" if speed == 1.0 else f"{speed:.2g}× (slow motion)"
+        if speed == 0.25:
+            label = "¼× slow motion"
+        buttons.append(
+            {
+                "label": f"▶ {label}",
+                "method": "animate",
+                "args": [
+                    None,
+                    {
+                        "frame": {"duration": duration, "redraw": False},
+                        "transition": {"duration": duration, "easing": "linear"},
+                        "fromcurrent": True,
+                        "mode": "immediate",
+                    },
+                ],
+            }
+        )
+    buttons.append(
+        {
+            "label": "❚❚ pause",
+            "method": "animate",
+            "args": [
+                [None],
+                {
+                    "frame": {"duration": 0, "redraw": False},
+                    "mode": "immediate",
+                    "transition": {"duration": 0},
+                },
+            ],
+        }
+    )
+    return buttons
+
+
+def animation_figure(
+    response: Response,
+    *,
+    force_fraction: np.ndarray,
+    curve: Response | None = None,
+    height: int = 700,
+) -> go.Figure:
+    """The drawn mass-spring-damper moving with x(t), and a cursor on x(t) that follows it.
+
+    Plotly frames run in the browser: play at real time or slow motion, pause, or drag the slider.
+
+    Parameters
+    ----------
+    response : Response
+        The motion at the frame times (t in s, x in m), e.g. over
+        :func:`sdofweb.app.mechanism.animation_times`.
+    force_fraction : numpy.ndarray
+        P(t)/max |P| at the frame times (dimensionless), zeros for free vibration.
+    curve : Response, optional
+        A finer sampling of the same motion for the time plot (default: ``response``).
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces 0 wall, 1 dashpot cylinder, 2 spring, 3 piston, 4 mass block, 5 force arrow,
+        6 x(t), 7 cursor; one frame per time, updating traces 2–5 and 7.
+    """
+    t, x = response.t, response.x
+    curve = response if curve is None else curve
+    layout_geometry = mech.layout_for(x)
+    spring_x, spring_y = mech.spring(layout_geometry, x)
+    piston_x, piston_y = mech.damper_piston(layout_geometry, x)
+    block_x, block_y = mech.block(layout_geometry, x)
+    arrow_x, arrow_y = mech.force_arrow(layout_geometry, x, force_fraction)
+    wall_x, wall_y = mech.wall(layout_geometry)
+    cylinder_x, cylinder_y = mech.damper_cylinder(layout_geometry)
+    ink = COLOURS["family"]
+
+    def part(px, py, name, colour, width=3, **extra):
+        return {
+            "type": "scatter",
+            "x": px,
+            "y": py,
+            "mode": "lines",
+            "name": name,
+            "line": {"color": colour, "width": width},
+            "hoverinfo": "skip",
+            "showlegend": False,
+            **extra,
+        }
+
+    traces = [
+        part(wall_x, wall_y, "wall", ink),
+        part(cylinder_x, cylinder_y, "dashpot cylinder", COLOURS["transient"]),
+        part(spring_x[0], spring_y, "spring k", COLOURS["x"]),
+        part(piston_x[0], piston_y, "dashpot piston c", COLOURS["transient"]),
+        part(block_x[0], block_y, "mass m", COLOURS["a"], fill="toself", fillcolor=COLOURS["a"]),
+        part(arrow_x[0], arrow_y[0], "force P(t)", COLOURS["forcing"], width=4),
+        base.line(
+            curve.t,
+            curve.x,
+            "displacement x(t)",
+            COLOURS["x"],
+            _x_hover("x"),
+            xaxis="x2",
+            yaxis="y2",
+            showlegend=False,
+        ),
+        {
+            "type": "scatter",
+            "x": t[:1],
+            "y": x[:1],
+            "mode": "markers",
+            "name": "now",
+            "marker": {"color": COLOURS["v"], "size": 16},
+            "xaxis": "x2",
+            "yaxis": "y2",
+            "hovertemplate": _x_hover("now"),
+            "showlegend": False,
+        },
+    ]
+    frames = [
+        {
+            "name": f"{i}",
+            "traces": [2, 3, 4, 5, 7],
+            "data": [
+                {"type": "scatter", "x": spring_x[i]},
+                {"type": "scatter", "x": piston_x[i]},
+                {"type": "scatter", "x": block_x[i]},
+                {"type": "scatter", "x": arrow_x[i], "y": arrow_y[i]},
+                {"type": "scatter", "x": t[i : i + 1], "y": x[i : i + 1]},
+            ],
+        }
+        for i in range(t.size)
+    ]
+    step = float(t[1] - t[0]) if t.size > 1 else 0.04
+    slider = {
+        "active": 0,
+        "currentvalue": {"prefix": "t = ", "suffix": " s", "font": {"size": FONT_SIZE}},
+        "pad": {"t": 40},
+        "len": 0.9,
+        "x": 0.05,
+        "y": 0.0,
+        "yanchor": "top",
+        "steps": [
+            {
+                "label": f"{time:.3g}",
+                "method": "animate",
+                "args": [
+                    [f"{i}"],
+                    {
+                        "frame": {"duration": 0, "redraw": False},
+                        "mode": "immediate",
+                        "transition": {"duration": 0},
+                    },
+                ],
+            }
+            for i, time in enumerate(t)
+        ],
+    }
+    g = layout_geometry
+    right = g.rest_length + g.amplitude + g.block_width + g.arrow_length + 0.3 * g.amplitude
+    layout = base.layout(
+        height,
+        xaxis=base.axis(
+            "position of the parts from the wall (m)",
+            range=[-0.4 * g.amplitude, right],
+            anchor="y",
+            zeroline=False,
+        ),
+        yaxis=base.axis(
+            "",
+            range=[-1.0 * g.amplitude, 1.0 * g.amplitude],
+            domain=[0.52, 1.0],
+            scaleanchor="x",
+            scaleratio=1.0,
+            showticklabels=False,
+            showgrid=False,
+            zeroline=False,
+        ),
+        xaxis2=base.axis("time t (s)", anchor="y2"),
+        yaxis2=base.axis("displacement x (m)", domain=[0.0, 0.36], zeroline=True),
+        updatemenus=[
+            {
+                "type": "buttons",
+                "direction": "left",
+                "x": 0.0,
+                "y": 1.02,
+                "xanchor": "left",
+                "yanchor": "bottom",
+                "showactive": False,
+                "buttons": _speed_buttons(step),
+                "font": {"size": FONT_SIZE - 2},
+            }
+        ],
+        sliders=[slider],
+    )
+    layout["margin"]["b"] = 140
+    return base.figure(traces, layout, frames)

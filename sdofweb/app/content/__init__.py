@@ -1,0 +1,4 @@
+"""What the app says: the guided tour, the exercises, chart captions and equations with numbers.
+
+Pure Python and numpy: no Streamlit, no Plotly.
+"""

@@ -1,0 +1,361 @@
+"""Text alternatives of the charts: one sentence per chart with its key numbers and units.
+
+Each function returns the caption drawn under a chart, for readers who cannot see the chart (a
+screen reader reads it out) and for everyone who wants the numbers. Numbers have 4 significant
+digits. The quantities come from the core modules that own them; nothing is computed twice.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from sdofweb import energy, frequency, phenomena, transmissibility
+from sdofweb.app.parameters import Config, format_number
+from sdofweb.frequency import amplification_peak
+from sdofweb.oscillator import Oscillator
+
+
+def _n(value: float) -> str:
+    """``value`` to 4 significant digits, with a true minus sign; ∞ for an unbounded value."""
+    if math.isinf(value):
+        return "∞" if value > 0 else "−∞"
+    return format_number(value + 0.0, 4).replace("-", "−")  # + 0.0 turns −0.0 into 0.0
+
+
+def _system(osc: Oscillator) -> str:
+    return (
+        f"m = {_n(osc.m)} kg, k = {_n(osc.k)} N/m, c = {_n(osc.c)} N·s/m ({osc.regime}); "
+        f"ωn = {_n(osc.omega_n)} rad/s, ζ = {_n(osc.zeta)}"
+    )
+
+
+def _undamped_resonance(osc: Oscillator, omega: float) -> bool:
+    return osc.c == 0.0 and osc.k == osc.m * omega * omega
+
+
+def _steady(osc: Oscillator, P0: float, omega: float) -> str:
+    """The steady state under P0 sin(ωt), or its absence at undamped resonance."""
+    if _undamped_resonance(osc, omega):
+        return (
+            f"at ω = ωn there is no steady state: the amplitude grows at P₀/(2mωn) = "
+            f"{_n(P0 / (2.0 * osc.m * osc.omega_n))} m/s"
+        )
+    amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
+    return f"steady amplitude {_n(amplitude)} m lagging the force by {_n(math.degrees(lag))}°"
+
+
+def time_response(config: Config, comparison_c: Sequence[float] = ()) -> str:
+    """Caption of the time page's x, v, a chart.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration drawn.
+    comparison_c : sequence of float, optional
+        Damping coefficients in N·s/m of the further displacements drawn dashed.
+
+    Returns
+    -------
+    str
+        The system, ωn, ζ, and how the motion goes: the decay envelope ±X e^(−σt) in m of a free
+        underdamped motion, the constant amplitude of an undamped one, the steady amplitude in m
+        and lag in degrees of a forced one.
+    """
+    osc = config.oscillator
+    text = f"x, v, a against t for {_system(osc)}; "
+    if config.forced:
+        text += f"driven by P₀ sin ωt with P₀ = {_n(config.P0)} N, ω = {_n(config.omega)} rad/s: "
+        text += _steady(osc, config.P0, config.omega)
+    elif config.x0 == 0.0 and config.v0 == 0.0:
+        text += "x₀ = 0 m and v₀ = 0 m/s, so the mass stays at rest"
+    else:
+        amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
+        if amplitude_phase is None:
+            text += f"from x₀ = {_n(config.x0)} m it returns to rest without oscillating"
+        elif osc.c == 0.0:
+            text += f"it oscillates with constant amplitude {_n(amplitude_phase[0])} m"
+        else:
+            text += f"the crests decay inside ±{_n(amplitude_phase[0])} e^(−{_n(osc.sigma)}t) m"
+    if comparison_c:
+        text += "; dashed for comparison: c = " + ", ".join(_n(c) for c in comparison_c)
+        text += " N·s/m"
+    return text + "."
+
+
+def frequency_response(osc: Oscillator, omega: float, family: Sequence[float]) -> str:
+    """Caption of the frequency page's k|H| and ψ chart.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The current system.
+    omega : float
+        Forcing frequency in rad/s, marked on the chart.
+    family : sequence of float
+        The damping ratios of the grey family (dimensionless).
+
+    Returns
+    -------
+    str
+        ζ, the family, k|H| and ψ in degrees at ω, and the resonance peak.
+    """
+    beta = omega / osc.omega_n
+    omega_peak, height = amplification_peak(osc)
+    if math.isinf(height):
+        peak = "unbounded at β = 1 (no damping)"
+    elif omega_peak == 0.0:
+        peak = "none: k|H| falls from 1 at β = 0 (ζ ≥ 1/√2)"
+    else:
+        peak = (
+            f"k|H| = {_n(height)} at β = {_n(omega_peak / osc.omega_n)} "
+            f"(ω = {_n(omega_peak)} rad/s)"
+        )
+    gain = float(frequency.amplification(osc, omega))
+    lag = math.degrees(float(frequency.phase_lag(osc, omega)))
+    return (
+        f"k|H| and ψ against β = ω/ωn for ζ = {_n(osc.zeta)} over the ζ = {_n(family[0])}…"
+        f"{_n(family[-1])} family; at ω = {_n(omega)} rad/s (β = {_n(beta)}), "
+        f"k|H| = {_n(gain)}, ψ = {_n(lag)}°; peak {peak}."
+    )
+
+
+def damping_regimes(curves: Sequence[phenomena.RegimeCurve]) -> str:
+    """Caption of the chart of one motion under several dampings.
+
+    Parameters
+    ----------
+    curves : sequence of RegimeCurve
+        The curves drawn.
+
+    Returns
+    -------
+    str
+        Each ζ with its regime and how many times its x(t) crosses zero.
+    """
+    parts = []
+    for curve in curves:
+        x = curve.response.x
+        crossings = int(np.count_nonzero(np.signbit(x[1:]) != np.signbit(x[:-1])))
+        times = {0: "never", 1: "once"}.get(crossings, f"{crossings} times")
+        parts.append(f"ζ = {_n(curve.oscillator.zeta)} ({curve.oscillator.regime}) {times}")
+    start = curves[0].response
+    return (
+        f"x(t) from x₀ = {_n(start.x[0])} m, v₀ = {_n(start.v[0])} m/s; x crosses zero: "
+        + ", ".join(parts)
+        + ". Only an underdamped curve oscillates about x = 0."
+    )
+
+
+def roots(osc: Oscillator) -> str:
+    """Caption of the s-plane chart: the roots of m s² + c s + k = 0 in 1/s.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+
+    Returns
+    -------
+    str
+        The two roots, and where they move as c grows.
+    """
+    s1, s2 = osc.roots
+    if s1.imag:
+        where = (
+            f"s = {_n(s1.real)} ± {_n(abs(s1.imag))}i 1/s, on the circle |s| = ωn = "
+            f"{_n(osc.omega_n)} rad/s"
+        )
+    else:
+        where = f"s = {_n(s1.real)} and {_n(s2.real)} 1/s, both on the real axis"
+    return (
+        f"Roots for c = {_n(osc.c)} N·s/m: {where}. As c grows they meet at s = −ωn when "
+        f"c = c_c = {_n(osc.c_critical)} N·s/m, then split along the real axis."
+    )
+
+
+def decrement(reading: phenomena.DecrementReading) -> str:
+    """Caption of the logarithmic decrement chart.
+
+    Parameters
+    ----------
+    reading : DecrementReading
+        The crests found and δ.
+
+    Returns
+    -------
+    str
+        δ measured from the first two crests in m, beside the exact δ.
+    """
+    exact = f"exact 2πζ/√(1 − ζ²) = {_n(reading.exact)}"
+    if not reading.measured.size:
+        return f"x(t) with fewer than two crests in the window; δ {exact}."
+    x1, x2 = reading.peak_x[:2]
+    return (
+        f"x(t) with its crests marked: δ = ln(x₁/x₂) = {_n(reading.measured[0])} from crests "
+        f"{_n(x1)} m and {_n(x2)} m ({exact})."
+    )
+
+
+def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | None) -> str:
+    """Caption of the chart of total, steady and transient x under P0 sin(ωt).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    P0 : float
+        Force amplitude in N.
+    omega : float
+        Forcing frequency in rad/s.
+    beat_period : float or None
+        Beat period in s when the system is undamped and detuned, else None.
+
+    Returns
+    -------
+    str
+        The forcing, the steady amplitude in m and lag in degrees, and the beat period.
+    """
+    text = (
+        f"Total, steady and transient x for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
+        f"(ωn = {_n(osc.omega_n)} rad/s, ζ = {_n(osc.zeta)}); {_steady(osc, P0, omega)}"
+    )
+    if beat_period is not None:
+        text += f"; beat period {_n(beat_period)} s"
+    return text + "."
+
+
+def phase_lag(amplitude: float, lag: float, omega: float) -> str:
+    """Caption of the chart of P/P0 and x_p/X over two forcing periods.
+
+    Parameters
+    ----------
+    amplitude : float
+        Steady amplitude X in m.
+    lag : float
+        Phase lag ψ in rad.
+    omega : float
+        Forcing frequency in rad/s, > 0.
+
+    Returns
+    -------
+    str
+        The two periods in s, X in m, ψ in degrees and the time lag ψ/ω in s.
+    """
+    return (
+        f"P/P₀ and x_p/X over two periods 4π/ω = {_n(4.0 * math.pi / omega)} s; X = "
+        f"{_n(amplitude)} m; each crest of x comes ψ/ω = {_n(lag / omega)} s after the force's "
+        f"(ψ = {_n(math.degrees(lag))}°)."
+    )
+
+
+def transmissibility_family(zetas: Sequence[float], osc: Oscillator, omega: float) -> str:
+    """Caption of the transmissibility and rotating-unbalance chart.
+
+    Parameters
+    ----------
+    zetas : sequence of float
+        The family's damping ratios (dimensionless).
+    osc : Oscillator
+        The current system.
+    omega : float
+        The forcing frequency in rad/s.
+
+    Returns
+    -------
+    str
+        Both ratios at the current β = ω/ωn and ζ, and the isolation threshold β = √2.
+    """
+    beta = omega / osc.omega_n
+    ratio = float(transmissibility.transmissibility(osc.zeta, beta))
+    unbalance = float(transmissibility.unbalance_ratio(osc.zeta, beta))
+    return (
+        f"|X/Y| (top) and m X/(m₀ e) (bottom) against β for ζ = {_n(zetas[0])}…{_n(zetas[-1])}; "
+        f"at ω = {_n(omega)} rad/s (β = {_n(beta)}) with ζ = {_n(osc.zeta)}: |X/Y| = "
+        f"{_n(ratio)}, m X/(m₀ e) = {_n(unbalance)}. Every curve has |X/Y| = 1 at β = √2 and "
+        f"isolates beyond, from ω = {_n(math.sqrt(2.0) * osc.omega_n)} rad/s."
+    )
+
+
+def energy_balance(balance: energy.EnergyBalance) -> str:
+    """Caption of the energy chart.
+
+    Parameters
+    ----------
+    balance : EnergyBalance
+        The energies drawn, in J.
+
+    Returns
+    -------
+    str
+        E0, the energy dissipated and the work put in by the end, and the largest residual, in J.
+    """
+    work = balance.input_work[-1]
+    text = (
+        f"KE, PE, dissipated energy and their balance against t: E₀ = {_n(balance.initial)} J; "
+        f"dissipated {_n(balance.dissipated[-1])} J by t = {_n(balance.t[-1])} s"
+    )
+    if work:
+        text += f"; work done by the force {_n(work)} J"
+    residual = float(np.abs(balance.residual).max(initial=0.0))
+    return text + f"; balance residual at most {residual:.2g} J."
+
+
+def phase_portrait(x0: float, v0: float, osc: Oscillator, *, forced: bool) -> str:
+    """Caption of the phase portrait.
+
+    Parameters
+    ----------
+    x0, v0 : float
+        Start in m and m/s.
+    osc : Oscillator
+        The system.
+    forced : bool
+        Whether a harmonic force drives it.
+
+    Returns
+    -------
+    str
+        The start and what the trajectory does.
+    """
+    start = f"v against x from (x₀, v₀) = ({_n(x0)} m, {_n(v0)} m/s)"
+    if forced and osc.c > 0.0:
+        shape = "winding onto the steady ellipse"
+    elif forced:
+        shape = "never settling: without damping the free part does not die out"
+    elif x0 == 0.0 and v0 == 0.0:
+        shape = "a point at the origin: the mass stays at rest"
+    elif osc.c > 0.0:
+        shape = "spiralling to the origin" if osc.zeta < 1.0 else "falling to the origin"
+    else:
+        amplitude = math.hypot(x0, v0 / osc.omega_n)
+        shape = (
+            f"a closed ellipse, ±{_n(amplitude)} m by ±{_n(osc.omega_n * amplitude)} m/s "
+            "(constant energy)"
+        )
+    return f"{start}, {shape}."
+
+
+def animation(x: np.ndarray, omega_n: float, duration: float) -> str:
+    """Caption of the animated mass-spring-damper.
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        Displacement drawn, in m.
+    omega_n : float
+        Natural frequency in rad/s.
+    duration : float
+        Time animated, in s.
+
+    Returns
+    -------
+    str
+        The range of the motion in m, ωn and the time span.
+    """
+    return (
+        f"The mass moving between {_n(float(np.min(x)))} m and {_n(float(np.max(x)))} m over "
+        f"{_n(duration)} s, natural frequency ωn = {_n(omega_n)} rad/s."
+    )

@@ -1,0 +1,163 @@
+"""Teaching figures: built and valid, axes titled with units, traces carrying the core's numbers."""
+
+import math
+
+import numpy as np
+import plotly.graph_objects as go
+import pytest
+from numpy.testing import assert_allclose
+from plotly_spec import decode
+
+import sdofweb as sw
+from sdofweb import energy as en
+from sdofweb import phenomena as ph
+from sdofweb import transmissibility as tr
+from sdofweb.app import mechanism as mech
+from sdofweb.app.charts import teaching as ct
+
+OSC = sw.Oscillator(m=2.0, c=1.0, k=8.0)
+T = np.linspace(0.0, 29.98, 1500)
+
+
+def _check(fig: go.Figure) -> dict:
+    """Rebuild with validation on; every titled axis names a unit; fonts readable; size bounded."""
+    spec = go.Figure(fig.to_dict()).to_dict()
+    layout = spec["layout"]
+    assert layout["font"]["size"] >= 16
+    for name, axis in layout.items():
+        if name.startswith(("xaxis", "yaxis")) and axis.get("title", {}).get("text"):
+            text = axis["title"]["text"]
+            assert "(" in text and text.endswith(")"), f"{name} title {text!r} has no unit"
+    for trace in spec["data"]:
+        if trace.get("hovertemplate") and trace.get("x") is not None:
+            assert any(unit in trace["hovertemplate"] for unit in (" s", " m", "1/s", "β", " J"))
+    assert len(fig.to_json()) < 400_000
+    return spec
+
+
+def test_regimes_figure():
+    curves = ph.damping_regimes(2.0, 288.0, x0=0.1, v0=0.0, t=np.linspace(0, 1.4, 281))
+    fig = ct.regimes_figure(curves)
+    _check(fig)
+    assert [trace.name for trace in fig.data] == [c.label for c in curves]
+    assert "ζ = 0.2" in fig.data[0].name and "ζ = 1 " in fig.data[1].name
+    assert_allclose(
+        fig.data[1].y,
+        0.1 * (1 + 12 * curves[1].response.t) * np.exp(-12 * curves[1].response.t),
+        rtol=1e-12,
+    )
+
+
+def test_root_locus_figure_marks_current_roots():
+    osc = sw.Oscillator(m=2.0, c=10.0, k=288.0)
+    fig = ct.root_locus_figure(ph.root_locus(osc), osc)
+    spec = _check(fig)
+    circle, _, double, current = fig.data
+    assert_allclose(np.hypot(circle.x, circle.y), 12.0, rtol=1e-14)
+    assert (double.x[0], double.y[0]) == (-12.0, 0.0)
+    sigma, wd = 2.5, math.sqrt(144 - 6.25)  # hand: σ = c/2m, ωd = √(ωn² − σ²)
+    assert_allclose(current.x, [-sigma, -sigma], rtol=1e-15)
+    assert_allclose(current.y, [wd, -wd], rtol=1e-15)
+    assert spec["layout"]["yaxis"]["scaleanchor"] == "x"
+    assert "c = 10 N·s/m" in current.name
+
+
+def test_decrement_figure_peaks():
+    reading = ph.log_decrement_reading(OSC, t=T, x0=0.3, v0=0.5)
+    fig = ct.decrement_figure(sw.free_response(OSC, x0=0.3, v0=0.5, t=T), reading)
+    _check(fig)
+    peaks = fig.data[1]
+    assert_allclose(peaks.customdata[:-1], 2 * math.pi * 0.125 / math.sqrt(1 - 0.125**2), rtol=1e-9)
+    assert math.isnan(peaks.customdata[-1])
+
+
+def test_forced_figure_parts_force_and_events():
+    r = sw.forced_response(OSC, P0=10.0, omega=3.0, t=T, x0=0.3, v0=0.5)
+    fig = ct.forced_figure(
+        r, P0=10.0, omega=3.0, envelope=(np.abs(r.x), "an envelope"), events=[(5.0, "e")]
+    )
+    spec = _check(fig)
+    total, steady, transient, force, upper, lower = fig.data
+    assert_allclose(steady.y + transient.y, total.y, atol=1e-14)
+    assert_allclose(force.y, 10.0 * np.sin(3.0 * T))
+    assert force.yaxis == "y2" and spec["layout"]["yaxis2"]["overlaying"] == "y"
+    assert_allclose(lower.y, -upper.y)
+    assert spec["layout"]["shapes"][0]["x0"] == 5.0
+
+
+def test_phase_lag_figure_shows_the_lag():
+    X, psi = en.steady_amplitude_phase(OSC, P0=10.0, omega=3.0)
+    fig = ct.phase_lag_figure(amplitude=X, lag=psi, omega=3.0, P0=10.0)
+    _check(fig)
+    lag = fig.data[2]
+    assert lag.x[1] - lag.x[0] == pytest.approx((math.pi - math.atan(0.3)) / 3.0, rel=1e-14)
+    # The displacement curve peaks at the right end of the lag segment.
+    x_curve = fig.data[1]
+    assert np.sin(3.0 * lag.x[1] - psi) == pytest.approx(1.0)
+    assert_allclose(x_curve.customdata, X * np.asarray(x_curve.y), rtol=1e-14)
+
+
+def test_transmissibility_figure():
+    fig = ct.transmissibility_figure(tr.FAMILY_ZETAS, zeta_now=0.125, beta_now=0.75)
+    spec = _check(fig)
+    n = len(tr.FAMILY_ZETAS)
+    assert len(fig.data) == 2 * n + 2
+    beta = np.asarray(fig.data[0].x)
+    root_two = np.argmin(np.abs(beta - math.sqrt(2.0)))
+    assert_allclose([fig.data[i].y[root_two] for i in range(n)], 1.0, rtol=1e-14)
+    assert fig.data[n].yaxis == "y2" and fig.data[n].y[0] == pytest.approx(0.05**2, rel=0.01)
+    assert spec["layout"]["yaxis"]["type"] == "log"
+
+
+def test_energy_figure():
+    balance = en.energy_balance(OSC, t=T, x0=0.3, v0=0.5, P0=1.0, omega=1.5)
+    fig = ct.energy_figure(balance)
+    _check(fig)
+    *_, mechanical, _, _, initial, residual = fig.data
+    assert_allclose(mechanical.y, balance.kinetic + balance.potential)
+    assert_allclose(initial.y, 0.5 * 2 * 0.25 + 0.5 * 8 * 0.09)  # hand: E0 = 0.61 J
+    assert np.abs(residual.y).max() < 1e-12 * balance.scale
+    assert residual.yaxis == "y2"
+
+
+def test_phase_portrait_with_ellipse():
+    r = sw.forced_response(OSC, P0=1.0, omega=1.5, t=T, x0=0.3, v0=0.5)
+    fig = ct.phase_portrait_figure(r, ellipse=en.steady_ellipse(OSC, P0=1.0, omega=1.5))
+    _check(fig)
+    trajectory, start, ellipse = fig.data
+    assert_allclose(trajectory.customdata, T)
+    assert_allclose([start.x[0], start.y[0]], [0.3, 0.5], rtol=1e-15)
+    X = 1.0 / math.hypot(8 - 2 * 1.5**2, 1.5)
+    assert_allclose((ellipse.x / X) ** 2 + (ellipse.y / (1.5 * X)) ** 2, 1.0, rtol=1e-12)
+
+
+def test_animation_figure_frames_follow_the_motion():
+    t = mech.animation_times(29.98, OSC.omega_n)
+    r = sw.forced_response(OSC, P0=1.0, omega=1.5, t=t, x0=0.3, v0=0.5)
+    fraction = np.sin(1.5 * t)
+    fig = ct.animation_figure(r, force_fraction=fraction)
+    spec = _check(fig)
+    size = len(fig.to_json())
+    assert size < 400_000, size
+    assert len(spec["frames"]) == t.size == mech.MAX_FRAMES
+    rest = mech.layout_for(r.x).rest_length
+    for i in (0, 17, t.size - 1):
+        frame = spec["frames"][i]  # as validated by a rebuild with Plotly's checks on
+        assert list(frame["traces"]) == [2, 3, 4, 5, 7]
+        spring, piston, block, arrow, cursor = (
+            {axis: decode(trace[axis]) for axis in ("x", "y") if axis in trace}
+            for trace in frame["data"]
+        )
+        assert_allclose(block["x"][0] - rest, r.x[i], atol=1e-15)  # mass block at x
+        assert spring["x"][-1] == pytest.approx(rest + r.x[i])  # spring end on the block
+        assert piston["x"][0] == pytest.approx(rest + r.x[i])
+        assert (cursor["x"][0], cursor["y"][0]) == (t[i], r.x[i])
+        assert arrow["x"][1] - arrow["x"][0] == pytest.approx(
+            fraction[i] * mech.layout_for(r.x).arrow_length
+        )
+    buttons = spec["layout"]["updatemenus"][0]["buttons"]
+    durations = [b["args"][1]["frame"]["duration"] for b in buttons]
+    step_ms = 1000 * (t[1] - t[0])
+    assert durations[0] == pytest.approx(max(step_ms, 40.0)) and durations[1] == 4 * durations[0]
+    assert "pause" in buttons[2]["label"]
+    assert len(spec["layout"]["sliders"][0]["steps"]) == t.size

@@ -1,0 +1,357 @@
+"""The lab pages under AppTest: examples recovered, every bad file a one-line warning, beams."""
+
+from __future__ import annotations
+
+import builtins
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from plotly_spec import decode, figure
+from streamlit.testing.v1 import AppTest
+
+from sdofweb import beams, examples, identification, measurement
+from sdofweb.app.charts import lab as charts_lab
+from sdofweb.measurement import MAX_BYTES
+
+ROOT = Path(__file__).resolve().parents[2]
+ENTRY = str(ROOT / "app.py")
+IDENTIFY = str(ROOT / "pages" / "identify.py")
+BEAMS = str(ROOT / "pages" / "beams.py")
+
+T = np.arange(400) * 0.01  # s: 4 s at 100 Hz
+X = 0.004 * np.exp(-0.2 * T) * np.cos(2 * np.pi * 2.0 * T)  # m: ζ ≈ 0.0159, 2 Hz
+
+
+def _csv(delimiter=",", header="t,x", t=T, y=X, decimal_comma=False) -> str:
+    lines = [header] if header else []
+    for a, b in zip(t, y, strict=True):
+        row = f"{a:.6g}{delimiter}{b:.6g}"
+        lines.append(row.replace(".", ",") if decimal_comma else row)
+    return "\n".join(lines) + "\n"
+
+
+def start(page: str) -> AppTest:
+    at = AppTest.from_file(ENTRY, default_timeout=30).run()
+    at.switch_page(page).run()
+    return at
+
+
+def healthy(at: AppTest) -> None:
+    assert not at.exception, [e.value for e in at.exception]
+    assert not at.error
+
+
+def charts(at: AppTest) -> dict[str, dict]:
+    return {c.proto.id.split("-")[-1]: figure(c.proto.spec) for c in at.get("plotly_chart")}
+
+
+def text(at: AppTest) -> str:
+    kinds = ("markdown", "caption", "info", "warning", "metric")
+    return "\n".join(str(getattr(e, "value", "")) for kind in kinds for e in getattr(at, kind))
+
+
+def core_message(data, **options) -> str:
+    with pytest.raises(ValueError) as error:
+        record = measurement.read_record(data, **options)
+        identification.identify_free_decay(record.t, record.y)
+    return str(error.value)
+
+
+# Examples ---------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def identify_page() -> AppTest:
+    return start(IDENTIFY)
+
+
+@pytest.mark.parametrize("name", examples.example_names())
+def test_examples_show_the_cores_identification(identify_page, name):
+    at = identify_page
+    at.selectbox(key="example").set_value(name).run()
+    healthy(at)
+    assert not at.warning
+    example = examples.load_example(name)
+    record = measurement.read_record(example.data, **example.read_options)
+    result = identification.identify_free_decay(record.t, record.y)
+    fit = result.fit
+    shown = text(at)
+    for value, error in ((fit.zeta, fit.zeta_se), (fit.omega_n, fit.omega_n_se)):
+        assert charts_lab.value_with_error(value, error) in shown
+    # ... and within the core tests' tolerances of the true system.
+    assert fit.omega_n == pytest.approx(example.truth["omega_n"], rel=5e-3)
+    assert fit.zeta == pytest.approx(example.truth["zeta"], rel=5e-2)
+    decay = charts(at)["decay_chart"]
+    np.testing.assert_array_equal(decode(decay["data"][3]["x"]), result.decrement.peak_times)
+    system = identification.oscillator_from_mass(example.truth["m"], fit.omega_n, fit.zeta)
+    metrics = {m.label: m.value for m in at.metric}
+    assert metrics["stiffness k = m ωₙ²"] == f"{system.k:.5g} N/m"
+    assert "Reveal the true system" in at.expander[0].label
+    assert f"{example.truth['zeta']:.6g}" in at.expander[0].markdown[0].value
+
+
+def test_crop_detrend_and_cycles_reach_the_core(identify_page):
+    at = identify_page
+    at.selectbox(key="example").set_value("rig-displacement").run()
+    at.slider(key="crop").set_value((0.5, 2.0)).run()
+    at.radio(key="detrend").set_value("linear").run()
+    at.number_input(key="n_cycles").set_value(5).run()
+    healthy(at)
+    example = examples.load_example("rig-displacement")
+    record = measurement.read_record(example.data, **example.read_options)
+    result = identification.identify_free_decay(
+        record.t, record.y, t_start=0.5, t_end=2.0, detrend="linear", n_cycles=5
+    )
+    decay = charts(at)["decay_chart"]
+    np.testing.assert_array_equal(decode(decay["data"][1]["x"]), result.t)
+    assert "over n = 5 cycles" in text(at)
+    assert f"{result.decrement.log_decrement:.5g}" in text(at)
+    at.number_input(key="n_cycles").set_value(500).run()
+    assert len(at.warning) == 1 and "choose n_cycles <=" in at.warning[0].value
+    at.number_input(key="n_cycles").set_value(None).run()
+    at.slider(key="crop").set_value((0.0, 3.0)).run()
+    at.radio(key="detrend").set_value("mean").run()
+
+
+def test_load_into_sidebar_and_the_added_mass_method(identify_page):
+    at = identify_page
+    at.selectbox(key="example").set_value("vibrometer-velocity").run()
+    at.button(key="load_sidebar").click().run()
+    healthy(at)
+    example = examples.load_example("vibrometer-velocity")
+    record = measurement.read_record(example.data, **example.read_options)
+    fit = identification.identify_free_decay(record.t, record.y).fit
+    system = identification.oscillator_from_mass(0.2, fit.omega_n, fit.zeta)
+    assert at.session_state["m"] == pytest.approx(system.m, rel=1e-12)
+    assert at.session_state["c"] == pytest.approx(system.c, rel=1e-12)
+    assert at.session_state["k"] == pytest.approx(system.k, rel=1e-12)
+    assert at.session_state["damping_mode"] == "c"
+    at.radio(key="mass_method").set_value("added").run()
+    assert any("measure f₂" in i.value for i in at.info)
+    at.number_input(key="f2").set_value(45.0).run()
+    at.number_input(key="delta_m").set_value(0.05).run()
+    healthy(at)
+    # By hand: m = Δm f₂² / (f₁² − f₂²) with f₁ the record's fₙ.
+    f1 = fit.f_n
+    m = 0.05 * 45.0**2 / (f1**2 - 45.0**2)
+    metrics = {metric.label: metric.value for metric in at.metric}
+    assert metrics["mass m"] == f"{m:.5g} kg"
+    assert metrics["stiffness k = m ωₙ²"] == f"{m * (2 * math.pi * f1) ** 2:.5g} N/m"
+    at.number_input(key="f2").set_value(60.0).run()  # above f₁: the core's message
+    assert len(at.warning) == 1 and "adding mass lowers the frequency" in at.warning[0].value
+    at.radio(key="mass_method").set_value("known").run()
+
+
+def test_rerun_is_fast_and_parsing_is_not_repeated(identify_page, monkeypatch):
+    at = identify_page
+    at.selectbox(key="example").set_value("rig-displacement").run()
+    calls = []
+    original = measurement.read_record
+    monkeypatch.setattr(
+        measurement, "read_record", lambda *a, **k: calls.append(1) or original(*a, **k)
+    )
+    times = []
+    for _ in range(5):
+        begin = time.perf_counter()
+        at.run()
+        times.append(time.perf_counter() - begin)
+    at.number_input(key="known_m").set_value(3.0).run()
+    assert calls == []  # the session memo kept the record
+    assert sorted(times)[2] < 1.0, times  # median rerun; about 0.1 s here
+
+
+# Bad files: every one a one-line warning with the core's message, by upload and by paste ---------
+
+GOOD = _csv()
+BAD_FILES = {
+    "empty": "",
+    "one column": "x\n" + "\n".join(f"{v:.6g}" for v in X),
+    "only a header": "time,displacement\n",
+    "NaN": GOOD.replace(f"\n{T[5]:.6g},{X[5]:.6g}\n", f"\n{T[5]:.6g},NaN\n"),
+    "text in numbers": GOOD.replace(f"\n{T[7]:.6g},{X[7]:.6g}\n", f"\n{T[7]:.6g},0.0O3\n"),
+    "decimal commas with comma delimiter": "t,x\n"
+    + "".join(f"{a:.2f},{b:.5f}\n".replace(".", ",") for a, b in zip(T, X, strict=True)),
+    "time not increasing": _csv(t=np.where(np.arange(T.size) == 50, T[48], T)),
+    "a gap in the sampling": _csv(t=np.where(T > 2.0, T + 1.0, T)),
+    "too short for two peaks": _csv(t=T[:60], y=np.exp(-T[:60])),
+    "ragged line": GOOD.replace(f"\n{T[9]:.6g},", f"\n{T[9]:.6g},1,"),
+}
+
+
+@pytest.fixture(scope="module")
+def upload_page() -> AppTest:
+    at = start(IDENTIFY)
+    at.radio(key="source").set_value("upload").run()
+    return at
+
+
+def _upload(at: AppTest, name: str, content: bytes) -> AppTest:
+    at.file_uploader(key="upload").set_value((name, content, "text/csv")).run()
+    return at
+
+
+@pytest.mark.parametrize("case", list(BAD_FILES))
+def test_bad_upload_gives_one_line_warning(upload_page, case):
+    at = _upload(upload_page, f"{case}.csv", BAD_FILES[case].encode())
+    healthy(at)
+    assert len(at.warning) == 1, [w.value for w in at.warning]
+    assert at.warning[0].value == core_message(BAD_FILES[case])
+    assert "\n" not in at.warning[0].value
+    assert not at.get("plotly_chart")
+
+
+@pytest.fixture(scope="module")
+def paste_page() -> AppTest:
+    at = start(IDENTIFY)
+    at.radio(key="source").set_value("paste").run()
+    return at
+
+
+@pytest.mark.parametrize("case", [case for case in BAD_FILES if case != "empty"])
+def test_bad_paste_gives_one_line_warning(paste_page, case):
+    at = paste_page
+    at.text_area(key="paste").input(BAD_FILES[case]).run()
+    healthy(at)
+    assert [w.value for w in at.warning] == [core_message(BAD_FILES[case])]
+
+
+def test_empty_paste_asks_for_columns(paste_page):
+    paste_page.text_area(key="paste").input("  \n").run()
+    healthy(paste_page)
+    assert not paste_page.warning and "Paste a time column" in paste_page.info[0].value
+
+
+def test_over_the_cap_is_refused_before_parsing(upload_page):
+    huge = b"0.001,0.5\n" * (MAX_BYTES // 10 + 1)
+    begin = time.perf_counter()
+    at = _upload(upload_page, "huge.csv", huge)
+    assert time.perf_counter() - begin < 5.0
+    healthy(at)
+    assert [w.value for w in at.warning] == [core_message(huge)]
+    assert "over the 20.0 MB limit" in at.warning[0].value
+    assert "at most 20 MB" in at.file_uploader(key="upload").label
+
+
+@pytest.mark.parametrize(
+    ("case", "data", "options"),
+    [
+        ("header", _csv(), {}),
+        ("no header, semicolons, decimal commas", _csv(";", None, decimal_comma=True), {}),
+        ("tabs, time in ms, mm", _csv("\t", "time_ms\tx_mm", t=T * 1e3, y=X * 1e3), {}),
+    ],
+)
+def test_good_layouts_are_identified(upload_page, case, data, options):
+    at = _upload(upload_page, "rig.csv", data.encode())
+    healthy(at)
+    assert not at.warning
+    record = measurement.read_record(
+        data, **measurement.suggested_read_options(measurement.table_layout(data))
+    )
+    fit = identification.identify_free_decay(record.t, record.y).fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4)
+
+
+def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
+    jitter = np.random.default_rng(3).uniform(-0.003, 0.003, T.size)  # ±30 % of the step
+    jitter[[0, -1]] = 0.0
+    t = T + jitter
+    data = _csv(t=t, y=0.004 * np.exp(-0.2 * t) * np.cos(2 * np.pi * 2.0 * t))
+    at = _upload(upload_page, "phone.csv", data.encode())
+    healthy(at)
+    note = measurement.read_record(data).notes[0]
+    assert [i.value for i in at.info] == [f"Note: {note}."]
+    assert at.get("plotly_chart")
+
+
+def test_nothing_is_written_to_disk(monkeypatch):
+    writes = []
+    real_open = builtins.open
+
+    def watching_open(file, mode="r", *args, **kwargs):
+        if any(flag in mode for flag in "wax+"):
+            writes.append(str(file))
+        return real_open(file, mode, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "open", watching_open)
+    at = start(IDENTIFY)
+    at.radio(key="source").set_value("upload").run()
+    _upload(at, "rig.csv", GOOD.encode())
+    at.slider(key="crop").set_value((0.5, 3.5)).run()
+    healthy(at)
+    assert at.get("plotly_chart")
+    assert writes == []
+
+
+# Beams --------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def beams_page() -> AppTest:
+    return start(BEAMS)
+
+
+@pytest.mark.parametrize("ends", beams.END_CONDITIONS)
+def test_beam_table_has_the_roots_to_full_precision(beams_page, ends):
+    at = beams_page
+    at.selectbox(key="beam_ends").set_value(ends).run()
+    healthy(at)
+    table = next(m.value for m in at.markdown if m.value.startswith("| mode r"))
+    for root in beams.beta_l_roots(ends, 5):
+        assert f"| {float(root)!r} |" in table
+    figures = charts(at)
+    assert len(figures["beam_animation"]["frames"]) == 73
+    assert len(figures["beam_shapes"]["data"]) == 6  # five modes and the supports
+
+
+def test_default_cantilever_numbers_by_hand(beams_page):
+    at = beams_page
+    at.selectbox(key="beam_ends").set_value("clamped-free").run()
+    # Steel 25 mm × 5 mm, 0.5 m, tip mass 0.5 kg.
+    second_moment = 0.025 * 0.005**3 / 12
+    k = 3 * 207e9 * second_moment / 0.5**3
+    m_beam = 7800.0 * 0.025 * 0.005 * 0.5
+    m_eff = 0.5 + 33 / 140 * m_beam
+    metrics = {m.label: m.value for m in at.metric}
+    assert metrics["f₁ one-DOF, √(k/m_eff)/2π"] == f"{math.sqrt(k / m_eff) / (2 * math.pi):.6g} Hz"
+    at.button(key="beam_to_sidebar").click().run()
+    healthy(at)
+    assert at.session_state["k"] == pytest.approx(k, rel=1e-12)
+    assert at.session_state["m"] == pytest.approx(m_eff, rel=1e-12)
+
+
+def test_beam_response_marks_the_sidebar_forcing(beams_page):
+    at = beams_page
+    at.selectbox(key="beam_ends").set_value("clamped-free").run()
+    at.session_state["omega"] = 600.0
+    at.session_state["omega_exact"] = 600.0
+    at.run()
+    healthy(at)
+    response = charts(at)["beam_receptance_chart"]
+    names = [trace["name"] for trace in response["data"]]
+    assert any("one-DOF" in name for name in names)  # driven and read at the tip
+    marker = response["data"][-1]
+    beam = beams.Beam.from_section(
+        E=207e9, I=0.025 * 0.005**3 / 12, rho=7800.0, A=0.025 * 0.005, length=0.5
+    )
+    expected = abs(beams.receptance(beam, 600.0, x_out=0.5, x_in=0.5, zeta=0.02))
+    assert decode(marker["y"])[0] == pytest.approx(expected, rel=1e-12)
+    assert "forcing ω = 600 rad/s" in marker["name"]
+
+
+@pytest.mark.parametrize("shape", ["circle", "tube"])
+def test_sections_and_a_bad_tube(beams_page, shape):
+    at = beams_page
+    at.selectbox(key="beam_section").set_value(shape).run()
+    healthy(at)
+    if shape == "tube":
+        at.number_input(key="beam_di").set_value(25.0).run()
+        assert len(at.warning) == 1 and "inner_diameter must be < outer_diameter" in (
+            at.warning[0].value
+        )
+        at.number_input(key="beam_di").set_value(16.0).run()
+    at.selectbox(key="beam_section").set_value("rectangle").run()
+    healthy(at)

@@ -1,0 +1,167 @@
+"""The teaching pages under AppTest: defaults, presets, extreme sliders, plotted numbers."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from plotly_spec import decode, figure, trace_xy
+from streamlit.testing.v1 import AppTest
+
+from sdofweb.app.parameters import PRESETS
+
+ROOT = Path(__file__).resolve().parents[2]
+ENTRY = str(ROOT / "app.py")
+PAGES = ("damping_regimes", "forced_vibration", "energy_phase", "animation")
+
+
+def start(page: str, preset: str | None = None) -> AppTest:
+    at = AppTest.from_file(ENTRY, default_timeout=30).run()
+    at.switch_page(str(ROOT / "pages" / f"{page}.py")).run()
+    if preset is not None:
+        at.selectbox(key="preset").set_value(preset).run()
+    return at
+
+
+def healthy(at: AppTest) -> None:
+    assert not at.exception, [e.value for e in at.exception]
+    assert not at.error
+
+
+def charts(at: AppTest) -> dict[str, dict]:
+    return {
+        chart.proto.id.split("-")[-1]: figure(chart.proto.spec) for chart in at.get("plotly_chart")
+    }
+
+
+def chart_list(at: AppTest) -> list[dict]:
+    return [figure(chart.proto.spec) for chart in at.get("plotly_chart")]
+
+
+def body(at: AppTest) -> str:
+    kinds = ("markdown", "caption", "warning", "info", "success", "metric")
+    return "\n".join(str(getattr(e, "value", "")) for kind in kinds for e in getattr(at, kind))
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_runs_on_defaults_and_every_preset(page):
+    at = start(page)
+    healthy(at)
+    for preset in PRESETS:
+        at.selectbox(key="preset").set_value(preset.key).run()
+        healthy(at)
+
+
+@pytest.mark.parametrize("page", PAGES)
+@pytest.mark.parametrize(
+    "values",
+    [
+        {"m": 1000.0, "k": 0.01, "c": 0.0},
+        {"m": 0.01, "k": 100_000.0, "c": 100_000.0},
+        {"x0": 0.0, "v0": 0.0},
+        {"P0": 100_000.0, "omega": 10_000.0, "duration": 0.01},
+    ],
+)
+def test_extreme_sliders(page, values):
+    at = start(page)
+    for name, value in values.items():
+        at.session_state[name] = value
+    at.run()
+    healthy(at)
+
+
+def test_fig_5_2_regimes_and_roots_by_hand():
+    at = start("damping_regimes", "fig-5.2")
+    healthy(at)
+    regimes, locus = chart_list(at)[:2]
+    names = [trace["name"] for trace in regimes["data"]]
+    assert any("ζ = 0.208" in n for n in names) and any("ζ = 6" in n for n in names)
+    assert any("critically damped, ζ = 1 " in n for n in names)
+    current = locus["data"][3]
+    # Critical damping c = 48 N·s/m, ωn = 12 rad/s: the double root −12 exactly.
+    assert list(decode(current["x"])) == [-12.0, -12.0] and list(decode(current["y"])) == [0, 0]
+    assert "Critically damped" in body(at)
+
+
+def test_decrement_metrics_match_the_exact_value():
+    at = start("damping_regimes")  # Fig. 4.1.1: ζ = 0.125
+    exact = 2 * math.pi * 0.125 / math.sqrt(1 - 0.125**2)
+    metrics = {m.label: float(m.value) for m in at.metric}
+    assert metrics["δ exact, 2πζ/√(1 − ζ²)"] == pytest.approx(exact, rel=1e-5)
+    assert metrics["δ measured, ln(x₁/x₂)"] == pytest.approx(exact, rel=1e-5)
+
+
+def test_beats_period_and_envelope():
+    at = start("forced_vibration", "beats")
+    healthy(at)
+    assert "Beat period 2π/|ωn − ω| = 62.83 s" in body(at)
+    forced = chart_list(at)[0]
+    shapes = forced["layout"]["shapes"]
+    assert [s["x0"] for s in shapes] == pytest.approx([10 * math.pi, 30 * math.pi])
+    envelope = decode(forced["data"][4]["y"])
+    assert envelope.max() == pytest.approx(2 * 0.1 / 0.19, rel=1e-4)  # 2P0/(m(ωn² − ω²))
+
+
+def test_undamped_resonance_slope():
+    at = start("forced_vibration", "resonance")
+    healthy(at)
+    assert "P₀/(2mωn) = 0.05 m/s" in body(at)
+    forced = chart_list(at)[0]
+    (t, _), envelope = trace_xy(forced["data"][0]), decode(forced["data"][4]["y"])
+    assert np.allclose(envelope, 0.05 * t, rtol=1e-12)
+
+
+def test_light_damping_build_up_time():
+    at = start("forced_vibration", "light-damping-resonance")
+    healthy(at)
+    assert f"{math.log(20) / 0.05:.4g} s" in body(at)  # 59.91 s
+    metrics = {m.label: m.value for m in at.metric}
+    assert metrics["phase lag ψ"] == "90°"
+    assert metrics["steady amplitude X = P₀|H|"] == "1 m"  # P0/(c ωn) = 0.1/0.1
+
+
+def test_energy_residual_stays_at_rounding_level():
+    for preset in ("fig-4.1.1", "light-damping-resonance", "resonance", "critical-damping"):
+        at = start("energy_phase", preset)
+        healthy(at)
+        metrics = {m.label: m.value for m in at.metric}
+        assert float(metrics["balance residual / largest energy"]) < 1e-12
+
+
+def test_phase_portrait_ellipse_when_forced():
+    at = start("energy_phase", "light-damping-resonance")
+    portrait = chart_list(at)[1]
+    x, v = decode(portrait["data"][2]["x"]), decode(portrait["data"][2]["y"])
+    assert np.allclose(x**2 + v**2, 1.0)  # X = 1 m, ω = 1 rad/s
+
+
+def test_animation_frames_follow_the_response():
+    at = start("animation")
+    healthy(at)
+    (spec,) = chart_list(at)
+    assert len(spec["frames"]) == 120
+    cursor = spec["frames"][40]["data"][4]
+    t, x = decode(cursor["x"])[0], decode(cursor["y"])[0]
+    # Fig. 4.1.1 free response by hand: x = X e^{−σt} cos(ωd t − φ).
+    sigma, wd = 0.25, math.sqrt(4 - 0.0625)
+    X, phi = math.hypot(0.3, (0.5 + sigma * 0.3) / wd), math.atan2((0.5 + sigma * 0.3) / wd, 0.3)
+    assert x == pytest.approx(X * math.exp(-sigma * t) * math.cos(wd * t - phi), rel=1e-12)
+    assert "first" in body(at)  # the window is shortened: said so
+
+
+def test_forced_page_without_a_force_offers_to_drive_the_system():
+    at = start("forced_vibration")
+    assert not at.get("plotly_chart")
+    at.button(key="drive").click().run()
+    healthy(at)
+    assert at.session_state["P0"] == pytest.approx(8.0 * 0.15)  # k · x0/2 for Fig. 4.1.1
+    assert at.session_state["omega"] == pytest.approx(0.9 * 2.0)
+    assert len(at.get("plotly_chart")) >= 1
+
+
+def test_preset_note_only_on_its_own_page():
+    at = start("energy_phase")  # the default Fig. 4.1.1 preset belongs to the time page
+    assert not at.info or all("Fig. 4.1.1" not in info.value for info in at.info)
+    assert any("Preset: Paper Fig. 4.1.1" in caption.value for caption in at.caption)

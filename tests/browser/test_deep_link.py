@@ -1,0 +1,35 @@
+"""A link into a page, as the first request a new server process gets: the page with its sidebar,
+and no "Page not found" dialog (Streamlit's pages-folder mode runs that request; see
+:mod:`sdofweb.app.ui.shell`)."""
+
+from __future__ import annotations
+
+import pytest
+from playwright.sync_api import expect
+
+
+@pytest.mark.parametrize(
+    ("path", "title"),
+    [("frequency_response?m=3", "Frequency response"), ("exercises", "Exercises")],
+)
+def test_a_deep_link_to_a_fresh_server_opens_its_page_with_the_sidebar(
+    browser, fresh_app_url, watch_errors, path, title
+):
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    errors = watch_errors(page)
+    page.goto(f"{fresh_app_url}/{path}")
+    expect(page.locator("[data-testid=stMain] h1").first).to_contain_text(title, timeout=30_000)
+    expect(page.get_by_test_id("stApp")).to_have_attribute(
+        "data-test-script-state", "notRunning", timeout=30_000
+    )
+    page.wait_for_timeout(500)  # a dialog sent with the first script run has arrived by now
+    assert page.get_by_text("Page not found").count() == 0
+    assert page.get_by_role("dialog").count() == 0
+    mass = page.get_by_role("slider", name="Mass m (kg)")
+    expect(mass).to_have_count(1)
+    if "m=3" in path:
+        expect(mass).to_have_attribute("aria-valuetext", "3")
+    assert f"/{path.partition('?')[0]}" in page.url
+    assert not errors, errors
+    context.close()

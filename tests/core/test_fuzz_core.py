@@ -1,0 +1,596 @@
+"""Hostile input: every public function of the core, fuzzed with extreme floats.
+
+The functions are found by walking the core modules (every module of ``sdofweb`` but the chart
+builders and the Streamlit layer), so a function added later is fuzzed the day it appears. Each
+argument is drawn by its parameter name: floats from zero, subnormals, 1e-300, 1e300, NaN, ±inf
+and negatives; arrays holding such values; oscillators, beams and forcings built from them.
+The contract: a call returns finite numbers (no NaN or infinity anywhere in the result, except
+where the docstring promises an infinity: ``ALLOWED_INFINITIES``; a NaN never) or raises
+ValueError. numpy warnings are errors (``error::RuntimeWarning`` in pyproject.toml), so a silent
+overflow fails.
+The size limit ``sdofweb._checks.MAX_SAMPLES`` is tested by lowering it, never by allocating it.
+
+A wider search than CI's: ``SDOFWEB_FUZZ_SCALE=30`` multiplies every example count by 30, and
+``SDOFWEB_FUZZ_SEED=N`` draws from seed N instead of the derandomised default (the profile in
+conftest.py), for example::
+
+    SDOFWEB_FUZZ_SCALE=30 SDOFWEB_FUZZ_SEED=7 python -m pytest tests/core/test_fuzz_core.py -x
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import inspect
+import math
+import os
+import pkgutil
+import resource
+import signal
+from collections.abc import Callable, Mapping
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, Phase, assume, given, seed, settings
+from hypothesis import strategies as st
+
+import sdofweb
+from sdofweb import _checks
+from sdofweb.oscillator import Oscillator
+
+# The core is every module outside sdofweb.app (pyproject.toml's import contracts hold that
+# boundary); the app's numpy layers below its charts and ui are fuzzed too. The Plotly and
+# Streamlit layers, and the charts' text alternatives (sentences about result objects the core
+# made), are tested elsewhere.
+NOT_FUZZED = ("sdofweb.app.charts", "sdofweb.app.ui", "sdofweb.app.content.captions")
+
+
+def _modules(path: list[str], prefix: str) -> list[str]:
+    """Public modules and packages under ``path``, recursively, without importing them."""
+    found = []
+    for info in pkgutil.iter_modules(path, prefix):
+        if info.name.rpartition(".")[2].startswith("_") or info.name.startswith(NOT_FUZZED):
+            continue
+        found.append(info.name)
+        if info.ispkg:
+            found += _modules([os.path.join(path[0], info.name.rpartition(".")[2])], info.name + ".")
+    return found
+
+
+FUZZED_MODULES = sorted(_modules(list(sdofweb.__path__), "sdofweb."))
+
+EXTREMES = [
+    0.0,
+    -0.0,
+    5e-324,  # the smallest subnormal
+    2.2250738585072014e-308 / 3,  # a subnormal
+    2.2250738585072014e-308,  # the smallest normal
+    1e-300,
+    1e-12,
+    1.0,
+    2.5,
+    1e12,
+    1e300,
+    1.7976931348623157e308,
+    -1e-300,
+    -1.0,
+    -1e300,
+    math.nan,
+    math.inf,
+    -math.inf,
+]
+extreme_floats = st.one_of(
+    st.sampled_from(EXTREMES), st.floats(allow_nan=True, allow_infinity=True, width=64)
+)
+positive_extremes = st.sampled_from([x for x in EXTREMES if x > 0 and math.isfinite(x)])
+# The edges of the stated input range (sdofweb._checks): where overflow would show first. Mixed
+# into the physical parameters so that not nearly every drawn system is refused.
+range_edges = st.sampled_from([_checks.MIN_POSITIVE, 1e-12, 1.0, 1e12, _checks.MAX_MAGNITUDE])
+physical_positives = st.one_of(positive_extremes, range_edges)
+physical_floats = st.one_of(extreme_floats, range_edges, range_edges.map(lambda x: -x))
+small_ints = st.one_of(
+    st.sampled_from([-(2**63), -1, 0, 1, 2, 3, 7, 10**9, 2**63]), st.integers(-5, 50)
+)
+
+
+def float_arrays(max_size: int = 12) -> st.SearchStrategy:
+    """Short arrays of extreme floats, sorted or not."""
+    return st.lists(extreme_floats, min_size=0, max_size=max_size).flatmap(
+        lambda values: st.sampled_from([np.array(values), np.sort(np.array(values))])
+    )
+
+
+times = st.one_of(
+    st.builds(
+        lambda end, n: np.linspace(0.0, end, n),
+        st.sampled_from([0.0, 5e-324, 1e-300, 1e-6, 1.0, 30.0, 1e6, 1e300]),
+        st.sampled_from([0, 1, 2, 50]),
+    ),
+    float_arrays(),
+)
+scalar_or_array = st.one_of(extreme_floats, float_arrays())
+
+
+# No shrinking: the derandomised first failing example is reported as found (shrinking every
+# known failure would take minutes), and it reproduces.
+FAST = [Phase.explicit, Phase.generate]
+FUZZ_SCALE = int(os.environ.get("SDOFWEB_FUZZ_SCALE", "1"))
+FUZZ_SEED = os.environ.get("SDOFWEB_FUZZ_SEED")
+
+
+def fuzz(max_examples: int) -> Callable:
+    """Hypothesis settings for a fuzz test: ``max_examples`` times SDOFWEB_FUZZ_SCALE, no
+    shrinking, no database, and the seed SDOFWEB_FUZZ_SEED where it is set."""
+
+    def decorate(test: Callable) -> Callable:
+        test = settings(
+            max_examples=max_examples * FUZZ_SCALE,
+            phases=FAST,
+            database=None,
+            # refused builds are discarded by assume(): on some seeds most draws are
+            suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+        )(test)
+        return test if FUZZ_SEED is None else seed(int(FUZZ_SEED))(test)
+
+    return decorate
+
+
+MEMORY_HEADROOM = 2 * 1024**3  # bytes of address space a fuzzed call may add
+
+
+@pytest.fixture(autouse=True)
+def bounded_memory():
+    """Cap the address space during each test, so a call that would allocate gigabytes raises
+    MemoryError (a failure: it should have been a ValueError) instead of exhausting the machine."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    with open("/proc/self/statm") as statm:
+        in_use = int(statm.read().split()[0]) * resource.getpagesize()
+    resource.setrlimit(resource.RLIMIT_AS, (in_use + MEMORY_HEADROOM, hard))
+    try:
+        yield
+    finally:
+        resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
+
+
+def _oscillator(m: float, c: float, k: float) -> Oscillator:
+    try:
+        return Oscillator(m=m, c=c, k=k)
+    except ValueError:
+        assume(False)
+
+
+oscillators = st.builds(
+    _oscillator, physical_positives, st.one_of(st.just(0.0), physical_positives), physical_positives
+)
+
+
+def _built(function: Callable, **strategies) -> st.SearchStrategy:
+    """Objects made by a core function from extreme arguments (discarding refused ones)."""
+
+    def build(kwargs):
+        try:
+            return function(**kwargs)
+        except ValueError:
+            assume(False)
+
+    return st.fixed_dictionaries(strategies).map(build)
+
+
+def _lazy(module: str, name: str) -> Callable:
+    return lambda **kwargs: getattr(importlib.import_module(f"sdofweb.{module}"), name)(**kwargs)
+
+
+def _config(**kwargs):
+    from sdofweb.app.parameters import Config
+
+    return Config(**kwargs)
+
+
+# Arguments by parameter name. A parameter not listed here makes test_every_parameter_has_a_
+# strategy fail with its name, so that a new function cannot slip through unfuzzed.
+BY_NAME: dict[str, st.SearchStrategy] = {
+    "osc": oscillators,
+    "t": times,
+    "omega": scalar_or_array,
+    "x": float_arrays(),
+    "y": float_arrays(),
+    "beta": scalar_or_array,
+    "zeta": scalar_or_array,
+    "force_fraction": float_arrays(),
+    "tip_mass": scalar_or_array,
+    "stiffnesses": st.lists(extreme_floats, max_size=5),
+    "zetas": st.lists(extreme_floats, min_size=1, max_size=3).map(tuple),
+    "n": small_ints,
+    "n_modes": small_ints,
+    "points": small_ints,
+    "samples": small_ints,
+    "harmonics": small_ints,
+    "cycles": small_ints,
+    "segment": small_ints,
+    "derivative": small_ints,
+    "seed": small_ints,
+    "digits": small_ints,
+    "n_cycles": st.one_of(st.none(), small_ints),
+    "t_start": st.one_of(st.none(), extreme_floats),
+    "t_end": st.one_of(st.none(), extreme_floats),
+    "static_friction": st.one_of(st.none(), extreme_floats),
+    "c_max": st.one_of(st.none(), extreme_floats),
+    "ends": st.sampled_from(["clamped-free", "pinned-pinned", "free-free", "clamped", "", "x"]),
+    "element": st.sampled_from(["cantilever", "axial rod", "spring", "", "cantilever "]),
+    "detrend": st.sampled_from(["none", "mean", "linear", "quadratic", ""]),
+    "text": st.text(max_size=20),
+    "name": st.text(max_size=12),
+    "data": st.one_of(st.text(max_size=200), st.binary(max_size=200)),
+    "time_column": st.one_of(small_ints, st.text(max_size=5)),
+    "value_column": st.one_of(small_ints, st.text(max_size=5)),
+    "time_unit": st.sampled_from(["s", "ms", "min", "", "parsec"]),
+    "value_unit": st.one_of(st.none(), st.sampled_from(["m", "mm", "g", "m/s^2", "", "furlong"])),
+    "params": st.dictionaries(st.text(max_size=8), st.text(max_size=12), max_size=6),
+    "layout": _built(_lazy("app.mechanism", "Layout"), amplitude=extreme_floats),
+    "beam": _built(
+        _lazy("beams", "Beam"),
+        EI=physical_positives,
+        mass_per_length=physical_positives,
+        length=physical_positives,
+    ),
+    "forcing": _built(
+        _lazy("excitation", "step_force"),
+        t=times,
+        amplitude=extreme_floats,
+        start=extreme_floats,
+    ),
+    "series": _built(
+        _lazy("excitation", "square_wave_series"),
+        amplitude=physical_floats,
+        period=physical_floats,
+        harmonics=st.integers(1, 20),
+    ),
+    "config": _built(
+        _config,
+        m=physical_positives,
+        k=physical_positives,
+        c=extreme_floats,
+        x0=extreme_floats,
+        v0=extreme_floats,
+        P0=extreme_floats,
+        omega=extreme_floats,
+        duration=extreme_floats,
+    ),
+}
+BY_NAME.update(
+    {
+        "massless_beam": st.booleans(),
+        "active_coils": st.one_of(st.none(), extreme_floats),
+        "coil_diameter": st.one_of(st.none(), extreme_floats),
+        "wire_diameter": st.one_of(st.none(), extreme_floats),
+        "length": st.one_of(st.none(), extreme_floats),
+        "material": st.sampled_from(
+            list(importlib.import_module("sdofweb.elements").MATERIALS.values())
+        ),
+        "section": st.one_of(
+            st.none(),
+            _built(_lazy("elements", "circular_section"), diameter=extreme_floats),
+        ),
+        "response": _built(
+            lambda osc, t: importlib.import_module("sdofweb.response").free_response(
+                osc, x0=1.0, v0=0.0, t=t
+            ),
+            osc=oscillators,
+            t=times,
+        ),
+        "kind": st.one_of(
+            st.sampled_from(list(importlib.import_module("sdofweb.app.content.exercises").KINDS)),
+            st.text(max_size=10),
+        ),
+    }
+)
+COLUMN_NAMES = st.one_of(
+    st.sampled_from(["t", "time", "time ms", "t (s)", "x mm", "acc g", "vel mm/s", "disp", "a"]),
+    st.text(alphabet="abcdefghijklmnopqrstuvwxyz _/^()", min_size=1, max_size=10),
+)
+
+
+def _csv(names: list[str], rows: list[list[float]]) -> str:
+    return "\n".join([",".join(names), *(",".join(repr(v) for v in row) for row in rows)])
+
+
+# CSV tables with named columns: random bytes are nearly all refused by table_layout.
+csv_tables = st.integers(2, 4).flatmap(
+    lambda columns: st.builds(
+        _csv,
+        st.lists(COLUMN_NAMES, min_size=columns, max_size=columns),
+        st.lists(
+            st.lists(st.floats(-1e6, 1e6, allow_nan=False), min_size=columns, max_size=columns),
+            min_size=2,
+            max_size=8,
+        ),
+    )
+)
+
+# The same parameter name meaning another thing in one function.
+BY_FUNCTION: dict[str, dict[str, st.SearchStrategy]] = {
+    "suggested_read_options": {
+        "layout": _built(
+            _lazy("measurement", "table_layout"), data=st.one_of(BY_NAME["data"], csv_tables)
+        )
+    },
+}
+QUANTITY_NAMES = {"quantity"}  # a parameters.Quantity, or a label string in measurement
+
+
+def _quantity_strategy(function: Callable) -> st.SearchStrategy:
+    if function.__module__.endswith("measurement"):
+        return st.sampled_from(["displacement", "velocity", "acceleration", "", "mood"])
+    from sdofweb.app.parameters import QUANTITIES
+
+    return st.sampled_from(list(QUANTITIES.values()))
+
+
+def _strategy(function: Callable, parameter: inspect.Parameter) -> st.SearchStrategy:
+    if parameter.name in QUANTITY_NAMES:
+        return _quantity_strategy(function)
+    if parameter.name in BY_FUNCTION.get(function.__name__, {}):
+        return BY_FUNCTION[function.__name__][parameter.name]
+    return BY_NAME.get(parameter.name, extreme_floats)
+
+
+# Infinities a docstring promises (the physics has them), by function and field name. A NaN is
+# never allowed.
+ALLOWED_INFINITIES: dict[str, set[str]] = {
+    "frequency.frequency_response": {"result"},  # complex inf at exact undamped resonance
+    "frequency.amplification": {"result"},
+    "frequency.amplification_peak": {"result"},  # (ωn, inf) undamped
+    "app.derived.derived_quantities": {"value"},  # Q when c = 0; P0|H| and k|H| at undamped resonance
+    "transmissibility.transmissibility": {"result"},  # inf at ζ = 0, β = 1
+    "transmissibility.unbalance_ratio": {"result"},
+    "beams.tip_mass_study": {"omega_massless_beam"},  # √(k/M), infinite at M = 0
+    "app.content.exercises.relative_error": {"result"},  # inf for a key of 0
+    "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
+    "phenomena.score_return": {"settling_time"},
+    "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0
+    "phenomena.buildup_time": {"result"},  # −ln(1 − fraction)/σ: inf when c = 0
+    "response.velocity_zero_time": {"result"},  # inf when ζ >= 1 and v keeps its sign
+    "friction.coulomb_free_response": {"rest_time"},  # inf when it creeps to rest (ζ >= 1)
+    "Oscillator.quality_factor": {"result"},
+    "Oscillator.period_d": {"result"},
+    "Oscillator.log_decrement": {"result"},
+}
+
+# Polylines whose strokes a NaN separates (Plotly's gap), as their docstrings say: NaN is allowed
+# in their results, an infinity is not.
+POLYLINE_GAPS = {"app.mechanism.damper_cylinder", "app.mechanism.wall"}
+
+# Parameters that are not numbers to fuzz but data of a fixed type.
+_FLOAT_NAMES = {None}
+
+
+def _validates(cls: type) -> bool:
+    """True for a class that checks its arguments; result records hold what they are given."""
+    check = getattr(cls, "__post_init__", None)
+    if check is None:
+        return False
+    source = inspect.getsource(check)
+    return "_checks." in source or "ValueError" in source
+
+
+def _public(module) -> list[tuple[str, Callable]]:
+    names = getattr(module, "__all__", None) or [n for n in vars(module) if not n.startswith("_")]
+    found = []
+    for name in names:
+        value = getattr(module, name)
+        if getattr(value, "__module__", None) != module.__name__:
+            continue
+        if inspect.isfunction(value) or (inspect.isclass(value) and _validates(value)):
+            found.append((f"{module.__name__.removeprefix('sdofweb.')}.{name}", value))
+    return found
+
+
+def _targets() -> list[tuple[str, Callable]]:
+    targets = []
+    for module_name in FUZZED_MODULES:
+        targets += _public(importlib.import_module(module_name))
+    return targets
+
+
+TARGETS = _targets()
+
+
+def _fuzzable_parameters(function: Callable) -> list[inspect.Parameter]:
+    try:
+        signature = inspect.signature(function)
+    except (TypeError, ValueError):
+        return []
+    return [
+        p
+        for p in signature.parameters.values()
+        if p.name != "self" and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+    ]
+
+
+def _non_finite_fields(value, path: str = "result", *, nan_only: bool = False) -> list[str]:
+    """Paths of every NaN or infinity (only NaN with ``nan_only``) inside a result (numbers,
+    arrays, dataclasses, mappings, tuples)."""
+
+    def fields(item, where: str) -> list[str]:
+        return _non_finite_fields(item, where, nan_only=nan_only)
+
+    if isinstance(value, (bool, np.bool_, str, bytes, type(None))):
+        return []
+    if isinstance(value, (int, np.integer)):
+        return []
+    if isinstance(value, (float, complex, np.floating, np.complexfloating)):
+        value = np.asarray(value)
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind in "fc":
+            bad = np.isnan(value) if nan_only else ~np.isfinite(value)
+            return [path] if np.any(bad) else []
+        if value.dtype.kind == "O":
+            return [p for v in value.flat for p in fields(v, path)]
+        return []
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return [
+            p for f in dataclasses.fields(value) for p in fields(getattr(value, f.name), f.name)
+        ]
+    if isinstance(value, Mapping):
+        return [p for k, v in value.items() for p in fields(v, str(k))]
+    if isinstance(value, (tuple, list)):
+        return [p for v in value for p in fields(v, path)]
+    return []
+
+
+CALL_TIME_LIMIT_S = 2.0  # a call on a handful of samples that takes longer is hanging
+
+
+class CallTooSlow(Exception):
+    """A fuzzed call ran past CALL_TIME_LIMIT_S."""
+
+
+def _too_slow(signum, frame):
+    raise CallTooSlow(f"no answer within {CALL_TIME_LIMIT_S} s")
+
+
+def _check_outcome(label: str, call: Callable[[], object]) -> None:
+    previous = signal.signal(signal.SIGALRM, _too_slow)
+    signal.setitimer(signal.ITIMER_REAL, CALL_TIME_LIMIT_S)
+    try:
+        result = call()
+    except ValueError:
+        return
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+    if label in POLYLINE_GAPS:
+        result = [
+            np.nan_to_num(np.asarray(part), nan=0.0, posinf=np.inf, neginf=-np.inf)
+            for part in result
+        ]
+    nan = _non_finite_fields(result, nan_only=True)
+    assert not nan, f"{label} returned NaN in {sorted(set(nan))}"  # never promised
+    bad = set(_non_finite_fields(result)) - ALLOWED_INFINITIES.get(label, set())
+    assert not bad, f"{label} returned an infinity in {sorted(bad)}"
+
+
+def _draw_kwargs(data, function: Callable) -> dict:
+    kwargs = {}
+    for parameter in _fuzzable_parameters(function):
+        if parameter.default is not parameter.empty and data.draw(st.booleans()):
+            continue  # leave the default
+        kwargs[parameter.name] = data.draw(_strategy(function, parameter), label=parameter.name)
+    return kwargs
+
+
+# Core functions that fail the contract today, with the first failure found (reported as core
+# bugs; run ``pytest tests/test_fuzz_core.py --runxfail -k NAME`` for the drawn arguments). An
+# entry that passes again shows as XPASS: delete it then.
+KNOWN_CORE_BUGS: dict[str, str] = {}
+
+
+def _marked(label: str, function: Callable):
+    reason = KNOWN_CORE_BUGS.get(label)
+    marks = [pytest.mark.xfail(reason=f"core bug: {reason}")] if reason else []
+    return pytest.param(label, function, id=label, marks=marks)
+
+
+@pytest.mark.parametrize(("label", "function"), [_marked(label, fn) for label, fn in TARGETS])
+@fuzz(max_examples=20)
+@given(data=st.data())
+def test_public_function_returns_finite_numbers_or_raises_value_error(label, function, data):
+    kwargs = _draw_kwargs(data, function)
+    _check_outcome(label, lambda: function(**kwargs))
+
+
+OSCILLATOR_PROPERTIES = sorted(
+    name for name, value in vars(Oscillator).items() if isinstance(value, property)
+)
+
+
+@fuzz(max_examples=100)
+@given(osc=oscillators, P0=extreme_floats, x0=extreme_floats, v0=extreme_floats)
+def test_oscillator_properties_and_methods(osc, P0, x0, v0):
+    for name in OSCILLATOR_PROPERTIES:
+        if name == "regime":
+            assert osc.regime in sdofweb.REGIMES
+            continue
+        _check_outcome(f"Oscillator.{name}", lambda name=name: getattr(osc, name))
+    _check_outcome("Oscillator.static_deflection", lambda: osc.static_deflection(P0))
+    _check_outcome("Oscillator.free_amplitude_phase", lambda: osc.free_amplitude_phase(x0, v0))
+
+
+@fuzz(max_examples=100)
+@given(m=extreme_floats, k=extreme_floats, zeta=extreme_floats)
+def test_oscillator_from_zeta(m, k, zeta):
+    _check_outcome("Oscillator.from_zeta", lambda: Oscillator.from_zeta(m=m, k=k, zeta=zeta))
+
+
+@fuzz(max_examples=30)
+@given(config=BY_NAME["config"])
+def test_config_methods(config):
+    for name in ("times", "sample_count", "samples_per_period", "response", "to_query"):
+        _check_outcome(f"Config.{name}", getattr(config, name))
+
+
+@fuzz(max_examples=30)
+@given(series=BY_NAME["series"], t=times)
+def test_fourier_series_evaluate(series, t):
+    _check_outcome("FourierSeries.evaluate", lambda: series.evaluate(t))
+
+
+def test_every_parameter_has_a_strategy():
+    """A parameter name without a strategy gets bare floats; that must be a float parameter."""
+    unknown = set()
+    for label, function in TARGETS:
+        for parameter in _fuzzable_parameters(function):
+            annotation = str(parameter.annotation)
+            if parameter.name in BY_NAME or parameter.name in QUANTITY_NAMES:
+                continue
+            if annotation not in ("float", "'float'", "object"):
+                unknown.add(f"{label}({parameter.name}: {annotation})")
+    assert not unknown, f"add a strategy to BY_NAME for: {sorted(unknown)}"
+
+
+def test_the_walk_found_the_core():
+    labels = {label for label, _ in TARGETS}
+    assert {"response.free_response", "frequency.frequency_response", "oscillator.Oscillator"} <= (
+        labels
+    )
+    assert len(labels) > 50
+    assert not any(label.startswith(("app.charts", "app.ui")) for label in labels)
+    core = {name for name in FUZZED_MODULES if not name.startswith("sdofweb.app")}
+    assert {"sdofweb.response", "sdofweb.beams", "sdofweb.identification"} <= core
+
+
+# -- the size limit, without allocating it ------------------------------------------------
+
+
+LIMITED = [
+    ("free_response", lambda t: sdofweb.free_response(Oscillator(1, 0.1, 1), x0=1, v0=0, t=t)),
+    (
+        "forced_response",
+        lambda t: sdofweb.forced_response(Oscillator(1, 0.1, 1), P0=1, omega=1, t=t),
+    ),
+    ("frequency_response", lambda w: sdofweb.frequency_response(Oscillator(1, 0.1, 1), w)),
+    ("amplification", lambda w: sdofweb.amplification(Oscillator(1, 0.1, 1), w)),
+    ("phase_lag", lambda w: sdofweb.phase_lag(Oscillator(1, 0.1, 1), w)),
+]
+
+
+@pytest.mark.parametrize(("name", "call"), LIMITED, ids=[name for name, _ in LIMITED])
+def test_more_samples_than_the_limit_is_a_value_error(monkeypatch, name, call):
+    monkeypatch.setattr(_checks, "MAX_SAMPLES", 1000)
+    call(np.linspace(0.0, 1.0, 1000))  # at the limit: fine
+    with pytest.raises(ValueError, match="at most 1000"):
+        call(np.linspace(0.0, 1.0, 1001))
+    with pytest.raises(ValueError, match="at most 1000"):  # a 0-byte view of 10^6 samples
+        call(np.broadcast_to(np.float64(0.5), (10**6,)))
+
+
+def test_a_huge_view_of_time_samples_is_refused_before_it_is_copied():
+    huge = np.broadcast_to(np.float64(0.0), (10**12,))  # 8 TB if copied; 0 bytes as a view
+    with pytest.raises(ValueError, match="at most"):
+        sdofweb.free_response(Oscillator(1.0, 0.1, 1.0), x0=1.0, v0=0.0, t=huge)
+
+
+def test_a_huge_view_of_frequencies_is_refused_without_a_copy():
+    huge = np.broadcast_to(np.float64(1.0), (10**12,))
+    with pytest.raises(ValueError, match="at most"):
+        sdofweb.frequency_response(Oscillator(1.0, 0.1, 1.0), huge)

@@ -1,0 +1,225 @@
+"""Identification from free decays: the shipped examples, exact records, noise statistics, errors.
+
+Stated tolerances for the shipped examples (noise as in the files): the least-squares fit recovers
+ωn within 0.5 % and ζ within 5 %, each within 3 of its standard errors, and k = m ωn², c = 2ζ√(km)
+with the known mass within 1 % and 5 %. The two-peak decrement estimate is looser: ωn within 1 %,
+ζ within 15 %.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+import sdofweb as sw
+from sdofweb import examples, identification, measurement
+from sdofweb.identification import added_mass_method, identify_free_decay
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _decay(omega_n=10.0, zeta=0.03, amplitude=1.0, phase=0.4, offset=0.0, dt=0.005, duration=8.0):
+    """A damped sinusoid written out by hand, independent of the fitted model's code."""
+    t = np.arange(round(duration / dt) + 1) * dt
+    sigma = zeta * omega_n
+    omega_d = omega_n * math.sqrt(1 - zeta**2)
+    return t, amplitude * np.exp(-sigma * t) * np.cos(omega_d * t - phase) + offset
+
+
+# The shipped examples -----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", examples.example_names())
+def test_examples_recover_their_true_parameters(name):
+    example = examples.load_example(name)
+    truth = example.truth
+    record = measurement.read_record(example.data, **example.read_options)
+    fit = identify_free_decay(record.t, record.y).fit
+    assert fit.omega_n == pytest.approx(truth["omega_n"], rel=5e-3)
+    assert fit.zeta == pytest.approx(truth["zeta"], rel=5e-2)
+    assert abs(fit.omega_n - truth["omega_n"]) < 3 * fit.omega_n_se
+    assert abs(fit.zeta - truth["zeta"]) < 3 * fit.zeta_se
+    osc = identification.oscillator_from_mass(truth["m"], fit.omega_n, fit.zeta)
+    assert osc.k == pytest.approx(truth["k"], rel=1e-2)
+    assert osc.c == pytest.approx(truth["c"], rel=5e-2)
+
+
+@pytest.mark.parametrize("name", examples.example_names())
+def test_examples_decrement_estimate(name):
+    example = examples.load_example(name)
+    record = measurement.read_record(example.data, **example.read_options)
+    decrement = identify_free_decay(record.t, record.y).decrement
+    assert decrement.omega_n == pytest.approx(example.truth["omega_n"], rel=1e-2)
+    assert decrement.zeta == pytest.approx(example.truth["zeta"], rel=0.15)
+    assert decrement.n_cycles >= 10
+
+
+def test_phone_example_offset_is_gravity():
+    example = examples.load_example("phone-accelerometer")
+    record = measurement.read_record(example.data, **example.read_options)
+    result = identify_free_decay(record.t, record.y, detrend="none")
+    assert result.fit.offset == pytest.approx(9.80665, abs=3 * result.fit.offset_se + 1e-3)
+
+
+def test_shipped_files_are_what_the_generator_writes():
+    spec = importlib.util.spec_from_file_location("make_examples", ROOT / "bench/make_examples.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    for file, text in module.build().items():
+        shipped = (ROOT / "sdofweb" / "data" / file).read_bytes()
+        assert shipped == text.encode("utf-8"), file
+        assert len(shipped) < 60_000
+
+
+def test_unknown_example():
+    with pytest.raises(ValueError, match="name must be one of rig-displacement"):
+        examples.load_example("nope")
+
+
+# Exact records ------------------------------------------------------------------------------------
+
+
+def test_noise_free_decay_is_fitted_exactly():
+    t, y = _decay(omega_n=12.0, zeta=0.04, amplitude=2.0, phase=-1.1, offset=0.3)
+    result = identify_free_decay(t, y, detrend="none")
+    fit = result.fit
+    assert fit.omega_n == pytest.approx(12.0, rel=1e-10)
+    assert fit.zeta == pytest.approx(0.04, rel=1e-9)
+    assert fit.amplitude == pytest.approx(2.0, rel=1e-9)
+    assert fit.phase == pytest.approx(-1.1, abs=1e-9)
+    assert fit.offset == pytest.approx(0.3, abs=1e-10)
+    assert np.max(np.abs(result.residuals)) < 1e-9
+    np.testing.assert_allclose(result.fitted, y, atol=1e-9)
+
+
+def test_decrement_of_a_finely_sampled_exact_decay():
+    t, y = _decay(omega_n=10.0, zeta=0.03, dt=0.0005)
+    decrement = identify_free_decay(t, y, detrend="none").decrement
+    # δ = 2πζ/√(1 − ζ²) for a damped sinusoid, exact for peaks one damped period apart.
+    assert decrement.log_decrement == pytest.approx(
+        2 * math.pi * 0.03 / math.sqrt(1 - 0.03**2), rel=1e-5
+    )
+    assert decrement.omega_d == pytest.approx(10.0 * math.sqrt(1 - 0.03**2), rel=1e-6)
+    assert decrement.zeta == pytest.approx(0.03, rel=1e-5)
+    assert decrement.omega_n == pytest.approx(10.0, rel=1e-6)
+    assert decrement.n_cycles == decrement.peak_times.size - 1 == 12
+
+
+def test_n_cycles_chooses_the_span():
+    t, y = _decay()
+    decrement = identify_free_decay(t, y, n_cycles=5).decrement
+    assert decrement.n_cycles == 5 and decrement.peak_times.size == 6
+    with pytest.raises(ValueError, match="no clear peak 40 cycles after the first"):
+        identify_free_decay(t, y, n_cycles=40)
+
+
+def test_displacement_velocity_and_acceleration_give_the_same_system():
+    osc = sw.Oscillator(m=1.5, c=0.9, k=600.0)
+    t = np.arange(4001) * 0.001
+    response = sw.free_response(osc, x0=0.01, v0=-0.3, t=t)
+    for y in (response.x, response.v, response.a):
+        fit = identify_free_decay(t, y).fit
+        assert fit.omega_n == pytest.approx(osc.omega_n, rel=1e-9)
+        assert fit.zeta == pytest.approx(osc.zeta, rel=1e-8)
+
+
+def test_linear_drift_is_removed():
+    t, y = _decay(offset=0.0)
+    drifting = y + 0.5 + 0.05 * t
+    plain = identify_free_decay(t, drifting, detrend="mean").fit
+    detrended = identify_free_decay(t, drifting, detrend="linear").fit
+    assert abs(detrended.zeta - 0.03) < abs(plain.zeta - 0.03)
+    assert detrended.zeta == pytest.approx(0.03, rel=2e-2)
+    assert detrended.omega_n == pytest.approx(10.0, rel=1e-3)
+
+
+def test_crop_to_the_free_decay_after_release():
+    t, y = _decay(duration=6.0)
+    rest = np.full(400, y[0])  # held still for 2 s before release
+    t_all = np.concatenate([t[:400], t + 2.0])
+    y_all = np.concatenate([rest, y])
+    result = identify_free_decay(t_all, y_all, t_start=2.0, t_end=7.0)
+    assert result.t[0] == pytest.approx(2.0) and result.t[-1] <= 7.0
+    assert result.fit.omega_n == pytest.approx(10.0, rel=1e-9)
+    assert result.fit.phase == pytest.approx(0.4, abs=1e-8)  # t is measured from the window start
+
+
+# Noise: the standard errors mean what they say ----------------------------------------------------
+
+
+def test_standard_errors_match_the_scatter_over_noise_realisations():
+    t, clean = _decay(omega_n=20.0, zeta=0.02, dt=0.005, duration=5.0)
+    estimates, errors = [], []
+    for seed in range(40):
+        noisy = clean + np.random.default_rng(seed).normal(0.0, 0.02, t.size)
+        fit = identify_free_decay(t, noisy).fit
+        estimates.append((fit.omega_n, fit.zeta))
+        errors.append((fit.omega_n_se, fit.zeta_se))
+    estimates, errors = np.array(estimates), np.array(errors)
+    scatter = estimates.std(axis=0, ddof=1)
+    ratio = errors.mean(axis=0) / scatter
+    assert np.all((0.7 < ratio) & (ratio < 1.4)), ratio
+    covered = np.abs(estimates - [20.0, 0.02]) < 2 * errors
+    assert covered.mean(axis=0).min() >= 0.85
+
+
+# Known mass and the added-mass method -------------------------------------------------------------
+
+
+def test_oscillator_from_mass():
+    osc = identification.oscillator_from_mass(2.0, 10.0, 0.05)
+    assert (osc.k, osc.c) == pytest.approx((200.0, 2.0))  # k = 2·10², c = 2·0.05·√(200·2)
+
+
+def test_added_mass_method_by_hand():
+    # m = 2 kg, k = 800 N/m: f1 = 20/2π Hz; with Δm = 0.5 kg, f2 = √320/2π Hz.
+    found = added_mass_method(20 / (2 * math.pi), math.sqrt(320) / (2 * math.pi), 0.5)
+    assert (found.m, found.k) == pytest.approx((2.0, 800.0), rel=1e-14)
+    # m = 1 kg, f1 = 1 Hz; adding 3 kg quarters ωn², so f2 = 0.5 Hz: k = 4π² N/m.
+    found = added_mass_method(1.0, 0.5, 3.0)
+    assert (found.m, found.k) == pytest.approx((1.0, 4 * math.pi**2), rel=1e-14)
+
+
+# Errors -------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("call", "fragment"),
+    [
+        (lambda t, y: identify_free_decay(t, y, t_end=0.55), "found fewer than two clear peaks"),
+        (lambda t, y: identify_free_decay(t, y, t_end=0.02), "holds 5 samples; widen it"),
+        (lambda t, y: identify_free_decay(t, y, detrend="cubic"), "detrend must be one of"),
+        (lambda t, y: identify_free_decay(t, y, n_cycles=0), "n_cycles must be a whole number"),
+        (lambda t, y: identify_free_decay(t, y[:-1]), "must be 1-D and the same length"),
+        (lambda t, y: identify_free_decay(t[::-1], y), "t must increase strictly"),
+        (lambda t, y: identify_free_decay(t, np.where(t > 1, np.nan, y)), "must be finite"),
+        (lambda t, y: identify_free_decay(t, np.ones_like(y)), "does not oscillate"),
+        (lambda t, y: identify_free_decay(t, y[::-1]), "grows instead of decaying"),
+        (lambda t, y: added_mass_method(2.0, 3.0, 0.1), "f2 = 3.0 Hz must be below f1 = 2.0 Hz"),
+        (lambda t, y: added_mass_method(2.0, 1.0, 0.0), "delta_m must be > 0"),
+        (lambda t, y: identification.oscillator_from_mass(0.0, 1.0, 0.1), "m must be > 0"),
+    ],
+)
+def test_bad_input_says_what_to_fix(call, fragment):
+    t, y = _decay()
+    with pytest.raises(ValueError) as error:
+        call(t, y)
+    assert fragment in str(error.value)
+    assert "\n" not in str(error.value)
+
+
+@given(st.lists(st.floats(-1e6, 1e6), min_size=0, max_size=120))
+def test_any_values_raise_only_value_error(values):
+    t = np.arange(len(values)) * 0.01
+    try:
+        result = identify_free_decay(t, values)
+    except ValueError as error:
+        assert "\n" not in str(error)
+    else:
+        assert math.isfinite(result.fit.omega_n) and result.fit.zeta >= 0.0

@@ -1,0 +1,249 @@
+"""Serving a class: the production configuration, and K=2 app processes behind nginx under faults.
+
+The nginx tests need Debian's ``nginx`` (``apt-get install -y nginx``). Without it they are
+skipped with a message; with ``SDOFWEB_REQUIRE_NGINX=1`` a missing nginx is a failure instead.
+Sessions are driven with Streamlit's own websocket protocol (``bench/streamlit_session.py``).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import concurrent.futures
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tomllib
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path[:0] = [str(REPO / "bench"), str(REPO / "deploy")]
+
+import serve  # noqa: E402
+from streamlit_session import StreamlitSession  # noqa: E402
+
+HAVE_NGINX = shutil.which("nginx") is not None
+REQUIRE_NGINX = os.environ.get("SDOFWEB_REQUIRE_NGINX") == "1"
+UPSTREAM = "x-sdofweb-upstream"
+
+
+# -- the production configuration (no server needed) ----------------------------------------
+
+
+@pytest.fixture(scope="module")
+def deploy_config() -> dict:
+    with (REPO / "deploy" / "config.toml").open("rb") as file:
+        return tomllib.load(file)
+
+
+def test_deploy_config_holds_the_production_values(deploy_config):
+    server, client = deploy_config["server"], deploy_config["client"]
+    assert server["enableXsrfProtection"] is True
+    assert server["enableCORS"] is True
+    assert server["headless"] is True
+    assert server["address"] == "127.0.0.1"
+    # the lab page's records are up to about 20 MB; Streamlit's default would be 200 MB
+    assert 20 <= server["maxUploadSize"] <= 25
+    assert client["showErrorDetails"] == "none"
+    assert deploy_config["browser"]["gatherUsageStats"] is False
+
+
+def test_every_deploy_option_is_a_streamlit_option_of_the_right_type(deploy_config):
+    from streamlit import config
+
+    options = config.get_config_options()
+    for section, values in deploy_config.items():
+        for name, value in values.items():
+            key = f"{section}.{name}"
+            assert key in options, f"{key} is not a Streamlit option (typo?)"
+            default = options[key].default_val
+            if default is not None:
+                assert isinstance(value, type(default)), (key, value, default)
+    assert config.ShowErrorDetailsConfigOptions("none")  # a valid value, not a legacy bool
+
+
+def test_flags_carry_every_option_and_override_the_apps_own_config(deploy_config):
+    flags = serve.streamlit_flags(deploy_config)
+    pairs = dict(zip(flags[::2], flags[1::2], strict=True))
+    assert pairs["--server.enableXsrfProtection"] == "true"
+    assert pairs["--server.maxUploadSize"] == str(deploy_config["server"]["maxUploadSize"])
+    assert pairs["--client.showErrorDetails"] == "none"
+    assert pairs["--browser.gatherUsageStats"] == "false"
+    assert len(pairs) == sum(len(section) for section in deploy_config.values())
+
+
+def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
+    text = serve.nginx_config(
+        [9001, 9002], listen="127.0.0.1", port=8080, run_dir=Path("/run/x"), max_upload_mb=20
+    )
+    # one location for everything: page, /_stcore/stream, /_stcore/upload_file, /media
+    assert text.count("location ") == 1
+    assert "hash $sdofweb_route consistent;" in text
+    assert "server 127.0.0.1:9001" in text and "server 127.0.0.1:9002" in text
+    assert "proxy_set_header Upgrade $http_upgrade;" in text
+    assert "proxy_set_header Connection $connection_upgrade;" in text
+    assert "proxy_set_header Host $http_host;" in text  # the app's same-origin check needs it
+    assert "client_max_body_size 21m;" in text  # nginx's default (1 MB) would refuse uploads
+    assert "X-Sdofweb-Upstream" not in text
+
+
+# -- K=2 behind nginx -------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def deployment(tmp_path_factory):
+    if not HAVE_NGINX:
+        if REQUIRE_NGINX:
+            pytest.fail("nginx is missing but SDOFWEB_REQUIRE_NGINX=1")
+        pytest.skip("nginx not found: apt-get install -y nginx to run the deployment tests")
+    run = serve.Deployment(
+        processes=2,
+        port=serve.free_port(),
+        expose_upstream=True,
+        run_dir=tmp_path_factory.mktemp("serve"),
+    )
+    try:
+        run.start()
+        yield run
+    finally:
+        run.stop()
+
+
+def test_generated_nginx_config_is_valid(deployment):
+    conf = deployment.run_dir / "nginx.conf"
+    check = subprocess.run(
+        ["nginx", "-t", "-p", str(deployment.run_dir), "-c", str(conf)],
+        capture_output=True,
+        text=True,
+        timeout=30,
+    )
+    assert check.returncode == 0, check.stderr
+
+
+def test_app_processes_run_with_the_malloc_settings(deployment):
+    """Read before any test kills a process (a restarted one has a new pid)."""
+    for process in deployment.apps:
+        environ = Path(f"/proc/{process.pid}/environ").read_bytes().split(b"\0")
+        settings = dict(item.decode().split("=", 1) for item in environ if b"=" in item)
+        for name, value in serve.MALLOC_ENVIRONMENT.items():
+            assert settings[name] == os.environ.get(name, value)
+
+
+def _run(coroutine):
+    """Run a scenario to completion in a thread of its own: after a browser test, Playwright's
+    sync API leaves an event loop running in this thread, where asyncio.run() is refused."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(asyncio.run, asyncio.wait_for(coroutine, 60)).result()
+
+
+async def _sessions_on_both(url: str, per_process: int = 2) -> dict[str, list[StreamlitSession]]:
+    """Open sessions (fresh browsers) until each upstream has ``per_process`` of them."""
+    by_upstream: dict[str, list[StreamlitSession]] = {}
+    for _ in range(40):
+        session = StreamlitSession(url, timeout_s=20)
+        await session.open()
+        upstream = session.http_headers[UPSTREAM]
+        assert session.upgrade_headers[UPSTREAM] == upstream, "websocket left its process"
+        assert (await session.rerun()).ok
+        by_upstream.setdefault(upstream, []).append(session)
+        if len(by_upstream) == 2 and all(len(s) >= per_process for s in by_upstream.values()):
+            return by_upstream
+    raise AssertionError(f"40 new visitors did not reach both processes: {list(by_upstream)}")
+
+
+def test_uploads_reach_the_process_that_owns_the_session(deployment):
+    async def scenario():
+        sessions = await _sessions_on_both(deployment.url, per_process=1)
+        for upstream, (session, *_) in sessions.items():
+            request = urllib.request.Request(
+                f"{deployment.url}/_stcore/upload_file/{session.session_id}/file-1",
+                data=b"--x--\r\n",
+                method="PUT",
+                headers={"Cookie": session.cookie_header, "Content-Type": "multipart/form-data"},
+            )
+            try:
+                with urllib.request.urlopen(request, timeout=10) as reply:
+                    answered_by = reply.headers[UPSTREAM]
+            except urllib.error.HTTPError as refused:  # no XSRF token: refused, by the owner
+                answered_by = refused.headers[UPSTREAM]
+            assert answered_by == upstream
+            await session.close()
+
+    _run(scenario())
+
+
+def test_cross_origin_websocket_is_refused(deployment):
+    async def scenario():
+        import websockets
+
+        host = deployment.url.removeprefix("http://")
+        with pytest.raises(websockets.exceptions.WebSocketException):
+            async with websockets.connect(
+                f"ws://{host}/_stcore/stream",
+                subprotocols=[websockets.Subprotocol("streamlit")],
+                additional_headers={"Origin": "http://elsewhere.example"},
+                open_timeout=10,
+            ) as ws:
+                await ws.recv()  # the server closes with 1008 (policy violation)
+
+    _run(scenario())
+
+
+def test_dropped_websocket_resumes_its_session(deployment):
+    async def scenario():
+        session = StreamlitSession(deployment.url, timeout_s=20)
+        await session.open()
+        assert (await session.rerun()).ok
+        assert (await session.set_slider("x0", 0.123)).ok
+        first_id = session.session_id
+        await session.close()  # the connection drops (Wi-Fi, laptop lid)
+        await session.open(load_page=False)  # the frontend reconnects with its session id
+        assert (await session.rerun()).ok
+        assert session.session_id == first_id  # the same server-side session, not a new one
+        assert session.slider_value("x0") == pytest.approx(0.123)
+        assert (await session.set_slider("v0", -2.5)).ok
+        await session.close()
+
+    _run(scenario())
+
+
+def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment):
+    async def scenario():
+        sessions = await _sessions_on_both(deployment.url)
+        addresses = [f"127.0.0.1:{port}" for port in deployment.app_ports]
+        victim_address, survivor_address = addresses
+        victims, survivors = sessions[victim_address], sessions[survivor_address]
+        for number, session in enumerate(survivors):
+            assert (await session.set_slider("x0", 0.1 * (number + 1))).ok
+        survivor_ids = [session.session_id for session in survivors]
+
+        victim_process = deployment.apps[addresses.index(victim_address)]
+        os.kill(victim_process.pid, signal.SIGKILL)
+        victim_process.wait(timeout=10)
+
+        for session in victims:  # nginx closes their websockets
+            assert await session.wait_closed(10)
+        for number, session in enumerate(survivors):  # the others never notice
+            assert session.connected
+            assert session.session_id == survivor_ids[number]
+            assert session.slider_value("x0") == pytest.approx(0.1 * (number + 1))
+            assert (await session.set_slider("v0", 1.0 + number)).ok
+        for session in victims:
+            # the frontend reconnects by itself: same cookie, its old session id
+            await session.open(load_page=False)
+            tried = session.upgrade_headers[UPSTREAM].split(", ")  # nginx lists each one tried
+            assert tried[-1] == survivor_address
+            await session.reload()  # and after a reload it works again, on the survivor
+            assert session.http_headers[UPSTREAM].split(", ")[-1] == survivor_address
+            assert (await session.rerun()).ok
+            assert (await session.set_slider("x0", -0.5)).ok
+            assert session.slider_value("x0") == pytest.approx(-0.5)
+        for session in victims + survivors:
+            await session.close()
+
+    _run(scenario())
