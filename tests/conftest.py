@@ -23,6 +23,7 @@ def pytest_collection_modifyitems(config, items):
             raise pytest.UsageError(f"{item.nodeid}: tests live in one of {FOLDERS}")
         item.add_marker(folder)
 
+
 settings.register_profile(
     "sdofweb",
     derandomize=True,

@@ -53,7 +53,8 @@ def _modules(path: list[str], prefix: str) -> list[str]:
             continue
         found.append(info.name)
         if info.ispkg:
-            found += _modules([os.path.join(path[0], info.name.rpartition(".")[2])], info.name + ".")
+            folder = os.path.join(path[0], info.name.rpartition(".")[2])
+            found += _modules([folder], info.name + ".")
     return found
 
 
@@ -340,7 +341,8 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "frequency.frequency_response": {"result"},  # complex inf at exact undamped resonance
     "frequency.amplification": {"result"},
     "frequency.amplification_peak": {"result"},  # (ωn, inf) undamped
-    "app.derived.derived_quantities": {"value"},  # Q when c = 0; P0|H| and k|H| at undamped resonance
+    # Q when c = 0; P0|H| and k|H| at undamped resonance
+    "app.derived.derived_quantities": {"value"},
     "transmissibility.transmissibility": {"result"},  # inf at ζ = 0, β = 1
     "transmissibility.unbalance_ratio": {"result"},
     "beams.tip_mass_study": {"omega_massless_beam"},  # √(k/M), infinite at M = 0
