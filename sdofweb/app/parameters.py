@@ -37,8 +37,9 @@ class Quantity:
         Human label with symbol and unit, e.g. ``"Mass m (kg)"``.
     unit : str
         Unit in plain text, e.g. ``"kg"``; ``""`` for a ratio.
-    default : float
-        Value on first load (the paper's Fig. 4.1.1 system).
+    default : float or None
+        Value on first load (the paper's Fig. 4.1.1 system); None for the duration, which then
+        follows the system (:func:`following_duration`).
     minimum, maximum : float
         Inclusive range accepted by the slider, the exact entry and the URL.
     step : float
@@ -53,7 +54,7 @@ class Quantity:
     name: str
     label: str
     unit: str
-    default: float
+    default: float | None
     minimum: float
     maximum: float
     step: float
@@ -79,12 +80,32 @@ QUANTITIES: dict[str, Quantity] = {
         Quantity(
             "omega", "Forcing frequency ω (rad/s)", "rad/s", 1.5, 0.0, 10_000.0, 0.01, True, 0.01
         ),
-        Quantity("duration", "Duration (s)", "s", 29.98, 0.01, 10_000.0, 0.01, True, 0.01),
+        Quantity("duration", "Duration (s)", "s", None, 0.01, 10_000.0, 0.01, True, 0.01),
     )
 }
 
 #: How damping is entered: as the coefficient c or as the ratio ζ (the other one is derived).
 DAMPING_MODES = ("c", "zeta")
+
+#: The sidebar's controls, by the name a page lists them under (see ``PageEntry.controls`` in
+#: :mod:`sdofweb.app.ui.shell`), with how the sidebar names each one in a sentence.
+CONTROLS: dict[str, str] = {
+    "m": "m",
+    "k": "k",
+    "damping": "the damping",
+    "x0": "x₀",
+    "v0": "v₀",
+    "P0": "P₀",
+    "omega": "ω",
+    "duration": "the duration",
+    "parts": "the steady and transient parts",
+}
+
+
+def control_of(name: str) -> str:
+    """The control of :data:`CONTROLS` that sets the quantity ``name`` (c and ζ: ``"damping"``)."""
+    return "damping" if name in DAMPING_MODES else name
+
 
 #: Mantissas of the logarithmic slider grid: ten nice numbers per decade.
 GRID_MANTISSAS = (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0)
@@ -117,20 +138,113 @@ def slider_grid(quantity: Quantity) -> tuple[float, ...]:
     return tuple(values)
 
 
-def slider_options(quantity: Quantity, value: float) -> tuple[float, ...]:
-    """:func:`slider_grid` with ``value`` inserted in order, so the slider can show an exact value.
+#: Decades on each side of a logarithmic slider's centre where it offers every grid value; farther
+#: out it offers the powers of ten only, so that a short drag never jumps by decades.
+FINE_DECADES = 1
 
-    Grid points that print like ``value`` (with :func:`format_number`) are replaced by it.
+
+def in_fine_zone(value: float, centre: float) -> bool:
+    """True when ``value`` lies within :data:`FINE_DECADES` decades of ``centre`` (both > 0)."""
+    return abs(math.log10(value / centre)) <= FINE_DECADES + 1e-9
+
+
+def slider_centre(quantity: Quantity, value: float) -> float:
+    """Where a logarithmic slider centres its fine grid for ``value``: the value itself, or for 0
+    the grid's floor times 100 (1 N·s/m for c, 0.1 for ζ)."""
+    return float(value) if value > 0.0 else 100.0 * quantity.grid_floor
+
+
+def slider_options(
+    quantity: Quantity, value: float, centre: float | None = None
+) -> tuple[float, ...]:
+    """What a logarithmic slider offers: the grid near ``centre``, powers of ten farther out.
+
+    Every value of :func:`slider_grid` within :data:`FINE_DECADES` decades of ``centre``, then,
+    outside that zone, only the powers of ten, the range's ends and 0 (when allowed). The whole
+    range stays one drag away, and a drag of a quarter of the slider moves the value by about a
+    factor of 3 near the centre (over the full grid, k's seven decades, it moved 8 N/m to
+    500 N/m). ``value`` is inserted in order, so the slider can show an exact value; grid points
+    that print like it (with :func:`format_number`) are replaced by it.
+
+    Parameters
+    ----------
+    quantity : Quantity
+        A quantity with ``log_scale`` set.
+    value : float
+        The current value, in the quantity's unit.
+    centre : float, optional
+        Centre of the fine zone (> 0); by default :func:`slider_centre` of ``value``.
+
+    Returns
+    -------
+    tuple of float
+        Increasing values within the quantity's range.
     """
     value = _checks.finite(quantity.name, value)
+    centre = slider_centre(quantity, value) if centre is None else centre
+    ends = {quantity.minimum, quantity.maximum}
     label = format_number(value)
-    grid = [g for g in slider_grid(quantity) if format_number(g) != label]
-    return tuple(sorted([*grid, float(value)]))
+    offered = [
+        g
+        for g in slider_grid(quantity)
+        if format_number(g) != label
+        and (
+            g in ends
+            or g == 0.0
+            or g == float(f"1e{round(math.log10(g))}")
+            or in_fine_zone(g, centre)
+        )
+    ]
+    return tuple(sorted([*offered, float(value)]))
 
 
 def format_number(value: float, digits: int = 6) -> str:
     """``value`` to at most ``digits`` significant digits, no trailing zeros, e.g. ``"29.98"``."""
     return f"{value:.{digits}g}"
+
+
+#: The time window that follows the system lasts until the slowest mode's envelope has decayed
+#: to this fraction of its start (about 1 %) ...
+WINDOW_DECAY = 0.01
+#: ... but, when the motion oscillates, at least and at most this many damped periods.
+WINDOW_PERIODS = (2.0, 15.0)
+
+
+def following_duration(oscillator: Oscillator) -> float:
+    """The time window that follows the system, in s: the duration while none is set.
+
+    The slowest mode's envelope e^{Re(s₁) t} decays to :data:`WINDOW_DECAY`: after ln(100)/σ when
+    underdamped, ln(100)/|s₁| for the slow root s₁ when overdamped, ln(100)/ωₙ when critically
+    damped. When the motion oscillates the window holds :data:`WINDOW_PERIODS` damped periods
+    at least and at most (an undamped motion, which never decays, gets the most). The result is
+    rounded up to the duration slider's grid (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10ⁿ s), a
+    number a person reads, and kept within the slider's range.
+
+    Parameters
+    ----------
+    oscillator : Oscillator
+        The system; only m, k and c matter (not the start or the force).
+
+    Returns
+    -------
+    float
+        The window's length in s.
+
+    Examples
+    --------
+    >>> following_duration(Oscillator(m=2.0, c=1.0, k=8.0))  # ln(100)/0.25 = 18.4 s
+    20.0
+    >>> following_duration(Oscillator(m=1.2, c=30.0, k=500.0))  # 2 periods of 0.39 s
+    0.8
+    """
+    decay_rate = -oscillator.roots[0].real  # of the slowest mode, 1/s; 0 when undamped
+    window = math.log(1.0 / WINDOW_DECAY) / decay_rate if decay_rate > 0.0 else math.inf
+    period = oscillator.period_d
+    if period is not None:
+        fewest, most = WINDOW_PERIODS
+        window = min(max(window, fewest * period), most * period)
+    quantity = QUANTITIES["duration"]
+    return next((g for g in slider_grid(quantity) if g >= window), quantity.maximum)
 
 
 @dataclass(frozen=True)
@@ -158,7 +272,13 @@ class Config:
     omega : float
         Forcing circular frequency ω in rad/s.
     duration : float
-        Simulated time span in s, starting at t = 0.
+        Simulated time span in s, starting at t = 0. Left out (None), the window follows the
+        system: :func:`following_duration` of m, k and c.
+    duration_follows : bool
+        True when the duration follows the system. Left out, it is True exactly when no
+        duration is given. It sticks through :func:`dataclasses.replace`: replacing m, k or c
+        of a following configuration moves its window too, and setting a duration by
+        ``replace`` needs ``duration_follows=False`` as well.
     parts : bool
         Whether the time page also draws the steady and transient parts of a forced response.
     """
@@ -172,8 +292,15 @@ class Config:
     v0: float = QUANTITIES["v0"].default
     P0: float = QUANTITIES["P0"].default
     omega: float = QUANTITIES["omega"].default
-    duration: float = QUANTITIES["duration"].default
+    duration: float = None  # type: ignore[assignment]  # None: set by __post_init__
+    duration_follows: bool = None  # type: ignore[assignment]  # None: set by __post_init__
     parts: bool = False
+
+    def __post_init__(self) -> None:
+        follows = self.duration is None if self.duration_follows is None else self.duration_follows
+        object.__setattr__(self, "duration_follows", bool(follows))
+        if follows:
+            object.__setattr__(self, "duration", following_duration(self.oscillator))
 
     @property
     def oscillator(self) -> Oscillator:
@@ -238,11 +365,14 @@ class Config:
         return free_response(self.oscillator, x0=self.x0, v0=self.v0, t=t)
 
     def to_query(self) -> dict[str, str]:
-        """The URL query parameters that reproduce this configuration (shortest exact floats)."""
+        """The URL query parameters that reproduce this configuration (shortest exact floats).
+
+        A duration that follows the system is left out, so the link's window follows it too.
+        """
         inactive = "c" if self.damping_mode == "zeta" else "zeta"
         query = {"damping_mode": self.damping_mode}
         for name in QUANTITIES:
-            if name != inactive:
+            if name != inactive and not (name == "duration" and self.duration_follows):
                 query[name] = _exact_text(getattr(self, name))
         if self.parts:
             query["parts"] = "1"
@@ -270,7 +400,7 @@ class Preset:
     key : str
         Identifier, usable in the URL as ``?preset=<key>``.
     title : str
-        Name shown in the presets picker.
+        Full name, shown on the preset's page.
     config : Config
         The values the preset puts in the sidebar.
     note : str
@@ -281,6 +411,9 @@ class Preset:
         Further damping coefficients in N·s/m whose displacement the time page draws alongside.
     page : str
         File name (without ``.py``) of the page that shows what the note describes.
+    name : str
+        Short name shown in the sidebar's preset picker: at most :data:`PRESET_NAME_LENGTH`
+        characters, so that the picker shows it whole.
     """
 
     key: str
@@ -290,7 +423,11 @@ class Preset:
     paper_error: str | None = None
     comparison_c: tuple[float, ...] = ()
     page: str = "time_response"
+    name: str = ""
 
+
+#: Longest preset name the sidebar's picker shows whole.
+PRESET_NAME_LENGTH = 24
 
 _FIG_612_PERIOD = 2.0 * math.pi / math.sqrt(1000.0 / 100.0)
 
@@ -304,6 +441,7 @@ PRESETS: tuple[Preset, ...] = (
         "displacement, velocity and acceleration decay inside the envelope ±X e^(−σt).",
         "The paper titles this section free vibration without damping, but its script uses "
         "c = 1 N·s/m (ζ = 0.125), so the motion it plots decays.",
+        name="Fig. 4.1.1: light damping",
     ),
     Preset(
         "fig-5.2",
@@ -316,6 +454,7 @@ PRESETS: tuple[Preset, ...] = (
         "and uses a label3 it never defines.",
         comparison_c=(288.0, 10.0),
         page="damping_regimes",
+        name="Fig. 5.2: three regimes",
     ),
     Preset(
         "fig-6.1.2",
@@ -325,6 +464,7 @@ PRESETS: tuple[Preset, ...] = (
         "periods: the amplitude shrinks by e^(−δ) = 0.78 each cycle.",
         "The paper titles this forced undamped vibration, but its script computes a free damped "
         "response with exp(+ζωn t), which grows instead of decaying.",
+        name="Fig. 6.1.2: slow decay",
     ),
     Preset(
         "fig-7.1",
@@ -338,13 +478,13 @@ PRESETS: tuple[Preset, ...] = (
             v0=0.0,
             P0=1.0,
             omega=1.0,
-            duration=60.0,
         ),
         "m = 1 kg, k = 1 N/m, ζ = 0.1 driven at resonance ω = ωn = 1 rad/s: the frequency page "
         "shows this system over the paper's family ζ = 0.1 … 1.0.",
         "The paper's script labels the phase plot's axis 'magnitude', and plots arg H from 0 down "
         "to −180° rather than the phase lag.",
         page="frequency_response",
+        name="Fig. 7.1: FRF, ζ = 0.1",
     ),
     Preset(
         "beats",
@@ -353,6 +493,7 @@ PRESETS: tuple[Preset, ...] = (
         "No damping and ω = 0.9 ωn: the free and forced parts drift in and out of phase, so the "
         "amplitude swells and fades with the beat period 2π/|ωn − ω| = 62.8 s.",
         page="forced_vibration",
+        name="Beats: ω near ωn",
     ),
     Preset(
         "resonance",
@@ -361,6 +502,7 @@ PRESETS: tuple[Preset, ...] = (
         "No damping and ω = ωn exactly: there is no steady state, and the amplitude grows "
         "linearly as P₀t/(2mωn).",
         page="forced_vibration",
+        name="Undamped resonance",
     ),
     Preset(
         "light-damping-resonance",
@@ -374,17 +516,18 @@ PRESETS: tuple[Preset, ...] = (
             v0=0.0,
             P0=0.1,
             omega=1.0,
-            duration=100.0,
         ),
         "ζ = 0.05 driven at ω = ωn: the amplitude builds up over a few 1/σ = 20 s to "
         "Q = 10 times the static deflection, lagging the force by 90°.",
         page="forced_vibration",
+        name="Resonance, ζ = 0.05",
     ),
     Preset(
         "critical-damping",
         "Classic: critical damping (ζ = 1)",
         Config(m=1.0, k=1.0, damping_mode="zeta", zeta=1.0, x0=0.1, v0=0.0, duration=10.0),
         "ζ = 1 exactly: the fastest return to rest without overshoot.",
+        name="Critical damping, ζ = 1",
     ),
 )
 
@@ -493,7 +636,7 @@ def parse_query(params: Mapping[str, str]) -> ParsedQuery:
             base = PRESETS_BY_KEY[preset_key].config
         else:
             ignored.append(Ignored("preset", "preset is not one of the known presets"))
-    values: dict[str, float | str | bool] = {}
+    values: dict[str, float | str | bool | None] = {}
     mode = params.get("damping_mode")
     if mode is None:
         if "zeta" in params and "c" not in params:
@@ -516,6 +659,8 @@ def parse_query(params: Mapping[str, str]) -> ParsedQuery:
             ignored.append(parsed)
         else:
             values[name] = parsed
+            if name == "duration":  # a duration in the link wins over the following window
+                values["duration_follows"] = False
     parts = params.get("parts")
     if parts is not None:
         if parts in ("0", "1"):

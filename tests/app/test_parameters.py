@@ -12,17 +12,69 @@ from hypothesis import strategies as st
 
 from sdofweb.app import parameters
 from sdofweb.app.parameters import PRESETS, QUANTITIES, Config, parse_number, parse_query
+from sdofweb.oscillator import Oscillator
 
 PAPER_PRESETS = ("fig-4.1.1", "fig-5.2", "fig-6.1.2", "fig-7.1")
 
 
 def test_defaults_are_the_papers_fig_4_1_1_system():
     config = Config()
-    # The paper's section 4.1 script: m=2; k=8; c1=1; u(1)=.3; udot(1)=.5; t = 0 .. 1499*0.02.
+    # The paper's section 4.1 script: m=2; k=8; c1=1; u(1)=.3; udot(1)=.5.
     assert (config.m, config.k, config.c, config.x0, config.v0) == (2.0, 8.0, 1.0, 0.3, 0.5)
-    assert config.duration == pytest.approx(1499 * 0.02)
+    # Its window t = 0 .. 29.98 s is not a number a person reads: the window follows the system,
+    # σ = c/2m = 0.25 1/s, so the envelope is at 1 % after ln(100)/0.25 = 18.4 s: 20 s.
+    assert config.duration_follows and config.duration == 20.0
     assert config.P0 == 0.0 and not config.forced
     assert parameters.matching_preset(config).key == "fig-4.1.1"
+
+
+@pytest.mark.parametrize(
+    ("m", "k", "c", "window"),
+    [
+        # Stiff: ωn = √(500/1.2) = 20.41 rad/s, ζ = 30/(2√600) = 0.612, σ = 12.5 1/s; the envelope
+        # is at 1 % after 4.605/12.5 = 0.368 s, less than 2 damped periods 2·2π/(ωn√(1 − ζ²))
+        # = 2 · 0.3890 = 0.778 s, rounded up to the grid: 0.8 s.
+        (1.2, 500.0, 30.0, 0.8),
+        # Soft and heavy: ωn = 0.1 rad/s, ζ = 1/(2·10) = 0.05, σ = 0.005 1/s: 921 s (14.6 damped
+        # periods of 62.9 s): 1000 s (the old fixed 29.98 s showed half a period).
+        (100.0, 1.0, 1.0, 1000.0),
+        # Soft, heavy and undamped: nothing decays, so the most periods, 15 · 2π/0.1 = 942 s.
+        (100.0, 1.0, 0.0, 1000.0),
+        # Overdamped, the paper's c = 288 of Fig. 5.2: ζ = 6, slow root
+        # −ωn(ζ − √(ζ² − 1)) = −12(6 − √35) = −1.0069 1/s: 4.574 s, rounded up: 5 s.
+        (2.0, 288.0, 288.0, 5.0),
+        # Critically damped, ωn = 12 rad/s: ln(100)/12 = 0.384 s: 0.4 s.
+        (2.0, 288.0, 48.0, 0.4),
+        # Very lightly damped (ζ = 0.001): at most 15 periods of 2π/ωd, ωd = 2√(1 − 1e-6): 47.1 s.
+        (2.0, 8.0, 0.008, 50.0),
+    ],
+)
+def test_the_window_follows_the_system(m, k, c, window):
+    osc = Oscillator(m=m, c=c, k=k)
+    assert parameters.following_duration(osc) == window
+    assert Config(m=m, k=k, c=c).duration == window
+    assert window in parameters.slider_grid(QUANTITIES["duration"])  # a round number
+
+
+def test_the_window_stays_within_the_duration_range():
+    # ωn = √(0.01/1000) = 0.00316 rad/s: 15 periods are 29,800 s, beyond the 10,000 s maximum.
+    assert Config(m=1000.0, k=0.01, c=0.0).duration == QUANTITIES["duration"].maximum
+    # ωn = √(1e5/0.01) = 3162 rad/s, critically damped: ln(100)/ωn = 1.5 ms, below the 0.01 s
+    # minimum.
+    stiff = Config(m=0.01, k=100_000.0, damping_mode="zeta", zeta=1.0)
+    assert stiff.duration == QUANTITIES["duration"].minimum
+
+
+def test_a_set_duration_wins_and_a_following_one_moves_with_the_system():
+    manual = Config(duration=7.0)
+    assert not manual.duration_follows and manual.duration == 7.0
+    assert dataclasses.replace(manual, m=100.0).duration == 7.0
+    following = dataclasses.replace(Config(), m=100.0, k=1.0)  # stays following
+    assert following.duration_follows and following.duration == 1000.0
+    assert "duration" not in Config().to_query()
+    assert parse_query({"m": "100", "k": "1"}).config.duration == 1000.0
+    linked = parse_query({"m": "100", "k": "1", "duration": "3"}).config
+    assert (linked.duration, linked.duration_follows) == (3.0, False)
 
 
 @pytest.mark.parametrize("preset", PRESETS, ids=lambda p: p.key)
@@ -72,6 +124,24 @@ def test_log_grid_is_increasing_within_range_and_holds_1_2_5(quantity):
     assert max(ratios) <= 1.34  # log-like: no step wider than 4 to 3
 
 
+def test_a_slider_offers_the_grid_near_its_value_and_decades_beyond():
+    k = QUANTITIES["k"]
+    options = parameters.slider_options(k, 8.0)
+    # Within a decade of 8 N/m every grid value; beyond, powers of ten and the range's ends.
+    assert [v for v in options if 0.8 <= v <= 80.0] == [
+        v for v in parameters.slider_grid(k) if 0.8 <= v <= 80.0
+    ]
+    assert [v for v in options if not 0.8 <= v <= 80.0] == [0.01, 0.1, 100.0, 1e3, 1e4, 1e5]
+    # A quarter of the slider (a 60 px drag on the sidebar's slider) from 8 N/m moves k by at
+    # most a factor of 4 (over the whole grid it reached 500 N/m).
+    quarter = len(options) // 4
+    start = options.index(8.0)
+    assert options[start + quarter] / 8.0 <= 4.0 and 8.0 / options[start - quarter] <= 4.0
+    # 0 (no damping) keeps a fine zone about 1 N·s/m.
+    assert 1.0 in parameters.slider_options(QUANTITIES["c"], 0.0)
+    assert 0.5 in parameters.slider_options(QUANTITIES["c"], 0.0)
+
+
 def test_slider_options_insert_an_exact_value_in_order():
     quantity = QUANTITIES["k"]
     options = parameters.slider_options(quantity, 288.0)
@@ -91,11 +161,15 @@ finite_in_range = {
     values=st.fixed_dictionaries(finite_in_range),
     mode=st.sampled_from(parameters.DAMPING_MODES),
     parts=st.booleans(),
+    follows=st.booleans(),
 )
-def test_url_round_trip_reproduces_the_configuration(values, mode, parts):
+def test_url_round_trip_reproduces_the_configuration(values, mode, parts, follows):
+    if follows:
+        values = {**values, "duration": None}
     config = Config(damping_mode=mode, parts=parts, **values)
     parsed = parse_query(config.to_query())
     assert parsed.ignored == ()
+    assert parsed.config.duration_follows == follows
     inactive = "c" if mode == "zeta" else "zeta"
     for name in QUANTITIES:
         if name != inactive:
@@ -193,10 +267,11 @@ def test_unknown_parameters_are_counted_not_named():
 
 
 def test_time_grid_resolves_the_fastest_motion():
-    config = Config()  # ωn = 2 rad/s over 29.98 s: 9.5 periods
+    config = Config()  # ωn = 2 rad/s over 20 s: 6.4 periods
     t = config.times()
     assert t[0] == 0.0 and t[-1] == config.duration
     assert config.samples_per_period() >= parameters.SAMPLES_PER_PERIOD
     fast = dataclasses.replace(config, P0=1.0, omega=100.0)
     assert fast.sample_count() == parameters.MAX_SAMPLES
-    assert fast.samples_per_period() == pytest.approx(2000 / (29.98 * 100 / (2 * math.pi)))
+    expected = 2000 / (20.0 * 100 / (2 * math.pi))
+    assert fast.samples_per_period() == pytest.approx(expected, rel=1e-12, abs=0.0)
