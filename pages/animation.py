@@ -14,8 +14,7 @@ shell.ensure()
 config = ui.current_config()
 osc = config.oscillator
 P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
-st.title("Animation")
-ui.preset_note(parameters.matching_preset(config), page="animation")
+ui.page_header("Animation", page="animation", preset=parameters.matching_preset(config))
 
 frames = mechanism.animation_times(config.duration, max(osc.omega_n, omega))
 kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0, "omega": omega}

@@ -1,5 +1,7 @@
 """Damping regimes: three dampings side by side, the s-plane, δ from the peaks, a challenge."""
 
+import dataclasses
+
 import streamlit as st
 
 from sdofweb import energy, phenomena
@@ -13,27 +15,26 @@ shell.ensure()
 config = ui.current_config()
 osc = config.oscillator
 preset = parameters.matching_preset(config)
-t = config.times()
+t = dataclasses.replace(config, P0=0.0).times()  # free vibration: ω leaves the window alone
 
-st.title("Damping regimes")
-ui.regime_badge(osc.regime, forced=False, resonant=False)
-ui.preset_note(preset, page="damping_regimes")
-if config.forced:
-    st.caption("This page shows free vibration: the force P₀ sin ωt is left out here.")
+ui.page_header(
+    "Damping regimes",
+    page="damping_regimes",
+    preset=preset,
+    badges=ui.regime_badges(osc.regime, forced=False),
+)
 
-if preset and preset.comparison_c:
-    zetas = sorted(c / osc.c_critical for c in (osc.c, *preset.comparison_c))
-else:
-    zetas = phenomena.REGIME_ZETAS
+others = [c / osc.c_critical for c in preset.comparison_c] if preset else []
+zetas = sorted({osc.zeta, *(others or phenomena.REGIME_ZETAS)})
 regimes_column, plane_column = st.columns(2)
 with regimes_column:
-    st.subheader("Same m, k, x₀, v₀; three dampings")
+    st.subheader("This system among the three regimes")
     if config.x0 == 0.0 and config.v0 == 0.0:
         st.info("With x₀ = v₀ = 0 the mass stays at rest: set an initial condition.")
     curves = phenomena.damping_regimes(
         config.m, config.k, x0=config.x0, v0=config.v0, t=t, zetas=zetas
     )
-    figure = charts_teaching.regimes_figure(curves)
+    figure = charts_teaching.regimes_figure(curves, current=osc.zeta)
     ui.chart(figure, key="regimes_chart", caption=captions.damping_regimes(curves))
 with plane_column:
     st.subheader("Roots of m s² + c s + k = 0")

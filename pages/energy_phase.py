@@ -14,24 +14,28 @@ config = ui.current_config()
 osc = config.oscillator
 P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
 t = config.times()
-st.title("Energy and phase plane")
-ui.preset_note(parameters.matching_preset(config), page="energy_phase")
+ui.page_header(
+    "Energy and phase plane", page="energy_phase", preset=parameters.matching_preset(config)
+)
 
 try:
     balance = energy.energy_balance(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
 except ValueError as problem:
     st.warning(f"The energy balance is not drawn: {problem}. Shorten the duration.")
     st.stop()
-columns = st.columns(3)
-columns[0].metric("initial energy E₀", f"{balance.initial:.5g} J")
-columns[1].metric(f"dissipated by t = {t[-1]:.4g} s", f"{balance.dissipated[-1]:.5g} J")
-columns[2].metric("balance residual / largest energy", f"{balance.relative_residual:.1e}")
-st.caption(
-    "KE + PE + D − W = E₀ holds exactly: D = ∫cv²dt and W = ∫P v dt are integrated from the exact "
-    "velocity (Gauss–Legendre), separately from KE and PE, so the residual shows rounding only."
-)
-figure = charts_teaching.energy_figure(balance)
-ui.chart(figure, key="energy_chart", caption=captions.energy_balance(balance))
+chart_column, side_column = st.columns([0.74, 0.26])
+with side_column:
+    st.metric("initial energy E₀", f"{balance.initial:.5g} J")
+    st.metric(f"dissipated by t = {t[-1]:.4g} s", f"{balance.dissipated[-1]:.5g} J")
+    st.metric("balance residual / largest energy", f"{balance.relative_residual:.1e}")
+    st.caption(
+        "KE + PE + D − W = E₀ holds exactly: D = ∫cv²dt and W = ∫P v dt are integrated from "
+        "the exact velocity (Gauss–Legendre), separately from KE and PE, so the residual shows "
+        "rounding only."
+    )
+with chart_column:
+    figure = charts_teaching.energy_figure(balance)
+    ui.chart(figure, key="energy_chart", caption=captions.energy_balance(balance))
 
 st.subheader("Phase portrait")
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)

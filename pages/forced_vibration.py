@@ -15,8 +15,9 @@ shell.ensure()
 config = ui.current_config()
 osc = config.oscillator
 omega, P0 = config.omega, config.P0
-st.title("Forced vibration")
-ui.preset_note(parameters.matching_preset(config), page="forced_vibration")
+ui.page_header(
+    "Forced vibration", page="forced_vibration", preset=parameters.matching_preset(config)
+)
 if not config.forced or omega == 0.0:
     st.info(
         "No force acts: set P₀ > 0 and ω > 0 in the sidebar, pick a preset, or drive this system."

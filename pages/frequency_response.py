@@ -12,8 +12,9 @@ shell.ensure()
 config = ui.current_config()
 osc = config.oscillator
 
-st.title("Frequency response")
-ui.preset_note(parameters.matching_preset(config), page="frequency_response")
+ui.page_header(
+    "Frequency response", page="frequency_response", preset=parameters.matching_preset(config)
+)
 st.markdown(
     r"Steady response to $P_0\sin(\omega t)$: $x_p = \frac{P_0}{k}\,k|H|\,\sin(\omega t - \psi)$"
     r" with $k|H| = 1/\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}$ and $\beta = \omega/\omega_n$."

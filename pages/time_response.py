@@ -16,20 +16,23 @@ preset = parameters.matching_preset(config)
 response = config.response()
 resonant = config.forced and osc.c == 0.0 and osc.k == osc.m * config.omega**2
 
-st.title("Time response")
-ui.regime_badge(osc.regime, forced=config.forced, resonant=resonant)
-ui.preset_note(preset, page="time_response")
-
-ui.equations(latex.equation_of_motion(config), *latex.solution(config))
-chart_column, side_column = st.columns([0.72, 0.28])
+ui.page_header(
+    "Time response",
+    page="time_response",
+    preset=preset,
+    badges=ui.regime_badges(osc.regime, forced=config.forced, resonant=resonant),
+)
+chart_column, side_column = st.columns([0.7, 0.3])
 with side_column:
+    ui.equations(latex.equation_of_motion(config), *latex.solution(config))
     ui.derived_table(derived.derived_quantities(config))
 
 amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
 envelope = None
 if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
     envelope = (amplitude_phase[0], osc.sigma)
-others = [dataclasses.replace(config, c=c) for c in (preset.comparison_c if preset else ())]
+comparison_c = preset.comparison_c if preset else ()
+others = [dataclasses.replace(config, c=c, duration_follows=False) for c in comparison_c]
 comparisons = [
     (f"x, c = {other.c:g} N·s/m ({other.oscillator.regime})", other.response()) for other in others
 ]

@@ -14,6 +14,7 @@ from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import parameters
 from sdofweb.app.parameters import PRESETS, QUANTITIES
+from sdofweb.app.ui import shell
 from sdofweb.frequency import amplification
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import forced_response, free_response
@@ -23,11 +24,17 @@ APP = str(ROOT / "app.py")
 PAGES = ("pages/time_response.py", "pages/frequency_response.py")
 
 
-def start(query: dict[str, str] | None = None, page: str | None = None) -> AppTest:
+def start(
+    query: dict[str, str] | None = None, page: str | None = None, *, exact: bool = False
+) -> AppTest:
+    """The app after its first run (and a switch to ``page``); with ``exact``, the sidebar's
+    exact-value entries shown."""
     at = AppTest.from_file(APP, default_timeout=30)
     for name, value in (query or {}).items():
         at.query_params[name] = value
     at.run()
+    if exact:
+        at.toggle(key="exact_values").set_value(True).run()
     if page is not None:
         at.switch_page(page).run()
     return at
@@ -72,12 +79,14 @@ def test_every_preset_runs_and_states_its_note(page):
         at.selectbox(key="preset").set_value(preset.key).run()
         assert_healthy(at)
         assert at.session_state["preset"] == preset.key
+        stories = [box for box in at.main.expander if box.label.startswith(preset.title)]
         if page == f"pages/{preset.page}.py":  # the note stands on the preset's own page
-            assert any(preset.note in info.value for info in at.info)
+            (story,) = stories
+            assert preset.note in story.markdown[0].value
             if preset.paper_error:
-                assert any(preset.paper_error in caption.value for caption in at.caption)
+                assert preset.paper_error in story.caption[0].value
         else:  # elsewhere the page names the preset and links to its page
-            assert not any(preset.note in info.value for info in at.info)
+            assert stories == [] and not any(preset.note in text for text in texts(at))
             assert any(preset.title in caption.value for caption in at.caption)
         for name in QUANTITIES:
             if name not in ("c", "zeta") or name == preset.config.damping_mode:
@@ -102,9 +111,14 @@ def _ends(at: AppTest, name: str) -> tuple[float, float]:
 @pytest.mark.parametrize("page", PAGES)
 @pytest.mark.parametrize("mode", parameters.DAMPING_MODES)
 def test_every_control_at_both_ends_of_its_range(page, mode):
-    at = start({"damping_mode": mode, "P0": "1"}, page=page)
+    at = start({"damping_mode": mode, "P0": "1"}, page=page, exact=True)
     names = [n for n in QUANTITIES if n not in ("c", "zeta") or n == mode]
+    uses = next(entry.controls for entry in shell.PAGES if entry.path == page)
     for name in names:
+        widget = at.select_slider(key=name) if QUANTITIES[name].log_scale else at.slider(key=name)
+        if parameters.control_of(name) not in uses:  # greyed out: a visitor cannot move it
+            assert widget.disabled and at.number_input(key=f"{name}_exact").disabled
+            continue
         low, high = _ends(at, name)
         assert (low, high) == (QUANTITIES[name].minimum, QUANTITIES[name].maximum)
         for value in (low, high):
@@ -117,10 +131,12 @@ def test_every_control_at_both_ends_of_its_range(page, mode):
         default = getattr(parameters.Config(), name)
         at.number_input(key=f"{name}_exact").set_value(default).run()
         assert at.session_state[name] == default
+        if name == "duration":  # set by hand: the window stops following the system
+            assert at.session_state["duration_follows"] is False
 
 
 def test_plotted_free_response_is_the_cores_and_follows_the_sliders():
-    at = start()
+    at = start(exact=True)
     before = trace_xy(chart(at)[0])[1]
     at.select_slider(key="m").set_value(5.0).run()
     at.number_input(key="x0_exact").set_value(0.123).run()
@@ -130,7 +146,8 @@ def test_plotted_free_response_is_the_cores_and_follows_the_sliders():
     exact = free_response(Oscillator(m=5.0, c=1.0, k=8.0), x0=0.123, v0=0.5, t=t)
     np.testing.assert_allclose(x, exact.x, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(trace_xy(chart(at)[1])[1], exact.v, rtol=1e-12, atol=1e-15)
-    assert t[-1] == pytest.approx(29.98)
+    # The window follows m = 5 kg: σ = c/2m = 0.1 1/s, ln(100)/σ = 46 s, rounded up to 50 s.
+    assert t[-1] == pytest.approx(50.0, abs=1e-12)
 
 
 def test_plotted_forced_response_is_the_cores_in_zeta_mode():
@@ -183,7 +200,7 @@ def test_sidebar_values_survive_a_page_switch_and_the_url_follows():
 
 
 def test_damping_switch_keeps_the_motion():
-    at = start()
+    at = start(exact=True)
     at.radio(key="damping_mode").set_value("zeta").run()
     assert at.session_state["zeta"] == pytest.approx(0.125)
     assert url(at)["damping_mode"] == "zeta" and "c" not in url(at)

@@ -78,12 +78,7 @@ def test_time_figure_at_the_largest_sample_count_stays_under_150_kB():
 def test_axes_carry_units_and_hover_text_carries_units():
     layout = figure(_time_figure(Config(P0=1.0)).to_json())["layout"]
     titles = [layout[axis]["title"]["text"] for axis in ("yaxis", "yaxis2", "yaxis3", "xaxis3")]
-    assert titles == [
-        "displacement x (m)",
-        "velocity v (m/s)",
-        "acceleration a (m/s²)",
-        "time t (s)",
-    ]
+    assert titles == ["x (m)", "v (m/s)", "a (m/s²)", "time t (s)"]
     data = figure(_time_figure(Config(P0=1.0)).to_json())["data"]
     for trace, unit in zip(data[:3], (" m<", " m/s<", " m/s²<"), strict=True):
         assert " s<br>" in trace["hovertemplate"] and unit in trace["hovertemplate"]

@@ -117,6 +117,7 @@ def test_the_sidebar_shows_each_pages_notice_and_the_glossary():
         assert guide.NOTICES[page][0] in _sidebar_notice(at), page
         glossary = {expander.label: expander for expander in at.sidebar.expander}
         assert "Glossary of symbols" in glossary
+        assert not glossary["Glossary of symbols"].markdown, "built only when opened"
 
 
 def test_the_guide_page_shows_every_step_with_its_equation_and_links():
@@ -134,6 +135,7 @@ def test_the_guide_page_shows_every_step_with_its_equation_and_links():
 
 def test_a_preset_link_followed_within_a_session_loads_the_preset():
     at = AppTest.from_file(str(APP), default_timeout=60).run()
+    at.toggle(key="exact_values").set_value(True).run()
     at.number_input(key="k_exact").set_value(50.0).run()
     assert at.session_state["k"] == 50.0
     at.query_params.clear()  # following a Guide link replaces the whole query string
@@ -153,6 +155,7 @@ def test_a_preset_link_followed_within_a_session_loads_the_preset():
 
 def test_a_link_without_preset_followed_within_a_session_loads_its_values():
     at = AppTest.from_file(str(APP), default_timeout=60).run()
+    at.toggle(key="exact_values").set_value(True).run()
     at.number_input(key="c_exact").set_value(3.0).run()
     at.query_params.clear()
     for name, value in guide.STEPS[0].links[0].query.items():

@@ -29,10 +29,10 @@ FAMILY_POINTS = 200
 #: Default β range of the frequency figure (the paper's logspace(−1, 1)).
 BETA_RANGE = (0.1, 10.0)
 
-_PANELS = (  # (name, axis suffix, y domain, axis title, hover unit)
-    ("x", "", (0.70, 1.0), "displacement x (m)", "m"),
-    ("v", "2", (0.36, 0.64), "velocity v (m/s)", "m/s"),
-    ("a", "3", (0.0, 0.30), "acceleration a (m/s²)", "m/s²"),
+_PANELS = (  # (name, axis suffix, y domain, legend name, hover unit); axis titles: symbol (unit)
+    ("x", "", (0.70, 1.0), "displacement x", "m"),
+    ("v", "2", (0.36, 0.64), "velocity v", "m/s"),
+    ("a", "3", (0.0, 0.30), "acceleration a", "m/s²"),
 )
 
 
@@ -43,7 +43,7 @@ def time_response_figure(
     parts: bool = False,
     comparisons: Sequence[tuple[str, Response]] = (),
     name: str = "displacement x",
-    height: int = 700,
+    height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """x, v and a against t, stacked over one shared time axis.
 
@@ -79,7 +79,7 @@ def time_response_figure(
                 xaxis=f"x{suffix}",
                 yaxis=f"y{suffix}",
                 mode="lines",
-                name=name if panel == "x" else title.split(" (")[0],
+                name=name if panel == "x" else title,
                 line={"color": base.COLOURS[panel], "width": 2.5},
                 hovertemplate=f"t = %{{x:.4g}} s<br>{panel} = %{{y:.4g}} {unit}<extra></extra>",
             )
@@ -135,7 +135,7 @@ def time_response_figure(
             )
         )
     layout = base.layout(height)
-    for _name, suffix, domain, title, _unit in _PANELS:
+    for panel, suffix, domain, _title, unit in _PANELS:
         bottom = suffix == "3"
         layout[f"xaxis{suffix}"] = base.axis(
             "time t (s)" if bottom else "",
@@ -144,8 +144,12 @@ def time_response_figure(
             zeroline=False,
             **({} if suffix == "" else {"matches": "x"}),
         )
-        layout[f"yaxis{suffix}"] = base.axis(
-            title, domain=domain, anchor=f"x{suffix}", zeroline=True, exponentformat="power"
+        layout[f"yaxis{suffix}"] = base.axis(  # a short title: a panel is 150 px high
+            f"{panel} ({unit})",
+            domain=domain,
+            anchor=f"x{suffix}",
+            zeroline=True,
+            exponentformat="power",
         )
     return base.figure(traces, layout)
 
@@ -168,7 +172,9 @@ def _family(
     return beta.astype(np.float32), tuple(curves)
 
 
-def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 700) -> go.Figure:
+def frequency_response_figure(
+    osc: Oscillator, omega: float, *, height: int = base.MAIN_HEIGHT
+) -> go.Figure:
     """Dynamic amplification k|H| (log-log) and phase lag ψ (0–180°) against β = ω/ωn.
 
     Parameters

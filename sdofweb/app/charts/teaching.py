@@ -40,13 +40,18 @@ def _on_time_axis(trace: dict, t: np.ndarray) -> dict:
     return trace
 
 
-def regimes_figure(curves: Sequence[RegimeCurve], *, height: int = 480) -> go.Figure:
+def regimes_figure(
+    curves: Sequence[RegimeCurve], *, current: float | None = None, height: int = base.MAIN_HEIGHT
+) -> go.Figure:
     """Displacements of the under-, critically and overdamped systems overlaid against time.
 
     Parameters
     ----------
     curves : sequence of RegimeCurve
         From :func:`sdofweb.phenomena.damping_regimes`; each legend names its regime, ζ and c.
+    current : float, optional
+        The damping ratio of the sidebar's system: its curve is drawn thicker, its legend entry
+        starts "this system".
     height : int
         Figure height in px.
 
@@ -55,17 +60,20 @@ def regimes_figure(curves: Sequence[RegimeCurve], *, height: int = 480) -> go.Fi
     plotly.graph_objects.Figure
         One trace per curve, in order: x in m against t in s.
     """
-    traces = [
-        base.line(
-            c.response.t,
-            c.response.x,
-            c.label,
-            FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
-            _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
-            dash=DASHES[i % len(DASHES)],
+    traces = []
+    for i, c in enumerate(curves):
+        mine = current is not None and math.isclose(c.oscillator.zeta, current, rel_tol=1e-9)
+        traces.append(
+            base.line(
+                c.response.t,
+                c.response.x,
+                f"this system: {c.label}" if mine else c.label,
+                FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
+                _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
+                dash="solid" if mine else DASHES[(i + 1) % len(DASHES)],
+                width=4.0 if mine else 2.0,
+            )
         )
-        for i, c in enumerate(curves)
-    ]
     layout = base.layout(
         height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
     )
@@ -196,7 +204,7 @@ def forced_figure(
     omega: float,
     envelope: tuple[np.ndarray, str] | None = None,
     events: Sequence[tuple[float, str]] = (),
-    height: int = 520,
+    height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """Total, steady and transient displacement on one time axis, with the force on a second axis.
 
@@ -515,7 +523,7 @@ def transmissibility_figure(
     return base.figure(traces, layout)
 
 
-def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
+def energy_figure(balance: EnergyBalance, *, height: int = base.MAIN_HEIGHT) -> go.Figure:
     """Energies against time, and the balance residual KE + PE + D − W − E0 below.
 
     Parameters
@@ -537,8 +545,8 @@ def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
         (balance.kinetic, "kinetic ½mv²", COLOURS["v"], "solid", 2),
         (balance.potential, "potential ½kx²", COLOURS["a"], "solid", 2),
         (balance.mechanical, "KE + PE", COLOURS["x"], "solid", 3.5),
-        (balance.dissipated, "dissipated by the damper ∫cv²dt", COLOURS["transient"], "dash", 3),
-        (balance.input_work, "work done by the force ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
+        (balance.dissipated, "dissipated ∫cv²dt", COLOURS["transient"], "dash", 3),
+        (balance.input_work, "work of the force ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
     )
     traces = [
         _on_time_axis(
@@ -564,7 +572,7 @@ def energy_figure(balance: EnergyBalance, *, height: int = 640) -> go.Figure:
             base.line(
                 t,
                 balance.residual,
-                f"residual KE + PE + D − W − E₀ (max {balance.relative_residual:.1e} of the scale)",
+                "residual KE + PE + D − W − E₀",  # short: a phone's legend holds it whole
                 COLOURS["steady"],
                 "t = %{x:.4g} s<br>residual = %{y:.3e} J<extra></extra>",
                 width=1.5,

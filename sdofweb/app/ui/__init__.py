@@ -40,6 +40,10 @@ def _exact_key(name: str) -> str:
     return f"{name}_exact"
 
 
+def _centre_key(name: str) -> str:
+    return f"_sdofweb_centre_{name}"
+
+
 def _set(name: str, value: float) -> None:
     """Put ``value`` in the slider and its exact entry (allowed before they are drawn)."""
     st.session_state[name] = float(value)
@@ -50,6 +54,7 @@ def _write_config(config: Config) -> None:
     for name in QUANTITIES:
         _set(name, getattr(config, name))
     st.session_state["damping_mode"] = config.damping_mode
+    st.session_state["duration_follows"] = config.duration_follows
     st.session_state["parts"] = config.parts
 
 
@@ -59,13 +64,24 @@ def current_config() -> Config:
     mode = state["damping_mode"]
     inactive = "c" if mode == "zeta" else "zeta"  # its widget is not drawn, so its state is gone
     values = {name: float(state[name]) for name in QUANTITIES if name != inactive}
-    config = Config(damping_mode=mode, parts=bool(state["parts"]), **values)
+    config = Config(
+        damping_mode=mode,
+        parts=bool(state["parts"]),
+        duration_follows=bool(state.get("duration_follows", True)),
+        **values,
+    )
     osc = config.oscillator
     return dataclasses.replace(config, **{inactive: osc.zeta if mode == "c" else osc.c})
 
 
 def _copy(source: str, target: str) -> None:
     st.session_state[target] = st.session_state[source]
+
+
+def _duration_set(source: str) -> None:
+    """A duration moved by hand: it stops following the system."""
+    st.session_state["duration"] = st.session_state[source]
+    st.session_state["duration_follows"] = False
 
 
 def _switch_damping() -> None:
@@ -90,21 +106,37 @@ def _format_option(value: float) -> str:
     return parameters.format_number(value, 4)
 
 
-def _quantity_input(quantity: Quantity) -> None:
-    """A slider (logarithmic grid where the quantity spans decades) with an exact entry below it.
+def _slider_centre(quantity: Quantity, value: float) -> float:
+    """The centre of a logarithmic slider's fine grid: kept while ``value`` stays near it, so
+    that the options do not move under the pointer, and moved to ``value`` when it leaves."""
+    key = _centre_key(quantity.name)
+    centre = st.session_state.get(key)
+    if centre is None or value <= 0.0 or not parameters.in_fine_zone(value, centre):
+        centre = parameters.slider_centre(quantity, value)
+        st.session_state[key] = centre
+    return centre
+
+
+def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
+    """A slider (logarithmic grid where the quantity spans decades), and with ``exact`` an entry
+    for the exact number below it.
 
     No columns: each column is a message of its own to the browser, and the sidebar's eight
     quantities in columns cost a rerun 24 more messages.
     """
-    name, exact = quantity.name, _exact_key(quantity.name)
+    name, exact_key = quantity.name, _exact_key(quantity.name)
+    state = st.session_state
+    on_change, args = (_duration_set, (name,)) if name == "duration" else (None, None)
     if quantity.log_scale:
+        value = float(state[name])
         st.select_slider(
             quantity.label,
-            options=parameters.slider_options(quantity, st.session_state[name]),
+            options=parameters.slider_options(quantity, value, _slider_centre(quantity, value)),
             format_func=_format_option,
             key=name,
-            on_change=_copy,
-            args=(name, exact),
+            disabled=disabled,
+            on_change=on_change,
+            args=args,
         )
     else:
         st.slider(
@@ -114,18 +146,23 @@ def _quantity_input(quantity: Quantity) -> None:
             step=quantity.step,
             format="%g",
             key=name,
-            on_change=_copy,
-            args=(name, exact),
+            disabled=disabled,
+            on_change=on_change,
+            args=args,
         )
+    if not exact:
+        return
+    state[exact_key] = state[name]
     st.number_input(
         f"{quantity.label}, exact value",
         min_value=quantity.minimum,
         max_value=quantity.maximum,
         step=quantity.step,
         format="%g",
-        key=exact,
-        on_change=_copy,
-        args=(exact, name),
+        key=exact_key,
+        disabled=disabled,
+        on_change=_duration_set if name == "duration" else _copy,
+        args=(exact_key,) if name == "duration" else (exact_key, name),
         label_visibility="collapsed",
     )
 
@@ -167,11 +204,31 @@ def _load_url_once() -> None:
     st.session_state[_READY] = True
 
 
-def sidebar() -> Config:
+def _controls_note(uses: frozenset[str]) -> None:
+    """One line at the top of the sidebar: which of its controls this page does not use."""
+    if not uses & set(parameters.CONTROLS):
+        st.caption(
+            "This page does not use the system below: it keeps its values for the other pages."
+        )
+        return
+    unused = [text for name, text in parameters.CONTROLS.items() if name not in uses]
+    if unused:
+        listed = ", ".join(unused[:-1]) + (" and " if len(unused) > 1 else "") + unused[-1]
+        st.caption(f"Greyed out: {listed} change nothing on this page.")
+
+
+def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
     """Draw the shared sidebar, sync the URL, and return the configuration it shows.
 
     On the first run of a session the URL's values are loaded first, and a short warning names
     every parameter that was ignored (the reasons quote a value only if it is a valid number).
+    While the duration follows the system it is set from m, k and c before its slider is drawn.
+
+    Parameters
+    ----------
+    uses : frozenset of str
+        The controls of :data:`parameters.CONTROLS` the page uses; the others are drawn greyed
+        out (disabled), with a line saying so.
     """
     _load_url_once()
     ignored = st.session_state.pop(_IGNORED, ())
@@ -185,20 +242,44 @@ def sidebar() -> Config:
     if notice:
         st.info(notice, icon=":material/info:")
     state = st.session_state
+    if state.get("duration_follows", True):
+        _set("duration", current_config().duration)  # the window follows m, k and c
     state["preset"] = getattr(parameters.matching_preset(current_config()), "key", None)
+    exact = bool(state.get("exact_values", False))
+
+    def quantity(name: str) -> None:
+        disabled = parameters.control_of(name) not in uses
+        _quantity_input(QUANTITIES[name], disabled=disabled, exact=exact)
+
     with st.sidebar:
         st.selectbox(
             "Preset",
             options=[preset.key for preset in parameters.PRESETS],
-            format_func=lambda key: parameters.PRESETS_BY_KEY[key].title,
+            format_func=lambda key: parameters.PRESETS_BY_KEY[key].name,
             index=None,
-            placeholder="Custom values: choose a preset…",
+            placeholder="Preset: custom values",
             key="preset",
             on_change=_apply_preset,
+            label_visibility="collapsed",
         )
-        st.subheader("System")
-        for name in ("m", "k"):
-            _quantity_input(QUANTITIES[name])
+        _controls_note(uses)
+        for name in ("m", "k", state["damping_mode"]):
+            quantity(name)
+        osc = current_config().oscillator
+        if state["damping_mode"] == "c":
+            st.caption(f"ζ = c/c_c = {osc.zeta:.4g}, with c_c = {osc.c_critical:.4g} N·s/m")
+        else:
+            st.caption(f"c = ζ c_c = {osc.c:.4g} N·s/m, with c_c = {osc.c_critical:.4g} N·s/m")
+        for name in ("x0", "v0", "P0", "omega", "duration"):
+            quantity(name)
+        st.caption(f"{state['duration'] / osc.period_n:.3g} natural periods 2π/ωₙ are shown.")
+        st.toggle(
+            "Duration follows m, k and c",
+            key="duration_follows",
+            disabled="duration" not in uses,
+            help="A few damped periods, or until the slowest decay is down to about 1 %, "
+            "rounded. Moving the duration yourself turns this off.",
+        )
         st.radio(
             "Damping given as",
             options=parameters.DAMPING_MODES,
@@ -206,18 +287,10 @@ def sidebar() -> Config:
             key="damping_mode",
             horizontal=True,
             on_change=_switch_damping,
+            disabled="damping" not in uses,
         )
-        _quantity_input(QUANTITIES[state["damping_mode"]])
-        osc = current_config().oscillator
-        if state["damping_mode"] == "c":
-            st.caption(f"ζ = c/c_c = {osc.zeta:.4g}, with c_c = {osc.c_critical:.4g} N·s/m")
-        else:
-            st.caption(f"c = ζ c_c = {osc.c:.4g} N·s/m, with c_c = {osc.c_critical:.4g} N·s/m")
-        st.subheader("Start and forcing")
-        for name in ("x0", "v0", "P0", "omega", "duration"):
-            _quantity_input(QUANTITIES[name])
-        st.caption(f"{state['duration'] / osc.period_n:.3g} natural periods 2π/ωₙ are shown.")
-        st.toggle("Show steady and transient parts", key="parts")
+        st.toggle("Show steady and transient parts", key="parts", disabled="parts" not in uses)
+        st.toggle("Type exact values", key="exact_values")
     config = current_config()
     query = config.to_query()
     if st.query_params.to_dict() != query:
@@ -226,25 +299,9 @@ def sidebar() -> Config:
     return config
 
 
-def preset_note(preset: Preset | None, *, page: str) -> None:
-    """The active preset's note and what the paper's script gets wrong, on the preset's own page.
-
-    Elsewhere the note would describe a chart that is not there: the page names the preset and
-    links to its page instead.
-    """
-    if preset is None:
-        return
-    if page != preset.page:
-        st.caption(f"Preset: {preset.title}.")
-        st.page_link(f"pages/{preset.page}.py", label="Open the page this preset is for")
-        return
-    st.info(f"**{preset.title}.** {preset.note}", icon=":material/menu_book:")
-    if preset.paper_error:
-        st.caption(f"What the paper's script gets wrong: {preset.paper_error}")
-
-
-def regime_badge(regime: str, *, forced: bool, resonant: bool) -> None:
-    """A coloured badge naming the damping regime (and undamped resonance when it applies)."""
+def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:
+    """Coloured badges (Markdown) naming the damping regime, free or forced, and undamped
+    resonance when it applies; for :func:`page_header`."""
     colours = {
         "undamped": "orange",
         "underdamped": "blue",
@@ -255,15 +312,59 @@ def regime_badge(regime: str, *, forced: bool, resonant: bool) -> None:
     text += " :gray-badge[forced]" if forced else " :gray-badge[free]"
     if resonant:
         text += " :red-badge[undamped resonance: no steady state]"
-    st.markdown(text)
+    return text
+
+
+def page_header(title: str, *, page: str, preset: Preset | None = None, badges: str = "") -> None:
+    """A page's header in one row: its title, ``badges``, and the active preset.
+
+    On the preset's own page, its story and what the paper's script gets wrong fold into one
+    line. Elsewhere that story would describe a chart that is not there:
+    the row names the preset and links to its page instead.
+
+    Parameters
+    ----------
+    title : str
+        The page's title (its only ``h1``).
+    page : str
+        The page's file name without ``.py``, compared with the preset's page.
+    preset : Preset, optional
+        The preset the sidebar's values match, if any.
+    badges : str
+        Markdown badges shown beside the title, e.g. :func:`regime_badges`.
+    """
+    elsewhere = preset is not None and preset.page != page
+    with st.container(horizontal=True, vertical_alignment="center", gap="medium"):
+        st.title(title, anchor=False, width="content")
+        if badges:
+            st.markdown(badges, width="content")
+        if elsewhere:
+            st.caption(f"Preset: {preset.title}.", width="content")
+            st.page_link(
+                f"pages/{preset.page}.py",
+                label="Open the page this preset is for",
+                icon=":material/arrow_forward:",
+            )
+    if preset is None or elsewhere:
+        return
+    label = f"{preset.title}: what it shows"
+    if preset.paper_error:
+        label += ", and what the paper's script gets wrong"
+    with st.expander(label, icon=":material/menu_book:"):
+        st.markdown(preset.note)
+        if preset.paper_error:
+            st.caption(f"What the paper's script gets wrong: {preset.paper_error}")
 
 
 def equations(motion: str, general: str, numeric: str) -> None:
-    """The equation of motion and the solution (general form, then with numbers), as LaTeX."""
-    st.latex(rf"\text{{equation of motion:}}\quad {motion}")
+    """The equation of motion and the solution (general form, then with numbers), as inline
+    LaTeX: a formula breaks after its = and + signs, so it fits a narrow column or a phone."""
     general_side = general.removeprefix("x(t) = ")
     numeric_side = numeric.removeprefix("x(t) = ")
-    st.latex(rf"\begin{{aligned}} x(t) &= {general_side} \\ &= {numeric_side} \end{{aligned}}")
+    st.markdown(
+        f"Equation of motion: ${motion}$  \n"
+        f"Solution, t in s and angles in rad: $x(t) = {general_side} = {numeric_side}$"
+    )
 
 
 def _shown(value: float, unit: str = "") -> str:
@@ -292,14 +393,15 @@ def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
 
 def derived_table(quantities: tuple[Derived, ...]) -> None:
     """A compact markdown table of the derived quantities (values with 4 significant digits)."""
-    rows = ["| | quantity | value |", "|---|---|---|"]
+    rows = ["| quantity | value |", "|---|---|"]
     for item in quantities:
         if item.value is None:
             value = "—"
+        elif item.unit == "°":  # the formulas take radians: both units, so both read alike
+            value = f"{_shown(math.radians(item.value), ' rad')} = {_shown(item.value, '°')}"
         else:
-            separator = "" if item.unit == "°" else " "
-            value = _shown(item.value, f"{separator}{item.unit}").strip()
-        rows.append(f"| ${item.symbol}$ | {item.name} | {value} |")
+            value = _shown(item.value, f" {item.unit}").strip()
+        rows.append(f"| ${item.symbol}$ {item.name} | {value} |")
     st.markdown("\n".join(rows))
 
 
@@ -344,7 +446,10 @@ def follow_link() -> None:
 
 
 def learning_aids(page_name: str) -> None:
-    """Collapsed sidebar boxes: what to notice on the page ``page_name``, and the glossary.
+    """Sidebar boxes, closed at first: what to notice on the page ``page_name``, and the glossary.
+
+    The glossary is built only while its box is open: its formulas cost the browser more to
+    draw on every rerun than a chart does.
 
     Parameters
     ----------
@@ -356,8 +461,14 @@ def learning_aids(page_name: str) -> None:
         if notices:
             with st.expander("What to notice on this page", icon=":material/visibility:"):
                 st.markdown("\n".join(f"- {text}" for text in notices))
-        with st.expander("Glossary of symbols", icon=":material/menu_book:"):
-            st.markdown(guide.glossary_markdown())
+        box = st.expander(
+            "Glossary of symbols",
+            icon=":material/menu_book:",
+            key="aid_glossary",
+            on_change="rerun",
+        )
+        if box.open:
+            box.markdown(guide.glossary_markdown())
 
 
 def chart(figure, *, key: str, caption: str) -> None:

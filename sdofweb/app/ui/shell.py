@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import threading
 from dataclasses import dataclass
+from pathlib import Path
 
 import streamlit as st
 
@@ -30,14 +31,17 @@ class PageEntry:
     path : str
         The page file, relative to the folder of ``app.py``, e.g. ``"pages/time_response.py"``.
     title : str
-        Its title in the navigation.
-    section : str
-        Its section in the navigation.
+        Its name in the navigation: one or two short words, so that every page fits in one row
+        of the top navigation at 1280 px (the page's own heading says more).
+    controls : frozenset of str
+        The sidebar's controls (names of :data:`sdofweb.app.parameters.CONTROLS`) that change
+        what the page shows; the sidebar greys out the others. ``tests/app/test_page_controls.py``
+        moves each control on each page to check this list.
     """
 
     path: str
     title: str
-    section: str
+    controls: frozenset[str]
 
     @property
     def url_path(self) -> str:
@@ -45,24 +49,36 @@ class PageEntry:
         return self.path.removeprefix("pages/").removesuffix(".py")
 
 
+_SYSTEM = frozenset({"m", "k", "damping"})
+_FREE = _SYSTEM | {"x0", "v0", "duration"}
+_DRIVEN = _FREE | {"P0", "omega"}
+_NONE: frozenset[str] = frozenset()
+
 #: Every page, in navigation order. The pages have no icons: a page icon becomes the favicon,
 #: which Streamlit fetches from the internet.
 PAGES: tuple[PageEntry, ...] = (
-    PageEntry("pages/guide.py", "Guide", "Learn"),
-    PageEntry("pages/exercises.py", "Exercises", "Learn"),
-    PageEntry("pages/time_response.py", "Time response", "Response"),
-    PageEntry("pages/frequency_response.py", "Frequency response", "Response"),
-    PageEntry("pages/damping_regimes.py", "Damping regimes", "Phenomena"),
-    PageEntry("pages/forced_vibration.py", "Forced vibration", "Phenomena"),
-    PageEntry("pages/energy_phase.py", "Energy and phase plane", "Phenomena"),
-    PageEntry("pages/animation.py", "Animation", "Phenomena"),
-    PageEntry("pages/stiffness_elements.py", "Stiffness elements", "Models"),
-    PageEntry("pages/dry_friction.py", "Dry friction", "Models"),
-    PageEntry("pages/hysteretic_damping.py", "Hysteretic damping", "Models"),
-    PageEntry("pages/any_excitation.py", "Any excitation", "Models"),
-    PageEntry("pages/identify.py", "Identify from a free decay", "Lab"),
-    PageEntry("pages/beams.py", "Beams and mode shapes", "Lab"),
+    PageEntry("pages/guide.py", "Guide", _NONE),
+    PageEntry("pages/exercises.py", "Exercises", _NONE),
+    PageEntry("pages/time_response.py", "Time", _DRIVEN | {"parts"}),
+    PageEntry("pages/frequency_response.py", "Frequency", _SYSTEM | {"P0", "omega"}),
+    PageEntry("pages/damping_regimes.py", "Regimes", _FREE),
+    PageEntry("pages/forced_vibration.py", "Forced", _DRIVEN),
+    PageEntry("pages/energy_phase.py", "Energy", _DRIVEN),
+    PageEntry("pages/animation.py", "Animation", _DRIVEN),
+    PageEntry("pages/stiffness_elements.py", "Stiffness", frozenset({"m"})),
+    PageEntry("pages/dry_friction.py", "Friction", _FREE),
+    PageEntry("pages/hysteretic_damping.py", "Hysteretic", _SYSTEM | {"P0", "omega"}),
+    PageEntry("pages/any_excitation.py", "Any force", _FREE | {"omega"}),
+    PageEntry("pages/identify.py", "Identify", _NONE),
+    PageEntry("pages/beams.py", "Beams", frozenset({"omega"})),
 )
+
+#: The sidebar's width in px (Streamlit's default is 300): narrow enough that the top navigation
+#: holds every page in one row at 1280 px, wide enough for the preset names and the sliders.
+SIDEBAR_WIDTH = 256
+
+#: The few style rules Streamlit's options do not reach (see the file's comments).
+STYLE = Path(__file__).with_name("style.css")
 
 #: The page at the root URL.
 DEFAULT_PAGE = "pages/time_response.py"
@@ -72,17 +88,19 @@ _running = threading.local()  # a script run happens in one thread: the page kno
 
 def _draw() -> st.Page:
     """The page config, the navigation and the shared sidebar; returns the page to show."""
-    st.set_page_config(page_title="sdofweb: SDOF vibrations", layout="wide")
-    sections: dict[str, list[st.Page]] = {}
-    for entry in PAGES:
-        sections.setdefault(entry.section, []).append(
-            st.Page(entry.path, title=entry.title, default=entry.path == DEFAULT_PAGE)
-        )
-    page = st.navigation(sections)
+    st.set_page_config(
+        page_title="sdofweb: SDOF vibrations", layout="wide", initial_sidebar_state=SIDEBAR_WIDTH
+    )
+    pages = {
+        entry.path: st.Page(entry.path, title=entry.title, default=entry.path == DEFAULT_PAGE)
+        for entry in PAGES
+    }
+    page = st.navigation(list(pages.values()), position="top")
+    st.html(STYLE)
+    entry = next(entry for entry in PAGES if pages[entry.path] is page)
     ui.follow_link()
-    default = next(entry for entry in PAGES if entry.path == DEFAULT_PAGE)
-    ui.learning_aids(page.url_path or default.url_path)  # the default page's url_path is ""
-    ui.sidebar()
+    ui.sidebar(entry.controls)
+    ui.learning_aids(entry.url_path)
     ui.release_memory()
     return page
 
