@@ -1,0 +1,105 @@
+"""The time window follows the system in the running app, until a duration is set by hand or by a
+link; every expected window is worked out by hand in the comments."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from plotly_spec import figure, trace_xy
+from streamlit.testing.v1 import AppTest
+
+ROOT = Path(__file__).resolve().parents[2]
+APP = str(ROOT / "app.py")
+
+
+def start(query: dict[str, str] | None = None) -> AppTest:
+    """The time page with the exact-value entries shown."""
+    at = AppTest.from_file(APP, default_timeout=30)
+    for name, value in (query or {}).items():
+        at.query_params[name] = value
+    at.run()
+    at.toggle(key="exact_values").set_value(True).run()
+    assert not at.exception, [e.value for e in at.exception]
+    return at
+
+
+def type_in(at: AppTest, **values: float) -> None:
+    """Type each value into its exact entry, as a visitor would, one rerun each."""
+    for name, value in values.items():
+        at.number_input(key=f"{name}_exact").set_value(value).run()
+        assert not at.exception, [e.value for e in at.exception]
+
+
+def drawn_until(at: AppTest) -> float:
+    """The last time of the time page's displacement trace, in s."""
+    t, _ = trace_xy(figure(at.get("plotly_chart")[0].proto.spec)["data"][0])
+    return float(t[-1])
+
+
+def window(at: AppTest) -> float:
+    return at.session_state["duration"]
+
+
+def test_the_default_window_is_a_round_20_s():
+    at = start()
+    # Fig. 4.1.1: σ = c/2m = 0.25 1/s, ln(100)/σ = 18.4 s, 5.8 damped periods: rounded up to 20 s.
+    assert window(at) == 20.0 and drawn_until(at) == pytest.approx(20.0, abs=1e-12)
+    assert at.session_state["duration_follows"] is True
+    assert "duration" not in at.query_params
+
+
+def test_a_stiff_system_gets_a_short_window():
+    at = start()
+    type_in(at, m=1.2, k=500.0, c=30.0)
+    # ωn = 20.41 rad/s, ζ = 0.612, σ = 12.5 1/s: 1 % after 0.368 s, under two damped periods
+    # of 0.389 s each, so two periods: 0.778 s, rounded up to 0.8 s (it was a spike in 29.98 s).
+    assert window(at) == 0.8 and drawn_until(at) == pytest.approx(0.8, abs=1e-12)
+
+
+def test_a_soft_heavy_system_gets_a_long_window():
+    at = start()
+    type_in(at, m=100.0, k=1.0)
+    # ωn = 0.1 rad/s, ζ = 1/(2·10) = 0.05, σ = 0.005 1/s: 921 s, 14.6 damped periods of 62.9 s:
+    # rounded up to 1000 s (29.98 s showed half a period).
+    assert window(at) == 1000.0 and drawn_until(at) == pytest.approx(1000.0, abs=1e-9)
+
+
+def test_an_overdamped_system_gets_the_slow_modes_decay():
+    at = start({"m": "2", "k": "288", "c": "288", "x0": "0.1", "v0": "0"})
+    # ζ = 288/48 = 6: slow root −12(6 − √35) = −1.0069 1/s, e^{−1.0069 t} = 1 % at 4.57 s: 5 s.
+    assert window(at) == 5.0 and drawn_until(at) == pytest.approx(5.0, abs=1e-12)
+    type_in(at, c=48.0)  # critical: ln(100)/ωn = 4.605/12 = 0.384 s: 0.4 s
+    assert window(at) == 0.4
+
+
+def test_a_duration_set_by_hand_stays_until_the_window_follows_again():
+    at = start()
+    type_in(at, duration=7.0)
+    assert at.session_state["duration_follows"] is False
+    type_in(at, m=100.0, k=1.0)
+    assert window(at) == 7.0 and drawn_until(at) == pytest.approx(7.0, abs=1e-12)
+    assert at.query_params["duration"] in ("7", ["7"])
+    at.toggle(key="duration_follows").set_value(True).run()
+    assert window(at) == 1000.0 and "duration" not in at.query_params
+
+
+def test_a_duration_in_a_link_wins():
+    at = start({"m": "100", "k": "1", "duration": "3"})
+    assert window(at) == 3.0 and at.session_state["duration_follows"] is False
+    type_in(at, k=4.0)
+    assert window(at) == 3.0
+
+
+def test_use_this_k_on_stiffness_elements_moves_the_window_too():
+    at = start()
+    at.switch_page(str(ROOT / "pages" / "stiffness_elements.py")).run()
+    at.button(key="el_send").click().run()
+    assert not at.exception, [e.value for e in at.exception]
+    # The default steel cantilever: k = 3EI/l³ = 14375/3 N/m, m = 2 + 33/140 · 0.234 kg; with
+    # c = 1 N·s/m, ωn = √(4791.7/2.0552) = 48.29 rad/s and ζ = 0.0050: 1 % only after 18.9 s,
+    # so 15 damped periods, 15 · 0.1301 s = 1.95 s, rounded up to 2 s (29.98 s was 230 periods).
+    assert at.session_state["k"] == pytest.approx(14375 / 3, rel=1e-12, abs=0.0)
+    assert window(at) == 2.0
+    at.switch_page(str(ROOT / "pages" / "time_response.py")).run()
+    assert drawn_until(at) == pytest.approx(2.0, abs=1e-12)
