@@ -288,3 +288,28 @@ def test_frequency_page_shows_undamped_resonance_as_infinity():
     assert not at.exception
     (line,) = [m.value for m in at.markdown if m.value.startswith("At ω")]
     assert "k|H| = ∞," in line and "P₀|H| = ∞." in line and "inf" not in line
+
+
+@pytest.mark.parametrize(
+    ("preset", "title"),
+    [
+        ("fig-7.1", "Frequency response"),
+        ("beats", "Forced vibration"),
+        ("fig-5.2", "Damping regimes"),
+        ("fig-4.1.1", "Time response"),
+    ],
+)
+def test_a_preset_link_to_the_root_opens_the_presets_page(preset, title):
+    at = start({"preset": preset})
+    assert_healthy(at)
+    assert [element.value for element in at.title] == [title]
+    assert at.session_state["preset"] == preset
+
+
+def test_a_preset_link_to_a_page_stays_on_that_page():
+    at = AppTest.from_file(APP, default_timeout=30)
+    at.query_params["preset"] = "fig-7.1"
+    at.switch_page("pages/energy_phase.py").run()
+    assert_healthy(at)
+    assert [element.value for element in at.title] == ["Energy and phase plane"]
+    assert at.session_state["preset"] == "fig-7.1"

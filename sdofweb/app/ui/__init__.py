@@ -194,6 +194,15 @@ def send_to_sidebar(**values: float) -> None:
         )
 
 
+def linked_preset_page() -> str | None:
+    """The page file (``"pages/<name>.py"``) of the preset a link names, on the run that reads
+    the link; otherwise None. A link such as ``/?preset=fig-7.1`` is about that preset's page."""
+    if _READY in st.session_state:
+        return None
+    preset = parameters.PRESETS_BY_KEY.get(st.query_params.get("preset", ""))
+    return None if preset is None else f"pages/{preset.page}.py"
+
+
 def _load_url_once() -> None:
     """On a session's first run, read the URL into the sidebar and remember what was ignored."""
     if _READY in st.session_state:

@@ -99,6 +99,9 @@ def _draw() -> st.Page:
     st.html(STYLE)
     entry = next(entry for entry in PAGES if pages[entry.path] is page)
     ui.follow_link()
+    linked = ui.linked_preset_page()
+    if linked is not None and entry.path == DEFAULT_PAGE != linked:  # the root with a preset
+        st.switch_page(linked, query_params=st.query_params.to_dict())
     ui.sidebar(entry.controls)
     ui.learning_aids(entry.url_path)
     ui.release_memory()
