@@ -7,6 +7,7 @@ derived by hand.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from pathlib import Path
@@ -52,6 +53,16 @@ def _elements(node):
 
 
 def _run(page: str, query: dict[str, str], widgets: dict[str, str]) -> AppTest:
+    key = (page, tuple(query.items()), tuple(widgets.items()))
+    if key not in _RUNS:
+        _RUNS[key] = _first_run(page, query, widgets)
+    return _RUNS[key]
+
+
+_RUNS: dict[tuple, AppTest] = {}  # one run per case, shared by the tests of this module
+
+
+def _first_run(page: str, query: dict[str, str], widgets: dict[str, str]) -> AppTest:
     at = AppTest.from_file(str(APP), default_timeout=60)
     for name, value in query.items():
         at.query_params[name] = value
@@ -75,6 +86,21 @@ def test_every_chart_is_followed_by_a_caption_with_numbers_and_units(page, query
         following = elements[index + 1] if index + 1 < len(elements) else None
         assert following is not None and following.type == "caption", (page, index)
         assert NUMBER_WITH_UNIT.search(following.value), following.value
+
+
+@pytest.mark.parametrize(
+    ("page", "query", "widgets"), CASES, ids=[f"{p}-{q}-{w}" for p, q, w in CASES]
+)
+def test_every_log_axis_labels_its_ticks_in_full(page, query, widgets):
+    """No log axis is left to Plotly's own ticks, whose minor labels read 0.5 as "5"."""
+    for chart in _run(page, query, widgets).get("plotly_chart"):
+        layout = json.loads(chart.proto.spec)["layout"]
+        for name, axis in layout.items():
+            if name.startswith(("xaxis", "yaxis")) and axis.get("type") == "log":
+                powers = axis.get("exponentformat") == "power" and isinstance(
+                    axis.get("dtick"), int
+                )
+                assert "tickvals" in axis or powers, (page, chart.proto.id, name)
 
 
 def test_the_extra_cases_reach_the_charts_the_defaults_do_not():

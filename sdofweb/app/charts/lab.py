@@ -713,8 +713,10 @@ def beam_receptance_figure(
         )
     layout = base.layout(
         height,
-        xaxis=base.axis("forcing frequency ω (rad/s)", type="log"),
-        yaxis=base.axis("receptance |α| = |X/F| (m/N)", type="log", exponentformat="power"),
+        xaxis=base.axis("forcing frequency ω (rad/s)", type="log", **_log_ticks(omega)),
+        yaxis=base.axis(
+            "receptance |α| = |X/F| (m/N)", type="log", **_log_ticks(np.abs(receptance))
+        ),
         shapes=shapes,
         annotations=annotations,
     )

@@ -513,7 +513,11 @@ def transmissibility_figure(
         height,
         xaxis=base.axis("", anchor="y", showticklabels=False, range=list(beta_range)),
         yaxis=base.axis(
-            "transmissibility |X/Y| (–)", type="log", domain=[0.55, 1.0], range=[-1.5, 1.3]
+            "transmissibility |X/Y| (–)",
+            type="log",
+            domain=[0.55, 1.0],
+            range=[-1.5, 1.3],
+            tickvals=base.LOG_TICKS,  # 0.5 reads 0.5, not Plotly's minor "5"
         ),
         xaxis2=base.axis("frequency ratio β = ω/ωn (–)", anchor="y2", matches="x"),
         yaxis2=base.axis("unbalance m X/(m₀ e) (–)", domain=[0.0, 0.45], range=[0.0, 5.0]),
