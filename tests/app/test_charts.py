@@ -135,11 +135,22 @@ def test_system_curve_is_the_cores_frequency_response(osc, omega):
         assert forcing == []
 
 
-def test_sharp_peak_is_drawn_at_full_height_and_annotated():
+def test_sharp_peak_is_drawn_at_full_height_and_named_in_the_legend():
     osc = Oscillator.from_zeta(m=1.0, k=1.0, zeta=0.001)
     fig = charts.frequency_response_figure(osc, 2.0)
-    gain = trace_xy(
-        next(t for t in figure(fig.to_json())["data"] if t.get("legendgroup") == "system")
-    )[1]
+    data = figure(fig.to_json())["data"]
+    gain = trace_xy(next(t for t in data if t.get("legendgroup") == "system"))[1]
     assert np.nanmax(gain) == pytest.approx(1.0 / (2 * 0.001 * math.sqrt(1 - 1e-6)), rel=1e-9)
-    assert "peak k|H| = 500" in fig.layout.annotations[0].text
+    # No text over the plot, where it covered the peak on a phone: the legend names it.
+    assert not fig.layout.annotations
+    assert any(t["name"].startswith("peak k|H| = 500 at β = 1") for t in data)
+
+
+@pytest.mark.parametrize(
+    ("zeta", "said"), [(0.0, "(unbounded at β = 1)"), (0.8, "(no peak: k|H| ≤ 1)")]
+)
+def test_a_system_without_a_finite_peak_says_so_in_the_legend(zeta, said):
+    fig = charts.frequency_response_figure(Oscillator.from_zeta(m=1.0, k=1.0, zeta=zeta), 2.0)
+    names = [t["name"] for t in figure(fig.to_json())["data"]]
+    assert f"this system, ζ = {zeta:g} {said}" in names
+    assert not any(name.startswith("peak") for name in names)

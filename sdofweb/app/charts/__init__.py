@@ -225,6 +225,10 @@ def frequency_response_figure(
     gain = np.where(np.isfinite(gain), gain, np.nan)
     lag = np.degrees(phase_lag(osc, beta * osc.omega_n))
     name = f"this system, ζ = {osc.zeta:.3g}"
+    if osc.c == 0.0:
+        name += " (unbounded at β = 1)"
+    elif omega_peak == 0.0:
+        name += " (no peak: k|H| ≤ 1)"
     for suffix, values, unit, label in (("", gain, "", "k|H|"), ("2", lag, "°", "ψ")):
         traces.append(
             dict(
@@ -247,7 +251,7 @@ def frequency_response_figure(
         )
     gain_now = float(amplification(osc, omega))
     lag_now = math.degrees(float(phase_lag(osc, omega)))
-    shapes, annotations = [], []
+    shapes = []
     if beta_now > 0.0:
         for suffix, value, unit in (("", gain_now, ""), ("2", lag_now, "°")):
             traces.append(
@@ -282,38 +286,19 @@ def frequency_response_figure(
                     "line": {"color": base.COLOURS["forcing"], "width": 2, "dash": "dash"},
                 }
             )
-    if osc.c == 0.0:
-        peak_text = "undamped: k|H| is unbounded at β = 1"
-    elif omega_peak == 0.0:
-        peak_text = f"no resonance peak: ζ = {osc.zeta:.3g} ≥ 1/√2, so k|H| ≤ 1"
-    else:
+    if osc.c > 0.0 and omega_peak > 0.0:  # named in the legend, which never covers the curves
         beta_peak = omega_peak / osc.omega_n
-        peak_text = f"peak k|H| = {peak:.4g} at β = {beta_peak:.4g} (ω = {omega_peak:.4g} rad/s)"
         traces.append(
             dict(
                 type="scatter",
                 x=np.array([beta_peak]),
                 y=np.array([peak]),
                 mode="markers",
-                name="resonance peak",
+                name=f"peak k|H| = {peak:.4g} at β = {beta_peak:.3g}",
                 marker={"color": base.COLOURS["x"], "size": 12, "symbol": "star"},
                 hovertemplate="peak β = %{x:.4g}<br>k|H| = %{y:.4g}<extra></extra>",
             )
         )
-    annotations.append(
-        {
-            "text": peak_text,
-            "xref": "paper",
-            "yref": "paper",
-            "x": 1.0,
-            "y": 1.0,
-            "xanchor": "right",
-            "yanchor": "top",
-            "showarrow": False,
-            "font": {"size": base.FONT_SIZE - 2},
-            "bgcolor": "rgba(128,128,128,0.15)",
-        }
-    )
     layout = base.layout(height)
     log_range = [math.log10(low), math.log10(high)]
     layout.update(
@@ -348,6 +333,5 @@ def frequency_response_figure(
             tickvals=[0, 45, 90, 135, 180],
         ),
         shapes=shapes,
-        annotations=annotations,
     )
     return base.figure(traces, layout)
