@@ -2,6 +2,7 @@
 
 import streamlit as st
 
+from sdofweb.app import ui
 from sdofweb.app.content import guide
 from sdofweb.app.ui import shell
 
@@ -18,7 +19,7 @@ for number, step in enumerate(guide.STEPS, start=1):
     st.subheader(f"{number}. {step.title}", anchor=f"step-{number}")
     st.caption(f"Paper {step.section}")
     st.markdown(step.text)
-    st.latex(step.equation)
+    ui.display_equation(step.equation)
     for link in step.links:
         st.page_link(
             link.path,

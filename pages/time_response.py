@@ -21,6 +21,7 @@ ui.page_header(
     page="time_response",
     preset=preset,
     badges=ui.regime_badges(osc.regime, forced=config.forced, resonant=resonant),
+    start_here=True,
 )
 chart_column, side_column = st.columns([0.7, 0.3])
 with side_column:

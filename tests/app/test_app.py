@@ -94,7 +94,7 @@ def test_every_preset_runs_and_states_its_note(page):
 
 
 def test_fig_5_2_draws_all_three_dampings():
-    at = start({"preset": "fig-5.2"})
+    at = start({"preset": "fig-5.2"}, page=PAGES[0])  # the root link opens Damping regimes
     names = [trace["name"] for trace in chart(at)]
     assert "x, c = 48 N·s/m (critically damped)" in names
     assert "x, c = 288 N·s/m (overdamped)" in names
@@ -313,3 +313,13 @@ def test_a_preset_link_to_a_page_stays_on_that_page():
     assert_healthy(at)
     assert [element.value for element in at.title] == ["Energy and phase plane"]
     assert at.session_state["preset"] == "fig-7.1"
+
+
+def test_the_root_page_shows_a_newcomer_where_to_start_until_the_guide_is_opened():
+    at = start()
+    [link] = [link for link in at.get("page_link") if "New here?" in link.proto.label]
+    assert link.proto.page.endswith("guide")
+    at.switch_page("pages/guide.py").run()
+    at.switch_page("pages/time_response.py").run()
+    assert_healthy(at)
+    assert not any("New here?" in link.proto.label for link in at.get("page_link"))

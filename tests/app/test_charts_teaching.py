@@ -155,9 +155,9 @@ def test_animation_figure_frames_follow_the_motion():
         assert arrow["x"][1] - arrow["x"][0] == pytest.approx(
             fraction[i] * mech.layout_for(r.x).arrow_length
         )
-    buttons = spec["layout"]["updatemenus"][0]["buttons"]
+    pause, *buttons = spec["layout"]["updatemenus"][0]["buttons"]
     durations = [b["args"][1]["frame"]["duration"] for b in buttons]
     step_ms = 1000 * (t[1] - t[0])
     assert durations[0] == pytest.approx(max(step_ms, 40.0)) and durations[1] == 4 * durations[0]
-    assert "pause" in buttons[2]["label"]
+    assert "pause" in pause["label"]  # first, so that a phone shows it
     assert len(spec["layout"]["sliders"][0]["steps"]) == t.size

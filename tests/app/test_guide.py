@@ -124,8 +124,11 @@ def test_the_guide_page_shows_every_step_with_its_equation_and_links():
     at = AppTest.from_file(str(APP), default_timeout=60).run()
     at.switch_page("pages/guide.py").run()
     assert not at.exception
-    shown = [element.value.strip("$\n") for element in at.latex]
-    assert shown == [step.equation for step in guide.STEPS]
+    shown = [element.value for element in at.main.markdown if "\\displaystyle" in element.value]
+    assert len(shown) == len(guide.STEPS)
+    for text, step in zip(shown, guide.STEPS, strict=True):
+        for part in step.equation.split(r"\qquad"):
+            assert f"$\\displaystyle {part.strip()}$" in text
     links = at.get("page_link")
     assert [link.proto.label for link in links] == [link.label for link in LINKS]
     assert [dict(parse_qsl(link.proto.query_string)) for link in links] == [

@@ -658,11 +658,27 @@ def phase_portrait_figure(
 
 
 def _speed_buttons(step: float) -> list[dict]:
-    """Play buttons at real time (when a frame can last that long) and at ¼ of it, and pause."""
+    """Pause, then play buttons at real time (when a frame can last that long) and at ¼ of it.
+
+    Pause comes first, at the left: the row does not wrap, and on a phone its right end is cut.
+    """
     real_ms = 1000.0 * step
     normal_ms = max(real_ms, 40.0)
     speeds = ((normal_ms, real_ms / normal_ms), (4.0 * normal_ms, real_ms / (4.0 * normal_ms)))
-    buttons = []
+    buttons = [
+        {
+            "label": "❚❚ pause",
+            "method": "animate",
+            "args": [
+                [None],
+                {
+                    "frame": {"duration": 0, "redraw": False},
+                    "mode": "immediate",
+                    "transition": {"duration": 0},
+                },
+            ],
+        }
+    ]
     for duration, speed in speeds:
         label = "1× real time" if speed == 1.0 else f"{speed:.2g}× (slow motion)"
         if speed == 0.25:
@@ -682,20 +698,6 @@ def _speed_buttons(step: float) -> list[dict]:
                 ],
             }
         )
-    buttons.append(
-        {
-            "label": "❚❚ pause",
-            "method": "animate",
-            "args": [
-                [None],
-                {
-                    "frame": {"duration": 0, "redraw": False},
-                    "mode": "immediate",
-                    "transition": {"duration": 0},
-                },
-            ],
-        }
-    )
     return buttons
 
 

@@ -29,6 +29,8 @@ _READY = "_sdofweb_ready"
 _IGNORED = "_sdofweb_ignored"
 _NOTICE = "_sdofweb_notice"
 _WRITTEN = "_sdofweb_written"
+_GUIDE_SEEN = "_sdofweb_guide_seen"
+_EM_SPACES = "\u2003\u2003"  # between formulas: wide, and a line may break there
 _DAMPING_LABELS = {"c": "coefficient c", "zeta": "ratio ζ"}
 RELEASE_INTERVAL_S = 10.0
 _release_lock = threading.Lock()
@@ -324,7 +326,21 @@ def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:
     return text
 
 
-def page_header(title: str, *, page: str, preset: Preset | None = None, badges: str = "") -> None:
+def note_visit(page_name: str) -> None:
+    """Remember that this session has opened the page ``page_name`` (the Guide ends the
+    newcomer's start link of :func:`page_header`)."""
+    if page_name == "guide":
+        st.session_state[_GUIDE_SEEN] = True
+
+
+def page_header(
+    title: str,
+    *,
+    page: str,
+    preset: Preset | None = None,
+    badges: str = "",
+    start_here: bool = False,
+) -> None:
     """A page's header in one row: its title, ``badges``, and the active preset.
 
     On the preset's own page, its story and what the paper's script gets wrong fold into one
@@ -341,12 +357,21 @@ def page_header(title: str, *, page: str, preset: Preset | None = None, badges: 
         The preset the sidebar's values match, if any.
     badges : str
         Markdown badges shown beside the title, e.g. :func:`regime_badges`.
+    start_here : bool
+        On the page a root link opens: a link to the Guide's first step for a newcomer, until
+        the session has opened the Guide.
     """
     elsewhere = preset is not None and preset.page != page
     with st.container(horizontal=True, vertical_alignment="center", gap="medium"):
         st.title(title, anchor=False, width="content")
         if badges:
             st.markdown(badges, width="content")
+        if start_here and not st.session_state.get(_GUIDE_SEEN):
+            st.page_link(
+                "pages/guide.py",
+                label="New here? Start with the Guide's first step",
+                icon=":material/school:",
+            )
         if elsewhere:
             st.caption(f"Preset: {preset.title}.", width="content")
             st.page_link(
@@ -373,6 +398,19 @@ def equations(motion: str, general: str, numeric: str) -> None:
     st.markdown(
         f"Equation of motion: ${motion}$  \n"
         f"Solution, t in s and angles in rad: $x(t) = {general_side} = {numeric_side}$"
+    )
+
+
+def display_equation(latex: str) -> None:
+    r"""A display equation that fits a phone: its formulas (the parts between ``\qquad``) in
+    display style, side by side where they fit and one under another where they do not.
+
+    ``st.latex`` draws one line, which a 390-px screen clips with no sign that it scrolls.
+    """
+    parts = [part.strip() for part in latex.split(r"\qquad")]
+    st.markdown(
+        _EM_SPACES.join(rf"$\displaystyle {part}$" for part in parts),
+        text_alignment="center",
     )
 
 

@@ -99,6 +99,7 @@ def _draw() -> st.Page:
     st.html(STYLE)
     entry = next(entry for entry in PAGES if pages[entry.path] is page)
     ui.follow_link()
+    ui.note_visit(entry.url_path)
     linked = ui.linked_preset_page()
     if linked is not None and entry.path == DEFAULT_PAGE != linked:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
