@@ -138,9 +138,10 @@ def slider_grid(quantity: Quantity) -> tuple[float, ...]:
     return tuple(values)
 
 
-#: Decades on each side of a logarithmic slider's centre where it offers every grid value; farther
-#: out it offers the powers of ten only, so that a short drag never jumps by decades.
-FINE_DECADES = 1
+#: Decades on each side of a logarithmic slider's value where it offers every grid value; farther
+#: out it offers the powers of ten only, so that a short drag never jumps by decades. On the
+#: sidebar's 187 px track each side of the zone is about 65 px long.
+FINE_DECADES = 0.8
 
 
 def in_fine_zone(value: float, centre: float) -> bool:
@@ -149,8 +150,8 @@ def in_fine_zone(value: float, centre: float) -> bool:
 
 
 def slider_centre(quantity: Quantity, value: float) -> float:
-    """Where a logarithmic slider centres its fine grid for ``value``: the value itself, or for 0
-    the grid's floor times 100 (1 N·s/m for c, 0.1 for ζ)."""
+    """Where a logarithmic slider centres its fine grid: at ``value``, or for 0 at the grid's
+    floor times 100 (1 N·s/m for c, 0.1 for ζ)."""
     return float(value) if value > 0.0 else 100.0 * quantity.grid_floor
 
 
@@ -161,10 +162,11 @@ def slider_options(
 
     Every value of :func:`slider_grid` within :data:`FINE_DECADES` decades of ``centre``, then,
     outside that zone, only the powers of ten, the range's ends and 0 (when allowed). The whole
-    range stays one drag away, and a drag of a quarter of the slider moves the value by about a
-    factor of 3 near the centre (over the full grid, k's seven decades, it moved 8 N/m to
-    500 N/m). ``value`` is inserted in order, so the slider can show an exact value; grid points
-    that print like it (with :func:`format_number`) are replaced by it.
+    range stays one drag away, and a 60 px drag on the sidebar moves k from 8 N/m by a factor
+    of 5 at most (over the full grid, k's seven decades, it reached 500 N/m). Centred on the
+    value, the options move with it: after each change the slider's thumb sits near the middle
+    again, ready to go either way. ``value`` is inserted in order, so the slider can show an
+    exact value; grid points that print like it (with :func:`format_number`) are replaced by it.
 
     Parameters
     ----------
@@ -441,7 +443,7 @@ PRESETS: tuple[Preset, ...] = (
         "displacement, velocity and acceleration decay inside the envelope ±X e^(−σt).",
         "The paper titles this section free vibration without damping, but its script uses "
         "c = 1 N·s/m (ζ = 0.125), so the motion it plots decays.",
-        name="Fig. 4.1.1: light damping",
+        name="Fig. 4.1.1: free decay",
     ),
     Preset(
         "fig-5.2",

@@ -127,19 +127,18 @@ def test_log_grid_is_increasing_within_range_and_holds_1_2_5(quantity):
 def test_a_slider_offers_the_grid_near_its_value_and_decades_beyond():
     k = QUANTITIES["k"]
     options = parameters.slider_options(k, 8.0)
-    # Within a decade of 8 N/m every grid value; beyond, powers of ten and the range's ends.
-    assert [v for v in options if 0.8 <= v <= 80.0] == [
-        v for v in parameters.slider_grid(k) if 0.8 <= v <= 80.0
-    ]
-    assert [v for v in options if not 0.8 <= v <= 80.0] == [0.01, 0.1, 100.0, 1e3, 1e4, 1e5]
-    # A quarter of the slider (a 60 px drag on the sidebar's slider) from 8 N/m moves k by at
-    # most a factor of 4 (over the whole grid it reached 500 N/m).
-    quarter = len(options) // 4
+    # Within 0.8 decade of 8 N/m (1.27 to 50.5) every grid value; beyond, powers of ten and the
+    # range's ends: 23 options instead of the grid's 71.
+    fine = (1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0)
+    assert options == (0.01, 0.1, 1.0, *fine, 100.0, 1e3, 1e4, 1e5)
+    # A 60 px drag on the sidebar's 187 px track spans 60/187 · 22 = 7.1 steps: within the fine
+    # zone either way (7 and 8 fine values from 8 N/m), so k moves by a factor of 5 at most
+    # (over the whole grid it reached 500 N/m).
+    steps = round(60 / 187 * (len(options) - 1))
     start = options.index(8.0)
-    assert options[start + quarter] / 8.0 <= 4.0 and 8.0 / options[start - quarter] <= 4.0
-    # 0 (no damping) keeps a fine zone about 1 N·s/m.
-    assert 1.0 in parameters.slider_options(QUANTITIES["c"], 0.0)
-    assert 0.5 in parameters.slider_options(QUANTITIES["c"], 0.0)
+    assert options[start + steps] / 8.0 <= 5.0 and 8.0 / options[start - steps] <= 5.4
+    # 0 (no damping) has a fine zone about 1 N·s/m.
+    assert {0.0, 0.2, 0.5, 1.0, 2.0, 5.0} <= set(parameters.slider_options(QUANTITIES["c"], 0.0))
 
 
 def test_slider_options_insert_an_exact_value_in_order():

@@ -4,13 +4,19 @@ and no "Page not found" dialog (Streamlit's pages-folder mode runs that request;
 
 from __future__ import annotations
 
+from urllib.parse import urlsplit
+
 import pytest
 from playwright.sync_api import expect
 
 
 @pytest.mark.parametrize(
     ("path", "title"),
-    [("frequency_response?m=3", "Frequency response"), ("exercises", "Exercises")],
+    [
+        ("frequency_response?m=3", "Frequency response"),
+        ("exercises", "Exercises"),
+        ("time_response?m=3", "Time response"),  # the root's page, by its own name
+    ],
 )
 def test_a_deep_link_to_a_fresh_server_opens_its_page_with_the_sidebar(
     browser, fresh_app_url, watch_errors, path, title
@@ -30,6 +36,7 @@ def test_a_deep_link_to_a_fresh_server_opens_its_page_with_the_sidebar(
     expect(mass).to_have_count(1)
     if "m=3" in path:
         expect(mass).to_have_attribute("aria-valuetext", "3")
-    assert f"/{path.partition('?')[0]}" in page.url
+    stem = path.partition("?")[0]
+    assert urlsplit(page.url).path.strip("/") in (stem, "" if stem == "time_response" else stem)
     assert not errors, errors
     context.close()

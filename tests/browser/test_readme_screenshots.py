@@ -46,6 +46,7 @@ def test_readme_screenshot(readme_page, app_url, artifacts_dir, name):
     chart.scroll_into_view_if_needed()
     out = artifacts_dir / "readme" / name
     out.parent.mkdir(exist_ok=True)
+    assert page.get_by_role("dialog").count() == 0, "a dialog over the screenshot"
     page.screenshot(path=out)
     assert out.stat().st_size > 20_000  # a drawn page, not a blank one
     if os.environ.get("SDOFWEB_README_SCREENSHOTS") == "1":

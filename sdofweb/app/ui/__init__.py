@@ -42,10 +42,6 @@ def _exact_key(name: str) -> str:
     return f"{name}_exact"
 
 
-def _centre_key(name: str) -> str:
-    return f"_sdofweb_centre_{name}"
-
-
 def _set(name: str, value: float) -> None:
     """Put ``value`` in the slider and its exact entry (allowed before they are drawn)."""
     st.session_state[name] = float(value)
@@ -108,17 +104,6 @@ def _format_option(value: float) -> str:
     return parameters.format_number(value, 4)
 
 
-def _slider_centre(quantity: Quantity, value: float) -> float:
-    """The centre of a logarithmic slider's fine grid: kept while ``value`` stays near it, so
-    that the options do not move under the pointer, and moved to ``value`` when it leaves."""
-    key = _centre_key(quantity.name)
-    centre = st.session_state.get(key)
-    if centre is None or value <= 0.0 or not parameters.in_fine_zone(value, centre):
-        centre = parameters.slider_centre(quantity, value)
-        st.session_state[key] = centre
-    return centre
-
-
 def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
     """A slider (logarithmic grid where the quantity spans decades), and with ``exact`` an entry
     for the exact number below it.
@@ -129,14 +114,15 @@ def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
     name, exact_key = quantity.name, _exact_key(quantity.name)
     state = st.session_state
     on_change, args = (_duration_set, (name,)) if name == "duration" else (None, None)
+    unused = "Not used on this page: it keeps its value for the others." if disabled else None
     if quantity.log_scale:
-        value = float(state[name])
         st.select_slider(
             quantity.label,
-            options=parameters.slider_options(quantity, value, _slider_centre(quantity, value)),
+            options=parameters.slider_options(quantity, float(state[name])),
             format_func=_format_option,
             key=name,
             disabled=disabled,
+            help=unused,
             on_change=on_change,
             args=args,
         )
@@ -149,6 +135,7 @@ def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
             format="%g",
             key=name,
             disabled=disabled,
+            help=unused,
             on_change=on_change,
             args=args,
         )
@@ -216,7 +203,7 @@ def _load_url_once() -> None:
 
 
 def _controls_note(uses: frozenset[str]) -> None:
-    """One line at the top of the sidebar: which of its controls this page does not use."""
+    """A line under the sidebar's sliders: which of its controls this page does not use."""
     if not uses & set(parameters.CONTROLS):
         st.caption(
             "This page does not use the system below: it keeps its values for the other pages."
@@ -273,7 +260,6 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
             on_change=_apply_preset,
             label_visibility="collapsed",
         )
-        _controls_note(uses)
         for name in ("m", "k", state["damping_mode"]):
             quantity(name)
         osc = current_config().oscillator
@@ -284,6 +270,7 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
         for name in ("x0", "v0", "P0", "omega", "duration"):
             quantity(name)
         st.caption(f"{state['duration'] / osc.period_n:.3g} natural periods 2π/ωₙ are shown.")
+        _controls_note(uses)
         st.toggle(
             "Duration follows m, k and c",
             key="duration_follows",

@@ -82,6 +82,7 @@ STYLE = Path(__file__).with_name("style.css")
 
 #: The page at the root URL.
 DEFAULT_PAGE = "pages/time_response.py"
+_ROOT_NAME = "start"  # the root page's internal name: never in a URL, but not the page's own
 
 _running = threading.local()  # a script run happens in one thread: the page knows app.py is on
 
@@ -91,19 +92,28 @@ def _draw() -> st.Page:
     st.set_page_config(
         page_title="sdofweb: SDOF vibrations", layout="wide", initial_sidebar_state=SIDEBAR_WIDTH
     )
+    home = next(entry for entry in PAGES if entry.path == DEFAULT_PAGE)
+    # The root runs the default page; its own name (/time_response) is a hidden second entry,
+    # since Streamlit answers a default page's name with "Page not found".
+    root = st.Page(home.path, title=home.title, url_path=_ROOT_NAME, default=True)
+    named = st.Page(home.path, title=home.title, url_path=home.url_path, visibility="hidden")
     pages = {
-        entry.path: st.Page(entry.path, title=entry.title, default=entry.path == DEFAULT_PAGE)
+        entry.path: root
+        if entry is home
+        else st.Page(entry.path, title=entry.title, url_path=entry.url_path)
         for entry in PAGES
     }
-    page = st.navigation(list(pages.values()), position="top")
+    page = st.navigation([*pages.values(), named], position="top")
     st.html(STYLE)
-    entry = next(entry for entry in PAGES if pages[entry.path] is page)
+    entry = home if page is named else next(e for e in PAGES if pages[e.path] is page)
     ui.follow_link()
     ui.note_visit(entry.url_path)
     linked = ui.linked_preset_page()
-    if linked is not None and entry.path == DEFAULT_PAGE != linked:  # the root with a preset
+    if linked is not None and page is root and linked != home.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
     ui.sidebar(entry.controls)
+    if page is named:  # the same page at the root, where the navigation marks it
+        st.switch_page(root, query_params=st.query_params.to_dict())
     ui.learning_aids(entry.url_path)
     ui.release_memory()
     return page

@@ -1,0 +1,214 @@
+"""One screen for a lecture hall, measured in Chromium: on a 1280×720 or 1366×768 projector, with
+no scrolling, a slider for each of m, k, c, x₀, v₀, P₀ and ω and the whole main chart are in view
+on the five main pages, and every page is one click away in the top navigation.
+
+Every test reads bounding boxes (CSS px, relative to the window) and writes what it measured to
+``test-artifacts/one-screen/boxes.json`` beside its screenshots.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from playwright.sync_api import Page, expect
+
+from sdofweb.app.parameters import PRESET_NAME_LENGTH, PRESETS
+from sdofweb.app.ui import shell
+
+TIMEOUT_MS = 30_000
+SIZES = [(1280, 720), (1366, 768)]
+SLIDERS = (
+    "Mass m (kg)",
+    "Stiffness k (N/m)",
+    "Damping c (N·s/m)",
+    "Initial displacement x₀ (m)",
+    "Initial velocity v₀ (m/s)",
+    "Force amplitude P₀ (N)",
+    "Forcing frequency ω (rad/s)",
+)
+#: Page path (with a driven system where the default draws no chart) and its main chart's key.
+MAIN_CHARTS = {
+    "time_response": "time_chart",
+    "frequency_response": "frequency_chart",
+    "damping_regimes": "regimes_chart",
+    "forced_vibration?preset=beats": "forced_chart",
+    "energy_phase": "energy_chart",
+}
+#: Every chart has drawn its data, no widget is still a placeholder, the script has finished.
+DRAWN_JS = """() => document.querySelector('[data-testid=stApp]')
+        ?.getAttribute('data-test-script-state') === 'notRunning'
+    && document.querySelectorAll('[data-testid=stSkeleton]').length === 0
+    && [...document.querySelectorAll('[data-testid=stPlotlyChart]')]
+        .every(chart => chart.querySelector('.js-plotly-plot')?._fullData?.length)"""
+
+
+def open_drawn(page: Page, url: str) -> None:
+    page.goto(url)
+    expect(page.locator("[data-testid=stMain] h1").first).to_be_visible(timeout=TIMEOUT_MS)
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+
+
+def box(locator) -> dict[str, float]:
+    found = locator.bounding_box()
+    assert found is not None, locator
+    return {key: round(value, 1) for key, value in found.items()}
+
+
+def assert_in_view(name: str, found: dict[str, float], width: int, height: int) -> None:
+    right, bottom = found["x"] + found["width"], found["y"] + found["height"]
+    assert found["x"] >= 0 and found["y"] >= 0, (name, found)
+    assert right <= width and bottom <= height, (name, found, (width, height))
+
+
+@pytest.fixture(scope="module")
+def measured(artifacts_dir):
+    """What the tests of this module measured, written to boxes.json at the end."""
+    folder = artifacts_dir / "one-screen"
+    folder.mkdir(exist_ok=True)
+    boxes: dict[str, dict] = {}
+    yield folder, boxes
+    (folder / "boxes.json").write_text(json.dumps(boxes, indent=1, ensure_ascii=False))
+
+
+@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+@pytest.mark.parametrize("path", MAIN_CHARTS, ids=[p.split("?")[0] for p in MAIN_CHARTS])
+def test_the_controls_and_the_whole_main_chart_are_on_one_screen(
+    browser, app_url, measured, watch_errors, path, width, height
+):
+    folder, boxes = measured
+    context = browser.new_context(viewport={"width": width, "height": height})
+    page = context.new_page()
+    errors = watch_errors(page)
+    open_drawn(page, f"{app_url}/{path}")
+    name = path.split("?")[0]
+    page.screenshot(path=folder / f"{name}-{width}x{height}.png")
+    found = {}
+    for label in SLIDERS:
+        slider = page.get_by_test_id("stSlider").filter(has=page.get_by_label(label, exact=True))
+        found[label] = box(slider)
+    chart = page.locator(f".st-key-{MAIN_CHARTS[path]} [data-testid=stPlotlyChart]")
+    found["main chart"] = box(chart)
+    boxes[f"{name} {width}x{height}"] = found
+    for label, measured_box in found.items():
+        assert_in_view(label, measured_box, width, height)
+    assert page.evaluate("() => [scrollX, scrollY]") == [0, 0]
+    assert page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollTop") == 0
+    dialogs = page.get_by_role("dialog")
+    assert dialogs.count() == 0, dialogs.first.inner_text()
+    assert errors == []
+    context.close()
+
+
+@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_every_page_is_one_click_away_in_the_top_navigation(
+    browser, app_url, measured, width, height
+):
+    _, boxes = measured
+    context = browser.new_context(viewport={"width": width, "height": height})
+    page = context.new_page()
+    open_drawn(page, app_url)
+    links = page.get_by_test_id("stTopNav").get_by_test_id("stTopNavLink")
+    expect(links).to_have_count(len(shell.PAGES))
+    assert page.get_by_test_id("stTopNavSection").count() == 0, "pages folded under 'N more'"
+    found = {links.nth(i).inner_text(): box(links.nth(i)) for i in range(links.count())}
+    assert list(found) == [entry.title for entry in shell.PAGES]
+    for title, measured_box in found.items():
+        assert_in_view(title, measured_box, width, height)
+        assert measured_box["y"] + measured_box["height"] <= 60, (title, measured_box)  # one row
+    boxes[f"navigation {width}x{height}"] = found
+    context.close()
+
+
+def test_the_sidebar_greys_out_the_controls_a_page_does_not_use(page, app_url):
+    page.set_viewport_size({"width": 1280, "height": 720})
+    open_drawn(page, f"{app_url}/frequency_response")
+    for label, greyed in [
+        ("Mass m (kg)", False),
+        ("Initial displacement x₀ (m)", True),
+        ("Initial velocity v₀ (m/s)", True),
+        ("Forcing frequency ω (rad/s)", False),
+        ("Duration (s)", True),
+    ]:
+        slider = page.get_by_role("slider", name=label)
+        (expect(slider).to_be_disabled if greyed else expect(slider).to_be_enabled)()
+    note = page.get_by_test_id("stSidebar").get_by_text("change nothing on this page")
+    expect(note).to_contain_text("x₀, v₀, the duration")
+    page.get_by_test_id("stTopNavLink").filter(has_text="Identify").click()
+    expect(page.locator("[data-testid=stMain] h1").first).to_contain_text("identify")
+    expect(page.get_by_role("slider", name="Mass m (kg)")).to_be_disabled()
+    expect(page.get_by_text("This page does not use the system below")).to_be_visible()
+
+
+def test_a_60_px_drag_moves_k_by_a_factor_of_5_at_most(page, app_url):
+    """The whole 7-decade log grid over the slider moved k from 8 to 500 N/m in 60 px."""
+    page.set_viewport_size({"width": 1280, "height": 720})
+    open_drawn(page, app_url)
+    slider = page.get_by_role("slider", name="Stiffness k (N/m)")  # a hidden input
+    expect(slider).to_have_attribute("aria-valuetext", "8")
+    start = box(slider.locator("xpath=../.."))  # the round thumb drawn around it
+    x, y = start["x"] + start["width"] / 2, start["y"] + start["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for step in range(1, 7):
+        page.mouse.move(x + 10 * step, y)
+    page.mouse.up()
+    page.wait_for_function(
+        "() => location.search.includes('k=') && !location.search.includes('k=8&')",
+        polling=10,
+        timeout=TIMEOUT_MS,
+    )
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+    moved = float(slider.get_attribute("aria-valuetext"))
+    assert 8.0 < moved <= 40.0, moved
+
+
+def test_preset_names_show_whole_in_the_picker(page, app_url):
+    page.set_viewport_size({"width": 1280, "height": 720})
+    open_drawn(page, app_url)
+    picker = page.get_by_role("combobox", name="Preset")  # a text input showing the name
+    for preset in PRESETS:
+        assert len(preset.name) <= PRESET_NAME_LENGTH
+        open_drawn(page, f"{app_url}/{preset.page}?preset={preset.key}")
+        expect(picker).to_have_value(preset.name)
+        widths = picker.evaluate("e => [e.scrollWidth, e.clientWidth]")
+        assert widths[0] <= widths[1], (preset.name, widths)
+
+
+def test_the_link_to_a_presets_page_looks_like_a_link(page, app_url):
+    page.set_viewport_size({"width": 1280, "height": 720})
+    open_drawn(page, f"{app_url}/energy_phase?preset=fig-7.1")
+    link = page.get_by_role("link", name="Open the page this preset is for")
+    expect(link).to_be_visible()
+    decoration = link.evaluate("e => getComputedStyle(e.querySelector('p')).textDecorationLine")
+    assert decoration == "underline"
+    link.click()
+    expect(page.locator("[data-testid=stMain] h1").first).to_have_text("Frequency response")
+
+
+def test_a_preset_link_to_the_root_lands_on_the_presets_page(page, app_url):
+    page.set_viewport_size({"width": 1280, "height": 720})
+    open_drawn(page, f"{app_url}/?preset=fig-7.1")
+    expect(page.locator("[data-testid=stMain] h1").first).to_have_text("Frequency response")
+    page.wait_for_function("() => location.pathname.endsWith('/frequency_response')", polling=10)
+
+
+def test_the_root_tells_a_newcomer_where_to_start(page, app_url):
+    page.set_viewport_size({"width": 1280, "height": 720})
+    open_drawn(page, app_url)
+    start = page.get_by_role("link", name="New here? Start with the Guide's first step")
+    assert_in_view("start link", box(start), 1280, 720)
+    start.click()
+    expect(page.locator("[data-testid=stMain] h1").first).to_contain_text("Guide")
+    expect(page.get_by_role("heading", name="1. Periodic motion")).to_be_in_viewport()
+
+
+def test_damping_regimes_draws_this_systems_curve(page, app_url):
+    open_drawn(page, f"{app_url}/damping_regimes?m=2&k=8&c=3&x0=0.3&v0=0")
+    names = page.evaluate(
+        "() => document.querySelector('.st-key-regimes_chart .js-plotly-plot')._fullData"
+        ".map(trace => trace.name)"
+    )
+    # ζ = 3/(2√16) = 0.375, among the three regimes ζ = 0.2, 1 and 2.
+    assert "this system: underdamped, ζ = 0.375 (c = 3 N·s/m)" in names
+    assert len(names) == 4
