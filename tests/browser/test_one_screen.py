@@ -11,12 +11,12 @@ from __future__ import annotations
 import json
 
 import pytest
-from playwright.sync_api import Page, expect
+from browser_pages import DRAWN_JS, TIMEOUT_MS, open_drawn
+from playwright.sync_api import expect
 
 from sdofweb.app.parameters import PRESET_NAME_LENGTH, PRESETS
 from sdofweb.app.ui import shell
 
-TIMEOUT_MS = 30_000
 SIZES = [(1280, 720), (1366, 768)]
 SLIDERS = (
     "Mass m (kg)",
@@ -35,18 +35,6 @@ MAIN_CHARTS = {
     "forced_vibration?preset=beats": "forced_chart",
     "energy_phase": "energy_chart",
 }
-#: Every chart has drawn its data, no widget is still a placeholder, the script has finished.
-DRAWN_JS = """() => document.querySelector('[data-testid=stApp]')
-        ?.getAttribute('data-test-script-state') === 'notRunning'
-    && document.querySelectorAll('[data-testid=stSkeleton]').length === 0
-    && [...document.querySelectorAll('[data-testid=stPlotlyChart]')]
-        .every(chart => chart.querySelector('.js-plotly-plot')?._fullData?.length)"""
-
-
-def open_drawn(page: Page, url: str) -> None:
-    page.goto(url)
-    expect(page.locator("[data-testid=stMain] h1").first).to_be_visible(timeout=TIMEOUT_MS)
-    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
 
 
 def box(locator) -> dict[str, float]:
