@@ -26,7 +26,7 @@ arrive before ``script_finished`` (their handlers run on the page's main thread)
 
 The pages are measured on the mass slider (a select_slider), the bare app on its only slider; the
 bare app's presses alternate with the time page's, so that a change of load falls on both alike.
-Every page of the app's navigation (read from the sidebar's links) gets one row; a page that draws
+Every page of the app's navigation (read from the top navigation's links) gets one row; a page that draws
 no chart with the default values is opened once more with a driven, lightly damped system, and if
 it still draws none, its row gives the key press to script finished instead.
 
@@ -351,11 +351,8 @@ def _percentile(values: list[float], fraction: float) -> float:
 
 
 def _nav_links(page: Page) -> list[tuple[str, str]]:
-    links = page.get_by_test_id("stSidebarNav").locator("a")
+    links = page.get_by_test_id("stTopNav").get_by_test_id("stTopNavLink")
     links.first.wait_for(timeout=TIMEOUT_MS)
-    more = page.get_by_test_id("stSidebarNavViewButton")
-    if more.count() and "more" in more.inner_text().lower():
-        more.click()  # the sidebar folds a long navigation
     found = []
     for i in range(links.count()):
         path = urlsplit(links.nth(i).get_attribute("href")).path.strip("/")

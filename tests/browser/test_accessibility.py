@@ -1,9 +1,10 @@
 """Accessibility in headless Chromium: keyboard-only use, a phone-width screen, 200 % zoom.
 
-Keyboard: from the top of the main page, Tab alone reaches the page links, the preset picker and the
-mass slider; arrow keys change the slider and the chart redraws; a Guide link followed with Enter
-opens its page with its preset in the sidebar. Phone (390 px) and 200 % zoom (640 CSS px): no
-horizontal scrolling of the page or of the opened sidebar, on the main, Guide and Exercises pages.
+Keyboard: from the top of the main page, Tab alone reaches the preset picker, the mass slider and
+the page links of the top navigation; arrow keys change the slider and the chart redraws; a Guide
+link followed with Enter opens its page with its preset in the sidebar. Phone (390 px) and 200 %
+zoom (640 CSS px): no horizontal scrolling of the page or of the opened sidebar, on the main,
+Guide and Exercises pages.
 """
 
 from __future__ import annotations
@@ -59,11 +60,15 @@ def test_keyboard_alone_reaches_the_links_the_preset_and_a_slider_that_redraws_t
     before = page.evaluate(FIRST_CHART_Y_JS)
     seen: list[dict] = []
     tab_until(page, lambda focus: focus["label"] == "Mass m (kg)", seen)
-    hrefs = {focus["href"].rsplit("/", 1)[-1] for focus in seen if focus["tag"] == "A"}
-    assert {"guide", "exercises", "frequency_response", "damping_regimes"} <= hrefs
     assert any(f["label"] == "Preset" and f["role"] == "combobox" for f in seen)
-    assert any(f["tag"] == "SUMMARY" and "What to notice" in f["text"] for f in seen)
+    # Then the sidebar's other controls and boxes, then the top navigation's links.
+    after: list[dict] = []
+    tab_until(page, lambda focus: focus["href"].endswith("/damping_regimes"), after)
+    hrefs = {focus["href"].rsplit("/", 1)[-1] for focus in after if focus["tag"] == "A"}
+    assert {"guide", "exercises", "frequency_response", "damping_regimes"} <= hrefs
+    assert any(f["tag"] == "SUMMARY" and "What to notice" in f["text"] for f in after)
     slider = page.get_by_role("slider", name="Mass m (kg)")
+    slider.focus()
     expect(slider).to_be_focused()
     start = slider.get_attribute("aria-valuetext") or slider.get_attribute("aria-valuenow")
     page.keyboard.press("ArrowRight")
@@ -86,8 +91,8 @@ def test_keyboard_opens_the_preset_picker_and_picks_a_preset(page, app_url):
     page.keyboard.type("Fig. 5.2")  # the picker filters its options as one types
     expect(page.get_by_role("option")).to_have_count(1, timeout=TIMEOUT_MS)
     page.keyboard.press("Enter")
-    expect(page.get_by_label("Stiffness k (N/m), exact value")).to_have_value(
-        "288", timeout=TIMEOUT_MS
+    expect(page.get_by_role("slider", name="Stiffness k (N/m)")).to_have_attribute(
+        "aria-valuetext", "288", timeout=TIMEOUT_MS
     )
 
 
@@ -98,11 +103,11 @@ def test_a_guide_link_followed_with_the_keyboard_opens_its_page_with_the_preset(
     tab_until(page, lambda focus: focus["tag"] == "A" and focus["text"].endswith(label), [])
     page.keyboard.press("Enter")
     expect(page.locator("h1").first).to_have_text("Damping regimes", timeout=TIMEOUT_MS)
-    expect(page.get_by_label("Stiffness k (N/m), exact value")).to_have_value(
-        "288", timeout=TIMEOUT_MS
+    expect(page.get_by_role("slider", name="Stiffness k (N/m)")).to_have_attribute(
+        "aria-valuetext", "288", timeout=TIMEOUT_MS
     )
-    expect(page.get_by_label("Damping c (N·s/m), exact value")).to_have_value(
-        "48", timeout=TIMEOUT_MS
+    expect(page.get_by_role("slider", name="Damping c (N·s/m)")).to_have_attribute(
+        "aria-valuetext", "48", timeout=TIMEOUT_MS
     )
 
 

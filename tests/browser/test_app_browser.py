@@ -50,17 +50,22 @@ CHARTS_DRAWN_JS = """() => {
     });
 }"""
 
-#: The derived-quantities table as [name, value text] rows.
+#: The derived-quantities table as [name, value text] rows (the name without its symbol).
 DERIVED_JS = """() => {
     const table = [...document.querySelectorAll('[data-testid=stMain] table')]
         .find(t => t.innerText.includes('natural frequency'));
-    return table ? [...table.tBodies[0].rows].map(r => [r.cells[1].innerText, r.cells[2].innerText])
+    const name = cell => {
+        const copy = cell.cloneNode(true);
+        copy.querySelectorAll('.katex').forEach(symbol => symbol.remove());
+        return copy.textContent.trim();
+    };
+    return table ? [...table.tBodies[0].rows].map(r => [name(r.cells[0]), r.cells[1].innerText])
                  : null;
 }"""
 
 
 #: (url path, page name) of every page, the default page at path ``""``. Only names the tests; the
-#: test that opens the sidebar checks that the browser lists exactly these pages, and visits any
+#: test that reads the navigation checks that the browser lists exactly these pages, and visits any
 #: page this list missed.
 APP_PAGES = [
     ("" if entry.path == shell.DEFAULT_PAGE else entry.url_path, entry.url_path)
@@ -126,7 +131,8 @@ def test_time_page_draws_the_default_motion(page, app_url, console_errors):
     assert velocity["y"][0] == pytest.approx(0.5, abs=1e-12)
     assert acceleration["y"][0] == pytest.approx(-1.45, abs=1e-12)
     assert displacement["x"][0] == 0.0
-    assert displacement["x"][-1] == pytest.approx(29.98)
+    # The window follows the system: ln(100)/σ = 18.4 s with σ = c/2m = 0.25 1/s, so 20 s.
+    assert displacement["x"][-1] == pytest.approx(20.0, abs=1e-12)
     assert len(displacement["y"]) >= 500
     # ζ = c / (2 sqrt(k m)) = 1 / 8; ωn = sqrt(8 / 2) = 2 rad/s.
     derived = _derived(page)
@@ -141,8 +147,7 @@ def test_time_page_draws_the_default_motion(page, app_url, console_errors):
         "v0": "0.5",
         "P0": "0",
         "omega": "1.5",
-        "duration": "29.98",
-    }
+    }  # no duration: the window follows the system, and so does the link's
     assert console_errors == []
 
 
@@ -192,13 +197,13 @@ def test_preset_chosen_with_the_keyboard_applies(page, app_url, console_errors):
     picker.click()
     picker.press("ControlOrMeta+a")
     picker.press_sequentially("beats")
-    option = page.get_by_role("option", name="Classic: beats (undamped, ω near ωn)")
+    option = page.get_by_role("option", name="Beats: ω near ωn")
     expect(option).to_be_visible(timeout=TIMEOUT_MS)
     picker.press("Enter")
     page.wait_for_function(FIRST_CHART_CHANGED_JS, arg=before, polling=10, timeout=TIMEOUT_MS)
     _wait_for_run(page)
 
-    expect(picker).to_have_value("Classic: beats (undamped, ω near ωn)")
+    expect(picker).to_have_value("Beats: ω near ωn")
     expect(page.get_by_test_id("stMain").get_by_text("Classic: beats").first).to_be_visible()
     assert _slider_text(page, "Mass m (kg)") == "1"
     assert _slider_text(page, "Forcing frequency ω (rad/s)") == "0.9"
@@ -234,13 +239,10 @@ def test_hostile_url_is_warned_about_and_runs_nothing(page, app_url, console_err
 
 
 def _nav_links(page: Page) -> dict[str, str]:
-    """URL path (no leading /) to page title of every link in the sidebar's navigation."""
-    nav = page.get_by_test_id("stSidebarNav")
+    """URL path (no leading /) to page title of every link in the top navigation."""
+    nav = page.get_by_test_id("stTopNav")
     expect(nav).to_be_visible(timeout=TIMEOUT_MS)
-    more = page.get_by_test_id("stSidebarNavViewButton")
-    if more.count() and "more" in more.inner_text().lower():
-        more.click()
-    links = nav.locator("a")
+    links = nav.get_by_test_id("stTopNavLink")
     return {
         urlsplit(links.nth(i).get_attribute("href")).path.strip("/"): links.nth(i).inner_text()
         for i in range(links.count())
@@ -249,7 +251,7 @@ def _nav_links(page: Page) -> dict[str, str]:
 
 @pytest.fixture(scope="module")
 def tour(browser, app_url, watch_errors):
-    """One tab on the app for visiting the pages through the sidebar (no reload per page)."""
+    """One tab on the app for visiting the pages through the top navigation (no reload per page)."""
     context = browser.new_context(viewport={"width": 1600, "height": 1000})
     page = context.new_page()
     errors = watch_errors(page)
@@ -259,13 +261,13 @@ def tour(browser, app_url, watch_errors):
 
 
 def _visit(page: Page, path: str, title: str, screenshot: Path) -> None:
-    """Open a page from the sidebar: it draws its title, its main content and every chart, shows
-    no traceback, and is photographed whole."""
+    """Open a page from the top navigation: it draws its title, its main content and every chart,
+    shows no traceback, and is photographed whole."""
     page.set_viewport_size({"width": 1600, "height": 1000})
     heading = page.locator("[data-testid=stMain] h1").first
     if urlsplit(page.url).path.strip("/") != path:
         previous = heading.inner_text()
-        page.get_by_test_id("stSidebarNav").get_by_role("link", name=title, exact=True).click()
+        page.get_by_test_id("stTopNav").get_by_role("link", name=title, exact=True).click()
         page.wait_for_function(
             "path => location.pathname.replace(/^\\/|\\/$/g, '') === path", arg=path, polling=10
         )
@@ -296,13 +298,13 @@ def test_every_page_renders(tour, artifacts_dir, path, name):
     page, errors = tour
     errors.clear()
     links = _nav_links(page)
-    assert path in links, f"{name} is in app.py but not in the sidebar: {links}"
+    assert path in links, f"{name} is in app.py but not in the navigation: {links}"
     _visit(page, path, links[path], artifacts_dir / f"{name}.png")
     assert errors == []
 
 
-def test_sidebar_lists_only_tested_pages(tour, artifacts_dir):
-    """Pages the sidebar lists beyond app.py's st.Page calls are checked here, then reported."""
+def test_navigation_lists_only_tested_pages(tour, artifacts_dir):
+    """Pages the navigation lists beyond app.py's st.Page calls are checked here, then reported."""
     page, errors = tour
     errors.clear()
     links = _nav_links(page)

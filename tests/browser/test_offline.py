@@ -39,7 +39,7 @@ def test_no_page_requests_anything_outside_loopback(page, app_url):
 
     page.goto(app_url)
     _settle(page)
-    links = page.get_by_test_id("stSidebarNav").locator("a")
+    links = page.get_by_test_id("stTopNav").get_by_test_id("stTopNavLink")
     expect(links.first).to_be_visible(timeout=20_000)
     paths = sorted(
         {urlsplit(links.nth(i).get_attribute("href")).path for i in range(links.count())}
@@ -49,10 +49,11 @@ def test_no_page_requests_anything_outside_loopback(page, app_url):
     for path in paths:
         page.goto(f"{app_url}{path}")
         _settle(page)
-        slider = page.get_by_role("slider").first
-        slider.focus()
-        slider.press("ArrowRight")
-        _settle(page)
+        enabled = page.locator("input[type=range]:not([disabled])")  # greyed ones cannot move
+        if enabled.count():
+            enabled.first.focus()
+            enabled.first.press("ArrowRight")
+            _settle(page)
 
     outside = sorted({url for url in requested if _outside_loopback(url)})
     assert outside == [], f"requests outside loopback: {outside}"
