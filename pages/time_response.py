@@ -23,11 +23,6 @@ ui.page_header(
     badges=ui.regime_badges(osc.regime, forced=config.forced, resonant=resonant),
     start_here=True,
 )
-chart_column, side_column = st.columns([0.7, 0.3])
-with side_column:
-    ui.equations(latex.equation_of_motion(config), *latex.solution(config))
-    ui.derived_table(derived.derived_quantities(config))
-
 amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
 envelope = None
 if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
@@ -38,6 +33,7 @@ comparisons = [
     (f"x, c = {other.c:g} N·s/m ({other.oscillator.regime})", other.response()) for other in others
 ]
 name = f"x, c = {osc.c:.4g} N·s/m ({osc.regime})" if comparisons else "displacement x"
+chart_column, side_column = st.columns([0.7, 0.3])
 with chart_column:
     figure = charts.time_response_figure(
         response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
@@ -52,3 +48,6 @@ with chart_column:
             "wave form."
         )
     ui.csv_download(response)
+with side_column:  # after the chart, which the browser then draws first
+    equations = ui.equations_markdown(latex.equation_of_motion(config), *latex.solution(config))
+    ui.derived_table(derived.derived_quantities(config), above=equations)

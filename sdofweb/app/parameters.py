@@ -13,6 +13,7 @@ parser and the tests all read it. It imports neither Streamlit nor Plotly.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import re
 from collections.abc import Mapping
@@ -115,6 +116,7 @@ SAMPLES_PER_PERIOD = 60
 MIN_SAMPLES, MAX_SAMPLES = 501, 2001
 
 
+@functools.cache  # a few quantities, each asked for on every rerun
 def slider_grid(quantity: Quantity) -> tuple[float, ...]:
     """The values a logarithmic slider steps over: 0 (if allowed), then 1-1.2-1.5-2-…-8 per decade.
 
@@ -184,20 +186,26 @@ def slider_options(
     """
     value = _checks.finite(quantity.name, value)
     centre = slider_centre(quantity, value) if centre is None else centre
-    ends = {quantity.minimum, quantity.maximum}
     label = format_number(value)
+    always = _always_offered(quantity)
     offered = [
         g
         for g in slider_grid(quantity)
-        if format_number(g) != label
-        and (
-            g in ends
-            or g == 0.0
-            or g == float(f"1e{round(math.log10(g))}")
-            or in_fine_zone(g, centre)
-        )
+        if (g in always or in_fine_zone(g, centre))
+        and not (math.isclose(g, value, rel_tol=1e-5) and format_number(g) == label)
     ]
     return tuple(sorted([*offered, float(value)]))
+
+
+@functools.cache
+def _always_offered(quantity: Quantity) -> frozenset[float]:
+    """The grid values a logarithmic slider offers wherever it is: 0, the ends, powers of ten."""
+    ends = {quantity.minimum, quantity.maximum}
+    return frozenset(
+        g
+        for g in slider_grid(quantity)
+        if g in ends or g == 0.0 or g == float(f"1e{round(math.log10(g))}")
+    )
 
 
 def format_number(value: float, digits: int = 6) -> str:

@@ -10,7 +10,7 @@ from urllib.parse import parse_qsl, urlsplit
 import pytest
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import parameters
+from sdofweb.app import parameters, ui
 from sdofweb.app.content import guide
 from sdofweb.app.ui import shell
 
@@ -103,21 +103,15 @@ def test_the_glossary_table_has_three_cells_in_every_row():
     assert all(row.count("|") == 4 for row in rows), rows
 
 
-def _sidebar_notice(at: AppTest) -> str:
-    expanders = {expander.label: expander for expander in at.sidebar.expander}
-    return expanders["What to notice on this page"].markdown[0].value
-
-
-def test_the_sidebar_shows_each_pages_notice_and_the_glossary():
+def test_the_sidebar_offers_each_pages_notice_and_the_glossary_built_when_opened():
     at = AppTest.from_file(str(APP), default_timeout=60).run()
-    assert guide.NOTICES["time_response"][0] in _sidebar_notice(at)
     for page in APP_PAGES:
         at.switch_page(f"pages/{page}.py").run()
         assert not at.exception, (page, [e.value for e in at.exception])
-        assert guide.NOTICES[page][0] in _sidebar_notice(at), page
-        glossary = {expander.label: expander for expander in at.sidebar.expander}
-        assert "Glossary of symbols" in glossary
-        assert not glossary["Glossary of symbols"].markdown, "built only when opened"
+        boxes = {expander.label: expander for expander in at.sidebar.expander}
+        assert set(boxes) == {"What to notice on this page", "Glossary of symbols"}, page
+        assert not any(box.markdown for box in boxes.values()), "built only when opened"
+        assert guide.NOTICES[page][0] in ui.notice_markdown(page)
 
 
 def test_the_guide_page_shows_every_step_with_its_equation_and_links():

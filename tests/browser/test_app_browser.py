@@ -50,15 +50,11 @@ CHARTS_DRAWN_JS = """() => {
     });
 }"""
 
-#: The derived-quantities table as [name, value text] rows (the name without its symbol).
+#: The derived-quantities table as [name, value text] rows (the name after its symbol).
 DERIVED_JS = """() => {
     const table = [...document.querySelectorAll('[data-testid=stMain] table')]
         .find(t => t.innerText.includes('natural frequency'));
-    const name = cell => {
-        const copy = cell.cloneNode(true);
-        copy.querySelectorAll('.katex').forEach(symbol => symbol.remove());
-        return copy.textContent.trim();
-    };
+    const name = cell => cell.textContent.trim().split(' ').slice(1).join(' ');
     return table ? [...table.tBodies[0].rows].map(r => [name(r.cells[0]), r.cells[1].innerText])
                  : null;
 }"""

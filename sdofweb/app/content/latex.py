@@ -6,11 +6,14 @@ output is safe to hand to a LaTeX renderer.
 >>> from sdofweb.app.parameters import Config
 >>> equation_of_motion(Config())
 '2\\\\,\\\\ddot{x} + 1\\\\,\\\\dot{x} + 8\\\\,x = 0'
+>>> symbol_html(r"P_0\\lvert H\\rvert")
+'P<sub>0</sub>&#124;H&#124;'
 """
 
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 
@@ -20,6 +23,31 @@ from sdofweb.response import forced_response
 
 #: Significant digits of every number in the formulas.
 DIGITS = 4
+
+#: LaTeX commands of the symbols the app shows as text, and their characters.
+_SYMBOL_CHARACTERS = {
+    r"\omega": "ω",
+    r"\zeta": "ζ",
+    r"\delta": "δ",
+    r"\varphi": "φ",
+    r"\psi": "ψ",
+    r"\sigma": "σ",
+    r"\lvert": "&#124;",  # a literal | would end a Markdown table's cell
+    r"\rvert": "&#124;",
+}
+
+
+def symbol_html(latex: str) -> str:
+    r"""A simple LaTeX symbol as HTML, e.g. ``\omega_n`` as ``ω<sub>n</sub>``.
+
+    For a table of many symbols: HTML costs the browser nothing to draw, where each LaTeX
+    formula is laid out by KaTeX again on every rerun that changes the table. Handles Greek
+    letters, single-character subscripts and |·|, which is all :mod:`sdofweb.app.derived` uses.
+    """
+    text = latex
+    for command, character in _SYMBOL_CHARACTERS.items():
+        text = text.replace(command, character)
+    return re.sub(r"_(\w)", r"<sub>\1</sub>", text).replace(" ", "")
 
 
 def number(value: float, digits: int = DIGITS) -> str:

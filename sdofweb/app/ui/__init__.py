@@ -20,7 +20,7 @@ import numpy as np
 import streamlit as st
 
 from sdofweb.app import parameters
-from sdofweb.app.content import guide
+from sdofweb.app.content import guide, latex
 from sdofweb.app.derived import Derived, derived_quantities
 from sdofweb.app.parameters import QUANTITIES, Config, Preset, Quantity
 from sdofweb.response import Response
@@ -269,7 +269,6 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
             st.caption(f"c = ζ c_c = {osc.c:.4g} N·s/m, with c_c = {osc.c_critical:.4g} N·s/m")
         for name in ("x0", "v0", "P0", "omega", "duration"):
             quantity(name)
-        st.caption(f"{state['duration'] / osc.period_n:.3g} natural periods 2π/ωₙ are shown.")
         _controls_note(uses)
         st.toggle(
             "Duration follows m, k and c",
@@ -377,12 +376,13 @@ def page_header(
             st.caption(f"What the paper's script gets wrong: {preset.paper_error}")
 
 
-def equations(motion: str, general: str, numeric: str) -> None:
-    """The equation of motion and the solution (general form, then with numbers), as inline
-    LaTeX: a formula breaks after its = and + signs, so it fits a narrow column or a phone."""
+def equations_markdown(motion: str, general: str, numeric: str) -> str:
+    """The equation of motion and the solution (general form, then with numbers) as Markdown
+    with inline LaTeX: a formula breaks after its = and + signs, so it fits a narrow column or a
+    phone."""
     general_side = general.removeprefix("x(t) = ")
     numeric_side = numeric.removeprefix("x(t) = ")
-    st.markdown(
+    return (
         f"Equation of motion: ${motion}$  \n"
         f"Solution, t in s and angles in rad: $x(t) = {general_side} = {numeric_side}$"
     )
@@ -425,9 +425,23 @@ def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
     )
 
 
-def derived_table(quantities: tuple[Derived, ...]) -> None:
-    """A compact markdown table of the derived quantities (values with 4 significant digits)."""
-    rows = ["| quantity | value |", "|---|---|"]
+def derived_table(quantities: tuple[Derived, ...], *, above: str = "") -> None:
+    """A compact markdown table of the derived quantities (values with 4 significant digits),
+    their symbols in HTML rather than LaTeX (no formula for the browser to lay out).
+
+    Parameters
+    ----------
+    quantities : tuple of Derived
+        From :func:`sdofweb.app.derived.derived_quantities`.
+    above : str
+        Markdown drawn above the table in the same element (one element less to send and draw
+        on every rerun), e.g. :func:`equations_markdown`.
+    """
+    rows = (
+        [above, "", "| quantity | value |", "|---|---|"]
+        if above
+        else ["| quantity | value |", "|---|---|"]
+    )
     for item in quantities:
         if item.value is None:
             value = "—"
@@ -435,8 +449,8 @@ def derived_table(quantities: tuple[Derived, ...]) -> None:
             value = f"{_shown(math.radians(item.value), ' rad')} = {_shown(item.value, '°')}"
         else:
             value = _shown(item.value, f" {item.unit}").strip()
-        rows.append(f"| ${item.symbol}$ {item.name} | {value} |")
-    st.markdown("\n".join(rows))
+        rows.append(f"| {latex.symbol_html(item.symbol)} {item.name} | {value} |")
+    st.markdown("\n".join(rows), unsafe_allow_html=True)  # the app's own text and numbers only
 
 
 #: Plotly configuration of every chart: no logo, and a toolbar PNG at twice the screen resolution.
@@ -479,11 +493,16 @@ def follow_link() -> None:
         st.session_state.pop(_READY, None)
 
 
+def notice_markdown(page_name: str) -> str:
+    """What to notice on the page ``page_name``, as a Markdown list (empty if nothing)."""
+    return "\n".join(f"- {text}" for text in guide.NOTICES.get(page_name, ()))
+
+
 def learning_aids(page_name: str) -> None:
     """Sidebar boxes, closed at first: what to notice on the page ``page_name``, and the glossary.
 
-    The glossary is built only while its box is open: its formulas cost the browser more to
-    draw on every rerun than a chart does.
+    Their content is built only while a box is open: a rerun with both closed sends their two
+    labels only (the glossary's formulas cost the browser more to draw than a chart does).
 
     Parameters
     ----------
@@ -493,8 +512,14 @@ def learning_aids(page_name: str) -> None:
     with st.sidebar:
         notices = guide.NOTICES.get(page_name, ())
         if notices:
-            with st.expander("What to notice on this page", icon=":material/visibility:"):
-                st.markdown("\n".join(f"- {text}" for text in notices))
+            box = st.expander(
+                "What to notice on this page",
+                icon=":material/visibility:",
+                key="aid_notice",
+                on_change="rerun",
+            )
+            if box.open:
+                box.markdown(notice_markdown(page_name))
         box = st.expander(
             "Glossary of symbols",
             icon=":material/menu_book:",

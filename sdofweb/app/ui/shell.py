@@ -94,7 +94,8 @@ def _draw() -> st.Page:
     )
     home = next(entry for entry in PAGES if entry.path == DEFAULT_PAGE)
     # The root runs the default page; its own name (/time_response) is a hidden second entry,
-    # since Streamlit answers a default page's name with "Page not found".
+    # since Streamlit answers a default page's name with "Page not found". (A switch from it to
+    # the root, where the navigation marks the page, would drop the sidebar's widget state.)
     root = st.Page(home.path, title=home.title, url_path=_ROOT_NAME, default=True)
     named = st.Page(home.path, title=home.title, url_path=home.url_path, visibility="hidden")
     pages = {
@@ -112,8 +113,6 @@ def _draw() -> st.Page:
     if linked is not None and page is root and linked != home.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
     ui.sidebar(entry.controls)
-    if page is named:  # the same page at the root, where the navigation marks it
-        st.switch_page(root, query_params=st.query_params.to_dict())
     ui.learning_aids(entry.url_path)
     ui.release_memory()
     return page
