@@ -34,7 +34,8 @@ def start(
         at.query_params[name] = value
     at.run()
     if exact:
-        at.toggle(key="exact_values").set_value(True).run()
+        at.session_state["exact_values"] = True
+        at.run()
     if page is not None:
         at.switch_page(page).run()
     return at
@@ -170,7 +171,8 @@ def test_plotted_forced_response_is_the_cores_in_zeta_mode():
     exact = forced_response(osc, P0=2.0, omega=2.0, t=t)
     np.testing.assert_allclose(x, exact.x, rtol=1e-12, atol=1e-15)
     assert t[-1] == pytest.approx(40.0)
-    at.toggle(key="parts").set_value(True).run()
+    at.session_state["parts"] = True  # as the "More" box's toggle sets it
+    at.run()
     names = [trace["name"] for trace in chart(at)]
     assert "steady part of x" in names and "transient part of x" in names
     assert url(at)["parts"] == "1"
@@ -200,12 +202,15 @@ def test_sidebar_values_survive_a_page_switch_and_the_url_follows():
 
 
 def test_damping_switch_keeps_the_motion():
-    at = start(exact=True)
-    at.radio(key="damping_mode").set_value("zeta").run()
+    at = AppTest.from_file(APP, default_timeout=30)
+    at.session_state["more_controls"] = True  # the box with the switch, open
+    at.session_state["exact_values"] = True
+    at.run()
+    at.radio(key="damping_mode_choice").set_value("zeta").run()
     assert at.session_state["zeta"] == pytest.approx(0.125)
     assert url(at)["damping_mode"] == "zeta" and "c" not in url(at)
     at.number_input(key="zeta_exact").set_value(1.0).run()
-    at.radio(key="damping_mode").set_value("c").run()
+    at.radio(key="damping_mode_choice").set_value("c").run()
     assert at.session_state["c"] == pytest.approx(8.0)  # ζ = 1 of c_c = 2 sqrt(8 · 2)
 
 
@@ -323,3 +328,16 @@ def test_the_root_page_shows_a_newcomer_where_to_start_until_the_guide_is_opened
     at.switch_page("pages/time_response.py").run()
     assert_healthy(at)
     assert not any("New here?" in link.proto.label for link in at.get("page_link"))
+
+
+def test_the_more_box_builds_its_controls_only_when_open_and_they_set_the_settings():
+    at = start()
+    [box] = [box for box in at.sidebar.expander if box.label.startswith("More")]
+    assert not box.radio and not box.toggle
+    opened = AppTest.from_file(APP, default_timeout=30)
+    opened.session_state["more_controls"] = True
+    opened.run()
+    opened.toggle(key="parts_choice").set_value(True).run()
+    opened.toggle(key="exact_values_choice").set_value(True).run()
+    assert opened.session_state["parts"] is True and url(opened)["parts"] == "1"
+    assert opened.number_input(key="k_exact").value == 8.0

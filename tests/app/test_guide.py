@@ -109,7 +109,7 @@ def test_the_sidebar_offers_each_pages_notice_and_the_glossary_built_when_opened
         at.switch_page(f"pages/{page}.py").run()
         assert not at.exception, (page, [e.value for e in at.exception])
         boxes = {expander.label: expander for expander in at.sidebar.expander}
-        assert set(boxes) == {"What to notice on this page", "Glossary of symbols"}, page
+        assert {"What to notice on this page", "Glossary of symbols"} <= set(boxes), page
         assert not any(box.markdown for box in boxes.values()), "built only when opened"
         assert guide.NOTICES[page][0] in ui.notice_markdown(page)
 
@@ -132,7 +132,8 @@ def test_the_guide_page_shows_every_step_with_its_equation_and_links():
 
 def test_a_preset_link_followed_within_a_session_loads_the_preset():
     at = AppTest.from_file(str(APP), default_timeout=60).run()
-    at.toggle(key="exact_values").set_value(True).run()
+    at.session_state["exact_values"] = True
+    at.run()
     at.number_input(key="k_exact").set_value(50.0).run()
     assert at.session_state["k"] == 50.0
     at.query_params.clear()  # following a Guide link replaces the whole query string
@@ -152,7 +153,8 @@ def test_a_preset_link_followed_within_a_session_loads_the_preset():
 
 def test_a_link_without_preset_followed_within_a_session_loads_its_values():
     at = AppTest.from_file(str(APP), default_timeout=60).run()
-    at.toggle(key="exact_values").set_value(True).run()
+    at.session_state["exact_values"] = True
+    at.run()
     at.number_input(key="c_exact").set_value(3.0).run()
     at.query_params.clear()
     for name, value in guide.STEPS[0].links[0].query.items():

@@ -326,7 +326,8 @@ def test_default_cantilever_numbers_by_hand(beams_page):
 def test_beam_response_marks_the_sidebar_forcing(beams_page):
     at = beams_page
     at.selectbox(key="beam_ends").set_value("clamped-free").run()
-    at.toggle(key="exact_values").set_value(True).run()
+    at.session_state["exact_values"] = True
+    at.run()
     at.number_input(key="omega_exact").set_value(600.0).run()
     healthy(at)
     response = charts(at)["beam_receptance_chart"]

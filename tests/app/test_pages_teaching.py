@@ -139,7 +139,8 @@ def test_phase_portrait_ellipse_when_forced():
 
 def test_animation_frames_follow_the_response():
     at = start("animation")
-    at.toggle(key="exact_values").set_value(True).run()
+    at.session_state["exact_values"] = True
+    at.run()
     at.number_input(key="duration_exact").set_value(29.98).run()  # the paper's window
     healthy(at)
     (spec,) = chart_list(at)

@@ -31,8 +31,10 @@ def test_values_reach_the_sidebar_and_the_url():
 
 
 def test_damping_given_as_zeta_switches_to_c():
-    at = AppTest.from_string(SCRIPT.replace("VALUES", repr({"c": 2.0})), default_timeout=30).run()
-    at.radio(key="damping_mode").set_value("zeta").run()
+    at = AppTest.from_string(SCRIPT.replace("VALUES", repr({"c": 2.0})), default_timeout=30)
+    at.session_state["more_controls"] = True  # the box with the damping switch, open
+    at.run()
+    at.radio(key="damping_mode_choice").set_value("zeta").run()
     at.button(key="load").click().run()
     assert at.session_state["damping_mode"] == "c" and at.session_state["c"] == 2.0
 

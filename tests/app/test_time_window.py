@@ -19,7 +19,8 @@ def start(query: dict[str, str] | None = None) -> AppTest:
     for name, value in (query or {}).items():
         at.query_params[name] = value
     at.run()
-    at.toggle(key="exact_values").set_value(True).run()
+    at.session_state["exact_values"] = True
+    at.run()
     assert not at.exception, [e.value for e in at.exception]
     return at
 

@@ -1,9 +1,12 @@
 """Shared Streamlit pieces: the sidebar, its URL binding, presets, and the rendering helpers.
 
 State lives in ``st.session_state`` under the URL parameter names (``m``, ``k``, ``c``, ``zeta``,
-``x0``, ``v0``, ``P0``, ``omega``, ``duration``, ``damping_mode``, ``parts``), which are also the
-slider keys; each slider's exact-number entry has the key ``<name>_exact`` and the two are kept
-equal by their change callbacks. Every rerun writes the configuration back into the URL.
+``x0``, ``v0``, ``P0``, ``omega``, ``duration``, ``damping_mode``, ``parts``). The quantities'
+names are also their slider keys; each slider's exact-number entry (shown while
+``exact_values`` is on) has the key ``<name>_exact`` and copies a change to its slider.
+``duration_follows`` is the toggle that lets the duration follow the system. ``damping_mode``,
+``parts`` and ``exact_values`` are plain settings, shown by widgets ``<name>_choice`` in a box
+built only while open. Every rerun writes the configuration back into the URL.
 """
 
 from __future__ import annotations
@@ -82,8 +85,56 @@ def _duration_set(source: str) -> None:
     st.session_state["duration_follows"] = False
 
 
+def _choose(name: str) -> None:
+    """Copy a "More controls" widget's value to the setting it shows."""
+    st.session_state[name] = st.session_state[_choice_key(name)]
+
+
+def _choice_key(name: str) -> str:
+    return f"{name}_choice"
+
+
+def _more_controls(uses: frozenset[str]) -> None:
+    """A box, closed at first, with the settings a class changes seldom: damping given as c or
+    ζ, the steady and transient parts, the exact-value entries.
+
+    Their widgets are built only while the box is open (three elements fewer to send and draw
+    on every rerun), so each shows a setting kept under its own name in the session
+    (``damping_mode``, ``parts``, ``exact_values``) and copies a change back to it.
+    """
+    box = st.expander("More: ζ for c, exact values, parts", key="more_controls", on_change="rerun")
+    if not box.open:
+        return
+    state = st.session_state
+    for name in ("damping_mode", "parts", "exact_values"):
+        state[_choice_key(name)] = state.get(name, False)
+    box.radio(
+        "Damping given as",
+        options=parameters.DAMPING_MODES,
+        format_func=_DAMPING_LABELS.get,
+        key=_choice_key("damping_mode"),
+        horizontal=True,
+        on_change=_switch_damping,
+        disabled="damping" not in uses,
+    )
+    box.toggle(
+        "Show steady and transient parts",
+        key=_choice_key("parts"),
+        on_change=_choose,
+        args=("parts",),
+        disabled="parts" not in uses,
+    )
+    box.toggle(
+        "Type exact values",
+        key=_choice_key("exact_values"),
+        on_change=_choose,
+        args=("exact_values",),
+    )
+
+
 def _switch_damping() -> None:
     """Keep the motion when damping changes from c to ζ or back (clipped to the new range)."""
+    _choose("damping_mode")
     state = st.session_state
     critical = 2.0 * math.sqrt(state["m"] * state["k"])
     if state["damping_mode"] == "zeta":
@@ -277,17 +328,7 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
             help="A few damped periods, or until the slowest decay is down to about 1 %, "
             "rounded. Moving the duration yourself turns this off.",
         )
-        st.radio(
-            "Damping given as",
-            options=parameters.DAMPING_MODES,
-            format_func=_DAMPING_LABELS.get,
-            key="damping_mode",
-            horizontal=True,
-            on_change=_switch_damping,
-            disabled="damping" not in uses,
-        )
-        st.toggle("Show steady and transient parts", key="parts", disabled="parts" not in uses)
-        st.toggle("Type exact values", key="exact_values")
+        _more_controls(uses)
     config = current_config()
     query = config.to_query()
     if st.query_params.to_dict() != query:
