@@ -15,9 +15,10 @@ records for each press, with the page's own clock:
   Plotly's redraw. Where the slider changes no chart, the row says so and gives the key press to
   the run's ``script_finished`` message instead.
 * server time of the rerun: from the websocket message that asks for the rerun (a BackMsg with
-  ``rerun_script``) leaving the page to the ``script_finished`` ForwardMsg arriving. The page's
-  WebSocket is wrapped by an init script that timestamps every frame; the frames are decoded with
-  Streamlit's own protobuf classes. No change to the app is needed.
+  ``rerun_script``) leaving the page to the last ``script_finished`` ForwardMsg arriving (a
+  slider whose callback reruns keyed fragments gives an empty run, then the fragments' run).
+  The page's WebSocket is wrapped by an init script that timestamps every frame; the frames are
+  decoded with Streamlit's own protobuf classes. No change to the app is needed.
 * bytes of each chart's JSON: the length of ``plotly_chart.spec`` in the ForwardMsgs the rerun
   received, and how many ForwardMsgs (one websocket frame each) a rerun sends.
 
@@ -26,9 +27,9 @@ arrive before ``script_finished`` (their handlers run on the page's main thread)
 
 The pages are measured on the mass slider (a select_slider), the bare app on its only slider; the
 bare app's presses alternate with the time page's, so that a change of load falls on both alike.
-Every page of the app's navigation (read from the top navigation's links) gets one row; a page that draws
-no chart with the default values is opened once more with a driven, lightly damped system, and if
-it still draws none, its row gives the key press to script finished instead.
+Every page of the app's navigation (read from the top navigation's links) gets one row; a page
+that draws no chart with the default values is opened once more with a driven, lightly damped
+system, and if it still draws none, its row gives the key press to script finished instead.
 
 Targets: the time page within 1.2 times the bare app's median, every chart's JSON under 150 kB.
 Run it on a quiet machine; the load average is printed with the figures.
@@ -49,6 +50,7 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 from playwright.sync_api import Page, sync_playwright
+from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
 from streamlit.proto.BackMsg_pb2 import BackMsg
 from streamlit.proto.ForwardMsg_pb2 import ForwardMsg
 
@@ -264,19 +266,19 @@ def _chart_specs(messages) -> dict[str, int]:
 
 
 def _server_ms(messages) -> float | None:
-    """From the rerun request leaving the page to the script_finished message arriving."""
+    """From the rerun request leaving the page to the last script_finished message arriving."""
     sent = next(
         (t for t, d, m in messages if d == "out" and m.WhichOneof("type") == "rerun_script"), None
     )
     if sent is None:
         return None
-    finished = next(
+    finished = max(
         (
             t
             for t, d, m in messages
             if d == "in" and t > sent and m.WhichOneof("type") == "script_finished"
         ),
-        None,
+        default=None,
     )
     return None if finished is None else finished - sent
 
@@ -291,12 +293,35 @@ def _settle(page: Page, promise: str, timeout_ms: int) -> float | None:
     return page.evaluate(f"() => Promise.race([{promise}, {timeout}])")
 
 
+#: How long to wait, after a run that drew nothing, for the run it asked for.
+FOLLOW_UP_MS = 1_000
+
+
+def _drew(messages) -> bool:
+    return any(d == "in" and m.WhichOneof("type") == "delta" for _, d, m in messages)
+
+
+def _finished(messages) -> bool:
+    return any(d == "in" and m.WhichOneof("type") == "script_finished" for _, d, m in messages)
+
+
 def _messages_until_finished(page: Page) -> list:
-    """The messages of the rerun in progress, up to its ``script_finished`` (times are the
-    page's own, so how often this looks does not matter)."""
+    """The messages of the rerun in progress, up to the ``script_finished`` of the run that
+    drew (times are the page's own, so how often this looks does not matter).
+
+    A widget whose callback asks for keyed fragments (``st.rerun(["a", "b"])``) gives two runs:
+    one that runs the callback and draws nothing, then the fragments' run.
+    """
     messages = []
-    while not any(m.WhichOneof("type") == "script_finished" for _, d, m in messages if d == "in"):
-        page.wait_for_function("() => window.__frames.length > 0", polling=10, timeout=TIMEOUT_MS)
+    while not (_finished(messages) and _drew(messages)):
+        try:
+            page.wait_for_function(
+                "() => window.__frames.length > 0",
+                polling=10,
+                timeout=FOLLOW_UP_MS if _finished(messages) else TIMEOUT_MS,
+            )
+        except PlaywrightTimeoutError:
+            break  # a run that drew nothing and asked for nothing more
         messages += _decode(_take_frames(page))
     return messages
 
@@ -319,7 +344,7 @@ def _press(page: Page, label: str, key: str, row: Row, *, record: bool) -> None:
     if not record:
         return
     if updated is None:
-        updated = next(t for t, _, m in messages if m.WhichOneof("type") == "script_finished")
+        updated = max(t for t, _, m in messages if m.WhichOneof("type") == "script_finished")
     row.to_chart_ms.append(updated - page.evaluate("() => window.__keyT"))
     server = _server_ms(messages)
     if server is not None:

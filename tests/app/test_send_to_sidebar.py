@@ -8,6 +8,7 @@ SCRIPT = """
 import streamlit as st
 from sdofweb.app import ui
 ui.sidebar()
+ui.sync_url()
 st.button("Use in sidebar", key="load", on_click=ui.send_to_sidebar, kwargs=VALUES)
 st.write(ui.current_config().oscillator.k)
 """

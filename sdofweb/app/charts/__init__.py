@@ -29,6 +29,9 @@ FAMILY_POINTS = 200
 #: Default β range of the frequency figure (the paper's logspace(−1, 1)).
 BETA_RANGE = (0.1, 10.0)
 
+#: Margins in px of the time-response figure: the y tick labels and titles, the t axis below.
+TIME_LEFT_MARGIN, TIME_BOTTOM_MARGIN = 96, 64
+
 _PANELS = (  # (name, axis suffix, y domain, legend name, hover unit); axis titles: symbol (unit)
     ("x", "", (0.70, 1.0), "displacement x", "m"),
     ("v", "2", (0.36, 0.64), "velocity v", "m/s"),
@@ -151,6 +154,11 @@ def time_response_figure(
             zeroline=True,
             exponentformat="power",
         )
+    # Fixed margins wide enough for the tick labels ("−2×10⁻⁵" is the widest) and the titles:
+    # with automargin Plotly draws the figure twice on every rerun, which doubled its time.
+    layout["margin"] = dict(layout["margin"], l=TIME_LEFT_MARGIN, b=TIME_BOTTOM_MARGIN)
+    for name in ("xaxis", "xaxis2", "xaxis3", "yaxis", "yaxis2", "yaxis3"):
+        layout[name]["automargin"] = False
     return base.figure(traces, layout)
 
 

@@ -33,6 +33,9 @@ _IGNORED = "_sdofweb_ignored"
 _NOTICE = "_sdofweb_notice"
 _WRITTEN = "_sdofweb_written"
 _GUIDE_SEEN = "_sdofweb_guide_seen"
+_SIDEBAR_STALE = "_sdofweb_sidebar_stale"
+#: The key of the fragment a page runs in (see :mod:`sdofweb.app.ui.shell`).
+PAGE_FRAGMENT = "page"
 _EM_SPACES = "\u2003\u2003"  # between formulas: wide, and a line may break there
 _DAMPING_LABELS = {"c": "coefficient c", "zeta": "ratio ζ"}
 RELEASE_INTERVAL_S = 10.0
@@ -75,14 +78,33 @@ def current_config() -> Config:
     return dataclasses.replace(config, **{inactive: osc.zeta if mode == "c" else osc.c})
 
 
-def _copy(source: str, target: str) -> None:
-    st.session_state[target] = st.session_state[source]
+def _fragments_showing(name: str) -> list[str]:
+    """The keyed fragments that show what a change of the quantity ``name`` changes: its own
+    slider, the preset it matches, the page and, for m, k and the damping, the damping line and
+    the duration that follows them."""
+    if name == "duration":
+        return [_fragment_key(name), "preset", PAGE_FRAGMENT]
+    also = ["damping_note", _fragment_key("duration")] if name in ("m", "k", "c", "zeta") else []
+    return [_fragment_key(name), "preset", *also, PAGE_FRAGMENT]
 
 
-def _duration_set(source: str) -> None:
-    """A duration moved by hand: it stops following the system."""
-    st.session_state["duration"] = st.session_state[source]
-    st.session_state["duration_follows"] = False
+def _fragment_key(name: str) -> str:
+    return f"quantity_{name}"
+
+
+def _changed(name: str, source: str | None = None) -> None:
+    """Widget callback: the quantity ``name`` moved (on its slider, or on its exact entry
+    ``source``). Only the fragments showing it rerun, not the whole sidebar."""
+    state = st.session_state
+    if source is not None:
+        state[name] = state[source]
+    if name == "duration":  # a duration moved by hand stops following the system
+        state["duration_follows"] = False
+    st.rerun(_fragments_showing(name))
+
+
+def _follows_changed() -> None:
+    st.rerun(_fragments_showing("duration"))
 
 
 def _choose(name: str) -> None:
@@ -145,10 +167,12 @@ def _switch_damping() -> None:
 
 
 def _apply_preset() -> None:
+    """Preset picker callback: every value changes, so the whole app reruns."""
     key = st.session_state["preset"]
     if key is not None:
         preset_config = parameters.PRESETS_BY_KEY[key].config
         _write_config(dataclasses.replace(preset_config, parts=st.session_state["parts"]))
+    st.rerun()
 
 
 def _format_option(value: float) -> str:
@@ -157,14 +181,15 @@ def _format_option(value: float) -> str:
 
 def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
     """A slider (logarithmic grid where the quantity spans decades), and with ``exact`` an entry
-    for the exact number below it.
+    for the exact number below it; drawn in a keyed fragment of its own (see :func:`sidebar`).
 
     No columns: each column is a message of its own to the browser, and the sidebar's eight
     quantities in columns cost a rerun 24 more messages.
     """
     name, exact_key = quantity.name, _exact_key(quantity.name)
     state = st.session_state
-    on_change, args = (_duration_set, (name,)) if name == "duration" else (None, None)
+    if name == "duration" and state.get("duration_follows", True):
+        _set(name, current_config().duration)  # the window follows m, k and c
     unused = "Not used on this page: it keeps its value for the others." if disabled else None
     if quantity.log_scale:
         st.select_slider(
@@ -174,8 +199,8 @@ def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
             key=name,
             disabled=disabled,
             help=unused,
-            on_change=on_change,
-            args=args,
+            on_change=_changed,
+            args=(name,),
         )
     else:
         st.slider(
@@ -187,32 +212,41 @@ def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
             key=name,
             disabled=disabled,
             help=unused,
-            on_change=on_change,
-            args=args,
+            on_change=_changed,
+            args=(name,),
         )
-    if not exact:
-        return
-    state[exact_key] = state[name]
-    st.number_input(
-        f"{quantity.label}, exact value",
-        min_value=quantity.minimum,
-        max_value=quantity.maximum,
-        step=quantity.step,
-        format="%g",
-        key=exact_key,
-        disabled=disabled,
-        on_change=_duration_set if name == "duration" else _copy,
-        args=(exact_key,) if name == "duration" else (exact_key, name),
-        label_visibility="collapsed",
-    )
+    if exact:
+        state[exact_key] = state[name]
+        st.number_input(
+            f"{quantity.label}, exact value",
+            min_value=quantity.minimum,
+            max_value=quantity.maximum,
+            step=quantity.step,
+            format="%g",
+            key=exact_key,
+            disabled=disabled,
+            on_change=_changed,
+            args=(name, exact_key),
+            label_visibility="collapsed",
+        )
+    if name == "duration":
+        st.toggle(
+            "Duration follows m, k and c",
+            key="duration_follows",
+            disabled=disabled,
+            on_change=_follows_changed,
+            help="A few damped periods, or until the slowest decay is down to about 1 %, "
+            "rounded. Moving the duration yourself turns this off.",
+        )
 
 
 def send_to_sidebar(**values: float) -> None:
     """Load quantities computed on a page (e.g. ``m``, ``c``, ``k``) into the shared sidebar.
 
-    Use it as a button's ``on_click`` callback, so that the sidebar is drawn with the new values in
-    the same rerun. Values beyond a slider's range are clipped to it, and the sidebar says so; a
-    damping coefficient ``c`` switches the damping entry to c.
+    Use it as a button's ``on_click`` callback: the page's run that follows (a page runs in a
+    fragment of its own) then reruns the whole app (:func:`sidebar_stale`), which draws the
+    sidebar with the new values. Values beyond a slider's range are clipped to it, and the
+    sidebar says so; a damping coefficient ``c`` switches the damping entry to c.
 
     Parameters
     ----------
@@ -228,6 +262,7 @@ def send_to_sidebar(**values: float) -> None:
         _set(name, kept)
     if "c" in values:
         st.session_state["damping_mode"] = "c"
+    st.session_state[_SIDEBAR_STALE] = True
     if clipped:
         st.session_state[_NOTICE] = (
             "Beyond the sidebar's range, so clipped to it: " + "; ".join(clipped) + "."
@@ -267,11 +302,16 @@ def _controls_note(uses: frozenset[str]) -> None:
 
 
 def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
-    """Draw the shared sidebar, sync the URL, and return the configuration it shows.
+    """Draw the shared sidebar and return the configuration it shows.
 
     On the first run of a session the URL's values are loaded first, and a short warning names
     every parameter that was ignored (the reasons quote a value only if it is a valid number).
     While the duration follows the system it is set from m, k and c before its slider is drawn.
+
+    The preset picker, each quantity's slider (with its exact entry) and the damping line are
+    keyed fragments: moving a slider reruns what shows it (:func:`_fragments_showing`): the
+    slider, the preset, the page (the fragment :data:`PAGE_FRAGMENT`), and for m, k and c the
+    damping line and the duration; the rest of the sidebar is not sent again.
 
     Parameters
     ----------
@@ -291,50 +331,63 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
     if notice:
         st.info(notice, icon=":material/info:")
     state = st.session_state
-    if state.get("duration_follows", True):
-        _set("duration", current_config().duration)  # the window follows m, k and c
-    state["preset"] = getattr(parameters.matching_preset(current_config()), "key", None)
+    state.pop(_SIDEBAR_STALE, None)  # drawn now
     exact = bool(state.get("exact_values", False))
-
-    def quantity(name: str) -> None:
-        disabled = parameters.control_of(name) not in uses
-        _quantity_input(QUANTITIES[name], disabled=disabled, exact=exact)
-
     with st.sidebar:
-        st.selectbox(
-            "Preset",
-            options=[preset.key for preset in parameters.PRESETS],
-            format_func=lambda key: parameters.PRESETS_BY_KEY[key].name,
-            index=None,
-            placeholder="Preset: custom values",
-            key="preset",
-            on_change=_apply_preset,
-            label_visibility="collapsed",
-        )
+        st.fragment(_preset_picker, key="preset")()
         for name in ("m", "k", state["damping_mode"]):
-            quantity(name)
-        osc = current_config().oscillator
-        if state["damping_mode"] == "c":
-            st.caption(f"ζ = c/c_c = {osc.zeta:.4g}, with c_c = {osc.c_critical:.4g} N·s/m")
-        else:
-            st.caption(f"c = ζ c_c = {osc.c:.4g} N·s/m, with c_c = {osc.c_critical:.4g} N·s/m")
+            _quantity_fragment(name, uses, exact)
+        st.fragment(_damping_note, key="damping_note")()
         for name in ("x0", "v0", "P0", "omega", "duration"):
-            quantity(name)
+            _quantity_fragment(name, uses, exact)
         _controls_note(uses)
-        st.toggle(
-            "Duration follows m, k and c",
-            key="duration_follows",
-            disabled="duration" not in uses,
-            help="A few damped periods, or until the slowest decay is down to about 1 %, "
-            "rounded. Moving the duration yourself turns this off.",
-        )
         _more_controls(uses)
-    config = current_config()
-    query = config.to_query()
+    return current_config()
+
+
+def _quantity_fragment(name: str, uses: frozenset[str], exact: bool) -> None:
+    disabled = parameters.control_of(name) not in uses
+    st.fragment(_quantity_input, key=_fragment_key(name))(
+        QUANTITIES[name], disabled=disabled, exact=exact
+    )
+
+
+def _preset_picker() -> None:
+    """The preset picker, showing the preset the sidebar's values match (if any)."""
+    st.session_state["preset"] = getattr(parameters.matching_preset(current_config()), "key", None)
+    st.selectbox(
+        "Preset",
+        options=[preset.key for preset in parameters.PRESETS],
+        format_func=lambda key: parameters.PRESETS_BY_KEY[key].name,
+        index=None,
+        placeholder="Preset: custom values",
+        key="preset",
+        on_change=_apply_preset,
+        label_visibility="collapsed",
+    )
+
+
+def _damping_note() -> None:
+    """The damping in the other form: ζ for a given c, or c for a given ζ."""
+    osc = current_config().oscillator
+    if st.session_state["damping_mode"] == "c":
+        st.caption(f"ζ = c/c_c = {osc.zeta:.4g}, with c_c = {osc.c_critical:.4g} N·s/m")
+    else:
+        st.caption(f"c = ζ c_c = {osc.c:.4g} N·s/m, with c_c = {osc.c_critical:.4g} N·s/m")
+
+
+def sync_url() -> None:
+    """Write the sidebar's configuration into the URL (done by every run of a page)."""
+    query = current_config().to_query()
     if st.query_params.to_dict() != query:
         st.query_params.from_dict(query)
     st.session_state[_WRITTEN] = query
-    return config
+
+
+def sidebar_stale() -> bool:
+    """True once: a callback changed the sidebar's values (:func:`send_to_sidebar`) during a run
+    of the page alone, so the whole app must run to show them."""
+    return bool(st.session_state.pop(_SIDEBAR_STALE, False))
 
 
 def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:

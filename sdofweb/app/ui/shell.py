@@ -1,14 +1,15 @@
 """What every page shares: the page list, the navigation, the sidebar; and how a page starts.
 
 ``app.py`` calls :func:`run`: it draws the navigation and the shared sidebar, then runs the chosen
-page. Every page file starts with :func:`ensure`, which does nothing in that case.
+page in a keyed fragment. Every page file starts with :func:`ensure`, which does nothing then.
 
 Why pages check: a ``pages/`` folder beside ``app.py`` makes Streamlit start each fresh process in
 its legacy multipage mode, which lasts until the first ``st.navigation`` call of the process. In
 that mode a link to ``/time_response`` runs ``pages/time_response.py`` on its own, without
 ``app.py`` (and AppTest, which resets the mode on every run, does it on every page switch). Then
-:func:`ensure` draws the navigation and the sidebar itself, which also ends the legacy mode, and
-the page goes on as usual. A link always finds its page, so no "Page not found" dialog is shown.
+:func:`ensure` does what ``app.py`` does (which also ends the legacy mode): the page runs again
+inside its fragment, and the outer run stops. A link always finds its page, so no "Page not
+found" dialog is shown.
 """
 
 from __future__ import annotations
@@ -119,8 +120,24 @@ def _draw() -> st.Page:
 
 
 def run() -> None:
-    """The entry point's whole work: the shared parts, then the chosen page."""
+    """The entry point's whole work: the shared parts, then the chosen page in a fragment.
+
+    The page is the keyed fragment :data:`ui.PAGE_FRAGMENT`: a sidebar slider's callback reruns
+    it (with the slider's own fragment) instead of the whole app, and so do the page's own
+    widgets, so a rerun sends the page and not the navigation and the sidebar again.
+    """
     page = _draw()
+    st.fragment(_run_page, key=ui.PAGE_FRAGMENT)(page)
+
+
+def _run_page(page: st.Page) -> None:
+    if ui.sidebar_stale():  # a page's callback changed the sidebar: draw it all again
+        st.rerun()
+    ui.sync_url()
+    # Streamlit lets a page run once per run of the app (a private flag, no public way around
+    # it); a rerun of this fragment alone runs it again. Every AppTest that moves a sidebar
+    # slider and reads the page (tests/app/test_app.py, test_time_window.py) holds it.
+    page._can_be_called = True
     _running.active = True
     try:
         page.run()
@@ -129,6 +146,8 @@ def run() -> None:
 
 
 def ensure() -> None:
-    """First call of every page: draw the shared parts unless ``app.py`` already has."""
+    """First call of every page: unless ``app.py`` is running it, draw the shared parts, run the
+    page in its fragment as :func:`run` does, and stop this run of the page file there."""
     if not getattr(_running, "active", False):
-        _draw()
+        run()
+        st.stop()
