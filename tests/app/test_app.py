@@ -81,17 +81,28 @@ def test_every_preset_runs_and_states_its_note(page):
         assert_healthy(at)
         assert at.session_state["preset"] == preset.key
         stories = [box for box in at.main.expander if box.label.startswith(preset.title)]
-        if page == f"pages/{preset.page}.py":  # the note stands on the preset's own page
-            (story,) = stories
-            assert preset.note in story.markdown[0].value
-            if preset.paper_error:
-                assert preset.paper_error in story.caption[0].value
+        if page == f"pages/{preset.page}.py":  # the story, folded, on the preset's own page
+            assert len(stories) == 1
         else:  # elsewhere the page names the preset and links to its page
             assert stories == [] and not any(preset.note in text for text in texts(at))
             assert any(preset.title in caption.value for caption in at.caption)
         for name in QUANTITIES:
             if name not in ("c", "zeta") or name == preset.config.damping_mode:
                 assert at.session_state[name] == getattr(preset.config, name), name
+
+
+@pytest.mark.parametrize("preset", PRESETS, ids=lambda preset: preset.key)
+def test_the_opened_preset_story_tells_its_note_and_the_papers_error(preset):
+    at = AppTest.from_file(APP, default_timeout=30)
+    at.query_params["preset"] = preset.key
+    at.session_state["preset_story"] = True  # the story's box, opened
+    at.switch_page(f"pages/{preset.page}.py").run()
+    assert_healthy(at)
+    (story,) = [box for box in at.main.expander if box.label.startswith(preset.title)]
+    assert preset.note in story.markdown[0].value
+    assert [caption.value for caption in story.caption] == (
+        [f"What the paper's script gets wrong: {preset.paper_error}"] if preset.paper_error else []
+    )
 
 
 def test_fig_5_2_draws_all_three_dampings():

@@ -79,13 +79,18 @@ def current_config() -> Config:
 
 
 def _fragments_showing(name: str) -> list[str]:
-    """The keyed fragments that show what a change of the quantity ``name`` changes: its own
-    slider, the preset it matches, the page and, for m, k and the damping, the damping line and
-    the duration that follows them."""
-    if name == "duration":
-        return [_fragment_key(name), "preset", PAGE_FRAGMENT]
-    also = ["damping_note", _fragment_key("duration")] if name in ("m", "k", "c", "zeta") else []
-    return [_fragment_key(name), "preset", *also, PAGE_FRAGMENT]
+    """The keyed fragments that show what a change of the quantity ``name`` (already in the
+    session) changes: its own slider, the page, the preset picker if the matching preset
+    changed, and for m, k and the damping, the damping line and a duration that follows them."""
+    state = st.session_state
+    shown = [_fragment_key(name), PAGE_FRAGMENT]
+    if getattr(parameters.matching_preset(current_config()), "key", None) != state["preset"]:
+        shown.append("preset")
+    if name in ("m", "k", "c", "zeta"):
+        shown.append("damping_note")
+        if state.get("duration_follows", True):
+            shown.append(_fragment_key("duration"))
+    return shown
 
 
 def _fragment_key(name: str) -> str:
@@ -464,10 +469,11 @@ def page_header(
     label = f"{preset.title}: what it shows"
     if preset.paper_error:
         label += ", and what the paper's script gets wrong"
-    with st.expander(label, icon=":material/menu_book:"):
-        st.markdown(preset.note)
+    story = st.expander(label, icon=":material/menu_book:", key="preset_story", on_change="rerun")
+    if story.open:  # built only when opened: one element on every rerun, not three
+        story.markdown(preset.note)
         if preset.paper_error:
-            st.caption(f"What the paper's script gets wrong: {preset.paper_error}")
+            story.caption(f"What the paper's script gets wrong: {preset.paper_error}")
 
 
 def equations_markdown(motion: str, general: str, numeric: str) -> str:
