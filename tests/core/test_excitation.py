@@ -15,6 +15,7 @@ from scipy.linalg import expm
 
 import sdofweb as sw
 from sdofweb import excitation as ex
+from sdofweb.excitation import random_vibration
 
 REGIMES = [0.0, 0.05, 1.0, 1.0 - 1e-12, 1.0 + 1e-12, 3.0]
 
@@ -306,7 +307,7 @@ def test_random_response_spectra_match_theory_on_a_long_run():
 def test_band_variance_tends_to_white_noise_closed_form(zeta):
     # ∫_0^∞ |H(2πf)|² S df = S / (4 k c) for one-sided white noise S in N²/Hz
     osc = sw.Oscillator.from_zeta(m=1.0, k=3.0, zeta=zeta)
-    variance = ex._band_variance(osc, 2.0, 1e6, 1e-12)  # the tail beyond 1e6 Hz is below 1e-17
+    variance = random_vibration._band_variance(osc, 2.0, 1e6, 1e-12)  # the tail beyond 1e6 Hz is below 1e-17
     assert_allclose(variance, 2.0 / (4 * osc.k * osc.c), rtol=1e-10)
 
 
