@@ -16,10 +16,12 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from scipy import constants
+
 from sdofweb import _checks
 
-#: Standard acceleration of gravity, in m/s² (the CGPM 1901 conventional value, exact).
-STANDARD_GRAVITY = 9.80665
+#: Standard acceleration of gravity, in m/s² (scipy.constants.g: the CGPM 1901 value, exact).
+STANDARD_GRAVITY: float = constants.g
 
 #: Σ 1/n⁵ over odd n = (31/32) ζ(5), dimensionless (ζ(5) = 1.036927755143369926...).
 _ODD_ZETA_5 = 31.0 / 32.0 * 1.0369277551433699263
