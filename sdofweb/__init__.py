@@ -7,11 +7,14 @@
 >>> round(float(r.x[0]), 12), osc.regime
 (0.3, 'underdamped')
 
-The models beyond the linear oscillator live in submodules, imported on first use so that
-``import sdofweb`` stays fast: ``sdofweb.elements`` (stiffness from geometry),
-``sdofweb.friction`` (Coulomb damping), ``sdofweb.hysteretic``, ``sdofweb.excitation`` (any forcing,
-exact discretisation), ``sdofweb.measurement`` and ``sdofweb.identification`` (measured free
-decays) and ``sdofweb.beams``.
+The models beyond the linear oscillator live in submodules (:data:`SUBMODULES`), imported on first
+use so that ``import sdofweb`` stays fast: ``sdofweb.energy`` (energy balance and the phase
+portrait), ``sdofweb.phenomena`` (damping regimes, resonance build-up, beats, decrements),
+``sdofweb.transmissibility`` (base excitation, transmitted force, rotating unbalance),
+``sdofweb.elements`` (stiffness from geometry), ``sdofweb.friction`` (Coulomb damping),
+``sdofweb.hysteretic``, ``sdofweb.excitation`` (any forcing, exact discretisation),
+``sdofweb.measurement`` and ``sdofweb.identification`` (measured free decays), ``sdofweb.examples``
+(shipped records) and ``sdofweb.beams``.
 
 Input range, the same for every function of the core: every input is limited to |value| <= 1e30 in
 SI units; m, k and every other quantity that must be > 0 and is divided by (lengths, EI, periods,
@@ -39,22 +42,29 @@ __all__ = [
     "phase_lag",
 ]
 
-_SUBMODULES = frozenset(
-    {
-        "beams",
-        "elements",
-        "examples",
-        "excitation",
-        "friction",
-        "hysteretic",
-        "identification",
-        "measurement",
-    }
+#: The model submodules, imported on first attribute access so that ``import sdofweb`` stays fast.
+SUBMODULES = (
+    "beams",
+    "elements",
+    "energy",
+    "examples",
+    "excitation",
+    "friction",
+    "hysteretic",
+    "identification",
+    "measurement",
+    "phenomena",
+    "transmissibility",
 )
 
 
 def __getattr__(name: str):
-    """Import the model submodules on first attribute access (``sdofweb.beams`` …)."""
-    if name in _SUBMODULES:
+    """Import a model submodule on first attribute access (``sdofweb.beams`` …)."""
+    if name in SUBMODULES:
         return importlib.import_module(f"sdofweb.{name}")
     raise AttributeError(f"module 'sdofweb' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    """The exported names, the submodules and the module's own attributes."""
+    return sorted({*globals(), *SUBMODULES})

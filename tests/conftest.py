@@ -3,7 +3,8 @@ that CI failures reproduce.
 
 The folders follow the code: ``core`` (numpy/scipy only), ``app`` (the app layer, pages under
 AppTest), ``browser`` (headless Chromium) and ``deploy`` (nginx, the load bench). Each test gets
-its folder's marker, so ``python -m pytest -m core`` runs the core alone.
+its folder's marker, and each module's doctests that of its layer, so ``python -m pytest -m core``
+runs the core alone.
 """
 
 from pathlib import Path
@@ -12,16 +13,24 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 TESTS = Path(__file__).resolve().parent
+PACKAGE = TESTS.parent / "sdofweb"
 FOLDERS = ("core", "app", "browser", "deploy")
 
 
+def _folder(path: Path) -> str:
+    """The marker of a test file, or of a module whose doctests run: its folder's name."""
+    if path.is_relative_to(PACKAGE):
+        return "app" if path.is_relative_to(PACKAGE / "app") else "core"
+    folder = path.relative_to(TESTS).parts[0]
+    if folder not in FOLDERS:
+        raise pytest.UsageError(f"{path}: tests live in one of {FOLDERS}")
+    return folder
+
+
 def pytest_collection_modifyitems(config, items):
-    """Mark each test with its folder; a test outside the four folders is an error."""
+    """Mark each test with its folder (doctests with their module's layer)."""
     for item in items:
-        folder = Path(item.path).resolve().relative_to(TESTS).parts[0]
-        if folder not in FOLDERS:
-            raise pytest.UsageError(f"{item.nodeid}: tests live in one of {FOLDERS}")
-        item.add_marker(folder)
+        item.add_marker(_folder(Path(item.path).resolve()))
 
 
 settings.register_profile(

@@ -198,3 +198,26 @@ def test_the_docstring_checker_sees_what_is_missing():
 
     with pytest.raises(AssertionError, match="no Returns"):
         check_function_docstring(no_returns, "no_returns")
+
+
+def _core_modules() -> list[str]:
+    """The public modules of the core: every ``sdofweb/*.py`` and package but the app layer."""
+    names = []
+    for path in sorted((ROOT / "sdofweb").iterdir()):
+        name = path.stem if path.suffix == ".py" else path.name
+        is_module = path.suffix == ".py" or (path / "__init__.py").exists()
+        if is_module and not name.startswith("_") and name != "app":
+            names.append(name)
+    return names
+
+
+def test_every_core_module_is_an_attribute_of_the_package():
+    """``sw.energy``, ``sw.beams`` …: each loads on first use, without an import statement."""
+    code = (
+        "import sdofweb as sw\n"
+        f"for name in {_core_modules()!r}:\n"
+        "    assert getattr(sw, name).__name__ == 'sdofweb.' + name, name\n"
+        "    assert name in dir(sw), name\n"
+    )
+    subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, timeout=60)
+    assert {"energy", "phenomena", "transmissibility", "beams"} <= set(_core_modules())

@@ -307,7 +307,8 @@ def test_random_response_spectra_match_theory_on_a_long_run():
 def test_band_variance_tends_to_white_noise_closed_form(zeta):
     # ∫_0^∞ |H(2πf)|² S df = S / (4 k c) for one-sided white noise S in N²/Hz
     osc = sw.Oscillator.from_zeta(m=1.0, k=3.0, zeta=zeta)
-    variance = random_vibration._band_variance(osc, 2.0, 1e6, 1e-12)  # the tail beyond 1e6 Hz is below 1e-17
+    # the tail beyond 1e6 Hz is below 1e-17
+    variance = random_vibration._band_variance(osc, 2.0, 1e6, 1e-12)
     assert_allclose(variance, 2.0 / (4 * osc.k * osc.c), rtol=1e-10)
 
 
