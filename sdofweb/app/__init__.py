@@ -13,3 +13,12 @@ Installed with the ``app`` extra (``pip install "sdofweb[app]"``). Its layers, f
 The core (every ``sdofweb`` module outside this package) never imports from here; the
 ``[tool.importlinter]`` contracts in ``pyproject.toml`` hold the direction in the tests.
 """
+
+import importlib.util
+
+_MISSING = [name for name in ("streamlit", "plotly") if importlib.util.find_spec(name) is None]
+if _MISSING:
+    raise ImportError(
+        f"sdofweb.app needs {' and '.join(_MISSING)}, which the core does not install: "
+        'pip install "sdofweb[app]"'
+    )
