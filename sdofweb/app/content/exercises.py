@@ -12,20 +12,28 @@ True
 >>> answer = exercise.answers[0]
 >>> answer.check(answer.value), answer.check(1.05 * answer.value)
 (True, False)
+>>> judge(answer, exercise.config.k / exercise.config.m).mistake
+'square root forgotten'
+
+The answer sheet for a class (links and keys as CSV) is printed by
+``python -m sdofweb.app.content.exercises --seeds 1-40`` (see :func:`main`); it is not in the app,
+where every student could open it.
 """
 
 from __future__ import annotations
 
+import argparse
+import csv
 import math
-import re
-from collections.abc import Callable
+import sys
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from sdofweb import elements, phenomena
 from sdofweb.app.content import latex
-from sdofweb.app.parameters import Config, format_number
+from sdofweb.app.parameters import Config, Ignored, format_number
 from sdofweb.frequency import frequency_response, phase_lag
 from sdofweb.oscillator import Oscillator
 
@@ -39,9 +47,33 @@ MIN_DEFLECTION, MAX_DEFLECTION = 0.5e-3, 30e-3
 REGIME_CHOICES = ("underdamped", "critically damped", "overdamped")
 
 
+#: Tries after which the worked solution opens by itself.
+TRIES_BEFORE_SOLUTION = 3
+
+
 def _spaced(unit: str) -> str:
     """The unit as written after a number: ``" mm"``, but ``"°"`` with no space."""
     return unit if unit in ("", "°") else f" {unit}"
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A usual wrong answer, recognised by the value it gives for this exercise's numbers.
+
+    Attributes
+    ----------
+    name : str
+        The mistake in a few words, e.g. ``"square root forgotten"``.
+    explanation : str
+        What the value is and what to do instead, without the key, e.g. ``"that is k/m; ωn is
+        its square root."``.
+    value : float
+        The value the mistake gives, in the answer's unit.
+    """
+
+    name: str
+    explanation: str
+    value: float
 
 
 @dataclass(frozen=True)
@@ -62,6 +94,10 @@ class Answer:
         The options of a multiple-choice answer; empty for a number.
     absolute_tolerance : float
         Accepted error in ``unit`` besides the relative one (0 unless stated).
+    hint : str
+        Where to look when the answer is wrong and no usual mistake explains it; never the key.
+    mistakes : tuple of Mistake
+        The usual wrong answers, in the order they are looked for.
     """
 
     label: str
@@ -70,6 +106,8 @@ class Answer:
     value: float | str
     choices: tuple[str, ...] = ()
     absolute_tolerance: float = 0.0
+    hint: str = ""
+    mistakes: tuple[Mistake, ...] = ()
 
     def with_unit(self, value: float) -> str:
         """``value`` to 4 significant digits with the unit, e.g. ``"14 mm"`` or ``"6.599°"``."""
@@ -84,6 +122,10 @@ class Answer:
         if self.absolute_tolerance:
             text += f" or {format_number(self.absolute_tolerance)}{_spaced(self.unit)}"
         return text
+
+    def _matches(self, given: float, target: float) -> bool:
+        allowed = max(RELATIVE_TOLERANCE * abs(target), self.absolute_tolerance)
+        return abs(given - target) <= allowed
 
     def check(self, given: float | str | None) -> bool:
         """True when ``given`` is the key: the same choice, or a number within the tolerance.
@@ -104,8 +146,111 @@ class Answer:
             return given == self.value
         if isinstance(given, str) or not math.isfinite(given):
             return False
-        allowed = max(RELATIVE_TOLERANCE * abs(self.value), self.absolute_tolerance)
-        return abs(given - self.value) <= allowed
+        return self._matches(given, float(self.value))
+
+    def mistake(self, given: float) -> Mistake | None:
+        """The first usual mistake whose value ``given`` matches (within the tolerance), if any.
+
+        A wrong sign counts as a mistake too, after the listed ones.
+        """
+        if self.choices or not math.isfinite(given) or self.check(given):
+            return None
+        for mistake in self.mistakes:
+            if self._matches(given, mistake.value):
+                return mistake
+        if self.value and self._matches(given, -float(self.value)):
+            return Mistake("wrong sign", "the right size with the wrong sign.", -float(self.value))
+        return None
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The feedback on one answer.
+
+    Attributes
+    ----------
+    right : bool
+        Whether the answer is the key (within the tolerance).
+    message : str
+        What the student reads after :attr:`headline`: for a wrong answer a hint that does not
+        give the key away (unless ``revealed``).
+    mistake : str
+        The name of the usual mistake recognised, or ``""``.
+    """
+
+    right: bool
+    message: str
+    mistake: str = ""
+
+    @property
+    def headline(self) -> str:
+        """``"Right"`` or ``"Not yet"``."""
+        return "Right" if self.right else "Not yet"
+
+
+def deviation_text(given: float, key: float) -> str:
+    """How far ``given`` is from ``key``, rounded for a person: ``"0.42 % below the key"``.
+
+    Parameters
+    ----------
+    given, key : float
+        Finite numbers in the same unit.
+
+    Returns
+    -------
+    str
+        ``"within 0.01 % of the key"`` below that, else the per cent to 2 significant digits (whole
+        per cent from 10 % up), never ``"-0.00 %"``.
+    """
+    error = relative_error(given, key)
+    if math.isinf(error):
+        return "not 0, which the key is"
+    percent = abs(error) * 100.0
+    if percent < 0.01:
+        return "within 0.01 % of the key"
+    text = f"{percent:.0f}" if percent >= 10.0 else f"{percent:.2g}"
+    return f"{text} % {'above' if error > 0 else 'below'} the key"
+
+
+def judge(answer: Answer, given: float | str, *, revealed: bool = False) -> Verdict:
+    """Feedback on one readable answer: right, a usual mistake named, or where to look.
+
+    Parameters
+    ----------
+    answer : Answer
+        The quantity asked.
+    given : float or str
+        A number in ``answer.unit``, or one of ``answer.choices``.
+    revealed : bool
+        Whether the worked solution (so the key) is shown already: then a wrong answer also gets
+        the key and how far off it is.
+
+    Returns
+    -------
+    Verdict
+        Before the solution is shown, a wrong answer's message holds neither the key nor a per cent.
+    """
+    if answer.choices or isinstance(given, str):
+        if answer.check(given):
+            return Verdict(True, f"{given}.")
+        key = f" The key is {answer.value}." if revealed else ""
+        return Verdict(False, f"not {given}. {answer.hint}{key}")
+    given = float(given)
+    if answer.check(given):
+        closeness = deviation_text(given, float(answer.value))
+        return Verdict(
+            True, f"{answer.with_unit(given)} is {closeness} (accepted {answer.tolerance_text})."
+        )
+    mistake = answer.mistake(given)
+    if mistake is not None:
+        message = f"{mistake.name}? Your value matches {mistake.explanation}"
+    else:
+        size = "too large" if given > float(answer.value) else "too small"
+        message = f"{answer.with_unit(given)} is {size}. {answer.hint}"
+    if revealed:
+        key = float(answer.value)
+        message += f" The key is {answer.with_unit(key)}: yours is {deviation_text(given, key)}."
+    return Verdict(False, message, mistake.name if mistake else "")
 
 
 @dataclass(frozen=True)
@@ -174,6 +319,37 @@ def _periods(osc: Oscillator, count: float) -> float:
     return float(f"{count * osc.period_n:.3g}")
 
 
+TWO_PI = 2.0 * math.pi
+
+
+def _root_forgotten(value: float, under: str, symbol: str) -> Mistake:
+    return Mistake("square root forgotten", f"{under}; {symbol} is its square root.", value)
+
+
+def _hertz(omega: float, symbol: str) -> Mistake:
+    return Mistake(
+        "hertz for rad/s",
+        f"{symbol}/2π, the frequency in Hz (cycles per second); in rad/s it is 2π times that.",
+        omega / TWO_PI,
+    )
+
+
+def _period_for_frequency(omega: float, symbol: str, period_symbol: str) -> Mistake:
+    return Mistake(
+        "period for frequency",
+        f"the period {period_symbol} = 2π/{symbol}, a time; {symbol} is a rate, in rad/s.",
+        TWO_PI / omega,
+    )
+
+
+def _per_cent(ratio: float) -> Mistake:
+    return Mistake(
+        "per cent without the % sign",
+        "the ratio in per cent; type it as a plain ratio, or add the % sign.",
+        100.0 * ratio,
+    )
+
+
 def _natural_frequency(rng: np.random.Generator, seed: int) -> Exercise:
     m = _nice(rng, 0.5, 50.0)
     k = _nice(rng, m * 4.0, m * 400.0)
@@ -187,8 +363,39 @@ def _natural_frequency(rng: np.random.Generator, seed: int) -> Exercise:
         f"A mass m = {_n(m)} kg hangs on a spring of stiffness k = {_n(k)} N/m, without damping. "
         "Predict its natural circular frequency ωn and the period τ of its free vibration.",
         (
-            Answer("natural frequency ωn (rad/s)", r"\omega_n", "rad/s", osc.omega_n),
-            Answer("period τ (s)", r"\tau", "s", osc.period_n),
+            Answer(
+                "natural frequency ωn (rad/s)",
+                r"\omega_n",
+                "rad/s",
+                osc.omega_n,
+                hint="ωn follows from k and m alone.",
+                mistakes=(
+                    _root_forgotten(k / m, "k/m", "ωn"),
+                    _hertz(osc.omega_n, "ωn"),
+                    Mistake(
+                        "a factor 2π too many",
+                        "2π ωn; ωn in rad/s already counts 2π per cycle.",
+                        TWO_PI * osc.omega_n,
+                    ),
+                    _period_for_frequency(osc.omega_n, "ωn", "τ"),
+                    Mistake(
+                        "m and k swapped", "√(m/k); ωn is stiffness over mass.", (m / k) ** 0.5
+                    ),
+                ),
+            ),
+            Answer(
+                "period τ (s)",
+                r"\tau",
+                "s",
+                osc.period_n,
+                hint="One period is one cycle of the motion, 2π radians of ωn t.",
+                mistakes=(
+                    Mistake("2π forgotten", "1/ωn; one cycle is 2π radians.", 1.0 / osc.omega_n),
+                    Mistake("frequency for period", "ωn, a rate; τ is a time.", osc.omega_n),
+                    Mistake("frequency for period", "fn = ωn/2π, in Hz; τ is a time.", osc.f_n),
+                    Mistake("square root forgotten", "2π m/k; τ = 2π/ωn.", TWO_PI * m / k),
+                ),
+            ),
         ),
         (
             rf"\omega_n = \sqrt{{k/m}} = \sqrt{{{_tex(k)}/{_tex(m)}}} = {_tex(osc.omega_n)}"
@@ -219,7 +426,37 @@ def _undamped_amplitude(rng: np.random.Generator, seed: int) -> Exercise:
         f"An undamped system with m = {_n(m)} kg and k = {_n(k)} N/m starts from "
         f"x₀ = {_n(x0)} m with v₀ = {_n(v0)} m/s (a pull and a blow at once). "
         "Predict the amplitude X of the motion x = X cos(ωn t − φ).",
-        (Answer("amplitude X (m)", "X", "m", amplitude),),
+        (
+            Answer(
+                "amplitude X (m)",
+                "X",
+                "m",
+                amplitude,
+                hint="Both the start displacement and the start velocity set the amplitude.",
+                mistakes=(
+                    Mistake("v₀ left out", "|x₀| alone; the blow v₀ adds to the swing.", abs(x0)),
+                    Mistake(
+                        "x₀ left out",
+                        "|v₀|/ωn alone; the pull x₀ adds to the swing.",
+                        abs(v0) / osc.omega_n,
+                    ),
+                    Mistake(
+                        "added, not combined",
+                        "|x₀| + |v₀|/ωn; the two parts are a quarter period apart, so they add "
+                        "like the sides of a right triangle.",
+                        abs(x0) + abs(v0) / osc.omega_n,
+                    ),
+                    Mistake(
+                        "v₀ not divided by ωn",
+                        "√(x₀² + v₀²), which adds m to m/s; v₀/ωn is a length.",
+                        math.hypot(x0, v0),
+                    ),
+                    Mistake(
+                        "millimetres for metres", "X in mm; it is asked in m.", 1000.0 * amplitude
+                    ),
+                ),
+            ),
+        ),
         (
             rf"\omega_n = \sqrt{{k/m}} = \sqrt{{{_tex(k)}/{_tex(m)}}} = {_tex(osc.omega_n)}"
             r"\ \mathrm{rad/s}",
@@ -257,7 +494,16 @@ def _regime(rng: np.random.Generator, seed: int) -> Exercise:
         f"A system has m = {_n(m)} kg, k = {_n(k)} N/m and c = {_n(c)} N·s/m. Released from "
         "x₀ = 0.1 m at rest, does it oscillate, return as fast as possible without overshoot, "
         "or creep back? Name its regime.",
-        (Answer("regime", r"\text{regime}", "", osc.regime, REGIME_CHOICES),),
+        (
+            Answer(
+                "regime",
+                r"\text{regime}",
+                "",
+                osc.regime,
+                REGIME_CHOICES,
+                hint="Compare c with the critical damping c_c = 2√(km): below, at or above it?",
+            ),
+        ),
         (
             rf"c_c = 2\sqrt{{km}} = 2\sqrt{{{_tex(k)}\times{_tex(m)}}} = {_tex(critical)}"
             r"\ \mathrm{N\,s/m}",
@@ -288,7 +534,20 @@ def _critical_damping(rng: np.random.Generator, seed: int) -> Exercise:
         "§5 Free vibration with damping",
         f"For m = {_n(m)} kg and k = {_n(k)} N/m, what damping coefficient c makes the system "
         "critically damped (the fastest return to rest without overshoot)?",
-        (Answer("critical damping c_c (N·s/m)", "c_c", "N·s/m", critical),),
+        (
+            Answer(
+                "critical damping c_c (N·s/m)",
+                "c_c",
+                "N·s/m",
+                critical,
+                hint="Critical damping makes the two roots of m s² + c s + k = 0 equal.",
+                mistakes=(
+                    Mistake("factor 2 forgotten", "√(km); c_c is twice that.", math.sqrt(k * m)),
+                    Mistake("square root forgotten", "2km; c_c = 2√(km).", 2.0 * k * m),
+                    Mistake("m forgotten", "2ωn = 2√(k/m); c_c = 2mωn.", 2.0 * osc.omega_n),
+                ),
+            ),
+        ),
         (
             r"(c/m)^2 = 4k/m\ \Rightarrow\ c_c = 2\sqrt{km}",
             rf"c_c = 2\sqrt{{{_tex(k)}\times{_tex(m)}}} = {_tex(critical)}\ \mathrm{{N\,s/m}}",
@@ -298,6 +557,90 @@ def _critical_damping(rng: np.random.Generator, seed: int) -> Exercise:
         "time",
         f"Critically damped free response (c = {_n(critical)} N·s/m) from x₀ = 0.1 m: the "
         "displacement decays to zero without crossing it.",
+    )
+
+
+def _damped_vibration(rng: np.random.Generator, seed: int) -> Exercise:
+    m = _nice(rng, 0.5, 20.0)
+    k = _nice(rng, m * 4.0, m * 400.0)
+    c = float(f"{rng.uniform(0.25, 0.7) * 2.0 * math.sqrt(k * m):.2g}")
+    osc = Oscillator(m=m, c=c, k=k)
+    config = Config(m=m, k=k, c=c, x0=0.1, v0=0.0, duration=_periods(osc, 4.0))
+    omega_n, zeta, omega_d = osc.omega_n, osc.zeta, osc.omega_d
+    return Exercise(
+        "damped_vibration",
+        seed,
+        "Damped free vibration",
+        "§5 Free vibration with damping",
+        f"A system has m = {_n(m)} kg, k = {_n(k)} N/m and c = {_n(c)} N·s/m. Released from "
+        "x₀ = 0.1 m at rest, it oscillates inside a decaying envelope. Predict its natural "
+        "frequency ωn, its damping ratio ζ and the frequency ωd at which it actually oscillates.",
+        (
+            Answer(
+                "natural frequency ωn (rad/s)",
+                r"\omega_n",
+                "rad/s",
+                omega_n,
+                hint="ωn is the frequency without damping: it follows from k and m alone.",
+                mistakes=(
+                    _root_forgotten(k / m, "k/m", "ωn"),
+                    _hertz(omega_n, "ωn"),
+                    Mistake(
+                        "damped for natural frequency",
+                        "ωd, the damped frequency; ωn is the one without damping.",
+                        omega_d,
+                    ),
+                    _period_for_frequency(omega_n, "ωn", "τ"),
+                ),
+            ),
+            Answer(
+                "damping ratio ζ",
+                r"\zeta",
+                "",
+                zeta,
+                hint="ζ compares c with the critical damping c_c = 2√(km).",
+                mistakes=(
+                    Mistake("c for ζ", "c itself; ζ = c/c_c is a ratio without unit.", c),
+                    Mistake("factor 2 forgotten", "c/√(km); c_c = 2√(km).", c / math.sqrt(k * m)),
+                    Mistake("σ for ζ", "σ = c/2m, the decay rate in 1/s; ζ = σ/ωn.", c / (2.0 * m)),
+                    _per_cent(zeta),
+                ),
+            ),
+            Answer(
+                "damped frequency ωd (rad/s)",
+                r"\omega_d",
+                "rad/s",
+                omega_d,
+                hint="Damping slows the oscillation: ωd is a little below ωn.",
+                mistakes=(
+                    Mistake(
+                        "natural for damped frequency",
+                        "ωn, the frequency without damping; ωd = ωn√(1 − ζ²).",
+                        omega_n,
+                    ),
+                    Mistake(
+                        "square root forgotten",
+                        "ωn(1 − ζ²); ωd = ωn√(1 − ζ²).",
+                        omega_n * (1.0 - zeta**2),
+                    ),
+                    _hertz(omega_d, "ωd"),
+                    _period_for_frequency(omega_d, "ωd", "T_d"),
+                ),
+            ),
+        ),
+        (
+            rf"\omega_n = \sqrt{{k/m}} = \sqrt{{{_tex(k)}/{_tex(m)}}} = {_tex(omega_n)}"
+            r"\ \mathrm{rad/s}",
+            rf"\zeta = \frac{{c}}{{2\sqrt{{km}}}} = \frac{{{_tex(c)}}}{{2\sqrt{{{_tex(k)}\times"
+            rf"{_tex(m)}}}}} = {_tex(zeta)}",
+            rf"\omega_d = \omega_n\sqrt{{1-\zeta^2}} = {_tex(omega_n)}\sqrt{{1-{_tex(zeta)}^2}}"
+            rf" = {_tex(omega_d)}\ \mathrm{{rad/s}}",
+        ),
+        config,
+        "time",
+        f"Free decay from x₀ = 0.1 m with ζ = {_n(zeta)}: the crests are T_d = 2π/ωd = "
+        f"{_n(osc.period_d)} s apart (ωd = {_n(omega_d)} rad/s, ωn = {_n(omega_n)} rad/s), "
+        "four natural periods shown.",
     )
 
 
@@ -329,8 +672,49 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
         f"{_n(xn, 5)} m at "
         f"t = {_n(tn)} s. Predict the logarithmic decrement δ per cycle and the damping ratio ζ.",
         (
-            Answer("logarithmic decrement δ (per cycle)", r"\delta", "", delta),
-            Answer("damping ratio ζ", r"\zeta", "", osc.zeta),
+            Answer(
+                "logarithmic decrement δ (per cycle)",
+                r"\delta",
+                "",
+                delta,
+                hint="δ is the natural logarithm of the ratio of two crests one cycle apart.",
+                mistakes=(
+                    Mistake(
+                        "not divided by the cycles",
+                        f"ln(x₁/x{_subscript(cycles + 1)}) over all {cycles} cycles; δ is per "
+                        "cycle.",
+                        delta * cycles,
+                    ),
+                    Mistake(
+                        "crests counted, not cycles",
+                        f"the logarithm divided by {cycles + 1}; from x₁ to "
+                        f"x{_subscript(cycles + 1)} there are {cycles} cycles.",
+                        delta * cycles / (cycles + 1),
+                    ),
+                    Mistake(
+                        "log10 for ln",
+                        "a decimal logarithm; δ uses the natural one, ln.",
+                        delta / math.log(10.0),
+                    ),
+                ),
+            ),
+            Answer(
+                "damping ratio ζ",
+                r"\zeta",
+                "",
+                osc.zeta,
+                hint="ζ follows from δ alone.",
+                mistakes=(
+                    Mistake("δ for ζ", "the decrement δ itself; ζ is smaller.", delta),
+                    Mistake(
+                        "small-damping approximation",
+                        "δ/2π, which is close only for light damping; here use the exact "
+                        "relation between ζ and δ.",
+                        delta / TWO_PI,
+                    ),
+                    _per_cent(osc.zeta),
+                ),
+            ),
         ),
         (
             rf"\delta = \frac1n\ln\frac{{x_1}}{{x_{{1+n}}}} = \frac1{{{cycles}}}"
@@ -358,9 +742,20 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
     P0 = _nice(rng, 0.002 * k, 0.05 * k)
     receptance = complex(frequency_response(osc, omega))
     amplitude_mm = 1000.0 * P0 * abs(receptance)
-    lag = math.degrees(float(phase_lag(osc, omega)))
+    lag_rad = float(phase_lag(osc, omega))
+    lag = math.degrees(lag_rad)
     ratio = omega / osc.omega_n
     config = Config(m=m, k=k, c=c, x0=0.0, v0=0.0, P0=P0, omega=omega, duration=60.0)
+
+    def amplitude_mm_and_lag(beta: float, damping: float) -> tuple[float, float]:
+        """X in mm and ψ in degrees by the textbook formulas, for a mistaken β or ζ."""
+        size = math.hypot(1.0 - beta**2, 2.0 * damping * beta)
+        return 1000.0 * P0 / k / size, math.degrees(math.atan2(2.0 * damping * beta, 1.0 - beta**2))
+
+    with_c = amplitude_mm_and_lag(ratio, c)
+    with_damped = amplitude_mm_and_lag(omega / osc.omega_d, osc.zeta)
+    c_for_zeta = "with c in place of ζ; ζ = c/(2√(km)) is a ratio, c a coefficient in N·s/m."
+    damped_for_natural = "with β = ω/ωd; β is ω over the natural frequency ωn = √(k/m)."
     return Exercise(
         "steady_state",
         seed,
@@ -370,8 +765,59 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
         f"P = {_n(P0)} sin({_n(omega)} t) N. Predict the amplitude X of the steady motion "
         "x_p = X sin(ωt − ψ), in millimetres, and its phase lag ψ behind the force, in degrees.",
         (
-            Answer("steady amplitude X (mm)", "X", "mm", amplitude_mm),
-            Answer("phase lag ψ (°)", r"\psi", "°", lag, absolute_tolerance=PHASE_TOLERANCE_DEG),
+            Answer(
+                "steady amplitude X (mm)",
+                "X",
+                "mm",
+                amplitude_mm,
+                hint="X is the static deflection P₀/k times the amplification at β = ω/ωn.",
+                mistakes=(
+                    Mistake(
+                        "static deflection only",
+                        "P₀/k; the amplification at β multiplies it.",
+                        1000.0 * P0 / k,
+                    ),
+                    Mistake(
+                        "metres for millimetres", "X in m; it is asked in mm.", amplitude_mm / 1000
+                    ),
+                    Mistake("c for ζ", f"the amplitude {c_for_zeta}", with_c[0]),
+                    Mistake(
+                        "damped for natural frequency",
+                        f"the amplitude {damped_for_natural}",
+                        with_damped[0],
+                    ),
+                    Mistake(
+                        "damping left out",
+                        "the undamped amplitude; the term (2ζβ)² belongs under the root.",
+                        1000.0 * P0 / k / abs(1.0 - ratio**2),
+                    ),
+                ),
+            ),
+            Answer(
+                "phase lag ψ (°)",
+                r"\psi",
+                "°",
+                lag,
+                absolute_tolerance=PHASE_TOLERANCE_DEG,
+                hint="The lag is below 90° under resonance and above 90° over it.",
+                mistakes=(
+                    Mistake(
+                        "radians for degrees", "ψ in radians; it is asked in degrees.", lag_rad
+                    ),
+                    Mistake("c for ζ", f"the lag {c_for_zeta}", with_c[1]),
+                    Mistake(
+                        "damped for natural frequency",
+                        f"the lag {damped_for_natural}",
+                        with_damped[1],
+                    ),
+                    Mistake(
+                        "atan for atan2",
+                        "atan(2ζβ/(1 − β²)), 180° off above resonance; the lag lies between 0 "
+                        "and 180°.",
+                        math.degrees(math.atan(2.0 * osc.zeta * ratio / (1.0 - ratio**2))),
+                    ),
+                ),
+            ),
         ),
         (
             rf"\omega_n = \sqrt{{k/m}} = {_tex(osc.omega_n)}\ \mathrm{{rad/s}},\quad "
@@ -411,7 +857,43 @@ def _beat_period(rng: np.random.Generator, seed: int) -> Exercise:
         f"An undamped system with m = {_n(m)} kg and k = {_n(k)} N/m, at rest, is driven by "
         f"P = {_n(P0)} sin({_n(omega)} t) N, close to its natural frequency. The amplitude swells "
         "and fades: predict the beat period, the time between two amplitude maxima.",
-        (Answer("beat period T_b (s)", "T_b", "s", period),),
+        (
+            Answer(
+                "beat period T_b (s)",
+                "T_b",
+                "s",
+                period,
+                hint="The beats come from how fast the force drifts out of step with the free "
+                "motion: the difference of ωn and ω.",
+                mistakes=(
+                    Mistake(
+                        "envelope period",
+                        "4π/|ωn − ω|, the period of sin((ωn − ω)t/2); its size |sin| peaks "
+                        "twice in it.",
+                        2.0 * period,
+                    ),
+                    Mistake(
+                        "2π forgotten", "1/|ωn − ω|; a period is 2π over a rate.", period / TWO_PI
+                    ),
+                    Mistake(
+                        "sum for difference",
+                        "2π/(ωn + ω), the carrier's time scale; the beats come from the "
+                        "difference.",
+                        TWO_PI / (osc.omega_n + omega),
+                    ),
+                    Mistake(
+                        "one oscillation's period",
+                        "2π/ωn, one swing; the beats are many swings long.",
+                        osc.period_n,
+                    ),
+                    Mistake(
+                        "square root forgotten",
+                        "2π/|k/m − ω|; ωn is √(k/m).",
+                        TWO_PI / abs(k / m - omega),
+                    ),
+                ),
+            ),
+        ),
         (
             rf"\omega_n = \sqrt{{k/m}} = \sqrt{{{_tex(k)}/{_tex(m)}}} = {_tex(osc.omega_n)}"
             r"\ \mathrm{rad/s}",
@@ -451,9 +933,50 @@ def _cantilever(rng: np.random.Generator, seed: int) -> Exercise:
         f"M = {_n(mass)} kg at its free end (neglect the beam's own mass; g = 9.80665 m/s²). "
         "Predict its stiffness k, the static deflection Δ under the weight, and ωn.",
         (
-            Answer("stiffness k (N/m)", "k", "N/m", k),
-            Answer("static deflection Δ (mm)", r"\Delta", "mm", 1000.0 * deflection),
-            Answer("natural frequency ωn (rad/s)", r"\omega_n", "rad/s", omega_n),
+            Answer(
+                "stiffness k (N/m)",
+                "k",
+                "N/m",
+                k,
+                hint="A tip load P deflects a cantilever by P l³/(3EI).",
+                mistakes=(
+                    Mistake(
+                        "b and h swapped",
+                        "the stiffness with I = hb³/12; h, the depth, is the side that bends.",
+                        k * (width_mm / depth_mm) ** 2,
+                    ),
+                    Mistake("factor 3 forgotten", "EI/l³; the tip stiffness is 3EI/l³.", k / 3.0),
+                ),
+            ),
+            Answer(
+                "static deflection Δ (mm)",
+                r"\Delta",
+                "mm",
+                1000.0 * deflection,
+                hint="The weight Mg deflects the spring k.",
+                mistakes=(
+                    Mistake(
+                        "mass for weight", "M/k; the load is the weight Mg.", 1000.0 * mass / k
+                    ),
+                    Mistake("metres for millimetres", "Δ in m; it is asked in mm.", deflection),
+                ),
+            ),
+            Answer(
+                "natural frequency ωn (rad/s)",
+                r"\omega_n",
+                "rad/s",
+                omega_n,
+                hint="ωn follows from g and Δ, or from k and M.",
+                mistakes=(
+                    _root_forgotten(k / mass, "k/M", "ωn"),
+                    _hertz(omega_n, "ωn"),
+                    Mistake(
+                        "Δ in mm under the root",
+                        "√(g/Δ) with Δ in mm; g is in m/s², so Δ goes in m.",
+                        omega_n / math.sqrt(1000.0),
+                    ),
+                ),
+            ),
         ),
         (
             rf"I = \frac{{bh^3}}{{12}} = \frac{{{_tex(width_mm / 1000)}\times"
@@ -479,9 +1002,24 @@ KINDS: dict[str, tuple[str, Callable[[np.random.Generator, int], Exercise]]] = {
     "undamped_amplitude": ("Amplitude of a free vibration", _undamped_amplitude),
     "regime": ("Which damping regime?", _regime),
     "critical_damping": ("Critical damping", _critical_damping),
+    "damped_vibration": ("Damped free vibration", _damped_vibration),
     "decrement": ("Damping from two peaks", _decrement),
     "beat_period": ("Beat period", _beat_period),
     "steady_state": ("Steady amplitude and phase lag", _steady_state),
+}
+
+#: The random stream of each exercise, fixed for good: a seed handed out keeps its system when
+#: exercises are added or reordered. A new exercise takes the next free number.
+RANDOM_STREAMS: dict[str, int] = {
+    "natural_frequency": 0,
+    "cantilever": 1,
+    "undamped_amplitude": 2,
+    "regime": 3,
+    "critical_damping": 4,
+    "decrement": 5,
+    "beat_period": 6,
+    "steady_state": 7,
+    "damped_vibration": 8,
 }
 
 #: Largest seed accepted (seeds are 0 … MAX_SEED).
@@ -501,7 +1039,7 @@ def make_exercise(kind: str, seed: int) -> Exercise:
     Returns
     -------
     Exercise
-        Its numbers drawn from ``numpy.random.default_rng((index of kind, seed))``.
+        Its numbers drawn from ``numpy.random.default_rng((RANDOM_STREAMS[kind], seed))``.
 
     Raises
     ------
@@ -516,32 +1054,157 @@ def make_exercise(kind: str, seed: int) -> Exercise:
         or not 0 <= seed <= MAX_SEED
     ):
         raise ValueError(f"seed must be an integer from 0 to {MAX_SEED}, got {seed!r}")
-    rng = np.random.default_rng((list(KINDS).index(kind), int(seed)))
+    rng = np.random.default_rng((RANDOM_STREAMS[kind], int(seed)))
     return KINDS[kind][1](rng, int(seed))
 
 
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+#: The Exercises page's URL path, and its own URL parameters (``?exercise=regime&seed=3``).
+PAGE_PATH = "exercises"
+DEFAULT_SEED = 1
 
 
-def parse_answer(text: str) -> float | None:
-    """Read a typed number: ``"0.125"``, ``"-3"``, ``"1.2e-3"``, ``"−4.5"`` (Unicode minus).
+@dataclass(frozen=True)
+class ExerciseQuery:
+    """The exercise a URL asks for (see :func:`exercise_from_query`).
+
+    Attributes
+    ----------
+    kind : str
+        A key of :data:`KINDS`.
+    seed : int
+        0 … :data:`MAX_SEED`.
+    ignored : tuple of Ignored
+        The parameters that were not used, with reasons that never quote the raw text.
+    """
+
+    kind: str
+    seed: int
+    ignored: tuple[Ignored, ...] = ()
+
+
+def exercise_from_query(params: Mapping[str, str]) -> ExerciseQuery:
+    """The exercise and seed in URL query parameters; defaults for what is missing or invalid.
 
     Parameters
     ----------
-    text : str
-        What the student typed.
+    params : Mapping of str to str
+        Query parameters; only ``exercise`` (a key of :data:`KINDS`) and ``seed`` (a whole number
+        from 0 to :data:`MAX_SEED`) are read.
 
     Returns
     -------
-    float or None
-        The number, or None if the text is not one plain finite number (a comma, a unit or an
-        expression is not read, so nothing typed is ever evaluated).
+    ExerciseQuery
+        Never raises for any input strings.
     """
-    stripped = text.strip().replace("−", "-")
-    if len(stripped) > 40 or not _NUMBER.fullmatch(stripped):
-        return None
-    value = float(stripped)
-    return value if math.isfinite(value) else None
+    kind, seed, ignored = next(iter(KINDS)), DEFAULT_SEED, []
+    if "exercise" in params:
+        if params["exercise"] in KINDS:
+            kind = params["exercise"]
+        else:
+            ignored.append(Ignored("exercise", "exercise is not one of the exercises"))
+    if "seed" in params:
+        text = str(params["seed"]).strip()
+        if text.isascii() and text.isdigit() and int(text) <= MAX_SEED:
+            seed = int(text)
+        else:
+            ignored.append(Ignored("seed", f"seed is not a whole number from 0 to {MAX_SEED}"))
+    return ExerciseQuery(kind, seed, tuple(ignored))
+
+
+def exercise_query(kind: str, seed: int) -> dict[str, str]:
+    """The URL parameters of an exercise, e.g. ``{"exercise": "regime", "seed": "3"}``."""
+    return {"exercise": kind, "seed": str(int(seed))}
+
+
+def exercise_link(base_url: str, kind: str, seed: int) -> str:
+    """The link that opens exercise ``kind`` with ``seed``, under the app at ``base_url``.
+
+    >>> exercise_link("http://192.168.1.20:8501/", "regime", 3)
+    'http://192.168.1.20:8501/exercises?exercise=regime&seed=3'
+    """
+    query = "&".join(f"{name}={value}" for name, value in exercise_query(kind, seed).items())
+    return f"{base_url.rstrip('/')}/{PAGE_PATH}?{query}"
+
+
+def parse_seeds(text: str) -> list[int]:
+    """Seeds written as a teacher would: ``"1-40"``, ``"3,5,8"``, ``"1-5,9"``.
+
+    Raises
+    ------
+    ValueError
+        If a part is not a whole number or range from 0 to :data:`MAX_SEED`.
+    """
+    seeds: list[int] = []
+    for part in str(text).split(","):
+        first, dash, last = part.strip().partition("-")
+        bounds = (first, last if dash else first)
+        if not all(b.strip().isascii() and b.strip().isdigit() for b in bounds):
+            raise ValueError(f"seeds must be numbers or ranges such as 1-40, got {text!r}")
+        low, high = (int(b) for b in bounds)
+        if not 0 <= low <= high <= MAX_SEED:
+            raise ValueError(f"seeds must run upwards from 0 to {MAX_SEED}, got {text!r}")
+        seeds.extend(range(low, high + 1))
+    return seeds
+
+
+def answer_sheet(kinds: Sequence[str], seeds: Sequence[int], base_url: str) -> list[list[str]]:
+    """The teacher's answer sheet: one row per answer, with the link that opens its exercise.
+
+    Parameters
+    ----------
+    kinds : sequence of str
+        Keys of :data:`KINDS`.
+    seeds : sequence of int
+        The seeds handed out.
+    base_url : str
+        Where the students open the app, e.g. ``"http://192.168.1.20:8501"``.
+
+    Returns
+    -------
+    list of list of str
+        A header row, then ``exercise, seed, link, answer, key, unit, accepted`` per answer; keys
+        to 6 significant digits.
+    """
+    rows = [["exercise", "seed", "link", "answer", "key", "unit", "accepted"]]
+    for kind in kinds:
+        for seed in seeds:
+            exercise = make_exercise(kind, seed)
+            link = exercise_link(base_url, kind, seed)
+            for answer in exercise.answers:
+                key = answer.value if answer.choices else format_number(float(answer.value))
+                rows.append(
+                    [kind, str(seed), link, answer.label, key, answer.unit, answer.tolerance_text]
+                )
+    return rows
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Print the answer sheet as CSV: ``python -m sdofweb.app.content.exercises --seeds 1-40``."""
+    parser = argparse.ArgumentParser(
+        prog="sdofweb-answers",
+        description="Print the links and answer keys of the exercises as CSV, for the teacher.",
+    )
+    parser.add_argument("--seeds", default="1-40", help="seeds to print, e.g. 1-40 or 1-5,9")
+    parser.add_argument(
+        "--exercise",
+        action="append",
+        choices=list(KINDS),
+        help="an exercise to print (repeat for several; default: all)",
+    )
+    parser.add_argument(
+        "--url",
+        default="http://localhost:8501",
+        help="the address students open the app at (default: %(default)s)",
+    )
+    args = parser.parse_args(argv)
+    try:
+        seeds = parse_seeds(args.seeds)
+    except ValueError as error:
+        parser.error(str(error))
+    csv.writer(sys.stdout, lineterminator="\n").writerows(
+        answer_sheet(args.exercise or list(KINDS), seeds, args.url)
+    )
+    return 0
 
 
 def relative_error(given: float, key: float) -> float:
@@ -572,3 +1235,7 @@ def relative_error(given: float, key: float) -> float:
     if key == 0.0:
         return 0.0 if given == 0.0 else math.inf
     return (given - key) / abs(key)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
