@@ -421,6 +421,10 @@ class ParsedQuery:
     ignored: tuple[Ignored, ...]
 
 
+#: URL parameters that a page reads for itself (the Exercises page's exercise and seed): the
+#: sidebar keeps them in the URL beside its own, and :func:`parse_query` leaves them alone.
+PAGE_PARAMETERS = ("exercise", "seed")
+
 _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
 _MAX_TEXT = 40
 
@@ -478,7 +482,8 @@ def parse_query(params: Mapping[str, str]) -> ParsedQuery:
         Query parameters as Streamlit gives them (last value of each name). Any may be missing.
         ``preset`` names a preset to start from; ``damping_mode`` is ``"c"`` or ``"zeta"``; the
         numeric names are those of :data:`QUANTITIES`. If ``damping_mode`` is absent, damping is
-        read from ``zeta`` when only ``zeta`` is given, otherwise from ``c``.
+        read from ``zeta`` when only ``zeta`` is given, otherwise from ``c``. The names in
+        :data:`PAGE_PARAMETERS` belong to a page and are neither read nor counted as unknown.
 
     Returns
     -------
@@ -522,7 +527,7 @@ def parse_query(params: Mapping[str, str]) -> ParsedQuery:
             values["parts"] = parts == "1"
         else:
             ignored.append(Ignored("parts", "parts is neither 0 nor 1"))
-    known = {"preset", "damping_mode", "parts", *QUANTITIES}
+    known = {"preset", "damping_mode", "parts", *QUANTITIES, *PAGE_PARAMETERS}
     unknown = sum(1 for name in params if name not in known)
     if unknown:
         plural = "s" if unknown > 1 else ""

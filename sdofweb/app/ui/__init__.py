@@ -220,8 +220,10 @@ def sidebar() -> Config:
         st.toggle("Show steady and transient parts", key="parts")
     config = current_config()
     query = config.to_query()
-    if st.query_params.to_dict() != query:
-        st.query_params.from_dict(query)
+    current = st.query_params.to_dict()
+    pages_own = {name: current[name] for name in parameters.PAGE_PARAMETERS if name in current}
+    if current != {**query, **pages_own}:
+        st.query_params.from_dict({**query, **pages_own})
     st.session_state[_WRITTEN] = query
     return config
 
@@ -336,9 +338,15 @@ def follow_link() -> None:
     The sidebar reads the URL on a session's first run only, then writes its values into it; a
     non-empty URL that differs from what it wrote last comes from a link (the Guide's page links),
     so the next :func:`sidebar` reads it again. An empty one comes from a page switch, which clears
-    the URL, and is left alone. Call it before :func:`sidebar`.
+    the URL, and is left alone. A page's own parameters (``parameters.PAGE_PARAMETERS``) are the
+    page's business and not compared. Call it before :func:`sidebar`.
     """
-    written, current = st.session_state.get(_WRITTEN), st.query_params.to_dict()
+    written = st.session_state.get(_WRITTEN)
+    current = {
+        name: value
+        for name, value in st.query_params.to_dict().items()
+        if name not in parameters.PAGE_PARAMETERS
+    }
     if written is not None and current and current != written:  # a page switch clears the URL
         st.session_state.pop(_READY, None)
 

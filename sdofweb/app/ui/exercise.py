@@ -1,0 +1,155 @@
+"""The Exercises page's Streamlit pieces: the exercise and seed (kept in the URL), the answer form
+with its feedback and tries, and the worked solution.
+
+The page's own URL parameters are ``exercise`` and ``seed`` (``?exercise=regime&seed=3``), beside
+the sidebar's. A link sets them on the session's first run, and again whenever the URL holds other
+values than the page last wrote (a followed link, the browser's back button); otherwise the
+widgets rule, and every run writes them back into the URL. Returning to the page from another one
+keeps the last exercise and seed. Tries are kept per exercise and seed for the session
+(:class:`~sdofweb.app.content.feedback.Progress`).
+"""
+
+from __future__ import annotations
+
+import streamlit as st
+
+from sdofweb.app import charts
+from sdofweb.app.content import exercises
+from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise
+from sdofweb.app.content.feedback import Progress, assess
+from sdofweb.app.ui import chart
+
+__all__ = ["answer_form", "choose_exercise", "worked_solution"]
+
+_CHOICE = "_exercise_choice"  # (kind, seed) last shown, for a return to the page
+_WRITTEN = "_exercise_written"  # the exercise and seed parameters the page last put in the URL
+_PROGRESS = "_exercise_progress"  # (kind, seed) → Progress
+_ICONS = {"right": ":material/check_circle:", "wrong": ":material/cancel:"}
+_PLACEHOLDERS = {
+    "rad/s": "e.g. 7.3 or 1.16 Hz",
+    "s": "e.g. 0.86 or 860 ms",
+    "m": "e.g. 0,125 or 125 mm",
+    "mm": "e.g. 14 or 0.014 m",
+    "°": "e.g. 44 or 0.77 rad",
+    "": "e.g. 0.05 or 5 %",
+}
+
+
+def choose_exercise() -> Exercise:
+    """The exercise and seed pickers (loaded from the URL when a link asks), and their exercise."""
+    state = st.session_state
+    url = {name: st.query_params[name] for name in ("exercise", "seed") if name in st.query_params}
+    if url and url != state.get(_WRITTEN):
+        parsed = exercises.exercise_from_query(url)
+        state["exercise_kind"], state["exercise_seed"] = parsed.kind, parsed.seed
+        if parsed.ignored:
+            reasons = "; ".join(item.reason for item in parsed.ignored)
+            st.warning(f"Some link values were ignored: {reasons}.", icon=":material/warning:")
+    kind, seed = state.get(_CHOICE, (next(iter(exercises.KINDS)), exercises.DEFAULT_SEED))
+    state.setdefault("exercise_kind", kind)
+    state.setdefault("exercise_seed", seed)
+    kinds = list(exercises.KINDS)
+    choice_column, seed_column = st.columns([0.7, 0.3], vertical_alignment="bottom")
+    kind = choice_column.selectbox(
+        "Exercise",
+        options=kinds,
+        format_func=lambda key: f"{kinds.index(key) + 1}. {exercises.KINDS[key][0]}",
+        key="exercise_kind",
+    )
+    seed = int(
+        seed_column.number_input(
+            "Seed (your own system)",
+            min_value=0,
+            max_value=exercises.MAX_SEED,
+            step=1,
+            key="exercise_seed",
+        )
+    )
+    state[_CHOICE] = (kind, seed)
+    written = exercises.exercise_query(kind, seed)
+    if url != written:
+        st.query_params.update(written)
+    state[_WRITTEN] = written
+    return exercises.make_exercise(kind, seed)
+
+
+def _progress(exercise: Exercise) -> Progress:
+    every = st.session_state.setdefault(_PROGRESS, {})
+    return every.setdefault((exercise.kind, exercise.seed), Progress())
+
+
+def answer_form(exercise: Exercise) -> Progress:
+    """The boxes, "Check my answer", the feedback, and the button that opens the solution.
+
+    Returns
+    -------
+    Progress
+        The student's work on this exercise and seed, after this run's check if any.
+    """
+    progress = _progress(exercise)
+    stem = f"{exercise.kind}-{exercise.seed}"
+    with st.form(key=f"form-{stem}"):
+        typed = []
+        for index, answer in enumerate(exercise.answers):
+            key = f"answer-{stem}-{index}"
+            if key not in st.session_state and progress.typed is not None:
+                st.session_state[key] = progress.typed[index]  # back on this exercise
+            if answer.choices:
+                typed.append(st.radio(answer.label, answer.choices, index=None, key=key))
+            else:
+                placeholder = _PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
+                typed.append(st.text_input(answer.label, key=key, placeholder=placeholder))
+        st.caption(
+            "A number is right within 1 % of the key (a phase lag within 1 % or 0.5°). A decimal "
+            "comma and a unit after the number are read."
+        )
+        if st.form_submit_button("Check my answer", type="primary", key=f"check-{stem}"):
+            progress.check(exercise, typed)
+    if progress.typed is None:
+        return progress
+    for line in assess(exercise, progress.typed, revealed=progress.solution_open):
+        if line.kind == "request":
+            st.warning(line.text, icon=":material/edit:")
+            continue
+        (st.success if line.kind == "right" else st.error)(line.text, icon=_ICONS[line.kind])
+        if line.note:
+            st.caption(line.note)
+    if not progress.solution_open and progress.tries:
+        left = TRIES_BEFORE_SOLUTION - progress.tries
+        st.caption(
+            f"Try {progress.tries} of {TRIES_BEFORE_SOLUTION}: the worked solution opens after "
+            f"{left} more, or now if you ask."
+        )
+        st.button(
+            "Show the worked solution",
+            key=f"solution-{stem}",
+            on_click=progress.ask_for_solution,
+            icon=":material/lightbulb:",
+        )
+    return progress
+
+
+def worked_solution(exercise: Exercise, progress: Progress) -> None:
+    """The worked solution, the chart of the system and a link to it, once the solution is open."""
+    if not progress.solution_open:
+        return
+    st.subheader("Worked solution")
+    if not progress.solved and not progress.asked:
+        st.caption(f"After {TRIES_BEFORE_SOLUTION} tries, here is how it goes.")
+    for line in exercise.solution:
+        st.latex(line)
+    config = exercise.config
+    osc = config.oscillator
+    if exercise.chart == "frequency":
+        figure = charts.frequency_response_figure(osc, config.omega)
+    else:
+        start = osc.free_amplitude_phase(config.x0, config.v0)
+        envelope = (start[0], osc.sigma) if osc.c > 0.0 and start and not config.forced else None
+        figure = charts.time_response_figure(config.response(), envelope=envelope)
+    chart(figure, key="exercise_chart", caption=exercise.caption)
+    st.page_link(
+        "pages/time_response.py",
+        label="Open this system on the Time response page",
+        query_params=config.to_query(),
+        icon=":material/arrow_forward:",
+    )
