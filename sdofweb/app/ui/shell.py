@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import streamlit as st
 
 from sdofweb.app import ui
+from sdofweb.app.ui import share
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,7 @@ def _draw() -> st.Page:
     page = st.navigation(sections)
     ui.follow_link()
     default = next(entry for entry in PAGES if entry.path == DEFAULT_PAGE)
+    share.share_control(page.url_path)
     ui.learning_aids(page.url_path or default.url_path)  # the default page's url_path is ""
     ui.sidebar()
     ui.release_memory()

@@ -1,0 +1,76 @@
+""" "Share with the class": the current link and its QR code, large enough for a projector.
+
+:func:`share_control` is called once per run by the shell, so every page has it. The dialog is
+drawn when the button is pressed; by then the URL holds every value the page wrote on its last
+run (the sidebar's and, on the Exercises page, the exercise and seed), so the link is complete.
+"""
+
+from __future__ import annotations
+
+import streamlit as st
+from streamlit import config
+
+from sdofweb.app import sharing
+
+__all__ = ["current_link", "share_control"]
+
+#: Width of the QR code in the dialog, in CSS px: at 1280×720 on a 3 m wide screen a module of a
+#: 150-character link (49 modules plus the quiet zone) is about 2 cm, which a phone reads from the
+#: back of a lecture hall.
+QR_WIDTH_PX = 440
+
+
+def _public_address() -> str | None:
+    """Streamlit's ``browser.serverAddress`` (with ``browser.serverPort``), if set by hand."""
+    if not config.is_manually_set("browser.serverAddress"):
+        return None
+    address = str(config.get_option("browser.serverAddress"))
+    return sharing.public_base(address, int(config.get_option("browser.serverPort")))
+
+
+def current_link(page_path: str) -> sharing.SharedLink:
+    """The link to this page with the current URL query, as other machines should open it.
+
+    Parameters
+    ----------
+    page_path : str
+        The page's URL path (``""`` for the default page), used when the browser has not told
+        the server its address.
+    """
+    page_url = st.context.url or sharing.page_url_from_headers(st.context.headers, page_path)
+    return sharing.shared_link(
+        page_url or f"/{page_path}", st.query_params.to_dict(), public_address=_public_address()
+    )
+
+
+@st.dialog("Share with the class", width="large")
+def _share_dialog(page_path: str) -> None:
+    link = current_link(page_path)
+    st.image(sharing.qr_svg(link.url), width=QR_WIDTH_PX)
+    st.code(link.url, language=None, wrap_lines=True)
+    if link.local_only:
+        st.warning(
+            "This link names this computer itself, so phones and other laptops cannot open it. "
+            "Open the app at this computer's network address (for example "
+            "http://192.168.1.20:8501) and share again, or start the server with "
+            "`--browser.serverAddress` set to that address.",
+            icon=":material/warning:",
+        )
+    st.caption(
+        "Scan the code with a phone's camera, or copy the link: it opens this page with the same "
+        "values on any machine."
+    )
+
+
+def share_control(page_path: str) -> None:
+    """A sidebar button that opens the current link and its QR code in a dialog.
+
+    Parameters
+    ----------
+    page_path : str
+        The current page's URL path (``""`` for the default page).
+    """
+    if st.sidebar.button(
+        "Share with the class", key="share", icon=":material/qr_code_2:", width="stretch"
+    ):
+        _share_dialog(page_path)
