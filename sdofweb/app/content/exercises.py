@@ -706,12 +706,6 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
                 hint="ζ follows from δ alone.",
                 mistakes=(
                     Mistake("δ for ζ", "the decrement δ itself; ζ is smaller.", delta),
-                    Mistake(
-                        "small-damping approximation",
-                        "δ/2π, which is close only for light damping; here use the exact "
-                        "relation between ζ and δ.",
-                        delta / TWO_PI,
-                    ),
                     _per_cent(osc.zeta),
                 ),
             ),
