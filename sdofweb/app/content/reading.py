@@ -139,16 +139,17 @@ def _shown(value: float, digits: int) -> str:
     return f"{value:.{min(max(digits, 4), 10)}g}"
 
 
-def _mantissa(digits: str) -> tuple[float | None, str]:
-    """The number written with ``.``, ``,`` or ``'`` as separators, or (None, a request)."""
+def _mantissa(digits: str) -> tuple[str | None, str]:
+    """The digits with a decimal point only (``"1234.5"``), and how they were written (``""``,
+    ``"comma"`` or ``"grouped"``); or (None, a request)."""
     commas, points = digits.count(","), digits.count(".")
     if "'" in digits or (commas and points) or commas > 1 or points > 1:
         if _GROUPED.fullmatch(digits) and len(set(re.sub(r"[0-9]", "", digits))) == 1:
-            return float(re.sub(r"[,.']", "", digits)), "grouped"  # 1,234,567 or 1.234.567
+            return re.sub(r"[,.']", "", digits), "grouped"  # 1,234,567 or 1.234.567
         last = max(digits.rfind(","), digits.rfind("."))
         whole, fraction = digits[:last], digits[last + 1 :]
         if _GROUPED.fullmatch(whole) and fraction.isdigit() and digits[last] not in whole:
-            return float(re.sub(r"[,.']", "", whole) + "." + fraction), "grouped"
+            return re.sub(r"[,.']", "", whole) + "." + fraction, "grouped"
         return None, "Type one number, with one decimal point or comma."
     if commas:
         whole, fraction = digits.split(",")
@@ -159,10 +160,8 @@ def _mantissa(digits: str) -> tuple[float | None, str]:
             )
         if not fraction:
             return None, "Type one number, with one decimal point or comma."
-        return float(f"{whole or '0'}.{fraction}"), "comma"
-    if digits.endswith("."):
-        digits += "0"
-    return float(digits), ""
+        return f"{whole or '0'}.{fraction}", "comma"
+    return digits, ""
 
 
 def _unit(typed: str, answer_unit: str) -> tuple[tuple[str, float] | None, str]:
@@ -226,10 +225,7 @@ def read_answer(text: str, unit: str) -> Reading:
     if mantissa is None:
         return Reading(None, problem=how)
     exponent = int(found["e"] or found["power"] or 0)
-    try:
-        number = (-mantissa if found["sign"] == "-" else mantissa) * 10.0**exponent
-    except OverflowError:
-        return Reading(None, problem=request)
+    number = float(f"{found['sign']}{mantissa}e{exponent}")  # rounded once, exactly as typed
     typed_unit = found["unit"]
     converted, name = number, unit
     if typed_unit:
@@ -238,7 +234,7 @@ def read_answer(text: str, unit: str) -> Reading:
             return Reading(None, problem=problem)
         name, factor = unit_found
         converted = number * factor
-    if not math.isfinite(converted) or (mantissa != 0.0 and converted == 0.0):
+    if not math.isfinite(converted) or (float(mantissa) != 0.0 and converted == 0.0):
         return Reading(None, problem=request)
     digits = sum(character.isdigit() for character in found["digits"].lstrip("0.,"))
     shown = _shown(converted, digits)
