@@ -285,6 +285,35 @@ BY_NAME.update(
         ),
     }
 )
+_EXERCISES = importlib.import_module("sdofweb.app.content.exercises")
+_SOME_EXERCISES = [_EXERCISES.make_exercise(kind, 1) for kind in _EXERCISES.KINDS]
+BY_NAME.update(  # the exercises, their feedback and the shared link
+    {
+        "kinds": st.lists(
+            st.sampled_from(list(_EXERCISES.KINDS)) | st.text(max_size=5), max_size=2
+        ),
+        "seeds": st.lists(st.integers(-2, 3), max_size=2),
+        "base_url": st.sampled_from(["http://192.168.1.20:8501", ""]) | st.text(max_size=20),
+        "exercise": st.sampled_from(_SOME_EXERCISES),
+        "answer": st.sampled_from([answer for e in _SOME_EXERCISES for answer in e.answers]),
+        "given": extreme_floats | st.sampled_from(["underdamped", "overdamped"]) | st.text(),
+        "revealed": st.booleans(),
+        "typed": st.lists(st.none() | st.text(max_size=12), max_size=4),
+        "unit": st.sampled_from(["rad/s", "s", "m", "mm", "N/m", "N·s/m", "°", "", "furlong"]),
+        "host": st.none() | st.sampled_from(["localhost", "127.0.0.1", "[::1]"]) | st.text(),
+        "headers": st.dictionaries(
+            st.sampled_from(["Host", "X-Forwarded-Proto", "X-Forwarded-Host", "x"]),
+            st.text(max_size=15),
+            max_size=4,
+        ),
+        "page_path": st.text(max_size=10),
+        "address": st.text(max_size=20),
+        "port": st.none() | small_ints,
+        "page_url": st.sampled_from(["http://127.0.0.1:8501/x", "https://a.b/c?d=1"]) | st.text(),
+        "public_address": st.none() | st.text(max_size=20),
+        "query": st.dictionaries(st.text(max_size=5), st.text(max_size=8), max_size=3),
+    }
+)
 COLUMN_NAMES = st.one_of(
     st.sampled_from(["t", "time", "time ms", "t (s)", "x mm", "acc g", "vel mm/s", "disp", "a"]),
     st.text(alphabet="abcdefghijklmnopqrstuvwxyz _/^()", min_size=1, max_size=10),

@@ -37,6 +37,31 @@ from sdofweb.app.parameters import Config, Ignored, format_number
 from sdofweb.frequency import frequency_response, phase_lag
 from sdofweb.oscillator import Oscillator
 
+__all__ = [
+    "DEFAULT_SEED",
+    "KINDS",
+    "MAX_SEED",
+    "PAGE_PATH",
+    "RANDOM_STREAMS",
+    "REGIME_CHOICES",
+    "RELATIVE_TOLERANCE",
+    "TRIES_BEFORE_SOLUTION",
+    "Answer",
+    "Exercise",
+    "ExerciseQuery",
+    "Mistake",
+    "Verdict",
+    "answer_sheet",
+    "deviation_text",
+    "exercise_from_query",
+    "exercise_link",
+    "exercise_query",
+    "judge",
+    "make_exercise",
+    "parse_seeds",
+    "relative_error",
+]
+
 #: Relative tolerance of a numeric answer (1 %).
 RELATIVE_TOLERANCE = 0.01
 #: Absolute tolerance of a phase lag in degrees: 1 % of a small angle is too tight to read off.
@@ -229,12 +254,21 @@ def judge(answer: Answer, given: float | str, *, revealed: bool = False) -> Verd
     -------
     Verdict
         Before the solution is shown, a wrong answer's message holds neither the key nor a per cent.
+
+    Raises
+    ------
+    ValueError
+        If ``given`` is not one of the choices of a choice, or not a finite number otherwise.
     """
-    if answer.choices or isinstance(given, str):
+    if answer.choices:
+        if given not in answer.choices:
+            raise ValueError(f"given must be one of {answer.choices}, got {given!r}")
         if answer.check(given):
             return Verdict(True, f"{given}.")
         key = f" The key is {answer.value}." if revealed else ""
         return Verdict(False, f"not {given}. {answer.hint}{key}")
+    if isinstance(given, str) or not math.isfinite(given):
+        raise ValueError(f"given must be a finite number, got {given!r}")
     given = float(given)
     if answer.check(given):
         closeness = deviation_text(given, float(answer.value))
