@@ -52,7 +52,7 @@ def _share_dialog(page_path: str) -> None:
         st.warning(
             "This link names this computer itself, so phones and other laptops cannot open it. "
             "Open the app at this computer's network address (for example "
-            "http://192.168.1.20:8501) and share again, or start the server with "
+            "`http://192.168.1.20:8501`) and share again, or start the server with "
             "`--browser.serverAddress` set to that address.",
             icon=":material/warning:",
         )
