@@ -200,8 +200,10 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "already set, so you can change one value at a time from there.",
     ),
     "exercises": (
-        "Predict first, on paper: the chart and the worked solution appear only after you answer.",
-        "The seed fixes your system: the same seed gives the same numbers to check with others.",
+        "Predict first, on paper: the chart and the worked solution appear when you are right, "
+        "when you ask after a try, or after three tries.",
+        "The seed fixes your system: the same seed gives the same numbers to check with others, "
+        "and the link in the address bar opens your exercise and seed anywhere.",
     ),
     "time_response": (
         "With damping, the crests touch the dashed envelope ±X e^(−σt): the amplitude falls by the "
