@@ -282,8 +282,10 @@ def judge(answer: Answer, given: float | str, *, revealed: bool = False) -> Verd
         size = "too large" if given > float(answer.value) else "too small"
         message = f"{answer.with_unit(given)} is {size}. {answer.hint}"
     if revealed:
-        key = float(answer.value)
-        message += f" The key is {answer.with_unit(key)}: yours is {deviation_text(given, key)}."
+        right = float(answer.value)
+        message += (
+            f" The key is {answer.with_unit(right)}: yours is {deviation_text(given, right)}."
+        )
     return Verdict(False, message, mistake.name if mistake else "")
 
 
@@ -673,7 +675,7 @@ def _damped_vibration(rng: np.random.Generator, seed: int) -> Exercise:
         config,
         "time",
         f"Free decay from x₀ = 0.1 m with ζ = {_n(zeta)}: the crests are T_d = 2π/ωd = "
-        f"{_n(osc.period_d)} s apart (ωd = {_n(omega_d)} rad/s, ωn = {_n(omega_n)} rad/s), "
+        f"{_n(TWO_PI / omega_d)} s apart (ωd = {_n(omega_d)} rad/s, ωn = {_n(omega_n)} rad/s), "
         "four natural periods shown.",
     )
 
@@ -696,6 +698,7 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
     )
     config = Config(m=m, k=k, damping_mode="zeta", zeta=zeta, x0=0.1, v0=0.0, duration=duration)
     delta = osc.log_decrement
+    assert delta is not None  # ζ ≤ 0.15: underdamped
     return Exercise(
         "decrement",
         seed,
@@ -1199,7 +1202,7 @@ def answer_sheet(kinds: Sequence[str], seeds: Sequence[int], base_url: str) -> l
             exercise = make_exercise(kind, seed)
             link = exercise_link(base_url, kind, seed)
             for answer in exercise.answers:
-                key = answer.value if answer.choices else format_number(float(answer.value))
+                key = str(answer.value) if answer.choices else format_number(float(answer.value))
                 rows.append(
                     [kind, str(seed), link, answer.label, key, answer.unit, answer.tolerance_text]
                 )
