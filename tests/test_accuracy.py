@@ -332,9 +332,9 @@ def test_amplification_beyond_float64_near_resonance_is_infinite():
     1/(2ζ) = 1e302, and off resonance, at β = 2, 1/|1 − β²| = 1/3 (hand)."""
     tiny = Oscillator(m=1e12, c=7.41691286169067e-309, k=1e12)
     assert_array_equal(amplification(tiny, [1.0]), [math.inf])
-    assert float(amplification(tiny, 2.0)) == pytest.approx(1.0 / 3.0, rel=1e-15)
+    assert float(amplification(tiny, 2.0)) == pytest.approx(1.0 / 3.0, rel=1e-15, abs=0)
     small = Oscillator(m=1e12, c=1e-290, k=1e12)
-    assert float(amplification(small, 1.0)) == pytest.approx(1e302, rel=1e-15)
+    assert float(amplification(small, 1.0)) == pytest.approx(1e302, rel=1e-15, abs=0)
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.3, 1.0, 4.0])
@@ -366,9 +366,11 @@ def test_phase_lag_limits():
     """ψ → 0 as ω → 0, ψ = π/2 at ω = ωn, ψ → π as ω → ∞; undamped 0 / π/2 / π."""
     damped = Oscillator(m=2.0, c=1.0, k=8.0)  # ωn = 2, ζ = 1/8
     assert phase_lag(damped, 0.0) == 0.0
-    assert phase_lag(damped, 1e-9) == pytest.approx(1e-9 * 1.0 / 8.0, rel=1e-9)  # ≈ cω/k
+    assert phase_lag(damped, 1e-9) == pytest.approx(1e-9 * 1.0 / 8.0, rel=1e-9, abs=0)  # ≈ cω/k
     assert phase_lag(damped, 2.0) == pytest.approx(math.pi / 2, abs=1e-15)
-    assert math.pi - phase_lag(damped, 1e9) == pytest.approx(1.0 / (2.0 * 1e9), rel=1e-6)  # c/mω
+    assert math.pi - phase_lag(damped, 1e9) == pytest.approx(
+        1.0 / (2.0 * 1e9), rel=1e-6, abs=0
+    )  # c/mω
     undamped = Oscillator(m=2.0, c=0.0, k=8.0)
     assert_array_equal(phase_lag(undamped, [0.0, 0.5, 1.999]), 0.0)
     assert_array_equal(phase_lag(undamped, [2.001, 10.0, 1e9]), math.pi)
@@ -389,16 +391,16 @@ def test_logarithmic_decrement_quality_factor_and_damped_frequency():
     """Fig. 4.1.1 (m=2, k=8, c=1): ζ = 1/8, so δ = 2π/√63, Q = 4, ωd = √63/4 by hand."""
     osc = Oscillator(m=2.0, c=1.0, k=8.0)
     assert osc.zeta == 0.125 and osc.omega_n == 2.0 and osc.c_critical == 8.0
-    assert osc.log_decrement == pytest.approx(2.0 * math.pi / math.sqrt(63.0), rel=4 * EPS)
-    assert osc.quality_factor == pytest.approx(4.0, rel=4 * EPS)
-    assert osc.omega_d == pytest.approx(math.sqrt(63.0) / 4.0, rel=4 * EPS)
-    assert osc.period_d == pytest.approx(8.0 * math.pi / math.sqrt(63.0), rel=4 * EPS)
-    assert osc.period_n == pytest.approx(math.pi, rel=4 * EPS)
-    assert osc.f_n == pytest.approx(1.0 / math.pi, rel=4 * EPS)
-    assert osc.sigma == pytest.approx(0.25, rel=4 * EPS)
+    assert osc.log_decrement == pytest.approx(2.0 * math.pi / math.sqrt(63.0), rel=4 * EPS, abs=0)
+    assert osc.quality_factor == pytest.approx(4.0, rel=4 * EPS, abs=0)
+    assert osc.omega_d == pytest.approx(math.sqrt(63.0) / 4.0, rel=4 * EPS, abs=0)
+    assert osc.period_d == pytest.approx(8.0 * math.pi / math.sqrt(63.0), rel=4 * EPS, abs=0)
+    assert osc.period_n == pytest.approx(math.pi, rel=4 * EPS, abs=0)
+    assert osc.f_n == pytest.approx(1.0 / math.pi, rel=4 * EPS, abs=0)
+    assert osc.sigma == pytest.approx(0.25, rel=4 * EPS, abs=0)
     light = Oscillator.from_zeta(m=1.0, k=1.0, zeta=0.3)
-    assert light.log_decrement == pytest.approx(0.6 * math.pi / math.sqrt(0.91), rel=8 * EPS)
-    assert light.quality_factor == pytest.approx(1.0 / 0.6, rel=4 * EPS)
+    assert light.log_decrement == pytest.approx(0.6 * math.pi / math.sqrt(0.91), rel=8 * EPS, abs=0)
+    assert light.quality_factor == pytest.approx(1.0 / 0.6, rel=4 * EPS, abs=0)
     assert Oscillator(m=1.0, c=0.0, k=1.0).quality_factor == math.inf
     for zeta in (1.0, 1.0 + 1e-12, 2.0, 10.0):
         heavy = Oscillator.from_zeta(m=3.0, k=7.0, zeta=zeta)

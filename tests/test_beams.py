@@ -82,7 +82,9 @@ def test_from_section_steel_strip():
     )
     assert beam.EI == pytest.approx(200e9 * 0.025e-9 / 12)
     assert beam.mass == pytest.approx(7850.0 * 0.025e-3 * 0.3)
-    assert beams.natural_frequencies(beam, 1)[0] / (2 * math.pi) == pytest.approx(9.0599, rel=1e-4)
+    assert beams.natural_frequencies(beam, 1)[0] / (2 * math.pi) == pytest.approx(
+        9.0599, rel=1e-4, abs=0
+    )
 
 
 def _gauss_legendre(length: float, nodes: int) -> tuple[np.ndarray, np.ndarray]:
@@ -178,7 +180,7 @@ def test_tip_mass_zero_gives_the_bare_cantilever():
     beam = Beam(EI=4.0, mass_per_length=0.5, length=0.8)
     study = beams.tip_mass_study(beam, [0.0])
     expected = 1.8751040687**2 * math.sqrt(4.0 / (0.5 * 0.8**4))
-    assert study.omega_exact[0] == pytest.approx(expected, rel=1e-10)
+    assert study.omega_exact[0] == pytest.approx(expected, rel=1e-10, abs=0)
     assert study.omega_massless_beam[0] == math.inf
 
 
@@ -191,7 +193,7 @@ def test_tip_mass_root_matches_mpmath(mass_ratio):
     ours = beams.tip_mass_beta_l(mass_ratio)
     with mpmath.workdps(40):
         exact = float(mpmath.findroot(equation, mpmath.mpf(ours)))
-    assert ours == pytest.approx(exact, rel=1e-14)
+    assert ours == pytest.approx(exact, rel=1e-14, abs=0)
 
 
 def test_tip_mass_published_value():
@@ -209,18 +211,18 @@ def test_heavy_tip_mass_approaches_the_sdof_estimate():
     # By hand: ω² → 3EI / (L³ (M + 33/140 m_beam)) as M / m_beam → ∞.
     heavy = ratios[-1] * beam.mass
     assert study.omega_exact[-1] == pytest.approx(
-        math.sqrt(3 * 2.0 / (1.1**3 * (heavy + 33 / 140 * beam.mass))), rel=1e-12
+        math.sqrt(3 * 2.0 / (1.1**3 * (heavy + 33 / 140 * beam.mass))), rel=1e-12, abs=0
     )
     # And ignoring the beam's mass errs by about (33/140)/(2 M/m_beam) when M ≫ m_beam.
     massless_error = study.omega_massless_beam / study.omega_exact - 1.0
-    assert massless_error[3] == pytest.approx(33 / 140 / 2 / 1e3, rel=1e-2)
+    assert massless_error[3] == pytest.approx(33 / 140 / 2 / 1e3, rel=1e-2, abs=0)
 
 
 def test_sdof_estimate_is_rayleighs_at_zero_tip_mass():
     # Rayleigh's quotient with the static deflection shape: ω²ρA L⁴/EI = 3·140/33, above 1.8751⁴.
     study = beams.tip_mass_study(Beam(EI=1.0, mass_per_length=1.0, length=1.0), [0.0])
     assert study.relative_error[0] == pytest.approx(
-        math.sqrt(3 * 140 / 33) / 1.8751040687**2 - 1, rel=1e-9
+        math.sqrt(3 * 140 / 33) / 1.8751040687**2 - 1, rel=1e-9, abs=0
     )
     assert 0.0146 < study.relative_error[0] < 0.0147
 
@@ -249,14 +251,14 @@ def test_receptance_at_first_resonance_is_the_first_mode():
     omega_1 = beams.natural_frequencies(beam, 1)[0]
     alpha = beams.receptance(beam, omega_1, x_out=1.0, x_in=1.0, zeta=zeta, n_modes=50)
     # Tip φ1(L)² = 4/m for a cantilever; at resonance the first term is 4 / (2iζ ω1²).
-    assert alpha == pytest.approx(4.0 / (2j * zeta * omega_1**2), rel=2e-3)
+    assert alpha == pytest.approx(4.0 / (2j * zeta * omega_1**2), rel=2e-3, abs=0)
 
 
 def test_free_free_receptance_is_a_mass_line_at_low_frequency():
     beam = Beam(EI=1.0, mass_per_length=2.0, length=1.0, ends="free-free")
     omega = 1e-3 * beams.natural_frequencies(beam, 1)[0]
     alpha = beams.receptance(beam, omega, x_out=0.5, x_in=0.5, zeta=0.01, n_modes=20)
-    assert alpha.real == pytest.approx(-1.0 / (beam.mass * omega**2), rel=1e-5)
+    assert alpha.real == pytest.approx(-1.0 / (beam.mass * omega**2), rel=1e-5, abs=0)
 
 
 def test_undamped_receptance_is_infinite_exactly_at_resonance():
@@ -310,7 +312,7 @@ def test_receptance_at_the_top_of_the_frequency_range_is_the_mass_line_of_its_mo
     # modes all have φ_r(L)² = 4/(ρA L) at the free end, so five modes give −20/(ρA L ω²).
     beam = Beam(EI=1.0, mass_per_length=2.0, length=0.5)
     alpha = beams.receptance(beam, 1e30, x_out=0.5, x_in=0.5, zeta=0.1, n_modes=5)
-    assert complex(alpha).real == pytest.approx(-20.0 / (2.0 * 0.5 * 1e60), rel=1e-12)
+    assert complex(alpha).real == pytest.approx(-20.0 / (2.0 * 0.5 * 1e60), rel=1e-12, abs=0)
 
 
 def test_a_free_free_frequency_whose_square_underflows_is_refused_by_name():

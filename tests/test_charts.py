@@ -103,7 +103,7 @@ def test_family_is_the_papers_fig_7_1():
     assert len(family) == 2 * len(charts.FAMILY_ZETAS)
     beta, gain = trace_xy(family[0])  # ζ = 0.1
     assert beta[0] == pytest.approx(0.1) and beta[-1] == pytest.approx(10.0)
-    assert gain.max() == pytest.approx(1.0 / (2 * 0.1 * math.sqrt(0.99)), rel=0.01)
+    assert gain.max() == pytest.approx(1.0 / (2 * 0.1 * math.sqrt(0.99)), rel=0.01, abs=0)
     for trace in family[len(charts.FAMILY_ZETAS) :]:  # every phase curve passes 90° at β = 1
         beta, lag = trace_xy(trace)
         assert np.interp(0.0, np.log(beta), lag) == pytest.approx(90.0, abs=0.5)
@@ -146,5 +146,7 @@ def test_sharp_peak_is_drawn_at_full_height_and_annotated():
     gain = trace_xy(
         next(t for t in figure(fig.to_json())["data"] if t.get("legendgroup") == "system")
     )[1]
-    assert np.nanmax(gain) == pytest.approx(1.0 / (2 * 0.001 * math.sqrt(1 - 1e-6)), rel=1e-9)
+    assert np.nanmax(gain) == pytest.approx(
+        1.0 / (2 * 0.001 * math.sqrt(1 - 1e-6)), rel=1e-9, abs=0
+    )
     assert "peak k|H| = 500" in fig.layout.annotations[0].text

@@ -90,7 +90,7 @@ def test_phase_lag_figure_shows_the_lag():
     fig = ct.phase_lag_figure(amplitude=X, lag=psi, omega=3.0, P0=10.0)
     _check(fig)
     lag = fig.data[2]
-    assert lag.x[1] - lag.x[0] == pytest.approx((math.pi - math.atan(0.3)) / 3.0, rel=1e-14)
+    assert lag.x[1] - lag.x[0] == pytest.approx((math.pi - math.atan(0.3)) / 3.0, rel=1e-14, abs=0)
     # The displacement curve peaks at the right end of the lag segment.
     x_curve = fig.data[1]
     assert np.sin(3.0 * lag.x[1] - psi) == pytest.approx(1.0)
@@ -105,7 +105,7 @@ def test_transmissibility_figure():
     beta = np.asarray(fig.data[0].x)
     root_two = np.argmin(np.abs(beta - math.sqrt(2.0)))
     assert_allclose([fig.data[i].y[root_two] for i in range(n)], 1.0, rtol=1e-14)
-    assert fig.data[n].yaxis == "y2" and fig.data[n].y[0] == pytest.approx(0.05**2, rel=0.01)
+    assert fig.data[n].yaxis == "y2" and fig.data[n].y[0] == pytest.approx(0.05**2, rel=0.01, abs=0)
     assert spec["layout"]["yaxis"]["type"] == "log"
 
 

@@ -24,7 +24,7 @@ def test_peak_matches_a_numeric_maximisation(zeta):
         options={"xatol": 1e-12},
     )
     omega_peak, peak = amplification_peak(osc)
-    assert peak == pytest.approx(-found.fun, rel=1e-9)
+    assert peak == pytest.approx(-found.fun, rel=1e-9, abs=0)
     assert omega_peak == pytest.approx(found.x, rel=1e-4, abs=1e-6)
 
 
@@ -34,7 +34,7 @@ def test_peak_limits():
     assert amplification_peak(Oscillator.from_zeta(m=1.0, k=4.0, zeta=3.0)) == (0.0, 1.0)
     # The paper's Fig. 7.1 top curve, ζ = 0.1: 1/(2·0.1·sqrt(0.99)) = 5.0252.
     assert amplification_peak(Oscillator.from_zeta(m=1.0, k=1.0, zeta=0.1))[1] == pytest.approx(
-        5.025189, rel=1e-6
+        5.025189, rel=1e-6, abs=0
     )
 
 
@@ -75,8 +75,8 @@ def test_undamped_extremes_have_an_infinite_quality_factor_and_no_nan(m, k, omeg
     config = Config(m=m, k=k, c=0.0, x0=0.0, v0=0.0, P0=0.0, omega=0.0, duration=0.0)
     values = {item.symbol: item.value for item in derived_quantities(config)}
     assert values.pop("Q") == math.inf
-    assert values[r"\omega_n"] == pytest.approx(omega_n, rel=1e-15)
-    assert values["c_c"] == pytest.approx(2.0 * omega_n * m, rel=1e-15)
+    assert values[r"\omega_n"] == pytest.approx(omega_n, rel=1e-15, abs=0)
+    assert values["c_c"] == pytest.approx(2.0 * omega_n * m, rel=1e-15, abs=0)
     assert values[r"\delta"] == 0.0 and values[r"\zeta"] == 0.0 and values["X"] == 0.0
     assert values[r"k\lvert H\rvert"] == 1.0  # static at ω = 0
     assert all(value is None or math.isfinite(value) for value in values.values())
@@ -86,5 +86,5 @@ def test_steady_amplitude_beyond_float64_is_infinite_not_nan():
     # c = 1e-300 at resonance: |H| = 1/(cωn) = 1e300 m/N, so P0|H| = 1e330 m passes float64.
     config = Config(m=1.0, k=1.0, c=1e-300, P0=1e30, omega=1.0)
     values = {item.symbol: item.value for item in derived_quantities(config)}
-    assert values[r"k\lvert H\rvert"] == pytest.approx(1e300, rel=1e-15)
+    assert values[r"k\lvert H\rvert"] == pytest.approx(1e300, rel=1e-15, abs=0)
     assert values[r"P_0\lvert H\rvert"] == math.inf

@@ -78,8 +78,8 @@ def test_critical_decay_dissipates_all_initial_energy():
     osc = sw.Oscillator(m=1.0, c=2.0, k=1.0)
     balance = energy_balance(osc, t=np.array([0.0, 80.0]), x0=0.1, v0=-0.2)
     # Hand: E0 = ½·1·0.04 + ½·1·0.01 = 0.025 J, all of it dissipated as t → ∞.
-    assert balance.initial == pytest.approx(0.025, rel=1e-15)
-    assert balance.dissipated[-1] == pytest.approx(0.025, rel=1e-13)
+    assert balance.initial == pytest.approx(0.025, rel=1e-15, abs=0)
+    assert balance.dissipated[-1] == pytest.approx(0.025, rel=1e-13, abs=0)
 
 
 @pytest.mark.parametrize(
@@ -104,14 +104,14 @@ def test_steady_cycle_dissipation_equals_input(m, c, k, P0, omega):
     assert_allclose(balance.dissipated, [per_cycle, 3.0 * per_cycle], rtol=1e-12)
     assert_allclose(balance.input_work, [per_cycle, 3.0 * per_cycle], rtol=1e-12)
     # Work per cycle also equals π P0 X sin ψ (hand: the in-quadrature part of the force).
-    assert per_cycle == pytest.approx(math.pi * P0 * X * math.sin(psi), rel=1e-12)
+    assert per_cycle == pytest.approx(math.pi * P0 * X * math.sin(psi), rel=1e-12, abs=0)
 
 
 def test_steady_amplitude_phase_by_hand():
     # m = 2, c = 1, k = 8, ω = 3: k − mω² = −10, cω = 3.
     X, psi = steady_amplitude_phase(sw.Oscillator(m=2.0, c=1.0, k=8.0), P0=10.0, omega=3.0)
-    assert X == pytest.approx(10.0 / math.sqrt(109.0), rel=1e-15)
-    assert psi == pytest.approx(math.pi - math.atan(0.3), rel=1e-15)
+    assert X == pytest.approx(10.0 / math.sqrt(109.0), rel=1e-15, abs=0)
+    assert psi == pytest.approx(math.pi - math.atan(0.3), rel=1e-15, abs=0)
     with pytest.raises(ValueError, match="omega"):
         steady_amplitude_phase(sw.Oscillator(m=1.0, c=0.0, k=1.0), P0=1.0, omega=1.0)
 
@@ -124,8 +124,8 @@ def test_steady_state_lies_on_the_ellipse():
     assert_allclose((steady.x / X) ** 2 + (steady.v / (omega * X)) ** 2, 1.0, rtol=1e-13)
     x, v = steady_ellipse(osc, P0=P0, omega=omega)
     assert_allclose((x / X) ** 2 + (v / (omega * X)) ** 2, 1.0, rtol=1e-13)
-    assert x.max() == pytest.approx(X, rel=1e-12)
-    assert v.max() == pytest.approx(omega * X, rel=1e-12)
+    assert x.max() == pytest.approx(X, rel=1e-12, abs=0)
+    assert v.max() == pytest.approx(omega * X, rel=1e-12, abs=0)
 
 
 def test_motion_dispatches_free_and_forced():
@@ -148,7 +148,9 @@ def test_stiff_overdamped_needs_no_dense_grid():
     osc = sw.Oscillator(m=0.01, c=1e5, k=1e5)
     balance = energy_balance(osc, t=np.linspace(0.0, 29.98, 2001), x0=0.3, v0=0.5)
     assert balance.relative_residual < 1e-12
-    assert balance.dissipated[-1] == pytest.approx(0.5 * 0.01 * 0.25 + 0.5 * 1e5 * 0.09, rel=1e-6)
+    assert balance.dissipated[-1] == pytest.approx(
+        0.5 * 0.01 * 0.25 + 0.5 * 1e5 * 0.09, rel=1e-6, abs=0
+    )
 
 
 def test_too_many_periods_is_refused():

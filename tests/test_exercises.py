@@ -92,7 +92,9 @@ def test_answer_key_against_an_independent_computation(kind, seed):
         if answer.choices:
             assert answer.value == value
         else:
-            assert float(value) == pytest.approx(answer.value, rel=AGREEMENT.get(kind, 1e-12))
+            assert float(value) == pytest.approx(
+                answer.value, rel=AGREEMENT.get(kind, 1e-12), abs=0
+            )
 
 
 @pytest.mark.parametrize("seed", SEEDS)
@@ -106,9 +108,9 @@ def test_decrement_peaks_are_the_exact_crests_of_the_free_decay(seed):
     cycles = int(re.search(r"(\d+) cycles later", exercise.question).group(1))
     for j, (x, t) in zip((1, 1 + cycles), crests, strict=True):
         assert float(x) == pytest.approx(
-            float(0.1 * mp.exp(-j * zeta * omega_n * damped_period)), rel=1e-4
+            float(0.1 * mp.exp(-j * zeta * omega_n * damped_period)), rel=1e-4, abs=0
         )
-        assert float(t) == pytest.approx(float(j * damped_period), rel=1e-3)
+        assert float(t) == pytest.approx(float(j * damped_period), rel=1e-3, abs=0)
 
 
 @pytest.mark.parametrize("kind", KINDS)

@@ -28,7 +28,7 @@ def test_hand_derived_rest_position_and_stops():
     assert_allclose(r.stop_positions, hand, rtol=0, atol=1e-15)
     assert_allclose(r.stop_times, np.arange(1, 9) * math.pi / 10, rtol=1e-15)
     assert r.final_position == pytest.approx(0.02, abs=1e-15)
-    assert r.rest_time == pytest.approx(0.8 * math.pi, rel=1e-15)
+    assert r.rest_time == pytest.approx(0.8 * math.pi, rel=1e-15, abs=0)
     at_rest = r.t >= r.rest_time
     assert np.all(r.x[at_rest] == r.final_position) and np.all(r.v[at_rest] == 0)
     # With static friction 10 N the mass already sticks at −0.08 m (k|x| = 8 N <= 10 N).
@@ -258,7 +258,7 @@ def test_extreme_overdamping_stops_at_the_closed_form_time():
         osc, friction=friction, x0=0.5, v0=0.1, t=np.linspace(0.0, 1e6, 50)
     )
     expected = _velocity_zero_by_mpmath(1e-12, 1e30, 2.5, 0.5 + friction / 2.5, 0.1, 2.9e-41)
-    assert r.stop_times == pytest.approx([expected], rel=1e-12)
+    assert r.stop_times == pytest.approx([expected], rel=1e-12, abs=0)
     assert r.rest_time == r.stop_times[0]  # k |x| <= F there: it sticks
     assert np.all(np.isfinite(r.x)) and np.all(np.isfinite(r.v))
 
@@ -267,7 +267,7 @@ def test_velocity_zero_of_the_slow_mode_at_zeta_5e11():
     # v = 0 at 55 s, where the sampled velocity had lost the slow mode (1e-24 of v0).
     osc = sw.Oscillator(m=1e12, c=1e12, k=1e-12)
     expected = _velocity_zero_by_mpmath(1e12, 1e12, 1e-12, 0.0, -1.0, 55.0)
-    assert velocity_zero_time(osc, x0=-0.0, v0=-1.0) == pytest.approx(expected, rel=1e-13)
+    assert velocity_zero_time(osc, x0=-0.0, v0=-1.0) == pytest.approx(expected, rel=1e-13, abs=0)
     assert velocity_zero_time(osc, x0=1.0, v0=0.0) == math.inf  # creeps from rest
 
 
@@ -277,7 +277,7 @@ def test_a_faint_push_against_the_spring_turns_at_once():
     # v = v0 + a0 t with a0 = −(c v0 + k y0)/m, so t = m v0/(c v0 + k y0) (hand).
     osc = sw.Oscillator(m=1e-30, c=1e30, k=1e12)
     expected = 1e-30 * 1e-250 / (1e30 * 1e-250 + 1e12 * 7e4)
-    assert velocity_zero_time(osc, x0=7e4, v0=1e-250) == pytest.approx(expected, rel=1e-14)
+    assert velocity_zero_time(osc, x0=7e4, v0=1e-250) == pytest.approx(expected, rel=1e-14, abs=0)
 
 
 def test_a_turn_sooner_than_float64_resolves_is_a_stop_at_zero():
@@ -299,9 +299,9 @@ def test_overdamped_after_its_first_stop_creeps_for_ever():
     # FrictionResponse says.
     osc = sw.Oscillator(m=1e-12, c=1e30, k=1e12)
     r = fr.coulomb_free_response(osc, friction=1e-12, x0=1.0, v0=1e-12, t=np.array([]))
-    assert r.stop_times == pytest.approx([math.log1p(1e6) / 1e42], rel=1e-14)
-    assert r.stop_positions == pytest.approx([1.0], rel=1e-15)
-    assert r.final_position == pytest.approx(1e-24, rel=1e-15)
+    assert r.stop_times == pytest.approx([math.log1p(1e6) / 1e42], rel=1e-14, abs=0)
+    assert r.stop_positions == pytest.approx([1.0], rel=1e-15, abs=0)
+    assert r.final_position == pytest.approx(1e-24, rel=1e-15, abs=0)
     assert r.rest_time == math.inf
 
 

@@ -118,4 +118,4 @@ def test_undamped_resonance_is_complex_infinity():
 def test_equivalent_damping_at_the_edges_of_the_range():
     # ηk/ω with every input at its limit: 1e30 · 1e30 / 1e-30 = 1e90 N·s/m, finite (by hand).
     c_eq = float(hy.hysteretic_equivalent_damping(k=1e30, eta=1e30, omega=1e-30))
-    assert c_eq == pytest.approx(1e90, rel=1e-15)
+    assert c_eq == pytest.approx(1e90, rel=1e-15, abs=0)

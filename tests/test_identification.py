@@ -41,13 +41,13 @@ def test_examples_recover_their_true_parameters(name):
     truth = example.truth
     record = measurement.read_record(example.data, **example.read_options)
     fit = identify_free_decay(record.t, record.y).fit
-    assert fit.omega_n == pytest.approx(truth["omega_n"], rel=5e-3)
-    assert fit.zeta == pytest.approx(truth["zeta"], rel=5e-2)
+    assert fit.omega_n == pytest.approx(truth["omega_n"], rel=5e-3, abs=0)
+    assert fit.zeta == pytest.approx(truth["zeta"], rel=5e-2, abs=0)
     assert abs(fit.omega_n - truth["omega_n"]) < 3 * fit.omega_n_se
     assert abs(fit.zeta - truth["zeta"]) < 3 * fit.zeta_se
     osc = identification.oscillator_from_mass(truth["m"], fit.omega_n, fit.zeta)
-    assert osc.k == pytest.approx(truth["k"], rel=1e-2)
-    assert osc.c == pytest.approx(truth["c"], rel=5e-2)
+    assert osc.k == pytest.approx(truth["k"], rel=1e-2, abs=0)
+    assert osc.c == pytest.approx(truth["c"], rel=5e-2, abs=0)
 
 
 @pytest.mark.parametrize("name", examples.example_names())
@@ -55,8 +55,8 @@ def test_examples_decrement_estimate(name):
     example = examples.load_example(name)
     record = measurement.read_record(example.data, **example.read_options)
     decrement = identify_free_decay(record.t, record.y).decrement
-    assert decrement.omega_n == pytest.approx(example.truth["omega_n"], rel=1e-2)
-    assert decrement.zeta == pytest.approx(example.truth["zeta"], rel=0.15)
+    assert decrement.omega_n == pytest.approx(example.truth["omega_n"], rel=1e-2, abs=0)
+    assert decrement.zeta == pytest.approx(example.truth["zeta"], rel=0.15, abs=0)
     assert decrement.n_cycles >= 10
 
 
@@ -89,9 +89,9 @@ def test_noise_free_decay_is_fitted_exactly():
     t, y = _decay(omega_n=12.0, zeta=0.04, amplitude=2.0, phase=-1.1, offset=0.3)
     result = identify_free_decay(t, y, detrend="none")
     fit = result.fit
-    assert fit.omega_n == pytest.approx(12.0, rel=1e-10)
-    assert fit.zeta == pytest.approx(0.04, rel=1e-9)
-    assert fit.amplitude == pytest.approx(2.0, rel=1e-9)
+    assert fit.omega_n == pytest.approx(12.0, rel=1e-10, abs=0)
+    assert fit.zeta == pytest.approx(0.04, rel=1e-9, abs=0)
+    assert fit.amplitude == pytest.approx(2.0, rel=1e-9, abs=0)
     assert fit.phase == pytest.approx(-1.1, abs=1e-9)
     assert fit.offset == pytest.approx(0.3, abs=1e-10)
     assert np.max(np.abs(result.residuals)) < 1e-9
@@ -103,11 +103,11 @@ def test_decrement_of_a_finely_sampled_exact_decay():
     decrement = identify_free_decay(t, y, detrend="none").decrement
     # δ = 2πζ/√(1 − ζ²) for a damped sinusoid, exact for peaks one damped period apart.
     assert decrement.log_decrement == pytest.approx(
-        2 * math.pi * 0.03 / math.sqrt(1 - 0.03**2), rel=1e-5
+        2 * math.pi * 0.03 / math.sqrt(1 - 0.03**2), rel=1e-5, abs=0
     )
-    assert decrement.omega_d == pytest.approx(10.0 * math.sqrt(1 - 0.03**2), rel=1e-6)
-    assert decrement.zeta == pytest.approx(0.03, rel=1e-5)
-    assert decrement.omega_n == pytest.approx(10.0, rel=1e-6)
+    assert decrement.omega_d == pytest.approx(10.0 * math.sqrt(1 - 0.03**2), rel=1e-6, abs=0)
+    assert decrement.zeta == pytest.approx(0.03, rel=1e-5, abs=0)
+    assert decrement.omega_n == pytest.approx(10.0, rel=1e-6, abs=0)
     assert decrement.n_cycles == decrement.peak_times.size - 1 == 12
 
 
@@ -125,8 +125,8 @@ def test_displacement_velocity_and_acceleration_give_the_same_system():
     response = sw.free_response(osc, x0=0.01, v0=-0.3, t=t)
     for y in (response.x, response.v, response.a):
         fit = identify_free_decay(t, y).fit
-        assert fit.omega_n == pytest.approx(osc.omega_n, rel=1e-9)
-        assert fit.zeta == pytest.approx(osc.zeta, rel=1e-8)
+        assert fit.omega_n == pytest.approx(osc.omega_n, rel=1e-9, abs=0)
+        assert fit.zeta == pytest.approx(osc.zeta, rel=1e-8, abs=0)
 
 
 def test_linear_drift_is_removed():
@@ -135,8 +135,8 @@ def test_linear_drift_is_removed():
     plain = identify_free_decay(t, drifting, detrend="mean").fit
     detrended = identify_free_decay(t, drifting, detrend="linear").fit
     assert abs(detrended.zeta - 0.03) < abs(plain.zeta - 0.03)
-    assert detrended.zeta == pytest.approx(0.03, rel=2e-2)
-    assert detrended.omega_n == pytest.approx(10.0, rel=1e-3)
+    assert detrended.zeta == pytest.approx(0.03, rel=2e-2, abs=0)
+    assert detrended.omega_n == pytest.approx(10.0, rel=1e-3, abs=0)
 
 
 def test_crop_to_the_free_decay_after_release():
@@ -146,7 +146,7 @@ def test_crop_to_the_free_decay_after_release():
     y_all = np.concatenate([rest, y])
     result = identify_free_decay(t_all, y_all, t_start=2.0, t_end=7.0)
     assert result.t[0] == pytest.approx(2.0) and result.t[-1] <= 7.0
-    assert result.fit.omega_n == pytest.approx(10.0, rel=1e-9)
+    assert result.fit.omega_n == pytest.approx(10.0, rel=1e-9, abs=0)
     assert result.fit.phase == pytest.approx(0.4, abs=1e-8)  # t is measured from the window start
 
 
@@ -180,10 +180,10 @@ def test_oscillator_from_mass():
 def test_added_mass_method_by_hand():
     # m = 2 kg, k = 800 N/m: f1 = 20/2π Hz; with Δm = 0.5 kg, f2 = √320/2π Hz.
     found = added_mass_method(20 / (2 * math.pi), math.sqrt(320) / (2 * math.pi), 0.5)
-    assert (found.m, found.k) == pytest.approx((2.0, 800.0), rel=1e-14)
+    assert (found.m, found.k) == pytest.approx((2.0, 800.0), rel=1e-14, abs=0)
     # m = 1 kg, f1 = 1 Hz; adding 3 kg quarters ωn², so f2 = 0.5 Hz: k = 4π² N/m.
     found = added_mass_method(1.0, 0.5, 3.0)
-    assert (found.m, found.k) == pytest.approx((1.0, 4 * math.pi**2), rel=1e-14)
+    assert (found.m, found.k) == pytest.approx((1.0, 4 * math.pi**2), rel=1e-14, abs=0)
 
 
 # Errors -------------------------------------------------------------------------------------------

@@ -63,7 +63,7 @@ def _error(mu: float, massless: bool) -> float:
 def test_sdof_valid_from_is_where_the_error_meets_the_tolerance(tolerance, massless):
     ratio = beams.sdof_valid_from(tolerance, massless_beam=massless)
     assert ratio > 0
-    assert _error(ratio, massless) == pytest.approx(tolerance, rel=1e-8)
+    assert _error(ratio, massless) == pytest.approx(tolerance, rel=1e-8, abs=0)
     assert _error(ratio * 1.02, massless) < tolerance < _error(ratio / 1.02, massless)
 
 
@@ -75,6 +75,6 @@ def test_sdof_valid_from_limits():
     # Ignoring the beam's mass: error ≈ √(1 + (33/140)/μ) − 1 ≈ (33/280)/μ as μ grows.
     tolerance = 1e-6
     ratio = beams.sdof_valid_from(tolerance, massless_beam=True)
-    assert ratio * tolerance == pytest.approx(33 / 280, rel=1e-3)
+    assert ratio * tolerance == pytest.approx(33 / 280, rel=1e-3, abs=0)
     with pytest.raises(ValueError, match="tolerance"):
         beams.sdof_valid_from(0.0)

@@ -82,8 +82,8 @@ def test_examples_show_the_cores_identification(identify_page, name):
     for value, error in ((fit.zeta, fit.zeta_se), (fit.omega_n, fit.omega_n_se)):
         assert charts_lab.value_with_error(value, error) in shown
     # ... and within the core tests' tolerances of the true system.
-    assert fit.omega_n == pytest.approx(example.truth["omega_n"], rel=5e-3)
-    assert fit.zeta == pytest.approx(example.truth["zeta"], rel=5e-2)
+    assert fit.omega_n == pytest.approx(example.truth["omega_n"], rel=5e-3, abs=0)
+    assert fit.zeta == pytest.approx(example.truth["zeta"], rel=5e-2, abs=0)
     decay = charts(at)["decay_chart"]
     np.testing.assert_array_equal(decode(decay["data"][3]["x"]), result.decrement.peak_times)
     system = identification.oscillator_from_mass(example.truth["m"], fit.omega_n, fit.zeta)
@@ -125,9 +125,9 @@ def test_load_into_sidebar_and_the_added_mass_method(identify_page):
     record = measurement.read_record(example.data, **example.read_options)
     fit = identification.identify_free_decay(record.t, record.y).fit
     system = identification.oscillator_from_mass(0.2, fit.omega_n, fit.zeta)
-    assert at.session_state["m"] == pytest.approx(system.m, rel=1e-12)
-    assert at.session_state["c"] == pytest.approx(system.c, rel=1e-12)
-    assert at.session_state["k"] == pytest.approx(system.k, rel=1e-12)
+    assert at.session_state["m"] == pytest.approx(system.m, rel=1e-12, abs=0)
+    assert at.session_state["c"] == pytest.approx(system.c, rel=1e-12, abs=0)
+    assert at.session_state["k"] == pytest.approx(system.k, rel=1e-12, abs=0)
     assert at.session_state["damping_mode"] == "c"
     at.radio(key="mass_method").set_value("added").run()
     assert any("measure f₂" in i.value for i in at.info)
@@ -252,7 +252,7 @@ def test_good_layouts_are_identified(upload_page, case, data, options):
     )
     fit = identification.identify_free_decay(record.t, record.y).fit
     assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
-    assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4)
+    assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4, abs=0)
 
 
 def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
@@ -319,8 +319,8 @@ def test_default_cantilever_numbers_by_hand(beams_page):
     assert metrics["f₁ one-DOF, √(k/m_eff)/2π"] == f"{math.sqrt(k / m_eff) / (2 * math.pi):.6g} Hz"
     at.button(key="beam_to_sidebar").click().run()
     healthy(at)
-    assert at.session_state["k"] == pytest.approx(k, rel=1e-12)
-    assert at.session_state["m"] == pytest.approx(m_eff, rel=1e-12)
+    assert at.session_state["k"] == pytest.approx(k, rel=1e-12, abs=0)
+    assert at.session_state["m"] == pytest.approx(m_eff, rel=1e-12, abs=0)
 
 
 def test_beam_response_marks_the_sidebar_forcing(beams_page):
@@ -338,7 +338,7 @@ def test_beam_response_marks_the_sidebar_forcing(beams_page):
         E=207e9, I=0.025 * 0.005**3 / 12, rho=7800.0, A=0.025 * 0.005, length=0.5
     )
     expected = abs(beams.receptance(beam, 600.0, x_out=0.5, x_in=0.5, zeta=0.02))
-    assert decode(marker["y"])[0] == pytest.approx(expected, rel=1e-12)
+    assert decode(marker["y"])[0] == pytest.approx(expected, rel=1e-12, abs=0)
     assert "forcing ω = 600 rad/s" in marker["name"]
 
 

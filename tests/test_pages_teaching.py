@@ -89,8 +89,8 @@ def test_decrement_metrics_match_the_exact_value():
     at = start("damping_regimes")  # Fig. 4.1.1: ζ = 0.125
     exact = 2 * math.pi * 0.125 / math.sqrt(1 - 0.125**2)
     metrics = {m.label: float(m.value) for m in at.metric}
-    assert metrics["δ exact, 2πζ/√(1 − ζ²)"] == pytest.approx(exact, rel=1e-5)
-    assert metrics["δ measured, ln(x₁/x₂)"] == pytest.approx(exact, rel=1e-5)
+    assert metrics["δ exact, 2πζ/√(1 − ζ²)"] == pytest.approx(exact, rel=1e-5, abs=0)
+    assert metrics["δ measured, ln(x₁/x₂)"] == pytest.approx(exact, rel=1e-5, abs=0)
 
 
 def test_beats_period_and_envelope():
@@ -101,7 +101,7 @@ def test_beats_period_and_envelope():
     shapes = forced["layout"]["shapes"]
     assert [s["x0"] for s in shapes] == pytest.approx([10 * math.pi, 30 * math.pi])
     envelope = decode(forced["data"][4]["y"])
-    assert envelope.max() == pytest.approx(2 * 0.1 / 0.19, rel=1e-4)  # 2P0/(m(ωn² − ω²))
+    assert envelope.max() == pytest.approx(2 * 0.1 / 0.19, rel=1e-4, abs=0)  # 2P0/(m(ωn² − ω²))
 
 
 def test_undamped_resonance_slope():
@@ -147,7 +147,7 @@ def test_animation_frames_follow_the_response():
     # Fig. 4.1.1 free response by hand: x = X e^{−σt} cos(ωd t − φ).
     sigma, wd = 0.25, math.sqrt(4 - 0.0625)
     X, phi = math.hypot(0.3, (0.5 + sigma * 0.3) / wd), math.atan2((0.5 + sigma * 0.3) / wd, 0.3)
-    assert x == pytest.approx(X * math.exp(-sigma * t) * math.cos(wd * t - phi), rel=1e-12)
+    assert x == pytest.approx(X * math.exp(-sigma * t) * math.cos(wd * t - phi), rel=1e-12, abs=0)
     assert "first" in body(at)  # the window is shortened: said so
 
 

@@ -95,7 +95,7 @@ def test_fig_6_1_2_successive_peaks_shrink_by_the_log_decrement():
         omega_d = mpmath.sqrt(mpmath.mpf(k) / m) * mpmath.sqrt(1 - zeta**2)
         ratio, spacing = float(mpmath.exp(-delta)), float(2 * mpmath.pi / omega_d)
     assert round(float(zeta), 4) == 0.0395
-    assert osc.log_decrement == pytest.approx(float(delta), rel=1e-14)
+    assert osc.log_decrement == pytest.approx(float(delta), rel=1e-14, abs=0)
 
     t = np.arange(0.0, 15.0 * 2.0 * math.pi / osc.omega_n, 0.01)  # the paper's time grid
     r = free_response(osc, x0=x0, v0=v0, t=t)
@@ -182,7 +182,9 @@ def test_fig_4_1_1_matches_the_reference_and_the_papers_recurrence():
     for q, paper in (("x", u), ("v", udot), ("a", uddot)):
         assert normwise_error(getattr(r, q), getattr(exact, q)) <= TOLERANCE, q
         assert normwise_error(getattr(r, q), paper) <= TOLERANCE, q
-    assert r.a[0] == pytest.approx(-1.45, rel=1e-15)  # the script's uddot(1) = (−c v0 − k x0)/m
+    assert r.a[0] == pytest.approx(
+        -1.45, rel=1e-15, abs=0
+    )  # the script's uddot(1) = (−c v0 − k x0)/m
 
 
 # --- Fig. 7.1: m = 1, k = 1, ζ = 0.1 … 1.0, ω = logspace(−1, 1, 400) ---------------------------
@@ -215,7 +217,7 @@ def test_fig_7_1_resonance_peak(zeta):
     osc = Oscillator.from_zeta(m=1.0, k=1.0, zeta=zeta)
     beta_peak = math.sqrt(1.0 - 2.0 * zeta * zeta)
     assert amplification(osc, beta_peak) == pytest.approx(
-        1.0 / (2.0 * zeta * math.sqrt(1.0 - zeta * zeta)), rel=1e-14
+        1.0 / (2.0 * zeta * math.sqrt(1.0 - zeta * zeta)), rel=1e-14, abs=0
     )
     found = minimize_scalar(
         lambda beta: -float(amplification(osc, beta)),

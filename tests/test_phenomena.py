@@ -62,8 +62,8 @@ def test_root_locus_hand_values():
 
 def test_roots_at_zeta_two():
     s1, s2 = sw.Oscillator.from_zeta(m=2.0, k=288.0, zeta=2.0).roots
-    assert s1 == pytest.approx(-12.0 * (2.0 - math.sqrt(3.0)), rel=1e-14)
-    assert s2 == pytest.approx(-12.0 * (2.0 + math.sqrt(3.0)), rel=1e-14)
+    assert s1 == pytest.approx(-12.0 * (2.0 - math.sqrt(3.0)), rel=1e-14, abs=0)
+    assert s2 == pytest.approx(-12.0 * (2.0 + math.sqrt(3.0)), rel=1e-14, abs=0)
 
 
 # --- extrema and the logarithmic decrement --------------------------------------------------------
@@ -77,7 +77,9 @@ def test_measured_decrement_equals_exact(m, c, k, x0, v0):
     t = np.linspace(0.0, 15 * osc.period_n, 901)
     reading = log_decrement_reading(osc, t=t, x0=x0, v0=v0)
     zeta = c / (2 * math.sqrt(k * m))
-    assert reading.exact == pytest.approx(2 * math.pi * zeta / math.sqrt(1 - zeta**2), rel=1e-14)
+    assert reading.exact == pytest.approx(
+        2 * math.pi * zeta / math.sqrt(1 - zeta**2), rel=1e-14, abs=0
+    )
     assert reading.measured.size >= 12
     assert_allclose(reading.measured, reading.exact, rtol=1e-9)
     # Successive maxima are exactly one damped period apart.
@@ -105,7 +107,7 @@ def test_critical_settling_time_by_hand():
     osc = sw.Oscillator.from_zeta(m=2.0, k=288.0, zeta=1.0)
     overshoot, settling = return_to_rest(osc, x0=0.1, v0=0.0)
     assert overshoot == 0.0
-    assert settling == pytest.approx(u / 12.0, rel=1e-13)
+    assert settling == pytest.approx(u / 12.0, rel=1e-13, abs=0)
 
 
 @pytest.mark.parametrize("zeta", [0.05, 0.3, 0.7, 0.9, 1.0, 1.5, 4.0])
@@ -137,7 +139,9 @@ def test_overshoot_fraction_by_hand():
     # From rest, the first swing past equilibrium is e^{−πζ/√(1−ζ²)} of x0.
     zeta = 0.3
     overshoot, _ = return_to_rest(sw.Oscillator.from_zeta(m=1.0, k=4.0, zeta=zeta), x0=0.2, v0=0)
-    assert overshoot == pytest.approx(math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2)), rel=1e-12)
+    assert overshoot == pytest.approx(
+        math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2)), rel=1e-12, abs=0
+    )
 
 
 def test_undamped_never_settles_and_rest_is_refused():
@@ -174,7 +178,7 @@ def test_extreme_overdamping_creeps_back_on_the_slow_mode(m, c, k, x0, v0):
     osc = sw.Oscillator(m=m, c=c, k=k)
     overshoot, settling = return_to_rest(osc, x0=x0, v0=v0)
     assert overshoot == 0.0
-    assert settling == pytest.approx(math.log(50.0) * c / k, rel=1e-12)
+    assert settling == pytest.approx(math.log(50.0) * c / k, rel=1e-12, abs=0)
     assert score_return(osc, x0=x0, v0=v0).settling_time == settling
 
 
@@ -183,7 +187,7 @@ def test_extreme_overdamping_creeps_back_on_the_slow_mode(m, c, k, x0, v0):
 
 def test_beat_period_and_envelope_by_hand():
     osc = sw.Oscillator(m=1.0, c=0.0, k=1.0)
-    assert beat_period(osc, 0.9) == pytest.approx(2 * math.pi / 0.1, rel=1e-13)  # 62.83 s
+    assert beat_period(osc, 0.9) == pytest.approx(2 * math.pi / 0.1, rel=1e-13, abs=0)  # 62.83 s
     assert beat_period(sw.Oscillator(m=2.0, c=0.0, k=8.0), 1.8) == pytest.approx(10 * math.pi)
     # Envelope maximum 2 P0/(m(ωn² − ω²)) = 0.2/0.19 at half a beat period.
     env = beat_envelope(osc, P0=0.1, omega=0.9, t=np.array([0.0, 10 * math.pi]))
@@ -228,8 +232,8 @@ def test_undamped_resonance_grows_at_the_hand_slope():
 def test_light_damping_builds_up_to_the_steady_amplitude():
     osc = sw.Oscillator.from_zeta(m=1.0, k=1.0, zeta=0.05)  # σ = 0.05 1/s, c = 0.1 N·s/m
     steady = steady_resonant_amplitude(osc, P0=0.1)
-    assert steady == pytest.approx(0.1 / (0.1 * 1.0), rel=1e-14)  # P0/(c ωn) = 1 m
-    assert buildup_time(osc) == pytest.approx(math.log(20.0) / 0.05, rel=1e-14)  # 59.9 s
+    assert steady == pytest.approx(0.1 / (0.1 * 1.0), rel=1e-14, abs=0)  # P0/(c ωn) = 1 m
+    assert buildup_time(osc) == pytest.approx(math.log(20.0) / 0.05, rel=1e-14, abs=0)  # 59.9 s
     found = extrema(osc, t=np.linspace(0.0, 300.0, 30_001), x0=0.0, v0=0.0, P0=0.1, omega=1.0)
     peaks = np.abs(found.x)
     # The envelope P0|H|(1 − e^{−σt}) neglects terms of relative size ζ: checked to 0.2 % here.
@@ -239,7 +243,7 @@ def test_light_damping_builds_up_to_the_steady_amplitude():
     i = np.argmax(peaks >= 0.95 * steady)
     crossing = np.interp(0.95 * steady, peaks[i - 1 : i + 1], found.t[i - 1 : i + 1])
     assert abs(crossing - buildup_time(osc)) < 0.25 * osc.period_d
-    assert peaks[-1] == pytest.approx(steady, rel=1e-5)
+    assert peaks[-1] == pytest.approx(steady, rel=1e-5, abs=0)
 
 
 def test_resonance_envelope_joins_the_undamped_limit():

@@ -28,7 +28,7 @@ def test_transmissibility_limits():
     assert_allclose(transmissibility(ZETAS, 0.0), 1.0, rtol=0)
     assert transmissibility(0.0, 1.0) == math.inf
     # Above β = √2 isolation: at β = 3, ζ = 0: 1/8 (hand).
-    assert transmissibility(0.0, 3.0) == pytest.approx(1 / 8, rel=1e-15)
+    assert transmissibility(0.0, 3.0) == pytest.approx(1 / 8, rel=1e-15, abs=0)
 
 
 def test_unbalance_limits():
@@ -48,9 +48,9 @@ def test_undamped_resonance_is_infinite_like_the_amplification(ratio):
     assert ratio(0.0, 1.0) == math.inf
     # At β = 1 both are √(1 + 4ζ²)/(2ζ) and 1/(2ζ) (hand): 5e299 at ζ = 1e-300, and beyond
     # float64 (about 1e323) at the subnormal ζ = 5e-324, which overflowed with a RuntimeWarning.
-    assert ratio(1e-300, 1.0) == pytest.approx(5e299, rel=1e-15)
+    assert ratio(1e-300, 1.0) == pytest.approx(5e299, rel=1e-15, abs=0)
     assert ratio(5e-324, 1.0) == math.inf
-    assert ratio(0.0, 1.0 + 2.0**-52) == pytest.approx(2.0**51, rel=1e-12)
+    assert ratio(0.0, 1.0 + 2.0**-52) == pytest.approx(2.0**51, rel=1e-12, abs=0)
 
 
 def test_peaks_by_hand_for_zeta_0_2():
@@ -62,8 +62,8 @@ def test_peaks_by_hand_for_zeta_0_2():
         method="bounded",
         options={"xatol": 1e-10},
     )
-    assert best.x == pytest.approx(1 / math.sqrt(0.92), rel=1e-7)  # 1.04257
-    assert -best.fun == pytest.approx(1 / (0.4 * math.sqrt(0.96)), rel=1e-12)  # 2.55155
+    assert best.x == pytest.approx(1 / math.sqrt(0.92), rel=1e-7, abs=0)  # 1.04257
+    assert -best.fun == pytest.approx(1 / (0.4 * math.sqrt(0.96)), rel=1e-12, abs=0)  # 2.55155
     # Transmissibility: the peak is at β² = (√(1 + 8ζ²) − 1)/(4ζ²).
     best = minimize_scalar(
         lambda b: -transmissibility(zeta, b),
@@ -71,7 +71,7 @@ def test_peaks_by_hand_for_zeta_0_2():
         method="bounded",
         options={"xatol": 1e-10},
     )
-    assert best.x == pytest.approx(math.sqrt(math.sqrt(1.32) - 1) / 0.4, rel=1e-7)  # 0.96473
+    assert best.x == pytest.approx(math.sqrt(math.sqrt(1.32) - 1) / 0.4, rel=1e-7, abs=0)  # 0.96473
 
 
 def test_force_transmitted_to_the_base_from_the_exact_response():
@@ -84,7 +84,7 @@ def test_force_transmitted_to_the_base_from_the_exact_response():
         steady = sw.forced_response(osc, P0=P0, omega=omega, t=t).steady
         transmitted = k * steady.x + osc.c * steady.v
         assert np.abs(transmitted).max() / P0 == pytest.approx(
-            transmissibility(zeta, beta), rel=1e-6
+            transmissibility(zeta, beta), rel=1e-6, abs=0
         )
 
 
@@ -97,7 +97,7 @@ def test_unbalance_ratio_from_the_exact_response():
         assert P0 == pytest.approx(m0 * e * omega**2)
         t = np.linspace(0.0, 2 * math.pi / omega, 4001)
         X = np.abs(sw.forced_response(osc, P0=P0, omega=omega, t=t).steady.x).max()
-        assert m * X / (m0 * e) == pytest.approx(unbalance_ratio(zeta, beta), rel=1e-6)
+        assert m * X / (m0 * e) == pytest.approx(unbalance_ratio(zeta, beta), rel=1e-6, abs=0)
 
 
 def test_base_excitation_against_an_ode_solver():
@@ -124,7 +124,7 @@ def test_base_excitation_steady_amplitude_is_the_transmissibility():
     osc = sw.Oscillator.from_zeta(m=1.0, k=1.0, zeta=0.3)
     t = np.linspace(200.0, 200.0 + 2 * math.pi / 1.5, 2001)  # transient decayed by e^{−60}
     x = base_excitation_response(osc, Y=0.1, omega=1.5, t=t).x
-    assert np.abs(x).max() / 0.1 == pytest.approx(transmissibility(0.3, 1.5), rel=1e-6)
+    assert np.abs(x).max() / 0.1 == pytest.approx(transmissibility(0.3, 1.5), rel=1e-6, abs=0)
 
 
 def test_bad_input_names_the_parameter():

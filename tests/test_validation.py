@@ -184,7 +184,7 @@ def test_a_single_time_gives_the_value_of_the_whole_window():
             assert getattr(alone, q)[0] == pytest.approx(getattr(whole, q)[i], rel=1e-14, abs=1e-15)
     at_zero = free_response(OSC, x0=0.1, v0=-0.2, t=[0.0])
     assert (at_zero.x[0], at_zero.v[0]) == (0.1, -0.2)
-    assert at_zero.a[0] == pytest.approx((-1.0 * -0.2 - 8.0 * 0.1) / 2.0, rel=1e-15)
+    assert at_zero.a[0] == pytest.approx((-1.0 * -0.2 - 8.0 * 0.1) / 2.0, rel=1e-15, abs=0)
 
 
 def test_results_are_read_only_and_the_callers_array_is_not():
