@@ -785,7 +785,7 @@ class RandomResponseSpectra:
         Root mean square of the displacement over the record, in m.
     rms_theory : float
         √(∫_0^bandwidth |H(2πf)|² sinc⁴(fΔt) S_f df) with the nominal flat
-        S_f = rms_force² / bandwidth, in m.
+        S_f = rms_force² / bandwidth, in m; ``inf`` when c = 0 and f_n lies in the band.
     rms_error : float
         rms / rms_theory − 1, dimensionless.
     psd_error : float
@@ -846,6 +846,12 @@ def random_response_spectra(
     gain = np.abs(frequency_response(osc, 2.0 * math.pi * frequency)) ** 2
     predicted = gain * _hold_power(frequency, forcing.step) * force_psd
     band = (frequency > 0.0) & (frequency <= forcing.bandwidth)
+    if not np.any(band):
+        shortest = math.ceil(rate / forcing.bandwidth)
+        raise ValueError(
+            f"segment = {segment!r} samples resolves {rate / length:g} Hz, coarser than the "
+            f"bandwidth {forcing.bandwidth:g} Hz; use segment >= {shortest}"
+        )
     psd_error = float(np.sqrt(np.mean(np.log10(response_psd[band] / predicted[band]) ** 2)))
     rms = float(np.sqrt(np.mean(response.x**2)))
     variance = _band_variance(osc, forcing.psd_level, forcing.bandwidth, forcing.step)

@@ -370,6 +370,15 @@ def test_single_sample_and_empty_grids():
             ),
             "RandomForcing",
         ),
+        (  # Welch lines 12.5 Hz apart: none in a 0.5 Hz band (a mean of nothing before)
+            lambda: ex.random_response_spectra(
+                sw.Oscillator(m=1, c=1, k=1),
+                noise := ex.random_force(np.linspace(0.0, 10.0, 1001), rms=1.0, bandwidth=0.5),
+                ex.excitation_response(sw.Oscillator(m=1, c=1, k=1), noise),
+                segment=8,
+            ),
+            "segment = 8",
+        ),
     ],
 )
 def test_bad_input_names_the_parameter(call, name):
