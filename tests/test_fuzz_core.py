@@ -4,6 +4,9 @@ The functions are found by walking the core modules (every module of ``sdofweb``
 builders and the Streamlit layer), so a function added later is fuzzed the day it appears. Each
 argument is drawn by its parameter name: floats from zero, subnormals, 1e-300, 1e300, NaN, ±inf
 and negatives; arrays holding such values; oscillators, beams and forcings built from them.
+Half the draws instead take every argument from the function's valid range (``IN_RANGE_BY_NAME``,
+``IN_RANGE_CALLS``), and each target must return a value in at least ``MIN_RETURNED_SHARE`` of its
+calls: a target whose every draw is refused would pass without its results ever being checked.
 The contract: a call returns finite numbers (no NaN or infinity anywhere in the result, except
 where the docstring promises an infinity: ``ALLOWED_INFINITIES``; a NaN never) or raises
 ValueError. numpy warnings are errors (``error::RuntimeWarning`` in pyproject.toml), so a silent
@@ -27,6 +30,7 @@ import os
 import pkgutil
 import resource
 import signal
+from collections import defaultdict
 from collections.abc import Callable, Mapping
 
 import numpy as np
@@ -209,7 +213,11 @@ BY_NAME: dict[str, st.SearchStrategy] = {
     "element": st.sampled_from(["cantilever", "axial rod", "spring", "", "cantilever "]),
     "detrend": st.sampled_from(["none", "mean", "linear", "quadratic", ""]),
     "text": st.text(max_size=20),
-    "name": st.text(max_size=12),
+    # A few wrong names, not st.text: the catalogue holds three names, and an unbounded hostile
+    # draw would crowd them out.
+    "name": st.sampled_from(
+        [*importlib.import_module("sdofweb.examples").example_names(), "", "x", "rig ", "RIG"]
+    ),
     "data": st.one_of(st.text(max_size=200), st.binary(max_size=200)),
     "time_column": st.one_of(small_ints, st.text(max_size=5)),
     "value_column": st.one_of(small_ints, st.text(max_size=5)),
@@ -324,6 +332,320 @@ def _strategy(function: Callable, parameter: inspect.Parameter) -> st.SearchStra
     return BY_NAME.get(parameter.name, extreme_floats)
 
 
+# -- in range: half the draws take every argument from its function's valid range ------------
+# Hostile draws alone are nearly all refused for a function of several parameters (each one must
+# be valid for the call to return), so a NaN in a result could never be seen there.
+
+moderate = st.floats(0.1, 10.0)  # a valid value of nearly every physical parameter
+moderate_arrays = st.lists(moderate, min_size=1, max_size=12).map(np.array)
+moderate_times = st.builds(
+    lambda end, n: np.linspace(0.0, end, n), st.floats(0.1, 30.0), st.integers(1, 50)
+)
+moderate_oscillators = st.builds(
+    Oscillator.from_zeta,
+    m=moderate,
+    k=moderate,
+    zeta=st.one_of(st.sampled_from([0.0, 1.0]), st.floats(0.0, 3.0)),
+)
+moderate_beams = st.builds(
+    _lazy("beams", "Beam"),
+    EI=moderate,
+    mass_per_length=moderate,
+    length=moderate,
+    ends=st.sampled_from(["clamped-free", "pinned-pinned", "free-free"]),
+)
+small_counts = st.integers(1, 10)
+
+
+def _decay(zeta: float, periods: float, n: int, offset: float) -> tuple[np.ndarray, np.ndarray]:
+    """A sampled free decay: ``periods`` damped periods of ζ in ``n`` samples about ``offset``."""
+    t = np.linspace(0.0, periods * 2.0 * math.pi, n)
+    return t, offset + np.exp(-zeta * t) * np.cos(math.sqrt(1.0 - zeta * zeta) * t)
+
+
+decays = st.builds(
+    _decay, st.floats(0.0, 0.2), st.floats(3.0, 20.0), st.integers(60, 400), st.floats(-1.0, 1.0)
+)
+
+
+def _decay_csv(record: tuple[np.ndarray, np.ndarray], time_unit: str, value_unit: str) -> dict:
+    t, y = record
+    scale = 1e3 if time_unit == "ms" else 1.0
+    rows = (f"{float(ti) * scale!r},{float(yi)!r}" for ti, yi in zip(t, y, strict=True))
+    data = "\n".join(["t,y", *rows])
+    return {"data": data, "time_unit": time_unit, "value_unit": value_unit}
+
+
+def _record_arguments(quantity: str) -> st.SearchStrategy:
+    units = list(importlib.import_module("sdofweb.measurement").QUANTITY_UNITS[quantity])
+    return st.builds(_decay_csv, decays, st.sampled_from(["s", "ms"]), st.sampled_from(units)).map(
+        lambda kwargs: {**kwargs, "quantity": quantity}
+    )
+
+
+def _on_beam(ends: str) -> st.SearchStrategy:
+    """A beam with these ends and positions on it, as fractions of its length times it."""
+    return st.builds(
+        lambda beam, fractions: (beam, beam.length * np.array(fractions)),
+        moderate_beams.map(lambda beam: dataclasses.replace(beam, ends=ends)),
+        st.lists(st.floats(0.0, 1.0), min_size=1, max_size=12),
+    )
+
+
+any_ends = st.sampled_from(["clamped-free", "pinned-pinned", "free-free"])
+# Scalars for a parameter annotated float; IN_RANGE_BY_NAME also holds arrays where one is taken.
+IN_RANGE_SCALARS: dict[str, st.SearchStrategy] = {
+    "zeta": st.floats(0.0, 0.9),
+    "omega": moderate,
+    "beta": st.floats(0.0, 5.0),
+    "tip_mass": st.floats(0.0, 10.0),
+}
+IN_RANGE_BY_NAME: dict[str, st.SearchStrategy] = {
+    "osc": moderate_oscillators,
+    "t": moderate_times,
+    "omega": st.one_of(moderate, moderate_arrays),
+    "x": moderate_arrays,
+    "y": moderate_arrays,
+    "beta": st.one_of(st.floats(0.0, 5.0), st.lists(st.floats(0.0, 5.0), max_size=8).map(np.array)),
+    "zeta": st.one_of(st.floats(0.0, 2.0), st.lists(st.floats(0.0, 2.0), max_size=8).map(np.array)),
+    "force_fraction": st.lists(st.floats(-1.0, 1.0), min_size=1, max_size=12).map(np.array),
+    "tip_mass": st.one_of(st.floats(0.0, 10.0), moderate_arrays),
+    "stiffnesses": st.lists(moderate, min_size=1, max_size=5),
+    "zetas": st.lists(st.floats(0.0, 3.0), min_size=1, max_size=3).map(tuple),
+    "n": small_counts,
+    "n_modes": small_counts,
+    "points": st.integers(2, 100),
+    "samples": st.integers(3, 100),
+    "harmonics": st.integers(1, 20),
+    "cycles": small_counts,
+    "segment": st.integers(8, 64),
+    "derivative": st.integers(0, 3),
+    "seed": st.integers(0, 1000),
+    "digits": st.integers(1, 10),
+    "fraction": st.floats(0.01, 0.99),
+    "band": st.floats(0.01, 0.5),
+    "tolerance": st.floats(1e-6, 0.5),
+    "mass_ratio": st.floats(0.0, 1e6),
+    "static_friction": st.none(),
+    "c_max": st.one_of(st.none(), moderate),
+    "text": st.floats(-1e6, 1e6).map(repr),
+    "name": st.sampled_from(importlib.import_module("sdofweb.examples").example_names()),
+    "data": csv_tables,
+    "layout": st.builds(_lazy("mechanism", "Layout"), amplitude=moderate),
+    "beam": moderate_beams,
+    "forcing": st.builds(
+        _lazy("excitation", "step_force"), t=moderate_times, amplitude=moderate, start=moderate
+    ),
+    "series": st.builds(
+        _lazy("excitation", "square_wave_series"),
+        amplitude=moderate,
+        period=moderate,
+        harmonics=st.integers(1, 20),
+    ),
+    "config": st.builds(
+        _config,
+        m=moderate,
+        k=moderate,
+        c=moderate,
+        x0=moderate,
+        v0=moderate,
+        P0=moderate,
+        omega=moderate,
+        duration=st.floats(1.0, 30.0),
+    ),
+    "response": st.builds(
+        lambda osc, t: importlib.import_module("sdofweb.response").free_response(
+            osc, x0=1.0, v0=0.0, t=t
+        ),
+        moderate_oscillators,
+        moderate_times,
+    ),
+    "kind": st.sampled_from(list(importlib.import_module("sdofweb.exercises").KINDS)),
+}
+
+
+def _coil(wire: float, index: float, coils: float) -> dict[str, float]:
+    """A coil spring's geometry: coil diameter ``index`` times the wire's, > 1."""
+    return {"wire_diameter": wire, "coil_diameter": wire * index, "active_coils": coils}
+
+
+coils = st.builds(_coil, st.floats(1e-4, 1e-2), st.floats(1.5, 20.0), st.floats(1.0, 30.0))
+elements_module = importlib.import_module("sdofweb.elements")
+element_models = st.one_of(
+    coils.map(lambda geometry: {"element": "coil spring", **geometry}),
+    st.fixed_dictionaries(
+        {
+            "element": st.sampled_from(
+                ["axial rod", "cantilever", "simply supported", "fixed-fixed", "torsional shaft"]
+            ),
+            "section": st.builds(elements_module.circular_section, st.floats(1e-3, 0.1)),
+            "length": moderate,
+        }
+    ),
+).flatmap(
+    lambda kwargs: st.sampled_from(list(elements_module.MATERIALS.values())).map(
+        lambda material: {**kwargs, "material": material}
+    )
+)
+
+
+def _random_forcing(t: np.ndarray, rms: float, band_fraction: float, seed: int):
+    """Random forcing on ``t`` with a bandwidth from one frequency line (0) to Nyquist (1)."""
+    step = float(t[1] - t[0])
+    resolution, nyquist = 1.0 / (t.size * step), 0.5 / step
+    bandwidth = resolution + band_fraction * (nyquist - resolution)
+    excitation = importlib.import_module("sdofweb.excitation")
+    return {"t": t, "rms": rms, "bandwidth": bandwidth, "seed": seed}, excitation.random_force
+
+
+random_times = st.builds(np.linspace, st.just(0.0), st.floats(1.0, 30.0), st.integers(16, 200))
+random_forcings = st.builds(
+    _random_forcing, random_times, moderate, st.floats(0.0, 1.0), st.integers(0, 1000)
+)
+
+
+def _random_response(osc: Oscillator, forcing_call, segment: int) -> dict:
+    kwargs, random_force = forcing_call
+    forcing = random_force(**kwargs)
+    excitation = importlib.import_module("sdofweb.excitation")
+    response = excitation.excitation_response(osc, forcing)
+    return {"osc": osc, "forcing": forcing, "response": response, "segment": segment}
+
+
+undamped_oscillators = st.builds(Oscillator, m=moderate, c=st.just(0.0), k=moderate)
+# Parameters whose valid range is narrower in one function, by label.
+IN_RANGE_BY_FUNCTION: dict[str, dict[str, st.SearchStrategy]] = {
+    "phenomena.beat_period": {"osc": undamped_oscillators},
+    "phenomena.beat_envelope": {"osc": undamped_oscillators},
+}
+
+
+# Functions whose valid arguments depend on one another: whole keyword sets.
+IN_RANGE_CALLS: dict[str, st.SearchStrategy] = {
+    "beams.mode_shapes": st.builds(
+        lambda on_beam, n, derivative: {
+            "beam": on_beam[0],
+            "x": on_beam[1],
+            "n": n,
+            "derivative": derivative,
+        },
+        any_ends.flatmap(_on_beam),
+        small_counts,
+        st.integers(0, 3),
+    ),
+    "beams.rigid_body_modes": _on_beam("free-free").map(
+        lambda on_beam: {"beam": on_beam[0], "x": on_beam[1]}
+    ),
+    "beams.receptance": st.builds(
+        lambda on_beam, omega, zeta, n_modes: {
+            "beam": on_beam[0],
+            "omega": omega,
+            "x_out": float(on_beam[1][0]),
+            "x_in": float(on_beam[1][-1]),
+            "zeta": zeta,
+            "n_modes": n_modes,
+        },
+        any_ends.flatmap(_on_beam),
+        IN_RANGE_BY_NAME["omega"],
+        st.floats(0.0, 0.9),
+        small_counts,
+    ),
+    "beams.tip_mass_study": st.fixed_dictionaries(
+        {
+            "beam": moderate_beams.map(lambda beam: dataclasses.replace(beam, ends="clamped-free")),
+            "tip_mass": IN_RANGE_BY_NAME["tip_mass"],
+        }
+    ),
+    "friction.coulomb_decay_comparison": st.builds(
+        # equivalent damping ratio 2F/(π k x0) below 1: F below π k x0 / 2
+        lambda m, k, x0, share, cycles: {
+            "m": m,
+            "k": k,
+            "x0": x0,
+            "friction": share * k * x0,
+            "cycles": cycles,
+        },
+        moderate,
+        moderate,
+        moderate,
+        st.floats(0.01, 1.5),
+        small_counts,
+    ),
+    "mechanism.force_arrow": st.builds(
+        lambda layout, pairs: {
+            "layout": layout,
+            "x": np.array([x for x, _ in pairs]),
+            "force_fraction": np.array([f for _, f in pairs]),
+        },
+        IN_RANGE_BY_NAME["layout"],
+        st.lists(st.tuples(moderate, st.floats(-1.0, 1.0)), min_size=1, max_size=12),
+    ),
+    "identification.added_mass_method": st.builds(
+        lambda f1, fraction, delta_m: {"f1": f1, "f2": f1 * fraction, "delta_m": delta_m},
+        moderate,
+        st.floats(0.1, 0.99),
+        moderate,
+    ),
+    "elements.coil_spring_stiffness": st.builds(
+        lambda modulus, geometry: {"shear_modulus": modulus, **geometry}, moderate, coils
+    ),
+    "elements.coil_spring_mass": st.builds(
+        lambda density, geometry: {"density": density, **geometry}, moderate, coils
+    ),
+    "elements.element_model": element_models,
+    "excitation.random_force": random_forcings.map(lambda call: call[0]),
+    "excitation.random_response_spectra": st.builds(
+        _random_response, moderate_oscillators, random_forcings, st.integers(8, 64)
+    ),
+    "measurement.suggested_read_options": csv_tables.map(
+        lambda data: {"layout": importlib.import_module("sdofweb.measurement").table_layout(data)}
+    ),
+    "elements.tube_section": st.builds(
+        lambda outer, fraction: {"outer_diameter": outer, "inner_diameter": outer * fraction},
+        moderate,
+        st.floats(0.0, 0.99),
+    ),
+    "identification.identify_free_decay": decays.map(
+        lambda record: dict(zip("ty", record, strict=True))
+    ),
+    "measurement.read_record": st.sampled_from(
+        list(importlib.import_module("sdofweb.measurement").QUANTITY_UNITS)
+    ).flatmap(_record_arguments),
+}
+
+# A target whose calls returned a value less often than this fails: its drawn arguments were
+# nearly all refused, so the contract went untested.
+MIN_RETURNED_SHARE = 0.2
+
+
+FLOAT_ANNOTATIONS = {"float", "float | None"}
+
+
+def _in_range_strategy(
+    label: str, parameter: inspect.Parameter, hostile: st.SearchStrategy
+) -> st.SearchStrategy:
+    """The valid range of a parameter: by function and name, by name, else moderate floats for a
+    float, else (data of a fixed type) the hostile strategy."""
+    if parameter.name in IN_RANGE_BY_FUNCTION.get(label, {}):
+        return IN_RANGE_BY_FUNCTION[label][parameter.name]
+    scalar = str(parameter.annotation) in FLOAT_ANNOTATIONS
+    if scalar and parameter.name in IN_RANGE_SCALARS:
+        return IN_RANGE_SCALARS[parameter.name]
+    if parameter.name in IN_RANGE_BY_NAME:
+        return IN_RANGE_BY_NAME[parameter.name]
+    if scalar:
+        return moderate
+    return hostile
+
+
+def _assert_enough_returned(label: str, returned: list[bool]) -> None:
+    share = sum(returned) / max(len(returned), 1)
+    assert share >= MIN_RETURNED_SHARE, (
+        f"{label}: only {sum(returned)} of {len(returned)} calls returned a value "
+        f"({share:.0%} < {MIN_RETURNED_SHARE:.0%}); draw more of its valid range (IN_RANGE_BY_NAME)"
+    )
+
+
 # Infinities a docstring promises (the physics has them), by function and field name. A NaN is
 # never allowed.
 ALLOWED_INFINITIES: dict[str, set[str]] = {
@@ -341,6 +663,7 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "phenomena.buildup_time": {"result"},  # −ln(1 − fraction)/σ: inf when c = 0
     "response.velocity_zero_time": {"result"},  # inf when ζ >= 1 and v keeps its sign
     "friction.coulomb_free_response": {"rest_time"},  # inf when it creeps to rest (ζ >= 1)
+    "excitation.random_response_spectra": {"rms_theory"},  # inf: c = 0 with f_n in the band
     "Oscillator.quality_factor": {"result"},
     "Oscillator.period_d": {"result"},
     "Oscillator.log_decrement": {"result"},
@@ -439,13 +762,14 @@ def _too_slow(signum, frame):
     raise CallTooSlow(f"no answer within {CALL_TIME_LIMIT_S} s")
 
 
-def _check_outcome(label: str, call: Callable[[], object]) -> None:
+def _check_outcome(label: str, call: Callable[[], object]) -> bool:
+    """Call, and check the result; True when it returned one, False for a ValueError."""
     previous = signal.signal(signal.SIGALRM, _too_slow)
     signal.setitimer(signal.ITIMER_REAL, CALL_TIME_LIMIT_S)
     try:
         result = call()
     except ValueError:
-        return
+        return False
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
@@ -458,14 +782,22 @@ def _check_outcome(label: str, call: Callable[[], object]) -> None:
     assert not nan, f"{label} returned NaN in {sorted(set(nan))}"  # never promised
     bad = set(_non_finite_fields(result)) - ALLOWED_INFINITIES.get(label, set())
     assert not bad, f"{label} returned an infinity in {sorted(bad)}"
+    return True
 
 
-def _draw_kwargs(data, function: Callable) -> dict:
+def _draw_kwargs(data, label: str, function: Callable) -> dict:
+    """Arguments for one call: every one hostile, or (half the draws) every one in range."""
+    in_range = data.draw(st.booleans(), label="in range")
+    if in_range and label in IN_RANGE_CALLS:
+        return data.draw(IN_RANGE_CALLS[label], label="arguments")
     kwargs = {}
     for parameter in _fuzzable_parameters(function):
         if parameter.default is not parameter.empty and data.draw(st.booleans()):
             continue  # leave the default
-        kwargs[parameter.name] = data.draw(_strategy(function, parameter), label=parameter.name)
+        strategy = _strategy(function, parameter)
+        if in_range:
+            strategy = _in_range_strategy(label, parameter, strategy)
+        kwargs[parameter.name] = data.draw(strategy, label=parameter.name)
     return kwargs
 
 
@@ -482,11 +814,17 @@ def _marked(label: str, function: Callable):
 
 
 @pytest.mark.parametrize(("label", "function"), [_marked(label, fn) for label, fn in TARGETS])
-@fuzz(max_examples=20)
-@given(data=st.data())
-def test_public_function_returns_finite_numbers_or_raises_value_error(label, function, data):
-    kwargs = _draw_kwargs(data, function)
-    _check_outcome(label, lambda: function(**kwargs))
+def test_public_function_returns_finite_numbers_or_raises_value_error(label, function):
+    returned = []  # per call: True for a result, False for a ValueError
+
+    @fuzz(max_examples=40)
+    @given(data=st.data())
+    def call_with_drawn_arguments(data):
+        kwargs = _draw_kwargs(data, label, function)
+        returned.append(_check_outcome(label, lambda: function(**kwargs)))
+
+    call_with_drawn_arguments()
+    _assert_enough_returned(label, returned)
 
 
 OSCILLATOR_PROPERTIES = sorted(
@@ -494,35 +832,88 @@ OSCILLATOR_PROPERTIES = sorted(
 )
 
 
-@fuzz(max_examples=100)
-@given(osc=oscillators, P0=extreme_floats, x0=extreme_floats, v0=extreme_floats)
-def test_oscillator_properties_and_methods(osc, P0, x0, v0):
-    for name in OSCILLATOR_PROPERTIES:
-        if name == "regime":
-            assert osc.regime in sdofweb.REGIMES
-            continue
-        _check_outcome(f"Oscillator.{name}", lambda name=name: getattr(osc, name))
-    _check_outcome("Oscillator.static_deflection", lambda: osc.static_deflection(P0))
-    _check_outcome("Oscillator.free_amplitude_phase", lambda: osc.free_amplitude_phase(x0, v0))
+def _assert_each_returned_enough(returned: dict[str, list[bool]]) -> None:
+    for label, outcomes in returned.items():
+        _assert_enough_returned(label, outcomes)
 
 
-@fuzz(max_examples=100)
-@given(m=extreme_floats, k=extreme_floats, zeta=extreme_floats)
-def test_oscillator_from_zeta(m, k, zeta):
-    _check_outcome("Oscillator.from_zeta", lambda: Oscillator.from_zeta(m=m, k=k, zeta=zeta))
+hostile_or_moderate = st.one_of(extreme_floats, moderate)
 
 
-@fuzz(max_examples=30)
-@given(config=BY_NAME["config"])
-def test_config_methods(config):
-    for name in ("times", "sample_count", "samples_per_period", "response", "to_query"):
-        _check_outcome(f"Config.{name}", getattr(config, name))
+def test_oscillator_properties_and_methods():
+    returned = defaultdict(list)
+
+    @fuzz(max_examples=100)
+    @given(
+        osc=st.one_of(oscillators, moderate_oscillators),
+        P0=hostile_or_moderate,
+        x0=hostile_or_moderate,
+        v0=hostile_or_moderate,
+    )
+    def call_each(osc, P0, x0, v0):
+        for name in OSCILLATOR_PROPERTIES:
+            if name == "regime":
+                assert osc.regime in sdofweb.REGIMES
+                continue
+            label = f"Oscillator.{name}"
+            returned[label].append(_check_outcome(label, lambda name=name: getattr(osc, name)))
+        for label, call in [
+            ("Oscillator.static_deflection", lambda: osc.static_deflection(P0)),
+            ("Oscillator.free_amplitude_phase", lambda: osc.free_amplitude_phase(x0, v0)),
+        ]:
+            returned[label].append(_check_outcome(label, call))
+
+    call_each()
+    _assert_each_returned_enough(returned)
 
 
-@fuzz(max_examples=30)
-@given(series=BY_NAME["series"], t=times)
-def test_fourier_series_evaluate(series, t):
-    _check_outcome("FourierSeries.evaluate", lambda: series.evaluate(t))
+def test_oscillator_from_zeta():
+    returned = []
+
+    @fuzz(max_examples=100)
+    @given(
+        st.one_of(
+            st.tuples(extreme_floats, extreme_floats, extreme_floats),
+            st.tuples(moderate, moderate, IN_RANGE_SCALARS["zeta"]),
+        )
+    )
+    def call(arguments):
+        m, k, zeta = arguments
+        label = "Oscillator.from_zeta"
+        returned.append(_check_outcome(label, lambda: Oscillator.from_zeta(m=m, k=k, zeta=zeta)))
+
+    call()
+    _assert_enough_returned("Oscillator.from_zeta", returned)
+
+
+def test_config_methods():
+    returned = defaultdict(list)
+
+    @fuzz(max_examples=30)
+    @given(config=st.one_of(BY_NAME["config"], IN_RANGE_BY_NAME["config"]))
+    def call_each(config):
+        for name in ("times", "sample_count", "samples_per_period", "response", "to_query"):
+            label = f"Config.{name}"
+            returned[label].append(_check_outcome(label, getattr(config, name)))
+
+    call_each()
+    _assert_each_returned_enough(returned)
+
+
+def test_fourier_series_evaluate():
+    returned = []
+
+    @fuzz(max_examples=30)
+    @given(
+        series=st.one_of(BY_NAME["series"], IN_RANGE_BY_NAME["series"]),
+        t=st.one_of(times, moderate_times),
+    )
+    def call(series, t):
+        label = "FourierSeries.evaluate"
+        returned.append(_check_outcome(label, lambda: series.evaluate(t)))
+
+    call()
+    _assert_enough_returned("FourierSeries.evaluate", returned)
 
 
 def test_every_parameter_has_a_strategy():
