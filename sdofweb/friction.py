@@ -6,7 +6,9 @@ motion is the free response of the linear oscillator about the shifted centre e 
 instant is found in closed form (half a damped period π/ωd from rest, an arctangent otherwise)
 or, for ζ >= 1, by a bracketed root of the exact velocity to full precision. At a stop the mass
 stays put when the spring force |k x| does not exceed the static friction force F_s; otherwise it
-slides back.
+slides back. That test allows for rounding: a spring force within a few ulps of F_s (of the terms
+that gave x) counts as the boundary k|x| = F_s, where the mass sticks; without viscous damping the
+stops from rest are |x0| − 2jF/k in one step each, not an accumulating sum.
 """
 
 from __future__ import annotations
@@ -22,6 +24,12 @@ from sdofweb.response import free_response, velocity_zero_time
 
 #: The most stops one response computes before refusing (the friction is then too small to matter).
 MAX_STOPS = 100_000
+
+#: A spring force k|x| at most this many ulps of k × (the terms that gave x) above the static
+#: friction F_s counts as the boundary k|x| = F_s, where the mass sticks: rounding the inputs and
+#: x itself puts an exact boundary (x0 = 3F/k) on either side of it.
+STICK_ULPS = 4
+_EPS = float(np.finfo(float).eps)
 
 
 @dataclass(frozen=True)
@@ -44,7 +52,7 @@ class FrictionResponse:
     stop_positions : numpy.ndarray
         Displacement at each stop, in m.
     final_position : float
-        Where the mass comes to rest, in m, with |k x| <= F_s.
+        Where the mass comes to rest, in m, with |k x| <= F_s (within :data:`STICK_ULPS` ulps).
     rest_time : float
         When it comes to rest, in s: 0 if it never moves, ``math.inf`` if it only creeps towards
         its final position (ζ >= 1 from rest).
@@ -117,8 +125,12 @@ def coulomb_free_response(
     stop_times, stop_positions = [], []
     time, rest_time = 0.0, 0.0
     half_decay = math.exp(-0.5 * osc.log_decrement) if osc.zeta < 1.0 else 0.0
+    # x's rounding is a few ulps of `scale`, the magnitude of the terms it was computed from.
+    # Without damping, the j-th stop from rest at the anchor has |x| = |anchor| − 2jF/k (one step).
+    scale = anchor_scale = abs(x)
+    anchor, half_cycles = x, 0
     while True:
-        if v == 0.0 and k * abs(x) <= static:
+        if v == 0.0 and k * abs(x) <= static + STICK_ULPS * _EPS * k * scale:
             rest_time = time
             break
         direction = math.copysign(1.0, v) if v != 0.0 else -math.copysign(1.0, x)
@@ -132,11 +144,21 @@ def coulomb_free_response(
         if math.isinf(duration):
             x, rest_time = centre, math.inf
             break
-        if v == 0.0:  # half a damped cycle from rest: y → −y e^{−δ/2}, exactly −y when c = 0
+        if v == 0.0 and osc.c == 0.0:  # |x| falls by exactly 2F/k per half cycle from rest
+            half_cycles += 1
+            travel = half_cycles * (2.0 * friction / k)
+            x = -math.copysign(1.0, x) * (abs(anchor) - travel)
+            scale = anchor_scale + travel
+            if travel > abs(anchor):  # it ended on the side it started from: count from here
+                anchor, anchor_scale, half_cycles = x, scale, 0
+        elif v == 0.0:  # half a damped cycle from rest: y → −y e^{−δ/2}
             x = centre - offset * half_decay
+            scale = half_decay * scale + abs(centre) + abs(offset * half_decay)
         else:
-            stop = free_response(osc, x0=offset, v0=v, t=np.array([duration]))
-            x = centre + float(stop.x[0])
+            stop = float(free_response(osc, x0=offset, v0=v, t=np.array([duration])).x[0])
+            x = centre + stop
+            scale = anchor_scale = abs(centre) + abs(stop)
+            anchor, half_cycles = x, 0
         time += duration
         v = 0.0
         stop_times.append(time)

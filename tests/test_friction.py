@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import mpmath
 import numpy as np
@@ -15,6 +16,8 @@ from scipy.integrate import simpson, solve_ivp
 import sdofweb as sw
 from sdofweb import friction as fr
 from sdofweb.response import velocity_zero_time
+
+EPS = np.finfo(float).eps
 
 
 def test_hand_derived_rest_position_and_stops():
@@ -39,6 +42,16 @@ def test_hand_derived_rest_position_and_stops():
     assert sticky.final_position == pytest.approx(-0.08, abs=1e-15)
 
 
+def _half_cycles(k, friction, x0) -> int:
+    """The least n >= 0 with k|x0| − 2nF <= F, in exact rational arithmetic on the inputs.
+
+    Each half cycle from rest at x_i ends at −(|x_i| − 2F/k) sign(x_i); it starts only if
+    k|x_i| > F.
+    """
+    k, friction, x0 = Fraction(k), Fraction(friction), abs(Fraction(x0))
+    return max(0, math.ceil((k * x0 - friction) / (2 * friction)))
+
+
 @given(
     st.floats(0.1, 10.0),
     st.floats(1.0, 1e4),
@@ -46,11 +59,8 @@ def test_hand_derived_rest_position_and_stops():
     st.floats(-1.0, 1.0).filter(lambda x: abs(x) > 1e-6),
 )
 def test_half_cycle_count_and_rest_position_without_viscous_damping(m, k, friction, x0):
-    # Each half cycle from rest at x_i ends at −(|x_i| − 2F/k) sign(x_i); it starts only if
-    # k|x_i| > F. So the number of half cycles is the least n >= 0 with |x0| − 2nF/k <= F/k.
-    reach = (k * abs(x0) / friction - 1.0) / 2.0
-    assume(abs(reach - round(reach)) > 1e-6 and reach < 5000)
-    n = max(0, math.ceil(reach))
+    n = _half_cycles(k, friction, x0)
+    assume(n < 5000)
     osc = sw.Oscillator(m=m, c=0.0, k=k)
     r = fr.coulomb_free_response(osc, friction=friction, x0=x0, v0=0.0, t=[0.0])
     assert r.stop_times.size == n
@@ -62,6 +72,48 @@ def test_half_cycle_count_and_rest_position_without_viscous_damping(m, k, fricti
         magnitudes = np.abs(np.concatenate(([x0], r.stop_positions)))
         assert_allclose(-np.diff(magnitudes[:n]), 2 * friction / k, rtol=1e-9, atol=1e-15)
         assert_allclose(r.stop_times, np.arange(1, n + 1) * math.pi / osc.omega_n, rtol=1e-13)
+
+
+def test_released_where_the_last_half_cycle_ends_on_the_boundary_it_sticks_there():
+    # m = k = 1, F = 0.2, x0 = 1: 1 → −0.6 → 0.2 = F/k, where k|x| = F: it sticks at 2π s (float
+    # rounding put it at 0.2000000000000001 and sent it on a third half cycle, to rest at 3π).
+    osc = sw.Oscillator(m=1.0, c=0.0, k=1.0)
+    r = fr.coulomb_free_response(osc, friction=0.2, x0=1.0, v0=0.0, t=[0.0])
+    assert_allclose(r.stop_positions, [-0.6, 0.2], rtol=0, atol=4e-16)
+    assert r.rest_time == pytest.approx(2 * math.pi, rel=1e-15, abs=0)
+    # m = k = F = 1, x0 = 3: 3 → −1, where k|x| = F exactly: it rests there after one stop.
+    r = fr.coulomb_free_response(osc, friction=1.0, x0=3.0, v0=0.0, t=[0.0])
+    assert list(r.stop_positions) == [-1.0] and r.final_position == -1.0
+    assert r.rest_time == math.pi
+
+
+BOUNDARY_CASES = [
+    (friction, k, n)
+    for friction in ("0.1", "0.2", "0.3", "0.7")
+    for k in ("1", "3", "10")
+    for n in range(22)
+]
+
+
+@pytest.mark.parametrize(("friction", "k", "n"), BOUNDARY_CASES)
+def test_released_from_an_odd_multiple_of_f_over_k_it_sticks_after_that_many_half_cycles(
+    friction, k, n
+):
+    # x0 = (2n+1)F/k: in exact arithmetic on the decimal inputs, after n half cycles |x| = F/k and
+    # k|x| = F, so it sticks there. The float inputs round these values: the stick test allows
+    # for that rounding (before, 106 of these 264 cases took a different number of half cycles).
+    exact_f, exact_k = Fraction(friction), Fraction(k)
+    x0 = float((2 * n + 1) * exact_f / exact_k)
+    osc = sw.Oscillator(m=1.0, c=0.0, k=float(exact_k))
+    r = fr.coulomb_free_response(osc, friction=float(exact_f), x0=x0, v0=0.0, t=[0.0])
+    assert r.stop_times.size == n
+    edge = float(exact_f / exact_k)
+    assert r.final_position == pytest.approx((-1) ** n * edge, rel=8 * (2 * n + 1) * EPS, abs=0)
+    # 1e-9 of x0 off the boundary, either way, is far beyond rounding: exact arithmetic on the
+    # float inputs (_half_cycles) decides.
+    for off in (x0 * (1 - 1e-9), x0 * (1 + 1e-9)):
+        r = fr.coulomb_free_response(osc, friction=float(exact_f), x0=off, v0=0.0, t=[0.0])
+        assert r.stop_times.size == _half_cycles(float(exact_k), float(exact_f), off)
 
 
 def test_energy_lost_per_half_cycle_is_friction_times_distance():
