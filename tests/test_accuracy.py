@@ -27,7 +27,14 @@ from sdofweb import (
 )
 
 EPS = np.finfo(np.float64).eps
-TOLERANCE = 1e-12  # worst normwise relative error allowed against the reference
+TOLERANCE = 1e-12  # worst normwise relative error allowed against the reference, in any case
+# Each case is also held to what float64 achieves on it: sin, cos and exp of a rounded phase Ωt
+# err by about ε Ωt (DESIGN.md §3), so the floor of a response y is
+# ε max_t (1 + Ωt)|y(t)| / max_t |y(t)| normwise, Ω = max(ωn, ω) (phase_floor). Measured here
+# (2 cores, numpy 2.4.6): worst error / floor 1.9 total, 2.2 steady, 2.6 transient, 0.83 in the
+# near-resonance branch (ζ <= 1e-10, β within 1e-9 of 1), with medians 0.2 to 0.5. PHASE_ROUNDINGS
+# holds every case to 10 times its floor: 4x the worst, 12x near resonance, where a 50x loss fails.
+PHASE_ROUNDINGS = 10.0
 
 ZETAS = (0.0, 1e-10, 0.3, 1.0 - 1e-12, 1.0, 1.0 + 1e-12, 2.0, 10.0)
 BETAS = (0.001, 0.5, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 3.0, 10.0)
@@ -112,6 +119,24 @@ def well_conditioned(case: Case) -> bool:
 STEADY_CASES = [case for case in CASES if case.forced and well_conditioned(case)]
 
 
+def phase_floor(case: Case, parts: list[np.ndarray], scale: float) -> float:
+    """ε max_t (1 + Ωt) Σ|part(t)| / scale: the error of evaluating ``parts`` at phases Ωt that
+    were each rounded once, relative to ``scale``; Ω = max(ωn, ω) in rad/s."""
+    s = case.system
+    weight = 1.0 + max(math.sqrt(s.k / s.m), s.omega) * np.array(case.times)
+    size = np.max(weight * np.sum(np.abs(parts), axis=0))
+    return float(EPS * size / scale) if scale > 0.0 else 0.0
+
+
+def beyond_floor(errors: dict[str, float], floors: dict[str, float]) -> dict[str, float]:
+    """The quantities whose error exceeds min(TOLERANCE, PHASE_ROUNDINGS × floor), with it."""
+    return {
+        q: error
+        for q, error in errors.items()
+        if not error <= min(TOLERANCE, PHASE_ROUNDINGS * floors[q])
+    }
+
+
 @pytest.fixture(scope="module")
 def worst(accuracy_report):
     """Collects the worst error per check and prints it when the module ends."""
@@ -182,12 +207,18 @@ def test_reference_solves_the_initial_value_problem(system):
 
 @pytest.mark.parametrize("case", CASES, ids=[case.label for case in CASES])
 def test_response_matches_reference(case, worst):
-    """x, v, a within 1e-12 normwise of the exact response, free and forced, x0, v0 nonzero."""
+    """x, v, a within 10 phase floors (and 1e-12) normwise of the exact response, free and
+    forced, x0, v0 nonzero."""
     exact = reference(case.system, case.times)
     response = case.computed()
     errors = {q: normwise_error(getattr(response, q), getattr(exact, q)) for q in "xva"}
-    error = record(worst, "total x, v, a (normwise)", errors, case.label)
-    assert error <= TOLERANCE, (case.label, errors)
+    floors = {}
+    for q in "xva":
+        y = getattr(exact, q)
+        floors[q] = phase_floor(case, [y], float(np.max(np.abs(y))))
+    record(worst, "total x, v, a (normwise)", errors, case.label)
+    record(worst, "total / phase floor", {q: errors[q] / floors[q] for q in "xva"}, case.label)
+    assert not beyond_floor(errors, floors), (case.label, errors, floors)
 
 
 def test_steady_cases_leave_out_only_the_neighbourhood_of_undamped_resonance():
@@ -210,20 +241,29 @@ def test_steady_and_transient_match_reference(case, worst):
     """
     exact = reference(case.system, case.times)
     response = case.computed()
-    steady = {
-        q: normwise_error(getattr(response.steady, q), getattr(exact, q + "_s")) for q in "xva"
-    }
-    record(worst, "steady x, v, a (normwise)", steady, case.label)
-    transient = {}
+    steady, transient, steady_floors, transient_floors = {}, {}, {}, {}
     for q in "xva":
         exact_steady = getattr(exact, q + "_s")
         exact_transient = getattr(exact, q) - exact_steady
+        steady[q] = normwise_error(getattr(response.steady, q), exact_steady)
+        steady_floors[q] = phase_floor(case, [exact_steady], float(np.max(np.abs(exact_steady))))
         scale = max(np.max(np.abs(exact_transient)), np.max(np.abs(exact_steady)))
         error = np.max(np.abs(getattr(response.transient, q) - exact_transient))
         transient[q] = float(error / scale)
+        transient_floors[q] = phase_floor(case, [exact_transient, exact_steady], scale)
+    record(worst, "steady x, v, a (normwise)", steady, case.label)
     record(worst, "transient x, v, a (normwise, scaled by the parts)", transient, case.label)
-    assert max(steady.values()) <= TOLERANCE, (case.label, steady)
-    assert max(transient.values()) <= TOLERANCE, (case.label, transient)
+    record(
+        worst, "steady / phase floor", {q: steady[q] / steady_floors[q] for q in "xva"}, case.label
+    )
+    record(
+        worst,
+        "transient / phase floor",
+        {q: transient[q] / transient_floors[q] for q in "xva"},
+        case.label,
+    )
+    assert not beyond_floor(steady, steady_floors), (case.label, steady, steady_floors)
+    assert not beyond_floor(transient, transient_floors), (case.label, transient)
 
 
 @pytest.mark.parametrize("m, k", SYSTEMS)
