@@ -65,9 +65,16 @@ def test_page_survives_a_hostile_link(page):
 
 
 def test_no_raw_html_from_the_app():
-    """Nothing in the app renders raw HTML: no unsafe_allow_html, st.html or components."""
-    sources = [APP, *(ROOT / "app_pages").glob("*.py"), *(ROOT / "sdofweb").glob("*.py")]
+    """Nothing in the app renders raw HTML: no unsafe_allow_html, st.html or components.
+
+    Every module of the pages and the package is read, subpackages included (the Streamlit calls
+    live in sdofweb/ui/ and any later subpackage).
+    """
+    sources = [APP, *(ROOT / "app_pages").rglob("*.py"), *(ROOT / "sdofweb").rglob("*.py")]
+    package = ROOT / "sdofweb"
+    nested = [source for source in sources if package in source.parents[1:]]
+    assert any("import streamlit" in source.read_text() for source in nested)
     for source in sources:
         text = source.read_text()
         for forbidden in ("unsafe_allow_html", "st.html(", "components.html", "components.v1"):
-            assert forbidden not in text, f"{source.name} uses {forbidden}"
+            assert forbidden not in text, f"{source.relative_to(ROOT)} uses {forbidden}"

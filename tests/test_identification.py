@@ -153,10 +153,18 @@ def test_crop_to_the_free_decay_after_release():
 # Noise: the standard errors mean what they say ----------------------------------------------------
 
 
+NOISE_DRAWS = 300  # 5 ms a fit
+
+
 def test_standard_errors_match_the_scatter_over_noise_realisations():
+    # Over N draws the sample standard deviation of a normal estimate has relative standard
+    # deviation 1/sqrt(2(N - 1)) = 0.041 for N = 300 (the reported errors themselves vary by 2 %
+    # between draws, which adds 0.1 % to their mean's). The band of ±3.5 of those, 0.857 to
+    # 1.143, passes correct standard errors but for 5e-4 of seeds, and fails errors 1.3x too large
+    # or too small but for 3e-4; the 40 draws and band 0.7 to 1.4 before passed both.
     t, clean = _decay(omega_n=20.0, zeta=0.02, dt=0.005, duration=5.0)
     estimates, errors = [], []
-    for seed in range(40):
+    for seed in range(NOISE_DRAWS):
         noisy = clean + np.random.default_rng(seed).normal(0.0, 0.02, t.size)
         fit = identify_free_decay(t, noisy).fit
         estimates.append((fit.omega_n, fit.zeta))
@@ -164,9 +172,11 @@ def test_standard_errors_match_the_scatter_over_noise_realisations():
     estimates, errors = np.array(estimates), np.array(errors)
     scatter = estimates.std(axis=0, ddof=1)
     ratio = errors.mean(axis=0) / scatter
-    assert np.all((0.7 < ratio) & (ratio < 1.4)), ratio
+    band = 3.5 / math.sqrt(2 * (NOISE_DRAWS - 1))
+    assert np.all(np.abs(ratio - 1.0) < band), (ratio, band)
+    # within 2 standard errors: 95.4 %, binomial standard deviation 1.2 % over 300 draws
     covered = np.abs(estimates - [20.0, 0.02]) < 2 * errors
-    assert covered.mean(axis=0).min() >= 0.85
+    assert covered.mean(axis=0).min() >= 0.954 - 3.5 * math.sqrt(0.954 * 0.046 / NOISE_DRAWS)
 
 
 # Known mass and the added-mass method -------------------------------------------------------------
