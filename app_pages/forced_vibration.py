@@ -6,6 +6,7 @@ import streamlit as st
 
 from sdofweb import captions, energy, parameters, phenomena, transmissibility, ui
 from sdofweb.charts import teaching as charts_teaching
+from sdofweb.frequency import undamped_resonance
 
 config = ui.current_config()
 osc = config.oscillator
@@ -29,7 +30,7 @@ t = config.times()
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
 at_resonance = math.isclose(omega, osc.omega_n, rel_tol=1e-9)
 envelope, events, facts, period = None, [], [], None
-if osc.c == 0.0 and omega == osc.omega_n:
+if undamped_resonance(osc, omega):
     envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "linear growth P₀t/(2mωn)")
     facts.append(
         f"Undamped resonance: no steady state; the amplitude grows at P₀/(2mωn) = "
@@ -59,7 +60,7 @@ ui.chart(figure, key="forced_chart", caption=caption)
 for fact in facts:
     st.markdown(fact)
 
-if not (osc.c == 0.0 and omega == osc.omega_n):
+if not undamped_resonance(osc, omega):
     amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
     columns = st.columns(3)
     columns[0].metric("steady amplitude X = P₀|H|", f"{amplitude:.4g} m")

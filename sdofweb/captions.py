@@ -32,13 +32,9 @@ def _system(osc: Oscillator) -> str:
     )
 
 
-def _undamped_resonance(osc: Oscillator, omega: float) -> bool:
-    return osc.c == 0.0 and osc.k == osc.m * omega * omega
-
-
 def _steady(osc: Oscillator, P0: float, omega: float) -> str:
     """The steady state under P0 sin(ωt), or its absence at undamped resonance."""
-    if _undamped_resonance(osc, omega):
+    if frequency.undamped_resonance(osc, omega):
         return (
             f"at ω = ωn there is no steady state: the amplitude grows at P₀/(2mωn) = "
             f"{_n(P0 / (2.0 * osc.m * osc.omega_n))} m/s"

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sdofweb import _checks
-from sdofweb.frequency import frequency_response, phase_lag
+from sdofweb.frequency import frequency_response, phase_lag, undamped_resonance
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response, forced_response, free_response
 
@@ -240,10 +240,9 @@ def steady_amplitude_phase(osc: Oscillator, *, P0: float, omega: float) -> tuple
     """
     P0 = _checks.finite("P0", P0)
     omega = _checks.non_negative("omega", omega)
-    receptance = complex(frequency_response(osc, omega))
-    if not math.isfinite(abs(receptance)):
+    if undamped_resonance(osc, omega):
         raise ValueError(f"omega = {omega!r} is the undamped natural frequency: no steady state")
-    amplitude = abs(P0) * abs(receptance)
+    amplitude = abs(P0) * abs(complex(frequency_response(osc, omega)))
     _checks.in_float64(f"P0 = {P0!r}, omega = {omega!r} and {osc}", amplitude)
     return amplitude, float(phase_lag(osc, omega))
 

@@ -1,4 +1,10 @@
-"""Frequency response of the oscillator to P0 sin(ωt): receptance, amplification and phase lag."""
+"""Frequency response of the oscillator to P0 sin(ωt): receptance, amplification and phase lag.
+
+Near resonance everything hangs on the detuning k − mω², a difference of two nearly equal
+numbers: it is computed here with error-free products (Dekker's), so that it is exact to the
+rounding of its own value, and a detuning within the rounding of the inputs themselves
+(:data:`RESONANCE_ULPS`) is resonance, k = mω² exactly: ω = ωn = √(k/m), rounded, is in tune.
+"""
 
 from __future__ import annotations
 
@@ -8,6 +14,36 @@ import numpy as np
 
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
+
+#: A detuning |k − mω²| of at most this many ulps of k is resonance, k = mω²: rounding m, k and
+#: ω = √(k/m) to float64 detunes by up to 1.5 ulps of k (0.54 at m = 10, k = 100).
+RESONANCE_ULPS = 4
+_EPS = float(np.finfo(float).eps)
+_SPLITTER = 134217729.0  # 2^27 + 1: Veltkamp's split of a float64 into two 26-bit halves
+
+
+def _split(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    scaled = _SPLITTER * a
+    high = scaled - (scaled - a)
+    return high, a - high
+
+
+def _two_product(a, b) -> tuple[np.ndarray, np.ndarray]:
+    """p, e with p = fl(a b) and a b = p + e exactly (Dekker), for |a|, |b| below 1e290."""
+    product = a * b
+    a_high, a_low = _split(np.asarray(a, dtype=float))
+    b_high, b_low = _split(np.asarray(b, dtype=float))
+    error = ((a_high * b_high - product) + a_high * b_low + a_low * b_high) + a_low * b_low
+    return product, error
+
+
+def _stiffness_excess(osc: Oscillator, omega: np.ndarray) -> np.ndarray:
+    """The detuning k − mω² in N/m, exact to its own rounding; 0.0 within RESONANCE_ULPS of k."""
+    square, square_error = _two_product(omega, omega)  # ω² = square + square_error
+    inertia, inertia_error = _two_product(osc.m, square)
+    # k − inertia is exact near resonance (Sterbenz); m · square_error is below ulp(mω²) / 2.
+    excess = (osc.k - inertia) - (inertia_error + osc.m * square_error)
+    return np.where(np.abs(excess) <= RESONANCE_ULPS * _EPS * osc.k, 0.0, excess)
 
 
 def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
@@ -24,9 +60,11 @@ def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
     -------
     numpy.ndarray
         Complex, shaped like ``omega``. The steady response to P0 sin(ωt) is
-        P0 |H| sin(ωt − ψ) with ψ = −arg H. Exactly at undamped resonance (c = 0 and k = mω²)
-        the response has no steady state and H is complex infinity there; so it is where c is so
-        small (below about 1e-300 N·s/m) that |H| at resonance exceeds the float64 range.
+        P0 |H| sin(ωt − ψ) with ψ = −arg H. At undamped resonance (c = 0 and k = mω² to within
+        :data:`RESONANCE_ULPS` ulps of k, as at ω = ωn rounded) the response has no steady state
+        and H is complex infinity there; so it is where c is so small (below about
+        1e-300 N·s/m) that |H| at resonance exceeds the float64 range. Elsewhere H is exact to a
+        few roundings of its own value, however close to resonance.
 
     Raises
     ------
@@ -34,10 +72,36 @@ def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
         If any ω is negative or not finite.
     """
     omega = _checks.frequency_array(omega)
-    denominator = (osc.k - osc.m * omega * omega) + 1j * (osc.c * omega)
+    denominator = _stiffness_excess(osc, omega) + 1j * (osc.c * omega)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         receptance = 1.0 / denominator
     return np.where(np.isfinite(receptance), receptance, complex(np.inf, 0.0))
+
+
+def undamped_resonance(osc: Oscillator, omega: float) -> bool:
+    """Whether P0 sin(ωt) drives the oscillator at undamped resonance, where no steady state exists.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    omega : float
+        Forcing circular frequency in rad/s, >= 0.
+
+    Returns
+    -------
+    bool
+        True where H(ω) is complex infinity (:func:`frequency_response`): c = 0 and k = mω² to
+        within :data:`RESONANCE_ULPS` ulps of k (ω = ωn rounded included), or c so small that
+        |H| passes float64 there. The response then grows without bound.
+
+    Raises
+    ------
+    ValueError
+        If ω is negative or not a finite number.
+    """
+    omega = _checks.non_negative("omega", omega)
+    return bool(np.isinf(frequency_response(osc, omega)))
 
 
 def amplification(osc: Oscillator, omega: object) -> np.ndarray:
@@ -76,10 +140,10 @@ def phase_lag(osc: Oscillator, omega: object) -> np.ndarray:
     -------
     numpy.ndarray
         Float, shaped like ``omega``: 0 below and π above resonance when c = 0, and π/2 at
-        undamped resonance, where the particular solution −(P0 t / 2mω) cos(ωt) lags by a quarter
-        period.
+        resonance (within :data:`RESONANCE_ULPS`, as for :func:`frequency_response`), where with
+        c = 0 the particular solution −(P0 t / 2mω) cos(ωt) lags by a quarter period.
     """
     omega = _checks.frequency_array(omega)
-    stiffness_excess = osc.k - osc.m * omega * omega
+    stiffness_excess = _stiffness_excess(osc, omega)
     lag = np.arctan2(osc.c * omega, stiffness_excess)
     return np.where((stiffness_excess == 0) & (osc.c * omega == 0), math.pi / 2, lag)

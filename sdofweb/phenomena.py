@@ -15,7 +15,7 @@ import numpy as np
 
 from sdofweb import _checks
 from sdofweb.energy import motion
-from sdofweb.frequency import frequency_response
+from sdofweb.frequency import frequency_response, undamped_resonance
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response, free_response, velocity_zero_time
 
@@ -464,7 +464,7 @@ def _undamped_detuning(osc: Oscillator, omega: float) -> float:
     if osc.c != 0.0:
         raise ValueError(f"beats need c = 0, got c = {osc.c!r}")
     omega = _checks.non_negative("omega", omega)
-    if omega == osc.omega_n:
+    if undamped_resonance(osc, omega):
         raise ValueError(f"omega = {omega!r} equals omega_n: resonance, not beats")
     return osc.omega_n - omega
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sdofweb import _checks
-from sdofweb.frequency import frequency_response
+from sdofweb.frequency import frequency_response, undamped_resonance
 from sdofweb.oscillator import Oscillator
 
 
@@ -63,8 +63,9 @@ class ForcedResponse(Response):
     ----------
     steady : Response
         The steady-state (particular) part P0 |H| sin(ωt − ψ). At undamped resonance
-        (c = 0 and k = mω²) no steady state exists and this is the particular solution
-        −(P0 t / 2mω) cos(ωt), whose amplitude grows linearly.
+        (c = 0 and k = mω² to within the rounding of the inputs, as at ω = ωn:
+        :func:`sdofweb.frequency.undamped_resonance`) no steady state exists and this is the
+        particular solution −(P0 t / 2mω) cos(ωt), whose amplitude grows linearly.
     transient : Response
         The free response that makes steady + transient meet the initial conditions.
 
@@ -349,8 +350,8 @@ def forced_response(
     ForcedResponse
         The total x (m), v (m/s), a (m/s²) shaped like ``t``, exact through resonance and critical
         damping, with ``steady`` and ``transient`` parts whose sum is the total. At undamped
-        resonance (c = 0, ω = ωn) ``steady`` is the growing particular solution
-        −(P0 ωn t / 2k) cos(ωn t).
+        resonance (c = 0, ω = ωn to within the rounding of the inputs) ``steady`` is the growing
+        particular solution −(P0 ωn t / 2k) cos(ωn t).
 
     Raises
     ------
@@ -374,7 +375,7 @@ def _forced(
     basis, kernels = _free_basis(osc, t)
     phase = omega * t
     forcing = np.stack((np.cos(phase), np.sin(phase)))
-    if not np.isfinite(frequency_response(osc, omega)):  # undamped resonance: no steady state
+    if undamped_resonance(osc, omega):  # no steady state
         steady = _resonant_particular(osc, P0, omega, t, forcing)
         x_p0, v_p0 = 0.0, -P0 / (2.0 * osc.m * omega)
     else:

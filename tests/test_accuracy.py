@@ -25,6 +25,7 @@ from sdofweb import (
     frequency_response,
     phase_lag,
 )
+from sdofweb.frequency import RESONANCE_ULPS
 
 EPS = np.finfo(np.float64).eps
 TOLERANCE = 1e-12  # worst normwise relative error allowed against the reference, in any case
@@ -266,9 +267,26 @@ def test_steady_and_transient_match_reference(case, worst):
     assert not beyond_floor(transient, transient_floors), (case.label, transient)
 
 
+def tuned_receptance(m: float, c: float, k: float, omega: float) -> tuple[mpmath.mpc, float]:
+    """Exact H (m/N) and its condition number, a detuning within the rounding of the inputs
+    (RESONANCE_ULPS ulps of k, as at ω = ωn rounded) taken as resonance, k = mω²."""
+    with mpmath.workdps(DIGITS):
+        detuning = mpmath.mpf(k) - mpmath.mpf(m) * mpmath.mpf(omega) ** 2
+        if abs(detuning) > RESONANCE_ULPS * EPS * k:
+            return receptance(m, c, k, omega), condition(m, c, k, omega)
+        damping = mpmath.mpf(c) * mpmath.mpf(omega)
+        if damping == 0:
+            return mpmath.mpc(mpmath.inf, 0), math.inf
+        size = mpmath.mpf(k) + mpmath.mpf(m) * mpmath.mpf(omega) ** 2 + damping
+        return 1 / mpmath.mpc(0, damping), float(size / damping)
+
+
 @pytest.mark.parametrize("m, k", SYSTEMS)
 def test_frequency_response_matches_reference(m, k, worst):
-    """H, k|H| and ψ = −arg H within a few roundings times the condition number of H."""
+    """H, k|H| and ψ = −arg H within a few roundings times the condition number of H.
+
+    At β = 1 for m = 3, k = 7, ω = ωn rounded detunes by 0.52 ulps of k: resonance.
+    """
     omega_n = math.sqrt(k / m)
     for zeta in ZETAS:
         osc = Oscillator(m=m, c=2.0 * zeta * math.sqrt(k * m), k=k)
@@ -276,8 +294,7 @@ def test_frequency_response_matches_reference(m, k, worst):
         H = frequency_response(osc, omega)
         gain, lag = amplification(osc, omega), phase_lag(osc, omega)
         for i, w in enumerate(omega.tolist()):
-            exact = receptance(m, osc.c, k, w)
-            kappa = condition(m, osc.c, k, w)
+            exact, kappa = tuned_receptance(m, osc.c, k, w)
             if math.isinf(kappa):  # undamped resonance: H is complex infinity, lag a quarter period
                 assert math.isinf(abs(H[i])) and math.isinf(gain[i])
                 assert lag[i] == pytest.approx(math.pi / 2, abs=1e-15)
@@ -311,6 +328,71 @@ def test_free_amplitude_phase_rebuilds_the_free_response():
         assert X >= 0.0 and -math.pi < phi <= math.pi
         assert normwise_error(rebuilt, exact.x) <= TOLERANCE
     assert Oscillator.from_zeta(m=3.0, k=7.0, zeta=1.0).free_amplitude_phase(0.3, 0.1) is None
+
+
+# --- resonance as a student reaches it: omega=osc.omega_n ---------------------------------------
+
+INTEGER_SYSTEMS = [(m, k) for m in range(1, 41) for k in range(1, 51)]
+
+
+def test_omega_n_is_undamped_resonance_for_every_integer_system():
+    """ω = ωn rounded, or 2π f_n, is resonance: H infinite, lag π/2 (k − mω² == 0 failed for ωn
+    in 993 of these 2,000 systems, giving |H| about 1e11 to 1e16 and a lag of 0 or π)."""
+    missed = []
+    for m, k in INTEGER_SYSTEMS:
+        osc = Oscillator(m=float(m), c=0.0, k=float(k))
+        for omega in (osc.omega_n, 2.0 * math.pi * osc.f_n):
+            H, lag = complex(frequency_response(osc, omega)), float(phase_lag(osc, omega))
+            if not (
+                math.isinf(abs(H)) and lag == math.pi / 2 and amplification(osc, omega) > 1e308
+            ):
+                missed.append((m, k, omega, H, lag))
+    assert not missed, f"{len(missed)} of {2 * len(INTEGER_SYSTEMS)} missed, first {missed[:3]}"
+
+
+def test_resonant_steady_part_at_omega_n_is_the_growing_particular_solution():
+    """m = 10, k = 100, ω = ωn rounded: steady = −(P0 t / 2mω) cos ωt (hand), not 1.4e12 m."""
+    osc = Oscillator(m=10.0, c=0.0, k=100.0)
+    omega = osc.omega_n
+    assert 100.0 - 10.0 * omega * omega != 0.0  # detuned by rounding alone
+    t = np.linspace(0.0, 2.0, 201)
+    r = forced_response(osc, P0=3.0, omega=omega, t=t, x0=0.1, v0=0.2)
+    growth = -3.0 / (2.0 * 10.0 * omega)
+    envelope = abs(growth) * t[-1]
+    assert_allclose(r.steady.x, growth * t * np.cos(omega * t), rtol=0, atol=4 * EPS * envelope)
+    assert_allclose(r.steady.x + r.transient.x, r.x, rtol=0, atol=1e-15)
+    with mpmath.workdps(DIGITS):  # the total at t = 2 s, for the exact ωn = √10
+        w = mpmath.sqrt(10)
+        exact = (3 / (2 * 100)) * (mpmath.sin(2 * w) - 2 * w * mpmath.cos(2 * w))
+        exact += 0.1 * mpmath.cos(2 * w) + 0.2 / w * mpmath.sin(2 * w)
+    assert r.x[-1] == pytest.approx(float(exact), rel=1e-14, abs=0)
+
+
+NEAR_RESONANCE = [
+    (m, k, zeta) for m, k in ((3.0, 7.0), (10.0, 100.0), (0.37, 4.1e3)) for zeta in (0.0, 1e-15)
+]
+
+
+@pytest.mark.parametrize(("m", "k", "zeta"), NEAR_RESONANCE)
+def test_receptance_beside_resonance_is_exact_to_rounding(m, k, zeta):
+    """ω = ωn (1 + jε), j = −60 ... 60: H within 4 roundings of the exact H of these float
+    inputs (mpmath), a detuning within RESONANCE_ULPS of k taken as resonance, where |H| = 1/(cω).
+
+    The detuning k − mω² is as small as the roundings of mω² (up to 0.5 ulp of k each): computed
+    directly, H was off by up to 36 % here at ζ = 1e-15, and finite at ζ = 0, β = 1."""
+    osc = Oscillator.from_zeta(m=m, k=k, zeta=zeta)
+    omega = osc.omega_n * (1.0 + EPS * np.arange(-60, 61))
+    H, lag = frequency_response(osc, omega), phase_lag(osc, omega)
+    worst_H = worst_lag = 0.0
+    for i, w in enumerate(omega.tolist()):
+        exact, _ = tuned_receptance(m, osc.c, k, w)
+        with mpmath.workdps(DIGITS):
+            if mpmath.isinf(exact.real):
+                assert math.isinf(abs(H[i])) and lag[i] == math.pi / 2
+                continue
+            worst_H = max(worst_H, float(abs(mpmath.mpc(complex(H[i])) - exact) / abs(exact)))
+            worst_lag = max(worst_lag, float(abs(lag[i] - abs(mpmath.arg(exact)))))
+    assert worst_H <= 4 * EPS and worst_lag <= 4 * EPS, (worst_H, worst_lag)
 
 
 # --- limits derived by hand -----------------------------------------------------------------

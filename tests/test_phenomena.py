@@ -196,6 +196,11 @@ def test_beat_period_and_envelope_by_hand():
         beat_period(sw.Oscillator(m=1.0, c=0.1, k=1.0), 0.9)
     with pytest.raises(ValueError, match="resonance"):
         beat_envelope(osc, P0=0.1, omega=1.0, t=np.array([0.0]))
+    # ω = 2π f_n is ωn rounded twice (1 ulp off here): resonance too, not beats 2.8e16 s apart
+    tuned = sw.Oscillator(m=1.0, c=0.0, k=3.0)
+    assert 2 * math.pi * tuned.f_n != tuned.omega_n
+    with pytest.raises(ValueError, match="resonance"):
+        beat_period(tuned, 2 * math.pi * tuned.f_n)
 
 
 def test_exact_response_beats_inside_the_envelope():
