@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from fractions import Fraction
 
 import numpy as np
 from scipy.optimize import brentq
@@ -520,14 +521,53 @@ def tip_mass_beta_l(mass_ratio: float) -> float:
     """
     mu = _checks.non_negative("mass_ratio", mass_ratio)
     bare = float(beta_l_roots("clamped-free", 1)[0])
-    if mu == 0.0:
-        return bare
 
     def equation(x: float) -> float:
         plain, skew = _cantilever_series(x)
         return plain / (1.0 + mu) + (mu / (1.0 + mu)) * x * skew
 
+    # The equation is positive at 0 and, for M > 0, negative at the bare root; where it does not
+    # come out negative there (M/m_beam below about 4e-17) the root is the bare one to rounding.
+    if not equation(bare) < 0.0:
+        return bare
     return brentq(equation, 0.0, bare, xtol=1e-300, rtol=4 * _EPS)
+
+
+def _rayleigh_excess_coefficients(terms: int = 14) -> tuple[float, ...]:
+    """Coefficients of y², y³, ... in N(y) = A(y) + (3 − (33/140) y) B(y), y = (βL)⁴.
+
+    A = 1 + cos βL cosh βL = 2 + Σ_{k>=1} (−4)^k y^k/(4k)! and
+    B = (cos βL sinh βL − sin βL cosh βL)/(βL)³ = Σ_{k>=0} (−4)^{k+1} y^k/(4k+3)!, in exact
+    rationals: the coefficients of 1 and y vanish (Rayleigh's 33/140 is exact to first order in
+    m_beam/M), so N's series starts at y².
+    """
+    a = [Fraction(2)] + [Fraction((-4) ** k, math.factorial(4 * k)) for k in range(1, terms)]
+    b = [Fraction((-4) ** (k + 1), math.factorial(4 * k + 3)) for k in range(terms)]
+    shifted = [Fraction(0), *b[:-1]]
+    excess = [
+        a_k + 3 * b_k - Fraction(33, 140) * s_k for a_k, b_k, s_k in zip(a, b, shifted, strict=True)
+    ]
+    return tuple(float(c) for c in excess[2:])
+
+
+_RAYLEIGH_EXCESS = _rayleigh_excess_coefficients()
+
+
+def _sdof_relative_error(beta_l: float) -> float:
+    """√(k/m_eff)/ω_exact − 1 at the root βL of the tip-mass equation, without cancellation.
+
+    With y = (βL)⁴ and A, B as in :func:`_rayleigh_excess_coefficients`, the root's mass ratio is
+    μ = −A/(yB), so (ω_sdof/ω_exact)² = 3/((μ + 33/140) y) = 1 + N/D with D = (33/140) y B − A.
+    N is summed from its exact series, so the error keeps its relative precision where the two
+    frequencies agree to many digits (about 8e-4 (m_beam/M)² for a heavy tip mass).
+    """
+    y = beta_l**4
+    plain, skew = _cantilever_series(beta_l)
+    excess = 0.0
+    for coefficient in reversed(_RAYLEIGH_EXCESS):
+        excess = excess * y + coefficient
+    ratio_minus_one = excess * y * y / ((33.0 / 140.0) * y * (skew / beta_l**3) - plain)
+    return ratio_minus_one / (math.sqrt(1.0 + ratio_minus_one) + 1.0)
 
 
 @dataclass(frozen=True)
@@ -547,7 +587,8 @@ class TipMassStudy:
     omega_massless_beam : numpy.ndarray
         √(k / M), the estimate that ignores the beam's mass, in rad/s (infinite at M = 0).
     relative_error : numpy.ndarray
-        (omega_sdof − omega_exact) / omega_exact (dimensionless): +1.46 % at M = 0, → 0 as M grows.
+        (omega_sdof − omega_exact) / omega_exact (dimensionless): +1.46 % at M = 0, → 0 as M grows
+        (about 8e-4 (m_beam/M)², computed to full relative precision, not as a difference).
     """
 
     tip_mass: np.ndarray
@@ -592,7 +633,8 @@ def tip_mass_study(beam: Beam, tip_mass: object) -> TipMassStudy:
     if masses.size and masses.min() < 0.0:
         raise ValueError(f"tip_mass must be finite and >= 0 kg, got {float(masses.min())!r}")
     ratio = masses / beam.mass
-    exact = np.array([tip_mass_beta_l(float(mu)) for mu in ratio]) ** 2 * beam.frequency_scale
+    roots = [tip_mass_beta_l(float(mu)) for mu in ratio]
+    exact = np.array(roots) ** 2 * beam.frequency_scale
     # E·I enters the static stiffness 3EI/L³ only as a product.
     k = elements.cantilever_stiffness(beam.EI, 1.0, beam.length)
     effective = [elements.effective_mass(float(mass), beam.mass, "cantilever") for mass in masses]
@@ -605,7 +647,7 @@ def tip_mass_study(beam: Beam, tip_mass: object) -> TipMassStudy:
         omega_exact=exact,
         omega_sdof=sdof,
         omega_massless_beam=massless,
-        relative_error=(sdof - exact) / exact,
+        relative_error=np.array([_sdof_relative_error(root) for root in roots]),
     )
 
 
@@ -640,8 +682,9 @@ def sdof_valid_from(tolerance: float, *, massless_beam: bool = False) -> float:
 
     def excess(log_ratio: float) -> float:
         study = tip_mass_study(unit, math.exp(log_ratio))
-        estimate = study.omega_massless_beam if massless_beam else study.omega_sdof
-        return float(estimate[0] / study.omega_exact[0] - 1.0) - tolerance
+        if massless_beam:
+            return float(study.omega_massless_beam[0] / study.omega_exact[0] - 1.0) - tolerance
+        return float(study.relative_error[0]) - tolerance
 
     if not massless_beam and float(tip_mass_study(unit, 0.0).relative_error[0]) <= tolerance:
         return 0.0

@@ -14,6 +14,8 @@ from scipy.integrate import quad
 from sdofweb import beams
 from sdofweb.beams import Beam
 
+EPS = np.finfo(float).eps
+
 # Published β_r L (Blevins, Formulas for Natural Frequency and Mode Shape, table 8-1), 10 decimals.
 PUBLISHED_ROOTS = {
     "clamped-free": [1.8751040687, 4.6940911330, 7.8547574382],
@@ -194,6 +196,50 @@ def test_tip_mass_root_matches_mpmath(mass_ratio):
     with mpmath.workdps(40):
         exact = float(mpmath.findroot(equation, mpmath.mpf(ours)))
     assert ours == pytest.approx(exact, rel=1e-14, abs=0)
+
+
+def _tip_mass_root_by_mpmath(mass_ratio: float, guess: float) -> mpmath.mpf:
+    with mpmath.workdps(80):
+        mu = mpmath.mpf(mass_ratio)
+
+        def equation(x):
+            c, ch, s, sh = mpmath.cos(x), mpmath.cosh(x), mpmath.sin(x), mpmath.sinh(x)
+            return (1 + c * ch) + mu * x * (c * sh - s * ch)
+
+        return mpmath.findroot(equation, mpmath.mpf(guess))
+
+
+@pytest.mark.parametrize("mass_ratio", [5e-324, 1e-300, 1e-20, 3.7e-17, 3.8e-17, 1e-16])
+def test_a_vanishing_tip_mass_gives_the_bare_root(mass_ratio):
+    # Below M/m_beam = 3.8e-17 brentq refused: "f(a) and f(b) must have different signs".
+    ours = beams.tip_mass_beta_l(mass_ratio)
+    exact = _tip_mass_root_by_mpmath(mass_ratio, 1.875)
+    assert ours == pytest.approx(float(exact), rel=2 * EPS, abs=0)
+    study = beams.tip_mass_study(Beam(EI=4.0, mass_per_length=0.5, length=0.8), [1e-20])
+    assert study.omega_exact[0] == beams.tip_mass_study(Beam(4.0, 0.5, 0.8), [0.0]).omega_exact[0]
+
+
+@pytest.mark.parametrize("mass_ratio", [0.0, 1e-3, 1.0, 10.0, 1e3, 1e6, 1e9, 1e12, 1e20])
+def test_sdof_relative_error_matches_mpmath(mass_ratio):
+    # √(3/(μ + 33/140)) / (β₁L)² − 1 with the root to 80 digits. It falls as 8e-4/μ²; as a
+    # difference of the two frequencies it was rounding noise from μ = 1e6 on (−1.2e-16 at 1e9).
+    beam = Beam(EI=1.0, mass_per_length=1.0, length=1.0)  # m_beam = 1 kg
+    ours = float(beams.tip_mass_study(beam, [mass_ratio]).relative_error[0])
+    root = _tip_mass_root_by_mpmath(mass_ratio, beams.tip_mass_beta_l(mass_ratio))
+    with mpmath.workdps(80):
+        exact = mpmath.sqrt(3 / (mpmath.mpf(mass_ratio) + mpmath.mpf(33) / 140)) / root**2 - 1
+    assert ours == pytest.approx(float(exact), rel=8 * EPS, abs=0)
+
+
+@pytest.mark.parametrize("tolerance", [1e-6, 1e-16, 1e-20])
+def test_sdof_valid_from_a_tiny_tolerance(tolerance):
+    # Judged by the frequencies' difference, 1e-16 gave M/m_beam = 7.0e6 (the error there is
+    # 1.6e-17) and 1e-20 gave 7.1e6 (1.6e-17 again): rounding noise, not the estimate's error.
+    ratio = beams.sdof_valid_from(tolerance)
+    root = _tip_mass_root_by_mpmath(ratio, beams.tip_mass_beta_l(ratio))
+    with mpmath.workdps(80):
+        exact = mpmath.sqrt(3 / (mpmath.mpf(ratio) + mpmath.mpf(33) / 140)) / root**2 - 1
+    assert float(exact) == pytest.approx(tolerance, rel=1e-9, abs=0)
 
 
 def test_tip_mass_published_value():
