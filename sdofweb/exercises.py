@@ -570,4 +570,7 @@ def relative_error(given: float, key: float) -> float:
             raise ValueError(f"{name} must be finite, got {value!r}")
     if key == 0.0:
         return 0.0 if given == 0.0 else math.inf
-    return (given - key) / abs(key)
+    difference = given - key
+    if math.isinf(difference):  # opposite signs, both beyond about 9e307: the ratios are finite
+        return given / abs(key) - math.copysign(1.0, key)
+    return difference / abs(key)

@@ -265,9 +265,14 @@ def test_relative_error_by_hand_and_beyond_float64():
     assert exercises.relative_error(1.5, -2.0) == 1.75  # (1.5 + 2)/2
     assert exercises.relative_error(-3.0, 0.0) == math.inf
     assert exercises.relative_error(0.0, 0.0) == 0.0
-    # 1e300 against 1e-30: about 1e330, and (−1.7e308 − 1.7e308)/1.7e308 overflows first
+    # 1e300 against 1e-30: about 1e330, beyond float64
     assert exercises.relative_error(1e300, 1e-30) == math.inf
-    assert exercises.relative_error(-1.7e308, 1.7e308) == -math.inf
+    # −1.7e308 against 1.7e308 is −2 (the difference −3.4e308 overflows; it gave −inf)
+    assert exercises.relative_error(-1.7e308, 1.7e308) == -2.0
+    assert exercises.relative_error(1.7e308, -1.7e308) == 2.0
+    assert exercises.relative_error(-1.7976931348623157e308, 1e308) == pytest.approx(
+        -2.7976931348623157, rel=4e-16, abs=0
+    )
 
 
 @pytest.mark.parametrize(
