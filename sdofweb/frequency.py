@@ -22,24 +22,26 @@ _EPS = float(np.finfo(float).eps)
 _SPLITTER = 134217729.0  # 2^27 + 1: Veltkamp's split of a float64 into two 26-bit halves
 
 
-def _split(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _split(a):
+    """Veltkamp: high + low = a exactly, each half with at most 26 significant bits."""
     scaled = _SPLITTER * a
     high = scaled - (scaled - a)
     return high, a - high
 
 
-def _two_product(a, b) -> tuple[np.ndarray, np.ndarray]:
+def _two_product(a, b):
     """p, e with p = fl(a b) and a b = p + e exactly (Dekker), for |a|, |b| below 1e290."""
     product = a * b
-    a_high, a_low = _split(np.asarray(a, dtype=float))
-    b_high, b_low = _split(np.asarray(b, dtype=float))
+    a_high, a_low = _split(a)
+    b_high, b_low = _split(b)
     error = ((a_high * b_high - product) + a_high * b_low + a_low * b_high) + a_low * b_low
     return product, error
 
 
 def _stiffness_excess(osc: Oscillator, omega: np.ndarray) -> np.ndarray:
     """The detuning k − mω² in N/m, exact to its own rounding; 0.0 within RESONANCE_ULPS of k."""
-    square, square_error = _two_product(omega, omega)  # ω² = square + square_error
+    w = float(omega) if omega.ndim == 0 else omega  # a scalar in Python floats: 10x faster
+    square, square_error = _two_product(w, w)  # ω² = square + square_error exactly
     inertia, inertia_error = _two_product(osc.m, square)
     # k − inertia is exact near resonance (Sterbenz); m · square_error is below ulp(mω²) / 2.
     excess = (osc.k - inertia) - (inertia_error + osc.m * square_error)
