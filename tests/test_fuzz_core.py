@@ -489,13 +489,13 @@ element_models = st.one_of(
 )
 
 
-def _random_forcing(t: np.ndarray, rms: float, band_fraction: float, seed: int):
-    """Random forcing on ``t`` with a bandwidth from one frequency line (0) to Nyquist (1)."""
+def _random_forcing(t: np.ndarray, rms: float, band_fraction: float, seed: int) -> dict:
+    """random_force's arguments on ``t``, the bandwidth from one frequency line (0) to Nyquist
+    (1)."""
     step = float(t[1] - t[0])
     resolution, nyquist = 1.0 / (t.size * step), 0.5 / step
     bandwidth = resolution + band_fraction * (nyquist - resolution)
-    excitation = importlib.import_module("sdofweb.excitation")
-    return {"t": t, "rms": rms, "bandwidth": bandwidth, "seed": seed}, excitation.random_force
+    return {"t": t, "rms": rms, "bandwidth": bandwidth, "seed": seed}
 
 
 random_times = st.builds(np.linspace, st.just(0.0), st.floats(1.0, 30.0), st.integers(16, 200))
@@ -504,10 +504,9 @@ random_forcings = st.builds(
 )
 
 
-def _random_response(osc: Oscillator, forcing_call, segment: int) -> dict:
-    kwargs, random_force = forcing_call
-    forcing = random_force(**kwargs)
+def _random_response(osc: Oscillator, forcing_arguments: dict, segment: int) -> dict:
     excitation = importlib.import_module("sdofweb.excitation")
+    forcing = excitation.random_force(**forcing_arguments)
     response = excitation.excitation_response(osc, forcing)
     return {"osc": osc, "forcing": forcing, "response": response, "segment": segment}
 
@@ -593,7 +592,7 @@ IN_RANGE_CALLS: dict[str, st.SearchStrategy] = {
         lambda density, geometry: {"density": density, **geometry}, moderate, coils
     ),
     "elements.element_model": element_models,
-    "excitation.random_force": random_forcings.map(lambda call: call[0]),
+    "excitation.random_force": random_forcings,
     "excitation.random_response_spectra": st.builds(
         _random_response, moderate_oscillators, random_forcings, st.integers(8, 64)
     ),
