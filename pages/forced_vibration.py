@@ -9,6 +9,7 @@ from sdofweb.app import parameters, ui
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
+from sdofweb.frequency import undamped_resonance
 
 shell.ensure()
 
@@ -34,7 +35,7 @@ t = config.times()
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
 at_resonance = math.isclose(omega, osc.omega_n, rel_tol=1e-9)
 envelope, events, facts, period = None, [], [], None
-if osc.c == 0.0 and omega == osc.omega_n:
+if undamped_resonance(osc, omega):
     envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "linear growth P₀t/(2mωn)")
     facts.append(
         f"Undamped resonance: no steady state; the amplitude grows at P₀/(2mωn) = "
@@ -64,7 +65,7 @@ ui.chart(figure, key="forced_chart", caption=caption)
 for fact in facts:
     st.markdown(fact)
 
-if not (osc.c == 0.0 and omega == osc.omega_n):
+if not undamped_resonance(osc, omega):
     amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
     columns = st.columns(3)
     columns[0].metric("steady amplitude X = P₀|H|", f"{amplitude:.4g} m")

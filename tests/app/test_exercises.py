@@ -229,7 +229,9 @@ def test_answer_key_against_an_independent_computation(kind, seed):
         if answer.choices:
             assert answer.value == value
         else:
-            assert float(value) == pytest.approx(answer.value, rel=AGREEMENT.get(kind, 1e-12))
+            assert float(value) == pytest.approx(
+                answer.value, rel=AGREEMENT.get(kind, 1e-12), abs=0
+            )
 
 
 @pytest.mark.parametrize("seed", SEEDS)
@@ -243,9 +245,9 @@ def test_decrement_peaks_are_the_exact_crests_of_the_free_decay(seed):
     cycles = int(re.search(r"(\d+) cycles later", exercise.question).group(1))
     for j, (x, t) in zip((1, 1 + cycles), crests, strict=True):
         assert float(x) == pytest.approx(
-            float(0.1 * mp.exp(-j * zeta * omega_n * damped_period)), rel=1e-4
+            float(0.1 * mp.exp(-j * zeta * omega_n * damped_period)), rel=1e-4, abs=0
         )
-        assert float(t) == pytest.approx(float(j * damped_period), rel=1e-3)
+        assert float(t) == pytest.approx(float(j * damped_period), rel=1e-3, abs=0)
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -708,9 +710,14 @@ def test_relative_error_by_hand_and_beyond_float64():
     assert exercises.relative_error(1.5, -2.0) == 1.75  # (1.5 + 2)/2
     assert exercises.relative_error(-3.0, 0.0) == math.inf
     assert exercises.relative_error(0.0, 0.0) == 0.0
-    # 1e300 against 1e-30: about 1e330, and (−1.7e308 − 1.7e308)/1.7e308 overflows first
+    # 1e300 against 1e-30: about 1e330, beyond float64
     assert exercises.relative_error(1e300, 1e-30) == math.inf
-    assert exercises.relative_error(-1.7e308, 1.7e308) == -math.inf
+    # −1.7e308 against 1.7e308 is −2 (the difference −3.4e308 overflows; it gave −inf)
+    assert exercises.relative_error(-1.7e308, 1.7e308) == -2.0
+    assert exercises.relative_error(1.7e308, -1.7e308) == 2.0
+    assert exercises.relative_error(-1.7976931348623157e308, 1e308) == pytest.approx(
+        -2.7976931348623157, rel=4e-16, abs=0
+    )
 
 
 @pytest.mark.parametrize(
