@@ -10,6 +10,7 @@ import streamlit as st
 
 from sdofweb import ui
 
+ui.import_page_libraries()  # before any figure: a half-imported pandas breaks Plotly
 st.set_page_config(page_title="sdofweb: SDOF vibrations", layout="wide")
 navigation = st.navigation(
     {

@@ -119,6 +119,7 @@ class StreamlitSession:
         self.timeout_s = timeout_s
         self.session_id: str | None = None
         self.page_script_hash = ""
+        self.page_name = ""  # the page's url path, as a deep link gives it ("" for the default)
         self.query_string = ""
         self.widgets: dict[str, WidgetState] = {}  # by user key, as last drawn or set
         self.http_headers: dict[str, str] = {}  # of the page, lower-case names
@@ -268,9 +269,10 @@ class StreamlitSession:
         state = message.rerun_script
         state.query_string = self.query_string
         state.page_script_hash = self.page_script_hash
+        state.page_name = self.page_name
         state.context_info.timezone = "UTC"
         state.context_info.locale = "en-US"
-        state.context_info.url = f"{self.base_url}/"
+        state.context_info.url = f"{self.base_url}/{self.page_name}"
         state.widget_states.widgets.extend(self.widgets.values())
         self._pending = asyncio.get_running_loop().create_future()
         self._run = RunResult(latency_s=float("nan"), status=-1)

@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import asyncio
 import concurrent.futures
+import contextlib
 import os
 import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import tomllib
 import urllib.error
 import urllib.request
@@ -90,6 +92,57 @@ def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
     assert "proxy_set_header Host $http_host;" in text  # the app's same-origin check needs it
     assert "client_max_body_size 21m;" in text  # nginx's default (1 MB) would refuse uploads
     assert "X-Sdofweb-Upstream" not in text
+
+
+# -- one process, as the README's `streamlit run app.py` starts it --------------------------
+
+
+@contextlib.contextmanager
+def streamlit_run(script: str = "app.py", *flags: str):
+    """A fresh ``streamlit run`` in the repository (so with its ``.streamlit/config.toml``),
+    on a free loopback port; yields the base URL. The process's log is printed afterwards."""
+    port = serve.free_port()
+    command = [sys.executable, "-m", "streamlit", "run", script, "--server.port", str(port), *flags]
+    with tempfile.TemporaryFile() as log:
+        process = subprocess.Popen(command, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+        url = f"http://127.0.0.1:{port}"
+        try:
+            serve.wait_healthy(url, process, timeout_s=30)
+            yield url
+        finally:
+            serve.stop_processes(process)
+            log.seek(0)
+            print(log.read().decode(errors="replace")[-20_000:])
+
+
+async def _visit(url: str, page: str, delay_s: float = 0.0):
+    """One fresh visitor opening ``/<page>`` after ``delay_s`` seconds; its first run's result."""
+    await asyncio.sleep(delay_s)
+    session = StreamlitSession(url, timeout_s=60)
+    await session.open()
+    session.page_name = page
+    try:
+        return await session.rerun()
+    finally:
+        await session.close()
+
+
+def test_a_cold_process_serves_the_class_arriving_with_the_first_stiffness_visit():
+    """The first visit to Stiffness elements loads pandas (st.data_editor). Plotly's validators
+    peek at ``sys.modules["pandas"]`` without importing it, so sessions building figures while
+    that import ran failed with "partially initialized module 'pandas' has no attribute
+    'Series'" (6 to 7 of 8 visitors here, spaced 0.15 s apart from 0.1 s after it)."""
+    chart_pages = ("time_response", "frequency_response", "damping_regimes")
+
+    async def scenario():
+        first = _visit(url, "stiffness_elements")
+        class_ = [_visit(url, chart_pages[i % 3], 0.1 + 0.15 * i) for i in range(8)]
+        return await asyncio.gather(first, *class_)
+
+    with streamlit_run() as url:
+        results = _run(scenario())
+    failed = [result.exceptions or result.status for result in results if not result.ok]
+    assert not failed, f"{len(failed)} of {len(results)} visitors failed: {failed[0]}"
 
 
 # -- K=2 behind nginx -------------------------------------------------------------------------

@@ -11,6 +11,7 @@ from __future__ import annotations
 import ctypes
 import dataclasses
 import gc
+import importlib
 import math
 import sys
 import threading
@@ -397,3 +398,21 @@ def release_memory() -> None:
             _MALLOC_TRIM(0)
     finally:
         _release_lock.release()
+
+
+#: Libraries a page loads on first use that other sessions' code may find half-imported.
+PAGE_LIBRARIES = ("pandas", "pyarrow")  # both loaded by st.data_editor (Stiffness elements)
+
+
+def import_page_libraries() -> None:
+    """Import every library of :data:`PAGE_LIBRARIES` before this run builds anything.
+
+    Plotly's validators look for pandas in ``sys.modules`` without importing it. While one
+    session's first ``st.data_editor`` imports pandas, every session building a figure on another
+    thread finds the module half-initialised and fails ("partially initialized module 'pandas'
+    has no attribute 'Series'"). An ``import`` waits for an import running on another thread to
+    finish, so importing here, from ``app.py`` at the start of every run, gives every session the
+    whole module. Only the first run of a process pays for it (about 0.5 s).
+    """
+    for name in PAGE_LIBRARIES:
+        importlib.import_module(name)
