@@ -51,6 +51,8 @@ class RunResult:
         The ``ScriptFinishedStatus`` value.
     exceptions : list of str
         Messages of ``st.exception`` elements (uncaught errors shown to the visitor).
+    exception_traces : list of str
+        Their stack traces as sent to the visitor, one string each (empty when hidden).
     element_kinds : list of str
         Kinds of the elements drawn, in order (``"plotly_chart"``, ``"slider"``, ...).
     """
@@ -58,6 +60,7 @@ class RunResult:
     latency_s: float
     status: int
     exceptions: list[str] = field(default_factory=list)
+    exception_traces: list[str] = field(default_factory=list)
     element_kinds: list[str] = field(default_factory=list)
 
     @property
@@ -238,6 +241,7 @@ class StreamlitSession:
                 self._run.element_kinds.append(element_kind)
                 if element_kind == "exception":
                     self._run.exceptions.append(f"{element.type}: {element.message}")
+                    self._run.exception_traces.append("\n".join(element.stack_trace))
             if getattr(element, "id", ""):
                 self._remember(element_kind, element)
         elif kind == "script_finished" and self._pending is not None and self._run is not None:

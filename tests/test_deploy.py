@@ -19,6 +19,7 @@ import tempfile
 import tomllib
 import urllib.error
 import urllib.request
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -97,22 +98,33 @@ def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
 # -- one process, as the README's `streamlit run app.py` starts it --------------------------
 
 
+@dataclass
+class RunningApp:
+    """A ``streamlit run`` process: its base URL and its log (what the server's console shows)."""
+
+    url: str
+    log_path: Path
+
+    def log(self) -> str:
+        return self.log_path.read_text(errors="replace")
+
+
 @contextlib.contextmanager
 def streamlit_run(script: str = "app.py", *flags: str):
-    """A fresh ``streamlit run`` in the repository (so with its ``.streamlit/config.toml``),
-    on a free loopback port; yields the base URL. The process's log is printed afterwards."""
+    """A fresh ``streamlit run`` in the repository (so with its ``.streamlit/config.toml``), on a
+    free loopback port; yields a :class:`RunningApp`. The log is printed afterwards."""
     port = serve.free_port()
     command = [sys.executable, "-m", "streamlit", "run", script, "--server.port", str(port), *flags]
-    with tempfile.TemporaryFile() as log:
-        process = subprocess.Popen(command, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
-        url = f"http://127.0.0.1:{port}"
+    with tempfile.TemporaryDirectory() as folder:
+        app = RunningApp(f"http://127.0.0.1:{port}", Path(folder) / "streamlit.log")
+        with app.log_path.open("ab") as log:
+            process = subprocess.Popen(command, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
         try:
-            serve.wait_healthy(url, process, timeout_s=30)
-            yield url
+            serve.wait_healthy(app.url, process, timeout_s=30)
+            yield app
         finally:
             serve.stop_processes(process)
-            log.seek(0)
-            print(log.read().decode(errors="replace")[-20_000:])
+            print(app.log()[-20_000:])
 
 
 async def _visit(url: str, page: str, delay_s: float = 0.0):
@@ -139,10 +151,34 @@ def test_a_cold_process_serves_the_class_arriving_with_the_first_stiffness_visit
         class_ = [_visit(url, chart_pages[i % 3], 0.1 + 0.15 * i) for i in range(8)]
         return await asyncio.gather(first, *class_)
 
-    with streamlit_run() as url:
+    with streamlit_run() as app:
+        url = app.url
         results = _run(scenario())
     failed = [result.exceptions or result.status for result in results if not result.ok]
     assert not failed, f"{len(failed)} of {len(results)} visitors failed: {failed[0]}"
+
+
+SECRET_DETAIL = "a detail for the server's log only"
+
+
+@pytest.mark.parametrize(
+    ("flags", "visitors_see_details"),
+    [((), False), (("--client.showErrorDetails", "full"), True)],
+    ids=["as-the-readme-gives-it", "a-developer-asking-for-details"],
+)
+def test_streamlit_run_shows_visitors_no_traceback_unless_asked(tmp_path, flags, visitors_see_details):
+    """``streamlit run app.py`` is what the README gives for a class: an error in a page must
+    reach the server's console in full and the students' screens as a generic message only."""
+    script = tmp_path / "fails.py"
+    script.write_text(f"raise RuntimeError({SECRET_DETAIL!r})\n")
+    with streamlit_run(str(script), *flags) as app:
+        result = _run(_visit(app.url, ""))
+        log = app.log()
+    assert result.exceptions, "the visitor must be told that something went wrong"
+    shown = "\n".join(result.exceptions + result.exception_traces)
+    for detail in (SECRET_DETAIL, str(tmp_path), "RuntimeError", 'File "'):
+        assert (detail in shown) is visitors_see_details, (detail, shown)
+    assert SECRET_DETAIL in log and "fails.py" in log  # the developer's console has it all
 
 
 # -- K=2 behind nginx -------------------------------------------------------------------------
