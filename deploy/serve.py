@@ -53,6 +53,15 @@ MALLOC_ENVIRONMENT = {
 }
 
 
+# Streamlit looks up this machine's public address on the internet (an HTTP request to an IP-echo
+# host, through `requests`) when a websocket arrives from a foreign Origin, and at start-up when it
+# listens on 0.0.0.0; the DNS lookup before it has no timeout (20 s with a resolver that never
+# answers), and the websocket's lookup runs on the event loop that serves every session. Streamlit
+# has no option to skip it. `requests` honours these proxy variables, and nothing listens on
+# 127.0.0.1:9, so the lookup fails at once and nothing leaves the machine.
+OFFLINE_ENVIRONMENT = {"HTTP_PROXY": "http://127.0.0.1:9", "HTTPS_PROXY": "http://127.0.0.1:9"}
+
+
 def load_config(path: Path = DEFAULT_CONFIG) -> dict[str, dict[str, object]]:
     """Read a Streamlit configuration file (TOML sections of options).
 
@@ -137,6 +146,30 @@ def stop_processes(*processes: subprocess.Popen | None, grace_s: float = 10.0) -
             process.wait()
 
 
+def app_command(port: int, *, flags: list[str], extra_flags: tuple[str, ...] = ()) -> list[str]:
+    """The command of one app process: ``streamlit run app.py`` on ``127.0.0.1:port``.
+
+    Parameters
+    ----------
+    port : int
+        Loopback TCP port for this process.
+    flags : list of str
+        Configuration flags (:func:`streamlit_flags`).
+    extra_flags : tuple of str
+        More flags, after ``flags`` so that they take precedence.
+    """
+    command = [sys.executable, "-m", "streamlit", "run", "app.py", *flags, *extra_flags]
+    return command + ["--server.address", "127.0.0.1", "--server.port", str(port)]
+
+
+def app_environment(cookie_secret: str) -> dict[str, str]:
+    """The environment of every app process: this one's, the malloc settings unless set here,
+    :data:`OFFLINE_ENVIRONMENT`, and the deployment's cookie secret (never on a command line)."""
+    env = {**MALLOC_ENVIRONMENT, **os.environ, **OFFLINE_ENVIRONMENT}
+    env["STREAMLIT_SERVER_COOKIE_SECRET"] = cookie_secret
+    return env
+
+
 def start_app(
     port: int,
     *,
@@ -145,27 +178,27 @@ def start_app(
     log_path: Path | None = None,
     extra_flags: tuple[str, ...] = (),
 ) -> subprocess.Popen:
-    """Start one ``streamlit run app.py`` on ``127.0.0.1:port`` (not waiting for it).
+    """Start one :func:`app_command` with :func:`app_environment` (not waiting for it).
 
     Parameters
     ----------
-    port : int
-        Loopback TCP port for this process.
-    flags : list of str
-        Configuration flags (:func:`streamlit_flags`).
+    port, flags, extra_flags
+        As for :func:`app_command`.
     cookie_secret : str
         The secret shared by all processes of one deployment.
     log_path : Path, optional
         File for the process's output (default: discarded).
-    extra_flags : tuple of str
-        More flags, after ``flags`` so that they take precedence.
     """
-    env = {**MALLOC_ENVIRONMENT, **os.environ, "STREAMLIT_SERVER_COOKIE_SECRET": cookie_secret}
-    command = [sys.executable, "-m", "streamlit", "run", "app.py", *flags, *extra_flags]
-    command += ["--server.address", "127.0.0.1", "--server.port", str(port)]
+    command = app_command(port, flags=flags, extra_flags=extra_flags)
     output = log_path.open("ab") if log_path else subprocess.DEVNULL
     try:
-        return subprocess.Popen(command, cwd=REPO, env=env, stdout=output, stderr=subprocess.STDOUT)
+        return subprocess.Popen(
+            command,
+            cwd=REPO,
+            env=app_environment(cookie_secret),
+            stdout=output,
+            stderr=subprocess.STDOUT,
+        )
     finally:
         if log_path:
             output.close()
@@ -245,6 +278,14 @@ http {{
         default "";
     }}
 
+    # A request from another site's page (its Origin names another host) is refused here: the
+    # apps would refuse it too, but Streamlit's own check looks the machine's address up first.
+    map "$http_origin $http_host" $sdofweb_foreign_origin {{
+        "~^ "                                0;
+        "~*^https?://(?<origin_host>[^/ ]+) \\k<origin_host>$"  0;
+        default                              1;
+    }}
+
     upstream sdofweb_apps {{
         hash $sdofweb_route consistent;
 {servers}
@@ -254,6 +295,9 @@ http {{
     server {{
         listen {listen}:{port};
         client_max_body_size {max_upload_mb + 1}m;
+        if ($sdofweb_foreign_origin) {{
+            return 403;
+        }}
 
         location / {{
             proxy_pass http://sdofweb_apps;

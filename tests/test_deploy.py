@@ -10,12 +10,19 @@ from __future__ import annotations
 import asyncio
 import concurrent.futures
 import contextlib
+import itertools
+import json
 import os
+import re
+import shlex
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
+import threading
+import time
 import tomllib
 import urllib.error
 import urllib.request
@@ -181,6 +188,136 @@ def test_streamlit_run_shows_visitors_no_traceback_unless_asked(tmp_path, flags,
     assert SECRET_DETAIL in log and "fails.py" in log  # the developer's console has it all
 
 
+# -- a classroom network whose DNS never answers ------------------------------------------------
+
+FOREIGN_ORIGIN = "http://elsewhere.example"
+
+
+@pytest.fixture
+def namespace_without_dns():
+    """A network namespace with loopback only, whose resolver (127.0.0.1:53) never answers."""
+    if os.geteuid() != 0 or shutil.which("ip") is None:
+        pytest.skip("network namespaces need root and iproute2 (ip netns)")
+    name = f"sdofweb-offline-{os.getpid()}"
+    etc = Path("/etc/netns") / name  # `ip netns exec` mounts these files over /etc
+    subprocess.run(["ip", "netns", "add", name], check=True)
+    try:
+        subprocess.run(["ip", "-n", name, "link", "set", "lo", "up"], check=True)
+        etc.mkdir(parents=True)
+        (etc / "resolv.conf").write_text("nameserver 127.0.0.1\noptions timeout:3 attempts:1\n")
+        yield name
+    finally:
+        shutil.rmtree(etc, ignore_errors=True)
+        subprocess.run(["ip", "netns", "delete", name], check=False)
+
+
+def _count_dns_queries(server: socket.socket, counter: list[int]) -> None:
+    while True:
+        try:
+            server.recv(4096)
+        except OSError:
+            return
+        counter[0] += 1  # and never an answer
+
+
+def probe_foreign_origin(command: list[str], extra_env: dict[str, str]) -> dict[str, object]:
+    """Run inside the namespace: start ``command`` (an app on 127.0.0.1:<port>), open a websocket
+    with a foreign Origin, and poll the health check meanwhile. Returns what was seen."""
+    from websockets.sync.client import connect
+
+    port = int(command[command.index("--server.port") + 1])
+    url = f"http://127.0.0.1:{port}"
+    dns_queries = [0]
+    resolver = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    resolver.bind(("127.0.0.1", 53))
+    threading.Thread(target=_count_dns_queries, args=(resolver, dns_queries), daemon=True).start()
+    env = {**os.environ, **extra_env}
+    app = subprocess.Popen(command, cwd=REPO, env=env, stdout=sys.stderr, stderr=sys.stderr)
+    outcome: dict[str, object] = {}
+    try:
+        started = time.monotonic()
+        serve.wait_healthy(url, app, timeout_s=60)
+        outcome["startup_s"] = time.monotonic() - started
+
+        def foreign_visit() -> None:
+            try:
+                with connect(
+                    f"ws://127.0.0.1:{port}/_stcore/stream",
+                    subprotocols=["streamlit"],
+                    origin=FOREIGN_ORIGIN,
+                    open_timeout=30,
+                ) as ws:
+                    ws.recv(timeout=30)
+                outcome["foreign"] = "served"
+            except Exception as refused:  # closed with 1008, or refused at the handshake
+                outcome["foreign"] = f"refused: {type(refused).__name__}: {refused}"
+
+        visitor = threading.Thread(target=foreign_visit)
+        visitor.start()
+        worst = 0.0
+        for _ in range(20):  # everyone else's requests meanwhile, for about 2 s
+            asked = time.monotonic()
+            with urllib.request.urlopen(f"{url}/_stcore/health", timeout=30) as reply:
+                reply.read()
+            worst = max(worst, time.monotonic() - asked)
+            time.sleep(0.1)
+        visitor.join(60)
+        outcome["worst_health_s"] = worst
+    finally:
+        serve.stop_processes(app)
+        resolver.close()
+    outcome["dns_queries"] = dns_queries[0]
+    return outcome
+
+
+def _probe_in(namespace: str, command: list[str], extra_env: dict[str, str]) -> dict:
+    code = (
+        f"import json, sys; sys.path.insert(0, {str(REPO / 'tests')!r}); import test_deploy; "
+        f"print(json.dumps(test_deploy.probe_foreign_origin(*json.loads(sys.argv[1]))))"
+    )
+    run = subprocess.run(
+        ["ip", "netns", "exec", namespace, sys.executable, "-c", code, json.dumps([command, extra_env])],
+        capture_output=True,
+        text=True,
+        timeout=240,
+    )
+    print(run.stderr[-20_000:])
+    assert run.returncode == 0, run.stderr[-3000:]
+    return json.loads(run.stdout.strip().splitlines()[-1])
+
+
+def readme_class_command() -> tuple[list[str], dict[str, str]]:
+    """The README's command for a class: its ``NAME=value`` prefixes and the command itself."""
+    line = next(
+        line
+        for line in (REPO / "README.md").read_text().splitlines()
+        if "streamlit run app.py --server.address 0.0.0.0" in line
+    )
+    words = shlex.split(line)
+    prefixes = list(itertools.takewhile(re.compile(r"[A-Z_]+=").match, words))
+    env = dict(word.split("=", 1) for word in prefixes)
+    return [sys.executable, "-m", *words[len(prefixes) :]], env
+
+
+@pytest.mark.parametrize("launch", ["the-readme-class-command", "a-deployment-app-process"])
+def test_a_foreign_origin_makes_the_server_look_nothing_up(namespace_without_dns, launch):
+    """Streamlit's origin check (server_util.is_url_from_allowed_origins) falls through to
+    net_util.get_internal_ip (a UDP connect to 8.8.8.8) and get_external_ip (an HTTP request to
+    an IP-echo host, whose DNS lookup no timeout bounds) on the event loop that serves every
+    session; on 0.0.0.0 the start-up banner does the same. Nothing may leave the machine."""
+    port = serve.free_port()
+    if launch == "the-readme-class-command":
+        command, env = readme_class_command()
+        command += ["--server.port", str(port)]
+    else:
+        flags = serve.streamlit_flags(serve.load_config())
+        command, env = serve.app_command(port, flags=flags), serve.app_environment("secret")
+    seen = _probe_in(namespace_without_dns, command, env)
+    assert seen["foreign"].startswith("refused"), seen
+    assert seen["dns_queries"] == 0, seen
+    assert seen["startup_s"] < 10 and seen["worst_health_s"] < 1.0, seen
+
+
 # -- K=2 behind nginx -------------------------------------------------------------------------
 
 
@@ -266,21 +403,42 @@ def test_uploads_reach_the_process_that_owns_the_session(deployment):
     _run(scenario())
 
 
-def test_cross_origin_websocket_is_refused(deployment):
+def test_cross_origin_requests_are_refused_by_nginx_before_any_app(deployment):
+    """The app would refuse them too, after looking the machine's address up on the internet."""
+
     async def scenario():
         import websockets
+        from websockets.exceptions import InvalidStatus
 
         host = deployment.url.removeprefix("http://")
-        with pytest.raises(websockets.exceptions.WebSocketException):
+        with pytest.raises(InvalidStatus) as refused:
             async with websockets.connect(
                 f"ws://{host}/_stcore/stream",
                 subprotocols=[websockets.Subprotocol("streamlit")],
-                additional_headers={"Origin": "http://elsewhere.example"},
+                additional_headers={"Origin": FOREIGN_ORIGIN},
                 open_timeout=10,
-            ) as ws:
-                await ws.recv()  # the server closes with 1008 (policy violation)
+            ):
+                pass
+        return refused.value.response
 
-    _run(scenario())
+    response = _run(scenario())
+    assert response.status_code == 403
+    assert UPSTREAM not in {name.lower() for name in response.headers}  # no app was asked
+    same_host = deployment.url.replace("127.0.0.1", "localhost")  # another origin, same machine
+    for origin in (FOREIGN_ORIGIN, same_host, "null"):
+        upload = urllib.request.Request(
+            f"{deployment.url}/_stcore/upload_file/x/y", data=b"", method="PUT",
+            headers={"Origin": origin},
+        )
+        with pytest.raises(urllib.error.HTTPError) as upload_refused:
+            urllib.request.urlopen(upload, timeout=10)
+        assert upload_refused.value.code == 403, origin
+        assert upload_refused.value.headers[UPSTREAM] is None
+    with urllib.request.urlopen(  # the app's own pages send their own origin, and pass
+        urllib.request.Request(f"{deployment.url}/_stcore/health", headers={"Origin": deployment.url}),
+        timeout=10,
+    ) as reply:
+        assert reply.read() == b"ok"
 
 
 def test_dropped_websocket_resumes_its_session(deployment):
