@@ -379,10 +379,11 @@ def start_deployment(processes: int, ttl: float, stack: list) -> tuple[str, list
     )
     stack.append(deployment.stop)
     deployment.start()
-    children = Path(f"/proc/{deployment.nginx.pid}/task/{deployment.nginx.pid}/children")
-    nginx_pids = [deployment.nginx.pid, *map(int, children.read_text().split())]
+    nginx_pid = deployment.pids()["nginx"]
+    children = Path(f"/proc/{nginx_pid}/task/{nginx_pid}/children")
+    nginx_pids = [nginx_pid, *map(int, children.read_text().split())]
     backends = [f"http://127.0.0.1:{port}" for port in deployment.app_ports]
-    return deployment.url, [process.pid for process in deployment.apps] + nginx_pids, backends
+    return deployment.url, deployment.app_pids() + nginx_pids, backends
 
 
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:

@@ -1,21 +1,25 @@
-"""Serve sdofweb to a class: K Streamlit processes on loopback ports, Debian's nginx in front.
+"""Serve sdofweb to a class: K Streamlit processes on loopback ports and Debian's nginx in front,
+all kept running by supervisord.
 
     python deploy/serve.py --processes 2 --listen 0.0.0.0 --port 8080
 
+This script only writes a private run folder and starts supervisord (``supervisord -n``) in the
+foreground; supervisord starts every app process and nginx and starts again any that exits.
 Each app process runs ``streamlit run app.py`` on its own loopback port with every option of
-``deploy/config.toml`` as a command-line flag and one cookie secret shared by all (passed in the
-environment as ``STREAMLIT_SERVER_COOKIE_SECRET``, so that it never shows in ``ps``). nginx runs
-in the foreground with a configuration generated into a private run folder (no system service, no
-file outside that folder). Session affinity: the first response to a visitor without a routing
-cookie sets ``sdofweb_route`` to a random value, and nginx picks the process with
+``deploy/config.toml`` as a command-line flag and one cookie secret shared by all (inherited from
+supervisord's environment as ``STREAMLIT_SERVER_COOKIE_SECRET``, so that it shows in no command
+line and no file). Session affinity: the first response to a visitor without a routing cookie
+sets ``sdofweb_route`` to a random value, and nginx picks the process with
 ``hash $sdofweb_route consistent``, so the page, its websocket ``/_stcore/stream``, its uploads
 ``/_stcore/upload_file/...`` and its media files (all kept in the memory of the process that owns
 the session) reach the same process. When that process is down, nginx passes the request to
-another one. A process that dies is started again on the same port (unless ``--no-restart``).
+another one.
 
-The run folder holds ``nginx.conf``, the logs (``app-<i>.log``, ``nginx-error.log``,
-``nginx-access.log``) and ``serve.json`` (URL, ports and process ids) for tools such as
-``bench/classroom.py``. Stop with Ctrl-C or SIGTERM: everything started is stopped.
+The run folder holds ``nginx.conf``, ``supervisord.conf``, the logs (``app-<i>.log``,
+``nginx-error.log``, ``nginx-access.log``, ``supervisord.log``) and ``serve.json`` (URL, ports and
+process ids) for tools such as ``bench/classroom.py``. ``--configure-only`` writes the folder and
+prints the supervisord command, for an operator who runs supervisord from an init system. Stop
+with Ctrl-C or SIGTERM: supervisord stops everything it started.
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ import argparse
 import json
 import os
 import secrets
+import shlex
 import shutil
 import signal
 import socket
@@ -33,6 +38,7 @@ import tempfile
 import time
 import tomllib
 import urllib.request
+import xmlrpc.client
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -159,15 +165,20 @@ def app_command(port: int, *, flags: list[str], extra_flags: tuple[str, ...] = (
         More flags, after ``flags`` so that they take precedence.
     """
     command = [sys.executable, "-m", "streamlit", "run", "app.py", *flags, *extra_flags]
-    return command + ["--server.address", "127.0.0.1", "--server.port", str(port)]
+    return [*command, "--server.address", "127.0.0.1", "--server.port", str(port)]
+
+
+def app_settings() -> dict[str, str]:
+    """The variables every app process gets on top of its parent's environment: the malloc
+    settings (an operator's own setting of the same name wins) and :data:`OFFLINE_ENVIRONMENT`."""
+    malloc = {name: os.environ.get(name, value) for name, value in MALLOC_ENVIRONMENT.items()}
+    return {**malloc, **OFFLINE_ENVIRONMENT}
 
 
 def app_environment(cookie_secret: str) -> dict[str, str]:
-    """The environment of every app process: this one's, the malloc settings unless set here,
-    :data:`OFFLINE_ENVIRONMENT`, and the deployment's cookie secret (never on a command line)."""
-    env = {**MALLOC_ENVIRONMENT, **os.environ, **OFFLINE_ENVIRONMENT}
-    env["STREAMLIT_SERVER_COOKIE_SECRET"] = cookie_secret
-    return env
+    """The whole environment of an app process: this one's, :func:`app_settings`, and the
+    deployment's cookie secret (in the environment, so never on a command line or in a file)."""
+    return {**os.environ, **app_settings(), "STREAMLIT_SERVER_COOKIE_SECRET": cookie_secret}
 
 
 def start_app(
@@ -318,9 +329,79 @@ http {{
 """
 
 
+def _supervisor_value(text: str) -> str:
+    return text.replace("%", "%%")  # supervisord expands %(name)s in its values
+
+
+def supervisord_config(
+    app_commands: list[list[str]], *, run_dir: Path, environment: dict[str, str]
+) -> str:
+    """The supervisord configuration: every app process and nginx, each restarted when it exits.
+
+    Parameters
+    ----------
+    app_commands : list of list of str
+        One :func:`app_command` per app process, in port order (programs ``app-0``, ...).
+    run_dir : Path
+        Folder of ``nginx.conf``, the logs and supervisord's socket and pid file.
+    environment : dict
+        Variables for the app processes on top of supervisord's own environment
+        (:func:`app_settings`). The cookie secret is not written here: the app processes inherit
+        it from supervisord's environment.
+    """
+    app_environment_line = ",".join(
+        f'{name}="{_supervisor_value(value)}"' for name, value in environment.items()
+    )
+    programs = [
+        f"""[program:app-{index}]
+command={_supervisor_value(shlex.join(command))}
+directory={REPO}
+environment={app_environment_line}
+stdout_logfile={run_dir / f"app-{index}.log"}
+redirect_stderr=true
+autorestart=true
+startsecs=1
+startretries=10
+stopwaitsecs=10
+stopasgroup=true
+killasgroup=true
+"""
+        for index, command in enumerate(app_commands)
+    ]
+    programs.append(
+        f"""[program:nginx]
+command={shlex.join([NGINX, "-p", str(run_dir), "-c", str(run_dir / "nginx.conf")])}
+stdout_logfile={run_dir / "nginx-stdout.log"}
+redirect_stderr=true
+autorestart=true
+startsecs=1
+stopwaitsecs=10
+"""
+    )
+    return f"""; Generated by deploy/serve.py; edits are lost on the next start.
+; Run with: supervisord -n -c {run_dir / "supervisord.conf"}  (STREAMLIT_SERVER_COOKIE_SECRET set)
+[supervisord]
+nodaemon=true
+logfile={run_dir / "supervisord.log"}
+pidfile={run_dir / "supervisord.pid"}
+childlogdir={run_dir}
+
+[unix_http_server]
+file={run_dir / "supervisor.sock"}
+chmod=0700
+
+[rpcinterface:supervisor]
+supervisor.rpcinterface_factory = supervisor.rpcinterface:make_main_rpcinterface
+
+[supervisorctl]
+serverurl=unix://{run_dir / "supervisor.sock"}
+
+""" + "\n".join(programs)
+
+
 @dataclass
 class Deployment:
-    """K app processes and nginx, started and stopped together.
+    """K app processes and nginx under supervisord, started and stopped together.
 
     Parameters
     ----------
@@ -349,8 +430,7 @@ class Deployment:
     expose_upstream: bool = False
     run_dir: Path | None = None
     app_ports: list[int] = field(default_factory=list)
-    apps: list[subprocess.Popen] = field(default_factory=list)
-    nginx: subprocess.Popen | None = None
+    supervisor: subprocess.Popen | None = None
 
     @property
     def url(self) -> str:
@@ -358,29 +438,16 @@ class Deployment:
         host = "127.0.0.1" if self.listen in ("0.0.0.0", "*") else self.listen
         return f"http://{host}:{self.port}"
 
-    def _start_app(self, index: int) -> subprocess.Popen:
-        return start_app(
-            self.app_ports[index],
-            flags=streamlit_flags(load_config(self.config_path)),
-            cookie_secret=self.cookie_secret,
-            log_path=self.run_dir / f"app-{index}.log",
-            extra_flags=self.extra_flags,
-        )
-
-    def start(self) -> None:
-        """Start the app processes, wait until each is healthy, then start nginx."""
-        if shutil.which(NGINX) is None:
-            raise RuntimeError("nginx not found: apt-get install -y nginx")
+    def configure(self) -> Path:
+        """Write ``nginx.conf`` and ``supervisord.conf`` into the run folder; the latter's path."""
         if self.run_dir is None:
             self.run_dir = Path(tempfile.mkdtemp(prefix="sdofweb-serve-"))
+        self.run_dir.mkdir(parents=True, exist_ok=True)
         self.run_dir.chmod(0o755)  # nginx workers (user nobody when started as root) read it
         config = load_config(self.config_path)
-        self.app_ports = [free_port() for _ in range(self.processes)]
-        self.apps = [self._start_app(index) for index in range(self.processes)]
-        for app_port, process in zip(self.app_ports, self.apps, strict=True):
-            wait_healthy(f"http://127.0.0.1:{app_port}", process, HEALTH_TIMEOUT_S)
-        conf = self.run_dir / "nginx.conf"
-        conf.write_text(
+        if not self.app_ports:
+            self.app_ports = [free_port() for _ in range(self.processes)]
+        (self.run_dir / "nginx.conf").write_text(
             nginx_config(
                 self.app_ports,
                 listen=self.listen,
@@ -390,36 +457,63 @@ class Deployment:
                 expose_upstream=self.expose_upstream,
             )
         )
-        self.nginx = subprocess.Popen(
-            [NGINX, "-p", str(self.run_dir), "-c", str(conf)],
-            stdout=subprocess.DEVNULL,
-            stderr=(self.run_dir / "nginx-stderr.log").open("ab"),
+        flags = streamlit_flags(config)
+        commands = [
+            app_command(app_port, flags=flags, extra_flags=self.extra_flags)
+            for app_port in self.app_ports
+        ]
+        supervisor_conf = self.run_dir / "supervisord.conf"
+        supervisor_conf.write_text(
+            supervisord_config(commands, run_dir=self.run_dir, environment=app_settings())
         )
-        wait_healthy(self.url, self.nginx, HEALTH_TIMEOUT_S)
+        return supervisor_conf
+
+    def start(self) -> None:
+        """Configure, start supervisord, and wait until every app and nginx answer."""
+        if shutil.which(NGINX) is None:
+            raise RuntimeError("nginx not found: apt-get install -y nginx")
+        supervisor_conf = self.configure()
+        self.supervisor = subprocess.Popen(
+            [sys.executable, "-m", "supervisor.supervisord", "-n", "-c", str(supervisor_conf)],
+            env={**os.environ, "STREAMLIT_SERVER_COOKIE_SECRET": self.cookie_secret},
+            stdout=subprocess.DEVNULL,
+            stderr=(self.run_dir / "supervisord-stderr.log").open("ab"),
+        )
+        for app_port in self.app_ports:
+            wait_healthy(f"http://127.0.0.1:{app_port}", self.supervisor, HEALTH_TIMEOUT_S)
+        wait_healthy(self.url, self.supervisor, HEALTH_TIMEOUT_S)
         self.write_state()
+
+    def _rpc(self):
+        from supervisor.xmlrpc import SupervisorTransport
+
+        socket_url = f"unix://{self.run_dir / 'supervisor.sock'}"
+        transport = SupervisorTransport(None, None, socket_url)
+        return xmlrpc.client.ServerProxy("http://127.0.0.1", transport=transport).supervisor
+
+    def pids(self) -> dict[str, int]:
+        """Process id of each program supervisord runs (``app-0``, ..., ``nginx``); 0 if down."""
+        return {info["name"]: info["pid"] for info in self._rpc().getAllProcessInfo()}
+
+    def app_pids(self) -> list[int]:
+        """Process ids of the app processes, in port order."""
+        pids = self.pids()
+        return [pids[f"app-{index}"] for index in range(len(self.app_ports))]
 
     def write_state(self) -> None:
         """Write ``serve.json``: URL, app ports and the process ids of apps and nginx."""
         state = {
             "url": self.url,
             "app_ports": self.app_ports,
-            "app_pids": [process.pid for process in self.apps],
-            "nginx_pid": self.nginx.pid if self.nginx else None,
+            "app_pids": self.app_pids(),
+            "nginx_pid": self.pids()["nginx"],
+            "supervisord_pid": self.supervisor.pid if self.supervisor else None,
         }
         (self.run_dir / "serve.json").write_text(json.dumps(state, indent=2))
 
-    def restart_dead_apps(self) -> list[int]:
-        """Start again, on the same port, every app process that has exited; their indices."""
-        restarted = [index for index, process in enumerate(self.apps) if process.poll() is not None]
-        for index in restarted:
-            self.apps[index] = self._start_app(index)
-        if restarted:
-            self.write_state()
-        return restarted
-
     def stop(self) -> None:
-        """Stop nginx and every app process (SIGTERM, then SIGKILL after 10 s)."""
-        stop_processes(self.nginx, *self.apps)
+        """Stop supervisord, which stops nginx and every app process first."""
+        stop_processes(self.supervisor, grace_s=30.0)
 
 
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -433,8 +527,19 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
         type=Path,
         help="file holding the shared cookie secret (default: a fresh random secret)",
     )
-    parser.add_argument("--run-dir", type=Path, help="folder for nginx.conf, logs, serve.json")
-    parser.add_argument("--no-restart", action="store_true", help="leave dead processes dead")
+    parser.add_argument("--run-dir", type=Path, help="folder for the configuration and logs")
+    parser.add_argument(
+        "--app-ports",
+        type=int,
+        nargs="+",
+        metavar="PORT",
+        help="loopback ports of the app processes (default: free ones)",
+    )
+    parser.add_argument(
+        "--configure-only",
+        action="store_true",
+        help="write the run folder and print the supervisord command, without starting it",
+    )
     parser.add_argument(
         "--expose-upstream",
         action="store_true",
@@ -458,18 +563,21 @@ def main(argv: list[str] | None = None) -> int:
         name, _, value = item.partition("=")
         extra += [f"--{name.removeprefix('--')}", value]
     deployment = Deployment(
-        processes=args.processes,
+        processes=len(args.app_ports) if args.app_ports else args.processes,
         listen=args.listen,
         port=args.port,
         config_path=args.config,
         extra_flags=tuple(extra),
         expose_upstream=args.expose_upstream,
         run_dir=args.run_dir,
+        app_ports=list(args.app_ports or []),
     )
     if args.cookie_secret_file:
         deployment.cookie_secret = args.cookie_secret_file.read_text().strip()
-    if args.run_dir:
-        args.run_dir.mkdir(parents=True, exist_ok=True)
+    if args.configure_only:
+        conf = deployment.configure()
+        print(f"STREAMLIT_SERVER_COOKIE_SECRET=... supervisord -n -c {conf}")
+        return 0
 
     def _stop(signum, frame):
         raise KeyboardInterrupt
@@ -478,19 +586,14 @@ def main(argv: list[str] | None = None) -> int:
     try:
         deployment.start()
         print(
-            f"sdofweb: {args.processes} app processes on ports {deployment.app_ports}, "
-            f"nginx on {args.listen}:{args.port}; open {deployment.url}\n"
+            f"sdofweb: {deployment.processes} app processes on ports {deployment.app_ports}, "
+            f"nginx on {args.listen}:{args.port}, all under supervisord; open {deployment.url}\n"
             f"run folder: {deployment.run_dir}",
             flush=True,
         )
-        while True:
-            time.sleep(1.0)
-            if deployment.nginx.poll() is not None:
-                print("sdofweb: nginx exited; stopping", file=sys.stderr, flush=True)
-                return 1
-            if not args.no_restart:
-                for index in deployment.restart_dead_apps():
-                    print(f"sdofweb: app process {index} died; restarted", flush=True)
+        deployment.supervisor.wait()
+        print("sdofweb: supervisord exited; stopping", file=sys.stderr, flush=True)
+        return 1
     except KeyboardInterrupt:
         return 0
     finally:

@@ -173,7 +173,9 @@ SECRET_DETAIL = "a detail for the server's log only"
     [((), False), (("--client.showErrorDetails", "full"), True)],
     ids=["as-the-readme-gives-it", "a-developer-asking-for-details"],
 )
-def test_streamlit_run_shows_visitors_no_traceback_unless_asked(tmp_path, flags, visitors_see_details):
+def test_streamlit_run_shows_visitors_no_traceback_unless_asked(
+    tmp_path, flags, visitors_see_details
+):
     """``streamlit run app.py`` is what the README gives for a class: an error in a page must
     reach the server's console in full and the students' screens as a generic message only."""
     script = tmp_path / "fails.py"
@@ -276,7 +278,16 @@ def _probe_in(namespace: str, command: list[str], extra_env: dict[str, str]) -> 
         f"print(json.dumps(test_deploy.probe_foreign_origin(*json.loads(sys.argv[1]))))"
     )
     run = subprocess.run(
-        ["ip", "netns", "exec", namespace, sys.executable, "-c", code, json.dumps([command, extra_env])],
+        [
+            "ip",
+            "netns",
+            "exec",
+            namespace,
+            sys.executable,
+            "-c",
+            code,
+            json.dumps([command, extra_env]),
+        ],
         capture_output=True,
         text=True,
         timeout=240,
@@ -353,8 +364,8 @@ def test_generated_nginx_config_is_valid(deployment):
 
 def test_app_processes_run_with_the_malloc_settings(deployment):
     """Read before any test kills a process (a restarted one has a new pid)."""
-    for process in deployment.apps:
-        environ = Path(f"/proc/{process.pid}/environ").read_bytes().split(b"\0")
+    for pid in deployment.app_pids():
+        environ = Path(f"/proc/{pid}/environ").read_bytes().split(b"\0")
         settings = dict(item.decode().split("=", 1) for item in environ if b"=" in item)
         for name, value in serve.MALLOC_ENVIRONMENT.items():
             assert settings[name] == os.environ.get(name, value)
@@ -427,7 +438,9 @@ def test_cross_origin_requests_are_refused_by_nginx_before_any_app(deployment):
     same_host = deployment.url.replace("127.0.0.1", "localhost")  # another origin, same machine
     for origin in (FOREIGN_ORIGIN, same_host, "null"):
         upload = urllib.request.Request(
-            f"{deployment.url}/_stcore/upload_file/x/y", data=b"", method="PUT",
+            f"{deployment.url}/_stcore/upload_file/x/y",
+            data=b"",
+            method="PUT",
             headers={"Origin": origin},
         )
         with pytest.raises(urllib.error.HTTPError) as upload_refused:
@@ -435,7 +448,9 @@ def test_cross_origin_requests_are_refused_by_nginx_before_any_app(deployment):
         assert upload_refused.value.code == 403, origin
         assert upload_refused.value.headers[UPSTREAM] is None
     with urllib.request.urlopen(  # the app's own pages send their own origin, and pass
-        urllib.request.Request(f"{deployment.url}/_stcore/health", headers={"Origin": deployment.url}),
+        urllib.request.Request(
+            f"{deployment.url}/_stcore/health", headers={"Origin": deployment.url}
+        ),
         timeout=10,
     ) as reply:
         assert reply.read() == b"ok"
@@ -469,9 +484,8 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
             assert (await session.set_slider("x0", 0.1 * (number + 1))).ok
         survivor_ids = [session.session_id for session in survivors]
 
-        victim_process = deployment.apps[addresses.index(victim_address)]
-        os.kill(victim_process.pid, signal.SIGKILL)
-        victim_process.wait(timeout=10)
+        victim_pid = deployment.app_pids()[addresses.index(victim_address)]
+        os.kill(victim_pid, signal.SIGKILL)
 
         for session in victims:  # nginx closes their websockets
             assert await session.wait_closed(10)
@@ -492,5 +506,20 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
             assert session.slider_value("x0") == pytest.approx(-0.5)
         for session in victims + survivors:
             await session.close()
+        return victim_pid, victim_address
 
-    _run(scenario())
+    victim_pid, victim_address = _run(scenario())
+    # supervisord has started the killed process again, on its port
+    serve.wait_healthy(f"http://{victim_address}", deployment.supervisor, timeout_s=30)
+    assert victim_pid not in deployment.app_pids()
+
+
+def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
+    pids = deployment.pids()
+    assert sorted(pids) == ["app-0", "app-1", "nginx"]
+    for pid in pids.values():  # each a child of supervisord, which serve.py started
+        stat = Path(f"/proc/{pid}/stat").read_text()
+        assert int(stat.rsplit(")", 1)[1].split()[1]) == deployment.supervisor.pid
+    os.kill(pids["nginx"], signal.SIGKILL)
+    serve.wait_healthy(deployment.url, deployment.supervisor, timeout_s=30)
+    assert deployment.pids()["nginx"] not in (0, pids["nginx"])
