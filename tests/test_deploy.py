@@ -520,6 +520,9 @@ def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
     for pid in pids.values():  # each a child of supervisord, which serve.py started
         stat = Path(f"/proc/{pid}/stat").read_text()
         assert int(stat.rsplit(")", 1)[1].split()[1]) == deployment.supervisor.pid
-    os.kill(pids["nginx"], signal.SIGKILL)
-    serve.wait_healthy(deployment.url, deployment.supervisor, timeout_s=30)
+    os.killpg(pids["nginx"], signal.SIGKILL)  # nginx and its workers (a group of their own)
+    deadline = time.monotonic() + 30
+    while deployment.pids()["nginx"] in (0, pids["nginx"]) and time.monotonic() < deadline:
+        time.sleep(0.2)
     assert deployment.pids()["nginx"] not in (0, pids["nginx"])
+    serve.wait_healthy(deployment.url, deployment.supervisor, timeout_s=30)
