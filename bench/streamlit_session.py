@@ -126,6 +126,7 @@ class StreamlitSession:
         self.query_string = ""
         self.widgets: dict[str, WidgetState] = {}  # by user key, as last drawn or set
         self.http_headers: dict[str, str] = {}  # of the page, lower-case names
+        self.health_headers: dict[str, str] = {}  # of the health check the page then asks for
         self.upgrade_headers: dict[str, str] = {}  # of the websocket handshake's response
         self._cookies = http.cookiejar.CookieJar()
         self._ws = None
@@ -145,6 +146,7 @@ class StreamlitSession:
             self.http_headers = {name.lower(): value for name, value in reply.headers.items()}
         with opener.open(f"{self.base_url}/_stcore/health", timeout=self.timeout_s) as reply:
             reply.read()
+            self.health_headers = {name.lower(): value for name, value in reply.headers.items()}
 
     def _cookie(self, name: str) -> str:
         return next((cookie.value for cookie in self._cookies if cookie.name == name), "")

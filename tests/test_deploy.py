@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import concurrent.futures
 import contextlib
+import gzip
 import itertools
 import json
 import os
@@ -34,12 +35,14 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(REPO / "bench"), str(REPO / "deploy")]
 
+import first_visit  # noqa: E402
 import serve  # noqa: E402
 from streamlit_session import StreamlitSession  # noqa: E402
 
 HAVE_NGINX = shutil.which("nginx") is not None
 REQUIRE_NGINX = os.environ.get("SDOFWEB_REQUIRE_NGINX") == "1"
 UPSTREAM = "x-sdofweb-upstream"
+ROUTE_COOKIE_PREFIX = f"{serve.ROUTE_COOKIE}="
 
 
 # -- the production configuration (no server needed) ----------------------------------------
@@ -89,10 +92,15 @@ def test_flags_carry_every_option_and_override_the_apps_own_config(deploy_config
 
 def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
     text = serve.nginx_config(
-        [9001, 9002], listen="127.0.0.1", port=8080, run_dir=Path("/run/x"), max_upload_mb=20
+        [9001, 9002],
+        listen="127.0.0.1",
+        port=8080,
+        run_dir=Path("/run/x"),
+        static_dir=Path("/run/x/static"),
+        max_upload_mb=20,
     )
-    # one location for everything: page, /_stcore/stream, /_stcore/upload_file, /media
-    assert text.count("location ") == 1
+    # one proxied location for all that is not a frontend file: /_stcore/stream, uploads, media
+    assert text.count("proxy_pass ") == 1
     assert "hash $sdofweb_route consistent;" in text
     assert "server 127.0.0.1:9001" in text and "server 127.0.0.1:9002" in text
     assert "proxy_set_header Upgrade $http_upgrade;" in text
@@ -333,7 +341,7 @@ def test_a_foreign_origin_makes_the_server_look_nothing_up(namespace_without_dns
 
 
 @pytest.fixture(scope="module")
-def deployment(tmp_path_factory):
+def deployment():
     if not HAVE_NGINX:
         if REQUIRE_NGINX:
             pytest.fail("nginx is missing but SDOFWEB_REQUIRE_NGINX=1")
@@ -342,13 +350,15 @@ def deployment(tmp_path_factory):
         processes=2,
         port=serve.free_port(),
         expose_upstream=True,
-        run_dir=tmp_path_factory.mktemp("serve"),
+        # not under pytest's folder, which nginx's workers (user nobody under root) cannot enter
+        run_dir=Path(tempfile.mkdtemp(prefix="sdofweb-test-deploy-")),
     )
     try:
         run.start()
         yield run
     finally:
         run.stop()
+        shutil.rmtree(run.run_dir, ignore_errors=True)
 
 
 def test_generated_nginx_config_is_valid(deployment):
@@ -384,7 +394,7 @@ async def _sessions_on_both(url: str, per_process: int = 2) -> dict[str, list[St
     for _ in range(40):
         session = StreamlitSession(url, timeout_s=20)
         await session.open()
-        upstream = session.http_headers[UPSTREAM]
+        upstream = session.health_headers[UPSTREAM]  # the page itself comes from nginx
         assert session.upgrade_headers[UPSTREAM] == upstream, "websocket left its process"
         assert (await session.rerun()).ok
         by_upstream.setdefault(upstream, []).append(session)
@@ -500,7 +510,7 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
             tried = session.upgrade_headers[UPSTREAM].split(", ")  # nginx lists each one tried
             assert tried[-1] == survivor_address
             await session.reload()  # and after a reload it works again, on the survivor
-            assert session.http_headers[UPSTREAM].split(", ")[-1] == survivor_address
+            assert session.health_headers[UPSTREAM].split(", ")[-1] == survivor_address
             assert (await session.rerun()).ok
             assert (await session.set_slider("x0", -0.5)).ok
             assert session.slider_value("x0") == pytest.approx(-0.5)
@@ -526,3 +536,74 @@ def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
         time.sleep(0.2)
     assert deployment.pids()["nginx"] not in (0, pids["nginx"])
     serve.wait_healthy(deployment.url, deployment.supervisor, timeout_s=30)
+
+
+# -- what a fresh student downloads --------------------------------------------------------------
+
+HASHED_ASSET = re.compile(r'(?:src|href)="\./(static/[^"]+\.(?:js|css))"')
+
+
+def _get(url: str, **headers: str) -> tuple[int, dict[str, str], bytes]:
+    request = urllib.request.Request(url, headers=headers)
+    with urllib.request.urlopen(request, timeout=10) as reply:
+        return reply.status, {k.lower(): v for k, v in reply.headers.items()}, reply.read()
+
+
+def test_the_frontend_comes_gzipped_and_cached_for_a_year(deployment):
+    status, headers, page = _get(f"{deployment.url}/", **{"Accept-Encoding": "gzip"})
+    assert status == 200 and headers["content-encoding"] == "gzip"
+    assert headers["cache-control"] == "no-cache"  # a new version is seen at the next visit
+    assert ROUTE_COOKIE_PREFIX in headers["set-cookie"]  # the page sets the route, too
+    index = gzip.decompress(page).decode()
+    assets = HASHED_ASSET.findall(index)
+    assert any(path.endswith(".js") for path in assets), index[:2000]
+    installed = serve.streamlit_static_dir()
+    for path in assets:
+        original = (installed / path).read_bytes()
+        status, headers, body = _get(f"{deployment.url}/{path}", **{"Accept-Encoding": "gzip"})
+        assert headers["cache-control"] == "public, max-age=31536000, immutable", path
+        if len(original) > 1024:  # below that a gzip may not be smaller, and none is kept
+            assert headers.get("content-encoding") == "gzip", path
+            assert len(body) < 0.6 * len(original), path
+        if headers.get("content-encoding") == "gzip":
+            body = gzip.decompress(body)
+        assert body == original, path
+        plain = _get(f"{deployment.url}/{path}")  # a client that does not ask for gzip
+        assert "content-encoding" not in plain[1] and plain[2] == original, path
+
+
+#: A fresh student's download through the deployment (issue: 7.9 MB uncompressed from one process).
+FRESH_VISIT_BOUND_BYTES = 3_000_000
+
+
+def _in_chromium(work):
+    """Run ``work(browser)`` with Debian's Chromium, in a thread of its own (see :func:`_run`)."""
+    if not Path(first_visit.CHROMIUM).exists():
+        if os.environ.get("SDOFWEB_REQUIRE_BROWSER") == "1":
+            pytest.fail(f"{first_visit.CHROMIUM} is missing but SDOFWEB_REQUIRE_BROWSER=1")
+        pytest.skip(f"{first_visit.CHROMIUM} not found: apt-get install chromium")
+
+    def in_thread():
+        from playwright.sync_api import sync_playwright
+
+        with sync_playwright() as playwright:
+            browser = playwright.chromium.launch(
+                executable_path=first_visit.CHROMIUM, args=first_visit.CHROMIUM_ARGS
+            )
+            try:
+                return work(browser)
+            finally:
+                browser.close()
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(in_thread).result()
+
+
+@pytest.mark.browser
+def test_a_fresh_student_downloads_at_most_3_mb_and_nothing_when_coming_back(deployment):
+    first, again = _in_chromium(lambda browser: first_visit.visits(browser, deployment.url, 2))
+    assert first.wire_bytes <= FRESH_VISIT_BOUND_BYTES, (first.wire_bytes, len(first.responses))
+    text = [r for r in first.responses if r.url.endswith((".js", ".css")) and r.body_bytes > 1024]
+    assert len(text) > 50  # the frontend's bundle and Plotly's, at least
+    assert all(r.headers.get("content-encoding") == "gzip" for r in text), text
+    assert again.wire_bytes < 50_000, again.wire_bytes  # the hashed files come from the cache
