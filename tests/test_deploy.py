@@ -11,6 +11,7 @@ import asyncio
 import concurrent.futures
 import contextlib
 import gzip
+import http.client
 import itertools
 import json
 import os
@@ -96,11 +97,11 @@ def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
         listen="127.0.0.1",
         port=8080,
         run_dir=Path("/run/x"),
-        static_dir=Path("/run/x/static"),
+        static_dir=serve.streamlit_static_dir(),
         max_upload_mb=20,
     )
-    # one proxied location for all that is not a frontend file: /_stcore/stream, uploads, media
-    assert text.count("proxy_pass ") == 1
+    # all that is not a frontend file (/_stcore/stream, uploads, media) goes to the one upstream
+    assert set(re.findall(r"proxy_pass (\S+);", text)) == {"http://sdofweb_apps"}
     assert "hash $sdofweb_route consistent;" in text
     assert "server 127.0.0.1:9001" in text and "server 127.0.0.1:9002" in text
     assert "proxy_set_header Upgrade $http_upgrade;" in text
@@ -607,3 +608,100 @@ def test_a_fresh_student_downloads_at_most_3_mb_and_nothing_when_coming_back(dep
     assert len(text) > 50  # the frontend's bundle and Plotly's, at least
     assert all(r.headers.get("content-encoding") == "gzip" for r in text), text
     assert again.wire_bytes < 50_000, again.wire_bytes  # the hashed files come from the cache
+
+
+# -- addresses that are not pages, and headers ----------------------------------------------------
+
+
+def _status(url: str, path: str) -> tuple[int, dict[str, str], str]:
+    """GET ``path`` exactly as written (no normalisation of dot segments or escapes)."""
+    connection = http.client.HTTPConnection(url.removeprefix("http://"), timeout=10)
+    try:
+        connection.request("GET", path)
+        reply = connection.getresponse()
+        headers = {name.lower(): value for name, value in reply.getheaders()}
+        return reply.status, headers, reply.read().decode(errors="replace")
+    finally:
+        connection.close()
+
+
+@pytest.mark.parametrize(
+    "path",
+    [
+        "/time_response/extra",
+        "/time_response/static/js/index.js",  # what the blank page asked for, as a script
+        "/etc/passwd",  # what a browser makes of /%2e%2e/%2e%2e/etc/passwd
+        "/%2e%2e/%2e%2e/etc/passwd",
+        "/static/js/no-such-file.js",
+    ],
+)
+def test_an_address_that_is_no_page_gets_a_clear_page_not_a_blank_one(deployment, path):
+    status, headers, body = _status(deployment.url, path)
+    assert status in (400, 404), (status, body[:300])
+    assert headers["content-type"].startswith("text/html")
+    assert "not a page of sdofweb" in body and 'href="/"' in body, body[:500]
+    assert "<script" not in body
+
+
+def test_a_page_path_with_a_slash_is_sent_to_the_page(deployment):
+    status, headers, _ = _status(deployment.url, "/time_response/?m=3")
+    assert status == 301 and headers["location"].endswith("/time_response?m=3")
+    status, headers, body = _status(deployment.url, "/time_response")
+    assert status == 200 and "static/js/index." in body  # the app's page, from nginx
+
+
+def test_metrics_and_the_agent_api_are_not_public(deployment):
+    for path in ("/_stcore/metrics", "/_stcore/agent/openapi.json", "/_stcore/script-health-check"):
+        status, headers, _ = _status(deployment.url, path)
+        assert status == 404, path
+        assert UPSTREAM not in headers, path  # no app was asked
+    port = deployment.app_ports[0]  # an operator on the machine still reads them directly
+    assert _status(f"http://127.0.0.1:{port}", "/_stcore/metrics")[0] == 200
+
+
+SECURITY_HEADERS = ("content-security-policy", "x-frame-options", "x-content-type-options")
+
+
+@pytest.mark.parametrize("path", ["/", "/time_response", "/_stcore/health", "/static/js/x.js"])
+def test_every_answer_carries_the_security_headers(deployment, path):
+    _, headers, _ = _status(deployment.url, path)
+    for name in SECURITY_HEADERS:
+        assert name in headers, (path, name)
+    policy = headers["content-security-policy"]
+    assert "frame-ancestors 'self'" in policy and "object-src 'none'" in policy
+    assert "'unsafe-eval'" not in policy and "'unsafe-inline'" not in policy.split("; ")[1]
+    assert headers["x-frame-options"] == "SAMEORIGIN"
+
+
+#: Pages whose elements differ in what they need: Plotly, KaTeX, the data editor's canvas, the
+#: file uploader.
+POLICY_PAGES = ("time_response", "guide", "stiffness_elements", "identify")
+COLLECT_VIOLATIONS = """
+window.__policyViolations = [];
+document.addEventListener("securitypolicyviolation", (event) => {
+    window.__policyViolations.push(`${event.violatedDirective} ${event.blockedURI}`);
+});
+"""
+
+
+@pytest.mark.browser
+def test_the_pages_work_under_the_content_security_policy(deployment):
+    def visit_pages(browser):
+        context = browser.new_context(viewport={"width": 1280, "height": 720})
+        context.add_init_script(COLLECT_VIOLATIONS)
+        page = context.new_page()
+        errors: list[str] = []
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        seen = {}
+        try:
+            for name in POLICY_PAGES:
+                page.goto(f"{deployment.url}/{name}", timeout=60_000)
+                page.locator("[data-testid=stMainBlockContainer] h1").first.wait_for(timeout=60_000)
+                page.wait_for_load_state("networkidle", timeout=60_000)
+                seen[name] = page.evaluate("window.__policyViolations")
+        finally:
+            context.close()
+        return seen, [e for e in errors if "Content Security Policy" in e]
+
+    violations, policy_errors = _in_chromium(visit_pages)
+    assert not any(violations.values()) and not policy_errors, (violations, policy_errors)
