@@ -507,6 +507,13 @@ http {{
 """
 
 
+def nginx_command(run_dir: Path) -> list[str]:
+    """nginx in the foreground with the run folder's configuration and error log (``-e``: its
+    own first messages too, so nothing is written outside the folder, even as a non-root user)."""
+    conf = run_dir / "nginx.conf"
+    return [NGINX, "-p", str(run_dir), "-c", str(conf), "-e", str(run_dir / "nginx-error.log")]
+
+
 def _supervisor_value(text: str) -> str:
     return text.replace("%", "%%")  # supervisord expands %(name)s in its values
 
@@ -548,7 +555,7 @@ killasgroup=true
     ]
     programs.append(
         f"""[program:nginx]
-command={shlex.join([NGINX, "-p", str(run_dir), "-c", str(run_dir / "nginx.conf")])}
+command={shlex.join(nginx_command(run_dir))}
 stdout_logfile={run_dir / "nginx-stdout.log"}
 redirect_stderr=true
 autorestart=true
