@@ -211,7 +211,9 @@ def namespace_without_dns():
         pytest.skip("network namespaces need root and iproute2 (ip netns)")
     name = f"sdofweb-offline-{os.getpid()}"
     etc = Path("/etc/netns") / name  # `ip netns exec` mounts these files over /etc
-    subprocess.run(["ip", "netns", "add", name], check=True)
+    added = subprocess.run(["ip", "netns", "add", name], capture_output=True, text=True)
+    if added.returncode != 0:
+        pytest.skip(f"no network namespace here: {added.stderr.strip()}")
     try:
         subprocess.run(["ip", "-n", name, "link", "set", "lo", "up"], check=True)
         etc.mkdir(parents=True)

@@ -412,7 +412,8 @@ def import_page_libraries() -> None:
     thread finds the module half-initialised and fails ("partially initialized module 'pandas'
     has no attribute 'Series'"). An ``import`` waits for an import running on another thread to
     finish, so importing here, from ``app.py`` at the start of every run, gives every session the
-    whole module. Only the first run of a process pays for it (about 0.5 s).
+    whole module. Only the first run of a process pays for it: about 0.45 s, and 71 MB of
+    resident memory that the process's first visit to Stiffness elements would add anyway.
     """
     for name in PAGE_LIBRARIES:
         importlib.import_module(name)
