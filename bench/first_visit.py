@@ -65,6 +65,7 @@ class Visit:
     first_chart_s: float
     responses: list[Response] = field(default_factory=list)
     websocket_bytes: int = 0
+    policy_violations: list[str] = field(default_factory=list)
 
     @property
     def wire_bytes(self) -> int:
@@ -82,12 +83,17 @@ def _frame_bytes(frame: dict) -> int:
     return len(base64.b64decode(payload)) if frame["opcode"] == 2 else len(payload.encode())
 
 
-def visits(browser, url: str, count: int = 1, *, mbit_s: float | None = None) -> list[Visit]:
+def visits(
+    browser, url: str, count: int = 1, *, mbit_s: float | None = None, init_script: str = ""
+) -> list[Visit]:
     """Open ``url`` ``count`` times in one fresh context of ``browser`` (Playwright): the first
     visit with an empty cache, the others as a student coming back to the link. With ``mbit_s``,
     the page's downloads are throttled to that many Mbit/s (with 20 ms of latency), as one
-    student's share of a classroom's Wi-Fi."""
+    student's share of a classroom's Wi-Fi. An ``init_script`` that collects
+    Content-Security-Policy violations in ``window.__policyViolations`` has them reported."""
     context = browser.new_context(viewport={"width": 1280, "height": 720})
+    if init_script:
+        context.add_init_script(init_script)
     try:
         page = context.new_page()
         devtools = context.new_cdp_session(page)
@@ -131,7 +137,8 @@ def visits(browser, url: str, count: int = 1, *, mbit_s: float | None = None) ->
             first_chart_s = time.perf_counter() - started
             page.wait_for_load_state("networkidle", timeout=TIMEOUT_MS)
             page.wait_for_timeout(500)  # the last frames and finished events
-            measured.append(Visit(first_chart_s, list(by_id.values()), websocket[0]))
+            violations = page.evaluate("window.__policyViolations || []")
+            measured.append(Visit(first_chart_s, list(by_id.values()), websocket[0], violations))
         return measured
     finally:
         context.close()

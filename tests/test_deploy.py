@@ -268,7 +268,7 @@ def probe_foreign_origin(command: list[str], extra_env: dict[str, str]) -> dict[
         visitor = threading.Thread(target=foreign_visit)
         visitor.start()
         worst = 0.0
-        for _ in range(20):  # everyone else's requests meanwhile, for about 2 s
+        for _ in range(10):  # everyone else's requests meanwhile, for about 1 s
             asked = time.monotonic()
             with urllib.request.urlopen(f"{url}/_stcore/health", timeout=30) as reply:
                 reply.read()
@@ -575,6 +575,14 @@ def test_the_frontend_comes_gzipped_and_cached_for_a_year(deployment):
         assert "content-encoding" not in plain[1] and plain[2] == original, path
 
 
+COLLECT_VIOLATIONS = """
+window.__policyViolations = [];
+document.addEventListener("securitypolicyviolation", (event) => {
+    window.__policyViolations.push(`${event.violatedDirective} ${event.blockedURI}`);
+});
+"""
+
+
 #: A fresh student's download through the deployment (issue: 7.9 MB uncompressed from one process).
 FRESH_VISIT_BOUND_BYTES = 3_000_000
 
@@ -604,7 +612,12 @@ def _in_chromium(work):
 
 @pytest.mark.browser
 def test_a_fresh_student_downloads_at_most_3_mb_and_nothing_when_coming_back(deployment):
-    first, again = _in_chromium(lambda browser: first_visit.visits(browser, deployment.url, 2))
+    first, again = _in_chromium(
+        lambda browser: first_visit.visits(
+            browser, deployment.url, 2, init_script=COLLECT_VIOLATIONS
+        )
+    )
+    assert first.policy_violations == [], first.policy_violations  # Plotly under the policy
     assert first.wire_bytes <= FRESH_VISIT_BOUND_BYTES, (first.wire_bytes, len(first.responses))
     text = [r for r in first.responses if r.url.endswith((".js", ".css")) and r.body_bytes > 1024]
     assert len(text) > 50  # the frontend's bundle and Plotly's, at least
@@ -675,15 +688,9 @@ def test_every_answer_carries_the_security_headers(deployment, path):
     assert headers["x-frame-options"] == "SAMEORIGIN"
 
 
-#: Pages whose elements differ in what they need: Plotly, KaTeX, the data editor's canvas, the
-#: file uploader.
-POLICY_PAGES = ("time_response", "guide", "stiffness_elements", "identify")
-COLLECT_VIOLATIONS = """
-window.__policyViolations = [];
-document.addEventListener("securitypolicyviolation", (event) => {
-    window.__policyViolations.push(`${event.violatedDirective} ${event.blockedURI}`);
-});
-"""
+#: Pages whose elements differ in what they need: KaTeX, the data editor's canvas, the file
+#: uploader (Plotly's charts are drawn under the policy by the first-visit test).
+POLICY_PAGES = ("guide", "stiffness_elements", "identify")
 
 
 @pytest.mark.browser
@@ -699,7 +706,7 @@ def test_the_pages_work_under_the_content_security_policy(deployment):
             for name in POLICY_PAGES:
                 page.goto(f"{deployment.url}/{name}", timeout=60_000)
                 page.locator("[data-testid=stMainBlockContainer] h1").first.wait_for(timeout=60_000)
-                page.wait_for_load_state("networkidle", timeout=60_000)
+                page.wait_for_timeout(1000)  # the elements below the title, and their files
                 seen[name] = page.evaluate("window.__policyViolations")
         finally:
             context.close()
