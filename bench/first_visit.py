@@ -27,6 +27,7 @@ from __future__ import annotations
 import argparse
 import base64
 import os
+import shutil
 import statistics
 import sys
 import tempfile
@@ -197,6 +198,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         deployment.stop()
         serve.stop_processes(single)
+        shutil.rmtree(deployment.run_dir, ignore_errors=True)
     print(f"load average {os.getloadavg()[0]:.2f}, {args.visits} fresh profiles per server\n")
     print("| served by | files | HTTP on the wire | uncompressed | websocket | first chart |")
     print("|---|---|---|---|---|---|")
