@@ -51,6 +51,8 @@ class RunResult:
         The ``ScriptFinishedStatus`` value.
     exceptions : list of str
         Messages of ``st.exception`` elements (uncaught errors shown to the visitor).
+    exception_traces : list of str
+        Their stack traces as sent to the visitor, one string each (empty when hidden).
     element_kinds : list of str
         Kinds of the elements drawn, in order (``"plotly_chart"``, ``"slider"``, ...).
     """
@@ -58,6 +60,7 @@ class RunResult:
     latency_s: float
     status: int
     exceptions: list[str] = field(default_factory=list)
+    exception_traces: list[str] = field(default_factory=list)
     element_kinds: list[str] = field(default_factory=list)
 
     @property
@@ -119,9 +122,11 @@ class StreamlitSession:
         self.timeout_s = timeout_s
         self.session_id: str | None = None
         self.page_script_hash = ""
+        self.page_name = ""  # the page's url path, as a deep link gives it ("" for the default)
         self.query_string = ""
         self.widgets: dict[str, WidgetState] = {}  # by user key, as last drawn or set
         self.http_headers: dict[str, str] = {}  # of the page, lower-case names
+        self.health_headers: dict[str, str] = {}  # of the health check the page then asks for
         self.upgrade_headers: dict[str, str] = {}  # of the websocket handshake's response
         self._cookies = http.cookiejar.CookieJar()
         self._ws = None
@@ -141,6 +146,7 @@ class StreamlitSession:
             self.http_headers = {name.lower(): value for name, value in reply.headers.items()}
         with opener.open(f"{self.base_url}/_stcore/health", timeout=self.timeout_s) as reply:
             reply.read()
+            self.health_headers = {name.lower(): value for name, value in reply.headers.items()}
 
     def _cookie(self, name: str) -> str:
         return next((cookie.value for cookie in self._cookies if cookie.name == name), "")
@@ -237,6 +243,7 @@ class StreamlitSession:
                 self._run.element_kinds.append(element_kind)
                 if element_kind == "exception":
                     self._run.exceptions.append(f"{element.type}: {element.message}")
+                    self._run.exception_traces.append("\n".join(element.stack_trace))
             if getattr(element, "id", ""):
                 self._remember(element_kind, element)
         elif kind == "script_finished" and self._pending is not None and self._run is not None:
@@ -268,9 +275,10 @@ class StreamlitSession:
         state = message.rerun_script
         state.query_string = self.query_string
         state.page_script_hash = self.page_script_hash
+        state.page_name = self.page_name
         state.context_info.timezone = "UTC"
         state.context_info.locale = "en-US"
-        state.context_info.url = f"{self.base_url}/"
+        state.context_info.url = f"{self.base_url}/{self.page_name}"
         state.widget_states.widgets.extend(self.widgets.values())
         self._pending = asyncio.get_running_loop().create_future()
         self._run = RunResult(latency_s=float("nan"), status=-1)

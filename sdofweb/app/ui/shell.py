@@ -73,6 +73,7 @@ _running = threading.local()  # a script run happens in one thread: the page kno
 
 def _draw() -> st.Page:
     """The page config, the navigation and the shared sidebar; returns the page to show."""
+    ui.import_page_libraries()  # before any figure: a half-imported pandas breaks Plotly
     st.set_page_config(page_title="sdofweb: SDOF vibrations", layout="wide")
     sections: dict[str, list[st.Page]] = {}
     for entry in PAGES:
