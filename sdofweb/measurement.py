@@ -5,10 +5,16 @@ A lab file is read without pandas, entirely in memory (nothing is written to dis
 * text or bytes (UTF-8 with or without BOM, UTF-16 with BOM, else Latin-1), or a binary file
   object, at most :data:`MAX_BYTES`; the size is checked before anything is decoded or parsed,
   and a file object is read no further than one byte past the cap;
+* the work is bounded before the text is split: at most :data:`MAX_LINES` lines (counted in C
+  before splitting), each at most :data:`MAX_LINE_CHARS` characters, and at most
+  :data:`MAX_COLUMNS` columns, so a hostile file costs no more than a valid one of the same size;
 * blank lines and lines starting with ``#`` or ``%`` are skipped; leading lines without a single
   number are a header, whose last line names the columns when it has one name per column;
 * the delimiter is found from the data: tab, semicolon, comma or runs of spaces. With a tab,
   semicolon or space delimiter a comma inside a number is a decimal comma ("1,5;2,25");
+* the numbers are converted by :func:`numpy.loadtxt` (its C reader, about 0.1 s for 200,000
+  rows), in blocks of :data:`_BLOCK_ROWS` lines; only a block numpy refuses is read again field
+  by field, to name the line and column to fix;
 * columns are chosen by index (0-based) or header name; time in s or ms, the value in the units
   of :data:`QUANTITY_UNITS`, converted to SI (m, m/s, m/s²; 1 g = 9.80665 m/s²).
 
@@ -23,7 +29,9 @@ column numbers in messages count from 1, as an editor or spreadsheet shows them.
 from __future__ import annotations
 
 import csv
+import itertools
 import math
+import operator
 import re
 from dataclasses import dataclass
 
@@ -33,6 +41,15 @@ from sdofweb.elements import STANDARD_GRAVITY
 
 #: The largest file accepted, in bytes (characters for text): 20 MB, about a million rows.
 MAX_BYTES = 20_000_000
+
+#: The most lines a file may have (data, header, comments and blank lines): a million samples.
+MAX_LINES = 1_000_000
+
+#: The longest line accepted, in characters: a time and a few dozen values fit in a few hundred.
+MAX_LINE_CHARS = 10_000
+
+#: The most columns a file may have (a phone or a data logger writes a handful).
+MAX_COLUMNS = 100
 
 #: The fewest samples a record may have.
 MIN_SAMPLES = 8
@@ -57,9 +74,15 @@ QUANTITY_UNITS = {
 SI_UNITS = {"displacement": "m", "velocity": "m/s", "acceleration": "m/s²"}
 
 _UNIT_ALIASES = {"um": "µm", "μm": "µm", "m/s^2": "m/s²", "m/s2": "m/s²"}
-_COMMENT_PREFIXES = ("#", "%")
+#: First characters of a comment line; a blank line is skipped too ("" is in every string).
+_SKIPPED_STARTS = "#%"
 _DELIMITER_NAMES = {"\t": "tab", ";": "semicolon", ",": "comma", " ": "spaces"}
 _SAMPLE_LINES = 50
+#: What :meth:`str.splitlines` splits at.
+_LINE_BREAKS = "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"
+#: Rows handed to numpy's reader at a time: a refused block is re-read in Python to name the line.
+_BLOCK_ROWS = 65_536
+_MISSING = ("", "na", "n/a", "-")
 
 
 @dataclass(frozen=True)
@@ -147,8 +170,9 @@ class Record:
 @dataclass(frozen=True)
 class _Table:
     layout: TableLayout
-    rows: list[list[str]]
-    line_numbers: list[int]
+    lines: list[str]  # the data lines, as in the file
+    line_numbers: np.ndarray  # their line numbers in the file, counted from 1
+    quoted: bool  # whether any data line holds a double quote
 
 
 def _size_text(size: int) -> str:
@@ -219,32 +243,30 @@ def _number(field: str, decimal_comma: bool) -> float | None:
         return None
 
 
-def _split(lines: list[str], delimiter: str) -> list[list[str]]:
+def _fields(line: str, delimiter: str) -> list[str]:
+    """One line's fields as the table reads them; a trailing delimiter adds no field."""
     if delimiter == " ":
-        return [line.split() for line in lines]
-    try:
-        rows = list(csv.reader(lines, delimiter=delimiter))
-    except csv.Error as error:
-        raise ValueError(f"the file is not readable as CSV ({error}); export it again") from None
-    for row in rows:
-        while row and not row[-1].strip():  # a trailing delimiter, as some exports write
-            row.pop()
-    return rows
+        return line.split()
+    fields = next(csv.reader([line], delimiter=delimiter), [])
+    while fields and not fields[-1].strip():  # a trailing delimiter, as some exports write
+        fields.pop()
+    return fields
 
 
 def _choose_delimiter(sample: list[str]) -> tuple[str, bool]:
-    """The delimiter and decimal-comma rule that split ``sample`` into consistent columns."""
+    """The delimiter that splits ``sample`` into consistent columns, and whether a comma may be a
+    decimal comma with it."""
     fallback = None
     for delimiter in ("\t", ";", ",", " "):
         if delimiter != " " and not any(delimiter in line for line in sample):
             continue
-        decimal_comma = delimiter != ","
-        rows = _split(sample, delimiter)
+        comma_decimal = delimiter != ","
+        rows = [_fields(line, delimiter) for line in sample]
         widths = {len(row) for row in rows}
         if len(widths) == 1 and widths.pop() >= 2:
-            if all(_number(field, decimal_comma) is not None for row in rows for field in row):
-                return delimiter, decimal_comma
-            fallback = fallback or (delimiter, decimal_comma)
+            if all(_number(field, comma_decimal) is not None for row in rows for field in row):
+                return delimiter, comma_decimal
+            fallback = fallback or (delimiter, comma_decimal)
     if fallback is not None:
         return fallback
     for delimiter in ("\t", ";", ","):  # ragged rows: split by what is there, report the line
@@ -253,24 +275,69 @@ def _choose_delimiter(sample: list[str]) -> tuple[str, bool]:
     return " ", True
 
 
+def _split_lines(text: str) -> list[str]:
+    """The text's lines, after checking in C that there are not too many or too long ones."""
+    breaks = sum(text.count(mark) for mark in _LINE_BREAKS) - text.count("\r\n")
+    count = breaks + (not text.endswith(tuple(_LINE_BREAKS)))
+    if count > MAX_LINES:
+        raise ValueError(
+            f"the file has {count:,} lines, over the {MAX_LINES:,} limit; crop the record or "
+            "record at a lower sample rate"
+        )
+    lines = text.splitlines()
+    if max(map(len, lines), default=0) > MAX_LINE_CHARS:
+        number, line = next((i, x) for i, x in enumerate(lines, 1) if len(x) > MAX_LINE_CHARS)
+        raise ValueError(
+            f"line {number} is {len(line):,} characters long, over the {MAX_LINE_CHARS:,} limit; "
+            "export the record with one sample (a time and its values) per line"
+        )
+    return lines
+
+
+def _any_holds(lines: list[str], mark: str) -> bool:
+    """Whether any line holds ``mark`` (a loop in C: no Python call per line)."""
+    return any(map(operator.contains, lines, itertools.repeat(mark)))
+
+
+def _check_quotes(lines: list[str], line_numbers: np.ndarray) -> None:
+    odd = np.fromiter(map(str.count, lines, itertools.repeat('"')), np.intp, len(lines)) % 2
+    if odd.any():
+        number = line_numbers[int(np.argmax(odd))]
+        raise ValueError(f'line {number} has an unmatched quote ("); fix or delete that line')
+
+
+def _check_widths(lines: list[str], line_numbers: np.ndarray, delimiter: str, width: int) -> None:
+    """Every line has ``width`` fields, or the first that does not is named."""
+    if delimiter == " ":
+        counted = np.fromiter(map(len, map(str.split, lines)), np.intp, len(lines))
+    else:  # quoted fields may hold the delimiter: the lines counted otherwise are split below
+        counted = np.fromiter(map(str.count, lines, itertools.repeat(delimiter)), np.intp) + 1
+    for i in np.flatnonzero(counted != width):
+        found = len(_fields(lines[i], delimiter))
+        if found != width:
+            raise ValueError(
+                f"line {line_numbers[i]} has {found} columns but line {line_numbers[0]} has "
+                f"{width}; fix or delete that line"
+            )
+
+
 def _parse_table(data: object) -> _Table:
     text = _read_text(data)
-    numbered = [
-        (number, line)
-        for number, line in enumerate(text.splitlines(), start=1)
-        if line.strip() and not line.lstrip().startswith(_COMMENT_PREFIXES)
-    ]
-    if not numbered:
+    lines = _split_lines(text)
+    numbers = np.arange(1, len(lines) + 1)
+    # Most files have no comment or blank line, which two loops in C show (20 ms for a million).
+    if any(mark in text for mark in _SKIPPED_STARTS) or not all(map(str.strip, lines)):
+        kept = [line.lstrip()[:1] not in _SKIPPED_STARTS for line in lines]
+        numbers = numbers[kept]
+        lines = list(itertools.compress(lines, kept))
+    if not lines:
         raise ValueError("the file is empty; upload a CSV with a time column and a value column")
-    line_numbers = [number for number, _ in numbered]
-    lines = [line for _, line in numbered]
-    delimiter, decimal_comma = _choose_delimiter(lines[-_SAMPLE_LINES:])
-    rows = _split(lines, delimiter)
+    delimiter, comma_decimal = _choose_delimiter(lines[-_SAMPLE_LINES:])
     first = next(
         (
             i
-            for i, row in enumerate(rows)
-            if any(_number(f, decimal_comma) is not None for f in row)
+            for i, line in enumerate(lines)
+            if any(_number(f, comma_decimal) is not None for f in _fields(line, delimiter))
         ),
         None,
     )
@@ -278,20 +345,24 @@ def _parse_table(data: object) -> _Table:
         raise ValueError(
             "the file holds no numbers; upload the measured columns, not just a header"
         )
-    width = len(rows[first])
+    data_lines, data_numbers = lines[first:], numbers[first:]
+    width = len(_fields(data_lines[0], delimiter))
     if width < 2:
         raise ValueError(
             "the file has one column; it needs a time column and a value column separated by "
             "commas, semicolons, tabs or spaces"
         )
-    for row, number in zip(rows[first:], line_numbers[first:], strict=True):
-        if len(row) != width:
-            raise ValueError(
-                f"line {number} has {len(row)} columns but line {line_numbers[first]} has {width}; "
-                "fix or delete that line"
-            )
-    header = rows[first - 1] if first > 0 else None
-    has_header = header is not None and len(header) == width
+    if width > MAX_COLUMNS:
+        raise ValueError(
+            f"line {data_numbers[0]} has {width} columns, more than the {MAX_COLUMNS} read; "
+            "export the time column and the measured column only"
+        )
+    quoted = _any_holds(data_lines, '"')
+    if quoted:
+        _check_quotes(data_lines, data_numbers)
+    _check_widths(data_lines, data_numbers, delimiter, width)
+    header = _fields(lines[first - 1], delimiter) if first > 0 else []
+    has_header = len(header) == width
     if has_header:
         names = tuple(
             name.strip().strip('"').strip() or f"column {i + 1}" for i, name in enumerate(header)
@@ -302,10 +373,10 @@ def _parse_table(data: object) -> _Table:
         names=names,
         has_header=has_header,
         delimiter=delimiter,
-        decimal_comma=decimal_comma,
-        n_rows=len(rows) - first,
+        decimal_comma=comma_decimal and _any_holds(data_lines, ","),
+        n_rows=len(data_lines),
     )
-    return _Table(layout=layout, rows=rows[first:], line_numbers=line_numbers[first:])
+    return _Table(layout=layout, lines=data_lines, line_numbers=data_numbers, quoted=quoted)
 
 
 def table_layout(data: str | bytes) -> TableLayout:
@@ -324,8 +395,9 @@ def table_layout(data: str | bytes) -> TableLayout:
     Raises
     ------
     ValueError
-        With one line saying what to fix: too large, empty, binary, no numbers, one column, or a
-        line with a different number of columns.
+        With one line saying what to fix: too large, too many lines, a line too long, empty,
+        binary, no numbers, one column or too many, an unmatched quote, or a line with a
+        different number of columns.
     """
     return _parse_table(data).layout
 
@@ -404,22 +476,59 @@ def _unit(unit: str, table: dict[str, float], role: str) -> float:
     return table[key]
 
 
-def _column_values(table: _Table, index: int, role: str) -> np.ndarray:
-    decimal_comma = table.layout.decimal_comma
-    name = table.layout.names[index]
-    values = np.empty(len(table.rows))
-    for i, row in enumerate(table.rows):
-        value = _number(row[index], decimal_comma)
-        if value is None or not math.isfinite(value):
-            field = row[index].strip()
-            where = f"line {table.line_numbers[i]}, column {index + 1} ({name})"
-            if value is not None or field.casefold() in ("", "na", "n/a", "-"):
-                shown = repr(field) if field else "empty"
-                raise ValueError(
-                    f"{where} is {shown}, a missing {role} value; fill it in or delete the row"
-                )
-            raise ValueError(f"{where}: {field!r} is not a number; fix or delete that row")
-        values[i] = value
+def _field_error(table: _Table, row: int, index: int, role: str) -> ValueError:
+    """The message for the field at data row ``row``, column ``index``: not a finite number."""
+    field = _fields(table.lines[row], table.layout.delimiter)[index]
+    value = _number(field, table.layout.decimal_comma)
+    field = field.strip()
+    where = f"line {table.line_numbers[row]}, column {index + 1} ({table.layout.names[index]})"
+    if value is not None or field.casefold() in _MISSING:
+        shown = repr(field) if field else "empty"
+        return ValueError(
+            f"{where} is {shown}, a missing {role} value; fill it in or delete the row"
+        )
+    return ValueError(f"{where}: {field!r} is not a number; fix or delete that row")
+
+
+def _columns_in_python(
+    table: _Table, rows: range, indices: tuple[int, ...], roles: tuple[str, ...]
+) -> np.ndarray:
+    """The columns of a block numpy refused, field by field: raises naming the first bad field."""
+    values = np.empty((len(rows), len(indices)))
+    for i, row in enumerate(rows):
+        fields = _fields(table.lines[row], table.layout.delimiter)
+        for j, (index, role) in enumerate(zip(indices, roles, strict=True)):
+            value = _number(fields[index], table.layout.decimal_comma)
+            if value is None:
+                raise _field_error(table, row, index, role)
+            values[i, j] = value
+    return values
+
+
+def _columns(table: _Table, indices: tuple[int, ...], roles: tuple[str, ...]) -> np.ndarray:
+    """The chosen columns as floats, one column each, read by numpy's C reader."""
+    layout = table.layout
+    values = np.empty((layout.n_rows, len(indices)))
+    for start in range(0, layout.n_rows, _BLOCK_ROWS):
+        rows = range(start, min(start + _BLOCK_ROWS, layout.n_rows))
+        block = table.lines[rows.start : rows.stop]
+        if layout.decimal_comma:
+            block = "\n".join(block).replace(",", ".").split("\n")
+        try:
+            values[rows.start : rows.stop] = np.loadtxt(
+                block,
+                delimiter=None if layout.delimiter == " " else layout.delimiter,
+                usecols=indices,
+                quotechar='"' if table.quoted else None,
+                comments=None,
+                ndmin=2,
+            )
+        except ValueError:
+            values[rows.start : rows.stop] = _columns_in_python(table, rows, indices, roles)
+    for j, (index, role) in enumerate(zip(indices, roles, strict=True)):
+        bad = np.flatnonzero(~np.isfinite(values[:, j]))
+        if bad.size:
+            raise _field_error(table, int(bad[0]), index, role)
     return values
 
 
@@ -500,10 +609,10 @@ def read_record(
     Raises
     ------
     ValueError
-        With one line saying what to fix: too large, empty, binary, one column, a line with a
-        different number of columns, text in a number or a missing value (naming its line and
-        column), time not increasing, a gap in the sampling, fewer than :data:`MIN_SAMPLES`
-        samples or fewer than two peaks, an unknown column, quantity or unit.
+        With one line saying what to fix: any of :func:`table_layout`'s, text in a number or a
+        missing value (naming its line and column), time not increasing, a gap in the sampling,
+        fewer than :data:`MIN_SAMPLES` samples or fewer than two peaks, an unknown column,
+        quantity or unit.
     """
     if quantity not in QUANTITY_UNITS:
         raise ValueError(f"quantity must be one of {', '.join(QUANTITY_UNITS)}; got {quantity!r}")
@@ -515,8 +624,7 @@ def read_record(
     value_index = _column_index(table.layout, value_column, "value_column")
     if time_index == value_index:
         raise ValueError("time_column and value_column are the same column; choose two different")
-    t = _column_values(table, time_index, "time")
-    y = _column_values(table, value_index, quantity)
+    t, y = _columns(table, (time_index, value_index), ("time", quantity)).T
     n = table.layout.n_rows
     if n < MIN_SAMPLES:
         raise ValueError(

@@ -3,14 +3,23 @@
 from __future__ import annotations
 
 import io
+import sys
 import time
+import tracemalloc
 
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from sdofweb.measurement import MAX_BYTES, read_record, table_layout
+from sdofweb.measurement import (
+    MAX_BYTES,
+    MAX_COLUMNS,
+    MAX_LINE_CHARS,
+    MAX_LINES,
+    read_record,
+    table_layout,
+)
 
 T = np.arange(40) * 0.01  # s
 Y = np.cos(2 * np.pi * 10 * T) * np.exp(-T)  # four cycles, decaying
@@ -32,8 +41,9 @@ def _csv(delimiter=",", header="t,x", decimal_comma=False, t=T, y=Y, newline="\n
     [
         (_csv(","), ",", False, True),
         (_csv(";", "t;x", decimal_comma=True), ";", True, True),
-        (_csv("\t", "t\tx"), "\t", True, True),
-        (_csv("   ", None), " ", True, False),
+        (_csv("\t", "t\tx"), "\t", False, True),
+        (_csv("\t", "t\tx", decimal_comma=True), "\t", True, True),
+        (_csv("   ", None), " ", False, False),
         (_csv(" ", None, decimal_comma=True), " ", True, False),
         (_csv(",", newline="\r\n"), ",", False, True),
         (_csv(";", None, decimal_comma=True).replace("\n", ";\n"), ";", True, False),
@@ -61,6 +71,15 @@ def test_decimal_commas_with_semicolons():
     assert layout.describe() == (
         "2 rows, 2 columns, semicolon-delimited, decimal commas, no header"
     )
+
+
+def test_decimal_points_with_tabs_or_spaces_are_not_called_decimal_commas():
+    # Issue 18: a tab-separated file with decimal points was described as "decimal commas".
+    for delimiter, name in (("\t", "tab"), ("  ", "spaces")):
+        layout = table_layout(_csv(delimiter, None))
+        assert not layout.decimal_comma
+        assert layout.describe() == f"40 rows, 2 columns, {name}-delimited, no header"
+    assert table_layout(_csv("\t", None, decimal_comma=True)).decimal_comma
 
 
 def test_columns_by_name_and_index_with_units():
@@ -228,6 +247,102 @@ def test_a_large_file_object_is_not_read_past_the_cap():
     source = EndlessFile()
     assert "over the 20.0 MB limit" in _message(source)
     assert source.delivered == MAX_BYTES + 1
+
+
+def test_a_line_of_millions_of_columns_is_refused_before_it_is_split():
+    # Issue 17: one 10 MB line of 2.5 million columns cost 18 s of CPU and 650 MB of memory.
+    line = (",".join(["1.5"] * 2_500_000) + "\n").encode()
+    tracemalloc.start()
+    try:
+        message = _message(line)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert f"line 1 is 9,999,999 characters long, over the {MAX_LINE_CHARS:,} limit" in message
+    assert peak < 4 * len(line), (
+        f"{peak / 1e6:.0f} MB allocated for a {len(line) / 1e6:.0f} MB file"
+    )
+
+
+def test_more_columns_than_the_limit_are_refused():
+    row = ",".join(["1.5"] * (MAX_COLUMNS + 1))
+    message = _message("\n".join([row] * 40))
+    assert f"line 1 has {MAX_COLUMNS + 1} columns, more than the {MAX_COLUMNS} read" in message
+    assert table_layout("\n".join([",".join(["1"] * MAX_COLUMNS)] * 3)).names[-1] == "column 100"
+
+
+def test_more_lines_than_the_limit_are_refused_before_they_are_split():
+    data = "0.001,0.5\n" * (MAX_LINES + 1)
+    assert f"the file has {MAX_LINES + 1:,} lines, over the {MAX_LINES:,} limit" in _message(data)
+    assert "lines, over the" in _message("\r".join(["1,2"] * (MAX_LINES + 1)))
+
+
+def _python_calls(function, *args):
+    """How many Python-level function calls ``function(*args)`` makes (C calls not counted)."""
+    calls = 0
+
+    def count(frame, event, arg):
+        nonlocal calls
+        calls += event == "call"
+
+    sys.setprofile(count)
+    try:
+        function(*args)
+    finally:
+        sys.setprofile(None)
+    return calls
+
+
+@pytest.mark.parametrize("delimiter", [",", ";", "\t", " "])
+def test_parsing_work_in_python_does_not_grow_with_the_rows(delimiter):
+    # Issue 15: a per-field Python loop took 0.83 s for 200,000 rows; the reader underneath is
+    # numpy's, so the Python calls made are the same for 2,000 rows and for 20,000.
+    def table(n):
+        t = np.arange(n) * 1e-3
+        return _csv(delimiter, None, t=t, y=np.cos(60 * t), decimal_comma=delimiter == ";")
+
+    small, large = table(2_000), table(20_000)
+    assert read_record(large).t.size == 20_000
+    assert _python_calls(read_record, large) < _python_calls(read_record, small) + 200
+
+
+@given(
+    st.lists(st.floats(-1e300, 1e300, allow_nan=False), min_size=8, max_size=60),
+    st.sampled_from([",", ";", "\t", " "]),
+    st.booleans(),
+)
+def test_values_are_read_exactly_as_written(values, delimiter, quoted):
+    values = [*values, 1.0, -1.0, 1.0, -1.0, 1.0]  # two peaks at least
+    t = np.arange(len(values)) * 0.25
+    comma = delimiter in (";", "\t") and not quoted
+    fields = [repr(v).replace(".", ",") if comma else repr(v) for v in values]
+    if quoted:
+        fields = [f'"{field}"' for field in fields]
+    text = "t,y\n" if delimiter == "," else "t y\n".replace(" ", delimiter)
+    text += "".join(f"{float(a)!r}{delimiter}{b}\n" for a, b in zip(t, fields, strict=True))
+    record = read_record(text)
+    np.testing.assert_array_equal(record.y, values)  # the floats themselves are the oracle
+    np.testing.assert_array_equal(record.t, t)
+
+
+def test_a_bad_field_far_down_is_named_by_its_line():
+    t = np.arange(70_000) * 1e-3  # two blocks for numpy's reader
+    text = _csv(t=t, y=np.cos(60 * t))
+    lines = text.splitlines()
+    lines[68_000] = lines[68_000].split(",")[0] + ",0.3O"
+    assert "line 68001, column 2 (x): '0.3O' is not a number" in _message("\n".join(lines))
+    lines[68_000] = lines[68_000].split(",")[0] + ",nan"
+    assert "line 68001, column 2 (x) is 'nan', a missing displacement value" in _message(
+        "\n".join(lines)
+    )
+    lines[68_000] = lines[68_000].split(",")[0] + ', " 0.5 "'  # numpy refuses, Python reads it
+    assert read_record("\n".join(lines)).y[68_000 - 1] == 0.5
+
+
+def test_unmatched_quote_names_its_line():
+    # Issue 17: an unterminated quote gave "zip() argument 2 is longer than argument 1".
+    text = _csv().replace(f"\n{T[4]:.6g},", f'\n{T[4]:.6g},"')
+    assert 'line 6 has an unmatched quote ("); fix or delete that line' in _message(text)
 
 
 def test_binary_file():
