@@ -3,18 +3,23 @@
 from __future__ import annotations
 
 import builtins
+import html
 import math
+import re
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import example, given
+from hypothesis import strategies as hs
 from plotly_spec import decode, figure
 from streamlit.testing.v1 import AppTest
 
 from sdofweb import beams, examples, identification, measurement
 from sdofweb.charts import lab as charts_lab
 from sdofweb.measurement import MAX_BYTES
+from sdofweb.ui.lab import markdown_text
 
 ROOT = Path(__file__).resolve().parent.parent
 ENTRY = str(ROOT / "app.py")
@@ -51,6 +56,11 @@ def charts(at: AppTest) -> dict[str, dict]:
 def text(at: AppTest) -> str:
     kinds = ("markdown", "caption", "info", "warning", "metric")
     return "\n".join(str(getattr(e, "value", "")) for kind in kinds for e in getattr(at, kind))
+
+
+def shown(markdown: str) -> str:
+    """The text a Markdown body shows: backslash escapes resolved, invisible word joiners gone."""
+    return re.sub(r"\\(.)", r"\1", markdown).replace("\u2060", "")
 
 
 def core_message(data, **options) -> str:
@@ -110,7 +120,7 @@ def test_crop_detrend_and_cycles_reach_the_core(identify_page):
     assert "over n = 5 cycles" in text(at)
     assert f"{result.decrement.log_decrement:.5g}" in text(at)
     at.number_input(key="n_cycles").set_value(500).run()
-    assert len(at.warning) == 1 and "choose n_cycles <=" in at.warning[0].value
+    assert len(at.warning) == 1 and "choose n_cycles <=" in shown(at.warning[0].value)
     at.number_input(key="n_cycles").set_value(None).run()
     at.slider(key="crop").set_value((0.0, 3.0)).run()
     at.radio(key="detrend").set_value("mean").run()
@@ -141,7 +151,7 @@ def test_load_into_sidebar_and_the_added_mass_method(identify_page):
     assert metrics["mass m"] == f"{m:.5g} kg"
     assert metrics["stiffness k = m ωₙ²"] == f"{m * (2 * math.pi * f1) ** 2:.5g} N/m"
     at.number_input(key="f2").set_value(60.0).run()  # above f₁: the core's message
-    assert len(at.warning) == 1 and "adding mass lowers the frequency" in at.warning[0].value
+    assert len(at.warning) == 1 and "adding mass lowers the frequency" in shown(at.warning[0].value)
     at.radio(key="mass_method").set_value("known").run()
 
 
@@ -198,9 +208,35 @@ def test_bad_upload_gives_one_line_warning(upload_page, case):
     at = _upload(upload_page, f"{case}.csv", BAD_FILES[case].encode())
     healthy(at)
     assert len(at.warning) == 1, [w.value for w in at.warning]
-    assert at.warning[0].value == core_message(BAD_FILES[case])
+    assert at.warning[0].value == markdown_text(core_message(BAD_FILES[case]))
     assert "\n" not in at.warning[0].value
     assert not at.get("plotly_chart")
+
+
+def test_markdown_in_a_bad_file_reaches_the_page_escaped(upload_page):
+    # Issue 17: cell and header text was rendered as Markdown (an image fetched, a link).
+    header = "t,![x](http://127.0.0.1:8699/hdr.png) [click me](http://e.org) *b* $x$"
+    data = GOOD.replace("t,x", header, 1).replace(
+        f"\n{T[7]:.6g},{X[7]:.6g}\n", f"\n{T[7]:.6g},<b>\n"
+    )
+    at = _upload(upload_page, "![x](http://127.0.0.1:8699/name.png).csv", data.encode())
+    healthy(at)
+    message = core_message(data)
+    assert "![x](http://127.0.0.1:8699/hdr.png)" in message and "'<b>'" in message
+    assert [w.value for w in at.warning] == [markdown_text(message)]
+    assert shown(at.warning[0].value) == message
+
+
+@given(hs.text(hs.characters(exclude_categories=("Cc", "Cs", "Zl", "Zp"))))
+@example("![x](http://127.0.0.1:8699/hdr.png) [click me](http://e.org) <http://e.org>")
+@example("*b* _i_ **s** `c` <b>h</b> &amp; &#42; \\* ~~s~~ [a]: http://e.org")
+def test_escaped_text_renders_as_itself_in_commonmark(text):
+    # markdown-it-py is CommonMark's reference parser in Python, independent of the helper.
+    markdown_it = pytest.importorskip("markdown_it")
+    rendered = markdown_it.MarkdownIt("commonmark").render(f"a {markdown_text(text)} b")
+    body = re.fullmatch(r"<p>([^<]*)</p>\n", rendered)
+    assert body is not None, rendered  # one paragraph of text: no tag of any kind
+    assert html.unescape(body.group(1)).replace("\u2060", "") == f"a {text} b"
 
 
 @pytest.fixture(scope="module")
@@ -215,7 +251,7 @@ def test_bad_paste_gives_one_line_warning(paste_page, case):
     at = paste_page
     at.text_area(key="paste").input(BAD_FILES[case]).run()
     healthy(at)
-    assert [w.value for w in at.warning] == [core_message(BAD_FILES[case])]
+    assert [w.value for w in at.warning] == [markdown_text(core_message(BAD_FILES[case]))]
 
 
 def test_empty_paste_asks_for_columns(paste_page):
@@ -230,8 +266,8 @@ def test_over_the_cap_is_refused_before_parsing(upload_page):
     at = _upload(upload_page, "huge.csv", huge)
     assert time.perf_counter() - begin < 5.0
     healthy(at)
-    assert [w.value for w in at.warning] == [core_message(huge)]
-    assert "over the 20.0 MB limit" in at.warning[0].value
+    assert [w.value for w in at.warning] == [markdown_text(core_message(huge))]
+    assert "over the 20.0 MB limit" in shown(at.warning[0].value)
     assert "at most 20 MB" in at.file_uploader(key="upload").label
 
 
@@ -349,7 +385,7 @@ def test_sections_and_a_bad_tube(beams_page, shape):
     healthy(at)
     if shape == "tube":
         at.number_input(key="beam_di").set_value(25.0).run()
-        assert len(at.warning) == 1 and "inner_diameter must be < outer_diameter" in (
+        assert len(at.warning) == 1 and "inner_diameter must be < outer_diameter" in shown(
             at.warning[0].value
         )
         at.number_input(key="beam_di").set_value(16.0).run()

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TypeVar
@@ -35,6 +36,11 @@ T = TypeVar("T")
 SOURCES = {"example": "Try an example", "upload": "Upload a file", "paste": "Paste columns"}
 
 _PASTE_PLACEHOLDER = "time_s,displacement_mm\n0.000,3.975\n0.002,3.987\n0.004,3.927\n…"
+_ASCII_PUNCTUATION = re.compile(r"([!-/:-@\[-`{-~])")
+#: Where text would become a link or a shortcode after parsing, whatever its escapes: the ":" of
+#: "http:", "mailto:" or ":smile:", a "www." and an e-mail's "@" (GFM's autolink literals).
+_LINK_MARKS = re.compile(r"(?i)(:|www(?=\.)|(?=@))")
+_WORD_JOINER = "\u2060"  # invisible, zero width
 
 
 @dataclass(frozen=True)
@@ -56,12 +62,42 @@ class Source:
     example: Example | None
 
 
+def markdown_text(text: str) -> str:
+    """``text`` as Markdown that shows it as it is: the one way user text reaches the page.
+
+    Cell and header text, file names and the messages quoting them are rendered by Streamlit as
+    Markdown, where ``![x](url)`` makes every viewer's browser fetch ``url``. CommonMark lets any
+    ASCII punctuation character be backslash-escaped; escaping all of them leaves no link, image,
+    emphasis, code, math (``$``), colour directive (``:red[...]``) or HTML tag. A bare
+    ``http://...``, ``www.`` or e-mail address is made a link after parsing (GitHub's autolink
+    literals) and ``:smile:`` an emoji, escaped or not: an invisible word joiner (U+2060) after
+    each ":", after the "www" of "www." and before each "@" keeps them text.
+
+    Parameters
+    ----------
+    text : str
+        Any text, e.g. an error message quoting a file's cells.
+
+    Returns
+    -------
+    str
+        ``text`` with a backslash before each ASCII punctuation character and the word joiners;
+        it renders as ``text`` (with the invisible joiners).
+    """
+    joined = _LINK_MARKS.sub(lambda mark: mark.group(1) + _WORD_JOINER, text)
+    return _ASCII_PUNCTUATION.sub(r"\\\1", joined)
+
+
 def attempt(compute: Callable[[], T]) -> T:
-    """``compute()``, or its ValueError's one-line message as a warning and the page stops there."""
+    """``compute()``, or its ValueError's one-line message as a warning and the page stops there.
+
+    The message can quote the file's cells and header, so it is shown through
+    :func:`markdown_text`.
+    """
     try:
         return compute()
     except ValueError as error:
-        st.warning(str(error), icon=":material/warning:")
+        st.warning(markdown_text(str(error)), icon=":material/warning:")
         st.stop()
 
 

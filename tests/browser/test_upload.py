@@ -49,6 +49,44 @@ def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir
     assert console_errors == []
 
 
+#: Markdown a hostile file can hold: an image fetched from a host of its choice, a link.
+IMAGE = "![x](http://127.0.0.1:8699/hdr.png)"
+LINK = "[click me](http://127.0.0.1:8699/link)"
+
+
+def test_markdown_in_a_file_is_shown_as_text(page, app_url, artifacts_dir):
+    # Issue 17: a header ![x](...) made the browser fetch that image; [click me](...) was a link.
+    requested = []
+    page.on("request", lambda request: requested.append(request.url))
+    picker = _upload_page(page, app_url)
+    name = f"{IMAGE} {LINK} *bold* $x^2$ :red[red] <b>html</b> :smile: www.example.org a@b.org"
+    valid = CSV.replace("displacement_mm", name, 1)
+    picker.set_input_files(
+        {"name": "hostile.csv", "mimeType": "text/csv", "buffer": valid.encode()}
+    )
+    expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible(timeout=20_000)
+    page.get_by_text("Measured column").first.wait_for()
+    lines = valid.splitlines()
+    lines[5] = lines[5].split(",")[0] + f",{IMAGE}"
+    bad = "\n".join(lines) + "\n"
+    picker.set_input_files({"name": f"{IMAGE}.csv", "mimeType": "text/csv", "buffer": bad.encode()})
+    try:
+        measurement.read_record(bad)
+    except ValueError as error:
+        message = str(error)
+    warning = page.locator("[data-testid=stAlertContentWarning] [data-testid=stMarkdownContainer]")
+    expect(warning).to_contain_text("is not a number", timeout=20_000)
+    # The page shows the message as it is, with invisible word joiners (U+2060) after ":" etc.
+    assert warning.inner_text().replace("\u2060", "") == message
+    assert IMAGE in message and LINK in message
+    main = page.locator("[data-testid=stMain]")
+    assert main.locator("img[src*='8699']").count() == 0
+    assert main.locator("a[href*='8699'], a[href*='example'], a[href^='mailto']").count() == 0
+    assert main.locator("b", has_text="html").count() == 0
+    assert [url for url in requested if ":8699" in url] == []
+    page.screenshot(path=artifacts_dir / "lab-hostile-markdown.png")
+
+
 def test_over_the_upload_cap_is_refused_in_the_browser(page, app_url, tmp_path):
     picker = _upload_page(page, app_url)
     huge = tmp_path / "huge.csv"  # a file on the browser's side, 21 MB
