@@ -13,10 +13,16 @@ decrement over n cycles δ = (1/n) ln(x_0 / x_n), then ζ = δ / √(4π² + δ�
 peak spacing and ωn = ωd / √(1 − ζ²). The second starts from it and fits the damped sinusoid
 with offset to every sample by nonlinear least squares, which uses all the data rather than two
 peaks, and gives standard errors from the Jacobian and the residual variance.
+
+Both work on the window scaled to unit time and unit amplitude (by powers of two for the values,
+which is exact), so a record in any units, from 1e-300 to 1e300, gives the same ζ and the same
+relative standard errors, and nothing overflows on the way; frequencies in 1/s that float64
+cannot hold (time steps below about 1e-308 s) are refused with a message.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -37,6 +43,9 @@ MIN_WINDOW_SAMPLES = 8
 NOISE_PROMINENCE = 6.0
 
 _TWO_PI = 2.0 * math.pi
+#: DecayFit's values in 1/s (divided by the window's duration) and in the record's unit.
+_RATES = ("sigma", "sigma_se", "omega_d", "omega_d_se", "omega_n", "omega_n_se")
+_SIZES = ("amplitude", "amplitude_se", "offset", "offset_se", "rms_residual")
 
 
 def _read_only(*arrays: np.ndarray) -> None:
@@ -197,15 +206,69 @@ def _window(t: np.ndarray, y: np.ndarray, t_start: float | None, t_end: float | 
     return t[inside].copy(), y[inside].copy()
 
 
-def _baseline(t: np.ndarray, y: np.ndarray, detrend: str) -> np.ndarray:
+@dataclass(frozen=True)
+class _Scale:
+    """A window in scaled units: τ = (t − t0)/T in [0, 1] and y = y_centre + 2**exponent · z.
+
+    The values are scaled by powers of two (exact) to about unit size around their mean, so the
+    squares in the fit and its standard errors neither overflow nor underflow.
+    """
+
+    t0: float
+    duration: float  # T in s
+    exponent: int
+    centre: float  # y_centre, in the record's unit
+    zero: float  # where y = 0 lies in z
+    tau: np.ndarray
+    z: np.ndarray
+
+    def value(self, z: float) -> float:
+        """A size in z (an amplitude, a standard error) in the record's unit."""
+        return math.ldexp(z, self.exponent)
+
+    def values(self, z: np.ndarray) -> np.ndarray:
+        """Levels in z (a curve) in the record's unit."""
+        return self.centre + np.ldexp(z, self.exponent)
+
+
+def _scale(times: np.ndarray, values: np.ndarray) -> _Scale:
+    duration = float(times[-1] - times[0])
+    step = duration / (times.size - 1)
+    if not math.isfinite(duration):
+        raise ValueError("t spans more than float64 can hold; check the time column and its unit")
+    if not math.isfinite(_TWO_PI / step):
+        raise ValueError(
+            f"the time step of {step:.3g} s is too small: frequencies near 1/step are beyond "
+            "float64's range; check the time column and its unit"
+        )
+    peak = float(np.max(np.abs(values)))
+    first = math.frexp(peak)[1] if peak > 0.0 else 0
+    scaled = np.ldexp(values, -first)  # |scaled| < 1, exact
+    mean = float(scaled.mean())
+    spread = float(np.max(np.abs(scaled - mean)))
+    second = math.frexp(spread)[1] if spread > 0.0 else 0
+    return _Scale(
+        t0=float(times[0]),
+        duration=duration,
+        exponent=first + second,
+        centre=math.ldexp(mean, first),
+        zero=-math.ldexp(mean, -second),
+        tau=(times - times[0]) / duration,
+        z=np.ldexp(scaled - mean, -second),
+    )
+
+
+def _baseline(scale: _Scale, detrend: str) -> np.ndarray:
+    """The baseline in z: zero of the record, the mean or a straight line."""
     if detrend not in DETRENDS:
         raise ValueError(f"detrend must be one of {', '.join(DETRENDS)}; got {detrend!r}")
+    z = scale.z
     if detrend == "none":
-        return np.zeros_like(y)
+        return np.full_like(z, scale.zero)
     if detrend == "mean":
-        return np.full_like(y, y.mean())
-    design = np.column_stack([np.ones_like(t), t - t[0]])
-    return design @ np.linalg.lstsq(design, y, rcond=None)[0]
+        return np.full_like(z, z.mean())
+    design = np.column_stack([np.ones_like(scale.tau), scale.tau])
+    return design @ np.linalg.lstsq(design, z, rcond=None)[0]
 
 
 def _noise_level(z: np.ndarray) -> float:
@@ -411,20 +474,39 @@ def identify_free_decay(
     """
     times, values = _signal(t, y)
     times, values = _window(times, values, t_start, t_end)
-    baseline = _baseline(times, values, detrend)
-    centred = values - baseline
-    decrement = _decrement(times, centred, n_cycles)
-    fit, curve = _fit(times - times[0], centred, decrement)
-    fitted = baseline + curve
+    scale = _scale(times, values)
+    baseline = _baseline(scale, detrend)
+    centred = scale.z - baseline
+    decrement = _decrement(scale.tau, centred, n_cycles)
+    fit, curve = _fit(scale.tau, centred, decrement)
+    fitted = scale.values(baseline + curve)
     return Identification(
         t=times,
         y=values,
-        baseline=baseline,
+        baseline=np.zeros_like(values) if detrend == "none" else scale.values(baseline),
         fitted=fitted,
         residuals=values - fitted,
-        decrement=decrement,
-        fit=fit,
+        decrement=_decrement_in_units(decrement, scale),
+        fit=_fit_in_units(fit, scale),
     )
+
+
+def _decrement_in_units(decrement: Decrement, scale: _Scale) -> Decrement:
+    """A decrement found in τ and z, in s, rad/s and the record's unit."""
+    return dataclasses.replace(
+        decrement,
+        peak_times=scale.t0 + decrement.peak_times * scale.duration,
+        peak_heights=np.ldexp(decrement.peak_heights, scale.exponent),
+        omega_d=decrement.omega_d / scale.duration,
+        omega_n=decrement.omega_n / scale.duration,
+    )
+
+
+def _fit_in_units(fit: DecayFit, scale: _Scale) -> DecayFit:
+    """A fit made in τ and z, in s, rad/s and the record's unit."""
+    rate = {name: getattr(fit, name) / scale.duration for name in _RATES}
+    size = {name: scale.value(getattr(fit, name)) for name in _SIZES}
+    return dataclasses.replace(fit, **rate, **size)
 
 
 def oscillator_from_mass(m: float, omega_n: float, zeta: float) -> Oscillator:

@@ -150,6 +150,50 @@ def test_crop_to_the_free_decay_after_release():
     assert result.fit.phase == pytest.approx(0.4, abs=1e-8)  # t is measured from the window start
 
 
+# Any units: the answer scales with the record ----------------------------------------------------
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-160, 1e153, 1e154, 1e300])
+def test_huge_and_tiny_values_are_identified_with_their_standard_errors(scale):
+    # Issue 17: values at 1e154 gave an OverflowError (amplitude**2); at 1e153 the standard
+    # errors were silently 0. The fit of a scaled record is the fit of the record, scaled.
+    t, y = _decay(omega_n=12.0, zeta=0.04, amplitude=2.0, offset=0.3)
+    noise = np.random.default_rng(7).normal(0.0, 0.01, t.size)
+    reference = identify_free_decay(t, y + noise).fit
+    fit = identify_free_decay(t, scale * (y + noise)).fit
+    assert fit.zeta == pytest.approx(reference.zeta, rel=1e-9, abs=0)
+    assert fit.zeta_se == pytest.approx(reference.zeta_se, rel=1e-6, abs=0)
+    assert fit.omega_n == pytest.approx(reference.omega_n, rel=1e-12, abs=0)
+    assert fit.amplitude == pytest.approx(scale * reference.amplitude, rel=1e-9, abs=0)
+    assert fit.amplitude_se == pytest.approx(scale * reference.amplitude_se, rel=1e-6, abs=0)
+    assert fit.offset == pytest.approx(scale * reference.offset, rel=1e-9, abs=0)
+    assert fit.rms_residual == pytest.approx(scale * reference.rms_residual, rel=1e-6, abs=0)
+
+
+@given(st.integers(-290, 290), st.integers(-290, 290))
+def test_identification_is_equivariant_under_units(time_exponent, value_exponent):
+    # Changing the units of t and y by powers of two is exact in floating point: the answer
+    # must change by the same factors and nothing else.
+    t, y = _decay(omega_n=30.0, zeta=0.02, amplitude=1.5, duration=3.0)
+    y = y + 0.02 * np.sin(1e4 * t)  # a deterministic "noise" for non-zero standard errors
+    time_scale, value_scale = 2.0**time_exponent, 2.0**value_exponent
+    reference = identify_free_decay(t, y).fit
+    fit = identify_free_decay(t * time_scale, y * value_scale).fit
+    assert fit.zeta == pytest.approx(reference.zeta, rel=1e-9, abs=0)
+    assert fit.omega_n * time_scale == pytest.approx(reference.omega_n, rel=1e-9, abs=0)
+    assert fit.zeta_se == pytest.approx(reference.zeta_se, rel=1e-6, abs=0)
+    assert fit.amplitude / value_scale == pytest.approx(reference.amplitude, rel=1e-9, abs=0)
+
+
+def test_time_steps_too_small_for_float64_frequencies_say_so():
+    # Issue 17: time steps of 1e-310 s gave "SVD did not converge".
+    t, y = _decay()
+    with pytest.raises(ValueError) as error:
+        identify_free_decay(t * 2e-308, y)
+    message = str(error.value)
+    assert "the time step of 1e-310 s is too small" in message and "\n" not in message
+
+
 # Noise: the standard errors mean what they say ----------------------------------------------------
 
 

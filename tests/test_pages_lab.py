@@ -291,6 +291,18 @@ def test_good_layouts_are_identified(upload_page, case, data, options):
     assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4)
 
 
+@pytest.mark.parametrize("scale", [1e-200, 1e154, 1e300])
+def test_values_near_the_float64_limits_are_identified(upload_page, scale):
+    # Issue 17: values at 1e154 or above gave an OverflowError box.
+    data = _csv(y=X * scale)
+    at = _upload(upload_page, "scaled.csv", data.encode())
+    healthy(at)
+    assert not at.warning
+    record = measurement.read_record(data)
+    fit = identification.identify_free_decay(record.t, record.y).fit
+    assert fit.zeta_se > 0 and charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+
+
 def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
     jitter = np.random.default_rng(3).uniform(-0.003, 0.003, T.size)  # ±30 % of the step
     jitter[[0, -1]] = 0.0
