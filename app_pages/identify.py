@@ -72,6 +72,12 @@ result = ui_lab.attempt(
     )
 )
 fit = result.fit
+if result.decrement is None:
+    st.info(
+        "The peak method needs two clear peaks a cycle apart and this window has fewer: only the "
+        "least-squares fit, which uses every sample, is shown.",
+        icon=":material/info:",
+    )
 caption = (
     f"The record, the window analysed and the fit: ζ = {fit.zeta:.4g}, ωn = {fit.omega_n:.4g} "
     f"rad/s, ωd = {fit.omega_d:.4g} rad/s; residual rms {fit.rms_residual:.3g} {record.unit}."

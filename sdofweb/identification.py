@@ -8,11 +8,12 @@ The same form holds whether y is a displacement, a velocity or an acceleration: 
 it changes A and φ but not σ or ωd, so ζ and ωn come out the same from any of the three (an
 accelerometer's gravity reading is the offset y_off).
 
-Two estimates are made. The first is the classroom one: find the peaks, take the logarithmic
+Two estimates are made. The least-squares fit of the damped sinusoid with offset to every sample
+uses all the data and needs no peaks: it starts from the strongest spectral line and the best of
+a grid of decay rates, and gives standard errors from the Jacobian and the residual variance.
+The classroom estimate finds the peaks (a cycle of the fit apart), takes the logarithmic
 decrement over n cycles δ = (1/n) ln(x_0 / x_n), then ζ = δ / √(4π² + δ²), ωd = 2π / T_d from the
-peak spacing and ωn = ωd / √(1 − ζ²). The second starts from it and fits the damped sinusoid
-with offset to every sample by nonlinear least squares, which uses all the data rather than two
-peaks, and gives standard errors from the Jacobian and the residual variance.
+peak spacing and ωn = ωd / √(1 − ζ²); it needs two clear peaks.
 
 Both work on the window scaled to unit time and unit amplitude (by powers of two for the values,
 which is exact), so a record in any units, from 1e-300 to 1e300, gives the same ζ and the same
@@ -41,6 +42,19 @@ MIN_WINDOW_SAMPLES = 8
 
 #: A peak must stand out of the noise by this many noise standard deviations (its prominence).
 NOISE_PROMINENCE = 6.0
+
+#: The fewest damped cycles an analysed window may hold: below, frequency, damping and offset
+#: cannot be told apart.
+MIN_CYCLES = 1.5
+
+#: A fitted ζ this far below zero is rounding, not growth.
+_ROUNDING_ZETA = 1e-9
+#: Samples used to choose the fit's starting values (every k-th of a longer window).
+_START_SAMPLES = 20_000
+#: Decay rates tried for the start, in 1/window: the amplitude falls by e^0 to e^−30 over it.
+_START_DECAYS = (0.0, 0.3, 1.0, 3.0, 10.0, 30.0)
+#: Points of the zero-padded spectrum at most (a 2**21-point FFT takes about 0.1 s).
+_MAX_SPECTRUM = 2**21
 
 _TWO_PI = 2.0 * math.pi
 #: DecayFit's values in 1/s (divided by the window's duration) and in the record's unit.
@@ -153,8 +167,9 @@ class Identification:
         The fitted curve including the baseline, directly comparable with ``y``.
     residuals : numpy.ndarray
         y − fitted.
-    decrement : Decrement
-        The peak / logarithmic-decrement estimate.
+    decrement : Decrement or None
+        The peak / logarithmic-decrement estimate; None when the window has fewer than two clear
+        peaks a cycle apart (the fit needs none).
     fit : DecayFit
         The least-squares estimate with standard errors.
     """
@@ -164,7 +179,7 @@ class Identification:
     baseline: np.ndarray
     fitted: np.ndarray
     residuals: np.ndarray
-    decrement: Decrement
+    decrement: Decrement | None
     fit: DecayFit
 
     def __post_init__(self) -> None:
@@ -277,32 +292,55 @@ def _noise_level(z: np.ndarray) -> float:
     return float(np.median(np.abs(second - np.median(second))) / 0.6745 / math.sqrt(6.0))
 
 
-def _dominant_period(t: np.ndarray, z: np.ndarray) -> float:
-    """Period in s of the strongest spectral line (zero-padded FFT, DC excluded)."""
+def _dominant_frequency(t: np.ndarray, z: np.ndarray) -> float:
+    """Circular frequency (in 1/unit of t) of the strongest spectral line, DC excluded.
+
+    The FFT is zero-padded to eight times the record, at most :data:`_MAX_SPECTRUM` points.
+    """
     step = (t[-1] - t[0]) / (t.size - 1)
-    size = 8 * int(2 ** math.ceil(math.log2(z.size)))
+    size = 2 ** math.ceil(math.log2(z.size))
+    size = max(size, min(8 * size, _MAX_SPECTRUM))
     spectrum = np.abs(np.fft.rfft(z - z.mean(), size))
     spectrum[0] = 0.0
     line = int(np.argmax(spectrum))
     if line == 0:
         raise ValueError("the record does not oscillate; choose the column of the free decay")
-    return size * step / line
+    return _TWO_PI * line / (size * step)
 
 
-def _peaks(t: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Peak times and heights of z, one per cycle, standing out of the noise."""
+def _start(tau: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Starting values (a, b, σ, ω, off) for the fit, without peaks.
+
+    ω from the spectrum; σ the best of a grid (the amplitude falling by e^0 to e^−30 over the
+    window), each with its best linear (a, b, off), all on at most :data:`_START_SAMPLES` samples.
+    """
+    every = max(1, tau.size // _START_SAMPLES)
+    tau_few, z_few = tau[::every], z[::every]
+    omega = _dominant_frequency(tau, z)
+    best = (math.inf, np.zeros(5))
+    for factor in (0.9, 1.0, 1.1):
+        for sigma in _START_DECAYS:
+            envelope = np.exp(-sigma * tau_few)
+            phase = factor * omega * tau_few
+            design = np.column_stack(
+                [envelope * np.cos(phase), envelope * np.sin(phase), np.ones_like(tau_few)]
+            )
+            linear, residual, *_ = np.linalg.lstsq(design, z_few, rcond=None)
+            cost = float(residual[0]) if residual.size else math.inf
+            if cost < best[0]:
+                a, b, offset = linear
+                best = (cost, np.array([a, b, sigma, factor * omega, offset]))
+    return best[1]
+
+
+def _peaks(t: np.ndarray, z: np.ndarray, period: float) -> tuple[np.ndarray, np.ndarray]:
+    """Peak times and heights of z, one per cycle of ``period``, standing out of the noise."""
     step = (t[-1] - t[0]) / (t.size - 1)
-    period = _dominant_period(t, z)
     noise = _noise_level(z)
     prominence = max(NOISE_PROMINENCE * noise, 1e-3 * float(np.max(np.abs(z))))
     distance = max(1, int(0.6 * period / step))
     index, _ = find_peaks(z, prominence=prominence, distance=distance, height=3.0 * noise)
     index = index[(index > 0) & (index < z.size - 1) & (z[index] > 0.0)]
-    if index.size < 2:
-        raise ValueError(
-            "found fewer than two clear peaks in the window; widen the time window, choose the "
-            "decaying column, or record more cycles"
-        )
     left, centre, right = z[index - 1], z[index], z[index + 1]
     curvature = left - 2.0 * centre + right
     # The vertex of the parabola through the three samples, in steps from the middle one.
@@ -312,28 +350,33 @@ def _peaks(t: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return t[index] + shift * step, centre - 0.25 * (left - right) * shift
 
 
-def _decrement(t: np.ndarray, z: np.ndarray, n_cycles: int | None) -> Decrement:
-    times, heights = _peaks(t, z)
-    spacing = float(np.median(np.diff(times)))
-    cycle = np.rint((times - times[0]) / spacing).astype(int)
+def _check_cycles(n_cycles: object) -> None:
+    if n_cycles is not None and (
+        isinstance(n_cycles, bool) or not isinstance(n_cycles, (int, np.integer)) or n_cycles < 1
+    ):
+        raise ValueError(f"n_cycles must be a whole number >= 1, got {n_cycles!r}")
+
+
+def _decrement(
+    t: np.ndarray, z: np.ndarray, n_cycles: int | None, period: float
+) -> Decrement | None:
+    """The decrement from the peaks, or None when there are fewer than two clear ones a cycle
+    apart (unless ``n_cycles`` asks for a span, which then raises)."""
+    times, heights = _peaks(t, z, period)
+    cycle = np.rint((times - times[0]) / period).astype(int) if times.size else np.zeros(1, int)
     if n_cycles is None:
         last = int(np.argmax(cycle))
+        if cycle[last] < 1:
+            return None
     else:
-        if (
-            isinstance(n_cycles, bool)
-            or not isinstance(n_cycles, (int, np.integer))
-            or n_cycles < 1
-        ):
-            raise ValueError(f"n_cycles must be a whole number >= 1, got {n_cycles!r}")
         matches = np.flatnonzero(cycle == n_cycles)
         if not matches.size:
-            raise ValueError(
-                f"no clear peak {n_cycles} cycles after the first; choose n_cycles <= {cycle.max()}"
+            available = (
+                f"choose n_cycles <= {cycle.max()}" if cycle.max() >= 1 else "leave it empty"
             )
+            raise ValueError(f"no clear peak {n_cycles} cycles after the first; {available}")
         last = int(matches[0])
     n = int(cycle[last])
-    if n < 1:
-        raise ValueError("found fewer than two clear peaks in the window; widen the time window")
     delta = math.log(heights[0] / heights[last]) / n
     omega_d = _TWO_PI * n / (times[last] - times[0])
     zeta = delta / math.hypot(_TWO_PI, delta)
@@ -367,17 +410,11 @@ def _model(p: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return oscillation + offset, jacobian
 
 
-def _fit(tau: np.ndarray, z: np.ndarray, decrement: Decrement) -> tuple[DecayFit, np.ndarray]:
-    sigma0 = decrement.log_decrement * decrement.omega_d / _TWO_PI
-    omega0 = decrement.omega_d
-    envelope = np.exp(-sigma0 * tau)
-    design = np.column_stack([envelope * np.cos(omega0 * tau), envelope * np.sin(omega0 * tau)])
-    design = np.column_stack([design, np.ones_like(tau)])
-    a0, b0, offset0 = np.linalg.lstsq(design, z, rcond=None)[0]
+def _fit(tau: np.ndarray, z: np.ndarray) -> tuple[DecayFit, np.ndarray]:
     with np.errstate(over="ignore", invalid="ignore"):
         solution = least_squares(
             lambda p: _model(p, tau)[0] - z,
-            np.array([a0, b0, sigma0, omega0, offset0]),
+            _start(tau, z),
             jac=lambda p: _model(p, tau)[1],
             method="lm",
             x_scale="jac",
@@ -387,6 +424,8 @@ def _fit(tau: np.ndarray, z: np.ndarray, decrement: Decrement) -> tuple[DecayFit
         raise ValueError(
             "the damped-sinusoid fit did not converge; crop the window to the free decay"
         )
+    if p[3] < 0.0:  # (a, b, σ, −ω) is the same curve as (a, −b, σ, ω)
+        p[1], p[3] = -p[1], -p[3]
     curve, jacobian = _model(p, tau)
     residuals = z - curve
     dof = tau.size - p.size
@@ -395,7 +434,8 @@ def _fit(tau: np.ndarray, z: np.ndarray, decrement: Decrement) -> tuple[DecayFit
     keep = singular > np.finfo(float).eps * max(jacobian.shape) * singular[0]
     covariance = (vt[keep].T / singular[keep] ** 2) @ vt[keep] * variance
     a, b, sigma, omega_d, offset = p
-    if sigma < 0.0:
+    diagonal = np.sqrt(np.maximum(np.diag(covariance), 0.0))
+    if sigma < -_ROUNDING_ZETA * omega_d:  # an undamped record's σ rounds to about ±1e-16 ω
         raise ValueError(
             f"the record grows instead of decaying (σ = {sigma:.3g} 1/s); crop the window to "
             "the free decay after release"
@@ -412,7 +452,6 @@ def _fit(tau: np.ndarray, z: np.ndarray, decrement: Decrement) -> tuple[DecayFit
         name: math.sqrt(max(float(np.array(g) @ covariance @ np.array(g)), 0.0))
         for name, g in gradients.items()
     }
-    diagonal = np.sqrt(np.maximum(np.diag(covariance), 0.0))
     fit = DecayFit(
         amplitude=amplitude,
         amplitude_se=errors["amplitude"],
@@ -469,16 +508,23 @@ def identify_free_decay(
     ------
     ValueError
         With one line saying what to fix: bad arrays, a window with too few samples, no
-        oscillation, fewer than two clear peaks, a fit that does not converge, or a record that
-        grows instead of decaying.
+        oscillation, fewer than :data:`MIN_CYCLES` cycles, no peak ``n_cycles`` after the first,
+        a fit that does not converge, or a record that grows instead of decaying.
     """
     times, values = _signal(t, y)
     times, values = _window(times, values, t_start, t_end)
+    _check_cycles(n_cycles)
     scale = _scale(times, values)
     baseline = _baseline(scale, detrend)
     centred = scale.z - baseline
-    decrement = _decrement(scale.tau, centred, n_cycles)
-    fit, curve = _fit(scale.tau, centred, decrement)
+    fit, curve = _fit(scale.tau, centred)
+    cycles = fit.omega_d / _TWO_PI  # τ spans one unit
+    if cycles < MIN_CYCLES:
+        raise ValueError(
+            f"the window holds {cycles:.2g} cycles; a free decay needs at least two: widen the "
+            "window or record for longer"
+        )
+    decrement = _decrement(scale.tau, centred, n_cycles, 1.0 / cycles)
     fitted = scale.values(baseline + curve)
     return Identification(
         t=times,
@@ -486,7 +532,7 @@ def identify_free_decay(
         baseline=np.zeros_like(values) if detrend == "none" else scale.values(baseline),
         fitted=fitted,
         residuals=values - fitted,
-        decrement=_decrement_in_units(decrement, scale),
+        decrement=None if decrement is None else _decrement_in_units(decrement, scale),
         fit=_fit_in_units(fit, scale),
     )
 

@@ -571,11 +571,6 @@ def _uniform(table: _Table, t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, n
     return grid, np.interp(grid, t, y), note
 
 
-def _count_peaks(y: np.ndarray) -> int:
-    middle = y[1:-1]
-    return int(np.count_nonzero((middle > y[:-2]) & (middle >= y[2:])))
-
-
 def read_record(
     data: str | bytes,
     *,
@@ -611,8 +606,8 @@ def read_record(
     ValueError
         With one line saying what to fix: any of :func:`table_layout`'s, text in a number or a
         missing value (naming its line and column), time not increasing, a gap in the sampling,
-        fewer than :data:`MIN_SAMPLES` samples or fewer than two peaks, an unknown column,
-        quantity or unit.
+        fewer than :data:`MIN_SAMPLES` samples, an unknown column, quantity or unit. Whether the
+        record holds enough cycles is for :func:`sdofweb.identification.identify_free_decay`.
     """
     if quantity not in QUANTITY_UNITS:
         raise ValueError(f"quantity must be one of {', '.join(QUANTITY_UNITS)}; got {quantity!r}")
@@ -639,10 +634,6 @@ def read_record(
         if not (np.all(np.isfinite(np.diff(t))) and np.all(np.isfinite(y))):
             raise ValueError("the values are too large for float64; check the columns and units")
         t, y, note = _uniform(table, t, y)
-    if _count_peaks(y) < 2:
-        raise ValueError(
-            "the record holds fewer than two peaks; record at least two full cycles of the decay"
-        )
     names = table.layout.names
     return Record(
         t=t,

@@ -98,6 +98,35 @@ def test_noise_free_decay_is_fitted_exactly():
     np.testing.assert_allclose(result.fitted, y, atol=1e-9)
 
 
+def test_two_cycles_in_40_samples_are_fitted_without_peaks():
+    # Issue 18: "fewer than two peaks" and no fit at all, though the fit needs no peaks.
+    t, y = _decay(
+        omega_n=4 * math.pi, zeta=0.05, amplitude=0.7, phase=0.0, dt=0.025, duration=0.975
+    )
+    assert t.size == 40
+    result = identify_free_decay(t, y, detrend="none")
+    assert result.decrement is None  # one interior crest: no decrement over a cycle
+    fit = result.fit
+    assert fit.zeta == pytest.approx(0.05, rel=1e-9, abs=0)
+    assert fit.omega_n == pytest.approx(4 * math.pi, rel=1e-10, abs=0)
+    assert fit.amplitude == pytest.approx(0.7, rel=1e-9, abs=0)
+    with pytest.raises(ValueError, match="no clear peak 1 cycles after the first"):
+        identify_free_decay(t, y, n_cycles=1)
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.01, 0.1, 0.3, 0.6])
+@pytest.mark.parametrize("cycles", [1.6, 2.0, 5.0, 40.0])
+def test_exact_decays_are_fitted_from_any_start(zeta, cycles):
+    # Starting values come from the spectrum and a grid of decay rates, not from the peaks.
+    omega_n = 7.0
+    omega_d = omega_n * math.sqrt(1 - zeta**2)
+    duration = cycles * 2 * math.pi / omega_d
+    t, y = _decay(omega_n=omega_n, zeta=zeta, phase=1.0, dt=duration / 400, duration=duration)
+    fit = identify_free_decay(t, y).fit
+    assert fit.zeta == pytest.approx(zeta, rel=1e-8, abs=1e-10)
+    assert fit.omega_n == pytest.approx(omega_n, rel=1e-9, abs=0)
+
+
 def test_decrement_of_a_finely_sampled_exact_decay():
     t, y = _decay(omega_n=10.0, zeta=0.03, dt=0.0005)
     decrement = identify_free_decay(t, y, detrend="none").decrement
@@ -236,7 +265,7 @@ def test_added_mass_method_by_hand():
 @pytest.mark.parametrize(
     ("call", "fragment"),
     [
-        (lambda t, y: identify_free_decay(t, y, t_end=0.55), "found fewer than two clear peaks"),
+        (lambda t, y: identify_free_decay(t, y, t_end=0.55), "the window holds 0.87 cycles"),
         (lambda t, y: identify_free_decay(t, y, t_end=0.02), "holds 5 samples; widen it"),
         (lambda t, y: identify_free_decay(t, y, detrend="cubic"), "detrend must be one of"),
         (lambda t, y: identify_free_decay(t, y, n_cycles=0), "n_cycles must be a whole number"),
@@ -266,4 +295,4 @@ def test_any_values_raise_only_value_error(values):
     except ValueError as error:
         assert "\n" not in str(error)
     else:
-        assert math.isfinite(result.fit.omega_n) and result.fit.zeta >= 0.0
+        assert math.isfinite(result.fit.omega_n) and result.fit.zeta >= -1e-9

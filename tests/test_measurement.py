@@ -220,9 +220,13 @@ def test_too_few_samples():
     assert "the record has only 5 samples" in _message(_csv(t=T[:5], y=Y[:5]))
 
 
-def test_too_short_for_two_peaks():
-    t = np.arange(50) * 0.01
-    assert "fewer than two peaks" in _message(_csv(t=t, y=np.exp(-t)))
+def test_two_cycles_in_40_samples_are_read():
+    # Issue 18: the reader refused this record ("fewer than two peaks"): an interior sample has
+    # one peak only, but the record holds two cycles, which the least-squares fit needs.
+    t = np.arange(40) * 0.05
+    y = np.exp(-0.2 * t) * np.cos(np.pi * t)
+    record = read_record(_csv(t=t, y=y))
+    np.testing.assert_allclose(record.y, y, atol=1e-6)
 
 
 def test_200_megabytes_is_rejected_before_parsing():
@@ -312,7 +316,6 @@ def test_parsing_work_in_python_does_not_grow_with_the_rows(delimiter):
     st.booleans(),
 )
 def test_values_are_read_exactly_as_written(values, delimiter, quoted):
-    values = [*values, 1.0, -1.0, 1.0, -1.0, 1.0]  # two peaks at least
     t = np.arange(len(values)) * 0.25
     comma = delimiter in (";", "\t") and not quoted
     fields = [repr(v).replace(".", ",") if comma else repr(v) for v in values]

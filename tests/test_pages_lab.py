@@ -186,7 +186,8 @@ BAD_FILES = {
     + "".join(f"{a:.2f},{b:.5f}\n".replace(".", ",") for a, b in zip(T, X, strict=True)),
     "time not increasing": _csv(t=np.where(np.arange(T.size) == 50, T[48], T)),
     "a gap in the sampling": _csv(t=np.where(T > 2.0, T + 1.0, T)),
-    "too short for two peaks": _csv(t=T[:60], y=np.exp(-T[:60])),
+    "no oscillation": _csv(t=T[:60], y=np.exp(-T[:60])),
+    "one cycle": _csv(t=T[:50], y=X[:50]),
     "ragged line": GOOD.replace(f"\n{T[9]:.6g},", f"\n{T[9]:.6g},1,"),
 }
 
@@ -301,6 +302,20 @@ def test_values_near_the_float64_limits_are_identified(upload_page, scale):
     record = measurement.read_record(data)
     fit = identification.identify_free_decay(record.t, record.y).fit
     assert fit.zeta_se > 0 and charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+
+
+def test_two_cycles_in_40_samples_show_the_fit(upload_page):
+    # Issue 18: a 40-sample record of two cycles gave "fewer than two peaks" and no fit.
+    t = np.arange(40) * 0.0125
+    data = _csv(t=t, y=0.004 * np.exp(-0.4 * t) * np.cos(2 * np.pi * 4.0 * t))
+    at = _upload(upload_page, "short.csv", data.encode())
+    healthy(at)
+    assert not at.warning
+    record = measurement.read_record(data)
+    fit = identification.identify_free_decay(record.t, record.y).fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert any("needs two clear peaks" in i.value for i in at.info)
+    assert at.get("plotly_chart")
 
 
 def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):

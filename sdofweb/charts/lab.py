@@ -111,41 +111,33 @@ def identification_rows(result: Identification) -> list[tuple[str, str, str]]:
     -------
     list of tuple of str
         Rows for ζ, ωd, ωn, fₙ, σ and δ (names with inline LaTeX, for Markdown); "—" where an
-        estimate does not give the quantity.
+        estimate does not give the quantity (all of the peaks' column without two clear peaks).
     """
     peaks, fit = result.decrement, result.fit
-    return [
-        (
-            "damping ratio $\\zeta$ (–)",
+    if peaks is None:
+        from_peaks = ["—"] * 6
+    else:
+        from_peaks = [
             f"{peaks.zeta:.5g}",
-            value_with_error(fit.zeta, fit.zeta_se),
-        ),
+            f"{peaks.omega_d:.6g}",
+            f"{peaks.omega_n:.6g}",
+            f"{peaks.omega_n / _TWO_PI:.6g}",
+            "—",
+            f"{peaks.log_decrement:.5g}",
+        ]
+    span = "" if peaks is None else f" over n = {peaks.n_cycles} cycles"
+    from_fit = [
+        ("damping ratio $\\zeta$ (–)", value_with_error(fit.zeta, fit.zeta_se)),
         (
             "damped natural frequency $\\omega_d$ (rad/s)",
-            f"{peaks.omega_d:.6g}",
             value_with_error(fit.omega_d, fit.omega_d_se),
         ),
-        (
-            "natural frequency $\\omega_n$ (rad/s)",
-            f"{peaks.omega_n:.6g}",
-            value_with_error(fit.omega_n, fit.omega_n_se),
-        ),
-        (
-            "natural frequency $f_n$ (Hz)",
-            f"{peaks.omega_n / _TWO_PI:.6g}",
-            value_with_error(fit.f_n, fit.omega_n_se / _TWO_PI),
-        ),
-        (
-            "decay rate $\\sigma = \\zeta\\omega_n$ (1/s)",
-            "—",
-            value_with_error(fit.sigma, fit.sigma_se),
-        ),
-        (
-            f"log decrement $\\delta$ over n = {peaks.n_cycles} cycles (–)",
-            f"{peaks.log_decrement:.5g}",
-            "—",
-        ),
+        ("natural frequency $\\omega_n$ (rad/s)", value_with_error(fit.omega_n, fit.omega_n_se)),
+        ("natural frequency $f_n$ (Hz)", value_with_error(fit.f_n, fit.omega_n_se / _TWO_PI)),
+        ("decay rate $\\sigma = \\zeta\\omega_n$ (1/s)", value_with_error(fit.sigma, fit.sigma_se)),
+        (f"log decrement $\\delta${span} (–)", "—"),
     ]
+    return [(name, peak, fitted) for (name, fitted), peak in zip(from_fit, from_peaks, strict=True)]
 
 
 def resonance_grid(
@@ -193,8 +185,8 @@ def decay_figure(record: Record, result: Identification, *, height: int = 720) -
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: 0 whole record, 1 analysed window, 2 fit, 3 peaks used for δ, 4 residuals
-        (on the lower panel). The window is shaded.
+        Traces: 0 whole record, 1 analysed window, 2 fit, 3 peaks used for δ (empty without
+        two clear peaks), 4 residuals (on the lower panel). The window is shaded.
     """
     unit, quantity = record.unit, record.quantity
     hover = f"t = %{{x:.5g}} s<br>{quantity} = %{{y:.5g}} {unit}<extra>%{{fullData.name}}</extra>"
@@ -203,7 +195,13 @@ def decay_figure(record: Record, result: Identification, *, height: int = 720) -
     fit_t, fit_y = thin(result.t, result.fitted)
     residual_t, residual_y = thin(result.t, result.residuals)
     peaks = result.decrement
-    peak_y = np.interp(peaks.peak_times, result.t, result.baseline) + peaks.peak_heights
+    if peaks is None:
+        peak_t, peak_y = np.empty(0), np.empty(0)
+        peak_name = "peaks for δ: fewer than two clear ones"
+    else:
+        peak_t = peaks.peak_times
+        peak_y = np.interp(peak_t, result.t, result.baseline) + peaks.peak_heights
+        peak_name = f"peaks for δ over n = {peaks.n_cycles} cycles"
     fit = result.fit
     traces = [
         base.line(whole_t, whole_y, "whole record", COLOURS["family"], hover, width=1.5),
@@ -219,10 +217,10 @@ def decay_figure(record: Record, result: Identification, *, height: int = 720) -
         ),
         {
             "type": "scatter",
-            "x": peaks.peak_times,
+            "x": peak_t,
             "y": peak_y,
             "mode": "markers",
-            "name": f"peaks for δ over n = {peaks.n_cycles} cycles",
+            "name": peak_name,
             "marker": {"color": COLOURS["v"], "size": 11, "symbol": "diamond"},
             "hovertemplate": f"peak at t = %{{x:.5g}} s<br>{quantity} = %{{y:.5g}} {unit}"
             "<extra></extra>",
