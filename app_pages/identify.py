@@ -47,10 +47,14 @@ window = crop_column.slider(
     key="crop",
 )
 detrend = detrend_column.radio(
-    "Remove before finding the peaks",
+    "Peaks measured from",
     identification.DETRENDS,
-    format_func={"none": "nothing", "mean": "the mean", "linear": "a straight line"}.get,
-    index=1,
+    format_func={
+        "equilibrium": "the fitted equilibrium",
+        "none": "zero",
+        "mean": "the mean",
+        "linear": "a straight line",
+    }.get,
     key="detrend",
     horizontal=True,
 )

@@ -34,14 +34,23 @@ from scipy.signal import find_peaks
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
 
-#: Ways to remove a baseline before the peaks are found: nothing, the mean, or a straight line.
-DETRENDS = ("none", "mean", "linear")
+#: Baselines the peaks are measured from: the equilibrium the fit settles to (the default, right
+#: for a free decay, whose mean over a window is not its equilibrium), zero, the mean, or a
+#: straight line (for a drifting sensor, removed before the fit too).
+DETRENDS = ("equilibrium", "none", "mean", "linear")
 
 #: The fewest samples an analysed window may have.
 MIN_WINDOW_SAMPLES = 8
 
 #: A peak must stand out of the noise by this many noise standard deviations (its prominence).
 NOISE_PROMINENCE = 6.0
+
+#: By default δ spans from the first clear peak to the last one standing this many noise
+#: standard deviations above the baseline: lower peaks are raised by the noise they ride on.
+SPAN_NOISE_RATIO = 10.0
+
+#: A crest's height is fitted to the samples within this fraction of a period either side.
+_CREST_WIDTH = 0.1
 
 #: The fewest damped cycles an analysed window may hold: below, frequency, damping and offset
 #: cannot be told apart.
@@ -119,7 +128,8 @@ class DecayFit:
     phase, phase_se : float
         φ in rad, in (−π, π].
     offset, offset_se : float
-        y_off above the removed baseline, in the unit of the record.
+        y_off, in the unit of the record: the equilibrium itself, or above the mean or the
+        straight line when those were removed.
     zeta, zeta_se : float
         Damping ratio σ / √(σ² + ωd²), dimensionless.
     omega_n, omega_n_se : float
@@ -161,8 +171,8 @@ class Identification:
     y : numpy.ndarray
         The measured values there, in the record's unit.
     baseline : numpy.ndarray
-        What the detrend option removed before the peaks were found (zero, the mean or a
-        straight line), shaped like ``t``.
+        What the peaks were measured from (the fitted equilibrium, zero, the mean or a straight
+        line, as the detrend option says), shaped like ``t``.
     fitted : numpy.ndarray
         The fitted curve including the baseline, directly comparable with ``y``.
     residuals : numpy.ndarray
@@ -286,12 +296,6 @@ def _baseline(scale: _Scale, detrend: str) -> np.ndarray:
     return design @ np.linalg.lstsq(design, z, rcond=None)[0]
 
 
-def _noise_level(z: np.ndarray) -> float:
-    """Noise standard deviation from the median absolute second difference (robust to signal)."""
-    second = np.diff(z, 2)
-    return float(np.median(np.abs(second - np.median(second))) / 0.6745 / math.sqrt(6.0))
-
-
 def _dominant_frequency(t: np.ndarray, z: np.ndarray) -> float:
     """Circular frequency (in 1/unit of t) of the strongest spectral line, DC excluded.
 
@@ -333,21 +337,27 @@ def _start(tau: np.ndarray, z: np.ndarray) -> np.ndarray:
     return best[1]
 
 
-def _peaks(t: np.ndarray, z: np.ndarray, period: float) -> tuple[np.ndarray, np.ndarray]:
-    """Peak times and heights of z, one per cycle of ``period``, standing out of the noise."""
+def _peaks(
+    t: np.ndarray, z: np.ndarray, period: float, noise: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Peak times and heights of z, one per cycle of ``period``, standing out of ``noise``."""
     step = (t[-1] - t[0]) / (t.size - 1)
-    noise = _noise_level(z)
     prominence = max(NOISE_PROMINENCE * noise, 1e-3 * float(np.max(np.abs(z))))
     distance = max(1, int(0.6 * period / step))
     index, _ = find_peaks(z, prominence=prominence, distance=distance, height=3.0 * noise)
-    index = index[(index > 0) & (index < z.size - 1) & (z[index] > 0.0)]
-    left, centre, right = z[index - 1], z[index], z[index + 1]
-    curvature = left - 2.0 * centre + right
-    # The vertex of the parabola through the three samples, in steps from the middle one.
-    shift = np.divide(
-        0.5 * (left - right), curvature, out=np.zeros_like(z[index]), where=curvature < 0
-    )
-    return t[index] + shift * step, centre - 0.25 * (left - right) * shift
+    # Each crest is the vertex of the least-squares parabola through the samples within a tenth
+    # of a period of the highest one (at least three): the highest sample alone is raised by the
+    # noise, the more so the more samples a cycle has. The parabola's shape error is the same at
+    # every crest, so it cancels in the ratio x_0 / x_n.
+    half = max(1, round(_CREST_WIDTH * period / step))
+    index = index[(index >= half) & (index < z.size - half) & (z[index] > 0.0)]
+    offsets = np.arange(-half, half + 1)
+    design = np.column_stack([np.ones_like(offsets), offsets, offsets**2]).astype(float)
+    c0, c1, c2 = np.linalg.pinv(design) @ z[index[:, None] + offsets].T
+    shift = np.divide(-c1, 2.0 * c2, out=np.full_like(c1, np.inf), where=c2 < 0.0)
+    crest = np.abs(shift) <= half  # a vertex within the samples fitted, in steps
+    shift = shift[crest]
+    return t[index[crest]] + shift * step, c0[crest] + 0.5 * c1[crest] * shift
 
 
 def _check_cycles(n_cycles: object) -> None:
@@ -358,16 +368,17 @@ def _check_cycles(n_cycles: object) -> None:
 
 
 def _decrement(
-    t: np.ndarray, z: np.ndarray, n_cycles: int | None, period: float
+    t: np.ndarray, z: np.ndarray, n_cycles: int | None, period: float, noise: float
 ) -> Decrement | None:
     """The decrement from the peaks, or None when there are fewer than two clear ones a cycle
     apart (unless ``n_cycles`` asks for a span, which then raises)."""
-    times, heights = _peaks(t, z, period)
+    times, heights = _peaks(t, z, period, noise)
     cycle = np.rint((times - times[0]) / period).astype(int) if times.size else np.zeros(1, int)
     if n_cycles is None:
-        last = int(np.argmax(cycle))
-        if cycle[last] < 1:
+        if cycle.max() < 1:
             return None
+        high = (heights >= SPAN_NOISE_RATIO * noise) & (cycle >= 1)
+        last = int(np.flatnonzero(high)[-1]) if high.any() else int(np.argmax(cycle))
     else:
         matches = np.flatnonzero(cycle == n_cycles)
         if not matches.size:
@@ -478,7 +489,7 @@ def identify_free_decay(
     *,
     t_start: float | None = None,
     t_end: float | None = None,
-    detrend: str = "mean",
+    detrend: str = "equilibrium",
     n_cycles: int | None = None,
 ) -> Identification:
     """Identify ζ, ωd and ωn from a measured free decay, by decrement and by least squares.
@@ -494,10 +505,12 @@ def identify_free_decay(
         The time window to analyse, in s; the whole record by default. Crop off anything
         before the release (the hit or the hand) and the noise floor at the end.
     detrend : str
-        Baseline removed before the peaks are found: ``"none"``, ``"mean"`` (default) or
-        ``"linear"`` (for a drifting sensor). The fit still has its own offset.
+        Baseline the peaks are measured from: ``"equilibrium"`` (default: the level the fitted
+        decay settles to), ``"none"`` (zero), ``"mean"`` or ``"linear"`` (a straight line, for a
+        drifting sensor, which is removed before the fit too). The fit has its own offset.
     n_cycles : int, optional
-        Cycles n for δ = (1/n) ln(x_0/x_n); by default from the first to the last clear peak.
+        Cycles n for δ = (1/n) ln(x_0/x_n); by default from the first clear peak to the last one
+        at least :data:`SPAN_NOISE_RATIO` times the fit's rms residual high.
 
     Returns
     -------
@@ -515,17 +528,19 @@ def identify_free_decay(
     times, values = _window(times, values, t_start, t_end)
     _check_cycles(n_cycles)
     scale = _scale(times, values)
-    baseline = _baseline(scale, detrend)
-    centred = scale.z - baseline
-    fit, curve = _fit(scale.tau, centred)
+    removed = _baseline(scale, "none" if detrend == "equilibrium" else detrend)
+    fit, curve = _fit(scale.tau, scale.z - removed)
     cycles = fit.omega_d / _TWO_PI  # τ spans one unit
+    if cycles < 0.5:
+        raise ValueError("the record does not oscillate; choose the column of the free decay")
     if cycles < MIN_CYCLES:
         raise ValueError(
             f"the window holds {cycles:.2g} cycles; a free decay needs at least two: widen the "
             "window or record for longer"
         )
-    decrement = _decrement(scale.tau, centred, n_cycles, 1.0 / cycles)
-    fitted = scale.values(baseline + curve)
+    baseline = removed + fit.offset if detrend == "equilibrium" else removed
+    decrement = _decrement(scale.tau, scale.z - baseline, n_cycles, 1.0 / cycles, fit.rms_residual)
+    fitted = scale.values(removed + curve)
     return Identification(
         t=times,
         y=values,

@@ -3,12 +3,13 @@
 Stated tolerances for the shipped examples (noise as in the files): the least-squares fit recovers
 ωn within 0.5 % and ζ within 5 %, each within 3 of its standard errors, and k = m ωn², c = 2ζ√(km)
 with the known mass within 1 % and 5 %. The two-peak decrement estimate is looser: ωn within 1 %,
-ζ within 15 %.
+ζ within 5 % (over its default span, to the last peak ten noise levels high).
 """
 
 from __future__ import annotations
 
 import importlib.util
+import inspect
 import math
 from pathlib import Path
 
@@ -56,8 +57,8 @@ def test_examples_decrement_estimate(name):
     record = measurement.read_record(example.data, **example.read_options)
     decrement = identify_free_decay(record.t, record.y).decrement
     assert decrement.omega_n == pytest.approx(example.truth["omega_n"], rel=1e-2)
-    assert decrement.zeta == pytest.approx(example.truth["zeta"], rel=0.15)
-    assert decrement.n_cycles >= 10
+    assert decrement.zeta == pytest.approx(example.truth["zeta"], rel=0.05)
+    assert decrement.n_cycles >= 5
 
 
 def test_phone_example_offset_is_gravity():
@@ -137,7 +138,45 @@ def test_decrement_of_a_finely_sampled_exact_decay():
     assert decrement.omega_d == pytest.approx(10.0 * math.sqrt(1 - 0.03**2), rel=1e-6)
     assert decrement.zeta == pytest.approx(0.03, rel=1e-5)
     assert decrement.omega_n == pytest.approx(10.0, rel=1e-6)
-    assert decrement.n_cycles == decrement.peak_times.size - 1 == 12
+    # The first crest, 0.04 s in, is nearer the start than a tenth of a period: not used.
+    assert decrement.n_cycles == decrement.peak_times.size - 1 == 11
+
+
+def test_the_default_baseline_is_right_for_a_free_decay():
+    # Issue 18: the default "remove the mean" biased the peak estimate on perfect data
+    # (ζ = 0.050323 where "nothing" gave 0.05): a decay's mean is not its equilibrium.
+    # δ = 2πζ/√(1 − ζ²) exactly for peaks a damped period apart.
+    exact = 0.05
+    for offset in (0.0, 0.3, -2.0):
+        t, y = _decay(omega_n=10.0, zeta=exact, offset=offset, dt=0.0005, duration=6.0)
+        default = identify_free_decay(t, y).decrement
+        assert default.zeta == pytest.approx(exact, rel=1e-5, abs=0), offset
+        mean = identify_free_decay(t, y, detrend="mean").decrement
+        assert abs(mean.zeta / exact - 1) > 2e-3  # biased by 0.2 % or more
+    t, y = _decay(omega_n=10.0, zeta=exact, offset=0.0, dt=0.0005, duration=6.0)
+    none = identify_free_decay(t, y, detrend="none").decrement
+    assert identify_free_decay(t, y).decrement.zeta == pytest.approx(none.zeta, rel=1e-9, abs=0)
+    assert inspect.signature(identify_free_decay).parameters["detrend"].default == "equilibrium"
+
+
+def test_the_default_span_stops_above_the_noise():
+    # Peaks riding on noise are raised by it: δ to the last clear peak of a noisy decay is
+    # biased low (the phone example gave 0.0422 for a true 0.05 that way).
+    t, clean = _decay(omega_n=20.0, zeta=0.03, dt=0.002, duration=6.0)
+    spans, estimates = [], []
+    for seed in range(20):
+        noisy = clean + np.random.default_rng(seed).normal(0.0, 0.02, t.size)
+        result = identify_free_decay(t, noisy)
+        decrement = result.decrement
+        last = decrement.peak_heights[-1]
+        assert last >= identification.SPAN_NOISE_RATIO * result.fit.rms_residual
+        spans.append(decrement.n_cycles)
+        estimates.append(decrement.zeta)
+    assert abs(np.mean(estimates) / 0.03 - 1) < 0.02, np.mean(estimates)
+    # By hand: crests at about 0.02 + 0.3143 k s; the first (k = 0) lies within a tenth of a
+    # period of the start, and the envelope e^{−0.6 t} falls to 10 × 0.02 = 0.2 at
+    # t = ln 5 / 0.6 = 2.68 s, between k = 8 (0.219) and k = 9 (0.181): 7 cycles, ± 1 by noise.
+    assert set(spans) <= {6, 7, 8}, spans
 
 
 def test_n_cycles_chooses_the_span():

@@ -123,7 +123,7 @@ def test_crop_detrend_and_cycles_reach_the_core(identify_page):
     assert len(at.warning) == 1 and "choose n_cycles <=" in shown(at.warning[0].value)
     at.number_input(key="n_cycles").set_value(None).run()
     at.slider(key="crop").set_value((0.0, 3.0)).run()
-    at.radio(key="detrend").set_value("mean").run()
+    at.radio(key="detrend").set_value("equilibrium").run()
 
 
 def test_load_into_sidebar_and_the_added_mass_method(identify_page):
