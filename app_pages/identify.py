@@ -8,11 +8,11 @@ from sdofweb.ui import lab as ui_lab
 
 st.title("Lab: identify from a free decay")
 st.markdown(
-    "Record a free decay (displacement, velocity or acceleration). The peaks give the logarithmic "
-    r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles, hence ζ, $\omega_d$ and "
-    r"$\omega_n$; a least-squares fit of $A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to "
-    "every sample refines them, with standard errors. The same ζ and ωₙ come out of any of the "
-    "three quantities."
+    "Record a free decay (displacement, velocity or acceleration). A least-squares fit of "
+    r"$A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to every sample gives ζ, $\omega_d$ "
+    r"and $\omega_n$ with standard errors; the peaks give the classroom estimate, the logarithmic "
+    r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles. The same ζ and ωₙ come out of "
+    "any of the three quantities. Noise, beats or a forced vibration are refused, not fitted."
 )
 source = ui_lab.record_source()
 if source is None:
@@ -76,12 +76,8 @@ result = ui_lab.attempt(
     )
 )
 fit = result.fit
-if result.decrement is None:
-    st.info(
-        "The peak method needs two clear peaks a cycle apart and this window has fewer: only the "
-        "least-squares fit, which uses every sample, is shown.",
-        icon=":material/info:",
-    )
+for remark in result.warnings:
+    st.warning(remark, icon=":material/warning:")
 caption = (
     f"The record, the window analysed and the fit: ζ = {fit.zeta:.4g}, ωn = {fit.omega_n:.4g} "
     f"rad/s, ωd = {fit.omega_d:.4g} rad/s; residual rms {fit.rms_residual:.3g} {record.unit}."
@@ -93,6 +89,7 @@ rows += [
     for name, peaks, fitted in charts_lab.identification_rows(result)
 ]
 st.markdown("\n".join(rows))
+st.info(result.advice, icon=":material/info:")
 st.caption(
     f"{result.t.size} samples at {record.sample_rate:.5g} Hz from {window[0]:.4g} s to "
     f"{window[1]:.4g} s; the standard errors assume white noise (rms residual "

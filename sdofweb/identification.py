@@ -15,6 +15,14 @@ The classroom estimate finds the peaks (a cycle of the fit apart), takes the log
 decrement over n cycles δ = (1/n) ln(x_0 / x_n), then ζ = δ / √(4π² + δ²), ωd = 2π / T_d from the
 peak spacing and ωn = ωd / √(1 − ζ²); it needs two clear peaks.
 
+The result is judged as a lab teacher would before it is shown. A record is refused when no
+decay stands out of what the fit leaves (white noise), or when the residual is much larger
+than its own white-noise level, i.e. smooth structure the model misses, and not small beside the
+oscillation (filtered noise, the beats of two tones, a random or forced vibration). What is
+accepted carries warnings where it is doubtful (a structured residual, an uncertain ζ) and one
+line of advice on which estimate to trust. Measured by ``bench/noise_or_decay.py``: no record of
+seven kinds of noise accepted without a warning, no realistic free decay refused.
+
 Both work on the window scaled to unit time and unit amplitude (by powers of two for the values,
 which is exact), so a record in any units, from 1e-300 to 1e300, gives the same ζ and the same
 relative standard errors, and nothing overflows on the way; frequencies in 1/s that float64
@@ -48,6 +56,27 @@ NOISE_PROMINENCE = 6.0
 #: By default δ spans from the first clear peak to the last one standing this many noise
 #: standard deviations above the baseline: lower peaks are raised by the noise they ride on.
 SPAN_NOISE_RATIO = 10.0
+
+#: A free decay starts at least this many times the fit's rms residual high; below, no decay
+#: stands out of the noise (white noise, fitted, starts at about 0.2).
+MIN_AMPLITUDE_TO_RESIDUAL = 5.0
+
+#: A residual more than this many times its white-noise level is structure the model misses
+#: (white noise gives 1, a sensor's coloured noise up to about 2.5) ...
+MAX_RESIDUAL_TO_NOISE = 3.0
+
+#: ... which refuses the record when the fitted oscillation's rms is less than this many times
+#: the residual (filtered noise, beats of two tones and random vibration), and warns otherwise.
+MIN_OSCILLATION_TO_RESIDUAL = 3.0
+
+#: ζ is called uncertain (a warning) when its standard error exceeds this fraction of it.
+UNCERTAIN_ZETA = 0.25
+
+#: The two estimates disagree when further apart than this many combined standard errors.
+DISAGREEMENT_SE = 3.0
+
+#: A residual below this fraction of the amplitude is rounding: an exact record, not judged.
+_EXACT_RESIDUAL = 1e-9
 
 #: A crest's height is fitted to the samples within this fraction of a period either side.
 _CREST_WIDTH = 0.1
@@ -83,7 +112,7 @@ class Decrement:
     Attributes
     ----------
     peak_times : numpy.ndarray
-        Times of the peaks used, in s (refined between samples by a parabola).
+        Times of the peaks used, in s (each the vertex of a parabola fitted to the crest).
     peak_heights : numpy.ndarray
         Their heights above the baseline, in the unit of the record.
     n_cycles : int
@@ -92,6 +121,9 @@ class Decrement:
         δ = (1/n) ln(x_0 / x_n), dimensionless.
     zeta : float
         δ / √(4π² + δ²), dimensionless.
+    zeta_se : float
+        Its standard error from the noise on the two crests used (the fit's rms residual through
+        the crest parabola), dimensionless.
     omega_d : float
         2π n / (t_n − t_0), in rad/s.
     omega_n : float
@@ -103,6 +135,7 @@ class Decrement:
     n_cycles: int
     log_decrement: float
     zeta: float
+    zeta_se: float
     omega_d: float
     omega_n: float
 
@@ -182,6 +215,14 @@ class Identification:
         peaks a cycle apart (the fit needs none).
     fit : DecayFit
         The least-squares estimate with standard errors.
+    noise : float
+        The white-noise level of the residuals, in the record's unit: the rms of their second
+        differences over √6, which a residual that is only white noise makes equal to its rms
+        and a smooth misfit makes much smaller.
+    warnings : tuple of str
+        What makes the result doubtful, one line each (empty for a clean free decay).
+    advice : str
+        One line saying which estimate to trust, and why.
     """
 
     t: np.ndarray
@@ -191,6 +232,9 @@ class Identification:
     residuals: np.ndarray
     decrement: Decrement | None
     fit: DecayFit
+    noise: float
+    warnings: tuple[str, ...]
+    advice: str
 
     def __post_init__(self) -> None:
         _read_only(self.t, self.y, self.baseline, self.fitted, self.residuals)
@@ -339,8 +383,9 @@ def _start(tau: np.ndarray, z: np.ndarray) -> np.ndarray:
 
 def _peaks(
     t: np.ndarray, z: np.ndarray, period: float, noise: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """Peak times and heights of z, one per cycle of ``period``, standing out of ``noise``."""
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """Peak times and heights of z, one per cycle of ``period``, standing out of ``noise``, and
+    the standard deviation of a height from that noise."""
     step = (t[-1] - t[0]) / (t.size - 1)
     prominence = max(NOISE_PROMINENCE * noise, 1e-3 * float(np.max(np.abs(z))))
     distance = max(1, int(0.6 * period / step))
@@ -353,11 +398,13 @@ def _peaks(
     index = index[(index >= half) & (index < z.size - half) & (z[index] > 0.0)]
     offsets = np.arange(-half, half + 1)
     design = np.column_stack([np.ones_like(offsets), offsets, offsets**2]).astype(float)
-    c0, c1, c2 = np.linalg.pinv(design) @ z[index[:, None] + offsets].T
+    solver = np.linalg.pinv(design)
+    c0, c1, c2 = solver @ z[index[:, None] + offsets].T
     shift = np.divide(-c1, 2.0 * c2, out=np.full_like(c1, np.inf), where=c2 < 0.0)
     crest = np.abs(shift) <= half  # a vertex within the samples fitted, in steps
     shift = shift[crest]
-    return t[index[crest]] + shift * step, c0[crest] + 0.5 * c1[crest] * shift
+    height_noise = noise * float(np.linalg.norm(solver[0]))  # of c0, the height near the vertex
+    return t[index[crest]] + shift * step, c0[crest] + 0.5 * c1[crest] * shift, height_noise
 
 
 def _check_cycles(n_cycles: object) -> None:
@@ -372,7 +419,7 @@ def _decrement(
 ) -> Decrement | None:
     """The decrement from the peaks, or None when there are fewer than two clear ones a cycle
     apart (unless ``n_cycles`` asks for a span, which then raises)."""
-    times, heights = _peaks(t, z, period, noise)
+    times, heights, height_noise = _peaks(t, z, period, noise)
     cycle = np.rint((times - times[0]) / period).astype(int) if times.size else np.zeros(1, int)
     if n_cycles is None:
         if cycle.max() < 1:
@@ -391,6 +438,8 @@ def _decrement(
     delta = math.log(heights[0] / heights[last]) / n
     omega_d = _TWO_PI * n / (times[last] - times[0])
     zeta = delta / math.hypot(_TWO_PI, delta)
+    delta_se = height_noise * math.hypot(1.0 / heights[0], 1.0 / heights[last]) / n
+    zeta_se = delta_se * _TWO_PI**2 / math.hypot(_TWO_PI, delta) ** 3  # dζ/dδ · se(δ)
     omega_n = omega_d / math.sqrt((1.0 - zeta) * (1.0 + zeta)) if abs(zeta) < 1.0 else math.nan
     return Decrement(
         peak_times=times[: last + 1],
@@ -398,6 +447,7 @@ def _decrement(
         n_cycles=n,
         log_decrement=delta,
         zeta=zeta,
+        zeta_se=zeta_se,
         omega_d=omega_d,
         omega_n=omega_n,
     )
@@ -446,11 +496,6 @@ def _fit(tau: np.ndarray, z: np.ndarray) -> tuple[DecayFit, np.ndarray]:
     covariance = (vt[keep].T / singular[keep] ** 2) @ vt[keep] * variance
     a, b, sigma, omega_d, offset = p
     diagonal = np.sqrt(np.maximum(np.diag(covariance), 0.0))
-    if sigma < -_ROUNDING_ZETA * omega_d:  # an undamped record's σ rounds to about ±1e-16 ω
-        raise ValueError(
-            f"the record grows instead of decaying (σ = {sigma:.3g} 1/s); crop the window to "
-            "the free decay after release"
-        )
     amplitude = math.hypot(a, b)
     omega_n = math.hypot(sigma, omega_d)
     gradients = {  # of each reported value with respect to (a, b, σ, ω, off)
@@ -522,7 +567,10 @@ def identify_free_decay(
     ValueError
         With one line saying what to fix: bad arrays, a window with too few samples, no
         oscillation, fewer than :data:`MIN_CYCLES` cycles, no peak ``n_cycles`` after the first,
-        a fit that does not converge, or a record that grows instead of decaying.
+        a fit that does not converge, a record that is no free decay (no decay standing
+        :data:`MIN_AMPLITUDE_TO_RESIDUAL` times above the residual, or a residual more than
+        :data:`MAX_RESIDUAL_TO_NOISE` times its noise level where the oscillation is not
+        :data:`MIN_OSCILLATION_TO_RESIDUAL` times the residual), or one that grows.
     """
     times, values = _signal(t, y)
     times, values = _window(times, values, t_start, t_end)
@@ -538,17 +586,121 @@ def identify_free_decay(
             f"the window holds {cycles:.2g} cycles; a free decay needs at least two: widen the "
             "window or record for longer"
         )
+    residual = scale.z - removed - curve
+    noise = _white_noise_level(residual)
+    exact = fit.rms_residual <= _EXACT_RESIDUAL * fit.amplitude
+    if not exact:
+        _refuse_noise(fit, noise, _rms(curve - fit.offset))
+    if fit.sigma < -_ROUNDING_ZETA * fit.omega_d:  # an undamped record's σ rounds to ±1e-16 ω
+        raise ValueError(
+            f"the record grows instead of decaying (ζ = {fit.sigma / fit.omega_n:.3g}); crop "
+            "the window to the free decay after release"
+        )
     baseline = removed + fit.offset if detrend == "equilibrium" else removed
     decrement = _decrement(scale.tau, scale.z - baseline, n_cycles, 1.0 / cycles, fit.rms_residual)
     fitted = scale.values(removed + curve)
+    structure = 0.0 if exact else fit.rms_residual / noise
+    fit = _fit_in_units(fit, scale)
+    decrement = None if decrement is None else _decrement_in_units(decrement, scale)
     return Identification(
         t=times,
         y=values,
         baseline=np.zeros_like(values) if detrend == "none" else scale.values(baseline),
         fitted=fitted,
         residuals=values - fitted,
-        decrement=None if decrement is None else _decrement_in_units(decrement, scale),
-        fit=_fit_in_units(fit, scale),
+        decrement=decrement,
+        fit=fit,
+        noise=scale.value(noise),
+        warnings=_warnings(fit, structure),
+        advice=_advice(fit, decrement, structure, times.size),
+    )
+
+
+def _rms(values: np.ndarray) -> float:
+    return math.sqrt(float(values @ values) / values.size)
+
+
+def _white_noise_level(residual: np.ndarray) -> float:
+    """The rms of the residual's second differences over √6: its rms when it is white noise."""
+    return _rms(np.diff(residual, 2)) / math.sqrt(6.0)
+
+
+def _refuse_noise(fit: DecayFit, noise: float, oscillation: float) -> None:
+    """Refuse, in one line, a record that is no free decay: judged as a lab teacher would, by
+    the fitted decay against its residual and the residual against its noise."""
+    residual = fit.rms_residual
+    if fit.amplitude < MIN_AMPLITUDE_TO_RESIDUAL * residual:
+        raise ValueError(
+            f"no free decay stands out: the fitted decay starts only {fit.amplitude / residual:.2g}"
+            f" times its rms residual high, where a free decay starts {MIN_AMPLITUDE_TO_RESIDUAL:g}"
+            " times or more above it; choose the column of the free decay or crop the window to it"
+        )
+    if (
+        residual > MAX_RESIDUAL_TO_NOISE * noise
+        and oscillation < MIN_OSCILLATION_TO_RESIDUAL * residual
+    ):
+        raise ValueError(
+            f"the record is not one damped oscillation: the fit leaves a residual "
+            f"{residual / noise:.1f} times its noise level and {100 * residual / oscillation:.0f} %"
+            " of the oscillation (noise, two frequencies, a forced or random vibration, or a drift:"
+            " try a straight-line baseline); crop the window to the free decay after release"
+        )
+
+
+def _warnings(fit: DecayFit, structure: float) -> tuple[str, ...]:
+    """What makes an accepted result doubtful; ``structure`` is residual / noise (0: exact)."""
+    found = []
+    if structure > MAX_RESIDUAL_TO_NOISE:
+        found.append(
+            f"The fit leaves a residual {structure:.1f} times its noise level: the record holds "
+            "more than one free decay (a second mode, a drift: try a straight-line baseline, or "
+            "damping that is not viscous), and the standard errors, which assume white noise, "
+            "are too small."
+        )
+    if fit.zeta_se > UNCERTAIN_ZETA * abs(fit.zeta):
+        if abs(fit.zeta) < 2.0 * fit.zeta_se:
+            found.append(
+                f"ζ = {fit.zeta:.2g} ± {fit.zeta_se:.2g} cannot be told from zero over this "
+                "window: the amplitude hardly falls; record for longer."
+            )
+        else:
+            found.append(
+                f"ζ is uncertain (± {100 * fit.zeta_se / abs(fit.zeta):.0f} %): record more "
+                "cycles or crop the window to the decay."
+            )
+    return tuple(found)
+
+
+def _advice(fit: DecayFit, decrement: Decrement | None, structure: float, samples: int) -> str:
+    """Which estimate to trust, and why, in one line."""
+    if decrement is None:
+        return (
+            "Only the least-squares fit is shown: the peak method needs two clear peaks a cycle "
+            "apart, which this window does not have."
+        )
+    apart = abs(decrement.zeta - fit.zeta) / math.hypot(decrement.zeta_se, fit.zeta_se)
+    verdict = (
+        "The two estimates agree within their standard errors"
+        if apart <= DISAGREEMENT_SE
+        else f"The two estimates of ζ are {apart:.0f} standard errors apart"
+    )
+    peaks = (
+        f"the peaks give ζ = {decrement.zeta:.4g} ± {decrement.zeta_se:.2g} from two crests "
+        f"{decrement.n_cycles} cycles apart"
+    )
+    if structure > MAX_RESIDUAL_TO_NOISE:
+        return (
+            f"{verdict}, but trust neither until the window holds one free decay: the fit's "
+            f"residual is {structure:.1f} times the noise and {peaks}."
+        )
+    leaves = (
+        "fits every sample to rounding"
+        if structure == 0.0
+        else (f"leaves only noise (residual {structure:.2g} times the noise level)")
+    )
+    return (
+        f"{verdict}. Trust the least-squares fit, ζ = {fit.zeta:.4g} ± {fit.zeta_se:.2g}: it "
+        f"uses all {samples} samples and {leaves}, while {peaks}."
     )
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import importlib.util
 import inspect
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -200,9 +201,9 @@ def test_displacement_velocity_and_acceleration_give_the_same_system():
 def test_linear_drift_is_removed():
     t, y = _decay(offset=0.0)
     drifting = y + 0.5 + 0.05 * t
-    plain = identify_free_decay(t, drifting, detrend="mean").fit
+    with pytest.raises(ValueError, match="try a straight-line baseline"):
+        identify_free_decay(t, drifting, detrend="mean")  # the drift is a misfit the fit leaves
     detrended = identify_free_decay(t, drifting, detrend="linear").fit
-    assert abs(detrended.zeta - 0.03) < abs(plain.zeta - 0.03)
     assert detrended.zeta == pytest.approx(0.03, rel=2e-2)
     assert detrended.omega_n == pytest.approx(10.0, rel=1e-3)
 
@@ -279,6 +280,143 @@ def test_standard_errors_match_the_scatter_over_noise_realisations():
     assert np.all((0.7 < ratio) & (ratio < 1.4)), ratio
     covered = np.abs(estimates - [20.0, 0.02]) < 2 * errors
     assert covered.mean(axis=0).min() >= 0.85
+
+
+# Judging the fit: noise is refused, free decays are identified -----------------------------------
+
+
+#: The two ways a record that is no free decay is refused.
+REFUSED = "no free decay stands out|the record is not one damped oscillation"
+
+
+def _moving_average_noise(seed, length=20, dt=0.002):
+    """Low-pass-filtered noise as the issue made it: 2020 normal samples, a 20-point mean."""
+    noise = np.random.default_rng(seed).standard_normal(2000 + length)
+    x = np.convolve(noise, np.ones(length) / length, "valid")
+    return np.arange(x.size) * dt, x
+
+
+def _verdict(t, y):
+    """ "refused", "warned" or "accepted" (no warning), as the page would show the record."""
+    try:
+        result = identify_free_decay(t, y)
+    except ValueError as error:
+        assert "\n" not in str(error)
+        return "refused"
+    return "warned" if result.warnings else "accepted"
+
+
+def test_the_worst_filtered_noise_of_the_issue_is_refused():
+    # Issue 17: this gave ζ = 0.122 ± 0.013, a confident answer from noise.
+    t, y = _moving_average_noise(1095)
+    with pytest.raises(ValueError, match=REFUSED):
+        identify_free_decay(t, y)
+
+
+def test_two_undamped_tones_are_refused():
+    # Issue 17: cos 40t + cos 44t gave ζ = 0.0012 ± 0.0004. Beats are not a free decay.
+    t = np.arange(2001) * 0.005
+    with pytest.raises(ValueError, match=REFUSED):
+        identify_free_decay(t, np.cos(40 * t) + np.cos(44 * t))
+
+
+def test_white_noise_is_called_noise_not_a_growing_record():
+    # Issue 17: white noise was reported as "the record grows".
+    for seed in range(5):
+        t = np.arange(2000) * 0.002
+        with pytest.raises(ValueError, match="no free decay stands out"):
+            identify_free_decay(t, np.random.default_rng(seed).standard_normal(t.size))
+
+
+@pytest.mark.parametrize(
+    ("population", "make"),
+    [
+        ("filtered noise, the issue's", lambda seed: _moving_average_noise(1000 + seed)),
+        ("filtered noise, 5 points", lambda seed: _moving_average_noise(seed, 5)),
+        ("filtered noise, 80 points", lambda seed: _moving_average_noise(seed, 80)),
+        (
+            "white noise",
+            lambda seed: (np.arange(2000) * 0.002, np.random.default_rng(seed).normal(size=2000)),
+        ),
+        (
+            "random walk",
+            lambda seed: (
+                np.arange(2000) * 0.002,
+                np.cumsum(np.random.default_rng(seed).normal(size=2000)),
+            ),
+        ),
+    ],
+)
+def test_no_noise_record_is_accepted_without_a_warning(population, make):
+    # 48 of the issue's 100 filtered-noise records gave a ζ, 18 of them within 25 %.
+    verdicts = [_verdict(*make(seed)) for seed in range(100)]
+    assert verdicts.count("accepted") == 0, (population, verdicts.count("accepted"))
+
+
+def test_the_phone_example_says_which_estimate_to_trust():
+    # Issue 18: the peaks gave 0.0446 for a true 0.05 with no remark while the fit gave 0.0499.
+    example = examples.load_example("phone-accelerometer")
+    record = measurement.read_record(example.data, **example.read_options)
+    result = identify_free_decay(record.t, record.y)
+    peaks, fit = result.decrement, result.fit
+    assert result.warnings == ()
+    assert result.advice.startswith("The two estimates agree within their standard errors.")
+    assert f"Trust the least-squares fit, ζ = {fit.zeta:.4g} ± {fit.zeta_se:.2g}" in result.advice
+    assert f"the peaks give ζ = {peaks.zeta:.4g} ± {peaks.zeta_se:.2g}" in result.advice
+    # Each estimate is within three of its own standard errors of the truth, the fit's 7x smaller.
+    for estimate, error in ((fit.zeta, fit.zeta_se), (peaks.zeta, peaks.zeta_se)):
+        assert abs(estimate - example.truth["zeta"]) < 3 * error
+    assert peaks.zeta_se > 5 * fit.zeta_se
+    # Measured from zero, the crests include gravity's 9.8 m/s²: the estimates then disagree,
+    # and the fit, which has its own offset, is still the one to trust.
+    from_zero = identify_free_decay(record.t, record.y, detrend="none")
+    pattern = r"The two estimates of ζ are \d+ standard errors apart\. Trust the least-squares"
+    assert re.match(pattern, from_zero.advice), from_zero.advice
+
+
+def test_a_decay_that_is_not_viscous_is_warned_about():
+    # Dry friction: the envelope falls on a straight line, which e^{−σt} cannot follow.
+    t = np.arange(3000) * 0.002
+    noise = np.random.default_rng(1).normal(0, 0.005, t.size)
+    result = identify_free_decay(t, np.maximum(1 - 0.15 * t, 0) * np.cos(30 * t) + noise)
+    assert len(result.warnings) == 1 and "damping that is not viscous" in result.warnings[0]
+    assert "trust neither until the window holds one free decay" in result.advice
+
+
+def _realistic_decay(rng):
+    """A free decay as a lab records it: ζ 0.002 to 0.2, 8 to 200 samples a cycle, 3 to 60
+    cycles (up to the noise floor), white noise 1/20 to 1/2000 of the amplitude, any offset."""
+    zeta = math.exp(rng.uniform(math.log(0.002), math.log(0.2)))
+    per_cycle = math.exp(rng.uniform(math.log(8), math.log(200)))
+    omega_n = rng.uniform(5, 200)
+    omega_d = omega_n * math.sqrt(1 - zeta**2)
+    to_one_percent = math.log(100) / (zeta * omega_n) * omega_d / (2 * math.pi)
+    cycles = min(max(3.0, to_one_percent * rng.uniform(0.3, 1.5)), 60.0)
+    amplitude = math.exp(rng.uniform(math.log(1e-3), math.log(1e3)))
+    t, y = _decay(
+        omega_n=omega_n,
+        zeta=zeta,
+        amplitude=amplitude,
+        phase=rng.uniform(-math.pi, math.pi),
+        offset=rng.normal(0, 3 * amplitude),
+        dt=2 * math.pi / omega_d / per_cycle,
+        duration=cycles * 2 * math.pi / omega_d,
+    )
+    snr = math.exp(rng.uniform(math.log(20), math.log(2000)))
+    return t, y + rng.normal(0.0, amplitude / snr, t.size), zeta
+
+
+def test_realistic_free_decays_are_identified_without_warnings():
+    rng = np.random.default_rng(2026)
+    verdicts, errors = [], []
+    for _ in range(150):
+        t, y, zeta = _realistic_decay(rng)
+        verdicts.append(_verdict(t, y))
+        fit = identify_free_decay(t, y).fit
+        errors.append(abs(fit.zeta - zeta) / fit.zeta_se)
+    assert verdicts.count("refused") == 0
+    assert verdicts.count("warned") <= 2, verdicts.count("warned")
+    assert np.percentile(errors, 95) < 2.5  # the standard errors mean what they say
 
 
 # Known mass and the added-mass method -------------------------------------------------------------

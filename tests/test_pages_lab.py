@@ -99,6 +99,7 @@ def test_examples_show_the_cores_identification(identify_page, name):
     system = identification.oscillator_from_mass(example.truth["m"], fit.omega_n, fit.zeta)
     metrics = {m.label: m.value for m in at.metric}
     assert metrics["stiffness k = m ωₙ²"] == f"{system.k:.5g} N/m"
+    assert result.advice in [i.value for i in at.info]  # which estimate to trust, and why
     assert "Reveal the true system" in at.expander[0].label
     assert f"{example.truth['zeta']:.6g}" in at.expander[0].markdown[0].value
 
@@ -188,6 +189,11 @@ BAD_FILES = {
     "a gap in the sampling": _csv(t=np.where(T > 2.0, T + 1.0, T)),
     "no oscillation": _csv(t=T[:60], y=np.exp(-T[:60])),
     "one cycle": _csv(t=T[:50], y=X[:50]),
+    "filtered noise": _csv(
+        t=np.arange(2001) * 0.002,
+        y=np.convolve(np.random.default_rng(1095).standard_normal(2020), np.ones(20) / 20, "valid"),
+    ),
+    "two undamped tones": _csv(t=T, y=np.cos(40 * T) + np.cos(44 * T)),
     "ragged line": GOOD.replace(f"\n{T[9]:.6g},", f"\n{T[9]:.6g},1,"),
 }
 
@@ -326,7 +332,7 @@ def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
     at = _upload(upload_page, "phone.csv", data.encode())
     healthy(at)
     note = measurement.read_record(data).notes[0]
-    assert [i.value for i in at.info] == [f"Note: {note}."]
+    assert at.info[0].value == f"Note: {note}."
     assert at.get("plotly_chart")
 
 

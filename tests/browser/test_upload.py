@@ -46,6 +46,8 @@ def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir
     )
     np.testing.assert_allclose(drawn, record.y, rtol=1e-12)
     page.screenshot(path=artifacts_dir / "lab-upload.png")
+    page.get_by_text("Trust the least-squares fit").scroll_into_view_if_needed()
+    page.screenshot(path=artifacts_dir / "lab-upload-results.png")
     assert console_errors == []
 
 
