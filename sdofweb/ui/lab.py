@@ -155,6 +155,15 @@ def record_source() -> Source | None:
             "kept in this browser session's memory only, never written to disk, and is gone when "
             "the session ends."
         )
+        if upload is None and st.session_state.get("upload") is not None:
+            # The browser still lists a file this server process does not hold (Streamlit's
+            # DeletedFile): the process was restarted since the upload.
+            st.warning(
+                "The file in the picker is no longer on the server: the app was restarted, and "
+                "uploads are kept in memory only, never on disk. Choose it again.",
+                icon=":material/warning:",
+            )
+            return None
         if upload is None:
             st.info(
                 "Choose a file: comma, semicolon, tab or space separated, with or without a header."

@@ -1,4 +1,5 @@
-"""The lab page in Chromium: a CSV uploaded through the file picker is identified; 21 MB is refused.
+"""The lab page in Chromium: a CSV uploaded through the file picker is identified; 21 MB is refused;
+Markdown in a file is shown as text; an upload lost when the server restarts is said.
 
 The shared server runs app.py with the repository's ``.streamlit/config.toml``, so the upload cap
 tested is the app's own.
@@ -6,12 +7,18 @@ tested is the app's own.
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
+import serve  # deploy/serve.py, put on the path by conftest.py
 from playwright.sync_api import expect
 
 from sdofweb import identification, measurement
 from sdofweb.charts import lab as charts_lab
 
+REPO = Path(__file__).resolve().parents[2]
 T = np.arange(600) * 0.005  # s
 X = 0.003 * np.exp(-0.6 * T) * np.cos(2 * np.pi * 4.0 * T)  # m
 CSV = "time_s,displacement_mm\n" + "".join(
@@ -98,3 +105,41 @@ def test_over_the_upload_cap_is_refused_in_the_browser(page, app_url, tmp_path):
         timeout=20_000
     )
     expect(page.locator("[data-testid=stPlotlyChart]")).to_have_count(0)
+
+
+def _server(port: int) -> subprocess.Popen:
+    """app.py on ``port``, as the shared fixture starts it."""
+    command = [sys.executable, "-m", "streamlit", "run", "app.py", "--server.port", str(port)]
+    process = subprocess.Popen(
+        [*command, "--server.address", "127.0.0.1", "--server.headless", "true"],
+        cwd=REPO,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    serve.wait_healthy(f"http://127.0.0.1:{port}", process, timeout_s=30)
+    return process
+
+
+def test_an_upload_lost_in_a_restart_is_said(page, artifacts_dir):
+    # Issue 17: after the process restarted, the page silently fell back to "choose a file"
+    # while the picker still listed the file, which the new process never had.
+    port = serve.free_port()
+    server = _server(port)
+    try:
+        picker = _upload_page(page, f"http://127.0.0.1:{port}")
+        picker.set_input_files({"name": "rig.csv", "mimeType": "text/csv", "buffer": CSV.encode()})
+        expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible(timeout=20_000)
+        serve.stop_processes(server)
+        server = _server(port)
+        # The page reconnects by itself; the next rerun (here a click) asks for the file.
+        page.get_by_text("zero", exact=True).click()
+        lost = page.get_by_text("is no longer on the server")
+        expect(lost).to_be_visible(timeout=30_000)
+        page.screenshot(path=artifacts_dir / "lab-upload-lost.png")
+        assert "Choose it again" in lost.inner_text()
+        expect(page.locator("[data-testid=stPlotlyChart]")).to_have_count(0)
+        picker.set_input_files({"name": "rig.csv", "mimeType": "text/csv", "buffer": CSV.encode()})
+        expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible(timeout=20_000)
+        expect(lost).to_have_count(0)
+    finally:
+        serve.stop_processes(server)
