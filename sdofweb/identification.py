@@ -89,10 +89,14 @@ MIN_CYCLES = 1.5
 _ROUNDING_ZETA = 1e-9
 #: Samples used to choose the fit's starting values (every k-th of a longer window).
 _START_SAMPLES = 20_000
+#: A longer window is fitted first on every k-th sample, then polished on all of them (about
+#: two iterations on all instead of six to ten).
+_COARSE_FIT_SAMPLES = 100_000
 #: Decay rates tried for the start, in 1/window: the amplitude falls by e^0 to e^−30 over it.
 _START_DECAYS = (0.0, 0.3, 1.0, 3.0, 10.0, 30.0)
-#: Points of the zero-padded spectrum at most (a 2**21-point FFT takes about 0.1 s).
-_MAX_SPECTRUM = 2**21
+#: Points of the zero-padded spectrum at most (a 2**19-point FFT takes about 20 ms); the start
+#: needs the strongest line only roughly, the fit finds it exactly.
+_MAX_SPECTRUM = 2**19
 
 _TWO_PI = 2.0 * math.pi
 #: DecayFit's values in 1/s (divided by the window's duration) and in the record's unit.
@@ -454,32 +458,53 @@ def _decrement(
 
 
 def _model(p: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """e^{−στ}(a cos ωτ + b sin ωτ) + off and its Jacobian, p = (a, b, σ, ω, off)."""
+    """e^{−στ}(a cos ωτ + b sin ωτ) + off and its Jacobian, p = (a, b, σ, ω, off).
+
+    The Jacobian is built in Fortran order, the layout MINPACK works in (no copy per call).
+    """
     a, b, sigma, omega, offset = p
+    jacobian = np.empty((tau.size, 5), order="F")
     envelope = np.exp(-sigma * tau)
-    cos, sin = np.cos(omega * tau), np.sin(omega * tau)
-    oscillation = envelope * (a * cos + b * sin)
-    jacobian = np.column_stack(
-        [
-            envelope * cos,
-            envelope * sin,
-            -tau * oscillation,
-            tau * envelope * (b * cos - a * sin),
-            np.ones_like(tau),
-        ]
-    )
+    phase = omega * tau
+    np.multiply(envelope, np.cos(phase), out=jacobian[:, 0])
+    np.multiply(envelope, np.sin(phase), out=jacobian[:, 1])
+    oscillation = a * jacobian[:, 0] + b * jacobian[:, 1]
+    np.multiply(-tau, oscillation, out=jacobian[:, 2])
+    np.multiply(tau, b * jacobian[:, 0] - a * jacobian[:, 1], out=jacobian[:, 3])
+    jacobian[:, 4] = 1.0
     return oscillation + offset, jacobian
 
 
-def _fit(tau: np.ndarray, z: np.ndarray) -> tuple[DecayFit, np.ndarray]:
+def _least_squares(tau: np.ndarray, z: np.ndarray, start: np.ndarray):
+    """Levenberg–Marquardt (MINPACK) from ``start``; scipy's OptimizeResult."""
+    last: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
+
+    def model(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """_model(p), once for the residuals and the Jacobian MINPACK asks for at the same p."""
+        key = p.tobytes()
+        if key not in last:
+            last.clear()
+            last[key] = _model(p, tau)
+        return last[key]
+
     with np.errstate(over="ignore", invalid="ignore"):
-        solution = least_squares(
-            lambda p: _model(p, tau)[0] - z,
-            _start(tau, z),
-            jac=lambda p: _model(p, tau)[1],
+        return least_squares(
+            lambda p: model(p)[0] - z,
+            start,
+            jac=lambda p: model(p)[1],
             method="lm",
             x_scale="jac",
         )
+
+
+def _fit(tau: np.ndarray, z: np.ndarray) -> tuple[DecayFit, np.ndarray]:
+    start = _start(tau, z)
+    if tau.size > _COARSE_FIT_SAMPLES:  # converge on every k-th sample, then polish on all
+        every = -(-tau.size // _COARSE_FIT_SAMPLES)
+        coarse = _least_squares(tau[::every], z[::every], start)
+        if coarse.success and np.all(np.isfinite(coarse.x)):
+            start = coarse.x
+    solution = _least_squares(tau, z, start)
     p = solution.x
     if not (solution.success and np.all(np.isfinite(p))):
         raise ValueError(
@@ -491,7 +516,8 @@ def _fit(tau: np.ndarray, z: np.ndarray) -> tuple[DecayFit, np.ndarray]:
     residuals = z - curve
     dof = tau.size - p.size
     variance = float(residuals @ residuals) / dof if dof > 0 else math.inf
-    _, singular, vt = np.linalg.svd(jacobian, full_matrices=False)
+    # J's singular values and vectors are R's, from J = QR: a 5 × 5 SVD instead of an N × 5 one.
+    _, singular, vt = np.linalg.svd(np.linalg.qr(jacobian, mode="r"))
     keep = singular > np.finfo(float).eps * max(jacobian.shape) * singular[0]
     covariance = (vt[keep].T / singular[keep] ** 2) @ vt[keep] * variance
     a, b, sigma, omega_d, offset = p

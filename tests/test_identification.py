@@ -219,6 +219,16 @@ def test_crop_to_the_free_decay_after_release():
     assert result.fit.phase == pytest.approx(0.4, abs=1e-8)  # t is measured from the window start
 
 
+def test_a_long_record_fitted_coarse_first_reaches_the_same_optimum(monkeypatch):
+    t, y = _decay(omega_n=40.0, zeta=0.01, dt=2e-5, duration=6.0)  # 300,001 samples
+    y = y + np.random.default_rng(5).normal(0.0, 0.01, t.size)
+    two_stage = identify_free_decay(t, y).fit
+    monkeypatch.setattr(identification, "_COARSE_FIT_SAMPLES", 10**9)
+    direct = identify_free_decay(t, y).fit
+    for name in ("zeta", "omega_n", "amplitude", "zeta_se"):
+        assert getattr(two_stage, name) == pytest.approx(getattr(direct, name), rel=1e-7, abs=0)
+
+
 # Any units: the answer scales with the record ----------------------------------------------------
 
 
