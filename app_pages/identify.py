@@ -110,17 +110,4 @@ st.button(
     kwargs={"m": system.m, "c": system.c, "k": system.k},
 )
 if example is not None:
-    with st.expander("Reveal the true system behind this example"):
-        truth = example.truth
-        lines = ["| quantity | true | identified | error |", "|---|---|---|---|"]
-        for name, true, found in (
-            ("ζ (–)", truth["zeta"], fit.zeta),
-            ("ωₙ (rad/s)", truth["omega_n"], fit.omega_n),
-            ("k (N/m)", truth["k"], system.k),
-            ("c (N·s/m)", truth["c"], system.c),
-        ):
-            lines.append(
-                f"| {name} | {true:.6g} | {found:.6g} | {100 * (found / true - 1):+.2g} % |"
-            )
-        st.markdown("\n".join(lines))
-        st.caption(f"Noise added: standard deviation {truth['noise_std']:g} in the file's unit.")
+    ui_lab.reveal_truth(example, fit, system)

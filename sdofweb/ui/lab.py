@@ -248,6 +248,24 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
     return attempt(lambda: identification.oscillator_from_mass(m, 2.0 * math.pi * f1, fit.zeta))
 
 
+def reveal_truth(example: Example, fit: DecayFit, system: Oscillator) -> None:
+    """An expander with the example's true ζ, ωₙ, k and c beside the identified ones."""
+    with st.expander("Reveal the true system behind this example"):
+        truth = example.truth
+        lines = ["| quantity | true | identified | error |", "|---|---|---|---|"]
+        for name, true, found in (
+            ("ζ (–)", truth["zeta"], fit.zeta),
+            ("ωₙ (rad/s)", truth["omega_n"], fit.omega_n),
+            ("k (N/m)", truth["k"], system.k),
+            ("c (N·s/m)", truth["c"], system.c),
+        ):
+            lines.append(
+                f"| {name} | {true:.6g} | {found:.6g} | {100 * (found / true - 1):+.2g} % |"
+            )
+        st.markdown("\n".join(lines))
+        st.caption(f"Noise added: standard deviation {truth['noise_std']:g} in the file's unit.")
+
+
 def section_input(shape: str) -> elements.Section:
     """Entries for a ``"rectangle"``, ``"circle"`` or ``"tube"`` section in mm, and the section."""
     first, second = st.columns(2)
