@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import sdofweb as sw
@@ -391,6 +391,32 @@ def test_a_decay_that_is_not_viscous_is_warned_about():
     result = identify_free_decay(t, np.maximum(1 - 0.15 * t, 0) * np.cos(30 * t) + noise)
     assert len(result.warnings) == 1 and "damping that is not viscous" in result.warnings[0]
     assert "trust neither until the window holds one free decay" in result.advice
+
+
+@given(
+    st.integers(0, 2**32 - 1),
+    st.integers(2, 200),
+    st.integers(300, 5000),
+    st.floats(1e-4, 1.0),
+    st.booleans(),
+)
+@settings(max_examples=60)
+def test_filtered_noise_of_any_kind_is_never_accepted_without_a_warning(
+    seed, length, size, step, twice
+):
+    noise = np.random.default_rng(seed).standard_normal(size + 2 * length)
+    smooth = np.convolve(noise, np.ones(length) / length, "valid")
+    if twice:
+        smooth = np.convolve(smooth, np.ones(length) / length, "valid")
+    assert _verdict(np.arange(smooth.size) * step, smooth) != "accepted"
+
+
+@given(st.integers(0, 2**32 - 1))
+@settings(max_examples=40)
+def test_realistic_free_decays_of_any_seed_are_identified(seed):
+    t, y, zeta = _realistic_decay(np.random.default_rng(seed))
+    fit = identify_free_decay(t, y).fit  # never refused
+    assert abs(fit.zeta - zeta) < 5 * fit.zeta_se
 
 
 def _realistic_decay(rng):
