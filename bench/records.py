@@ -1,8 +1,9 @@
 """Time and memory of reading and identifying measured records, each case in a fresh process.
 
 Run: ``python bench/records.py`` (about a minute). For each file it prints the CPU time of
-:func:`sdofweb.measurement.table_layout` and then of :func:`~sdofweb.measurement.read_record` (what
-the Identify page does with an upload, each parsing the file), of
+:func:`sdofweb.measurement.table_layout` and then of
+:func:`~sdofweb.measurement.suggested_read_options` with :func:`~sdofweb.measurement.read_record`
+(what the Identify page does with an upload; both functions parse the file), of
 :func:`sdofweb.identification.identify_free_decay` on the record read, the process's peak RSS
 growth over its RSS after the imports, and the outcome (the record's size, or the first words of
 the one-line message).
@@ -55,8 +56,8 @@ begin = time.process_time()
 try:
     layout = measurement.table_layout(data)
     out["layout_s"] = time.process_time() - begin
-    options = measurement.suggested_read_options(layout)
     begin = time.process_time()
+    options = measurement.suggested_read_options(layout)
     record = measurement.read_record(data, **options)
 except ValueError as error:
     out["layout_s" if "layout_s" not in out else "read_s"] = time.process_time() - begin

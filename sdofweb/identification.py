@@ -20,8 +20,9 @@ decay stands out of what the fit leaves (white noise), or when the residual is m
 than its own white-noise level, i.e. smooth structure the model misses, and not small beside the
 oscillation (filtered noise, the beats of two tones, a random or forced vibration). What is
 accepted carries warnings where it is doubtful (a structured residual, an uncertain ζ) and one
-line of advice on which estimate to trust. Measured by ``bench/noise_or_decay.py``: no record of
-seven kinds of noise accepted without a warning, no realistic free decay refused.
+line of advice on which estimate to trust. Measured by ``bench/noise_or_decay.py`` (100 seeded
+records each): no record of seven kinds of noise accepted without a warning; no free decay with
+noise under 5 % of its amplitude refused, and 1 % of those with 5 % to 20 %.
 
 Both work on the window scaled to unit time and unit amplitude (by powers of two for the values,
 which is exact), so a record in any units, from 1e-300 to 1e300, gives the same ζ and the same
@@ -36,7 +37,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import OptimizeResult, least_squares
 from scipy.signal import find_peaks
 
 from sdofweb import _checks
@@ -52,6 +53,10 @@ MIN_WINDOW_SAMPLES = 8
 
 #: A peak must stand out of the noise by this many noise standard deviations (its prominence).
 NOISE_PROMINENCE = 6.0
+
+#: The fewest damped cycles an analysed window may hold: below, frequency, damping and offset
+#: cannot be told apart.
+MIN_CYCLES = 1.5
 
 #: By default δ spans from the first clear peak to the last one standing this many noise
 #: standard deviations above the baseline: lower peaks are raised by the noise they ride on.
@@ -77,14 +82,8 @@ DISAGREEMENT_SE = 3.0
 
 #: A residual below this fraction of the amplitude is rounding: an exact record, not judged.
 _EXACT_RESIDUAL = 1e-9
-
 #: A crest's height is fitted to the samples within this fraction of a period either side.
 _CREST_WIDTH = 0.1
-
-#: The fewest damped cycles an analysed window may hold: below, frequency, damping and offset
-#: cannot be told apart.
-MIN_CYCLES = 1.5
-
 #: A fitted ζ this far below zero is rounding, not growth.
 _ROUNDING_ZETA = 1e-9
 #: Samples used to choose the fit's starting values (every k-th of a longer window).
@@ -475,8 +474,8 @@ def _model(p: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return oscillation + offset, jacobian
 
 
-def _least_squares(tau: np.ndarray, z: np.ndarray, start: np.ndarray):
-    """Levenberg–Marquardt (MINPACK) from ``start``; scipy's OptimizeResult."""
+def _least_squares(tau: np.ndarray, z: np.ndarray, start: np.ndarray) -> OptimizeResult:
+    """Levenberg–Marquardt (MINPACK) of the model to z from ``start``."""
     last: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
 
     def model(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -498,6 +497,7 @@ def _least_squares(tau: np.ndarray, z: np.ndarray, start: np.ndarray):
 
 
 def _fit(tau: np.ndarray, z: np.ndarray) -> tuple[DecayFit, np.ndarray]:
+    """The fit in τ and z with its standard errors, and the fitted curve."""
     start = _start(tau, z)
     if tau.size > _COARSE_FIT_SAMPLES:  # converge on every k-th sample, then polish on all
         every = -(-tau.size // _COARSE_FIT_SAMPLES)
@@ -625,7 +625,7 @@ def identify_free_decay(
     baseline = removed + fit.offset if detrend == "equilibrium" else removed
     decrement = _decrement(scale.tau, scale.z - baseline, n_cycles, 1.0 / cycles, fit.rms_residual)
     fitted = scale.values(removed + curve)
-    structure = 0.0 if exact else fit.rms_residual / noise
+    structure = 0.0 if exact else _ratio(fit.rms_residual, noise)
     fit = _fit_in_units(fit, scale)
     decrement = None if decrement is None else _decrement_in_units(decrement, scale)
     return Identification(
@@ -644,6 +644,13 @@ def identify_free_decay(
 
 def _rms(values: np.ndarray) -> float:
     return math.sqrt(float(values @ values) / values.size)
+
+
+def _ratio(part: float, whole: float) -> float:
+    """part / whole, infinite (or 0 for 0 / 0) when whole is 0."""
+    if whole > 0.0:
+        return part / whole
+    return math.inf if part else 0.0
 
 
 def _white_noise_level(residual: np.ndarray) -> float:
@@ -667,7 +674,8 @@ def _refuse_noise(fit: DecayFit, noise: float, oscillation: float) -> None:
     ):
         raise ValueError(
             f"the record is not one damped oscillation: the fit leaves a residual "
-            f"{residual / noise:.1f} times its noise level and {100 * residual / oscillation:.0f} %"
+            f"{_ratio(residual, noise):.1f} times its noise level and "
+            f"{100 * _ratio(residual, oscillation):.0f} %"
             " of the oscillation (noise, two frequencies, a forced or random vibration, or a drift:"
             " try a straight-line baseline); crop the window to the free decay after release"
         )
@@ -704,7 +712,7 @@ def _advice(fit: DecayFit, decrement: Decrement | None, structure: float, sample
             "Only the least-squares fit is shown: the peak method needs two clear peaks a cycle "
             "apart, which this window does not have."
         )
-    apart = abs(decrement.zeta - fit.zeta) / math.hypot(decrement.zeta_se, fit.zeta_se)
+    apart = _ratio(abs(decrement.zeta - fit.zeta), math.hypot(decrement.zeta_se, fit.zeta_se))
     verdict = (
         "The two estimates agree within their standard errors"
         if apart <= DISAGREEMENT_SE
@@ -722,7 +730,7 @@ def _advice(fit: DecayFit, decrement: Decrement | None, structure: float, sample
     leaves = (
         "fits every sample to rounding"
         if structure == 0.0
-        else (f"leaves only noise (residual {structure:.2g} times the noise level)")
+        else f"leaves only noise (residual {structure:.1f} times the noise level)"
     )
     return (
         f"{verdict}. Trust the least-squares fit, ζ = {fit.zeta:.4g} ± {fit.zeta_se:.2g}: it "
