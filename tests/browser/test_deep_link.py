@@ -33,3 +33,22 @@ def test_a_deep_link_to_a_fresh_server_opens_its_page_with_the_sidebar(
     assert f"/{path.partition('?')[0]}" in page.url
     assert not errors, errors
     context.close()
+
+
+def test_the_first_click_on_a_deep_linked_page_of_a_fresh_server_takes(
+    browser, fresh_app_url, watch_errors
+):
+    """The widgets drawn for a fresh process's first request are the ones the next run finds: a
+    choice made right away sticks, and so does a sidebar value."""
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    errors = watch_errors(page)
+    page.goto(f"{fresh_app_url}/identify?m=3")
+    expect(page.get_by_test_id("stApp")).to_have_attribute(
+        "data-test-script-state", "notRunning", timeout=30_000
+    )
+    page.get_by_text("Upload a file", exact=True).click()
+    expect(page.get_by_test_id("stFileUploader")).to_have_count(1, timeout=20_000)
+    expect(page.get_by_role("slider", name="Mass m (kg)")).to_have_attribute("aria-valuetext", "3")
+    assert not errors, errors
+    context.close()

@@ -1,4 +1,5 @@
-"""The lab page in Chromium: a CSV uploaded through the file picker is identified; 21 MB is refused.
+"""The lab page in Chromium: a CSV uploaded through the file picker is identified; 21 MB is refused;
+Markdown in a file is shown as text; an upload lost when the server restarts is said.
 
 The shared server runs app.py with the repository's ``.streamlit/config.toml``, so the upload cap
 tested is the app's own.
@@ -6,12 +7,18 @@ tested is the app's own.
 
 from __future__ import annotations
 
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
+import serve  # deploy/serve.py, put on the path by conftest.py
 from playwright.sync_api import expect
 
 from sdofweb import identification, measurement
 from sdofweb.app.charts import lab as charts_lab
 
+REPO = Path(__file__).resolve().parents[2]
 T = np.arange(600) * 0.005  # s
 X = 0.003 * np.exp(-0.6 * T) * np.cos(2 * np.pi * 4.0 * T)  # m
 CSV = "time_s,displacement_mm\n" + "".join(
@@ -46,7 +53,47 @@ def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir
     )
     np.testing.assert_allclose(drawn, record.y, rtol=1e-12)
     page.screenshot(path=artifacts_dir / "lab-upload.png")
+    page.get_by_text("Trust the least-squares fit").scroll_into_view_if_needed()
+    page.screenshot(path=artifacts_dir / "lab-upload-results.png")
     assert console_errors == []
+
+
+#: Markdown a hostile file can hold: an image fetched from a host of its choice, a link.
+IMAGE = "![x](http://127.0.0.1:8699/hdr.png)"
+LINK = "[click me](http://127.0.0.1:8699/link)"
+
+
+def test_markdown_in_a_file_is_shown_as_text(page, app_url, artifacts_dir):
+    # Issue 17: a header ![x](...) made the browser fetch that image; [click me](...) was a link.
+    requested = []
+    page.on("request", lambda request: requested.append(request.url))
+    picker = _upload_page(page, app_url)
+    name = f"{IMAGE} {LINK} *bold* $x^2$ :red[red] <b>html</b> :smile: www.example.org a@b.org"
+    valid = CSV.replace("displacement_mm", name, 1)
+    picker.set_input_files(
+        {"name": "hostile.csv", "mimeType": "text/csv", "buffer": valid.encode()}
+    )
+    expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible(timeout=20_000)
+    page.get_by_text("Measured column").first.wait_for()
+    lines = valid.splitlines()
+    lines[5] = lines[5].split(",")[0] + f",{IMAGE}"
+    bad = "\n".join(lines) + "\n"
+    picker.set_input_files({"name": f"{IMAGE}.csv", "mimeType": "text/csv", "buffer": bad.encode()})
+    try:
+        measurement.read_record(bad)
+    except ValueError as error:
+        message = str(error)
+    warning = page.locator("[data-testid=stAlertContentWarning] [data-testid=stMarkdownContainer]")
+    expect(warning).to_contain_text("is not a number", timeout=20_000)
+    # The page shows the message as it is, with invisible word joiners (U+2060) after ":" etc.
+    assert warning.inner_text().replace("\u2060", "") == message
+    assert IMAGE in message and LINK in message
+    main = page.locator("[data-testid=stMain]")
+    assert main.locator("img[src*='8699']").count() == 0
+    assert main.locator("a[href*='8699'], a[href*='example'], a[href^='mailto']").count() == 0
+    assert main.locator("b", has_text="html").count() == 0
+    assert [url for url in requested if ":8699" in url] == []
+    page.screenshot(path=artifacts_dir / "lab-hostile-markdown.png")
 
 
 def test_over_the_upload_cap_is_refused_in_the_browser(page, app_url, tmp_path):
@@ -58,3 +105,41 @@ def test_over_the_upload_cap_is_refused_in_the_browser(page, app_url, tmp_path):
         timeout=20_000
     )
     expect(page.locator("[data-testid=stPlotlyChart]")).to_have_count(0)
+
+
+def _server(port: int) -> subprocess.Popen:
+    """app.py on ``port``, as the shared fixture starts it."""
+    command = [sys.executable, "-m", "streamlit", "run", "app.py", "--server.port", str(port)]
+    process = subprocess.Popen(
+        [*command, "--server.address", "127.0.0.1", "--server.headless", "true"],
+        cwd=REPO,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    serve.wait_healthy(f"http://127.0.0.1:{port}", process, timeout_s=30)
+    return process
+
+
+def test_an_upload_lost_in_a_restart_is_said(page, artifacts_dir):
+    # Issue 17: after the process restarted, the page silently fell back to "choose a file"
+    # while the picker still listed the file, which the new process never had.
+    port = serve.free_port()
+    server = _server(port)
+    try:
+        picker = _upload_page(page, f"http://127.0.0.1:{port}")
+        picker.set_input_files({"name": "rig.csv", "mimeType": "text/csv", "buffer": CSV.encode()})
+        expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible(timeout=20_000)
+        serve.stop_processes(server)
+        server = _server(port)
+        # The page reconnects by itself; the next rerun (here a click) asks for the file.
+        page.get_by_text("zero", exact=True).click()
+        lost = page.get_by_text("is no longer on the server")
+        expect(lost).to_be_visible(timeout=30_000)
+        page.screenshot(path=artifacts_dir / "lab-upload-lost.png")
+        assert "Choose it again" in lost.inner_text()
+        expect(page.locator("[data-testid=stPlotlyChart]")).to_have_count(0)
+        picker.set_input_files({"name": "rig.csv", "mimeType": "text/csv", "buffer": CSV.encode()})
+        expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible(timeout=20_000)
+        expect(lost).to_have_count(0)
+    finally:
+        serve.stop_processes(server)

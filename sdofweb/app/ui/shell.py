@@ -6,9 +6,13 @@ page. Every page file starts with :func:`ensure`, which does nothing in that cas
 Why pages check: a ``pages/`` folder beside ``app.py`` makes Streamlit start each fresh process in
 its legacy multipage mode, which lasts until the first ``st.navigation`` call of the process. In
 that mode a link to ``/time_response`` runs ``pages/time_response.py`` on its own, without
-``app.py`` (and AppTest, which resets the mode on every run, does it on every page switch). Then
-:func:`ensure` draws the navigation and the sidebar itself, which also ends the legacy mode, and
-the page goes on as usual. A link always finds its page, so no "Page not found" dialog is shown.
+``app.py``. On a server that happens only to the first run of a session (its first run ends the
+mode for the whole process): :func:`ensure` then declares the navigation, which ends the mode, and
+reruns, so that the run the visitor sees goes through ``app.py`` as every later one will (widgets
+drawn outside it would lose the visitor's first click). A link always finds its page, so no "Page
+not found" dialog is shown. AppTest resets the mode before every run, so there a page switch runs
+the page on its own every time: :func:`ensure` draws the shared parts in place, the same way in
+each of those runs.
 """
 
 from __future__ import annotations
@@ -69,18 +73,25 @@ PAGES: tuple[PageEntry, ...] = (
 DEFAULT_PAGE = "pages/time_response.py"
 
 _running = threading.local()  # a script run happens in one thread: the page knows app.py is on
+_SHELL_DRAWN = "_sdofweb_shell_drawn"  # session state: the shared parts were drawn in this session
+
+
+def _navigation() -> st.Page:
+    """Declare the pages to Streamlit; returns the page the URL asks for."""
+    sections: dict[str, list[st.Page]] = {}
+    for entry in PAGES:
+        sections.setdefault(entry.section, []).append(
+            st.Page(entry.path, title=entry.title, default=entry.path == DEFAULT_PAGE)
+        )
+    return st.navigation(sections)
 
 
 def _draw() -> st.Page:
     """The page config, the navigation and the shared sidebar; returns the page to show."""
     ui.import_page_libraries()  # before any figure: a half-imported pandas breaks Plotly
     st.set_page_config(page_title="sdofweb: SDOF vibrations", layout="wide")
-    sections: dict[str, list[st.Page]] = {}
-    for entry in PAGES:
-        sections.setdefault(entry.section, []).append(
-            st.Page(entry.path, title=entry.title, default=entry.path == DEFAULT_PAGE)
-        )
-    page = st.navigation(sections)
+    page = _navigation()
+    st.session_state[_SHELL_DRAWN] = True
     ui.follow_link()
     default = next(entry for entry in PAGES if entry.path == DEFAULT_PAGE)
     share.share_control(page.url_path)
@@ -101,6 +112,10 @@ def run() -> None:
 
 
 def ensure() -> None:
-    """First call of every page: draw the shared parts unless ``app.py`` already has."""
-    if not getattr(_running, "active", False):
-        _draw()
+    """First call of every page: the shared parts, if Streamlit started the page on its own."""
+    if getattr(_running, "active", False):
+        return
+    if _SHELL_DRAWN not in st.session_state:
+        _navigation()  # ends Streamlit's pages-folder mode for the process
+        st.rerun()
+    _draw()
