@@ -9,9 +9,10 @@
 
 The models beyond the linear oscillator live in submodules, imported on first use so that
 ``import sdofweb`` stays fast: ``sdofweb.elements`` (stiffness from geometry),
-``sdofweb.friction`` (Coulomb damping), ``sdofweb.hysteretic``, ``sdofweb.excitation`` (any forcing,
-exact discretisation), ``sdofweb.measurement`` and ``sdofweb.identification`` (measured free
-decays) and ``sdofweb.beams``.
+``sdofweb.friction`` (Coulomb damping), ``sdofweb.hanging`` (the mass hung under gravity),
+``sdofweb.hysteretic``, ``sdofweb.excitation`` (any forcing, exact discretisation),
+``sdofweb.measurement`` and ``sdofweb.identification`` (measured free decays) and
+``sdofweb.beams``.
 
 Input range, the same for every function of the core: every input is limited to |value| <= 1e30 in
 SI units; m, k and every other quantity that must be > 0 and is divided by (lengths, EI, periods,
@@ -46,6 +47,7 @@ _SUBMODULES = frozenset(
         "examples",
         "excitation",
         "friction",
+        "hanging",
         "hysteretic",
         "identification",
         "measurement",

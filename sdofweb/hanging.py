@@ -1,0 +1,159 @@
+"""The hanging mass: the oscillator hung from a support under gravity (the paper's sections 2 and 5).
+
+Hung from a support, the spring stretches until k Δ = m g: the mass rests at the static deflection
+Δ = m g / k below the spring's unstretched end. Measured from that rest position, the displacement x
+obeys m x'' + c x' + k x = P(t) exactly as without gravity, because the spring's extra force k Δ
+cancels the weight m g. Gravity therefore moves the equilibrium and changes nothing else: the natural
+frequency is ωn = √(k/m) = √(g/Δ), read off the deflection alone.
+
+Convention: x and the position are measured upward, and a positive force P pushes up.
+
+>>> import sdofweb as sw
+>>> from sdofweb import hanging
+>>> osc = sw.Oscillator(m=2.0, c=1.0, k=8.0)
+>>> round(hanging.static_deflection(osc), 4)  # 2 kg · 9.80665 m/s² / 8 N/m, in m
+2.4517
+>>> round(hanging.frequency_from_deflection(hanging.static_deflection(osc)), 12), osc.omega_n
+(2.0, 2.0)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sdofweb import _checks
+from sdofweb.energy import motion
+from sdofweb.oscillator import Oscillator
+from sdofweb.response import Response
+
+__all__ = [
+    "STANDARD_GRAVITY",
+    "HangingResponse",
+    "frequency_from_deflection",
+    "hanging_response",
+    "static_deflection",
+]
+
+#: Standard acceleration of gravity g in m/s² (the CGPM's conventional value).
+STANDARD_GRAVITY = 9.80665
+
+
+def static_deflection(osc: Oscillator, g: float = STANDARD_GRAVITY) -> float:
+    """The static deflection Δ = m g / k of the hanging mass, in m.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system (m in kg, k in N/m).
+    g : float, optional
+        Acceleration of gravity in m/s², >= 0 (default :data:`STANDARD_GRAVITY`).
+
+    Returns
+    -------
+    float
+        How far the weight stretches the spring, in m (0 when g = 0).
+
+    Raises
+    ------
+    ValueError
+        If ``g`` is negative or not a finite number, naming it.
+    """
+    g = _checks.non_negative("g", g)
+    return osc.m * g / osc.k
+
+
+def frequency_from_deflection(deflection: float, g: float = STANDARD_GRAVITY) -> float:
+    """The natural frequency ωn = √(g/Δ) of a hanging mass whose static deflection is Δ, in rad/s.
+
+    It needs neither m nor k: a spring scale's stretch under the mass gives its frequency.
+
+    Parameters
+    ----------
+    deflection : float
+        Static deflection Δ in m, > 0.
+    g : float, optional
+        Acceleration of gravity in m/s², > 0 (default :data:`STANDARD_GRAVITY`).
+
+    Returns
+    -------
+    float
+        ωn in rad/s.
+
+    Raises
+    ------
+    ValueError
+        If ``deflection`` or ``g`` is not a positive finite number, naming it.
+    """
+    deflection = _checks.positive("deflection", deflection)
+    return math.sqrt(_checks.positive("g", g) / deflection)
+
+
+@dataclass(frozen=True)
+class HangingResponse:
+    """The motion of the hanging mass, about its equilibrium and from the spring's unstretched end.
+
+    Attributes
+    ----------
+    motion : Response
+        Displacement x in m from the static equilibrium, upward, with its velocity in m/s and
+        acceleration in m/s²: the same as the system's response without gravity.
+    deflection : float
+        Static deflection Δ = m g / k in m: the equilibrium lies Δ below the unstretched end.
+    """
+
+    motion: Response
+    deflection: float
+
+    @property
+    def position(self) -> np.ndarray:
+        """Position of the mass in m, upward from where the unstretched spring ends: x − Δ."""
+        return self.motion.x - self.deflection
+
+
+def hanging_response(
+    osc: Oscillator,
+    *,
+    t: np.ndarray,
+    x0: float,
+    v0: float,
+    P0: float = 0.0,
+    omega: float = 0.0,
+    g: float = STANDARD_GRAVITY,
+) -> HangingResponse:
+    """The exact motion of the mass hung under gravity, driven by P0 sin(ωt), from x0 and v0.
+
+    The position p = x − Δ (upward from the spring's unstretched end) solves
+    m p'' + c p' + k p = −m g + P0 sin(ωt) with p(0) = x0 − Δ and p'(0) = v0.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    t : array_like
+        One-dimensional times in s, finite and >= 0.
+    x0 : float
+        Initial displacement in m, upward from the static equilibrium.
+    v0 : float
+        Initial velocity in m/s, upward.
+    P0 : float, optional
+        Force amplitude in N, positive upward (default 0: free vibration).
+    omega : float, optional
+        Forcing circular frequency in rad/s, >= 0 (default 0).
+    g : float, optional
+        Acceleration of gravity in m/s², >= 0 (default :data:`STANDARD_GRAVITY`).
+
+    Returns
+    -------
+    HangingResponse
+        The motion about the equilibrium and the deflection Δ.
+
+    Raises
+    ------
+    ValueError
+        If an argument is invalid, naming it.
+    """
+    deflection = static_deflection(osc, g)
+    return HangingResponse(motion(osc, t=t, x0=x0, v0=v0, P0=P0, omega=omega), deflection)
