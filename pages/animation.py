@@ -1,11 +1,10 @@
 """Animation: the drawn mass-spring-damper moving with x(t), played in the browser."""
 
-import numpy as np
 import streamlit as st
 
-from sdofweb import energy
+from sdofweb import hanging
 from sdofweb.app import mechanism, parameters, ui
-from sdofweb.app.charts import teaching as charts_teaching
+from sdofweb.app.charts import animation as charts_animation
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
 
@@ -17,20 +16,17 @@ P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
 st.title("Animation")
 ui.preset_note(parameters.matching_preset(config), page="animation")
 
-frames = mechanism.animation_times(config.duration, max(osc.omega_n, omega))
-kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0, "omega": omega}
-response = energy.motion(osc, t=frames, **kwargs)
-curve = energy.motion(osc, t=np.linspace(0.0, frames[-1], 1001), **kwargs)
-force = np.sin(omega * frames) if P0 else np.zeros_like(frames)
-figure = charts_teaching.animation_figure(response, force_fraction=force, curve=curve)
-caption = captions.animation(curve.x, osc.omega_n, float(frames[-1]))
-ui.chart(figure, key="animation_chart", caption=caption)
-if frames[-1] < config.duration:
-    st.caption(
-        f"The animation covers the first {frames[-1]:.4g} s of the {config.duration:.4g} s "
-        f"so that each period gets {mechanism.FRAMES_PER_PERIOD} frames or more."
-    )
-st.caption(
-    "The block's displacement is drawn to scale in metres; the parts' sizes are scaled to the "
-    "largest |x|. The arrow is the force P(t). Play, slow down, pause or drag the time slider."
+hung = st.toggle("Hang it from a ceiling, under gravity g = 9.81 m/s²", key="hung")
+g = hanging.STANDARD_GRAVITY if hung else None
+animation = mechanism.animate(
+    osc, x0=config.x0, v0=config.v0, P0=P0, omega=omega, duration=config.duration, g=g
 )
+ui.chart(
+    charts_animation.animation_figure(animation),
+    key="animation_chart",
+    caption=captions.animation(animation, osc.omega_n),
+    on_select=ui.clicked_start("animation_chart"),
+)
+if g is not None:
+    st.markdown(captions.hanging(osc, g))
+st.caption(captions.animation_notes(animation, config.duration))

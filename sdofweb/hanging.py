@@ -1,10 +1,10 @@
-"""The hanging mass: the oscillator hung from a support under gravity (the paper's sections 2 and 5).
+"""The hanging mass: the oscillator hung from a support under gravity (the paper's sections 2, 5).
 
 Hung from a support, the spring stretches until k Δ = m g: the mass rests at the static deflection
 Δ = m g / k below the spring's unstretched end. Measured from that rest position, the displacement x
 obeys m x'' + c x' + k x = P(t) exactly as without gravity, because the spring's extra force k Δ
-cancels the weight m g. Gravity therefore moves the equilibrium and changes nothing else: the natural
-frequency is ωn = √(k/m) = √(g/Δ), read off the deflection alone.
+cancels the weight m g. Gravity therefore moves the equilibrium and changes nothing else: the
+natural frequency is ωn = √(k/m) = √(g/Δ), read off the deflection alone.
 
 Convention: x and the position are measured upward, and a positive force P pushes up.
 

@@ -6,7 +6,8 @@ Installed with the ``app`` extra (``pip install "sdofweb[app]"``). Its layers, f
   URL form of a configuration (numpy only);
 - :mod:`sdofweb.app.derived` and :mod:`sdofweb.app.content`: the derived-quantity table, the
   teaching text, captions, equations and exercises (numpy only);
-- :mod:`sdofweb.app.mechanism`: the geometry of the drawn mass, spring and damper (numpy only);
+- :mod:`sdofweb.app.mechanism`: the geometry and timing of the animated mass, spring and damper
+  (numpy only);
 - :mod:`sdofweb.app.charts`: Plotly figures, no Streamlit;
 - :mod:`sdofweb.app.ui`: the only modules that import Streamlit.
 

@@ -1,11 +1,24 @@
-"""Geometry of a drawn mass-spring-damper that moves with x(t), for an animation.
+"""Geometry and timing of the drawn mass-spring-damper that moves with x(t), for an animation.
 
-The drawing is horizontal and in metres, true to scale in the direction of motion: the mass block's
-left face sits at ``rest_length + x``. The other dimensions are set by the largest displacement A of
-the animated motion, so that the motion fills a fixed share of the picture: rest length 4A, block
-1.2A wide and A high. The spring is a zigzag whose coils stretch with x; the dashpot's cylinder is
-fixed to the wall and its piston moves with the mass; the force arrow on the block's right face has
-a length proportional to P(t).
+**Drawing.** Lengths are in drawing units of :attr:`Drawing.scale` metres, a round length of at
+least the motion's largest |x|, so that the motion fills most of ±1 unit. The picture is described
+*along* (from the support towards the mass) and *across*. Drawn lying down, along is the plot's x
+(x to the right, away from the wall); hung from a ceiling, along runs down the plot and across to
+the right, and x is measured upward. The displacement is to scale: the mass's near face sits at
+``REST_LENGTH + deflection + sign · x / scale`` along (sign +1 lying down, −1 hung). Hung, the
+static deflection Δ = mg/k is drawn to scale up to :data:`MAX_DRAWN_DEFLECTION` units and
+shortened beyond (the ruler says so).
+
+Every moving part follows the mass's face alone: the spring is a zigzag from the support to the
+face, its coils spaced evenly; the dashpot's cylinder rides on the mass while its piston is fixed
+to the support; the velocity and force arrows start at the mass's centre and lie beside it (above
+it lying down, right of it hung), so the mass never covers them whichever way they point.
+
+**Timing.** An animation is a sequence of keyframes, exact samples of the motion every
+:attr:`Playback.step` seconds, which the browser plays at :attr:`Playback.speed` (simulated seconds
+per second of wall time) and blends linearly in between, at the display's own frame rate. With at
+least :data:`KEYFRAMES_PER_PERIOD` keyframes per period of the fastest motion, the blend is within
+A (1 − cos(π/24)) < 0.86 % of the amplitude A of the exact curve.
 """
 
 from __future__ import annotations
@@ -15,211 +28,356 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sdofweb import _checks
+from sdofweb import _checks, energy, hanging
+from sdofweb.energy import EnergyBalance
+from sdofweb.oscillator import Oscillator
+from sdofweb.response import Response
 
 #: Zigzag coils of the drawn spring.
 COILS = 6
-#: Largest number of animation frames: keeps the figure's JSON small.
-MAX_FRAMES = 120
-#: Frames per period of the fastest motion; the animated window is shortened to keep this many.
-FRAMES_PER_PERIOD = 16
-#: Fewest frames of an animation, for a smooth picture of slow motions.
-MIN_FRAMES = 60
+#: Support to the mass's near face at x = 0 without gravity, in drawing units.
+REST_LENGTH = 4.0
+#: The spring's straight lead from the support, in drawing units.
+SPRING_LEAD = 0.4
+#: The mass's length along and width across, in drawing units.
+BLOCK_LENGTH, BLOCK_WIDTH = 1.2, 1.0
+#: Across offsets of the spring's and the dashpot's axes from the mass's centre line, in units.
+SPRING_ACROSS, DAMPER_ACROSS = 0.25, -0.25
+#: The dashpot cylinder's length (it rides on the mass's near face) and half width, in units.
+CYLINDER_LENGTH, CYLINDER_HALF_WIDTH = 2.4, 0.11
+#: How far the fixed piston plate sits behind the near face's rest position, and its half width.
+PLATE_SETBACK, PLATE_HALF_WIDTH = 1.2, 0.08
+#: Arrow length at the largest |v| or |P|, and the arrows' across offsets, in drawing units.
+ARROW_LENGTH = 1.4
+VELOCITY_ACROSS, FORCE_ACROSS = 0.8, 1.15
+#: Across offset of the ruler (below the mass lying down, left of it hung), in drawing units.
+RULER_ACROSS = -0.9
+#: Ruler ticks between x = −scale and x = +scale (every quarter of them is labelled).
+RULER_TICKS = 20
+#: The longest static deflection drawn to scale, in drawing units; a longer one is shortened.
+MAX_DRAWN_DEFLECTION = 2.0
+
+#: Fewest keyframes per period of the fastest motion (the linear blend between them is then within
+#: 0.86 % of the amplitude).
+KEYFRAMES_PER_PERIOD = 24
+#: Keyframes per second of wall time wanted (the clock's rate), and the most a browser is asked for.
+WANTED_RATE, MAX_RATE = 10.0, 20.0
+#: Most keyframes of one animation: keeps the figure's JSON under 150 kB.
+MAX_KEYFRAMES = 720
+#: Round numbers of a 1-2-5 sequence, and the playback speeds (2.5 gives ¼×).
+_ROUND = (1.0, 2.0, 5.0)
+_SPEEDS = (1.0, 2.0, 2.5, 5.0)
+
+
+def _round_down(value: float, mantissas: tuple[float, ...] = _ROUND) -> float:
+    """The largest m · 10^e <= value with m in ``mantissas`` (value > 0)."""
+    exponent = math.floor(math.log10(value))
+    for mantissa in sorted(mantissas, reverse=True):
+        candidate = mantissa * 10.0**exponent
+        if candidate <= value * (1.0 + 1e-12):
+            return candidate
+    return max(mantissas) * 10.0 ** (exponent - 1)
+
+
+def _round_up(value: float) -> float:
+    """The smallest m · 10^e >= value with m in 1, 2, 5 (value > 0)."""
+    exponent = math.floor(math.log10(value))
+    for mantissa in (1.0, 2.0, 5.0, 10.0):
+        candidate = mantissa * 10.0**exponent
+        if candidate >= value * (1.0 - 1e-12):
+            return candidate
+    return 10.0 ** (exponent + 1)
+
+
+def round_scale(largest: float) -> float:
+    """The drawing scale in m for a motion whose largest |x| is ``largest`` m.
+
+    Parameters
+    ----------
+    largest : float
+        Largest |x| of the motion in m, >= 0.
+
+    Returns
+    -------
+    float
+        The smallest of 1, 2, 5 × 10^e m that is >= ``largest`` (1 m when the motion is nil).
+    """
+    largest = _checks.non_negative("largest", largest)
+    if largest < _checks.MIN_POSITIVE:
+        return 1.0
+    return _round_up(largest)
 
 
 @dataclass(frozen=True)
-class Layout:
-    """Dimensions of the drawing in m, scaled by the largest displacement ``amplitude``.
+class Drawing:
+    """Where the parts of the drawn mechanism are, in drawing units of ``scale`` metres.
 
     Attributes
     ----------
-    amplitude : float
-        Largest |x| of the animated motion in m, in [1e-30, 1e30].
+    scale : float
+        Metres per drawing unit, in [1e-30, 1e30].
+    deflection : float
+        Static deflection Δ = mg/k in m, >= 0 (0 without gravity).
+    hung : bool
+        Hung from a ceiling under gravity (x upward) rather than lying down (x to the right).
     """
 
-    amplitude: float
+    scale: float
+    deflection: float = 0.0
+    hung: bool = False
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "amplitude", _checks.positive("amplitude", self.amplitude))
+        object.__setattr__(self, "scale", _checks.positive("scale", self.scale))
+        object.__setattr__(self, "deflection", _checks.non_negative("deflection", self.deflection))
 
     @property
-    def rest_length(self) -> float:
-        """Wall to block distance at x = 0, in m (4A)."""
-        return 4.0 * self.amplitude
+    def sign(self) -> float:
+        """+1 lying down (x away from the wall), −1 hung (x up, towards the ceiling)."""
+        return -1.0 if self.hung else 1.0
 
     @property
-    def block_width(self) -> float:
-        """Block width in m (1.2A)."""
-        return 1.2 * self.amplitude
+    def drawn_deflection(self) -> float:
+        """The static deflection as drawn, in units: to scale up to MAX_DRAWN_DEFLECTION."""
+        return min(self.deflection / self.scale, MAX_DRAWN_DEFLECTION)
 
     @property
-    def block_height(self) -> float:
-        """Block height in m (A)."""
-        return self.amplitude
+    def deflection_to_scale(self) -> bool:
+        """Whether the static deflection is drawn to scale (else it is shortened)."""
+        return self.deflection / self.scale <= MAX_DRAWN_DEFLECTION
 
     @property
-    def spring_y(self) -> float:
-        """Height of the spring's axis in m (a quarter block above the centre line)."""
-        return 0.25 * self.block_height
+    def equilibrium(self) -> float:
+        """Along position of the near face at x = 0 (static equilibrium), in units."""
+        return REST_LENGTH + self.drawn_deflection
 
     @property
-    def damper_y(self) -> float:
-        """Height of the dashpot's axis in m (a quarter block below the centre line)."""
-        return -0.25 * self.block_height
+    def plate(self) -> float:
+        """Along position in units of the fixed piston plate (in the cylinder for |x| <= scale)."""
+        return self.equilibrium - PLATE_SETBACK
 
-    @property
-    def arrow_length(self) -> float:
-        """Length in m of the force arrow at the largest force."""
-        return 1.2 * self.amplitude
+    def face(self, x: np.ndarray) -> np.ndarray:
+        """Along position in units of the mass's near face at displacements x (m) from rest."""
+        x = _checks.finite_array("x", x, "displacements in m")
+        return self.equilibrium + self.sign * (x / self.scale)
+
+    def spring_spacing(self, x: np.ndarray) -> np.ndarray:
+        """Along distance in units between successive zigzag vertices, for displacements x (m).
+
+        The 2·COILS + 1 vertices run evenly from SPRING_LEAD to the near face.
+        """
+        return (self.face(x) - SPRING_LEAD) / (2 * COILS)
+
+    def centre(self, x: np.ndarray) -> np.ndarray:
+        """Along position in units of the mass's centre (where the arrows start)."""
+        return self.face(x) + 0.5 * BLOCK_LENGTH
+
+    def ruler(self) -> tuple[np.ndarray, np.ndarray]:
+        """The ruler's ticks: displacements in m from −scale to +scale, and where the face is then.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``(x, along)``, each of shape (RULER_TICKS + 1,): x in m, along in units.
+        """
+        x = np.linspace(-self.scale, self.scale, RULER_TICKS + 1)
+        return x, self.face(x)
 
 
-def layout_for(x: np.ndarray) -> Layout:
-    """The :class:`Layout` for a motion x (m): scaled by max |x|, or 1 m when x is all zero."""
-    largest = float(np.max(np.abs(_checks.finite_array("x", x, "displacements in m")), initial=0.0))
-    return Layout(largest if largest > 0.0 else 1.0)
+def spring_offsets() -> np.ndarray:
+    """Across offsets in units of the spring's zigzag vertices from its axis, shape (2·COILS + 1,).
 
-
-def spring(layout: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Zigzag spring from the wall (0) to the block's left face (rest_length + x).
-
-    Parameters
-    ----------
-    layout : Layout
-        Dimensions.
-    x : array_like
-        Displacements in m, shape (n,).
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        ``(px, py)``: px of shape (n, 2·COILS + 3) in m, the same vertices for each x with the
-        coils stretched uniformly between two straight leads of fixed length; py of shape
-        (2·COILS + 3,) in m, the same for every frame.
+    The first and last vertex lie on the axis; the others alternate above and below it.
     """
-    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
-    lead = 0.1 * layout.rest_length
-    end = layout.rest_length + x
-    fractions = np.linspace(0.0, 1.0, 2 * COILS + 1)
-    coils = lead + fractions[None, :] * (end - 2.0 * lead)[:, None]
-    px = np.concatenate((np.zeros((x.size, 1)), coils, end[:, None]), axis=1)
     offsets = np.zeros(2 * COILS + 1)
-    offsets[1:-1] = np.where(np.arange(1, 2 * COILS) % 2 == 1, 1.0, -1.0)
-    width = 0.12 * layout.block_height
-    py = layout.spring_y + np.concatenate(([0.0], width * offsets, [0.0]))
-    return px, py
+    offsets[1:-1] = np.where(np.arange(1, 2 * COILS) % 2 == 1, 0.12, -0.12)
+    return offsets
 
 
-def damper_cylinder(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
-    """The dashpot's fixed part: a rod from the wall and an open cylinder, in m.
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        ``(px, py)`` of shape (7,) in m: one polyline whose two strokes a NaN separates.
-    """
-    length, y, half = layout.rest_length, layout.damper_y, 0.1 * layout.block_height
-    open_end, bottom = 0.72 * length, 0.12 * length
-    px = np.array([0.0, bottom, np.nan, open_end, bottom, bottom, open_end])
-    py = np.array([y, y, np.nan, y + half, y + half, y - half, y - half])
-    return px, py
-
-
-def damper_piston(layout: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The dashpot's moving part: a rod from the block's face to a piston plate inside the cylinder.
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        px of shape (n, 4) in m (block face, plate, plate top, plate bottom) and py of shape (4,).
-        The plate sits at 0.45 rest_length + x, inside the cylinder for |x| <= A.
-    """
-    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
-    face = layout.rest_length + x
-    plate = 0.45 * layout.rest_length + x
-    px = np.stack((face, plate, plate, plate), axis=1)
-    y, half = layout.damper_y, 0.08 * layout.block_height
-    return px, np.array([y, y, y + half, y - half])
-
-
-def block(layout: Layout, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The mass block as a closed rectangle with its left face at rest_length + x.
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        px of shape (n, 5) in m and py of shape (5,) in m.
-    """
-    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
-    left = layout.rest_length + x
-    right = left + layout.block_width
-    px = np.stack((left, right, right, left, left), axis=1)
-    half = 0.5 * layout.block_height
-    return px, np.array([-half, -half, half, half, -half])
-
-
-def force_arrow(
-    layout: Layout, x: np.ndarray, force_fraction: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Arrow on the block's right face for the force P(t), drawn as tail, tip and two head strokes.
+def arrow_lengths(values: np.ndarray) -> np.ndarray:
+    """Signed arrow lengths in units: ``values`` scaled so that the largest |value| is ARROW_LENGTH.
 
     Parameters
     ----------
-    layout : Layout
-        Dimensions.
-    x : array_like
-        Displacements in m, shape (n,).
-    force_fraction : array_like
-        P(t)/max |P| (dimensionless, in [−1, 1]), shape (n,); positive pushes in +x.
+    values : array_like
+        Velocities (m/s) or forces (N) at the keyframes.
 
     Returns
     -------
-    tuple of numpy.ndarray
-        px and py of shape (n, 5) in m: tail, tip, upper head, tip, lower head. The arrow's
-        signed length is ``force_fraction × arrow_length``; it shrinks to a point when P = 0.
+    numpy.ndarray
+        Lengths in drawing units, zero everywhere when every value is zero.
     """
-    x = np.atleast_1d(_checks.finite_array("x", x, "displacements in m"))
-    fraction = _checks.finite_array("force_fraction", force_fraction)
-    length = np.atleast_1d(fraction) * layout.arrow_length
-    tail = layout.rest_length + x + layout.block_width
-    tip = tail + length
-    back, spread = tip - 0.3 * length, 0.18 * np.abs(length)
-    px = np.stack((tail, tip, back, tip, back), axis=1)
-    zero = np.zeros_like(x)
-    py = np.stack((zero, zero, spread, zero, -spread), axis=1)
-    return px, py
+    values = _checks.finite_array("values", values)
+    largest = float(np.max(np.abs(values), initial=0.0))
+    if largest == 0.0:
+        return np.zeros_like(values)
+    return values * (ARROW_LENGTH / largest)
 
 
-def wall(layout: Layout) -> tuple[np.ndarray, np.ndarray]:
-    """The fixed wall at 0 with hatching behind it, as one polyline with gaps (NaN), in m."""
-    height = 0.75 * layout.block_height
-    step = height / 3.0
-    hatch = 0.12 * layout.amplitude
-    xs, ys = [0.0, 0.0, np.nan], [-height, height, np.nan]
-    for y in np.arange(-height, height, step):
-        xs += [0.0, -hatch, np.nan]
-        ys += [y + step, y + step - hatch, np.nan]
-    return np.array(xs), np.array(ys)
+def drawing_for(x: np.ndarray, deflection: float | None = None) -> Drawing:
+    """The :class:`Drawing` of a motion x (m): lying down, or hung with static deflection Δ (m).
+
+    Parameters
+    ----------
+    x : array_like
+        The displacements drawn, in m.
+    deflection : float, optional
+        The static deflection mg/k in m of a hung mass; None (default) draws it lying down.
+
+    Returns
+    -------
+    Drawing
+        Scaled by :func:`round_scale` of max |x|.
+    """
+    largest = float(np.max(np.abs(_checks.finite_array("x", x, "displacements in m")), initial=0.0))
+    if deflection is None:
+        return Drawing(round_scale(largest))
+    return Drawing(round_scale(largest), deflection=deflection, hung=True)
 
 
-def animation_times(duration: float, fastest_omega: float) -> np.ndarray:
-    """Times in s of the animation frames: evenly spaced from 0.
+@dataclass(frozen=True)
+class Playback:
+    """When the keyframes of an animation are and how fast the browser plays them.
+
+    Attributes
+    ----------
+    step : float
+        Simulated time between keyframes in s (a 1-2-5 number), > 0.
+    speed : float
+        Simulated seconds per second of wall time (1 is real time, below 1 slow motion), > 0.
+    count : int
+        Number of keyframes, from t = 0 every ``step`` s.
+    """
+
+    step: float
+    speed: float
+    count: int
+
+    @property
+    def times(self) -> np.ndarray:
+        """Keyframe times in s: ``step · i`` for i = 0 … count − 1."""
+        return self.step * np.arange(self.count)
+
+    @property
+    def end(self) -> float:
+        """The last keyframe's time in s."""
+        return self.step * (self.count - 1)
+
+    @property
+    def interval_ms(self) -> float:
+        """Wall time in ms from one keyframe to the next at :attr:`speed`."""
+        return 1000.0 * self.step / self.speed
+
+
+def playback(duration: float, fastest_omega: float) -> Playback:
+    """Keyframes over ``duration`` that move smoothly, at real time unless the motion is fast.
+
+    The step is the longest of 1, 2, 5 × 10^e s that gives the fastest motion
+    :data:`KEYFRAMES_PER_PERIOD` keyframes per period ("coarsest"). Real time is kept if it needs no
+    more than :data:`MAX_RATE` keyframes per second at that step; otherwise the speed drops to the
+    largest of 1, 2, 2.5, 5 × 10^e below 1 that does (slow motion). The step is then refined
+    towards :data:`WANTED_RATE` keyframes per second, as far as :data:`MAX_KEYFRAMES` keyframes
+    still cover the whole duration; a duration that even the coarsest step cannot cover in
+    MAX_KEYFRAMES keyframes is cut short.
 
     Parameters
     ----------
     duration : float
-        Span of the computed response in s, > 0.
+        Span of the motion in s, > 0.
     fastest_omega : float
         The fastest circular frequency of the motion in rad/s (max of ωn and ω), > 0.
 
     Returns
     -------
-    numpy.ndarray
-        Between :data:`MIN_FRAMES` and :data:`MAX_FRAMES` times; the window is shortened from
-        ``duration`` when needed to keep :data:`FRAMES_PER_PERIOD` frames per period.
+    Playback
+        The keyframe step, the speed and the keyframe count (2 to MAX_KEYFRAMES).
     """
     duration = _checks.positive("duration", duration)
     period = 2.0 * math.pi / _checks.positive("fastest_omega", fastest_omega)
-    needed = math.ceil(duration / period * FRAMES_PER_PERIOD) + 1
-    frames = min(max(needed, MIN_FRAMES), MAX_FRAMES)
-    window = min(duration, (MAX_FRAMES - 1) * period / FRAMES_PER_PERIOD)
-    return np.linspace(0.0, window, frames)
+    coarsest = _round_down(period / KEYFRAMES_PER_PERIOD)
+    speed = min(1.0, _round_down(MAX_RATE * coarsest, _SPEEDS))
+    wanted = _round_down(speed / WANTED_RATE)
+    covering = _round_up(duration / (MAX_KEYFRAMES - 1))
+    step = min(max(wanted, covering), coarsest)
+    intervals = math.floor(duration / step * (1.0 + 1e-12))
+    count = max(2, min(MAX_KEYFRAMES, intervals + 1))
+    return Playback(step=step, speed=speed, count=count)
+
+
+@dataclass(frozen=True)
+class Animation:
+    """Everything an animation draws, from the exact solution.
+
+    Attributes
+    ----------
+    playback : Playback
+        Keyframe times and speed.
+    keyframes : Response
+        The motion at the keyframe times (x in m, v in m/s, a in m/s²).
+    balance : EnergyBalance
+        Kinetic, potential, dissipated and input energy at the keyframe times, in J.
+    force : numpy.ndarray
+        The force P(t) = P0 sin(ωt) at the keyframe times, in N.
+    curve : Response
+        A finer sampling of the same motion over the animated window, for the x(t) plot.
+    drawing : Drawing
+        Scale and posture of the drawn mechanism.
+    """
+
+    playback: Playback
+    keyframes: Response
+    balance: EnergyBalance
+    force: np.ndarray
+    curve: Response
+    drawing: Drawing
+
+
+#: Samples of the x(t) curve drawn under the animation.
+CURVE_SAMPLES = 1001
+
+
+def animate(
+    osc: Oscillator,
+    *,
+    x0: float,
+    v0: float,
+    P0: float = 0.0,
+    omega: float = 0.0,
+    duration: float,
+    g: float | None = None,
+) -> Animation:
+    """The keyframes, energies, curve and drawing of the motion from x0, v0 under P0 sin(ωt).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    x0 : float
+        Initial displacement in m (from the static equilibrium when hung).
+    v0 : float
+        Initial velocity in m/s.
+    P0 : float, optional
+        Force amplitude in N (default 0: free vibration).
+    omega : float, optional
+        Forcing circular frequency in rad/s, >= 0 (default 0).
+    duration : float
+        Span of the motion in s, > 0.
+    g : float, optional
+        Acceleration of gravity in m/s²: the mass hangs from a ceiling, its equilibrium lowered
+        by mg/k. None (default) draws it lying down, without gravity.
+
+    Returns
+    -------
+    Animation
+        From :func:`playback`, :func:`sdofweb.energy.motion` and
+        :func:`sdofweb.energy.energy_balance`.
+    """
+    fastest = max(osc.omega_n, _checks.non_negative("omega", omega))
+    plan = playback(duration, fastest)
+    kwargs = {"x0": x0, "v0": v0, "P0": P0, "omega": omega}
+    keyframes = energy.motion(osc, t=plan.times, **kwargs)
+    balance = energy.energy_balance(osc, t=plan.times, **kwargs)
+    curve = energy.motion(osc, t=np.linspace(0.0, plan.end, CURVE_SAMPLES), **kwargs)
+    deflection = None if g is None else hanging.static_deflection(osc, g)
+    force = P0 * np.sin(omega * plan.times)
+    drawing = drawing_for(curve.x, deflection)
+    return Animation(plan, keyframes, balance, force, curve, drawing)

@@ -16,6 +16,7 @@ import pytest
 from streamlit.testing.v1 import AppTest
 
 from sdofweb import phenomena
+from sdofweb.app import mechanism
 from sdofweb.app.content import captions
 from sdofweb.app.parameters import Config
 from sdofweb.app.ui import shell
@@ -207,5 +208,13 @@ def test_phase_portrait_caption_of_an_undamped_ellipse():
 
 
 def test_animation_caption():
-    text = captions.animation(np.array([-0.25, 0.1, 0.4]), 2.0, 10.0)
-    assert "between −0.25 m and 0.4 m over 10 s" in text and "ωn = 2 rad/s" in text
+    animation = mechanism.animate(FIG_411.oscillator, x0=0.3, v0=0.5, duration=10.0)
+    text = captions.animation(animation, 2.0)
+    low, high = np.min(animation.curve.x), np.max(animation.curve.x)
+    assert f"between −{-low:.4g} m and {high:.4g} m over 0 to 10 s" in text
+    assert "ωn = 2 rad/s" in text and "played at real time" in text
+    notes = captions.animation_notes(animation, 10.0)
+    assert "ruler spans ±0.5 m" in notes and "click" in notes and "Only the first" not in notes
+    fast = mechanism.animate(Oscillator(m=0.01, c=0.0, k=1e5), x0=0.1, v0=0.0, duration=1.0)
+    assert "0.001× real time (slow motion)" in captions.animation(fast, fast.drawing.scale)
+    assert "Only the first 0.03595 s of the 1 s" in captions.animation_notes(fast, 1.0)  # 719 steps

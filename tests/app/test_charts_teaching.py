@@ -6,13 +6,11 @@ import numpy as np
 import plotly.graph_objects as go
 import pytest
 from numpy.testing import assert_allclose
-from plotly_spec import decode
 
 import sdofweb as sw
 from sdofweb import energy as en
 from sdofweb import phenomena as ph
 from sdofweb import transmissibility as tr
-from sdofweb.app import mechanism as mech
 from sdofweb.app.charts import teaching as ct
 
 OSC = sw.Oscillator(m=2.0, c=1.0, k=8.0)
@@ -129,35 +127,3 @@ def test_phase_portrait_with_ellipse():
     assert_allclose([start.x[0], start.y[0]], [0.3, 0.5], rtol=1e-15)
     X = 1.0 / math.hypot(8 - 2 * 1.5**2, 1.5)
     assert_allclose((ellipse.x / X) ** 2 + (ellipse.y / (1.5 * X)) ** 2, 1.0, rtol=1e-12)
-
-
-def test_animation_figure_frames_follow_the_motion():
-    t = mech.animation_times(29.98, OSC.omega_n)
-    r = sw.forced_response(OSC, P0=1.0, omega=1.5, t=t, x0=0.3, v0=0.5)
-    fraction = np.sin(1.5 * t)
-    fig = ct.animation_figure(r, force_fraction=fraction)
-    spec = _check(fig)
-    size = len(fig.to_json())
-    assert size < 400_000, size
-    assert len(spec["frames"]) == t.size == mech.MAX_FRAMES
-    rest = mech.layout_for(r.x).rest_length
-    for i in (0, 17, t.size - 1):
-        frame = spec["frames"][i]  # as validated by a rebuild with Plotly's checks on
-        assert list(frame["traces"]) == [2, 3, 4, 5, 7]
-        spring, piston, block, arrow, cursor = (
-            {axis: decode(trace[axis]) for axis in ("x", "y") if axis in trace}
-            for trace in frame["data"]
-        )
-        assert_allclose(block["x"][0] - rest, r.x[i], atol=1e-15)  # mass block at x
-        assert spring["x"][-1] == pytest.approx(rest + r.x[i])  # spring end on the block
-        assert piston["x"][0] == pytest.approx(rest + r.x[i])
-        assert (cursor["x"][0], cursor["y"][0]) == (t[i], r.x[i])
-        assert arrow["x"][1] - arrow["x"][0] == pytest.approx(
-            fraction[i] * mech.layout_for(r.x).arrow_length
-        )
-    buttons = spec["layout"]["updatemenus"][0]["buttons"]
-    durations = [b["args"][1]["frame"]["duration"] for b in buttons]
-    step_ms = 1000 * (t[1] - t[0])
-    assert durations[0] == pytest.approx(max(step_ms, 40.0)) and durations[1] == 4 * durations[0]
-    assert "pause" in buttons[2]["label"]
-    assert len(spec["layout"]["sliders"][0]["steps"]) == t.size

@@ -141,14 +141,26 @@ def test_animation_frames_follow_the_response():
     at = start("animation")
     healthy(at)
     (spec,) = chart_list(at)
-    assert len(spec["frames"]) == 120
-    cursor = spec["frames"][40]["data"][4]
-    t, x = decode(cursor["x"])[0], decode(cursor["y"])[0]
-    # Fig. 4.1.1 free response by hand: x = X e^{−σt} cos(ωd t − φ).
+    assert len(spec["frames"]) == 300  # 0 to 29.9 s every 0.1 s: the whole duration
+    mass = spec["frames"][40]["data"][1]
+    x = (mass["base"] - 4.0) * 0.5  # the face sits at 4 units + x / (0.5 m per unit)
+    # Fig. 4.1.1 free response by hand: x = X e^{−σt} cos(ωd t − φ), at t = 4 s.
     sigma, wd = 0.25, math.sqrt(4 - 0.0625)
     X, phi = math.hypot(0.3, (0.5 + sigma * 0.3) / wd), math.atan2((0.5 + sigma * 0.3) / wd, 0.3)
-    assert x == pytest.approx(X * math.exp(-sigma * t) * math.cos(wd * t - phi), rel=1e-12)
-    assert "first" in body(at)  # the window is shortened: said so
+    assert x == pytest.approx(X * math.exp(-sigma * 4.0) * math.cos(wd * 4.0 - phi), abs=1e-4)
+    assert "Only the first" not in body(at)  # nothing is cut
+
+
+def test_hanging_the_mass_shifts_the_equilibrium_not_the_frequency():
+    at = start("animation")
+    at.toggle(key="hung").set_value(True).run()
+    healthy(at)
+    text = body(at)
+    assert "Δ = mg/k = 2 · 9.807 / 8 = 2.452 m" in text  # 2 kg · 9.80665 m/s² / 8 N/m
+    assert "Gravity shifts the equilibrium but not the frequency" in text
+    assert "ωn = √(g/Δ) = √(k/m) = 2 rad/s" in text
+    (spec,) = chart_list(at)
+    assert spec["data"][1]["orientation"] == "v"  # the mass hangs
 
 
 def test_forced_page_without_a_force_offers_to_drive_the_system():

@@ -227,7 +227,11 @@ BY_NAME: dict[str, st.SearchStrategy] = {
     "time_unit": st.sampled_from(["s", "ms", "min", "", "parsec"]),
     "value_unit": st.one_of(st.none(), st.sampled_from(["m", "mm", "g", "m/s^2", "", "furlong"])),
     "params": st.dictionaries(st.text(max_size=8), st.text(max_size=12), max_size=6),
-    "layout": _built(_lazy("app.mechanism", "Layout"), amplitude=extreme_floats),
+    "layout": st.nothing(),  # only measurement.suggested_read_options has one: see BY_FUNCTION
+    "values": float_arrays(),
+    "hung": st.booleans(),
+    "deflection": st.one_of(st.none(), extreme_floats),
+    "g": st.one_of(st.none(), extreme_floats),
     "beam": _built(
         _lazy("beams", "Beam"),
         EI=physical_positives,
@@ -358,10 +362,6 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "Oscillator.log_decrement": {"result"},
 }
 
-# Polylines whose strokes a NaN separates (Plotly's gap), as their docstrings say: NaN is allowed
-# in their results, an infinity is not.
-POLYLINE_GAPS = {"app.mechanism.damper_cylinder", "app.mechanism.wall"}
-
 # Parameters that are not numbers to fuzz but data of a fixed type.
 _FLOAT_NAMES = {None}
 
@@ -461,11 +461,6 @@ def _check_outcome(label: str, call: Callable[[], object]) -> None:
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
-    if label in POLYLINE_GAPS:
-        result = [
-            np.nan_to_num(np.asarray(part), nan=0.0, posinf=np.inf, neginf=-np.inf)
-            for part in result
-        ]
     nan = _non_finite_fields(result, nan_only=True)
     assert not nan, f"{label} returned NaN in {sorted(set(nan))}"  # never promised
     bad = set(_non_finite_fields(result)) - ALLOWED_INFINITIES.get(label, set())

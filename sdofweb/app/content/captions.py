@@ -13,6 +13,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from sdofweb import energy, frequency, phenomena, transmissibility
+from sdofweb import hanging as hanging_model
+from sdofweb.app import mechanism
 from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import amplification_peak
 from sdofweb.oscillator import Oscillator
@@ -338,24 +340,90 @@ def phase_portrait(x0: float, v0: float, osc: Oscillator, *, forced: bool) -> st
     return f"{start}, {shape}."
 
 
-def animation(x: np.ndarray, omega_n: float, duration: float) -> str:
+def animation(animation: mechanism.Animation, omega_n: float) -> str:
     """Caption of the animated mass-spring-damper.
 
     Parameters
     ----------
-    x : numpy.ndarray
-        Displacement drawn, in m.
+    animation : Animation
+        From :func:`sdofweb.app.mechanism.animate`.
     omega_n : float
         Natural frequency in rad/s.
-    duration : float
-        Time animated, in s.
 
     Returns
     -------
     str
-        The range of the motion in m, ωn and the time span.
+        The range of the motion in m, ωn, the time span and speed, and the energies at the end.
     """
+    x, plan, balance = animation.curve.x, animation.playback, animation.balance
+    speed = "real time" if plan.speed == 1.0 else f"{_n(plan.speed)}× real time (slow motion)"
     return (
         f"The mass moving between {_n(float(np.min(x)))} m and {_n(float(np.max(x)))} m over "
-        f"{_n(duration)} s, natural frequency ωn = {_n(omega_n)} rad/s."
+        f"0 to {_n(plan.end)} s, natural frequency ωn = {_n(omega_n)} rad/s, played at {speed}. "
+        f"At the end: kinetic {_n(float(balance.kinetic[-1]))} J, potential "
+        f"{_n(float(balance.potential[-1]))} J, dissipated {_n(float(balance.dissipated[-1]))} J, "
+        f"put in by the force {_n(float(balance.input_work[-1]))} J (E₀ = {_n(balance.initial)} J)."
+    )
+
+
+def animation_notes(animation: mechanism.Animation, duration: float) -> str:
+    """What the animation's drawing shows, how it is timed, and how to set x₀ by pointing.
+
+    Parameters
+    ----------
+    animation : Animation
+        From :func:`sdofweb.app.mechanism.animate`.
+    duration : float
+        The duration asked for in the sidebar, in s.
+
+    Returns
+    -------
+    str
+        The scale, the arrows' scales, the keyframe step and speed, and whether the window is cut.
+    """
+    plan, keys = animation.playback, animation.keyframes
+    drawing = animation.drawing
+    force = float(np.max(np.abs(animation.force), initial=0.0))
+    arrows = (
+        f"The arrows on the mass are v (longest at |v| = {_n(float(np.max(np.abs(keys.v))))} m/s)"
+    )
+    arrows += f" and the force P (longest at {_n(force)} N)." if force else "."
+    cut = (
+        f" Only the first {_n(plan.end)} s of the {_n(duration)} s are animated, to keep "
+        f"{mechanism.KEYFRAMES_PER_PERIOD} keyframes per period."
+        if plan.end + plan.step <= duration
+        else ""
+    )
+    return (
+        f"Drawn to scale along the motion: the ruler spans ±{_n(drawing.scale)} m about the "
+        f"equilibrium; click one of its ticks to start the mass there (x₀). {arrows} The bars "
+        f"are the kinetic and potential energy, the energy the damper has dissipated and the work "
+        f"the force has put in, all from the exact solution. Keyframes every {_n(plan.step)} s, "
+        f"blended smoothly in between.{cut}"
+    )
+
+
+def hanging(osc: Oscillator, g: float) -> str:
+    """The hung mass: its static deflection, and that gravity leaves the frequency alone.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    g : float
+        Acceleration of gravity in m/s².
+
+    Returns
+    -------
+    str
+        Δ = mg/k with numbers, and ωn = √(g/Δ) = √(k/m).
+    """
+    deflection = hanging_model.static_deflection(osc, g)
+    omega_n = hanging_model.frequency_from_deflection(deflection, g)
+    return (
+        f"Hung under gravity, the mass rests Δ = mg/k = {_n(osc.m)} · {_n(g)} / {_n(osc.k)} = "
+        f"{_n(deflection)} m below the unstretched spring's end, and x is measured (upward) from "
+        f"there. Gravity shifts the equilibrium but not the frequency: the spring's extra pull "
+        f"kΔ cancels the weight mg, so m x″ + c x′ + k x = P(t) as before, and "
+        f"ωn = √(g/Δ) = √(k/m) = {_n(omega_n)} rad/s."
     )
