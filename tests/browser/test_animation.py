@@ -1,37 +1,194 @@
-"""The animation plays in the browser, without a rerun of the script, and pauses."""
+"""The animation in Chromium: smooth, in true time, paused, scrubbed and started by a click.
+
+Frame rates are measured the way a viewer sees them: the drawn mass (its bar's SVG path) is read on
+every ``requestAnimationFrame`` for two seconds and the distinct positions are counted. This
+machine has 2 cores shared with other work, and under load Chromium itself gets fewer animation
+frames; so each test first measures the idle page's own frame rate and asks for 30 distinct
+positions a second, or 80 % of the idle rate when that is below 37.5 frames a second (the load is
+then the limit, not the animation).
+"""
 
 from __future__ import annotations
 
+import os
+
+import pytest
 from playwright.sync_api import expect
 
-#: The "now" cursor on the x(t) plot of the animation (trace 7): its time in s.
-CURSOR_T_JS = """() => {
-    const plot = [...document.querySelectorAll('[data-testid=stPlotlyChart] .js-plotly-plot')]
-        .find(p => p._fullData && p._fullData.length >= 8 && p._fullData[7].name === 'now');
-    return plot ? plot._fullData[7].x[0] : null;
+#: The animation's chart on the page.
+PLOT = "[data-testid=stPlotlyChart] .js-plotly-plot"
+
+#: Samples, on every animation frame for ``ms`` milliseconds, of the time, the drawn mass (the
+#: first bar's path) and the clock's text.
+SAMPLE_JS = (
+    """async (ms) => {
+    const gd = document.querySelector('%s');
+    const samples = [];
+    const start = performance.now();
+    await new Promise(resolve => {
+        function tick(now) {
+            const mass = gd.querySelector('g.barlayer g.trace path');
+            const clock = [...gd.querySelectorAll('g.textpoint text')]
+                .map(t => t.textContent).find(t => t.startsWith('t = '));
+            samples.push([now, mass ? mass.getAttribute('d') : null, clock || null]);
+            if (now - start < ms) requestAnimationFrame(tick); else resolve();
+        }
+        requestAnimationFrame(tick);
+    });
+    return samples;
+}"""
+    % PLOT
+)
+
+#: Animation frames the idle page gets in ``ms`` milliseconds, per second.
+IDLE_RATE_JS = """async (ms) => {
+    let frames = 0;
+    const start = performance.now();
+    await new Promise(resolve => {
+        function tick(now) { frames++; if (now - start < ms) requestAnimationFrame(tick); else resolve(); }
+        requestAnimationFrame(tick);
+    });
+    return 1000 * frames / (performance.now() - start);
 }"""
 
+#: Centre in CSS px of the ruler's tick ``index``, and the displacement it stands for (m).
+TICK_JS = (
+    """(index) => {
+    const gd = document.querySelector('%s');
+    const k = gd._fullData.findIndex(t => t.name === 'ruler');
+    const layer = [...gd.querySelectorAll('g.scatterlayer g.trace')]
+        .find(g => g.__data__ && g.__data__[0] && g.__data__[0].trace.index === k);
+    const box = layer.querySelectorAll('path.point')[index].getBoundingClientRect();
+    return [box.x + box.width / 2, box.y + box.height / 2, gd._fullData[k].customdata[index]];
+}"""
+    % PLOT
+)
 
-def test_animation_plays_for_a_second_and_pauses(page, app_url, console_errors):
-    frames_sent = []
-    page.on("websocket", lambda ws: ws.on("framesent", frames_sent.append))
-    page.goto(f"{app_url}/animation")
+REQUIRED_RATE = 30.0  # distinct drawn positions per second
+
+
+def _clock_seconds(text: str) -> float:
+    return float(text.removeprefix("t = ").removesuffix(" s"))
+
+
+def rates(samples: list) -> dict:
+    """Distinct positions per second, the longest gap between them, and the clock's speed."""
+    span_s = (samples[-1][0] - samples[0][0]) / 1000.0
+    changes = [b[0] for a, b in zip(samples, samples[1:], strict=False) if b[1] != a[1]]
+    gaps = [b - a for a, b in zip(changes, changes[1:], strict=False)]
+    clock = _clock_seconds(samples[-1][2]) - _clock_seconds(samples[0][2])
+    return {
+        "distinct_per_s": len(changes) / span_s,
+        "longest_gap_ms": max(gaps, default=float("inf")),
+        "clock_speed": clock / span_s,
+        "frames_per_s": len(samples) / span_s,
+    }
+
+
+def report(name: str, figures: dict) -> None:
+    """Print a measured figure with the machine's load beside it (shown with ``pytest -s``)."""
+    load = os.getloadavg()[0]
+    shown = ", ".join(f"{key} {value:.3g}" for key, value in figures.items())
+    print(f"\n{name}: {shown} (load {load:.2f})")
+
+
+def required(idle_rate: float) -> float:
+    return min(REQUIRED_RATE, 0.8 * idle_rate)
+
+
+def open_animation(page, url: str) -> None:
+    page.goto(url)
     expect(page.get_by_test_id("stApp")).to_have_attribute(
         "data-test-script-state", "notRunning", timeout=30_000
     )
-    page.wait_for_function(f"({CURSOR_T_JS})() !== null", polling=10, timeout=30_000)
-    assert page.evaluate(CURSOR_T_JS) == 0.0
+    page.wait_for_function(
+        f"document.querySelector('{PLOT}') && "
+        f"document.querySelector('{PLOT}').querySelector('g.barlayer path')",
+        polling=10,
+        timeout=30_000,
+    )
+
+
+def test_animation_plays_smoothly_in_true_time_without_the_server(page, app_url, console_errors):
+    frames_sent = []
+    page.on("websocket", lambda ws: ws.on("framesent", frames_sent.append))
+    open_animation(page, f"{app_url}/animation")
+    idle = page.evaluate(IDLE_RATE_JS, 1000)
     sent_before = len(frames_sent)
-    page.get_by_text("▶ 1× real time").click()
-    page.wait_for_timeout(1000)  # let it play for a second of wall time
-    played = page.evaluate(CURSOR_T_JS)
-    assert 0.3 < played < 3.0, played  # about one second of motion at real time
+    page.get_by_text("▶ play (1×)").click()
+    page.wait_for_timeout(300)
+    measured = rates(page.evaluate(SAMPLE_JS, 2000))
+    report("animation, Fig. 4.1.1 at 1×", {"idle frames/s": idle, **measured})
+    assert measured["distinct_per_s"] >= required(idle), measured
+    # True time: the clock gains a second per second. It can only fall behind (a late frame),
+    # by at most about one animation frame per 0.1 s keyframe under load.
+    assert 0.75 <= measured["clock_speed"] <= 1.06, measured
     page.get_by_text("❚❚ pause").click()
     page.wait_for_timeout(300)
-    paused = page.evaluate(CURSOR_T_JS)
-    page.wait_for_timeout(500)
-    assert page.evaluate(CURSOR_T_JS) == paused  # it holds still
+    held = page.evaluate(SAMPLE_JS, 500)
+    assert len({sample[1] for sample in held}) == 1  # it holds still
     assert len(frames_sent) == sent_before  # played in the browser: no message to the server
     # Pausing interrupts Plotly.animate, whose promise then rejects with no reason: the page logs
     # exactly one "undefined". Anything else is an error of ours.
     assert [e for e in console_errors if e != "pageerror: undefined"] == []
+
+
+def test_slow_motion_of_a_fast_system_is_smooth_too(page, app_url):
+    open_animation(page, f"{app_url}/animation?preset=fig-5.2")  # ωn = 12 rad/s: ¼× speed
+    idle = page.evaluate(IDLE_RATE_JS, 1000)
+    page.get_by_text("▶ play (0.25×)").click()
+    page.wait_for_timeout(300)
+    measured = rates(page.evaluate(SAMPLE_JS, 2000))
+    report("animation, Fig. 5.2 at 0.25×", {"idle frames/s": idle, **measured})
+    assert measured["distinct_per_s"] >= required(idle), measured
+    assert 0.75 * 0.25 <= measured["clock_speed"] <= 1.06 * 0.25, measured
+
+
+def test_the_slider_scrubs_in_the_browser(page, app_url):
+    frames_sent = []
+    page.on("websocket", lambda ws: ws.on("framesent", frames_sent.append))
+    open_animation(page, f"{app_url}/animation")
+    page.locator(PLOT).scroll_into_view_if_needed()
+    rail = page.locator(f"{PLOT} .slider-rail-rect").bounding_box()
+    before = page.evaluate(SAMPLE_JS, 50)[-1]
+    sent_before = len(frames_sent)
+    y = rail["y"] + rail["height"] / 2
+    page.mouse.move(rail["x"] + 2, y)
+    page.mouse.down()
+    page.mouse.move(rail["x"] + rail["width"] * 0.5, y, steps=10)
+    page.mouse.up()
+    page.wait_for_timeout(300)
+    after = page.evaluate(SAMPLE_JS, 50)[-1]
+    assert after[1] != before[1]  # the mass moved
+    assert 13.0 <= _clock_seconds(after[2]) <= 17.0  # half way along the 0–29.9 s slider
+    assert len(frames_sent) == sent_before
+
+
+@pytest.mark.parametrize("tick", [15, 3])  # x = +0.25 m and −0.35 m on the ±0.5 m ruler
+def test_clicking_the_ruler_sets_the_start(page, app_url, tick):
+    open_animation(page, f"{app_url}/animation")
+    page.locator(PLOT).scroll_into_view_if_needed()
+    x, y, value = page.evaluate(TICK_JS, tick)
+    assert value == pytest.approx(-0.5 + 0.05 * tick, abs=1e-12)
+    page.mouse.click(x, y)
+    page.wait_for_function(
+        f"new URLSearchParams(location.search).get('x0') === '{value:g}'",
+        polling=10,
+        timeout=30_000,
+    )
+    expect(page.get_by_test_id("stApp")).to_have_attribute(
+        "data-test-script-state", "notRunning", timeout=30_000
+    )
+    # The mass now starts at the clicked tick: its face is where the tick is.
+    page.wait_for_function(
+        f"document.querySelector('{PLOT}')._fullData.find(t => t.name === 'mass')",
+        polling=10,
+        timeout=30_000,
+    )
+    face_px = page.evaluate(
+        f"""() => document.querySelector('{PLOT} g.barlayer g.trace path')
+            .getBoundingClientRect().left"""
+    )
+    tick_x, _, same = page.evaluate(TICK_JS, tick)
+    assert same == value  # the ruler kept its scale
+    assert face_px == pytest.approx(tick_x, abs=3.0)

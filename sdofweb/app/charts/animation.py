@@ -333,10 +333,6 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
             "color": [COLOURS["a"], _NO_FILL],
             "line": {"color": [COLOURS["a"], COLOURS["transient"]], "width": [0, 3]},
         },
-        "text": ["m", ""],
-        "textposition": "inside",
-        "insidetextanchor": "middle",
-        "textfont": {"size": FONT_SIZE, "color": "white"},
         "hoverinfo": "skip",
         "showlegend": False,
     }
