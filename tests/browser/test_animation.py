@@ -10,6 +10,7 @@ then the limit, not the animation).
 
 from __future__ import annotations
 
+import itertools
 import os
 
 import pytest
@@ -20,9 +21,8 @@ PLOT = "[data-testid=stPlotlyChart] .js-plotly-plot"
 
 #: Samples, on every animation frame for ``ms`` milliseconds, of the time, the drawn mass (the
 #: first bar's path) and the clock's text.
-SAMPLE_JS = (
-    """async (ms) => {
-    const gd = document.querySelector('%s');
+SAMPLE_JS = """async (ms) => {
+    const gd = document.querySelector('PLOT');
     const samples = [];
     const start = performance.now();
     await new Promise(resolve => {
@@ -36,33 +36,31 @@ SAMPLE_JS = (
         requestAnimationFrame(tick);
     });
     return samples;
-}"""
-    % PLOT
-)
+}""".replace("PLOT", PLOT)
 
 #: Animation frames the idle page gets in ``ms`` milliseconds, per second.
 IDLE_RATE_JS = """async (ms) => {
     let frames = 0;
     const start = performance.now();
     await new Promise(resolve => {
-        function tick(now) { frames++; if (now - start < ms) requestAnimationFrame(tick); else resolve(); }
+        function tick(now) {
+            frames++;
+            if (now - start < ms) requestAnimationFrame(tick); else resolve();
+        }
         requestAnimationFrame(tick);
     });
     return 1000 * frames / (performance.now() - start);
 }"""
 
 #: Centre in CSS px of the ruler's tick ``index``, and the displacement it stands for (m).
-TICK_JS = (
-    """(index) => {
-    const gd = document.querySelector('%s');
+TICK_JS = """(index) => {
+    const gd = document.querySelector('PLOT');
     const k = gd._fullData.findIndex(t => t.name === 'ruler');
     const layer = [...gd.querySelectorAll('g.scatterlayer g.trace')]
         .find(g => g.__data__ && g.__data__[0] && g.__data__[0].trace.index === k);
     const box = layer.querySelectorAll('path.point')[index].getBoundingClientRect();
     return [box.x + box.width / 2, box.y + box.height / 2, gd._fullData[k].customdata[index]];
-}"""
-    % PLOT
-)
+}""".replace("PLOT", PLOT)
 
 REQUIRED_RATE = 30.0  # distinct drawn positions per second
 
@@ -74,8 +72,8 @@ def _clock_seconds(text: str) -> float:
 def rates(samples: list) -> dict:
     """Distinct positions per second, the longest gap between them, and the clock's speed."""
     span_s = (samples[-1][0] - samples[0][0]) / 1000.0
-    changes = [b[0] for a, b in zip(samples, samples[1:], strict=False) if b[1] != a[1]]
-    gaps = [b - a for a, b in zip(changes, changes[1:], strict=False)]
+    changes = [b[0] for a, b in itertools.pairwise(samples) if b[1] != a[1]]
+    gaps = [b - a for a, b in itertools.pairwise(changes)]
     clock = _clock_seconds(samples[-1][2]) - _clock_seconds(samples[0][2])
     return {
         "distinct_per_s": len(changes) / span_s,
