@@ -4,6 +4,7 @@ import streamlit as st
 
 from sdofweb import energy, phenomena
 from sdofweb.app import parameters, ui
+from sdofweb.app.charts import sweep
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
@@ -33,7 +34,15 @@ with regimes_column:
     curves = phenomena.damping_regimes(
         config.m, config.k, x0=config.x0, v0=config.v0, t=t, zetas=zetas
     )
-    figure = charts_teaching.regimes_figure(curves)
+    swept = phenomena.damping_regimes(
+        config.m,
+        config.k,
+        x0=config.x0,
+        v0=config.v0,
+        t=sweep.sweep_times(t),
+        zetas=charts_teaching.SWEEP_ZETAS,
+    )
+    figure = charts_teaching.regimes_figure(curves, swept=swept, zeta_now=osc.zeta)
     ui.chart(figure, key="regimes_chart", caption=captions.damping_regimes(curves))
 with plane_column:
     st.subheader("Roots of m s² + c s + k = 0")

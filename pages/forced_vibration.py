@@ -6,6 +6,7 @@ import streamlit as st
 
 from sdofweb import energy, phenomena, transmissibility
 from sdofweb.app import parameters, ui
+from sdofweb.app.charts import sweep
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
@@ -56,8 +57,24 @@ elif at_resonance and osc.zeta < 0.3:
 if envelope is not None and (config.x0 or config.v0):
     envelope = None
     facts.append("The envelope drawn assumes a start from rest: set x₀ = v₀ = 0 to see it.")
+kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0}
+swept = [
+    energy.motion(
+        osc,
+        t=sweep.sweep_times(t, most=charts_teaching.FORCED_SWEEP_SAMPLES),
+        omega=beta * osc.omega_n,
+        **kwargs,
+    )
+    for beta in charts_teaching.SWEEP_BETAS
+]
 figure = charts_teaching.forced_figure(
-    response, P0=P0, omega=omega, envelope=envelope, events=events
+    response,
+    P0=P0,
+    omega=omega,
+    envelope=envelope,
+    events=events,
+    swept=swept,
+    beta_now=omega / osc.omega_n,
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)

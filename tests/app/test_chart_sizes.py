@@ -16,7 +16,15 @@ from sdofweb.examples import example_names
 
 ROOT = Path(__file__).resolve().parents[2]
 LIMIT = 150_000  # characters of JSON per chart
-SIDEBAR_PAGES = ("forced_vibration", "beams", "hysteretic_damping", "energy_phase")
+SIDEBAR_PAGES = (
+    "forced_vibration",
+    "beams",
+    "hysteretic_damping",
+    "energy_phase",
+    "animation",
+    "damping_regimes",
+    "frequency_response",
+)
 
 
 def _start(page: str) -> AppTest:

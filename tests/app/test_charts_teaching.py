@@ -77,7 +77,9 @@ def test_forced_figure_parts_force_and_events():
     spec = _check(fig)
     total, steady, transient, force, upper, lower = fig.data
     assert_allclose(steady.y + transient.y, total.y, atol=1e-14)
-    assert_allclose(force.y, 10.0 * np.sin(3.0 * T))
+    force_t = force.x0 + force.dx * np.arange(force.y.size)  # its own 20-a-period grid
+    assert force_t[-1] == pytest.approx(T[-1], rel=1e-12) and force.y.size <= T.size
+    assert_allclose(force.y, 10.0 * np.sin(3.0 * force_t), atol=1e-12)
     assert force.yaxis == "y2" and spec["layout"]["yaxis2"]["overlaying"] == "y"
     assert_allclose(lower.y, -upper.y)
     assert spec["layout"]["shapes"][0]["x0"] == 5.0

@@ -109,7 +109,7 @@ def test_undamped_resonance_slope():
     healthy(at)
     assert "P₀/(2mωn) = 0.05 m/s" in body(at)
     forced = chart_list(at)[0]
-    (t, _), envelope = trace_xy(forced["data"][0]), decode(forced["data"][4]["y"])
+    t, envelope = trace_xy(forced["data"][4])
     assert np.allclose(envelope, 0.05 * t, rtol=1e-12)
 
 

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base
+from sdofweb.app.charts import base, sweep
 from sdofweb.frequency import amplification, amplification_peak, phase_lag
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import ForcedResponse, Response
@@ -28,6 +28,11 @@ FAMILY_ZETAS = tuple(round(0.1 * i, 1) for i in range(1, 11))
 FAMILY_POINTS = 200
 #: Default β range of the frequency figure (the paper's logspace(−1, 1)).
 BETA_RANGE = (0.1, 10.0)
+#: Damping ratios the frequency figure's chart slider steps through.
+SWEEP_ZETAS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.707, 0.8, 1.0, 1.5, 2.0)
+#: Half width of the band about β = 1 where the swept curves are sampled densely (resolving the
+#: peak of ζ = 0.02, whose half-power width is 0.04), and the points in it and elsewhere.
+SWEEP_BAND, SWEEP_BAND_POINTS, SWEEP_POINTS = 0.15, 45, 110
 
 _PANELS = (  # (name, axis suffix, y domain, axis title, hover unit)
     ("x", "", (0.70, 1.0), "displacement x (m)", "m"),
@@ -168,7 +173,48 @@ def _family(
     return beta.astype(np.float32), tuple(curves)
 
 
-def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 700) -> go.Figure:
+def _sweep_grid(low: float, high: float) -> np.ndarray:
+    """β grid of the swept curves: geometric over [low, high], dense within SWEEP_BAND of 1."""
+    band = np.linspace(1.0 - SWEEP_BAND, 1.0 + SWEEP_BAND, SWEEP_BAND_POINTS)
+    grid = np.concatenate(
+        (np.geomspace(low, high, SWEEP_POINTS), band[(band > low) & (band < high)])
+    )
+    return np.unique(grid)
+
+
+def _swept_traces(osc: Oscillator, low: float, high: float) -> tuple[list[dict], list[list[dict]]]:
+    """The chart slider's two curves (k|H| and ψ against β) and each ζ's frame data."""
+    beta = _sweep_grid(low, high)
+    data = []
+    for zeta in SWEEP_ZETAS:
+        unit = Oscillator.from_zeta(m=1.0, k=1.0, zeta=zeta)  # ωn = 1 rad/s, so ω = β
+        with np.errstate(divide="ignore"):
+            gain = amplification(unit, beta)
+        gain = np.where(np.isfinite(gain), gain, np.nan).astype(np.float32)
+        data.append([{"y": gain}, {"y": np.degrees(phase_lag(unit, beta)).astype(np.float32)}])
+    active = sweep.nearest(SWEEP_ZETAS, osc.zeta)
+    traces = [
+        dict(
+            type="scatter",
+            x=beta.astype(np.float32),
+            y=data[active][panel]["y"],
+            xaxis=f"x{suffix}",
+            yaxis=f"y{suffix}",
+            mode="lines",
+            name="chart slider's ζ (below; not saved)",
+            legendgroup="sweep",
+            showlegend=panel == 0,
+            line={"color": sweep.SWEEP_COLOUR, "width": 3, "dash": "dot"},
+            hovertemplate=f"β = %{{x:.3g}}<br>%{{y:.4g}}{unit}<extra>chart slider</extra>",
+        )
+        for panel, suffix, unit in ((0, "", ""), (1, "2", "°"))
+    ]
+    return traces, data
+
+
+def frequency_response_figure(
+    osc: Oscillator, omega: float, *, swept: bool = False, height: int = 700
+) -> go.Figure:
     """Dynamic amplification k|H| (log-log) and phase lag ψ (0–180°) against β = ω/ωn.
 
     Parameters
@@ -177,6 +223,9 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
         The current system, drawn on top of the paper's family ζ = 0.1 … 1.0.
     omega : float
         Current forcing frequency in rad/s, marked on both panels.
+    swept : bool
+        Add a chart slider that sweeps ζ over :data:`SWEEP_ZETAS` (frames ``"zeta i"``): a dotted
+        pair of curves redrawn in the browser, starting at the ζ nearest the system's.
     height : int
         Figure height in px.
 
@@ -184,7 +233,8 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
     -------
     plotly.graph_objects.Figure
         Traces: the family's amplification curves, the family's phase curves, then the current
-        system's amplification and phase (named ``"this system …"``) and the forcing markers.
+        system's amplification and phase (named ``"this system …"``), the forcing markers, and
+        with ``swept`` the slider's two curves last.
     """
     beta_now = omega / osc.omega_n
     low = min(BETA_RANGE[0], beta_now / 2.0) if beta_now > 0 else BETA_RANGE[0]
@@ -218,7 +268,7 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
     gain = amplification(osc, beta * osc.omega_n)
     gain = np.where(np.isfinite(gain), gain, np.nan)
     lag = np.degrees(phase_lag(osc, beta * osc.omega_n))
-    name = f"this system, ζ = {osc.zeta:.3g}"
+    name = f"this system (sidebar), ζ = {osc.zeta:.3g}"
     for suffix, values, unit, label in (("", gain, "", "k|H|"), ("2", lag, "°", "ψ")):
         traces.append(
             dict(
@@ -344,4 +394,19 @@ def frequency_response_figure(osc: Oscillator, omega: float, *, height: int = 70
         shapes=shapes,
         annotations=annotations,
     )
-    return base.figure(traces, layout)
+    if not swept:
+        return base.figure(traces, layout)
+    swept_traces, data = _swept_traces(osc, low, high)
+    indices = [len(traces), len(traces) + 1]
+    traces += swept_traces
+    layout["sliders"] = [
+        sweep.slider(
+            "zeta",
+            SWEEP_ZETAS,
+            active=sweep.nearest(SWEEP_ZETAS, osc.zeta),
+            symbol="ζ",
+            sidebar_value=osc.zeta,
+        )
+    ]
+    layout["margin"]["b"] += sweep.SLIDER_MARGIN
+    return base.figure(traces, layout, sweep.frames("zeta", indices, data))

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base
+from sdofweb.app.charts import base, sweep
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -40,36 +40,130 @@ def _on_time_axis(trace: dict, t: np.ndarray) -> dict:
     return trace
 
 
-def regimes_figure(curves: Sequence[RegimeCurve], *, height: int = 480) -> go.Figure:
+#: Damping ratios the regimes figure's chart slider steps through.
+SWEEP_ZETAS = (
+    0.0,
+    0.05,
+    0.1,
+    0.15,
+    0.2,
+    0.3,
+    0.4,
+    0.5,
+    0.6,
+    0.7,
+    0.8,
+    0.9,
+    1.0,
+    1.2,
+    1.5,
+    2.0,
+    3.0,
+    5.0,
+)
+#: Frequency ratios the forced figure's chart slider steps through, dense about resonance.
+SWEEP_BETAS = (
+    0.2,
+    0.4,
+    0.6,
+    0.7,
+    0.8,
+    0.85,
+    0.9,
+    0.95,
+    0.98,
+    1.0,
+    1.02,
+    1.05,
+    1.1,
+    1.2,
+    1.3,
+    1.5,
+    2.0,
+    2.5,
+)
+
+#: Samples of each swept forced curve: fewer than other sweeps, since the forced chart also
+#: carries the steady and transient parts, the force and the envelopes.
+FORCED_SWEEP_SAMPLES = 401
+
+
+def _swept_curve(
+    t: np.ndarray, x: np.ndarray, name: str, hover: str, colour: str = sweep.SWEEP_COLOUR
+) -> dict:
+    """The chart slider's curve: thick, dotted, against evenly spaced t (s)."""
+    return _on_time_axis(
+        base.line(t, x.astype(np.float32), name, colour, hover, dash="dot", width=4), t
+    )
+
+
+def regimes_figure(
+    curves: Sequence[RegimeCurve],
+    *,
+    swept: Sequence[RegimeCurve] = (),
+    zeta_now: float | None = None,
+    height: int = 480,
+) -> go.Figure:
     """Displacements of the under-, critically and overdamped systems overlaid against time.
 
     Parameters
     ----------
     curves : sequence of RegimeCurve
         From :func:`sdofweb.phenomena.damping_regimes`; each legend names its regime, ζ and c.
+    swept : sequence of RegimeCurve, optional
+        The same system at each ζ of :data:`SWEEP_ZETAS`, on evenly spaced times: a chart slider
+        then steps a dotted curve through them in the browser (frames ``"zeta i"``).
+    zeta_now : float, optional
+        The sidebar's ζ: the slider starts at the nearest step and its read-out names it.
     height : int
         Figure height in px.
 
     Returns
     -------
     plotly.graph_objects.Figure
-        One trace per curve, in order: x in m against t in s.
+        One trace per curve, in order: x in m against t in s; then the swept curve, if any.
     """
     traces = [
-        base.line(
+        _on_time_axis(
+            base.line(
+                c.response.t,
+                c.response.x,
+                c.label,
+                FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
+                _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
+                dash=DASHES[i % len(DASHES)],
+            ),
             c.response.t,
-            c.response.x,
-            c.label,
-            FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
-            _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
-            dash=DASHES[i % len(DASHES)],
         )
         for i, c in enumerate(curves)
     ]
     layout = base.layout(
         height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
     )
-    return base.figure(traces, layout)
+    if not swept:
+        return base.figure(traces, layout)
+    zetas = [c.oscillator.zeta for c in swept]
+    active = sweep.nearest(zetas, zeta_now if zeta_now is not None else zetas[0])
+    t = swept[active].response.t
+    traces.append(
+        _swept_curve(
+            t, swept[active].response.x, "chart slider's ζ (below; not saved)", _x_hover("slider")
+        )
+    )
+    extent = max(float(np.max(np.abs(c.response.x), initial=0.0)) for c in (*curves, *swept))
+    layout["yaxis"]["range"] = [-1.1 * extent, 1.1 * extent] if extent else None
+    data = [[{"y": c.response.x.astype(np.float32)}] for c in swept]
+    layout["sliders"] = [
+        sweep.slider(
+            "zeta",
+            SWEEP_ZETAS,
+            active=active,
+            symbol="ζ",
+            sidebar_value=zeta_now if zeta_now is not None else zetas[active],
+        )
+    ]
+    layout["margin"]["b"] += sweep.SLIDER_MARGIN
+    return base.figure(traces, layout, sweep.frames("zeta", [len(traces) - 1], data))
 
 
 def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -> go.Figure:
@@ -189,6 +283,19 @@ def decrement_figure(
     return base.figure(traces, layout)
 
 
+#: Samples of the smooth curves of the forced chart: the envelopes, and the force's sine unless it
+#: has more than SMOOTH_SAMPLES / 20 periods (then 20 a period).
+SMOOTH_SAMPLES = 401
+
+
+def _sine_times(t: np.ndarray, omega: float) -> np.ndarray:
+    """Evenly spaced times in s over ``t``'s span for drawing sin(ωt): 20 a period, at least
+    SMOOTH_SAMPLES and never more than ``t`` has."""
+    periods = omega * (t[-1] - t[0]) / (2.0 * math.pi) if t.size else 0.0
+    count = min(t.size, max(SMOOTH_SAMPLES, math.ceil(20 * periods) + 1))
+    return np.linspace(t[0], t[-1], count) if t.size else t
+
+
 def forced_figure(
     response: ForcedResponse,
     *,
@@ -196,6 +303,8 @@ def forced_figure(
     omega: float,
     envelope: tuple[np.ndarray, str] | None = None,
     events: Sequence[tuple[float, str]] = (),
+    swept: Sequence[Response] = (),
+    beta_now: float | None = None,
     height: int = 520,
 ) -> go.Figure:
     """Total, steady and transient displacement on one time axis, with the force on a second axis.
@@ -212,15 +321,23 @@ def forced_figure(
         ``(values, name)``: an envelope in m sampled at ``response.t``, drawn as ±values.
     events : sequence of (float, str)
         Times in s marked by vertical dotted lines with a label (beat maxima, 95 % build-up...).
+    swept : sequence of Response, optional
+        The total response at each β = ω/ωn of :data:`SWEEP_BETAS` (same P0, x0, v0), on evenly
+        spaced times: a chart slider then steps a dotted curve through them in the browser
+        (frames ``"beta i"``), the displacement axis following each curve's size.
+    beta_now : float, optional
+        The sidebar's β: the slider starts at the nearest step and its read-out names it.
     height : int
         Figure height in px.
 
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: total x, steady x, transient x, force P(t) (right axis, N), then ± envelope.
+        Traces: total x, steady x, transient x, force P(t) (right axis, N), then ± envelope,
+        then the swept curve, if any.
     """
     t = response.t
+    force_t = _sine_times(t, omega)
     traces = [
         base.line(t, response.x, "total x = steady + transient", COLOURS["x"], _x_hover("total")),
         base.line(
@@ -242,8 +359,8 @@ def forced_figure(
             width=2,
         ),
         base.line(
-            t,
-            P0 * np.sin(omega * t),
+            force_t,
+            P0 * np.sin(omega * force_t),
             f"force P = {P0:.3g} sin({omega:.3g} t) N (right axis)",
             COLOURS["forcing"],
             "t = %{x:.4g} s<br>P = %{y:.4g} N<extra>force</extra>",
@@ -252,12 +369,15 @@ def forced_figure(
             opacity=0.7,
         ),
     ]
+    traces = [_on_time_axis(trace, t) for trace in traces[:3]] + [_on_time_axis(traces[3], force_t)]
     if envelope is not None:
         values, name = envelope
+        stride = max(1, math.ceil(t.size / SMOOTH_SAMPLES))
+        t_envelope, values = t[::stride], values[::stride]
         for sign, show in ((1.0, True), (-1.0, False)):
             traces.append(
                 base.line(
-                    t,
+                    t_envelope,
                     sign * values,
                     name,
                     COLOURS["v"],
@@ -268,7 +388,7 @@ def forced_figure(
                     showlegend=show,
                 )
             )
-    traces = [_on_time_axis(trace, t) for trace in traces]
+            traces[-1] = _on_time_axis(traces[-1], t_envelope)
     shapes = [
         {
             "type": "line",
@@ -316,7 +436,36 @@ def forced_figure(
         annotations=annotations,
     )
     layout["margin"]["r"] = 90
-    return base.figure(traces, layout)
+    if not swept:
+        return base.figure(traces, layout)
+    active = sweep.nearest(SWEEP_BETAS, beta_now if beta_now is not None else 1.0)
+    t_swept = swept[active].t
+    traces.append(
+        _swept_curve(
+            t_swept,
+            swept[active].x,
+            "chart slider's β (below; not saved)",
+            _x_hover("slider"),
+            COLOURS["a"],  # the transient part has the sweep's usual colour here
+        )
+    )
+    data, ranges = [], []
+    for curve in swept:
+        data.append([{"y": curve.x.astype(np.float32)}])
+        extent = max(x_extent, float(np.max(np.abs(curve.x), initial=0.0)))
+        ranges.append({"yaxis": {"range": [-1.15 * extent, 1.15 * extent]}})
+    layout["yaxis"]["range"] = ranges[active]["yaxis"]["range"]
+    layout["sliders"] = [
+        sweep.slider(
+            "beta",
+            SWEEP_BETAS,
+            active=active,
+            symbol="β",
+            sidebar_value=beta_now if beta_now is not None else SWEEP_BETAS[active],
+        )
+    ]
+    layout["margin"]["b"] += sweep.SLIDER_MARGIN
+    return base.figure(traces, layout, sweep.frames("beta", [len(traces) - 1], data, ranges))
 
 
 def phase_lag_figure(

@@ -1,0 +1,113 @@
+"""Chart-native sliders that sweep a parameter through frames computed in advance by the core.
+
+A slider under the chart steps through Plotly frames named ``"<name> i"``, each of which replaces
+the y values of a few traces (and, where the curves grow, an axis range). Dragging it redraws the
+curve at once in the browser, with no server rerun; the sidebar's value, which is the one in the
+link, is not changed. The slider's read-out names both, so the chart says which curve is which.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from sdofweb.app.charts.base import FONT_SIZE
+
+__all__ = ["SWEEP_COLOUR", "SWEEP_SAMPLES", "frames", "nearest", "slider", "sweep_times"]
+
+#: Colour of a swept curve (Okabe–Ito reddish purple), drawn thick.
+SWEEP_COLOUR = "#CC79A7"
+#: Most samples of a swept time curve (each frame sends them as float32).
+SWEEP_SAMPLES = 601
+#: Margin in px under the plots for a sweep slider and its read-out.
+SLIDER_MARGIN = 105
+
+
+def nearest(values: Sequence[float], value: float) -> int:
+    """Index of the entry of ``values`` closest to ``value`` (the slider's starting step)."""
+    return int(np.argmin(np.abs(np.asarray(values, dtype=float) - value)))
+
+
+def sweep_times(t: np.ndarray, most: int = SWEEP_SAMPLES) -> np.ndarray:
+    """Times in s for a swept curve: ``t`` itself if it has at most ``most`` samples, else
+    ``most`` evenly spaced samples over the same span."""
+    t = np.asarray(t, dtype=float)
+    return t if t.size <= most else np.linspace(t[0], t[-1], most)
+
+
+def frames(
+    name: str, traces: Sequence[int], data: Sequence[Sequence[dict]], layouts=None
+) -> list[dict]:
+    """Frames ``"<name> i"`` that set ``data[i]`` on ``traces`` (and ``layouts[i]`` if given)."""
+    built = []
+    for i, values in enumerate(data):
+        frame = {"name": f"{name} {i}", "traces": list(traces), "data": list(values)}
+        if layouts is not None:
+            frame["layout"] = layouts[i]
+        built.append(frame)
+    return built
+
+
+def slider(
+    name: str,
+    values: Sequence[float],
+    *,
+    active: int,
+    symbol: str,
+    sidebar_value: float,
+    margin: int = SLIDER_MARGIN,
+) -> dict:
+    """A slider over the frames ``"<name> i"``, labelled with ``values``.
+
+    Parameters
+    ----------
+    name : str
+        The frames' name prefix.
+    values : sequence of float
+        The swept parameter's value at each frame (dimensionless, e.g. ζ or β).
+    active : int
+        The step shown first.
+    symbol : str
+        The parameter's symbol, e.g. ``"ζ"``.
+    sidebar_value : float
+        The sidebar's (and the link's) value, named in the read-out beside the slider's.
+    margin : int
+        Margin in px under the plots that the slider sits in.
+
+    Returns
+    -------
+    dict
+        The layout's slider: each step jumps to its frame without a transition or a redraw.
+    """
+    steps = [
+        {
+            "label": f"{value:g}",
+            "method": "animate",
+            "args": [
+                [f"{name} {i}"],
+                {
+                    "frame": {"duration": 0, "redraw": False},
+                    "mode": "immediate",
+                    "transition": {"duration": 0},
+                },
+            ],
+        }
+        for i, value in enumerate(values)
+    ]
+    return {
+        "active": active,
+        "steps": steps,
+        "x": 0.0,
+        "len": 1.0,
+        "y": 0.0,
+        "yanchor": "top",
+        "pad": {"t": margin - 40, "b": 0},
+        "currentvalue": {
+            "prefix": f"slider {symbol} = ",
+            "suffix": f"; sidebar {symbol} = {sidebar_value:.3g} (in the link)",
+            "font": {"size": FONT_SIZE - 4},
+        },
+        "font": {"size": FONT_SIZE - 5},
+        "transition": {"duration": 0},
+    }
