@@ -236,6 +236,9 @@ NOTICES: dict[str, tuple[str, ...]] = {
     "animation": (
         "The mass is fastest as it passes equilibrium and stops at the turning points, where "
         "the spring is stretched or compressed most.",
+        "The energy bars trade kinetic for potential energy twice a period, while the damper's "
+        "bar only grows: their sum is E₀ plus the work the force has put in.",
+        "Hung under gravity the mass rests Δ = mg/k lower, yet it swings with the same period.",
     ),
     "stiffness_elements": (
         "A cantilever's tip stiffness 3EI/l³ falls with the cube of its length: doubling l "
