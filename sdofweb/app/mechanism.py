@@ -49,7 +49,7 @@ CYLINDER_LENGTH, CYLINDER_HALF_WIDTH = 2.4, 0.11
 PLATE_SETBACK, PLATE_HALF_WIDTH = 1.2, 0.08
 #: Arrow length at the largest |v| or |P|, and the arrows' across offsets, in drawing units.
 ARROW_LENGTH = 1.4
-VELOCITY_ACROSS, FORCE_ACROSS = 0.8, 1.15
+VELOCITY_ACROSS, FORCE_ACROSS = 0.8, 1.2
 #: Across offset of the ruler (below the mass lying down, left of it hung), in drawing units.
 RULER_ACROSS = -0.9
 #: Ruler ticks between x = −scale and x = +scale (every quarter of them is labelled).

@@ -125,8 +125,10 @@ def test_hung_figure_turns_the_mechanism_and_marks_the_deflection():
     validated(spec)
     index = traces_by_name(spec)
     assert spec["data"][index["mass"]]["orientation"] == "v"
-    text = " ".join(spec["data"][index["static deflection"]]["text"])
-    assert "Δ = mg/k<br>= 2.45 m" in text and "drawn shorter" in text
+    deflection = spec["data"][index["static deflection"]]
+    assert deflection["line"]["dash"] == "dash"
+    assert "Δ" in [a["text"] for a in spec["layout"]["annotations"]]
+    assert "Δ = mg/k = 2.45 m (drawn shorter)" in deflection["hovertemplate"]
     # Hung, the frames move the mass up and down: base = −(equilibrium − x/scale), x upward.
     drawing = animation.drawing
     base = spec["frames"][37]["data"][1]["base"]

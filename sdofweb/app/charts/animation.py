@@ -39,7 +39,7 @@ MARGIN_TOP, MARGIN_BOTTOM = 24, 160
 _BUTTONS_BELOW, _SLIDER_BELOW = 56, 98  # px from the plots' bottom to the buttons and the slider
 _DECIMALS = 4  # drawing units to 1e-4 of the scale: far below a pixel
 _INK = COLOURS["family"]
-DIMENSION_ACROSS = -2.0  # hung: the static deflection's dimension line, left of the ruler
+DIMENSION_ACROSS = -2.1  # hung: the static deflection's dimension line, left of the ruler
 _NO_FILL = "rgba(0,0,0,0)"
 
 
@@ -125,8 +125,8 @@ def _piston(drawing: mech.Drawing, posture: _Posture) -> dict:
     return _part("dashpot piston (fixed)", COLOURS["transient"], **posture.points(along, across))
 
 
-def _ruler(drawing: mech.Drawing, posture: _Posture) -> list[dict]:
-    """The ruler beside the motion: clickable ticks from −scale to +scale and their labels."""
+def _ruler(drawing: mech.Drawing, posture: _Posture) -> dict:
+    """The ruler beside the motion: clickable ticks from −scale to +scale."""
     x, along = drawing.ruler()
     major = np.arange(x.size) % (mech.RULER_TICKS // 2) == 0
     across = np.full(x.size, mech.RULER_ACROSS)
@@ -148,19 +148,7 @@ def _ruler(drawing: mech.Drawing, posture: _Posture) -> list[dict]:
         "hovertemplate": "x₀ = %{customdata:.3g} m: click to start here<extra></extra>",
         "showlegend": False,
     }
-    label_across = mech.RULER_ACROSS + (-0.35 if not posture.hung else -0.2)
-    labels = {
-        "type": "scatter",
-        "mode": "text",
-        "name": "ruler labels",
-        **posture.points(along[major], np.full(major.sum(), label_across)),
-        "text": [f"{value:.3g}" for value in x[major]],
-        "textposition": "middle left" if posture.hung else "middle center",
-        "textfont": {"size": FONT_SIZE - 4, "color": _INK},
-        "hoverinfo": "skip",
-        "showlegend": False,
-    }
-    return [ticks, labels]
+    return ticks
 
 
 def _marks(drawing: mech.Drawing, posture: _Posture) -> dict:
@@ -176,26 +164,22 @@ def _marks(drawing: mech.Drawing, posture: _Posture) -> dict:
             "showlegend": False,
         }
     middle = 0.5 * (mech.REST_LENGTH + drawing.equilibrium)
-    shortened = "" if drawing.deflection_to_scale else "<br>(drawn shorter)"
+    shortened = "" if drawing.deflection_to_scale else " (drawn shorter)"
     return {
         "type": "scatter",
-        "mode": "lines+markers+text",
+        "mode": "lines+markers",
         "name": "static deflection",
         **posture.points([mech.REST_LENGTH, middle, drawing.equilibrium], [DIMENSION_ACROSS] * 3),
-        "line": {"color": COLOURS["v"], "width": 2},
+        "line": {"color": COLOURS["v"], "width": 2, "dash": "solid" if not shortened else "dash"},
         "marker": {
             "symbol": "line-ew",
             "size": [14, 0, 14],
             "line": {"width": 2, "color": COLOURS["v"]},
         },
-        "text": [
-            "unstretched end",
-            f"Δ = mg/k<br>= {drawing.deflection:.3g} m{shortened}",
-            "equilibrium",
-        ],
-        "textposition": "middle left",
-        "textfont": {"size": FONT_SIZE - 5, "color": COLOURS["v"]},
-        "hoverinfo": "skip",
+        "hovertemplate": (
+            f"from the unstretched end down to the equilibrium: Δ = mg/k = "
+            f"{drawing.deflection:.3g} m{shortened}<extra></extra>"
+        ),
         "showlegend": False,
     }
 
@@ -213,24 +197,48 @@ def _arrow(name: str, colour: str, across: float, posture: _Posture, along) -> d
     }
 
 
-def _arrow_labels(posture: _Posture, forced: bool) -> dict:
-    """Each arrow's name at the start of its lane (Plotly does not move text with a blend)."""
-    names = ("v", "P") if posture.hung else ("velocity v", "force P")
-    lanes = [(names[0], mech.VELOCITY_ACROSS, COLOURS["v"])]
-    if forced:
-        lanes.append((names[1], mech.FORCE_ACROSS, COLOURS["forcing"]))
-    text, across, colours = zip(*lanes, strict=True)
+def _label(posture: _Posture, along: float, across: float, text: str, colour: str, **place) -> dict:
+    """A fixed text in the drawing, as an annotation: a blend redraws the moving traces' texts
+    (from the wrong place, for a trace with empty texts), never the annotations."""
+    x, y = (posture.points([along], [across])[key][0] for key in ("x", "y"))
     return {
-        "type": "scatter",
-        "mode": "text",
-        "name": "arrow labels",
-        **posture.points([0.3 if posture.hung else 0.15] * len(lanes), across),
-        "text": list(text),
-        "textposition": "bottom center" if posture.hung else "middle right",
-        "textfont": {"size": FONT_SIZE - 4, "color": list(colours)},
-        "hoverinfo": "skip",
-        "showlegend": False,
+        "text": text,
+        "x": float(x),
+        "y": float(y),
+        "xref": "x",
+        "yref": "y",
+        "showarrow": False,
+        "font": {"size": FONT_SIZE - 4, "color": colour},
+        **place,
     }
+
+
+def _labels(drawing: mech.Drawing, posture: _Posture, forced: bool) -> list[dict]:
+    """The ruler's numbers, each arrow's name at the start of its lane, and hung, the Δ."""
+    x, along = drawing.ruler()
+    major = np.arange(x.size) % (mech.RULER_TICKS // 2) == 0
+    if posture.hung:
+        ruler_place = {"xanchor": "right", "yanchor": "middle"}
+        ruler_across, lane_along = mech.RULER_ACROSS - 0.2, 0.3
+        lane_place = {"xanchor": "center", "yanchor": "top"}
+    else:
+        ruler_place = {"xanchor": "center", "yanchor": "top"}
+        ruler_across, lane_along = mech.RULER_ACROSS - 0.2, 0.15
+        lane_place = {"xanchor": "left", "yanchor": "middle"}
+    labels = [
+        _label(posture, a, ruler_across, f"{value:.3g}", _INK, **ruler_place)
+        for value, a in zip(x[major], along[major], strict=True)
+    ]
+    lanes = [("v", mech.VELOCITY_ACROSS, COLOURS["v"])]
+    if forced:
+        lanes.append(("P", mech.FORCE_ACROSS, COLOURS["forcing"]))
+    labels += [_label(posture, lane_along, a, n, c, **lane_place) for n, a, c in lanes]
+    if posture.hung:
+        middle = 0.5 * (mech.REST_LENGTH + drawing.equilibrium)
+        labels.append(
+            _label(posture, middle, DIMENSION_ACROSS - 0.15, "Δ", COLOURS["v"], xanchor="right")
+        )
+    return labels
 
 
 def _buttons(playback: mech.Playback) -> list[dict]:
@@ -352,7 +360,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
     eq = drawing.equilibrium
     # the farthest along any part reaches: the arrows' tips at |x| = scale, plus a margin
     far = eq + 1.0 + 0.5 * mech.BLOCK_LENGTH + mech.ARROW_LENGTH + 0.4
-    clock_along, clock_across = (-0.4, -4.5) if posture.hung else (-0.6, 1.45)
+    clock_along, clock_across = (-0.45, -2.7) if posture.hung else (-0.6, 1.6)
     traces += [
         {
             "type": "bar",
@@ -397,8 +405,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
             **posture.points([0.0, mech.SPRING_LEAD], [mech.SPRING_ACROSS] * 2),
         ),
         _piston(drawing, posture),
-        _arrow_labels(posture, forced),
-        *_ruler(drawing, posture),
+        _ruler(drawing, posture),
         _marks(drawing, posture),
         base.line(
             animation.curve.t,
@@ -467,7 +474,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
     }
     if posture.hung:
         mechanism_axes = {
-            "xaxis": base.axis("", range=[-4.6, 2.1], domain=[0.0, 0.4], anchor="y", **hidden),
+            "xaxis": base.axis("", range=[-2.8, 2.1], domain=[0.0, 0.45], anchor="y", **hidden),
             "yaxis": base.axis(
                 "",
                 range=[-far, 0.5],
@@ -478,7 +485,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
                 **hidden,
             ),
         }
-        energy_domain, curve_domain = ([0.5, 1.0], [0.64, 1.0]), ([0.5, 1.0], [0.0, 0.48])
+        energy_domain, curve_domain = ([0.56, 1.0], [0.64, 1.0]), ([0.56, 1.0], [0.0, 0.48])
     else:
         mechanism_axes = {
             "xaxis": base.axis("", range=[-0.7, far], domain=[0.0, 1.0], anchor="y", **hidden),
@@ -493,7 +500,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
                 **hidden,
             ),
         }
-        energy_domain, curve_domain = ([0.84, 1.0], [0.0, 0.32]), ([0.0, 0.74], [0.0, 0.32])
+        energy_domain, curve_domain = ([0.8, 1.0], [0.0, 0.32]), ([0.0, 0.7], [0.0, 0.32])
     layout = base.layout(
         height,
         **mechanism_axes,
@@ -540,6 +547,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
             }
         ],
         annotations=[
+            *_labels(drawing, posture, forced),
             {
                 "text": "E₀",
                 "xref": "x3 domain",
@@ -549,7 +557,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
                 "xanchor": "right",
                 "showarrow": False,
                 "font": {"size": FONT_SIZE - 4, "color": _INK},
-            }
+            },
         ],
         updatemenus=[
             {

@@ -21,7 +21,7 @@ SWEEP_COLOUR = "#CC79A7"
 #: Most samples of a swept time curve (each frame sends them as float32).
 SWEEP_SAMPLES = 601
 #: Margin in px under the plots for a sweep slider and its read-out.
-SLIDER_MARGIN = 105
+SLIDER_MARGIN = 92
 
 
 def nearest(values: Sequence[float], value: float) -> int:

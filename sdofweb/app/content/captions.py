@@ -394,6 +394,11 @@ def animation_notes(animation: mechanism.Animation, duration: float) -> str:
         if plan.end + plan.step <= duration
         else ""
     )
+    if drawing.hung and not drawing.deflection_to_scale:
+        cut += (
+            f" The static deflection Δ = {_n(drawing.deflection)} m is drawn shorter than to "
+            "scale (the dashed Δ)."
+        )
     return (
         f"Drawn to scale along the motion: the ruler spans ±{_n(drawing.scale)} m about the "
         f"equilibrium; click one of its ticks to start the mass there (x₀). {arrows} The bars "
