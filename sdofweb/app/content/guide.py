@@ -234,10 +234,9 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "into the origin.",
     ),
     "animation": (
-        "The mass is fastest as it passes equilibrium and stops at the turning points, where "
-        "the spring is stretched or compressed most.",
-        "The energy bars trade kinetic for potential energy twice a period, while the damper's "
-        "bar only grows: their sum is E₀ plus the work the force has put in.",
+        "The mass is fastest as it passes equilibrium, where the kinetic bar peaks, and stops at "
+        "the turning points, where the spring is stretched most and the potential bar peaks; "
+        "the damper's bar only grows.",
         "Hung under gravity the mass rests Δ = mg/k lower, yet it swings with the same period.",
     ),
     "stiffness_elements": (
