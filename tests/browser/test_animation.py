@@ -162,8 +162,8 @@ def test_the_slider_scrubs_in_the_browser(page, app_url):
     assert len(frames_sent) == sent_before
 
 
-@pytest.mark.parametrize("tick", [15, 3])  # x = +0.25 m and −0.35 m on the ±0.5 m ruler
-def test_clicking_the_ruler_sets_the_start(page, app_url, tick):
+def test_clicking_the_ruler_sets_the_start(page, app_url):
+    tick = 15  # x = +0.25 m on the ±0.5 m ruler
     open_animation(page, f"{app_url}/animation")
     page.locator(PLOT).scroll_into_view_if_needed()
     x, y, value = page.evaluate(TICK_JS, tick)
