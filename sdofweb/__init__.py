@@ -12,9 +12,9 @@ use so that ``import sdofweb`` stays fast: ``sdofweb.energy`` (energy balance an
 portrait), ``sdofweb.phenomena`` (damping regimes, resonance build-up, beats, decrements),
 ``sdofweb.transmissibility`` (base excitation, transmitted force, rotating unbalance),
 ``sdofweb.elements`` (stiffness from geometry), ``sdofweb.friction`` (Coulomb damping),
-``sdofweb.hysteretic``, ``sdofweb.excitation`` (any forcing, exact discretisation),
-``sdofweb.measurement`` and ``sdofweb.identification`` (measured free decays), ``sdofweb.examples``
-(shipped records) and ``sdofweb.beams``.
+``sdofweb.hanging`` (the mass hung under gravity), ``sdofweb.hysteretic``, ``sdofweb.excitation``
+(any forcing, exact discretisation), ``sdofweb.measurement`` and ``sdofweb.identification``
+(measured free decays), ``sdofweb.examples`` (shipped records) and ``sdofweb.beams``.
 
 Input range, the same for every function of the core: every input is limited to |value| <= 1e30 in
 SI units; m, k and every other quantity that must be > 0 and is divided by (lengths, EI, periods,
@@ -50,6 +50,7 @@ SUBMODULES = (
     "examples",
     "excitation",
     "friction",
+    "hanging",
     "hysteretic",
     "identification",
     "measurement",

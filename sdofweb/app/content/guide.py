@@ -236,8 +236,10 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "into the origin.",
     ),
     "animation": (
-        "The mass is fastest as it passes equilibrium and stops at the turning points, where "
-        "the spring is stretched or compressed most.",
+        "The mass is fastest as it passes equilibrium, where the kinetic bar peaks, and stops at "
+        "the turning points, where the spring is stretched most and the potential bar peaks; "
+        "the damper's bar only grows.",
+        "Hung under gravity the mass rests Δ = mg/k lower, yet it swings with the same period.",
     ),
     "stiffness_elements": (
         "A cantilever's tip stiffness 3EI/l³ falls with the cube of its length: doubling l "
