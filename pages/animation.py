@@ -2,7 +2,7 @@
 
 import streamlit as st
 
-from sdofweb import hanging
+from sdofweb import elements
 from sdofweb.app import mechanism, parameters, ui
 from sdofweb.app.charts import animation as charts_animation
 from sdofweb.app.content import captions
@@ -17,7 +17,7 @@ st.title("Animation")
 ui.preset_note(parameters.matching_preset(config), page="animation")
 
 hung = st.toggle("Hang it from a ceiling, under gravity g = 9.81 m/s²", key="hung")
-g = hanging.STANDARD_GRAVITY if hung else None
+g = elements.STANDARD_GRAVITY if hung else None
 animation = mechanism.animate(
     osc, x0=config.x0, v0=config.v0, P0=P0, omega=omega, duration=config.duration, g=g
 )

@@ -416,7 +416,8 @@ def static_deflection(m: float, k: float, g: float = STANDARD_GRAVITY) -> float:
     k : float
         Stiffness in N/m, > 0.
     g : float, optional
-        Acceleration of gravity in m/s², > 0 (default :data:`STANDARD_GRAVITY`).
+        Acceleration of gravity in m/s², >= 0 (default :data:`STANDARD_GRAVITY`; 0 without
+        gravity).
 
     Returns
     -------
@@ -426,11 +427,11 @@ def static_deflection(m: float, k: float, g: float = STANDARD_GRAVITY) -> float:
     Raises
     ------
     ValueError
-        If a parameter is not finite and > 0.
+        If m or k is not finite and > 0, or g is negative or not finite.
     """
     m = _checks.positive("m", m)
     k = _checks.positive("k", k)
-    return m * _checks.positive("g", g) / k
+    return m * _checks.non_negative("g", g) / k
 
 
 def natural_frequency_from_deflection(deflection: float, g: float = STANDARD_GRAVITY) -> float:

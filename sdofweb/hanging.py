@@ -8,87 +8,35 @@ natural frequency is ωn = √(k/m) = √(g/Δ), read off the deflection alone.
 
 Convention: x and the position are measured upward, and a positive force P pushes up.
 
+The formulas Δ = m g / k and ωn = √(g/Δ) are :func:`sdofweb.elements.static_deflection` and
+:func:`sdofweb.elements.natural_frequency_from_deflection`.
+
+>>> import numpy as np
 >>> import sdofweb as sw
 >>> from sdofweb import hanging
 >>> osc = sw.Oscillator(m=2.0, c=1.0, k=8.0)
->>> round(hanging.static_deflection(osc), 4)  # 2 kg · 9.80665 m/s² / 8 N/m, in m
+>>> hung = hanging.hanging_response(osc, t=np.linspace(0.0, 10.0, 11), x0=0.1, v0=0.0)
+>>> round(hung.deflection, 4)  # 2 kg · 9.80665 m/s² / 8 N/m, in m
 2.4517
->>> round(hanging.frequency_from_deflection(hanging.static_deflection(osc)), 12), osc.omega_n
-(2.0, 2.0)
+>>> round(float(hung.position[0]), 4)  # x0 − Δ, upward from the unstretched end
+-2.3517
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from sdofweb import _checks
+from sdofweb.elements import STANDARD_GRAVITY, static_deflection
 from sdofweb.energy import motion
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response
 
 __all__ = [
-    "STANDARD_GRAVITY",
     "HangingResponse",
-    "frequency_from_deflection",
     "hanging_response",
-    "static_deflection",
 ]
-
-#: Standard acceleration of gravity g in m/s² (the CGPM's conventional value).
-STANDARD_GRAVITY = 9.80665
-
-
-def static_deflection(osc: Oscillator, g: float = STANDARD_GRAVITY) -> float:
-    """The static deflection Δ = m g / k of the hanging mass, in m.
-
-    Parameters
-    ----------
-    osc : Oscillator
-        The system (m in kg, k in N/m).
-    g : float, optional
-        Acceleration of gravity in m/s², >= 0 (default :data:`STANDARD_GRAVITY`).
-
-    Returns
-    -------
-    float
-        How far the weight stretches the spring, in m (0 when g = 0).
-
-    Raises
-    ------
-    ValueError
-        If ``g`` is negative or not a finite number, naming it.
-    """
-    g = _checks.non_negative("g", g)
-    return osc.m * g / osc.k
-
-
-def frequency_from_deflection(deflection: float, g: float = STANDARD_GRAVITY) -> float:
-    """The natural frequency ωn = √(g/Δ) of a hanging mass whose static deflection is Δ, in rad/s.
-
-    It needs neither m nor k: a spring scale's stretch under the mass gives its frequency.
-
-    Parameters
-    ----------
-    deflection : float
-        Static deflection Δ in m, > 0.
-    g : float, optional
-        Acceleration of gravity in m/s², > 0 (default :data:`STANDARD_GRAVITY`).
-
-    Returns
-    -------
-    float
-        ωn in rad/s.
-
-    Raises
-    ------
-    ValueError
-        If ``deflection`` or ``g`` is not a positive finite number, naming it.
-    """
-    deflection = _checks.positive("deflection", deflection)
-    return math.sqrt(_checks.positive("g", g) / deflection)
 
 
 @dataclass(frozen=True)
@@ -155,5 +103,5 @@ def hanging_response(
     ValueError
         If an argument is invalid, naming it.
     """
-    deflection = static_deflection(osc, g)
+    deflection = static_deflection(osc.m, osc.k, g)
     return HangingResponse(motion(osc, t=t, x0=x0, v0=v0, P0=P0, omega=omega), deflection)

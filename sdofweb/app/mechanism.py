@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sdofweb import _checks, energy, hanging
+from sdofweb import _checks, elements, energy
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response
@@ -377,7 +377,7 @@ def animate(
     keyframes = energy.motion(osc, t=plan.times, **kwargs)
     balance = energy.energy_balance(osc, t=plan.times, **kwargs)
     curve = energy.motion(osc, t=np.linspace(0.0, plan.end, CURVE_SAMPLES), **kwargs)
-    deflection = None if g is None else hanging.static_deflection(osc, g)
+    deflection = None if g is None else elements.static_deflection(osc.m, osc.k, g)
     force = P0 * np.sin(omega * plan.times)
     drawing = drawing_for(curve.x, deflection)
     return Animation(plan, keyframes, balance, force, curve, drawing)

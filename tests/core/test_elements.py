@@ -219,7 +219,7 @@ def test_materials_are_consistent_with_isotropic_elasticity():
         (lambda: el.springs_in_parallel([1e308, 1e308]), "stiffnesses[0] must be within"),
         (lambda: el.static_deflection(0.0, 1.0), "m"),
         (lambda: el.static_deflection(1.0, -1.0), "k"),
-        (lambda: el.static_deflection(1.0, 1.0, g=0.0), "g"),
+        (lambda: el.static_deflection(1.0, 1.0, g=-1.0), "g"),
         (lambda: el.natural_frequency_from_deflection(0.0), "deflection"),
         (lambda: el.effective_mass(-1.0, 1.0), "attached_mass"),
         (lambda: el.effective_mass(1.0, math.nan), "element_mass"),

@@ -17,9 +17,10 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
 import sdofweb as sw
-from sdofweb import hanging
+from sdofweb import elements, hanging
 
-G = hanging.STANDARD_GRAVITY
+G = elements.STANDARD_GRAVITY
+UNIT = sw.Oscillator(m=1.0, c=0.0, k=1.0)
 
 
 def _with_gravity(osc, *, p0, v0, P0=0.0, omega=0.0, g=G, t_end, events=None):
@@ -42,12 +43,15 @@ def _with_gravity(osc, *, p0, v0, P0=0.0, omega=0.0, g=G, t_end, events=None):
 
 
 def test_static_deflection_by_hand():
+    t = np.linspace(0.0, 1.0, 3)
     osc = sw.Oscillator(m=2.0, c=1.0, k=8.0)
-    assert hanging.static_deflection(osc) == pytest.approx(2.0 * 9.80665 / 8.0, rel=1e-15, abs=0)
-    assert hanging.static_deflection(osc, g=0.0) == 0.0
+    deflection = hanging.hanging_response(osc, t=t, x0=0.0, v0=0.0).deflection
+    assert deflection == pytest.approx(2.0 * 9.80665 / 8.0, rel=1e-15, abs=0)
+    assert hanging.hanging_response(osc, t=t, x0=0.0, v0=0.0, g=0.0).deflection == 0.0
     # A 1 kg mass on a 100 N/m spring under g = 9.81 m/s² hangs 9.81 cm down.
     unit = sw.Oscillator(m=1.0, c=0.0, k=100.0)
-    assert hanging.static_deflection(unit, g=9.81) == pytest.approx(0.0981, rel=1e-15, abs=0)
+    deflection = hanging.hanging_response(unit, t=t, x0=0.0, v0=0.0, g=9.81).deflection
+    assert deflection == pytest.approx(0.0981, rel=1e-15, abs=0)
 
 
 @pytest.mark.parametrize(
@@ -104,7 +108,7 @@ def test_gravity_shifts_the_equilibrium_but_not_the_frequency(m, c, k):
     assert_allclose(hung, 2.0 * math.pi / omega_d, rtol=1e-9, atol=0)
     # ... and undamped it is 2π √(Δ/g), read off the deflection alone.
     if c == 0.0:
-        deflection = hanging.static_deflection(osc)
+        deflection = elements.static_deflection(m, k)
         assert_allclose(hung, 2.0 * math.pi * math.sqrt(deflection / G), rtol=1e-9, atol=0)
 
 
@@ -115,17 +119,17 @@ def test_gravity_shifts_the_equilibrium_but_not_the_frequency(m, c, k):
 )
 def test_frequency_from_deflection_is_omega_n(m, k, g):
     osc = sw.Oscillator(m=m, c=0.0, k=k)
-    omega = hanging.frequency_from_deflection(hanging.static_deflection(osc, g), g)
+    omega = elements.natural_frequency_from_deflection(elements.static_deflection(m, k, g), g)
     assert omega == pytest.approx(osc.omega_n, rel=1e-14, abs=0)
 
 
 @pytest.mark.parametrize(
     ("call", "name"),
     [
-        (lambda: hanging.static_deflection(sw.Oscillator(m=1.0, c=0.0, k=1.0), g=-9.8), "g"),
-        (lambda: hanging.static_deflection(sw.Oscillator(m=1.0, c=0.0, k=1.0), g=math.nan), "g"),
-        (lambda: hanging.frequency_from_deflection(0.0), "deflection"),
-        (lambda: hanging.frequency_from_deflection(0.1, g=0.0), "g"),
+        (lambda: hanging.hanging_response(UNIT, t=[0.0], x0=0.0, v0=0.0, g=-9.8), "g"),
+        (lambda: hanging.hanging_response(UNIT, t=[0.0], x0=0.0, v0=0.0, g=math.nan), "g"),
+        (lambda: elements.natural_frequency_from_deflection(0.0), "deflection"),
+        (lambda: elements.natural_frequency_from_deflection(0.1, g=0.0), "g"),
     ],
 )
 def test_bad_input_names_the_parameter(call, name):

@@ -12,8 +12,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from sdofweb import energy, frequency, phenomena, transmissibility
-from sdofweb import hanging as hanging_model
+from sdofweb import elements, energy, frequency, phenomena, transmissibility
 from sdofweb.app import mechanism
 from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import amplification_peak
@@ -419,8 +418,8 @@ def hanging(osc: Oscillator, g: float) -> str:
     str
         Δ = mg/k with numbers, and ωn = √(g/Δ) = √(k/m).
     """
-    deflection = hanging_model.static_deflection(osc, g)
-    omega_n = hanging_model.frequency_from_deflection(deflection, g)
+    deflection = elements.static_deflection(osc.m, osc.k, g)
+    omega_n = elements.natural_frequency_from_deflection(deflection, g)
     return (
         f"Hung under gravity, the mass rests Δ = mg/k = {_n(osc.m)} · {_n(g)} / {_n(osc.k)} = "
         f"{_n(deflection)} m below the unstretched spring's end, and x is measured (upward) from "
