@@ -157,7 +157,7 @@ def in_float64(what: str, *values: object) -> None:
     amplitude P0/(cω) with subnormal damping): ``what`` names the combination of inputs.
     """
     for value in values:
-        if not np.all(np.isfinite(value)):
+        if not np.all(np.isfinite(np.asarray(value))):
             raise ValueError(f"{what} give a result out of float64 range")
 
 

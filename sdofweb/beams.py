@@ -26,9 +26,26 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
 from sdofweb import _checks, elements
+
+__all__ = [
+    "END_CONDITIONS",
+    "MAX_MODES",
+    "Beam",
+    "ModeShapes",
+    "TipMassStudy",
+    "beta_l_roots",
+    "mode_shapes",
+    "natural_frequencies",
+    "receptance",
+    "rigid_body_modes",
+    "sdof_valid_from",
+    "tip_mass_beta_l",
+    "tip_mass_study",
+]
 
 _EPS = float(np.finfo(np.float64).eps)
 
@@ -131,7 +148,7 @@ def beta_l_roots(ends: str, n: int) -> np.ndarray:
     """
     ends = _check_ends(ends)
     n = _check_count("n", n)
-    order = np.arange(1, n + 1)
+    order = np.arange(1.0, n + 1.0)
     if ends == "pinned-pinned":
         return _multiples_of_pi(order)
     if ends == "clamped-free":
@@ -332,7 +349,7 @@ def _mode_coefficients(ends: str, lam: float, mass: float) -> np.ndarray:
     return coefficients / math.sqrt(mass / lam * (coefficients @ _gram(lam) @ coefficients))
 
 
-def _positions(beam: Beam, x: object) -> np.ndarray:
+def _positions(beam: Beam, x: ArrayLike) -> np.ndarray:
     try:
         array = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError):
@@ -346,7 +363,7 @@ def _positions(beam: Beam, x: object) -> np.ndarray:
     return array
 
 
-def mode_shapes(beam: Beam, x: object, n: int, *, derivative: int = 0) -> ModeShapes:
+def mode_shapes(beam: Beam, x: ArrayLike, n: int, *, derivative: int = 0) -> ModeShapes:
     """The first ``n`` mass-normalised elastic mode shapes φ_r(x), or their x-derivatives.
 
     Parameters
@@ -386,7 +403,7 @@ def mode_shapes(beam: Beam, x: object, n: int, *, derivative: int = 0) -> ModeSh
     return ModeShapes(x=positions, beta_l=beta_l, omega=omega, phi=phi, derivative=derivative)
 
 
-def rigid_body_modes(beam: Beam, x: object) -> np.ndarray:
+def rigid_body_modes(beam: Beam, x: ArrayLike) -> np.ndarray:
     """The two mass-normalised rigid-body modes of a free-free beam (both at ω = 0).
 
     Parameters
@@ -418,7 +435,7 @@ def rigid_body_modes(beam: Beam, x: object) -> np.ndarray:
 
 def receptance(
     beam: Beam,
-    omega: object,
+    omega: ArrayLike,
     *,
     x_out: float,
     x_in: float,
@@ -603,7 +620,7 @@ class TipMassStudy:
             getattr(self, name).flags.writeable = False
 
 
-def tip_mass_study(beam: Beam, tip_mass: object) -> TipMassStudy:
+def tip_mass_study(beam: Beam, tip_mass: ArrayLike) -> TipMassStudy:
     """Compare the exact first frequency of a cantilever with a tip mass against the SDOF model.
 
     Parameters

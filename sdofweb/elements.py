@@ -20,6 +20,34 @@ from scipy import constants
 
 from sdofweb import _checks
 
+__all__ = [
+    "EFFECTIVE_MASS_FACTORS",
+    "MATERIALS",
+    "STANDARD_GRAVITY",
+    "STIFFNESS_FORMULAS",
+    "ElementModel",
+    "Material",
+    "Section",
+    "axial_rod_stiffness",
+    "cantilever_stiffness",
+    "circular_section",
+    "coil_spring_mass",
+    "coil_spring_stiffness",
+    "effective_mass",
+    "element_model",
+    "fixed_fixed_stiffness",
+    "natural_frequency_from_deflection",
+    "prismatic_mass",
+    "rectangular_section",
+    "shaft_polar_inertia",
+    "simply_supported_stiffness",
+    "springs_in_parallel",
+    "springs_in_series",
+    "static_deflection",
+    "torsional_shaft_stiffness",
+    "tube_section",
+]
+
 #: Standard acceleration of gravity, in m/s² (scipy.constants.g: the CGPM 1901 value, exact).
 STANDARD_GRAVITY: float = constants.g
 
@@ -696,9 +724,9 @@ def element_model(
             f"element must be one of {sorted(EFFECTIVE_MASS_FACTORS)}, got {element!r}"
         )
     if element == "coil spring":
-        geometry = (wire_diameter, coil_diameter, active_coils)
-        if None in geometry:
+        if wire_diameter is None or coil_diameter is None or active_coils is None:
             raise ValueError("a coil spring needs wire_diameter, coil_diameter and active_coils")
+        geometry = (wire_diameter, coil_diameter, active_coils)
         stiffness = coil_spring_stiffness(material.shear_modulus, *geometry)
         return ElementModel(element, stiffness, coil_spring_mass(material.density, *geometry))
     if section is None or length is None:

@@ -17,11 +17,23 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 from sdofweb.frequency import frequency_response, phase_lag, undamped_resonance
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response, forced_response, free_response
+
+__all__ = [
+    "MAX_INTERVALS",
+    "MAX_PHASE_PER_INTERVAL",
+    "QUADRATURE_NODES",
+    "EnergyBalance",
+    "energy_balance",
+    "motion",
+    "steady_amplitude_phase",
+    "steady_ellipse",
+]
 
 #: Gauss–Legendre nodes per quadrature sub-interval.
 QUADRATURE_NODES = 10
@@ -35,7 +47,7 @@ MAX_INTERVALS = 200_000
 def motion(
     osc: Oscillator,
     *,
-    t: np.ndarray,
+    t: ArrayLike,
     x0: float,
     v0: float,
     P0: float = 0.0,
@@ -153,7 +165,7 @@ def _quadrature_grid(osc: Oscillator, omega: float, t: np.ndarray):
 def energy_balance(
     osc: Oscillator,
     *,
-    t: np.ndarray,
+    t: ArrayLike,
     x0: float,
     v0: float,
     P0: float = 0.0,

@@ -20,6 +20,12 @@ from importlib import resources
 from types import MappingProxyType
 from typing import Any
 
+__all__ = [
+    "Example",
+    "example_names",
+    "load_example",
+]
+
 
 @dataclass(frozen=True)
 class Example:
@@ -64,7 +70,13 @@ def _catalogue() -> tuple[dict[str, Any], ...]:
 
 
 def example_names() -> tuple[str, ...]:
-    """Names of the shipped examples, in display order."""
+    """Names of the shipped examples, in display order.
+
+    Returns
+    -------
+    tuple of str
+        Each a name :func:`load_example` takes, e.g. ``"rig-displacement"``.
+    """
     return tuple(entry["name"] for entry in _catalogue())
 
 

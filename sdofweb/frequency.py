@@ -11,9 +11,19 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
+
+__all__ = [
+    "RESONANCE_ULPS",
+    "amplification",
+    "amplification_peak",
+    "frequency_response",
+    "phase_lag",
+    "undamped_resonance",
+]
 
 #: A detuning |k − mω²| of at most this many ulps of k is resonance, k = mω²: rounding m, k and
 #: ω = √(k/m) to float64 detunes by up to 1.5 ulps of k (0.54 at m = 10, k = 100).
@@ -48,7 +58,7 @@ def _stiffness_excess(osc: Oscillator, omega: np.ndarray) -> np.ndarray:
     return np.where(np.abs(excess) <= RESONANCE_ULPS * _EPS * osc.k, 0.0, excess)
 
 
-def frequency_response(osc: Oscillator, omega: object) -> np.ndarray:
+def frequency_response(osc: Oscillator, omega: ArrayLike) -> np.ndarray:
     """Complex receptance H(ω) = X/P0 = 1 / (k − mω² + icω), in m/N.
 
     Parameters
@@ -106,7 +116,7 @@ def undamped_resonance(osc: Oscillator, omega: float) -> bool:
     return bool(np.isinf(frequency_response(osc, omega)))
 
 
-def amplification(osc: Oscillator, omega: object) -> np.ndarray:
+def amplification(osc: Oscillator, omega: ArrayLike) -> np.ndarray:
     """Dynamic amplification factor k|H(ω)| = 1/√((1 − β²)² + (2ζβ)²), dimensionless.
 
     Parameters
@@ -128,7 +138,7 @@ def amplification(osc: Oscillator, omega: object) -> np.ndarray:
         return osc.k * receptance
 
 
-def phase_lag(osc: Oscillator, omega: object) -> np.ndarray:
+def phase_lag(osc: Oscillator, omega: ArrayLike) -> np.ndarray:
     """Phase lag ψ = −arg H(ω) of the steady displacement behind the force, in rad, in [0, π].
 
     Parameters

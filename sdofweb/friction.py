@@ -17,10 +17,21 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import free_response, velocity_zero_time
+
+__all__ = [
+    "MAX_STOPS",
+    "STICK_ULPS",
+    "DecayComparison",
+    "FrictionResponse",
+    "coulomb_decay_comparison",
+    "coulomb_equivalent_damping",
+    "coulomb_free_response",
+]
 
 #: The most stops one response computes before refusing (the friction is then too small to matter).
 MAX_STOPS = 100_000
@@ -78,7 +89,7 @@ def coulomb_free_response(
     friction: float,
     x0: float,
     v0: float,
-    t: object,
+    t: ArrayLike,
     static_friction: float | None = None,
 ) -> FrictionResponse:
     """Exact free response of m x'' + c x' + k x = −F sign(x'), with sticking.
@@ -124,7 +135,8 @@ def coulomb_free_response(
     starts, centres, offsets, velocities = [], [], [], []
     stop_times, stop_positions = [], []
     time, rest_time = 0.0, 0.0
-    half_decay = math.exp(-0.5 * osc.log_decrement) if osc.zeta < 1.0 else 0.0
+    decrement = osc.log_decrement  # None when ζ >= 1: no second half cycle
+    half_decay = 0.0 if decrement is None else math.exp(-0.5 * decrement)
     # x's rounding is a few ulps of `scale`, the magnitude of the terms it was computed from.
     # Without damping, the j-th stop from rest at the anchor has |x| = |anchor| − 2jF/k (one step).
     scale = anchor_scale = abs(x)

@@ -27,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb.elements import STANDARD_GRAVITY, static_deflection
 from sdofweb.energy import motion
@@ -64,7 +65,7 @@ class HangingResponse:
 def hanging_response(
     osc: Oscillator,
     *,
-    t: np.ndarray,
+    t: ArrayLike,
     x0: float,
     v0: float,
     P0: float = 0.0,

@@ -12,11 +12,19 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 
+__all__ = [
+    "DampingLoop",
+    "damping_loop",
+    "hysteretic_equivalent_damping",
+    "hysteretic_receptance",
+]
 
-def hysteretic_receptance(*, m: float, k: float, eta: float, omega: object) -> np.ndarray:
+
+def hysteretic_receptance(*, m: float, k: float, eta: float, omega: ArrayLike) -> np.ndarray:
     """Receptance H(ω) = 1 / (k(1 + iη) − mω²) with hysteretic damping, in m/N.
 
     Parameters
@@ -52,7 +60,7 @@ def hysteretic_receptance(*, m: float, k: float, eta: float, omega: object) -> n
     return np.where(denominator == 0, complex(np.inf, 0.0), receptance)
 
 
-def hysteretic_equivalent_damping(*, k: float, eta: float, omega: object) -> np.ndarray:
+def hysteretic_equivalent_damping(*, k: float, eta: float, omega: ArrayLike) -> np.ndarray:
     """Viscous coefficient c_eq = ηk/ω that loses the same energy per cycle at ω, in N·s/m.
 
     Parameters

@@ -37,11 +37,32 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import OptimizeResult, least_squares
 from scipy.signal import find_peaks
 
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
+
+__all__ = [
+    "DETRENDS",
+    "DISAGREEMENT_SE",
+    "MAX_RESIDUAL_TO_NOISE",
+    "MIN_AMPLITUDE_TO_RESIDUAL",
+    "MIN_CYCLES",
+    "MIN_OSCILLATION_TO_RESIDUAL",
+    "MIN_WINDOW_SAMPLES",
+    "NOISE_PROMINENCE",
+    "SPAN_NOISE_RATIO",
+    "UNCERTAIN_ZETA",
+    "AddedMass",
+    "DecayFit",
+    "Decrement",
+    "Identification",
+    "added_mass_method",
+    "identify_free_decay",
+    "oscillator_from_mass",
+]
 
 #: Baselines the peaks are measured from: the equilibrium the fit settles to (the default, right
 #: for a free decay, whose mean over a window is not its equilibrium), zero, the mean, or a
@@ -243,7 +264,7 @@ class Identification:
         _read_only(self.t, self.y, self.baseline, self.fitted, self.residuals)
 
 
-def _signal(t: object, y: object) -> tuple[np.ndarray, np.ndarray]:
+def _signal(t: ArrayLike, y: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     try:
         times = np.asarray(t, dtype=np.float64)
         values = np.asarray(y, dtype=np.float64)
@@ -555,8 +576,8 @@ def _fit(tau: np.ndarray, z: np.ndarray) -> tuple[DecayFit, np.ndarray]:
 
 
 def identify_free_decay(
-    t: object,
-    y: object,
+    t: ArrayLike,
+    y: ArrayLike,
     *,
     t_start: float | None = None,
     t_end: float | None = None,

@@ -39,6 +39,24 @@ import numpy as np
 
 from sdofweb.elements import STANDARD_GRAVITY
 
+__all__ = [
+    "MAX_BYTES",
+    "MAX_COLUMNS",
+    "MAX_GAP_STEPS",
+    "MAX_LINES",
+    "MAX_LINE_CHARS",
+    "MIN_SAMPLES",
+    "QUANTITY_UNITS",
+    "SI_UNITS",
+    "TIME_UNITS",
+    "UNEVEN_TOLERANCE",
+    "Record",
+    "TableLayout",
+    "read_record",
+    "suggested_read_options",
+    "table_layout",
+]
+
 #: The largest file accepted, in bytes (characters for text): 20 MB, about a million rows.
 MAX_BYTES = 20_000_000
 
@@ -110,7 +128,13 @@ class TableLayout:
     n_rows: int
 
     def describe(self) -> str:
-        """One line for the page, e.g. "1200 rows, 4 columns, semicolon-delimited, no header"."""
+        """One line for the page.
+
+        Returns
+        -------
+        str
+            E.g. ``"1200 rows, 4 columns, semicolon-delimited, no header"``.
+        """
         parts = [f"{self.n_rows} rows", f"{len(self.names)} columns"]
         parts.append(f"{_DELIMITER_NAMES[self.delimiter]}-delimited")
         if self.decimal_comma:
@@ -199,12 +223,12 @@ def _read_text(data: object) -> str:
             if size > MAX_BYTES:
                 raise _too_large(size)
             raw = bytes(data)
-        elif callable(getattr(data, "read", None)):
-            size = getattr(data, "size", None)
-            if isinstance(size, int) and size > MAX_BYTES:
-                raise _too_large(size)
+        elif callable(reader := getattr(data, "read", None)):
+            declared = getattr(data, "size", None)
+            if isinstance(declared, int) and declared > MAX_BYTES:
+                raise _too_large(declared)
             try:
-                raw = data.read(MAX_BYTES + 1)
+                raw = reader(MAX_BYTES + 1)
             except (OSError, ValueError) as error:
                 raise ValueError(f"the file could not be read ({error}); upload it again") from None
             if isinstance(raw, str):

@@ -7,6 +7,11 @@ from dataclasses import dataclass
 
 from sdofweb import _checks
 
+__all__ = [
+    "REGIMES",
+    "Oscillator",
+]
+
 #: The four damping regimes, as returned by :attr:`Oscillator.regime`.
 REGIMES = ("undamped", "underdamped", "critically damped", "overdamped")
 

@@ -19,6 +19,29 @@ from sdofweb.frequency import frequency_response, undamped_resonance
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response, free_response, velocity_zero_time
 
+__all__ = [
+    "BISECTIONS",
+    "CRITICAL_TOLERANCE",
+    "REGIME_ZETAS",
+    "SETTLING_BAND",
+    "DecrementReading",
+    "Extrema",
+    "RegimeCurve",
+    "ReturnScore",
+    "RootLocus",
+    "beat_envelope",
+    "beat_period",
+    "buildup_time",
+    "damping_regimes",
+    "extrema",
+    "log_decrement_reading",
+    "resonance_envelope",
+    "return_to_rest",
+    "root_locus",
+    "score_return",
+    "steady_resonant_amplitude",
+]
+
 #: Damping ratios of the three regimes drawn side by side: under-, critically and overdamped.
 REGIME_ZETAS = (0.2, 1.0, 2.0)
 #: Halvings of each bracket in the bisections: enough to pin a root to the last bit of float64.
@@ -311,7 +334,9 @@ def _underdamped_return(osc: Oscillator, x0: float, v0: float, band: float):
     x = X e^{−σt} cos(ωd t − φ) has v = −X ωn e^{−σt} sin(ωd t − φ + α) with α = atan2(σ, ωd):
     extrema at ωd t_n = φ − α + nπ, where |x(t_n)| = X (ωd/ωn) e^{−σ t_n}.
     """
-    amplitude, phi = osc.free_amplitude_phase(x0, v0)
+    start = osc.free_amplitude_phase(x0, v0)
+    assert start is not None, "called for an underdamped system only"
+    amplitude, phi = start
     sigma, omega_d = osc.sigma, osc.omega_d
     alpha = math.atan2(sigma, omega_d)
     peak_scale = amplitude * omega_d / osc.omega_n
@@ -355,8 +380,8 @@ def _aperiodic_return(osc: Oscillator, x0: float, v0: float, band: float):
     def x_at(times):
         return free_response(osc, x0=x0, v0=v0, t=np.atleast_1d(times)).x
 
-    turn = velocity_zero_time(osc, x0=x0, v0=v0)
-    turn = None if math.isinf(turn) else turn
+    turn_time = velocity_zero_time(osc, x0=x0, v0=v0)
+    turn = None if math.isinf(turn_time) else turn_time
     turn_x = None if turn is None else float(x_at(turn)[0])
     excursion = max(abs(x0), 0.0 if turn_x is None else abs(turn_x))
     reference = math.copysign(1.0, x0 if x0 != 0.0 else v0)
@@ -556,9 +581,24 @@ def resonance_envelope(osc: Oscillator, *, P0: float, t: np.ndarray) -> np.ndarr
 def steady_resonant_amplitude(osc: Oscillator, *, P0: float) -> float:
     """Steady amplitude P0 |H(ωn)| = P0/(c ωn) at ω = ωn, in m.
 
-    0 when P0 = 0 (no force, whatever c); otherwise ``inf`` when c = 0 (no steady state), and
-    where c is so small that P0/(c ωn) passes float64, as
-    :func:`sdofweb.frequency.frequency_response` is there.
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    P0 : float
+        Force amplitude in N.
+
+    Returns
+    -------
+    float
+        The amplitude in m: 0 when P0 = 0 (no force, whatever c); otherwise ``inf`` when c = 0
+        (no steady state), and where c is so small that P0/(c ωn) passes float64, as
+        :func:`sdofweb.frequency.frequency_response` is there.
+
+    Raises
+    ------
+    ValueError
+        If P0 is not finite.
     """
     force = abs(_checks.finite("P0", P0))
     if force == 0.0:  # 0 · inf is NaN at undamped resonance

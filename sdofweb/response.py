@@ -18,10 +18,19 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 from sdofweb.frequency import frequency_response, undamped_resonance
 from sdofweb.oscillator import Oscillator
+
+__all__ = [
+    "ForcedResponse",
+    "Response",
+    "forced_response",
+    "free_response",
+    "velocity_zero_time",
+]
 
 
 def _read_only(array: np.ndarray) -> np.ndarray:
@@ -195,7 +204,7 @@ def _harmonic_kernel(
     return (h - near) / (p2 - z)
 
 
-def free_response(osc: Oscillator, *, x0: float, v0: float, t: np.ndarray) -> Response:
+def free_response(osc: Oscillator, *, x0: float, v0: float, t: ArrayLike) -> Response:
     """Exact free response of m x'' + c x' + k x = 0.
 
     Every input is limited to |value| <= 1e30 in SI units; m and k >= 1e-30.
@@ -322,7 +331,7 @@ def forced_response(
     *,
     P0: float,
     omega: float,
-    t: np.ndarray,
+    t: ArrayLike,
     x0: float = 0.0,
     v0: float = 0.0,
 ) -> ForcedResponse:
@@ -394,7 +403,10 @@ def _forced(
     else:
         total = transient + steady
     _checks.in_float64("the response", total, steady, transient)
-    return ForcedResponse(t, *total, steady=Response(t, *steady), transient=Response(t, *transient))
+    x, v, a = total
+    return ForcedResponse(
+        t, x, v, a, steady=Response(t, *steady), transient=Response(t, *transient)
+    )
 
 
 def _parts_cancel(osc: Oscillator, omega: float, t: np.ndarray) -> bool:

@@ -14,16 +14,25 @@ With β = ω/ωn and the complex denominator D(β) = 1 − β² + 2iζβ:
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response, forced_response, free_response
 
+__all__ = [
+    "FAMILY_ZETAS",
+    "base_excitation_response",
+    "transmissibility",
+    "unbalance_force",
+    "unbalance_ratio",
+]
+
 #: Damping ratios of the transmissibility family drawn against β.
 FAMILY_ZETAS = (0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0)
 
 
-def _ratios(zeta: object, beta: object) -> tuple[np.ndarray, np.ndarray]:
+def _ratios(zeta: ArrayLike, beta: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     return _checks.non_negative_array("zeta", zeta), _checks.non_negative_array("beta", beta)
 
 
@@ -32,7 +41,7 @@ def _denominator(zeta: np.ndarray, beta: np.ndarray) -> np.ndarray:
     return np.hypot((1.0 - beta) * (1.0 + beta), 2.0 * zeta * beta)
 
 
-def transmissibility(zeta: object, beta: object) -> np.ndarray:
+def transmissibility(zeta: ArrayLike, beta: ArrayLike) -> np.ndarray:
     """Displacement (and force) transmissibility √(1 + (2ζβ)²)/√((1 − β²)² + (2ζβ)²).
 
     Parameters
@@ -56,7 +65,7 @@ def transmissibility(zeta: object, beta: object) -> np.ndarray:
         return np.hypot(1.0, 2.0 * zeta * beta) / _denominator(zeta, beta)
 
 
-def unbalance_ratio(zeta: object, beta: object) -> np.ndarray:
+def unbalance_ratio(zeta: ArrayLike, beta: ArrayLike) -> np.ndarray:
     """Rotating-unbalance response m X/(m0 e) = β²/|1 − β² + 2iζβ|, dimensionless.
 
     This is also |Z/Y|, the motion relative to a base moving as Y sin(ωt).

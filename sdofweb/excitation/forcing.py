@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 
@@ -92,7 +93,7 @@ def _interval(t: np.ndarray) -> float:
     return float((t[-1] - t[0]) / (t.size - 1)) if t.size > 1 else 0.0
 
 
-def _uniform(t: object) -> tuple[np.ndarray, float]:
+def _uniform(t: ArrayLike) -> tuple[np.ndarray, float]:
     t = _checks.time_array(t)
     step = _interval(t)
     if t.size > 1:
@@ -114,7 +115,7 @@ def _forcing(t: np.ndarray, before: np.ndarray, after: np.ndarray | None = None)
     return Forcing(t, np.array(before, dtype=float), np.array(after, dtype=float), np.zeros_like(t))
 
 
-def step_force(t: object, *, amplitude: float, start: float = 0.0) -> Forcing:
+def step_force(t: ArrayLike, *, amplitude: float, start: float = 0.0) -> Forcing:
     """A step: 0 before ``start``, ``amplitude`` from then on.
 
     Parameters
@@ -143,7 +144,7 @@ def step_force(t: object, *, amplitude: float, start: float = 0.0) -> Forcing:
     return _forcing(t, amplitude * (t > start + tol), amplitude * (t >= start - tol))
 
 
-def rectangular_pulse(t: object, *, amplitude: float, start: float, duration: float) -> Forcing:
+def rectangular_pulse(t: ArrayLike, *, amplitude: float, start: float, duration: float) -> Forcing:
     """A rectangular pulse of height ``amplitude`` from ``start`` to ``start + duration``.
 
     Parameters
@@ -177,7 +178,7 @@ def rectangular_pulse(t: object, *, amplitude: float, start: float, duration: fl
     return _forcing(t, amplitude * before, amplitude * after)
 
 
-def impulse_force(t: object, *, area: float, time: float = 0.0, width: float = 0.0) -> Forcing:
+def impulse_force(t: ArrayLike, *, area: float, time: float = 0.0, width: float = 0.0) -> Forcing:
     """An impulse of the given area, exact or as a short rectangular pulse.
 
     Parameters
@@ -218,7 +219,7 @@ def impulse_force(t: object, *, area: float, time: float = 0.0, width: float = 0
 
 
 def ramp_force(
-    t: object, *, slope: float, start: float = 0.0, duration: float = math.inf
+    t: ArrayLike, *, slope: float, start: float = 0.0, duration: float = math.inf
 ) -> Forcing:
     """A ramp: 0 until ``start``, then rising at ``slope`` for ``duration`` seconds, then held.
 
@@ -251,7 +252,7 @@ def ramp_force(
     return _forcing(t, slope * np.clip(t - start, 0.0, duration))
 
 
-def _periodic(t: object, period: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+def _periodic(t: ArrayLike, period: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
     """Cycle counts just before and just after each instant, and the phase t / period."""
     t, step = _uniform(t)
     period = _checks.positive("period", period)
@@ -260,7 +261,7 @@ def _periodic(t: object, period: float) -> tuple[np.ndarray, np.ndarray, np.ndar
     return np.ceil(cycles - tol) - 1.0, np.floor(cycles + tol), cycles, tol
 
 
-def square_wave(t: object, *, amplitude: float, period: float) -> Forcing:
+def square_wave(t: ArrayLike, *, amplitude: float, period: float) -> Forcing:
     """A square wave: +amplitude for the first half of each period, −amplitude for the second.
 
     Parameters
@@ -290,7 +291,7 @@ def square_wave(t: object, *, amplitude: float, period: float) -> Forcing:
     return _forcing(t, amplitude * sign(half_before), amplitude * sign(half_after))
 
 
-def sawtooth_wave(t: object, *, amplitude: float, period: float) -> Forcing:
+def sawtooth_wave(t: ArrayLike, *, amplitude: float, period: float) -> Forcing:
     """A sawtooth: rising linearly from −amplitude to +amplitude over each period, then dropping.
 
     Parameters
@@ -323,7 +324,7 @@ def sawtooth_wave(t: object, *, amplitude: float, period: float) -> Forcing:
     )
 
 
-def harmonic_force(t: object, *, amplitude: float, omega: float) -> Forcing:
+def harmonic_force(t: ArrayLike, *, amplitude: float, omega: float) -> Forcing:
     """The harmonic force P0 sin(ωt), sampled.
 
     Parameters
@@ -352,7 +353,7 @@ def harmonic_force(t: object, *, amplitude: float, omega: float) -> Forcing:
     return _forcing(t, amplitude * np.sin(omega * t))
 
 
-def random_force(t: object, *, rms: float, bandwidth: float, seed: int = 0) -> RandomForcing:
+def random_force(t: ArrayLike, *, rms: float, bandwidth: float, seed: int = 0) -> RandomForcing:
     """Band-limited Gaussian white noise, the same realisation for the same seed.
 
     The samples are independent standard normals from ``numpy.random.Generator(PCG64(seed))``,

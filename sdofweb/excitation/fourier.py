@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
 from sdofweb.frequency import frequency_response
@@ -49,7 +50,7 @@ class FourierSeries:
         """Amplitude √(a_j² + b_j²) of each harmonic, in N."""
         return np.hypot(self.cosine, self.sine)
 
-    def evaluate(self, t: object) -> np.ndarray:
+    def evaluate(self, t: ArrayLike) -> np.ndarray:
         """The partial sum of the series.
 
         Parameters
@@ -72,7 +73,7 @@ def _harmonics(period: float, harmonics: int) -> tuple[float, np.ndarray]:
     return 2.0 * math.pi / period, np.arange(1, harmonics + 1)
 
 
-def _time_harmonic_grid(t: object, orders: np.ndarray) -> np.ndarray:
+def _time_harmonic_grid(t: ArrayLike, orders: np.ndarray) -> np.ndarray:
     """``t`` checked, and refused if the (times × harmonics) grid passes MAX_SAMPLES values."""
     t = _checks.time_array(t)
     if t.size * orders.size > _checks.MAX_SAMPLES:
@@ -175,7 +176,9 @@ class HarmonicResponse:
     static: float
 
 
-def periodic_steady_response(osc: Oscillator, series: FourierSeries, t: object) -> HarmonicResponse:
+def periodic_steady_response(
+    osc: Oscillator, series: FourierSeries, t: ArrayLike
+) -> HarmonicResponse:
     """Steady response Σ_j H(jω) × (harmonic j of the force), H from :func:`frequency_response`.
 
     Parameters

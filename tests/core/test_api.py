@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import ast
+import importlib
 import inspect
+import pkgutil
 import re
 import subprocess
 import sys
@@ -97,10 +100,58 @@ def parameters_of(function) -> list[str]:
     ]
 
 
+def _public_modules() -> list[str]:
+    """Every public module of the core, subpackages included: all of sdofweb outside sdofweb.app."""
+    names = []
+    for info in pkgutil.walk_packages(sdofweb.__path__, "sdofweb."):
+        private = any(part.startswith("_") for part in info.name.split("."))
+        if not private and not info.name.startswith("sdofweb.app"):
+            names.append(info.name)
+    return ["sdofweb", *names]
+
+
+PUBLIC_MODULES = _public_modules()
+
+
+def _defined_names(module) -> set[str]:
+    """The public names a module defines itself: functions, classes and constants."""
+    tree = ast.parse(inspect.getsource(module))
+    names = set()
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            names.add(node.name)
+        elif isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            names |= {target.id for target in targets if isinstance(target, ast.Name)}
+    return {name for name in names if not name.startswith("_")}
+
+
+@pytest.mark.parametrize("name", PUBLIC_MODULES)
+def test_every_public_module_exports_exactly_what_it_defines(name):
+    """``__all__`` lists each public name the module defines (a helper is exported or private)
+    and nothing it merely imports: ``from sdofweb.friction import *`` brings no ``np``."""
+    module = importlib.import_module(name)
+    assert hasattr(module, "__all__"), f"{name} has no __all__"
+    assert len(module.__all__) == len(set(module.__all__))
+    for exported_name in module.__all__:
+        assert hasattr(module, exported_name), f"{name}.__all__ names a missing {exported_name}"
+    namespace: dict = {}
+    exec(f"from {name} import *", namespace)
+    imported = {key for key, value in namespace.items() if inspect.ismodule(value)}
+    assert not imported - {"SUBMODULES"}, f"{name} exports modules: {sorted(imported)}"
+    if name != "sdofweb" and not hasattr(module, "__path__"):  # packages re-export
+        assert set(module.__all__) == _defined_names(module), name
+
+
 def exported(kind):
-    return [
-        getattr(sdofweb, name) for name in sorted(sdofweb.__all__) if kind(getattr(sdofweb, name))
-    ]
+    """Every object of ``kind`` named in the ``__all__`` of a public module, once, by name."""
+    found = {}
+    for name in PUBLIC_MODULES:
+        module = importlib.import_module(name)
+        for item in (getattr(module, attribute) for attribute in module.__all__):
+            if kind(item) and getattr(item, "__module__", "").startswith("sdofweb"):
+                found[f"{item.__module__}.{item.__qualname__}"] = item
+    return [found[key] for key in sorted(found)]
 
 
 FUNCTIONS = exported(inspect.isfunction)
@@ -135,9 +186,9 @@ def check_function_docstring(function, where: str) -> None:
     )
 
 
-@pytest.mark.parametrize("function", FUNCTIONS, ids=lambda f: f.__name__)
+@pytest.mark.parametrize("function", FUNCTIONS, ids=lambda f: f"{f.__module__}.{f.__name__}")
 def test_public_functions_have_numpydoc_parameters_and_returns(function):
-    check_function_docstring(function, function.__name__)
+    check_function_docstring(function, f"{function.__module__}.{function.__name__}")
 
 
 @pytest.mark.parametrize(
