@@ -1,29 +1,40 @@
-"""Serve sdofweb to a class: K Streamlit processes on loopback ports, Debian's nginx in front.
+"""Serve sdofweb to a class: K Streamlit processes on loopback ports and Debian's nginx in front,
+all kept running by supervisord.
 
     python deploy/serve.py --processes 2 --listen 0.0.0.0 --port 8080
 
+This script only writes a private run folder and starts supervisord (``supervisord -n``) in the
+foreground; supervisord starts every app process and nginx and starts again any that exits.
 Each app process runs ``streamlit run app.py`` on its own loopback port with every option of
-``deploy/config.toml`` as a command-line flag and one cookie secret shared by all (passed in the
-environment as ``STREAMLIT_SERVER_COOKIE_SECRET``, so that it never shows in ``ps``). nginx runs
-in the foreground with a configuration generated into a private run folder (no system service, no
-file outside that folder). Session affinity: the first response to a visitor without a routing
-cookie sets ``sdofweb_route`` to a random value, and nginx picks the process with
+``deploy/config.toml`` as a command-line flag and one cookie secret shared by all (inherited from
+supervisord's environment as ``STREAMLIT_SERVER_COOKIE_SECRET``, so that it shows in no command
+line and no file). Session affinity: the first response to a visitor without a routing cookie
+sets ``sdofweb_route`` to a random value, and nginx picks the process with
 ``hash $sdofweb_route consistent``, so the page, its websocket ``/_stcore/stream``, its uploads
 ``/_stcore/upload_file/...`` and its media files (all kept in the memory of the process that owns
 the session) reach the same process. When that process is down, nginx passes the request to
-another one. A process that dies is started again on the same port (unless ``--no-restart``).
+another one.
 
-The run folder holds ``nginx.conf``, the logs (``app-<i>.log``, ``nginx-error.log``,
-``nginx-access.log``) and ``serve.json`` (URL, ports and process ids) for tools such as
-``bench/classroom.py``. Stop with Ctrl-C or SIGTERM: everything started is stopped.
+The run folder holds ``nginx.conf``, ``supervisord.conf``, the logs (``app-<i>.log``,
+``nginx-error.log``, ``nginx-access.log``, ``supervisord.log``) and ``serve.json`` (URL, ports and
+process ids) for tools such as ``bench/classroom.py``. ``--configure-only`` writes the folder and
+prints the supervisord command, for an operator who runs supervisord from an init system. Stop
+with Ctrl-C or SIGTERM: supervisord stops everything it started.
 """
 
 from __future__ import annotations
 
 import argparse
+import base64
+import gzip
+import hashlib
+import importlib.metadata
+import importlib.util
 import json
 import os
+import re
 import secrets
+import shlex
 import shutil
 import signal
 import socket
@@ -33,6 +44,7 @@ import tempfile
 import time
 import tomllib
 import urllib.request
+import xmlrpc.client
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -51,6 +63,15 @@ MALLOC_ENVIRONMENT = {
     "MALLOC_MMAP_THRESHOLD_": "65536",
     "MALLOC_TRIM_THRESHOLD_": "131072",
 }
+
+
+# Streamlit looks up this machine's public address on the internet (an HTTP request to an IP-echo
+# host, through `requests`) when a websocket arrives from a foreign Origin, and at start-up when it
+# listens on 0.0.0.0; the DNS lookup before it has no timeout (20 s with a resolver that never
+# answers), and the websocket's lookup runs on the event loop that serves every session. Streamlit
+# has no option to skip it. `requests` honours these proxy variables, and nothing listens on
+# 127.0.0.1:9, so the lookup fails at once and nothing leaves the machine.
+OFFLINE_ENVIRONMENT = {"HTTP_PROXY": "http://127.0.0.1:9", "HTTPS_PROXY": "http://127.0.0.1:9"}
 
 
 def load_config(path: Path = DEFAULT_CONFIG) -> dict[str, dict[str, object]]:
@@ -137,6 +158,35 @@ def stop_processes(*processes: subprocess.Popen | None, grace_s: float = 10.0) -
             process.wait()
 
 
+def app_command(port: int, *, flags: list[str], extra_flags: tuple[str, ...] = ()) -> list[str]:
+    """The command of one app process: ``streamlit run app.py`` on ``127.0.0.1:port``.
+
+    Parameters
+    ----------
+    port : int
+        Loopback TCP port for this process.
+    flags : list of str
+        Configuration flags (:func:`streamlit_flags`).
+    extra_flags : tuple of str
+        More flags, after ``flags`` so that they take precedence.
+    """
+    command = [sys.executable, "-m", "streamlit", "run", "app.py", *flags, *extra_flags]
+    return [*command, "--server.address", "127.0.0.1", "--server.port", str(port)]
+
+
+def app_settings() -> dict[str, str]:
+    """The variables every app process gets on top of its parent's environment: the malloc
+    settings (an operator's own setting of the same name wins) and :data:`OFFLINE_ENVIRONMENT`."""
+    malloc = {name: os.environ.get(name, value) for name, value in MALLOC_ENVIRONMENT.items()}
+    return {**malloc, **OFFLINE_ENVIRONMENT}
+
+
+def app_environment(cookie_secret: str) -> dict[str, str]:
+    """The whole environment of an app process: this one's, :func:`app_settings`, and the
+    deployment's cookie secret (in the environment, so never on a command line or in a file)."""
+    return {**os.environ, **app_settings(), "STREAMLIT_SERVER_COOKIE_SECRET": cookie_secret}
+
+
 def start_app(
     port: int,
     *,
@@ -145,30 +195,122 @@ def start_app(
     log_path: Path | None = None,
     extra_flags: tuple[str, ...] = (),
 ) -> subprocess.Popen:
-    """Start one ``streamlit run app.py`` on ``127.0.0.1:port`` (not waiting for it).
+    """Start one :func:`app_command` with :func:`app_environment` (not waiting for it).
 
     Parameters
     ----------
-    port : int
-        Loopback TCP port for this process.
-    flags : list of str
-        Configuration flags (:func:`streamlit_flags`).
+    port, flags, extra_flags
+        As for :func:`app_command`.
     cookie_secret : str
         The secret shared by all processes of one deployment.
     log_path : Path, optional
         File for the process's output (default: discarded).
-    extra_flags : tuple of str
-        More flags, after ``flags`` so that they take precedence.
     """
-    env = {**MALLOC_ENVIRONMENT, **os.environ, "STREAMLIT_SERVER_COOKIE_SECRET": cookie_secret}
-    command = [sys.executable, "-m", "streamlit", "run", "app.py", *flags, *extra_flags]
-    command += ["--server.address", "127.0.0.1", "--server.port", str(port)]
+    command = app_command(port, flags=flags, extra_flags=extra_flags)
     output = log_path.open("ab") if log_path else subprocess.DEVNULL
     try:
-        return subprocess.Popen(command, cwd=REPO, env=env, stdout=output, stderr=subprocess.STDOUT)
+        return subprocess.Popen(
+            command,
+            cwd=REPO,
+            env=app_environment(cookie_secret),
+            stdout=output,
+            stderr=subprocess.STDOUT,
+        )
     finally:
         if log_path:
             output.close()
+
+
+#: Suffixes of Streamlit's frontend files worth compressing (fonts and images already are).
+COMPRESSIBLE_SUFFIXES = (".js", ".css", ".html", ".json", ".svg", ".txt", ".map")
+#: Cache lifetime of the frontend's content-hashed files (their names change with every build).
+HASHED_ASSET_MAX_AGE_S = 365 * 24 * 3600
+
+
+def streamlit_static_dir() -> Path:
+    """The folder of the installed Streamlit's frontend (``index.html``, ``static/js``, ...)."""
+    spec = importlib.util.find_spec("streamlit")
+    return Path(spec.submodule_search_locations[0]) / "static"
+
+
+def build_static_files(target: Path) -> Path:
+    """Streamlit's frontend files as nginx serves them, with a gzip of each compressible file.
+
+    The files are copied (nginx's workers may not read the Python installation), and beside each
+    one with a suffix in :data:`COMPRESSIBLE_SUFFIXES` goes ``<name>.gz`` (level 9), which
+    nginx's ``gzip_static`` sends to a browser that accepts gzip, at no CPU cost per request.
+    Nothing is done when ``target`` already holds the files of the installed Streamlit (a stamp
+    file names its version and folder). About 1.7 s for Streamlit 1.68's 23 MB of text.
+
+    Parameters
+    ----------
+    target : Path
+        Folder to fill (created; replaced when it holds another Streamlit's files).
+
+    Returns
+    -------
+    Path
+        ``target``.
+    """
+    source = streamlit_static_dir()
+    stamp = f"streamlit {importlib.metadata.version('streamlit')} {source}\n"
+    stamp_file = target / ".built-from"
+    if stamp_file.is_file() and stamp_file.read_text() == stamp:
+        return target
+    if target.exists():
+        shutil.rmtree(target)
+    shutil.copytree(source, target)
+    for path in list(target.rglob("*")):
+        if path.suffix in COMPRESSIBLE_SUFFIXES and path.is_file():
+            data = path.read_bytes()
+            packed = gzip.compress(data, compresslevel=9, mtime=0)
+            if len(packed) < len(data):
+                path.with_name(path.name + ".gz").write_bytes(packed)
+    for folder in [target, *(p for p in target.rglob("*") if p.is_dir())]:
+        folder.chmod(0o755)
+    stamp_file.write_text(stamp)
+    return target
+
+
+NOT_FOUND_PAGE = REPO / "deploy" / "not-found.html"
+_INLINE_SCRIPT = re.compile(r"<script>(.*?)</script>", re.DOTALL)
+
+
+def content_security_policy(index_html: str) -> str:
+    """The Content-Security-Policy of every answer: the app's own origin only.
+
+    Scripts from this origin, plus the inline scripts of Streamlit's ``index.html`` by their
+    SHA-256 (one, ``window.prerenderReady = false``, in 1.68); WebAssembly may be compiled (the
+    frontend does on every page) but no script may ``eval``. Styles may be inline
+    (the frontend's CSS-in-JS and Plotly set them); images, fonts and workers also from ``data:``
+    or ``blob:`` URLs the page makes itself. No other site may frame the app, and it loads no
+    plugin.
+
+    Parameters
+    ----------
+    index_html : str
+        The frontend's ``index.html``, whose inline scripts are allowed by hash.
+    """
+    hashes = " ".join(
+        "'sha256-" + base64.b64encode(hashlib.sha256(script.encode()).digest()).decode() + "'"
+        for script in _INLINE_SCRIPT.findall(index_html)
+    )
+    return "; ".join(
+        [
+            "default-src 'self'",
+            f"script-src 'self' 'wasm-unsafe-eval' {hashes}".rstrip(),
+            "style-src 'self' 'unsafe-inline'",
+            "img-src 'self' data: blob:",
+            "font-src 'self' data:",
+            "connect-src 'self'",
+            "worker-src 'self' blob:",
+            "frame-src 'self'",
+            "object-src 'none'",
+            "base-uri 'self'",
+            "form-action 'self'",
+            "frame-ancestors 'self'",
+        ]
+    )
 
 
 def nginx_config(
@@ -177,10 +319,12 @@ def nginx_config(
     listen: str,
     port: int,
     run_dir: Path,
+    static_dir: Path,
     max_upload_mb: int,
     expose_upstream: bool = False,
 ) -> str:
-    """The nginx configuration: affinity by routing cookie, websocket upgrade, upload cap.
+    """The nginx configuration: the frontend's files served compressed and cached, the rest
+    proxied with affinity by routing cookie, websocket upgrade and an upload cap.
 
     Parameters
     ----------
@@ -192,6 +336,8 @@ def nginx_config(
         Port nginx listens on.
     run_dir : Path
         Folder for the pid file, logs and temporary files.
+    static_dir : Path
+        Streamlit's frontend files with their gzips (:func:`build_static_files`).
     max_upload_mb : int
         ``server.maxUploadSize`` of the apps, in MB; the request body limit adds 1 MB for the
         multipart envelope.
@@ -212,6 +358,30 @@ def nginx_config(
         f"    {kind}_temp_path {run_dir / kind};"
         for kind in ("client_body", "proxy", "fastcgi", "uwsgi", "scgi")
     )
+    policy = content_security_policy((static_dir / "index.html").read_text())
+    # add_header in a location replaces the server's, so every location repeats these
+    headers = "".join(
+        f'            add_header {name} "{value}" always;\n'
+        for name, value in (
+            ("Content-Security-Policy", policy),
+            ("X-Frame-Options", "SAMEORIGIN"),
+            ("X-Content-Type-Options", "nosniff"),
+            ("Referrer-Policy", "same-origin"),
+        )
+    )
+    route_cookie = "            add_header Set-Cookie $sdofweb_route_cookie always;\n"
+    proxy = f"""            proxy_pass http://sdofweb_apps;
+            proxy_http_version 1.1;
+            proxy_set_header Upgrade $http_upgrade;
+            proxy_set_header Connection $connection_upgrade;
+            proxy_set_header Host $http_host;
+            proxy_set_header X-Forwarded-For $proxy_add_x_forwarded_for;
+            proxy_set_header X-Forwarded-Proto $scheme;
+            proxy_connect_timeout 2s;
+            proxy_read_timeout 1h;
+            proxy_send_timeout 1h;
+            proxy_next_upstream error timeout http_502 http_503;
+{route_cookie}{upstream_header}{headers}"""
     return f"""# Generated by deploy/serve.py; edits are lost on the next start.
 daemon off;
 worker_processes 1;
@@ -226,6 +396,19 @@ http {{
     access_log {run_dir / "nginx-access.log"} combined buffer=64k flush=5s;
 {temp}
     server_tokens off;
+    include /etc/nginx/mime.types;
+    default_type application/octet-stream;
+    sendfile on;
+
+    # Compression: the frontend's files are stored gzipped (gzip_static); the apps' own text
+    # answers (host-config, CSV downloads) are compressed on the fly.
+    gzip on;
+    gzip_vary on;
+    gzip_proxied any;
+    gzip_comp_level 5;
+    gzip_min_length 1024;
+    gzip_types text/css text/plain text/csv application/javascript application/json
+               image/svg+xml;
 
     # Websocket upgrade for /_stcore/stream; plain keep-alive to the apps otherwise.
     map $http_upgrade $connection_upgrade {{
@@ -245,6 +428,14 @@ http {{
         default "";
     }}
 
+    # A request from another site's page (its Origin names another host) is refused here: the
+    # apps would refuse it too, but Streamlit's own check looks the machine's address up first.
+    map "$http_origin $http_host" $sdofweb_foreign_origin {{
+        "~^ "                                0;
+        "~*^https?://(?<origin_host>[^/ ]+) \\k<origin_host>$"  0;
+        default                              1;
+    }}
+
     upstream sdofweb_apps {{
         hash $sdofweb_route consistent;
 {servers}
@@ -254,29 +445,148 @@ http {{
     server {{
         listen {listen}:{port};
         client_max_body_size {max_upload_mb + 1}m;
+        root {static_dir};
+        if ($sdofweb_foreign_origin) {{
+            return 403;
+        }}
+        # Any address that is not the app's gets a page saying so (Streamlit itself answers every
+        # unknown path with its page, whose scripts then resolve under the wrong folder: blank).
+        error_page 400 404 /_sdofweb/not-found.html;
+        location = /_sdofweb/not-found.html {{
+            internal;
+            alias {run_dir / "not-found.html"};
+            add_header Cache-Control "no-cache" always;
+{headers}        }}
+
+        # The frontend's content-hashed files: from disk, gzipped, cached for a year.
+        location /static/ {{
+            gzip_static on;
+            add_header Cache-Control "public, max-age={HASHED_ASSET_MAX_AGE_S}, immutable";
+{headers}        }}
+        location = /favicon.png {{
+            add_header Cache-Control "public, max-age=86400";
+{headers}        }}
+        location = /manifest.json {{
+            gzip_static on;
+            add_header Cache-Control "no-cache";
+{headers}        }}
+        # The page itself, at the root and at each page's path: checked again on every visit.
+        location ~ "^/[A-Za-z0-9_-]*$" {{
+            gzip_static on;
+            try_files /index.html =404;
+            add_header Cache-Control "no-cache";
+{route_cookie}{headers}        }}
+        location ~ "^/([A-Za-z0-9_-]+)/$" {{
+            return 301 /$1$is_args$args;
+        }}
+
+        # What the apps serve: the websocket, health, host config, uploads; media; components.
+        location ^~ /_stcore/ {{
+{proxy}        }}
+        location ^~ /media/ {{
+{proxy}        }}
+        location ^~ /component/ {{
+{proxy}        }}
+        # Not for the public: the process's metrics, the agent API (off), Cloud's script check.
+        # An operator on the machine reads /_stcore/metrics from an app's loopback port.
+        location = /_stcore/metrics {{
+            return 404;
+        }}
+        location ^~ /_stcore/agent/ {{
+            return 404;
+        }}
+        location = /_stcore/script-health-check {{
+            return 404;
+        }}
 
         location / {{
-            proxy_pass http://sdofweb_apps;
-            proxy_http_version 1.1;
-            proxy_set_header Upgrade $http_upgrade;
-            proxy_set_header Connection $connection_upgrade;
-            proxy_set_header Host $http_host;
-            proxy_set_header X-Forwarded-For $proxy_add_x_forwarded_for;
-            proxy_set_header X-Forwarded-Proto $scheme;
-            proxy_connect_timeout 2s;
-            proxy_read_timeout 1h;
-            proxy_send_timeout 1h;
-            proxy_next_upstream error timeout http_502 http_503;
-            add_header Set-Cookie $sdofweb_route_cookie always;
-{upstream_header}        }}
+            return 404;
+        }}
     }}
 }}
 """
 
 
+def nginx_command(run_dir: Path) -> list[str]:
+    """nginx in the foreground with the run folder's configuration and error log (``-e``: its
+    own first messages too, so nothing is written outside the folder, even as a non-root user)."""
+    conf = run_dir / "nginx.conf"
+    return [NGINX, "-p", str(run_dir), "-c", str(conf), "-e", str(run_dir / "nginx-error.log")]
+
+
+def _supervisor_value(text: str) -> str:
+    return text.replace("%", "%%")  # supervisord expands %(name)s in its values
+
+
+def supervisord_config(
+    app_commands: list[list[str]], *, run_dir: Path, environment: dict[str, str]
+) -> str:
+    """The supervisord configuration: every app process and nginx, each restarted when it exits.
+
+    Parameters
+    ----------
+    app_commands : list of list of str
+        One :func:`app_command` per app process, in port order (programs ``app-0``, ...).
+    run_dir : Path
+        Folder of ``nginx.conf``, the logs and supervisord's socket and pid file.
+    environment : dict
+        Variables for the app processes on top of supervisord's own environment
+        (:func:`app_settings`). The cookie secret is not written here: the app processes inherit
+        it from supervisord's environment.
+    """
+    app_environment_line = ",".join(
+        f'{name}="{_supervisor_value(value)}"' for name, value in environment.items()
+    )
+    programs = [
+        f"""[program:app-{index}]
+command={_supervisor_value(shlex.join(command))}
+directory={REPO}
+environment={app_environment_line}
+stdout_logfile={run_dir / f"app-{index}.log"}
+redirect_stderr=true
+autorestart=true
+startsecs=1
+startretries=10
+stopwaitsecs=10
+stopasgroup=true
+killasgroup=true
+"""
+        for index, command in enumerate(app_commands)
+    ]
+    programs.append(
+        f"""[program:nginx]
+command={shlex.join(nginx_command(run_dir))}
+stdout_logfile={run_dir / "nginx-stdout.log"}
+redirect_stderr=true
+autorestart=true
+startsecs=1
+stopwaitsecs=10
+"""
+    )
+    return f"""; Generated by deploy/serve.py; edits are lost on the next start.
+; Run with: supervisord -n -c {run_dir / "supervisord.conf"}  (STREAMLIT_SERVER_COOKIE_SECRET set)
+[supervisord]
+nodaemon=true
+logfile={run_dir / "supervisord.log"}
+pidfile={run_dir / "supervisord.pid"}
+childlogdir={run_dir}
+
+[unix_http_server]
+file={run_dir / "supervisor.sock"}
+chmod=0700
+
+[rpcinterface:supervisor]
+supervisor.rpcinterface_factory = supervisor.rpcinterface:make_main_rpcinterface
+
+[supervisorctl]
+serverurl=unix://{run_dir / "supervisor.sock"}
+
+""" + "\n".join(programs)
+
+
 @dataclass
 class Deployment:
-    """K app processes and nginx, started and stopped together.
+    """K app processes and nginx under supervisord, started and stopped together.
 
     Parameters
     ----------
@@ -294,6 +604,9 @@ class Deployment:
         See :func:`nginx_config`.
     run_dir : Path, optional
         Folder for configuration, logs and ``serve.json`` (default: a new temporary folder).
+    static_dir : Path, optional
+        Folder of the frontend's files and their gzips (:func:`build_static_files`; default:
+        ``static`` in the run folder, filled at start).
     """
 
     processes: int = 2
@@ -304,9 +617,9 @@ class Deployment:
     extra_flags: tuple[str, ...] = ()
     expose_upstream: bool = False
     run_dir: Path | None = None
+    static_dir: Path | None = None
     app_ports: list[int] = field(default_factory=list)
-    apps: list[subprocess.Popen] = field(default_factory=list)
-    nginx: subprocess.Popen | None = None
+    supervisor: subprocess.Popen | None = None
 
     @property
     def url(self) -> str:
@@ -314,68 +627,84 @@ class Deployment:
         host = "127.0.0.1" if self.listen in ("0.0.0.0", "*") else self.listen
         return f"http://{host}:{self.port}"
 
-    def _start_app(self, index: int) -> subprocess.Popen:
-        return start_app(
-            self.app_ports[index],
-            flags=streamlit_flags(load_config(self.config_path)),
-            cookie_secret=self.cookie_secret,
-            log_path=self.run_dir / f"app-{index}.log",
-            extra_flags=self.extra_flags,
-        )
-
-    def start(self) -> None:
-        """Start the app processes, wait until each is healthy, then start nginx."""
-        if shutil.which(NGINX) is None:
-            raise RuntimeError("nginx not found: apt-get install -y nginx")
+    def configure(self) -> Path:
+        """Write ``nginx.conf`` and ``supervisord.conf`` into the run folder; the latter's path."""
         if self.run_dir is None:
             self.run_dir = Path(tempfile.mkdtemp(prefix="sdofweb-serve-"))
+        self.run_dir.mkdir(parents=True, exist_ok=True)
         self.run_dir.chmod(0o755)  # nginx workers (user nobody when started as root) read it
         config = load_config(self.config_path)
-        self.app_ports = [free_port() for _ in range(self.processes)]
-        self.apps = [self._start_app(index) for index in range(self.processes)]
-        for app_port, process in zip(self.app_ports, self.apps, strict=True):
-            wait_healthy(f"http://127.0.0.1:{app_port}", process, HEALTH_TIMEOUT_S)
-        conf = self.run_dir / "nginx.conf"
-        conf.write_text(
+        if not self.app_ports:
+            self.app_ports = [free_port() for _ in range(self.processes)]
+        shutil.copyfile(NOT_FOUND_PAGE, self.run_dir / "not-found.html")
+        (self.run_dir / "nginx.conf").write_text(
             nginx_config(
                 self.app_ports,
                 listen=self.listen,
                 port=self.port,
                 run_dir=self.run_dir,
+                static_dir=build_static_files(self.static_dir or self.run_dir / "static"),
                 max_upload_mb=int(config.get("server", {}).get("maxUploadSize", 200)),
                 expose_upstream=self.expose_upstream,
             )
         )
-        self.nginx = subprocess.Popen(
-            [NGINX, "-p", str(self.run_dir), "-c", str(conf)],
-            stdout=subprocess.DEVNULL,
-            stderr=(self.run_dir / "nginx-stderr.log").open("ab"),
+        flags = streamlit_flags(config)
+        commands = [
+            app_command(app_port, flags=flags, extra_flags=self.extra_flags)
+            for app_port in self.app_ports
+        ]
+        supervisor_conf = self.run_dir / "supervisord.conf"
+        supervisor_conf.write_text(
+            supervisord_config(commands, run_dir=self.run_dir, environment=app_settings())
         )
-        wait_healthy(self.url, self.nginx, HEALTH_TIMEOUT_S)
+        return supervisor_conf
+
+    def start(self) -> None:
+        """Configure, start supervisord, and wait until every app and nginx answer."""
+        if shutil.which(NGINX) is None:
+            raise RuntimeError("nginx not found: apt-get install -y nginx")
+        supervisor_conf = self.configure()
+        self.supervisor = subprocess.Popen(
+            [sys.executable, "-m", "supervisor.supervisord", "-n", "-c", str(supervisor_conf)],
+            env={**os.environ, "STREAMLIT_SERVER_COOKIE_SECRET": self.cookie_secret},
+            stdout=subprocess.DEVNULL,
+            stderr=(self.run_dir / "supervisord-stderr.log").open("ab"),
+        )
+        for app_port in self.app_ports:
+            wait_healthy(f"http://127.0.0.1:{app_port}", self.supervisor, HEALTH_TIMEOUT_S)
+        wait_healthy(self.url, self.supervisor, HEALTH_TIMEOUT_S)
         self.write_state()
+
+    def _rpc(self):
+        from supervisor.xmlrpc import SupervisorTransport
+
+        socket_url = f"unix://{self.run_dir / 'supervisor.sock'}"
+        transport = SupervisorTransport(None, None, socket_url)
+        return xmlrpc.client.ServerProxy("http://127.0.0.1", transport=transport).supervisor
+
+    def pids(self) -> dict[str, int]:
+        """Process id of each program supervisord runs (``app-0``, ..., ``nginx``); 0 if down."""
+        return {info["name"]: info["pid"] for info in self._rpc().getAllProcessInfo()}
+
+    def app_pids(self) -> list[int]:
+        """Process ids of the app processes, in port order."""
+        pids = self.pids()
+        return [pids[f"app-{index}"] for index in range(len(self.app_ports))]
 
     def write_state(self) -> None:
         """Write ``serve.json``: URL, app ports and the process ids of apps and nginx."""
         state = {
             "url": self.url,
             "app_ports": self.app_ports,
-            "app_pids": [process.pid for process in self.apps],
-            "nginx_pid": self.nginx.pid if self.nginx else None,
+            "app_pids": self.app_pids(),
+            "nginx_pid": self.pids()["nginx"],
+            "supervisord_pid": self.supervisor.pid if self.supervisor else None,
         }
         (self.run_dir / "serve.json").write_text(json.dumps(state, indent=2))
 
-    def restart_dead_apps(self) -> list[int]:
-        """Start again, on the same port, every app process that has exited; their indices."""
-        restarted = [index for index, process in enumerate(self.apps) if process.poll() is not None]
-        for index in restarted:
-            self.apps[index] = self._start_app(index)
-        if restarted:
-            self.write_state()
-        return restarted
-
     def stop(self) -> None:
-        """Stop nginx and every app process (SIGTERM, then SIGKILL after 10 s)."""
-        stop_processes(self.nginx, *self.apps)
+        """Stop supervisord, which stops nginx and every app process first."""
+        stop_processes(self.supervisor, grace_s=30.0)
 
 
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -389,8 +718,25 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
         type=Path,
         help="file holding the shared cookie secret (default: a fresh random secret)",
     )
-    parser.add_argument("--run-dir", type=Path, help="folder for nginx.conf, logs, serve.json")
-    parser.add_argument("--no-restart", action="store_true", help="leave dead processes dead")
+    parser.add_argument("--run-dir", type=Path, help="folder for the configuration and logs")
+    parser.add_argument(
+        "--static-dir",
+        type=Path,
+        help="folder for the frontend's files and their gzips, kept between starts "
+        "(default: in the run folder)",
+    )
+    parser.add_argument(
+        "--app-ports",
+        type=int,
+        nargs="+",
+        metavar="PORT",
+        help="loopback ports of the app processes (default: free ones)",
+    )
+    parser.add_argument(
+        "--configure-only",
+        action="store_true",
+        help="write the run folder and print the supervisord command, without starting it",
+    )
     parser.add_argument(
         "--expose-upstream",
         action="store_true",
@@ -414,18 +760,22 @@ def main(argv: list[str] | None = None) -> int:
         name, _, value = item.partition("=")
         extra += [f"--{name.removeprefix('--')}", value]
     deployment = Deployment(
-        processes=args.processes,
+        processes=len(args.app_ports) if args.app_ports else args.processes,
         listen=args.listen,
         port=args.port,
         config_path=args.config,
         extra_flags=tuple(extra),
         expose_upstream=args.expose_upstream,
         run_dir=args.run_dir,
+        static_dir=args.static_dir,
+        app_ports=list(args.app_ports or []),
     )
     if args.cookie_secret_file:
         deployment.cookie_secret = args.cookie_secret_file.read_text().strip()
-    if args.run_dir:
-        args.run_dir.mkdir(parents=True, exist_ok=True)
+    if args.configure_only:
+        conf = deployment.configure()
+        print(f"STREAMLIT_SERVER_COOKIE_SECRET=... supervisord -n -c {conf}")
+        return 0
 
     def _stop(signum, frame):
         raise KeyboardInterrupt
@@ -434,19 +784,14 @@ def main(argv: list[str] | None = None) -> int:
     try:
         deployment.start()
         print(
-            f"sdofweb: {args.processes} app processes on ports {deployment.app_ports}, "
-            f"nginx on {args.listen}:{args.port}; open {deployment.url}\n"
+            f"sdofweb: {deployment.processes} app processes on ports {deployment.app_ports}, "
+            f"nginx on {args.listen}:{args.port}, all under supervisord; open {deployment.url}\n"
             f"run folder: {deployment.run_dir}",
             flush=True,
         )
-        while True:
-            time.sleep(1.0)
-            if deployment.nginx.poll() is not None:
-                print("sdofweb: nginx exited; stopping", file=sys.stderr, flush=True)
-                return 1
-            if not args.no_restart:
-                for index in deployment.restart_dead_apps():
-                    print(f"sdofweb: app process {index} died; restarted", flush=True)
+        deployment.supervisor.wait()
+        print("sdofweb: supervisord exited; stopping", file=sys.stderr, flush=True)
+        return 1
     except KeyboardInterrupt:
         return 0
     finally:

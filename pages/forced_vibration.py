@@ -6,9 +6,11 @@ import streamlit as st
 
 from sdofweb import energy, phenomena, transmissibility
 from sdofweb.app import parameters, ui
+from sdofweb.app.charts import sweep
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
+from sdofweb.frequency import undamped_resonance
 
 shell.ensure()
 
@@ -35,7 +37,7 @@ t = config.times()
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
 at_resonance = math.isclose(omega, osc.omega_n, rel_tol=1e-9)
 envelope, events, facts, period = None, [], [], None
-if osc.c == 0.0 and omega == osc.omega_n:
+if undamped_resonance(osc, omega):
     envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "linear growth P₀t/(2mωn)")
     facts.append(
         f"Undamped resonance: no steady state; the amplitude grows at P₀/(2mωn) = "
@@ -57,15 +59,31 @@ elif at_resonance and osc.zeta < 0.3:
 if envelope is not None and (config.x0 or config.v0):
     envelope = None
     facts.append("The envelope drawn assumes a start from rest: set x₀ = v₀ = 0 to see it.")
+kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0}
+swept = [
+    energy.motion(
+        osc,
+        t=sweep.sweep_times(t, most=charts_teaching.FORCED_SWEEP_SAMPLES),
+        omega=beta * osc.omega_n,
+        **kwargs,
+    )
+    for beta in charts_teaching.SWEEP_BETAS
+]
 figure = charts_teaching.forced_figure(
-    response, P0=P0, omega=omega, envelope=envelope, events=events
+    response,
+    P0=P0,
+    omega=omega,
+    envelope=envelope,
+    events=events,
+    swept=swept,
+    beta_now=omega / osc.omega_n,
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)
 for fact in facts:
     st.markdown(fact)
 
-if not (osc.c == 0.0 and omega == osc.omega_n):
+if not undamped_resonance(osc, omega):
     amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
     columns = st.columns(3)
     columns[0].metric("steady amplitude X = P₀|H|", f"{amplitude:.4g} m")

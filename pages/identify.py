@@ -12,11 +12,11 @@ shell.ensure()
 
 st.title("Lab: identify from a free decay")
 st.markdown(
-    "Record a free decay (displacement, velocity or acceleration). The peaks give the logarithmic "
-    r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles, hence ζ, $\omega_d$ and "
-    r"$\omega_n$; a least-squares fit of $A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to "
-    "every sample refines them, with standard errors. The same ζ and ωₙ come out of any of the "
-    "three quantities."
+    "Record a free decay (displacement, velocity or acceleration). A least-squares fit of "
+    r"$A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to every sample gives ζ, $\omega_d$ "
+    r"and $\omega_n$ with standard errors; the peaks give the classroom estimate, the logarithmic "
+    r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles. The same ζ and ωₙ come out of "
+    "any of the three quantities. Noise, beats or a forced vibration are refused, not fitted."
 )
 source = ui_lab.record_source()
 if source is None:
@@ -51,10 +51,14 @@ window = crop_column.slider(
     key="crop",
 )
 detrend = detrend_column.radio(
-    "Remove before finding the peaks",
+    "Peaks measured from",
     identification.DETRENDS,
-    format_func={"none": "nothing", "mean": "the mean", "linear": "a straight line"}.get,
-    index=1,
+    format_func={
+        "equilibrium": "the fitted equilibrium",
+        "none": "zero",
+        "mean": "the mean",
+        "linear": "a straight line",
+    }.get,
     key="detrend",
     horizontal=True,
 )
@@ -76,6 +80,8 @@ result = ui_lab.attempt(
     )
 )
 fit = result.fit
+for remark in result.warnings:
+    st.warning(remark, icon=":material/warning:")
 caption = (
     f"The record, the window analysed and the fit: ζ = {fit.zeta:.4g}, ωn = {fit.omega_n:.4g} "
     f"rad/s, ωd = {fit.omega_d:.4g} rad/s; residual rms {fit.rms_residual:.3g} {record.unit}."
@@ -87,6 +93,7 @@ rows += [
     for name, peaks, fitted in charts_lab.identification_rows(result)
 ]
 st.markdown("\n".join(rows))
+st.info(result.advice, icon=":material/info:")
 st.caption(
     f"{result.t.size} samples at {record.sample_rate:.5g} Hz from {window[0]:.4g} s to "
     f"{window[1]:.4g} s; the standard errors assume white noise (rms residual "
@@ -107,17 +114,4 @@ st.button(
     kwargs={"m": system.m, "c": system.c, "k": system.k},
 )
 if example is not None:
-    with st.expander("Reveal the true system behind this example"):
-        truth = example.truth
-        lines = ["| quantity | true | identified | error |", "|---|---|---|---|"]
-        for name, true, found in (
-            ("ζ (–)", truth["zeta"], fit.zeta),
-            ("ωₙ (rad/s)", truth["omega_n"], fit.omega_n),
-            ("k (N/m)", truth["k"], system.k),
-            ("c (N·s/m)", truth["c"], system.c),
-        ):
-            lines.append(
-                f"| {name} | {true:.6g} | {found:.6g} | {100 * (found / true - 1):+.2g} % |"
-            )
-        st.markdown("\n".join(lines))
-        st.caption(f"Noise added: standard deviation {truth['noise_std']:g} in the file's unit.")
+    ui_lab.reveal_truth(example, fit, system)

@@ -16,10 +16,40 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+from scipy import constants
+
 from sdofweb import _checks
 
-#: Standard acceleration of gravity, in m/s² (the CGPM 1901 conventional value, exact).
-STANDARD_GRAVITY = 9.80665
+__all__ = [
+    "EFFECTIVE_MASS_FACTORS",
+    "MATERIALS",
+    "STANDARD_GRAVITY",
+    "STIFFNESS_FORMULAS",
+    "ElementModel",
+    "Material",
+    "Section",
+    "axial_rod_stiffness",
+    "cantilever_stiffness",
+    "circular_section",
+    "coil_spring_mass",
+    "coil_spring_stiffness",
+    "effective_mass",
+    "element_model",
+    "fixed_fixed_stiffness",
+    "natural_frequency_from_deflection",
+    "prismatic_mass",
+    "rectangular_section",
+    "shaft_polar_inertia",
+    "simply_supported_stiffness",
+    "springs_in_parallel",
+    "springs_in_series",
+    "static_deflection",
+    "torsional_shaft_stiffness",
+    "tube_section",
+]
+
+#: Standard acceleration of gravity, in m/s² (scipy.constants.g: the CGPM 1901 value, exact).
+STANDARD_GRAVITY: float = constants.g
 
 #: Σ 1/n⁵ over odd n = (31/32) ζ(5), dimensionless (ζ(5) = 1.036927755143369926...).
 _ODD_ZETA_5 = 31.0 / 32.0 * 1.0369277551433699263
@@ -414,7 +444,8 @@ def static_deflection(m: float, k: float, g: float = STANDARD_GRAVITY) -> float:
     k : float
         Stiffness in N/m, > 0.
     g : float, optional
-        Acceleration of gravity in m/s², > 0 (default :data:`STANDARD_GRAVITY`).
+        Acceleration of gravity in m/s², >= 0 (default :data:`STANDARD_GRAVITY`; 0 without
+        gravity).
 
     Returns
     -------
@@ -424,11 +455,11 @@ def static_deflection(m: float, k: float, g: float = STANDARD_GRAVITY) -> float:
     Raises
     ------
     ValueError
-        If a parameter is not finite and > 0.
+        If m or k is not finite and > 0, or g is negative or not finite.
     """
     m = _checks.positive("m", m)
     k = _checks.positive("k", k)
-    return m * _checks.positive("g", g) / k
+    return m * _checks.non_negative("g", g) / k
 
 
 def natural_frequency_from_deflection(deflection: float, g: float = STANDARD_GRAVITY) -> float:
@@ -693,9 +724,9 @@ def element_model(
             f"element must be one of {sorted(EFFECTIVE_MASS_FACTORS)}, got {element!r}"
         )
     if element == "coil spring":
-        geometry = (wire_diameter, coil_diameter, active_coils)
-        if None in geometry:
+        if wire_diameter is None or coil_diameter is None or active_coils is None:
             raise ValueError("a coil spring needs wire_diameter, coil_diameter and active_coils")
+        geometry = (wire_diameter, coil_diameter, active_coils)
         stiffness = coil_spring_stiffness(material.shear_modulus, *geometry)
         return ElementModel(element, stiffness, coil_spring_mass(material.density, *geometry))
     if section is None or length is None:

@@ -18,10 +18,19 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from sdofweb import _checks
-from sdofweb.frequency import frequency_response
+from sdofweb.frequency import frequency_response, undamped_resonance
 from sdofweb.oscillator import Oscillator
+
+__all__ = [
+    "ForcedResponse",
+    "Response",
+    "forced_response",
+    "free_response",
+    "velocity_zero_time",
+]
 
 
 def _read_only(array: np.ndarray) -> np.ndarray:
@@ -63,8 +72,9 @@ class ForcedResponse(Response):
     ----------
     steady : Response
         The steady-state (particular) part P0 |H| sin(ωt − ψ). At undamped resonance
-        (c = 0 and k = mω²) no steady state exists and this is the particular solution
-        −(P0 t / 2mω) cos(ωt), whose amplitude grows linearly.
+        (c = 0 and k = mω² to within the rounding of the inputs, as at ω = ωn:
+        :func:`sdofweb.frequency.undamped_resonance`) no steady state exists and this is the
+        particular solution −(P0 t / 2mω) cos(ωt), whose amplitude grows linearly.
     transient : Response
         The free response that makes steady + transient meet the initial conditions.
 
@@ -194,7 +204,7 @@ def _harmonic_kernel(
     return (h - near) / (p2 - z)
 
 
-def free_response(osc: Oscillator, *, x0: float, v0: float, t: np.ndarray) -> Response:
+def free_response(osc: Oscillator, *, x0: float, v0: float, t: ArrayLike) -> Response:
     """Exact free response of m x'' + c x' + k x = 0.
 
     Every input is limited to |value| <= 1e30 in SI units; m and k >= 1e-30.
@@ -321,7 +331,7 @@ def forced_response(
     *,
     P0: float,
     omega: float,
-    t: np.ndarray,
+    t: ArrayLike,
     x0: float = 0.0,
     v0: float = 0.0,
 ) -> ForcedResponse:
@@ -349,8 +359,8 @@ def forced_response(
     ForcedResponse
         The total x (m), v (m/s), a (m/s²) shaped like ``t``, exact through resonance and critical
         damping, with ``steady`` and ``transient`` parts whose sum is the total. At undamped
-        resonance (c = 0, ω = ωn) ``steady`` is the growing particular solution
-        −(P0 ωn t / 2k) cos(ωn t).
+        resonance (c = 0, ω = ωn to within the rounding of the inputs) ``steady`` is the growing
+        particular solution −(P0 ωn t / 2k) cos(ωn t).
 
     Raises
     ------
@@ -374,7 +384,7 @@ def _forced(
     basis, kernels = _free_basis(osc, t)
     phase = omega * t
     forcing = np.stack((np.cos(phase), np.sin(phase)))
-    if not np.isfinite(frequency_response(osc, omega)):  # undamped resonance: no steady state
+    if undamped_resonance(osc, omega):  # no steady state
         steady = _resonant_particular(osc, P0, omega, t, forcing)
         x_p0, v_p0 = 0.0, -P0 / (2.0 * osc.m * omega)
     else:
@@ -393,7 +403,10 @@ def _forced(
     else:
         total = transient + steady
     _checks.in_float64("the response", total, steady, transient)
-    return ForcedResponse(t, *total, steady=Response(t, *steady), transient=Response(t, *transient))
+    x, v, a = total
+    return ForcedResponse(
+        t, x, v, a, steady=Response(t, *steady), transient=Response(t, *transient)
+    )
 
 
 def _parts_cancel(osc: Oscillator, omega: float, t: np.ndarray) -> bool:

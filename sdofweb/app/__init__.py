@@ -6,10 +6,20 @@ Installed with the ``app`` extra (``pip install "sdofweb[app]"``). Its layers, f
   URL form of a configuration (numpy only);
 - :mod:`sdofweb.app.derived` and :mod:`sdofweb.app.content`: the derived-quantity table, the
   teaching text, captions, equations and exercises (numpy only);
-- :mod:`sdofweb.app.mechanism`: the geometry of the drawn mass, spring and damper (numpy only);
+- :mod:`sdofweb.app.mechanism`: the geometry and timing of the animated mass, spring and damper
+  (numpy only);
 - :mod:`sdofweb.app.charts`: Plotly figures, no Streamlit;
 - :mod:`sdofweb.app.ui`: the only modules that import Streamlit.
 
 The core (every ``sdofweb`` module outside this package) never imports from here; the
 ``[tool.importlinter]`` contracts in ``pyproject.toml`` hold the direction in the tests.
 """
+
+import importlib.util
+
+_MISSING = [name for name in ("streamlit", "plotly") if importlib.util.find_spec(name) is None]
+if _MISSING:
+    raise ImportError(
+        f"sdofweb.app needs {' and '.join(_MISSING)}, which the core does not install: "
+        'pip install "sdofweb[app]"'
+    )

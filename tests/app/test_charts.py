@@ -98,7 +98,7 @@ def test_family_is_the_papers_fig_7_1():
     assert len(family) == 2 * len(charts.FAMILY_ZETAS)
     beta, gain = trace_xy(family[0])  # ζ = 0.1
     assert beta[0] == pytest.approx(0.1) and beta[-1] == pytest.approx(10.0)
-    assert gain.max() == pytest.approx(1.0 / (2 * 0.1 * math.sqrt(0.99)), rel=0.01)
+    assert gain.max() == pytest.approx(1.0 / (2 * 0.1 * math.sqrt(0.99)), rel=0.01, abs=0)
     for trace in family[len(charts.FAMILY_ZETAS) :]:  # every phase curve passes 90° at β = 1
         beta, lag = trace_xy(trace)
         assert np.interp(0.0, np.log(beta), lag) == pytest.approx(90.0, abs=0.5)
@@ -140,7 +140,9 @@ def test_sharp_peak_is_drawn_at_full_height_and_named_in_the_legend():
     fig = charts.frequency_response_figure(osc, 2.0)
     data = figure(fig.to_json())["data"]
     gain = trace_xy(next(t for t in data if t.get("legendgroup") == "system"))[1]
-    assert np.nanmax(gain) == pytest.approx(1.0 / (2 * 0.001 * math.sqrt(1 - 1e-6)), rel=1e-9)
+    assert np.nanmax(gain) == pytest.approx(
+        1.0 / (2 * 0.001 * math.sqrt(1 - 1e-6)), rel=1e-9, abs=0
+    )
     # No text over the plot, where it covered the peak on a phone: the legend names it.
     assert not fig.layout.annotations
     assert any(t["name"].startswith("peak k|H| = 500 at β = 1") for t in data)
@@ -152,5 +154,5 @@ def test_sharp_peak_is_drawn_at_full_height_and_named_in_the_legend():
 def test_a_system_without_a_finite_peak_says_so_in_the_legend(zeta, said):
     fig = charts.frequency_response_figure(Oscillator.from_zeta(m=1.0, k=1.0, zeta=zeta), 2.0)
     names = [t["name"] for t in figure(fig.to_json())["data"]]
-    assert f"this system, ζ = {zeta:g} {said}" in names
+    assert f"this system (sidebar), ζ = {zeta:g} {said}" in names
     assert not any(name.startswith("peak") for name in names)

@@ -3,17 +3,23 @@
 from __future__ import annotations
 
 import builtins
+import html
 import math
+import re
 import time
 from pathlib import Path
 
+import markdown_it
 import numpy as np
 import pytest
+from hypothesis import example, given
+from hypothesis import strategies as hs
 from plotly_spec import decode, figure
 from streamlit.testing.v1 import AppTest
 
 from sdofweb import beams, examples, identification, measurement
 from sdofweb.app.charts import lab as charts_lab
+from sdofweb.app.ui.lab import markdown_text
 from sdofweb.measurement import MAX_BYTES
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -53,6 +59,11 @@ def text(at: AppTest) -> str:
     return "\n".join(str(getattr(e, "value", "")) for kind in kinds for e in getattr(at, kind))
 
 
+def shown(markdown: str) -> str:
+    """The text a Markdown body shows: backslash escapes resolved, invisible word joiners gone."""
+    return re.sub(r"\\(.)", r"\1", markdown).replace("\u2060", "")
+
+
 def core_message(data, **options) -> str:
     with pytest.raises(ValueError) as error:
         record = measurement.read_record(data, **options)
@@ -82,13 +93,14 @@ def test_examples_show_the_cores_identification(identify_page, name):
     for value, error in ((fit.zeta, fit.zeta_se), (fit.omega_n, fit.omega_n_se)):
         assert charts_lab.value_with_error(value, error) in shown
     # ... and within the core tests' tolerances of the true system.
-    assert fit.omega_n == pytest.approx(example.truth["omega_n"], rel=5e-3)
-    assert fit.zeta == pytest.approx(example.truth["zeta"], rel=5e-2)
+    assert fit.omega_n == pytest.approx(example.truth["omega_n"], rel=5e-3, abs=0)
+    assert fit.zeta == pytest.approx(example.truth["zeta"], rel=5e-2, abs=0)
     decay = charts(at)["decay_chart"]
     np.testing.assert_array_equal(decode(decay["data"][3]["x"]), result.decrement.peak_times)
     system = identification.oscillator_from_mass(example.truth["m"], fit.omega_n, fit.zeta)
     metrics = {m.label: m.value for m in at.metric}
     assert metrics["stiffness k = m ωₙ²"] == f"{system.k:.5g} N/m"
+    assert result.advice in [i.value for i in at.info]  # which estimate to trust, and why
     assert "Reveal the true system" in at.expander[0].label
     assert f"{example.truth['zeta']:.6g}" in at.expander[0].markdown[0].value
 
@@ -110,10 +122,10 @@ def test_crop_detrend_and_cycles_reach_the_core(identify_page):
     assert "over n = 5 cycles" in text(at)
     assert f"{result.decrement.log_decrement:.5g}" in text(at)
     at.number_input(key="n_cycles").set_value(500).run()
-    assert len(at.warning) == 1 and "choose n_cycles <=" in at.warning[0].value
+    assert len(at.warning) == 1 and "choose n_cycles <=" in shown(at.warning[0].value)
     at.number_input(key="n_cycles").set_value(None).run()
     at.slider(key="crop").set_value((0.0, 3.0)).run()
-    at.radio(key="detrend").set_value("mean").run()
+    at.radio(key="detrend").set_value("equilibrium").run()
 
 
 def test_load_into_sidebar_and_the_added_mass_method(identify_page):
@@ -125,9 +137,9 @@ def test_load_into_sidebar_and_the_added_mass_method(identify_page):
     record = measurement.read_record(example.data, **example.read_options)
     fit = identification.identify_free_decay(record.t, record.y).fit
     system = identification.oscillator_from_mass(0.2, fit.omega_n, fit.zeta)
-    assert at.session_state["m"] == pytest.approx(system.m, rel=1e-12)
-    assert at.session_state["c"] == pytest.approx(system.c, rel=1e-12)
-    assert at.session_state["k"] == pytest.approx(system.k, rel=1e-12)
+    assert at.session_state["m"] == pytest.approx(system.m, rel=1e-12, abs=0)
+    assert at.session_state["c"] == pytest.approx(system.c, rel=1e-12, abs=0)
+    assert at.session_state["k"] == pytest.approx(system.k, rel=1e-12, abs=0)
     assert at.session_state["damping_mode"] == "c"
     at.radio(key="mass_method").set_value("added").run()
     assert any("measure f₂" in i.value for i in at.info)
@@ -141,7 +153,7 @@ def test_load_into_sidebar_and_the_added_mass_method(identify_page):
     assert metrics["mass m"] == f"{m:.5g} kg"
     assert metrics["stiffness k = m ωₙ²"] == f"{m * (2 * math.pi * f1) ** 2:.5g} N/m"
     at.number_input(key="f2").set_value(60.0).run()  # above f₁: the core's message
-    assert len(at.warning) == 1 and "adding mass lowers the frequency" in at.warning[0].value
+    assert len(at.warning) == 1 and "adding mass lowers the frequency" in shown(at.warning[0].value)
     at.radio(key="mass_method").set_value("known").run()
 
 
@@ -176,7 +188,13 @@ BAD_FILES = {
     + "".join(f"{a:.2f},{b:.5f}\n".replace(".", ",") for a, b in zip(T, X, strict=True)),
     "time not increasing": _csv(t=np.where(np.arange(T.size) == 50, T[48], T)),
     "a gap in the sampling": _csv(t=np.where(T > 2.0, T + 1.0, T)),
-    "too short for two peaks": _csv(t=T[:60], y=np.exp(-T[:60])),
+    "no oscillation": _csv(t=T[:60], y=np.exp(-T[:60])),
+    "one cycle": _csv(t=T[:50], y=X[:50]),
+    "filtered noise": _csv(
+        t=np.arange(2001) * 0.002,
+        y=np.convolve(np.random.default_rng(1095).standard_normal(2020), np.ones(20) / 20, "valid"),
+    ),
+    "two undamped tones": _csv(t=T, y=np.cos(40 * T) + np.cos(44 * T)),
     "ragged line": GOOD.replace(f"\n{T[9]:.6g},", f"\n{T[9]:.6g},1,"),
 }
 
@@ -198,9 +216,34 @@ def test_bad_upload_gives_one_line_warning(upload_page, case):
     at = _upload(upload_page, f"{case}.csv", BAD_FILES[case].encode())
     healthy(at)
     assert len(at.warning) == 1, [w.value for w in at.warning]
-    assert at.warning[0].value == core_message(BAD_FILES[case])
+    assert at.warning[0].value == markdown_text(core_message(BAD_FILES[case]))
     assert "\n" not in at.warning[0].value
     assert not at.get("plotly_chart")
+
+
+def test_markdown_in_a_bad_file_reaches_the_page_escaped(upload_page):
+    # Issue 17: cell and header text was rendered as Markdown (an image fetched, a link).
+    header = "t,![x](http://127.0.0.1:8699/hdr.png) [click me](http://e.org) *b* $x$"
+    data = GOOD.replace("t,x", header, 1).replace(
+        f"\n{T[7]:.6g},{X[7]:.6g}\n", f"\n{T[7]:.6g},<b>\n"
+    )
+    at = _upload(upload_page, "![x](http://127.0.0.1:8699/name.png).csv", data.encode())
+    healthy(at)
+    message = core_message(data)
+    assert "![x](http://127.0.0.1:8699/hdr.png)" in message and "'<b>'" in message
+    assert [w.value for w in at.warning] == [markdown_text(message)]
+    assert shown(at.warning[0].value) == message
+
+
+@given(hs.text(hs.characters(exclude_categories=("Cc", "Cs", "Zl", "Zp"))))
+@example("![x](http://127.0.0.1:8699/hdr.png) [click me](http://e.org) <http://e.org>")
+@example("*b* _i_ **s** `c` <b>h</b> &amp; &#42; \\* ~~s~~ [a]: http://e.org")
+def test_escaped_text_renders_as_itself_in_commonmark(text):
+    # markdown-it-py is CommonMark's reference parser in Python, independent of the helper.
+    rendered = markdown_it.MarkdownIt("commonmark").render(f"a {markdown_text(text)} b")
+    body = re.fullmatch(r"<p>([^<]*)</p>\n", rendered)
+    assert body is not None, rendered  # one paragraph of text: no tag of any kind
+    assert html.unescape(body.group(1)).replace("\u2060", "") == f"a {text} b"
 
 
 @pytest.fixture(scope="module")
@@ -215,7 +258,7 @@ def test_bad_paste_gives_one_line_warning(paste_page, case):
     at = paste_page
     at.text_area(key="paste").input(BAD_FILES[case]).run()
     healthy(at)
-    assert [w.value for w in at.warning] == [core_message(BAD_FILES[case])]
+    assert [w.value for w in at.warning] == [markdown_text(core_message(BAD_FILES[case]))]
 
 
 def test_empty_paste_asks_for_columns(paste_page):
@@ -230,8 +273,8 @@ def test_over_the_cap_is_refused_before_parsing(upload_page):
     at = _upload(upload_page, "huge.csv", huge)
     assert time.perf_counter() - begin < 5.0
     healthy(at)
-    assert [w.value for w in at.warning] == [core_message(huge)]
-    assert "over the 20.0 MB limit" in at.warning[0].value
+    assert [w.value for w in at.warning] == [markdown_text(core_message(huge))]
+    assert "over the 20.0 MB limit" in shown(at.warning[0].value)
     assert "at most 20 MB" in at.file_uploader(key="upload").label
 
 
@@ -252,7 +295,33 @@ def test_good_layouts_are_identified(upload_page, case, data, options):
     )
     fit = identification.identify_free_decay(record.t, record.y).fit
     assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
-    assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4)
+    assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4, abs=0)
+
+
+@pytest.mark.parametrize("scale", [1e-200, 1e154, 1e300])
+def test_values_near_the_float64_limits_are_identified(upload_page, scale):
+    # Issue 17: values at 1e154 or above gave an OverflowError box.
+    data = _csv(y=X * scale)
+    at = _upload(upload_page, "scaled.csv", data.encode())
+    healthy(at)
+    assert not at.warning
+    record = measurement.read_record(data)
+    fit = identification.identify_free_decay(record.t, record.y).fit
+    assert fit.zeta_se > 0 and charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+
+
+def test_two_cycles_in_40_samples_show_the_fit(upload_page):
+    # Issue 18: a 40-sample record of two cycles gave "fewer than two peaks" and no fit.
+    t = np.arange(40) * 0.0125
+    data = _csv(t=t, y=0.004 * np.exp(-0.4 * t) * np.cos(2 * np.pi * 4.0 * t))
+    at = _upload(upload_page, "short.csv", data.encode())
+    healthy(at)
+    assert not at.warning
+    record = measurement.read_record(data)
+    fit = identification.identify_free_decay(record.t, record.y).fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert any("needs two clear peaks" in i.value for i in at.info)
+    assert at.get("plotly_chart")
 
 
 def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
@@ -263,7 +332,7 @@ def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
     at = _upload(upload_page, "phone.csv", data.encode())
     healthy(at)
     note = measurement.read_record(data).notes[0]
-    assert [i.value for i in at.info] == [f"Note: {note}."]
+    assert at.info[0].value == f"Note: {note}."
     assert at.get("plotly_chart")
 
 
@@ -319,8 +388,8 @@ def test_default_cantilever_numbers_by_hand(beams_page):
     assert metrics["f₁ one-DOF, √(k/m_eff)/2π"] == f"{math.sqrt(k / m_eff) / (2 * math.pi):.6g} Hz"
     at.button(key="beam_to_sidebar").click().run()
     healthy(at)
-    assert at.session_state["k"] == pytest.approx(k, rel=1e-12)
-    assert at.session_state["m"] == pytest.approx(m_eff, rel=1e-12)
+    assert at.session_state["k"] == pytest.approx(k, rel=1e-12, abs=0)
+    assert at.session_state["m"] == pytest.approx(m_eff, rel=1e-12, abs=0)
 
 
 def test_beam_response_marks_the_sidebar_forcing(beams_page):
@@ -338,7 +407,7 @@ def test_beam_response_marks_the_sidebar_forcing(beams_page):
         E=207e9, I=0.025 * 0.005**3 / 12, rho=7800.0, A=0.025 * 0.005, length=0.5
     )
     expected = abs(beams.receptance(beam, 600.0, x_out=0.5, x_in=0.5, zeta=0.02))
-    assert decode(marker["y"])[0] == pytest.approx(expected, rel=1e-12)
+    assert decode(marker["y"])[0] == pytest.approx(expected, rel=1e-12, abs=0)
     assert "forcing ω = 600 rad/s" in marker["name"]
 
 
@@ -349,7 +418,7 @@ def test_sections_and_a_bad_tube(beams_page, shape):
     healthy(at)
     if shape == "tube":
         at.number_input(key="beam_di").set_value(25.0).run()
-        assert len(at.warning) == 1 and "inner_diameter must be < outer_diameter" in (
+        assert len(at.warning) == 1 and "inner_diameter must be < outer_diameter" in shown(
             at.warning[0].value
         )
         at.number_input(key="beam_di").set_value(16.0).run()

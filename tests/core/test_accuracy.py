@@ -25,9 +25,17 @@ from sdofweb import (
     frequency_response,
     phase_lag,
 )
+from sdofweb.frequency import RESONANCE_ULPS
 
 EPS = np.finfo(np.float64).eps
-TOLERANCE = 1e-12  # worst normwise relative error allowed against the reference
+TOLERANCE = 1e-12  # worst normwise relative error allowed against the reference, in any case
+# Each case is also held to what float64 achieves on it: sin, cos and exp of a rounded phase Ωt
+# err by about ε Ωt (DESIGN.md §3), so the floor of a response y is
+# ε max_t (1 + Ωt)|y(t)| / max_t |y(t)| normwise, Ω = max(ωn, ω) (phase_floor). Measured here
+# (2 cores, numpy 2.4.6): worst error / floor 1.9 total, 2.2 steady, 2.6 transient, 0.83 in the
+# near-resonance branch (ζ <= 1e-10, β within 1e-9 of 1), with medians 0.2 to 0.5. PHASE_ROUNDINGS
+# holds every case to 10 times its floor: 4x the worst, 12x near resonance, where a 50x loss fails.
+PHASE_ROUNDINGS = 10.0
 
 ZETAS = (0.0, 1e-10, 0.3, 1.0 - 1e-12, 1.0, 1.0 + 1e-12, 2.0, 10.0)
 BETAS = (0.001, 0.5, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 3.0, 10.0)
@@ -112,6 +120,24 @@ def well_conditioned(case: Case) -> bool:
 STEADY_CASES = [case for case in CASES if case.forced and well_conditioned(case)]
 
 
+def phase_floor(case: Case, parts: list[np.ndarray], scale: float) -> float:
+    """ε max_t (1 + Ωt) Σ|part(t)| / scale: the error of evaluating ``parts`` at phases Ωt that
+    were each rounded once, relative to ``scale``; Ω = max(ωn, ω) in rad/s."""
+    s = case.system
+    weight = 1.0 + max(math.sqrt(s.k / s.m), s.omega) * np.array(case.times)
+    size = np.max(weight * np.sum(np.abs(parts), axis=0))
+    return float(EPS * size / scale) if scale > 0.0 else 0.0
+
+
+def beyond_floor(errors: dict[str, float], floors: dict[str, float]) -> dict[str, float]:
+    """The quantities whose error exceeds min(TOLERANCE, PHASE_ROUNDINGS × floor), with it."""
+    return {
+        q: error
+        for q, error in errors.items()
+        if not error <= min(TOLERANCE, PHASE_ROUNDINGS * floors[q])
+    }
+
+
 @pytest.fixture(scope="module")
 def worst(accuracy_report):
     """Collects the worst error per check and prints it when the module ends."""
@@ -182,12 +208,18 @@ def test_reference_solves_the_initial_value_problem(system):
 
 @pytest.mark.parametrize("case", CASES, ids=[case.label for case in CASES])
 def test_response_matches_reference(case, worst):
-    """x, v, a within 1e-12 normwise of the exact response, free and forced, x0, v0 nonzero."""
+    """x, v, a within 10 phase floors (and 1e-12) normwise of the exact response, free and
+    forced, x0, v0 nonzero."""
     exact = reference(case.system, case.times)
     response = case.computed()
     errors = {q: normwise_error(getattr(response, q), getattr(exact, q)) for q in "xva"}
-    error = record(worst, "total x, v, a (normwise)", errors, case.label)
-    assert error <= TOLERANCE, (case.label, errors)
+    floors = {}
+    for q in "xva":
+        y = getattr(exact, q)
+        floors[q] = phase_floor(case, [y], float(np.max(np.abs(y))))
+    record(worst, "total x, v, a (normwise)", errors, case.label)
+    record(worst, "total / phase floor", {q: errors[q] / floors[q] for q in "xva"}, case.label)
+    assert not beyond_floor(errors, floors), (case.label, errors, floors)
 
 
 def test_steady_cases_leave_out_only_the_neighbourhood_of_undamped_resonance():
@@ -210,25 +242,51 @@ def test_steady_and_transient_match_reference(case, worst):
     """
     exact = reference(case.system, case.times)
     response = case.computed()
-    steady = {
-        q: normwise_error(getattr(response.steady, q), getattr(exact, q + "_s")) for q in "xva"
-    }
-    record(worst, "steady x, v, a (normwise)", steady, case.label)
-    transient = {}
+    steady, transient, steady_floors, transient_floors = {}, {}, {}, {}
     for q in "xva":
         exact_steady = getattr(exact, q + "_s")
         exact_transient = getattr(exact, q) - exact_steady
+        steady[q] = normwise_error(getattr(response.steady, q), exact_steady)
+        steady_floors[q] = phase_floor(case, [exact_steady], float(np.max(np.abs(exact_steady))))
         scale = max(np.max(np.abs(exact_transient)), np.max(np.abs(exact_steady)))
         error = np.max(np.abs(getattr(response.transient, q) - exact_transient))
         transient[q] = float(error / scale)
+        transient_floors[q] = phase_floor(case, [exact_transient, exact_steady], scale)
+    record(worst, "steady x, v, a (normwise)", steady, case.label)
     record(worst, "transient x, v, a (normwise, scaled by the parts)", transient, case.label)
-    assert max(steady.values()) <= TOLERANCE, (case.label, steady)
-    assert max(transient.values()) <= TOLERANCE, (case.label, transient)
+    record(
+        worst, "steady / phase floor", {q: steady[q] / steady_floors[q] for q in "xva"}, case.label
+    )
+    record(
+        worst,
+        "transient / phase floor",
+        {q: transient[q] / transient_floors[q] for q in "xva"},
+        case.label,
+    )
+    assert not beyond_floor(steady, steady_floors), (case.label, steady, steady_floors)
+    assert not beyond_floor(transient, transient_floors), (case.label, transient)
+
+
+def tuned_receptance(m: float, c: float, k: float, omega: float) -> tuple[mpmath.mpc, float]:
+    """Exact H (m/N) and its condition number, a detuning within the rounding of the inputs
+    (RESONANCE_ULPS ulps of k, as at ω = ωn rounded) taken as resonance, k = mω²."""
+    with mpmath.workdps(DIGITS):
+        detuning = mpmath.mpf(k) - mpmath.mpf(m) * mpmath.mpf(omega) ** 2
+        if abs(detuning) > RESONANCE_ULPS * EPS * k:
+            return receptance(m, c, k, omega), condition(m, c, k, omega)
+        damping = mpmath.mpf(c) * mpmath.mpf(omega)
+        if damping == 0:
+            return mpmath.mpc(mpmath.inf, 0), math.inf
+        size = mpmath.mpf(k) + mpmath.mpf(m) * mpmath.mpf(omega) ** 2 + damping
+        return 1 / mpmath.mpc(0, damping), float(size / damping)
 
 
 @pytest.mark.parametrize("m, k", SYSTEMS)
 def test_frequency_response_matches_reference(m, k, worst):
-    """H, k|H| and ψ = −arg H within a few roundings times the condition number of H."""
+    """H, k|H| and ψ = −arg H within a few roundings times the condition number of H.
+
+    At β = 1 for m = 3, k = 7, ω = ωn rounded detunes by 0.52 ulps of k: resonance.
+    """
     omega_n = math.sqrt(k / m)
     for zeta in ZETAS:
         osc = Oscillator(m=m, c=2.0 * zeta * math.sqrt(k * m), k=k)
@@ -236,8 +294,7 @@ def test_frequency_response_matches_reference(m, k, worst):
         H = frequency_response(osc, omega)
         gain, lag = amplification(osc, omega), phase_lag(osc, omega)
         for i, w in enumerate(omega.tolist()):
-            exact = receptance(m, osc.c, k, w)
-            kappa = condition(m, osc.c, k, w)
+            exact, kappa = tuned_receptance(m, osc.c, k, w)
             if math.isinf(kappa):  # undamped resonance: H is complex infinity, lag a quarter period
                 assert math.isinf(abs(H[i])) and math.isinf(gain[i])
                 assert lag[i] == pytest.approx(math.pi / 2, abs=1e-15)
@@ -271,6 +328,71 @@ def test_free_amplitude_phase_rebuilds_the_free_response():
         assert X >= 0.0 and -math.pi < phi <= math.pi
         assert normwise_error(rebuilt, exact.x) <= TOLERANCE
     assert Oscillator.from_zeta(m=3.0, k=7.0, zeta=1.0).free_amplitude_phase(0.3, 0.1) is None
+
+
+# --- resonance as a student reaches it: omega=osc.omega_n ---------------------------------------
+
+INTEGER_SYSTEMS = [(m, k) for m in range(1, 41) for k in range(1, 51)]
+
+
+def test_omega_n_is_undamped_resonance_for_every_integer_system():
+    """ω = ωn rounded, or 2π f_n, is resonance: H infinite, lag π/2 (k − mω² == 0 failed for ωn
+    in 993 of these 2,000 systems, giving |H| about 1e11 to 1e16 and a lag of 0 or π)."""
+    missed = []
+    for m, k in INTEGER_SYSTEMS:
+        osc = Oscillator(m=float(m), c=0.0, k=float(k))
+        for omega in (osc.omega_n, 2.0 * math.pi * osc.f_n):
+            H, lag = complex(frequency_response(osc, omega)), float(phase_lag(osc, omega))
+            if not (
+                math.isinf(abs(H)) and lag == math.pi / 2 and amplification(osc, omega) > 1e308
+            ):
+                missed.append((m, k, omega, H, lag))
+    assert not missed, f"{len(missed)} of {2 * len(INTEGER_SYSTEMS)} missed, first {missed[:3]}"
+
+
+def test_resonant_steady_part_at_omega_n_is_the_growing_particular_solution():
+    """m = 10, k = 100, ω = ωn rounded: steady = −(P0 t / 2mω) cos ωt (hand), not 1.4e12 m."""
+    osc = Oscillator(m=10.0, c=0.0, k=100.0)
+    omega = osc.omega_n
+    assert 100.0 - 10.0 * omega * omega != 0.0  # detuned by rounding alone
+    t = np.linspace(0.0, 2.0, 201)
+    r = forced_response(osc, P0=3.0, omega=omega, t=t, x0=0.1, v0=0.2)
+    growth = -3.0 / (2.0 * 10.0 * omega)
+    envelope = abs(growth) * t[-1]
+    assert_allclose(r.steady.x, growth * t * np.cos(omega * t), rtol=0, atol=4 * EPS * envelope)
+    assert_allclose(r.steady.x + r.transient.x, r.x, rtol=0, atol=1e-15)
+    with mpmath.workdps(DIGITS):  # the total at t = 2 s, for the exact ωn = √10
+        w = mpmath.sqrt(10)
+        exact = (3 / (2 * 100)) * (mpmath.sin(2 * w) - 2 * w * mpmath.cos(2 * w))
+        exact += 0.1 * mpmath.cos(2 * w) + 0.2 / w * mpmath.sin(2 * w)
+    assert r.x[-1] == pytest.approx(float(exact), rel=1e-14, abs=0)
+
+
+NEAR_RESONANCE = [
+    (m, k, zeta) for m, k in ((3.0, 7.0), (10.0, 100.0), (0.37, 4.1e3)) for zeta in (0.0, 1e-15)
+]
+
+
+@pytest.mark.parametrize(("m", "k", "zeta"), NEAR_RESONANCE)
+def test_receptance_beside_resonance_is_exact_to_rounding(m, k, zeta):
+    """ω = ωn (1 + jε), j = −60 ... 60: H within 4 roundings of the exact H of these float
+    inputs (mpmath), a detuning within RESONANCE_ULPS of k taken as resonance, where |H| = 1/(cω).
+
+    The detuning k − mω² is as small as the roundings of mω² (up to 0.5 ulp of k each): computed
+    directly, H was off by up to 36 % here at ζ = 1e-15, and finite at ζ = 0, β = 1."""
+    osc = Oscillator.from_zeta(m=m, k=k, zeta=zeta)
+    omega = osc.omega_n * (1.0 + EPS * np.arange(-60, 61))
+    H, lag = frequency_response(osc, omega), phase_lag(osc, omega)
+    worst_H = worst_lag = 0.0
+    for i, w in enumerate(omega.tolist()):
+        exact, _ = tuned_receptance(m, osc.c, k, w)
+        with mpmath.workdps(DIGITS):
+            if mpmath.isinf(exact.real):
+                assert math.isinf(abs(H[i])) and lag[i] == math.pi / 2
+                continue
+            worst_H = max(worst_H, float(abs(mpmath.mpc(complex(H[i])) - exact) / abs(exact)))
+            worst_lag = max(worst_lag, float(abs(lag[i] - abs(mpmath.arg(exact)))))
+    assert worst_H <= 4 * EPS and worst_lag <= 4 * EPS, (worst_H, worst_lag)
 
 
 # --- limits derived by hand -----------------------------------------------------------------
@@ -332,9 +454,9 @@ def test_amplification_beyond_float64_near_resonance_is_infinite():
     1/(2ζ) = 1e302, and off resonance, at β = 2, 1/|1 − β²| = 1/3 (hand)."""
     tiny = Oscillator(m=1e12, c=7.41691286169067e-309, k=1e12)
     assert_array_equal(amplification(tiny, [1.0]), [math.inf])
-    assert float(amplification(tiny, 2.0)) == pytest.approx(1.0 / 3.0, rel=1e-15)
+    assert float(amplification(tiny, 2.0)) == pytest.approx(1.0 / 3.0, rel=1e-15, abs=0)
     small = Oscillator(m=1e12, c=1e-290, k=1e12)
-    assert float(amplification(small, 1.0)) == pytest.approx(1e302, rel=1e-15)
+    assert float(amplification(small, 1.0)) == pytest.approx(1e302, rel=1e-15, abs=0)
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.3, 1.0, 4.0])
@@ -366,9 +488,11 @@ def test_phase_lag_limits():
     """ψ → 0 as ω → 0, ψ = π/2 at ω = ωn, ψ → π as ω → ∞; undamped 0 / π/2 / π."""
     damped = Oscillator(m=2.0, c=1.0, k=8.0)  # ωn = 2, ζ = 1/8
     assert phase_lag(damped, 0.0) == 0.0
-    assert phase_lag(damped, 1e-9) == pytest.approx(1e-9 * 1.0 / 8.0, rel=1e-9)  # ≈ cω/k
+    assert phase_lag(damped, 1e-9) == pytest.approx(1e-9 * 1.0 / 8.0, rel=1e-9, abs=0)  # ≈ cω/k
     assert phase_lag(damped, 2.0) == pytest.approx(math.pi / 2, abs=1e-15)
-    assert math.pi - phase_lag(damped, 1e9) == pytest.approx(1.0 / (2.0 * 1e9), rel=1e-6)  # c/mω
+    assert math.pi - phase_lag(damped, 1e9) == pytest.approx(
+        1.0 / (2.0 * 1e9), rel=1e-6, abs=0
+    )  # c/mω
     undamped = Oscillator(m=2.0, c=0.0, k=8.0)
     assert_array_equal(phase_lag(undamped, [0.0, 0.5, 1.999]), 0.0)
     assert_array_equal(phase_lag(undamped, [2.001, 10.0, 1e9]), math.pi)
@@ -389,16 +513,16 @@ def test_logarithmic_decrement_quality_factor_and_damped_frequency():
     """Fig. 4.1.1 (m=2, k=8, c=1): ζ = 1/8, so δ = 2π/√63, Q = 4, ωd = √63/4 by hand."""
     osc = Oscillator(m=2.0, c=1.0, k=8.0)
     assert osc.zeta == 0.125 and osc.omega_n == 2.0 and osc.c_critical == 8.0
-    assert osc.log_decrement == pytest.approx(2.0 * math.pi / math.sqrt(63.0), rel=4 * EPS)
-    assert osc.quality_factor == pytest.approx(4.0, rel=4 * EPS)
-    assert osc.omega_d == pytest.approx(math.sqrt(63.0) / 4.0, rel=4 * EPS)
-    assert osc.period_d == pytest.approx(8.0 * math.pi / math.sqrt(63.0), rel=4 * EPS)
-    assert osc.period_n == pytest.approx(math.pi, rel=4 * EPS)
-    assert osc.f_n == pytest.approx(1.0 / math.pi, rel=4 * EPS)
-    assert osc.sigma == pytest.approx(0.25, rel=4 * EPS)
+    assert osc.log_decrement == pytest.approx(2.0 * math.pi / math.sqrt(63.0), rel=4 * EPS, abs=0)
+    assert osc.quality_factor == pytest.approx(4.0, rel=4 * EPS, abs=0)
+    assert osc.omega_d == pytest.approx(math.sqrt(63.0) / 4.0, rel=4 * EPS, abs=0)
+    assert osc.period_d == pytest.approx(8.0 * math.pi / math.sqrt(63.0), rel=4 * EPS, abs=0)
+    assert osc.period_n == pytest.approx(math.pi, rel=4 * EPS, abs=0)
+    assert osc.f_n == pytest.approx(1.0 / math.pi, rel=4 * EPS, abs=0)
+    assert osc.sigma == pytest.approx(0.25, rel=4 * EPS, abs=0)
     light = Oscillator.from_zeta(m=1.0, k=1.0, zeta=0.3)
-    assert light.log_decrement == pytest.approx(0.6 * math.pi / math.sqrt(0.91), rel=8 * EPS)
-    assert light.quality_factor == pytest.approx(1.0 / 0.6, rel=4 * EPS)
+    assert light.log_decrement == pytest.approx(0.6 * math.pi / math.sqrt(0.91), rel=8 * EPS, abs=0)
+    assert light.quality_factor == pytest.approx(1.0 / 0.6, rel=4 * EPS, abs=0)
     assert Oscillator(m=1.0, c=0.0, k=1.0).quality_factor == math.inf
     for zeta in (1.0, 1.0 + 1e-12, 2.0, 10.0):
         heavy = Oscillator.from_zeta(m=3.0, k=7.0, zeta=zeta)

@@ -14,6 +14,8 @@ from scipy.integrate import quad
 from sdofweb import beams
 from sdofweb.beams import Beam
 
+EPS = np.finfo(float).eps
+
 # Published β_r L (Blevins, Formulas for Natural Frequency and Mode Shape, table 8-1), 10 decimals.
 PUBLISHED_ROOTS = {
     "clamped-free": [1.8751040687, 4.6940911330, 7.8547574382],
@@ -82,7 +84,9 @@ def test_from_section_steel_strip():
     )
     assert beam.EI == pytest.approx(200e9 * 0.025e-9 / 12)
     assert beam.mass == pytest.approx(7850.0 * 0.025e-3 * 0.3)
-    assert beams.natural_frequencies(beam, 1)[0] / (2 * math.pi) == pytest.approx(9.0599, rel=1e-4)
+    assert beams.natural_frequencies(beam, 1)[0] / (2 * math.pi) == pytest.approx(
+        9.0599, rel=1e-4, abs=0
+    )
 
 
 def _gauss_legendre(length: float, nodes: int) -> tuple[np.ndarray, np.ndarray]:
@@ -178,7 +182,7 @@ def test_tip_mass_zero_gives_the_bare_cantilever():
     beam = Beam(EI=4.0, mass_per_length=0.5, length=0.8)
     study = beams.tip_mass_study(beam, [0.0])
     expected = 1.8751040687**2 * math.sqrt(4.0 / (0.5 * 0.8**4))
-    assert study.omega_exact[0] == pytest.approx(expected, rel=1e-10)
+    assert study.omega_exact[0] == pytest.approx(expected, rel=1e-10, abs=0)
     assert study.omega_massless_beam[0] == math.inf
 
 
@@ -191,7 +195,51 @@ def test_tip_mass_root_matches_mpmath(mass_ratio):
     ours = beams.tip_mass_beta_l(mass_ratio)
     with mpmath.workdps(40):
         exact = float(mpmath.findroot(equation, mpmath.mpf(ours)))
-    assert ours == pytest.approx(exact, rel=1e-14)
+    assert ours == pytest.approx(exact, rel=1e-14, abs=0)
+
+
+def _tip_mass_root_by_mpmath(mass_ratio: float, guess: float) -> mpmath.mpf:
+    with mpmath.workdps(80):
+        mu = mpmath.mpf(mass_ratio)
+
+        def equation(x):
+            c, ch, s, sh = mpmath.cos(x), mpmath.cosh(x), mpmath.sin(x), mpmath.sinh(x)
+            return (1 + c * ch) + mu * x * (c * sh - s * ch)
+
+        return mpmath.findroot(equation, mpmath.mpf(guess))
+
+
+@pytest.mark.parametrize("mass_ratio", [5e-324, 1e-300, 1e-20, 3.7e-17, 3.8e-17, 1e-16])
+def test_a_vanishing_tip_mass_gives_the_bare_root(mass_ratio):
+    # Below M/m_beam = 3.8e-17 brentq refused: "f(a) and f(b) must have different signs".
+    ours = beams.tip_mass_beta_l(mass_ratio)
+    exact = _tip_mass_root_by_mpmath(mass_ratio, 1.875)
+    assert ours == pytest.approx(float(exact), rel=2 * EPS, abs=0)
+    study = beams.tip_mass_study(Beam(EI=4.0, mass_per_length=0.5, length=0.8), [1e-20])
+    assert study.omega_exact[0] == beams.tip_mass_study(Beam(4.0, 0.5, 0.8), [0.0]).omega_exact[0]
+
+
+@pytest.mark.parametrize("mass_ratio", [0.0, 1e-3, 1.0, 10.0, 1e3, 1e6, 1e9, 1e12, 1e20])
+def test_sdof_relative_error_matches_mpmath(mass_ratio):
+    # √(3/(μ + 33/140)) / (β₁L)² − 1 with the root to 80 digits. It falls as 8e-4/μ²; as a
+    # difference of the two frequencies it was rounding noise from μ = 1e6 on (−1.2e-16 at 1e9).
+    beam = Beam(EI=1.0, mass_per_length=1.0, length=1.0)  # m_beam = 1 kg
+    ours = float(beams.tip_mass_study(beam, [mass_ratio]).relative_error[0])
+    root = _tip_mass_root_by_mpmath(mass_ratio, beams.tip_mass_beta_l(mass_ratio))
+    with mpmath.workdps(80):
+        exact = mpmath.sqrt(3 / (mpmath.mpf(mass_ratio) + mpmath.mpf(33) / 140)) / root**2 - 1
+    assert ours == pytest.approx(float(exact), rel=8 * EPS, abs=0)
+
+
+@pytest.mark.parametrize("tolerance", [1e-6, 1e-16, 1e-20])
+def test_sdof_valid_from_a_tiny_tolerance(tolerance):
+    # Judged by the frequencies' difference, 1e-16 gave M/m_beam = 7.0e6 (the error there is
+    # 1.6e-17) and 1e-20 gave 7.1e6 (1.6e-17 again): rounding noise, not the estimate's error.
+    ratio = beams.sdof_valid_from(tolerance)
+    root = _tip_mass_root_by_mpmath(ratio, beams.tip_mass_beta_l(ratio))
+    with mpmath.workdps(80):
+        exact = mpmath.sqrt(3 / (mpmath.mpf(ratio) + mpmath.mpf(33) / 140)) / root**2 - 1
+    assert float(exact) == pytest.approx(tolerance, rel=1e-9, abs=0)
 
 
 def test_tip_mass_published_value():
@@ -209,18 +257,18 @@ def test_heavy_tip_mass_approaches_the_sdof_estimate():
     # By hand: ω² → 3EI / (L³ (M + 33/140 m_beam)) as M / m_beam → ∞.
     heavy = ratios[-1] * beam.mass
     assert study.omega_exact[-1] == pytest.approx(
-        math.sqrt(3 * 2.0 / (1.1**3 * (heavy + 33 / 140 * beam.mass))), rel=1e-12
+        math.sqrt(3 * 2.0 / (1.1**3 * (heavy + 33 / 140 * beam.mass))), rel=1e-12, abs=0
     )
     # And ignoring the beam's mass errs by about (33/140)/(2 M/m_beam) when M ≫ m_beam.
     massless_error = study.omega_massless_beam / study.omega_exact - 1.0
-    assert massless_error[3] == pytest.approx(33 / 140 / 2 / 1e3, rel=1e-2)
+    assert massless_error[3] == pytest.approx(33 / 140 / 2 / 1e3, rel=1e-2, abs=0)
 
 
 def test_sdof_estimate_is_rayleighs_at_zero_tip_mass():
     # Rayleigh's quotient with the static deflection shape: ω²ρA L⁴/EI = 3·140/33, above 1.8751⁴.
     study = beams.tip_mass_study(Beam(EI=1.0, mass_per_length=1.0, length=1.0), [0.0])
     assert study.relative_error[0] == pytest.approx(
-        math.sqrt(3 * 140 / 33) / 1.8751040687**2 - 1, rel=1e-9
+        math.sqrt(3 * 140 / 33) / 1.8751040687**2 - 1, rel=1e-9, abs=0
     )
     assert 0.0146 < study.relative_error[0] < 0.0147
 
@@ -249,14 +297,14 @@ def test_receptance_at_first_resonance_is_the_first_mode():
     omega_1 = beams.natural_frequencies(beam, 1)[0]
     alpha = beams.receptance(beam, omega_1, x_out=1.0, x_in=1.0, zeta=zeta, n_modes=50)
     # Tip φ1(L)² = 4/m for a cantilever; at resonance the first term is 4 / (2iζ ω1²).
-    assert alpha == pytest.approx(4.0 / (2j * zeta * omega_1**2), rel=2e-3)
+    assert alpha == pytest.approx(4.0 / (2j * zeta * omega_1**2), rel=2e-3, abs=0)
 
 
 def test_free_free_receptance_is_a_mass_line_at_low_frequency():
     beam = Beam(EI=1.0, mass_per_length=2.0, length=1.0, ends="free-free")
     omega = 1e-3 * beams.natural_frequencies(beam, 1)[0]
     alpha = beams.receptance(beam, omega, x_out=0.5, x_in=0.5, zeta=0.01, n_modes=20)
-    assert alpha.real == pytest.approx(-1.0 / (beam.mass * omega**2), rel=1e-5)
+    assert alpha.real == pytest.approx(-1.0 / (beam.mass * omega**2), rel=1e-5, abs=0)
 
 
 def test_undamped_receptance_is_infinite_exactly_at_resonance():
@@ -310,7 +358,7 @@ def test_receptance_at_the_top_of_the_frequency_range_is_the_mass_line_of_its_mo
     # modes all have φ_r(L)² = 4/(ρA L) at the free end, so five modes give −20/(ρA L ω²).
     beam = Beam(EI=1.0, mass_per_length=2.0, length=0.5)
     alpha = beams.receptance(beam, 1e30, x_out=0.5, x_in=0.5, zeta=0.1, n_modes=5)
-    assert complex(alpha).real == pytest.approx(-20.0 / (2.0 * 0.5 * 1e60), rel=1e-12)
+    assert complex(alpha).real == pytest.approx(-20.0 / (2.0 * 0.5 * 1e60), rel=1e-12, abs=0)
 
 
 def test_a_free_free_frequency_whose_square_underflows_is_refused_by_name():

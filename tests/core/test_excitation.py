@@ -15,6 +15,7 @@ from scipy.linalg import expm
 
 import sdofweb as sw
 from sdofweb import excitation as ex
+from sdofweb.excitation import random_vibration
 
 REGIMES = [0.0, 0.05, 1.0, 1.0 - 1e-12, 1.0 + 1e-12, 3.0]
 
@@ -306,7 +307,8 @@ def test_random_response_spectra_match_theory_on_a_long_run():
 def test_band_variance_tends_to_white_noise_closed_form(zeta):
     # ∫_0^∞ |H(2πf)|² S df = S / (4 k c) for one-sided white noise S in N²/Hz
     osc = sw.Oscillator.from_zeta(m=1.0, k=3.0, zeta=zeta)
-    variance = ex._band_variance(osc, 2.0, 1e6, 1e-12)  # the tail beyond 1e6 Hz is below 1e-17
+    # the tail beyond 1e6 Hz is below 1e-17
+    variance = random_vibration._band_variance(osc, 2.0, 1e6, 1e-12)
     assert_allclose(variance, 2.0 / (4 * osc.k * osc.c), rtol=1e-10)
 
 
@@ -369,6 +371,15 @@ def test_single_sample_and_empty_grids():
                 sw.free_response(sw.Oscillator(m=1, c=1, k=1), x0=1, v0=0, t=[0.0, 1.0]),
             ),
             "RandomForcing",
+        ),
+        (  # Welch lines 12.5 Hz apart: none in a 0.5 Hz band (a mean of nothing before)
+            lambda: ex.random_response_spectra(
+                sw.Oscillator(m=1, c=1, k=1),
+                noise := ex.random_force(np.linspace(0.0, 10.0, 1001), rms=1.0, bandwidth=0.5),
+                ex.excitation_response(sw.Oscillator(m=1, c=1, k=1), noise),
+                segment=8,
+            ),
+            "segment = 8",
         ),
     ],
 )

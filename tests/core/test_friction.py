@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import mpmath
 import numpy as np
@@ -16,6 +17,8 @@ import sdofweb as sw
 from sdofweb import friction as fr
 from sdofweb.response import velocity_zero_time
 
+EPS = np.finfo(float).eps
+
 
 def test_hand_derived_rest_position_and_stops():
     # m = 1 kg, k = 100 N/m (ωn = 10 rad/s), F = 3 N (F/k = 0.03 m), released from 0.5 m.
@@ -28,7 +31,7 @@ def test_hand_derived_rest_position_and_stops():
     assert_allclose(r.stop_positions, hand, rtol=0, atol=1e-15)
     assert_allclose(r.stop_times, np.arange(1, 9) * math.pi / 10, rtol=1e-15)
     assert r.final_position == pytest.approx(0.02, abs=1e-15)
-    assert r.rest_time == pytest.approx(0.8 * math.pi, rel=1e-15)
+    assert r.rest_time == pytest.approx(0.8 * math.pi, rel=1e-15, abs=0)
     at_rest = r.t >= r.rest_time
     assert np.all(r.x[at_rest] == r.final_position) and np.all(r.v[at_rest] == 0)
     # With static friction 10 N the mass already sticks at −0.08 m (k|x| = 8 N <= 10 N).
@@ -39,6 +42,16 @@ def test_hand_derived_rest_position_and_stops():
     assert sticky.final_position == pytest.approx(-0.08, abs=1e-15)
 
 
+def _half_cycles(k, friction, x0) -> int:
+    """The least n >= 0 with k|x0| − 2nF <= F, in exact rational arithmetic on the inputs.
+
+    Each half cycle from rest at x_i ends at −(|x_i| − 2F/k) sign(x_i); it starts only if
+    k|x_i| > F.
+    """
+    k, friction, x0 = Fraction(k), Fraction(friction), abs(Fraction(x0))
+    return max(0, math.ceil((k * x0 - friction) / (2 * friction)))
+
+
 @given(
     st.floats(0.1, 10.0),
     st.floats(1.0, 1e4),
@@ -46,11 +59,8 @@ def test_hand_derived_rest_position_and_stops():
     st.floats(-1.0, 1.0).filter(lambda x: abs(x) > 1e-6),
 )
 def test_half_cycle_count_and_rest_position_without_viscous_damping(m, k, friction, x0):
-    # Each half cycle from rest at x_i ends at −(|x_i| − 2F/k) sign(x_i); it starts only if
-    # k|x_i| > F. So the number of half cycles is the least n >= 0 with |x0| − 2nF/k <= F/k.
-    reach = (k * abs(x0) / friction - 1.0) / 2.0
-    assume(abs(reach - round(reach)) > 1e-6 and reach < 5000)
-    n = max(0, math.ceil(reach))
+    n = _half_cycles(k, friction, x0)
+    assume(n < 5000)
     osc = sw.Oscillator(m=m, c=0.0, k=k)
     r = fr.coulomb_free_response(osc, friction=friction, x0=x0, v0=0.0, t=[0.0])
     assert r.stop_times.size == n
@@ -62,6 +72,48 @@ def test_half_cycle_count_and_rest_position_without_viscous_damping(m, k, fricti
         magnitudes = np.abs(np.concatenate(([x0], r.stop_positions)))
         assert_allclose(-np.diff(magnitudes[:n]), 2 * friction / k, rtol=1e-9, atol=1e-15)
         assert_allclose(r.stop_times, np.arange(1, n + 1) * math.pi / osc.omega_n, rtol=1e-13)
+
+
+def test_released_where_the_last_half_cycle_ends_on_the_boundary_it_sticks_there():
+    # m = k = 1, F = 0.2, x0 = 1: 1 → −0.6 → 0.2 = F/k, where k|x| = F: it sticks at 2π s (float
+    # rounding put it at 0.2000000000000001 and sent it on a third half cycle, to rest at 3π).
+    osc = sw.Oscillator(m=1.0, c=0.0, k=1.0)
+    r = fr.coulomb_free_response(osc, friction=0.2, x0=1.0, v0=0.0, t=[0.0])
+    assert_allclose(r.stop_positions, [-0.6, 0.2], rtol=0, atol=4e-16)
+    assert r.rest_time == pytest.approx(2 * math.pi, rel=1e-15, abs=0)
+    # m = k = F = 1, x0 = 3: 3 → −1, where k|x| = F exactly: it rests there after one stop.
+    r = fr.coulomb_free_response(osc, friction=1.0, x0=3.0, v0=0.0, t=[0.0])
+    assert list(r.stop_positions) == [-1.0] and r.final_position == -1.0
+    assert r.rest_time == math.pi
+
+
+BOUNDARY_CASES = [
+    (friction, k, n)
+    for friction in ("0.1", "0.2", "0.3", "0.7")
+    for k in ("1", "3", "10")
+    for n in range(22)
+]
+
+
+@pytest.mark.parametrize(("friction", "k", "n"), BOUNDARY_CASES)
+def test_released_from_an_odd_multiple_of_f_over_k_it_sticks_after_that_many_half_cycles(
+    friction, k, n
+):
+    # x0 = (2n+1)F/k: in exact arithmetic on the decimal inputs, after n half cycles |x| = F/k and
+    # k|x| = F, so it sticks there. The float inputs round these values: the stick test allows
+    # for that rounding (before, 106 of these 264 cases took a different number of half cycles).
+    exact_f, exact_k = Fraction(friction), Fraction(k)
+    x0 = float((2 * n + 1) * exact_f / exact_k)
+    osc = sw.Oscillator(m=1.0, c=0.0, k=float(exact_k))
+    r = fr.coulomb_free_response(osc, friction=float(exact_f), x0=x0, v0=0.0, t=[0.0])
+    assert r.stop_times.size == n
+    edge = float(exact_f / exact_k)
+    assert r.final_position == pytest.approx((-1) ** n * edge, rel=8 * (2 * n + 1) * EPS, abs=0)
+    # 1e-9 of x0 off the boundary, either way, is far beyond rounding: exact arithmetic on the
+    # float inputs (_half_cycles) decides.
+    for off in (x0 * (1 - 1e-9), x0 * (1 + 1e-9)):
+        r = fr.coulomb_free_response(osc, friction=float(exact_f), x0=off, v0=0.0, t=[0.0])
+        assert r.stop_times.size == _half_cycles(float(exact_k), float(exact_f), off)
 
 
 def test_energy_lost_per_half_cycle_is_friction_times_distance():
@@ -258,7 +310,7 @@ def test_extreme_overdamping_stops_at_the_closed_form_time():
         osc, friction=friction, x0=0.5, v0=0.1, t=np.linspace(0.0, 1e6, 50)
     )
     expected = _velocity_zero_by_mpmath(1e-12, 1e30, 2.5, 0.5 + friction / 2.5, 0.1, 2.9e-41)
-    assert r.stop_times == pytest.approx([expected], rel=1e-12)
+    assert r.stop_times == pytest.approx([expected], rel=1e-12, abs=0)
     assert r.rest_time == r.stop_times[0]  # k |x| <= F there: it sticks
     assert np.all(np.isfinite(r.x)) and np.all(np.isfinite(r.v))
 
@@ -267,7 +319,7 @@ def test_velocity_zero_of_the_slow_mode_at_zeta_5e11():
     # v = 0 at 55 s, where the sampled velocity had lost the slow mode (1e-24 of v0).
     osc = sw.Oscillator(m=1e12, c=1e12, k=1e-12)
     expected = _velocity_zero_by_mpmath(1e12, 1e12, 1e-12, 0.0, -1.0, 55.0)
-    assert velocity_zero_time(osc, x0=-0.0, v0=-1.0) == pytest.approx(expected, rel=1e-13)
+    assert velocity_zero_time(osc, x0=-0.0, v0=-1.0) == pytest.approx(expected, rel=1e-13, abs=0)
     assert velocity_zero_time(osc, x0=1.0, v0=0.0) == math.inf  # creeps from rest
 
 
@@ -277,7 +329,7 @@ def test_a_faint_push_against_the_spring_turns_at_once():
     # v = v0 + a0 t with a0 = −(c v0 + k y0)/m, so t = m v0/(c v0 + k y0) (hand).
     osc = sw.Oscillator(m=1e-30, c=1e30, k=1e12)
     expected = 1e-30 * 1e-250 / (1e30 * 1e-250 + 1e12 * 7e4)
-    assert velocity_zero_time(osc, x0=7e4, v0=1e-250) == pytest.approx(expected, rel=1e-14)
+    assert velocity_zero_time(osc, x0=7e4, v0=1e-250) == pytest.approx(expected, rel=1e-14, abs=0)
 
 
 def test_a_turn_sooner_than_float64_resolves_is_a_stop_at_zero():
@@ -299,9 +351,9 @@ def test_overdamped_after_its_first_stop_creeps_for_ever():
     # FrictionResponse says.
     osc = sw.Oscillator(m=1e-12, c=1e30, k=1e12)
     r = fr.coulomb_free_response(osc, friction=1e-12, x0=1.0, v0=1e-12, t=np.array([]))
-    assert r.stop_times == pytest.approx([math.log1p(1e6) / 1e42], rel=1e-14)
-    assert r.stop_positions == pytest.approx([1.0], rel=1e-15)
-    assert r.final_position == pytest.approx(1e-24, rel=1e-15)
+    assert r.stop_times == pytest.approx([math.log1p(1e6) / 1e42], rel=1e-14, abs=0)
+    assert r.stop_positions == pytest.approx([1.0], rel=1e-15, abs=0)
+    assert r.final_position == pytest.approx(1e-24, rel=1e-15, abs=0)
     assert r.rest_time == math.inf
 
 

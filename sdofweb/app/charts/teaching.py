@@ -1,5 +1,6 @@
 """Plotly figures of the teaching pages: damping regimes, the s-plane, forced phenomena,
-transmissibility, energy, the phase plane and the animated mass-spring-damper.
+transmissibility, energy and the phase plane (the animated mechanism is in
+:mod:`sdofweb.app.charts.animation`).
 
 Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
 :data:`sdofweb.app.charts.base.COLOURS`), every axis title carries its unit and every hover its
@@ -14,8 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app import mechanism as mech
-from sdofweb.app.charts import base
+from sdofweb.app.charts import base, sweep
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -40,8 +40,69 @@ def _on_time_axis(trace: dict, t: np.ndarray) -> dict:
     return trace
 
 
+#: Damping ratios the regimes figure's chart slider steps through.
+SWEEP_ZETAS = (
+    0.0,
+    0.05,
+    0.1,
+    0.15,
+    0.2,
+    0.3,
+    0.4,
+    0.5,
+    0.6,
+    0.7,
+    0.8,
+    0.9,
+    1.0,
+    1.2,
+    1.5,
+    2.0,
+    3.0,
+    5.0,
+)
+#: Frequency ratios the forced figure's chart slider steps through, dense about resonance.
+SWEEP_BETAS = (
+    0.2,
+    0.4,
+    0.6,
+    0.7,
+    0.8,
+    0.85,
+    0.9,
+    0.95,
+    0.98,
+    1.0,
+    1.02,
+    1.05,
+    1.1,
+    1.2,
+    1.3,
+    1.5,
+    2.0,
+    2.5,
+)
+
+#: Samples of each swept forced curve: fewer than other sweeps, since the forced chart also
+#: carries the steady and transient parts, the force and the envelopes.
+FORCED_SWEEP_SAMPLES = 401
+
+
+def _swept_curve(
+    t: np.ndarray, x: np.ndarray, name: str, hover: str, colour: str = sweep.SWEEP_COLOUR
+) -> dict:
+    """The chart slider's curve: thick, dotted, against evenly spaced t (s)."""
+    return _on_time_axis(
+        base.line(t, x.astype(np.float32), name, colour, hover, dash="dot", width=4), t
+    )
+
+
 def regimes_figure(
-    curves: Sequence[RegimeCurve], *, current: float | None = None, height: int = base.MAIN_HEIGHT
+    curves: Sequence[RegimeCurve],
+    *,
+    swept: Sequence[RegimeCurve] = (),
+    zeta_now: float | None = None,
+    height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """Displacements of the under-, critically and overdamped systems overlaid against time.
 
@@ -49,35 +110,64 @@ def regimes_figure(
     ----------
     curves : sequence of RegimeCurve
         From :func:`sdofweb.phenomena.damping_regimes`; each legend names its regime, ζ and c.
-    current : float, optional
-        The damping ratio of the sidebar's system: its curve is drawn thicker, its legend entry
-        starts "this system".
+    swept : sequence of RegimeCurve, optional
+        The same system at each ζ of :data:`SWEEP_ZETAS`, on evenly spaced times: a chart slider
+        then steps a dotted curve through them in the browser (frames ``"zeta i"``).
+    zeta_now : float, optional
+        The sidebar's ζ: its curve among ``curves`` is drawn thicker, its legend entry starts
+        "this system"; the slider starts at the nearest step and its read-out names it.
     height : int
         Figure height in px.
 
     Returns
     -------
     plotly.graph_objects.Figure
-        One trace per curve, in order: x in m against t in s.
+        One trace per curve, in order: x in m against t in s; then the swept curve, if any.
     """
     traces = []
     for i, c in enumerate(curves):
-        mine = current is not None and math.isclose(c.oscillator.zeta, current, rel_tol=1e-9)
+        mine = zeta_now is not None and math.isclose(c.oscillator.zeta, zeta_now, rel_tol=1e-9)
         traces.append(
-            base.line(
+            _on_time_axis(
+                base.line(
+                    c.response.t,
+                    c.response.x,
+                    f"this system: {c.label}" if mine else c.label,
+                    FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
+                    _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
+                    dash="solid" if mine else DASHES[(i + 1) % len(DASHES)],
+                    width=4.0 if mine else 2.0,
+                ),
                 c.response.t,
-                c.response.x,
-                f"this system: {c.label}" if mine else c.label,
-                FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
-                _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
-                dash="solid" if mine else DASHES[(i + 1) % len(DASHES)],
-                width=4.0 if mine else 2.0,
             )
         )
     layout = base.layout(
         height, xaxis=base.axis("time t (s)"), yaxis=base.axis("displacement x (m)", zeroline=True)
     )
-    return base.figure(traces, layout)
+    if not swept:
+        return base.figure(traces, layout)
+    zetas = [c.oscillator.zeta for c in swept]
+    active = sweep.nearest(zetas, zeta_now if zeta_now is not None else zetas[0])
+    t = swept[active].response.t
+    traces.append(
+        _swept_curve(
+            t, swept[active].response.x, "chart slider's ζ (below; not saved)", _x_hover("slider")
+        )
+    )
+    extent = max(float(np.max(np.abs(c.response.x), initial=0.0)) for c in (*curves, *swept))
+    layout["yaxis"]["range"] = [-1.1 * extent, 1.1 * extent] if extent else None
+    data = [[{"y": c.response.x.astype(np.float32)}] for c in swept]
+    layout["sliders"] = [
+        sweep.slider(
+            "zeta",
+            SWEEP_ZETAS,
+            active=active,
+            symbol="ζ",
+            sidebar_value=zeta_now if zeta_now is not None else zetas[active],
+        )
+    ]
+    layout["margin"]["b"] += sweep.SLIDER_MARGIN
+    return base.figure(traces, layout, sweep.frames("zeta", [len(traces) - 1], data))
 
 
 def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -> go.Figure:
@@ -197,6 +287,19 @@ def decrement_figure(
     return base.figure(traces, layout)
 
 
+#: Samples of the smooth curves of the forced chart: the envelopes, and the force's sine unless it
+#: has more than SMOOTH_SAMPLES / 20 periods (then 20 a period).
+SMOOTH_SAMPLES = 401
+
+
+def _sine_times(t: np.ndarray, omega: float) -> np.ndarray:
+    """Evenly spaced times in s over ``t``'s span for drawing sin(ωt): 20 a period, at least
+    SMOOTH_SAMPLES and never more than ``t`` has."""
+    periods = omega * (t[-1] - t[0]) / (2.0 * math.pi) if t.size else 0.0
+    count = min(t.size, max(SMOOTH_SAMPLES, math.ceil(20 * periods) + 1))
+    return np.linspace(t[0], t[-1], count) if t.size else t
+
+
 def forced_figure(
     response: ForcedResponse,
     *,
@@ -204,6 +307,8 @@ def forced_figure(
     omega: float,
     envelope: tuple[np.ndarray, str] | None = None,
     events: Sequence[tuple[float, str]] = (),
+    swept: Sequence[Response] = (),
+    beta_now: float | None = None,
     height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """Total, steady and transient displacement on one time axis, with the force on a second axis.
@@ -220,15 +325,23 @@ def forced_figure(
         ``(values, name)``: an envelope in m sampled at ``response.t``, drawn as ±values.
     events : sequence of (float, str)
         Times in s marked by vertical dotted lines with a label (beat maxima, 95 % build-up...).
+    swept : sequence of Response, optional
+        The total response at each β = ω/ωn of :data:`SWEEP_BETAS` (same P0, x0, v0), on evenly
+        spaced times: a chart slider then steps a dotted curve through them in the browser
+        (frames ``"beta i"``), the displacement axis following each curve's size.
+    beta_now : float, optional
+        The sidebar's β: the slider starts at the nearest step and its read-out names it.
     height : int
         Figure height in px.
 
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: total x, steady x, transient x, force P(t) (right axis, N), then ± envelope.
+        Traces: total x, steady x, transient x, force P(t) (right axis, N), then ± envelope,
+        then the swept curve, if any.
     """
     t = response.t
+    force_t = _sine_times(t, omega)
     traces = [
         base.line(t, response.x, "total x = steady + transient", COLOURS["x"], _x_hover("total")),
         base.line(
@@ -250,8 +363,8 @@ def forced_figure(
             width=2,
         ),
         base.line(
-            t,
-            P0 * np.sin(omega * t),
+            force_t,
+            P0 * np.sin(omega * force_t),
             f"force P = {P0:.3g} sin({omega:.3g} t) N (right axis)",
             COLOURS["forcing"],
             "t = %{x:.4g} s<br>P = %{y:.4g} N<extra>force</extra>",
@@ -260,12 +373,15 @@ def forced_figure(
             opacity=0.7,
         ),
     ]
+    traces = [_on_time_axis(trace, t) for trace in traces[:3]] + [_on_time_axis(traces[3], force_t)]
     if envelope is not None:
         values, name = envelope
+        stride = max(1, math.ceil(t.size / SMOOTH_SAMPLES))
+        t_envelope, values = t[::stride], values[::stride]
         for sign, show in ((1.0, True), (-1.0, False)):
             traces.append(
                 base.line(
-                    t,
+                    t_envelope,
                     sign * values,
                     name,
                     COLOURS["v"],
@@ -276,7 +392,7 @@ def forced_figure(
                     showlegend=show,
                 )
             )
-    traces = [_on_time_axis(trace, t) for trace in traces]
+            traces[-1] = _on_time_axis(traces[-1], t_envelope)
     shapes = [
         {
             "type": "line",
@@ -324,7 +440,36 @@ def forced_figure(
         annotations=annotations,
     )
     layout["margin"]["r"] = 90
-    return base.figure(traces, layout)
+    if not swept:
+        return base.figure(traces, layout)
+    active = sweep.nearest(SWEEP_BETAS, beta_now if beta_now is not None else 1.0)
+    t_swept = swept[active].t
+    traces.append(
+        _swept_curve(
+            t_swept,
+            swept[active].x,
+            "chart slider's β (below; not saved)",
+            _x_hover("slider"),
+            COLOURS["a"],  # the transient part has the sweep's usual colour here
+        )
+    )
+    data, ranges = [], []
+    for curve in swept:
+        data.append([{"y": curve.x.astype(np.float32)}])
+        extent = max(x_extent, float(np.max(np.abs(curve.x), initial=0.0)))
+        ranges.append({"yaxis": {"range": [-1.15 * extent, 1.15 * extent]}})
+    layout["yaxis"]["range"] = ranges[active]["yaxis"]["range"]
+    layout["sliders"] = [
+        sweep.slider(
+            "beta",
+            SWEEP_BETAS,
+            active=active,
+            symbol="β",
+            sidebar_value=beta_now if beta_now is not None else SWEEP_BETAS[active],
+        )
+    ]
+    layout["margin"]["b"] += sweep.SLIDER_MARGIN
+    return base.figure(traces, layout, sweep.frames("beta", [len(traces) - 1], data, ranges))
 
 
 def phase_lag_figure(
@@ -655,210 +800,3 @@ def phase_portrait_figure(
         yaxis=base.axis("velocity v (m/s)", zeroline=True),
     )
     return base.figure(traces, layout)
-
-
-def _speed_buttons(step: float) -> list[dict]:
-    """Pause, then play buttons at real time (when a frame can last that long) and at ¼ of it.
-
-    Pause comes first, at the left: the row does not wrap, and on a phone its right end is cut.
-    """
-    real_ms = 1000.0 * step
-    normal_ms = max(real_ms, 40.0)
-    speeds = ((normal_ms, real_ms / normal_ms), (4.0 * normal_ms, real_ms / (4.0 * normal_ms)))
-    buttons = [
-        {
-            "label": "❚❚ pause",
-            "method": "animate",
-            "args": [
-                [None],
-                {
-                    "frame": {"duration": 0, "redraw": False},
-                    "mode": "immediate",
-                    "transition": {"duration": 0},
-                },
-            ],
-        }
-    ]
-    for duration, speed in speeds:
-        label = "1× real time" if speed == 1.0 else f"{speed:.2g}× (slow motion)"
-        if speed == 0.25:
-            label = "¼× slow motion"
-        buttons.append(
-            {
-                "label": f"▶ {label}",
-                "method": "animate",
-                "args": [
-                    None,
-                    {
-                        "frame": {"duration": duration, "redraw": False},
-                        "transition": {"duration": duration, "easing": "linear"},
-                        "fromcurrent": True,
-                        "mode": "immediate",
-                    },
-                ],
-            }
-        )
-    return buttons
-
-
-def animation_figure(
-    response: Response,
-    *,
-    force_fraction: np.ndarray,
-    curve: Response | None = None,
-    height: int = 700,
-) -> go.Figure:
-    """The drawn mass-spring-damper moving with x(t), and a cursor on x(t) that follows it.
-
-    Plotly frames run in the browser: play at real time or slow motion, pause, or drag the slider.
-
-    Parameters
-    ----------
-    response : Response
-        The motion at the frame times (t in s, x in m), e.g. over
-        :func:`sdofweb.app.mechanism.animation_times`.
-    force_fraction : numpy.ndarray
-        P(t)/max |P| at the frame times (dimensionless), zeros for free vibration.
-    curve : Response, optional
-        A finer sampling of the same motion for the time plot (default: ``response``).
-    height : int
-        Figure height in px.
-
-    Returns
-    -------
-    plotly.graph_objects.Figure
-        Traces 0 wall, 1 dashpot cylinder, 2 spring, 3 piston, 4 mass block, 5 force arrow,
-        6 x(t), 7 cursor; one frame per time, updating traces 2–5 and 7.
-    """
-    t, x = response.t, response.x
-    curve = response if curve is None else curve
-    layout_geometry = mech.layout_for(x)
-    spring_x, spring_y = mech.spring(layout_geometry, x)
-    piston_x, piston_y = mech.damper_piston(layout_geometry, x)
-    block_x, block_y = mech.block(layout_geometry, x)
-    arrow_x, arrow_y = mech.force_arrow(layout_geometry, x, force_fraction)
-    wall_x, wall_y = mech.wall(layout_geometry)
-    cylinder_x, cylinder_y = mech.damper_cylinder(layout_geometry)
-    ink = COLOURS["family"]
-
-    def part(px, py, name, colour, width=3, **extra):
-        return {
-            "type": "scatter",
-            "x": px,
-            "y": py,
-            "mode": "lines",
-            "name": name,
-            "line": {"color": colour, "width": width},
-            "hoverinfo": "skip",
-            "showlegend": False,
-            **extra,
-        }
-
-    traces = [
-        part(wall_x, wall_y, "wall", ink),
-        part(cylinder_x, cylinder_y, "dashpot cylinder", COLOURS["transient"]),
-        part(spring_x[0], spring_y, "spring k", COLOURS["x"]),
-        part(piston_x[0], piston_y, "dashpot piston c", COLOURS["transient"]),
-        part(block_x[0], block_y, "mass m", COLOURS["a"], fill="toself", fillcolor=COLOURS["a"]),
-        part(arrow_x[0], arrow_y[0], "force P(t)", COLOURS["forcing"], width=4),
-        base.line(
-            curve.t,
-            curve.x,
-            "displacement x(t)",
-            COLOURS["x"],
-            _x_hover("x"),
-            xaxis="x2",
-            yaxis="y2",
-            showlegend=False,
-        ),
-        {
-            "type": "scatter",
-            "x": t[:1],
-            "y": x[:1],
-            "mode": "markers",
-            "name": "now",
-            "marker": {"color": COLOURS["v"], "size": 16},
-            "xaxis": "x2",
-            "yaxis": "y2",
-            "hovertemplate": _x_hover("now"),
-            "showlegend": False,
-        },
-    ]
-    frames = [
-        {
-            "name": f"{i}",
-            "traces": [2, 3, 4, 5, 7],
-            "data": [
-                {"type": "scatter", "x": spring_x[i]},
-                {"type": "scatter", "x": piston_x[i]},
-                {"type": "scatter", "x": block_x[i]},
-                {"type": "scatter", "x": arrow_x[i], "y": arrow_y[i]},
-                {"type": "scatter", "x": t[i : i + 1], "y": x[i : i + 1]},
-            ],
-        }
-        for i in range(t.size)
-    ]
-    step = float(t[1] - t[0]) if t.size > 1 else 0.04
-    slider = {
-        "active": 0,
-        "currentvalue": {"prefix": "t = ", "suffix": " s", "font": {"size": FONT_SIZE}},
-        "pad": {"t": 40},
-        "len": 0.9,
-        "x": 0.05,
-        "y": 0.0,
-        "yanchor": "top",
-        "steps": [
-            {
-                "label": f"{time:.3g}",
-                "method": "animate",
-                "args": [
-                    [f"{i}"],
-                    {
-                        "frame": {"duration": 0, "redraw": False},
-                        "mode": "immediate",
-                        "transition": {"duration": 0},
-                    },
-                ],
-            }
-            for i, time in enumerate(t)
-        ],
-    }
-    g = layout_geometry
-    right = g.rest_length + g.amplitude + g.block_width + g.arrow_length + 0.3 * g.amplitude
-    layout = base.layout(
-        height,
-        xaxis=base.axis(
-            "position of the parts from the wall (m)",
-            range=[-0.4 * g.amplitude, right],
-            anchor="y",
-            zeroline=False,
-        ),
-        yaxis=base.axis(
-            "",
-            range=[-1.0 * g.amplitude, 1.0 * g.amplitude],
-            domain=[0.52, 1.0],
-            scaleanchor="x",
-            scaleratio=1.0,
-            showticklabels=False,
-            showgrid=False,
-            zeroline=False,
-        ),
-        xaxis2=base.axis("time t (s)", anchor="y2"),
-        yaxis2=base.axis("displacement x (m)", domain=[0.0, 0.36], zeroline=True),
-        updatemenus=[
-            {
-                "type": "buttons",
-                "direction": "left",
-                "x": 0.0,
-                "y": 1.02,
-                "xanchor": "left",
-                "yanchor": "bottom",
-                "showactive": False,
-                "buttons": _speed_buttons(step),
-                "font": {"size": FONT_SIZE - 2},
-            }
-        ],
-        sliders=[slider],
-    )
-    layout["margin"]["b"] = 140
-    return base.figure(traces, layout, frames)

@@ -200,8 +200,10 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "already set, so you can change one value at a time from there.",
     ),
     "exercises": (
-        "Predict first, on paper: the chart and the worked solution appear only after you answer.",
-        "The seed fixes your system: the same seed gives the same numbers to check with others.",
+        "Predict first, on paper: the chart and the worked solution appear when you are right, "
+        "when you ask after a try, or after three tries.",
+        "The seed fixes your system: the same seed gives the same numbers to check with others, "
+        "and the link in the address bar opens your exercise and seed anywhere.",
     ),
     "time_response": (
         "With damping, the crests touch the dashed envelope ±X e^(−σt): the amplitude falls by the "
@@ -234,8 +236,10 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "into the origin.",
     ),
     "animation": (
-        "The mass is fastest as it passes equilibrium and stops at the turning points, where "
-        "the spring is stretched or compressed most.",
+        "The mass is fastest as it passes equilibrium, where the kinetic bar peaks, and stops at "
+        "the turning points, where the spring is stretched most and the potential bar peaks; "
+        "the damper's bar only grows.",
+        "Hung under gravity the mass rests Δ = mg/k lower, yet it swings with the same period.",
     ),
     "stiffness_elements": (
         "A cantilever's tip stiffness 3EI/l³ falls with the cube of its length: doubling l "

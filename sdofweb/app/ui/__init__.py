@@ -14,6 +14,7 @@ from __future__ import annotations
 import ctypes
 import dataclasses
 import gc
+import importlib
 import math
 import sys
 import threading
@@ -384,8 +385,10 @@ def _damping_note() -> None:
 def sync_url() -> None:
     """Write the sidebar's configuration into the URL (done by every run of a page)."""
     query = current_config().to_query()
-    if st.query_params.to_dict() != query:
-        st.query_params.from_dict(query)
+    current = st.query_params.to_dict()
+    pages_own = {name: current[name] for name in parameters.PAGE_PARAMETERS if name in current}
+    if current != {**query, **pages_own}:
+        st.query_params.from_dict({**query, **pages_own})
     st.session_state[_WRITTEN] = query
 
 
@@ -586,9 +589,15 @@ def follow_link() -> None:
     The sidebar reads the URL on a session's first run only, then writes its values into it; a
     non-empty URL that differs from what it wrote last comes from a link (the Guide's page links),
     so the next :func:`sidebar` reads it again. An empty one comes from a page switch, which clears
-    the URL, and is left alone. Call it before :func:`sidebar`.
+    the URL, and is left alone. A page's own parameters (``parameters.PAGE_PARAMETERS``) are the
+    page's business and not compared. Call it before :func:`sidebar`.
     """
-    written, current = st.session_state.get(_WRITTEN), st.query_params.to_dict()
+    written = st.session_state.get(_WRITTEN)
+    current = {
+        name: value
+        for name, value in st.query_params.to_dict().items()
+        if name not in parameters.PAGE_PARAMETERS
+    }
     if written is not None and current and current != written:  # a page switch clears the URL
         st.session_state.pop(_READY, None)
 
@@ -630,7 +639,7 @@ def learning_aids(page_name: str) -> None:
             box.markdown(guide.glossary_markdown())
 
 
-def chart(figure, *, key: str, caption: str) -> None:
+def chart(figure, *, key: str, caption: str, on_select=None) -> None:
     """Draw a Plotly figure with :data:`CHART_CONFIG`, and below it its text alternative.
 
     Parameters
@@ -641,9 +650,43 @@ def chart(figure, *, key: str, caption: str) -> None:
         Streamlit element key.
     caption : str
         What the chart shows, with its key numbers and units, for readers who cannot see it.
+    on_select : callable, optional
+        Called (before the rerun) when a point of the chart is clicked; the clicked points are
+        then in ``st.session_state[key].selection.points``.
     """
-    st.plotly_chart(figure, key=key, config=CHART_CONFIG)
+    if on_select is None:
+        st.plotly_chart(figure, key=key, config=CHART_CONFIG)
+    else:
+        st.plotly_chart(
+            figure, key=key, config=CHART_CONFIG, on_select=on_select, selection_mode="points"
+        )
     st.caption(caption)
+
+
+def clicked_start(key: str):
+    """An ``on_select`` callback for the chart ``key``: a clicked ruler tick becomes x₀.
+
+    The ruler's ticks are the chart's only points with ``customdata``, which holds the tick's
+    displacement in m; a click elsewhere is ignored.
+
+    Parameters
+    ----------
+    key : str
+        The chart's Streamlit key.
+
+    Returns
+    -------
+    callable
+        The callback, which loads the clicked displacement into the sidebar's x₀.
+    """
+
+    def set_start() -> None:
+        points = st.session_state[key].selection.points
+        ticks = [point["customdata"] for point in points if point.get("customdata") is not None]
+        if ticks:
+            send_to_sidebar(x0=float(np.ravel(ticks[-1])[0]))
+
+    return set_start
 
 
 def release_memory() -> None:
@@ -668,3 +711,22 @@ def release_memory() -> None:
             _MALLOC_TRIM(0)
     finally:
         _release_lock.release()
+
+
+#: Libraries a page loads on first use that other sessions' code may find half-imported.
+PAGE_LIBRARIES = ("pandas", "pyarrow")  # both loaded by st.data_editor (Stiffness elements)
+
+
+def import_page_libraries() -> None:
+    """Import every library of :data:`PAGE_LIBRARIES` before this run builds anything.
+
+    Plotly's validators look for pandas in ``sys.modules`` without importing it. While one
+    session's first ``st.data_editor`` imports pandas, every session building a figure on another
+    thread finds the module half-initialised and fails ("partially initialized module 'pandas'
+    has no attribute 'Series'"). An ``import`` waits for an import running on another thread to
+    finish, so importing here, from ``app.py`` at the start of every run, gives every session the
+    whole module. Only the first run of a process pays for it: about 0.45 s, and 71 MB of
+    resident memory that the process's first visit to Stiffness elements would add anyway.
+    """
+    for name in PAGE_LIBRARIES:
+        importlib.import_module(name)

@@ -6,10 +6,13 @@ page in a keyed fragment. Every page file starts with :func:`ensure`, which does
 Why pages check: a ``pages/`` folder beside ``app.py`` makes Streamlit start each fresh process in
 its legacy multipage mode, which lasts until the first ``st.navigation`` call of the process. In
 that mode a link to ``/time_response`` runs ``pages/time_response.py`` on its own, without
-``app.py`` (and AppTest, which resets the mode on every run, does it on every page switch). Then
-:func:`ensure` does what ``app.py`` does (which also ends the legacy mode): the page runs again
-inside its fragment, and the outer run stops. A link always finds its page, so no "Page not
-found" dialog is shown.
+``app.py``. On a server that happens only to the first run of a session (its first run ends the
+mode for the whole process): :func:`ensure` then declares the navigation, which ends the mode, and
+reruns, so that the run the visitor sees goes through ``app.py`` as every later one will (widgets
+drawn outside it would lose the visitor's first click). A link always finds its page, so no "Page
+not found" dialog is shown. AppTest resets the mode before every run, so there a page switch runs
+the page on its own every time: :func:`ensure` then does what ``app.py`` does (the page runs again
+inside its fragment) and stops the outer run of the page file.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ from pathlib import Path
 import streamlit as st
 
 from sdofweb.app import ui
+from sdofweb.app.ui import share
 
 
 @dataclass(frozen=True)
@@ -86,13 +90,21 @@ DEFAULT_PAGE = "pages/time_response.py"
 _ROOT_NAME = "start"  # the root page's internal name: never in a URL, but not the page's own
 
 _running = threading.local()  # a script run happens in one thread: the page knows app.py is on
+_SHELL_DRAWN = "_sdofweb_shell_drawn"  # session state: the shared parts were drawn in this session
 
 
-def _draw() -> st.Page:
-    """The page config, the navigation and the shared sidebar; returns the page to show."""
-    st.set_page_config(
-        page_title="sdofweb: SDOF vibrations", layout="wide", initial_sidebar_state=SIDEBAR_WIDTH
-    )
+def _navigation() -> tuple[st.Page, PageEntry, bool]:
+    """Declare the pages to Streamlit (in one row at the top).
+
+    Returns
+    -------
+    page : streamlit.navigation.page.StreamlitPage
+        The page the URL asks for.
+    entry : PageEntry
+        Its entry in :data:`PAGES`.
+    at_root : bool
+        Whether the URL is the root (the default page under no name of its own).
+    """
     home = next(entry for entry in PAGES if entry.path == DEFAULT_PAGE)
     # The root runs the default page; its own name (/time_response) is a hidden second entry,
     # since Streamlit answers a default page's name with "Page not found". (A switch from it to
@@ -106,14 +118,26 @@ def _draw() -> st.Page:
         for entry in PAGES
     }
     page = st.navigation([*pages.values(), named], position="top")
-    st.html(STYLE)
     entry = home if page is named else next(e for e in PAGES if pages[e.path] is page)
+    return page, entry, page is root
+
+
+def _draw() -> st.Page:
+    """The page config, the navigation and the shared sidebar; returns the page to show."""
+    ui.import_page_libraries()  # before any figure: a half-imported pandas breaks Plotly
+    st.set_page_config(
+        page_title="sdofweb: SDOF vibrations", layout="wide", initial_sidebar_state=SIDEBAR_WIDTH
+    )
+    page, entry, at_root = _navigation()
+    st.session_state[_SHELL_DRAWN] = True
+    st.html(STYLE)
     ui.follow_link()
     ui.note_visit(entry.url_path)
     linked = ui.linked_preset_page()
-    if linked is not None and page is root and linked != home.path:  # the root with a preset
+    if linked is not None and at_root and linked != entry.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
     ui.sidebar(entry.controls)
+    share.share_control("" if at_root else entry.url_path)
     ui.learning_aids(entry.url_path)
     ui.release_memory()
     return page
@@ -147,7 +171,12 @@ def _run_page(page: st.Page) -> None:
 
 def ensure() -> None:
     """First call of every page: unless ``app.py`` is running it, draw the shared parts, run the
-    page in its fragment as :func:`run` does, and stop this run of the page file there."""
-    if not getattr(_running, "active", False):
-        run()
-        st.stop()
+    page in its fragment as :func:`run` does, and stop this run of the page file there. The
+    first run of a session only declares the navigation and reruns (see the module's notes)."""
+    if getattr(_running, "active", False):
+        return
+    if _SHELL_DRAWN not in st.session_state:
+        _navigation()  # ends Streamlit's pages-folder mode for the process
+        st.rerun()
+    run()
+    st.stop()
