@@ -31,6 +31,8 @@ from streamlit.proto.ForwardMsg_pb2 import ForwardMsg
 from streamlit.proto.WidgetStates_pb2 import WidgetState
 
 SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_SUCCESSFULLY
+#: A run of fragments alone (a sidebar slider's callback reruns only what shows it).
+FRAGMENT_SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_FRAGMENT_RUN_SUCCESSFULLY
 FINISHED_EARLY_FOR_RERUN = ForwardMsg.ScriptFinishedStatus.FINISHED_EARLY_FOR_RERUN
 _SLIDER, _SELECT_SLIDER = 1, 2  # Slider.Type values
 
@@ -65,8 +67,9 @@ class RunResult:
 
     @property
     def ok(self) -> bool:
-        """True when the script ran to its end and showed no exception."""
-        return self.status == SUCCESS and not self.exceptions
+        """True when the script (or the fragments it reran) ran to its end and showed no
+        exception."""
+        return self.status in (SUCCESS, FRAGMENT_SUCCESS) and not self.exceptions
 
 
 def _widget_value(kind: str, element) -> WidgetState | None:

@@ -148,13 +148,16 @@ FINE_DECADES = 0.8
 
 def in_fine_zone(value: float, centre: float) -> bool:
     """True when ``value`` lies within :data:`FINE_DECADES` decades of ``centre`` (both > 0)."""
-    return abs(math.log10(value / centre)) <= FINE_DECADES + 1e-9
+    value = _checks.positive("value", value)
+    centre = _checks.positive("centre", centre)
+    return abs(math.log10(value) - math.log10(centre)) <= FINE_DECADES + 1e-9
 
 
 def slider_centre(quantity: Quantity, value: float) -> float:
     """Where a logarithmic slider centres its fine grid: at ``value``, or for 0 at the grid's
     floor times 100 (1 N·s/m for c, 0.1 for ζ)."""
-    return float(value) if value > 0.0 else 100.0 * quantity.grid_floor
+    value = _checks.finite(quantity.name, value)
+    return value if value > 0.0 else 100.0 * quantity.grid_floor
 
 
 def slider_options(
@@ -185,7 +188,7 @@ def slider_options(
         Increasing values within the quantity's range.
     """
     value = _checks.finite(quantity.name, value)
-    centre = slider_centre(quantity, value) if centre is None else centre
+    centre = slider_centre(quantity, value) if centre is None else _checks.positive("centre", centre)
     label = format_number(value)
     always = _always_offered(quantity)
     offered = [

@@ -324,6 +324,9 @@ BY_NAME.update(  # the exercises, their feedback and the shared link
         "page_url": st.sampled_from(["http://127.0.0.1:8501/x", "https://a.b/c?d=1"]) | st.text(),
         "public_address": st.none() | st.text(max_size=20),
         "query": st.dictionaries(st.text(max_size=5), st.text(max_size=8), max_size=3),
+        "oscillator": oscillators,
+        "centre": st.none() | extreme_floats,
+        "latex": st.sampled_from([r"\omega_n", r"P_0\lvert H\rvert", "c_c"]) | st.text(max_size=12),
     }
 )
 COLUMN_NAMES = st.one_of(
