@@ -15,13 +15,15 @@ osc = config.oscillator
 ui.page_header(
     "Frequency response", page="frequency_response", preset=parameters.matching_preset(config)
 )
+ui.chart(
+    charts.frequency_response_figure(
+        osc, config.omega, swept=True, height=charts.FREQUENCY_HEIGHT
+    ),
+    key="frequency_chart",
+    caption=captions.frequency_response(osc, config.omega, charts.FAMILY_ZETAS),
+)
 st.markdown(
     r"Steady response to $P_0\sin(\omega t)$: $x_p = \frac{P_0}{k}\,k|H|\,\sin(\omega t - \psi)$"
     r" with $k|H| = 1/\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}$ and $\beta = \omega/\omega_n$."
 )
 ui.forcing_summary(config, amplification_peak(osc))
-ui.chart(
-    charts.frequency_response_figure(osc, config.omega, swept=True),
-    key="frequency_chart",
-    caption=captions.frequency_response(osc, config.omega, charts.FAMILY_ZETAS),
-)

@@ -28,7 +28,7 @@ CHARTS_DRAWN_JS = """() => {
 
 @pytest.fixture(scope="module")
 def readme_page(browser):
-    context = browser.new_context(viewport={"width": 1280, "height": 760})
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
     yield context.new_page()
     context.close()
 

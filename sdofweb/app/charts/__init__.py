@@ -34,6 +34,10 @@ SWEEP_ZETAS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.707, 0.8, 
 #: peak of ζ = 0.02, whose half-power width is 0.04), and the points in it and elsewhere.
 SWEEP_BAND, SWEEP_BAND_POINTS, SWEEP_POINTS = 0.15, 45, 110
 
+#: Height in px of the frequency page's figure with its chart slider: the main charts' height
+#: and most of the slider's margin, since the page's equations stand below it.
+FREQUENCY_HEIGHT = base.MAIN_HEIGHT + 70
+
 #: Margins in px of the time-response figure: the y tick labels and titles, the t axis below.
 TIME_LEFT_MARGIN, TIME_BOTTOM_MARGIN = 96, 64
 
