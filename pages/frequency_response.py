@@ -16,9 +16,7 @@ ui.page_header(
     "Frequency response", page="frequency_response", preset=parameters.matching_preset(config)
 )
 ui.chart(
-    charts.frequency_response_figure(
-        osc, config.omega, swept=True, height=charts.FREQUENCY_HEIGHT
-    ),
+    charts.frequency_response_figure(osc, config.omega, swept=True, height=charts.FREQUENCY_HEIGHT),
     key="frequency_chart",
     caption=captions.frequency_response(osc, config.omega, charts.FAMILY_ZETAS),
 )

@@ -18,6 +18,7 @@ import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -61,6 +62,13 @@ class Quantity:
     step: float
     log_scale: bool = False
     grid_floor: float = 0.0
+
+    @property
+    def start(self) -> float:
+        """The default as a number (every quantity but the duration has one), in its unit."""
+        if self.default is None:
+            raise ValueError(f"{self.name} has no fixed default (it follows the system)")
+        return self.default
 
     def contains(self, value: float) -> bool:
         """True when ``value`` is finite and within [minimum, maximum]."""
@@ -188,7 +196,9 @@ def slider_options(
         Increasing values within the quantity's range.
     """
     value = _checks.finite(quantity.name, value)
-    centre = slider_centre(quantity, value) if centre is None else _checks.positive("centre", centre)
+    centre = (
+        slider_centre(quantity, value) if centre is None else _checks.positive("centre", centre)
+    )
     label = format_number(value)
     always = _always_offered(quantity)
     offered = [
@@ -296,15 +306,15 @@ class Config:
         Whether the time page also draws the steady and transient parts of a forced response.
     """
 
-    m: float = QUANTITIES["m"].default
-    k: float = QUANTITIES["k"].default
+    m: float = QUANTITIES["m"].start
+    k: float = QUANTITIES["k"].start
     damping_mode: str = "c"
-    c: float = QUANTITIES["c"].default
-    zeta: float = QUANTITIES["zeta"].default
-    x0: float = QUANTITIES["x0"].default
-    v0: float = QUANTITIES["v0"].default
-    P0: float = QUANTITIES["P0"].default
-    omega: float = QUANTITIES["omega"].default
+    c: float = QUANTITIES["c"].start
+    zeta: float = QUANTITIES["zeta"].start
+    x0: float = QUANTITIES["x0"].start
+    v0: float = QUANTITIES["v0"].start
+    P0: float = QUANTITIES["P0"].start
+    omega: float = QUANTITIES["omega"].start
     duration: float = None  # type: ignore[assignment]  # None: set by __post_init__
     duration_follows: bool = None  # type: ignore[assignment]  # None: set by __post_init__
     parts: bool = False
@@ -654,7 +664,7 @@ def parse_query(params: Mapping[str, str]) -> ParsedQuery:
             base = PRESETS_BY_KEY[preset_key].config
         else:
             ignored.append(Ignored("preset", "preset is not one of the known presets"))
-    values: dict[str, float | str | bool | None] = {}
+    values: dict[str, Any] = {}  # Config fields of several types, by name
     mode = params.get("damping_mode")
     if mode is None:
         if "zeta" in params and "c" not in params:

@@ -57,11 +57,10 @@ def thin(t: np.ndarray, y: np.ndarray, max_points: int = MAX_POINTS) -> tuple[np
     if t.size <= max_points:
         return t, y
     edges = np.linspace(0, t.size, buckets + 1).astype(int)
-    index = []
+    index: list[int] = []
     for start, stop in itertools.pairwise(edges):
         bucket = y[start:stop]
         index += sorted((start + int(np.argmin(bucket)), start + int(np.argmax(bucket))))
-    index = np.array(index)
     return t[index], y[index]
 
 
@@ -162,11 +161,13 @@ def resonance_grid(
         Sorted unique frequencies in [low, high], including each ω_r and 41 points within
         ±max(5ζ, 0.002) ω_r of it.
     """
-    grid = [np.geomspace(low, high, points)]
     half_width = max(5.0 * zeta, 0.002)
-    for w in natural:
-        grid.append(w * (1.0 + half_width * np.linspace(-1.0, 1.0, 41)))
-    grid = np.concatenate(grid)
+    grid = np.concatenate(
+        [
+            np.geomspace(low, high, points),
+            *(w * (1.0 + half_width * np.linspace(-1.0, 1.0, 41)) for w in natural),
+        ]
+    )
     return np.unique(grid[(grid >= low) & (grid <= high)])
 
 

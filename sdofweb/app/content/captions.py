@@ -19,8 +19,11 @@ from sdofweb.frequency import amplification_peak
 from sdofweb.oscillator import Oscillator
 
 
-def _n(value: float) -> str:
-    """``value`` to 4 significant digits, with a true minus sign; ∞ for an unbounded value."""
+def _n(value: float | None) -> str:
+    """``value`` to 4 significant digits, with a true minus sign; ∞ for an unbounded value, —
+    where there is none."""
+    if value is None:
+        return "—"
     if math.isinf(value):
         return "∞" if value > 0 else "−∞"
     return format_number(value + 0.0, 4).replace("-", "−")  # + 0.0 turns −0.0 into 0.0

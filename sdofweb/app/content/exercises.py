@@ -452,7 +452,9 @@ def _undamped_amplitude(rng: np.random.Generator, seed: int) -> Exercise:
     x0 = _nice(rng, 0.01, 0.2) * rng.choice((-1.0, 1.0))
     v0 = _nice(rng, 0.1, 2.0) * rng.choice((-1.0, 1.0))
     osc = Oscillator(m=m, c=0.0, k=k)
-    amplitude, _ = osc.free_amplitude_phase(x0, v0)
+    amplitude_phase = osc.free_amplitude_phase(x0, v0)
+    assert amplitude_phase is not None  # undamped: it oscillates
+    amplitude, _ = amplitude_phase
     config = Config(m=m, k=k, c=0.0, x0=x0, v0=v0, duration=_periods(osc, 3.0))
     return Exercise(
         "undamped_amplitude",
@@ -686,6 +688,7 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
     zeta = _nice(rng, 0.01, 0.15)
     cycles = int(rng.integers(2, 6))
     osc = Oscillator.from_zeta(m=m, k=k, zeta=zeta)
+    assert osc.period_d is not None  # ζ ≤ 0.15: it oscillates
     duration = round((cycles + 1.5) * osc.period_d, 2)
     t = np.linspace(0.0, duration, 60 * (cycles + 2) + 1)
     peaks = phenomena.log_decrement_reading(osc, t=t, x0=0.1, v0=0.0)

@@ -61,7 +61,7 @@ def number(value: float, digits: int = DIGITS) -> str:
 
 def _sum(terms: list[tuple[float, str]]) -> str:
     """Coefficient·factor terms joined with proper signs; zero terms dropped; ``"0"`` if none."""
-    parts = []
+    parts: list[str] = []
     for coefficient, factor in terms:
         if coefficient == 0.0:
             continue
@@ -98,8 +98,9 @@ def _complementary(config: Config, x_start: float, v_start: float) -> tuple[str,
 
 def _free_motion(config: Config, x_start: float, v_start: float) -> tuple[str, str]:
     osc = config.oscillator
-    if osc.zeta < 1.0:
-        amplitude, phase = osc.free_amplitude_phase(x_start, v_start)
+    amplitude_phase = osc.free_amplitude_phase(x_start, v_start)  # None unless it oscillates
+    if amplitude_phase is not None:
+        amplitude, phase = amplitude_phase
         if osc.c == 0.0:
             general = r"X\cos(\omega_n t - \varphi)"
             numbers = f"{number(amplitude)}\\cos({_shifted(osc.omega_n, phase)})"

@@ -19,6 +19,7 @@ import math
 import sys
 import threading
 import time
+from typing import Any
 
 import numpy as np
 import streamlit as st
@@ -68,7 +69,7 @@ def current_config() -> Config:
     state = st.session_state
     mode = state["damping_mode"]
     inactive = "c" if mode == "zeta" else "zeta"  # its widget is not drawn, so its state is gone
-    values = {name: float(state[name]) for name in QUANTITIES if name != inactive}
+    values: dict[str, Any] = {name: float(state[name]) for name in QUANTITIES if name != inactive}
     config = Config(
         damping_mode=mode,
         parts=bool(state["parts"]),
@@ -76,7 +77,9 @@ def current_config() -> Config:
         **values,
     )
     osc = config.oscillator
-    return dataclasses.replace(config, **{inactive: osc.zeta if mode == "c" else osc.c})
+    if mode == "c":
+        return dataclasses.replace(config, zeta=osc.zeta)
+    return dataclasses.replace(config, c=osc.c)
 
 
 def _fragments_showing(name: str) -> list[str]:
@@ -460,7 +463,7 @@ def page_header(
                 label="New here? Start with the Guide's first step",
                 icon=":material/school:",
             )
-        if elsewhere:
+        if preset is not None and elsewhere:  # name it, and link to its page
             st.caption(f"Preset: {preset.title}.", width="content")
             st.page_link(
                 f"pages/{preset.page}.py",
@@ -504,8 +507,10 @@ def display_equation(latex: str) -> None:
     )
 
 
-def _shown(value: float, unit: str = "") -> str:
-    """A value with 4 significant digits and its unit, or ∞."""
+def _shown(value: float | None, unit: str = "") -> str:
+    """A value with 4 significant digits and its unit, ∞, or — where there is none."""
+    if value is None:
+        return "—"
     return "∞" if math.isinf(value) else f"{value:.4g}{unit}"
 
 

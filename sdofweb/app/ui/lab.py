@@ -14,7 +14,7 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TypeVar
+from typing import Any, TypeVar
 
 import streamlit as st
 
@@ -137,13 +137,17 @@ def record_source() -> Source | None:
     Source or None
         None (with a hint shown) while nothing has been uploaded or pasted.
     """
-    choice = st.radio("Data", list(SOURCES), format_func=SOURCES.get, key="source", horizontal=True)
+    choice = st.radio(
+        "Data", list(SOURCES), format_func=SOURCES.__getitem__, key="source", horizontal=True
+    )
     if choice == "example":
         titles = {name: examples.load_example(name).title for name in examples.example_names()}
-        name = st.selectbox("Example record", list(titles), format_func=titles.get, key="example")
-        example = examples.load_example(name)
+        name = st.selectbox(
+            "Example record", list(titles), format_func=titles.__getitem__, key="example"
+        )
+        example = examples.load_example(name or next(iter(titles)))  # index 0: never None
         st.caption(f"{example.description} The true system is shown after identification.")
-        return Source(example.data, f"example:{name}", example)
+        return Source(example.data, f"example:{example.name}", example)
     if choice == "upload":
         upload = st.file_uploader(
             f"CSV or text file of time and one measured quantity (at most {MAX_BYTES / 1e6:g} MB)",
@@ -182,7 +186,7 @@ def record_source() -> Source | None:
     return Source(text, "paste", None)
 
 
-def read_controls(layout: TableLayout, source: Source) -> dict[str, int | str]:
+def read_controls(layout: TableLayout, source: Source) -> dict[str, Any]:
     """Column, unit and quantity choices, set to the example's or guessed from the header.
 
     Returns
@@ -200,7 +204,7 @@ def read_controls(layout: TableLayout, source: Source) -> dict[str, int | str]:
         defaults = suggested_read_options(layout)
     reset_on_change("read", (source.identity, names), defaults)
     columns = st.columns(5)
-    chosen = {
+    chosen: dict[str, Any] = {
         "time_column": columns[0].selectbox(
             "Time column", range(len(names)), format_func=names.__getitem__, key="time_column"
         ),

@@ -9,6 +9,7 @@ mass into the sidebar. The any-excitation page shows its periodic and random res
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -34,7 +35,7 @@ ELEMENTS = {
 }
 
 #: Cross-sections by the value of the ``el_shape`` radio.
-SECTIONS = {
+SECTIONS: dict[str, Callable[..., elements.Section]] = {
     "rectangular": elements.rectangular_section,
     "circular": elements.circular_section,
     "tube": elements.tube_section,
@@ -94,7 +95,15 @@ class ElementEntries:
             If the entries do not make a section or an element (the message names the value).
         """
         if self.shape is None:
-            return elements.element_model(self.name, self.material, **self.coil), None
+            coil = self.coil
+            model = elements.element_model(
+                self.name,
+                self.material,
+                wire_diameter=coil.get("wire_diameter"),
+                coil_diameter=coil.get("coil_diameter"),
+                active_coils=coil.get("active_coils"),
+            )
+            return model, None
         section = SECTIONS[self.shape](*self.size)
         model = elements.element_model(
             self.name, self.material, section=section, length=self.length
@@ -143,7 +152,7 @@ def element_entries() -> ElementEntries:
     shape = st.radio("Section", shapes, horizontal=True, key="el_shape")
     left, right = st.columns(2)
     if shape == "rectangular":
-        size = (_entry("width b (mm)", 20.0, "el_b", left),)
+        size: tuple[float, ...] = (_entry("width b (mm)", 20.0, "el_b", left),)
         size += (_entry("depth h, bending direction (mm)", 5.0, "el_h", right),)
     elif shape == "circular":
         size = (_entry("diameter d (mm)", 10.0, "el_d", left),)
@@ -200,7 +209,10 @@ def section_metrics(container, section: elements.Section) -> None:
     section : Section
         The cross-section (SI units).
     """
-    properties = (("area A", section.area, 2), ("second moment I", section.second_moment, 4))
+    properties: tuple[tuple[str, float, int], ...] = (
+        ("area A", section.area, 2),
+        ("second moment I", section.second_moment, 4),
+    )
     properties += (("torsion constant J", section.torsion_constant, 4),)
     for column, (label, value, power) in zip(container.columns(3), properties, strict=True):
         column.metric(label, f"{value / MM**power:.5g} mm{'²' if power == 2 else '⁴'}")
