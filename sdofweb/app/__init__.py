@@ -17,6 +17,8 @@ The core (every ``sdofweb`` module outside this package) never imports from here
 
 import importlib.util
 
+__all__: list[str] = []  # the app is used through its modules (see above)
+
 _MISSING = [name for name in ("streamlit", "plotly") if importlib.util.find_spec(name) is None]
 if _MISSING:
     raise ImportError(

@@ -8,6 +8,11 @@ from dataclasses import dataclass
 from sdofweb.app.parameters import Config
 from sdofweb.frequency import amplification, frequency_response, phase_lag
 
+__all__ = [
+    "Derived",
+    "derived_quantities",
+]
+
 
 @dataclass(frozen=True)
 class Derived:

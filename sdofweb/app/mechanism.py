@@ -33,6 +33,28 @@ from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response
 
+__all__ = [
+    "ARROW_LENGTH",
+    "COILS",
+    "CURVE_SAMPLES",
+    "KEYFRAMES_PER_PERIOD",
+    "MAX_DRAWN_DEFLECTION",
+    "MAX_KEYFRAMES",
+    "REST_LENGTH",
+    "RULER_ACROSS",
+    "RULER_TICKS",
+    "SPRING_LEAD",
+    "Animation",
+    "Drawing",
+    "Playback",
+    "animate",
+    "arrow_lengths",
+    "drawing_for",
+    "playback",
+    "round_scale",
+    "spring_offsets",
+]
+
 #: Zigzag coils of the drawn spring.
 COILS = 6
 #: Support to the mass's near face at x = 0 without gravity, in drawing units.

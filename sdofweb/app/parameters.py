@@ -26,6 +26,36 @@ from sdofweb import _checks
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import ForcedResponse, Response, forced_response, free_response
 
+__all__ = [
+    "CONTROLS",
+    "DAMPING_MODES",
+    "FINE_DECADES",
+    "GRID_MANTISSAS",
+    "PAGE_PARAMETERS",
+    "PRESETS",
+    "PRESETS_BY_KEY",
+    "PRESET_NAME_LENGTH",
+    "QUANTITIES",
+    "SAMPLES_PER_PERIOD",
+    "WINDOW_DECAY",
+    "WINDOW_PERIODS",
+    "Config",
+    "Ignored",
+    "ParsedQuery",
+    "Preset",
+    "Quantity",
+    "control_of",
+    "following_duration",
+    "format_number",
+    "in_fine_zone",
+    "matching_preset",
+    "parse_number",
+    "parse_query",
+    "slider_centre",
+    "slider_grid",
+    "slider_options",
+]
+
 
 @dataclass(frozen=True)
 class Quantity:

@@ -23,6 +23,7 @@ from urllib.parse import urlencode, urlsplit, urlunsplit
 import segno
 
 __all__ = [
+    "QR_ERROR",
     "SharedLink",
     "is_local_host",
     "page_url_from_headers",

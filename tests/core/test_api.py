@@ -100,17 +100,19 @@ def parameters_of(function) -> list[str]:
     ]
 
 
-def _public_modules() -> list[str]:
-    """Every public module of the core, subpackages included: all of sdofweb outside sdofweb.app."""
+def _public_modules(*, app: bool) -> list[str]:
+    """Every public module of the core (all of sdofweb outside sdofweb.app, subpackages
+    included), or of the app layer."""
     names = []
     for info in pkgutil.walk_packages(sdofweb.__path__, "sdofweb."):
         private = any(part.startswith("_") for part in info.name.split("."))
-        if not private and not info.name.startswith("sdofweb.app"):
+        if not private and info.name.startswith("sdofweb.app") == app:
             names.append(info.name)
-    return ["sdofweb", *names]
+    return names if app else ["sdofweb", *names]
 
 
-PUBLIC_MODULES = _public_modules()
+PUBLIC_MODULES = _public_modules(app=False)
+APP_MODULES = _public_modules(app=True)
 
 
 def _defined_names(module) -> set[str]:
@@ -126,7 +128,7 @@ def _defined_names(module) -> set[str]:
     return {name for name in names if not name.startswith("_")}
 
 
-@pytest.mark.parametrize("name", PUBLIC_MODULES)
+@pytest.mark.parametrize("name", PUBLIC_MODULES + APP_MODULES)
 def test_every_public_module_exports_exactly_what_it_defines(name):
     """``__all__`` lists each public name the module defines (a helper is exported or private)
     and nothing it merely imports: ``from sdofweb.friction import *`` brings no ``np``."""

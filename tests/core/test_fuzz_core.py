@@ -751,11 +751,15 @@ def _public(module) -> list[tuple[str, Callable]]:
     return found
 
 
+#: Functions not fuzzed: the answer sheet's console entry reads sys.argv and prints.
+NOT_FUZZED_FUNCTIONS = ("app.content.exercises.main",)
+
+
 def _targets() -> list[tuple[str, Callable]]:
     targets = []
     for module_name in FUZZED_MODULES:
         targets += _public(importlib.import_module(module_name))
-    return targets
+    return [(label, f) for label, f in targets if label not in NOT_FUZZED_FUNCTIONS]
 
 
 TARGETS = _targets()

@@ -20,6 +20,17 @@ from sdofweb.frequency import amplification, amplification_peak, phase_lag
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import ForcedResponse, Response
 
+__all__ = [
+    "BETA_RANGE",
+    "COMPARISON_DASHES",
+    "FAMILY_POINTS",
+    "FAMILY_ZETAS",
+    "FREQUENCY_HEIGHT",
+    "SWEEP_ZETAS",
+    "frequency_response_figure",
+    "time_response_figure",
+]
+
 #: Dash styles of the comparison curves (Fig. 5.2's other dampings).
 COMPARISON_DASHES = ("dash", "dot", "dashdot")
 #: Damping ratios of the paper's Fig. 7.1 family.

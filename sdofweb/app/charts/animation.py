@@ -21,7 +21,16 @@ from sdofweb.app import mechanism as mech
 from sdofweb.app.charts import base
 from sdofweb.app.charts.base import COLOURS, FONT_SIZE
 
-__all__ = ["ENERGY_LABELS", "MOVING_TRACES", "RULER_NAME", "animation_figure", "slider_times"]
+__all__ = [
+    "DIMENSION_ACROSS",
+    "ENERGY_LABELS",
+    "ENERGY_UNITS",
+    "MAX_SLIDER_STEPS",
+    "MOVING_TRACES",
+    "RULER_NAME",
+    "animation_figure",
+    "slider_times",
+]
 
 #: Names of the traces a keyframe changes, in the order of the figure's first traces (the force
 #: arrow only when a force acts).

@@ -10,6 +10,21 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
+__all__ = [
+    "COLOURS",
+    "DASHES",
+    "FAMILY_COLOURS",
+    "FONT_SIZE",
+    "LOG_TICKS",
+    "MAIN_HEIGHT",
+    "TOOLBAR_HEIGHT",
+    "axis",
+    "figure",
+    "layout",
+    "line",
+    "time_axis",
+]
+
 #: Okabe–Ito colours (readable by colour-blind viewers), by role; none is black or yellow, so each
 #: stays visible on both light and dark backgrounds.
 COLOURS = {

@@ -21,6 +21,22 @@ from sdofweb.beams import ModeShapes, TipMassStudy
 from sdofweb.identification import Identification
 from sdofweb.measurement import Record
 
+__all__ = [
+    "ANIMATION_CYCLES",
+    "ANIMATION_POINTS",
+    "FRAMES_PER_CYCLE",
+    "MAX_POINTS",
+    "beam_receptance_figure",
+    "decay_figure",
+    "identification_rows",
+    "mode_animation_figure",
+    "mode_shapes_figure",
+    "resonance_grid",
+    "thin",
+    "tip_mass_figure",
+    "value_with_error",
+]
+
 #: Points per drawn trace of a measured record (a chart's width in px shows fewer): the decay
 #: figure's four traces of 1200 points each send about 125 kB to the browser.
 MAX_POINTS = 1200

@@ -21,6 +21,18 @@ from sdofweb.friction import DecayComparison, FrictionResponse
 from sdofweb.hysteretic import DampingLoop
 from sdofweb.response import Response
 
+__all__ = [
+    "MAX_POINTS",
+    "decay_figure",
+    "excitation_figure",
+    "friction_figure",
+    "harmonics_figure",
+    "hysteretic_frequency_figure",
+    "loops_figure",
+    "random_psd_figure",
+    "springs_figure",
+]
+
 #: Most samples of a record drawn: a longer record is drawn from its start to this many samples
 #: (thinning it instead would alias a lightly damped response into false beats).
 MAX_POINTS = 2048

@@ -14,7 +14,15 @@ import numpy as np
 
 from sdofweb.app.charts.base import FONT_SIZE
 
-__all__ = ["SWEEP_COLOUR", "SWEEP_SAMPLES", "frames", "nearest", "slider", "sweep_times"]
+__all__ = [
+    "SLIDER_MARGIN",
+    "SWEEP_COLOUR",
+    "SWEEP_SAMPLES",
+    "frames",
+    "nearest",
+    "slider",
+    "sweep_times",
+]
 
 #: Colour of a swept curve (Okabe–Ito reddish purple), drawn thick.
 SWEEP_COLOUR = "#CC79A7"

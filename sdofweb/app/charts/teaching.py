@@ -23,6 +23,23 @@ from sdofweb.phenomena import DecrementReading, RegimeCurve, RootLocus
 from sdofweb.response import ForcedResponse, Response
 from sdofweb.transmissibility import transmissibility, unbalance_ratio
 
+__all__ = [
+    "FORCED_SWEEP_SAMPLES",
+    "RESONANCE_BAND",
+    "SMOOTH_SAMPLES",
+    "SWEEP_BETAS",
+    "SWEEP_ZETAS",
+    "TRANSMISSIBILITY_POINTS",
+    "decrement_figure",
+    "energy_figure",
+    "forced_figure",
+    "phase_lag_figure",
+    "phase_portrait_figure",
+    "regimes_figure",
+    "root_locus_figure",
+    "transmissibility_figure",
+]
+
 #: Points per curve of the transmissibility family, evenly spread over the β range drawn ...
 TRANSMISSIBILITY_POINTS = 160
 #: ... and added within ±RESONANCE_BAND of β = 1, where the lightly damped curves peak, 0.01 apart.

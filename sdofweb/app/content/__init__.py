@@ -2,3 +2,5 @@
 
 Pure Python and numpy: no Streamlit, no Plotly.
 """
+
+__all__: list[str] = []  # the content is used through its modules

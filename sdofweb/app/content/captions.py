@@ -18,6 +18,22 @@ from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import amplification_peak
 from sdofweb.oscillator import Oscillator
 
+__all__ = [
+    "animation",
+    "animation_notes",
+    "damping_regimes",
+    "decrement",
+    "energy_balance",
+    "forced",
+    "frequency_response",
+    "hanging",
+    "phase_lag",
+    "phase_portrait",
+    "roots",
+    "time_response",
+    "transmissibility_family",
+]
+
 
 def _n(value: float | None) -> str:
     """``value`` to 4 significant digits, with a true minus sign; ∞ for an unbounded value, —

@@ -17,6 +17,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from urllib.parse import urlencode
 
+__all__ = [
+    "GLOSSARY",
+    "GLOSSARY_BY_NAME",
+    "NOTICES",
+    "STEPS",
+    "Link",
+    "Step",
+    "Symbol",
+    "glossary_markdown",
+]
+
 
 @dataclass(frozen=True)
 class Link:

@@ -21,6 +21,14 @@ from sdofweb.app.parameters import Config
 from sdofweb.frequency import frequency_response, phase_lag
 from sdofweb.response import forced_response
 
+__all__ = [
+    "DIGITS",
+    "equation_of_motion",
+    "number",
+    "solution",
+    "symbol_html",
+]
+
 #: Significant digits of every number in the formulas.
 DIGITS = 4
 

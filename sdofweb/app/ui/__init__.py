@@ -30,6 +30,35 @@ from sdofweb.app.derived import Derived, derived_quantities
 from sdofweb.app.parameters import QUANTITIES, Config, Preset, Quantity
 from sdofweb.response import Response
 
+__all__ = [
+    "CHART_CONFIG",
+    "PAGE_FRAGMENT",
+    "PAGE_LIBRARIES",
+    "RELEASE_INTERVAL_S",
+    "chart",
+    "clicked_start",
+    "csv_download",
+    "current_config",
+    "derived_table",
+    "display_equation",
+    "equations_markdown",
+    "follow_link",
+    "forcing_summary",
+    "import_page_libraries",
+    "learning_aids",
+    "linked_preset_page",
+    "note_visit",
+    "notice_markdown",
+    "page_header",
+    "regime_badges",
+    "release_memory",
+    "send_to_sidebar",
+    "sidebar",
+    "sidebar_stale",
+    "sync_url",
+    "time_series_csv",
+]
+
 _READY = "_sdofweb_ready"
 _IGNORED = "_sdofweb_ignored"
 _NOTICE = "_sdofweb_notice"

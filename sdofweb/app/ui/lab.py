@@ -30,6 +30,26 @@ from sdofweb.measurement import (
 )
 from sdofweb.oscillator import Oscillator
 
+__all__ = [
+    "SOURCES",
+    "Source",
+    "T",
+    "attempt",
+    "beam_entries",
+    "fingerprint",
+    "markdown_text",
+    "mode_table",
+    "read_controls",
+    "receptance_entries",
+    "record_source",
+    "reset_on_change",
+    "reveal_truth",
+    "section_input",
+    "session_memo",
+    "system_from_mass",
+    "tip_mass_entries",
+]
+
 T = TypeVar("T")
 
 #: Where the record comes from, by the value of the ``source`` widget.

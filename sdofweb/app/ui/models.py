@@ -22,6 +22,21 @@ from sdofweb.app.parameters import Config
 from sdofweb.excitation import HarmonicResponse, RandomForcing, RandomResponseSpectra
 from sdofweb.oscillator import Oscillator
 
+__all__ = [
+    "ELEMENTS",
+    "FOURIER_COEFFICIENTS",
+    "MM",
+    "SECTIONS",
+    "ElementEntries",
+    "attached_mass",
+    "element_entries",
+    "section_metrics",
+    "send_element",
+    "show_harmonics",
+    "show_spectra",
+    "spring_stiffnesses",
+]
+
 MM = 1e-3  # m per mm
 
 #: Element choices as shown, and the names :func:`sdofweb.elements.element_model` knows them by.

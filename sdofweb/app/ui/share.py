@@ -12,7 +12,11 @@ from streamlit import config
 
 from sdofweb.app import sharing
 
-__all__ = ["current_link", "share_control"]
+__all__ = [
+    "QR_WIDTH_PX",
+    "current_link",
+    "share_control",
+]
 
 #: Width of the QR code in the dialog, in CSS px: at 1280×720 on a 3 m wide screen a module of a
 #: 150-character link (49 modules plus the quiet zone) is about 2 cm, which a phone reads from the

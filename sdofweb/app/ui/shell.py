@@ -26,6 +26,16 @@ import streamlit as st
 from sdofweb.app import ui
 from sdofweb.app.ui import share
 
+__all__ = [
+    "DEFAULT_PAGE",
+    "PAGES",
+    "SIDEBAR_WIDTH",
+    "STYLE",
+    "PageEntry",
+    "ensure",
+    "run",
+]
+
 
 @dataclass(frozen=True)
 class PageEntry:
