@@ -39,6 +39,12 @@ class Derived:
 def derived_quantities(config: Config) -> tuple[Derived, ...]:
     """The quantities the time page lists for ``config``, in display order.
 
+    Parameters
+    ----------
+    config : Config
+        The configuration: its oscillator, start x0 (m), v0 (m/s), force amplitude P0 (N) and
+        forcing frequency ω (rad/s).
+
     Returns
     -------
     tuple of Derived

@@ -178,7 +178,24 @@ class Drawing:
         return self.equilibrium - PLATE_SETBACK
 
     def face(self, x: np.ndarray) -> np.ndarray:
-        """Along position in units of the mass's near face at displacements x (m) from rest."""
+        """Along position in units of the mass's near face at displacements x (m) from rest.
+
+        Parameters
+        ----------
+        x : array_like
+            Displacements in m from static equilibrium, any shape.
+
+        Returns
+        -------
+        numpy.ndarray
+            :attr:`equilibrium` + :attr:`sign` · x / :attr:`scale`, in drawing units, the shape
+            of ``x``.
+
+        Raises
+        ------
+        ValueError
+            If a displacement is not a finite number.
+        """
         x = _checks.finite_array("x", x, "displacements in m")
         return self.equilibrium + self.sign * (x / self.scale)
 
@@ -186,11 +203,32 @@ class Drawing:
         """Along distance in units between successive zigzag vertices, for displacements x (m).
 
         The 2·COILS + 1 vertices run evenly from SPRING_LEAD to the near face.
+
+        Parameters
+        ----------
+        x : array_like
+            Displacements in m from static equilibrium, any shape.
+
+        Returns
+        -------
+        numpy.ndarray
+            (:meth:`face` − SPRING_LEAD) / (2·COILS), in drawing units, the shape of ``x``.
         """
         return (self.face(x) - SPRING_LEAD) / (2 * COILS)
 
     def centre(self, x: np.ndarray) -> np.ndarray:
-        """Along position in units of the mass's centre (where the arrows start)."""
+        """Along position in units of the mass's centre (where the arrows start).
+
+        Parameters
+        ----------
+        x : array_like
+            Displacements in m from static equilibrium, any shape.
+
+        Returns
+        -------
+        numpy.ndarray
+            :meth:`face` + BLOCK_LENGTH / 2, in drawing units, the shape of ``x``.
+        """
         return self.face(x) + 0.5 * BLOCK_LENGTH
 
     def ruler(self) -> tuple[np.ndarray, np.ndarray]:
@@ -208,7 +246,11 @@ class Drawing:
 def spring_offsets() -> np.ndarray:
     """Across offsets in units of the spring's zigzag vertices from its axis, shape (2·COILS + 1,).
 
-    The first and last vertex lie on the axis; the others alternate above and below it.
+    Returns
+    -------
+    numpy.ndarray
+        The offsets in drawing units: the first and last vertex lie on the axis (0); the others
+        alternate above and below it, +0.12 and −0.12, starting above.
     """
     offsets = np.zeros(2 * COILS + 1)
     offsets[1:-1] = np.where(np.arange(1, 2 * COILS) % 2 == 1, 0.12, -0.12)

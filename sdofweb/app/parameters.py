@@ -101,7 +101,18 @@ class Quantity:
         return self.default
 
     def contains(self, value: float) -> bool:
-        """True when ``value`` is finite and within [minimum, maximum]."""
+        """True when ``value`` is finite and within [minimum, maximum].
+
+        Parameters
+        ----------
+        value : float
+            A value in the quantity's unit.
+
+        Returns
+        -------
+        bool
+            Whether the slider, the exact entry and the URL accept ``value``.
+        """
         return math.isfinite(value) and self.minimum <= value <= self.maximum
 
 
@@ -142,7 +153,18 @@ CONTROLS: dict[str, str] = {
 
 
 def control_of(name: str) -> str:
-    """The control of :data:`CONTROLS` that sets the quantity ``name`` (c and ζ: ``"damping"``)."""
+    """The control of :data:`CONTROLS` that sets the quantity ``name`` (c and ζ: ``"damping"``).
+
+    Parameters
+    ----------
+    name : str
+        A quantity's name, a key of :data:`QUANTITIES`.
+
+    Returns
+    -------
+    str
+        ``"damping"`` for ``"c"`` and ``"zeta"``, otherwise ``name`` itself.
+    """
     return "damping" if name in DAMPING_MODES else name
 
 
@@ -185,15 +207,50 @@ FINE_DECADES = 0.8
 
 
 def in_fine_zone(value: float, centre: float) -> bool:
-    """True when ``value`` lies within :data:`FINE_DECADES` decades of ``centre`` (both > 0)."""
+    """True when ``value`` lies within :data:`FINE_DECADES` decades of ``centre`` (both > 0).
+
+    Parameters
+    ----------
+    value : float
+        A slider value, > 0, in the quantity's unit.
+    centre : float
+        Centre of the fine zone, > 0, in the same unit.
+
+    Returns
+    -------
+    bool
+        |log₁₀ value − log₁₀ centre| <= :data:`FINE_DECADES` (1e-9 allowed for rounding).
+
+    Raises
+    ------
+    ValueError
+        If ``value`` or ``centre`` is not a positive number within 1e-30 … 1e30.
+    """
     value = _checks.positive("value", value)
     centre = _checks.positive("centre", centre)
     return abs(math.log10(value) - math.log10(centre)) <= FINE_DECADES + 1e-9
 
 
 def slider_centre(quantity: Quantity, value: float) -> float:
-    """Where a logarithmic slider centres its fine grid: at ``value``, or for 0 at the grid's
-    floor times 100 (1 N·s/m for c, 0.1 for ζ)."""
+    """Where a logarithmic slider centres its fine grid (see :func:`slider_options`).
+
+    Parameters
+    ----------
+    quantity : Quantity
+        A quantity with ``log_scale`` set.
+    value : float
+        The current value, in the quantity's unit.
+
+    Returns
+    -------
+    float
+        ``value`` when it is > 0; for 0, the grid's floor times 100 (1 N·s/m for c, 0.1 for ζ).
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a real number within ±1e30.
+    """
     value = _checks.finite(quantity.name, value)
     return value if value > 0.0 else 100.0 * quantity.grid_floor
 
@@ -252,7 +309,20 @@ def _always_offered(quantity: Quantity) -> frozenset[float]:
 
 
 def format_number(value: float, digits: int = 6) -> str:
-    """``value`` to at most ``digits`` significant digits, no trailing zeros, e.g. ``"29.98"``."""
+    """``value`` to at most ``digits`` significant digits, no trailing zeros, e.g. ``"29.98"``.
+
+    Parameters
+    ----------
+    value : float
+        The number, in any unit.
+    digits : int
+        Most significant digits.
+
+    Returns
+    -------
+    str
+        The number as format ``g`` writes it (``"1e-05"`` for 0.00001); no unit.
+    """
     return f"{value:.{digits}g}"
 
 
@@ -387,6 +457,13 @@ class Config:
     def sample_count(self) -> int:
         """Number of time samples drawn (see :meth:`times`).
 
+        Returns
+        -------
+        int
+            ceil(:data:`SAMPLES_PER_PERIOD` × duration × max(ωn, ω) / 2π) + 1, within
+            :data:`MIN_SAMPLES` … :data:`MAX_SAMPLES` (duration in s, ωn and ω in rad/s; ω only
+            when a force acts).
+
         Raises
         ------
         ValueError
@@ -397,7 +474,19 @@ class Config:
         return int(np.clip(math.ceil(SAMPLES_PER_PERIOD * periods) + 1, MIN_SAMPLES, MAX_SAMPLES))
 
     def samples_per_period(self) -> float:
-        """Samples per period of the fastest motion; below about 10 the drawn curve aliases."""
+        """Samples per period of the fastest motion; below about 10 the drawn curve aliases.
+
+        Returns
+        -------
+        float
+            (:meth:`sample_count` − 1) divided by the number of periods of max(ωn, ω) in the
+            duration (ω only when a force acts).
+
+        Raises
+        ------
+        ValueError
+            If the duration, ω or the oscillator's parameters are out of range.
+        """
         duration, fastest = self._span()
         return (self.sample_count() - 1) / (duration * fastest / (2.0 * math.pi))
 
@@ -421,6 +510,13 @@ class Config:
         """The URL query parameters that reproduce this configuration (shortest exact floats).
 
         A duration that follows the system is left out, so the link's window follows it too.
+
+        Returns
+        -------
+        dict of str to str
+            ``damping_mode``, then each quantity of :data:`QUANTITIES` in its unit (``"2"`` for
+            2.0) but the unused one of c and ζ and a following duration, then ``parts=1`` when the
+            parts are drawn; :func:`parse_query` reads it back.
         """
         inactive = "c" if self.damping_mode == "zeta" else "zeta"
         query = {"damping_mode": self.damping_mode}
@@ -432,7 +528,20 @@ class Config:
         return query
 
     def same_system(self, other: Config) -> bool:
-        """True when both describe the same motion (damping compared as c, to 1e-9 relative)."""
+        """True when both describe the same motion (damping compared as c, to 1e-9 relative).
+
+        Parameters
+        ----------
+        other : Config
+            The configuration to compare with.
+
+        Returns
+        -------
+        bool
+            Whether m, k, x0, v0, P0, ω and the duration agree to 1e-9 relative, and the
+            oscillators' c to 1e-9 relative or 1e-12 N·s/m; the damping mode, whether the
+            duration follows and ``parts`` are not compared.
+        """
         for name in ("m", "k", "x0", "v0", "P0", "omega", "duration"):
             if not math.isclose(getattr(self, name), getattr(other, name), rel_tol=1e-9):
                 return False
@@ -588,13 +697,33 @@ PRESETS_BY_KEY: dict[str, Preset] = {preset.key: preset for preset in PRESETS}
 
 
 def matching_preset(config: Config) -> Preset | None:
-    """The first preset describing the same motion as ``config``, or None."""
+    """The first preset describing the same motion as ``config``, or None.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration to look up.
+
+    Returns
+    -------
+    Preset or None
+        The first of :data:`PRESETS` whose configuration is :meth:`Config.same_system` as
+        ``config``; None when there is none.
+    """
     return next((p for p in PRESETS if p.config.same_system(config)), None)
 
 
 @dataclass(frozen=True)
 class Ignored:
-    """A URL parameter that was not used, and why (a sentence that never quotes raw input)."""
+    """A URL parameter that was not used, and why (a sentence that never quotes raw input).
+
+    Attributes
+    ----------
+    name : str
+        The parameter's name, e.g. ``"k"``; ``"unknown"`` for all unknown names together.
+    reason : str
+        Why it was not used, e.g. ``"k is not a number"``.
+    """
 
     name: str
     reason: str

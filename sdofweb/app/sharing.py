@@ -55,7 +55,20 @@ class SharedLink:
 
 
 def is_local_host(host: str | None) -> bool:
-    """True for ``localhost``, a loopback address (127.0.0.0/8, ::1) or the unspecified 0.0.0.0."""
+    """True for ``localhost``, a loopback address (127.0.0.0/8, ::1) or the unspecified 0.0.0.0.
+
+    Parameters
+    ----------
+    host : str or None
+        A URL's host name or address, as :func:`urllib.parse.urlsplit` gives it (an IPv6
+        address may keep its brackets); None when the URL has none.
+
+    Returns
+    -------
+    bool
+        True also for a name under ``.localhost`` and for no host at all (None or ``""``); False
+        for any other name or address.
+    """
     if not host:
         return True
     host = host.strip("[]").lower()
@@ -157,6 +170,17 @@ def qr_svg(text: str) -> str:
 
     Black modules on white with the standard four-module quiet zone, so a phone reads it on a
     dark page too.
+
+    Parameters
+    ----------
+    text : str
+        What the code holds, e.g. the shared link.
+
+    Returns
+    -------
+    str
+        The ``<svg>`` element, inline (no XML declaration), at error correction :data:`QR_ERROR`
+        or higher.
 
     Raises
     ------

@@ -33,13 +33,39 @@ SLIDER_MARGIN = 92
 
 
 def nearest(values: Sequence[float], value: float) -> int:
-    """Index of the entry of ``values`` closest to ``value`` (the slider's starting step)."""
+    """Index of the entry of ``values`` closest to ``value`` (the slider's starting step).
+
+    Parameters
+    ----------
+    values : sequence of float
+        The swept parameter's value at each frame.
+    value : float
+        The value to find, in the same units (e.g. the sidebar's ζ).
+
+    Returns
+    -------
+    int
+        The index of the closest entry; the first of them on a tie.
+    """
     return int(np.argmin(np.abs(np.asarray(values, dtype=float) - value)))
 
 
 def sweep_times(t: np.ndarray, most: int = SWEEP_SAMPLES) -> np.ndarray:
-    """Times in s for a swept curve: ``t`` itself if it has at most ``most`` samples, else
-    ``most`` evenly spaced samples over the same span."""
+    """Times in s for a swept curve, at most ``most`` samples of them.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        The sidebar curve's times in s, increasing.
+    most : int
+        Most samples to keep (each frame sends them as float32).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``t`` itself if it has at most ``most`` samples, else ``most`` evenly spaced samples in s
+        over the same span, from ``t[0]`` to ``t[-1]``.
+    """
     t = np.asarray(t, dtype=float)
     return t if t.size <= most else np.linspace(t[0], t[-1], most)
 
@@ -47,7 +73,26 @@ def sweep_times(t: np.ndarray, most: int = SWEEP_SAMPLES) -> np.ndarray:
 def frames(
     name: str, traces: Sequence[int], data: Sequence[Sequence[dict]], layouts=None
 ) -> list[dict]:
-    """Frames ``"<name> i"`` that set ``data[i]`` on ``traces`` (and ``layouts[i]`` if given)."""
+    """Frames ``"<name> i"`` that set ``data[i]`` on ``traces`` (and ``layouts[i]`` if given).
+
+    Parameters
+    ----------
+    name : str
+        The frames' name prefix, the same as the :func:`slider`'s.
+    traces : sequence of int
+        Indices of the figure's traces that each frame changes.
+    data : sequence of sequence of dict
+        For each frame, one trace update per entry of ``traces`` (e.g. ``{"y": ...}``).
+    layouts : sequence of dict, optional
+        For each frame, a layout update (e.g. a y axis range where the curves grow); none if
+        ``None``.
+
+    Returns
+    -------
+    list of dict
+        One Plotly frame per entry of ``data``, in order: ``name``, ``traces``, ``data`` and, if
+        ``layouts`` is given, ``layout``.
+    """
     built = []
     for i, values in enumerate(data):
         frame = {"name": f"{name} {i}", "traces": list(traces), "data": list(values)}
