@@ -138,7 +138,19 @@ class Answer:
     mistakes: tuple[Mistake, ...] = ()
 
     def with_unit(self, value: float) -> str:
-        """``value`` to 4 significant digits with the unit, e.g. ``"14 mm"`` or ``"6.599°"``."""
+        """``value`` to 4 significant digits with the unit, e.g. ``"14 mm"`` or ``"6.599°"``.
+
+        Parameters
+        ----------
+        value : float
+            A number in this answer's ``unit``.
+
+        Returns
+        -------
+        str
+            The number and the unit, a space between them except before ``"°"``; the number alone
+            when the unit is ``""``.
+        """
         return f"{value:.4g}{_spaced(self.unit)}"
 
     @property
@@ -179,7 +191,18 @@ class Answer:
     def mistake(self, given: float) -> Mistake | None:
         """The first usual mistake whose value ``given`` matches (within the tolerance), if any.
 
-        A wrong sign counts as a mistake too, after the listed ones.
+        Parameters
+        ----------
+        given : float
+            The student's number in ``unit``.
+
+        Returns
+        -------
+        Mistake or None
+            The first of ``mistakes`` whose value ``given`` matches; else, for a nonzero key, a
+            ``"wrong sign"`` mistake if ``given`` matches the key with its sign changed (a wrong
+            sign counts as a mistake too, after the listed ones). None for a choice, a non-finite
+            number, a right answer or an unexplained wrong one.
         """
         if self.choices or not math.isfinite(given) or self.check(given):
             return None
@@ -1149,13 +1172,43 @@ def exercise_from_query(params: Mapping[str, str]) -> ExerciseQuery:
 
 
 def exercise_query(kind: str, seed: int) -> dict[str, str]:
-    """The URL parameters of an exercise, e.g. ``{"exercise": "regime", "seed": "3"}``."""
+    """The URL parameters of an exercise, e.g. ``{"exercise": "regime", "seed": "3"}``.
+
+    Parameters
+    ----------
+    kind : str
+        A key of :data:`KINDS`.
+    seed : int
+        0 … :data:`MAX_SEED`.
+
+    Returns
+    -------
+    dict of str to str
+        ``exercise`` and ``seed``, as :func:`exercise_from_query` reads them back.
+    """
     return {"exercise": kind, "seed": str(int(seed))}
 
 
 def exercise_link(base_url: str, kind: str, seed: int) -> str:
     """The link that opens exercise ``kind`` with ``seed``, under the app at ``base_url``.
 
+    Parameters
+    ----------
+    base_url : str
+        Where the students open the app, e.g. ``"http://192.168.1.20:8501"`` (a trailing ``/``
+        is dropped).
+    kind : str
+        A key of :data:`KINDS`.
+    seed : int
+        0 … :data:`MAX_SEED`.
+
+    Returns
+    -------
+    str
+        The Exercises page's URL (:data:`PAGE_PATH`) with the :func:`exercise_query` parameters.
+
+    Examples
+    --------
     >>> exercise_link("http://192.168.1.20:8501/", "regime", 3)
     'http://192.168.1.20:8501/exercises?exercise=regime&seed=3'
     """
@@ -1165,6 +1218,16 @@ def exercise_link(base_url: str, kind: str, seed: int) -> str:
 
 def parse_seeds(text: str) -> list[int]:
     """Seeds written as a teacher would: ``"1-40"``, ``"3,5,8"``, ``"1-5,9"``.
+
+    Parameters
+    ----------
+    text : str
+        Whole numbers and ranges ``low-high`` (both ends included), separated by commas.
+
+    Returns
+    -------
+    list of int
+        The seeds in the order written, each range expanded; repeats are kept.
 
     Raises
     ------
@@ -1216,7 +1279,21 @@ def answer_sheet(kinds: Sequence[str], seeds: Sequence[int], base_url: str) -> l
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Print the answer sheet as CSV: ``python -m sdofweb.app.content.exercises --seeds 1-40``."""
+    """Print the answer sheet as CSV: ``python -m sdofweb.app.content.exercises --seeds 1-40``.
+
+    Parameters
+    ----------
+    argv : sequence of str or None
+        The command-line arguments: ``--seeds`` (default ``1-40``), ``--exercise`` (repeated for
+        several; default all) and ``--url`` (default ``http://localhost:8501``); ``sys.argv[1:]``
+        if None.
+
+    Returns
+    -------
+    int
+        0, the exit status, after the sheet (:func:`answer_sheet`) is written to standard output.
+        Bad arguments or seeds exit with argparse's usage message and status 2 instead.
+    """
     parser = argparse.ArgumentParser(
         prog="sdofweb-answers",
         description="Print the links and answer keys of the exercises as CSV, for the teacher.",

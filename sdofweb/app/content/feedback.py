@@ -138,7 +138,24 @@ class Progress:
     _last_try: tuple[float | str | None, ...] | None = None
 
     def check(self, exercise: Exercise, typed: Sequence[str | None]) -> None:
-        """Record a press of "Check my answer" with ``typed`` in the boxes."""
+        """Record a press of "Check my answer" with ``typed`` in the boxes.
+
+        It counts as a try when at least one box was read and the readable answers differ from
+        the last try counted; ``solved`` is set when every answer is right.
+
+        Parameters
+        ----------
+        exercise : Exercise
+            The exercise answered.
+        typed : sequence of str or None
+            What is in each box, in the order of ``exercise.answers``: the text typed, or the
+            choice made (None when none was made).
+
+        Raises
+        ------
+        ValueError
+            If ``typed`` does not hold one entry per answer.
+        """
         if len(typed) != len(exercise.answers):
             raise ValueError(f"typed must hold {len(exercise.answers)} answers, got {len(typed)}")
         self.typed = tuple(typed)

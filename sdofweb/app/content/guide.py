@@ -362,7 +362,14 @@ GLOSSARY_BY_NAME: dict[str, Symbol] = {symbol.name: symbol for symbol in GLOSSAR
 
 
 def glossary_markdown() -> str:
-    """The glossary as a Markdown table (symbol, meaning, unit), for the app and the README."""
+    """The glossary as a Markdown table (symbol, meaning, unit), for the app and the README.
+
+    Returns
+    -------
+    str
+        A header row, then one row per entry of :data:`GLOSSARY` in order, the symbol as inline
+        LaTeX (``$…$``), rows separated by newlines.
+    """
     rows = ["| symbol | meaning | unit |", "|---|---|---|"]
     rows += [f"| ${item.latex}$ | {item.meaning} | {item.unit} |" for item in GLOSSARY]
     return "\n".join(rows)

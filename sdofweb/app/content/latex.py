@@ -51,6 +51,19 @@ def symbol_html(latex: str) -> str:
     For a table of many symbols: HTML costs the browser nothing to draw, where each LaTeX
     formula is laid out by KaTeX again on every rerun that changes the table. Handles Greek
     letters, single-character subscripts and |·|, which is all :mod:`sdofweb.app.derived` uses.
+
+    Parameters
+    ----------
+    latex : str
+        The symbol in LaTeX: ``\omega``, ``\zeta``, ``\delta``, ``\varphi``, ``\psi``,
+        ``\sigma``, ``\lvert`` and ``\rvert`` among plain characters, each ``_`` followed by a
+        one-character subscript.
+
+    Returns
+    -------
+    str
+        The symbol in HTML: Greek characters, ``<sub>`` subscripts, ``&#124;`` for each bar (a
+        literal ``|`` would end a Markdown table's cell), spaces removed.
     """
     text = latex
     for command, character in _SYMBOL_CHARACTERS.items():
@@ -59,7 +72,20 @@ def symbol_html(latex: str) -> str:
 
 
 def number(value: float, digits: int = DIGITS) -> str:
-    r"""``value`` in LaTeX to ``digits`` significant digits (``1.5e-05``: ``1.5\times10^{-5}``)."""
+    r"""``value`` in LaTeX to ``digits`` significant digits (``1.5e-05``: ``1.5\times10^{-5}``).
+
+    Parameters
+    ----------
+    value : float
+        The number, in whatever unit the formula uses.
+    digits : int
+        Significant digits, at most (format ``g``: no trailing zeros).
+
+    Returns
+    -------
+    str
+        The number as ``g`` formats it, its exponent, if any, written ``\times10^{n}``.
+    """
     text = f"{value:.{digits}g}"
     if "e" not in text:
         return text
@@ -91,7 +117,19 @@ def _shifted(rate: float, phase: float) -> str:
 
 
 def equation_of_motion(config: Config) -> str:
-    """m ẍ + c ẋ + k x = P0 sin(ωt) with the numbers in: m in kg, c in N·s/m, k in N/m, P0 in N."""
+    """m ẍ + c ẋ + k x = P0 sin(ωt) with the numbers in: m in kg, c in N·s/m, k in N/m, P0 in N.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration; c is its oscillator's (derived from ζ in ``"zeta"`` damping mode).
+
+    Returns
+    -------
+    str
+        The equation in LaTeX, numbers to :data:`DIGITS` significant digits, ω in rad/s and t in
+        s; a zero term is left out, and the right-hand side is ``0`` when no force acts.
+    """
     osc = config.oscillator
     left = _sum([(osc.m, r"\ddot{x}"), (osc.c, r"\dot{x}"), (osc.k, "x")])
     right = f"{number(config.P0)}\\,\\sin({number(config.omega)}\\,t)" if config.forced else "0"
@@ -137,6 +175,12 @@ def _free_motion(config: Config, x_start: float, v_start: float) -> tuple[str, s
 
 def solution(config: Config) -> tuple[str, str]:
     """The exact x(t) in m for ``config``: its general form, and the same with numbers substituted.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration: its oscillator, start x0 (m), v0 (m/s) and, when a force acts, P0 (N)
+        and ω (rad/s).
 
     Returns
     -------
