@@ -94,7 +94,15 @@ def _write_config(config: Config) -> None:
 
 
 def current_config() -> Config:
-    """The configuration in the sidebar (call after :func:`sidebar` in the same run)."""
+    """The configuration in the sidebar (call after :func:`sidebar` in the same run).
+
+    Returns
+    -------
+    Config
+        The quantities, ``damping_mode``, ``parts`` and ``duration_follows`` held in the session
+        (a duration that follows is that of :func:`~sdofweb.app.parameters.following_duration`),
+        with both c and ζ filled in: the one not shown is derived from the other.
+    """
     state = st.session_state
     mode = state["damping_mode"]
     inactive = "c" if mode == "zeta" else "zeta"  # its widget is not drawn, so its state is gone
@@ -308,8 +316,17 @@ def send_to_sidebar(**values: float) -> None:
 
 
 def linked_preset_page() -> str | None:
-    """The page file (``"pages/<name>.py"``) of the preset a link names, on the run that reads
-    the link; otherwise None. A link such as ``/?preset=fig-7.1`` is about that preset's page."""
+    """The page of the preset a link names, on the run that reads the link.
+
+    A link such as ``/?preset=fig-7.1`` is about that preset's page.
+
+    Returns
+    -------
+    str or None
+        The page file ``"pages/<name>.py"`` of the preset in the URL's ``preset``, on a
+        session's first run (before the sidebar has read the URL); otherwise None, and None for
+        a name that is not a preset.
+    """
     if _READY in st.session_state:
         return None
     preset = parameters.PRESETS_BY_KEY.get(st.query_params.get("preset", ""))
@@ -356,6 +373,11 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
     uses : frozenset of str
         The controls of :data:`parameters.CONTROLS` the page uses; the others are drawn greyed
         out (disabled), with a line saying so.
+
+    Returns
+    -------
+    Config
+        The configuration it shows (:func:`current_config`).
     """
     _load_url_once()
     ignored = st.session_state.pop(_IGNORED, ())
@@ -426,13 +448,36 @@ def sync_url() -> None:
 
 def sidebar_stale() -> bool:
     """True once: a callback changed the sidebar's values (:func:`send_to_sidebar`) during a run
-    of the page alone, so the whole app must run to show them."""
+    of the page alone, so the whole app must run to show them.
+
+    Returns
+    -------
+    bool
+        Whether the sidebar is stale; the flag is cleared by asking (and by drawing the sidebar).
+    """
     return bool(st.session_state.pop(_SIDEBAR_STALE, False))
 
 
 def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:
     """Coloured badges (Markdown) naming the damping regime, free or forced, and undamped
-    resonance when it applies; for :func:`page_header`."""
+    resonance when it applies; for :func:`page_header`.
+
+    Parameters
+    ----------
+    regime : str
+        One of :data:`~sdofweb.REGIMES`.
+    forced : bool
+        Whether a force acts.
+    resonant : bool
+        Whether the system is undamped and driven at ω = ωn.
+
+    Returns
+    -------
+    str
+        Streamlit badges: the regime (orange undamped, blue underdamped, green critically
+        damped, violet overdamped), then grey "forced" or "free", then, when ``resonant``, red
+        "undamped resonance: no steady state".
+    """
     colours = {
         "undamped": "orange",
         "underdamped": "blue",
@@ -448,7 +493,13 @@ def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:
 
 def note_visit(page_name: str) -> None:
     """Remember that this session has opened the page ``page_name`` (the Guide ends the
-    newcomer's start link of :func:`page_header`)."""
+    newcomer's start link of :func:`page_header`).
+
+    Parameters
+    ----------
+    page_name : str
+        The page's file name without ``.py``; only ``"guide"`` is remembered.
+    """
     if page_name == "guide":
         st.session_state[_GUIDE_SEEN] = True
 
@@ -514,7 +565,22 @@ def page_header(
 def equations_markdown(motion: str, general: str, numeric: str) -> str:
     """The equation of motion and the solution (general form, then with numbers) as Markdown
     with inline LaTeX: a formula breaks after its = and + signs, so it fits a narrow column or a
-    phone."""
+    phone.
+
+    Parameters
+    ----------
+    motion : str
+        The equation of motion in LaTeX (:func:`~sdofweb.app.content.latex.equation_of_motion`).
+    general, numeric : str
+        The solution in LaTeX, general and with numbers, each starting ``x(t) =``
+        (:func:`~sdofweb.app.content.latex.solution`).
+
+    Returns
+    -------
+    str
+        Two lines: the equation of motion, then x(t) = general form = with numbers, t in s and
+        angles in rad.
+    """
     general_side = general.removeprefix("x(t) = ")
     numeric_side = numeric.removeprefix("x(t) = ")
     return (
@@ -528,6 +594,11 @@ def display_equation(latex: str) -> None:
     display style, side by side where they fit and one under another where they do not.
 
     ``st.latex`` draws one line, which a 390-px screen clips with no sign that it scrolls.
+
+    Parameters
+    ----------
+    latex : str
+        One or more formulas in LaTeX, separated by ``\qquad``.
     """
     parts = [part.strip() for part in latex.split(r"\qquad")]
     st.markdown(
@@ -544,7 +615,17 @@ def _shown(value: float | None, unit: str = "") -> str:
 
 
 def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
-    """One line: amplification and phase lag at the current ω, the steady amplitude, the peak."""
+    """One line: amplification and phase lag at the current ω, the steady amplitude, the peak.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration; its ω (rad/s) and P0 (N) set the forcing.
+    peak : tuple of float
+        ``(omega_peak, height)``: ω in rad/s where k|H| is largest and that largest k|H|
+        (dimensionless), as :func:`~sdofweb.frequency.amplification_peak` gives them; an
+        infinite height (undamped) and ω = 0 (ζ >= 1/√2, no peak) are said in words.
+    """
     osc = config.oscillator
     values = {item.name: item.value for item in derived_quantities(config)}
     omega_peak, height = peak
@@ -595,7 +676,19 @@ CHART_CONFIG = {"displaylogo": False, "toImageButtonOptions": {"scale": 2}}
 
 
 def time_series_csv(response: Response) -> bytes:
-    """t (s), x (m), v (m/s), a (m/s²) as CSV with a header row, every float round-trip exact."""
+    """t (s), x (m), v (m/s), a (m/s²) as CSV with a header row, every float round-trip exact.
+
+    Parameters
+    ----------
+    response : Response
+        The time series: t in s, x in m, v in m/s, a in m/s².
+
+    Returns
+    -------
+    bytes
+        The header ``t (s),x (m),v (m/s),a (m/s^2)``, then one row per sample, each number as
+        its shortest exact ``repr``; lines end in ``\\n``, the last has none.
+    """
     table = np.column_stack([response.t, response.x, response.v, response.a])
     header = "t (s),x (m),v (m/s),a (m/s^2)\n"
     rows = (",".join(repr(float(value)) for value in row) for row in table)
@@ -606,6 +699,11 @@ def csv_download(response: Response) -> None:
     """A button that downloads the time series t, x, v, a as CSV (full float64 precision).
 
     The file is written only when the button is clicked, so a rerun pays nothing for it.
+
+    Parameters
+    ----------
+    response : Response
+        The time series to download (see :func:`time_series_csv`).
     """
     st.download_button(
         "Download t, x, v, a as CSV",
@@ -637,7 +735,18 @@ def follow_link() -> None:
 
 
 def notice_markdown(page_name: str) -> str:
-    """What to notice on the page ``page_name``, as a Markdown list (empty if nothing)."""
+    """What to notice on the page ``page_name``, as a Markdown list (empty if nothing).
+
+    Parameters
+    ----------
+    page_name : str
+        The page's file name without ``.py``, looked up in :data:`guide.NOTICES`.
+
+    Returns
+    -------
+    str
+        One ``- `` item per notice, separated by newlines; ``""`` for a page with none.
+    """
     return "\n".join(f"- {text}" for text in guide.NOTICES.get(page_name, ()))
 
 

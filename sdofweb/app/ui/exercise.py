@@ -36,7 +36,16 @@ _PLACEHOLDERS = {
 
 
 def choose_exercise() -> Exercise:
-    """The exercise and seed pickers (loaded from the URL when a link asks), and their exercise."""
+    """The exercise and seed pickers (loaded from the URL when a link asks), and their exercise.
+
+    A link's ignored values are named in a warning; the choice is written back into the URL's
+    ``exercise`` and ``seed``.
+
+    Returns
+    -------
+    Exercise
+        :func:`~sdofweb.app.content.exercises.make_exercise` of the exercise and seed picked.
+    """
     state = st.session_state
     url = {name: st.query_params[name] for name in ("exercise", "seed") if name in st.query_params}
     if url and url != state.get(_WRITTEN):
@@ -80,6 +89,11 @@ def _progress(exercise: Exercise) -> Progress:
 
 def answer_form(exercise: Exercise) -> Progress:
     """The boxes, "Check my answer", the feedback, and the button that opens the solution.
+
+    Parameters
+    ----------
+    exercise : Exercise
+        The exercise answered (its kind and seed key the boxes and the session's progress).
 
     Returns
     -------
@@ -130,7 +144,15 @@ def answer_form(exercise: Exercise) -> Progress:
 
 
 def worked_solution(exercise: Exercise, progress: Progress) -> None:
-    """The worked solution, the chart of the system and a link to it, once the solution is open."""
+    """The worked solution, the chart of the system and a link to it, once the solution is open.
+
+    Parameters
+    ----------
+    exercise : Exercise
+        The exercise: its solution lines, chart, caption and configuration.
+    progress : Progress
+        The student's work on it; nothing is drawn until ``progress.solution_open``.
+    """
     if not progress.solution_open:
         return
     st.subheader("Worked solution")

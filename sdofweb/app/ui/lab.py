@@ -113,6 +113,16 @@ def attempt(compute: Callable[[], T]) -> T:
 
     The message can quote the file's cells and header, so it is shown through
     :func:`markdown_text`.
+
+    Parameters
+    ----------
+    compute : callable
+        Takes no arguments; a ValueError it raises is the message shown.
+
+    Returns
+    -------
+    T
+        What ``compute()`` returns; on a ValueError nothing returns (``st.stop()`` ends the run).
     """
     try:
         return compute()
@@ -122,7 +132,18 @@ def attempt(compute: Callable[[], T]) -> T:
 
 
 def fingerprint(data: bytes | str) -> str:
-    """A digest of a record's contents, to key memos by (about 10 ms for 20 MB)."""
+    """A digest of a record's contents, to key memos by (about 10 ms for 20 MB).
+
+    Parameters
+    ----------
+    data : bytes or str
+        The file's bytes or the pasted text (encoded as UTF-8, lone surrogates kept).
+
+    Returns
+    -------
+    str
+        The SHA-256 digest in hexadecimal, 64 characters.
+    """
     raw = data.encode("utf-8", "surrogatepass") if isinstance(data, str) else bytes(data)
     return hashlib.sha256(raw).hexdigest()
 
@@ -130,7 +151,25 @@ def fingerprint(data: bytes | str) -> str:
 def session_memo(slot: str, key: object, compute: Callable[[], T]) -> T:
     """``compute()`` once per ``key`` for this session: the last result is kept in ``slot``.
 
-    A ValueError from ``compute`` propagates and nothing is kept.
+    Parameters
+    ----------
+    slot : str
+        The ``st.session_state`` key that holds the last key and its result.
+    key : object
+        What the result depends on, e.g. a :func:`fingerprint` and the options; compared with
+        ``==`` to the key held.
+    compute : callable
+        Takes no arguments; called when ``key`` differs from the one held (or none is).
+
+    Returns
+    -------
+    T
+        The result held for ``key``, or ``compute()``'s, which then replaces it in ``slot``.
+
+    Raises
+    ------
+    ValueError
+        From ``compute``: it propagates and nothing is kept.
     """
     held = st.session_state.get(slot)
     if held is not None and held[0] == key:
@@ -141,7 +180,18 @@ def session_memo(slot: str, key: object, compute: Callable[[], T]) -> T:
 
 
 def reset_on_change(tag: str, identity: object, defaults: dict[str, object]) -> None:
-    """Put ``defaults`` into the widgets' state when ``identity`` differs from the last run's."""
+    """Put ``defaults`` into the widgets' state when ``identity`` differs from the last run's.
+
+    Parameters
+    ----------
+    tag : str
+        Names this group of widgets: its last identity is kept under ``"_lab_reset_<tag>"``.
+    identity : object
+        What the defaults belong to, e.g. the record's :attr:`Source.identity`; compared with
+        ``!=`` to the last run's.
+    defaults : dict of str to object
+        Widget keys and the values they get.
+    """
     marker = f"_lab_reset_{tag}"
     if st.session_state.get(marker) != identity:
         st.session_state[marker] = identity
@@ -209,6 +259,16 @@ def record_source() -> Source | None:
 def read_controls(layout: TableLayout, source: Source) -> dict[str, Any]:
     """Column, unit and quantity choices, set to the example's or guessed from the header.
 
+    They are reset to those defaults when another record is chosen or its columns change.
+
+    Parameters
+    ----------
+    layout : TableLayout
+        The record's layout; its ``names`` label the column choices.
+    source : Source
+        The record: an example's read options are the defaults, and its ``identity`` says when
+        to reset them.
+
     Returns
     -------
     dict
@@ -245,6 +305,20 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
     """The mass entry (known m, or the added-mass method) and the oscillator it gives with the fit.
 
     Stops the page with a hint while the added-mass method still lacks f₂ or Δm.
+
+    Parameters
+    ----------
+    fit : DecayFit
+        The identified free decay: ζ, ωn in rad/s and fn in Hz (f₁ when none is typed).
+    source : Source
+        The record; an example's true m in kg is the known mass's default (else 1 kg), reset
+        when another record is chosen.
+
+    Returns
+    -------
+    Oscillator
+        m in kg from the entry, with the fit's ζ and ωn (2π f₁ for the added-mass method): k in
+        N/m and c in N·s/m follow. A ValueError is shown as a warning and stops the page.
     """
     example = source.example
     reset_on_change("mass", source.identity, {"known_m": example.truth["m"] if example else 1.0})
@@ -273,7 +347,17 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
 
 
 def reveal_truth(example: Example, fit: DecayFit, system: Oscillator) -> None:
-    """An expander with the example's true ζ, ωₙ, k and c beside the identified ones."""
+    """An expander with the example's true ζ, ωₙ, k and c beside the identified ones.
+
+    Parameters
+    ----------
+    example : Example
+        The shipped example, with its true parameters and the noise added.
+    fit : DecayFit
+        The identified ζ and ωₙ (rad/s).
+    system : Oscillator
+        The identified system: k in N/m and c in N·s/m.
+    """
     with st.expander("Reveal the true system behind this example"):
         truth = example.truth
         lines = ["| quantity | true | identified | error |", "|---|---|---|---|"]
@@ -291,7 +375,20 @@ def reveal_truth(example: Example, fit: DecayFit, system: Oscillator) -> None:
 
 
 def section_input(shape: str) -> elements.Section:
-    """Entries for a ``"rectangle"``, ``"circle"`` or ``"tube"`` section in mm, and the section."""
+    """Entries for a ``"rectangle"``, ``"circle"`` or ``"tube"`` section in mm, and the section.
+
+    Parameters
+    ----------
+    shape : str
+        ``"rectangle"`` (width and depth), ``"circle"`` (diameter); anything else is a tube
+        (outer and inner diameters).
+
+    Returns
+    -------
+    Section
+        The section in SI units (area in m², second moment in m⁴). A ValueError is shown as a
+        warning and stops the page.
+    """
     first, second = st.columns(2)
     if shape == "rectangle":
         width = first.number_input("Width b (mm)", 0.1, 1000.0, 25.0, format="%g", key="beam_b")

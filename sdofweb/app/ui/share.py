@@ -40,6 +40,13 @@ def current_link(page_path: str) -> sharing.SharedLink:
     page_path : str
         The page's URL path (``""`` for the default page), used when the browser has not told
         the server its address.
+
+    Returns
+    -------
+    SharedLink
+        The page's address as the browser reports it, else as the request's headers give it,
+        else ``/<page_path>``; a loopback host replaced by ``browser.serverAddress`` when that is
+        set; ``local_only`` when the link still names a loopback host.
     """
     page_url = st.context.url or sharing.page_url_from_headers(st.context.headers, page_path)
     return sharing.shared_link(
