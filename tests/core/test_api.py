@@ -92,10 +92,12 @@ def documented_names(lines: list[str]) -> set[str]:
 
 
 def parameters_of(function) -> list[str]:
+    """The public parameters (a private field such as ``Progress._last_try`` is not API)."""
     return [
         name
         for name, parameter in inspect.signature(function).parameters.items()
         if name not in ("self", "cls")
+        and not name.startswith("_")
         and parameter.kind not in (parameter.VAR_POSITIONAL, parameter.VAR_KEYWORD)
     ]
 
@@ -146,9 +148,10 @@ def test_every_public_module_exports_exactly_what_it_defines(name):
 
 
 def exported(kind):
-    """Every object of ``kind`` named in the ``__all__`` of a public module, once, by name."""
+    """Every object of ``kind`` named in the ``__all__`` of a public module of the core or of the
+    app layer, once, by name."""
     found = {}
-    for name in PUBLIC_MODULES:
+    for name in PUBLIC_MODULES + APP_MODULES:
         module = importlib.import_module(name)
         for item in (getattr(module, attribute) for attribute in module.__all__):
             if kind(item) and getattr(item, "__module__", "").startswith("sdofweb"):
@@ -174,6 +177,8 @@ PROPERTIES = [
 
 
 def check_function_docstring(function, where: str) -> None:
+    """A summary line, a Parameters entry per parameter, and a Returns section unless the return
+    annotation is ``None`` (the annotations are strings: ``from __future__ import annotations``)."""
     doc = inspect.getdoc(function)
     assert doc, f"{where} has no docstring"
     found = sections(doc)
@@ -183,9 +188,10 @@ def check_function_docstring(function, where: str) -> None:
         assert "Parameters" in found, f"{where}: no Parameters section"
         missing = set(params) - documented_names(found["Parameters"])
         assert not missing, f"{where}: parameters not documented: {sorted(missing)}"
-    assert "Returns" in found and any(line.strip() for line in found["Returns"]), (
-        f"{where}: no Returns section"
-    )
+    if inspect.signature(function).return_annotation != "None":
+        assert "Returns" in found and any(line.strip() for line in found["Returns"]), (
+            f"{where}: no Returns section"
+        )
 
 
 @pytest.mark.parametrize("function", FUNCTIONS, ids=lambda f: f"{f.__module__}.{f.__name__}")
@@ -251,6 +257,17 @@ def test_the_docstring_checker_sees_what_is_missing():
 
     with pytest.raises(AssertionError, match="no Returns"):
         check_function_docstring(no_returns, "no_returns")
+
+    def draws(osc) -> None:
+        """Summary.
+
+        Parameters
+        ----------
+        osc : Oscillator
+            The system.
+        """
+
+    check_function_docstring(draws, "draws")  # returns nothing: no Returns section needed
 
 
 def _core_modules() -> list[str]:
