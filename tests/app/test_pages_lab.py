@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import markdown_it
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import example, given
@@ -363,14 +364,40 @@ def beams_page() -> AppTest:
     return start(BEAMS)
 
 
+# The frequency equations (divided by cosh βL), solved here by mpmath rather than by the core.
+FREQUENCY_EQUATIONS = {
+    "clamped-free": lambda x: mpmath.sech(x) + mpmath.cos(x),
+    "clamped-clamped": lambda x: mpmath.sech(x) - mpmath.cos(x),
+    "free-free": lambda x: mpmath.sech(x) - mpmath.cos(x),
+    "clamped-pinned": lambda x: mpmath.sin(x) - mpmath.cos(x) * mpmath.tanh(x),
+    "pinned-pinned": mpmath.sin,
+}
+#: The first root of each, from a published table (Blevins, table 8-1), as the table rounds it.
+FIRST_ROOT_SHOWN = {
+    "clamped-free": "1.87510",
+    "pinned-pinned": "3.14159",
+    "clamped-clamped": "4.73004",
+    "clamped-pinned": "3.92660",
+    "free-free": "4.73004",
+}
+
+
 @pytest.mark.parametrize("ends", beams.END_CONDITIONS)
-def test_beam_table_has_the_roots_to_full_precision(beams_page, ends):
+def test_beam_table_shows_six_significant_digits(beams_page, ends):
     at = beams_page
     at.selectbox(key="beam_ends").set_value(ends).run()
     healthy(at)
     table = next(m.value for m in at.markdown if m.value.startswith("| mode r"))
-    for root in beams.beta_l_roots(ends, 5):
-        assert f"| {float(root)!r} |" in table
+    rows = [line.strip("| ").split(" | ") for line in table.splitlines()[2:]]
+    assert [row[0] for row in rows] == ["1", "2", "3", "4", "5"]
+    assert rows[0][1] == FIRST_ROOT_SHOWN[ends]
+    with mpmath.workdps(30):
+        for row, guess in zip(rows, beams.beta_l_roots(ends, 5), strict=True):
+            root = mpmath.findroot(FREQUENCY_EQUATIONS[ends], mpmath.mpf(float(guess)))
+            assert row[1] == f"{float(root):#.6g}"
+    for row in rows:  # every number to 6 significant digits, none to 17
+        for cell in row[1:]:
+            assert len(re.sub(r"[^0-9]", "", cell).lstrip("0")) == 6, (ends, cell)
     figures = charts(at)
     assert len(figures["beam_animation"]["frames"]) == 73
     assert len(figures["beam_shapes"]["data"]) == 6  # five modes and the supports

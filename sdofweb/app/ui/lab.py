@@ -325,7 +325,9 @@ def beam_entries() -> beams.Beam:
 
 
 def mode_table(shapes: beams.ModeShapes) -> str:
-    """A Markdown table of the modes: β_r L to full precision, ω_r in rad/s and f_r in Hz.
+    """A Markdown table of the modes: β_r L, ω_r in rad/s and f_r in Hz, 6 significant digits
+    each (what a person reads and types; the roots' full precision is in
+    :func:`sdofweb.beams.beta_l_roots`).
 
     Parameters
     ----------
@@ -337,9 +339,9 @@ def mode_table(shapes: beams.ModeShapes) -> str:
     str
         The table, one row per mode.
     """
-    rows = ["| mode r | β_r L (full precision) | ω_r (rad/s) | f_r (Hz) |", "|---|---|---|---|"]
+    rows = ["| mode r | β_r L | ω_r (rad/s) | f_r (Hz) |", "|---|---|---|---|"]
     for r, (root, omega) in enumerate(zip(shapes.beta_l, shapes.omega, strict=True), start=1):
-        rows.append(f"| {r} | {float(root)!r} | {omega:.6g} | {omega / (2 * math.pi):.6g} |")
+        rows.append(f"| {r} | {root:#.6g} | {omega:#.6g} | {omega / (2 * math.pi):#.6g} |")
     return "\n".join(rows)
 
 
