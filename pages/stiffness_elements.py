@@ -31,11 +31,14 @@ with results:
 if model is not None:
     k, own, shaft = model.stiffness, model.own_mass, name == "torsional shaft"
     unit, mass_unit = ("N·m/rad", "kg·m²") if shaft else ("N/m", "kg")
+    # Each metric as wide as its value and unit: in equal columns "208.33 mm⁴" was cut to "208.33 …"
+    row = results.container(horizontal=True, gap="medium")
     if section is not None:
-        ui_models.section_metrics(results, section)
-    columns = results.columns(2)
-    columns[0].metric(f"stiffness {el.STIFFNESS_FORMULAS[name]}", f"{k:.5g} {unit}")
-    columns[1].metric("polar inertia ρJl" if shaft else "own mass", f"{own:.4g} {mass_unit}")
+        ui_models.section_metrics(row, section)
+    row.metric(f"stiffness {el.STIFFNESS_FORMULAS[name]}", f"{k:.5g} {unit}", width="content")
+    row.metric(
+        "polar inertia ρJl" if shaft else "own mass", f"{own:.4g} {mass_unit}", width="content"
+    )
     factor = Fraction(model.mass_factor).limit_denominator(1000)
     share = f"{attached:.4g} + {factor} × {own:.4g} = {model_mass:.5g} {mass_unit}"
     with_share = Oscillator(m=model_mass, c=0.0, k=k).omega_n

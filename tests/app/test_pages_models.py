@@ -77,7 +77,7 @@ def test_default_cantilever_by_hand_and_the_button_loads_the_sidebar_once():
     shown = metrics(at)
     # Steel bar 20 × 5 × 300 mm, E = 207 GPa: I = 20·5³/12 mm⁴, k = 3EI/l³ = 14375/3 N/m.
     assert number(shown["area A"]) == 100.0
-    assert_allclose(number(shown["second moment I"]), 2500 / 12, rtol=1e-4)
+    assert_allclose(number(shown["second moment I"]), 2500 / 12, rtol=3e-4)  # 4 digits
     assert_allclose(number(shown["stiffness k = 3EI/l³"]), 14375 / 3, rtol=1e-4)
     assert number(shown["own mass"]) == 0.234  # 7800 kg/m³ × 1e-4 m² × 0.3 m
     delta = 2.0 * G / (14375 / 3)

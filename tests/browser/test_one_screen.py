@@ -200,3 +200,39 @@ def test_damping_regimes_draws_this_systems_curve(page, app_url):
     # ζ = 3/(2√16) = 0.375, among the three regimes ζ = 0.2, 1 and 2.
     assert "this system: underdamped, ζ = 0.375 (c = 3 N·s/m)" in names
     assert len(names) == 4
+
+
+#: The truncated text in each metric value of the page: every element of a value whose text is
+#: wider than its box (Streamlit cuts such a value to "208.33 …" and hides its unit).
+CUT_METRICS_JS = """() => [...document.querySelectorAll('[data-testid=stMetricValue]')]
+    .filter(value => [value, ...value.querySelectorAll('*')]
+        .some(part => part.scrollWidth > part.clientWidth))
+    .map(value => value.innerText)"""
+
+
+def _choose(page, label: str, option: str) -> None:
+    page.get_by_test_id("stSelectbox").filter(has_text=label).click()
+    page.get_by_role("option", name=option, exact=True).click()
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+
+
+@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_stiffness_metrics_show_their_whole_values_and_units(browser, app_url, width, height):
+    context = browser.new_context(viewport={"width": width, "height": height})
+    page = context.new_page()
+    open_drawn(page, f"{app_url}/stiffness_elements")
+    values = page.get_by_test_id("stMetricValue")
+    expect(values.first).to_be_visible()
+    shown = {"cantilever": values.all_inner_texts()}
+    assert page.evaluate(CUT_METRICS_JS) == [], shown
+    assert "208.3 mm⁴" in shown["cantilever"]  # I = 20 · 5³/12 mm⁴, to 4 digits
+    page.get_by_test_id("stRadio").get_by_text("tube", exact=True).click()
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+    shown["tube"] = values.all_inner_texts()
+    assert page.evaluate(CUT_METRICS_JS) == [], shown
+    _choose(page, "Element", "torsional shaft")
+    expect(page.get_by_text("stiffness k_t = GJ/l")).to_be_visible()
+    shown["shaft"] = values.all_inner_texts()
+    assert page.evaluate(CUT_METRICS_JS) == [], shown
+    assert any(text.endswith("N·m/rad") for text in shown["shaft"]), shown
+    context.close()

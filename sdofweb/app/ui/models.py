@@ -191,19 +191,23 @@ def send_element(*, m: float, k: float, attached: float) -> None:
 
 
 def section_metrics(container, section: elements.Section) -> None:
-    """A section's area, second moment and torsion constant in mm² and mm⁴, side by side.
+    """A section's area, second moment and torsion constant in mm² and mm⁴ (4 significant
+    digits), each as wide as its value and unit: in a wrapping row, the next goes on a new line
+    rather than being cut.
 
     Parameters
     ----------
     container : DeltaGenerator
-        Where the three metrics go.
+        Where the three metrics go: a horizontal container (``st.container(horizontal=True)``)
+        wraps them onto more rows where they do not fit side by side.
     section : Section
         The cross-section (SI units).
     """
     properties = (("area A", section.area, 2), ("second moment I", section.second_moment, 4))
     properties += (("torsion constant J", section.torsion_constant, 4),)
-    for column, (label, value, power) in zip(container.columns(3), properties, strict=True):
-        column.metric(label, f"{value / MM**power:.5g} mm{'²' if power == 2 else '⁴'}")
+    for label, value, power in properties:
+        unit = "mm²" if power == 2 else "mm⁴"
+        container.metric(label, f"{value / MM**power:.4g} {unit}", width="content")
 
 
 def spring_stiffnesses(container) -> list[float]:
