@@ -25,11 +25,15 @@ except ValueError as problem:
     st.stop()
 chart_column, side_column = st.columns([0.74, 0.26])
 with side_column:
+    end = f"{t[-1]:.4g} s"
     st.metric("initial energy E₀", f"{balance.initial:.5g} J")
-    st.metric(f"dissipated by t = {t[-1]:.4g} s", f"{balance.dissipated[-1]:.5g} J")
+    if P0 and omega:
+        st.metric(f"work of the force W = ∫Pv dt by {end}", f"{balance.input_work[-1]:.5g} J")
+    st.metric(f"dissipated D = ∫cv²dt by {end}", f"{balance.dissipated[-1]:.5g} J")
+    st.metric(f"KE + PE at {end}", f"{balance.mechanical[-1]:.5g} J")
     st.metric("balance residual / largest energy", f"{balance.relative_residual:.1e}")
     st.caption(
-        "KE + PE + D − W = E₀ holds exactly: D = ∫cv²dt and W = ∫P v dt are integrated from "
+        "KE + PE = E₀ + W − D holds exactly: D = ∫cv²dt and W = ∫P v dt are integrated from "
         "the exact velocity (Gauss–Legendre), separately from KE and PE, so the residual shows "
         "rounding only."
     )

@@ -130,6 +130,33 @@ def test_energy_residual_stays_at_rounding_level():
         assert float(metrics["balance residual / largest energy"]) < 1e-12
 
 
+def test_energy_headline_shows_the_work_of_the_force_at_undamped_resonance():
+    at = start("energy_phase", "resonance")  # m = k = 1, c = 0, P0 = 0.1 N, ω = 1 rad/s, 60 s
+    healthy(at)
+    shown = {m.label: m.value for m in at.metric}
+    # From rest, x = (P0/2m)(sin t − t cos t) and v = (P0/2m) t sin t (ωn = 1), so by hand
+    # W = ∫₀ᵀ P0 sin t · v dt = (P0²/2m)(T²/4 − T sin 2T/4 − (cos 2T − 1)/8).
+    T, P0 = 60.0, 0.1
+    work = P0**2 / 2 * (T**2 / 4 - T * math.sin(2 * T) / 4 - (math.cos(2 * T) - 1) / 8)
+    x = P0 / 2 * (math.sin(T) - T * math.cos(T))
+    v = P0 / 2 * T * math.sin(T)
+    assert work == pytest.approx(0.5 * v**2 + 0.5 * x**2, rel=1e-12, abs=0)  # E0 = D = 0
+    assert shown["initial energy E₀"] == "0 J"
+    assert shown["dissipated D = ∫cv²dt by 60 s"] == "0 J"
+    for label in ("work of the force W = ∫Pv dt by 60 s", "KE + PE at 60 s"):
+        assert shown[label].endswith(" J")
+        assert float(shown[label].removesuffix(" J")) == pytest.approx(work, rel=1e-4, abs=0)
+    names = [trace["name"] for trace in chart_list(at)[0]["data"]]
+    assert "work of the force W = ∫Pv dt" in names
+
+
+def test_energy_headline_has_no_work_without_a_force():
+    at = start("energy_phase")  # Fig. 4.1.1, free
+    shown = {m.label: m.value for m in at.metric}
+    assert not any(label.startswith("work of the force") for label in shown)
+    assert shown["initial energy E₀"] == "0.61 J"  # ½ · 2 · 0.5² + ½ · 8 · 0.3²
+
+
 def test_phase_portrait_ellipse_when_forced():
     at = start("energy_phase", "light-damping-resonance")
     portrait = chart_list(at)[1]

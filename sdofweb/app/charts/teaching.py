@@ -694,8 +694,8 @@ def energy_figure(balance: EnergyBalance, *, height: int = base.MAIN_HEIGHT) -> 
         (balance.kinetic, "kinetic ½mv²", COLOURS["v"], "solid", 2),
         (balance.potential, "potential ½kx²", COLOURS["a"], "solid", 2),
         (balance.mechanical, "KE + PE", COLOURS["x"], "solid", 3.5),
-        (balance.dissipated, "dissipated ∫cv²dt", COLOURS["transient"], "dash", 3),
-        (balance.input_work, "work of the force ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
+        (balance.dissipated, "dissipated D = ∫cv²dt", COLOURS["transient"], "dash", 3),
+        (balance.input_work, "work of the force W = ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
     )
     traces = [
         _on_time_axis(
