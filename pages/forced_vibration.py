@@ -77,6 +77,7 @@ figure = charts_teaching.forced_figure(
     events=events,
     swept=swept,
     beta_now=omega / osc.omega_n,
+    resonant=undamped_resonance(osc, omega),
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)

@@ -7,6 +7,7 @@ import streamlit as st
 from sdofweb.app import charts, derived, parameters, ui
 from sdofweb.app.content import captions, latex
 from sdofweb.app.ui import shell
+from sdofweb.frequency import undamped_resonance
 
 shell.ensure()
 
@@ -14,7 +15,7 @@ config = ui.current_config()
 osc = config.oscillator
 preset = parameters.matching_preset(config)
 response = config.response()
-resonant = config.forced and osc.c == 0.0 and osc.k == osc.m * config.omega**2
+resonant = config.forced and undamped_resonance(osc, config.omega)
 
 ui.page_header(
     "Time response",
@@ -36,7 +37,12 @@ name = f"x, c = {osc.c:.4g} N·s/m ({osc.regime})" if comparisons else "displace
 chart_column, side_column = st.columns([0.7, 0.3])
 with chart_column:
     figure = charts.time_response_figure(
-        response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
+        response,
+        envelope=envelope,
+        parts=config.parts,
+        resonant=resonant,
+        comparisons=comparisons,
+        name=name,
     )
     caption = captions.time_response(config, [other.c for other in others])
     ui.chart(figure, key="time_chart", caption=caption)

@@ -7,10 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from numpy.testing import assert_allclose
 from plotly_spec import decode, figure, trace_xy
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app.parameters import PRESETS
+from sdofweb.app.ui import notice_markdown
 
 ROOT = Path(__file__).resolve().parents[2]
 ENTRY = str(ROOT / "app.py")
@@ -111,6 +113,34 @@ def test_undamped_resonance_slope():
     forced = chart_list(at)[0]
     t, envelope = trace_xy(forced["data"][4])
     assert np.allclose(envelope, 0.05 * t, rtol=1e-12)
+
+
+def test_undamped_resonance_names_the_growing_term_not_a_steady_state():
+    at = start("forced_vibration", "resonance")  # m = k = 1, c = 0, P0 = 0.1 N, ω = ωn = 1
+    healthy(at)
+    forced = chart_list(at)[0]
+    names = [trace["name"] for trace in forced["data"]]
+    assert not any("steady" in name and "no steady state" not in name for name in names), names
+    growing = next(trace for trace in forced["data"] if trace["name"].startswith("resonant term"))
+    assert "growing" in growing["name"] and "no steady state" in growing["name"]
+    t, x = trace_xy(growing)
+    assert_allclose(x, -0.05 * t * np.cos(t), rtol=1e-12, atol=1e-15)  # −(P0 t/2mωn) cos ωn t
+    captions = [caption.value for caption in at.caption if caption.value.startswith("Total")]
+    assert captions and "steady and transient" not in captions[0]
+    assert "no steady state" in captions[0]
+    assert "no steady state" in notice_markdown("forced_vibration")
+    at.switch_page(str(ROOT / "pages" / "time_response.py")).run()
+    at.session_state["parts"] = True
+    at.run()
+    names = [trace["name"] for trace in chart_list(at)[0]["data"]]
+    assert "steady part of x" not in names and "transient part of x" in names
+    assert any(name.startswith("resonant term") for name in names)
+
+
+def test_detuned_forcing_keeps_the_steady_state_name():
+    at = start("forced_vibration", "beats")
+    names = [trace["name"] for trace in chart_list(at)[0]["data"]]
+    assert names[:2] == ["total x = steady + transient", "steady state x_p"]
 
 
 def test_light_damping_build_up_time():

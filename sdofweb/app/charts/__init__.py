@@ -34,6 +34,10 @@ SWEEP_ZETAS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.707, 0.8, 
 #: peak of ζ = 0.02, whose half-power width is 0.04), and the points in it and elsewhere.
 SWEEP_BAND, SWEEP_BAND_POINTS, SWEEP_POINTS = 0.15, 45, 110
 
+#: Legend name of the particular solution at undamped resonance, which grows as t: the part that
+#: is the steady state everywhere else (the core's ``ForcedResponse.steady``).
+RESONANT_TERM = "resonant term x_p = −(P₀t/2mωn) cos(ωn t), growing: no steady state"
+
 #: Margins in px of the time-response figure: the y tick labels and titles, the t axis below.
 TIME_LEFT_MARGIN, TIME_BOTTOM_MARGIN = 96, 64
 
@@ -49,6 +53,7 @@ def time_response_figure(
     *,
     envelope: tuple[float, float] | None = None,
     parts: bool = False,
+    resonant: bool = False,
     comparisons: Sequence[tuple[str, Response]] = (),
     name: str = "displacement x",
     height: int = base.MAIN_HEIGHT,
@@ -64,6 +69,9 @@ def time_response_figure(
         ±X e^{−σt}, drawn on the displacement panel.
     parts : bool
         Draw the steady and transient displacements too (only for a ForcedResponse).
+    resonant : bool
+        The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
+        the steady part drawn with ``parts`` is then named :data:`RESONANT_TERM`.
     comparisons : sequence of (str, Response)
         Further displacements drawn dashed on the displacement panel, each with its legend name.
     name : str
@@ -119,7 +127,7 @@ def time_response_figure(
                     **time,
                     y=getattr(response, part).x,
                     mode="lines",
-                    name=f"{part} part of x",
+                    name=RESONANT_TERM if resonant and part == "steady" else f"{part} part of x",
                     line={"color": base.COLOURS[part], "width": 2, "dash": "dot"},
                     hovertemplate=f"t = %{{x:.4g}} s<br>{part} x = %{{y:.4g}} m<extra></extra>",
                 )

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base, sweep
+from sdofweb.app.charts import RESONANT_TERM, base, sweep
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -309,6 +309,7 @@ def forced_figure(
     events: Sequence[tuple[float, str]] = (),
     swept: Sequence[Response] = (),
     beta_now: float | None = None,
+    resonant: bool = False,
     height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """Total, steady and transient displacement on one time axis, with the force on a second axis.
@@ -331,25 +332,32 @@ def forced_figure(
         (frames ``"beta i"``), the displacement axis following each curve's size.
     beta_now : float, optional
         The sidebar's β: the slider starts at the nearest step and its read-out names it.
+    resonant : bool
+        The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
+        ``response.steady`` is then no steady state but the particular solution growing as t,
+        and its legend says so (:data:`sdofweb.app.charts.RESONANT_TERM`).
     height : int
         Figure height in px.
 
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: total x, steady x, transient x, force P(t) (right axis, N), then ± envelope,
+        Traces: total x, steady x (or the resonant term), transient x, force P(t) (right axis, N), then ± envelope,
         then the swept curve, if any.
     """
     t = response.t
     force_t = _sine_times(t, omega)
+    particular, total = ("steady state x_p", "total x = steady + transient")
+    if resonant:
+        particular, total = (RESONANT_TERM, "total x = x_p + transient")
     traces = [
-        base.line(t, response.x, "total x = steady + transient", COLOURS["x"], _x_hover("total")),
+        base.line(t, response.x, total, COLOURS["x"], _x_hover("total")),
         base.line(
             t,
             response.steady.x,
-            "steady state x_p",
+            particular,
             COLOURS["steady"],
-            _x_hover("steady"),
+            _x_hover("resonant term" if resonant else "steady"),
             dash="dash",
             width=2,
         ),

@@ -213,10 +213,14 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     Returns
     -------
     str
-        The forcing, the steady amplitude in m and lag in degrees, and the beat period.
+        The parts drawn, the forcing, the steady amplitude in m and lag in degrees (at undamped
+        resonance the growth rate in m/s instead), and the beat period.
     """
+    parts = "Total, steady and transient x"
+    if frequency.undamped_resonance(osc, omega):
+        parts = "Total x, the resonant term x_p growing as t, and the transient"
     text = (
-        f"Total, steady and transient x for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
+        f"{parts} for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
         f"(ωn = {_n(osc.omega_n)} rad/s, ζ = {_n(osc.zeta)}); {_steady(osc, P0, omega)}"
     )
     if beat_period is not None:

@@ -224,8 +224,9 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "critical damping, then split along the real axis.",
     ),
     "forced_vibration": (
-        "The total motion is the transient plus the steady part; with damping, the transient "
-        "fades and the steady part at the forcing frequency remains.",
+        "The total motion is the transient plus the particular part x_p; with damping, the "
+        "transient fades and x_p, the steady state at the forcing frequency, remains. Without "
+        "damping at ω = ωn, x_p itself grows as t: there is no steady state.",
         "Without damping and ω near ωn the amplitude swells and fades: the beat period is "
         "2π/|ωn − ω|.",
     ),
