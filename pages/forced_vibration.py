@@ -20,15 +20,16 @@ omega, P0 = config.omega, config.P0
 ui.page_header(
     "Forced vibration", page="forced_vibration", preset=parameters.matching_preset(config)
 )
-if not config.forced or omega == 0.0:
+if not config.forced or omega == 0.0:  # P₀ or ω set to 0 here (the page opens driven)
     st.info(
         "No force acts: set P₀ > 0 and ω > 0 in the sidebar, pick a preset, or drive this system."
     )
-    static = 0.5 * abs(config.x0) or 0.05  # m: a static deflection P0/k comparable to the motion
+    drive = parameters.drive(config)
     st.button(
-        f"Drive it: P₀ = k · {static:.3g} m at ω = 0.9 ωn",
+        f"Drive it: P₀ = k · {drive['P0'] / osc.k:.3g} m = {drive['P0']:.4g} N at "
+        f"ω = {drive['omega']:.4g} rad/s",
         on_click=ui.send_to_sidebar,
-        kwargs={"P0": osc.k * static, "omega": 0.9 * osc.omega_n},
+        kwargs=drive,
         key="drive",
     )
     st.stop()

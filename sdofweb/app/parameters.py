@@ -544,6 +544,36 @@ PRESETS: tuple[Preset, ...] = (
 PRESETS_BY_KEY: dict[str, Preset] = {preset.key: preset for preset in PRESETS}
 
 
+#: Static deflection P0/k in m of the force :func:`drive` gives a system starting at x0 = 0 (from
+#: any other x0 it is |x0|/2, so that the forced motion compares in size with the free one) ...
+DRIVE_DEFLECTION = 0.05
+#: ... and its frequency ratio ω/ωn when the sidebar's ω is 0: near resonance, not at it.
+DRIVE_BETA = 0.9
+
+
+def drive(config: Config) -> dict[str, float]:
+    """The force P0 sin(ωt) that the forced-vibration page drives a configuration with.
+
+    Parameters
+    ----------
+    config : Config
+        The sidebar's configuration, usually free (P0 = 0) or with ω = 0.
+
+    Returns
+    -------
+    dict of str to float
+        ``{"P0": ..., "omega": ...}`` in N and rad/s: the configuration's P0 if it is not 0,
+        otherwise k times a static deflection of |x0|/2 (:data:`DRIVE_DEFLECTION` when x0 = 0);
+        the configuration's ω if it is above 0, otherwise :data:`DRIVE_BETA` times ωn.
+    """
+    deflection = 0.5 * abs(config.x0) or DRIVE_DEFLECTION
+    omega_n = config.oscillator.omega_n
+    return {
+        "P0": config.P0 or config.k * deflection,
+        "omega": config.omega if config.omega > 0.0 else DRIVE_BETA * omega_n,
+    }
+
+
 def matching_preset(config: Config) -> Preset | None:
     """The first preset describing the same motion as ``config``, or None."""
     return next((p for p in PRESETS if p.config.same_system(config)), None)

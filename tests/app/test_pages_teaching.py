@@ -223,13 +223,44 @@ def test_hanging_the_mass_shifts_the_equilibrium_not_the_frequency():
     assert spec["data"][1]["orientation"] == "v"  # the mass hangs
 
 
-def test_forced_page_without_a_force_offers_to_drive_the_system():
+def test_forced_page_opens_driven_and_the_sidebar_and_link_say_so():
+    at = start("forced_vibration")  # from the Time page at the default Fig. 4.1.1, P0 = 0
+    healthy(at)
+    # P0 = k · x0/2 = 8 N/m · 0.15 m, at the sidebar's ω = 1.5 rad/s (kept).
+    assert at.session_state["P0"] == pytest.approx(1.2, rel=1e-15, abs=0)
+    assert at.session_state["omega"] == 1.5
+    assert at.query_params["P0"] == "1.2" and at.query_params["omega"] == "1.5"
+    (notice,) = [info.value for info in at.info if "opens driven" in info.value]
+    assert "P₀ = 1.2 N (k · 0.15 m) at ω = 1.5 rad/s" in notice
+    force = chart_list(at)[0]["data"][3]
+    assert force["name"] == "force P = 1.2 sin(1.5 t) N (right axis)"
+    t, P = trace_xy(force)
+    assert_allclose(P, 1.2 * np.sin(1.5 * t), rtol=0, atol=1e-12)
+
+
+def test_p0_set_to_zero_on_the_forced_page_stays_free_until_driven():
     at = start("forced_vibration")
-    assert not at.get("plotly_chart")
+    at.session_state["P0"] = 0.0
+    at.run()
+    healthy(at)
+    assert not at.get("plotly_chart")  # set here by hand: not driven again on this page
+    assert at.session_state["P0"] == 0.0
     at.button(key="drive").click().run()
     healthy(at)
-    assert at.session_state["P0"] == pytest.approx(8.0 * 0.15)  # k · x0/2 for Fig. 4.1.1
-    assert at.session_state["omega"] == pytest.approx(0.9 * 2.0)
+    assert at.session_state["P0"] == pytest.approx(1.2, rel=1e-15, abs=0)
+    assert at.session_state["omega"] == 1.5
+    assert len(at.get("plotly_chart")) >= 1
+
+
+def test_forced_page_gives_a_static_load_a_frequency():
+    at = AppTest.from_file(ENTRY, default_timeout=30)
+    at.query_params["P0"] = "3"
+    at.query_params["omega"] = "0"
+    at.run()
+    at.switch_page(str(ROOT / "pages" / "forced_vibration.py")).run()
+    healthy(at)
+    assert at.session_state["P0"] == 3.0  # the load is kept
+    assert at.session_state["omega"] == pytest.approx(0.9 * 2.0, rel=1e-15, abs=0)  # 0.9 ωn
     assert len(at.get("plotly_chart")) >= 1
 
 

@@ -34,6 +34,7 @@ _IGNORED = "_sdofweb_ignored"
 _NOTICE = "_sdofweb_notice"
 _WRITTEN = "_sdofweb_written"
 _GUIDE_SEEN = "_sdofweb_guide_seen"
+_LAST_PAGE = "_sdofweb_last_page"
 _SIDEBAR_STALE = "_sdofweb_sidebar_stale"
 #: The key of the fragment a page runs in (see :mod:`sdofweb.app.ui.shell`).
 PAGE_FRAGMENT = "page"
@@ -246,6 +247,26 @@ def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
         )
 
 
+def _load(values: dict[str, float]) -> list[str]:
+    """Put quantities into the sidebar's state (before its widgets are drawn), each clipped to
+    its slider's range; a damping coefficient ``c`` switches the damping entry to c. Returns
+    what was clipped, as text."""
+    clipped = []
+    for name, value in values.items():
+        quantity = QUANTITIES[name]
+        kept = min(max(float(value), quantity.minimum), quantity.maximum)
+        if kept != float(value):
+            clipped.append(f"{name} = {parameters.format_number(float(value), 4)} became {kept:g}")
+        _set(name, kept)
+    if "c" in values:
+        st.session_state["damping_mode"] = "c"
+    return clipped
+
+
+def _clipped_notice(clipped: list[str]) -> str:
+    return "Beyond the sidebar's range, so clipped to it: " + "; ".join(clipped) + "."
+
+
 def send_to_sidebar(**values: float) -> None:
     """Load quantities computed on a page (e.g. ``m``, ``c``, ``k``) into the shared sidebar.
 
@@ -259,20 +280,27 @@ def send_to_sidebar(**values: float) -> None:
     **values : float
         Sidebar quantities by their URL names, in the sidebar's units (kg, N/m, N·s/m, ...).
     """
-    clipped = []
-    for name, value in values.items():
-        quantity = QUANTITIES[name]
-        kept = min(max(float(value), quantity.minimum), quantity.maximum)
-        if kept != float(value):
-            clipped.append(f"{name} = {parameters.format_number(float(value), 4)} became {kept:g}")
-        _set(name, kept)
-    if "c" in values:
-        st.session_state["damping_mode"] = "c"
+    clipped = _load(values)
     st.session_state[_SIDEBAR_STALE] = True
     if clipped:
-        st.session_state[_NOTICE] = (
-            "Beyond the sidebar's range, so clipped to it: " + "; ".join(clipped) + "."
-        )
+        st.session_state[_NOTICE] = _clipped_notice(clipped)
+
+
+def _drive_if_free() -> None:
+    """Give a configuration without a force (P0 = 0, or ω = 0) the force of
+    :func:`parameters.drive`, in the sidebar's state before its widgets are drawn, and say so."""
+    config = current_config()
+    if config.forced and config.omega > 0.0:
+        return
+    values = parameters.drive(config)
+    clipped = _load(values)
+    driven = current_config()
+    notice = (
+        f"This page opens driven: no force acted, so the sidebar (and the link) now has P₀ = "
+        f"{driven.P0:.4g} N (k · {driven.P0 / driven.k:.3g} m) at ω = {driven.omega:.4g} rad/s. "
+        "Set P₀ to 0 for free vibration."
+    )
+    st.session_state[_NOTICE] = notice + (" " + _clipped_notice(clipped) if clipped else "")
 
 
 def linked_preset_page() -> str | None:
@@ -307,11 +335,13 @@ def _controls_note(uses: frozenset[str]) -> None:
         st.caption(f"Greyed out: {listed} change nothing on this page.")
 
 
-def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
+def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS), *, drive: bool = False) -> Config:
     """Draw the shared sidebar and return the configuration it shows.
 
     On the first run of a session the URL's values are loaded first, and a short warning names
     every parameter that was ignored (the reasons quote a value only if it is a valid number).
+    With ``drive``, a configuration without a force then gets one (:func:`parameters.drive`),
+    and a note above the page says so: the sidebar and the link show the force drawn.
     While the duration follows the system it is set from m, k and c before its slider is drawn.
 
     The preset picker, each quantity's slider (with its exact entry) and the damping line are
@@ -324,8 +354,12 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
     uses : frozenset of str
         The controls of :data:`parameters.CONTROLS` the page uses; the others are drawn greyed
         out (disabled), with a line saying so.
+    drive : bool
+        The page just opened is about forced vibration (:attr:`shell.PageEntry.opens_driven`).
     """
     _load_url_once()
+    if drive:
+        _drive_if_free()
     ignored = st.session_state.pop(_IGNORED, ())
     if ignored:
         reasons = "; ".join(item.reason for item in ignored)
@@ -414,11 +448,22 @@ def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:
     return text
 
 
-def note_visit(page_name: str) -> None:
+def note_visit(page_name: str) -> bool:
     """Remember that this session has opened the page ``page_name`` (the Guide ends the
-    newcomer's start link of :func:`page_header`)."""
+    newcomer's start link of :func:`page_header`); call it on every run of the whole app.
+
+    Returns
+    -------
+    bool
+        Whether the page was just opened: the session's previous run showed another page, or
+        this is its first.
+    """
+    state = st.session_state
     if page_name == "guide":
-        st.session_state[_GUIDE_SEEN] = True
+        state[_GUIDE_SEEN] = True
+    opened = state.get(_LAST_PAGE) != page_name
+    state[_LAST_PAGE] = page_name
+    return opened
 
 
 def page_header(

@@ -42,11 +42,15 @@ class PageEntry:
         The sidebar's controls (names of :data:`sdofweb.app.parameters.CONTROLS`) that change
         what the page shows; the sidebar greys out the others. ``tests/app/test_page_controls.py``
         moves each control on each page to check this list.
+    opens_driven : bool
+        The page is about forced vibration: opened with no force in the sidebar, it loads one
+        there (:func:`sdofweb.app.parameters.drive`) and says so, rather than draw nothing.
     """
 
     path: str
     title: str
     controls: frozenset[str]
+    opens_driven: bool = False
 
     @property
     def url_path(self) -> str:
@@ -67,7 +71,7 @@ PAGES: tuple[PageEntry, ...] = (
     PageEntry("pages/time_response.py", "Time", _DRIVEN | {"parts"}),
     PageEntry("pages/frequency_response.py", "Frequency", _SYSTEM | {"P0", "omega"}),
     PageEntry("pages/damping_regimes.py", "Regimes", _FREE),
-    PageEntry("pages/forced_vibration.py", "Forced", _DRIVEN),
+    PageEntry("pages/forced_vibration.py", "Forced", _DRIVEN, opens_driven=True),
     PageEntry("pages/energy_phase.py", "Energy", _DRIVEN),
     PageEntry("pages/animation.py", "Animation", _DRIVEN),
     PageEntry("pages/stiffness_elements.py", "Stiffness", frozenset({"m"})),
@@ -132,11 +136,11 @@ def _draw() -> st.Page:
     st.session_state[_SHELL_DRAWN] = True
     st.html(STYLE)
     ui.follow_link()
-    ui.note_visit(entry.url_path)
+    opened = ui.note_visit(entry.url_path)
     linked = ui.linked_preset_page()
     if linked is not None and at_root and linked != entry.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
-    ui.sidebar(entry.controls)
+    ui.sidebar(entry.controls, drive=entry.opens_driven and opened)
     share.share_control("" if at_root else entry.url_path)
     ui.learning_aids(entry.url_path)
     ui.release_memory()
