@@ -89,6 +89,39 @@ def test_the_controls_and_the_whole_main_chart_are_on_one_screen(
 
 
 @pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_forced_page_opens_driven_on_one_screen_with_the_sidebar_and_link_agreeing(
+    browser, app_url, measured, watch_errors, width, height
+):
+    """The default system is free (P₀ = 0): the Forced page loads a force into the sidebar."""
+    folder, boxes = measured
+    context = browser.new_context(viewport={"width": width, "height": height})
+    page = context.new_page()
+    errors = watch_errors(page)
+    open_drawn(page, f"{app_url}/forced_vibration")
+    page.wait_for_function("() => location.search.includes('P0=1.2&')", polling=10)
+    expect(page.get_by_role("slider", name="Force amplitude P₀ (N)")).to_have_attribute(
+        "aria-valuetext", "1.2"
+    )
+    expect(page.get_by_text("This page opens driven")).to_be_visible()
+    names = page.evaluate(
+        "() => document.querySelector('.st-key-forced_chart .js-plotly-plot')._fullData"
+        ".map(trace => trace.name)"
+    )
+    assert "force P = 1.2 sin(1.5 t) N (right axis)" in names  # k · x₀/2 = 8 · 0.15 N
+    page.screenshot(path=folder / f"forced_vibration-opened-{width}x{height}.png")
+    found = {}
+    for label in SLIDERS:
+        slider = page.get_by_test_id("stSlider").filter(has=page.get_by_label(label, exact=True))
+        found[label] = box(slider)
+    found["main chart"] = box(page.locator(".st-key-forced_chart [data-testid=stPlotlyChart]"))
+    boxes[f"forced_vibration opened {width}x{height}"] = found
+    for label, measured_box in found.items():
+        assert_in_view(label, measured_box, width, height)
+    assert errors == []
+    context.close()
+
+
+@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
 def test_every_page_is_one_click_away_in_the_top_navigation(
     browser, app_url, measured, width, height
 ):
