@@ -335,7 +335,9 @@ def _controls_note(uses: frozenset[str]) -> None:
         st.caption(f"Greyed out: {listed} change nothing on this page.")
 
 
-def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS), *, drive: bool = False) -> Config:
+def sidebar(
+    uses: frozenset[str] = frozenset(parameters.CONTROLS), *, drive: bool = False
+) -> Config:
     """Draw the shared sidebar and return the configuration it shows.
 
     On the first run of a session the URL's values are loaded first, and a short warning names
