@@ -98,7 +98,9 @@ st.subheader("Base excitation, force transmitted, rotating unbalance")
 st.caption(
     "Top: |X/Y| for a base moving as Y sin ωt, equal to the ratio of the force passed to the base "
     "to P₀. Bottom: a rotating unbalance m₀ at radius e drives with m₀eω²: m X/(m₀ e) = "
-    "β²/|1 − β² + 2iζβ| (the motion relative to a moving base has the same curve)."
+    "β²/|1 − β² + 2iζβ| (the motion relative to a moving base has the same curve). Then the "
+    "motion itself, from the sidebar's x₀ and v₀, on a base moving with Y = P₀/k (the static "
+    "deflection the force gives): the steady x has the amplitude |X/Y| Y read at the dashed β."
 )
 beta = omega / osc.omega_n
 family = charts_teaching.transmissibility_figure(
@@ -109,3 +111,15 @@ family = charts_teaching.transmissibility_figure(
 )
 caption = captions.transmissibility_family(transmissibility.FAMILY_ZETAS, osc, omega)
 ui.chart(family, key="transmissibility_chart", caption=caption)
+
+Y = P0 / osc.k  # m
+moved = transmissibility.base_excitation_response(
+    osc, Y=Y, omega=omega, t=t, x0=config.x0, v0=config.v0
+)
+ratio = float(transmissibility.transmissibility(osc.zeta, beta))  # inf at undamped resonance
+steady = None if undamped_resonance(osc, omega) else ratio * Y
+ui.chart(
+    charts_teaching.base_excitation_figure(moved, Y=Y, omega=omega, steady_amplitude=steady),
+    key="base_chart",
+    caption=captions.base_excitation(osc, Y=Y, omega=omega, x0=config.x0, v0=config.v0),
+)

@@ -111,7 +111,7 @@ def test_the_extra_cases_reach_the_charts_the_defaults_do_not():
         if not query.get("c")
     }
     assert counts == {
-        ("pages/forced_vibration.py", ()): 3,  # total/steady/transient, lag, transmissibility
+        ("pages/forced_vibration.py", ()): 4,  # forced, lag, transmissibility, base motion
         ("pages/energy_phase.py", ()): 2,
         ("pages/any_excitation.py", ("square wave",)): 2,  # + harmonic by harmonic
         ("pages/any_excitation.py", ("random",)): 2,  # + spectra

@@ -109,6 +109,21 @@ def test_transmissibility_figure():
     assert spec["layout"]["yaxis"]["type"] == "log"
 
 
+def test_base_excitation_figure_draws_y_x_and_z():
+    moved = tr.base_excitation_response(OSC, Y=0.02, omega=1.5, t=T)
+    fig = ct.base_excitation_figure(moved, Y=0.02, omega=1.5, steady_amplitude=0.03)
+    _check(fig)
+    base, absolute, relative, upper, lower = fig.data
+    assert base.name == "base motion y = 0.02 sin(1.5 t) m"
+    assert_allclose(base.y, 0.02 * np.sin(1.5 * T), rtol=0, atol=1e-16)
+    assert_allclose(absolute.y, moved.x, rtol=0, atol=0)
+    assert_allclose(relative.y, moved.x - 0.02 * np.sin(1.5 * T), rtol=0, atol=1e-16)
+    assert list(upper.y) == [0.03, 0.03] and list(lower.y) == [-0.03, -0.03]
+    assert upper.showlegend and not lower.showlegend
+    bare = ct.base_excitation_figure(moved, Y=0.02, omega=1.5)  # no steady state: no lines
+    assert len(bare.data) == 3
+
+
 def test_energy_figure():
     balance = en.energy_balance(OSC, t=T, x0=0.3, v0=0.5, P0=1.0, omega=1.5)
     fig = ct.energy_figure(balance)

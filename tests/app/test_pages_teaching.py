@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 from plotly_spec import decode, figure, trace_xy
+from scipy.integrate import solve_ivp
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app.parameters import PRESETS
@@ -262,6 +263,53 @@ def test_forced_page_gives_a_static_load_a_frequency():
     assert at.session_state["P0"] == 3.0  # the load is kept
     assert at.session_state["omega"] == pytest.approx(0.9 * 2.0, rel=1e-15, abs=0)  # 0.9 ωn
     assert len(at.get("plotly_chart")) >= 1
+
+
+def test_base_excitation_motion_against_dop853_and_the_hand_transmissibility():
+    at = start("forced_vibration")
+    values = {"m": 1.0, "k": 1.0, "c": 0.4, "x0": 0.0, "v0": 0.0, "P0": 0.5, "omega": 1.5}
+    for name, value in {**values, "duration": 40.0, "duration_follows": False}.items():
+        at.session_state[name] = value
+    at.run()
+    healthy(at)
+    spec = charts(at)["base_chart"]
+    traces = {trace["name"]: trace for trace in spec["data"]}
+    Y, omega, zeta, beta = 0.5, 1.5, 0.2, 1.5  # Y = P0/k; ζ = c/(2√(km)), β = ω/ωn
+    t, y = trace_xy(traces["base motion y = 0.5 sin(1.5 t) m"])
+    _, x = trace_xy(traces["absolute x(t) of the mass"])
+    _, z = trace_xy(traces["relative z = x − y (the spring's stretch)"])
+    assert_allclose(y, Y * np.sin(omega * t), rtol=0, atol=1e-15)
+
+    def moving_base(time, state):  # m x'' + c (x' − y') + k (x − y) = 0, m = k = 1
+        position, velocity = state
+        base, base_velocity = Y * np.sin(omega * time), Y * omega * np.cos(omega * time)
+        return [velocity, -0.4 * (velocity - base_velocity) - (position - base)]
+
+    solved = solve_ivp(
+        moving_base, (0.0, t[-1]), [0.0, 0.0], "DOP853", t_eval=t, rtol=1e-12, atol=1e-14
+    )
+    assert_allclose(x, solved.y[0], rtol=0, atol=1e-9)
+    assert_allclose(z, solved.y[0] - Y * np.sin(omega * t), rtol=0, atol=1e-9)
+    # |X/Y| = √(1 + (2ζβ)²)/√((1 − β²)² + (2ζβ)²) by hand; e^(−σ·40 s) = e^(−8) of transient left.
+    ratio = math.sqrt(1 + (2 * zeta * beta) ** 2) / math.hypot(1 - beta**2, 2 * zeta * beta)
+    lines = [trace for trace in spec["data"] if trace["name"].startswith("steady amplitude ±|X|")]
+    levels = sorted(float(decode(line["y"])[0]) for line in lines)
+    assert levels == pytest.approx([-ratio * Y, ratio * Y], rel=1e-13, abs=0)
+    late = t > t[-1] - 2 * math.pi / omega
+    assert np.max(np.abs(x[late])) == pytest.approx(ratio * Y, rel=2e-3, abs=0)
+    caption = next(c.value for c in at.caption if c.value.startswith("Base motion"))
+    assert f"|X| = |X/Y| Y = {ratio:.4g} × 0.5 m = {ratio * Y:.4g} m" in caption
+    assert spec["layout"]["yaxis"]["title"]["text"] == "displacement (m)"
+    assert spec["layout"]["xaxis"]["title"]["text"] == "time t (s)"
+
+
+def test_base_excitation_at_undamped_resonance_has_no_steady_amplitude():
+    at = start("forced_vibration", "resonance")
+    healthy(at)
+    names = [trace["name"] for trace in charts(at)["base_chart"]["data"]]
+    assert not any(name.startswith("steady amplitude") for name in names)
+    caption = next(c.value for c in at.caption if c.value.startswith("Base motion"))
+    assert "no steady state" in caption
 
 
 def test_preset_note_only_on_its_own_page():

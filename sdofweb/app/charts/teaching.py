@@ -342,8 +342,8 @@ def forced_figure(
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: total x, steady x (or the resonant term), transient x, force P(t) (right axis, N), then ± envelope,
-        then the swept curve, if any.
+        Traces: total x, steady x (or the resonant term), transient x, force P(t) (right axis,
+        N), then ± envelope, then the swept curve, if any.
     """
     t = response.t
     force_t = _sine_times(t, omega)
@@ -676,6 +676,88 @@ def transmissibility_figure(
         yaxis2=base.axis("unbalance m X/(m₀ e) (–)", domain=[0.0, 0.45], range=[0.0, 5.0]),
         shapes=shapes,
         annotations=annotations,
+    )
+    return base.figure(traces, layout)
+
+
+def base_excitation_figure(
+    response: Response,
+    *,
+    Y: float,
+    omega: float,
+    steady_amplitude: float | None = None,
+    height: int = 420,
+) -> go.Figure:
+    """A base moving as y = Y sin(ωt): the base, the mass's absolute motion x and its motion
+    relative to the base z = x − y, against t.
+
+    Parameters
+    ----------
+    response : Response
+        The mass's absolute motion (t in s, x in m), from
+        :func:`sdofweb.transmissibility.base_excitation_response`.
+    Y : float
+        Base amplitude in m.
+    omega : float
+        Base circular frequency in rad/s.
+    steady_amplitude : float, optional
+        The steady amplitude |X| = |X/Y| Y of x in m, drawn as dotted lines at ±|X|; None where
+        there is no steady state (undamped resonance).
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: base motion y, absolute x, relative z = x − y (all in m, against t in s), then
+        ±|X| if given.
+    """
+    t = response.t
+    y = Y * np.sin(omega * t)
+
+    def hover(symbol: str, label: str) -> str:
+        return f"t = %{{x:.4g}} s<br>{symbol} = %{{y:.4g}} m<extra>{label}</extra>"
+
+    traces = [
+        base.line(
+            t,
+            y,
+            f"base motion y = {Y:.3g} sin({omega:.3g} t) m",
+            COLOURS["forcing"],
+            hover("y", "base"),
+            width=2,
+        ),
+        base.line(t, response.x, "absolute x(t) of the mass", COLOURS["x"], hover("x", "absolute")),
+        base.line(
+            t,
+            response.x - y,
+            "relative z = x − y (the spring's stretch)",
+            COLOURS["transient"],
+            hover("z", "relative"),
+            dash="dash",
+            width=2,
+        ),
+    ]
+    traces = [_on_time_axis(trace, t) for trace in traces]
+    if steady_amplitude is not None and t.size:
+        for sign, show in ((1.0, True), (-1.0, False)):
+            traces.append(
+                base.line(
+                    t[[0, -1]],
+                    np.full(2, sign * steady_amplitude),
+                    "steady amplitude ±|X| = |X/Y| Y",
+                    COLOURS["steady"],
+                    "|X| = %{y:.4g} m<extra></extra>",
+                    dash="dot",
+                    width=2,
+                    legendgroup="steady",
+                    showlegend=show,
+                )
+            )
+    layout = base.layout(
+        height,
+        xaxis=base.axis("time t (s)"),
+        yaxis=base.axis("displacement (m)", zeroline=True),
     )
     return base.figure(traces, layout)
 

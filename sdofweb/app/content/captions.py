@@ -252,6 +252,42 @@ def phase_lag(amplitude: float, lag: float, omega: float) -> str:
     )
 
 
+def base_excitation(osc: Oscillator, *, Y: float, omega: float, x0: float, v0: float) -> str:
+    """Caption of the chart of the motion under a base moving as Y sin(ωt).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system, its spring and damper attached to the base.
+    Y : float
+        Base amplitude in m.
+    omega : float
+        Base frequency in rad/s, > 0.
+    x0, v0 : float
+        The mass's initial displacement (m) and velocity (m/s).
+
+    Returns
+    -------
+    str
+        The base motion, the start, and the steady amplitudes of x and z = x − y in m (or that
+        there is none, at undamped resonance).
+    """
+    beta = omega / osc.omega_n
+    text = (
+        f"Base motion y = Y sin ωt with Y = P₀/k = {_n(Y)} m at ω = {_n(omega)} rad/s "
+        f"(β = {_n(beta)}), the mass's absolute motion x and its motion relative to the base "
+        f"z = x − y, from x₀ = {_n(x0)} m, v₀ = {_n(v0)} m/s; "
+    )
+    if frequency.undamped_resonance(osc, omega):
+        return text + "at ω = ωn without damping there is no steady state: x and z grow as t."
+    ratio = float(transmissibility.transmissibility(osc.zeta, beta))
+    relative = float(transmissibility.unbalance_ratio(osc.zeta, beta))
+    return text + (
+        f"steady amplitudes |X| = |X/Y| Y = {_n(ratio)} × {_n(Y)} m = {_n(ratio * Y)} m and "
+        f"|Z| = |Z/Y| Y = {_n(relative * Y)} m."
+    )
+
+
 def transmissibility_family(zetas: Sequence[float], osc: Oscillator, omega: float) -> str:
     """Caption of the transmissibility and rotating-unbalance chart.
 
