@@ -231,8 +231,8 @@ def test_forced_page_opens_driven_and_the_sidebar_and_link_say_so():
     assert at.session_state["P0"] == pytest.approx(1.2, rel=1e-15, abs=0)
     assert at.session_state["omega"] == 1.5
     assert at.query_params["P0"] == "1.2" and at.query_params["omega"] == "1.5"
-    (notice,) = [info.value for info in at.info if "opens driven" in info.value]
-    assert "P₀ = 1.2 N (k · 0.15 m) at ω = 1.5 rad/s" in notice
+    (notice,) = [info.value for info in at.info if "Opened driven" in info.value]
+    assert "P₀ was 0" in notice and "P₀ = 1.2 N (k · 0.15 m) at ω = 1.5 rad/s" in notice
     force = chart_list(at)[0]["data"][3]
     assert force["name"] == "force P = 1.2 sin(1.5 t) N (right axis)"
     t, P = trace_xy(force)
@@ -262,6 +262,8 @@ def test_forced_page_gives_a_static_load_a_frequency():
     healthy(at)
     assert at.session_state["P0"] == 3.0  # the load is kept
     assert at.session_state["omega"] == pytest.approx(0.9 * 2.0, rel=1e-15, abs=0)  # 0.9 ωn
+    (notice,) = [info.value for info in at.info if "Opened driven" in info.value]
+    assert "ω was 0" in notice and "P₀ = 3 N (k · 0.375 m) at ω = 1.8 rad/s" in notice
     assert len(at.get("plotly_chart")) >= 1
 
 

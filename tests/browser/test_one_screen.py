@@ -102,7 +102,7 @@ def test_forced_page_opens_driven_on_one_screen_with_the_sidebar_and_link_agreei
     expect(page.get_by_role("slider", name="Force amplitude P₀ (N)")).to_have_attribute(
         "aria-valuetext", "1.2"
     )
-    expect(page.get_by_text("This page opens driven")).to_be_visible()
+    expect(page.get_by_text("Opened driven")).to_be_visible()
     names = page.evaluate(
         "() => document.querySelector('.st-key-forced_chart .js-plotly-plot')._fullData"
         ".map(trace => trace.name)"

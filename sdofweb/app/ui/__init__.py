@@ -295,10 +295,11 @@ def _drive_if_free() -> None:
     values = parameters.drive(config)
     clipped = _load(values)
     driven = current_config()
+    was_zero = "P₀" if config.P0 == 0.0 else "ω"
     notice = (
-        f"This page opens driven: no force acted, so the sidebar (and the link) now has P₀ = "
-        f"{driven.P0:.4g} N (k · {driven.P0 / driven.k:.3g} m) at ω = {driven.omega:.4g} rad/s. "
-        "Set P₀ to 0 for free vibration."
+        f"Opened driven: {was_zero} was 0, so the sidebar and link now say P₀ = {driven.P0:.4g} N "
+        f"(k · {driven.P0 / driven.k:.3g} m) at ω = {driven.omega:.4g} rad/s; set P₀ = 0 for "
+        "free vibration."
     )
     st.session_state[_NOTICE] = notice + (" " + _clipped_notice(clipped) if clipped else "")
 
