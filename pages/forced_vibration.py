@@ -20,15 +20,16 @@ omega, P0 = config.omega, config.P0
 ui.page_header(
     "Forced vibration", page="forced_vibration", preset=parameters.matching_preset(config)
 )
-if not config.forced or omega == 0.0:
+if not config.forced or omega == 0.0:  # P₀ or ω set to 0 here (the page opens driven)
     st.info(
         "No force acts: set P₀ > 0 and ω > 0 in the sidebar, pick a preset, or drive this system."
     )
-    static = 0.5 * abs(config.x0) or 0.05  # m: a static deflection P0/k comparable to the motion
+    drive = parameters.drive(config)
     st.button(
-        f"Drive it: P₀ = k · {static:.3g} m at ω = 0.9 ωn",
+        f"Drive it: P₀ = k · {drive['P0'] / osc.k:.3g} m = {drive['P0']:.4g} N at "
+        f"ω = {drive['omega']:.4g} rad/s",
         on_click=ui.send_to_sidebar,
-        kwargs={"P0": osc.k * static, "omega": 0.9 * osc.omega_n},
+        kwargs=drive,
         key="drive",
     )
     st.stop()
@@ -77,6 +78,7 @@ figure = charts_teaching.forced_figure(
     events=events,
     swept=swept,
     beta_now=omega / osc.omega_n,
+    resonant=undamped_resonance(osc, omega),
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)
@@ -96,7 +98,9 @@ st.subheader("Base excitation, force transmitted, rotating unbalance")
 st.caption(
     "Top: |X/Y| for a base moving as Y sin ωt, equal to the ratio of the force passed to the base "
     "to P₀. Bottom: a rotating unbalance m₀ at radius e drives with m₀eω²: m X/(m₀ e) = "
-    "β²/|1 − β² + 2iζβ| (the motion relative to a moving base has the same curve)."
+    "β²/|1 − β² + 2iζβ| (the motion relative to a moving base has the same curve). Then the "
+    "motion itself, from the sidebar's x₀ and v₀, on a base moving with Y = P₀/k (the static "
+    "deflection the force gives): the steady x has the amplitude |X/Y| Y read at the dashed β."
 )
 beta = omega / osc.omega_n
 family = charts_teaching.transmissibility_figure(
@@ -107,3 +111,15 @@ family = charts_teaching.transmissibility_figure(
 )
 caption = captions.transmissibility_family(transmissibility.FAMILY_ZETAS, osc, omega)
 ui.chart(family, key="transmissibility_chart", caption=caption)
+
+Y = P0 / osc.k  # m
+moved = transmissibility.base_excitation_response(
+    osc, Y=Y, omega=omega, t=t, x0=config.x0, v0=config.v0
+)
+ratio = float(transmissibility.transmissibility(osc.zeta, beta))  # inf at undamped resonance
+steady = None if undamped_resonance(osc, omega) else ratio * Y
+ui.chart(
+    charts_teaching.base_excitation_figure(moved, Y=Y, omega=omega, steady_amplitude=steady),
+    key="base_chart",
+    caption=captions.base_excitation(osc, Y=Y, omega=omega, x0=config.x0, v0=config.v0),
+)

@@ -7,10 +7,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from numpy.testing import assert_allclose
 from plotly_spec import decode, figure, trace_xy
+from scipy.integrate import solve_ivp
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app.parameters import PRESETS
+from sdofweb.app.ui import notice_markdown
 
 ROOT = Path(__file__).resolve().parents[2]
 ENTRY = str(ROOT / "app.py")
@@ -113,6 +116,34 @@ def test_undamped_resonance_slope():
     assert np.allclose(envelope, 0.05 * t, rtol=1e-12)
 
 
+def test_undamped_resonance_names_the_growing_term_not_a_steady_state():
+    at = start("forced_vibration", "resonance")  # m = k = 1, c = 0, P0 = 0.1 N, ω = ωn = 1
+    healthy(at)
+    forced = chart_list(at)[0]
+    names = [trace["name"] for trace in forced["data"]]
+    assert not any("steady" in name and "no steady state" not in name for name in names), names
+    growing = next(trace for trace in forced["data"] if trace["name"].startswith("resonant term"))
+    assert "growing" in growing["name"] and "no steady state" in growing["name"]
+    t, x = trace_xy(growing)
+    assert_allclose(x, -0.05 * t * np.cos(t), rtol=1e-12, atol=1e-15)  # −(P0 t/2mωn) cos ωn t
+    captions = [caption.value for caption in at.caption if caption.value.startswith("Total")]
+    assert captions and "steady and transient" not in captions[0]
+    assert "no steady state" in captions[0]
+    assert "no steady state" in notice_markdown("forced_vibration")
+    at.switch_page(str(ROOT / "pages" / "time_response.py")).run()
+    at.session_state["parts"] = True
+    at.run()
+    names = [trace["name"] for trace in chart_list(at)[0]["data"]]
+    assert "steady part of x" not in names and "transient part of x" in names
+    assert any(name.startswith("resonant term") for name in names)
+
+
+def test_detuned_forcing_keeps_the_steady_state_name():
+    at = start("forced_vibration", "beats")
+    names = [trace["name"] for trace in chart_list(at)[0]["data"]]
+    assert names[:2] == ["total x = steady + transient", "steady state x_p"]
+
+
 def test_light_damping_build_up_time():
     at = start("forced_vibration", "light-damping-resonance")
     healthy(at)
@@ -128,6 +159,33 @@ def test_energy_residual_stays_at_rounding_level():
         healthy(at)
         metrics = {m.label: m.value for m in at.metric}
         assert float(metrics["balance residual / largest energy"]) < 1e-12
+
+
+def test_energy_headline_shows_the_work_of_the_force_at_undamped_resonance():
+    at = start("energy_phase", "resonance")  # m = k = 1, c = 0, P0 = 0.1 N, ω = 1 rad/s, 60 s
+    healthy(at)
+    shown = {m.label: m.value for m in at.metric}
+    # From rest, x = (P0/2m)(sin t − t cos t) and v = (P0/2m) t sin t (ωn = 1), so by hand
+    # W = ∫₀ᵀ P0 sin t · v dt = (P0²/2m)(T²/4 − T sin 2T/4 − (cos 2T − 1)/8).
+    T, P0 = 60.0, 0.1
+    work = P0**2 / 2 * (T**2 / 4 - T * math.sin(2 * T) / 4 - (math.cos(2 * T) - 1) / 8)
+    x = P0 / 2 * (math.sin(T) - T * math.cos(T))
+    v = P0 / 2 * T * math.sin(T)
+    assert work == pytest.approx(0.5 * v**2 + 0.5 * x**2, rel=1e-12, abs=0)  # E0 = D = 0
+    assert shown["initial energy E₀"] == "0 J"
+    assert shown["dissipated D = ∫cv²dt by 60 s"] == "0 J"
+    for label in ("work of the force W = ∫Pv dt by 60 s", "KE + PE at 60 s"):
+        assert shown[label].endswith(" J")
+        assert float(shown[label].removesuffix(" J")) == pytest.approx(work, rel=1e-4, abs=0)
+    names = [trace["name"] for trace in chart_list(at)[0]["data"]]
+    assert "work of the force W = ∫Pv dt" in names
+
+
+def test_energy_headline_has_no_work_without_a_force():
+    at = start("energy_phase")  # Fig. 4.1.1, free
+    shown = {m.label: m.value for m in at.metric}
+    assert not any(label.startswith("work of the force") for label in shown)
+    assert shown["initial energy E₀"] == "0.61 J"  # ½ · 2 · 0.5² + ½ · 8 · 0.3²
 
 
 def test_phase_portrait_ellipse_when_forced():
@@ -166,14 +224,94 @@ def test_hanging_the_mass_shifts_the_equilibrium_not_the_frequency():
     assert spec["data"][1]["orientation"] == "v"  # the mass hangs
 
 
-def test_forced_page_without_a_force_offers_to_drive_the_system():
+def test_forced_page_opens_driven_and_the_sidebar_and_link_say_so():
+    at = start("forced_vibration")  # from the Time page at the default Fig. 4.1.1, P0 = 0
+    healthy(at)
+    # P0 = k · x0/2 = 8 N/m · 0.15 m, at the sidebar's ω = 1.5 rad/s (kept).
+    assert at.session_state["P0"] == pytest.approx(1.2, rel=1e-15, abs=0)
+    assert at.session_state["omega"] == 1.5
+    assert at.query_params["P0"] == "1.2" and at.query_params["omega"] == "1.5"
+    (notice,) = [info.value for info in at.info if "Opened driven" in info.value]
+    assert "P₀ was 0" in notice and "P₀ = 1.2 N (k · 0.15 m) at ω = 1.5 rad/s" in notice
+    force = chart_list(at)[0]["data"][3]
+    assert force["name"] == "force P = 1.2 sin(1.5 t) N (right axis)"
+    t, P = trace_xy(force)
+    assert_allclose(P, 1.2 * np.sin(1.5 * t), rtol=0, atol=1e-12)
+
+
+def test_p0_set_to_zero_on_the_forced_page_stays_free_until_driven():
     at = start("forced_vibration")
-    assert not at.get("plotly_chart")
+    at.session_state["P0"] = 0.0
+    at.run()
+    healthy(at)
+    assert not at.get("plotly_chart")  # set here by hand: not driven again on this page
+    assert at.session_state["P0"] == 0.0
     at.button(key="drive").click().run()
     healthy(at)
-    assert at.session_state["P0"] == pytest.approx(8.0 * 0.15)  # k · x0/2 for Fig. 4.1.1
-    assert at.session_state["omega"] == pytest.approx(0.9 * 2.0)
+    assert at.session_state["P0"] == pytest.approx(1.2, rel=1e-15, abs=0)
+    assert at.session_state["omega"] == 1.5
     assert len(at.get("plotly_chart")) >= 1
+
+
+def test_forced_page_gives_a_static_load_a_frequency():
+    at = AppTest.from_file(ENTRY, default_timeout=30)
+    at.query_params["P0"] = "3"
+    at.query_params["omega"] = "0"
+    at.run()
+    at.switch_page(str(ROOT / "pages" / "forced_vibration.py")).run()
+    healthy(at)
+    assert at.session_state["P0"] == 3.0  # the load is kept
+    assert at.session_state["omega"] == pytest.approx(0.9 * 2.0, rel=1e-15, abs=0)  # 0.9 ωn
+    (notice,) = [info.value for info in at.info if "Opened driven" in info.value]
+    assert "ω was 0" in notice and "P₀ = 3 N (k · 0.375 m) at ω = 1.8 rad/s" in notice
+    assert len(at.get("plotly_chart")) >= 1
+
+
+def test_base_excitation_motion_against_dop853_and_the_hand_transmissibility():
+    at = start("forced_vibration")
+    values = {"m": 1.0, "k": 1.0, "c": 0.4, "x0": 0.0, "v0": 0.0, "P0": 0.5, "omega": 1.5}
+    for name, value in {**values, "duration": 40.0, "duration_follows": False}.items():
+        at.session_state[name] = value
+    at.run()
+    healthy(at)
+    spec = charts(at)["base_chart"]
+    traces = {trace["name"]: trace for trace in spec["data"]}
+    Y, omega, zeta, beta = 0.5, 1.5, 0.2, 1.5  # Y = P0/k; ζ = c/(2√(km)), β = ω/ωn
+    t, y = trace_xy(traces["base motion y = 0.5 sin(1.5 t) m"])
+    _, x = trace_xy(traces["absolute x(t) of the mass"])
+    _, z = trace_xy(traces["relative z = x − y (the spring's stretch)"])
+    assert_allclose(y, Y * np.sin(omega * t), rtol=0, atol=1e-15)
+
+    def moving_base(time, state):  # m x'' + c (x' − y') + k (x − y) = 0, m = k = 1
+        position, velocity = state
+        base, base_velocity = Y * np.sin(omega * time), Y * omega * np.cos(omega * time)
+        return [velocity, -0.4 * (velocity - base_velocity) - (position - base)]
+
+    solved = solve_ivp(
+        moving_base, (0.0, t[-1]), [0.0, 0.0], "DOP853", t_eval=t, rtol=1e-12, atol=1e-14
+    )
+    assert_allclose(x, solved.y[0], rtol=0, atol=1e-9)
+    assert_allclose(z, solved.y[0] - Y * np.sin(omega * t), rtol=0, atol=1e-9)
+    # |X/Y| = √(1 + (2ζβ)²)/√((1 − β²)² + (2ζβ)²) by hand; e^(−σ·40 s) = e^(−8) of transient left.
+    ratio = math.sqrt(1 + (2 * zeta * beta) ** 2) / math.hypot(1 - beta**2, 2 * zeta * beta)
+    lines = [trace for trace in spec["data"] if trace["name"].startswith("steady amplitude ±|X|")]
+    levels = sorted(float(decode(line["y"])[0]) for line in lines)
+    assert levels == pytest.approx([-ratio * Y, ratio * Y], rel=1e-13, abs=0)
+    late = t > t[-1] - 2 * math.pi / omega
+    assert np.max(np.abs(x[late])) == pytest.approx(ratio * Y, rel=2e-3, abs=0)
+    caption = next(c.value for c in at.caption if c.value.startswith("Base motion"))
+    assert f"|X| = |X/Y| Y = {ratio:.4g} × 0.5 m = {ratio * Y:.4g} m" in caption
+    assert spec["layout"]["yaxis"]["title"]["text"] == "displacement (m)"
+    assert spec["layout"]["xaxis"]["title"]["text"] == "time t (s)"
+
+
+def test_base_excitation_at_undamped_resonance_has_no_steady_amplitude():
+    at = start("forced_vibration", "resonance")
+    healthy(at)
+    names = [trace["name"] for trace in charts(at)["base_chart"]["data"]]
+    assert not any(name.startswith("steady amplitude") for name in names)
+    caption = next(c.value for c in at.caption if c.value.startswith("Base motion"))
+    assert "no steady state" in caption
 
 
 def test_preset_note_only_on_its_own_page():

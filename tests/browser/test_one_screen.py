@@ -89,6 +89,39 @@ def test_the_controls_and_the_whole_main_chart_are_on_one_screen(
 
 
 @pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_forced_page_opens_driven_on_one_screen_with_the_sidebar_and_link_agreeing(
+    browser, app_url, measured, watch_errors, width, height
+):
+    """The default system is free (P₀ = 0): the Forced page loads a force into the sidebar."""
+    folder, boxes = measured
+    context = browser.new_context(viewport={"width": width, "height": height})
+    page = context.new_page()
+    errors = watch_errors(page)
+    open_drawn(page, f"{app_url}/forced_vibration")
+    page.wait_for_function("() => location.search.includes('P0=1.2&')", polling=10)
+    expect(page.get_by_role("slider", name="Force amplitude P₀ (N)")).to_have_attribute(
+        "aria-valuetext", "1.2"
+    )
+    expect(page.get_by_text("Opened driven")).to_be_visible()
+    names = page.evaluate(
+        "() => document.querySelector('.st-key-forced_chart .js-plotly-plot')._fullData"
+        ".map(trace => trace.name)"
+    )
+    assert "force P = 1.2 sin(1.5 t) N (right axis)" in names  # k · x₀/2 = 8 · 0.15 N
+    page.screenshot(path=folder / f"forced_vibration-opened-{width}x{height}.png")
+    found = {}
+    for label in SLIDERS:
+        slider = page.get_by_test_id("stSlider").filter(has=page.get_by_label(label, exact=True))
+        found[label] = box(slider)
+    found["main chart"] = box(page.locator(".st-key-forced_chart [data-testid=stPlotlyChart]"))
+    boxes[f"forced_vibration opened {width}x{height}"] = found
+    for label, measured_box in found.items():
+        assert_in_view(label, measured_box, width, height)
+    assert errors == []
+    context.close()
+
+
+@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
 def test_every_page_is_one_click_away_in_the_top_navigation(
     browser, app_url, measured, width, height
 ):
@@ -200,3 +233,39 @@ def test_damping_regimes_draws_this_systems_curve(page, app_url):
     # ζ = 3/(2√16) = 0.375, among the three regimes ζ = 0.2, 1 and 2.
     assert "this system: underdamped, ζ = 0.375 (c = 3 N·s/m)" in names
     assert len(names) == 5 and names[-1].startswith("chart slider's ζ")  # 3 regimes, it, slider
+
+
+#: The truncated text in each metric value of the page: every element of a value whose text is
+#: wider than its box (Streamlit cuts such a value to "208.33 …" and hides its unit).
+CUT_METRICS_JS = """() => [...document.querySelectorAll('[data-testid=stMetricValue]')]
+    .filter(value => [value, ...value.querySelectorAll('*')]
+        .some(part => part.scrollWidth > part.clientWidth))
+    .map(value => value.innerText)"""
+
+
+def _choose(page, label: str, option: str) -> None:
+    page.get_by_test_id("stSelectbox").filter(has_text=label).click()
+    page.get_by_role("option", name=option, exact=True).click()
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+
+
+@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_stiffness_metrics_show_their_whole_values_and_units(browser, app_url, width, height):
+    context = browser.new_context(viewport={"width": width, "height": height})
+    page = context.new_page()
+    open_drawn(page, f"{app_url}/stiffness_elements")
+    values = page.get_by_test_id("stMetricValue")
+    expect(values.first).to_be_visible()
+    shown = {"cantilever": values.all_inner_texts()}
+    assert page.evaluate(CUT_METRICS_JS) == [], shown
+    assert "208.3 mm⁴" in shown["cantilever"]  # I = 20 · 5³/12 mm⁴, to 4 digits
+    page.get_by_test_id("stRadio").get_by_text("tube", exact=True).click()
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+    shown["tube"] = values.all_inner_texts()
+    assert page.evaluate(CUT_METRICS_JS) == [], shown
+    _choose(page, "Element", "torsional shaft")
+    expect(page.get_by_text("stiffness k_t = GJ/l")).to_be_visible()
+    shown["shaft"] = values.all_inner_texts()
+    assert page.evaluate(CUT_METRICS_JS) == [], shown
+    assert any(text.endswith("N·m/rad") for text in shown["shaft"]), shown
+    context.close()

@@ -26,6 +26,7 @@ __all__ = [
     "FAMILY_POINTS",
     "FAMILY_ZETAS",
     "FREQUENCY_HEIGHT",
+    "RESONANT_TERM",
     "SWEEP_ZETAS",
     "frequency_response_figure",
     "time_response_figure",
@@ -49,6 +50,10 @@ SWEEP_BAND, SWEEP_BAND_POINTS, SWEEP_POINTS = 0.15, 45, 110
 #: and most of the slider's margin, since the page's equations stand below it.
 FREQUENCY_HEIGHT = base.MAIN_HEIGHT + 70
 
+#: Legend name of the particular solution at undamped resonance, which grows as t: the part that
+#: is the steady state everywhere else (the core's ``ForcedResponse.steady``).
+RESONANT_TERM = "resonant term x_p = −(P₀t/2mωn) cos(ωn t), growing: no steady state"
+
 #: Margins in px of the time-response figure: the y tick labels and titles, the t axis below.
 TIME_LEFT_MARGIN, TIME_BOTTOM_MARGIN = 96, 64
 
@@ -64,6 +69,7 @@ def time_response_figure(
     *,
     envelope: tuple[float, float] | None = None,
     parts: bool = False,
+    resonant: bool = False,
     comparisons: Sequence[tuple[str, Response]] = (),
     name: str = "displacement x",
     height: int = base.MAIN_HEIGHT,
@@ -79,6 +85,9 @@ def time_response_figure(
         ±X e^{−σt}, drawn on the displacement panel.
     parts : bool
         Draw the steady and transient displacements too (only for a ForcedResponse).
+    resonant : bool
+        The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
+        the steady part drawn with ``parts`` is then named :data:`RESONANT_TERM`.
     comparisons : sequence of (str, Response)
         Further displacements drawn dashed on the displacement panel, each with its legend name.
     name : str
@@ -134,7 +143,7 @@ def time_response_figure(
                     **time,
                     y=getattr(response, part).x,
                     mode="lines",
-                    name=f"{part} part of x",
+                    name=RESONANT_TERM if resonant and part == "steady" else f"{part} part of x",
                     line={"color": base.COLOURS[part], "width": 2, "dash": "dot"},
                     hovertemplate=f"t = %{{x:.4g}} s<br>{part} x = %{{y:.4g}} m<extra></extra>",
                 )

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base, sweep
+from sdofweb.app.charts import RESONANT_TERM, base, sweep
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -30,6 +30,7 @@ __all__ = [
     "SWEEP_BETAS",
     "SWEEP_ZETAS",
     "TRANSMISSIBILITY_POINTS",
+    "base_excitation_figure",
     "decrement_figure",
     "energy_figure",
     "forced_figure",
@@ -326,6 +327,7 @@ def forced_figure(
     events: Sequence[tuple[float, str]] = (),
     swept: Sequence[Response] = (),
     beta_now: float | None = None,
+    resonant: bool = False,
     height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """Total, steady and transient displacement on one time axis, with the force on a second axis.
@@ -348,25 +350,32 @@ def forced_figure(
         (frames ``"beta i"``), the displacement axis following each curve's size.
     beta_now : float, optional
         The sidebar's β: the slider starts at the nearest step and its read-out names it.
+    resonant : bool
+        The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
+        ``response.steady`` is then no steady state but the particular solution growing as t,
+        and its legend says so (:data:`sdofweb.app.charts.RESONANT_TERM`).
     height : int
         Figure height in px.
 
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: total x, steady x, transient x, force P(t) (right axis, N), then ± envelope,
-        then the swept curve, if any.
+        Traces: total x, steady x (or the resonant term), transient x, force P(t) (right axis,
+        N), then ± envelope, then the swept curve, if any.
     """
     t = response.t
     force_t = _sine_times(t, omega)
+    particular, total = ("steady state x_p", "total x = steady + transient")
+    if resonant:
+        particular, total = (RESONANT_TERM, "total x = x_p + transient")
     traces = [
-        base.line(t, response.x, "total x = steady + transient", COLOURS["x"], _x_hover("total")),
+        base.line(t, response.x, total, COLOURS["x"], _x_hover("total")),
         base.line(
             t,
             response.steady.x,
-            "steady state x_p",
+            particular,
             COLOURS["steady"],
-            _x_hover("steady"),
+            _x_hover("resonant term" if resonant else "steady"),
             dash="dash",
             width=2,
         ),
@@ -689,6 +698,88 @@ def transmissibility_figure(
     return base.figure(traces, layout)
 
 
+def base_excitation_figure(
+    response: Response,
+    *,
+    Y: float,
+    omega: float,
+    steady_amplitude: float | None = None,
+    height: int = 420,
+) -> go.Figure:
+    """A base moving as y = Y sin(ωt): the base, the mass's absolute motion x and its motion
+    relative to the base z = x − y, against t.
+
+    Parameters
+    ----------
+    response : Response
+        The mass's absolute motion (t in s, x in m), from
+        :func:`sdofweb.transmissibility.base_excitation_response`.
+    Y : float
+        Base amplitude in m.
+    omega : float
+        Base circular frequency in rad/s.
+    steady_amplitude : float, optional
+        The steady amplitude |X| = |X/Y| Y of x in m, drawn as dotted lines at ±|X|; None where
+        there is no steady state (undamped resonance).
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: base motion y, absolute x, relative z = x − y (all in m, against t in s), then
+        ±|X| if given.
+    """
+    t = response.t
+    y = Y * np.sin(omega * t)
+
+    def hover(symbol: str, label: str) -> str:
+        return f"t = %{{x:.4g}} s<br>{symbol} = %{{y:.4g}} m<extra>{label}</extra>"
+
+    traces = [
+        base.line(
+            t,
+            y,
+            f"base motion y = {Y:.3g} sin({omega:.3g} t) m",
+            COLOURS["forcing"],
+            hover("y", "base"),
+            width=2,
+        ),
+        base.line(t, response.x, "absolute x(t) of the mass", COLOURS["x"], hover("x", "absolute")),
+        base.line(
+            t,
+            response.x - y,
+            "relative z = x − y (the spring's stretch)",
+            COLOURS["transient"],
+            hover("z", "relative"),
+            dash="dash",
+            width=2,
+        ),
+    ]
+    traces = [_on_time_axis(trace, t) for trace in traces]
+    if steady_amplitude is not None and t.size:
+        for sign, show in ((1.0, True), (-1.0, False)):
+            traces.append(
+                base.line(
+                    t[[0, -1]],
+                    np.full(2, sign * steady_amplitude),
+                    "steady amplitude ±|X| = |X/Y| Y",
+                    COLOURS["steady"],
+                    "|X| = %{y:.4g} m<extra></extra>",
+                    dash="dot",
+                    width=2,
+                    legendgroup="steady",
+                    showlegend=show,
+                )
+            )
+    layout = base.layout(
+        height,
+        xaxis=base.axis("time t (s)"),
+        yaxis=base.axis("displacement (m)", zeroline=True),
+    )
+    return base.figure(traces, layout)
+
+
 def energy_figure(balance: EnergyBalance, *, height: int = base.MAIN_HEIGHT) -> go.Figure:
     """Energies against time, and the balance residual KE + PE + D − W − E0 below.
 
@@ -711,8 +802,8 @@ def energy_figure(balance: EnergyBalance, *, height: int = base.MAIN_HEIGHT) -> 
         (balance.kinetic, "kinetic ½mv²", COLOURS["v"], "solid", 2),
         (balance.potential, "potential ½kx²", COLOURS["a"], "solid", 2),
         (balance.mechanical, "KE + PE", COLOURS["x"], "solid", 3.5),
-        (balance.dissipated, "dissipated ∫cv²dt", COLOURS["transient"], "dash", 3),
-        (balance.input_work, "work of the force ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
+        (balance.dissipated, "dissipated D = ∫cv²dt", COLOURS["transient"], "dash", 3),
+        (balance.input_work, "work of the force W = ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
     )
     traces = [
         _on_time_axis(

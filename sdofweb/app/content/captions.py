@@ -21,6 +21,7 @@ from sdofweb.oscillator import Oscillator
 __all__ = [
     "animation",
     "animation_notes",
+    "base_excitation",
     "damping_regimes",
     "decrement",
     "energy_balance",
@@ -232,10 +233,14 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     Returns
     -------
     str
-        The forcing, the steady amplitude in m and lag in degrees, and the beat period.
+        The parts drawn, the forcing, the steady amplitude in m and lag in degrees (at undamped
+        resonance the growth rate in m/s instead), and the beat period.
     """
+    parts = "Total, steady and transient x"
+    if frequency.undamped_resonance(osc, omega):
+        parts = "Total x, the resonant term x_p growing as t, and the transient"
     text = (
-        f"Total, steady and transient x for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
+        f"{parts} for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
         f"(ωn = {_n(osc.omega_n)} rad/s, ζ = {_n(osc.zeta)}); {_steady(osc, P0, omega)}"
     )
     if beat_period is not None:
@@ -264,6 +269,42 @@ def phase_lag(amplitude: float, lag: float, omega: float) -> str:
         f"P/P₀ and x_p/X over two periods 4π/ω = {_n(4.0 * math.pi / omega)} s; X = "
         f"{_n(amplitude)} m; each crest of x comes ψ/ω = {_n(lag / omega)} s after the force's "
         f"(ψ = {_n(math.degrees(lag))}°)."
+    )
+
+
+def base_excitation(osc: Oscillator, *, Y: float, omega: float, x0: float, v0: float) -> str:
+    """Caption of the chart of the motion under a base moving as Y sin(ωt).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system, its spring and damper attached to the base.
+    Y : float
+        Base amplitude in m.
+    omega : float
+        Base frequency in rad/s, > 0.
+    x0, v0 : float
+        The mass's initial displacement (m) and velocity (m/s).
+
+    Returns
+    -------
+    str
+        The base motion, the start, and the steady amplitudes of x and z = x − y in m (or that
+        there is none, at undamped resonance).
+    """
+    beta = omega / osc.omega_n
+    text = (
+        f"Base motion y = Y sin ωt with Y = P₀/k = {_n(Y)} m at ω = {_n(omega)} rad/s "
+        f"(β = {_n(beta)}), the mass's absolute motion x and its motion relative to the base "
+        f"z = x − y, from x₀ = {_n(x0)} m, v₀ = {_n(v0)} m/s; "
+    )
+    if frequency.undamped_resonance(osc, omega):
+        return text + "at ω = ωn without damping there is no steady state: x and z grow as t."
+    ratio = float(transmissibility.transmissibility(osc.zeta, beta))
+    relative = float(transmissibility.unbalance_ratio(osc.zeta, beta))
+    return text + (
+        f"steady amplitudes |X| = |X/Y| Y = {_n(ratio)} × {_n(Y)} m = {_n(ratio * Y)} m and "
+        f"|Z| = |Z/Y| Y = {_n(relative * Y)} m."
     )
 
 
