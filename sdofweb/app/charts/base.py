@@ -1,8 +1,10 @@
 """The look shared by every figure: Okabe–Ito colours, projector-sized fonts, axes, lines, figures.
 
 Plotly only; no Streamlit. Figures are built from plain dicts without Plotly's per-property
-validation (8× faster here); the tests rebuild each figure with validation on, so a misspelt
-property still fails there.
+validation, by Plotly's private ``_validate=False`` and ``_frame_objs`` (Plotly has no public way):
+bench/figures.py measures 2 to 7 times the build time with validation, 2 to 67 ms more per chart
+and rerun. So pyproject.toml pins the Plotly minor release tested (tests/app/test_plotly_pin.py),
+and the tests rebuild each figure with validation on, so a misspelt property still fails there.
 """
 
 from __future__ import annotations
