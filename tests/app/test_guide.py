@@ -7,12 +7,16 @@ import re
 from pathlib import Path
 from urllib.parse import parse_qsl, urlsplit
 
+import numpy as np
 import pytest
+from scipy.optimize import brentq
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import parameters, ui
 from sdofweb.app.content import guide
 from sdofweb.app.ui import shell
+from sdofweb.oscillator import Oscillator
+from sdofweb.response import free_response
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = ROOT / "app.py"
@@ -82,6 +86,38 @@ def test_every_page_has_one_or_two_things_to_notice(page):
     notices = guide.NOTICES[page]
     assert 1 <= len(notices) <= 2
     assert all(20 <= len(text) <= 260 and text.endswith(".") for text in notices)
+
+
+@pytest.mark.parametrize(
+    ("zeta", "x0", "v0"), [(0.05, 0.3, 0.0), (0.125, 0.3, 0.5), (0.6, 0.0, 1.0)]
+)
+def test_the_time_notice_puts_the_touch_after_the_crest_where_it_is(zeta, x0, v0):
+    """x = X e^(−σt) cos(ωd t − φ) touches the envelope where x e^(σt) is extremal (v + σx = 0),
+    not at its crest (v = 0): measured on the core's motion, the touch comes arcsin(ζ)/ωd after
+    the crest, which is what the notice says."""
+    osc = Oscillator.from_zeta(m=2.0, k=8.0, zeta=zeta)
+    sigma, omega_d = osc.sigma, osc.omega_d
+    amplitude, _ = osc.free_amplitude_phase(x0, v0)
+
+    def motion(t: float):
+        return free_response(osc, x0=x0, v0=v0, t=np.array([t]))
+
+    period = 2.0 * np.pi / omega_d
+    grid = np.linspace(0.01 * period, 1.5 * period, 3001)
+    v = free_response(osc, x0=x0, v0=v0, t=grid).v
+    first = np.flatnonzero(np.sign(v[:-1]) != np.sign(v[1:]))[0]
+    crest = brentq(lambda t: motion(t).v[0], grid[first], grid[first + 1], xtol=1e-15)
+    touch = brentq(
+        lambda t: (motion(t).v + sigma * motion(t).x)[0], crest, crest + 0.25 * period, xtol=1e-15
+    )
+    assert touch - crest == pytest.approx(np.arcsin(zeta) / omega_d, rel=1e-9, abs=0.0)
+    envelope = amplitude * np.exp(-sigma * np.array([crest, touch]))
+    assert abs(motion(touch).x[0]) == pytest.approx(envelope[1], rel=1e-12, abs=0.0)
+    inside = np.sqrt(1.0 - zeta**2) * envelope[0]  # the crest: cos(ωd t − φ) = ±ωd/ωn
+    assert abs(motion(crest).x[0]) == pytest.approx(inside, rel=1e-9, abs=0.0)
+    (notice,) = [text for text in guide.NOTICES["time_response"] if "envelope" in text]
+    assert "touches the dashed envelope ±X e^(−σt) a time arcsin(ζ)/ωd after each crest" in notice
+    assert "crests touch" not in notice
 
 
 def test_notices_are_only_for_real_or_coming_pages():

@@ -206,8 +206,9 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "and the link in the address bar opens your exercise and seed anywhere.",
     ),
     "time_response": (
-        "With damping, the crests touch the dashed envelope ±X e^(−σt): the amplitude falls by the "
-        "same ratio e^(−δ) every cycle.",
+        "With damping, the curve touches the dashed envelope ±X e^(−σt) a time arcsin(ζ)/ωd "
+        "after each crest, so the crests sit just inside it; the amplitude falls by the same "
+        "ratio e^(−δ) every cycle.",
         "Velocity leads displacement by a quarter period, and acceleration is opposite to "
         "displacement: a = −ωn² x when there is no damping.",
     ),
