@@ -12,6 +12,7 @@ from sdofweb import energy as en
 from sdofweb import phenomena as ph
 from sdofweb import transmissibility as tr
 from sdofweb.app.charts import teaching as ct
+from sdofweb.app.parameters import PRESETS_BY_KEY
 
 OSC = sw.Oscillator(m=2.0, c=1.0, k=8.0)
 T = np.linspace(0.0, 29.98, 1500)
@@ -83,6 +84,23 @@ def test_forced_figure_parts_force_and_events():
     assert force.yaxis == "y2" and spec["layout"]["yaxis2"]["overlaying"] == "y"
     assert_allclose(lower.y, -upper.y)
     assert spec["layout"]["shapes"][0]["x0"] == 5.0
+
+
+def test_the_beats_time_axis_ends_where_the_record_does():
+    """Autorange widened the axis to fit the last "amplitude max" label: 155 s and more for the
+    beats preset's 140 s record. The axis is the record's span, and each label stands on the
+    side of its line that keeps it inside the plot."""
+    config = PRESETS_BY_KEY["beats"].config
+    osc, t = config.oscillator, config.times()
+    response = en.motion(osc, t=t, x0=0.0, v0=0.0, P0=config.P0, omega=config.omega)
+    period = ph.beat_period(osc, config.omega)
+    events = [(0.5 * period, "amplitude max"), (1.5 * period, "amplitude max")]
+    assert t[0] == 0.0 and t[-1] == pytest.approx(140.0, rel=1e-12, abs=0.0)
+    assert 1.5 * period == pytest.approx(30 * math.pi, rel=1e-12, abs=0.0)  # 2π/|ωn − ω| = 20π
+    fig = ct.forced_figure(response, P0=config.P0, omega=config.omega, events=events)
+    layout = _check(fig)["layout"]
+    assert layout["xaxis"]["range"] == [0.0, t[-1]]
+    assert [note["xanchor"] for note in layout["annotations"]] == ["left", "right"]
 
 
 def test_phase_lag_figure_shows_the_lag():

@@ -406,6 +406,8 @@ def forced_figure(
         }
         for time, _ in events
     ]
+    span = [float(t[0]), float(t[-1])] if t.size else None
+    middle = 0.5 * (t[0] + t[-1]) if t.size else 0.0
     annotations = [
         {
             "x": time,
@@ -415,7 +417,7 @@ def forced_figure(
             "text": label,
             "showarrow": False,
             "yanchor": "top",
-            "xanchor": "left",
+            "xanchor": "left" if time <= middle else "right",  # inside the plot, either half
             "font": {"size": FONT_SIZE - 2},
         }
         for time, label in events
@@ -423,7 +425,8 @@ def forced_figure(
     x_extent = float(np.max(np.abs(response.x), initial=0.0)) or 1.0
     layout = base.layout(
         height,
-        xaxis=base.axis("time t (s)"),
+        # The record's span: autorange would widen the axis to fit the labels' text.
+        xaxis=base.axis("time t (s)", range=span),
         yaxis=base.axis(
             "displacement x (m)", zeroline=True, range=[-1.15 * x_extent, 1.15 * x_extent]
         ),
