@@ -53,6 +53,11 @@ def test_root_locus_figure_marks_current_roots():
     spec = _check(fig)
     circle, _, double, current = fig.data
     assert_allclose(np.hypot(circle.x, circle.y), 12.0, rtol=1e-14)
+    # The half circle where damped roots lie, from +iωn through −ωn to −iωn: none of it in the
+    # right half-plane, which the axis shows up to 0.4 ωn.
+    assert np.all(circle.x <= 1e-12 * 12.0)
+    assert_allclose([circle.y[0], circle.y[-1]], [12.0, -12.0], rtol=1e-14)
+    assert circle.x.min() == -12.0 and spec["layout"]["xaxis"]["range"][1] == 0.4 * 12.0
     assert (double.x[0], double.y[0]) == (-12.0, 0.0)
     sigma, wd = 2.5, math.sqrt(144 - 6.25)  # hand: σ = c/2m, ωd = √(ωn² − σ²)
     assert_allclose(current.x, [-sigma, -sigma], rtol=1e-15)

@@ -171,7 +171,8 @@ def regimes_figure(
 
 
 def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -> go.Figure:
-    """The s-plane: the roots' locus as c grows, the circle |s| = ωn and the current roots.
+    """The s-plane: the roots' locus as c grows, the half circle |s| = ωn, Re s <= 0, on which
+    the underdamped roots lie, and the current roots.
 
     Parameters
     ----------
@@ -185,11 +186,13 @@ def root_locus_figure(locus: RootLocus, osc: Oscillator, *, height: int = 520) -
     Returns
     -------
     plotly.graph_objects.Figure
-        Traces: the circle |s| = ωn, the locus (both branches, c in the hover), the double root at
-        c = c_c, the current roots (Re s in 1/s, Im s in rad/s).
+        Traces: the half circle |s| = ωn, the locus (both branches, c in the hover), the double
+        root at c = c_c, the current roots (Re s in 1/s, Im s in rad/s).
     """
     omega_n = locus.omega_n
-    angle = np.linspace(0.0, 2.0 * math.pi, 181)
+    # Only Re s <= 0: the roots of a system with c >= 0 never leave it, and the axis shows a strip
+    # of the right half-plane (to 0.4 ωn) where the rest of the circle would stand out as stubs.
+    angle = np.linspace(0.5 * math.pi, 1.5 * math.pi, 91)
     hover = "Re s = %{x:.4g} 1/s<br>Im s = %{y:.4g} rad/s"
     branches = np.concatenate((locus.first, [np.nan], locus.second))
     c_values = np.concatenate((locus.c, [np.nan], locus.c))
