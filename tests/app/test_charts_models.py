@@ -2,17 +2,22 @@
 
 from __future__ import annotations
 
+import itertools
 import math
+from fractions import Fraction
 
 import numpy as np
 import plotly.graph_objects as go
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 import sdofweb as sw
 from sdofweb import excitation as ex
 from sdofweb import friction as fr
 from sdofweb import hysteretic as hy
+from sdofweb.app.charts import base
 from sdofweb.app.charts import models as cm
 
 OSC = sw.Oscillator(m=2.0, c=1.0, k=8.0)
@@ -117,6 +122,48 @@ def test_excitation_figure_draws_jumps_as_vertical_steps_and_impulses_as_stems()
     fig = cm.excitation_figure(kick, ex.excitation_response(OSC, kick))
     check(fig)
     assert (fig.data[-1].x[0], fig.data[-1].y[0]) == (2.0, 3.0)
+
+
+def _step_125(ticks: list[float]) -> Fraction:
+    """The step of evenly spaced decimal ticks, asserted to be 1, 2 or 5 × 10^e (exactly)."""
+    exact = [Fraction(repr(tick)) for tick in ticks]
+    (step,) = {b - a for a, b in itertools.pairwise(exact)}
+    mantissa = step / Fraction(10) ** math.floor(math.log10(step))
+    mantissa *= 10 if mantissa < 1 else Fraction(1, 10) if mantissa >= 10 else 1
+    assert mantissa in (1, 2, 5), ticks
+    return step
+
+
+def test_the_impulse_charts_axes_tick_at_round_values_on_the_same_heights():
+    """The Any excitation page's impulse (1 N·s at 1 s, no force besides): Plotly synced the
+    impulse axis's ticks to the force axis's grid, at ±0.575 and ±1.15 N·s."""
+    t = np.linspace(0.0, 20.0, 501)
+    kick = ex.impulse_force(t, area=1.0, time=1.0)
+    layout = check(cm.excitation_figure(kick, ex.excitation_response(OSC, kick)))["layout"]
+    force, impulse = layout["yaxis"], layout["yaxis3"]
+    assert impulse["tickmode"] == "array" and impulse["overlaying"] == "y"
+    assert impulse["tickvals"] == [-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5]
+    assert impulse["range"] == [-1.5, 1.5]
+    assert len(force["tickvals"]) == len(impulse["tickvals"])  # the same heights
+    assert force["range"] == [force["tickvals"][0], force["tickvals"][-1]]
+    _step_125(force["tickvals"])
+
+
+@given(st.lists(st.one_of(st.just(0.0), st.floats(1e-9, 1e9)), min_size=1, max_size=3).filter(any))
+def test_symmetric_axes_tick_at_1_2_5_steps_and_hold_their_peaks(peaks):
+    axes = base.symmetric_axes(peaks)
+    counts = {len(axis["tickvals"]) for axis in axes}
+    assert len(counts) == 1 and counts.pop() % 2 == 1  # ±n ticks and zero on every axis
+    for peak, axis in zip(peaks, axes, strict=True):
+        ticks = axis["tickvals"]
+        assert ticks == [-tick for tick in reversed(ticks)] and axis["range"] == [
+            ticks[0],
+            ticks[-1],
+        ]
+        _step_125(ticks)
+        if peak > 0.0:  # within the top, and filling more than 1/(2.5 × 1.05) of it
+            assert 1.05 * peak <= ticks[-1] * (1 + 1e-12)
+            assert peak / ticks[-1] > 1 / 2.625
 
 
 def test_excitation_figure_draws_the_start_of_a_long_record():

@@ -9,8 +9,13 @@ and the tests rebuild each figure with validation on, so a misspelt property sti
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
+
 import numpy as np
 import plotly.graph_objects as go
+
+from sdofweb.app.mechanism import round_scale
 
 #: Okabe–Ito colours (readable by colour-blind viewers), by role; none is black or yellow, so each
 #: stays visible on both light and dark backgrounds.
@@ -64,6 +69,51 @@ def axis(title: str, **settings: object) -> dict:
         "showgrid": True,
         **settings,
     }
+
+
+#: Ticks on each side of zero that :func:`symmetric_axes` may choose from.
+SYMMETRIC_TICK_COUNTS = (2, 3, 4, 5)
+
+
+def symmetric_axes(peaks: Sequence[float], *, headroom: float = 1.05) -> list[dict]:
+    """Ranges and ticks of overlaid axes, each symmetric about zero, ticks at a 1-2-5 step.
+
+    Every axis gets the same number n of ticks on each side of zero, so the ticks of all of
+    them stand at the same heights (on the grid lines of the one that draws them); n is chosen
+    so that the curves fill as much of the height as they can. Plotly's own ticks of an overlaid
+    axis follow the other's grid (``tickmode="sync"``) and so fall on values like ±0.575.
+
+    Parameters
+    ----------
+    peaks : sequence of float
+        The largest |value| drawn on each axis, in its unit (0 for an axis with nothing
+        drawn: it then gets ticks at steps of 1-2-5 × 10^e about 1/n).
+    headroom : float
+        Each range reaches at least this multiple of its peak.
+
+    Returns
+    -------
+    list of dict
+        For each axis, Plotly axis properties ``range`` ([−n s, n s]), ``tickvals`` (the
+        multiples of its step s) and ``tickmode`` ``"array"``.
+    """
+
+    def step(peak: float, count: int) -> float:
+        return round_scale(headroom * peak / count) if peak > 0.0 else round_scale(1.0 / count)
+
+    def fill(count: int) -> float:
+        shown = [peak / (count * step(peak, count)) for peak in peaks if peak > 0.0]
+        return min(shown, default=1.0)
+
+    count = max(SYMMETRIC_TICK_COUNTS, key=fill)  # the first of equals: fewer ticks
+    axes = []
+    for peak in peaks:
+        size = step(peak, count)
+        exponent = math.floor(math.log10(size))
+        mantissa = round(size / 10.0**exponent)
+        ticks = [float(f"{j * mantissa}e{exponent}") for j in range(-count, count + 1)]
+        axes.append({"range": [ticks[0], ticks[-1]], "tickvals": ticks, "tickmode": "array"})
+    return axes
 
 
 def layout(height: int, **extra: object) -> dict:

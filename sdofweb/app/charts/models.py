@@ -454,16 +454,20 @@ def excitation_figure(
         bargap=0.0,
     )
     if kicks.size:  # both axes symmetric about 0, so that the stems rise from f = 0
-        force_reach = 1.15 * float(np.max(np.abs(path_f), initial=0.0)) or 1.0
-        kick_reach = 1.15 * float(np.max(np.abs(forcing.impulses[keep])))
-        layout["yaxis"]["range"] = [-force_reach, force_reach]
+        force_axis, kick_axis = base.symmetric_axes(
+            [
+                float(np.max(np.abs(path_f), initial=0.0)),
+                float(np.max(np.abs(forcing.impulses[keep]))),
+            ]
+        )
+        layout["yaxis"].update(force_axis)
         layout["yaxis3"] = base.axis(
             "impulse (N·s)",
             overlaying="y",
             side="right",
-            range=[-kick_reach, kick_reach],
             showgrid=False,
             zeroline=False,
+            **kick_axis,
         )
         layout["margin"]["r"] = 90
     return base.figure(traces, layout)
