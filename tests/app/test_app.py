@@ -280,17 +280,6 @@ def test_csv_download_is_offered():
     assert at.get("download_button")
 
 
-def test_csv_holds_the_time_series_exactly():
-    from sdofweb.app import ui
-
-    response = parameters.Config(P0=1.0, omega=3.0).response()
-    text = ui.time_series_csv(response).decode()
-    assert text.splitlines()[0] == "t (s),x (m),v (m/s),a (m/s^2)"
-    table = np.loadtxt(text.splitlines()[1:], delimiter=",")
-    for column, name in enumerate("txva"):
-        np.testing.assert_array_equal(table[:, column], getattr(response, name))
-
-
 def test_frequency_page_states_the_numbers_at_the_forcing_frequency():
     at = start({"m": "1", "k": "1", "c": "0.2", "omega": "1", "P0": "2"}, page=PAGES[1])
     (line,) = [m.value for m in at.markdown if m.value.startswith("At ω")]

@@ -36,6 +36,12 @@ FAMILY_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E
 DASHES = ("solid", "dash", "dot", "dashdot", "longdash", "longdashdot", "solid")
 #: Font size in px of every text in the figures: readable on a projector.
 FONT_SIZE = 18
+#: Fonts of every text in the figures: fonts of the visitor's own system, never the page's web
+#: font (Streamlit's Source Sans). The toolbar's PNG is the figure's SVG drawn as an image, where
+#: no web font loads: a text laid out in Source Sans was drawn in a wider fallback and cut at the
+#: legend's edge ("e^−σt" came out as "e^−c"). Arial is metric-compatible with Helvetica and
+#: with Linux's Liberation Sans, so a legend takes the same room on every system.
+FONT_FAMILY = "Arial, Helvetica, sans-serif"
 #: Height in px kept free at the top of every figure for Plotly's toolbar (26 px high, 2 px from
 #: the top), so that the legend below it is never covered.
 TOOLBAR_HEIGHT = 30
@@ -138,7 +144,7 @@ def layout(height: int, **extra: object) -> dict:
     return {
         "template": {},  # Streamlit's theme supplies one; Plotly's default would add 6.5 kB
         "height": height,
-        "font": {"size": FONT_SIZE},
+        "font": {"size": FONT_SIZE, "family": FONT_FAMILY},
         "paper_bgcolor": "rgba(0,0,0,0)",
         "plot_bgcolor": "rgba(0,0,0,0)",
         "margin": {"l": 40, "r": 20, "t": 70, "b": 70},
@@ -152,7 +158,7 @@ def layout(height: int, **extra: object) -> dict:
             "font": {"size": FONT_SIZE - 2},
         },
         "hovermode": "closest",
-        "hoverlabel": {"font": {"size": FONT_SIZE - 2}},
+        "hoverlabel": {"font": {"size": FONT_SIZE - 2, "family": FONT_FAMILY}},
         **extra,
     }
 
@@ -215,10 +221,16 @@ def line(x, y, name: str, colour: str, hover: str, *, dash="solid", width=2.5, *
 
 
 def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -> go.Figure:
-    """A Figure from plain dicts without Plotly's per-property validation.
+    """A Figure from plain dicts without Plotly's per-property validation; every line is drawn
+    through every sample.
 
     Plotly validates frames even when the figure is built with ``_validate=False`` (0.6 s for 120
     frames here), so they are attached as unvalidated Frame objects (45 ms).
+
+    Plotly simplifies a line by default: it drops the samples within max(width, 3)/4 px (0.75 px
+    for most lines here) of the chord between the ones it keeps, which the toolbar's PNG, drawn
+    at twice the size, shows as corners. No trace here has more than a few thousand samples, so
+    ``line.simplify`` is off.
 
     Parameters
     ----------
@@ -234,6 +246,9 @@ def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -
     plotly.graph_objects.Figure
         The figure.
     """
+    for trace in traces:
+        if trace.get("type", "scatter") == "scatter" and "lines" in trace.get("mode", "lines"):
+            trace["line"] = {**trace.get("line", {}), "simplify": False}
     built = go.Figure({"data": traces, "layout": layout}, _validate=False)
     if frames:
         built._frame_objs = tuple(go.Frame(frame, _validate=False) for frame in frames)

@@ -23,10 +23,11 @@ import time
 import numpy as np
 import streamlit as st
 
-from sdofweb.app import parameters
+from sdofweb.app import exports, parameters
 from sdofweb.app.content import guide, latex
 from sdofweb.app.derived import Derived, derived_quantities
 from sdofweb.app.parameters import QUANTITIES, Config, Preset, Quantity
+from sdofweb.app.ui import share
 from sdofweb.response import Response
 
 _READY = "_sdofweb_ready"
@@ -34,6 +35,8 @@ _IGNORED = "_sdofweb_ignored"
 _NOTICE = "_sdofweb_notice"
 _WRITTEN = "_sdofweb_written"
 _GUIDE_SEEN = "_sdofweb_guide_seen"
+_PAGE = "_sdofweb_page"  # the URL path of the page shown (for the names of downloads)
+_PAGE_USES = "_sdofweb_page_uses"  # the sidebar controls it uses
 _SIDEBAR_STALE = "_sdofweb_sidebar_stale"
 #: The key of the fragment a page runs in (see :mod:`sdofweb.app.ui.shell`).
 PAGE_FRAGMENT = "page"
@@ -326,6 +329,7 @@ def sidebar(uses: frozenset[str] = frozenset(parameters.CONTROLS)) -> Config:
         out (disabled), with a line saying so.
     """
     _load_url_once()
+    st.session_state[_PAGE_USES] = uses
     ignored = st.session_state.pop(_IGNORED, ())
     if ignored:
         reasons = "; ".join(item.reason for item in ignored)
@@ -416,7 +420,9 @@ def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:
 
 def note_visit(page_name: str) -> None:
     """Remember that this session has opened the page ``page_name`` (the Guide ends the
-    newcomer's start link of :func:`page_header`)."""
+    newcomer's start link of :func:`page_header`) and that it is the page shown (downloads are
+    named after it)."""
+    st.session_state[_PAGE] = page_name
     if page_name == "guide":
         st.session_state[_GUIDE_SEEN] = True
 
@@ -556,27 +562,33 @@ def derived_table(quantities: tuple[Derived, ...], *, above: str = "") -> None:
     st.markdown("\n".join(rows), unsafe_allow_html=True)  # the app's own text and numbers only
 
 
-#: Plotly configuration of every chart: no logo, and a toolbar PNG at twice the screen resolution.
+#: Plotly configuration of every chart: no logo, and a toolbar PNG at twice the screen resolution
+#: (:func:`chart` names the PNG after the page, the chart and the system).
 CHART_CONFIG = {"displaylogo": False, "toImageButtonOptions": {"scale": 2}}
 
 
-def time_series_csv(response: Response) -> bytes:
-    """t (s), x (m), v (m/s), a (m/s²) as CSV with a header row, every float round-trip exact."""
-    table = np.column_stack([response.t, response.x, response.v, response.a])
-    header = "t (s),x (m),v (m/s),a (m/s^2)\n"
-    rows = (",".join(repr(float(value)) for value in row) for row in table)
-    return (header + "\n".join(rows)).encode()
+def download_stem(chart_key: str | None = None) -> str:
+    """The name, without extension, of a download from the page shown: the page, the chart and,
+    where the page shows the sidebar's system, the system (:func:`exports.file_stem`)."""
+    state = st.session_state
+    return exports.file_stem(
+        state.get(_PAGE, "sdofweb"), chart_key, current_config(), state.get(_PAGE_USES, ())
+    )
 
 
 def csv_download(response: Response) -> None:
-    """A button that downloads the time series t, x, v, a as CSV (full float64 precision).
+    """A button that downloads the time series t, x, v, a as CSV (full float64 precision), after
+    a header block with the system and the page's link (:func:`exports.time_series_csv`).
 
-    The file is written only when the button is clicked, so a rerun pays nothing for it.
+    The file is written only when the button is clicked, so a rerun pays nothing for it; its
+    name and link are made now, while the URL holds this run's values.
     """
+    config = current_config()
+    link = share.current_link(st.session_state.get(_PAGE, "")).url
     st.download_button(
         "Download t, x, v, a as CSV",
-        data=lambda: time_series_csv(response),
-        file_name="sdof-time-response.csv",
+        data=lambda: exports.time_series_csv(response, config, link),
+        file_name=f"{download_stem()}.csv",
         mime="text/csv",
         key="csv",
         on_click="ignore",
@@ -640,7 +652,8 @@ def learning_aids(page_name: str) -> None:
 
 
 def chart(figure, *, key: str, caption: str, on_select=None) -> None:
-    """Draw a Plotly figure with :data:`CHART_CONFIG`, and below it its text alternative.
+    """Draw a Plotly figure with :data:`CHART_CONFIG` (its PNG named by :func:`download_stem`),
+    and below it its text alternative.
 
     Parameters
     ----------
@@ -654,11 +667,13 @@ def chart(figure, *, key: str, caption: str, on_select=None) -> None:
         Called (before the rerun) when a point of the chart is clicked; the clicked points are
         then in ``st.session_state[key].selection.points``.
     """
+    image = {**CHART_CONFIG["toImageButtonOptions"], "filename": download_stem(key)}
+    config = {**CHART_CONFIG, "toImageButtonOptions": image}
     if on_select is None:
-        st.plotly_chart(figure, key=key, config=CHART_CONFIG)
+        st.plotly_chart(figure, key=key, config=config)
     else:
         st.plotly_chart(
-            figure, key=key, config=CHART_CONFIG, on_select=on_select, selection_mode="points"
+            figure, key=key, config=config, on_select=on_select, selection_mode="points"
         )
     st.caption(caption)
 

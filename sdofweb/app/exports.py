@@ -1,0 +1,121 @@
+"""What a download carries of the system it came from: the CSV's header block, the files' names.
+
+A file found next week says what it is: the time series' CSV opens with ``#`` lines giving m, k,
+c, x0, v0, P0 and ω with their units and the page's link (pandas reads it with
+``comment="#"``, numpy with the ``skiprows`` the file itself states), and a chart's PNG and the
+CSV are named after the page and the system, e.g. ``time-response_m=2_k=8_c=1.png``. No Streamlit
+here.
+
+>>> from sdofweb.app.parameters import Config
+>>> file_stem("time_response", "time_chart", Config(), frozenset({"m", "k", "damping"}))
+'time-response_m=2_k=8_c=1'
+>>> file_stem("forced_vibration", "lag_chart", Config(P0=0.1, omega=0.9), FORCED)
+'forced-vibration_lag_m=2_k=8_c=1_P0=0.1_omega=0.9'
+>>> file_stem("identify", "decay_chart", Config(), frozenset())
+'identify_decay'
+"""
+
+from __future__ import annotations
+
+from collections.abc import Set
+
+import numpy as np
+
+from sdofweb.app.parameters import QUANTITIES, Config, format_number
+from sdofweb.response import Response
+
+__all__ = ["FORCED", "SYSTEM", "SYSTEM_QUANTITIES", "file_stem", "time_series_csv"]
+
+#: The sidebar controls (see :data:`sdofweb.app.parameters.CONTROLS`) a page must use for its
+#: files to be named after the system m, k, c ...
+SYSTEM = frozenset({"m", "k", "damping"})
+#: ... and, while a force acts (P0 > 0), after the force P0, ω too.
+FORCED = SYSTEM | {"P0", "omega"}
+#: The quantities the CSV's header block records, by their URL names.
+SYSTEM_QUANTITIES = ("m", "k", "c", "x0", "v0", "P0", "omega")
+_COLUMNS = "t (s),x (m),v (m/s),a (m/s^2)"
+_SIGNIFICANT_DIGITS = 4  # of each value in a file name
+
+
+def _value(config: Config, name: str) -> float:
+    """A quantity of the configuration; c that of its oscillator (given as ζ, c is derived)."""
+    return config.oscillator.c if name == "c" else float(getattr(config, name))
+
+
+def _ascii_unit(name: str) -> str:
+    """A quantity's unit in ASCII (a spreadsheet may read the file as Latin-1): N s/m for N·s/m."""
+    return QUANTITIES[name].unit.replace("·", " ")
+
+
+def file_stem(page: str, chart: str | None, config: Config, uses: Set[str]) -> str:
+    """The name of a download without its extension: the page, the chart, the system.
+
+    Parameters
+    ----------
+    page : str
+        The page's URL path, e.g. ``"time_response"``.
+    chart : str or None
+        The chart's key, e.g. ``"lag_chart"``; left out when it is a word of the page's name
+        (``time_chart`` on ``time_response``), so the page's main chart has the shortest name.
+    config : Config
+        The sidebar's configuration.
+    uses : set of str
+        The sidebar controls the page uses: the system m, k, c is named only if it uses
+        :data:`SYSTEM` (on other pages the sidebar's system is not what the charts show), and
+        P0, ω only if it uses :data:`FORCED` and a force acts.
+
+    Returns
+    -------
+    str
+        Words joined by ``_``, each ``name=value`` with 4 significant digits; no character a
+        file system refuses.
+    """
+    parts = [page.replace("_", "-")]
+    name = (chart or "").removesuffix("_chart")
+    if name and name not in page.split("_"):
+        parts.append(name.replace("_", "-"))
+    named = ()
+    if SYSTEM <= uses:
+        named = (
+            ("m", "k", "c", "P0", "omega") if FORCED <= uses and config.forced else ("m", "k", "c")
+        )
+    parts += [f"{q}={format_number(_value(config, q), _SIGNIFICANT_DIGITS)}" for q in named]
+    return "_".join(parts)
+
+
+def time_series_csv(response: Response, config: Config, link: str) -> bytes:
+    """t (s), x (m), v (m/s), a (m/s²) as CSV, every float round-trip exact, after a header block.
+
+    The block's lines start with ``#``: what the file is, m, k, c, x0, v0, P0 and ω with their
+    units (exact values), the link that opens the page with this system, and how to read the
+    file. Then comes the row of column names and the data.
+
+    Parameters
+    ----------
+    response : Response
+        The motion: t in s, x in m, v in m/s, a in m/s².
+    config : Config
+        The configuration it is the motion of.
+    link : str
+        The page's link with this configuration in its query.
+
+    Returns
+    -------
+    bytes
+        The file, UTF-8 (ASCII but for the link).
+    """
+    lines = [
+        "# sdofweb time response of m x'' + c x' + k x = P0 sin(omega t), from x(0) = x0, "
+        "x'(0) = v0"
+    ]
+    lines += [f"# {q} = {_value(config, q)!r} {_ascii_unit(q)}" for q in SYSTEM_QUANTITIES]
+    lines.append(f"# link: {link}")
+    skipped = len(lines) + 2  # this block, the reading line and the column names
+    lines.append(
+        f'# read: pandas.read_csv(path, comment="#"), '
+        f'or numpy.loadtxt(path, delimiter=",", skiprows={skipped})'
+    )
+    lines.append(_COLUMNS)
+    table = np.column_stack([response.t, response.x, response.v, response.a])
+    lines += (",".join(repr(float(value)) for value in row) for row in table)
+    return "\n".join(lines).encode()
