@@ -74,7 +74,7 @@ def file_stem(page: str, chart: str | None, config: Config, uses: Set[str]) -> s
     name = (chart or "").removesuffix("_chart")
     if name and name not in page.split("_"):
         parts.append(name.replace("_", "-"))
-    named = ()
+    named: tuple[str, ...] = ()
     if SYSTEM <= uses:
         named = (
             ("m", "k", "c", "P0", "omega") if FORCED <= uses and config.forced else ("m", "k", "c")

@@ -564,7 +564,8 @@ def derived_table(quantities: tuple[Derived, ...], *, above: str = "") -> None:
 
 #: Plotly configuration of every chart: no logo, and a toolbar PNG at twice the screen resolution
 #: (:func:`chart` names the PNG after the page, the chart and the system).
-CHART_CONFIG = {"displaylogo": False, "toImageButtonOptions": {"scale": 2}}
+_IMAGE_OPTIONS: dict[str, object] = {"scale": 2}
+CHART_CONFIG = {"displaylogo": False, "toImageButtonOptions": _IMAGE_OPTIONS}
 
 
 def download_stem(chart_key: str | None = None) -> str:
@@ -572,7 +573,7 @@ def download_stem(chart_key: str | None = None) -> str:
     where the page shows the sidebar's system, the system (:func:`exports.file_stem`)."""
     state = st.session_state
     return exports.file_stem(
-        state.get(_PAGE, "sdofweb"), chart_key, current_config(), state.get(_PAGE_USES, ())
+        state.get(_PAGE, "sdofweb"), chart_key, current_config(), state.get(_PAGE_USES, frozenset())
     )
 
 
@@ -667,7 +668,7 @@ def chart(figure, *, key: str, caption: str, on_select=None) -> None:
         Called (before the rerun) when a point of the chart is clicked; the clicked points are
         then in ``st.session_state[key].selection.points``.
     """
-    image = {**CHART_CONFIG["toImageButtonOptions"], "filename": download_stem(key)}
+    image = {**_IMAGE_OPTIONS, "filename": download_stem(key)}
     config = {**CHART_CONFIG, "toImageButtonOptions": image}
     if on_select is None:
         st.plotly_chart(figure, key=key, config=config)
