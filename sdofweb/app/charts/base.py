@@ -1,28 +1,38 @@
 """The look shared by every figure: Okabe–Ito colours, projector-sized fonts, axes, lines, figures.
 
 Plotly only; no Streamlit. Figures are built from plain dicts without Plotly's per-property
-validation (8× faster here); the tests rebuild each figure with validation on, so a misspelt
-property still fails there.
+validation, by Plotly's private ``_validate=False`` and ``_frame_objs`` (Plotly has no public way):
+bench/figures.py measures 2 to 7 times the build time with validation, 2 to 67 ms more per chart
+and rerun. So pyproject.toml pins the Plotly minor release tested (tests/app/test_plotly_pin.py),
+and the tests rebuild each figure with validation on, so a misspelt property still fails there.
 """
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
+
 import numpy as np
 import plotly.graph_objects as go
 
+from sdofweb.app.mechanism import round_scale
+
 __all__ = [
+    "axis",
     "COLOURS",
     "DASHES",
     "FAMILY_COLOURS",
-    "FONT_SIZE",
-    "LOG_TICKS",
-    "MAIN_HEIGHT",
-    "TOOLBAR_HEIGHT",
-    "axis",
     "figure",
+    "FONT_FAMILY",
+    "FONT_SIZE",
     "layout",
     "line",
+    "LOG_TICKS",
+    "MAIN_HEIGHT",
+    "symmetric_axes",
+    "SYMMETRIC_TICK_COUNTS",
     "time_axis",
+    "TOOLBAR_HEIGHT",
 ]
 
 #: Okabe–Ito colours (readable by colour-blind viewers), by role; none is black or yellow, so each
@@ -44,6 +54,12 @@ FAMILY_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E
 DASHES = ("solid", "dash", "dot", "dashdot", "longdash", "longdashdot", "solid")
 #: Font size in px of every text in the figures: readable on a projector.
 FONT_SIZE = 18
+#: Fonts of every text in the figures: fonts of the visitor's own system, never the page's web
+#: font (Streamlit's Source Sans). The toolbar's PNG is the figure's SVG drawn as an image, where
+#: no web font loads: a text laid out in Source Sans was drawn in a wider fallback and cut at the
+#: legend's edge ("e^−σt" came out as "e^−c"). Arial is metric-compatible with Helvetica and
+#: with Linux's Liberation Sans, so a legend takes the same room on every system.
+FONT_FAMILY = "Arial, Helvetica, sans-serif"
 #: Height in px kept free at the top of every figure for Plotly's toolbar (26 px high, 2 px from
 #: the top), so that the legend below it is never covered.
 TOOLBAR_HEIGHT = 30
@@ -79,6 +95,51 @@ def axis(title: str, **settings: object) -> dict:
     }
 
 
+#: Ticks on each side of zero that :func:`symmetric_axes` may choose from.
+SYMMETRIC_TICK_COUNTS = (2, 3, 4, 5)
+
+
+def symmetric_axes(peaks: Sequence[float], *, headroom: float = 1.05) -> list[dict]:
+    """Ranges and ticks of overlaid axes, each symmetric about zero, ticks at a 1-2-5 step.
+
+    Every axis gets the same number n of ticks on each side of zero, so the ticks of all of
+    them stand at the same heights (on the grid lines of the one that draws them); n is chosen
+    so that the curves fill as much of the height as they can. Plotly's own ticks of an overlaid
+    axis follow the other's grid (``tickmode="sync"``) and so fall on values like ±0.575.
+
+    Parameters
+    ----------
+    peaks : sequence of float
+        The largest |value| drawn on each axis, in its unit (0 for an axis with nothing
+        drawn: it then gets ticks at steps of 1-2-5 × 10^e about 1/n).
+    headroom : float
+        Each range reaches at least this multiple of its peak.
+
+    Returns
+    -------
+    list of dict
+        For each axis, Plotly axis properties ``range`` ([−n s, n s]), ``tickvals`` (the
+        multiples of its step s) and ``tickmode`` ``"array"``.
+    """
+
+    def step(peak: float, count: int) -> float:
+        return round_scale(headroom * peak / count) if peak > 0.0 else round_scale(1.0 / count)
+
+    def fill(count: int) -> float:
+        shown = [peak / (count * step(peak, count)) for peak in peaks if peak > 0.0]
+        return min(shown, default=1.0)
+
+    count = max(SYMMETRIC_TICK_COUNTS, key=fill)  # the first of equals: fewer ticks
+    axes = []
+    for peak in peaks:
+        size = step(peak, count)
+        exponent = math.floor(math.log10(size))
+        mantissa = round(size / 10.0**exponent)
+        ticks = [float(f"{j * mantissa}e{exponent}") for j in range(-count, count + 1)]
+        axes.append({"range": [ticks[0], ticks[-1]], "tickvals": ticks, "tickmode": "array"})
+    return axes
+
+
 def layout(height: int, **extra: object) -> dict:
     """A transparent layout (Streamlit's light or dark theme shows through) with a top legend.
 
@@ -101,7 +162,7 @@ def layout(height: int, **extra: object) -> dict:
     return {
         "template": {},  # Streamlit's theme supplies one; Plotly's default would add 6.5 kB
         "height": height,
-        "font": {"size": FONT_SIZE},
+        "font": {"size": FONT_SIZE, "family": FONT_FAMILY},
         "paper_bgcolor": "rgba(0,0,0,0)",
         "plot_bgcolor": "rgba(0,0,0,0)",
         "margin": {"l": 40, "r": 20, "t": 70, "b": 70},
@@ -115,7 +176,7 @@ def layout(height: int, **extra: object) -> dict:
             "font": {"size": FONT_SIZE - 2},
         },
         "hovermode": "closest",
-        "hoverlabel": {"font": {"size": FONT_SIZE - 2}},
+        "hoverlabel": {"font": {"size": FONT_SIZE - 2, "family": FONT_FAMILY}},
         **extra,
     }
 
@@ -178,10 +239,16 @@ def line(x, y, name: str, colour: str, hover: str, *, dash="solid", width=2.5, *
 
 
 def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -> go.Figure:
-    """A Figure from plain dicts without Plotly's per-property validation.
+    """A Figure from plain dicts without Plotly's per-property validation; every line is drawn
+    through every sample.
 
     Plotly validates frames even when the figure is built with ``_validate=False`` (0.6 s for 120
     frames here), so they are attached as unvalidated Frame objects (45 ms).
+
+    Plotly simplifies a line by default: it drops the samples within max(width, 3)/4 px (0.75 px
+    for most lines here) of the chord between the ones it keeps, which the toolbar's PNG, drawn
+    at twice the size, shows as corners. No trace here has more than a few thousand samples, so
+    ``line.simplify`` is off.
 
     Parameters
     ----------
@@ -197,6 +264,9 @@ def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -
     plotly.graph_objects.Figure
         The figure.
     """
+    for trace in traces:
+        if trace.get("type", "scatter") == "scatter" and "lines" in trace.get("mode", "lines"):
+            trace["line"] = {**trace.get("line", {}), "simplify": False}
     built = go.Figure({"data": traces, "layout": layout}, _validate=False)
     if frames:
         built._frame_objs = tuple(go.Frame(frame, _validate=False) for frame in frames)
