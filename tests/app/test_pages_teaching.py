@@ -178,7 +178,7 @@ def test_energy_headline_shows_the_work_of_the_force_at_undamped_resonance():
         assert shown[label].endswith(" J")
         assert float(shown[label].removesuffix(" J")) == pytest.approx(work, rel=1e-4, abs=0)
     names = [trace["name"] for trace in chart_list(at)[0]["data"]]
-    assert "work of the force W = ∫Pv dt" in names
+    assert "work W = ∫Pv dt" in names
 
 
 def test_energy_headline_has_no_work_without_a_force():

@@ -18,21 +18,21 @@ import plotly.graph_objects as go
 from sdofweb.app.mechanism import round_scale
 
 __all__ = [
-    "axis",
     "COLOURS",
     "DASHES",
     "FAMILY_COLOURS",
-    "figure",
     "FONT_FAMILY",
     "FONT_SIZE",
-    "layout",
-    "line",
     "LOG_TICKS",
     "MAIN_HEIGHT",
-    "symmetric_axes",
     "SYMMETRIC_TICK_COUNTS",
-    "time_axis",
     "TOOLBAR_HEIGHT",
+    "axis",
+    "figure",
+    "layout",
+    "line",
+    "symmetric_axes",
+    "time_axis",
 ]
 
 #: Okabe–Ito colours (readable by colour-blind viewers), by role; none is black or yellow, so each

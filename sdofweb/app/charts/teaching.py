@@ -809,7 +809,7 @@ def energy_figure(balance: EnergyBalance, *, height: int = base.MAIN_HEIGHT) -> 
         (balance.potential, "potential ½kx²", COLOURS["a"], "solid", 2),
         (balance.mechanical, "KE + PE", COLOURS["x"], "solid", 3.5),
         (balance.dissipated, "dissipated D = ∫cv²dt", COLOURS["transient"], "dash", 3),
-        (balance.input_work, "work of the force W = ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
+        (balance.input_work, "work W = ∫Pv dt", COLOURS["forcing"], "dashdot", 3),
     )
     traces = [
         _on_time_axis(
@@ -835,7 +835,7 @@ def energy_figure(balance: EnergyBalance, *, height: int = base.MAIN_HEIGHT) -> 
             base.line(
                 t,
                 balance.residual,
-                "residual KE + PE + D − W − E₀",  # short: a phone's legend holds it whole
+                "residual (lower panel)",  # short: the legend keeps two columns at 1280 px
                 COLOURS["steady"],
                 "t = %{x:.4g} s<br>residual = %{y:.3e} J<extra></extra>",
                 width=1.5,
@@ -850,7 +850,9 @@ def energy_figure(balance: EnergyBalance, *, height: int = base.MAIN_HEIGHT) -> 
         xaxis=base.axis("", anchor="y", showticklabels=False),
         yaxis=base.axis("energy (J)", domain=[0.35, 1.0], zeroline=True),
         xaxis2=base.axis("time t (s)", anchor="y2", matches="x"),
-        yaxis2=base.axis("residual (J)", domain=[0.0, 0.24], exponentformat="power"),
+        yaxis2=base.axis(  # a short panel: three ticks at most, or their labels overlap
+            "residual (J)", domain=[0.0, 0.24], exponentformat="power", nticks=3
+        ),
     )
     return base.figure(traces, layout)
 
