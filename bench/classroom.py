@@ -8,15 +8,16 @@
 Each session speaks Streamlit's own websocket protocol (``bench/streamlit_session.py``): it loads
 the page, runs the script once (the page load), then moves the ``x0`` or ``v0`` slider every
 ``--interval`` seconds (each session at its own random phase) for ``--duration`` seconds, sending
-the state of every widget as the browser does. Latency is measured from sending ``rerun_script``
-to receiving ``script_finished``; a rerun counts as completed when it finished successfully, drew
-no exception and the page shows the value sent. Server CPU and RSS are read from ``/proc`` before
-the sessions open, while they run and after they close; after closing, the bench waits for
-Streamlit's disconnected-session time ``server.disconnectedSessionTTL`` (default 120 s; the
-app process this bench starts gets ``--ttl``, 10 s by default), then lets two more visitors come
-and go 12 s apart: the session store drops expired sessions only when it is next written to (the
-first visitor's leaving), and the app gives memory back on a rerun at most every 10 s
-(``sdofweb.app.ui.release_memory``; the second visitor).
+the state of every widget as the browser does, and the id of the slider's fragment (a sidebar
+slider reruns its own fragment, whose callback reruns the page's). Latency is measured from sending
+``rerun_script`` to receiving ``script_finished``; a rerun counts as completed when it finished
+successfully, drew no exception, redrew the chart and the page shows the value sent. Server CPU and
+RSS are read from ``/proc`` before the sessions open, while they run and after they close; after
+closing, the bench waits for Streamlit's disconnected-session time
+``server.disconnectedSessionTTL`` (default 120 s; the app process this bench starts gets ``--ttl``,
+10 s by default), then lets two more visitors come and go 12 s apart: the session store drops
+expired sessions only when it is next written to (the first visitor's leaving), and the app gives
+memory back on a rerun at most every 10 s (``sdofweb.app.ui.release_memory``; the second visitor).
 
 Everything runs on loopback and stops by itself: a hard cap (``--hard-cap``, default: the phases'
 sum plus two minutes) ends the run, and every process the bench started, whatever happens.
@@ -155,12 +156,13 @@ async def student(
             result = await session.set_slider(key, value)
             log.in_flight = False
             shown = session.slider_value(key)
-            if result.ok and abs(shown - value) <= grid / 2:
+            redrawn = "plotly_chart" in result.element_kinds  # the page ran, not the slider alone
+            if result.ok and redrawn and abs(shown - value) <= grid / 2:
                 log.latencies_s.append(result.latency_s)
             else:
                 log.failures.append(
-                    f"{key}={value:g}: status {result.status}, shown {shown:g}, "
-                    f"exceptions {result.exceptions}"
+                    f"{key}={value:g}: status {result.status}, shown {shown:g}, chart redrawn"
+                    f" {redrawn}, exceptions {result.exceptions}"
                 )
     except (SessionError, OSError, TimeoutError) as error:
         log.failures.append(f"{type(error).__name__}: {error}")

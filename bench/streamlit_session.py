@@ -11,6 +11,11 @@ A :class:`StreamlitSession` does what the Streamlit frontend does, without a bro
 The frontend sends the state of *every* widget on the page with each rerun (a widget missing from
 the list is treated as gone and its value dropped), so this client learns each widget's id and
 current value from the delta elements, keeps them as the frontend would, and sends them all back.
+A widget drawn inside a fragment (its delta names the fragment) reruns that fragment: the
+frontend's rerun request carries the fragment's id, and the run ends with
+``FINISHED_FRAGMENT_RUN_SUCCESSFULLY``; this client does the same. (The frontend also lists the
+hashes of large messages it still holds, so that the server sends a reference instead of an
+unchanged chart; this client holds none, so every chart is sent in full.)
 
 Used by ``bench/classroom.py`` (load) and ``tests/test_deploy.py`` (faults). Only the standard
 library, ``websockets`` and ``streamlit.proto`` (both ship with Streamlit) are needed.
@@ -31,6 +36,7 @@ from streamlit.proto.ForwardMsg_pb2 import ForwardMsg
 from streamlit.proto.WidgetStates_pb2 import WidgetState
 
 SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_SUCCESSFULLY
+FRAGMENT_SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_FRAGMENT_RUN_SUCCESSFULLY
 FINISHED_EARLY_FOR_RERUN = ForwardMsg.ScriptFinishedStatus.FINISHED_EARLY_FOR_RERUN
 _SLIDER, _SELECT_SLIDER = 1, 2  # Slider.Type values
 
@@ -55,6 +61,8 @@ class RunResult:
         Their stack traces as sent to the visitor, one string each (empty when hidden).
     element_kinds : list of str
         Kinds of the elements drawn, in order (``"plotly_chart"``, ``"slider"``, ...).
+    fragment_ids : list of str
+        The fragments that ran, for a run of fragments only (empty for a run of the whole app).
     """
 
     latency_s: float
@@ -62,11 +70,13 @@ class RunResult:
     exceptions: list[str] = field(default_factory=list)
     exception_traces: list[str] = field(default_factory=list)
     element_kinds: list[str] = field(default_factory=list)
+    fragment_ids: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
-        """True when the script ran to its end and showed no exception."""
-        return self.status == SUCCESS and not self.exceptions
+        """True when the script (or the fragments that ran) ran to its end and showed no
+        exception."""
+        return self.status in (SUCCESS, FRAGMENT_SUCCESS) and not self.exceptions
 
 
 def _widget_value(kind: str, element) -> WidgetState | None:
@@ -125,6 +135,7 @@ class StreamlitSession:
         self.page_name = ""  # the page's url path, as a deep link gives it ("" for the default)
         self.query_string = ""
         self.widgets: dict[str, WidgetState] = {}  # by user key, as last drawn or set
+        self.widget_fragments: dict[str, str] = {}  # user key: the fragment it was drawn in
         self.http_headers: dict[str, str] = {}  # of the page, lower-case names
         self.health_headers: dict[str, str] = {}  # of the health check the page then asks for
         self.upgrade_headers: dict[str, str] = {}  # of the websocket handshake's response
@@ -188,7 +199,7 @@ class StreamlitSession:
         """Reload the tab: same cookies, a new page and session, widgets back to their start."""
         await self.close()
         self.session_id, self.page_script_hash, self.query_string = None, "", ""
-        self.widgets = {}
+        self.widgets, self.widget_fragments = {}, {}
         await self.open()
 
     async def close(self) -> None:
@@ -245,19 +256,30 @@ class StreamlitSession:
                     self._run.exceptions.append(f"{element.type}: {element.message}")
                     self._run.exception_traces.append("\n".join(element.stack_trace))
             if getattr(element, "id", ""):
-                self._remember(element_kind, element)
+                self._remember(element_kind, element, message.delta.fragment_id)
         elif kind == "script_finished" and self._pending is not None and self._run is not None:
             self._run.status = message.script_finished
             self._run.latency_s = time.perf_counter() - self._run_started
+            ran = set(message.metadata.run.fragment_ids)
             if message.script_finished == SUCCESS:  # widgets not drawn this run are gone
-                self.widgets = {k: v for k, v in self.widgets.items() if k in self._drawn}
+                self._forget(lambda key: key not in self._drawn)
+            elif message.script_finished == FRAGMENT_SUCCESS:  # ... of the fragments that ran
+                self._run.fragment_ids = sorted(ran)
+                self._forget(
+                    lambda key: key not in self._drawn and self.widget_fragments.get(key) in ran
+                )
             if message.script_finished != FINISHED_EARLY_FOR_RERUN and not self._pending.done():
                 self._pending.set_result(self._run)
 
-    def _remember(self, kind: str, element) -> None:
+    def _forget(self, gone) -> None:
+        """Drop the widgets whose key ``gone(key)`` is true, as the frontend drops stale ones."""
+        self.widgets = {key: value for key, value in self.widgets.items() if not gone(key)}
+
+    def _remember(self, kind: str, element, fragment_id: str) -> None:
         """Keep a drawn widget's value as the frontend does: the server's if it set one."""
         key = _user_key(element.id)
         self._drawn.add(key)
+        self.widget_fragments[key] = fragment_id
         known = self.widgets.get(key)
         if known is not None and known.id == element.id and not getattr(element, "set_value", 0):
             return  # unchanged widget: the page keeps the value it has
@@ -267,12 +289,20 @@ class StreamlitSession:
         else:
             self.widgets[key] = state
 
-    async def rerun(self) -> RunResult:
-        """Send ``rerun_script`` with every widget's state and wait for ``script_finished``."""
+    async def rerun(self, *, fragment_id: str = "") -> RunResult:
+        """Send ``rerun_script`` with every widget's state and wait for ``script_finished``.
+
+        Parameters
+        ----------
+        fragment_id : str, optional
+            Rerun this fragment only, as the frontend asks when a widget inside it changed
+            (default: the whole app, as a page load or a widget outside every fragment does).
+        """
         if not self.connected:
             raise SessionError("not connected")
         message = BackMsg()
         state = message.rerun_script
+        state.fragment_id = fragment_id
         state.query_string = self.query_string
         state.page_script_hash = self.page_script_hash
         state.page_name = self.page_name
@@ -291,12 +321,13 @@ class StreamlitSession:
             raise SessionError(f"no script_finished within {self.timeout_s} s") from error
 
     async def set_slider(self, key: str, value: float) -> RunResult:
-        """Move the plain slider ``key`` to ``value`` and rerun, as dragging it does."""
+        """Move the plain slider ``key`` to ``value`` and rerun, as dragging it does: the whole
+        app, or the fragment the slider was drawn in."""
         widget = self.widgets.get(key)
         if widget is None or not widget.HasField("double_array_value"):
             raise SessionError(f"no plain slider with key {key!r} on the page")
         widget.double_array_value.data[:] = [value]
-        return await self.rerun()
+        return await self.rerun(fragment_id=self.widget_fragments.get(key, ""))
 
     def slider_value(self, key: str) -> float:
         """The value the page holds for the plain slider ``key``."""
