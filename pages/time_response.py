@@ -35,8 +35,12 @@ comparisons = [
 name = f"x, c = {osc.c:.4g} N·s/m ({osc.regime})" if comparisons else "displacement x"
 chart_column, side_column = st.columns([0.7, 0.3])
 with chart_column:
-    figure = charts.time_response_figure(
-        response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
+    figure = ui.shared_figure(  # all of it follows from config
+        "time_response",
+        config,
+        lambda: charts.time_response_figure(
+            response, envelope=envelope, parts=config.parts, comparisons=comparisons, name=name
+        ),
     )
     caption = captions.time_response(config, [other.c for other in others])
     ui.chart(figure, key="time_chart", caption=caption)

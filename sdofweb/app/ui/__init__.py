@@ -19,11 +19,13 @@ import math
 import sys
 import threading
 import time
+from collections.abc import Callable, Hashable
 
 import numpy as np
 import streamlit as st
 
 from sdofweb.app import parameters
+from sdofweb.app.charts.cache import FigureCache
 from sdofweb.app.content import guide, latex
 from sdofweb.app.derived import Derived, derived_quantities
 from sdofweb.app.parameters import QUANTITIES, Config, Preset, Quantity
@@ -637,6 +639,37 @@ def learning_aids(page_name: str) -> None:
         )
         if box.open:
             box.markdown(guide.glossary_markdown())
+
+
+#: The figures shared by every session of this process (:mod:`sdofweb.app.charts.cache`): up to
+#: 512 figures and 16 MB of their arrays (about 50 MB resident at most; a time chart holds 15 kB).
+FIGURES = FigureCache(max_entries=512, max_bytes=16_000_000)
+
+
+def shared_figure(name: str, inputs: Hashable, build: Callable):
+    """The figure ``build()`` makes of ``inputs``, built once for all sessions of the process.
+
+    A class opening the teacher's link draws the same charts in every session: the first one
+    builds the figure, the others get the same object from :data:`FIGURES`. Pass it to
+    :func:`chart` (Streamlit only reads it); never change it.
+
+    Parameters
+    ----------
+    name : str
+        Names the figure among the app's shared figures, e.g. ``"time_response"``.
+    inputs : hashable
+        Everything the figure is built from: the :class:`~sdofweb.app.parameters.Config` and the
+        page's own inputs. Two requests share a figure exactly when their names and inputs are
+        equal, so nothing ``build`` uses may be left out.
+    build : callable
+        Builds the figure from ``inputs`` (called with no arguments, only when none is held).
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure.
+    """
+    return FIGURES.get((name, inputs), build)
 
 
 def chart(figure, *, key: str, caption: str, on_select=None) -> None:

@@ -1,0 +1,281 @@
+"""The figures shared between sessions (sdofweb.app.charts.cache and ui.shared_figure): identical
+inputs build once, any other input builds its own figure, the bounds hold under any sequence of
+requests and threads, Streamlit leaves a shared figure as it was, and in the running app a
+second session with the same values builds no chart while sessions with other values each see
+their own (the first point of the displacement trace is the session's x0, by definition)."""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import math
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import plotly.graph_objects as go
+import plotly.io
+import plotly.tools
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from plotly_spec import figure as spec_figure
+from plotly_spec import trace_xy
+from streamlit.testing.v1 import AppTest
+
+from sdofweb.app import charts, parameters, ui
+from sdofweb.app.charts.cache import FigureCache, figure_bytes
+
+ROOT = Path(__file__).resolve().parents[2]
+APP = str(ROOT / "app.py")
+
+
+def marked(label: object, points: int = 10) -> go.Figure:
+    """A figure that says which key it was built for (its title) and holds ``points`` float64s."""
+    return go.Figure(
+        {"data": [{"type": "scatter", "y": np.zeros(points)}], "layout": {"title": repr(label)}}
+    )
+
+
+def label(figure: go.Figure) -> str:
+    return figure.layout.title.text
+
+
+class Builds:
+    """A build function that counts its calls."""
+
+    def __init__(self, points: int = 10) -> None:
+        self.calls: list[object] = []
+        self.points = points
+
+    def __call__(self, key: object):
+        def build() -> go.Figure:
+            self.calls.append(key)
+            return marked(key, self.points)
+
+        return build
+
+
+# -- the store --------------------------------------------------------------------------------
+
+
+def test_identical_inputs_build_once_and_share_the_figure():
+    cache, builds = FigureCache(max_entries=4, max_bytes=10**6), Builds()
+    key = ("time_response", parameters.Config())
+    first = cache.get(key, builds(key))
+    again = cache.get(("time_response", parameters.Config()), builds(key))  # equal, not the same
+    assert again is first and builds.calls == [key]
+    assert cache.stats() == dataclasses.replace(cache.stats(), entries=1, hits=1, misses=1)
+
+
+_FIELDS = [field.name for field in dataclasses.fields(parameters.Config)]
+
+
+def _changed(config: parameters.Config, name: str) -> parameters.Config:
+    """``config`` with the field ``name`` changed as little as it can be."""
+    value = getattr(config, name)
+    if name == "damping_mode":
+        return dataclasses.replace(config, damping_mode="zeta" if value == "c" else "c")
+    if isinstance(value, bool):
+        changed = dataclasses.replace(config, **{name: not value})
+        if name == "duration_follows":  # replacing duration_follows alone keeps the duration
+            changed = dataclasses.replace(changed, duration=config.duration)
+        return changed
+    step = math.nextafter(value, math.inf)  # the next float: the smallest change there is
+    extra = {"duration_follows": False} if name == "duration" else {}
+    return dataclasses.replace(config, **{name: step}, **extra)
+
+
+@given(
+    x0=st.floats(-1.0, 1.0),
+    v0=st.floats(-10.0, 10.0),
+    name=st.sampled_from(_FIELDS),
+)
+def test_a_change_of_any_config_value_builds_a_figure_of_its_own(x0, v0, name):
+    cache, builds = FigureCache(max_entries=8, max_bytes=10**6), Builds()
+    config = parameters.Config(x0=x0, v0=v0)
+    other = _changed(config, name)
+    assert getattr(other, name) != getattr(config, name)
+    for _ in range(2):
+        for each in (config, other):
+            assert label(cache.get(("time_response", each), builds(each))) == repr(each)
+    assert builds.calls == [config, other]
+    # the same values under another figure's name are another figure
+    assert label(cache.get(("frequency_response", config), builds("f"))) == repr("f")
+
+
+def test_the_least_recently_used_figure_goes_first():
+    cache, builds = FigureCache(max_entries=3, max_bytes=10**6), Builds()
+    for key in "abc":
+        cache.get(key, builds(key))
+    cache.get("a", builds("a"))  # a is now the most recently used
+    cache.get("d", builds("d"))  # full: b goes
+    cache.get("a", builds("a"))
+    cache.get("c", builds("c"))
+    cache.get("b", builds("b"))  # built again (and d, the least recent now, goes)
+    assert builds.calls == ["a", "b", "c", "d", "b"]
+    assert cache.stats().entries == 3
+
+
+def test_the_byte_bound_holds_and_a_figure_above_it_is_served_but_not_kept():
+    points = 1000  # 8000 bytes of float64 each
+    cache, builds = FigureCache(max_entries=100, max_bytes=20_000), Builds(points)
+    for key in range(5):
+        cache.get(key, builds(key))
+    assert cache.stats().entries == 2 and cache.stats().nbytes == 16_000
+    huge = FigureCache(max_entries=100, max_bytes=7_999)
+    for _ in range(2):
+        assert label(huge.get("big", builds("big"))) == repr("big")
+    assert huge.stats().entries == 0 and builds.calls[-2:] == ["big", "big"]
+
+
+@given(
+    max_entries=st.integers(1, 5),
+    max_bytes=st.integers(800, 4000),
+    requests=st.lists(st.tuples(st.integers(0, 7), st.integers(1, 300)), max_size=60),
+)
+def test_the_store_behaves_as_a_plain_list_model(max_entries, max_bytes, requests):
+    """Against an independent model: a list of (key, bytes), most recent last, trimmed from the
+    front; the sizes are chosen per key (the first request's) and counted as 8 bytes a point."""
+    cache = FigureCache(max_entries=max_entries, max_bytes=max_bytes)
+    model: list[tuple[int, int]] = []
+    points_of: dict[int, int] = {}
+    for key, points in requests:
+        points = points_of.setdefault(key, points)
+        builds = Builds(points)
+        figure = cache.get(key, builds(key))
+        assert label(figure) == repr(key)
+        held = [k for k, _ in model]
+        assert bool(builds.calls) == (key not in held)
+        if key in held:
+            model.append(model.pop(held.index(key)))
+        elif 8 * points <= max_bytes:
+            model.append((key, 8 * points))
+            while len(model) > max_entries or sum(size for _, size in model) > max_bytes:
+                model.pop(0)
+        stats = cache.stats()
+        assert stats.entries == len(model) <= max_entries
+        assert stats.nbytes == sum(size for _, size in model) <= max_bytes
+
+
+@pytest.fixture
+def eager_thread_switches():
+    """Threads switch as often as the interpreter lets them, so that races show."""
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)
+    yield
+    sys.setswitchinterval(interval)
+
+
+def test_threads_each_get_the_figure_of_their_own_key(eager_thread_switches):
+    cache = FigureCache(max_entries=5, max_bytes=10**6)
+    figures = {key: marked(key) for key in range(20)}  # built beforehand: the threads race
+    built: list[int] = []
+    wrong: list[tuple[int, str]] = []
+    start = threading.Barrier(8)
+
+    def session(number: int) -> None:
+        start.wait()
+        for step in range(300):
+            key = (number * 7 + step) % 20
+            shown = label(cache.get(key, lambda key=key: built.append(key) or figures[key]))
+            if shown != repr(key):
+                wrong.append((key, shown))
+
+    threads = [threading.Thread(target=session, args=(n,)) for n in range(8)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    stats = cache.stats()
+    assert wrong == []
+    assert stats.hits + stats.misses == 8 * 300 and stats.misses == len(built)
+    assert stats.entries == 5 and stats.nbytes == 5 * 80
+
+
+def test_figure_bytes_adds_up_the_arrays_of_traces_and_frames():
+    figure = go.Figure(
+        {
+            "data": [
+                {"type": "scatter", "x": np.arange(50, dtype=np.int32), "y": np.ones(100)},
+                {"type": "scatter", "y": np.ones(3, dtype=np.float32), "name": "a name"},
+            ],
+            "frames": [{"data": [{"type": "scatter", "y": np.ones(25)}]}],
+        }
+    )
+    assert figure_bytes(figure) == 50 * 4 + 100 * 8 + 3 * 4 + 25 * 8
+
+
+def test_bounds_below_one_are_refused_with_their_value():
+    with pytest.raises(ValueError, match="max_entries must be at least 1, got 0"):
+        FigureCache(max_entries=0, max_bytes=10)
+    with pytest.raises(ValueError, match="max_bytes must be at least 1, got -5"):
+        FigureCache(max_entries=1, max_bytes=-5)
+
+
+def test_streamlit_reads_a_shared_figure_and_leaves_it_as_it_was():
+    """What st.plotly_chart does with a figure (Streamlit 1.68, elements/plotly_chart.py): the
+    figure's dict via plotly.tools, then its JSON. The held figure must come out unchanged."""
+    config = parameters.Config()
+    figure = charts.time_response_figure(config.response(), envelope=(0.3, 0.25))
+    before = copy.deepcopy(figure.to_dict())
+    arrays_before = [np.array(trace.y, copy=True) for trace in figure.data]
+    specs = set()
+    for _ in range(2):
+        drawn = plotly.tools.return_figure_from_figure_or_data(figure, validate_figure=True)
+        specs.add(plotly.io.to_json(drawn, validate=False))
+    assert len(specs) == 1
+    assert figure.to_dict() == before
+    for trace, array in zip(figure.data, arrays_before, strict=True):
+        assert isinstance(trace.y, np.ndarray) and np.array_equal(trace.y, array)
+
+
+# -- in the app ---------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def empty_cache():
+    ui.FIGURES.clear()
+    yield ui.FIGURES
+    ui.FIGURES.clear()
+
+
+def visit(query: dict[str, str] | None = None) -> AppTest:
+    """A new session on the time page (the root), with ``query`` in its link."""
+    at = AppTest.from_file(APP, default_timeout=30)
+    for name, value in (query or {}).items():
+        at.query_params[name] = value
+    at.run()
+    assert not at.exception, [e.value for e in at.exception]
+    return at
+
+
+def first_displacement(at: AppTest) -> float:
+    """x at t = 0 of the time chart: the session's x0 (its initial displacement)."""
+    _, x = trace_xy(spec_figure(at.get("plotly_chart")[0].proto.spec)["data"][0])
+    return float(x[0])
+
+
+def test_a_second_session_with_the_same_values_builds_no_time_chart(empty_cache, monkeypatch):
+    built = []
+    original = charts.time_response_figure
+    monkeypatch.setattr(
+        charts, "time_response_figure", lambda *a, **k: built.append(1) or original(*a, **k)
+    )
+    first, second = visit(), visit()
+    assert len(built) == 1
+    spec = first.get("plotly_chart")[0].proto.spec
+    assert second.get("plotly_chart")[0].proto.spec == spec
+    assert empty_cache.stats().hits >= 1
+
+
+def test_sessions_with_other_values_each_see_their_own_time_chart(empty_cache):
+    teacher = visit()
+    student = visit({"x0": "0.5"})
+    assert first_displacement(teacher) == 0.3 and first_displacement(student) == 0.5
+    student.slider(key="x0").set_value(-0.25).run()
+    teacher.run()
+    assert first_displacement(student) == -0.25 and first_displacement(teacher) == 0.3
+    late = visit({"x0": "-0.25"})  # the student's values: the student's figure
+    assert late.get("plotly_chart")[0].proto.spec == student.get("plotly_chart")[0].proto.spec
