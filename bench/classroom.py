@@ -7,13 +7,15 @@
 
 Each session speaks Streamlit's own websocket protocol (``bench/streamlit_session.py``): it loads
 the page, runs the script once (the page load), then moves the ``x0`` or ``v0`` slider every
-``--interval`` seconds (each session at its own random phase) for ``--duration`` seconds, sending
-the state of every widget as the browser does, and the id of the slider's fragment (a sidebar
-slider reruns its own fragment, whose callback reruns the page's). Latency is measured from sending
-``rerun_script`` to receiving ``script_finished``; a rerun counts as completed when it finished
-successfully, drew no exception, redrew the chart and the page shows the value sent. Server CPU and
-RSS are read from ``/proc`` before the sessions open, while they run and after they close; after
-closing, the bench waits for Streamlit's disconnected-session time
+``--interval`` seconds (each session at its own random phase) for ``--duration`` seconds, to a
+random value of the slider's grid (``--values random``: every chart is new, the worst case for the
+figures the sessions share) or to one of ``--choices`` values (``--values teacher``: a class doing
+what the teacher says), sending the state of every widget as the browser does, and the id of the
+slider's fragment (a sidebar slider reruns its own fragment, whose callback reruns the page's).
+Latency is measured from sending ``rerun_script`` to receiving ``script_finished``; a rerun counts
+as completed when it finished successfully, drew no exception, redrew the chart and the page shows
+the value sent. Server CPU and RSS are read from ``/proc`` before the sessions open, while they run
+and after they close; after closing, the bench waits for Streamlit's disconnected-session time
 ``server.disconnectedSessionTTL`` (default 120 s; the app process this bench starts gets ``--ttl``,
 10 s by default), then lets two more visitors come and go 12 s apart: the session store drops
 expired sessions only when it is next written to (the first visitor's leaving), and the app gives
@@ -50,6 +52,17 @@ from streamlit_session import SessionError, StreamlitSession  # noqa: E402
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 RELEASE_PAUSE_S = 12.0  # s between the two visitors after the TTL (see classroom())
 DRIVEN_SLIDERS = {"x0": (-1.0, 1.0, 0.001), "v0": (-10.0, 10.0, 0.01)}  # key: min, max, step
+
+
+def slider_values(values: str, choices: int) -> dict[str, list[float]]:
+    """The values each driven slider is moved to: every grid value (``"random"``), or
+    ``choices`` evenly spaced ones that the teacher names (``"teacher"``)."""
+    grids = {}
+    for key, (low, high, step) in DRIVEN_SLIDERS.items():
+        count = round((high - low) / step) + 1 if values == "random" else choices
+        grid = [low + (high - low) * i / max(1, count - 1) for i in range(count)]
+        grids[key] = [round(value / step) * step for value in grid]
+    return grids
 
 
 class HardCapReached(Exception):
@@ -127,10 +140,12 @@ async def student(
     drive_until: float,
     interval: float,
     timeout_s: float,
+    values: dict[str, list[float]],
     log: StudentLog,
     closing: asyncio.Event,
 ) -> None:
-    """Open a session at ``start_at``, drag sliders from ``drive_from`` to ``drive_until``."""
+    """Open a session at ``start_at``, move sliders from ``drive_from`` to ``drive_until`` to
+    values drawn from ``values`` (by slider key)."""
     rng = random.Random(index)
     session = StreamlitSession(url, timeout_s=timeout_s)
     await asyncio.sleep(max(0.0, start_at - time.perf_counter()))
@@ -150,8 +165,8 @@ async def student(
             if time.perf_counter() >= drive_until:
                 break
             key = "x0" if step % 2 == 0 else "v0"
-            low, high, grid = DRIVEN_SLIDERS[key]
-            value = round(rng.uniform(low, high) / grid) * grid
+            grid, now = DRIVEN_SLIDERS[key][2], session.slider_value(key)
+            value = rng.choice([v for v in values[key] if abs(v - now) > grid / 2])  # a move
             log.in_flight = True
             result = await session.set_slider(key, value)
             log.in_flight = False
@@ -187,6 +202,7 @@ class Report:
 
     label: str
     sessions: int
+    values: str
     interval_s: float
     duration_s: float
     reruns_scheduled: int
@@ -218,7 +234,7 @@ class Report:
         ttl = "not waited" if self.rss_after_ttl_mb is None else f"{self.rss_after_ttl_mb:.1f} MB"
         lines = [
             f"== {self.label}: {self.sessions} sessions, a slider move every {self.interval_s:g} s"
-            f" each, for {self.duration_s:g} s",
+            f" each to {self.values} values, for {self.duration_s:g} s",
             f"reruns completed      {self.reruns_completed} of {self.reruns_scheduled}"
             f" ({self.reruns_per_s:.1f}/s), failures: {len(self.failures)}",
             f"latency               median {self.latency_median_s * 1e3:.0f} ms, p95"
@@ -249,6 +265,8 @@ async def classroom(
     ramp: float,
     ttl: float | None,
     timeout_s: float,
+    values: str = "random",
+    choices: int = 5,
     backends: list[str] | None = None,
 ) -> Report:
     """Run the class against ``url``; ``pids`` are the server processes to watch.
@@ -282,6 +300,7 @@ async def classroom(
                 drive_until=drive_until,
                 interval=interval,
                 timeout_s=timeout_s,
+                values=slider_values(values, choices),
                 log=log,
                 closing=closing,
             )
@@ -328,6 +347,7 @@ async def classroom(
     return Report(
         label=label,
         sessions=sessions,
+        values=values if values == "random" else f"{choices} {values}",
         interval_s=interval,
         duration_s=duration,
         reruns_scheduled=sum(log.scheduled for log in logs),
@@ -409,6 +429,14 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
         help="server.disconnectedSessionTTL (s) for servers the bench starts; with --url, the "
         "server's own TTL to wait for (negative: do not wait)",
     )
+    parser.add_argument(
+        "--values",
+        choices=("random", "teacher"),
+        default="random",
+        help="each move goes to a random value of the slider's grid (every student's chart is "
+        "new), or to one of --choices values the teacher names (students share charts)",
+    )
+    parser.add_argument("--choices", type=int, default=5, help="values per slider (teacher)")
     parser.add_argument("--timeout", type=float, default=30.0, help="s one rerun may take")
     parser.add_argument("--hard-cap", type=float, help="s after which the run is ended")
     parser.add_argument("--json", type=Path, help="write the figures to this file")
@@ -450,6 +478,8 @@ def main(argv: list[str] | None = None) -> int:
         duration=args.duration,
         ramp=args.ramp,
         timeout_s=args.timeout,
+        values=args.values,
+        choices=args.choices,
     )
     try:
         if args.url:

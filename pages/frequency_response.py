@@ -21,7 +21,11 @@ st.markdown(
 )
 ui.forcing_summary(config, amplification_peak(osc))
 ui.chart(
-    charts.frequency_response_figure(osc, config.omega, swept=True),
+    ui.shared_figure(
+        "frequency_response",
+        (osc, config.omega),
+        lambda: charts.frequency_response_figure(osc, config.omega, swept=True),
+    ),
     key="frequency_chart",
     caption=captions.frequency_response(osc, config.omega, charts.FAMILY_ZETAS),
 )

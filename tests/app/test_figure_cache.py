@@ -279,3 +279,30 @@ def test_sessions_with_other_values_each_see_their_own_time_chart(empty_cache):
     assert first_displacement(student) == -0.25 and first_displacement(teacher) == 0.3
     late = visit({"x0": "-0.25"})  # the student's values: the student's figure
     assert late.get("plotly_chart")[0].proto.spec == student.get("plotly_chart")[0].proto.spec
+
+
+def test_the_frequency_page_shares_its_chart_only_for_the_same_system_and_omega(
+    empty_cache, monkeypatch
+):
+    built = []
+    original = charts.frequency_response_figure
+    monkeypatch.setattr(
+        charts, "frequency_response_figure", lambda *a, **k: built.append(a) or original(*a, **k)
+    )
+
+    def frequency_page(query: dict[str, str]) -> str:
+        at = visit(query)
+        at.switch_page("pages/frequency_response.py").run()
+        assert not at.exception, [e.value for e in at.exception]
+        return at.get("plotly_chart")[0].proto.spec
+
+    def direct(omega: float) -> str:  # the figure built for these inputs alone, uncached
+        osc = parameters.Config(omega=omega).oscillator
+        built_before = len(built)
+        spec = plotly.io.to_json(original(osc, omega, swept=True), validate=False)
+        assert len(built) == built_before
+        return spec
+
+    slow, again, fast = (frequency_page({"omega": omega}) for omega in ("1.5", "1.5", "2.5"))
+    assert len(built) == 2 and [args[1] for args in built] == [1.5, 2.5]
+    assert slow == again == direct(1.5) and fast == direct(2.5) != slow
