@@ -25,7 +25,7 @@ from plotly_spec import trace_xy
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import charts, parameters, ui
-from sdofweb.app.charts.cache import FigureCache, figure_bytes
+from sdofweb.app.charts.cache import FigureCache, SharedFigure
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
@@ -36,6 +36,11 @@ def marked(label: object, points: int = 10) -> go.Figure:
     return go.Figure(
         {"data": [{"type": "scatter", "y": np.zeros(points)}], "layout": {"title": repr(label)}}
     )
+
+
+def text_bytes(points: int) -> int:
+    """Characters of the base64 text of ``points`` float64 values: 4 for every 3 bytes begun."""
+    return 4 * math.ceil(8 * points / 3)
 
 
 def label(figure: go.Figure) -> str:
@@ -119,12 +124,12 @@ def test_the_least_recently_used_figure_goes_first():
 
 
 def test_the_byte_bound_holds_and_a_figure_above_it_is_served_but_not_kept():
-    points = 1000  # 8000 bytes of float64 each
-    cache, builds = FigureCache(max_entries=100, max_bytes=20_000), Builds(points)
+    points = 1000  # 8000 bytes of float64 each: 10,668 characters of base64
+    cache, builds = FigureCache(max_entries=100, max_bytes=25_000), Builds(points)
     for key in range(5):
         cache.get(key, builds(key))
-    assert cache.stats().entries == 2 and cache.stats().nbytes == 16_000
-    huge = FigureCache(max_entries=100, max_bytes=7_999)
+    assert cache.stats().entries == 2 and cache.stats().nbytes == 2 * 10_668
+    huge = FigureCache(max_entries=100, max_bytes=10_667)
     for _ in range(2):
         assert label(huge.get("big", builds("big"))) == repr("big")
     assert huge.stats().entries == 0 and builds.calls[-2:] == ["big", "big"]
@@ -132,12 +137,12 @@ def test_the_byte_bound_holds_and_a_figure_above_it_is_served_but_not_kept():
 
 @given(
     max_entries=st.integers(1, 5),
-    max_bytes=st.integers(800, 4000),
+    max_bytes=st.integers(1000, 5000),
     requests=st.lists(st.tuples(st.integers(0, 7), st.integers(1, 300)), max_size=60),
 )
 def test_the_store_behaves_as_a_plain_list_model(max_entries, max_bytes, requests):
     """Against an independent model: a list of (key, bytes), most recent last, trimmed from the
-    front; the sizes are chosen per key (the first request's) and counted as 8 bytes a point."""
+    front; the sizes are chosen per key (the first request's)."""
     cache = FigureCache(max_entries=max_entries, max_bytes=max_bytes)
     model: list[tuple[int, int]] = []
     points_of: dict[int, int] = {}
@@ -150,8 +155,8 @@ def test_the_store_behaves_as_a_plain_list_model(max_entries, max_bytes, request
         assert bool(builds.calls) == (key not in held)
         if key in held:
             model.append(model.pop(held.index(key)))
-        elif 8 * points <= max_bytes:
-            model.append((key, 8 * points))
+        elif text_bytes(points) <= max_bytes:
+            model.append((key, text_bytes(points)))
             while len(model) > max_entries or sum(size for _, size in model) > max_bytes:
                 model.pop(0)
         stats = cache.stats()
@@ -191,10 +196,10 @@ def test_threads_each_get_the_figure_of_their_own_key(eager_thread_switches):
     stats = cache.stats()
     assert wrong == []
     assert stats.hits + stats.misses == 8 * 300 and stats.misses == len(built)
-    assert stats.entries == 5 and stats.nbytes == 5 * 80
+    assert stats.entries == 5 and stats.nbytes == 5 * text_bytes(10)
 
 
-def test_figure_bytes_adds_up_the_arrays_of_traces_and_frames():
+def test_nbytes_adds_up_the_base64_text_of_the_arrays_of_traces_and_frames():
     figure = go.Figure(
         {
             "data": [
@@ -204,7 +209,29 @@ def test_figure_bytes_adds_up_the_arrays_of_traces_and_frames():
             "frames": [{"data": [{"type": "scatter", "y": np.ones(25)}]}],
         }
     )
-    assert figure_bytes(figure) == 50 * 4 + 100 * 8 + 3 * 4 + 25 * 8
+    # base64: 4 characters for every 3 bytes begun; arrays of 200, 800, 12 and 200 bytes
+    assert SharedFigure.share(figure).nbytes == 4 * (67 + 267 + 4 + 67)
+
+
+def test_a_shared_figure_is_drawn_as_the_figure_it_was_built_as():
+    """Its dict is Plotly's own for an identical figure built apart, frames included, and every
+    call gives containers of its own."""
+    config = parameters.Config(omega=2.5)
+
+    def build() -> go.Figure:
+        return charts.frequency_response_figure(config.oscillator, config.omega, swept=True)
+
+    shared = SharedFigure.share(build())
+    expected = build().to_dict()
+    assert expected["frames"] and shared.to_dict() == expected
+    assert plotly.io.to_json(shared) == plotly.io.to_json(build())
+    drawn = shared.to_dict()
+    drawn["layout"]["height"] = 1
+    drawn["data"][0].clear()
+    drawn["frames"].pop()
+    assert shared.to_dict() == expected
+    assert shared.layout.height == expected["layout"]["height"]  # the figure is still whole
+    assert len(shared.frames) == len(expected["frames"])
 
 
 def test_bounds_below_one_are_refused_with_their_value():
@@ -218,7 +245,9 @@ def test_streamlit_reads_a_shared_figure_and_leaves_it_as_it_was():
     """What st.plotly_chart does with a figure (Streamlit 1.68, elements/plotly_chart.py): the
     figure's dict via plotly.tools, then its JSON. The held figure must come out unchanged."""
     config = parameters.Config()
-    figure = charts.time_response_figure(config.response(), envelope=(0.3, 0.25))
+    figure = SharedFigure.share(
+        charts.time_response_figure(config.response(), envelope=(0.3, 0.25))
+    )
     before = copy.deepcopy(figure.to_dict())
     arrays_before = [np.array(trace.y, copy=True) for trace in figure.data]
     specs = set()

@@ -5,17 +5,22 @@ A class mostly opens the teacher's link, so many sessions draw the same charts. 
 (the sidebar's :class:`~sdofweb.app.parameters.Config` and the page's own inputs), so that a
 session asking for a figure another session has drawn gets it without building it again.
 
-Sharing one figure between sessions is safe because nothing writes to it once built: Streamlit's
-``st.plotly_chart`` only reads a figure (``Figure.to_dict`` returns a deep copy, which it then
-encodes); ``tests/app/test_figure_cache.py`` holds that. So the cache keeps the figure object
-itself. Measured for the time chart (501 points a trace, about 2.5 ms to build): ``st.cache_data``
-unpickles its value on every hit, 4.3 ms for this figure; a figure's dict handed to
-``st.plotly_chart`` is validated by Plotly, 4.7 ms; a shared figure costs Streamlit's own
-encoding only, 1.0 ms.
+What it keeps is a :class:`SharedFigure`: the built figure, which nobody changes afterwards, with
+the dict Plotly sends to a browser computed once. Plotly's ``Figure.to_dict`` deep-copies a figure
+and walks it to encode its arrays on every call, and ``st.plotly_chart`` calls it every time a
+session draws the figure: measured here, 1.0 ms for the time chart (2 ms to build) and 9.7 ms
+for the frequency chart with its 15 animation frames (7 ms to build). A shared figure's
+``to_dict`` returns a copy of the dict it holds: 0.04 and 0.25 ms. The other ways of sharing cost
+more: ``st.cache_data`` unpickles its value on every hit (4.3 ms for the time chart), and a dict
+handed to ``st.plotly_chart`` is validated by Plotly (4.7 ms).
+
+Sharing one figure between sessions is safe because nothing writes to it: Streamlit only reads
+it (its ``to_dict`` gives every caller containers of its own), and the pages only draw it;
+``tests/app/test_figure_cache.py`` holds both.
 
 Plotly only, no Streamlit. The standard library's :class:`collections.OrderedDict` gives the
 least-recently-used order; ``functools.lru_cache`` bounds only the number of entries, and a
-byte bound is needed as well, since one figure holds from 15 kB to over 1 MB of arrays.
+byte bound is needed as well, since one figure is from 30 kB to over 1 MB.
 """
 
 from __future__ import annotations
@@ -24,41 +29,79 @@ import threading
 from collections import OrderedDict
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
+from typing import Any
 
-import numpy as np
 import plotly.graph_objects as go
 
-__all__ = ["CacheStats", "FigureCache", "figure_bytes"]
+__all__ = ["CacheStats", "FigureCache", "SharedFigure"]
 
 
-def figure_bytes(figure: go.Figure) -> int:
-    """Bytes of numeric data (numpy arrays) in the figure's traces and frames.
+def _copy_tree(item: Any) -> Any:
+    """A copy of nested dicts and lists; their leaves (strings and numbers) are shared."""
+    if isinstance(item, dict):
+        return {key: _copy_tree(value) for key, value in item.items()}
+    if isinstance(item, list):
+        return [_copy_tree(value) for value in item]
+    return item
 
-    The figure's resident size is about three times this (measured with ``tracemalloc``: 49 kB
-    for the time chart's 15 kB of arrays, 186 kB for the frequency chart's 73 kB).
 
-    Parameters
-    ----------
-    figure : plotly.graph_objects.Figure
-        A figure.
+def _array_text_bytes(item: Any) -> int:
+    """Characters of the base64 text of every typed array (``{"dtype", "bdata"}``) in ``item``."""
+    if isinstance(item, dict):
+        own = len(item["bdata"]) if isinstance(item.get("bdata"), str) else 0
+        return own + sum(_array_text_bytes(value) for value in item.values())
+    if isinstance(item, list):
+        return sum(_array_text_bytes(value) for value in item)
+    return 0
 
-    Returns
-    -------
-    int
-        The arrays' bytes added up.
+
+class SharedFigure(go.Figure):
+    """A figure that nobody changes once built, drawn by many sessions.
+
+    :meth:`to_dict` returns a copy of the dict the figure had when it was shared (what Plotly's
+    own ``to_dict`` would return), without Plotly's deep copy and array encoding. Everything that
+    turns a figure into JSON goes through ``to_dict``: ``st.plotly_chart``,
+    ``plotly.io.to_json``, ``Figure.to_json``. The figure's ``data``, ``layout`` and ``frames``
+    are those of the figure built; changing them would not change what is drawn, so do not.
     """
-    parts = [trace.to_plotly_json() for trace in figure.data]
-    parts += [frame.to_plotly_json() for frame in figure.frames]
-    total = 0
-    while parts:
-        item = parts.pop()
-        if isinstance(item, np.ndarray):
-            total += item.nbytes
-        elif isinstance(item, dict):
-            parts.extend(item.values())
-        elif isinstance(item, (list, tuple)):
-            parts.extend(item)
-    return total
+
+    _sent: dict
+
+    @classmethod
+    def share(cls, figure: go.Figure) -> SharedFigure:
+        """Turn a freshly built figure into a shared one (the same object, no copy).
+
+        Parameters
+        ----------
+        figure : plotly.graph_objects.Figure
+            The figure, which its builder does not keep.
+
+        Returns
+        -------
+        SharedFigure
+            ``figure`` itself, now of this class.
+        """
+        sent = figure.to_dict()
+        figure.__class__ = cls
+        figure._sent = sent
+        return figure  # type: ignore[return-value]  # its class is now cls
+
+    def to_dict(self) -> dict:
+        """The figure as Plotly sends it (arrays as base64 typed arrays), in new containers.
+
+        Returns
+        -------
+        dict
+            ``{"data": [...], "layout": {...}}``, and ``"frames"`` if it has any.
+        """
+        return _copy_tree(self._sent)
+
+    @property
+    def nbytes(self) -> int:
+        """Characters of the base64 text of its arrays: most of its JSON, and about a quarter of
+        the memory it holds (measured with ``tracemalloc``: the time chart's 20 kB of array text
+        are in 28 kB of JSON and 78 kB resident; the frequency chart's 98 kB, 129 kB, 353 kB)."""
+        return _array_text_bytes(self._sent)
 
 
 @dataclass(frozen=True)
@@ -70,7 +113,7 @@ class CacheStats:
     entries : int
         Figures held.
     nbytes : int
-        Their :func:`figure_bytes` added up.
+        Their :attr:`SharedFigure.nbytes` added up.
     hits, misses : int
         Requests served from the cache, and requests that built their figure.
     """
@@ -93,8 +136,7 @@ class FigureCache:
     max_entries : int
         Most figures held.
     max_bytes : int
-        Most :func:`figure_bytes` held, added up over the figures. A figure larger than this is
-        returned but not kept.
+        Most :attr:`SharedFigure.nbytes` held, added up over the figures.
     """
 
     def __init__(self, *, max_entries: int, max_bytes: int) -> None:
@@ -104,13 +146,13 @@ class FigureCache:
             raise ValueError(f"max_bytes must be at least 1, got {max_bytes!r}")
         self.max_entries = max_entries
         self.max_bytes = max_bytes
-        self._figures: OrderedDict[Hashable, tuple[go.Figure, int]] = OrderedDict()
+        self._figures: OrderedDict[Hashable, tuple[SharedFigure, int]] = OrderedDict()
         self._nbytes = 0
         self._hits = 0
         self._misses = 0
         self._lock = threading.Lock()
 
-    def get(self, key: Hashable, build: Callable[[], go.Figure]) -> go.Figure:
+    def get(self, key: Hashable, build: Callable[[], go.Figure]) -> SharedFigure:
         """The figure for ``key``: the one held, or ``build()``'s, which is then kept.
 
         Parameters
@@ -123,8 +165,9 @@ class FigureCache:
 
         Returns
         -------
-        plotly.graph_objects.Figure
-            The figure, shared with every other caller of the same key: read it, never change it.
+        SharedFigure
+            The figure, shared with every other caller of the same key: draw it, never change
+            it. A figure larger than ``max_bytes`` is returned but not kept.
         """
         with self._lock:
             held = self._figures.get(key)
@@ -133,8 +176,8 @@ class FigureCache:
                 self._hits += 1
                 return held[0]
             self._misses += 1
-        figure = build()
-        size = figure_bytes(figure)
+        figure = SharedFigure.share(build())
+        size = figure.nbytes
         if size > self.max_bytes:
             return figure
         with self._lock:

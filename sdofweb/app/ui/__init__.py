@@ -642,16 +642,16 @@ def learning_aids(page_name: str) -> None:
 
 
 #: The figures shared by every session of this process (:mod:`sdofweb.app.charts.cache`): up to
-#: 512 figures and 16 MB of their arrays (about 50 MB resident at most; a time chart holds 15 kB).
-FIGURES = FigureCache(max_entries=512, max_bytes=16_000_000)
+#: 512 figures and 8 MB of their arrays' text, about 32 MB resident at most (390 time charts).
+FIGURES = FigureCache(max_entries=512, max_bytes=8_000_000)
 
 
 def shared_figure(name: str, inputs: Hashable, build: Callable):
     """The figure ``build()`` makes of ``inputs``, built once for all sessions of the process.
 
     A class opening the teacher's link draws the same charts in every session: the first one
-    builds the figure, the others get the same object from :data:`FIGURES`. Pass it to
-    :func:`chart` (Streamlit only reads it); never change it.
+    builds the figure, the others get the same object from :data:`FIGURES`, whose JSON form is
+    computed once too. Pass it to :func:`chart` (Streamlit only reads it); never change it.
 
     Parameters
     ----------
@@ -666,8 +666,8 @@ def shared_figure(name: str, inputs: Hashable, build: Callable):
 
     Returns
     -------
-    plotly.graph_objects.Figure
-        The figure.
+    sdofweb.app.charts.cache.SharedFigure
+        The figure (a ``plotly.graph_objects.Figure``).
     """
     return FIGURES.get((name, inputs), build)
 
