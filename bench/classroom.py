@@ -223,6 +223,7 @@ class Report:
     rss_after_ttl_mb: float | None
     per_session_mb: float
     load_average: tuple[float, float, float]
+    client_cpu_percent: float
 
     @property
     def all_completed(self) -> bool:
@@ -247,7 +248,9 @@ class Report:
             f" {self.rss_sessions_open_mb:.1f} MB, peak {self.rss_peak_mb:.1f} MB,"
             f" after close {self.rss_after_close_mb:.1f} MB, after the TTL {ttl}",
             f"memory per session    {self.per_session_mb:.2f} MB",
-            "load average          " + " ".join(f"{x:.2f}" for x in self.load_average),
+            "load average          "
+            + " ".join(f"{x:.2f}" for x in self.load_average)
+            + f" (this bench's own sessions: {self.client_cpu_percent:.0f} % of one core)",
             f"verdict               {'all reruns completed' if self.all_completed else 'FAILED'}",
         ]
         lines += [f"  failure: {failure}" for failure in self.failures[:10]]
@@ -311,12 +314,14 @@ async def classroom(
     sampler = Sampler(pids)
     sampling = asyncio.create_task(sampler.run())
     cpu_start, drive_start = cpu_seconds(pids), time.perf_counter()
+    client_cpu_start = time.process_time()
     await asyncio.sleep(max(0.0, drive_until - time.perf_counter()))
     # let the last reruns end (bounded by the rerun timeout)
     settle_until = time.perf_counter() + timeout_s
     while time.perf_counter() < settle_until and any(log.in_flight for log in logs):
         await asyncio.sleep(0.05)
     cpu_used, drive_wall = cpu_seconds(pids) - cpu_start, time.perf_counter() - drive_start
+    client_cpu = time.process_time() - client_cpu_start
     sampling.cancel()
     await asyncio.sleep(1.0)
     rss_open = rss_mb(pids)
@@ -368,6 +373,7 @@ async def classroom(
         rss_after_ttl_mb=rss_ttl,
         per_session_mb=(rss_open - rss_before) / sessions,
         load_average=os.getloadavg(),
+        client_cpu_percent=100.0 * client_cpu / drive_wall,
     )
 
 
