@@ -642,8 +642,9 @@ def learning_aids(page_name: str) -> None:
 
 
 #: The figures shared by every session of this process (:mod:`sdofweb.app.charts.cache`): up to
-#: 512 figures and 8 MB of their arrays' text, about 32 MB resident at most (390 time charts).
-FIGURES = FigureCache(max_entries=512, max_bytes=8_000_000)
+#: 256 figures and 4 MB of their arrays' text, about 16 MB resident (195 time charts). A class on
+#: the teacher's values needs a few dozen; a class dragging sliders anywhere shares few anyway.
+FIGURES = FigureCache(max_entries=256, max_bytes=4_000_000)
 
 
 def shared_figure(name: str, inputs: Hashable, build: Callable):
