@@ -1,8 +1,9 @@
-"""The figures shared between sessions (sdofweb.app.charts.cache and ui.shared_figure): identical
-inputs build once, any other input builds its own figure, the bounds hold under any sequence of
-requests and threads, Streamlit leaves a shared figure as it was, and in the running app a
-second session with the same values builds no chart while sessions with other values each see
-their own (the first point of the displacement trace is the session's x0, by definition)."""
+"""The figures shared between sessions (sdofweb.app.charts.cache and ui.shared_figure): a figure
+asked for twice is kept and then shared, one asked for once is not kept, any other input builds
+its own figure, the bounds hold under any sequence of requests and threads, Streamlit leaves a
+shared figure as it was, and in the running app the sessions after the second with the same
+values build no chart while sessions with other values each see their own (the first point of
+the displacement trace is the session's x0, by definition)."""
 
 from __future__ import annotations
 
@@ -65,13 +66,33 @@ class Builds:
 # -- the store --------------------------------------------------------------------------------
 
 
-def test_identical_inputs_build_once_and_share_the_figure():
+def keep(cache: FigureCache, key: object, builds: Builds) -> go.Figure:
+    """Ask for ``key`` twice, so that the cache keeps its figure; the figure kept."""
+    cache.get(key, builds(key))
+    return cache.get(key, builds(key))
+
+
+def test_a_figure_asked_for_again_is_kept_and_then_shared():
     cache, builds = FigureCache(max_entries=4, max_bytes=10**6), Builds()
     key = ("time_response", parameters.Config())
     first = cache.get(key, builds(key))
-    again = cache.get(("time_response", parameters.Config()), builds(key))  # equal, not the same
-    assert again is first and builds.calls == [key]
-    assert cache.stats() == dataclasses.replace(cache.stats(), entries=1, hits=1, misses=1)
+    assert cache.stats().entries == 0 and not isinstance(first, SharedFigure)  # asked once
+    second = cache.get(("time_response", parameters.Config()), builds(key))  # equal, not same
+    third = cache.get(key, builds(key))
+    assert isinstance(second, SharedFigure) and third is second and builds.calls == [key, key]
+    assert cache.stats() == dataclasses.replace(cache.stats(), entries=1, hits=1, misses=2)
+
+
+def test_a_figure_asked_for_once_is_not_kept():
+    """A class dragging sliders anywhere: no figure is asked for twice, none is kept."""
+    cache, builds = FigureCache(max_entries=4, max_bytes=10**6), Builds()
+    for key in range(100):
+        cache.get(key, builds(key))
+    assert cache.stats().entries == 0 and builds.calls == list(range(100))
+    cache.get(7, builds(7))  # 7 was asked for too long ago (more than 4 * 4 keys since)
+    assert cache.stats().entries == 0
+    cache.get(99, builds(99))  # 99 was among the last 16 asked for
+    assert cache.stats().entries == 1 and builds.calls[-2:] == [7, 99]
 
 
 _FIELDS = [field.name for field in dataclasses.fields(parameters.Config)]
@@ -102,37 +123,42 @@ def test_a_change_of_any_config_value_builds_a_figure_of_its_own(x0, v0, name):
     config = parameters.Config(x0=x0, v0=v0)
     other = _changed(config, name)
     assert getattr(other, name) != getattr(config, name)
-    for _ in range(2):
+    for _ in range(3):
         for each in (config, other):
             assert label(cache.get(("time_response", each), builds(each))) == repr(each)
-    assert builds.calls == [config, other]
+    assert builds.calls == [config, other] * 2 and cache.stats().entries == 2
     # the same values under another figure's name are another figure
-    assert label(cache.get(("frequency_response", config), builds("f"))) == repr("f")
+    assert label(keep(cache, ("frequency_response", config), Builds())) == repr(
+        ("frequency_response", config)
+    )
 
 
 def test_the_least_recently_used_figure_goes_first():
     cache, builds = FigureCache(max_entries=3, max_bytes=10**6), Builds()
     for key in "abc":
-        cache.get(key, builds(key))
+        keep(cache, key, builds)
     cache.get("a", builds("a"))  # a is now the most recently used
-    cache.get("d", builds("d"))  # full: b goes
+    keep(cache, "d", builds)  # full: b goes
+    builds.calls.clear()
+    for key in "acd":
+        cache.get(key, builds(key))
+    assert builds.calls == []
+    keep(cache, "b", builds)  # built again (and a, the least recent now, goes)
+    assert builds.calls == ["b", "b"] and cache.stats().entries == 3
     cache.get("a", builds("a"))
-    cache.get("c", builds("c"))
-    cache.get("b", builds("b"))  # built again (and d, the least recent now, goes)
-    assert builds.calls == ["a", "b", "c", "d", "b"]
-    assert cache.stats().entries == 3
+    assert builds.calls[-1] == "a"
 
 
 def test_the_byte_bound_holds_and_a_figure_above_it_is_served_but_not_kept():
     points = 1000  # 8000 bytes of float64 each: 10,668 characters of base64
     cache, builds = FigureCache(max_entries=100, max_bytes=25_000), Builds(points)
     for key in range(5):
-        cache.get(key, builds(key))
+        keep(cache, key, builds)
     assert cache.stats().entries == 2 and cache.stats().nbytes == 2 * 10_668
     huge = FigureCache(max_entries=100, max_bytes=10_667)
-    for _ in range(2):
+    for _ in range(4):
         assert label(huge.get("big", builds("big"))) == repr("big")
-    assert huge.stats().entries == 0 and builds.calls[-2:] == ["big", "big"]
+    assert huge.stats().entries == 0 and builds.calls[-4:] == ["big"] * 4
 
 
 @given(
@@ -141,10 +167,12 @@ def test_the_byte_bound_holds_and_a_figure_above_it_is_served_but_not_kept():
     requests=st.lists(st.tuples(st.integers(0, 7), st.integers(1, 300)), max_size=60),
 )
 def test_the_store_behaves_as_a_plain_list_model(max_entries, max_bytes, requests):
-    """Against an independent model: a list of (key, bytes), most recent last, trimmed from the
-    front; the sizes are chosen per key (the first request's)."""
+    """Against an independent model: a list of (key, bytes) held, most recent last, trimmed from
+    the front, and a list of the keys asked for and not held, of which the last 4 * max_entries
+    count; the sizes are chosen per key (the first request's)."""
     cache = FigureCache(max_entries=max_entries, max_bytes=max_bytes)
     model: list[tuple[int, int]] = []
+    asked: list[int] = []
     points_of: dict[int, int] = {}
     for key, points in requests:
         points = points_of.setdefault(key, points)
@@ -155,10 +183,14 @@ def test_the_store_behaves_as_a_plain_list_model(max_entries, max_bytes, request
         assert bool(builds.calls) == (key not in held)
         if key in held:
             model.append(model.pop(held.index(key)))
-        elif text_bytes(points) <= max_bytes:
-            model.append((key, text_bytes(points)))
-            while len(model) > max_entries or sum(size for _, size in model) > max_bytes:
-                model.pop(0)
+        elif key not in asked[-4 * max_entries :]:
+            asked.append(key)
+        else:
+            asked = [k for k in asked[-4 * max_entries :] if k != key]
+            if text_bytes(points) <= max_bytes:
+                model.append((key, text_bytes(points)))
+                while len(model) > max_entries or sum(size for _, size in model) > max_bytes:
+                    model.pop(0)
         stats = cache.stats()
         assert stats.entries == len(model) <= max_entries
         assert stats.nbytes == sum(size for _, size in model) <= max_bytes
@@ -286,17 +318,18 @@ def first_displacement(at: AppTest) -> float:
     return float(x[0])
 
 
-def test_a_second_session_with_the_same_values_builds_no_time_chart(empty_cache, monkeypatch):
+def test_sessions_after_the_second_with_the_same_values_build_no_chart(empty_cache, monkeypatch):
     built = []
     original = charts.time_response_figure
     monkeypatch.setattr(
         charts, "time_response_figure", lambda *a, **k: built.append(1) or original(*a, **k)
     )
-    first, second = visit(), visit()
-    assert len(built) == 1
+    first, second, third, fourth = visit(), visit(), visit(), visit()
+    assert len(built) == 2  # the first session's figure is not kept, the second's is
     spec = first.get("plotly_chart")[0].proto.spec
-    assert second.get("plotly_chart")[0].proto.spec == spec
-    assert empty_cache.stats().hits >= 1
+    for later in (second, third, fourth):
+        assert later.get("plotly_chart")[0].proto.spec == spec
+    assert empty_cache.stats().hits >= 2
 
 
 def test_sessions_with_other_values_each_see_their_own_time_chart(empty_cache):
@@ -332,6 +365,8 @@ def test_the_frequency_page_shares_its_chart_only_for_the_same_system_and_omega(
         assert len(built) == built_before
         return spec
 
-    slow, again, fast = (frequency_page({"omega": omega}) for omega in ("1.5", "1.5", "2.5"))
-    assert len(built) == 2 and [args[1] for args in built] == [1.5, 2.5]
-    assert slow == again == direct(1.5) and fast == direct(2.5) != slow
+    omegas = ("1.5", "1.5", "2.5", "1.5", "2.5", "2.5")
+    slow, again, fast, third, faster, fastest = (frequency_page({"omega": w}) for w in omegas)
+    assert [args[1] for args in built] == [1.5, 1.5, 2.5, 2.5]  # each kept when asked again
+    assert slow == again == third == direct(1.5)
+    assert fast == faster == fastest == direct(2.5) != slow

@@ -14,6 +14,12 @@ for the frequency chart with its 15 animation frames (7 ms to build). A shared f
 more: ``st.cache_data`` unpickles its value on every hit (4.3 ms for the time chart), and a dict
 handed to ``st.plotly_chart`` is validated by Plotly (4.7 ms).
 
+A figure is kept from its second request on. One asked for once (a student dragging a slider to
+a value nobody else picks) is not kept: every figure kept lives long for Python's garbage
+collector, and a stream of them made its full collections six times as frequent, each stopping
+every session of the process (with 90 students dragging sliders to random values, a p95 of
+1.6 s instead of 0.14 s without sharing).
+
 Sharing one figure between sessions is safe because nothing writes to it: Streamlit only reads
 it (its ``to_dict`` gives every caller containers of its own), and the pages only draw it;
 ``tests/app/test_figure_cache.py`` holds both.
@@ -127,9 +133,12 @@ class CacheStats:
 class FigureCache:
     """A bounded, thread-safe, least-recently-used store of figures by the inputs they show.
 
-    Streamlit runs every session's reruns on threads of their own, so every access takes a lock;
-    a figure is built outside it, so that one session's build does not hold up another's hit.
-    Two sessions missing the same key at once both build it, and the figure built first is kept.
+    A figure is kept when its key is asked for again: the hashes of the last ``4 * max_entries``
+    keys that were not held are remembered (a hash that two keys share only keeps a figure
+    earlier). Streamlit runs every session's reruns on threads of their own, so every access
+    takes a lock; a figure is built outside it, so that one session's build does not hold up
+    another's hit. Two sessions missing the same key at once both build it, and the figure
+    built first is kept.
 
     Parameters
     ----------
@@ -147,13 +156,15 @@ class FigureCache:
         self.max_entries = max_entries
         self.max_bytes = max_bytes
         self._figures: OrderedDict[Hashable, tuple[SharedFigure, int]] = OrderedDict()
+        self._asked: OrderedDict[int, None] = OrderedDict()  # hashes of keys not held
         self._nbytes = 0
         self._hits = 0
         self._misses = 0
         self._lock = threading.Lock()
 
-    def get(self, key: Hashable, build: Callable[[], go.Figure]) -> SharedFigure:
-        """The figure for ``key``: the one held, or ``build()``'s, which is then kept.
+    def get(self, key: Hashable, build: Callable[[], go.Figure]) -> go.Figure:
+        """The figure for ``key``: the one held, or ``build()``'s, which is kept if ``key`` was
+        asked for lately.
 
         Parameters
         ----------
@@ -165,9 +176,9 @@ class FigureCache:
 
         Returns
         -------
-        SharedFigure
-            The figure, shared with every other caller of the same key: draw it, never change
-            it. A figure larger than ``max_bytes`` is returned but not kept.
+        plotly.graph_objects.Figure
+            The figure: a :class:`SharedFigure` when kept, shared with every other caller of the
+            same key (draw it, never change it). A figure larger than ``max_bytes`` is not kept.
         """
         with self._lock:
             held = self._figures.get(key)
@@ -176,6 +187,16 @@ class FigureCache:
                 self._hits += 1
                 return held[0]
             self._misses += 1
+            digest = hash(key)
+            asked_before = digest in self._asked
+            if asked_before:
+                del self._asked[digest]
+            else:
+                self._asked[digest] = None
+                while len(self._asked) > 4 * self.max_entries:
+                    self._asked.popitem(last=False)
+        if not asked_before:
+            return build()
         figure = SharedFigure.share(build())
         size = figure.nbytes
         if size > self.max_bytes:
@@ -200,4 +221,5 @@ class FigureCache:
         """Drop every figure and reset the counts."""
         with self._lock:
             self._figures.clear()
+            self._asked.clear()
             self._nbytes = self._hits = self._misses = 0

@@ -650,9 +650,9 @@ FIGURES = FigureCache(max_entries=256, max_bytes=4_000_000)
 def shared_figure(name: str, inputs: Hashable, build: Callable):
     """The figure ``build()`` makes of ``inputs``, built once for all sessions of the process.
 
-    A class opening the teacher's link draws the same charts in every session: the first one
-    builds the figure, the others get the same object from :data:`FIGURES`, whose JSON form is
-    computed once too. Pass it to :func:`chart` (Streamlit only reads it); never change it.
+    A class opening the teacher's link draws the same charts in every session: from the second
+    session on that asks for it, they get the same object from :data:`FIGURES`, whose JSON form
+    is computed once too. Pass it to :func:`chart` (Streamlit only reads it); never change it.
 
     Parameters
     ----------
@@ -667,8 +667,8 @@ def shared_figure(name: str, inputs: Hashable, build: Callable):
 
     Returns
     -------
-    sdofweb.app.charts.cache.SharedFigure
-        The figure (a ``plotly.graph_objects.Figure``).
+    plotly.graph_objects.Figure
+        The figure (a :class:`~sdofweb.app.charts.cache.SharedFigure` once shared).
     """
     return FIGURES.get((name, inputs), build)
 
