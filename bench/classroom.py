@@ -7,16 +7,19 @@
 
 Each session speaks Streamlit's own websocket protocol (``bench/streamlit_session.py``): it loads
 the page, runs the script once (the page load), then moves the ``x0`` or ``v0`` slider every
-``--interval`` seconds (each session at its own random phase) for ``--duration`` seconds, sending
-the state of every widget as the browser does. Latency is measured from sending ``rerun_script``
-to receiving ``script_finished``; a rerun counts as completed when it finished successfully, drew
-no exception and the page shows the value sent. Server CPU and RSS are read from ``/proc`` before
-the sessions open, while they run and after they close; after closing, the bench waits for
-Streamlit's disconnected-session time ``server.disconnectedSessionTTL`` (default 120 s; the
-app process this bench starts gets ``--ttl``, 10 s by default), then lets two more visitors come
-and go 12 s apart: the session store drops expired sessions only when it is next written to (the
-first visitor's leaving), and the app gives memory back on a rerun at most every 10 s
-(``sdofweb.app.ui.release_memory``; the second visitor).
+``--interval`` seconds (each session at its own random phase) for ``--duration`` seconds, to a
+random value of the slider's grid (``--values random``: every chart is new, the worst case for the
+figures the sessions share) or to one of ``--choices`` values (``--values teacher``: a class doing
+what the teacher says), sending the state of every widget as the browser does, and the id of the
+slider's fragment (a sidebar slider reruns its own fragment, whose callback reruns the page's).
+Latency is measured from sending ``rerun_script`` to receiving ``script_finished``; a rerun counts
+as completed when it finished successfully, drew no exception, redrew the chart and the page shows
+the value sent. Server CPU and RSS are read from ``/proc`` before the sessions open, while they run
+and after they close; after closing, the bench waits for Streamlit's disconnected-session time
+``server.disconnectedSessionTTL`` (default 120 s; the app process this bench starts gets ``--ttl``,
+10 s by default), then lets two more visitors come and go 12 s apart: the session store drops
+expired sessions only when it is next written to (the first visitor's leaving), and the app gives
+memory back on a rerun at most every 10 s (``sdofweb.app.ui.release_memory``; the second visitor).
 
 Everything runs on loopback and stops by itself: a hard cap (``--hard-cap``, default: the phases'
 sum plus two minutes) ends the run, and every process the bench started, whatever happens.
@@ -49,6 +52,17 @@ from streamlit_session import SessionError, StreamlitSession  # noqa: E402
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 RELEASE_PAUSE_S = 12.0  # s between the two visitors after the TTL (see classroom())
 DRIVEN_SLIDERS = {"x0": (-1.0, 1.0, 0.001), "v0": (-10.0, 10.0, 0.01)}  # key: min, max, step
+
+
+def slider_values(values: str, choices: int) -> dict[str, list[float]]:
+    """The values each driven slider is moved to: every grid value (``"random"``), or
+    ``choices`` evenly spaced ones that the teacher names (``"teacher"``)."""
+    grids = {}
+    for key, (low, high, step) in DRIVEN_SLIDERS.items():
+        count = round((high - low) / step) + 1 if values == "random" else choices
+        grid = [low + (high - low) * i / max(1, count - 1) for i in range(count)]
+        grids[key] = [round(value / step) * step for value in grid]
+    return grids
 
 
 class HardCapReached(Exception):
@@ -126,10 +140,12 @@ async def student(
     drive_until: float,
     interval: float,
     timeout_s: float,
+    values: dict[str, list[float]],
     log: StudentLog,
     closing: asyncio.Event,
 ) -> None:
-    """Open a session at ``start_at``, drag sliders from ``drive_from`` to ``drive_until``."""
+    """Open a session at ``start_at``, move sliders from ``drive_from`` to ``drive_until`` to
+    values drawn from ``values`` (by slider key)."""
     rng = random.Random(index)
     session = StreamlitSession(url, timeout_s=timeout_s)
     await asyncio.sleep(max(0.0, start_at - time.perf_counter()))
@@ -149,18 +165,19 @@ async def student(
             if time.perf_counter() >= drive_until:
                 break
             key = "x0" if step % 2 == 0 else "v0"
-            low, high, grid = DRIVEN_SLIDERS[key]
-            value = round(rng.uniform(low, high) / grid) * grid
+            grid, now = DRIVEN_SLIDERS[key][2], session.slider_value(key)
+            value = rng.choice([v for v in values[key] if abs(v - now) > grid / 2])  # a move
             log.in_flight = True
             result = await session.set_slider(key, value)
             log.in_flight = False
             shown = session.slider_value(key)
-            if result.ok and abs(shown - value) <= grid / 2:
+            redrawn = "plotly_chart" in result.element_kinds  # the page ran, not the slider alone
+            if result.ok and redrawn and abs(shown - value) <= grid / 2:
                 log.latencies_s.append(result.latency_s)
             else:
                 log.failures.append(
-                    f"{key}={value:g}: status {result.status}, shown {shown:g}, "
-                    f"exceptions {result.exceptions}"
+                    f"{key}={value:g}: status {result.status}, shown {shown:g}, chart redrawn"
+                    f" {redrawn}, exceptions {result.exceptions}"
                 )
     except (SessionError, OSError, TimeoutError) as error:
         log.failures.append(f"{type(error).__name__}: {error}")
@@ -185,6 +202,7 @@ class Report:
 
     label: str
     sessions: int
+    values: str
     interval_s: float
     duration_s: float
     reruns_scheduled: int
@@ -205,6 +223,7 @@ class Report:
     rss_after_ttl_mb: float | None
     per_session_mb: float
     load_average: tuple[float, float, float]
+    client_cpu_percent: float
 
     @property
     def all_completed(self) -> bool:
@@ -216,7 +235,7 @@ class Report:
         ttl = "not waited" if self.rss_after_ttl_mb is None else f"{self.rss_after_ttl_mb:.1f} MB"
         lines = [
             f"== {self.label}: {self.sessions} sessions, a slider move every {self.interval_s:g} s"
-            f" each, for {self.duration_s:g} s",
+            f" each to {self.values} values, for {self.duration_s:g} s",
             f"reruns completed      {self.reruns_completed} of {self.reruns_scheduled}"
             f" ({self.reruns_per_s:.1f}/s), failures: {len(self.failures)}",
             f"latency               median {self.latency_median_s * 1e3:.0f} ms, p95"
@@ -229,7 +248,9 @@ class Report:
             f" {self.rss_sessions_open_mb:.1f} MB, peak {self.rss_peak_mb:.1f} MB,"
             f" after close {self.rss_after_close_mb:.1f} MB, after the TTL {ttl}",
             f"memory per session    {self.per_session_mb:.2f} MB",
-            "load average          " + " ".join(f"{x:.2f}" for x in self.load_average),
+            "load average          "
+            + " ".join(f"{x:.2f}" for x in self.load_average)
+            + f" (this bench's own sessions: {self.client_cpu_percent:.0f} % of one core)",
             f"verdict               {'all reruns completed' if self.all_completed else 'FAILED'}",
         ]
         lines += [f"  failure: {failure}" for failure in self.failures[:10]]
@@ -247,6 +268,8 @@ async def classroom(
     ramp: float,
     ttl: float | None,
     timeout_s: float,
+    values: str = "random",
+    choices: int = 5,
     backends: list[str] | None = None,
 ) -> Report:
     """Run the class against ``url``; ``pids`` are the server processes to watch.
@@ -280,6 +303,7 @@ async def classroom(
                 drive_until=drive_until,
                 interval=interval,
                 timeout_s=timeout_s,
+                values=slider_values(values, choices),
                 log=log,
                 closing=closing,
             )
@@ -290,12 +314,14 @@ async def classroom(
     sampler = Sampler(pids)
     sampling = asyncio.create_task(sampler.run())
     cpu_start, drive_start = cpu_seconds(pids), time.perf_counter()
+    client_cpu_start = time.process_time()
     await asyncio.sleep(max(0.0, drive_until - time.perf_counter()))
     # let the last reruns end (bounded by the rerun timeout)
     settle_until = time.perf_counter() + timeout_s
     while time.perf_counter() < settle_until and any(log.in_flight for log in logs):
         await asyncio.sleep(0.05)
     cpu_used, drive_wall = cpu_seconds(pids) - cpu_start, time.perf_counter() - drive_start
+    client_cpu = time.process_time() - client_cpu_start
     sampling.cancel()
     await asyncio.sleep(1.0)
     rss_open = rss_mb(pids)
@@ -326,6 +352,7 @@ async def classroom(
     return Report(
         label=label,
         sessions=sessions,
+        values=values if values == "random" else f"{choices} {values}",
         interval_s=interval,
         duration_s=duration,
         reruns_scheduled=sum(log.scheduled for log in logs),
@@ -346,6 +373,7 @@ async def classroom(
         rss_after_ttl_mb=rss_ttl,
         per_session_mb=(rss_open - rss_before) / sessions,
         load_average=os.getloadavg(),
+        client_cpu_percent=100.0 * client_cpu / drive_wall,
     )
 
 
@@ -407,6 +435,14 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
         help="server.disconnectedSessionTTL (s) for servers the bench starts; with --url, the "
         "server's own TTL to wait for (negative: do not wait)",
     )
+    parser.add_argument(
+        "--values",
+        choices=("random", "teacher"),
+        default="random",
+        help="each move goes to a random value of the slider's grid (every student's chart is "
+        "new), or to one of --choices values the teacher names (students share charts)",
+    )
+    parser.add_argument("--choices", type=int, default=5, help="values per slider (teacher)")
     parser.add_argument("--timeout", type=float, default=30.0, help="s one rerun may take")
     parser.add_argument("--hard-cap", type=float, help="s after which the run is ended")
     parser.add_argument("--json", type=Path, help="write the figures to this file")
@@ -448,6 +484,8 @@ def main(argv: list[str] | None = None) -> int:
         duration=args.duration,
         ramp=args.ramp,
         timeout_s=args.timeout,
+        values=args.values,
+        choices=args.choices,
     )
     try:
         if args.url:

@@ -19,12 +19,14 @@ import math
 import sys
 import threading
 import time
+from collections.abc import Callable, Hashable
 from typing import Any
 
 import numpy as np
 import streamlit as st
 
 from sdofweb.app import exports, parameters
+from sdofweb.app.charts.cache import FigureCache
 from sdofweb.app.content import guide, latex
 from sdofweb.app.derived import Derived, derived_quantities
 from sdofweb.app.parameters import QUANTITIES, Config, Preset, Quantity
@@ -33,6 +35,7 @@ from sdofweb.response import Response
 
 __all__ = [
     "CHART_CONFIG",
+    "FIGURES",
     "PAGE_FRAGMENT",
     "PAGE_LIBRARIES",
     "RELEASE_INTERVAL_S",
@@ -55,6 +58,7 @@ __all__ = [
     "regime_badges",
     "release_memory",
     "send_to_sidebar",
+    "shared_figure",
     "sidebar",
     "sidebar_stale",
     "sync_url",
@@ -839,6 +843,38 @@ def learning_aids(page_name: str) -> None:
         )
         if box.open:
             box.markdown(guide.glossary_markdown())
+
+
+#: The figures shared by every session of this process (:mod:`sdofweb.app.charts.cache`): up to
+#: 256 figures and 4 MB of their arrays' text, about 16 MB resident (195 time charts). A class on
+#: the teacher's values needs a few dozen; a class dragging sliders anywhere shares few anyway.
+FIGURES = FigureCache(max_entries=256, max_bytes=4_000_000)
+
+
+def shared_figure(name: str, inputs: Hashable, build: Callable):
+    """The figure ``build()`` makes of ``inputs``, built once for all sessions of the process.
+
+    A class opening the teacher's link draws the same charts in every session: from the second
+    session on that asks for it, they get the same object from :data:`FIGURES`, whose JSON form
+    is computed once too. Pass it to :func:`chart` (Streamlit only reads it); never change it.
+
+    Parameters
+    ----------
+    name : str
+        Names the figure among the app's shared figures, e.g. ``"time_response"``.
+    inputs : hashable
+        Everything the figure is built from: the :class:`~sdofweb.app.parameters.Config` and the
+        page's own inputs. Two requests share a figure exactly when their names and inputs are
+        equal, so nothing ``build`` uses may be left out.
+    build : callable
+        Builds the figure from ``inputs`` (called with no arguments, only when none is held).
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        The figure (a :class:`~sdofweb.app.charts.cache.SharedFigure` once shared).
+    """
+    return FIGURES.get((name, inputs), build)
 
 
 def chart(figure, *, key: str, caption: str, on_select=None) -> None:
