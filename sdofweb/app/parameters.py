@@ -719,13 +719,21 @@ def drive(config: Config) -> dict[str, float]:
     dict of str to float
         ``{"P0": ..., "omega": ...}`` in N and rad/s: the configuration's P0 if it is not 0,
         otherwise k times a static deflection of |x0|/2 (:data:`DRIVE_DEFLECTION` when x0 = 0);
-        the configuration's ω if it is above 0, otherwise :data:`DRIVE_BETA` times ωn.
+        the configuration's ω if it is above 0, otherwise :data:`DRIVE_BETA` times ωn. A force
+        or frequency made here stays within its slider's range.
+
+    Raises
+    ------
+    ValueError
+        If the configuration's P0 or ω is not a finite number.
     """
+    P0 = _checks.finite("P0", config.P0)
+    omega = _checks.finite("omega", config.omega)
     deflection = 0.5 * abs(config.x0) or DRIVE_DEFLECTION
     omega_n = config.oscillator.omega_n
     return {
-        "P0": config.P0 or config.k * deflection,
-        "omega": config.omega if config.omega > 0.0 else DRIVE_BETA * omega_n,
+        "P0": P0 or min(config.k * deflection, QUANTITIES["P0"].maximum),
+        "omega": omega if omega > 0.0 else min(DRIVE_BETA * omega_n, QUANTITIES["omega"].maximum),
     }
 
 

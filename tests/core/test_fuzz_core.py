@@ -326,6 +326,10 @@ BY_NAME.update(  # the exercises, their feedback and the shared link
         "query": st.dictionaries(st.text(max_size=5), st.text(max_size=8), max_size=3),
         "oscillator": oscillators,
         "centre": st.none() | extreme_floats,
+        "page": st.sampled_from(["time_response", "forced_vibration", "identify"]) | st.text(),
+        "chart": st.none() | st.sampled_from(["time_chart", "lag_chart"]) | st.text(max_size=12),
+        "uses": st.frozensets(st.sampled_from(["m", "k", "damping", "x0", "v0", "P0", "omega"])),
+        "link": st.sampled_from(["http://192.168.1.20:8501/time_response?m=2", ""]) | st.text(),
         "latex": st.sampled_from([r"\omega_n", r"P_0\lvert H\rvert", "c_c"]) | st.text(max_size=12),
     }
 )
