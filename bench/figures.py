@@ -79,7 +79,7 @@ def _regimes_chart() -> go.Figure:
         config.m, config.k, t=t, zetas=phenomena.REGIME_ZETAS, **kwargs
     )
     swept = phenomena.damping_regimes(
-        config.m, config.k, t=sweep.sweep_times(t), zetas=teaching.SWEEP_ZETAS, **kwargs
+        config.m, config.k, t=sweep.sweep_times(t), zetas=teaching.REGIME_SWEEP_ZETAS, **kwargs
     )
     return teaching.regimes_figure(curves, swept=swept, zeta_now=config.oscillator.zeta)
 

@@ -24,7 +24,7 @@ ui.chart(
         ),
     ),
     key="frequency_chart",
-    caption=captions.frequency_response(osc, config.omega, charts.FAMILY_ZETAS),
+    caption=captions.frequency_response(osc, config.omega, charts.FRF_FAMILY_ZETAS),
 )
 st.markdown(
     r"Steady response to $P_0\sin(\omega t)$: $x_p = \frac{P_0}{k}\,k|H|\,\sin(\omega t - \psi)$"

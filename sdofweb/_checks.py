@@ -6,7 +6,7 @@ product the formulas form stays inside float64); a quantity that must be > 0 and
 (m, k, lengths, EI, periods, ...) must also be ``>= MIN_POSITIVE`` (1e-30). Quantities that may be
 0, damping c above all, have no lower bound: subnormal damping is the undamped oscillator.
 Integer counts (harmonics, points, modes, n) are at most ``MAX_COUNT``; time and frequency arrays
-at most ``MAX_SAMPLES`` values, checked before anything is copied.
+at most ``MAX_VALUES`` values, checked before anything is copied.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from numbers import Integral, Real
 import numpy as np
 
 #: The largest number of time samples one call accepts; beyond this a call would exhaust memory.
-MAX_SAMPLES = 50_000_000
+MAX_VALUES = 50_000_000
 
 #: The largest magnitude of any physical input, in SI units (s, m, kg, N, rad/s, Pa, ...).
 MAX_MAGNITUDE = 1e30
@@ -90,14 +90,14 @@ def count(name: str, value: object, minimum: int = 0, maximum: int = MAX_COUNT) 
 
 def _number_array(name: str, values: object, what: str, *, signed: bool = False) -> np.ndarray:
     """``values`` as a float64 array in range (>= 0 unless ``signed``), its size checked first."""
-    if isinstance(values, np.ndarray) and values.size > MAX_SAMPLES:
-        raise ValueError(f"{name} must have at most {MAX_SAMPLES} values, got {values.size}")
+    if isinstance(values, np.ndarray) and values.size > MAX_VALUES:
+        raise ValueError(f"{name} must have at most {MAX_VALUES} values, got {values.size}")
     try:
         array = np.asarray(values, dtype=np.float64)
     except (TypeError, ValueError, OverflowError):
         raise ValueError(f"{name} must be {what}, got {type(values).__name__}") from None
-    if array.size > MAX_SAMPLES:
-        raise ValueError(f"{name} must have at most {MAX_SAMPLES} values, got {array.size}")
+    if array.size > MAX_VALUES:
+        raise ValueError(f"{name} must have at most {MAX_VALUES} values, got {array.size}")
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must be finite, got NaN or infinity in {name}")
     if array.size and float(np.max(np.abs(array))) > MAX_MAGNITUDE:
@@ -126,16 +126,16 @@ def time_array(t: object) -> np.ndarray:
     The size is checked before the copy, so a broadcast view of 10^12 samples is refused
     without allocating it.
     """
-    if isinstance(t, np.ndarray) and t.size > MAX_SAMPLES:
-        raise ValueError(f"t must have at most {MAX_SAMPLES} samples, got {t.size}")
+    if isinstance(t, np.ndarray) and t.size > MAX_VALUES:
+        raise ValueError(f"t must have at most {MAX_VALUES} samples, got {t.size}")
     try:
         array = np.array(t, dtype=np.float64)  # a copy: results make it read-only
     except (TypeError, ValueError, OverflowError):
         raise ValueError(f"t must be a 1-D array of numbers, got {type(t).__name__}") from None
     if array.ndim != 1:
         raise ValueError(f"t must be one-dimensional, got an array of shape {array.shape}")
-    if array.size > MAX_SAMPLES:
-        raise ValueError(f"t must have at most {MAX_SAMPLES} samples, got {array.size}")
+    if array.size > MAX_VALUES:
+        raise ValueError(f"t must have at most {MAX_VALUES} samples, got {array.size}")
     if not np.all(np.isfinite(array)):
         raise ValueError("t must be finite, got NaN or infinity in t")
     if array.size and array.min() < 0.0:

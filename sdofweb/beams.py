@@ -354,8 +354,8 @@ def _positions(beam: Beam, x: ArrayLike) -> np.ndarray:
         array = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError):
         raise ValueError(f"x must be positions in m, got {type(x).__name__}") from None
-    if array.size > _checks.MAX_SAMPLES:
-        raise ValueError(f"x must have at most {_checks.MAX_SAMPLES} values, got {array.size}")
+    if array.size > _checks.MAX_VALUES:
+        raise ValueError(f"x must have at most {_checks.MAX_VALUES} values, got {array.size}")
     if not np.all(np.isfinite(array)) or (
         array.size and (array.min() < 0.0 or array.max() > beam.length)
     ):

@@ -176,7 +176,7 @@ GRID_MANTISSAS = (1.0, 1.2, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0)
 
 #: Samples per period of the fastest motion shown, and the bounds on the number of samples.
 SAMPLES_PER_PERIOD = 60
-MIN_SAMPLES, MAX_SAMPLES = 501, 2001
+CHART_MIN_SAMPLES, CHART_MAX_SAMPLES = 501, 2001
 
 
 @functools.cache  # a few quantities, each asked for on every rerun
@@ -447,7 +447,7 @@ class Config:
         -------
         numpy.ndarray
             About :data:`SAMPLES_PER_PERIOD` samples per period of max(ωn, ω), at least
-            :data:`MIN_SAMPLES` and at most :data:`MAX_SAMPLES` points.
+            :data:`CHART_MIN_SAMPLES` and at most :data:`CHART_MAX_SAMPLES` points.
         """
         return np.linspace(0.0, self.duration, self.sample_count())
 
@@ -464,8 +464,8 @@ class Config:
         -------
         int
             ceil(:data:`SAMPLES_PER_PERIOD` × duration × max(ωn, ω) / 2π) + 1, within
-            :data:`MIN_SAMPLES` … :data:`MAX_SAMPLES` (duration in s, ωn and ω in rad/s; ω only
-            when a force acts).
+            :data:`CHART_MIN_SAMPLES` … :data:`CHART_MAX_SAMPLES` (duration in s, ωn and ω in
+            rad/s; ω only when a force acts).
 
         Raises
         ------
@@ -474,7 +474,11 @@ class Config:
         """
         duration, fastest = self._span()
         periods = duration * fastest / (2.0 * math.pi)
-        return int(np.clip(math.ceil(SAMPLES_PER_PERIOD * periods) + 1, MIN_SAMPLES, MAX_SAMPLES))
+        return int(
+            np.clip(
+                math.ceil(SAMPLES_PER_PERIOD * periods) + 1, CHART_MIN_SAMPLES, CHART_MAX_SAMPLES
+            )
+        )
 
     def samples_per_period(self) -> float:
         """Samples per period of the fastest motion; below about 10 the drawn curve aliases.

@@ -74,11 +74,11 @@ def _harmonics(period: float, harmonics: int) -> tuple[float, np.ndarray]:
 
 
 def _time_harmonic_grid(t: ArrayLike, orders: np.ndarray) -> np.ndarray:
-    """``t`` checked, and refused if the (times × harmonics) grid passes MAX_SAMPLES values."""
+    """``t`` checked, and refused if the (times × harmonics) grid passes MAX_VALUES values."""
     t = _checks.time_array(t)
-    if t.size * orders.size > _checks.MAX_SAMPLES:
+    if t.size * orders.size > _checks.MAX_VALUES:
         raise ValueError(
-            f"t and harmonics must give at most {_checks.MAX_SAMPLES} samples × harmonics, "
+            f"t and harmonics must give at most {_checks.MAX_VALUES} samples × harmonics, "
             f"got {t.size} × {orders.size}"
         )
     return t

@@ -95,11 +95,11 @@ def _frequency_data(osc: Oscillator, omega: float) -> list[dict]:
 def test_family_is_the_papers_fig_7_1():
     data = _frequency_data(Oscillator(m=1.0, c=0.2, k=1.0), 1.0)
     family = [trace for trace in data if trace.get("legendgroup") == "family"]
-    assert len(family) == 2 * len(charts.FAMILY_ZETAS)
+    assert len(family) == 2 * len(charts.FRF_FAMILY_ZETAS)
     beta, gain = trace_xy(family[0])  # ζ = 0.1
     assert beta[0] == pytest.approx(0.1) and beta[-1] == pytest.approx(10.0)
     assert gain.max() == pytest.approx(1.0 / (2 * 0.1 * math.sqrt(0.99)), rel=0.01, abs=0)
-    for trace in family[len(charts.FAMILY_ZETAS) :]:  # every phase curve passes 90° at β = 1
+    for trace in family[len(charts.FRF_FAMILY_ZETAS) :]:  # every phase curve passes 90° at β = 1
         beta, lag = trace_xy(trace)
         assert np.interp(0.0, np.log(beta), lag) == pytest.approx(90.0, abs=0.5)
         assert lag.min() >= 0.0 and lag.max() <= 180.0

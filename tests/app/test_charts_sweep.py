@@ -32,10 +32,10 @@ def test_frequency_sweep_frames_are_the_textbook_amplification_and_lag():
     assert gain_trace["name"].startswith("chart slider") and gain_trace["yaxis"] == "y"
     beta = decode(gain_trace["x"]).astype(float)
     slider = spec["layout"]["sliders"][0]
-    assert [s["label"] for s in slider["steps"]] == [f"{z:g}" for z in charts.SWEEP_ZETAS]
-    assert slider["active"] == charts.SWEEP_ZETAS.index(0.1)
+    assert [s["label"] for s in slider["steps"]] == [f"{z:g}" for z in charts.FRF_SWEEP_ZETAS]
+    assert slider["active"] == charts.FRF_SWEEP_ZETAS.index(0.1)
     assert slider["currentvalue"]["suffix"] == "; sidebar ζ = 0.125 (in the link)"
-    for i, zeta in enumerate(charts.SWEEP_ZETAS):
+    for i, zeta in enumerate(charts.FRF_SWEEP_ZETAS):
         frame = spec["frames"][i]
         assert frame["name"] == f"zeta {i}"
         assert frame["traces"] == [len(spec["data"]) - 2, len(spec["data"]) - 1]
@@ -54,17 +54,17 @@ def test_regimes_sweep_frames_by_hand():
     t = np.linspace(0.0, 1.4, 501)  # Fig. 5.2: m = 2 kg, k = 288 N/m, ωn = 12 rad/s
     curves = phenomena.damping_regimes(2.0, 288.0, x0=0.1, v0=0.0, t=t)
     swept = phenomena.damping_regimes(
-        2.0, 288.0, x0=0.1, v0=0.0, t=sweep.sweep_times(t), zetas=ct.SWEEP_ZETAS
+        2.0, 288.0, x0=0.1, v0=0.0, t=sweep.sweep_times(t), zetas=ct.REGIME_SWEEP_ZETAS
     )
     spec = spec_of(ct.regimes_figure(curves, swept=swept, zeta_now=1.0))
     slider = spec["layout"]["sliders"][0]
-    assert slider["active"] == ct.SWEEP_ZETAS.index(1.0)
+    assert slider["active"] == ct.REGIME_SWEEP_ZETAS.index(1.0)
     tt, _ = trace_xy(spec["data"][-1])
-    critical = frame_y(spec, ct.SWEEP_ZETAS.index(1.0))
+    critical = frame_y(spec, ct.REGIME_SWEEP_ZETAS.index(1.0))
     assert_allclose(
         critical, 0.1 * (1 + 12 * tt) * np.exp(-12 * tt), atol=1e-7
     )  # x0(1 + ωn t)e^−ωn t
-    undamped = frame_y(spec, ct.SWEEP_ZETAS.index(0.0))
+    undamped = frame_y(spec, ct.REGIME_SWEEP_ZETAS.index(0.0))
     assert_allclose(undamped, 0.1 * np.cos(12 * tt), atol=1e-7)
     # The displacement axis holds every swept curve.
     assert spec["layout"]["yaxis"]["range"][1] >= 0.1

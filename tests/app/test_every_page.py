@@ -72,7 +72,7 @@ def test_page_survives_a_hostile_link(page):
 #: LaTeX names (checked by test_derived_table_html_is_subscripts_only).
 RAW_HTML_SITES = {
     ("sdofweb/app/ui/shell.py", "st.html("): 1,
-    ("sdofweb/app/ui/__init__.py", "unsafe_allow_html"): 1,
+    ("sdofweb/app/ui/_chrome.py", "unsafe_allow_html"): 1,
 }
 
 

@@ -271,6 +271,6 @@ def test_time_grid_resolves_the_fastest_motion():
     assert t[0] == 0.0 and t[-1] == config.duration
     assert config.samples_per_period() >= parameters.SAMPLES_PER_PERIOD
     fast = dataclasses.replace(config, P0=1.0, omega=100.0)
-    assert fast.sample_count() == parameters.MAX_SAMPLES
+    assert fast.sample_count() == parameters.CHART_MAX_SAMPLES
     expected = 2000 / (20.0 * 100 / (2 * math.pi))
     assert fast.samples_per_period() == pytest.approx(expected, rel=1e-12, abs=0.0)

@@ -1,4 +1,4 @@
-"""ui.release_memory: the app's periodic garbage collection, which production otherwise lacks."""
+"""release_memory: the app's periodic garbage collection, which production otherwise lacks."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import weakref
 
 import pytest
 
-from sdofweb.app import ui
+from sdofweb.app.ui import _process as ui
 
 
 class Node:

@@ -11,7 +11,7 @@ The contract: a call returns finite numbers (no NaN or infinity anywhere in the 
 where the docstring promises an infinity: ``ALLOWED_INFINITIES``; a NaN never) or raises
 ValueError. numpy warnings are errors (``error::RuntimeWarning`` in pyproject.toml), so a silent
 overflow fails.
-The size limit ``sdofweb._checks.MAX_SAMPLES`` is tested by lowering it, never by allocating it.
+The size limit ``sdofweb._checks.MAX_VALUES`` is tested by lowering it, never by allocating it.
 
 A wider search than CI's: ``SDOFWEB_FUZZ_SCALE=30`` multiplies every example count by 30, and
 ``SDOFWEB_FUZZ_SEED=N`` draws from seed N instead of the derandomised default (the profile in
@@ -1026,7 +1026,7 @@ LIMITED = [
 
 @pytest.mark.parametrize(("name", "call"), LIMITED, ids=[name for name, _ in LIMITED])
 def test_more_samples_than_the_limit_is_a_value_error(monkeypatch, name, call):
-    monkeypatch.setattr(_checks, "MAX_SAMPLES", 1000)
+    monkeypatch.setattr(_checks, "MAX_VALUES", 1000)
     call(np.linspace(0.0, 1.0, 1000))  # at the limit: fine
     with pytest.raises(ValueError, match="at most 1000"):
         call(np.linspace(0.0, 1.0, 1001))

@@ -25,10 +25,10 @@ from sdofweb.transmissibility import transmissibility, unbalance_ratio
 
 __all__ = [
     "FORCED_SWEEP_SAMPLES",
+    "REGIME_SWEEP_ZETAS",
     "RESONANCE_BAND",
     "SMOOTH_SAMPLES",
     "SWEEP_BETAS",
-    "SWEEP_ZETAS",
     "TRANSMISSIBILITY_POINTS",
     "base_excitation_figure",
     "decrement_figure",
@@ -59,7 +59,7 @@ def _on_time_axis(trace: dict, t: np.ndarray) -> dict:
 
 
 #: Damping ratios the regimes figure's chart slider steps through.
-SWEEP_ZETAS = (
+REGIME_SWEEP_ZETAS = (
     0.0,
     0.05,
     0.1,
@@ -129,8 +129,8 @@ def regimes_figure(
     curves : sequence of RegimeCurve
         From :func:`sdofweb.phenomena.damping_regimes`; each legend names its regime, ζ and c.
     swept : sequence of RegimeCurve, optional
-        The same system at each ζ of :data:`SWEEP_ZETAS`, on evenly spaced times: a chart slider
-        then steps a dotted curve through them in the browser (frames ``"zeta i"``).
+        The same system at each ζ of :data:`REGIME_SWEEP_ZETAS`, on evenly spaced times: a chart
+        slider then steps a dotted curve through them in the browser (frames ``"zeta i"``).
     zeta_now : float, optional
         The sidebar's ζ: its curve among ``curves`` is drawn thicker, its legend entry starts
         "this system"; the slider starts at the nearest step and its read-out names it.
@@ -178,7 +178,7 @@ def regimes_figure(
     layout["sliders"] = [
         sweep.slider(
             "zeta",
-            SWEEP_ZETAS,
+            REGIME_SWEEP_ZETAS,
             active=active,
             symbol="ζ",
             sidebar_value=zeta_now if zeta_now is not None else zetas[active],

@@ -1,0 +1,24 @@
+"""The session-state keys the app's Streamlit pieces share (all start ``_sdofweb_``, so they never
+meet a widget's key)."""
+
+__all__ = [
+    "GUIDE_SEEN",
+    "IGNORED",
+    "LAST_PAGE",
+    "NOTICE",
+    "PAGE",
+    "PAGE_USES",
+    "READY",
+    "SIDEBAR_STALE",
+    "WRITTEN",
+]
+
+READY = "_sdofweb_ready"  # the URL has been read into the sidebar
+IGNORED = "_sdofweb_ignored"  # the link's values that were ignored, to say so once
+NOTICE = "_sdofweb_notice"  # a note for the top of the page, shown once
+WRITTEN = "_sdofweb_written"  # the query the sidebar last wrote into the URL
+GUIDE_SEEN = "_sdofweb_guide_seen"
+LAST_PAGE = "_sdofweb_last_page"
+PAGE = "_sdofweb_page"  # the URL path of the page shown (for the names of downloads)
+PAGE_USES = "_sdofweb_page_uses"  # the sidebar controls it uses
+SIDEBAR_STALE = "_sdofweb_sidebar_stale"
