@@ -1,12 +1,15 @@
 """Shared test configuration: a marker per test folder, and a derandomised hypothesis profile so
-that CI failures reproduce.
+that CI failures reproduce (``--hypothesis-profile=fast`` draws a tenth of the examples).
 
 The folders follow the code: ``core`` (numpy/scipy only), ``app`` (the app layer, pages under
 AppTest), ``browser`` (headless Chromium) and ``deploy`` (nginx, the load bench). Each test gets
 its folder's marker, and each module's doctests that of its layer, so ``python -m pytest -m core``
-runs the core alone.
+runs the core alone. On an install of the core alone (numpy and scipy, with pytest, hypothesis and
+mpmath: no Streamlit, no Plotly), the app's folders and the app layer's doctests are not
+collected, so ``python -m pytest -m core`` runs there too.
 """
 
+import importlib.util
 from pathlib import Path
 
 import pytest
@@ -27,6 +30,29 @@ def _folder(path: Path) -> str:
     return folder
 
 
+APP_INSTALLED = all(importlib.util.find_spec(name) for name in ("streamlit", "plotly"))
+NEEDS_THE_APP = (TESTS / "app", TESTS / "browser", TESTS / "deploy", PACKAGE / "app")
+
+
+class _WithoutTheApp:
+    """Leaves out what needs the app extra when it is not installed. A plugin, not a conftest
+    hook: a conftest's collection hooks apply to its own folder only, and the app layer's
+    doctests are collected from ``sdofweb/app``."""
+
+    @staticmethod
+    def pytest_ignore_collect(collection_path: Path) -> bool | None:
+        path = collection_path.resolve()
+        if any(path.is_relative_to(folder) for folder in NEEDS_THE_APP):
+            return True
+        return None  # pytest decides
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Without Streamlit and Plotly, collect the core's tests only."""
+    if not APP_INSTALLED:
+        config.pluginmanager.register(_WithoutTheApp(), "sdofweb-without-the-app")
+
+
 def pytest_collection_modifyitems(config, items):
     """Mark each test with its folder (doctests with their module's layer)."""
     for item in items:
@@ -37,9 +63,11 @@ settings.register_profile(
     "sdofweb",
     derandomize=True,
     deadline=None,
-    max_examples=200,
+    max_examples=200,  # the fuzz tests scale theirs by the loaded profile's share of it
     suppress_health_check=[HealthCheck.too_slow],
 )
+# A tenth of the examples, for a quick run while working: --hypothesis-profile=fast
+settings.register_profile("fast", settings.get_profile("sdofweb"), max_examples=20)
 settings.load_profile("sdofweb")
 
 _ACCURACY_LINES = pytest.StashKey[list[str]]()

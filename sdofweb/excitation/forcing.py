@@ -196,6 +196,7 @@ def impulse_force(t: ArrayLike, *, area: float, time: float = 0.0, width: float 
     Returns
     -------
     Forcing
+        The force on ``t``: values in N before and after each sample, and the impulses in N·s.
 
     Raises
     ------
@@ -378,6 +379,7 @@ def random_force(t: ArrayLike, *, rms: float, bandwidth: float, seed: int = 0) -
     Returns
     -------
     RandomForcing
+        The realisation on ``t`` in N, with the rms, bandwidth and seed that made it.
 
     Raises
     ------

@@ -99,6 +99,7 @@ def square_wave_series(*, amplitude: float, period: float, harmonics: int) -> Fo
     Returns
     -------
     FourierSeries
+        The series: fundamental ω in rad/s, coefficients in N of orders 1 … harmonics (even: 0).
 
     Raises
     ------
@@ -126,6 +127,7 @@ def sawtooth_series(*, amplitude: float, period: float, harmonics: int) -> Fouri
     Returns
     -------
     FourierSeries
+        The series: fundamental ω in rad/s and its coefficients in N of orders 1 … harmonics.
 
     Raises
     ------

@@ -30,7 +30,7 @@ from sdofweb.frequency import RESONANCE_ULPS
 EPS = np.finfo(np.float64).eps
 TOLERANCE = 1e-12  # worst normwise relative error allowed against the reference, in any case
 # Each case is also held to what float64 achieves on it: sin, cos and exp of a rounded phase Ωt
-# err by about ε Ωt (DESIGN.md §3), so the floor of a response y is
+# err by about ε Ωt (the floor of float64 itself), so the floor of a response y is
 # ε max_t (1 + Ωt)|y(t)| / max_t |y(t)| normwise, Ω = max(ωn, ω) (phase_floor). Measured here
 # (2 cores, numpy 2.4.6): worst error / floor 1.9 total, 2.2 steady, 2.6 transient, 0.83 in the
 # near-resonance branch (ζ <= 1e-10, β within 1e-9 of 1), with medians 0.2 to 0.5. PHASE_ROUNDINGS

@@ -1,4 +1,5 @@
-"""The figures of the source paper (DESIGN.md section 4), checked against the paper's own formulas.
+"""The figures of the source paper (the presets of ``sdofweb.app.parameters`` draw them), checked
+against the paper's own formulas.
 
 Each formula the paper prints or codes is written here by hand, as the paper has it, and evaluated
 either in 60-digit mpmath (v and a by ``mpmath.diff`` of the paper's x) or, for the paper's MATLAB

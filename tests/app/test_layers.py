@@ -1,4 +1,4 @@
-"""The layering of DESIGN.md section 1, held by the import-linter contracts in pyproject.toml: the
+"""The layering of docs/architecture.md, held by the import-linter contracts in pyproject.toml: the
 core never imports the app layer, only the app's ui imports Streamlit, only its charts import
 Plotly, and nothing below the ui imports it."""
 
