@@ -13,8 +13,10 @@ from sdofweb.oscillator import Oscillator
 
 shell.ensure()
 
-KINDS = ("step", "impulse", "rectangular pulse", "ramp", "square wave", "sawtooth", "harmonic")
-KINDS += ("random",)
+KINDS = (
+    *("step", "impulse", "rectangular pulse", "ramp", "square wave", "sawtooth", "harmonic"),
+    "random",
+)
 RANDOM_SAMPLES = 2**14  # record length; 2.5 samples per cycle of the band edge, ≥ 20 per period
 SERIES = {"square wave": ex.square_wave_series, "sawtooth": ex.sawtooth_series}
 LABELS = {"impulse": "impulse I (N·s)", "ramp": "slope (N/s)"}

@@ -63,7 +63,7 @@ if omega == 0.0:
     st.info("Set a forcing frequency ω > 0 in the sidebar to see c_eq and the hysteresis loop.")
     st.stop()
 P0 = config.P0 if config.P0 > 0.0 else 1.0
-at_omega = hysteretic.hysteretic_receptance(m=m, k=k, eta=eta, omega=omega)
+at_omega = complex(hysteretic.hysteretic_receptance(m=m, k=k, eta=eta, omega=omega))
 c_eq = float(hysteretic.hysteretic_equivalent_damping(k=k, eta=eta, omega=omega))
 columns = st.columns(4)
 columns[0].metric("c_eq = ηk/ω", f"{c_eq:.4g} N·s/m")
@@ -80,7 +80,7 @@ try:
             label,
             hysteretic.damping_loop(
                 k=k,
-                amplitude=P0 * abs(frequency_response(viscous, omega)),
+                amplitude=P0 * abs(complex(frequency_response(viscous, omega))),
                 omega=omega,
                 c=viscous.c,
             ),

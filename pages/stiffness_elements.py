@@ -20,6 +20,7 @@ inputs, results = st.columns([0.42, 0.58], gap="large")
 with inputs:
     entries = ui_models.element_entries()
 name = entries.name
+model: el.ElementModel | None
 with results:
     try:
         model, section = entries.build()
