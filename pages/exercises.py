@@ -3,6 +3,7 @@ within a tolerance, hints that name the usual mistakes, then the worked solution
 
 import streamlit as st
 
+from sdofweb.app.content.exercises import WORKING_FIGURES
 from sdofweb.app.ui import exercise as exercise_ui
 from sdofweb.app.ui import shell
 
@@ -10,7 +11,8 @@ shell.ensure()
 
 st.title("Exercises: predict, then check")
 st.markdown(
-    "Work the answer out on paper, type it, then check it. A wrong answer gets a hint; the worked "
+    f"Work the answer out on paper, keeping {WORKING_FIGURES} significant figures or more in every "
+    "step, type it, then check it. A wrong answer gets a hint; the worked "
     "solution and the chart open when you are right, when you ask after a try, or after three "
     "tries. The seed makes your system: the same seed always gives the same numbers, and the link "
     "in the address bar opens this exercise with this seed anywhere. The sidebar's system is not "

@@ -182,7 +182,9 @@ def mistaken(exercise: exercises.Exercise) -> list[tuple[int, str, mp.mpf]]:
         m, k, c = read(q, "m", "kg"), read(q, "k", "N/m"), read(q, "c", "N·s/m")
         P0, omega = _forcing(q)
         omega_n, zeta = mp.sqrt(k / m), c / (2 * mp.sqrt(k * m))
-        beta, beta_d = omega / omega_n, omega / (omega_n * mp.sqrt(1 - zeta**2))
+        # β = ω/ωd for ω/ωn is not a listed mistake: it moves β by about ζ²/2, inside the
+        # rounding of 3-figure work for most damping ratios drawn
+        beta = omega / omega_n
 
         def amplitude_mm(ratio, damping):
             return 1000 * P0 / k / mp.sqrt((1 - ratio**2) ** 2 + (2 * damping * ratio) ** 2)
@@ -194,12 +196,13 @@ def mistaken(exercise: exercises.Exercise) -> list[tuple[int, str, mp.mpf]]:
             (0, "static deflection only", 1000 * P0 / k),
             (0, "metres for millimetres", amplitude_mm(beta, zeta) / 1000),
             (0, "c for ζ", amplitude_mm(beta, c)),
-            (0, "damped for natural frequency", amplitude_mm(beta_d, zeta)),
             (0, "damping left out", 1000 * P0 / k / abs(1 - beta**2)),
             (1, "radians for degrees", mp.atan2(2 * zeta * beta, 1 - beta**2)),
             (1, "c for ζ", lag_deg(beta, c)),
-            (1, "damped for natural frequency", lag_deg(beta_d, zeta)),
-            (1, "atan for atan2", mp.degrees(mp.atan(2 * zeta * beta / (1 - beta**2)))),
+            # atan is atan2 below resonance: a mistake only above it
+            *[(1, "atan for atan2", mp.degrees(mp.atan(2 * zeta * beta / (1 - beta**2))))][
+                : int(beta > 1)
+            ],
         ]
     if kind == "beat_period":
         m, k = read(q, "m", "kg"), read(q, "k", "N/m")
@@ -251,7 +254,7 @@ def test_decrement_peaks_are_the_exact_crests_of_the_free_decay(seed):
 
 
 @pytest.mark.parametrize("kind", KINDS)
-def test_right_is_called_right_and_five_percent_off_wrong(kind):
+def test_right_within_the_tolerance_and_wrong_just_outside_it(kind):
     for seed in SEEDS:
         for answer in make_exercise(kind, seed).answers:
             if answer.choices:
@@ -260,21 +263,13 @@ def test_right_is_called_right_and_five_percent_off_wrong(kind):
                     answer.check(other) for other in answer.choices if other != answer.value
                 )
                 continue
-            value = answer.value
-            assert (
-                answer.check(value) and answer.check(value * 1.009) and answer.check(value * 0.991)
-            )
-            off = max(0.05 * abs(value), 2.0 * answer.absolute_tolerance)
-            assert not answer.check(value + off) and not answer.check(value - off)
+            value, tolerance = float(answer.value), answer.tolerance
+            assert 0.0 < tolerance <= exercises.MAX_TOLERANCE
+            inside, outside = value * 0.999 * tolerance, value * 1.001 * tolerance
+            assert answer.check(value) and answer.check(value + inside)
+            assert answer.check(value - inside)
+            assert not answer.check(value + outside) and not answer.check(value - outside)
             assert not answer.check(None) and not answer.check(math.nan)
-
-
-def test_the_phase_lag_accepts_half_a_degree():
-    answer = make_exercise("steady_state", 0).answers[1]
-    assert answer.unit == "°" and answer.tolerance_text == "within 1 % or 0.5°"
-    assert answer.check(answer.value + 0.49) and not answer.check(
-        answer.value + 0.51 + 0.01 * answer.value
-    )
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -310,7 +305,8 @@ SEED_40 = {
     "critical_damping": {"m": 5.1, "k": 390.0},
     "decrement": {"m": 0.67, "k": 16.0, "zeta": 0.038},
     "beat_period": {"m": 1.0, "k": 55.0, "P0": 0.91, "omega": 6.1},
-    "steady_state": {"m": 6.0, "k": 650.0, "c": 36.0, "P0": 3.2, "omega": 13.7},
+    # drawn again since: its first draw left the damping out within the rounding of 3 figures
+    "steady_state": {"m": 0.85, "k": 4.3, "c": 1.3, "P0": 0.13, "omega": 4.48},
 }
 
 
@@ -352,16 +348,17 @@ def _distinct_mistakes(exercise: exercises.Exercise):
 
 @pytest.mark.parametrize("kind", [kind for kind in KINDS if kind != "regime"])
 def test_each_usual_mistake_is_named_without_giving_the_key(kind):
-    named = set()
+    named, listed = set(), set()
     for seed in MISTAKE_SEEDS:
         exercise = make_exercise(kind, seed)
+        listed |= {name for _, name, _ in mistaken(exercise)}
         for answer, name, value in _distinct_mistakes(exercise):
             verdict = judge(answer, value)
             assert not verdict.right and verdict.mistake == name, (seed, name, verdict)
             assert f"{float(answer.value):.4g}" not in verdict.message
             assert "key" not in verdict.message and "%" not in verdict.message.replace("% s", "")
             named.add(name)
-    assert named == {name for _, name, _ in mistaken(make_exercise(kind, 0))}  # each one tried
+    assert named == listed  # each one tried
 
 
 def test_a_wrong_sign_is_named():
@@ -434,7 +431,7 @@ def answer_with(at: AppTest, exercise: exercises.Exercise, values: list) -> None
 def wrong(answer: exercises.Answer):
     if answer.choices:
         return next(choice for choice in answer.choices if choice != answer.value)
-    return repr(answer.value * 1.05 + 2.0 * answer.absolute_tolerance)
+    return repr(answer.value * (1.0 + 2.0 * answer.tolerance + 0.05))
 
 
 def shown_text(at: AppTest) -> str:

@@ -27,7 +27,7 @@ import csv
 import math
 import sys
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -41,13 +41,15 @@ __all__ = [
     "DEFAULT_SEED",
     "KINDS",
     "MAX_SEED",
+    "MAX_TOLERANCE",
     "PAGE_PATH",
-    "PHASE_TOLERANCE_DEG",
     "RANDOM_STREAMS",
     "REGIME_CHOICES",
-    "RELATIVE_TOLERANCE",
+    "ROUTE_MARGIN",
+    "SEPARATION",
     "TRIES_BEFORE_SOLUTION",
     "TWO_PI",
+    "WORKING_FIGURES",
     "Answer",
     "Exercise",
     "ExerciseQuery",
@@ -62,13 +64,25 @@ __all__ = [
     "main",
     "make_exercise",
     "parse_seeds",
+    "precision_text",
     "relative_error",
 ]
 
-#: Relative tolerance of a numeric answer (1 %).
-RELATIVE_TOLERANCE = 0.01
-#: Absolute tolerance of a phase lag in degrees: 1 % of a small angle is too tight to read off.
-PHASE_TOLERANCE_DEG = 0.5
+#: Significant figures a student keeps in every intermediate step of the textbook method; each
+#: answer's tolerance is the error that rounding to them can bring (see :func:`Answer.tolerance`).
+WORKING_FIGURES = 3
+#: Factor on the propagated rounding bound of the worked solution's route, for a student whose
+#: route rounds other intermediates (k/m or √k and √m, σ/ωn or c/c_c).
+ROUTE_MARGIN = 1.25
+#: Largest relative tolerance a seed's system is drawn with: givens for which 3-figure work
+#: could be further off than this are drawn again.
+MAX_TOLERANCE = 0.05
+#: How far apart the key and the usual mistakes must lie: their acceptance windows, each widened
+#: by this factor, do not overlap (givens for which they would are drawn again).
+SEPARATION = 1.2
+#: Draws of an exercise's givens before the last one is kept with its indistinguishable mistakes
+#: left out.
+MAX_DRAWS = 400
 #: Range in m of the cantilever exercise's static deflection (drawn again until inside).
 MIN_DEFLECTION, MAX_DEFLECTION = 0.5e-3, 30e-3
 #: The regimes a student chooses from.
@@ -82,6 +96,120 @@ TRIES_BEFORE_SOLUTION = 3
 def _spaced(unit: str) -> str:
     """The unit as written after a number: ``" mm"``, but ``"°"`` with no space."""
     return unit if unit in ("", "°") else f" {unit}"
+
+
+#: The grey text of an empty box, by the answer's unit: the form, never a number.
+_PLACEHOLDERS = {
+    "rad/s": "a number in rad/s, or with Hz after it",
+    "s": "a number in s, or with ms after it",
+    "m": "a number in m, or with mm after it",
+    "mm": "a number in mm, or with m after it",
+    "N/m": "a number in N/m, or with kN/m after it",
+    "N·s/m": "a number in N·s/m",
+    "°": "a number in degrees, or with rad after it",
+    "": "a plain number, or a per cent with %",
+}
+
+
+def _half_unit(value: float, figures: int = WORKING_FIGURES) -> float:
+    """The most that rounding ``value`` to ``figures`` significant figures can move it."""
+    if value == 0.0:
+        return 0.0
+    return 0.5 * 10.0 ** (math.floor(math.log10(abs(value))) - figures + 1)
+
+
+@dataclass(frozen=True)
+class _Worked:
+    """A number as a student works it by hand: its exact value and a bound of the error that
+    rounding every step to :data:`WORKING_FIGURES` significant figures brings (first order).
+
+    Each operation rounds its result; a given printed exactly has no error; a constant such as
+    2π is rounded too (6.28). Hand-written rather than a library's: ``uncertainties`` adds
+    standard deviations in quadrature, and a mark needs the worst case.
+    """
+
+    value: float
+    error: float = 0.0
+
+    @staticmethod
+    def rounded(value: float, error: float = 0.0) -> _Worked:
+        return _Worked(value, error + _half_unit(value))
+
+    @staticmethod
+    def _of(other: _Worked | float) -> _Worked:
+        return other if isinstance(other, _Worked) else _Worked(float(other))
+
+    def __add__(self, other: _Worked | float) -> _Worked:
+        o = self._of(other)
+        return _Worked.rounded(self.value + o.value, self.error + o.error)
+
+    def __sub__(self, other: _Worked | float) -> _Worked:
+        o = self._of(other)
+        return _Worked.rounded(self.value - o.value, self.error + o.error)
+
+    def __rsub__(self, other: float) -> _Worked:
+        return self._of(other) - self
+
+    def __mul__(self, other: _Worked | float) -> _Worked:
+        o = self._of(other)
+        error = abs(o.value) * self.error + abs(self.value) * o.error
+        return _Worked.rounded(self.value * o.value, error)
+
+    def __rmul__(self, other: float) -> _Worked:
+        return self * other
+
+    def __truediv__(self, other: _Worked | float) -> _Worked:
+        o = self._of(other)
+        error = self.error / abs(o.value) + abs(self.value) * o.error / o.value**2
+        return _Worked.rounded(self.value / o.value, error)
+
+    def __rtruediv__(self, other: _Worked | float) -> _Worked:
+        return self._of(other) / self
+
+    def __pow__(self, power: int) -> _Worked:
+        error = abs(power * self.value ** (power - 1)) * self.error
+        return _Worked.rounded(self.value**power, error)
+
+    def __abs__(self) -> _Worked:
+        return _Worked(abs(self.value), self.error)
+
+    def sqrt(self) -> _Worked:
+        root = math.sqrt(self.value)
+        return _Worked.rounded(root, self.error / (2.0 * root))
+
+    def log(self) -> _Worked:
+        return _Worked.rounded(math.log(self.value), self.error / self.value)
+
+    def scaled(self, factor: float) -> _Worked:
+        """A change of unit (m to mm): exact, not rounded again."""
+        return _Worked(self.value * factor, self.error * abs(factor))
+
+    @property
+    def relative(self) -> float:
+        return self.error / abs(self.value)
+
+
+def _angle(y: _Worked, x: _Worked) -> _Worked:
+    """atan2(y, x) in degrees as worked by hand: the angle in radians, then in degrees, rounded."""
+    radians = _Worked.rounded(
+        math.atan2(y.value, x.value),
+        (abs(x.value) * y.error + abs(y.value) * x.error) / (x.value**2 + y.value**2),
+    )
+    return radians * (180.0 / math.pi)
+
+
+_TWO_PI_WORKED = _Worked.rounded(2.0 * math.pi)
+_G_WORKED = _Worked.rounded(elements.STANDARD_GRAVITY)
+_FOUR_PI_SQUARED_WORKED = _Worked.rounded(4.0 * math.pi**2)
+
+
+def _tolerance(*routes: _Worked, extra: float = 0.0) -> float:
+    """The relative tolerance of an answer worked by ``routes``: :data:`ROUTE_MARGIN` times the
+    largest propagated bound, plus ``extra`` (an approximation's own error), rounded up to 2
+    significant digits."""
+    tolerance = ROUTE_MARGIN * max(route.relative for route in routes) + extra
+    step = 10.0 ** (math.floor(math.log10(tolerance)) - 1)
+    return float(format_number(math.ceil(tolerance / step - 1e-9) * step, 2))
 
 
 @dataclass(frozen=True)
@@ -120,8 +248,10 @@ class Answer:
         The key: a number in ``unit``, or one of ``choices``.
     choices : tuple of str
         The options of a multiple-choice answer; empty for a number.
-    absolute_tolerance : float
-        Accepted error in ``unit`` besides the relative one (0 unless stated).
+    tolerance : float
+        Accepted relative error of a number (0.012 for 1.2 %): what rounding every intermediate
+        of the textbook method to :data:`WORKING_FIGURES` significant figures can bring, times
+        :data:`ROUTE_MARGIN`, rounded up to 2 digits; 0 for a choice.
     hint : str
         Where to look when the answer is wrong and no usual mistake explains it; never the key.
     mistakes : tuple of Mistake
@@ -133,7 +263,7 @@ class Answer:
     unit: str
     value: float | str
     choices: tuple[str, ...] = ()
-    absolute_tolerance: float = 0.0
+    tolerance: float = 0.0
     hint: str = ""
     mistakes: tuple[Mistake, ...] = ()
 
@@ -155,17 +285,21 @@ class Answer:
 
     @property
     def tolerance_text(self) -> str:
-        """The tolerance as the student reads it, e.g. ``"within 1 %"``."""
+        """The tolerance as the student reads it, e.g. ``"within 1.2 %"``."""
         if self.choices:
             return "one choice"
-        text = f"within {RELATIVE_TOLERANCE:.0%}".replace("%", " %")
-        if self.absolute_tolerance:
-            text += f" or {format_number(self.absolute_tolerance)}{_spaced(self.unit)}"
-        return text
+        return f"within {format_number(100.0 * self.tolerance, 2)} %"
+
+    @property
+    def placeholder(self) -> str:
+        """The grey text of the empty box: the form of an answer and the units it may carry,
+        never a number (a number there could be near this or another seed's key)."""
+        if self.choices:
+            return ""
+        return _PLACEHOLDERS.get(self.unit, "a number")
 
     def _matches(self, given: float, target: float) -> bool:
-        allowed = max(RELATIVE_TOLERANCE * abs(target), self.absolute_tolerance)
-        return abs(given - target) <= allowed
+        return abs(given - target) <= self.tolerance * abs(target)
 
     def check(self, given: float | str | None) -> bool:
         """True when ``given`` is the key: the same choice, or a number within the tolerance.
@@ -178,7 +312,7 @@ class Answer:
         Returns
         -------
         bool
-            For a number: |given − key| <= max(1 % of |key|, ``absolute_tolerance``).
+            For a number: |given − key| <= ``tolerance`` × |key|.
         """
         if given is None:
             return False
@@ -417,6 +551,9 @@ def _natural_frequency(rng: np.random.Generator, seed: int) -> Exercise:
     k = _nice(rng, m * 4.0, m * 400.0)
     osc = Oscillator(m=m, c=0.0, k=k)
     config = Config(m=m, k=k, c=0.0, x0=0.1, v0=0.0, duration=_periods(osc, 4.0))
+    omega_n_worked = (_Worked(k) / m).sqrt()
+    period_worked = _TWO_PI_WORKED / omega_n_worked
+    period_by_root = _TWO_PI_WORKED * (_Worked(m) / k).sqrt()
     return Exercise(
         "natural_frequency",
         seed,
@@ -430,6 +567,7 @@ def _natural_frequency(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\omega_n",
                 "rad/s",
                 osc.omega_n,
+                tolerance=_tolerance(omega_n_worked),
                 hint="ωn follows from k and m alone.",
                 mistakes=(
                     _root_forgotten(k / m, "k/m", "ωn"),
@@ -450,6 +588,7 @@ def _natural_frequency(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\tau",
                 "s",
                 osc.period_n,
+                tolerance=_tolerance(period_worked, period_by_root),
                 hint="One period is one cycle of the motion, 2π radians of ωn t.",
                 mistakes=(
                     Mistake("2π forgotten", "1/ωn; one cycle is 2π radians.", 1.0 / osc.omega_n),
@@ -482,6 +621,8 @@ def _undamped_amplitude(rng: np.random.Generator, seed: int) -> Exercise:
     assert amplitude_phase is not None  # undamped: it oscillates
     amplitude, _ = amplitude_phase
     config = Config(m=m, k=k, c=0.0, x0=x0, v0=v0, duration=_periods(osc, 3.0))
+    from_blow = _Worked(v0) / (_Worked(k) / m).sqrt()
+    amplitude_worked = (_Worked(x0) ** 2 + from_blow**2).sqrt()
     return Exercise(
         "undamped_amplitude",
         seed,
@@ -496,6 +637,7 @@ def _undamped_amplitude(rng: np.random.Generator, seed: int) -> Exercise:
                 "X",
                 "m",
                 amplitude,
+                tolerance=_tolerance(amplitude_worked),
                 hint="Both the start displacement and the start velocity set the amplitude.",
                 mistakes=(
                     Mistake("v₀ left out", "|x₀| alone; the blow v₀ adds to the swing.", abs(x0)),
@@ -591,6 +733,8 @@ def _critical_damping(rng: np.random.Generator, seed: int) -> Exercise:
     osc = Oscillator(m=m, c=0.0, k=k)
     critical = osc.c_critical
     config = Config(m=m, k=k, c=critical, x0=0.1, v0=0.0, duration=_periods(osc, 2.0))
+    critical_worked = 2.0 * (_Worked(k) * m).sqrt()
+    critical_by_omega = (2.0 * _Worked(m)) * (_Worked(k) / m).sqrt()
     return Exercise(
         "critical_damping",
         seed,
@@ -604,6 +748,7 @@ def _critical_damping(rng: np.random.Generator, seed: int) -> Exercise:
                 "c_c",
                 "N·s/m",
                 critical,
+                tolerance=_tolerance(critical_worked, critical_by_omega),
                 hint="Critical damping makes the two roots of m s² + c s + k = 0 equal.",
                 mistakes=(
                     Mistake("factor 2 forgotten", "√(km); c_c is twice that.", math.sqrt(k * m)),
@@ -631,6 +776,12 @@ def _damped_vibration(rng: np.random.Generator, seed: int) -> Exercise:
     osc = Oscillator(m=m, c=c, k=k)
     config = Config(m=m, k=k, c=c, x0=0.1, v0=0.0, duration=_periods(osc, 4.0))
     omega_n, zeta, omega_d = osc.omega_n, osc.zeta, osc.omega_d
+    omega_n_worked = (_Worked(k) / m).sqrt()
+    zeta_worked = c / (2.0 * (_Worked(k) * m).sqrt())
+    decay_rate = _Worked(c) / (2.0 * m)
+    zeta_by_decay_rate = decay_rate / omega_n_worked
+    omega_d_worked = omega_n_worked * (1.0 - zeta_worked**2).sqrt()
+    omega_d_by_roots = (_Worked(k) / m - decay_rate**2).sqrt()
     return Exercise(
         "damped_vibration",
         seed,
@@ -645,6 +796,7 @@ def _damped_vibration(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\omega_n",
                 "rad/s",
                 omega_n,
+                tolerance=_tolerance(omega_n_worked),
                 hint="ωn is the frequency without damping: it follows from k and m alone.",
                 mistakes=(
                     _root_forgotten(k / m, "k/m", "ωn"),
@@ -662,6 +814,7 @@ def _damped_vibration(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\zeta",
                 "",
                 zeta,
+                tolerance=_tolerance(zeta_worked, zeta_by_decay_rate),
                 hint="ζ compares c with the critical damping c_c = 2√(km).",
                 mistakes=(
                     Mistake("c for ζ", "c itself; ζ = c/c_c is a ratio without unit.", c),
@@ -675,6 +828,7 @@ def _damped_vibration(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\omega_d",
                 "rad/s",
                 omega_d,
+                tolerance=_tolerance(omega_d_worked, omega_d_by_roots),
                 hint="Damping slows the oscillation: ωd is a little below ωn.",
                 mistakes=(
                     Mistake(
@@ -728,6 +882,15 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
     config = Config(m=m, k=k, damping_mode="zeta", zeta=zeta, x0=0.1, v0=0.0, duration=duration)
     delta = osc.log_decrement
     assert delta is not None  # ζ ≤ 0.15: underdamped
+    # the crests as printed (5 digits), each off the exact crest x0 e^(−jδ) by its printing
+    first, later = (
+        _Worked(0.1 * math.exp(-j * delta), abs(float(_n(x, 5)) - 0.1 * math.exp(-j * delta)))
+        for j, x in ((1, x1), (1 + cycles, xn))
+    )
+    delta_worked = (first / later).log() / cycles
+    zeta_worked = delta_worked / (_FOUR_PI_SQUARED_WORKED + delta_worked**2).sqrt()
+    zeta_small_damping = delta_worked / _TWO_PI_WORKED  # ζ ≈ δ/2π, off by about δ²/8π²
+    approximation = abs(delta / TWO_PI - osc.zeta) / osc.zeta
     return Exercise(
         "decrement",
         seed,
@@ -743,6 +906,7 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\delta",
                 "",
                 delta,
+                tolerance=_tolerance(delta_worked),
                 hint="δ is the natural logarithm of the ratio of two crests one cycle apart.",
                 mistakes=(
                     Mistake(
@@ -769,6 +933,7 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\zeta",
                 "",
                 osc.zeta,
+                tolerance=_tolerance(zeta_worked, zeta_small_damping, extra=approximation),
                 hint="ζ follows from δ alone.",
                 mistakes=(
                     Mistake("δ for ζ", "the decrement δ itself; ζ is smaller.", delta),
@@ -812,10 +977,16 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
         size = math.hypot(1.0 - beta**2, 2.0 * damping * beta)
         return 1000.0 * P0 / k / size, math.degrees(math.atan2(2.0 * damping * beta, 1.0 - beta**2))
 
+    beta_worked = omega / (_Worked(k) / m).sqrt()
+    zeta_worked = c / (2.0 * (_Worked(k) * m).sqrt())
+    below = 1.0 - beta_worked**2
+    across = (2.0 * zeta_worked) * beta_worked
+    amplitude_worked = (_Worked(P0) / k / (below**2 + across**2).sqrt()).scaled(1000.0)
+    lag_worked = _angle(across, below)
     with_c = amplitude_mm_and_lag(ratio, c)
-    with_damped = amplitude_mm_and_lag(omega / osc.omega_d, osc.zeta)
     c_for_zeta = "with c in place of ζ; ζ = c/(2√(km)) is a ratio, c a coefficient in N·s/m."
-    damped_for_natural = "with β = ω/ωd; β is ω over the natural frequency ωn = √(k/m)."
+    # β = ω/ωd for ω/ωn is not looked for: it moves β by about ζ²/2, within the rounding of
+    # 3-figure work for most damping ratios here (the damped vibration exercise asks ωn and ωd).
     return Exercise(
         "steady_state",
         seed,
@@ -830,6 +1001,7 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
                 "X",
                 "mm",
                 amplitude_mm,
+                tolerance=_tolerance(amplitude_worked),
                 hint="X is the static deflection P₀/k times the amplification at β = ω/ωn.",
                 mistakes=(
                     Mistake(
@@ -842,11 +1014,6 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
                     ),
                     Mistake("c for ζ", f"the amplitude {c_for_zeta}", with_c[0]),
                     Mistake(
-                        "damped for natural frequency",
-                        f"the amplitude {damped_for_natural}",
-                        with_damped[0],
-                    ),
-                    Mistake(
                         "damping left out",
                         "the undamped amplitude; the term (2ζβ)² belongs under the root.",
                         1000.0 * P0 / k / abs(1.0 - ratio**2),
@@ -858,24 +1025,21 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\psi",
                 "°",
                 lag,
-                absolute_tolerance=PHASE_TOLERANCE_DEG,
+                tolerance=_tolerance(lag_worked),
                 hint="The lag is below 90° under resonance and above 90° over it.",
                 mistakes=(
                     Mistake(
                         "radians for degrees", "ψ in radians; it is asked in degrees.", lag_rad
                     ),
                     Mistake("c for ζ", f"the lag {c_for_zeta}", with_c[1]),
-                    Mistake(
-                        "damped for natural frequency",
-                        f"the lag {damped_for_natural}",
-                        with_damped[1],
-                    ),
-                    Mistake(
-                        "atan for atan2",
-                        "atan(2ζβ/(1 − β²)), 180° off above resonance; the lag lies between 0 "
-                        "and 180°.",
-                        math.degrees(math.atan(2.0 * osc.zeta * ratio / (1.0 - ratio**2))),
-                    ),
+                    *(  # below resonance atan is atan2
+                        Mistake(
+                            "atan for atan2",
+                            "atan(2ζβ/(1 − β²)), 180° off above resonance; the lag lies between "
+                            "0 and 180°.",
+                            math.degrees(math.atan(2.0 * osc.zeta * ratio / (1.0 - ratio**2))),
+                        ),
+                    )[: ratio > 1.0],
                 ),
             ),
         ),
@@ -906,6 +1070,7 @@ def _beat_period(rng: np.random.Generator, seed: int) -> Exercise:
     omega = float(f"{osc.omega_n * (1.0 + detuning):.3g}")
     P0 = _nice(rng, 0.01 * k, 0.1 * k)
     period = phenomena.beat_period(osc, omega)
+    period_worked = _TWO_PI_WORKED / abs((_Worked(k) / m).sqrt() - omega)
     config = Config(
         m=m, k=k, c=0.0, x0=0.0, v0=0.0, P0=P0, omega=omega, duration=round(2.5 * period, 2)
     )
@@ -923,6 +1088,7 @@ def _beat_period(rng: np.random.Generator, seed: int) -> Exercise:
                 "T_b",
                 "s",
                 period,
+                tolerance=_tolerance(period_worked),
                 hint="The beats come from how fast the force drifts out of step with the free "
                 "motion: the difference of ωn and ω.",
                 mistakes=(
@@ -981,6 +1147,13 @@ def _cantilever(rng: np.random.Generator, seed: int) -> Exercise:
         deflection = elements.static_deflection(mass, k)
     omega_n = elements.natural_frequency_from_deflection(deflection)
     osc = Oscillator(m=mass, c=0.0, k=k)
+    depth = _Worked(depth_mm / 1000.0)
+    second_moment = _Worked(width_mm / 1000.0) * depth**3 / 12.0
+    length_cubed = _Worked(length) ** 3
+    k_worked = 3.0 * (second_moment * steel.youngs_modulus) / length_cubed
+    deflection_worked = _G_WORKED * mass / k_worked
+    omega_n_worked = (_G_WORKED / deflection_worked).sqrt()
+    omega_n_by_stiffness = (k_worked / mass).sqrt()
     config = Config(m=mass, k=k, c=0.0, x0=deflection, v0=0.0, duration=_periods(osc, 4.0))
     E_gpa = steel.youngs_modulus / 1e9
     return Exercise(
@@ -998,6 +1171,7 @@ def _cantilever(rng: np.random.Generator, seed: int) -> Exercise:
                 "k",
                 "N/m",
                 k,
+                tolerance=_tolerance(k_worked),
                 hint="A tip load P deflects a cantilever by P l³/(3EI).",
                 mistakes=(
                     Mistake(
@@ -1013,6 +1187,7 @@ def _cantilever(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\Delta",
                 "mm",
                 1000.0 * deflection,
+                tolerance=_tolerance(deflection_worked),
                 hint="The weight Mg deflects the spring k.",
                 mistakes=(
                     Mistake(
@@ -1026,6 +1201,7 @@ def _cantilever(rng: np.random.Generator, seed: int) -> Exercise:
                 r"\omega_n",
                 "rad/s",
                 omega_n,
+                tolerance=_tolerance(omega_n_worked, omega_n_by_stiffness),
                 hint="ωn follows from g and Δ, or from k and M.",
                 mistakes=(
                     _root_forgotten(k / mass, "k/M", "ωn"),
@@ -1086,6 +1262,76 @@ RANDOM_STREAMS: dict[str, int] = {
 MAX_SEED = 999_999
 
 
+def _crowded(answer: Answer) -> list[int]:
+    """The indices of ``answer``'s mistakes that cannot be told apart: whose acceptance window,
+    widened by :data:`SEPARATION` like every other's, overlaps the key's, the key's with its sign
+    changed, or another mistake's."""
+    key = float(answer.value)
+    points = [key, -key, *(mistake.value for mistake in answer.mistakes)]
+
+    def apart(a: float, b: float) -> bool:
+        return abs(a - b) > SEPARATION * answer.tolerance * (abs(a) + abs(b))
+
+    return [
+        index
+        for index, mistake in enumerate(answer.mistakes)
+        if not all(apart(mistake.value, other) for j, other in enumerate(points) if j != index + 2)
+    ]
+
+
+def _fair(exercise: Exercise) -> bool:
+    """Whether 3-figure work is marked within :data:`MAX_TOLERANCE` and every usual mistake can
+    be told apart from the key and from the others."""
+    return all(
+        answer.choices or (answer.tolerance <= MAX_TOLERANCE and not _crowded(answer))
+        for answer in exercise.answers
+    )
+
+
+def _told_apart(exercise: Exercise) -> Exercise:
+    """``exercise`` without the mistakes that cannot be told apart (see :func:`_crowded`)."""
+    answers = tuple(
+        replace(
+            answer,
+            mistakes=tuple(
+                mistake
+                for index, mistake in enumerate(answer.mistakes)
+                if index not in _crowded(answer)
+            ),
+        )
+        for answer in exercise.answers
+    )
+    return replace(exercise, answers=answers)
+
+
+def precision_text(exercise: Exercise) -> str:
+    """How precisely to work, and how close each number must be, for the page.
+
+    Parameters
+    ----------
+    exercise : Exercise
+        The exercise answered.
+
+    Returns
+    -------
+    str
+        E.g. ``"Keep 3 significant figures or more in every step: each number is accepted within
+        what that rounding can bring (natural frequency ωn within 0.34 %, period τ within
+        0.86 %). A decimal comma and a unit after the number are read."``
+    """
+    numbers = [answer for answer in exercise.answers if not answer.choices]
+    if not numbers:
+        return "Choose one answer."
+    each = ", ".join(
+        f"{answer.label.rsplit(' (', 1)[0]} {answer.tolerance_text}" for answer in numbers
+    )
+    return (
+        f"Keep {WORKING_FIGURES} significant figures or more in every step: each number is "
+        f"accepted within what that rounding can bring ({each}). A decimal comma and a unit "
+        "after the number are read."
+    )
+
+
 def make_exercise(kind: str, seed: int) -> Exercise:
     """Generate the exercise ``kind`` for ``seed``: the same pair always gives the same system.
 
@@ -1099,7 +1345,11 @@ def make_exercise(kind: str, seed: int) -> Exercise:
     Returns
     -------
     Exercise
-        Its numbers drawn from ``numpy.random.default_rng((RANDOM_STREAMS[kind], seed))``.
+        Its numbers drawn from ``numpy.random.default_rng((RANDOM_STREAMS[kind], seed))``, drawn
+        again from the same generator until honest 3-figure work is marked within
+        :data:`MAX_TOLERANCE` and every usual mistake lies apart from the key and from the other
+        mistakes (:data:`SEPARATION`); after :data:`MAX_DRAWS` draws the last is kept without
+        the mistakes it cannot tell apart.
 
     Raises
     ------
@@ -1115,7 +1365,11 @@ def make_exercise(kind: str, seed: int) -> Exercise:
     ):
         raise ValueError(f"seed must be an integer from 0 to {MAX_SEED}, got {seed!r}")
     rng = np.random.default_rng((RANDOM_STREAMS[kind], int(seed)))
-    return KINDS[kind][1](rng, int(seed))
+    for _ in range(MAX_DRAWS):
+        exercise = KINDS[kind][1](rng, int(seed))
+        if _fair(exercise):
+            return exercise
+    return _told_apart(exercise)
 
 
 #: The Exercises page's URL path, and its own URL parameters (``?exercise=regime&seed=3``).

@@ -4,8 +4,9 @@ the worked solution opens.
 The rules, for each exercise and seed:
 
 - an empty or unreadable box gets a short request for a number, and nothing else;
-- a check counts as a try when at least one box was read and the readable answers differ from the
-  last try counted (pressing the button twice on the same answers is one try);
+- a check counts as a try when every box was read and the answers differ from the last try
+  counted (pressing the button twice on the same answers is one try): an empty or unreadable box
+  never costs a try, whatever the other boxes hold;
 - the worked solution opens when every answer is right, when the student asks for it after a try,
   or after :data:`~sdofweb.app.content.exercises.TRIES_BEFORE_SOLUTION` tries; it then stays open.
 
@@ -140,8 +141,8 @@ class Progress:
     def check(self, exercise: Exercise, typed: Sequence[str | None]) -> None:
         """Record a press of "Check my answer" with ``typed`` in the boxes.
 
-        It counts as a try when at least one box was read and the readable answers differ from
-        the last try counted; ``solved`` is set when every answer is right.
+        It counts as a try when every box was read and the answers differ from the last try
+        counted; ``solved`` is set when every answer is right.
 
         Parameters
         ----------
@@ -160,7 +161,7 @@ class Progress:
             raise ValueError(f"typed must hold {len(exercise.answers)} answers, got {len(typed)}")
         self.typed = tuple(typed)
         values = _values(exercise, typed)
-        if any(value is not None for value in values) and values != self._last_try:
+        if all(value is not None for value in values) and values != self._last_try:
             self.tries += 1
             self._last_try = values
         if all(answer.check(value) for answer, value in zip(exercise.answers, values, strict=True)):

@@ -15,7 +15,7 @@ import streamlit as st
 
 from sdofweb.app import charts
 from sdofweb.app.content import exercises
-from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise
+from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise, precision_text
 from sdofweb.app.content.feedback import Progress, assess
 from sdofweb.app.ui import chart
 
@@ -25,14 +25,6 @@ _CHOICE = "_exercise_choice"  # (kind, seed) last shown, for a return to the pag
 _WRITTEN = "_exercise_written"  # the exercise and seed parameters the page last put in the URL
 _PROGRESS = "_exercise_progress"  # (kind, seed) → Progress
 _ICONS = {"right": ":material/check_circle:", "wrong": ":material/cancel:"}
-_PLACEHOLDERS = {
-    "rad/s": "e.g. 7.3 or 1.16 Hz",
-    "s": "e.g. 0.86 or 860 ms",
-    "m": "e.g. 0,125 or 125 mm",
-    "mm": "e.g. 14 or 0.014 m",
-    "°": "e.g. 44 or 0.77 rad",
-    "": "e.g. 0.05 or 5 %",
-}
 
 
 def choose_exercise() -> Exercise:
@@ -111,23 +103,22 @@ def answer_form(exercise: Exercise) -> Progress:
             if answer.choices:
                 typed.append(st.radio(answer.label, answer.choices, index=None, key=key))
             else:
-                placeholder = _PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
-                typed.append(st.text_input(answer.label, key=key, placeholder=placeholder))
-        st.caption(
-            "A number is right within 1 % of the key (a phase lag within 1 % or 0.5°). A decimal "
-            "comma and a unit after the number are read."
-        )
+                typed.append(st.text_input(answer.label, key=key, placeholder=answer.placeholder))
+        st.caption(precision_text(exercise))
         if st.form_submit_button("Check my answer", type="primary", key=f"check-{stem}"):
             progress.check(exercise, typed)
     if progress.typed is None:
         return progress
-    for line in assess(exercise, progress.typed, revealed=progress.solution_open):
+    lines = assess(exercise, progress.typed, revealed=progress.solution_open)
+    for line in lines:
         if line.kind == "request":
             st.warning(line.text, icon=":material/edit:")
             continue
         (st.success if line.kind == "right" else st.error)(line.text, icon=_ICONS[line.kind])
         if line.note:
             st.caption(line.note)
+    if any(line.kind == "request" for line in lines) and not progress.solution_open:
+        st.caption("Not counted as a try: a check counts once every box holds a number.")
     if not progress.solution_open and progress.tries:
         left = TRIES_BEFORE_SOLUTION - progress.tries
         st.caption(
