@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import parameters
-from sdofweb.app.content import exercises
+from sdofweb.app.content import exercises, feedback
 from sdofweb.app.content.exercises import KINDS, judge, make_exercise
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -724,3 +724,166 @@ def test_relative_error_of_a_non_finite_number_is_refused_by_name(given, key, na
     # (−0 − inf)/inf was NaN
     with pytest.raises(ValueError, match=f"{name} must be finite"):
         exercises.relative_error(given, key)
+
+
+# Marking fairly, over a few hundred seeds of every exercise.
+
+#: Seeds on which the marking properties are held.
+FAIR_SEEDS = range(300)
+NUMERIC_KINDS = [kind for kind in KINDS if kind != "regime"]
+
+
+@pytest.mark.parametrize("kind", NUMERIC_KINDS)
+def test_no_usual_mistake_is_marked_right_and_each_is_named_as_itself(kind):
+    """Each usual mistake, computed here from the printed numbers by the wrong formula, is wrong
+    and recognised as itself, not as another mistake, on every seed."""
+    for seed in FAIR_SEEDS:
+        exercise = make_exercise(kind, seed)
+        for index, name, value in mistaken(exercise):
+            answer = exercise.answers[index]
+            verdict = judge(answer, float(value))
+            assert not verdict.right, (seed, name, float(value), answer.value)
+            assert verdict.mistake == name, (seed, name, verdict.mistake)
+
+
+def three_figures(value) -> float:
+    """``value`` rounded to 3 significant figures, as a student writes each step."""
+    return float(f"{float(value):.3g}")
+
+
+def honest_work(exercise: exercises.Exercise) -> list[list[float]]:
+    """Each answer worked from the printed numbers by the textbook's routes, every intermediate
+    (2π, g and 4π² too) rounded to 3 significant figures: the answers by each route."""
+    r, q, kind = three_figures, exercise.question, exercise.kind
+    two_pi = r(2 * math.pi)
+
+    def num(name: str, unit: str) -> float:
+        return float(read(q, name, unit))
+
+    if kind == "natural_frequency":
+        m, k = num("m", "kg"), num("k", "N/m")
+        omega_n = r(math.sqrt(r(k / m)))
+        return [[omega_n], [r(two_pi / omega_n), r(two_pi * r(math.sqrt(r(m / k))))]]
+    if kind == "critical_damping":
+        m, k = num("m", "kg"), num("k", "N/m")
+        omega_n = r(math.sqrt(r(k / m)))
+        return [[r(2 * r(math.sqrt(r(k * m)))), r(r(2 * m) * omega_n)]]
+    if kind == "undamped_amplitude":
+        m, k, x0, v0 = num("m", "kg"), num("k", "N/m"), num("x₀", "m"), num("v₀", "m/s")
+        from_blow = r(v0 / r(math.sqrt(r(k / m))))
+        return [[r(math.sqrt(r(r(x0**2) + r(from_blow**2))))]]
+    if kind == "damped_vibration":
+        m, k, c = num("m", "kg"), num("k", "N/m"), num("c", "N·s/m")
+        omega_n = r(math.sqrt(r(k / m)))
+        sigma = r(c / r(2 * m))
+        zetas = [r(c / r(2 * r(math.sqrt(r(k * m))))), r(sigma / omega_n)]
+        omega_d = [r(omega_n * r(math.sqrt(r(1 - r(zetas[0] ** 2)))))]
+        omega_d.append(r(math.sqrt(r(r(k / m) - r(sigma**2)))))
+        return [[omega_n], zetas, omega_d]
+    if kind == "decrement":
+        cycles, first, later = _decrement_reading(q)
+        delta = r(r(math.log(r(float(first) / float(later)))) / cycles)
+        exact = r(delta / r(math.sqrt(r(r(4 * math.pi**2) + r(delta**2)))))
+        return [[delta], [exact, r(delta / two_pi)]]  # ζ ≈ δ/2π for small damping
+    if kind == "steady_state":
+        m, k, c = num("m", "kg"), num("k", "N/m"), num("c", "N·s/m")
+        P0, omega = (float(v) for v in _forcing(q))
+        beta = r(omega / r(math.sqrt(r(k / m))))
+        zeta = r(c / r(2 * r(math.sqrt(r(k * m)))))
+        below, across = r(1 - r(beta**2)), r(r(2 * zeta) * beta)
+        amplitude = 1000 * r(r(P0 / k) / r(math.sqrt(r(r(below**2) + r(across**2)))))
+        lag = r(math.degrees(math.atan2(across, below)))  # a calculator in degrees
+        by_tangent = r(math.degrees(math.atan(r(across / below))))
+        if below < 0:
+            by_tangent = r(by_tangent + 180)
+        return [[amplitude], [lag, by_tangent]]
+    if kind == "beat_period":
+        m, k = num("m", "kg"), num("k", "N/m")
+        omega = float(re.search(r"sin\(([\d.e-]+) t\)", q).group(1))
+        return [[r(two_pi / r(abs(r(math.sqrt(r(k / m))) - omega)))]]
+    if kind == "cantilever":
+        E = num("E", "GPa") * 1e9
+        length, M = num("l", "m"), num("M", "kg")
+        b, h = num("b", "mm") / 1000, num("h", "mm") / 1000
+        second_moment = r(r(b * r(h**3)) / 12)
+        k = r(r(3 * r(E * second_moment)) / r(length**3))
+        deflection = r(r(M * r(9.80665)) / k)
+        return [
+            [k],
+            [1000 * deflection],
+            [r(math.sqrt(r(r(9.80665) / deflection))), r(math.sqrt(r(k / M)))],
+        ]
+    raise AssertionError(kind)
+
+
+@pytest.mark.parametrize("kind", NUMERIC_KINDS)
+def test_honest_three_figure_work_is_accepted(kind):
+    for seed in FAIR_SEEDS:
+        exercise = make_exercise(kind, seed)
+        for answer, routes in zip(exercise.answers, honest_work(exercise), strict=True):
+            for worked in routes:
+                assert answer.check(worked), (seed, answer.label, worked, answer.value)
+
+
+def test_the_phase_lag_tolerance_is_relative():
+    """0.5° either side was ±14 % at ψ = 3.58°: the window is a share of the lag, so 0.5° off
+    is refused wherever that share is smaller (56 of the 300 seeds), and never 6 % wide."""
+    lags = [make_exercise("steady_state", seed).answers[1] for seed in FAIR_SEEDS]
+    for seed, lag in zip(FAIR_SEEDS, lags, strict=True):
+        value = float(lag.value)
+        assert not lag.check(1.06 * value) and not lag.check(0.94 * value), (seed, value)
+    refused = 0
+    for seed, lag in zip(FAIR_SEEDS, lags, strict=True):
+        value = float(lag.value)
+        half_degree_accepted = lag.check(value + 0.5) and lag.check(value - 0.5)
+        assert half_degree_accepted == (0.5 <= lag.tolerance * value), (seed, value)
+        refused += not half_degree_accepted
+    assert refused >= 30
+
+
+@pytest.mark.parametrize("kind", NUMERIC_KINDS)
+def test_a_placeholder_shows_the_form_never_a_number(kind):
+    for seed in range(40):
+        for answer in make_exercise(kind, seed).answers:
+            assert answer.placeholder and not re.search(r"\d", answer.placeholder), answer
+
+
+@pytest.mark.parametrize("query", [{}, {"exercise": "bogus", "seed": "-3"}])
+def test_the_default_exercise_gives_nothing_away_in_its_boxes(query):
+    at = AppTest.from_file(APP, default_timeout=60)
+    for name, value in query.items():
+        at.query_params[name] = value
+    at.run()
+    at.switch_page("pages/exercises.py").run()
+    assert not at.exception
+    exercise = make_exercise(next(iter(KINDS)), exercises.DEFAULT_SEED)
+    placeholders = [box.proto.placeholder for box in at.text_input if box.key.startswith("answer")]
+    assert len(placeholders) == len(exercise.answers)
+    for answer, placeholder in zip(exercise.answers, placeholders, strict=True):
+        assert answer.unit in placeholder and not re.search(r"\d", placeholder), placeholder
+
+
+def test_an_unreadable_box_never_costs_a_try():
+    exercise = make_exercise("natural_frequency", 1)
+    progress = feedback.Progress()
+    wrong_period = repr(1.3 * float(exercise.answers[1].value))
+    for typed in (["7,303 rad/s", wrong_period], ["", wrong_period], ["7,303", "0.5"]):
+        progress.check(exercise, typed)
+    assert progress.tries == 0 and not progress.solution_open
+    progress.check(exercise, ["7.303", wrong_period])
+    assert progress.tries == 1
+
+
+def test_the_page_says_how_precisely_to_work_and_an_unreadable_box_is_not_a_try():
+    exercise = make_exercise("natural_frequency", 1)
+    at = start_exercise("natural_frequency", 1)
+    captions = "\n".join(caption.value for caption in at.caption)
+    assert f"{exercises.WORKING_FIGURES} significant figures" in captions
+    for answer in exercise.answers:
+        assert answer.tolerance_text in captions
+    wrong_period = repr(1.3 * float(exercise.answers[1].value))
+    for _ in range(exercises.TRIES_BEFORE_SOLUTION + 1):
+        answer_with(at, exercise, ["7,303 rad/s", wrong_period])
+        assert not at.exception and not at.latex  # no solution opened
+    assert not any("Try" in caption.value for caption in at.caption)
+    assert any("Not counted as a try" in caption.value for caption in at.caption)

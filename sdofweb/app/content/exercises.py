@@ -658,7 +658,9 @@ def _undamped_amplitude(rng: np.random.Generator, seed: int) -> Exercise:
                         math.hypot(x0, v0),
                     ),
                     Mistake(
-                        "millimetres for metres", "X in mm; it is asked in m.", 1000.0 * amplitude
+                        "millimetres for metres",
+                        "X in mm; it is asked in m.",
+                        1000.0 * math.hypot(x0, v0 / osc.omega_n),
                     ),
                 ),
             ),
@@ -891,6 +893,7 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
     zeta_worked = delta_worked / (_FOUR_PI_SQUARED_WORKED + delta_worked**2).sqrt()
     zeta_small_damping = delta_worked / _TWO_PI_WORKED  # ζ ≈ δ/2π, off by about δ²/8π²
     approximation = abs(delta / TWO_PI - osc.zeta) / osc.zeta
+    crest_ratio = float(_n(x1, 5)) / float(_n(xn, 5))  # as the student reads the crests
     return Exercise(
         "decrement",
         seed,
@@ -913,18 +916,18 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
                         "not divided by the cycles",
                         f"ln(x₁/x{_subscript(cycles + 1)}) over all {cycles} cycles; δ is per "
                         "cycle.",
-                        delta * cycles,
+                        math.log(crest_ratio),
                     ),
                     Mistake(
                         "crests counted, not cycles",
                         f"the logarithm divided by {cycles + 1}; from x₁ to "
                         f"x{_subscript(cycles + 1)} there are {cycles} cycles.",
-                        delta * cycles / (cycles + 1),
+                        math.log(crest_ratio) / (cycles + 1),
                     ),
                     Mistake(
                         "log10 for ln",
                         "a decimal logarithm; δ uses the natural one, ln.",
-                        delta / math.log(10.0),
+                        math.log10(crest_ratio) / cycles,
                     ),
                 ),
             ),
@@ -936,7 +939,11 @@ def _decrement(rng: np.random.Generator, seed: int) -> Exercise:
                 tolerance=_tolerance(zeta_worked, zeta_small_damping, extra=approximation),
                 hint="ζ follows from δ alone.",
                 mistakes=(
-                    Mistake("δ for ζ", "the decrement δ itself; ζ is smaller.", delta),
+                    Mistake(
+                        "δ for ζ",
+                        "the decrement δ itself; ζ is smaller.",
+                        math.log(crest_ratio) / cycles,
+                    ),
                     _per_cent(osc.zeta),
                 ),
             ),
@@ -1010,7 +1017,7 @@ def _steady_state(rng: np.random.Generator, seed: int) -> Exercise:
                         1000.0 * P0 / k,
                     ),
                     Mistake(
-                        "metres for millimetres", "X in m; it is asked in mm.", amplitude_mm / 1000
+                        "metres for millimetres", "X in m; it is asked in mm.", P0 * abs(receptance)
                     ),
                     Mistake("c for ζ", f"the amplitude {c_for_zeta}", with_c[0]),
                     Mistake(
@@ -1096,10 +1103,12 @@ def _beat_period(rng: np.random.Generator, seed: int) -> Exercise:
                         "envelope period",
                         "4π/|ωn − ω|, the period of sin((ωn − ω)t/2); its size |sin| peaks "
                         "twice in it.",
-                        2.0 * period,
+                        2.0 * TWO_PI / abs(osc.omega_n - omega),
                     ),
                     Mistake(
-                        "2π forgotten", "1/|ωn − ω|; a period is 2π over a rate.", period / TWO_PI
+                        "2π forgotten",
+                        "1/|ωn − ω|; a period is 2π over a rate.",
+                        1.0 / abs(osc.omega_n - omega),
                     ),
                     Mistake(
                         "sum for difference",
@@ -1177,9 +1186,19 @@ def _cantilever(rng: np.random.Generator, seed: int) -> Exercise:
                     Mistake(
                         "b and h swapped",
                         "the stiffness with I = hb³/12; h, the depth, is the side that bends.",
-                        k * (width_mm / depth_mm) ** 2,
+                        elements.cantilever_stiffness(
+                            steel.youngs_modulus,
+                            elements.rectangular_section(
+                                depth_mm / 1000.0, width_mm / 1000.0
+                            ).second_moment,
+                            length,
+                        ),
                     ),
-                    Mistake("factor 3 forgotten", "EI/l³; the tip stiffness is 3EI/l³.", k / 3.0),
+                    Mistake(
+                        "factor 3 forgotten",
+                        "EI/l³; the tip stiffness is 3EI/l³.",
+                        steel.youngs_modulus * section.second_moment / length**3,
+                    ),
                 ),
             ),
             Answer(
@@ -1209,7 +1228,7 @@ def _cantilever(rng: np.random.Generator, seed: int) -> Exercise:
                     Mistake(
                         "Δ in mm under the root",
                         "√(g/Δ) with Δ in mm; g is in m/s², so Δ goes in m.",
-                        omega_n / math.sqrt(1000.0),
+                        math.sqrt(elements.STANDARD_GRAVITY / (1000.0 * deflection)),
                     ),
                 ),
             ),
