@@ -15,7 +15,9 @@ osc = config.oscillator
 P0, omega = (config.P0, config.omega) if config.forced else (0.0, 0.0)
 ui.page_header("Animation", page="animation", preset=parameters.matching_preset(config))
 
-hung = st.toggle("Hang it from a ceiling, under gravity g = 9.81 m/s²", key="hung")
+hung = st.toggle(
+    f"Hang it from a ceiling, under gravity g = {elements.STANDARD_GRAVITY:g} m/s²", key="hung"
+)
 g = elements.STANDARD_GRAVITY if hung else None
 animation = mechanism.animate(
     osc, x0=config.x0, v0=config.v0, P0=P0, omega=omega, duration=config.duration, g=g

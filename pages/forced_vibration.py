@@ -79,6 +79,7 @@ figure = charts_teaching.forced_figure(
     swept=swept,
     beta_now=omega / osc.omega_n,
     resonant=undamped_resonance(osc, omega),
+    damped=osc.c > 0.0,
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)

@@ -44,6 +44,7 @@ with chart_column:
             envelope=envelope,
             parts=config.parts,
             resonant=resonant,
+            damped=osc.c > 0.0,
             comparisons=comparisons,
             name=name,
         ),
@@ -51,7 +52,7 @@ with chart_column:
     caption = captions.time_response(config, [other.c for other in others])
     ui.chart(figure, key="time_chart", caption=caption)
     if config.parts and not config.forced:
-        st.caption("No force acts (P₀ = 0): the motion is all transient, there is no steady part.")
+        st.caption(captions.no_force_parts(osc))
     if config.samples_per_period() < 10:
         st.warning(
             "More periods than the chart can draw faithfully: shorten the duration to see the "

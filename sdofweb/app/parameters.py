@@ -606,8 +606,9 @@ PRESETS: tuple[Preset, ...] = (
         "fig-4.1.1",
         "Paper Fig. 4.1.1: lightly damped free vibration",
         Config(),
-        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: "
-        "displacement, velocity and acceleration decay inside the envelope ±X e^(−σt).",
+        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: the "
+        "displacement decays inside the envelope ±X e^(−σt); velocity and acceleration decay at "
+        "the same rate σ, inside envelopes of their own.",
         "The paper titles this section free vibration without damping, but its script uses "
         "c = 1 N·s/m (ζ = 0.125), so the motion it plots decays.",
         name="Fig. 4.1.1: free decay",
@@ -650,8 +651,9 @@ PRESETS: tuple[Preset, ...] = (
         ),
         "m = 1 kg, k = 1 N/m, ζ = 0.1 driven at resonance ω = ωn = 1 rad/s: the frequency page "
         "shows this system over the paper's family ζ = 0.1 … 1.0.",
-        "The paper's script labels the phase plot's axis 'magnitude', and plots arg H from 0 down "
-        "to −180° rather than the phase lag.",
+        "The paper's script labels the phase plot's axis 'magnitude'. (It plots arg H, from 0 "
+        "down to −180°: not an error but the other sign convention, the lag ψ = −arg H shown "
+        "here.)",
         page="frequency_response",
         name="Fig. 7.1: FRF, ζ = 0.1",
     ),
@@ -695,7 +697,7 @@ PRESETS: tuple[Preset, ...] = (
         "critical-damping",
         "Classic: critical damping (ζ = 1)",
         Config(m=1.0, k=1.0, damping_mode="zeta", zeta=1.0, x0=0.1, v0=0.0, duration=10.0),
-        "ζ = 1 exactly: the fastest return to rest without overshoot.",
+        "ζ = 1 exactly, released from rest: the fastest return to rest without overshoot.",
         name="Critical damping, ζ = 1",
     ),
 )

@@ -185,7 +185,7 @@ def test_plotted_forced_response_is_the_cores_in_zeta_mode():
     at.session_state["parts"] = True  # as the "More" box's toggle sets it
     at.run()
     names = [trace["name"] for trace in chart(at)]
-    assert "steady part of x" in names and "transient part of x" in names
+    assert "steady state x_p" in names and "transient (free) part" in names  # ζ = 0.05
     assert url(at)["parts"] == "1"
 
 

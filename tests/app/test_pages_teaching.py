@@ -134,14 +134,33 @@ def test_undamped_resonance_names_the_growing_term_not_a_steady_state():
     at.session_state["parts"] = True
     at.run()
     names = [trace["name"] for trace in chart_list(at)[0]["data"]]
-    assert "steady part of x" not in names and "transient part of x" in names
+    assert not any("transient" in name for name in names), names
+    assert "free part at ωn (undamped: it never dies out)" in names
     assert any(name.startswith("resonant term") for name in names)
 
 
-def test_detuned_forcing_keeps_the_steady_state_name():
-    at = start("forced_vibration", "beats")
-    names = [trace["name"] for trace in chart_list(at)[0]["data"]]
-    assert names[:2] == ["total x = steady + transient", "steady state x_p"]
+@pytest.mark.parametrize("page", ["forced_vibration", "time_response"])
+def test_without_damping_no_part_is_called_steady_or_transient(page):
+    """The beats preset (c = 0, ω = 0.9 ωn): neither part dies out, so neither word applies; with
+    damping (ζ = 0.05) the parts are the steady state and the transient."""
+    for preset, damped in (("beats", False), ("light-damping-resonance", True)):
+        at = start("forced_vibration", preset)
+        if page == "time_response":
+            at.switch_page(str(ROOT / "pages" / "time_response.py")).run()
+            at.session_state["parts"] = True
+            at.run()
+        healthy(at)
+        names = [trace["name"] for trace in chart_list(at)[0]["data"]]
+        worded = [name for name in names if "steady" in name or "transient" in name]
+        if damped:
+            assert "steady state x_p" in names and "transient (free) part" in names, names
+        else:
+            assert not worded, names
+            assert "forced part x_p at ω" in names
+            assert "free part at ωn (undamped: it never dies out)" in names
+        if page == "forced_vibration":
+            [caption] = [c.value for c in at.caption if c.value.startswith("Total")]
+            assert ("steady and transient" in caption) == damped, caption
 
 
 def test_light_damping_build_up_time():

@@ -17,7 +17,13 @@ from sdofweb.app.charts._frequency import (
     FRF_SWEEP_ZETAS,
     frequency_response_figure,
 )
-from sdofweb.app.charts._time import COMPARISON_DASHES, RESONANT_TERM, time_response_figure
+from sdofweb.app.charts._time import (
+    COMPARISON_DASHES,
+    RESONANT_TERM,
+    UNDAMPED_FREE_PART,
+    forced_part_names,
+    time_response_figure,
+)
 
 __all__ = [
     "BETA_RANGE",
@@ -27,6 +33,8 @@ __all__ = [
     "FRF_FAMILY_ZETAS",
     "FRF_SWEEP_ZETAS",
     "RESONANT_TERM",
+    "UNDAMPED_FREE_PART",
+    "forced_part_names",
     "frequency_response_figure",
     "time_response_figure",
 ]

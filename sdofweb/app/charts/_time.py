@@ -18,6 +18,33 @@ COMPARISON_DASHES = ("dash", "dot", "dashdot")
 #: Legend name of the particular solution at undamped resonance, which grows as t: the part that
 #: is the steady state everywhere else (the core's ``ForcedResponse.steady``).
 RESONANT_TERM = "resonant term x_p = −(P₀t/2mωn) cos(ωn t), growing: no steady state"
+#: Legend name of the free part without damping, which never dies out: no transient.
+UNDAMPED_FREE_PART = "free part at ωn (undamped: it never dies out)"
+
+
+def forced_part_names(*, damped: bool, resonant: bool) -> tuple[str, str, str]:
+    """Legend names of the total motion, the particular part x_p and the free part.
+
+    With damping the free part is a transient and x_p the steady state; without, neither word
+    applies: the free part never dies out, and at resonance x_p grows (:data:`RESONANT_TERM`).
+
+    Parameters
+    ----------
+    damped : bool
+        Whether c > 0.
+    resonant : bool
+        The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`).
+
+    Returns
+    -------
+    tuple of str
+        ``(total, particular, free)``.
+    """
+    if damped:
+        return "total x = steady + transient", "steady state x_p", "transient (free) part"
+    particular = RESONANT_TERM if resonant else "forced part x_p at ω"
+    return "total x = x_p + free part", particular, UNDAMPED_FREE_PART
+
 
 #: Margins in px of the time-response figure: the y tick labels and titles, the t axis below.
 TIME_LEFT_MARGIN, TIME_BOTTOM_MARGIN = 96, 64
@@ -35,6 +62,7 @@ def time_response_figure(
     envelope: tuple[float, float] | None = None,
     parts: bool = False,
     resonant: bool = False,
+    damped: bool = True,
     comparisons: Sequence[tuple[str, Response]] = (),
     name: str = "displacement x",
     height: int = base.MAIN_HEIGHT,
@@ -53,6 +81,9 @@ def time_response_figure(
     resonant : bool
         The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
         the steady part drawn with ``parts`` is then named :data:`RESONANT_TERM`.
+    damped : bool
+        Whether c > 0: the parts are then named steady and transient, else forced and free
+        (:func:`forced_part_names`).
     comparisons : sequence of (str, Response)
         Further displacements drawn dashed on the displacement panel, each with its legend name.
     name : str
@@ -101,16 +132,20 @@ def time_response_figure(
                 )
             )
     if parts and isinstance(response, ForcedResponse):
-        for part in ("steady", "transient"):
+        _, particular, free = forced_part_names(damped=damped, resonant=resonant)
+        for part, part_name, symbol in (
+            ("steady", particular, "x_p"),
+            ("transient", free, "free part x"),
+        ):
             traces.append(
                 dict(
                     type="scatter",
                     **time,
                     y=getattr(response, part).x,
                     mode="lines",
-                    name=RESONANT_TERM if resonant and part == "steady" else f"{part} part of x",
+                    name=part_name,
                     line={"color": base.COLOURS[part], "width": 2, "dash": "dot"},
-                    hovertemplate=f"t = %{{x:.4g}} s<br>{part} x = %{{y:.4g}} m<extra></extra>",
+                    hovertemplate=f"t = %{{x:.4g}} s<br>{symbol} = %{{y:.4g}} m<extra></extra>",
                 )
             )
     for (label, other), dash in zip(comparisons, COMPARISON_DASHES, strict=False):

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import RESONANT_TERM, base, sweep
+from sdofweb.app.charts import base, forced_part_names, sweep
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -331,6 +331,7 @@ def forced_figure(
     swept: Sequence[Response] = (),
     beta_now: float | None = None,
     resonant: bool = False,
+    damped: bool = True,
     height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """Total, steady and transient displacement on one time axis, with the force on a second axis.
@@ -357,6 +358,9 @@ def forced_figure(
         The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
         ``response.steady`` is then no steady state but the particular solution growing as t,
         and its legend says so (:data:`sdofweb.app.charts.RESONANT_TERM`).
+    damped : bool
+        Whether c > 0: without damping the parts are named forced and free, not steady and
+        transient (:func:`sdofweb.app.charts.forced_part_names`).
     height : int
         Figure height in px.
 
@@ -368,9 +372,7 @@ def forced_figure(
     """
     t = response.t
     force_t = _sine_times(t, omega)
-    particular, total = ("steady state x_p", "total x = steady + transient")
-    if resonant:
-        particular, total = (RESONANT_TERM, "total x = x_p + transient")
+    total, particular, free = forced_part_names(damped=damped, resonant=resonant)
     traces = [
         base.line(t, response.x, total, COLOURS["x"], _x_hover("total")),
         base.line(
@@ -378,16 +380,16 @@ def forced_figure(
             response.steady.x,
             particular,
             COLOURS["steady"],
-            _x_hover("resonant term" if resonant else "steady"),
+            _x_hover("x_p"),
             dash="dash",
             width=2,
         ),
         base.line(
             t,
             response.transient.x,
-            "transient (free) part",
+            free,
             COLOURS["transient"],
-            _x_hover("transient"),
+            _x_hover("free part"),
             dash="dot",
             width=2,
         ),

@@ -28,6 +28,7 @@ __all__ = [
     "forced",
     "frequency_response",
     "hanging",
+    "no_force_parts",
     "phase_lag",
     "phase_portrait",
     "roots",
@@ -238,7 +239,9 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     """
     parts = "Total, steady and transient x"
     if frequency.undamped_resonance(osc, omega):
-        parts = "Total x, the resonant term x_p growing as t, and the transient"
+        parts = "Total x, the resonant term x_p growing as t, and the free part"
+    elif not osc.c > 0.0:
+        parts = "Total x, the forced part x_p and the free part, neither dying out without damping"
     text = (
         f"{parts} for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
         f"(ωn = {_n(osc.omega_n)} rad/s, ζ = {_n(osc.zeta)}); {_steady(osc, P0, omega)}"
@@ -246,6 +249,28 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     if beat_period is not None:
         text += f"; beat period {_n(beat_period)} s"
     return text + "."
+
+
+def no_force_parts(osc: Oscillator) -> str:
+    """What the parts of an unforced motion are (the time page, parts asked for, P₀ = 0).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+
+    Returns
+    -------
+    str
+        With damping the motion is all transient; without, it is a free vibration that never
+        dies out, neither transient nor steady.
+    """
+    if osc.c > 0.0:
+        return "No force acts (P₀ = 0): the motion is all transient, there is no steady part."
+    return (
+        "No force acts (P₀ = 0): the motion is all free vibration, and without damping it never "
+        "dies out: neither a transient nor a steady part."
+    )
 
 
 def phase_lag(amplitude: float, lag: float, omega: float) -> str:

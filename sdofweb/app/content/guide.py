@@ -102,9 +102,11 @@ STEPS: tuple[Step, ...] = (
         "The elements: spring, mass, damper",
         "§1.2, §3.1",
         "The spring stores potential energy ½kx², the mass stores kinetic energy ½mv², and the "
-        "damper turns energy into heat, at the rate cv² for a viscous one. Without a damper the "
-        "two stores trade energy for ever; with one, the total falls cycle by cycle.",
-        r"E = \tfrac12 m v^2 + \tfrac12 k x^2,\qquad \frac{dE}{dt} = -c\,v^2",
+        "damper turns energy into heat, at the rate cv² for a viscous one. Left to itself, with "
+        "no force acting, an undamped system trades energy between the two stores for ever; "
+        "with a damper the total falls cycle by cycle.",
+        r"E = \tfrac12 m v^2 + \tfrac12 k x^2,\qquad \frac{dE}{dt} = -c\,v^2"
+        r"\quad(\text{no force acting})",
         (
             Link(
                 "Energy of the paper's Fig. 4.1.1 system", "energy_phase", {"preset": "fig-4.1.1"}
@@ -130,9 +132,11 @@ STEPS: tuple[Step, ...] = (
     Step(
         "Free vibration with damping",
         "§5",
-        "A viscous damper adds the force −cẋ, and the motion decays inside the envelope "
-        "±X e^(−σt) with σ = c/2m. It still oscillates, a little slower, at ωd = ωn√(1 − ζ²). "
-        "The paper's Fig. 4.1.1 is this case (its script has c = 1 N·s/m).",
+        "A viscous damper adds the force −cẋ. Below critical damping the displacement decays "
+        "inside the envelope ±X e^(−σt), σ = c/2m, and still oscillates, a little slower, at "
+        "ωd = ωn√(1 − ζ²); the paper's Fig. 4.1.1 is this case (its script has c = 1 N·s/m). "
+        "The paper's §7 writes it X e^(−σt) sin(ωd t + φ′), with a phase angle φ′ = π/2 − φ "
+        "other than the φ here.",
         r"m\ddot x + c\dot x + kx = 0,\qquad x = X e^{-\zeta\omega_n t}\cos(\omega_d t - \phi)",
         (
             Link("Time response, paper's Fig. 4.1.1", "time_response", {"preset": "fig-4.1.1"}),
@@ -143,8 +147,9 @@ STEPS: tuple[Step, ...] = (
         "The three damping regimes",
         "§5",
         "The roots of ms² + cs + k = 0 decide the motion. Below the critical damping "
-        "c_c = 2√(km) the roots are complex and the mass oscillates (underdamped); at c = c_c it "
-        "returns fastest without overshoot; above, it creeps back (overdamped).",
+        "c_c = 2√(km) the roots are complex and the mass oscillates (underdamped); at c = c_c, "
+        "released from rest, it returns fastest without overshoot (pushed towards equilibrium "
+        "hard enough it crosses zero once); above, it creeps back (overdamped).",
         r"s_{1,2} = -\frac{c}{2m} \pm \frac12\sqrt{\left(\frac{c}{m}\right)^2 - \frac{4k}{m}},"
         r"\qquad \zeta = \frac{c}{c_c} = \frac{c}{2\sqrt{km}}",
         (
@@ -155,9 +160,10 @@ STEPS: tuple[Step, ...] = (
     Step(
         "Forced vibration without damping",
         "§6",
-        "A force P₀ sin ωt adds a steady part at the forcing frequency to the free part at ωn. "
-        "With ω near ωn the two drift in and out of step and the amplitude beats; at ω = ωn "
-        "exactly there is no steady state and the amplitude grows without bound.",
+        "A force P₀ sin ωt adds a particular part at the forcing frequency to the free part at "
+        "ωn; without damping neither dies out. With ω near ωn the two drift in and out of step "
+        "and the amplitude beats; at resonance, ω = ωn exactly, the particular part itself "
+        "grows in proportion to t, without bound: there is no steady state.",
         r"m\ddot x + kx = P_0\sin\omega t,\qquad "
         r"x = C_1\sin\omega_n t + C_2\cos\omega_n t"
         r" + \frac{P_0}{k}\,\frac{\sin\omega t}{1-\beta^2}",
@@ -170,8 +176,9 @@ STEPS: tuple[Step, ...] = (
         "Forced vibration with damping and the frequency response",
         "§7",
         "With damping the free part dies out and the steady part remains: an oscillation at ω "
-        "with the amplitude P₀|H| lagging the force by ψ. The amplification k|H| peaks near "
-        "β = ω/ωn = 1, at about Q = 1/(2ζ), and the lag passes 90° there.",
+        "with the amplitude P₀|H| lagging the force by ψ. At resonance, β = ω/ωn = 1, the "
+        "amplification k|H| is Q = 1/(2ζ) and the lag is 90°; the peak of the amplitude lies "
+        "just below, at β = √(1 − 2ζ²) (for ζ < 1/√2), 1/(2ζ√(1 − ζ²)) high.",
         r"x_p = \frac{P_0}{k}\,"
         r"\frac{\sin(\omega t - \psi)}{\sqrt{(1-\beta^2)^2 + (2\zeta\beta)^2}},"
         r"\qquad \tan\psi = \frac{2\zeta\beta}{1-\beta^2}",
@@ -190,8 +197,9 @@ STEPS: tuple[Step, ...] = (
     Step(
         "The lab: measure k, ωn and ζ",
         "Conclusion",
-        "In the lab the stiffness comes from a static deflection, ωn from the period, and the "
-        "damping from the decay of the peaks: the logarithmic decrement δ over n cycles gives ζ. "
+        "In the lab the stiffness comes from a static deflection, ωn from the period (the damped "
+        "one: ωn = ωd/√(1 − ζ²)), and the damping from the decay of the peaks: the logarithmic "
+        "decrement δ over n cycles gives ζ. "
         "Read the peaks off a free decay, then check your numbers in the exercises.",
         r"\delta = \frac1n \ln\frac{x_1}{x_{n+1}} = \frac{2\pi\zeta}{\sqrt{1-\zeta^2}},"
         r"\qquad \zeta = \frac{\delta}{\sqrt{4\pi^2 + \delta^2}}",
@@ -217,42 +225,46 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "and the link in the address bar opens your exercise and seed anywhere.",
     ),
     "time_response": (
-        "With damping, the curve touches the dashed envelope ±X e^(−σt) a time arcsin(ζ)/ωd "
-        "after each crest, so the crests sit just inside it; the amplitude falls by the same "
-        "ratio e^(−δ) every cycle.",
-        "Velocity leads displacement by a quarter period, and acceleration is opposite to "
-        "displacement: a = −ωn² x when there is no damping.",
+        "In free underdamped motion the displacement touches the dashed envelope ±X e^(−σt) a "
+        "time arcsin(ζ)/ωd after each crest, so the crests sit just inside it and fall by the "
+        "ratio e^(−δ) every cycle; v and a decay at the same rate, inside envelopes of their own.",
+        "In free vibration without damping, velocity leads displacement by a quarter period "
+        "(90°) and acceleration is opposite to displacement, a = −ωn² x; underdamped, velocity "
+        "leads by 90° + arcsin ζ (97.2° at ζ = 0.125).",
     ),
     "frequency_response": (
-        "The amplification k|H| is 1 at low frequency, peaks near β = 1 (at about 1/(2ζ) for "
-        "light damping) and falls as 1/β² above resonance.",
+        "The amplification k|H| is 1 at low frequency and 1/(2ζ) at resonance, β = 1; for "
+        "ζ < 1/√2 its peak lies just below resonance, at β = √(1 − 2ζ²). Well above resonance "
+        "it falls as 1/β².",
         "The phase lag ψ passes 90° at β = 1 whatever ζ is: less damping makes that passage "
         "steeper.",
     ),
     "damping_regimes": (
-        "The critically damped curve is the fastest to settle without crossing zero; the "
-        "overdamped one is slower, the underdamped one overshoots.",
+        "Released from rest, the critically damped curve is the fastest to return without "
+        "crossing zero; the overdamped one is slower, the underdamped one overshoots.",
         "In the s-plane the roots move along a circle of radius ωn as c grows, meet at −ωn at "
         "critical damping, then split along the real axis.",
     ),
     "forced_vibration": (
-        "The total motion is the transient plus the particular part x_p; with damping, the "
-        "transient fades and x_p, the steady state at the forcing frequency, remains. Without "
-        "damping at ω = ωn, x_p itself grows as t: there is no steady state.",
+        "The total motion is the free part plus the particular part x_p. With damping the free "
+        "part is a transient that fades and x_p, the steady state, remains; without damping "
+        "neither fades, and at ω = ωn x_p itself grows as t: no steady state.",
         "Without damping and ω near ωn the amplitude swells and fades: the beat period is "
         "2π/|ωn − ω|.",
     ),
     "energy_phase": (
-        "Kinetic and potential energy trade places twice per period; with damping their sum "
-        "falls by exactly the energy the damper has dissipated.",
-        "In the phase plane an undamped motion is a closed ellipse; damping makes it spiral "
-        "into the origin.",
+        "Kinetic and potential energy trade places twice per period; with damping and no force "
+        "acting, their sum falls by exactly the energy the damper has dissipated (a force adds "
+        "the work it does).",
+        "In the phase plane a free undamped motion is a closed ellipse; damping makes it spiral "
+        "into the origin, or run into it without circling at and above critical damping.",
     ),
     "animation": (
-        "The mass is fastest as it passes equilibrium, where the kinetic bar peaks, and stops at "
-        "the turning points, where the spring is stretched most and the potential bar peaks; "
-        "the damper's bar only grows.",
-        "Hung under gravity the mass rests Δ = mg/k lower, yet it swings with the same period.",
+        "Free and undamped, the mass is fastest at equilibrium, the kinetic bar at its peak; "
+        "damped, just before it, where spring and damper forces balance. At the turning points "
+        "the potential bar peaks: the spring stretched most at one, compressed most at the other.",
+        "Hung under gravity the mass rests Δ = mg/k lower and swings with the same period, the "
+        "spring stretched most at the bottom, least at the top. The damper's bar only grows.",
     ),
     "stiffness_elements": (
         "A cantilever's tip stiffness 3EI/l³ falls with the cube of its length: doubling l "
@@ -271,9 +283,11 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "Its equivalent viscous coefficient ηk/ω falls as the frequency rises.",
     ),
     "any_excitation": (
-        "The response to a step, an impulse or a pulse is the free vibration that starts when "
-        "the force changes: its frequency is ωn, whatever the force.",
-        "A periodic force excites most the harmonic closest to ωn.",
+        "After a step, an impulse or the end of a pulse the mass vibrates freely about its new "
+        "rest position (P/k under a step, 0 once the force is gone): at ωd = ωn√(1 − ζ²) with "
+        "damping, at ωn without, whatever the force.",
+        "A periodic force is a sum of harmonics; with light damping the one closest to ωn is "
+        "amplified most.",
     ),
     "identify": (
         "The peaks of a free decay fall by a constant ratio: ln of that ratio per cycle is δ, "
@@ -337,7 +351,14 @@ GLOSSARY: tuple[Symbol, ...] = (
         "dimensionless",
     ),
     Symbol("X", "X", "X", "amplitude of the motion", "m"),
-    Symbol("phi", "φ", r"\phi", "phase angle of the free vibration X cos(ωt − φ)", "rad"),
+    Symbol(
+        "phi",
+        "φ",
+        r"\phi",
+        "phase angle of the free vibration X cos(ωn t − φ), X e^(−σt) cos(ωd t − φ) with "
+        "damping (the paper's §7 writes sin(ωd t + φ′), φ′ = π/2 − φ)",
+        "rad",
+    ),
     Symbol("P0", "P₀", r"P_0", "amplitude of the force P₀ sin ωt", "N"),
     Symbol("omega", "ω", r"\omega", "forcing circular frequency", "rad/s"),
     Symbol("beta", "β", r"\beta", "frequency ratio ω/ωn", "dimensionless"),
@@ -355,7 +376,8 @@ GLOSSARY: tuple[Symbol, ...] = (
         "Q",
         "Q",
         "Q",
-        "quality factor 1/(2ζ): the amplification at resonance for light damping",
+        "quality factor 1/(2ζ): the amplification at resonance, β = 1 (the peak, just below, "
+        "is 1/(2ζ√(1 − ζ²)))",
         "dimensionless",
     ),
 )

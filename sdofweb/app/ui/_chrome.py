@@ -213,7 +213,7 @@ def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
     values = {item.name: item.value for item in derived_quantities(config)}
     omega_peak, height = peak
     if math.isinf(height):
-        peak_text = f"unbounded at ω = ωₙ = {osc.omega_n:.4g} rad/s (no damping)"
+        peak_text = f"unbounded at resonance, ω = ωₙ = {osc.omega_n:.4g} rad/s (no damping)"
     elif omega_peak == 0.0:
         peak_text = "none: k|H| falls from 1 at ω = 0 (ζ ≥ 1/√2)"
     else:
@@ -222,7 +222,7 @@ def forcing_summary(config: Config, peak: tuple[float, float]) -> None:
     st.markdown(
         f"At ω = {config.omega:.4g} rad/s (β = {config.omega / osc.omega_n:.4g}): "
         f"k|H| = {_shown(values['amplification at ω'])}, ψ = {values['phase lag at ω']:.4g}°, "
-        f"steady amplitude P₀|H| = {_shown(steady, ' m')}. Resonance peak: {peak_text}."
+        f"steady amplitude P₀|H| = {_shown(steady, ' m')}. Peak of the amplitude: {peak_text}."
     )
 
 
