@@ -34,7 +34,8 @@ except ValueError as error:
     st.warning(f"No frequency response for these values: {error}.")
     st.stop()
 st.caption(
-    "Same peak: this damper loses as much per cycle at ω = ωₙ as the hysteretic element, so "
+    "Same height at resonance: this damper loses as much per cycle at ω = ωₙ as the "
+    "hysteretic element, so "
     "both give k|H| = 1/η there (the viscous maximum, 1/(η√(1 − η²/4)), is a little higher and "
     "a little lower in ω). Away from resonance they part: a damper's loss per cycle πcωX² grows "
     "with ω, the hysteretic πηkX² does not, so the hysteretic lag tends to atan η, not 0, as "

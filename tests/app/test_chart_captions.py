@@ -148,8 +148,13 @@ def test_time_caption_of_undamped_resonance_gives_the_growth_rate():
 
 def test_time_caption_of_an_undamped_detuned_force_has_no_negative_zero_lag():
     config = Config(m=1.0, k=4.0, c=0.0, x0=0.0, v0=0.0, P0=3.0, omega=1.0)
-    # X = P0/(k − mω²) = 3/3 = 1 m, in phase with the force.
-    assert "steady amplitude 1 m lagging the force by 0°" in captions.time_response(config)
+    # X = P0/(k − mω²) = 3/3 = 1 m, in phase with the force; without damping no steady state.
+    text = captions.time_response(config)
+    assert "forced part x_p of amplitude 1 m lagging the force by 0°" in text
+    assert "beside a free part that never dies out" in text and "steady" not in text
+    damped = Config(m=1.0, k=4.0, c=0.4, x0=0.0, v0=0.0, P0=3.0, omega=2.0)
+    # c ω = 0.8 N·s/m × 2 rad/s: X = P0/(cω) = 3.75 m at resonance, lagging by 90°.
+    assert "steady amplitude 3.75 m lagging the force by 90°" in captions.time_response(damped)
 
 
 def test_frequency_caption_of_fig_4_1_1_at_beta_three_quarters():

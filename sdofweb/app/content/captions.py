@@ -55,14 +55,18 @@ def _system(osc: Oscillator) -> str:
 
 
 def _steady(osc: Oscillator, P0: float, omega: float) -> str:
-    """The steady state under P0 sin(ωt), or its absence at undamped resonance."""
+    """The steady state under P0 sin(ωt); without damping the forced part, which is no steady
+    state beside a free part that never dies out, or its growth at resonance."""
     if frequency.undamped_resonance(osc, omega):
         return (
             f"at ω = ωn there is no steady state: the amplitude grows at P₀/(2mωn) = "
             f"{_n(P0 / (2.0 * osc.m * osc.omega_n))} m/s"
         )
     amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
-    return f"steady amplitude {_n(amplitude)} m lagging the force by {_n(math.degrees(lag))}°"
+    motion = f"{_n(amplitude)} m lagging the force by {_n(math.degrees(lag))}°"
+    if osc.c > 0.0:
+        return f"steady amplitude {motion}"
+    return f"forced part x_p of amplitude {motion}, beside a free part that never dies out"
 
 
 def time_response(config: Config, comparison_c: Sequence[float] = ()) -> str:
