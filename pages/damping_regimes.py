@@ -41,7 +41,7 @@ with regimes_column:
         x0=config.x0,
         v0=config.v0,
         t=sweep.sweep_times(t),
-        zetas=charts_teaching.REGIME_SWEEP_ZETAS,
+        zetas=sweep.steps_with(charts_teaching.REGIME_SWEEP_ZETAS, osc.zeta)[0],
     )
     figure = charts_teaching.regimes_figure(curves, swept=swept, zeta_now=osc.zeta)
     ui.chart(figure, key="regimes_chart", caption=captions.damping_regimes(curves))

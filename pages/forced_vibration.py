@@ -61,6 +61,7 @@ if envelope is not None and (config.x0 or config.v0):
     envelope = None
     facts.append("The envelope drawn assumes a start from rest: set x₀ = v₀ = 0 to see it.")
 kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0}
+betas, _ = sweep.steps_with(charts_teaching.SWEEP_BETAS, omega / osc.omega_n)
 swept = [
     energy.motion(
         osc,
@@ -68,7 +69,7 @@ swept = [
         omega=beta * osc.omega_n,
         **kwargs,
     )
-    for beta in charts_teaching.SWEEP_BETAS
+    for beta in betas
 ]
 figure = charts_teaching.forced_figure(
     response,
@@ -77,6 +78,7 @@ figure = charts_teaching.forced_figure(
     envelope=envelope,
     events=events,
     swept=swept,
+    betas=betas,
     beta_now=omega / osc.omega_n,
     resonant=undamped_resonance(osc, omega),
 )

@@ -66,17 +66,21 @@ def _sweep_grid(low: float, high: float) -> np.ndarray:
     return np.unique(grid)
 
 
-def _swept_traces(osc: Oscillator, low: float, high: float) -> tuple[list[dict], list[list[dict]]]:
-    """The chart slider's two curves (k|H| and ψ against β) and each ζ's frame data."""
+def _swept_traces(
+    osc: Oscillator, low: float, high: float
+) -> tuple[list[dict], list[list[dict]], tuple[float, ...], int]:
+    """The chart slider's two curves (k|H| and ψ against β), each ζ's frame data, the ζ of the
+    steps (:data:`FRF_SWEEP_ZETAS` with the system's ζ among them) and the system's step."""
     beta = _sweep_grid(low, high)
+    zetas, active = sweep.steps_with(FRF_SWEEP_ZETAS, osc.zeta)
     data = []
-    for zeta in FRF_SWEEP_ZETAS:
+    for zeta in zetas:
         unit = Oscillator.from_zeta(m=1.0, k=1.0, zeta=zeta)  # ωn = 1 rad/s, so ω = β
         with np.errstate(divide="ignore"):
             gain = amplification(unit, beta)
         gain = np.where(np.isfinite(gain), gain, np.nan).astype(np.float32)
         data.append([{"y": gain}, {"y": np.degrees(phase_lag(unit, beta)).astype(np.float32)}])
-    active = sweep.nearest(FRF_SWEEP_ZETAS, osc.zeta)
+    data = sweep.hide_at(data, active)  # at the sidebar's ζ: the system's own curves alone
     traces = [
         dict(
             type="scatter",
@@ -93,7 +97,7 @@ def _swept_traces(osc: Oscillator, low: float, high: float) -> tuple[list[dict],
         )
         for panel, suffix, unit in ((0, "", ""), (1, "2", "°"))
     ]
-    return traces, data
+    return traces, data, zetas, active
 
 
 def frequency_response_figure(
@@ -108,8 +112,9 @@ def frequency_response_figure(
     omega : float
         Current forcing frequency in rad/s, marked on both panels.
     swept : bool
-        Add a chart slider that sweeps ζ over :data:`FRF_SWEEP_ZETAS` (frames ``"zeta i"``): a
-        dotted pair of curves redrawn in the browser, starting at the ζ nearest the system's.
+        Add a chart slider that sweeps ζ over :data:`FRF_SWEEP_ZETAS` and the system's own ζ
+        (frames ``"zeta i"``): a dotted pair of curves redrawn in the browser, opening on the
+        system's ζ, where they are left empty (the system's own curves are drawn).
     height : int
         Figure height in px.
 
@@ -264,14 +269,14 @@ def frequency_response_figure(
     )
     if not swept:
         return base.figure(traces, layout)
-    swept_traces, data = _swept_traces(osc, low, high)
+    swept_traces, data, zetas, active = _swept_traces(osc, low, high)
     indices = [len(traces), len(traces) + 1]
     traces += swept_traces
     layout["sliders"] = [
         sweep.slider(
             "zeta",
-            FRF_SWEEP_ZETAS,
-            active=sweep.nearest(FRF_SWEEP_ZETAS, osc.zeta),
+            zetas,
+            active=active,
             symbol="ζ",
             sidebar_value=osc.zeta,
         )

@@ -19,8 +19,10 @@ __all__ = [
     "SWEEP_COLOUR",
     "SWEEP_SAMPLES",
     "frames",
+    "hide_at",
     "nearest",
     "slider",
+    "steps_with",
     "sweep_times",
 ]
 
@@ -48,6 +50,62 @@ def nearest(values: Sequence[float], value: float) -> int:
         The index of the closest entry; the first of them on a tie.
     """
     return int(np.argmin(np.abs(np.asarray(values, dtype=float) - value)))
+
+
+def steps_with(values: Sequence[float], value: float) -> tuple[tuple[float, ...], int]:
+    """The slider's steps with the sidebar's ``value`` among them, and the index it has there.
+
+    A slider that opens on the sidebar's own value draws, at first, the class's system and no
+    other curve: the sidebar's ζ = 0.125 is not one of the round steps, and opening on the
+    nearest (0.1) would draw a curve that is not the system's.
+
+    Parameters
+    ----------
+    values : sequence of float
+        The slider's round steps, increasing.
+    value : float
+        The sidebar's value, in the same units.
+
+    Returns
+    -------
+    steps : tuple of float
+        ``values`` with ``value`` inserted in order, unless a step already reads the same to the
+        3 significant digits its label shows (then that step stands for it).
+    active : int
+        The index of ``value`` (or of the step that reads the same) in ``steps``.
+    """
+    steps = [float(v) for v in values]
+    for i, step in enumerate(steps):
+        if f"{step:.3g}" == f"{value:.3g}":
+            return tuple(steps), i
+    active = int(np.searchsorted(steps, value))
+    steps.insert(active, float(value))
+    return tuple(steps), active
+
+
+def hide_at(data: list[list[dict]], active: int) -> list[list[dict]]:
+    """The frames' data with the swept curves of step ``active`` left empty (y all NaN).
+
+    At the sidebar's own value the swept curve would lie on the system's own curve: the chart
+    then shows the system alone, and the dotted curve appears once the slider moves.
+
+    Parameters
+    ----------
+    data : list of list of dict
+        Each frame's trace updates, each with a ``"y"`` array.
+    active : int
+        The step whose curves to empty.
+
+    Returns
+    -------
+    list of list of dict
+        A copy of ``data`` in which the entries of step ``active`` have ``y`` all NaN (float32).
+    """
+    hidden = [
+        {**update, "y": np.full(np.shape(update["y"]), np.nan, dtype=np.float32)}
+        for update in data[active]
+    ]
+    return [hidden if i == active else frame for i, frame in enumerate(data)]
 
 
 def sweep_times(t: np.ndarray, most: int = SWEEP_SAMPLES) -> np.ndarray:
@@ -135,7 +193,7 @@ def slider(
     """
     steps = [
         {
-            "label": f"{value:g}",
+            "label": f"{value:.3g}",
             "method": "animate",
             "args": [
                 [f"{name} {i}"],

@@ -129,11 +129,14 @@ def regimes_figure(
     curves : sequence of RegimeCurve
         From :func:`sdofweb.phenomena.damping_regimes`; each legend names its regime, ζ and c.
     swept : sequence of RegimeCurve, optional
-        The same system at each ζ of :data:`REGIME_SWEEP_ZETAS`, on evenly spaced times: a chart
-        slider then steps a dotted curve through them in the browser (frames ``"zeta i"``).
+        The same system at each ζ of the slider's steps (:data:`REGIME_SWEEP_ZETAS` with the
+        sidebar's ζ among them), in increasing ζ, on evenly spaced times: a chart slider then
+        steps a dotted curve through them in the browser (frames ``"zeta i"``).
     zeta_now : float, optional
         The sidebar's ζ: its curve among ``curves`` is drawn thicker, its legend entry starts
-        "this system"; the slider starts at the nearest step and its read-out names it.
+        "this system"; the slider starts at the nearest step and its read-out names it. At a
+        step that reads the same (:func:`sweep.steps_with` puts ζ among the steps), the swept
+        curve is left empty until the slider moves.
     height : int
         Figure height in px.
 
@@ -166,19 +169,21 @@ def regimes_figure(
         return base.figure(traces, layout)
     zetas = [c.oscillator.zeta for c in swept]
     active = sweep.nearest(zetas, zeta_now if zeta_now is not None else zetas[0])
+    data = [[{"y": c.response.x.astype(np.float32)}] for c in swept]
+    if zeta_now is not None and f"{zetas[active]:.3g}" == f"{zeta_now:.3g}":
+        data = sweep.hide_at(data, active)  # at the sidebar's ζ: the system's own curve alone
     t = swept[active].response.t
     traces.append(
         _swept_curve(
-            t, swept[active].response.x, "chart slider's ζ (below; not saved)", _x_hover("slider")
+            t, data[active][0]["y"], "chart slider's ζ (below; not saved)", _x_hover("slider")
         )
     )
     extent = max(float(np.max(np.abs(c.response.x), initial=0.0)) for c in (*curves, *swept))
     layout["yaxis"]["range"] = [-1.1 * extent, 1.1 * extent] if extent else None
-    data = [[{"y": c.response.x.astype(np.float32)}] for c in swept]
     layout["sliders"] = [
         sweep.slider(
             "zeta",
-            REGIME_SWEEP_ZETAS,
+            zetas,
             active=active,
             symbol="ζ",
             sidebar_value=zeta_now if zeta_now is not None else zetas[active],
@@ -329,6 +334,7 @@ def forced_figure(
     envelope: tuple[np.ndarray, str] | None = None,
     events: Sequence[tuple[float, str]] = (),
     swept: Sequence[Response] = (),
+    betas: Sequence[float] = SWEEP_BETAS,
     beta_now: float | None = None,
     resonant: bool = False,
     height: int = base.MAIN_HEIGHT,
@@ -348,11 +354,15 @@ def forced_figure(
     events : sequence of (float, str)
         Times in s marked by vertical dotted lines with a label (beat maxima, 95 % build-up...).
     swept : sequence of Response, optional
-        The total response at each β = ω/ωn of :data:`SWEEP_BETAS` (same P0, x0, v0), on evenly
-        spaced times: a chart slider then steps a dotted curve through them in the browser
-        (frames ``"beta i"``), the displacement axis following each curve's size.
+        The total response at each β = ω/ωn of ``betas`` (same P0, x0, v0), on evenly spaced
+        times: a chart slider then steps a dotted curve through them in the browser (frames
+        ``"beta i"``), the displacement axis following each curve's size.
+    betas : sequence of float
+        The frequency ratios of ``swept``, one per curve, increasing: :data:`SWEEP_BETAS` with
+        the sidebar's β among them (:func:`sweep.steps_with`).
     beta_now : float, optional
-        The sidebar's β: the slider starts at the nearest step and its read-out names it.
+        The sidebar's β: the slider starts at the nearest step and its read-out names it; at a
+        step that reads the same, the swept curve is left empty until the slider moves.
     resonant : bool
         The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
         ``response.steady`` is then no steady state but the particular solution growing as t,
@@ -474,27 +484,31 @@ def forced_figure(
     layout["margin"]["r"] = 90
     if not swept:
         return base.figure(traces, layout)
-    active = sweep.nearest(SWEEP_BETAS, beta_now if beta_now is not None else 1.0)
-    t_swept = swept[active].t
-    traces.append(
-        _swept_curve(
-            t_swept,
-            swept[active].x,
-            "chart slider's β (below; not saved)",
-            _x_hover("slider"),
-            COLOURS["a"],  # the transient part has the sweep's usual colour here
-        )
-    )
+    if len(betas) != len(swept):
+        raise ValueError(f"betas has {len(betas)} entries for {len(swept)} swept curves")
+    active = sweep.nearest(betas, beta_now if beta_now is not None else 1.0)
     data, ranges = [], []
     for curve in swept:
         data.append([{"y": curve.x.astype(np.float32)}])
         extent = max(x_extent, float(np.max(np.abs(curve.x), initial=0.0)))
         ranges.append({"yaxis": {"range": [-1.15 * extent, 1.15 * extent]}})
+    if beta_now is not None and f"{betas[active]:.3g}" == f"{beta_now:.3g}":
+        data = sweep.hide_at(data, active)  # at the sidebar's β: the system's own curve alone
+    t_swept = swept[active].t
+    traces.append(
+        _swept_curve(
+            t_swept,
+            data[active][0]["y"],
+            "chart slider's β (below; not saved)",
+            _x_hover("slider"),
+            COLOURS["a"],  # the transient part has the sweep's usual colour here
+        )
+    )
     layout["yaxis"]["range"] = ranges[active]["yaxis"]["range"]
     layout["sliders"] = [
         sweep.slider(
             "beta",
-            SWEEP_BETAS,
+            betas,
             active=active,
             symbol="β",
             sidebar_value=beta_now if beta_now is not None else SWEEP_BETAS[active],

@@ -433,9 +433,9 @@ def _damping_note() -> None:
     """The damping in the other form: ζ for a given c, or c for a given ζ."""
     osc = current_config().oscillator
     if st.session_state["damping_mode"] == "c":
-        st.caption(f"ζ = c/c_c = {osc.zeta:.4g}, with c_c = {osc.c_critical:.4g} N·s/m")
+        st.caption(f"ζ = {osc.zeta:.4g}, c_c = {osc.c_critical:.4g} N·s/m")
     else:
-        st.caption(f"c = ζ c_c = {osc.c:.4g} N·s/m, with c_c = {osc.c_critical:.4g} N·s/m")
+        st.caption(f"c = {osc.c:.4g} N·s/m, c_c = {osc.c_critical:.4g} N·s/m")
 
 
 def sync_url() -> None:

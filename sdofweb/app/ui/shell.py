@@ -150,8 +150,8 @@ def _draw() -> st.Page:
     linked = ui.linked_preset_page()
     if linked is not None and at_root and linked != entry.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
+    share.share_control("" if at_root else entry.url_path)  # first: in view on every screen
     ui.sidebar(entry.controls, drive=entry.opens_driven and opened)
-    share.share_control("" if at_root else entry.url_path)
     ui.learning_aids(entry.url_path)
     ui.release_memory()
     return page
