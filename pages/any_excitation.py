@@ -36,10 +36,9 @@ def random_record(m: float, c: float, k: float, rms: float, band: float, seed: i
 
 config = ui.current_config()
 osc = config.oscillator
-st.title("Any excitation")
-st.latex(r"m\ddot x + c\dot x + kx = f(t)")
-kind = st.selectbox("Forcing", KINDS, key="ex_kind")
-left, middle, right, last = st.columns(4, vertical_alignment="bottom")
+ui.page_header("Any excitation", page="any_excitation", badges=r"$m\ddot x + c\dot x + kx = f(t)$")
+choice, left, middle, right, last = st.columns(5, vertical_alignment="bottom")
+kind = choice.selectbox("Forcing", KINDS, key="ex_kind")
 series = steady = spectra = None
 try:
     if kind == "random":

@@ -16,15 +16,18 @@ MOST_HALF_CYCLES = 2000  # beyond this, a very small F on a stiff spring: refuse
 LISTED_STOPS = 8
 
 config = ui.current_config()
-st.title("Dry friction (Coulomb damping)")
-st.latex(r"m\ddot x + c\dot x + kx = -F\,\operatorname{sign}\dot x")
+ui.page_header(
+    "Dry friction (Coulomb damping)",
+    page="dry_friction",
+    badges=r"$m\ddot x + c\dot x + kx = -F\,\operatorname{sign}\dot x$",
+)
 left, middle, right = st.columns(3, vertical_alignment="bottom")
 F = left.number_input("kinetic friction F (N)", 0.0, 1e6, 0.2, format="%g", key="fr_F")
 F_s = middle.number_input("static friction F_s (N), ≥ F", 0.0, 1e6, 0.2, format="%g", key="fr_Fs")
 viscous = right.toggle(f"add the sidebar's viscous c = {config.oscillator.c:.4g} N·s/m", key="fr_c")
 osc = Oscillator(m=config.m, c=config.oscillator.c if viscous else 0.0, k=config.k)
 x0, v0, k = config.x0, config.v0, config.k
-st.caption(
+explanation = (  # under the chart, which stands first on one screen
     f"m = {config.m:.4g} kg, k = {k:.4g} N/m, x₀ = {x0:.4g} m and v₀ = {v0:.4g} m/s from the "
     "sidebar. While the mass slides, friction −F sign v shifts the centre of the oscillation to "
     "∓F/k; at each stop (v = 0) it stays put if the spring force k|x| ≤ F_s."
@@ -66,6 +69,7 @@ figure = charts_models.friction_figure(motion, dead_band=dead_band)
 caption = f"x(t) under friction F = {F:g} N, sticking band |x| ≤ F_s/k = {dead_band:.4g} m. "
 caption += f"Stops (v = 0) at t = {stops or 'none'}{more} s. {rest}"
 ui.chart(figure, key="friction_chart", caption=caption)
+st.caption(explanation)
 
 st.subheader("Amplitude per cycle: dry friction against its equivalent viscous damping")
 start, since = (abs(x0), "x₀") if v0 == 0.0 else (None, "the first stop")

@@ -9,7 +9,8 @@ from sdofweb.app.ui import shell
 shell.ensure()
 
 st.title("Exercises: predict, then check")
-st.markdown(
+# Folded, so that the answer's feedback and the tries stay on one screen after a check.
+st.expander("How it works: hints, three tries, the seed", icon=":material/help:").markdown(
     "Work the answer out on paper, type it, then check it. A wrong answer gets a hint; the worked "
     "solution and the chart open when you are right, when you ask after a try, or after three "
     "tries. The seed makes your system: the same seed always gives the same numbers, and the link "

@@ -18,8 +18,11 @@ MATCHES = ("same peak: c = ηk/ωₙ, so ζ = η/2", "the sidebar's viscous damp
 
 config = ui.current_config()
 m, k, omega, sidebar = config.m, config.k, config.omega, config.oscillator
-st.title("Hysteretic (structural) damping")
-st.latex(r"m\ddot x + k(1 + i\eta)\,x = P_0 e^{i\omega t}")
+ui.page_header(
+    "Hysteretic (structural) damping",
+    page="hysteretic_damping",
+    badges=r"$m\ddot x + k(1 + i\eta)\,x = P_0 e^{i\omega t}$",
+)
 left, right = st.columns([0.35, 0.65], vertical_alignment="bottom")
 eta = left.number_input("loss factor η (–)", 0.0, 10.0, 0.5, step=0.01, format="%g", key="hy_eta")
 match = right.radio("Viscous damping drawn beside it", MATCHES, horizontal=True, key="hy_match")
@@ -33,7 +36,7 @@ try:
 except ValueError as error:
     st.warning(f"No frequency response for these values: {error}.")
     st.stop()
-st.caption(
+explanation = (  # under the chart, which stands first on one screen
     "Same peak: this damper loses as much per cycle at ω = ωₙ as the hysteretic element, so "
     "both give k|H| = 1/η there (the viscous maximum, 1/(η√(1 − η²/4)), is a little higher and "
     "a little lower in ω). Away from resonance they part: a damper's loss per cycle πcωX² grows "
@@ -57,6 +60,7 @@ caption = (
     f"the hysteretic k|H| = 1/η = {resonant}, its lag 90°."
 )
 ui.chart(figure, key="hysteretic_chart", caption=caption)
+st.caption(explanation)
 
 st.subheader("At the forcing frequency")
 if omega == 0.0:

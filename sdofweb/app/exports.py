@@ -24,7 +24,15 @@ import numpy as np
 from sdofweb.app.parameters import QUANTITIES, Config, format_number
 from sdofweb.response import Response
 
-__all__ = ["FORCED", "SYSTEM", "SYSTEM_QUANTITIES", "file_stem", "time_series_csv"]
+__all__ = [
+    "FORCED",
+    "HEADER_LINES_READ",
+    "SYSTEM",
+    "SYSTEM_QUANTITIES",
+    "file_stem",
+    "header_values",
+    "time_series_csv",
+]
 
 #: The sidebar controls (see :data:`sdofweb.app.parameters.CONTROLS`) a page must use for its
 #: files to be named after the system m, k, c ...
@@ -81,6 +89,52 @@ def file_stem(page: str, chart: str | None, config: Config, uses: Set[str]) -> s
         )
     parts += [f"{q}={format_number(_value(config, q), _SIGNIFICANT_DIGITS)}" for q in named]
     return "_".join(parts)
+
+
+#: Most leading lines :func:`header_values` reads: the header block is about a dozen.
+HEADER_LINES_READ = 40
+
+
+def header_values(data: bytes | str) -> dict[str, float]:
+    """The system's values in the header block of a CSV that :func:`time_series_csv` wrote.
+
+    So that a file the app saved and a class then loads on the Identify page gives k and c with
+    the mass it was made with (``# m = 2.0 kg``), not a default of 1 kg.
+
+    Parameters
+    ----------
+    data : bytes or str
+        The file's contents (any file: a line that is not ``# <name> = <number> <unit>`` for a
+        name of :data:`SYSTEM_QUANTITIES`, with that quantity's own unit, is passed over).
+
+    Returns
+    -------
+    dict of str to float
+        Each quantity found among the first :data:`HEADER_LINES_READ` lines, in SI units (kg,
+        N/m, N·s/m, m, m/s, N, rad/s) by its URL name; empty for a file without the block.
+        Only finite values are kept.
+
+    Examples
+    --------
+    >>> header_values(b"# m = 2.0 kg\\n# k = 8.0 N/m\\n# c = 1 furlong\\nt (s),x (m)\\n0,1\\n")
+    {'m': 2.0, 'k': 8.0}
+    """
+    text = data.decode("utf-8", "replace") if isinstance(data, bytes) else data
+    found: dict[str, float] = {}
+    for line in text.splitlines()[:HEADER_LINES_READ]:
+        if not line.startswith("#"):
+            break
+        name, equals, rest = line.lstrip("# ").partition(" = ")
+        number, _, unit = rest.partition(" ")
+        if not equals or name not in SYSTEM_QUANTITIES or unit != _ascii_unit(name):
+            continue
+        try:
+            value = float(number)
+        except ValueError:
+            continue
+        if np.isfinite(value):
+            found[name] = value
+    return found
 
 
 def time_series_csv(response: Response, config: Config, link: str) -> bytes:

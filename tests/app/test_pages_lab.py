@@ -451,3 +451,35 @@ def test_sections_and_a_bad_tube(beams_page, shape):
         at.number_input(key="beam_di").set_value(16.0).run()
     at.selectbox(key="beam_section").set_value("rectangle").run()
     healthy(at)
+
+
+def test_the_apps_own_csv_is_identified_with_the_mass_its_header_states():
+    """The Time page's CSV of the default system m = 2 kg, k = 8 N/m, c = 1 N·s/m, pasted: the
+    fit gives ωₙ = √(k/m) = 2 rad/s and ζ = 0.125, and with the header's m = 2 kg, k = m ωₙ² =
+    8 N/m and c = 2ζ√(km) = 1 N·s/m (with 1 kg both came out halved)."""
+    from sdofweb.app import exports
+    from sdofweb.app.parameters import Config
+
+    config = Config()
+    assert (config.m, config.k, config.c) == (2.0, 8.0, 1.0)
+    text_csv = exports.time_series_csv(config.response(), config, "http://host/time_response")
+    at = start(IDENTIFY)
+    at.radio(key="source").set_value("paste").run()
+    at.text_area(key="paste").input(text_csv.decode()).run()
+    healthy(at)
+    assert at.number_input(key="known_m").value == 2.0
+    assert any("the file's header block says so" in c.value for c in at.caption)
+    metrics = {metric.label: metric.value for metric in at.metric}
+    k = float(metrics["stiffness k = m ωₙ²"].removesuffix(" N/m"))
+    c = float(metrics["damping c = 2ζ√(km)"].removesuffix(" N·s/m"))
+    assert k == pytest.approx(8.0, rel=1e-3, abs=0)
+    assert c == pytest.approx(1.0, rel=1e-3, abs=0)
+
+
+def test_header_values_read_only_the_blocks_own_lines():
+    from sdofweb.app import exports
+
+    block = "# m = 2.5 kg\n# k = 1e3 N/m\n# c = nan N s/m\n# x0 = 1 kg\n# P0 = 3 N\nt,x\n# m = 9 kg\n"
+    assert exports.header_values(block) == {"m": 2.5, "k": 1000.0, "P0": 3.0}
+    assert exports.header_values(b"\xff\xfe# m = 2 kg") == {}
+    assert exports.header_values("t,x\n0,1\n") == {}

@@ -126,7 +126,7 @@ def springs_figure(
     return base.figure(traces, layout)
 
 
-def friction_figure(motion: FrictionResponse, *, dead_band: float, height: int = 480) -> go.Figure:
+def friction_figure(motion: FrictionResponse, *, dead_band: float, height: int = 440) -> go.Figure:
     """Displacement under dry friction, its stops, its resting place and the sticking band.
 
     Parameters
@@ -248,7 +248,7 @@ def hysteretic_frequency_figure(
     viscous_label: str,
     omega_now: float | None = None,
     omega_n: float,
-    height: int = 640,
+    height: int = 500,
 ) -> go.Figure:
     """Dynamic amplification k|H| (log) and phase lag of hysteretic and viscous damping against ω.
 
@@ -392,7 +392,7 @@ def excitation_figure(
     response: Response,
     *,
     steady: HarmonicResponse | None = None,
-    height: int = 620,
+    height: int = 500,
 ) -> go.Figure:
     """The force (top) and the exact sampled response (bottom) on one time axis.
 

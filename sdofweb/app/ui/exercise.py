@@ -104,15 +104,17 @@ def answer_form(exercise: Exercise) -> Progress:
     stem = f"{exercise.kind}-{exercise.seed}"
     with st.form(key=f"form-{stem}"):
         typed = []
-        for index, answer in enumerate(exercise.answers):
+        # Side by side: the feedback and the tries below stay on one screen after a check.
+        columns = st.columns(len(exercise.answers), vertical_alignment="bottom")
+        for index, (answer, column) in enumerate(zip(exercise.answers, columns, strict=True)):
             key = f"answer-{stem}-{index}"
             if key not in st.session_state and progress.typed is not None:
                 st.session_state[key] = progress.typed[index]  # back on this exercise
             if answer.choices:
-                typed.append(st.radio(answer.label, answer.choices, index=None, key=key))
+                typed.append(column.radio(answer.label, answer.choices, index=None, key=key))
             else:
                 placeholder = _PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
-                typed.append(st.text_input(answer.label, key=key, placeholder=placeholder))
+                typed.append(column.text_input(answer.label, key=key, placeholder=placeholder))
         st.caption(
             "A number is right within 1 % of the key (a phase lag within 1 % or 0.5°). A decimal "
             "comma and a unit after the number are read."

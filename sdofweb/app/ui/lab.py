@@ -19,6 +19,7 @@ from typing import Any, TypeVar
 import streamlit as st
 
 from sdofweb import beams, elements, examples, identification
+from sdofweb.app import exports
 from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
 from sdofweb.measurement import (
@@ -311,8 +312,9 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
     fit : DecayFit
         The identified free decay: ζ, ωn in rad/s and fn in Hz (f₁ when none is typed).
     source : Source
-        The record; an example's true m in kg is the known mass's default (else 1 kg), reset
-        when another record is chosen.
+        The record; an example's true m in kg is the known mass's default, else the m of the
+        header block of a CSV the app saved (:func:`sdofweb.app.exports.header_values`), else
+        1 kg; reset when another record is chosen.
 
     Returns
     -------
@@ -321,7 +323,11 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
         N/m and c in N·s/m follow. A ValueError is shown as a warning and stops the page.
     """
     example = source.example
-    reset_on_change("mass", source.identity, {"known_m": example.truth["m"] if example else 1.0})
+    header_mass = exports.header_values(source.data).get("m") if example is None else None
+    if header_mass is not None and header_mass < 1e-6:  # below the entry's smallest mass
+        header_mass = None
+    known = example.truth["m"] if example else header_mass or 1.0
+    reset_on_change("mass", source.identity, {"known_m": known})
     method = st.radio(
         "Mass from",
         ["known", "added"],
@@ -331,6 +337,8 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
     )
     if method == "known":
         m = st.number_input("Mass m (kg)", min_value=1e-6, format="%g", key="known_m")
+        if header_mass is not None:
+            st.caption(f"m = {header_mass:.6g} kg to begin with: the file's header block says so.")
         return attempt(lambda: identification.oscillator_from_mass(m, fit.omega_n, fit.zeta))
     f1_column, f2_column, mass_column = st.columns(3)
     f1 = f1_column.number_input(
