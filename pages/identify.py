@@ -11,7 +11,10 @@ from sdofweb.app.ui import shell
 shell.ensure()
 
 st.title("Lab: identify from a free decay")
-st.markdown(
+# Folded, like the file's reading below: the record's chart stands on the first screen.
+st.expander(
+    "The method: a least-squares fit, and δ from the peaks", icon=":material/help:"
+).markdown(
     "Record a free decay (displacement, velocity or acceleration). A least-squares fit of "
     r"$A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to every sample gives ζ, $\omega_d$ "
     r"and $\omega_n$ with standard errors; the peaks give the classroom estimate, the logarithmic "
@@ -27,8 +30,8 @@ layout = ui_lab.attempt(
         "_lab_layout", digest, lambda: measurement.table_layout(source.data)
     )
 )
-st.caption(f"Read as: {layout.describe()}.")
-options = ui_lab.read_controls(layout, source)
+with st.expander(f"Read as: {layout.describe()}. Columns and units", icon=":material/table:"):
+    options = ui_lab.read_controls(layout, source)
 record = ui_lab.attempt(
     lambda: ui_lab.session_memo(
         "_lab_record",

@@ -479,7 +479,9 @@ def test_the_apps_own_csv_is_identified_with_the_mass_its_header_states():
 def test_header_values_read_only_the_blocks_own_lines():
     from sdofweb.app import exports
 
-    block = "# m = 2.5 kg\n# k = 1e3 N/m\n# c = nan N s/m\n# x0 = 1 kg\n# P0 = 3 N\nt,x\n# m = 9 kg\n"
+    block = (
+        "# m = 2.5 kg\n# k = 1e3 N/m\n# c = nan N s/m\n# x0 = 1 kg\n# P0 = 3 N\nt,x\n# m = 9 kg\n"
+    )
     assert exports.header_values(block) == {"m": 2.5, "k": 1000.0, "P0": 3.0}
     assert exports.header_values(b"\xff\xfe# m = 2 kg") == {}
     assert exports.header_values("t,x\n0,1\n") == {}

@@ -74,7 +74,7 @@ def test_markdown_in_a_file_is_shown_as_text(page, app_url, artifacts_dir):
         {"name": "hostile.csv", "mimeType": "text/csv", "buffer": valid.encode()}
     )
     expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible(timeout=20_000)
-    page.get_by_text("Measured column").first.wait_for()
+    page.get_by_text("Measured column").first.wait_for(state="attached")  # in a folded box
     lines = valid.splitlines()
     lines[5] = lines[5].split(",")[0] + f",{IMAGE}"
     bad = "\n".join(lines) + "\n"

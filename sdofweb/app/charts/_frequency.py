@@ -91,7 +91,7 @@ def _swept_traces(
             mode="lines",
             name="chart slider's ζ (below; not saved)",
             legendgroup="sweep",
-            showlegend=panel == 0,
+            showlegend=False,  # the slider's read-out names it; the legend keeps two rows
             line={"color": sweep.SWEEP_COLOUR, "width": 3, "dash": "dot"},
             hovertemplate=f"β = %{{x:.3g}}<br>%{{y:.4g}}{unit}<extra>chart slider</extra>",
         )
@@ -252,14 +252,14 @@ def frequency_response_figure(
             tickvals=base.LOG_TICKS,
         ),
         yaxis=base.axis(
-            "amplification k|H| (–)",
+            "k|H| (–)",  # short: a longer title ran into the phase panel's
             type="log",
             domain=(0.47, 1.0),
             anchor="x",
-            tickvals=base.LOG_TICKS,  # 1-2-5 labels, so the peak region has labels too
+            tickvals=base.SPARSE_LOG_TICKS,  # 1-3 labels, so the peak region has labels too
         ),
         yaxis2=base.axis(
-            "phase lag ψ (°)",
+            "lag ψ (°)",
             domain=(0.0, 0.40),
             anchor="x2",
             range=[-5, 185],

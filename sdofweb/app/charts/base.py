@@ -25,6 +25,7 @@ __all__ = [
     "FONT_SIZE",
     "LOG_TICKS",
     "MAIN_HEIGHT",
+    "SPARSE_LOG_TICKS",
     "SYMMETRIC_TICK_COUNTS",
     "TOOLBAR_HEIGHT",
     "axis",
@@ -69,6 +70,9 @@ TOOLBAR_HEIGHT = 30
 MAIN_HEIGHT = 500
 #: Tick values of a log axis: a 1-2-5 sequence reads better than Plotly's minor log labels.
 LOG_TICKS = np.array([m * 10.0**e for e in range(-4, 5) for m in (1.0, 2.0, 5.0)])
+#: Tick values of a short log axis (a panel of a few hundred px over several decades): 1-3 per
+#: decade, half a decade apart, so 16 px labels stay clear of each other (1 and 2 touched).
+SPARSE_LOG_TICKS = np.array([m * 10.0**e for e in range(-4, 5) for m in (1.0, 3.0)])
 
 
 def axis(title: str, **settings: object) -> dict:

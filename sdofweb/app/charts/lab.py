@@ -187,7 +187,7 @@ def resonance_grid(
     return np.unique(grid[(grid >= low) & (grid <= high)])
 
 
-def decay_figure(record: Record, result: Identification, *, height: int = 720) -> go.Figure:
+def decay_figure(record: Record, result: Identification, *, height: int = 520) -> go.Figure:
     """The measured record, the analysed window, the peaks, the fitted decay and its residuals.
 
     Parameters

@@ -1,0 +1,215 @@
+"""Every page on a projector, a laptop and a phone, measured in Chromium: at 1280×720 and 1366×768
+the page's first chart, the "Share with the class" button and the Duration slider are in view with
+no scrolling; what a student reads (sidebar labels, slider values, captions) is at least 16 px and
+the slider values pass WCAG AA contrast on the sidebar's grey; the keyboard's focus is drawn as a
+ring; after Check on Exercises the feedback and the tries are in view. At 390×844 no page scrolls
+sideways.
+
+One page per screen size is reused for every check (a page load is the cost). Each test writes
+its screenshots and what it measured to ``test-artifacts/every-screen/``.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from browser_pages import DRAWN_JS, TIMEOUT_MS, open_drawn
+from playwright.sync_api import expect
+
+from sdofweb.app.ui import shell
+
+SCREENS = {"1280x720": (1280, 720), "1366x768": (1366, 768)}
+PHONE = (390, 844)
+#: Pages whose first chart does not yet fit above the fold at these sizes: their controls come
+#: first (Identify's record and reading, Beams' beam and modes, Stiffness's element). Strict, so
+#: that the day one fits, the test says so.
+CHART_BELOW_THE_FOLD = {
+    ("stiffness_elements", "1280x720"),
+    ("stiffness_elements", "1366x768"),
+    ("identify", "1280x720"),
+    ("identify", "1366x768"),
+    ("beams", "1280x720"),
+    ("beams", "1366x768"),
+}
+SMALLEST_TEXT_PX = 16.0
+AA_CONTRAST = 4.5
+
+#: Font sizes (px) of what a student reads: sidebar labels, slider values, captions, main text.
+TEXT_SIZES_JS = """() => {
+    const sizes = (selector) => [...document.querySelectorAll(selector)]
+        .filter(e => e.getClientRects().length && e.innerText.trim())
+        .map(e => [e.innerText.trim().slice(0, 40), parseFloat(getComputedStyle(e).fontSize)]);
+    return {
+        "sidebar labels": sizes('[data-testid=stSidebar] [data-testid=stWidgetLabel] p'),
+        "slider values": sizes('[data-testid=stSliderThumbValue] p'),
+        "captions": sizes('[data-testid=stCaptionContainer]'),
+        "main text": sizes('[data-testid=stMain] [data-testid=stMarkdownContainer] p'),
+    };
+}"""
+
+#: The contrast ratio (WCAG 2) of each enabled sidebar slider's value against the sidebar.
+CONTRAST_JS = """() => {
+    const rgb = (text) => text.match(/[\\d.]+/g).slice(0, 3).map(Number);
+    const luminance = (c) => {
+        const [r, g, b] = c.map(v => v / 255)
+            .map(v => v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4);
+        return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    };
+    const back = luminance(rgb(getComputedStyle(
+        document.querySelector('[data-testid=stSidebar]')).backgroundColor));
+    return [...document.querySelectorAll('[data-testid=stSidebar] [data-testid=stSlider]')]
+        .filter(s => !s.querySelector('input[disabled]'))
+        .map(s => {
+            const fore = luminance(rgb(getComputedStyle(
+                s.querySelector('[data-testid=stSliderThumbValue] p')).color));
+            const [hi, lo] = [Math.max(fore, back), Math.min(fore, back)];
+            return (hi + 0.05) / (lo + 0.05);
+        });
+}"""
+
+
+def box(locator) -> dict[str, float]:
+    found = locator.bounding_box()
+    assert found is not None, locator
+    return {key: round(value, 1) for key, value in found.items()}
+
+
+def in_view(found: dict[str, float], width: int, height: int) -> bool:
+    return (
+        found["x"] >= 0
+        and found["y"] >= 0
+        and found["x"] + found["width"] <= width
+        and found["y"] + found["height"] <= height
+    )
+
+
+@pytest.fixture(scope="module")
+def measured(artifacts_dir):
+    folder = artifacts_dir / "every-screen"
+    folder.mkdir(exist_ok=True)
+    found: dict[str, dict] = {}
+    yield folder, found
+    (folder / "boxes.json").write_text(json.dumps(found, indent=1, ensure_ascii=False))
+
+
+@pytest.fixture(scope="module", params=list(SCREENS))
+def screen(request, browser):
+    """One page of the given size, reused by every test of this module at that size."""
+    width, height = SCREENS[request.param]
+    context = browser.new_context(viewport={"width": width, "height": height})
+    yield request.param, context.new_page()
+    context.close()
+
+
+@pytest.mark.parametrize("entry", shell.PAGES, ids=[entry.url_path for entry in shell.PAGES])
+def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, measured, entry):
+    size, page = screen
+    width, height = SCREENS[size]
+    folder, found = measured
+    open_drawn(page, f"{app_url}/{entry.url_path}")
+    page.screenshot(path=folder / f"{entry.url_path}-{size}.png")
+    boxes = {
+        "share": box(page.get_by_role("button", name="Share with the class")),
+        "duration": box(
+            page.get_by_test_id("stSlider").filter(
+                has=page.get_by_label("Duration (s)", exact=True)
+            )
+        ),
+    }
+    charts = page.locator("[data-testid=stMain] [data-testid=stPlotlyChart]")
+    if charts.count():
+        boxes["first chart"] = box(charts.first)
+    found[f"{entry.url_path} {size}"] = boxes
+    sizes = page.evaluate(TEXT_SIZES_JS)
+    small = {
+        kind: [(text, px) for text, px in items if px < SMALLEST_TEXT_PX]
+        for kind, items in sizes.items()
+    }
+    assert sizes["sidebar labels"] and sizes["slider values"], sizes
+    assert not any(small.values()), small
+    contrasts = page.evaluate(CONTRAST_JS)
+    assert contrasts and min(contrasts) >= AA_CONTRAST, contrasts
+
+    assert page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollTop") == 0
+    assert in_view(boxes["share"], width, height), boxes
+    assert in_view(boxes["duration"], width, height), boxes
+    if "first chart" not in boxes:
+        return
+    if (entry.url_path, size) in CHART_BELOW_THE_FOLD:
+        assert not in_view(boxes["first chart"], width, height), f"fits now: {boxes}"
+        pytest.xfail(f"first chart below the fold: {boxes['first chart']}")
+    assert in_view(boxes["first chart"], width, height), boxes
+
+
+def test_the_keyboards_focus_is_a_ring_round_the_slider_thumb(screen, app_url):
+    _, page = screen
+    open_drawn(page, app_url)
+    page.get_by_role("button", name="Share with the class").focus()
+    for _ in range(12):  # past the preset picker to the mass slider
+        page.keyboard.press("Tab")
+        if page.evaluate("() => document.activeElement.getAttribute('role')") == "slider":
+            break
+    label = page.evaluate("() => document.activeElement.getAttribute('aria-label')")
+    assert label == "Mass m (kg)"
+    thumb = page.evaluate(
+        """() => {
+        const thumb = document.activeElement.closest('[data-testid=stSlider] div:has(> '
+            + '[data-testid=stSliderThumbValue])');
+        const style = getComputedStyle(thumb);
+        return [style.outlineStyle, parseFloat(style.outlineWidth)];
+    }"""
+    )
+    assert thumb[0] == "solid" and thumb[1] >= 3.0, thumb
+    for _ in range(12):  # back to the Share button: a button gets the same ring
+        page.keyboard.press("Shift+Tab")
+        if page.evaluate("() => document.activeElement.innerText.includes('Share with')"):
+            break
+    ring = page.evaluate(
+        "() => [getComputedStyle(document.activeElement).outlineStyle,"
+        " parseFloat(getComputedStyle(document.activeElement).outlineWidth)]"
+    )
+    assert ring[0] == "solid" and ring[1] >= 3.0, ring
+
+
+def test_after_check_the_feedback_and_the_tries_are_in_view(browser, app_url, measured):
+    folder, found = measured
+    context = browser.new_context(viewport={"width": 1366, "height": 768})
+    page = context.new_page()
+    open_drawn(page, f"{app_url}/exercises")
+    answers = page.get_by_test_id("stForm").get_by_role("textbox")
+    for i in range(answers.count()):
+        answers.nth(i).fill("1")  # wrong: a hint, and a try counted
+    page.get_by_role("button", name="Check my answer").click()
+    tries = page.get_by_text("Try 1 of 3")
+    expect(tries).to_be_visible(timeout=TIMEOUT_MS)
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+    page.screenshot(path=folder / "exercises-checked-1366x768.png")
+    boxes = {
+        "feedback": box(page.get_by_test_id("stAlert").first),
+        "tries": box(tries),
+        "solution button": box(page.get_by_role("button", name="Show the worked solution")),
+    }
+    found["exercises checked 1366x768"] = boxes
+    for name, measured_box in boxes.items():
+        assert in_view(measured_box, 1366, 768), (name, boxes)
+    context.close()
+
+
+def test_no_page_scrolls_sideways_on_a_phone(browser, app_url, measured):
+    folder, found = measured
+    width, height = PHONE
+    context = browser.new_context(
+        viewport={"width": width, "height": height}, has_touch=True, is_mobile=True
+    )
+    page = context.new_page()
+    wide = {}
+    for entry in shell.PAGES:
+        open_drawn(page, f"{app_url}/{entry.url_path}")
+        page.screenshot(path=folder / f"{entry.url_path}-{width}x{height}.png")
+        scroll = page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollWidth")
+        if scroll > width:
+            wide[entry.url_path] = scroll
+    found["phone scroll widths over 390"] = wide
+    assert wide == {}
+    context.close()
