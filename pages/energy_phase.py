@@ -3,7 +3,7 @@
 import streamlit as st
 
 from sdofweb import energy
-from sdofweb.app import parameters, ui
+from sdofweb.app import parameters, regimes, ui
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
@@ -44,8 +44,7 @@ with chart_column:
 st.subheader("Phase portrait")
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
 ellipse = None
-steady_exists = not (osc.c == 0.0 and osc.k == osc.m * omega * omega)
-if config.forced and omega > 0.0 and steady_exists:
+if config.forced and omega > 0.0 and regimes.has_steady_state(osc, omega):
     ellipse = energy.steady_ellipse(osc, P0=P0, omega=omega)
 figure = charts_teaching.phase_portrait_figure(response, ellipse=ellipse)
 caption = captions.phase_portrait(config.x0, config.v0, osc, forced=config.forced and omega > 0)

@@ -5,12 +5,11 @@ import math
 import streamlit as st
 
 from sdofweb import energy, phenomena, transmissibility
-from sdofweb.app import parameters, ui
+from sdofweb.app import parameters, regimes, ui
 from sdofweb.app.charts import sweep
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
-from sdofweb.frequency import undamped_resonance
 
 shell.ensure()
 
@@ -36,20 +35,20 @@ if not config.forced or omega == 0.0:  # P₀ or ω set to 0 here (the page open
 
 t = config.times()
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
-at_resonance = math.isclose(omega, osc.omega_n, rel_tol=1e-9)
+story = regimes.forced_story(osc, omega)
 envelope, events, facts, period = None, [], [], None
-if undamped_resonance(osc, omega):
+if story == "undamped resonance":
     envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "linear growth P₀t/(2mωn)")
     facts.append(
         f"Undamped resonance: no steady state; the amplitude grows at P₀/(2mωn) = "
         f"{P0 / (2 * osc.m * osc.omega_n):.4g} m/s."
     )
-elif osc.c == 0.0:
+elif story == "beats":
     period = phenomena.beat_period(osc, omega)
     envelope = (phenomena.beat_envelope(osc, P0=P0, omega=omega, t=t), "beat envelope")
     events = [((j + 0.5) * period, "amplitude max") for j in range(int(t[-1] / period + 0.5))]
     facts.append(f"Beat period 2π/|ωn − ω| = {period:.4g} s, the time between amplitude maxima.")
-elif at_resonance and osc.zeta < 0.3:
+elif story == "build-up":
     envelope = (phenomena.resonance_envelope(osc, P0=P0, t=t), "build-up P₀|H|(1 − e^(−σt))")
     t95 = phenomena.buildup_time(osc)
     events = [(t95, "95 %")] if t95 <= t[-1] else []
@@ -78,14 +77,14 @@ figure = charts_teaching.forced_figure(
     events=events,
     swept=swept,
     beta_now=omega / osc.omega_n,
-    resonant=undamped_resonance(osc, omega),
+    resonant=story == "undamped resonance",
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)
 for fact in facts:
     st.markdown(fact)
 
-if not undamped_resonance(osc, omega):
+if regimes.has_steady_state(osc, omega):
     amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
     columns = st.columns(3)
     columns[0].metric("steady amplitude X = P₀|H|", f"{amplitude:.4g} m")
@@ -117,7 +116,7 @@ moved = transmissibility.base_excitation_response(
     osc, Y=Y, omega=omega, t=t, x0=config.x0, v0=config.v0
 )
 ratio = float(transmissibility.transmissibility(osc.zeta, beta))  # inf at undamped resonance
-steady = None if undamped_resonance(osc, omega) else ratio * Y
+steady = ratio * Y if regimes.has_steady_state(osc, omega) else None
 ui.chart(
     charts_teaching.base_excitation_figure(moved, Y=Y, omega=omega, steady_amplitude=steady),
     key="base_chart",

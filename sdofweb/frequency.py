@@ -21,6 +21,7 @@ __all__ = [
     "amplification",
     "amplification_peak",
     "frequency_response",
+    "in_tune",
     "phase_lag",
     "undamped_resonance",
 ]
@@ -88,6 +89,33 @@ def frequency_response(osc: Oscillator, omega: ArrayLike) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         receptance = 1.0 / denominator
     return np.where(np.isfinite(receptance), receptance, complex(np.inf, 0.0))
+
+
+def in_tune(osc: Oscillator, omega: float) -> bool:
+    """Whether P0 sin(ωt) drives the oscillator at resonance, ω = ωn, whatever its damping.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+    omega : float
+        Forcing circular frequency in rad/s, >= 0.
+
+    Returns
+    -------
+    bool
+        True where k = mω² to within :data:`RESONANCE_ULPS` ulps of k, the rounding of the
+        inputs themselves (ω = √(k/m) rounded to float64 included): the same test
+        :func:`frequency_response` and :func:`undamped_resonance` make. The peak of the
+        amplitude, at ωn√(1 − 2ζ²) (:func:`amplification_peak`), is another frequency.
+
+    Raises
+    ------
+    ValueError
+        If ω is negative or not a finite number.
+    """
+    omega = _checks.non_negative("omega", omega)
+    return bool(_stiffness_excess(osc, np.asarray(omega)) == 0.0)
 
 
 def undamped_resonance(osc: Oscillator, omega: float) -> bool:

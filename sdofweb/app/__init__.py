@@ -4,6 +4,8 @@ Installed with the ``app`` extra (``pip install "sdofweb[app]"``). Its layers, f
 
 - :mod:`sdofweb.app.parameters`: the sidebar's quantities, their limits, the presets and the
   URL form of a configuration (numpy only);
+- :mod:`sdofweb.app.regimes`: what the forced pages draw (beats, build-up, undamped resonance),
+  decided with the core's resonance predicates (numpy only);
 - :mod:`sdofweb.app.derived` and :mod:`sdofweb.app.content`: the derived-quantity table, the
   teaching text, captions, equations and exercises (numpy only);
 - :mod:`sdofweb.app.mechanism`: the geometry and timing of the animated mass, spring and damper

@@ -157,7 +157,7 @@ def _free_motion(config: Config, x_start: float, v_start: float) -> tuple[str, s
                 f"\\cos({_shifted(osc.omega_d, phase)})"
             )
         return general, numbers
-    if osc.zeta == 1.0:
+    if osc.regime == "critically damped":
         rate = osc.omega_n
         inner = _sum([(x_start, ""), (v_start + rate * x_start, "t")])
         return r"(A + B t)\,e^{-\omega_n t}", f"({inner})\\,e^{{-{number(rate)}\\,t}}"
