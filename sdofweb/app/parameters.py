@@ -247,7 +247,8 @@ def slider_centre(quantity: Quantity, value: float) -> float:
     Returns
     -------
     float
-        ``value`` when it is > 0; for 0, the grid's floor times 100 (1 N·s/m for c, 0.1 for ζ).
+        ``value`` when it is at least the grid's floor; for 0, the floor times 100 (1 N·s/m
+        for c, 0.1 for ζ); for a value between (a link's c = 1e-320), the floor itself.
 
     Raises
     ------
@@ -255,7 +256,9 @@ def slider_centre(quantity: Quantity, value: float) -> float:
         If ``value`` is not a real number within ±1e30.
     """
     value = _checks.finite(quantity.name, value)
-    return value if value > 0.0 else 100.0 * quantity.grid_floor
+    if value <= 0.0:
+        return 100.0 * quantity.grid_floor
+    return max(value, quantity.grid_floor)
 
 
 def slider_options(
@@ -396,7 +399,8 @@ class Config:
     P0 : float
         Force amplitude in N of P(t) = P0 sin(ωt); 0 for free vibration.
     omega : float
-        Forcing circular frequency ω in rad/s.
+        Forcing circular frequency ω in rad/s; one below 1e-30 rad/s (a period beyond 6e30 s,
+        past what the core divides by) is 0, a static load: a link's ``omega=1e-320`` gives 0.
     duration : float
         Simulated time span in s, starting at t = 0. Left out (None), the window follows the
         system: :func:`following_duration` of m, k and c.
@@ -423,6 +427,8 @@ class Config:
     parts: bool = False
 
     def __post_init__(self) -> None:
+        if 0.0 < self.omega < _checks.MIN_POSITIVE:
+            object.__setattr__(self, "omega", 0.0)
         follows = self.duration is None if self.duration_follows is None else self.duration_follows
         object.__setattr__(self, "duration_follows", bool(follows))
         if follows:

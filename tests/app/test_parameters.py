@@ -274,3 +274,23 @@ def test_time_grid_resolves_the_fastest_motion():
     assert fast.sample_count() == parameters.MAX_SAMPLES
     expected = 2000 / (20.0 * 100 / (2 * math.pi))
     assert fast.samples_per_period() == pytest.approx(expected, rel=1e-12, abs=0.0)
+
+
+def test_a_subnormal_c_in_a_link_gets_a_slider():
+    """c = 1e-320 from a link: its slider centres on the grid's floor (it raised before)."""
+    from sdofweb.app.parameters import slider_centre, slider_options
+
+    c = QUANTITIES["c"]
+    assert slider_centre(c, 1e-320) == c.grid_floor
+    options = slider_options(c, 1e-320)
+    assert 1e-320 in options and options == tuple(sorted(options))
+
+
+def test_a_subnormal_forcing_frequency_is_a_static_load():
+    """ω = 1e-320 from a link is a static load (ω = 0); 1e-30, the core's floor, is kept."""
+    from sdofweb.app.parameters import Config, parse_number
+
+    assert parse_number(QUANTITIES["omega"], "1e-320") == 1e-320
+    assert Config(P0=1.0, omega=1e-320).omega == 0.0
+    assert Config(P0=1.0, omega=1e-30).omega == 1e-30
+    assert Config(c=1e-320).c == 1e-320  # the core takes a subnormal c: H stays exact
