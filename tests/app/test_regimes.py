@@ -42,7 +42,7 @@ ALLOWED = {
     # which drawn curve of a family is the sidebar's system
     ("sdofweb/app/charts/teaching.py", "math.isclose(c.oscillator.zeta, zeta_now"),
     # the legend entry drawn once, on the family's first curve (a constant of the module)
-    ("sdofweb/app/charts/__init__.py", "zeta == FAMILY_ZETAS[0]"),
+    ("sdofweb/app/charts/_frequency.py", "zeta == FRF_FAMILY_ZETAS[0]"),
     # whether two configurations are the same one (a preset's name), and g's printed label
     ("sdofweb/app/parameters.py", "math.isclose(getattr(self, name), getattr(other, name)"),
     ("sdofweb/app/parameters.py", "math.isclose(self.oscillator.c, other.oscillator.c"),
