@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import re
 
+import mpmath as mp
 import numpy as np
 import pytest
 
@@ -22,8 +23,9 @@ def evaluate(formula: str, t: np.ndarray) -> np.ndarray:
     expression = re.sub(r"\*+", "*", expression)
     expression = expression.replace("(*", "(").replace("+ *", "+ ").replace("- *", "- ")
     expression = expression.replace(")(", ")*(").lstrip("*")
-    assert re.fullmatch(r"[0-9eE.+\-*() texpcosin]*", expression), expression
-    return eval(expression, {"exp": np.exp, "cos": np.cos, "sin": np.sin, "t": t})
+    assert re.fullmatch(r"[0-9eE.+\-*() texpcosinh]*", expression), expression
+    functions = {"exp": np.exp, "cos": np.cos, "sin": np.sin, "cosh": np.cosh, "sinh": np.sinh}
+    return eval(expression, {**functions, "t": t})
 
 
 def test_number_formatting():
@@ -105,4 +107,64 @@ def test_a_system_left_at_rest_stays_at_zero():
     assert latex.solution(critical)[1] == "x(t) = 0"
     forced = dataclasses.replace(config, P0=1.0, omega=2.0, c=0.0)
     # At rest and driven at resonance: x = (P0/2k)(sin 2t − 2t cos 2t), by hand, P0/2k = 1/16.
-    assert latex.solution(forced)[1] == r"x(t) = 0.0625\cos(2\,t - 1.571) - 0.125\,t\cos(2\,t)"
+    assert latex.solution(forced)[1] == r"x(t) = 0.0625\,\cos(2\,t - 1.571) - 0.125\,t\cos(2\,t)"
+
+
+def _exact_mp(config: Config, t: np.ndarray) -> tuple[np.ndarray, float]:
+    """x(t) in m from mpmath at 40 digits, straight from m, c, k, x0, v0, P0 and ω, and v(0)."""
+    mp.mp.dps = 40
+    osc = config.oscillator
+    m, c, k = mp.mpf(osc.m), mp.mpf(osc.c), mp.mpf(osc.k)
+    sigma = c / (2 * m)
+    omega_d = mp.sqrt(mp.mpc(k / m - sigma**2))  # imaginary when overdamped
+    x0, v0 = mp.mpf(config.x0), mp.mpf(config.v0)
+    P0, w = mp.mpf(config.P0), mp.mpf(config.omega)
+    H = 1 / (k - m * w**2 + 1j * c * w) if config.forced else mp.mpc(0)
+
+    def particular(time):
+        return mp.im(P0 * H * mp.exp(1j * w * time))
+
+    xs, vs = x0 - particular(0), v0 - mp.im(P0 * H * 1j * w)
+
+    def shape(time):  # sin(ωd t)/ωd, t when ωd = 0
+        return time if omega_d == 0 else mp.sin(omega_d * time) / omega_d
+
+    def x(time):
+        time = mp.mpf(time)
+        inside = xs * mp.cos(omega_d * time) + (vs + sigma * xs) * shape(time)
+        return float(mp.re(mp.exp(-sigma * time) * inside) + particular(time))
+
+    return np.array([x(time) for time in t]), float(v0)
+
+
+#: A few parts in 1e4 of the motion's size: what numbers rounded to 4 significant digits
+#: (5e-4 of themselves at most) give when the printed form is well conditioned.
+PRINTED_PRECISION = 2e-3
+
+NEAR_CRITICAL = [
+    Config(m=1.0, k=1.0, damping_mode="zeta", zeta=zeta, x0=x0, v0=v0, P0=P0, omega=0.5)
+    for zeta in (1.0 - 1e-9, 1.0 + 1e-9, 1.0 - 1e-6, 1.0 + 1e-6, 0.99, 1.0, 1.01)
+    for x0, v0, P0 in ((0.3, 0.5, 0.0), (0.3, -0.3, 0.0), (0.0, 1.0, 0.0), (0.3, 0.5, 1.0))
+]
+
+
+@pytest.mark.parametrize(
+    "config", NEAR_CRITICAL, ids=lambda c: f"zeta={c.zeta!r},x0={c.x0},v0={c.v0},P0={c.P0}"
+)
+def test_the_printed_solution_near_critical_damping_is_the_motion(config):
+    """Evaluated as printed, x(t) starts at x0 with v0 and follows the motion (mpmath) on the
+    chart's times to 4 significant digits' worth: at ζ = 1 − 1e-9 the amplitude-phase form
+    printed 1.789e4 e^{−t} cos(4.472e-5 t − 1.571), x(0) = −3.6 m for x0 = 0.3 m; at
+    ζ = 1 + 1e-9, 8944 e^{−t} − 8944 e^{−t}, zero."""
+    numeric = latex.solution(config)[1]
+    t = np.unique(np.concatenate([config.times()[::20], np.linspace(0.0, 20.0, 201)]))
+    exact, v0 = _exact_mp(config, t)
+    size = np.max(np.abs(exact))
+    shown = evaluate(numeric, t)
+    step = 1e-20  # complex step: v(0) = Im x(i h) / h, exact to rounding
+    shown_v0 = float(np.imag(evaluate(numeric, np.array([1j * step]))[0])) / step
+    tolerance = PRINTED_PRECISION * size
+    assert abs(shown[0] - config.x0) <= tolerance, numeric
+    speed = max(abs(v0), size * config.oscillator.omega_n)
+    assert abs(shown_v0 - v0) <= PRINTED_PRECISION * speed, numeric
+    np.testing.assert_allclose(shown, exact, rtol=0, atol=tolerance, err_msg=numeric)

@@ -14,12 +14,14 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from sdofweb.app.parameters import Config
 from sdofweb.frequency import frequency_response, phase_lag
-from sdofweb.response import forced_response
+from sdofweb.oscillator import Oscillator
+from sdofweb.response import forced_response, free_response
 
 __all__ = [
     "DIGITS",
@@ -31,6 +33,11 @@ __all__ = [
 
 #: Significant digits of every number in the formulas.
 DIGITS = 4
+
+#: Largest miss of a printed free motion, evaluated as printed, on the chart's times, as a
+#: fraction of the motion's largest |x|: a form that misses more is replaced by one that does
+#: not. 4 significant digits round each number by 5e-4 of itself at most.
+FORM_TOLERANCE = 2e-3
 
 #: LaTeX commands of the symbols the app shows as text, and their characters.
 _SYMBOL_CHARACTERS = {
@@ -136,41 +143,164 @@ def equation_of_motion(config: Config) -> str:
     return f"{left} = {right}"
 
 
-def _complementary(config: Config, x_start: float, v_start: float) -> tuple[str, str]:
-    """General form and numbers of the free motion starting from x_start (m), v_start (m/s)."""
-    general, numbers = _free_motion(config, x_start, v_start)
-    return general, "0" if x_start == 0.0 and v_start == 0.0 else numbers
+@dataclass(frozen=True)
+class _Term:
+    """One printed term, coefficient · t^power · e^{−decay t} · wave(rate t − phase).
+
+    Every number is held as it is printed (rounded to :data:`DIGITS` significant digits), so
+    :meth:`value` is the term evaluated as the page shows it.
+    """
+
+    coefficient: float
+    wave: str = ""  # "", "cos", "sin", "cosh" or "sinh"
+    rate: float = 0.0  # in rad/s (1/s for cosh, sinh)
+    phase: float = 0.0  # in rad, subtracted
+    power: int = 0  # 0, or 1 for a factor t
+    decay: float = 0.0  # in 1/s; 0 for no factor e^{−decay t}
+
+    def factor(self) -> str:
+        """The term's factor in LaTeX, its coefficient left out."""
+        parts = ["t"] if self.power else []
+        if self.decay:
+            space = "\\," if parts else ""  # t e^{−σt}, not te^{−σt}
+            parts.append(f"{space}e^{{-{number(self.decay)}\\,t}}")
+        if self.wave:
+            parts.append(f"\\{self.wave}({_shifted(self.rate, self.phase)})")
+        return "".join(parts)
+
+    def value(self, t: np.ndarray, decay: float) -> np.ndarray:
+        """The term at times ``t`` in s, times e^{−decay t} (a factor common to its sum)."""
+        decay += self.decay
+        scale = self.coefficient * t**self.power
+        if self.wave in ("cosh", "sinh"):  # as exponentials: e^{−σt} cosh(ω̂t) never overflows
+            sign = 1.0 if self.wave == "cosh" else -1.0
+            slow, fast = np.exp((self.rate - decay) * t), np.exp(-(self.rate + decay) * t)
+            return scale * 0.5 * (slow + sign * fast)
+        wave = {"": np.ones_like, "cos": np.cos, "sin": np.sin}[self.wave]
+        return scale * np.exp(-decay * t) * wave(self.rate * t - self.phase)
 
 
-def _free_motion(config: Config, x_start: float, v_start: float) -> tuple[str, str]:
-    osc = config.oscillator
-    amplitude_phase = osc.free_amplitude_phase(x_start, v_start)  # None unless it oscillates
-    if amplitude_phase is not None:
-        amplitude, phase = amplitude_phase
-        if osc.c == 0.0:
-            general = r"X\cos(\omega_n t - \varphi)"
-            numbers = f"{number(amplitude)}\\cos({_shifted(osc.omega_n, phase)})"
-        else:
-            general = r"X e^{-\sigma t}\cos(\omega_d t - \varphi)"
-            numbers = (
-                f"{number(amplitude)}\\,e^{{-{number(osc.sigma)}\\,t}}"
-                f"\\cos({_shifted(osc.omega_d, phase)})"
+@dataclass(frozen=True)
+class _Form:
+    """A printed free motion: its general form and the sum of its terms, times e^{−decay t}."""
+
+    general: str
+    terms: tuple[_Term, ...]
+    decay: float = 0.0  # in 1/s, a factor common to the terms; 0 for none
+
+    def numbers(self) -> str:
+        """The form with its numbers in LaTeX, ``"0"`` when every coefficient prints as 0."""
+        total = _sum([(term.coefficient, term.factor()) for term in self.terms])
+        if not self.decay or total == "0":
+            return total
+        shown = [term for term in self.terms if term.coefficient]
+        if len(shown) == 1:  # X e^{−σt} cos(…), not (X cos(…)) e^{−σt}
+            alone = replace(shown[0], decay=self.decay)
+            return _sum([(alone.coefficient, alone.factor())])
+        return f"({total})\\,e^{{-{number(self.decay)}\\,t}}"
+
+    def value(self, t: np.ndarray) -> np.ndarray:
+        """x(t) in m as printed, at times ``t`` in s."""
+        total = np.zeros_like(t)
+        for term in self.terms:
+            if term.coefficient:
+                total = total + term.value(t, self.decay)
+        return total
+
+
+def _printed(value: float) -> float:
+    """``value`` rounded as :func:`number` prints it."""
+    return float(f"{value:.{DIGITS}g}")
+
+
+def _term(coefficient: float, **numbers: float) -> _Term:
+    """A term with every number rounded as printed."""
+    rounded = {
+        name: _printed(value) if isinstance(value, float) else value
+        for name, value in numbers.items()
+    }
+    return _Term(_printed(coefficient), **rounded)
+
+
+def _free_forms(osc: Oscillator, x_start: float, v_start: float) -> list[_Form]:
+    """The printed forms of the free motion from x_start (m), v_start (m/s), preferred first."""
+    sigma = osc.sigma
+    if osc.regime in ("undamped", "underdamped"):
+        omega_d = osc.omega_d
+        amplitude, phase = osc.free_amplitude_phase(x_start, v_start)
+        quadrature = (v_start + sigma * x_start) / omega_d
+        if osc.regime == "undamped":
+            phased = _Form(
+                r"X\cos(\omega_n t - \varphi)",
+                (_term(amplitude, wave="cos", rate=omega_d, phase=phase),),
             )
-        return general, numbers
+            split = _Form(
+                r"A\cos\omega_n t + B\sin\omega_n t",
+                (
+                    _term(x_start, wave="cos", rate=omega_d),
+                    _term(quadrature, wave="sin", rate=omega_d),
+                ),
+            )
+            return [phased, split]
+        decay = _printed(sigma)
+        phased = _Form(
+            r"X e^{-\sigma t}\cos(\omega_d t - \varphi)",
+            (_term(amplitude, wave="cos", rate=omega_d, phase=phase),),
+            decay,
+        )
+        split = _Form(
+            r"(A\cos\omega_d t + B\sin\omega_d t)\,e^{-\sigma t}",
+            (_term(x_start, wave="cos", rate=omega_d), _term(quadrature, wave="sin", rate=omega_d)),
+            decay,
+        )
+        return [phased, split]
     if osc.regime == "critically damped":
         rate = osc.omega_n
-        inner = _sum([(x_start, ""), (v_start + rate * x_start, "t")])
-        return r"(A + B t)\,e^{-\omega_n t}", f"({inner})\\,e^{{-{number(rate)}\\,t}}"
+        terms = (_term(x_start), _term(v_start + rate * x_start, power=1))
+        return [_Form(r"(A + B t)\,e^{-\omega_n t}", terms, _printed(rate))]
     slow, fast = (root.real for root in osc.roots)
     slow_weight = (v_start - fast * x_start) / (slow - fast)
     fast_weight = x_start - slow_weight
-    numbers = _sum(
-        [
-            (slow_weight, f"e^{{-{number(-slow)}\\,t}}"),
-            (fast_weight, f"e^{{-{number(-fast)}\\,t}}"),
-        ]
+    exponentials = _Form(
+        r"C_1 e^{s_1 t} + C_2 e^{s_2 t}",
+        (_term(slow_weight, decay=-slow), _term(fast_weight, decay=-fast)),
     )
-    return r"C_1 e^{s_1 t} + C_2 e^{s_2 t}", numbers
+    spread = 0.5 * (slow - fast)  # ω̂ = ωn √(ζ² − 1), from roots computed without cancellation
+    hyperbolic = _Form(
+        r"(A\cosh(\omega_n\sqrt{\zeta^2 - 1}\,t) + B\sinh(\omega_n\sqrt{\zeta^2 - 1}\,t))"
+        r"\,e^{-\sigma t}",
+        (
+            _term(x_start, wave="cosh", rate=spread),
+            _term((v_start + sigma * x_start) / spread, wave="sinh", rate=spread),
+        ),
+        _printed(sigma),
+    )
+    return [exponentials, hyperbolic]
+
+
+def _free_motion(config: Config, x_start: float, v_start: float) -> tuple[str, str]:
+    """General form and numbers of the free motion from x_start (m), v_start (m/s): the
+    preferred form, unless its numbers, evaluated as printed, miss the motion on the chart's
+    times by more than :data:`FORM_TOLERANCE` of its size and another form's do not.
+
+    The amplitude-phase form needs a phase φ near π/2 printed to more digits than it has when
+    ωd is small beside σ (at ζ = 1 − 1e-9, 1.789e4 cos(4.472e-5 t − 1.571) starts at −3.6 m
+    for x0 = 0.3 m), and the two exponentials cancel near ζ = 1⁺ (8944 e^{−t} − 8944 e^{−t});
+    A cos + B sin and A cosh + B sinh are then exact to the printed digits.
+    """
+    if x_start == 0.0 and v_start == 0.0:
+        return _free_forms(config.oscillator, 1.0, 0.0)[0].general, "0"
+    osc = config.oscillator
+    t = config.times()
+    exact = free_response(osc, x0=x_start, v0=v_start, t=t).x
+    size = float(np.max(np.abs(exact)))
+    forms = _free_forms(osc, x_start, v_start)
+    misses = [float(np.max(np.abs(form.value(t) - exact))) / size for form in forms]
+    chosen = next(
+        (form for form, miss in zip(forms, misses, strict=True) if miss <= FORM_TOLERANCE),
+        forms[int(np.argmin(misses))],
+    )
+    return chosen.general, chosen.numbers()
 
 
 def solution(config: Config) -> tuple[str, str]:
@@ -191,12 +321,12 @@ def solution(config: Config) -> tuple[str, str]:
     """
     osc = config.oscillator
     if not config.forced:
-        general, numbers = _complementary(config, config.x0, config.v0)
+        general, numbers = _free_motion(config, config.x0, config.v0)
         return f"x(t) = {general}", f"x(t) = {numbers}"
     start = forced_response(
         osc, P0=config.P0, omega=config.omega, t=np.zeros(1), x0=config.x0, v0=config.v0
     ).transient
-    general, numbers = _complementary(config, float(start.x[0]), float(start.v[0]))
+    general, numbers = _free_motion(config, float(start.x[0]), float(start.v[0]))
     receptance = abs(complex(frequency_response(osc, config.omega)))
     if math.isfinite(receptance):
         lag = float(phase_lag(osc, config.omega))
