@@ -4,7 +4,7 @@ import dataclasses
 
 import streamlit as st
 
-from sdofweb.app import charts, derived, parameters, ui
+from sdofweb.app import charts, derived, parameters, regimes, ui
 from sdofweb.app.content import captions, latex
 from sdofweb.app.ui import shell
 from sdofweb.frequency import undamped_resonance
@@ -24,10 +24,7 @@ ui.page_header(
     badges=ui.regime_badges(osc.regime, forced=config.forced, resonant=resonant),
     start_here=True,
 )
-amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
-envelope = None
-if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
-    envelope = (amplitude_phase[0], osc.sigma)
+envelope = regimes.free_envelope(config)
 comparison_c = preset.comparison_c if preset else ()
 others = [dataclasses.replace(config, c=c, duration_follows=False) for c in comparison_c]
 comparisons = [

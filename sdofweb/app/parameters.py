@@ -40,7 +40,7 @@ __all__ = [
     "QUANTITIES",
     "SAMPLES_PER_PERIOD",
     "WINDOW_DECAY",
-    "WINDOW_PERIODS",
+    "WINDOW_MOST_PERIODS",
     "Config",
     "Ignored",
     "ParsedQuery",
@@ -335,8 +335,9 @@ def format_number(value: float, digits: int = 6) -> str:
 #: The time window that follows the system lasts until the slowest mode's envelope has decayed
 #: to this fraction of its start (about 1 %) ...
 WINDOW_DECAY = 0.01
-#: ... but, when the motion oscillates, at least and at most this many damped periods.
-WINDOW_PERIODS = (2.0, 15.0)
+#: ... but, when the motion oscillates, at most this many damped periods (an undamped motion,
+#: which never decays, gets that many).
+WINDOW_MOST_PERIODS = 15.0
 
 
 def following_duration(oscillator: Oscillator) -> float:
@@ -344,10 +345,12 @@ def following_duration(oscillator: Oscillator) -> float:
 
     The slowest mode's envelope e^{Re(s₁) t} decays to :data:`WINDOW_DECAY`: after ln(100)/σ when
     underdamped, ln(100)/|s₁| for the slow root s₁ when overdamped, ln(100)/ωₙ when critically
-    damped. When the motion oscillates the window holds :data:`WINDOW_PERIODS` damped periods
-    at least and at most (an undamped motion, which never decays, gets the most). The result is
-    rounded up to the duration slider's grid (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10ⁿ s), a
-    number a person reads, and kept within the slider's range.
+    damped, so the window is continuous in ζ through 1 (σ and |s₁| both tend to ωₙ). When the
+    motion oscillates the window holds :data:`WINDOW_MOST_PERIODS` damped periods at most (an
+    undamped motion, which never decays, gets that many); it is not stretched to hold a number
+    of periods, which near ζ = 1 (a damped period of 2π/ωd → ∞) would draw the motion in its
+    first sample. The result is rounded up to the duration slider's grid (1, 1.2, 1.5, 2, 2.5,
+    3, 4, 5, 6, 8 × 10ⁿ s), a number a person reads, and kept within the slider's range.
 
     Parameters
     ----------
@@ -363,15 +366,14 @@ def following_duration(oscillator: Oscillator) -> float:
     --------
     >>> following_duration(Oscillator(m=2.0, c=1.0, k=8.0))  # ln(100)/0.25 = 18.4 s
     20.0
-    >>> following_duration(Oscillator(m=1.2, c=30.0, k=500.0))  # 2 periods of 0.39 s
-    0.8
+    >>> following_duration(Oscillator(m=1.2, c=30.0, k=500.0))  # ln(100)/12.5 = 0.368 s
+    0.4
     """
     decay_rate = -oscillator.roots[0].real  # of the slowest mode, 1/s; 0 when undamped
     window = math.log(1.0 / WINDOW_DECAY) / decay_rate if decay_rate > 0.0 else math.inf
     period = oscillator.period_d
     if period is not None:
-        fewest, most = WINDOW_PERIODS
-        window = min(max(window, fewest * period), most * period)
+        window = min(window, WINDOW_MOST_PERIODS * period)
     quantity = QUANTITIES["duration"]
     return next((g for g in slider_grid(quantity) if g >= window), quantity.maximum)
 
@@ -487,20 +489,25 @@ class Config:
         )
 
     def samples_per_period(self) -> float:
-        """Samples per period of the fastest motion; below about 10 the drawn curve aliases.
+        """Samples per period of the fastest oscillation drawn; below about 10 the curve aliases.
 
         Returns
         -------
         float
-            (:meth:`sample_count` − 1) divided by the number of periods of max(ωn, ω) in the
-            duration (ω only when a force acts).
+            (:meth:`sample_count` − 1) divided by the number of periods of max(ωd, ω) in the
+            duration (ωd in rad/s when the motion oscillates, ω only when a force acts; ωd,
+            not ωn: near ζ = 1⁻ the damped period 2π/ωd is far longer than the window); inf
+            when nothing oscillates (a free motion critically damped or overdamped).
 
         Raises
         ------
         ValueError
             If the duration, ω or the oscillator's parameters are out of range.
         """
-        duration, fastest = self._span()
+        duration, _ = self._span()
+        fastest = max(self.oscillator.omega_d, self.omega if self.forced else 0.0)
+        if fastest == 0.0:
+            return math.inf
         return (self.sample_count() - 1) / (duration * fastest / (2.0 * math.pi))
 
     def response(self) -> Response | ForcedResponse:

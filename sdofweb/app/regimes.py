@@ -7,6 +7,9 @@ app module compares frequencies or damping ratios for equality of its own.
 
 from __future__ import annotations
 
+import math
+
+from sdofweb.app.parameters import Config
 from sdofweb.frequency import in_tune, undamped_resonance
 from sdofweb.oscillator import Oscillator
 
@@ -14,6 +17,7 @@ __all__ = [
     "BUILDUP_ZETA",
     "FORCED_STORIES",
     "forced_story",
+    "free_envelope",
     "has_steady_state",
 ]
 
@@ -67,3 +71,31 @@ def forced_story(osc: Oscillator, omega: float) -> str | None:
     if in_tune(osc, omega) and osc.zeta < BUILDUP_ZETA:
         return "build-up"
     return None
+
+
+def free_envelope(config: Config) -> tuple[float, float] | None:
+    """The decay envelope ±X e^{−σt} the Time page draws, if it touches the motion in the window.
+
+    The envelope of x = X e^{−σt} cos(ωd t − φ) touches it where cos(ωd t − φ) = ±1, at
+    t = (φ + nπ)/ωd. Near ζ = 1 the first of these comes long after the window (at ζ = 1 − 1e-9,
+    m = k = 1, x0 = 0.3 m, v0 = 0.5 m/s: X = 1.8e4 m, first touched after 3.5e4 s, the motion
+    no larger than 0.44 m): an envelope that never meets the curve is not drawn.
+
+    Parameters
+    ----------
+    config : Config
+        The configuration; only a free, damped, underdamped motion has an envelope.
+
+    Returns
+    -------
+    tuple of float or None
+        ``(X, sigma)``, X in m and σ in 1/s; None when a force acts, c = 0, the motion does not
+        oscillate, starts at rest, or is not touched by its envelope within the duration.
+    """
+    osc = config.oscillator
+    amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
+    if config.forced or osc.c == 0.0 or amplitude_phase is None or amplitude_phase[0] == 0.0:
+        return None
+    amplitude, phase = amplitude_phase
+    first_touch = (phase + math.ceil(-phase / math.pi) * math.pi) / osc.omega_d
+    return (amplitude, osc.sigma) if first_touch <= config.duration else None

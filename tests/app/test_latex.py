@@ -8,6 +8,8 @@ import re
 import mpmath as mp
 import numpy as np
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from sdofweb.app.content import latex
 from sdofweb.app.parameters import PRESETS, Config
@@ -168,3 +170,22 @@ def test_the_printed_solution_near_critical_damping_is_the_motion(config):
     speed = max(abs(v0), size * config.oscillator.omega_n)
     assert abs(shown_v0 - v0) <= PRINTED_PRECISION * speed, numeric
     np.testing.assert_allclose(shown, exact, rtol=0, atol=tolerance, err_msg=numeric)
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    side=st.sampled_from([-1.0, 1.0]),
+    exponent=st.floats(min_value=-13.0, max_value=-0.5),
+    x0=st.floats(min_value=-1.0, max_value=1.0),
+    v0=st.floats(min_value=-10.0, max_value=10.0),
+    k=st.sampled_from([0.01, 1.0, 288.0, 1e5]),
+)
+def test_the_printed_free_motion_near_critical_damping_follows_the_core(side, exponent, x0, v0, k):
+    """ζ = 1 ± 10^e, any start: the printed numbers, evaluated, stay on the core's exact
+    response (checked against mpmath in tests/test_response*.py) over the chart's times."""
+    assume(abs(x0) > 1e-6 or abs(v0) > 1e-6)
+    config = Config(m=1.0, k=k, damping_mode="zeta", zeta=1.0 + side * 10.0**exponent, x0=x0, v0=v0)
+    t = config.times()
+    exact = free_response(config.oscillator, x0=x0, v0=v0, t=t).x
+    shown = evaluate(latex.solution(config)[1], t)
+    np.testing.assert_allclose(shown, exact, rtol=0, atol=PRINTED_PRECISION * np.max(np.abs(exact)))

@@ -7,7 +7,7 @@ import itertools
 import math
 
 import pytest
-from hypothesis import given
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from sdofweb.app import parameters
@@ -32,9 +32,16 @@ def test_defaults_are_the_papers_fig_4_1_1_system():
     ("m", "k", "c", "window"),
     [
         # Stiff: ωn = √(500/1.2) = 20.41 rad/s, ζ = 30/(2√600) = 0.612, σ = 12.5 1/s; the envelope
-        # is at 1 % after 4.605/12.5 = 0.368 s, less than 2 damped periods 2·2π/(ωn√(1 − ζ²))
-        # = 2 · 0.3890 = 0.778 s, rounded up to the grid: 0.8 s.
-        (1.2, 500.0, 30.0, 0.8),
+        # is at 1 % after 4.605/12.5 = 0.368 s (under one damped period, 0.389 s: the overshoot
+        # of e^{−πζ/√(1 − ζ²)} = 8.8 % at 0.19 s is in), rounded up to the grid: 0.4 s.
+        (1.2, 500.0, 30.0, 0.4),
+        # Near critical damping, m = k = 1: ln(100)/σ = 4.652 s at ζ = 0.99 and 4.605 s at
+        # ζ = 1 − 1e-9, 1 and 1 + 1e-9 (|s₁| = 1 − 4.5e-5): all 5 s (they were 100 s, 10,000 s,
+        # 5 s and 5 s: the damped period 2π/ωd, 44 s and 1.4e5 s, stretched the window).
+        (1.0, 1.0, 1.98, 5.0),
+        (1.0, 1.0, 2.0 * (1.0 - 1e-9), 5.0),
+        (1.0, 1.0, 2.0, 5.0),
+        (1.0, 1.0, 2.0 * (1.0 + 1e-9), 5.0),
         # Soft and heavy: ωn = 0.1 rad/s, ζ = 1/(2·10) = 0.05, σ = 0.005 1/s: 921 s (14.6 damped
         # periods of 62.9 s): 1000 s (the old fixed 29.98 s showed half a period).
         (100.0, 1.0, 1.0, 1000.0),
@@ -54,6 +61,22 @@ def test_the_window_follows_the_system(m, k, c, window):
     assert parameters.following_duration(osc) == window
     assert Config(m=m, k=k, c=c).duration == window
     assert window in parameters.slider_grid(QUANTITIES["duration"])  # a round number
+
+
+@settings(max_examples=200, deadline=None)
+@example(zeta=0.99, nudge=0.0101, k=1.0)  # 100 s against 5 s beyond ζ = 1 before
+@example(zeta=1.0 - 1e-9, nudge=2e-9, k=1.0)  # 10,000 s against 5 s
+@given(
+    zeta=st.floats(min_value=0.3, max_value=3.0),
+    nudge=st.floats(min_value=1e-12, max_value=1e-2),
+    k=st.sampled_from([0.01, 1.0, 288.0, 1e5]),
+)
+def test_the_window_is_continuous_in_zeta(zeta, nudge, k):
+    """ζ and ζ(1 + nudge), nudge up to 1 %: windows one grid step apart at most (the grid's
+    widest step is ×4/3, 3 to 4 s and 6 to 8 s), through ζ = 1 too."""
+    near, far = (Oscillator.from_zeta(m=1.0, k=k, zeta=z) for z in (zeta, zeta * (1 + nudge)))
+    ratio = parameters.following_duration(near) / parameters.following_duration(far)
+    assert 3.0 / 4.0 <= ratio <= 4.0 / 3.0
 
 
 def test_the_window_stays_within_the_duration_range():

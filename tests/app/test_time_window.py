@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 from plotly_spec import figure, trace_xy
 from streamlit.testing.v1 import AppTest
@@ -53,9 +54,9 @@ def test_the_default_window_is_a_round_20_s():
 def test_a_stiff_system_gets_a_short_window():
     at = start()
     type_in(at, m=1.2, k=500.0, c=30.0)
-    # ωn = 20.41 rad/s, ζ = 0.612, σ = 12.5 1/s: 1 % after 0.368 s, under two damped periods
-    # of 0.389 s each, so two periods: 0.778 s, rounded up to 0.8 s (it was a spike in 29.98 s).
-    assert window(at) == 0.8 and drawn_until(at) == pytest.approx(0.8, abs=1e-12)
+    # ωn = 20.41 rad/s, ζ = 0.612, σ = 12.5 1/s: 1 % after 0.368 s, under one damped period
+    # of 0.389 s: rounded up to 0.4 s (it was a spike in 29.98 s).
+    assert window(at) == 0.4 and drawn_until(at) == pytest.approx(0.4, abs=1e-12)
 
 
 def test_a_soft_heavy_system_gets_a_long_window():
@@ -104,3 +105,46 @@ def test_use_this_k_on_stiffness_elements_moves_the_window_too():
     assert window(at) == 2.0
     at.switch_page(str(ROOT / "pages" / "time_response.py")).run()
     assert drawn_until(at) == pytest.approx(2.0, abs=1e-12)
+
+
+def _displacement_axis_extent(at: AppTest) -> tuple[float, float]:
+    """The largest |x| the displacement panel's axis holds and the largest |x| of the motion."""
+    spec = figure(at.get("plotly_chart")[0].proto.spec)
+    motion = float(np.max(np.abs(trace_xy(spec["data"][0])[1])))
+    axis = spec["layout"]["yaxis"]
+    if "range" in axis:
+        return max(abs(value) for value in axis["range"]), motion
+    on_axis = [trace for trace in spec["data"] if trace.get("yaxis", "y") == "y"]
+    return max(float(np.max(np.abs(trace_xy(trace)[1]))) for trace in on_axis), motion
+
+
+NEAR_CRITICAL = {"0.99": 0.99, "1 - 1e-9": 1.0 - 1e-9, "1": 1.0, "1 + 1e-9": 1.0 + 1e-9}
+
+
+@pytest.mark.parametrize("zeta", NEAR_CRITICAL.values(), ids=NEAR_CRITICAL.keys())
+def test_near_critical_damping_the_window_holds_the_motion(zeta):
+    """m = k = 1, x0 = 0.3 m, v0 = 0.5 m/s: the window was 100 s at ζ = 0.99 and 10,000 s at
+    1 − 1e-9 (the motion in the first of 2001 samples, "More periods than the chart can draw"
+    for a motion that does not oscillate, the envelope ±1.8e4 e^{−t} setting the axis at 4.1e4
+    times the motion), 5 s at 1. ln(100)/σ = 4.65 s at 0.99, 4.61 s at the others: 5 s."""
+    at = start({"damping_mode": "zeta", "m": "1", "k": "1", "zeta": repr(zeta), "x0": "0.3"})
+    assert window(at) == 5.0
+    assert not [w.value for w in at.warning if "More periods" in w.value]
+    axis, motion = _displacement_axis_extent(at)
+    # Critically damped, (0.3 + 0.8 t) e^{−t} peaks at t = 0.625 s at 0.8 e^{−0.625} = 0.4282 m.
+    assert motion == pytest.approx(0.4282, rel=5e-3, abs=0.0)
+    assert axis <= 1.2 * motion
+
+
+def test_a_heavily_overdamped_motion_draws_no_aliasing_warning():
+    # ζ = 1000: slow root −1/(1000 + √(1e6 − 1)) = −5.0e-4 1/s, 1 % after 9210 s: 10,000 s,
+    # 2001 samples and no oscillation at all.
+    at = start({"m": "1", "k": "1", "c": "2000"})
+    assert window(at) == 10000.0
+    assert not [w.value for w in at.warning if "More periods" in w.value]
+
+
+def test_a_fast_force_over_a_long_window_still_warns():
+    # ω = 1e4 rad/s over 10,000 s: 1.6e7 periods in 2001 samples.
+    at = start({"P0": "1", "omega": "10000", "duration": "10000"})
+    assert [w.value for w in at.warning if "More periods" in w.value]

@@ -11,13 +11,18 @@ import plotly.graph_objects as go
 from sdofweb.app.charts import base
 from sdofweb.response import ForcedResponse, Response
 
-__all__ = ["COMPARISON_DASHES", "RESONANT_TERM", "time_response_figure"]
+__all__ = ["COMPARISON_DASHES", "ENVELOPE_HEADROOM", "RESONANT_TERM", "time_response_figure"]
 
 #: Dash styles of the comparison curves (Fig. 5.2's other dampings).
 COMPARISON_DASHES = ("dash", "dot", "dashdot")
 #: Legend name of the particular solution at undamped resonance, which grows as t: the part that
 #: is the steady state everywhere else (the core's ``ForcedResponse.steady``).
 RESONANT_TERM = "resonant term x_p = −(P₀t/2mωn) cos(ωn t), growing: no steady state"
+
+#: The displacement axis holds the envelope while it rises no further than this fraction above
+#: the motion's largest |x|; beyond, the axis holds the motion and the envelope enters it from
+#: above (before the first crest the envelope X e^{−σt} can stand far above the motion).
+ENVELOPE_HEADROOM = 0.1
 
 #: Margins in px of the time-response figure: the y tick labels and titles, the t axis below.
 TIME_LEFT_MARGIN, TIME_BOTTOM_MARGIN = 96, 64
@@ -132,6 +137,7 @@ def time_response_figure(
             )
         )
     layout = base.layout(height)
+    motion_range = _displacement_range(response, parts, comparisons, envelope)
     for panel, suffix, domain, _title, unit in _PANELS:
         bottom = suffix == "3"
         layout[f"xaxis{suffix}"] = base.axis(
@@ -147,6 +153,7 @@ def time_response_figure(
             anchor=f"x{suffix}",
             zeroline=True,
             exponentformat="power",
+            **({"range": motion_range} if suffix == "" and motion_range else {}),
         )
     # Fixed margins wide enough for the tick labels ("−2×10⁻⁵" is the widest) and the titles:
     # with automargin Plotly draws the figure twice on every rerun, which doubled its time.
@@ -154,3 +161,31 @@ def time_response_figure(
     for name in ("xaxis", "xaxis2", "xaxis3", "yaxis", "yaxis2", "yaxis3"):
         layout[name]["automargin"] = False
     return base.figure(traces, layout)
+
+
+def _displacement_range(
+    response: Response,
+    parts: bool,
+    comparisons: Sequence[tuple[str, Response]],
+    envelope: tuple[float, float] | None,
+) -> list[float] | None:
+    """The displacement axis's range in m when the envelope would set it beyond the motion.
+
+    Returns
+    -------
+    list of float or None
+        [low, high] around every displacement drawn but the envelope, 5 % of their span
+        added each side; None (Plotly's own range) without an envelope or while the envelope's
+        X is within :data:`ENVELOPE_HEADROOM` of the motion's largest |x|.
+    """
+    if envelope is None or not response.t.size:
+        return None
+    curves = [response.x, *(other.x for _, other in comparisons)]
+    if parts and isinstance(response, ForcedResponse):
+        curves += [response.steady.x, response.transient.x]
+    low = min(float(np.min(curve)) for curve in curves)
+    high = max(float(np.max(curve)) for curve in curves)
+    if envelope[0] <= (1.0 + ENVELOPE_HEADROOM) * max(abs(low), abs(high)) or high == low:
+        return None
+    margin = 0.05 * (high - low)
+    return [low - margin, high + margin]

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import streamlit as st
 
-from sdofweb.app import charts
+from sdofweb.app import charts, regimes
 from sdofweb.app.content import exercises
 from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise
 from sdofweb.app.content.feedback import Progress, assess
@@ -161,13 +161,12 @@ def worked_solution(exercise: Exercise, progress: Progress) -> None:
     for line in exercise.solution:
         st.latex(line)
     config = exercise.config
-    osc = config.oscillator
     if exercise.chart == "frequency":
-        figure = charts.frequency_response_figure(osc, config.omega)
+        figure = charts.frequency_response_figure(config.oscillator, config.omega)
     else:
-        start = osc.free_amplitude_phase(config.x0, config.v0)
-        envelope = (start[0], osc.sigma) if osc.c > 0.0 and start and not config.forced else None
-        figure = charts.time_response_figure(config.response(), envelope=envelope)
+        figure = charts.time_response_figure(
+            config.response(), envelope=regimes.free_envelope(config)
+        )
     chart(figure, key="exercise_chart", caption=exercise.caption)
     st.page_link(
         "pages/time_response.py",
