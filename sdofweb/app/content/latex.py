@@ -25,6 +25,7 @@ from sdofweb.response import forced_response, free_response
 
 __all__ = [
     "DIGITS",
+    "FORM_TOLERANCE",
     "equation_of_motion",
     "number",
     "solution",
