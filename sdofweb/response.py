@@ -95,8 +95,13 @@ def _free_basis(osc: Oscillator, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     h = E[p1, p2] is the impulse response per unit mass (h in s, h' dimensionless, h'' in 1/s).
 
     Underdamped: B = e^{-σt} (cos ωd t, sin ωd t). Critically damped: B = e^{-ωn t} (1, t), the
-    limit of sin(ωd t)/ωd → t. Overdamped: B = e^{p1 t} (1, e^{(p2 - p1) t} - 1) with the slow root
-    p1 and ``expm1``, so that (e^{p1 t} - e^{p2 t})/(p1 - p2) loses nothing as ζ → 1⁺.
+    limit of sin(ωd t)/ωd → t. Overdamped: B = (h, e^{p2 t}) with the slow root p1, the fast p2
+    and h = e^{p1 t}(1 − e^{(p2 − p1) t})/(p1 − p2) through ``expm1``, so that h loses nothing as
+    ζ → 1⁺ (B tends to the critical (t e^{-ωn t}, e^{-ωn t})); h' = p1 h + e^{p2 t} and
+    h'' = p1² h + (p1 + p2) e^{p2 t} hold each mode in its own column, so that a heavily
+    overdamped motion, whose late h'' ≈ p1² h is far below the 2σ e^{p1 t} of each column of
+    the basis (e^{p1 t}, e^{p1 t}(e^{(p2 − p1) t} − 1)), is not a difference of those (its
+    late acceleration had a relative error of 1.8e-6 at ζ = 1e3 and 1.9 at ζ = 1e5).
     """
     omega_n, zeta, sigma = osc.omega_n, osc.zeta, osc.sigma
     omega_n2 = osc.k / osc.m
@@ -119,15 +124,15 @@ def _free_basis(osc: Oscillator, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
         basis = np.stack((decay, decay * t))
         kernels = np.array([[0.0, 1.0], [1.0, -sigma], [-2.0 * sigma, omega_n2]])
         return basis, kernels
-    slow = osc.roots[0].real
+    slow, fast = (root.real for root in osc.roots)
     spread2 = 2.0 * omega_n * np.sqrt((zeta - 1.0) * (zeta + 1.0))  # p1 - p2 > 0
-    envelope = np.exp(slow * t)
-    basis = np.stack((envelope, envelope * np.expm1(-spread2 * t)))
-    kernels = np.array(
+    impulse = np.exp(slow * t) * (-np.expm1(-spread2 * t) / spread2)  # h = E[p1, p2] >= 0
+    basis = np.stack((impulse, np.exp(fast * t)))
+    kernels = np.array(  # h' = p1 h + e^{p2 t}, h'' = p1² h + (p1 + p2) e^{p2 t}
         [
-            [0.0, -1.0 / spread2],
-            [1.0, 1.0 - slow / spread2],
-            [-2.0 * sigma, -slow * slow / spread2 - 2.0 * sigma],
+            [1.0, 0.0],
+            [slow, 1.0],
+            [slow * slow, -2.0 * sigma],
         ]
     )
     return basis, kernels

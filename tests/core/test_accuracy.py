@@ -548,3 +548,27 @@ def test_critical_roots_are_exactly_the_double_root_minus_omega_n(m, k):
     osc = Oscillator.from_zeta(m=m, k=k, zeta=1.0)
     assert osc.zeta == 1.0
     assert osc.roots == (complex(-math.sqrt(k / m), 0.0), complex(-math.sqrt(k / m), 0.0))
+
+
+@pytest.mark.parametrize(
+    ("m", "k", "c"),
+    [
+        (1.0, 1.0, 2e3),  # ζ = 1e3
+        (1.0, 1.0, 2e5),  # ζ = 1e5
+        (0.01, 0.01, 1e5),  # ζ = 5e6, the sliders' corner
+        (1.0, 1.0, 2e8),  # ζ = 1e8
+    ],
+)
+def test_heavily_overdamped_late_motion_is_exact_to_rounding_in_x_v_and_a(m, k, c):
+    """Once the fast mode has gone, x, v and a are each the slow mode's, exact to rounding
+    pointwise (before: late relative error of a 1.8e-6 at ζ = 1e3, 1.9 at 1e5, 9e8 at 1e8,
+    of v 1.2e-9 at ζ = 5e6: a difference of two columns each 2σ e^{p1 t})."""
+    osc = Oscillator(m=m, c=c, k=k)
+    slow, fast = (-root.real for root in osc.roots)
+    times = (0.0, *(float(t) for t in np.geomspace(10.0 / fast, 4.6 / slow, 9)))
+    exact = reference(System(m=m, c=c, k=k, x0=0.3, v0=0.5), times)
+    computed = free_response(osc, x0=0.3, v0=0.5, t=np.array(times))
+    for quantity in ("x", "v", "a"):
+        late_exact = getattr(exact, quantity)[1:]
+        error = np.abs(getattr(computed, quantity)[1:] - late_exact) / np.abs(late_exact)
+        assert error.max() <= 1e-14, (quantity, error.max())
