@@ -5,7 +5,7 @@ import math
 import streamlit as st
 
 from sdofweb import friction
-from sdofweb.app import ui
+from sdofweb.app import regimes, ui
 from sdofweb.app.charts import models as charts_models
 from sdofweb.app.ui import shell
 from sdofweb.oscillator import Oscillator
@@ -53,6 +53,11 @@ elif math.isinf(motion.rest_time):
     rest = (
         f"With ζ = {osc.zeta:.3g} ≥ 1 it creeps towards x = {motion.final_position:.5g} m "
         "without stopping in finite time."
+    )
+elif regimes.rests_at_equilibrium(motion, reach):
+    rest = (
+        f"It comes to rest at **x = 0 m** (to rounding) at **t = {motion.rest_time:.5g} s**, "
+        f"the centre of the sticking band |x| ≤ F_s/k = {dead_band:.4g} m."
     )
 else:
     rest = (

@@ -9,16 +9,21 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from sdofweb.app.parameters import Config
 from sdofweb.frequency import in_tune, undamped_resonance
+from sdofweb.friction import FrictionResponse
 from sdofweb.oscillator import Oscillator
 
 __all__ = [
     "BUILDUP_ZETA",
     "FORCED_STORIES",
+    "STOP_ROUNDING_ULPS",
     "forced_story",
     "free_envelope",
     "has_steady_state",
+    "rests_at_equilibrium",
 ]
 
 #: Below this damping ratio the build-up at resonance, P0|H|(1 − e^(−σt)), is drawn: its
@@ -99,3 +104,31 @@ def free_envelope(config: Config) -> tuple[float, float] | None:
     amplitude, phase = amplitude_phase
     first_touch = (phase + math.ceil(-phase / math.pi) * math.pi) / osc.omega_d
     return (amplitude, osc.sigma) if first_touch <= config.duration else None
+
+
+#: Rounding, in units of float64's epsilon times the motion's size, that each stop of a dry
+#: friction motion may add to its computed position.
+STOP_ROUNDING_ULPS = 4
+
+
+def rests_at_equilibrium(motion: FrictionResponse, size: float) -> bool:
+    """Whether a dry friction motion stops at x = 0, to the rounding of its stops.
+
+    With x0 = 0.3 m, v0 = 0, F = 0.2 N and k = 8 N/m each half cycle takes 2F/k = 0.05 m off
+    the amplitude and the sixth stop is x = 0 exactly; float64 computes −5.6e-17 m.
+
+    Parameters
+    ----------
+    motion : FrictionResponse
+        The motion (:func:`sdofweb.friction.coulomb_free_response`).
+    size : float
+        The motion's size in m, e.g. its amplitude without friction √(x0² + (v0/ωn)²).
+
+    Returns
+    -------
+    bool
+        True when |final position| <= :data:`STOP_ROUNDING_ULPS` · ε · (stops + 1) · size.
+    """
+    stops = motion.stop_times.size
+    rounding = STOP_ROUNDING_ULPS * float(np.finfo(float).eps) * (stops + 1) * abs(size)
+    return abs(motion.final_position) <= rounding

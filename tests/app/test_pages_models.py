@@ -196,6 +196,18 @@ def test_friction_rest_and_stops_by_hand():
     assert_allclose(decode(decay["y"])[:4], [first - 0.1 * n for n in range(4)], rtol=1e-12)
 
 
+def test_friction_that_stops_at_zero_says_so():
+    at = start("dry_friction")
+    at.session_state["v0"] = 0.0
+    at.run()
+    healthy(at)
+    # From x0 = 0.3 m at rest each half cycle of π/ωn = π/2 s takes 2F/k = 0.05 m off: stops at
+    # −0.25, 0.2, −0.15, 0.1, −0.05 and 0 m, at rest after 6 · π/2 = 9.4248 s (float64: −5.6e-17 m).
+    assert "x = 0 m** (to rounding)" in text(at)
+    assert f"t = {3 * math.pi:.5g} s" in text(at)
+    assert "not at x = 0" not in text(at)
+
+
 @pytest.mark.parametrize(
     ("settings", "message"),
     [
