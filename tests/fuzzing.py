@@ -346,6 +346,17 @@ BY_NAME.update(  # the exercises, their feedback and the shared link
         "public_address": st.none() | st.text(max_size=20),
         "query": st.dictionaries(st.text(max_size=5), st.text(max_size=8), max_size=3),
         "oscillator": oscillators,
+        "damping_mode": st.sampled_from(["c", "zeta", "", "C"]),
+        "duration_follows": st.booleans(),
+        "parts": st.booleans(),
+        "motion": _built(
+            _lazy("friction", "coulomb_free_response"),
+            osc=oscillators,
+            friction=extreme_floats,
+            x0=extreme_floats,
+            v0=extreme_floats,
+            t=times,
+        ),
         "centre": st.none() | extreme_floats,
         "page": st.sampled_from(["time_response", "forced_vibration", "identify"]) | st.text(),
         "chart": st.none() | st.sampled_from(["time_chart", "lag_chart"]) | st.text(max_size=12),
@@ -474,6 +485,14 @@ IN_RANGE_SCALARS: dict[str, st.SearchStrategy] = {
 }
 IN_RANGE_BY_NAME: dict[str, st.SearchStrategy] = {
     "osc": moderate_oscillators,
+    "motion": st.builds(
+        lambda osc, t, share: importlib.import_module("sdofweb.friction").coulomb_free_response(
+            osc, friction=share * osc.k, x0=1.0, v0=0.0, t=t
+        ),
+        moderate_oscillators,
+        moderate_times,
+        st.floats(0.01, 0.3),
+    ),
     "t": moderate_times,
     "omega": st.one_of(moderate, moderate_arrays),
     "x": moderate_arrays,

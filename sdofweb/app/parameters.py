@@ -413,6 +413,12 @@ class Config:
         ``replace`` needs ``duration_follows=False`` as well.
     parts : bool
         Whether the time page also draws the steady and transient parts of a forced response.
+
+    Raises
+    ------
+    ValueError
+        If m, k or a given duration is not positive, c, ζ or ω is negative, any number is not
+        finite, or ``damping_mode`` is neither ``"c"`` nor ``"zeta"``.
     """
 
     m: float = QUANTITIES["m"].start
@@ -429,6 +435,16 @@ class Config:
     parts: bool = False
 
     def __post_init__(self) -> None:
+        for name in ("m", "k"):
+            _checks.positive(name, getattr(self, name))
+        for name in ("c", "zeta", "omega"):
+            _checks.non_negative(name, getattr(self, name))
+        for name in ("x0", "v0", "P0"):
+            _checks.finite(name, getattr(self, name))
+        if self.damping_mode not in ("c", "zeta"):
+            raise ValueError(f'damping_mode must be "c" or "zeta", got {self.damping_mode!r}')
+        if self.duration is not None:
+            _checks.positive("duration", self.duration)
         if 0.0 < self.omega < _checks.MIN_POSITIVE:
             object.__setattr__(self, "omega", 0.0)
         follows = self.duration is None if self.duration_follows is None else self.duration_follows

@@ -21,6 +21,7 @@ __all__ = [
     "frames",
     "hide_at",
     "nearest",
+    "reads_the_same",
     "slider",
     "steps_with",
     "sweep_times",
@@ -52,6 +53,22 @@ def nearest(values: Sequence[float], value: float) -> int:
     return int(np.argmin(np.abs(np.asarray(values, dtype=float) - value)))
 
 
+def reads_the_same(step: float, value: float) -> bool:
+    """Whether a slider's step and a value read the same on its label (3 significant digits).
+
+    Parameters
+    ----------
+    step, value : float
+        A step of a chart slider and the sidebar's value, in the same units.
+
+    Returns
+    -------
+    bool
+        True when both print alike, so that the step stands for the value.
+    """
+    return f"{step:.3g}" == f"{value:.3g}"
+
+
 def steps_with(values: Sequence[float], value: float) -> tuple[tuple[float, ...], int]:
     """The slider's steps with the sidebar's ``value`` among them, and the index it has there.
 
@@ -76,7 +93,7 @@ def steps_with(values: Sequence[float], value: float) -> tuple[tuple[float, ...]
     """
     steps = [float(v) for v in values]
     for i, step in enumerate(steps):
-        if f"{step:.3g}" == f"{value:.3g}":
+        if reads_the_same(step, value):
             return tuple(steps), i
     active = int(np.searchsorted(steps, value))
     steps.insert(active, float(value))

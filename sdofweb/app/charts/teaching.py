@@ -170,7 +170,7 @@ def regimes_figure(
     zetas = [c.oscillator.zeta for c in swept]
     active = sweep.nearest(zetas, zeta_now if zeta_now is not None else zetas[0])
     data = [[{"y": c.response.x.astype(np.float32)}] for c in swept]
-    if zeta_now is not None and f"{zetas[active]:.3g}" == f"{zeta_now:.3g}":
+    if zeta_now is not None and sweep.reads_the_same(zetas[active], zeta_now):
         data = sweep.hide_at(data, active)  # at the sidebar's ζ: the system's own curve alone
     t = swept[active].response.t
     traces.append(

@@ -82,7 +82,7 @@ MAX_TOLERANCE = 0.05
 SEPARATION = 1.2
 #: Draws of an exercise's givens before the last one is kept with its indistinguishable mistakes
 #: left out.
-MAX_DRAWS = 400
+_MAX_DRAWS = 400
 #: Range in m of the cantilever exercise's static deflection (drawn again until inside).
 MIN_DEFLECTION, MAX_DEFLECTION = 0.5e-3, 30e-3
 #: The regimes a student chooses from.
@@ -1367,7 +1367,7 @@ def make_exercise(kind: str, seed: int) -> Exercise:
         Its numbers drawn from ``numpy.random.default_rng((RANDOM_STREAMS[kind], seed))``, drawn
         again from the same generator until honest 3-figure work is marked within
         :data:`MAX_TOLERANCE` and every usual mistake lies apart from the key and from the other
-        mistakes (:data:`SEPARATION`); after :data:`MAX_DRAWS` draws the last is kept without
+        mistakes (:data:`SEPARATION`); after :data:`_MAX_DRAWS` draws the last is kept without
         the mistakes it cannot tell apart.
 
     Raises
@@ -1384,7 +1384,7 @@ def make_exercise(kind: str, seed: int) -> Exercise:
     ):
         raise ValueError(f"seed must be an integer from 0 to {MAX_SEED}, got {seed!r}")
     rng = np.random.default_rng((RANDOM_STREAMS[kind], int(seed)))
-    for _ in range(MAX_DRAWS):
+    for _ in range(_MAX_DRAWS):
         exercise = KINDS[kind][1](rng, int(seed))
         if _fair(exercise):
             return exercise
