@@ -10,6 +10,7 @@ from sdofweb.app.charts import sweep
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
+from sdofweb.response import forced_response
 
 shell.ensure()
 
@@ -34,7 +35,7 @@ if not config.forced or omega == 0.0:  # P₀ or ω set to 0 here (the page open
     st.stop()
 
 t = config.times()
-response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+response = forced_response(osc, P0=P0, omega=omega, t=t, x0=config.x0, v0=config.v0)
 story = regimes.forced_story(osc, omega)
 envelope, events, facts, period = None, [], [], None
 if story == "undamped resonance":

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -177,8 +178,12 @@ class _Term:
             sign = 1.0 if self.wave == "cosh" else -1.0
             slow, fast = np.exp((self.rate - decay) * t), np.exp(-(self.rate + decay) * t)
             return scale * 0.5 * (slow + sign * fast)
-        wave = {"": np.ones_like, "cos": np.cos, "sin": np.sin}[self.wave]
-        return scale * np.exp(-decay * t) * wave(self.rate * t - self.phase)
+        waves: dict[str, Callable[[np.ndarray], np.ndarray]] = {
+            "": np.ones_like,
+            "cos": np.cos,
+            "sin": np.sin,
+        }
+        return scale * np.exp(-decay * t) * waves[self.wave](self.rate * t - self.phase)
 
 
 @dataclass(frozen=True)
@@ -214,13 +219,19 @@ def _printed(value: float) -> float:
     return float(f"{value:.{DIGITS}g}")
 
 
-def _term(coefficient: float, **numbers: float) -> _Term:
-    """A term with every number rounded as printed."""
-    rounded = {
-        name: _printed(value) if isinstance(value, float) else value
-        for name, value in numbers.items()
-    }
-    return _Term(_printed(coefficient), **rounded)
+def _term(
+    coefficient: float,
+    *,
+    wave: str = "",
+    rate: float = 0.0,
+    phase: float = 0.0,
+    power: int = 0,
+    decay: float = 0.0,
+) -> _Term:
+    """A term with every number rounded as printed (the fields of :class:`_Term`)."""
+    return _Term(
+        _printed(coefficient), wave, _printed(rate), _printed(phase), power, _printed(decay)
+    )
 
 
 def _free_forms(osc: Oscillator, x_start: float, v_start: float) -> list[_Form]:
@@ -228,7 +239,9 @@ def _free_forms(osc: Oscillator, x_start: float, v_start: float) -> list[_Form]:
     sigma = osc.sigma
     if osc.regime in ("undamped", "underdamped"):
         omega_d = osc.omega_d
-        amplitude, phase = osc.free_amplitude_phase(x_start, v_start)
+        amplitude_phase = osc.free_amplitude_phase(x_start, v_start)
+        assert amplitude_phase is not None  # None only when ζ >= 1
+        amplitude, phase = amplitude_phase
         quadrature = (v_start + sigma * x_start) / omega_d
         if osc.regime == "undamped":
             phased = _Form(
