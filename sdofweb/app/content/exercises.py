@@ -743,7 +743,7 @@ def _critical_damping(rng: np.random.Generator, seed: int) -> Exercise:
         "Critical damping",
         "§5 Free vibration with damping",
         f"For m = {_n(m)} kg and k = {_n(k)} N/m, what damping coefficient c makes the system "
-        "critically damped (the fastest return to rest without overshoot)?",
+        "critically damped (released from rest, the fastest return without overshoot)?",
         (
             Answer(
                 "critical damping c_c (N·s/m)",
