@@ -15,6 +15,8 @@ from streamlit.testing.v1 import AppTest
 from sdofweb import elements
 from sdofweb.app import parameters
 from sdofweb.app.content import captions, guide
+from sdofweb.excitation.discretisation import excitation_response
+from sdofweb.excitation.forcing import step_force
 from sdofweb.frequency import amplification_peak, frequency_response, phase_lag
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import forced_response, free_response
@@ -144,3 +146,20 @@ def test_the_hung_mass_label_gives_the_gravity_the_code_uses():
     assert not at.exception
     [label] = [toggle.label for toggle in at.toggle if toggle.key == "hung"]
     assert f"g = {elements.STANDARD_GRAVITY:g} m/s²" in label and "9.81 " not in label
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.1])
+def test_after_a_step_the_mass_rings_at_omega_d_about_p_over_k(zeta):
+    """Under a step P the response x − P/k crosses zero upwards every 2π/ωd (ωn undamped), measured
+    on the exact sampled response; the notice names ωd and the new rest position P/k."""
+    osc = Oscillator.from_zeta(m=1.0, k=4.0, zeta=zeta)
+    t = np.linspace(0.0, 20.0, 40_001)
+    P = 2.0
+    response = excitation_response(osc, step_force(t, amplitude=P))
+    zeros = _upward_zeros(t, response.x - P / osc.k)
+    assert np.diff(zeros) == pytest.approx(2.0 * math.pi / osc.omega_d, rel=1e-5, abs=0.0)
+    if zeta:  # the damped frequency, not ωn = 2 rad/s
+        assert abs(2.0 * math.pi / np.diff(zeros).mean() - osc.omega_n) > 1e-3
+    notice = guide.NOTICES["any_excitation"][0]
+    assert "about its new rest position (P/k under a step" in notice
+    assert "at ωd = ωn√(1 − ζ²) when underdamped, at ωn without damping" in notice

@@ -236,7 +236,7 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "The amplification k|H| is 1 at low frequency and 1/(2ζ) at resonance, β = 1; for "
         "ζ < 1/√2 its peak lies just below resonance, at β = √(1 − 2ζ²). Well above resonance "
         "it falls as 1/β².",
-        "The phase lag ψ passes 90° at β = 1 whatever ζ is: less damping makes that passage "
+        "The phase lag ψ passes 90° at β = 1 for every ζ > 0: less damping makes that passage "
         "steeper.",
     ),
     "damping_regimes": (
@@ -284,8 +284,8 @@ NOTICES: dict[str, tuple[str, ...]] = {
     ),
     "any_excitation": (
         "After a step, an impulse or the end of a pulse the mass vibrates freely about its new "
-        "rest position (P/k under a step, 0 once the force is gone): at ωd = ωn√(1 − ζ²) with "
-        "damping, at ωn without, whatever the force.",
+        "rest position (P/k under a step, 0 once the force is gone): at ωd = ωn√(1 − ζ²) when "
+        "underdamped, at ωn without damping, whatever the force.",
         "A periodic force is a sum of harmonics; with light damping the one closest to ωn is "
         "amplified most.",
     ),
