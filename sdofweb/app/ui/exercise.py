@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import streamlit as st
 
-from sdofweb.app import charts
+from sdofweb.app import charts, regimes
 from sdofweb.app.content import exercises
 from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise, precision_text
 from sdofweb.app.content.feedback import Progress, assess
@@ -96,14 +96,18 @@ def answer_form(exercise: Exercise) -> Progress:
     stem = f"{exercise.kind}-{exercise.seed}"
     with st.form(key=f"form-{stem}"):
         typed = []
-        for index, answer in enumerate(exercise.answers):
+        # Side by side: the feedback and the tries below stay on one screen after a check.
+        columns = st.columns(len(exercise.answers), vertical_alignment="bottom")
+        for index, (answer, column) in enumerate(zip(exercise.answers, columns, strict=True)):
             key = f"answer-{stem}-{index}"
             if key not in st.session_state and progress.typed is not None:
                 st.session_state[key] = progress.typed[index]  # back on this exercise
             if answer.choices:
-                typed.append(st.radio(answer.label, answer.choices, index=None, key=key))
+                typed.append(column.radio(answer.label, answer.choices, index=None, key=key))
             else:
-                typed.append(st.text_input(answer.label, key=key, placeholder=answer.placeholder))
+                typed.append(
+                    column.text_input(answer.label, key=key, placeholder=answer.placeholder)
+                )
         st.caption(precision_text(exercise))
         if st.form_submit_button("Check my answer", type="primary", key=f"check-{stem}"):
             progress.check(exercise, typed)
@@ -152,13 +156,12 @@ def worked_solution(exercise: Exercise, progress: Progress) -> None:
     for line in exercise.solution:
         st.latex(line)
     config = exercise.config
-    osc = config.oscillator
     if exercise.chart == "frequency":
-        figure = charts.frequency_response_figure(osc, config.omega)
+        figure = charts.frequency_response_figure(config.oscillator, config.omega)
     else:
-        start = osc.free_amplitude_phase(config.x0, config.v0)
-        envelope = (start[0], osc.sigma) if osc.c > 0.0 and start and not config.forced else None
-        figure = charts.time_response_figure(config.response(), envelope=envelope)
+        figure = charts.time_response_figure(
+            config.response(), envelope=regimes.free_envelope(config)
+        )
     chart(figure, key="exercise_chart", caption=exercise.caption)
     st.page_link(
         "pages/time_response.py",
