@@ -605,7 +605,7 @@ def _random_response(osc: Oscillator, forcing_arguments: dict, segment: int) -> 
 undamped_oscillators = st.builds(Oscillator, m=moderate, c=st.just(0.0), k=moderate)
 # Parameters whose valid range is narrower in one function, by label.
 IN_RANGE_BY_FUNCTION: dict[str, dict[str, st.SearchStrategy]] = {
-    "app.content.exercises.parse_seeds": {
+    "app.content.answer_sheet.parse_seeds": {
         "text": st.lists(
             st.tuples(st.integers(0, 900), st.integers(0, 99)), min_size=1, max_size=4
         ).map(lambda ranges: ",".join(f"{low}-{low + span}" for low, span in ranges))
@@ -756,7 +756,7 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "transmissibility.transmissibility": {"result"},  # inf at ζ = 0, β = 1
     "transmissibility.unbalance_ratio": {"result"},
     "beams.tip_mass_study": {"omega_massless_beam"},  # √(k/M), infinite at M = 0
-    "app.content.exercises.relative_error": {"result"},  # inf for a key of 0
+    "app.content.answers.relative_error": {"result"},  # inf for a key of 0
     "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
     "phenomena.score_return": {"settling_time"},
     "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0

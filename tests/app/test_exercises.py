@@ -21,8 +21,9 @@ from hypothesis import strategies as st
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import parameters
-from sdofweb.app.content import exercises, feedback
-from sdofweb.app.content.exercises import KINDS, judge, make_exercise
+from sdofweb.app.content import answer_sheet, answers, exercises, feedback
+from sdofweb.app.content.answers import judge
+from sdofweb.app.content.exercises import KINDS, make_exercise
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
@@ -392,7 +393,7 @@ def test_after_the_solution_a_wrong_answer_gets_the_key_and_a_rounded_deviation(
     ],
 )
 def test_deviation_reads_as_a_person_would_write_it(given, key, text):
-    assert exercises.deviation_text(given, key) == text
+    assert answers.deviation_text(given, key) == text
 
 
 @given(
@@ -400,7 +401,7 @@ def test_deviation_reads_as_a_person_would_write_it(given, key, text):
     error=st.floats(-0.01, 0.01),
 )
 def test_deviation_of_a_right_answer_never_reads_minus_zero(key, error):
-    text = exercises.deviation_text(key * (1.0 + error), key)
+    text = answers.deviation_text(key * (1.0 + error), key)
     assert "-" not in text and "0.00" not in text
     number = re.match(r"[\d.]+", text.removeprefix("within "))
     assert number and len(number.group().replace(".", "").lstrip("0")) <= 2
@@ -428,7 +429,7 @@ def answer_with(at: AppTest, exercise: exercises.Exercise, values: list) -> None
     at.button(key=f"check-{stem}").click().run()
 
 
-def wrong(answer: exercises.Answer):
+def wrong(answer: answers.Answer):
     if answer.choices:
         return next(choice for choice in answer.choices if choice != answer.value)
     return repr(answer.value * (1.0 + 2.0 * answer.tolerance + 0.05))
@@ -607,7 +608,7 @@ def test_a_bad_exercise_or_seed_in_a_link_is_named_and_the_defaults_used():
     )
     assert "<b>" not in warning
     assert at.selectbox(key="exercise_kind").value == next(iter(KINDS))
-    assert at.number_input(key="exercise_seed").value == exercises.DEFAULT_SEED
+    assert at.number_input(key="exercise_seed").value == answer_sheet.DEFAULT_SEED
 
 
 @pytest.mark.parametrize(
@@ -626,7 +627,7 @@ def test_a_bad_exercise_or_seed_in_a_link_is_named_and_the_defaults_used():
     ],
 )
 def test_exercise_from_query(params, kind, seed, ignored):
-    parsed = exercises.exercise_from_query(params)
+    parsed = answer_sheet.exercise_from_query(params)
     assert (parsed.kind, parsed.seed) == (kind, seed)
     assert tuple(item.name for item in parsed.ignored) == ignored
 
@@ -635,7 +636,7 @@ def test_answer_sheet_prints_links_and_keys_that_open_and_match():
     command = [
         sys.executable,
         "-m",
-        "sdofweb.app.content.exercises",
+        "sdofweb.app.content.answer_sheet",
         "--seeds",
         "1-3,7",
         "--url",
@@ -656,7 +657,7 @@ def test_answer_sheet_prints_links_and_keys_that_open_and_match():
     for kind, seed, link, label, key, unit, accepted in rows[1:]:
         parts = urlsplit(link)
         assert (parts.scheme, parts.netloc, parts.path) == ("http", "192.0.2.7:8501", "/exercises")
-        opened = exercises.exercise_from_query(dict(parse_qsl(parts.query)))
+        opened = answer_sheet.exercise_from_query(dict(parse_qsl(parts.query)))
         assert (opened.kind, opened.seed, opened.ignored) == (kind, int(seed), ())
         exercise = make_exercise(kind, int(seed))
         index = [a.label for a in exercise.answers].index(label)
@@ -671,7 +672,7 @@ def test_answer_sheet_prints_links_and_keys_that_open_and_match():
 
 def test_answer_sheet_refuses_bad_seeds_with_a_message():
     result = subprocess.run(
-        [sys.executable, "-m", "sdofweb.app.content.exercises", "--seeds", "5-1"],
+        [sys.executable, "-m", "sdofweb.app.content.answer_sheet", "--seeds", "5-1"],
         capture_output=True,
         text=True,
         cwd=ROOT,
@@ -685,13 +686,13 @@ def test_answer_sheet_refuses_bad_seeds_with_a_message():
     ("text", "seeds"), [("1-3", [1, 2, 3]), ("4", [4]), ("1-2, 9", [1, 2, 9]), ("0-0", [0])]
 )
 def test_parse_seeds(text, seeds):
-    assert exercises.parse_seeds(text) == seeds
+    assert answer_sheet.parse_seeds(text) == seeds
 
 
 @pytest.mark.parametrize("text", ["", "a", "3-1", "-1", "1-", "1e3", str(exercises.MAX_SEED + 1)])
 def test_parse_seeds_refuses_with_a_value_error(text):
     with pytest.raises(ValueError, match="seeds"):
-        exercises.parse_seeds(text)
+        answer_sheet.parse_seeds(text)
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -704,15 +705,15 @@ def test_every_exercise_system_fits_the_sidebar(kind):
 
 
 def test_relative_error_by_hand_and_beyond_float64():
-    assert exercises.relative_error(1.5, -2.0) == 1.75  # (1.5 + 2)/2
-    assert exercises.relative_error(-3.0, 0.0) == math.inf
-    assert exercises.relative_error(0.0, 0.0) == 0.0
+    assert answers.relative_error(1.5, -2.0) == 1.75  # (1.5 + 2)/2
+    assert answers.relative_error(-3.0, 0.0) == math.inf
+    assert answers.relative_error(0.0, 0.0) == 0.0
     # 1e300 against 1e-30: about 1e330, beyond float64
-    assert exercises.relative_error(1e300, 1e-30) == math.inf
+    assert answers.relative_error(1e300, 1e-30) == math.inf
     # −1.7e308 against 1.7e308 is −2 (the difference −3.4e308 overflows; it gave −inf)
-    assert exercises.relative_error(-1.7e308, 1.7e308) == -2.0
-    assert exercises.relative_error(1.7e308, -1.7e308) == 2.0
-    assert exercises.relative_error(-1.7976931348623157e308, 1e308) == pytest.approx(
+    assert answers.relative_error(-1.7e308, 1.7e308) == -2.0
+    assert answers.relative_error(1.7e308, -1.7e308) == 2.0
+    assert answers.relative_error(-1.7976931348623157e308, 1e308) == pytest.approx(
         -2.7976931348623157, rel=4e-16, abs=0
     )
 
@@ -723,7 +724,7 @@ def test_relative_error_by_hand_and_beyond_float64():
 def test_relative_error_of_a_non_finite_number_is_refused_by_name(given, key, name):
     # (−0 − inf)/inf was NaN
     with pytest.raises(ValueError, match=f"{name} must be finite"):
-        exercises.relative_error(given, key)
+        answers.relative_error(given, key)
 
 
 # Marking fairly, over a few hundred seeds of every exercise.
@@ -856,7 +857,7 @@ def test_the_default_exercise_gives_nothing_away_in_its_boxes(query):
     at.run()
     at.switch_page("pages/exercises.py").run()
     assert not at.exception
-    exercise = make_exercise(next(iter(KINDS)), exercises.DEFAULT_SEED)
+    exercise = make_exercise(next(iter(KINDS)), answer_sheet.DEFAULT_SEED)
     placeholders = [box.proto.placeholder for box in at.text_input if box.key.startswith("answer")]
     assert len(placeholders) == len(exercise.answers)
     for answer, placeholder in zip(exercise.answers, placeholders, strict=True):
@@ -882,7 +883,7 @@ def test_the_page_says_how_precisely_to_work_and_an_unreadable_box_is_not_a_try(
     for answer in exercise.answers:
         assert answer.tolerance_text in captions
     wrong_period = repr(1.3 * float(exercise.answers[1].value))
-    for _ in range(exercises.TRIES_BEFORE_SOLUTION + 1):
+    for _ in range(answers.TRIES_BEFORE_SOLUTION + 1):
         answer_with(at, exercise, ["7,303 rad/s", wrong_period])
         assert not at.exception and not at.latex  # no solution opened
     assert not any("Try" in caption.value for caption in at.caption)

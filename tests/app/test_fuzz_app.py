@@ -25,7 +25,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 #: Not fuzzed: the answer sheet's console entry reads sys.argv and prints.
-NOT_FUZZED = ("app.content.exercises.main",)
+NOT_FUZZED = ("app.content.answer_sheet.main",)
 TARGETS = [(label, f) for label, f in targets(APP_MODULES) if label not in NOT_FUZZED]
 
 

@@ -4,7 +4,10 @@ Every exercise follows a section of the paper. Its numbers come from a numpy ``G
 the exercise and an integer seed, so a teacher can hand each student a seed and later regenerate the
 same system; its answers come from the core (:class:`~sdofweb.oscillator.Oscillator`,
 :func:`~sdofweb.frequency.frequency_response`, :func:`~sdofweb.phenomena.beat_period`,
-:mod:`~sdofweb.elements`...). No Streamlit here.
+:mod:`~sdofweb.elements`...), each with the tolerance that honest work to
+:data:`WORKING_FIGURES` significant figures needs and the usual mistakes
+(:mod:`sdofweb.app.content.answers`). Links to an exercise and the teacher's answer sheet are in
+:mod:`sdofweb.app.content.answer_sheet`. No Streamlit here.
 
 >>> exercise = make_exercise("natural_frequency", seed=7)
 >>> exercise == make_exercise("natural_frequency", seed=7)
@@ -12,60 +15,38 @@ True
 >>> answer = exercise.answers[0]
 >>> answer.check(answer.value), answer.check(1.05 * answer.value)
 (True, False)
->>> judge(answer, exercise.config.k / exercise.config.m).mistake
+>>> answer.mistake(exercise.config.k / exercise.config.m).name
 'square root forgotten'
-
-The answer sheet for a class (links and keys as CSV) is printed by
-``python -m sdofweb.app.content.exercises --seeds 1-40`` (see :func:`main`); it is not in the app,
-where every student could open it.
 """
 
 from __future__ import annotations
 
-import argparse
-import csv
 import math
-import sys
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from sdofweb import elements, phenomena
 from sdofweb.app.content import latex
-from sdofweb.app.parameters import Config, Ignored, format_number
+from sdofweb.app.content.answers import Answer, Mistake
+from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import frequency_response, phase_lag
 from sdofweb.oscillator import Oscillator
 
 __all__ = [
-    "DEFAULT_SEED",
     "KINDS",
     "MAX_SEED",
     "MAX_TOLERANCE",
-    "PAGE_PATH",
     "RANDOM_STREAMS",
     "REGIME_CHOICES",
     "ROUTE_MARGIN",
     "SEPARATION",
-    "TRIES_BEFORE_SOLUTION",
     "TWO_PI",
     "WORKING_FIGURES",
-    "Answer",
     "Exercise",
-    "ExerciseQuery",
-    "Mistake",
-    "Verdict",
-    "answer_sheet",
-    "deviation_text",
-    "exercise_from_query",
-    "exercise_link",
-    "exercise_query",
-    "judge",
-    "main",
     "make_exercise",
-    "parse_seeds",
     "precision_text",
-    "relative_error",
 ]
 
 #: Significant figures a student keeps in every intermediate step of the textbook method; each
@@ -87,28 +68,6 @@ _MAX_DRAWS = 400
 MIN_DEFLECTION, MAX_DEFLECTION = 0.5e-3, 30e-3
 #: The regimes a student chooses from.
 REGIME_CHOICES = ("underdamped", "critically damped", "overdamped")
-
-
-#: Tries after which the worked solution opens by itself.
-TRIES_BEFORE_SOLUTION = 3
-
-
-def _spaced(unit: str) -> str:
-    """The unit as written after a number: ``" mm"``, but ``"°"`` with no space."""
-    return unit if unit in ("", "°") else f" {unit}"
-
-
-#: The grey text of an empty box, by the answer's unit: the form, never a number.
-_PLACEHOLDERS = {
-    "rad/s": "a number in rad/s, or with Hz after it",
-    "s": "a number in s, or with ms after it",
-    "m": "a number in m, or with mm after it",
-    "mm": "a number in mm, or with m after it",
-    "N/m": "a number in N/m, or with kN/m after it",
-    "N·s/m": "a number in N·s/m",
-    "°": "a number in degrees, or with rad after it",
-    "": "a plain number, or a per cent with %",
-}
 
 
 def _half_unit(value: float, figures: int = WORKING_FIGURES) -> float:
@@ -210,243 +169,6 @@ def _tolerance(*routes: _Worked, extra: float = 0.0) -> float:
     tolerance = ROUTE_MARGIN * max(route.relative for route in routes) + extra
     step = 10.0 ** (math.floor(math.log10(tolerance)) - 1)
     return float(format_number(math.ceil(tolerance / step - 1e-9) * step, 2))
-
-
-@dataclass(frozen=True)
-class Mistake:
-    """A usual wrong answer, recognised by the value it gives for this exercise's numbers.
-
-    Attributes
-    ----------
-    name : str
-        The mistake in a few words, e.g. ``"square root forgotten"``.
-    explanation : str
-        What the value is and what to do instead, without the key, e.g. ``"that is k/m; ωn is
-        its square root."``.
-    value : float
-        The value the mistake gives, in the answer's unit.
-    """
-
-    name: str
-    explanation: str
-    value: float
-
-
-@dataclass(frozen=True)
-class Answer:
-    """One quantity the student predicts.
-
-    Attributes
-    ----------
-    label : str
-        What to type, with symbol and unit, e.g. ``"natural frequency ωn (rad/s)"``.
-    symbol : str
-        The symbol in LaTeX, e.g. ``r"\\omega_n"``.
-    unit : str
-        Unit in plain text; ``""`` for a ratio or a choice.
-    value : float or str
-        The key: a number in ``unit``, or one of ``choices``.
-    choices : tuple of str
-        The options of a multiple-choice answer; empty for a number.
-    tolerance : float
-        Accepted relative error of a number (0.012 for 1.2 %): what rounding every intermediate
-        of the textbook method to :data:`WORKING_FIGURES` significant figures can bring, times
-        :data:`ROUTE_MARGIN`, rounded up to 2 digits; 0 for a choice.
-    hint : str
-        Where to look when the answer is wrong and no usual mistake explains it; never the key.
-    mistakes : tuple of Mistake
-        The usual wrong answers, in the order they are looked for.
-    """
-
-    label: str
-    symbol: str
-    unit: str
-    value: float | str
-    choices: tuple[str, ...] = ()
-    tolerance: float = 0.0
-    hint: str = ""
-    mistakes: tuple[Mistake, ...] = ()
-
-    def with_unit(self, value: float) -> str:
-        """``value`` to 4 significant digits with the unit, e.g. ``"14 mm"`` or ``"6.599°"``.
-
-        Parameters
-        ----------
-        value : float
-            A number in this answer's ``unit``.
-
-        Returns
-        -------
-        str
-            The number and the unit, a space between them except before ``"°"``; the number alone
-            when the unit is ``""``.
-        """
-        return f"{value:.4g}{_spaced(self.unit)}"
-
-    @property
-    def tolerance_text(self) -> str:
-        """The tolerance as the student reads it, e.g. ``"within 1.2 %"``."""
-        if self.choices:
-            return "one choice"
-        return f"within {format_number(100.0 * self.tolerance, 2)} %"
-
-    @property
-    def placeholder(self) -> str:
-        """The grey text of the empty box: the form of an answer and the units it may carry,
-        never a number (a number there could be near this or another seed's key)."""
-        if self.choices:
-            return ""
-        return _PLACEHOLDERS.get(self.unit, "a number")
-
-    def _matches(self, given: float, target: float) -> bool:
-        return abs(given - target) <= self.tolerance * abs(target)
-
-    def check(self, given: float | str | None) -> bool:
-        """True when ``given`` is the key: the same choice, or a number within the tolerance.
-
-        Parameters
-        ----------
-        given : float, str or None
-            The student's answer in ``unit`` (None when nothing readable was typed).
-
-        Returns
-        -------
-        bool
-            For a number: |given − key| <= ``tolerance`` × |key|.
-        """
-        if given is None:
-            return False
-        if self.choices:
-            return given == self.value
-        if isinstance(given, str) or not math.isfinite(given):
-            return False
-        return self._matches(given, float(self.value))
-
-    def mistake(self, given: float) -> Mistake | None:
-        """The first usual mistake whose value ``given`` matches (within the tolerance), if any.
-
-        Parameters
-        ----------
-        given : float
-            The student's number in ``unit``.
-
-        Returns
-        -------
-        Mistake or None
-            The first of ``mistakes`` whose value ``given`` matches; else, for a nonzero key, a
-            ``"wrong sign"`` mistake if ``given`` matches the key with its sign changed (a wrong
-            sign counts as a mistake too, after the listed ones). None for a choice, a non-finite
-            number, a right answer or an unexplained wrong one.
-        """
-        if self.choices or not math.isfinite(given) or self.check(given):
-            return None
-        for mistake in self.mistakes:
-            if self._matches(given, mistake.value):
-                return mistake
-        if self.value and self._matches(given, -float(self.value)):
-            return Mistake("wrong sign", "the right size with the wrong sign.", -float(self.value))
-        return None
-
-
-@dataclass(frozen=True)
-class Verdict:
-    """The feedback on one answer.
-
-    Attributes
-    ----------
-    right : bool
-        Whether the answer is the key (within the tolerance).
-    message : str
-        What the student reads after :attr:`headline`: for a wrong answer a hint that does not
-        give the key away (unless ``revealed``).
-    mistake : str
-        The name of the usual mistake recognised, or ``""``.
-    """
-
-    right: bool
-    message: str
-    mistake: str = ""
-
-    @property
-    def headline(self) -> str:
-        """``"Right"`` or ``"Not yet"``."""
-        return "Right" if self.right else "Not yet"
-
-
-def deviation_text(given: float, key: float) -> str:
-    """How far ``given`` is from ``key``, rounded for a person: ``"0.42 % below the key"``.
-
-    Parameters
-    ----------
-    given, key : float
-        Finite numbers in the same unit.
-
-    Returns
-    -------
-    str
-        ``"within 0.01 % of the key"`` below that, else the per cent to 2 significant digits (whole
-        per cent from 10 % up), never ``"-0.00 %"``.
-    """
-    error = relative_error(given, key)
-    if math.isinf(error):
-        return "not 0, which the key is"
-    percent = abs(error) * 100.0
-    if percent < 0.01:
-        return "within 0.01 % of the key"
-    text = f"{percent:.0f}" if percent >= 10.0 else f"{percent:.2g}"
-    return f"{text} % {'above' if error > 0 else 'below'} the key"
-
-
-def judge(answer: Answer, given: float | str, *, revealed: bool = False) -> Verdict:
-    """Feedback on one readable answer: right, a usual mistake named, or where to look.
-
-    Parameters
-    ----------
-    answer : Answer
-        The quantity asked.
-    given : float or str
-        A number in ``answer.unit``, or one of ``answer.choices``.
-    revealed : bool
-        Whether the worked solution (so the key) is shown already: then a wrong answer also gets
-        the key and how far off it is.
-
-    Returns
-    -------
-    Verdict
-        Before the solution is shown, a wrong answer's message holds neither the key nor a per cent.
-
-    Raises
-    ------
-    ValueError
-        If ``given`` is not one of the choices of a choice, or not a finite number otherwise.
-    """
-    if answer.choices:
-        if given not in answer.choices:
-            raise ValueError(f"given must be one of {answer.choices}, got {given!r}")
-        if answer.check(given):
-            return Verdict(True, f"{given}.")
-        key = f" The key is {answer.value}." if revealed else ""
-        return Verdict(False, f"not {given}. {answer.hint}{key}")
-    if isinstance(given, str) or not math.isfinite(given):
-        raise ValueError(f"given must be a finite number, got {given!r}")
-    given = float(given)
-    if answer.check(given):
-        closeness = deviation_text(given, float(answer.value))
-        return Verdict(
-            True, f"{answer.with_unit(given)} is {closeness} (accepted {answer.tolerance_text})."
-        )
-    mistake = answer.mistake(given)
-    if mistake is not None:
-        message = f"{mistake.name}? Your value matches {mistake.explanation}"
-    else:
-        size = "too large" if given > float(answer.value) else "too small"
-        message = f"{answer.with_unit(given)} is {size}. {answer.hint}"
-    if revealed:
-        right = float(answer.value)
-        message += (
-            f" The key is {answer.with_unit(right)}: yours is {deviation_text(given, right)}."
-        )
-    return Verdict(False, message, mistake.name if mistake else "")
 
 
 @dataclass(frozen=True)
@@ -1391,241 +1113,3 @@ def make_exercise(kind: str, seed: int) -> Exercise:
     return _told_apart(exercise)
 
 
-#: The Exercises page's URL path, and its own URL parameters (``?exercise=regime&seed=3``).
-PAGE_PATH = "exercises"
-DEFAULT_SEED = 1
-
-
-@dataclass(frozen=True)
-class ExerciseQuery:
-    """The exercise a URL asks for (see :func:`exercise_from_query`).
-
-    Attributes
-    ----------
-    kind : str
-        A key of :data:`KINDS`.
-    seed : int
-        0 … :data:`MAX_SEED`.
-    ignored : tuple of Ignored
-        The parameters that were not used, with reasons that never quote the raw text.
-    """
-
-    kind: str
-    seed: int
-    ignored: tuple[Ignored, ...] = ()
-
-
-def exercise_from_query(params: Mapping[str, str]) -> ExerciseQuery:
-    """The exercise and seed in URL query parameters; defaults for what is missing or invalid.
-
-    Parameters
-    ----------
-    params : Mapping of str to str
-        Query parameters; only ``exercise`` (a key of :data:`KINDS`) and ``seed`` (a whole number
-        from 0 to :data:`MAX_SEED`) are read.
-
-    Returns
-    -------
-    ExerciseQuery
-        Never raises for any input strings.
-    """
-    kind, seed, ignored = next(iter(KINDS)), DEFAULT_SEED, []
-    if "exercise" in params:
-        if params["exercise"] in KINDS:
-            kind = params["exercise"]
-        else:
-            ignored.append(Ignored("exercise", "exercise is not one of the exercises"))
-    if "seed" in params:
-        text = str(params["seed"]).strip()
-        if text.isascii() and text.isdigit() and int(text) <= MAX_SEED:
-            seed = int(text)
-        else:
-            ignored.append(Ignored("seed", f"seed is not a whole number from 0 to {MAX_SEED}"))
-    return ExerciseQuery(kind, seed, tuple(ignored))
-
-
-def exercise_query(kind: str, seed: int) -> dict[str, str]:
-    """The URL parameters of an exercise, e.g. ``{"exercise": "regime", "seed": "3"}``.
-
-    Parameters
-    ----------
-    kind : str
-        A key of :data:`KINDS`.
-    seed : int
-        0 … :data:`MAX_SEED`.
-
-    Returns
-    -------
-    dict of str to str
-        ``exercise`` and ``seed``, as :func:`exercise_from_query` reads them back.
-    """
-    return {"exercise": kind, "seed": str(int(seed))}
-
-
-def exercise_link(base_url: str, kind: str, seed: int) -> str:
-    """The link that opens exercise ``kind`` with ``seed``, under the app at ``base_url``.
-
-    Parameters
-    ----------
-    base_url : str
-        Where the students open the app, e.g. ``"http://192.168.1.20:8501"`` (a trailing ``/``
-        is dropped).
-    kind : str
-        A key of :data:`KINDS`.
-    seed : int
-        0 … :data:`MAX_SEED`.
-
-    Returns
-    -------
-    str
-        The Exercises page's URL (:data:`PAGE_PATH`) with the :func:`exercise_query` parameters.
-
-    Examples
-    --------
-    >>> exercise_link("http://192.168.1.20:8501/", "regime", 3)
-    'http://192.168.1.20:8501/exercises?exercise=regime&seed=3'
-    """
-    query = "&".join(f"{name}={value}" for name, value in exercise_query(kind, seed).items())
-    return f"{base_url.rstrip('/')}/{PAGE_PATH}?{query}"
-
-
-def parse_seeds(text: str) -> list[int]:
-    """Seeds written as a teacher would: ``"1-40"``, ``"3,5,8"``, ``"1-5,9"``.
-
-    Parameters
-    ----------
-    text : str
-        Whole numbers and ranges ``low-high`` (both ends included), separated by commas.
-
-    Returns
-    -------
-    list of int
-        The seeds in the order written, each range expanded; repeats are kept.
-
-    Raises
-    ------
-    ValueError
-        If a part is not a whole number or range from 0 to :data:`MAX_SEED`.
-    """
-    seeds: list[int] = []
-    for part in str(text).split(","):
-        first, dash, last = part.strip().partition("-")
-        bounds = (first, last if dash else first)
-        if not all(b.strip().isascii() and b.strip().isdigit() for b in bounds):
-            raise ValueError(f"seeds must be numbers or ranges such as 1-40, got {text!r}")
-        low, high = (int(b) for b in bounds)
-        if not 0 <= low <= high <= MAX_SEED:
-            raise ValueError(f"seeds must run upwards from 0 to {MAX_SEED}, got {text!r}")
-        seeds.extend(range(low, high + 1))
-    return seeds
-
-
-def answer_sheet(kinds: Sequence[str], seeds: Sequence[int], base_url: str) -> list[list[str]]:
-    """The teacher's answer sheet: one row per answer, with the link that opens its exercise.
-
-    Parameters
-    ----------
-    kinds : sequence of str
-        Keys of :data:`KINDS`.
-    seeds : sequence of int
-        The seeds handed out.
-    base_url : str
-        Where the students open the app, e.g. ``"http://192.168.1.20:8501"``.
-
-    Returns
-    -------
-    list of list of str
-        A header row, then ``exercise, seed, link, answer, key, unit, accepted`` per answer; keys
-        to 6 significant digits.
-    """
-    rows = [["exercise", "seed", "link", "answer", "key", "unit", "accepted"]]
-    for kind in kinds:
-        for seed in seeds:
-            exercise = make_exercise(kind, seed)
-            link = exercise_link(base_url, kind, seed)
-            for answer in exercise.answers:
-                key = str(answer.value) if answer.choices else format_number(float(answer.value))
-                rows.append(
-                    [kind, str(seed), link, answer.label, key, answer.unit, answer.tolerance_text]
-                )
-    return rows
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """Print the answer sheet as CSV: ``python -m sdofweb.app.content.exercises --seeds 1-40``.
-
-    Parameters
-    ----------
-    argv : sequence of str or None
-        The command-line arguments: ``--seeds`` (default ``1-40``), ``--exercise`` (repeated for
-        several; default all) and ``--url`` (default ``http://localhost:8501``); ``sys.argv[1:]``
-        if None.
-
-    Returns
-    -------
-    int
-        0, the exit status, after the sheet (:func:`answer_sheet`) is written to standard output.
-        Bad arguments or seeds exit with argparse's usage message and status 2 instead.
-    """
-    parser = argparse.ArgumentParser(
-        prog="sdofweb-answers",
-        description="Print the links and answer keys of the exercises as CSV, for the teacher.",
-    )
-    parser.add_argument("--seeds", default="1-40", help="seeds to print, e.g. 1-40 or 1-5,9")
-    parser.add_argument(
-        "--exercise",
-        action="append",
-        choices=list(KINDS),
-        help="an exercise to print (repeat for several; default: all)",
-    )
-    parser.add_argument(
-        "--url",
-        default="http://localhost:8501",
-        help="the address students open the app at (default: %(default)s)",
-    )
-    args = parser.parse_args(argv)
-    try:
-        seeds = parse_seeds(args.seeds)
-    except ValueError as error:
-        parser.error(str(error))
-    csv.writer(sys.stdout, lineterminator="\n").writerows(
-        answer_sheet(args.exercise or list(KINDS), seeds, args.url)
-    )
-    return 0
-
-
-def relative_error(given: float, key: float) -> float:
-    """Relative error of an answer against its key.
-
-    Parameters
-    ----------
-    given : float
-        The answer, finite, in the key's unit.
-    key : float
-        The right value, finite.
-
-    Returns
-    -------
-    float
-        (given − key) / |key|, dimensionless; ``inf`` if the key is 0 and given is not, and ±inf
-        where the error passes float64 (an answer of 1e300 against a key of 1e-30).
-
-    Raises
-    ------
-    ValueError
-        If ``given`` or ``key`` is NaN or infinite.
-    """
-    given, key = float(given), float(key)
-    for name, value in (("given", given), ("key", key)):
-        if not math.isfinite(value):
-            raise ValueError(f"{name} must be finite, got {value!r}")
-    if key == 0.0:
-        return 0.0 if given == 0.0 else math.inf
-    difference = given - key
-    if math.isinf(difference):  # opposite signs, both beyond about 9e307: the ratios are finite
-        return given / abs(key) - math.copysign(1.0, key)
-    return difference / abs(key)
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -15,7 +15,9 @@ import streamlit as st
 
 from sdofweb.app import charts, regimes
 from sdofweb.app.content import exercises
-from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise, precision_text
+from sdofweb.app.content.answer_sheet import DEFAULT_SEED, exercise_from_query, exercise_query
+from sdofweb.app.content.answers import TRIES_BEFORE_SOLUTION
+from sdofweb.app.content.exercises import Exercise, precision_text
 from sdofweb.app.content.feedback import Progress, assess
 from sdofweb.app.ui import chart
 
@@ -41,12 +43,12 @@ def choose_exercise() -> Exercise:
     state = st.session_state
     url = {name: st.query_params[name] for name in ("exercise", "seed") if name in st.query_params}
     if url and url != state.get(_WRITTEN):
-        parsed = exercises.exercise_from_query(url)
+        parsed = exercise_from_query(url)
         state["exercise_kind"], state["exercise_seed"] = parsed.kind, parsed.seed
         if parsed.ignored:
             reasons = "; ".join(item.reason for item in parsed.ignored)
             st.warning(f"Some link values were ignored: {reasons}.", icon=":material/warning:")
-    kind, seed = state.get(_CHOICE, (next(iter(exercises.KINDS)), exercises.DEFAULT_SEED))
+    kind, seed = state.get(_CHOICE, (next(iter(exercises.KINDS)), DEFAULT_SEED))
     state.setdefault("exercise_kind", kind)
     state.setdefault("exercise_seed", seed)
     kinds = list(exercises.KINDS)
@@ -67,7 +69,7 @@ def choose_exercise() -> Exercise:
         )
     )
     state[_CHOICE] = (kind, seed)
-    written = exercises.exercise_query(kind, seed)
+    written = exercise_query(kind, seed)
     if url != written:
         st.query_params.update(written)
     state[_WRITTEN] = written
