@@ -288,7 +288,6 @@ def judge(answer: Answer, given: float | str, *, revealed: bool = False) -> Verd
     return Verdict(False, message, mistake.name if mistake else "")
 
 
-
 def relative_error(given: float, key: float) -> float:
     """Relative error of an answer against its key.
 
@@ -320,4 +319,3 @@ def relative_error(given: float, key: float) -> float:
     if math.isinf(difference):  # opposite signs, both beyond about 9e307: the ratios are finite
         return given / abs(key) - math.copysign(1.0, key)
     return difference / abs(key)
-

@@ -1111,5 +1111,3 @@ def make_exercise(kind: str, seed: int) -> Exercise:
         if _fair(exercise):
             return exercise
     return _told_apart(exercise)
-
-
