@@ -14,7 +14,8 @@ portrait), ``sdofweb.phenomena`` (damping regimes, resonance build-up, beats, de
 ``sdofweb.elements`` (stiffness from geometry), ``sdofweb.friction`` (Coulomb damping),
 ``sdofweb.hanging`` (the mass hung under gravity), ``sdofweb.hysteretic``, ``sdofweb.excitation``
 (any forcing, exact discretisation), ``sdofweb.measurement`` and ``sdofweb.identification``
-(measured free decays), ``sdofweb.examples`` (shipped records) and ``sdofweb.beams``.
+(measured free decays), ``sdofweb.readers`` and ``sdofweb.lab`` (the files students export,
+the column and the window chosen: :func:`identify_file` in one call), ``sdofweb.examples`` (shipped records) and ``sdofweb.beams``.
 
 Input range, the same for every function of the core: every input is limited to |value| <= 1e30 in
 SI units; m, k and every other quantity that must be > 0 and is divided by (lengths, EI, periods,
@@ -39,6 +40,7 @@ __all__ = [
     "forced_response",
     "free_response",
     "frequency_response",
+    "identify_file",
     "phase_lag",
 ]
 
@@ -53,8 +55,10 @@ SUBMODULES = (
     "hanging",
     "hysteretic",
     "identification",
+    "lab",
     "measurement",
     "phenomena",
+    "readers",
     "transmissibility",
 )
 
@@ -63,6 +67,8 @@ def __getattr__(name: str):
     """Import a model submodule on first attribute access (``sdofweb.beams`` …)."""
     if name in SUBMODULES:
         return importlib.import_module(f"sdofweb.{name}")
+    if name == "identify_file":  # imported on first use: it needs scipy.signal and the readers
+        return importlib.import_module("sdofweb.lab").identify_file
     raise AttributeError(f"module 'sdofweb' has no attribute {name!r}")
 
 

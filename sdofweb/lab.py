@@ -1,0 +1,837 @@
+"""From a student's file to an identified free decay: the column, the window and the damping.
+
+The steps the Identify page takes, and :func:`identify_file` takes in one call:
+
+1. :func:`sdofweb.readers.read_dataset` reads the file into channels;
+2. :func:`channel_record` puts a channel on a uniform grid in SI units (:data:`UNITS`: a
+   displacement, a velocity, an acceleration, an angle, an angular rate, a voltage, or a signal
+   without a unit);
+3. :func:`free_decay_segment` proposes the window: the release is the largest crest after which
+   the envelope decays (the Hilbert envelope of the record band-passed around its strongest
+   spectral line, smoothed over a period), and the end is where the envelope sinks into the
+   noise (twice its floor) or grows again (a push, a hand, energy coming back from another axis);
+4. :func:`identify_record` fits the window (:func:`sdofweb.identification.identify_free_decay`)
+   and, when the fit fails or leaves structure (a second mode, hum, drift), fits the record
+   band-passed around the strongest line instead, saying so; it flags a window with fewer than
+   :data:`ALIAS_SAMPLES_PER_CYCLE` samples a cycle (an alias of a faster motion looks the same)
+   and compares viscous with dry-friction (Coulomb) damping on the crests (:func:`damping_models`);
+5. :func:`choose_channel` proposes the column with the strongest free decay, and warns when
+   another oscillates at another frequency (a phone pendulum's radial a_x at twice the swing's).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal
+
+from sdofweb import identification, measurement, readers
+from sdofweb.elements import STANDARD_GRAVITY
+from sdofweb.identification import Identification
+from sdofweb.measurement import Record
+from sdofweb.readers import Channel, Dataset
+
+__all__ = [
+    "ALIAS_SAMPLES_PER_CYCLE",
+    "MAX_SCORED_CHANNELS",
+    "MIN_SAMPLES_PER_CYCLE",
+    "UNITS",
+    "DampingModels",
+    "FileIdentification",
+    "RecordIdentification",
+    "Segment",
+    "channel_record",
+    "choose_channel",
+    "damping_models",
+    "free_decay_segment",
+    "identify_file",
+    "identify_record",
+    "quantity_of",
+]
+
+#: Units read from a column's name: (quantity, SI unit, factor to it). A name without a known
+#: unit is a "signal" in its own units (counts, pixels, arbitrary units).
+UNITS: dict[str, tuple[str, str, float]] = {
+    "m": ("displacement", "m", 1.0),
+    "cm": ("displacement", "m", 1e-2),
+    "mm": ("displacement", "m", 1e-3),
+    "µm": ("displacement", "m", 1e-6),
+    "um": ("displacement", "m", 1e-6),
+    "m/s": ("velocity", "m/s", 1.0),
+    "cm/s": ("velocity", "m/s", 1e-2),
+    "mm/s": ("velocity", "m/s", 1e-3),
+    "m/s^2": ("acceleration", "m/s²", 1.0),
+    "m/s²": ("acceleration", "m/s²", 1.0),
+    "m/s2": ("acceleration", "m/s²", 1.0),
+    "cm/s^2": ("acceleration", "m/s²", 1e-2),
+    "g": ("acceleration", "m/s²", STANDARD_GRAVITY),
+    "rad": ("angle", "rad", 1.0),
+    "°": ("angle", "rad", math.pi / 180.0),
+    "deg": ("angle", "rad", math.pi / 180.0),
+    "rad/s": ("angular rate", "rad/s", 1.0),
+    "°/s": ("angular rate", "rad/s", math.pi / 180.0),
+    "deg/s": ("angular rate", "rad/s", math.pi / 180.0),
+    "v": ("voltage", "V", 1.0),
+    "mv": ("voltage", "V", 1e-3),
+}
+
+#: Fewer samples than this a cycle are refused: the frequency cannot be told from its aliases.
+MIN_SAMPLES_PER_CYCLE = 2.5
+
+#: Fewer samples than this a cycle are flagged: a motion faster than half the sampling rate
+#: would show as this slower one (4 Hz sampled at 5 Hz looks like 1 Hz), with another ζ.
+ALIAS_SAMPLES_PER_CYCLE = 10.0
+
+#: The most channels :func:`choose_channel` fits to choose one (a PASCO file can hold 50).
+MAX_SCORED_CHANNELS = 60
+
+_TWO_PI = 2.0 * math.pi
+#: The envelope ends in the noise below this many times its floor.
+_NOISE_FLOOR_RATIO = 2.0
+#: The envelope grows again when it rises this many times above its lowest since the release,
+#: and by this fraction of the release's amplitude.
+_REGROWTH_RATIO = 1.3
+_REGROWTH_SHARE = 0.1
+#: Growing again this many times above the lowest (and by twice that share) is energy coming back.
+_STRONG_REGROWTH = 1.5
+#: A floor above this share of the release amplitude is no noise floor: the motion goes on.
+_FLOOR_SHARE = 0.25
+#: Band-pass around the strongest line: from f0 / _BAND to f0 * _BAND.
+_BAND = 1.5
+#: Two channels' frequencies differ when their ratio is further than this from 1.
+_OTHER_FREQUENCY = 0.05
+#: Samples a channel is scored on at most (every k-th of a longer record).
+_SCORE_SAMPLES = 20_000
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A proposed free-decay window and why.
+
+    Attributes
+    ----------
+    t_start, t_end : float
+        The window in s.
+    frequency : float
+        The strongest spectral line the envelope was taken around, in Hz.
+    regrowths : int
+        How many times the envelope grows again after falling (a spherical pendulum swapping
+        energy between its axes, beats, pushes): 0 for a clean free decay.
+    reason : str
+        One sentence: what the start and the end are.
+    """
+
+    t_start: float
+    t_end: float
+    frequency: float
+    regrowths: int
+    reason: str
+
+
+@dataclass(frozen=True)
+class DampingModels:
+    """Viscous against dry-friction damping, judged on the crests of the window.
+
+    Attributes
+    ----------
+    crest_times : numpy.ndarray
+        Times of the crests (both signs), in s.
+    crest_amplitudes : numpy.ndarray
+        Their heights above the baseline, in the record's unit.
+    viscous_rms, coulomb_rms : float
+        The rms misfit of the crests to an exponential envelope A e^{−σt} and to a straight
+        one A − r t (dry friction), in the record's unit.
+    better : str
+        ``"viscous"`` or ``"Coulomb"``: the model whose misfit is smaller.
+    drop_per_cycle : float
+        The straight envelope's fall per cycle, in the record's unit: 4 F/k for dry friction.
+    local_zeta : numpy.ndarray
+        ζ from each pair of crests a cycle apart, ln(A_i / A_{i+2}) / 2π; constant for viscous
+        damping, growing as the amplitude falls for dry friction.
+    local_amplitude : numpy.ndarray
+        The mean amplitude of each pair, in the record's unit.
+    """
+
+    crest_times: np.ndarray
+    crest_amplitudes: np.ndarray
+    viscous_rms: float
+    coulomb_rms: float
+    better: str
+    drop_per_cycle: float
+    local_zeta: np.ndarray
+    local_amplitude: np.ndarray
+
+
+@dataclass(frozen=True)
+class RecordIdentification:
+    """A record's identification with what was chosen on the way.
+
+    Attributes
+    ----------
+    record : Record
+        The whole record, uniform, in SI units (``quantity`` and ``unit`` from :data:`UNITS`).
+    segment : Segment
+        The window proposed (the window used is ``identification.t[0]`` to ``[-1]``).
+    identification : Identification
+        The fit of the window (of the band-passed record when ``band`` is set).
+    band : tuple of float or None
+        The band-pass in Hz applied before the fit, or None.
+    damping : DampingModels or None
+        Viscous against Coulomb, None with fewer than four crests.
+    choices : tuple of str
+        What was chosen, one sentence each (window, band).
+    warnings : tuple of str
+        What makes the result doubtful beyond the fit's own warnings (aliasing, regrowth,
+        dry friction).
+    """
+
+    record: Record
+    segment: Segment
+    identification: Identification
+    band: tuple[float, float] | None
+    damping: DampingModels | None
+    choices: tuple[str, ...]
+    warnings: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class FileIdentification:
+    """What :func:`identify_file` found: the file's channels, the one chosen and its fit.
+
+    Attributes
+    ----------
+    dataset : Dataset
+        The file as read.
+    channel : Channel
+        The channel identified.
+    result : RecordIdentification
+        Its identification, the window and what was chosen.
+    choices : tuple of str
+        Every choice made (format, column, window, band), one sentence each.
+    warnings : tuple of str
+        Every warning (other columns at other frequencies, aliasing, the fit's), one line each.
+    """
+
+    dataset: Dataset
+    channel: Channel
+    result: RecordIdentification
+    choices: tuple[str, ...]
+    warnings: tuple[str, ...]
+
+
+def quantity_of(unit: str) -> tuple[str, str, float]:
+    """The quantity a unit measures, its SI unit and the factor to it.
+
+    Parameters
+    ----------
+    unit : str
+        As a column's name gives it (``"m/s^2"``, ``"°"``, ``"mV"``, ``""``).
+
+    Returns
+    -------
+    tuple
+        (quantity, SI unit, factor): e.g. ``("angle", "rad", π/180)`` for ``"°"``, and
+        ``("signal", unit, 1.0)`` for a unit not in :data:`UNITS` (counts, pixels, none).
+    """
+    key = unit.strip() if isinstance(unit, str) else ""
+    found = UNITS.get(key) or UNITS.get(key.casefold())
+    if found is None:
+        return ("signal", key, 1.0)
+    return found
+
+
+def channel_record(channel: Channel) -> Record:
+    """A channel on a uniform time grid, in the SI unit of its quantity.
+
+    Parameters
+    ----------
+    channel : Channel
+        From :func:`sdofweb.readers.read_dataset`.
+
+    Returns
+    -------
+    Record
+        ``quantity`` and ``unit`` from :func:`quantity_of`; ``notes`` say when uneven sampling
+        was interpolated or gaps were bridged.
+
+    Raises
+    ------
+    ValueError
+        When the channel holds a gap wider than :data:`sdofweb.measurement.MAX_GAP_STEPS` steps
+        (an unmarked stretch of video frames, a logger that paused) or too few samples.
+    """
+    quantity, unit, factor = quantity_of(channel.unit)
+    t, y = np.asarray(channel.t, float), np.asarray(channel.y, float) * factor
+    if t.size < measurement.MIN_SAMPLES:
+        raise ValueError(f"{channel.name!r} holds only {t.size} samples")
+    steps = np.diff(t)
+    step = float(np.median(steps))
+    notes = []
+    if not (step > 0.0 and math.isfinite(step)):
+        raise ValueError(f"the time of {channel.name!r} does not increase")
+    if np.max(np.abs(steps - step)) > measurement.UNEVEN_TOLERANCE * step:
+        widest = int(np.argmax(steps))
+        if steps[widest] > measurement.MAX_GAP_STEPS * step:
+            raise ValueError(
+                f"{channel.name!r} has a gap of {steps[widest]:.3g} s after t = {t[widest]:.4g} s "
+                f"({steps[widest] / step:.0f} sampling steps: unmarked frames or a pause); "
+                "choose a window on one side of it or mark the missing frames"
+            )
+        count = math.floor((t[-1] - t[0]) / step * (1.0 + 1e-12)) + 1
+        grid = t[0] + step * np.arange(count)
+        y = np.interp(grid, t, y)
+        notes.append(
+            f"uneven sampling (steps {steps.min() * 1e3:.4g} to {steps.max() * 1e3:.4g} ms): "
+            f"resampled to a uniform {step * 1e3:.4g} ms step by linear interpolation"
+        )
+        t = grid
+    return Record(
+        t=t,
+        y=y,
+        quantity=quantity,
+        unit=unit,
+        time_name=channel.time_name,
+        value_name=channel.name,
+        notes=tuple(notes),
+    )
+
+
+def _strongest_line(t: np.ndarray, y: np.ndarray) -> float:
+    """The strongest spectral line in Hz, above three cycles over the record (drift excluded)."""
+    step = (t[-1] - t[0]) / (t.size - 1)
+    detrended = signal.detrend(y)
+    size = max(2 ** math.ceil(math.log2(t.size)) * 4, 256)
+    spectrum = np.abs(np.fft.rfft(detrended * np.hanning(t.size), size))
+    frequencies = np.fft.rfftfreq(size, step)
+    spectrum[frequencies < 3.0 / (t[-1] - t[0])] = 0.0
+    line = int(np.argmax(spectrum))
+    if spectrum[line] <= 0.0:
+        raise ValueError("the record does not oscillate: choose the column of the free decay")
+    return float(frequencies[line])
+
+
+def _band(frequency: float, rate: float) -> tuple[float, float]:
+    nyquist = 0.5 * rate
+    return frequency / _BAND, min(frequency * _BAND, 0.95 * nyquist)
+
+
+def _band_passed(y: np.ndarray, rate: float, band: tuple[float, float]) -> np.ndarray:
+    low, high = band
+    nyquist = 0.5 * rate
+    if not 0.0 < low < high < nyquist:
+        return y - np.mean(y)
+    sos = signal.butter(2, [low / nyquist, high / nyquist], btype="bandpass", output="sos")
+    padding = min(3 * (2 * sos.shape[0] + 1) * 3, y.size - 1)
+    return signal.sosfiltfilt(sos, y - np.mean(y), padlen=padding)
+
+
+def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
+    """The smoothed Hilbert envelope of y around its strongest line, that line in Hz, and the
+    band-passed signal."""
+    rate = (t.size - 1) / (t[-1] - t[0])
+    frequency = _strongest_line(t, y)
+    passed = _band_passed(y, rate, _band(frequency, rate))
+    envelope = np.abs(signal.hilbert(passed))
+    period = max(int(round(rate / frequency)), 1)
+    if period > 1 and period < envelope.size:
+        kernel = np.ones(period) / period
+        envelope = np.convolve(np.pad(envelope, period, mode="edge"), kernel, mode="same")
+        envelope = envelope[period:-period]
+    return envelope, frequency, passed
+
+
+def free_decay_segment(t: np.ndarray, y: np.ndarray) -> Segment:
+    """Propose the free-decay window of a record: from the release to where it sinks into noise.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Uniform times in s (as :func:`channel_record` gives them).
+    y : numpy.ndarray
+        The values, shaped like ``t``.
+
+    Returns
+    -------
+    Segment
+        The window, the line it was found around and how often the envelope grew again.
+
+    Raises
+    ------
+    ValueError
+        When the record is too short or does not oscillate.
+    """
+    times, values = identification._signal(t, y)
+    envelope, frequency, passed = _envelope(times, values)
+    rate = (times.size - 1) / (times[-1] - times[0])
+    period = max(int(round(rate / frequency)), 1)
+    top = _release_top(envelope, period)
+    # The release: the largest crest of the oscillation within a period of the envelope's top.
+    low, high = max(top - 2 * period, 0), min(top + period + 1, values.size)
+    centre = float(np.median(values[top:]))
+    release = low + int(np.argmax(np.abs(values[low:high] - centre)))
+    peak = float(envelope[top])
+    after = envelope[release:]
+    floor = float(np.percentile(after, 5))
+    end = values.size - 1
+    reason_end = "the end of the record"
+    if floor < _FLOOR_SHARE * peak:
+        below = np.flatnonzero(after < _NOISE_FLOOR_RATIO * floor)
+        if below.size:
+            end = release + int(below[0])
+            reason_end = "where the motion sinks into the noise"
+    # The envelope's first and last period are the filter's and the Hilbert transform's edges.
+    inner = after.copy()
+    inner[: min(period, inner.size)] = inner[min(period, inner.size - 1)]
+    lowest = np.minimum.accumulate(inner)
+    growing = (inner > _REGROWTH_RATIO * lowest) & (inner - lowest > _REGROWTH_SHARE * peak)
+    growing[max(growing.size - period, 0) :] = False
+    strong = (inner > _STRONG_REGROWTH * lowest) & (inner - lowest > 2 * _REGROWTH_SHARE * peak)
+    strong[max(strong.size - period, 0) :] = False
+    regrowths = _count_regrowths(strong)
+    first_growth = np.flatnonzero(growing[: end - release + 1])
+    if first_growth.size:
+        grows_at = release + int(first_growth[0])
+        end = release + int(np.argmin(after[: grows_at - release + 1]))
+        reason_end = "where the amplitude starts to grow again"
+    # At least three periods when the record has them.
+    end = min(max(end, release + 3 * period), values.size - 1)
+    start_time = float(times[release])
+    reason_start = (
+        "the start of the record"
+        if release == 0
+        else "the release (the largest crest after which the amplitude falls)"
+    )
+    reason = (
+        f"From {start_time:.4g} s, {reason_start}, to {times[end]:.4g} s, {reason_end}, "
+        f"around the strongest line at {frequency:.4g} Hz."
+    )
+    return Segment(start_time, float(times[end]), frequency, regrowths, reason)
+
+
+def _release_top(envelope: np.ndarray, period: int) -> int:
+    """The envelope's highest point among those it stays below for ten periods (or to the
+    record's end): a crest at the end (a catch, a hand) is no release."""
+    edge = min(period, envelope.size // 4)
+    inner = envelope[edge : envelope.size - edge] if edge else envelope
+    tops, _ = signal.find_peaks(inner)
+    tops = np.concatenate(([0], tops)) if tops.size == 0 or tops[0] != 0 else tops
+    best, best_score = 0, -1.0
+    for top in tops:
+        higher = np.flatnonzero(inner[top + 1 :] > inner[top])
+        lasting = higher[0] + 1 if higher.size else inner.size - top
+        score = float(inner[top]) * min(lasting / (10.0 * period), 1.0)
+        if score > best_score:
+            best, best_score = int(top), score
+    return best + edge
+
+
+def _count_regrowths(growing: np.ndarray) -> int:
+    """Separate stretches where the envelope grows again."""
+    if not growing.any():
+        return 0
+    rises = np.flatnonzero(np.diff(growing.astype(np.int8)) == 1)
+    return int(rises.size + (1 if growing[0] else 0))
+
+
+def damping_models(result: Identification) -> DampingModels | None:
+    """Viscous or dry friction? The crests of the window against an exponential and a straight
+    envelope.
+
+    Viscous damping makes the amplitude fall by the same factor each cycle, dry (Coulomb)
+    friction by the same amount, 4F/k a cycle (:mod:`sdofweb.friction`).
+
+    Parameters
+    ----------
+    result : Identification
+        A fitted window.
+
+    Returns
+    -------
+    DampingModels or None
+        None when the window holds fewer than four crests.
+    """
+    period = _TWO_PI / result.fit.omega_d
+    step = (result.t[-1] - result.t[0]) / (result.t.size - 1)
+    height = result.y - result.baseline
+    distance = max(int(0.35 * period / step), 1)
+    crests = []
+    for sign in (1.0, -1.0):
+        found, _ = signal.find_peaks(sign * height, distance=distance)
+        crests += [(int(i), float(height[i])) for i in found if sign * height[i] > 0]
+    crests.sort()
+    # Keep alternating crests only (a noisy crest can be found twice).
+    kept: list[tuple[int, float]] = []
+    for index, value in crests:
+        if kept and (kept[-1][1] > 0) == (value > 0):
+            if abs(value) > abs(kept[-1][1]):
+                kept[-1] = (index, value)
+            continue
+        kept.append((index, value))
+    if len(kept) < 4:
+        return None
+    times = result.t[[i for i, _ in kept]]
+    amplitudes = np.abs([value for _, value in kept])
+    if np.any(amplitudes <= 0.0):
+        return None
+    log_fit = np.polyfit(times, np.log(amplitudes), 1)
+    viscous = np.exp(np.polyval(log_fit, times))
+    line_fit = np.polyfit(times, amplitudes, 1)
+    straight = np.polyval(line_fit, times)
+    viscous_rms = float(np.sqrt(np.mean((amplitudes - viscous) ** 2)))
+    coulomb_rms = float(np.sqrt(np.mean((amplitudes - straight) ** 2)))
+    pairs = amplitudes[:-2], amplitudes[2:]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        local = np.log(pairs[0] / pairs[1]) / _TWO_PI
+    return DampingModels(
+        crest_times=times,
+        crest_amplitudes=amplitudes,
+        viscous_rms=viscous_rms,
+        coulomb_rms=coulomb_rms,
+        better="Coulomb" if coulomb_rms < viscous_rms else "viscous",
+        drop_per_cycle=float(-line_fit[0] * period),
+        local_zeta=local,
+        local_amplitude=0.5 * (pairs[0] + pairs[1]),
+    )
+
+
+def _alias_check(result: Identification) -> str | None:
+    rate = (result.t.size - 1) / (result.t[-1] - result.t[0])
+    frequency = result.fit.omega_d / _TWO_PI
+    per_cycle = rate / frequency
+    if per_cycle < MIN_SAMPLES_PER_CYCLE:
+        raise ValueError(
+            f"the record holds only {per_cycle:.2g} samples a cycle of the {frequency:.3g} Hz "
+            "found: that frequency cannot be told from its aliases; record at ten samples a "
+            "cycle or more"
+        )
+    if per_cycle < ALIAS_SAMPLES_PER_CYCLE:
+        return (
+            f"Only {per_cycle:.2g} samples a cycle of the {frequency:.3g} Hz found: a motion faster "
+            f"than half the sampling rate ({0.5 * rate:.3g} Hz) would show here as this slower "
+            f"one (for instance {rate - frequency:.3g} Hz as {frequency:.3g} Hz), with another ζ; "
+            "trust neither ζ nor fn until a record at ten samples a cycle or more agrees."
+        )
+    return None
+
+
+def _regrowth_message(segment: Segment) -> str:
+    return (
+        f"the amplitude falls and grows again {segment.regrowths} times: energy goes back and "
+        "forth (a pendulum swinging in an ellipse or a circle, a spherical pendulum, two modes "
+        "beating, or pushes), which no single free decay does; release it in one plane, or "
+        "choose the column along the swing"
+    )
+
+
+def identify_record(
+    record: Record,
+    *,
+    t_start: float | None = None,
+    t_end: float | None = None,
+    detrend: str = "equilibrium",
+    n_cycles: int | None = None,
+) -> RecordIdentification:
+    """Identify a record's free decay in the proposed (or a given) window, as the page does.
+
+    Parameters
+    ----------
+    record : Record
+        A uniform record (:func:`channel_record`).
+    t_start, t_end : float, optional
+        The window in s; by default :func:`free_decay_segment`'s.
+    detrend : str
+        As :func:`sdofweb.identification.identify_free_decay` takes it.
+    n_cycles : int, optional
+        Cycles for the log decrement, as :func:`sdofweb.identification.identify_free_decay`.
+
+    Returns
+    -------
+    RecordIdentification
+        The fit with the window, the band (if any), the damping models and what was chosen.
+
+    Raises
+    ------
+    ValueError
+        With one line saying what is wrong with the record: no oscillation, energy going back
+        and forth between axes, too few samples a cycle, no free decay standing out.
+    """
+    segment = free_decay_segment(record.t, record.y)
+    start = segment.t_start if t_start is None else t_start
+    end = segment.t_end if t_end is None else t_end
+    choices = []
+    if t_start is None or t_end is None:
+        choices.append(f"Window: {segment.reason}")
+    warnings = []
+    if segment.regrowths >= 2 and t_start is None and t_end is None:
+        raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}")
+    band = None
+    try:
+        result = identification.identify_free_decay(
+            record.t, record.y, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
+        )
+        structured = any(remark.startswith("The fit leaves a residual") for remark in result.warnings)
+    except ValueError as error:
+        if segment.regrowths >= 2:
+            raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}") from None
+        result, structured, failure = None, True, error
+    if structured:
+        rate = record.sample_rate
+        band = _band(segment.frequency, rate)
+        passed = _band_passed(record.y, rate, band)
+        try:
+            filtered = identification.identify_free_decay(
+                record.t, passed, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
+            )
+        except ValueError:
+            if result is None:
+                raise failure from None
+            band = None
+        else:
+            if result is None or filtered.fit.rms_residual < result.fit.rms_residual:
+                result = filtered
+                choices.append(
+                    f"Band-pass {band[0]:.4g} to {band[1]:.4g} Hz around the strongest line "
+                    f"({segment.frequency:.4g} Hz) before the fit: the record holds more than "
+                    "one free decay (another mode, hum or drift)."
+                )
+            else:
+                band = None
+    assert result is not None
+    alias = _alias_check(result)
+    if alias:
+        warnings.append(alias)
+    damping = damping_models(result)
+    if damping is not None and damping.better == "Coulomb" and (
+        damping.coulomb_rms < 0.5 * damping.viscous_rms
+    ):
+        warnings.append(
+            "The amplitude falls in a straight line, by "
+            f"{damping.drop_per_cycle:.3g} {record.unit} a cycle, not by a constant factor: dry "
+            f"(Coulomb) friction explains the crests better (misfit {damping.coulomb_rms:.3g} "
+            f"against {damping.viscous_rms:.3g} {record.unit} for viscous damping), so ζ grows as "
+            "the amplitude falls and a viscous ζ describes this record only on average."
+        )
+    return RecordIdentification(
+        record=record,
+        segment=segment,
+        identification=result,
+        band=band,
+        damping=damping,
+        choices=tuple(choices),
+        warnings=tuple(warnings),
+    )
+
+
+def _score(record: Record) -> tuple[float, float] | None:
+    """(strength of the free decay, its frequency in Hz), None when it is none."""
+    if record.t.size > _SCORE_SAMPLES:
+        every = -(-record.t.size // _SCORE_SAMPLES)
+        rate = record.sample_rate / every
+        if rate < 20.0 * _strongest_line(record.t, record.y):
+            every = 1
+        record = Record(
+            record.t[::every], record.y[::every], record.quantity, record.unit,
+            record.time_name, record.value_name, record.notes,
+        )
+    try:
+        found = identify_record(record)
+    except ValueError:
+        return None
+    fit = found.identification.fit
+    if fit.rms_residual <= 0.0:
+        strength = math.inf
+    else:
+        strength = fit.amplitude / fit.rms_residual
+    if found.warnings or found.identification.warnings:
+        strength *= 0.5
+    return strength, fit.f_n
+
+
+_MAGNITUDE_WORDS = ("absolute", "abs", "magnitude", "norm", "total", "resultant")
+
+
+def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
+    """The channel with the strongest free decay, and warnings about the others.
+
+    Each channel (at most :data:`MAX_SCORED_CHANNELS`) is identified in its proposed window;
+    its strength is the fitted amplitude over the rms residual, halved when the fit carries a
+    warning. A magnitude (``Absolute acceleration``) and a channel at about twice the frequency
+    of another free decay (a pendulum's radial acceleration) are passed over for the
+    fundamental.
+
+    Parameters
+    ----------
+    dataset : Dataset
+        From :func:`sdofweb.readers.read_dataset`.
+
+    Returns
+    -------
+    index : int
+        The chosen channel's index in ``dataset.channels``.
+    warnings : tuple of str
+        One line for each other channel that oscillates at another frequency.
+
+    Raises
+    ------
+    ValueError
+        When no channel holds a free decay, with what the first one's fit said.
+    """
+    scores: dict[int, tuple[float, float]] = {}
+    refused: list[str] = []
+    first_error = None
+    for index, channel in enumerate(dataset.channels[:MAX_SCORED_CHANNELS]):
+        if _is_time_like(channel):
+            continue
+        try:
+            record = channel_record(channel)
+            found = _score(record)
+        except ValueError as error:
+            first_error = first_error or error
+            continue
+        if found is None:
+            refused.append(channel.name)
+        else:
+            scores[index] = found
+    if not scores:
+        if len(dataset.channels) == 1 and first_error is not None:
+            raise first_error
+        try:  # say what is wrong with the first channel
+            identify_record(channel_record(dataset.channels[0]))
+        except ValueError as error:
+            raise ValueError(
+                f"no column holds a free decay; {dataset.channels[0].name}: {error}"
+            ) from None
+        raise ValueError("no column holds a free decay; choose the column and crop the window")
+
+    def rank(index: int) -> float:
+        strength, frequency = scores[index]
+        name = dataset.channels[index].name.casefold()
+        if any(word in name.split() or name.startswith(word) for word in _MAGNITUDE_WORDS):
+            strength *= 0.25
+        if any(
+            abs(frequency / other - 2.0) < 2.0 * _OTHER_FREQUENCY
+            for j, (_, other) in scores.items()
+            if j != index
+        ):
+            strength *= 0.1
+        return strength
+
+    chosen = max(scores, key=rank)
+    frequency = scores[chosen][1]
+    warnings = []
+    for index, (_, other) in scores.items():
+        if index == chosen or abs(other / frequency - 1.0) <= _OTHER_FREQUENCY:
+            continue
+        ratio = other / frequency
+        hint = (
+            " (twice the frequency: a pendulum's radial acceleration, or a magnitude, "
+            "oscillates twice a swing)"
+            if abs(ratio - 2.0) < 2.0 * _OTHER_FREQUENCY
+            else ""
+        )
+        warnings.append(
+            f"{dataset.channels[index].name} oscillates at {other:.4g} Hz, {ratio:.3g} times "
+            f"the {frequency:.4g} Hz of the column chosen{hint}."
+        )
+    if refused:
+        shown = ", ".join(refused[:6]) + (", ..." if len(refused) > 6 else "")
+        warnings.append(f"No free decay was found in {shown}.")
+    return chosen, tuple(warnings)
+
+
+def _is_time_like(channel: Channel) -> bool:
+    """A second time column (a run's own time beside another's) is no measured quantity."""
+    return readers._is_time(channel.name.split(": ", 1)[-1])
+
+
+def _source_bytes(source: object) -> tuple[object, str | None]:
+    """A path's bytes and name, or the source itself."""
+    if isinstance(source, os.PathLike) or (
+        isinstance(source, str) and "\n" not in source and len(source) < 4096
+        and os.path.isfile(source)
+    ):
+        path = os.fspath(source)
+        try:
+            size = os.path.getsize(path)
+            if size > measurement.MAX_BYTES:
+                raise measurement._too_large(size)
+            with open(path, "rb") as handle:
+                return handle.read(), os.path.basename(path)
+        except OSError as error:
+            raise ValueError(f"the file {path!r} could not be read ({error})") from None
+    return source, getattr(source, "name", None) if not isinstance(source, str) else None
+
+
+def identify_file(
+    source: object,
+    *,
+    column: int | str | None = None,
+    t_start: float | None = None,
+    t_end: float | None = None,
+    detrend: str = "equilibrium",
+    file_name: str | None = None,
+) -> FileIdentification:
+    """Read any lab file, choose its column and free-decay window, and identify ζ and ωn.
+
+    The same path as the Identify page: :func:`sdofweb.readers.read_dataset`,
+    :func:`choose_channel` (unless ``column`` is given), :func:`channel_record` and
+    :func:`identify_record`.
+
+    Parameters
+    ----------
+    source : path, bytes, str or binary file object
+        The file: a path to it, its bytes, its text, or an open binary file.
+    column : int or str, optional
+        The channel: an index, a name or a part of a name (``"Run #2"``, ``"y"``); by default
+        the one with the strongest free decay.
+    t_start, t_end : float, optional
+        The window in s; by default the proposed one (release to noise).
+    detrend : str
+        As :func:`sdofweb.identification.identify_free_decay` takes it.
+    file_name : str, optional
+        The file's name when ``source`` is bytes (for a MATLAB v4 file and messages).
+
+    Returns
+    -------
+    FileIdentification
+        The dataset, the channel, its identification and every choice made.
+
+    Raises
+    ------
+    ValueError
+        With one line a student can act on.
+
+    Examples
+    --------
+    >>> import numpy as np, sdofweb
+    >>> t = np.arange(0, 20, 0.01)
+    >>> y = np.exp(-0.05 * 2 * np.pi * t) * np.cos(2 * np.pi * t)
+    >>> text = "time (s),x (m)\\n" + "".join(f"{a:.2f},{b:.6f}\\n" for a, b in zip(t, y))
+    >>> found = sdofweb.identify_file(text.encode())
+    >>> round(found.result.identification.fit.zeta, 3), found.channel.name
+    (0.05, 'x (m)')
+    """
+    data, name = _source_bytes(source)
+    dataset = readers.read_dataset(data, file_name=file_name or name)
+    choices = [f"Read as {dataset.format}: {len(dataset.channels)} columns."]
+    warnings: list[str] = []
+    if column is None:
+        index, others = choose_channel(dataset)
+        channel = dataset.channels[index]
+        choices.append(f"Column: {channel.name}, the strongest free decay.")
+        warnings += others
+    else:
+        channel = dataset.channel(column)
+        choices.append(f"Column: {channel.name}, as asked.")
+    record = channel_record(channel)
+    result = identify_record(record, t_start=t_start, t_end=t_end, detrend=detrend)
+    return FileIdentification(
+        dataset=dataset,
+        channel=channel,
+        result=result,
+        choices=(*choices, *dataset.notes, *record.notes, *result.choices),
+        warnings=(*warnings, *result.warnings, *result.identification.warnings),
+    )
