@@ -36,6 +36,7 @@ from sdofweb.readers import Channel, Dataset
 
 __all__ = [
     "ALIAS_SAMPLES_PER_CYCLE",
+    "MAX_BRIDGED_STEPS",
     "MAX_SCORED_CHANNELS",
     "MIN_SAMPLES_PER_CYCLE",
     "UNITS",
@@ -84,6 +85,10 @@ MIN_SAMPLES_PER_CYCLE = 2.5
 #: Fewer samples than this a cycle are flagged: a motion faster than half the sampling rate
 #: would show as this slower one (4 Hz sampled at 5 Hz looks like 1 Hz), with another ζ.
 ALIAS_SAMPLES_PER_CYCLE = 10.0
+
+#: Gaps up to this many sampling steps (a few unmarked video frames) are bridged by straight
+#: lines; a wider one is refused (a pause: choose a window on one side of it).
+MAX_BRIDGED_STEPS = 12.0
 
 #: The most channels :func:`choose_channel` fits to choose one (a PASCO file can hold 50).
 MAX_SCORED_CHANNELS = 60
@@ -260,7 +265,7 @@ def channel_record(channel: Channel) -> Record:
     Raises
     ------
     ValueError
-        When the channel holds a gap wider than :data:`sdofweb.measurement.MAX_GAP_STEPS` steps
+        When the channel holds a gap wider than :data:`MAX_BRIDGED_STEPS` steps
         (an unmarked stretch of video frames, a logger that paused) or too few samples.
     """
     quantity, unit, factor = quantity_of(channel.unit)
@@ -274,7 +279,7 @@ def channel_record(channel: Channel) -> Record:
         raise ValueError(f"the time of {channel.name!r} does not increase")
     if np.max(np.abs(steps - step)) > measurement.UNEVEN_TOLERANCE * step:
         widest = int(np.argmax(steps))
-        if steps[widest] > measurement.MAX_GAP_STEPS * step:
+        if steps[widest] > MAX_BRIDGED_STEPS * step:
             raise ValueError(
                 f"{channel.name!r} has a gap of {steps[widest]:.3g} s after t = {t[widest]:.4g} s "
                 f"({steps[widest] / step:.0f} sampling steps: unmarked frames or a pause); "
@@ -283,9 +288,16 @@ def channel_record(channel: Channel) -> Record:
         count = math.floor((t[-1] - t[0]) / step * (1.0 + 1e-12)) + 1
         grid = t[0] + step * np.arange(count)
         y = np.interp(grid, t, y)
+        gaps = np.flatnonzero(steps > measurement.MAX_GAP_STEPS * step)
+        bridged = (
+            f"; {gaps.size} gaps of up to {steps[widest] / step:.0f} steps (unmarked frames, "
+            f"the first after t = {t[gaps[0]]:.4g} s) bridged by straight lines"
+            if gaps.size
+            else ""
+        )
         notes.append(
             f"uneven sampling (steps {steps.min() * 1e3:.4g} to {steps.max() * 1e3:.4g} ms): "
-            f"resampled to a uniform {step * 1e3:.4g} ms step by linear interpolation"
+            f"resampled to a uniform {step * 1e3:.4g} ms step by linear interpolation{bridged}"
         )
         t = grid
     return Record(
@@ -625,8 +637,8 @@ def identify_record(
     )
 
 
-def _score(record: Record) -> tuple[float, float] | None:
-    """(strength of the free decay, its frequency in Hz), None when it is none."""
+def _score(record: Record) -> tuple[float, float] | ValueError:
+    """(strength of the free decay, its frequency in Hz), or why it holds none."""
     if record.t.size > _SCORE_SAMPLES:
         every = -(-record.t.size // _SCORE_SAMPLES)
         rate = record.sample_rate / every
@@ -638,8 +650,8 @@ def _score(record: Record) -> tuple[float, float] | None:
         )
     try:
         found = identify_record(record)
-    except ValueError:
-        return None
+    except ValueError as error:
+        return error
     fit = found.identification.fit
     if fit.rms_residual <= 0.0:
         strength = math.inf
@@ -681,6 +693,7 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
     """
     scores: dict[int, tuple[float, float]] = {}
     refused: list[str] = []
+    swapping: list[str] = []  # channels whose amplitude falls and grows again
     first_error = None
     for index, channel in enumerate(dataset.channels[:MAX_SCORED_CHANNELS]):
         if _is_time_like(channel):
@@ -691,8 +704,10 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
         except ValueError as error:
             first_error = first_error or error
             continue
-        if found is None:
+        if isinstance(found, ValueError):
             refused.append(channel.name)
+            if str(found).startswith("this is not one free decay"):
+                swapping.append(f"{channel.name}: {found}")
         else:
             scores[index] = found
     if not scores:
@@ -739,6 +754,8 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
     if refused:
         shown = ", ".join(refused[:6]) + (", ..." if len(refused) > 6 else "")
         warnings.append(f"No free decay was found in {shown}.")
+    # Energy going back and forth in another column makes the chosen one's decay doubtful too.
+    warnings += [f"{message[0].upper()}{message[1:]}." for message in swapping[:3]]
     return chosen, tuple(warnings)
 
 

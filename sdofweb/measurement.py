@@ -502,7 +502,8 @@ def _unit(unit: str, table: dict[str, float], role: str) -> float:
 
 def _field_error(table: _Table, row: int, index: int, role: str) -> ValueError:
     """The message for the field at data row ``row``, column ``index``: not a finite number."""
-    field = _fields(table.lines[row], table.layout.delimiter)[index]
+    fields = _fields(table.lines[row], table.layout.delimiter)
+    field = fields[index] if index < len(fields) else ""
     value = _number(field, table.layout.decimal_comma)
     field = field.strip()
     where = f"line {table.line_numbers[row]}, column {index + 1} ({table.layout.names[index]})"
@@ -522,7 +523,8 @@ def _columns_in_python(
     for i, row in enumerate(rows):
         fields = _fields(table.lines[row], table.layout.delimiter)
         for j, (index, role) in enumerate(zip(indices, roles, strict=True)):
-            value = _number(fields[index], table.layout.decimal_comma)
+            # A row cut short (a shorter run beside a longer one) holds no field here.
+            value = _number(fields[index], table.layout.decimal_comma) if index < len(fields) else None
             if value is None:
                 raise _field_error(table, row, index, role)
             values[i, j] = value

@@ -69,7 +69,7 @@ FORMATS = (
 MAX_ARCHIVE_FILES = 64
 
 _MISSING = {"", "nan", "-nan", "na", "n/a", "-", "--", "null", "none", "#n/a", "inf", "-inf"}
-_TIME_WORDS = {"t", "time", "timestamp", "zeit", "temps", "tiempo", "millis", "micros", "x_value"}
+_TIME_WORDS = {"t", "time", "timestamp", "zeit", "temps", "tiempo", "millis", "micros"}
 _RUN = re.compile(r"(?i)(?:run\s*#?\s*(\d+)|^\s*(latest|run\s*\d+)\s*:)")
 _UNIT = re.compile(r"\(([^()]*)\)\s*$|\[([^\[\]]*)\]\s*$|\s/\s*(\S+)\s*$")
 _BRACKETED = re.compile(r"\(([^()]*)\)|\[([^\[\]]*)\]")
@@ -309,9 +309,13 @@ def _split(line: str, delimiter: str) -> list[str]:
 
 
 def _is_data(fields: list[str], decimal_comma: bool) -> bool:
+    """A row of numbers and missing cells; a row of missing cells only (phyphox pads a shorter
+    buffer with ``NaN``) when it has a delimiter's worth of them."""
     values = [_cell(field, decimal_comma) for field in fields]
-    return any(v is not None and not math.isnan(v) for v in values) and all(
-        v is not None for v in values
+    if not all(v is not None for v in values):
+        return False
+    return any(not math.isnan(v) for v in values) or (
+        len(values) >= 2 and any(field.strip().strip('"') for field in fields)
     )
 
 
@@ -405,6 +409,8 @@ def _tokens(name: str) -> list[str]:
 
 
 def _is_time(name: str) -> bool:
+    if name.strip().casefold().startswith("x_value"):  # LabVIEW's time column
+        return True
     tokens = _tokens(name)
     return bool(tokens) and tokens[0] in _TIME_WORDS
 
@@ -437,9 +443,17 @@ def unit_of(name: str) -> str:
     if inside:
         return next(group for group in inside[-1] if group).strip()
     if "_" in bare:
-        return bare.rsplit("_", 1)[1].strip()
+        suffix = bare.rsplit("_", 1)[1].strip()
+        if suffix.casefold() in _UNIT_WORDS:  # "x_mm", "time_ms"; not "m_1" or "Raw_Data"
+            return suffix
     return ""
 
+
+#: Units a name may give after its last "_" (``x_mm``, ``az_g``, ``time_ms``).
+_UNIT_WORDS = {
+    "s", "ms", "us", "µs", "min", "millis", "micros", "m", "cm", "mm", "um", "µm", "rad",
+    "deg", "v", "mv", "g", "n", "hz", "ms2", "mps", "mps2", "rads", "degs",
+}
 
 _TIME_FACTORS = {"s": 1.0, "sec": 1.0, "ms": 1e-3, "millis": 1e-3, "µs": 1e-6, "us": 1e-6}
 
@@ -448,6 +462,11 @@ def _time_factor(name: str, t: np.ndarray, notes: list[str]) -> float:
     tokens = _tokens(name)
     unit = unit_of(name).casefold()
     if "millis" in tokens or unit in ("ms", "millis"):
+        if "millis" in tokens or unit == "millis":
+            notes.append(
+                f"the time column {name!r} holds an Arduino's millis(): read as milliseconds, "
+                "converted to s"
+            )
         return 1e-3
     if "micros" in tokens or unit in ("µs", "us", "micros"):
         return 1e-6
@@ -875,4 +894,22 @@ def _lvm(text: str) -> Dataset:
         notes.append(f"times from the header's X0 = {start:g} s and Delta_X = {step:g} s")
     names[0] = "X_Value (s)"
     table = _Table(names, values, names_index + ends[-1] + 2, [])
-    return _dataset("LabVIEW .lvm", _channels(table, notes), notes)
+    channels = _channels(table, notes)
+    # The header gives each channel's unit (Y_Unit_Label, one per value column, in order).
+    labels = [label for label in header.get("Y_Unit_Label", []) if label]
+    value_names = [name for name in names if not _is_time(name)]
+    units = dict(zip(value_names, labels))
+    channels = [
+        Channel(
+            channel.name, channel.t, channel.y,
+            _LVM_UNITS.get(units[channel.name], units[channel.name])
+            if channel.name in units else channel.unit,
+            channel.time_name,
+        )
+        for channel in channels
+    ]
+    return _dataset("LabVIEW .lvm", channels, notes)
+
+
+#: LabVIEW's Y_Unit_Label words for the units read by symbol.
+_LVM_UNITS = {"Volts": "V", "Newtons": "N", "Meters": "m", "Radians": "rad", "Degrees": "°"}
