@@ -2,7 +2,7 @@
 
 import streamlit as st
 
-from sdofweb import identification, measurement
+from sdofweb import identification, lab, readers
 from sdofweb.app import ui
 from sdofweb.app.charts import lab as charts_lab
 from sdofweb.app.ui import lab as ui_lab
@@ -22,34 +22,44 @@ source = ui_lab.record_source()
 if source is None:
     st.stop()
 digest = ui_lab.fingerprint(source.data)
-layout = ui_lab.attempt(
+dataset = ui_lab.attempt(
     lambda: ui_lab.session_memo(
-        "_lab_layout", digest, lambda: measurement.table_layout(source.data)
+        "_lab_dataset",
+        digest,
+        lambda: readers.read_dataset(source.data, file_name=source.name),
     )
 )
-st.caption(f"Read as: {layout.describe()}.")
-options = ui_lab.read_controls(layout, source)
+st.caption(f"Read as {dataset.format}: {len(dataset.channels)} columns.")
+for note in dataset.notes:
+    st.info(f"Note: {ui_lab.markdown_text(note)}.", icon=":material/info:")
+proposal = ui_lab.session_memo(
+    "_lab_proposal", (digest, source.identity), lambda: ui_lab.proposed_channel(dataset, source)
+)
+column = ui_lab.column_choice(dataset, source, proposal)
 record = ui_lab.attempt(
     lambda: ui_lab.session_memo(
-        "_lab_record",
-        (digest, tuple(options.items())),
-        lambda: measurement.read_record(source.data, **options),
+        "_lab_record", (digest, column), lambda: lab.channel_record(dataset.channels[column])
     )
 )
 for note in record.notes:
     st.info(f"Note: {note}.", icon=":material/info:")
-
-bounds = (float(record.t[0]), float(record.t[-1]))
-ui_lab.reset_on_change("crop", (source.identity, bounds), {"crop": bounds})
+segment = ui_lab.attempt(
+    lambda: ui_lab.session_memo(
+        "_lab_segment", (digest, column), lambda: lab.free_decay_segment(record.t, record.y)
+    )
+)
+proposed = (segment.t_start, segment.t_end)
+ui_lab.reset_on_change("crop", (source.identity, column), {"crop": proposed})
 crop_column, detrend_column, cycles_column = st.columns([0.5, 0.3, 0.2])
 window = crop_column.slider(
-    "Time window analysed (s): crop off the release and the noise at the end",
-    min_value=bounds[0],
-    max_value=bounds[1],
+    "Time window analysed (s): proposed from the release to where the motion ends; move it",
+    min_value=float(record.t[0]),
+    max_value=float(record.t[-1]),
     step=record.dt,
     format="%.4g",
     key="crop",
 )
+crop_column.caption(f"Proposed window: {segment.reason}")
 detrend = detrend_column.radio(
     "Peaks measured from",
     identification.DETRENDS,
@@ -65,23 +75,25 @@ detrend = detrend_column.radio(
 n_cycles = cycles_column.number_input(
     "Cycles n for δ (empty: all)", min_value=1, value=None, step=1, key="n_cycles"
 )
-result = ui_lab.attempt(
+# The proposed window is passed as "none given", so the record's own checks (energy going back
+# and forth between axes) apply to it; a window moved by hand is fitted as it is.
+asked = (None, None) if tuple(window) == proposed else tuple(window)
+found = ui_lab.attempt(
     lambda: ui_lab.session_memo(
         "_lab_identification",
-        (digest, tuple(options.items()), window, detrend, n_cycles),
-        lambda: identification.identify_free_decay(
-            record.t,
-            record.y,
-            t_start=window[0],
-            t_end=window[1],
-            detrend=detrend,
-            n_cycles=n_cycles,
+        (digest, column, asked, detrend, n_cycles),
+        lambda: lab.identify_record(
+            record, t_start=asked[0], t_end=asked[1], detrend=detrend, n_cycles=n_cycles
         ),
     )
 )
-fit = result.fit
-for remark in result.warnings:
+result = found.identification
+for choice in found.choices:
+    if choice.startswith("Band-pass"):
+        st.info(choice, icon=":material/info:")
+for remark in (*found.warnings, *result.warnings):
     st.warning(remark, icon=":material/warning:")
+fit = result.fit
 caption = (
     f"The record, the window analysed and the fit: ζ = {fit.zeta:.4g}, ωn = {fit.omega_n:.4g} "
     f"rad/s, ωd = {fit.omega_d:.4g} rad/s; residual rms {fit.rms_residual:.3g} {record.unit}."
@@ -95,8 +107,8 @@ rows += [
 st.markdown("\n".join(rows))
 st.info(result.advice, icon=":material/info:")
 st.caption(
-    f"{result.t.size} samples at {record.sample_rate:.5g} Hz from {window[0]:.4g} s to "
-    f"{window[1]:.4g} s; the standard errors assume white noise (rms residual "
+    f"{result.t.size} samples at {record.sample_rate:.5g} Hz from {result.t[0]:.4g} s to "
+    f"{result.t[-1]:.4g} s; the standard errors assume white noise (rms residual "
     f"{fit.rms_residual:.3g} {record.unit})."
 )
 

@@ -108,6 +108,9 @@ _FLOOR_SHARE = 0.25
 _BAND = 1.5
 #: Two channels' frequencies differ when their ratio is further than this from 1.
 _OTHER_FREQUENCY = 0.05
+#: A column whose amplitude grows again is reported beside the chosen one when its standard
+#: deviation is above this share of the chosen one's (the other axis of a swing, not its noise).
+_SWAPPING_SHARE = 0.2
 #: Samples a channel is scored on at most (every k-th of a longer record).
 _SCORE_SAMPLES = 20_000
 
@@ -693,7 +696,8 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
     """
     scores: dict[int, tuple[float, float]] = {}
     refused: list[str] = []
-    swapping: list[str] = []  # channels whose amplitude falls and grows again
+    swapping: list[tuple[int, float, str]] = []  # channels whose amplitude grows again
+    spread: dict[int, float] = {}  # each scored channel's standard deviation
     first_error = None
     for index, channel in enumerate(dataset.channels[:MAX_SCORED_CHANNELS]):
         if _is_time_like(channel):
@@ -707,9 +711,10 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
         if isinstance(found, ValueError):
             refused.append(channel.name)
             if str(found).startswith("this is not one free decay"):
-                swapping.append(f"{channel.name}: {found}")
+                swapping.append((index, float(np.std(record.y)), f"{channel.name}: {found}"))
         else:
             scores[index] = found
+            spread[index] = float(np.std(record.y))
     if not scores:
         if len(dataset.channels) == 1 and first_error is not None:
             raise first_error
@@ -723,8 +728,7 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
 
     def rank(index: int) -> float:
         strength, frequency = scores[index]
-        name = dataset.channels[index].name.casefold()
-        if any(word in name.split() or name.startswith(word) for word in _MAGNITUDE_WORDS):
+        if _is_magnitude(dataset.channels[index].name):
             strength *= 0.25
         if any(
             abs(frequency / other - 2.0) < 2.0 * _OTHER_FREQUENCY
@@ -754,9 +758,23 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
     if refused:
         shown = ", ".join(refused[:6]) + (", ..." if len(refused) > 6 else "")
         warnings.append(f"No free decay was found in {shown}.")
-    # Energy going back and forth in another column makes the chosen one's decay doubtful too.
-    warnings += [f"{message[0].upper()}{message[1:]}." for message in swapping[:3]]
+    # Energy going back and forth in another column of the same unit, moving about as much as
+    # the chosen one (not a magnitude, not the noise of an axis at rest), makes it doubtful too.
+    unit = dataset.channels[chosen].unit
+    warnings += [
+        f"{message[0].upper()}{message[1:]}."
+        for index, deviation, message in swapping
+        if dataset.channels[index].unit == unit
+        and deviation > _SWAPPING_SHARE * spread[chosen]
+        and not _is_magnitude(dataset.channels[index].name)
+    ][:3]
     return chosen, tuple(warnings)
+
+
+def _is_magnitude(name: str) -> bool:
+    """A magnitude (``Absolute acceleration``) oscillates at twice a swing and never below 0."""
+    words = name.casefold()
+    return any(word in words.split() or words.startswith(word) for word in _MAGNITUDE_WORDS)
 
 
 def _is_time_like(channel: Channel) -> bool:

@@ -20,6 +20,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import sdofweb as sw
+import sdofweb
 from sdofweb import examples, identification, measurement
 from sdofweb.identification import added_mass_method, identify_free_decay
 
@@ -37,12 +38,20 @@ def _decay(omega_n=10.0, zeta=0.03, amplitude=1.0, phase=0.4, offset=0.0, dt=0.0
 # The shipped examples -----------------------------------------------------------------------------
 
 
+def _example_record(example):
+    """The example's record as the Identify page reads it (its column, else the one chosen)."""
+    column = example.read_options.get("value_column")
+    found = sdofweb.identify_file(example.data, column=column if isinstance(column, str) else None)
+    return found.result.record
+
+
 @pytest.mark.parametrize("name", examples.example_names())
 def test_examples_recover_their_true_parameters(name):
     example = examples.load_example(name)
     truth = example.truth
-    record = measurement.read_record(example.data, **example.read_options)
-    fit = identify_free_decay(record.t, record.y).fit
+    record = _example_record(example)
+    start = 3.0 if name == "phone-pendulum-zip" else None  # held still before the release
+    fit = identify_free_decay(record.t, record.y, t_start=start).fit
     assert fit.omega_n == pytest.approx(truth["omega_n"], rel=5e-3, abs=0)
     assert fit.zeta == pytest.approx(truth["zeta"], rel=5e-2, abs=0)
     assert abs(fit.omega_n - truth["omega_n"]) < 3 * fit.omega_n_se
@@ -55,8 +64,9 @@ def test_examples_recover_their_true_parameters(name):
 @pytest.mark.parametrize("name", examples.example_names())
 def test_examples_decrement_estimate(name):
     example = examples.load_example(name)
-    record = measurement.read_record(example.data, **example.read_options)
-    decrement = identify_free_decay(record.t, record.y).decrement
+    record = _example_record(example)
+    start = 3.0 if name == "phone-pendulum-zip" else None
+    decrement = identify_free_decay(record.t, record.y, t_start=start).decrement
     assert decrement.omega_n == pytest.approx(example.truth["omega_n"], rel=1e-2, abs=0)
     assert decrement.zeta == pytest.approx(example.truth["zeta"], rel=0.05, abs=0)
     assert decrement.n_cycles >= 5
@@ -73,10 +83,11 @@ def test_shipped_files_are_what_the_generator_writes():
     spec = importlib.util.spec_from_file_location("make_examples", ROOT / "bench/make_examples.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    for file, text in module.build().items():
+    for file, contents in module.build().items():
         shipped = (ROOT / "sdofweb" / "data" / file).read_bytes()
-        assert shipped == text.encode("utf-8"), file
-        assert len(shipped) < 60_000
+        assert shipped == (contents if isinstance(contents, bytes) else contents.encode()), file
+        # The phone's zip holds five columns of noisy numbers, which deflate little.
+        assert len(shipped) < (130_000 if file.endswith(".zip") else 60_000)
 
 
 def test_unknown_example():

@@ -18,7 +18,7 @@ from typing import Any, TypeVar
 
 import streamlit as st
 
-from sdofweb import beams, elements, examples, identification
+from sdofweb import beams, elements, examples, identification, lab
 from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
 from sdofweb.measurement import (
@@ -29,16 +29,20 @@ from sdofweb.measurement import (
     suggested_read_options,
 )
 from sdofweb.oscillator import Oscillator
+from sdofweb.readers import Dataset
 
 __all__ = [
     "SOURCES",
     "Source",
     "T",
+    "UPLOAD_TYPES",
     "attempt",
+    "column_choice",
     "beam_entries",
     "fingerprint",
     "markdown_text",
     "mode_table",
+    "proposed_channel",
     "read_controls",
     "receptance_entries",
     "record_source",
@@ -51,6 +55,11 @@ __all__ = [
 ]
 
 T = TypeVar("T")
+
+#: The file names the uploader takes (the format is then found from the contents).
+UPLOAD_TYPES = (
+    "csv", "txt", "tsv", "dat", "zip", "lvm", "cmbl", "mat", "wav", "xlsx", "xls",
+)
 
 #: Where the record comes from, by the value of the ``source`` widget.
 SOURCES = {"example": "Try an example", "upload": "Upload a file", "paste": "Paste columns"}
@@ -75,11 +84,14 @@ class Source:
         Changes when another file or example is chosen (not when pasted text is edited).
     example : Example or None
         The shipped example, with its true parameters, when one is chosen.
+    name : str or None
+        The uploaded file's name (a MATLAB v4 file is known by it alone), else None.
     """
 
     data: bytes | str
     identity: str
     example: Example | None
+    name: str | None = None
 
 
 def markdown_text(text: str) -> str:
@@ -220,8 +232,9 @@ def record_source() -> Source | None:
         return Source(example.data, f"example:{example.name}", example)
     if choice == "upload":
         upload = st.file_uploader(
-            f"CSV or text file of time and one measured quantity (at most {MAX_BYTES / 1e6:g} MB)",
-            type=["csv", "txt"],
+            "A record: CSV or text, a phyphox zip, PASCO, Vernier (.cmbl), CASSY, LabVIEW (.lvm), "
+            f"Tracker, MATLAB (.mat), WAV or Excel (at most {MAX_BYTES / 1e6:g} MB)",
+            type=list(UPLOAD_TYPES),
             key="upload",
         )
         st.caption(
@@ -240,10 +253,11 @@ def record_source() -> Source | None:
             return None
         if upload is None:
             st.info(
-                "Choose a file: comma, semicolon, tab or space separated, with or without a header."
+                "Choose a file as your app exports it: comma, semicolon, tab or space separated "
+                "text, with or without a header, or one of the formats above."
             )
             return None
-        return Source(upload.getvalue(), f"upload:{upload.file_id}", None)
+        return Source(upload.getvalue(), f"upload:{upload.file_id}", None, upload.name)
     text = st.text_area(
         "Paste columns (from a spreadsheet or a text file)",
         key="paste",
@@ -298,6 +312,70 @@ def read_controls(layout: TableLayout, source: Source) -> dict[str, Any]:
     if st.session_state.get("value_unit") not in units:
         st.session_state["value_unit"] = units[0]
     chosen["value_unit"] = columns[4].selectbox("Measured in", units, key="value_unit")
+    return chosen
+
+
+def proposed_channel(dataset: Dataset, source: Source) -> tuple[int, tuple[str, ...]]:
+    """The channel to start from and what was said in choosing it.
+
+    An example's own column when it names one; else :func:`sdofweb.lab.choose_channel`'s, or the
+    first channel with its message when no channel holds a free decay (the student can still
+    choose a column and a window by hand).
+
+    Parameters
+    ----------
+    dataset : Dataset
+        The file as read.
+    source : Source
+        The record; an example's ``read_options["value_column"]`` is its column.
+
+    Returns
+    -------
+    index : int
+        Into ``dataset.channels``.
+    remarks : tuple of str
+        One line each: why this channel, other channels at other frequencies.
+    """
+    if source.example is not None:
+        wanted = source.example.read_options.get("value_column")
+        if isinstance(wanted, str) and wanted in dataset.names:
+            return dataset.names.index(wanted), ()
+    try:
+        index, warnings = lab.choose_channel(dataset)
+    except ValueError as error:
+        return 0, (str(error),)
+    reason = f"Proposed: {dataset.names[index]}, the column with the strongest free decay."
+    return index, (reason, *warnings)
+
+
+def column_choice(dataset: Dataset, source: Source, proposal: tuple[int, tuple[str, ...]]) -> int:
+    """The measured-column picker, set to the proposed channel whenever the record changes.
+
+    Parameters
+    ----------
+    dataset : Dataset
+        The file as read: its channels' names are the choices.
+    source : Source
+        The record; its ``identity`` says when to reset the choice.
+    proposal : tuple
+        :func:`proposed_channel`'s index and remarks, shown under the picker.
+
+    Returns
+    -------
+    int
+        The chosen channel's index.
+    """
+    names = dataset.names
+    index, remarks = proposal
+    reset_on_change("column", (source.identity, names), {"column": index})
+    chosen = st.selectbox(
+        "Measured column", range(len(names)), format_func=names.__getitem__, key="column"
+    )
+    for remark in remarks:
+        if remark.startswith("Proposed:"):
+            st.caption(markdown_text(remark))
+        else:
+            st.warning(markdown_text(remark), icon=":material/warning:")
     return chosen
 
 
