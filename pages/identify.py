@@ -29,11 +29,14 @@ dataset = ui_lab.attempt(
         lambda: readers.read_dataset(source.data, file_name=source.name),
     )
 )
-st.caption(f"Read as {dataset.format}: {len(dataset.channels)} columns.")
+count = len(dataset.channels)
+st.caption(f"Read as {dataset.format}: {count} measured column{'s' if count > 1 else ''}.")
 for note in dataset.notes:
     st.info(f"Note: {ui_lab.markdown_text(note)}.", icon=":material/info:")
-proposal = ui_lab.session_memo(
-    "_lab_proposal", (digest, source.identity), lambda: ui_lab.proposed_channel(dataset, source)
+proposal = ui_lab.attempt(
+    lambda: ui_lab.session_memo(
+        "_lab_proposal", (digest, source.identity), lambda: ui_lab.proposed_channel(dataset, source)
+    )
 )
 column = ui_lab.column_choice(dataset, source, proposal)
 record = ui_lab.attempt(

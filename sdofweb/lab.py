@@ -317,7 +317,7 @@ def channel_record(channel: Channel) -> Record:
 def _strongest_line(t: np.ndarray, y: np.ndarray) -> float:
     """The strongest spectral line in Hz, above three cycles over the record (drift excluded)."""
     step = (t[-1] - t[0]) / (t.size - 1)
-    detrended = signal.detrend(y)
+    detrended = signal.detrend(y / _unit_scale(y))
     size = max(2 ** math.ceil(math.log2(t.size)) * 4, 256)
     spectrum = np.abs(np.fft.rfft(detrended * np.hanning(t.size), size))
     frequencies = np.fft.rfftfreq(size, step)
@@ -333,14 +333,23 @@ def _band(frequency: float, rate: float) -> tuple[float, float]:
     return frequency / _BAND, min(frequency * _BAND, 0.95 * nyquist)
 
 
+def _unit_scale(y: np.ndarray) -> float:
+    """A scale bringing y to about 1, so that filters and FFTs neither overflow (1e300) nor
+    underflow (1e-300); every decision here is the same for y and for a multiple of it."""
+    spread = float(np.max(np.abs(y - np.median(y)))) if y.size else 0.0
+    return spread if spread > 0.0 and math.isfinite(spread) else 1.0
+
+
 def _band_passed(y: np.ndarray, rate: float, band: tuple[float, float]) -> np.ndarray:
     low, high = band
     nyquist = 0.5 * rate
+    scale = _unit_scale(y)
+    centred = y / scale - np.mean(y / scale)
     if not 0.0 < low < high < nyquist:
-        return y - np.mean(y)
+        return centred * scale
     sos = signal.butter(2, [low / nyquist, high / nyquist], btype="bandpass", output="sos")
     padding = min(3 * (2 * sos.shape[0] + 1) * 3, y.size - 1)
-    return signal.sosfiltfilt(sos, y - np.mean(y), padlen=padding)
+    return signal.sosfiltfilt(sos, centred, padlen=padding) * scale
 
 
 def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
@@ -379,6 +388,7 @@ def free_decay_segment(t: np.ndarray, y: np.ndarray) -> Segment:
         When the record is too short or does not oscillate.
     """
     times, values = identification._signal(t, y)
+    values = values / _unit_scale(values)  # the window does not depend on the scale
     envelope, frequency, passed = _envelope(times, values)
     rate = (times.size - 1) / (times[-1] - times[0])
     period = max(int(round(rate / frequency)), 1)
@@ -491,12 +501,14 @@ def damping_models(result: Identification) -> DampingModels | None:
     amplitudes = np.abs([value for _, value in kept])
     if np.any(amplitudes <= 0.0):
         return None
-    log_fit = np.polyfit(times, np.log(amplitudes), 1)
+    scale = float(np.max(amplitudes))  # fitted at about 1: no overflow at 1e300
+    scaled = amplitudes / scale
+    log_fit = np.polyfit(times, np.log(scaled), 1)
     viscous = np.exp(np.polyval(log_fit, times))
-    line_fit = np.polyfit(times, amplitudes, 1)
-    straight = np.polyval(line_fit, times)
-    viscous_rms = float(np.sqrt(np.mean((amplitudes - viscous) ** 2)))
-    coulomb_rms = float(np.sqrt(np.mean((amplitudes - straight) ** 2)))
+    line_fit = np.polyfit(times, scaled, 1) * scale
+    straight = np.polyval(line_fit / scale, times)
+    viscous_rms = float(np.sqrt(np.mean((scaled - viscous) ** 2))) * scale
+    coulomb_rms = float(np.sqrt(np.mean((scaled - straight) ** 2))) * scale
     pairs = amplitudes[:-2], amplitudes[2:]
     with np.errstate(divide="ignore", invalid="ignore"):
         local = np.log(pairs[0] / pairs[1]) / _TWO_PI
@@ -698,32 +710,33 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
     refused: list[str] = []
     swapping: list[tuple[int, float, str]] = []  # channels whose amplitude grows again
     spread: dict[int, float] = {}  # each scored channel's standard deviation
-    first_error = None
     for index, channel in enumerate(dataset.channels[:MAX_SCORED_CHANNELS]):
         if _is_time_like(channel):
             continue
         try:
             record = channel_record(channel)
             found = _score(record)
-        except ValueError as error:
-            first_error = first_error or error
+        except ValueError:
+            refused.append(channel.name)
             continue
         if isinstance(found, ValueError):
             refused.append(channel.name)
             if str(found).startswith("this is not one free decay"):
-                swapping.append((index, float(np.std(record.y)), f"{channel.name}: {found}"))
+                swapping.append((index, _spread(record.y), f"{channel.name}: {found}"))
         else:
             scores[index] = found
-            spread[index] = float(np.std(record.y))
+            spread[index] = _spread(record.y)
     if not scores:
-        if len(dataset.channels) == 1 and first_error is not None:
-            raise first_error
+        first = next(
+            (channel for channel in dataset.channels if not _is_time_like(channel)),
+            dataset.channels[0],
+        )
         try:  # say what is wrong with the first channel
-            identify_record(channel_record(dataset.channels[0]))
+            identify_record(channel_record(first))
         except ValueError as error:
-            raise ValueError(
-                f"no column holds a free decay; {dataset.channels[0].name}: {error}"
-            ) from None
+            if len(dataset.channels) == 1:
+                raise
+            raise ValueError(f"no column holds a free decay; {first.name}: {error}") from None
         raise ValueError("no column holds a free decay; choose the column and crop the window")
 
     def rank(index: int) -> float:
@@ -769,6 +782,12 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
         and not _is_magnitude(dataset.channels[index].name)
     ][:3]
     return chosen, tuple(warnings)
+
+
+def _spread(y: np.ndarray) -> float:
+    """The standard deviation of y, computed at unit scale (no overflow at 1e300)."""
+    scale = _unit_scale(y)
+    return float(np.std(y / scale)) * scale
 
 
 def _is_magnitude(name: str) -> bool:

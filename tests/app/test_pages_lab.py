@@ -18,7 +18,8 @@ from hypothesis import strategies as hs
 from plotly_spec import decode, figure
 from streamlit.testing.v1 import AppTest
 
-from sdofweb import beams, examples, identification, measurement
+import sdofweb
+from sdofweb import beams, examples, identification, lab, measurement
 from sdofweb.app.charts import lab as charts_lab
 from sdofweb.app.ui.lab import markdown_text
 from sdofweb.measurement import MAX_BYTES
@@ -65,11 +66,25 @@ def shown(markdown: str) -> str:
     return re.sub(r"\\(.)", r"\1", markdown).replace("\u2060", "")
 
 
-def core_message(data, **options) -> str:
+def core_message(data) -> str:
+    """The message of the page's path, :func:`sdofweb.identify_file`."""
     with pytest.raises(ValueError) as error:
-        record = measurement.read_record(data, **options)
-        identification.identify_free_decay(record.t, record.y)
+        sdofweb.identify_file(data.encode() if isinstance(data, str) else data)
     return str(error.value)
+
+
+def page_fit(data, column=None, **window):
+    """What the page identifies: the core's path with the proposed (or a given) window."""
+    found = sdofweb.identify_file(data.encode() if isinstance(data, str) else data, column=column)
+    if window:
+        return lab.identify_record(found.result.record, **window).identification
+    return found.result.identification
+
+
+def example_fit(name, **window):
+    example = examples.load_example(name)
+    column = example.read_options.get("value_column")
+    return page_fit(example.data, column if isinstance(column, str) else None, **window)
 
 
 # Examples ---------------------------------------------------------------------------------------
@@ -85,10 +100,10 @@ def test_examples_show_the_cores_identification(identify_page, name):
     at = identify_page
     at.selectbox(key="example").set_value(name).run()
     healthy(at)
-    assert not at.warning
+    if name != "phone-pendulum-zip":  # its y (at twice the swing) and z (noise) are warned of
+        assert not at.warning
     example = examples.load_example(name)
-    record = measurement.read_record(example.data, **example.read_options)
-    result = identification.identify_free_decay(record.t, record.y)
+    result = example_fit(name)
     fit = result.fit
     shown = text(at)
     for value, error in ((fit.zeta, fit.zeta_se), (fit.omega_n, fit.omega_n_se)):
@@ -113,10 +128,8 @@ def test_crop_detrend_and_cycles_reach_the_core(identify_page):
     at.radio(key="detrend").set_value("linear").run()
     at.number_input(key="n_cycles").set_value(5).run()
     healthy(at)
-    example = examples.load_example("rig-displacement")
-    record = measurement.read_record(example.data, **example.read_options)
-    result = identification.identify_free_decay(
-        record.t, record.y, t_start=0.5, t_end=2.0, detrend="linear", n_cycles=5
+    result = example_fit(
+        "rig-displacement", t_start=0.5, t_end=2.0, detrend="linear", n_cycles=5
     )
     decay = charts(at)["decay_chart"]
     np.testing.assert_array_equal(decode(decay["data"][1]["x"]), result.t)
@@ -134,9 +147,7 @@ def test_load_into_sidebar_and_the_added_mass_method(identify_page):
     at.selectbox(key="example").set_value("vibrometer-velocity").run()
     at.button(key="load_sidebar").click().run()
     healthy(at)
-    example = examples.load_example("vibrometer-velocity")
-    record = measurement.read_record(example.data, **example.read_options)
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = example_fit("vibrometer-velocity").fit
     system = identification.oscillator_from_mass(0.2, fit.omega_n, fit.zeta)
     assert at.session_state["m"] == pytest.approx(system.m, rel=1e-12, abs=0)
     assert at.session_state["c"] == pytest.approx(system.c, rel=1e-12, abs=0)
@@ -291,10 +302,7 @@ def test_good_layouts_are_identified(upload_page, case, data, options):
     at = _upload(upload_page, "rig.csv", data.encode())
     healthy(at)
     assert not at.warning
-    record = measurement.read_record(
-        data, **measurement.suggested_read_options(measurement.table_layout(data))
-    )
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = page_fit(data).fit
     assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
     assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4, abs=0)
 
@@ -306,8 +314,7 @@ def test_values_near_the_float64_limits_are_identified(upload_page, scale):
     at = _upload(upload_page, "scaled.csv", data.encode())
     healthy(at)
     assert not at.warning
-    record = measurement.read_record(data)
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = page_fit(data).fit
     assert fit.zeta_se > 0 and charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
 
 
@@ -318,8 +325,7 @@ def test_two_cycles_in_40_samples_show_the_fit(upload_page):
     at = _upload(upload_page, "short.csv", data.encode())
     healthy(at)
     assert not at.warning
-    record = measurement.read_record(data)
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = page_fit(data).fit
     assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
     assert any("needs two clear peaks" in i.value for i in at.info)
     assert at.get("plotly_chart")
@@ -332,7 +338,7 @@ def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
     data = _csv(t=t, y=0.004 * np.exp(-0.2 * t) * np.cos(2 * np.pi * 2.0 * t))
     at = _upload(upload_page, "phone.csv", data.encode())
     healthy(at)
-    note = measurement.read_record(data).notes[0]
+    note = sdofweb.identify_file(data.encode()).result.record.notes[0]
     assert at.info[0].value == f"Note: {note}."
     assert at.get("plotly_chart")
 

@@ -318,9 +318,7 @@ def read_controls(layout: TableLayout, source: Source) -> dict[str, Any]:
 def proposed_channel(dataset: Dataset, source: Source) -> tuple[int, tuple[str, ...]]:
     """The channel to start from and what was said in choosing it.
 
-    An example's own column when it names one; else :func:`sdofweb.lab.choose_channel`'s, or the
-    first channel with its message when no channel holds a free decay (the student can still
-    choose a column and a window by hand).
+    An example's own column when it names one; else :func:`sdofweb.lab.choose_channel`'s.
 
     Parameters
     ----------
@@ -335,15 +333,17 @@ def proposed_channel(dataset: Dataset, source: Source) -> tuple[int, tuple[str, 
         Into ``dataset.channels``.
     remarks : tuple of str
         One line each: why this channel, other channels at other frequencies.
+
+    Raises
+    ------
+    ValueError
+        When no channel holds a free decay, with what is wrong with the first.
     """
     if source.example is not None:
         wanted = source.example.read_options.get("value_column")
         if isinstance(wanted, str) and wanted in dataset.names:
             return dataset.names.index(wanted), ()
-    try:
-        index, warnings = lab.choose_channel(dataset)
-    except ValueError as error:
-        return 0, (str(error),)
+    index, warnings = lab.choose_channel(dataset)
     reason = f"Proposed: {dataset.names[index]}, the column with the strongest free decay."
     return index, (reason, *warnings)
 
