@@ -11,8 +11,9 @@ The steps the Identify page takes, and :func:`identify_file` takes in one call:
    spectral line, smoothed over a period), and the end is where the envelope sinks into the
    noise (twice its floor) or grows again (a push, a hand, energy coming back from another axis);
 4. :func:`identify_record` fits the window (:func:`sdofweb.identification.identify_free_decay`)
-   and, when the fit fails or leaves structure (a second mode, hum, drift), fits the record
-   band-passed around the strongest line instead, saying so; it flags a window with fewer than
+   and, when the fit leaves structure (a second mode, hum, drift), fits the record band-passed
+   around the strongest line too and keeps the closer fit, saying so (a record refused as it is
+   stays refused: a filter rings, and filtered noise would look like a decay); it flags a window with fewer than
    :data:`ALIAS_SAMPLES_PER_CYCLE` samples a cycle (an alias of a faster motion looks the same)
    and compares viscous with dry-friction (Coulomb) damping on the crests (:func:`damping_models`);
 5. :func:`choose_channel` proposes the column with the strongest free decay, and warns when
@@ -600,10 +601,12 @@ def identify_record(
             record.t, record.y, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
         )
         structured = any(remark.startswith("The fit leaves a residual") for remark in result.warnings)
-    except ValueError as error:
+    except ValueError:
+        # Refused as it is, a record is not fitted band-passed: a filter rings at its band's
+        # centre, so filtered noise or two tones would come out as a confident free decay.
         if segment.regrowths >= 2:
             raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}") from None
-        result, structured, failure = None, True, error
+        raise
     if structured:
         rate = record.sample_rate
         band = _band(segment.frequency, rate)
@@ -613,11 +616,9 @@ def identify_record(
                 record.t, passed, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
             )
         except ValueError:
-            if result is None:
-                raise failure from None
             band = None
         else:
-            if result is None or filtered.fit.rms_residual < result.fit.rms_residual:
+            if filtered.fit.rms_residual < result.fit.rms_residual:
                 result = filtered
                 choices.append(
                     f"Band-pass {band[0]:.4g} to {band[1]:.4g} Hz around the strongest line "
@@ -626,7 +627,12 @@ def identify_record(
                 )
             else:
                 band = None
-    assert result is not None
+    if segment.regrowths == 1 and t_start is None and t_end is None:
+        warnings.append(
+            f"The amplitude grows again after {segment.t_end:.4g} s, and the window stops there: "
+            "a push or a hand, or two close frequencies beating (then the fall is half a beat, "
+            "not a free decay, and ζ is meaningless)."
+        )
     alias = _alias_check(result)
     if alias:
         warnings.append(alias)
@@ -710,6 +716,7 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
     refused: list[str] = []
     swapping: list[tuple[int, float, str]] = []  # channels whose amplitude grows again
     spread: dict[int, float] = {}  # each scored channel's standard deviation
+    lines: dict[int, float] = {}  # each refused channel's strongest line in Hz
     for index, channel in enumerate(dataset.channels[:MAX_SCORED_CHANNELS]):
         if _is_time_like(channel):
             continue
@@ -721,12 +728,18 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
             continue
         if isinstance(found, ValueError):
             refused.append(channel.name)
+            try:
+                lines[index] = _strongest_line(record.t, record.y)
+            except ValueError:
+                pass
             if str(found).startswith("this is not one free decay"):
                 swapping.append((index, _spread(record.y), f"{channel.name}: {found}"))
         else:
             scores[index] = found
             spread[index] = _spread(record.y)
     if not scores:
+        if swapping:  # what is wrong is energy going back and forth: say that
+            raise ValueError(f"no column holds a free decay; {swapping[0][2]}")
         first = next(
             (channel for channel in dataset.channels if not _is_time_like(channel)),
             dataset.channels[0],
@@ -768,6 +781,16 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
             f"{dataset.channels[index].name} oscillates at {other:.4g} Hz, {ratio:.3g} times "
             f"the {frequency:.4g} Hz of the column chosen{hint}."
         )
+    # A column refused but oscillating at twice the chosen frequency is the swing's radial
+    # motion (the bob rising twice a swing): said, as for a fitted one.
+    for index, other in lines.items():
+        if abs(other / frequency - 2.0) < 2.0 * _OTHER_FREQUENCY:
+            warnings.append(
+                f"{dataset.channels[index].name} oscillates at {other:.4g} Hz, "
+                f"{other / frequency:.3g} times the {frequency:.4g} Hz of the column chosen "
+                "(twice the frequency: a pendulum's radial motion or acceleration, or a "
+                "magnitude, oscillates twice a swing); no free decay was fitted to it."
+            )
     if refused:
         shown = ", ".join(refused[:6]) + (", ..." if len(refused) > 6 else "")
         warnings.append(f"No free decay was found in {shown}.")
@@ -870,7 +893,8 @@ def identify_file(
     """
     data, name = _source_bytes(source)
     dataset = readers.read_dataset(data, file_name=file_name or name)
-    choices = [f"Read as {dataset.format}: {len(dataset.channels)} columns."]
+    count = len(dataset.channels)
+    choices = [f"Read as {dataset.format}: {count} column{'s' if count > 1 else ''}."]
     warnings: list[str] = []
     if column is None:
         index, others = choose_channel(dataset)

@@ -286,6 +286,25 @@ def _binary_kind(raw: bytes, name: str):
 # --- tables of cells ---------------------------------------------------------------------------
 
 
+#: Data lines on the far side of a bad line that make it a table cut in two, not a header.
+_INTERRUPTED_ROWS = 3
+
+
+def _bad_row(
+    line_number: int, fields: list[str], decimal_comma: bool, header: list[str]
+) -> ValueError:
+    """The message for a line inside the table that is not numbers, naming its column by the
+    header's name when the file has a header."""
+    for j, field in enumerate(fields):
+        if _cell(field, decimal_comma) is None:
+            name = f" ({header[j].strip().strip(chr(34))})" if j < len(header) else ""
+            return ValueError(
+                f"line {line_number}, column {j + 1}{name}: {field.strip()!r} is not a number; "
+                "fix or delete that row"
+            )
+    return ValueError(f"line {line_number} is not a row of numbers; fix or delete it")
+
+
 def _cell(text: str, decimal_comma: bool) -> float | None:
     """A cell's number, NaN for a missing cell, None for text."""
     field = text.strip().strip('"').strip()
@@ -378,7 +397,25 @@ def _text_table(text: str) -> _Table:
             "the file holds no table of numbers: it needs a time column and a value column "
             "separated by commas, semicolons, tabs or spaces"
         )
+    # A table cut in two by a bad cell: numbers before its header line, or after its end.
+    sides = (
+        (range(0, max(start - 1, 0)), start - 1),
+        (range(start + length, len(rows)), start + length),
+    )
+    header = rows[0] if not data[0] else []
+    for side, bad in sides:
+        if sum(data[i] for i in side) >= _INTERRUPTED_ROWS:
+            raise _bad_row(numbered[bad][0], rows[bad], comma, header)
     block = rows[start : start + length]
+    # A line wider than the table (a stray delimiter) would shift its cells into other columns.
+    usual = max(set(map(len, block)), key=[len(row) for row in block].count)
+    header_width = len(rows[start - 1]) if start > 0 else usual
+    for i, row in enumerate(block):
+        if len(row) > max(usual, header_width):
+            raise ValueError(
+                f"line {numbered[start + i][0]} has {len(row)} columns but line "
+                f"{numbered[start][0]} has {len(block[0])}; fix or delete that line"
+            )
     width = max(map(len, block))
     if width > measurement.MAX_COLUMNS:
         raise ValueError(
@@ -533,6 +570,12 @@ def _channels(table: _Table, notes: list[str], label: str = "") -> list[Channel]
 
 def _dataset(format_name: str, channels: list[Channel], notes: list[str]) -> Dataset:
     if not channels:
+        skipped = next((note for note in notes if "does not increase" in note), None)
+        if skipped is not None:
+            raise ValueError(
+                f"{skipped}; time must increase: sort the rows or choose the time column; if the "
+                "file uses decimal commas, separate the columns with semicolons or tabs"
+            )
         raise ValueError(
             f"the {format_name} file holds no column of at least {measurement.MIN_SAMPLES} "
             "numbers beside a time column; export the measured columns with their time"

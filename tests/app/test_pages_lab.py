@@ -194,7 +194,6 @@ BAD_FILES = {
     "empty": "",
     "one column": "x\n" + "\n".join(f"{v:.6g}" for v in X),
     "only a header": "time,displacement\n",
-    "NaN": GOOD.replace(f"\n{T[5]:.6g},{X[5]:.6g}\n", f"\n{T[5]:.6g},NaN\n"),
     "text in numbers": GOOD.replace(f"\n{T[7]:.6g},{X[7]:.6g}\n", f"\n{T[7]:.6g},0.0O3\n"),
     "decimal commas with comma delimiter": "t,x\n"
     + "".join(f"{a:.2f},{b:.5f}\n".replace(".", ",") for a, b in zip(T, X, strict=True)),
@@ -206,9 +205,14 @@ BAD_FILES = {
         t=np.arange(2001) * 0.002,
         y=np.convolve(np.random.default_rng(1095).standard_normal(2020), np.ones(20) / 20, "valid"),
     ),
-    "two undamped tones": _csv(t=T, y=np.cos(40 * T) + np.cos(44 * T)),
     "ragged line": GOOD.replace(f"\n{T[9]:.6g},", f"\n{T[9]:.6g},1,"),
 }
+
+
+#: Read, not refused: a missing cell (phyphox pads buffers with NaN) drops its sample, said in a
+#: note; two close tones beating are flagged, the window stopping where the amplitude grows again.
+NAN_CELL = GOOD.replace(f"\n{T[5]:.6g},{X[5]:.6g}\n", f"\n{T[5]:.6g},NaN\n")
+BEATS = _csv(t=T, y=np.cos(40 * T) + np.cos(44 * T))
 
 
 @pytest.fixture(scope="module")
@@ -231,6 +235,21 @@ def test_bad_upload_gives_one_line_warning(upload_page, case):
     assert at.warning[0].value == markdown_text(core_message(BAD_FILES[case]))
     assert "\n" not in at.warning[0].value
     assert not at.get("plotly_chart")
+
+
+def test_a_missing_cell_drops_its_sample_and_says_so(upload_page):
+    at = _upload(upload_page, "nan.csv", NAN_CELL.encode())
+    healthy(at)
+    assert not at.warning
+    assert any("resampled to a uniform 10 ms step" in i.value for i in at.info)
+    fit = page_fit(NAN_CELL).fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+
+
+def test_beats_are_flagged_not_taken_for_a_decay(upload_page):
+    at = _upload(upload_page, "beats.csv", BEATS.encode())
+    healthy(at)
+    assert any("two close frequencies beating" in shown(w.value) for w in at.warning)
 
 
 def test_markdown_in_a_bad_file_reaches_the_page_escaped(upload_page):

@@ -140,9 +140,11 @@ def test_phyphox_zip_reads_raw_data_skips_meta_and_the_nan_padding():
 
 
 def test_the_spherical_pendulum_says_what_is_wrong():
-    """The phone swings in an ellipse: y's amplitude falls and grows again; what is said names it."""
-    found = sdofweb.identify_file(files.phyphox_zip())
-    assert any("falls and grows again" in w and "Acceleration y" in w for w in found.warnings)
+    """The phone swings in an ellipse: y's amplitude falls and grows again, x's and z's fits do
+    not stand out of their residuals; refused, naming the energy going back and forth."""
+    with pytest.raises(ValueError, match="no column holds a free decay; Acceleration y .*: this "
+                       "is not one free decay: the amplitude falls and grows again 3 times"):
+        sdofweb.identify_file(files.phyphox_zip())
     with pytest.raises(ValueError, match="this is not one free decay: the amplitude falls and"):
         sdofweb.identify_file(files.phyphox_zip(), column="Acceleration y")
 
