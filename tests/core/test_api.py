@@ -22,6 +22,7 @@ PROMISED = {
     "free_response",
     "forced_response",
     "frequency_response",
+    "identify_file",
     "Response",
     "ForcedResponse",
     "amplification",

@@ -444,6 +444,49 @@ def _on_beam(ends: str) -> st.SearchStrategy:
 
 
 any_ends = st.sampled_from(["clamped-free", "pinned-pinned", "free-free"])
+def _identified(record):
+    try:
+        return importlib.import_module("sdofweb.identification").identify_free_decay(
+            record.t, record.y
+        )
+    except ValueError:
+        assume(False)
+
+
+def _sampled_channel(dataset):
+    return st.sampled_from(dataset.channels)
+
+
+def _decay_file(record: tuple[np.ndarray, np.ndarray]) -> bytes:
+    t, y = record
+    rows = (f"{float(ti)!r},{float(yi)!r}" for ti, yi in zip(t, y, strict=True))
+    return "\n".join(["time (s),x (m)", *rows]).encode()
+
+
+# The lab's files: free decays written as a student's CSV, and what the readers make of them or
+# of anything else (hostile data is nearly always refused, so decays are half of the draws).
+decay_files = decays.map(_decay_file)
+lab_data = st.one_of(BY_NAME["data"], csv_tables, decay_files)
+datasets = _built(_lazy("readers", "read_dataset"), data=decay_files)
+channels = datasets.flatmap(_sampled_channel)
+lab_records = _built(_lazy("lab", "channel_record"), channel=channels)
+BY_NAME["dataset"] = _built(_lazy("readers", "read_dataset"), data=lab_data)
+BY_NAME["channel"] = BY_NAME["dataset"].flatmap(_sampled_channel)
+BY_NAME["record"] = _built(_lazy("lab", "channel_record"), channel=BY_NAME["channel"])
+BY_NAME["result"] = BY_NAME["record"].map(_identified)
+BY_NAME["column"] = st.one_of(st.none(), small_ints, st.text(max_size=5))
+BY_NAME["file_name"] = st.one_of(st.none(), st.sampled_from(["", "a.csv", "run.mat", "x.zip"]))
+LAB_CALLS: dict[str, st.SearchStrategy] = {
+    "readers.read_dataset": decay_files.map(lambda data: {"data": data}),
+    "lab.identify_file": decay_files.map(lambda data: {"source": data}),
+    "lab.free_decay_segment": decays.map(lambda record: dict(zip("ty", record, strict=True))),
+    "lab.channel_record": channels.map(lambda channel: {"channel": channel}),
+    "lab.choose_channel": datasets.map(lambda dataset: {"dataset": dataset}),
+    "lab.identify_record": lab_records.map(lambda record: {"record": record}),
+    "lab.damping_models": lab_records.map(_identified).map(lambda result: {"result": result}),
+}
+
+
 # Scalars for a parameter annotated float; IN_RANGE_BY_NAME also holds arrays where one is taken.
 IN_RANGE_SCALARS: dict[str, st.SearchStrategy] = {
     "zeta": st.floats(0.0, 0.9),
@@ -670,6 +713,7 @@ IN_RANGE_CALLS: dict[str, st.SearchStrategy] = {
     "measurement.read_record": st.sampled_from(
         list(importlib.import_module("sdofweb.measurement").QUANTITY_UNITS)
     ).flatmap(_record_arguments),
+    **LAB_CALLS,
 }
 
 # A target whose calls returned a value less often than this fails: its drawn arguments were
