@@ -103,6 +103,9 @@ _REGROWTH_RATIO = 1.3
 _REGROWTH_SHARE = 0.1
 #: Growing again this many times above the lowest (and by twice that share) is energy coming back.
 _STRONG_REGROWTH = 1.5
+#: An envelope that ends below this share of its value a quarter of the record before is still
+#: falling: the record ends before the motion sinks into the noise.
+_STILL_FALLING = 0.7
 #: A floor above this share of the release amplitude is no noise floor: the motion goes on.
 _FLOOR_SHARE = 0.25
 #: Band-pass around the strongest line: from f0 / _BAND to f0 * _BAND.
@@ -403,7 +406,12 @@ def free_decay_segment(t: np.ndarray, y: np.ndarray) -> Segment:
     floor = float(np.percentile(after, 5))
     end = values.size - 1
     reason_end = "the end of the record"
-    if floor < _FLOOR_SHARE * peak:
+    # Noise is flat: an envelope still falling over the record's last quarter (past the
+    # transform's edge) has not reached it, and its lowest values are the decay's, not a floor.
+    quarter = after[: max(after.size - period, 1)]
+    quarter = quarter[-max(quarter.size // 4, 1) :]
+    still_falling = quarter[-1] < _STILL_FALLING * quarter[0]
+    if floor < _FLOOR_SHARE * peak and not still_falling:
         below = np.flatnonzero(after < _NOISE_FLOOR_RATIO * floor)
         if below.size:
             end = release + int(below[0])

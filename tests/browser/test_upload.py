@@ -12,10 +12,12 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 import serve  # deploy/serve.py, put on the path by conftest.py
 from playwright.sync_api import expect
 
-from sdofweb import identification, measurement
+import sdofweb
+from sdofweb import examples
 from sdofweb.app.charts import lab as charts_lab
 
 REPO = Path(__file__).resolve().parents[2]
@@ -36,8 +38,8 @@ def _upload_page(page, app_url):
 def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir):
     picker = _upload_page(page, app_url)
     picker.set_input_files({"name": "rig.csv", "mimeType": "text/csv", "buffer": CSV.encode()})
-    record = measurement.read_record(CSV, time_column=0, value_column=1, value_unit="mm")
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    result = sdofweb.identify_file(CSV.encode()).result.identification  # the page's path
+    fit = result.fit
     expected = charts_lab.value_with_error(fit.zeta, fit.zeta_se)
     expect(page.get_by_text(expected)).to_be_visible(timeout=20_000)
     expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible()
@@ -51,11 +53,56 @@ def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir
         "Array.from(document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot')"
         "._fullData[1].y)"
     )
-    np.testing.assert_allclose(drawn, record.y, rtol=1e-12)
+    np.testing.assert_allclose(drawn, result.y, rtol=1e-12)  # the window proposed
     page.screenshot(path=artifacts_dir / "lab-upload.png")
     page.get_by_text("Trust the least-squares fit").scroll_into_view_if_needed()
     page.screenshot(path=artifacts_dir / "lab-upload-results.png")
     assert console_errors == []
+
+
+DATA = REPO / "tests" / "data"
+#: Files as students bring them: (file name, bytes, MIME type, the column the page proposes).
+LAB_FILES = {
+    "phyphox zip": (
+        "Raw Data.zip",
+        examples.load_example("phone-pendulum-zip").data,
+        "application/zip",
+        "Acceleration x (m/s^2)",
+    ),
+    "PASCO two runs": (
+        "runs.csv", examples.load_example("pasco-two-runs").data, "text/csv", None
+    ),
+    "Tracker pendulum": (
+        "8047.txt", (DATA / "tracker_pendulum_8047.txt").read_bytes(), "text/plain", "x"
+    ),
+    "LabVIEW lvm": ("short.lvm", (DATA / "labview_short.lvm").read_bytes(), "text/plain", None),
+}
+
+
+@pytest.mark.parametrize("case", list(LAB_FILES))
+def test_lab_files_are_read_in_the_browser(page, app_url, artifacts_dir, case):
+    name, data, mime, column = LAB_FILES[case]
+    picker = _upload_page(page, app_url)
+    picker.set_input_files({"name": name, "mimeType": mime, "buffer": data})
+    try:
+        found = sdofweb.identify_file(data)
+    except ValueError as error:  # the LabVIEW file holds 10 samples: read, then refused
+        warning = page.locator(
+            "[data-testid=stAlertContentWarning] [data-testid=stMarkdownContainer]"
+        )
+        expect(warning.first).to_be_visible(timeout=20_000)
+        assert warning.first.inner_text().replace("\u2060", "") == str(error)
+        expect(page.get_by_text("Read as LabVIEW .lvm: 2 measured columns.")).to_be_visible()
+        return
+    fit = found.result.identification.fit
+    expect(page.get_by_text(charts_lab.value_with_error(fit.zeta, fit.zeta_se))).to_be_visible(
+        timeout=30_000
+    )
+    expect(page.get_by_text(f"Read as {found.dataset.format}", exact=False)).to_be_visible()
+    if column is not None:
+        assert found.channel.name == column
+    expect(page.get_by_text("Proposed window: From", exact=False)).to_be_visible()
+    page.screenshot(path=artifacts_dir / f"lab-file-{case.replace(' ', '-')}.png")
 
 
 #: Markdown a hostile file can hold: an image fetched from a host of its choice, a link.
@@ -80,7 +127,7 @@ def test_markdown_in_a_file_is_shown_as_text(page, app_url, artifacts_dir):
     bad = "\n".join(lines) + "\n"
     picker.set_input_files({"name": f"{IMAGE}.csv", "mimeType": "text/csv", "buffer": bad.encode()})
     try:
-        measurement.read_record(bad)
+        sdofweb.identify_file(bad.encode())
     except ValueError as error:
         message = str(error)
     warning = page.locator("[data-testid=stAlertContentWarning] [data-testid=stMarkdownContainer]")
