@@ -9,6 +9,7 @@ import re
 import time
 from pathlib import Path
 
+import lab_files
 import markdown_it
 import mpmath
 import numpy as np
@@ -19,7 +20,7 @@ from plotly_spec import decode, figure
 from streamlit.testing.v1 import AppTest
 
 import sdofweb
-from sdofweb import beams, examples, identification, lab, measurement
+from sdofweb import beams, examples, identification, lab, measurement, readers
 from sdofweb.app.charts import lab as charts_lab
 from sdofweb.app.ui.lab import markdown_text
 from sdofweb.measurement import MAX_BYTES
@@ -235,6 +236,78 @@ def test_bad_upload_gives_one_line_warning(upload_page, case):
     assert at.warning[0].value == markdown_text(core_message(BAD_FILES[case]))
     assert "\n" not in at.warning[0].value
     assert not at.get("plotly_chart")
+
+
+LAB_UPLOADS = {
+    "Raw Data.zip": lambda: lab_files.phyphox_zip(padded_buffer=False),
+    "runs.csv": lambda: lab_files.pasco_runs(*lab_files.tracker_columns()[:2]),
+    "pendulum.cmbl": lambda: lab_files.cmbl(*lab_files.tracker_columns()[:2]),
+    "cassy.txt": lambda: lab_files.cassy(*lab_files.tracker_columns()[:2]),
+    "tracker.txt": lambda: lab_files.tracker_marked(*lab_files.tracker_columns()),
+    "logger.csv": lambda: lab_files.arduino_millis(*lab_files.tracker_columns()[:2]),
+    "run.mat": lambda: lab_files.mat_struct(*lab_files.tracker_columns()[:2]),
+    "sheet.xlsx": lambda: lab_files.xlsx(*lab_files.tracker_columns()[:2]),
+    "short.lvm": lambda: lab_files.LVM.read_bytes(),
+}
+
+
+@pytest.mark.parametrize("name", list(LAB_UPLOADS))
+def test_lab_files_are_read_on_the_page(upload_page, name):
+    data = LAB_UPLOADS[name]()
+    at = _upload(upload_page, name, data)
+    healthy(at)
+    try:
+        found = sdofweb.identify_file(data)
+    except ValueError as error:  # the LabVIEW file's 10 samples and the spherical pendulum
+        assert [w.value for w in at.warning] == [markdown_text(str(error))]
+        return
+    fit = found.result.identification.fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert names_shown(at) == list(found.dataset.names)
+    assert at.selectbox(key="column").value == found.dataset.names.index(found.channel.name)
+    segment = found.result.segment
+    assert at.slider(key="crop").value == (segment.t_start, segment.t_end)
+    assert f"Proposed window: {segment.reason}" in text(at)
+
+
+def names_shown(at: AppTest) -> list[str]:
+    return list(at.selectbox(key="column").options)
+
+
+def test_the_window_and_the_column_can_be_moved(upload_page):
+    data = lab_files.pasco_runs(*lab_files.tracker_columns()[:2])
+    at = _upload(upload_page, "runs.csv", data)
+    at.slider(key="crop").set_value((10.0, 60.0)).run()
+    healthy(at)
+    record = sdofweb.identify_file(data).result.record
+    moved = lab.identify_record(record, t_start=10.0, t_end=60.0).identification
+    assert charts_lab.value_with_error(moved.fit.zeta, moved.fit.zeta_se) in text(at)
+    decay = charts(at)["decay_chart"]
+    drawn = charts_lab.thin(moved.t, moved.y)[0]  # the window, thinned to what is drawn
+    np.testing.assert_array_equal(decode(decay["data"][1]["x"]), drawn)
+    assert drawn[0] == moved.t[0] and drawn[-1] == moved.t[-1]
+    other_run = 1 - at.selectbox(key="column").value
+    at.selectbox(key="column").set_value(other_run).run()  # the other run: its own window
+    healthy(at)
+    other = sdofweb.identify_file(data, column=other_run)
+    segment = other.result.segment
+    assert at.slider(key="crop").value == (segment.t_start, segment.t_end)
+    fit = other.result.identification.fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+
+
+def test_another_column_on_the_same_times_gets_its_own_window(upload_page):
+    """The phone's three axes share their times (the slider's range stays): the window moved by
+    hand on x goes back to the proposal when y is chosen."""
+    data = examples.load_example("phone-pendulum-zip").data
+    at = _upload(upload_page, "Raw Data.zip", data)
+    at.slider(key="crop").set_value((5.0, 20.0)).run()
+    at.selectbox(key="column").set_value(1).run()
+    channel = readers.read_dataset(data).channels[1]
+    record = lab.channel_record(channel)
+    segment = lab.free_decay_segment(record.t, record.y)
+    assert at.slider(key="crop").value == (segment.t_start, segment.t_end)
+    assert (segment.t_start, segment.t_end) != (5.0, 20.0)
 
 
 def test_a_missing_cell_drops_its_sample_and_says_so(upload_page):
