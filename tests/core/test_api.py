@@ -19,6 +19,7 @@ PROMISED = {
     "free_response",
     "forced_response",
     "frequency_response",
+    "identify_file",
     "Response",
     "ForcedResponse",
     "amplification",
