@@ -1,5 +1,7 @@
 """Lab: identify ζ, ωd and ωn from a measured free decay, then k and c from a mass."""
 
+from typing import cast
+
 import streamlit as st
 
 from sdofweb import identification, lab, readers
@@ -21,9 +23,7 @@ st.expander(
     r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles. The same ζ and ωₙ come out of "
     "any of the three quantities. Noise, beats or a forced vibration are refused, not fitted."
 )
-source = ui_lab.record_source()
-if source is None:
-    st.stop()
+source = ui_lab.record_source() or st.stop()  # nothing chosen yet: nothing more to show
 digest = ui_lab.fingerprint(source.data)
 dataset = ui_lab.attempt(
     lambda: ui_lab.session_memo(
@@ -57,13 +57,17 @@ segment = ui_lab.attempt(
 proposed = (segment.t_start, segment.t_end)
 ui_lab.reset_on_change("crop", (source.identity, column), {"crop": proposed})
 crop_column, detrend_column, cycles_column = st.columns([0.5, 0.3, 0.2])
-window = crop_column.slider(
-    "Time window analysed (s): proposed from the release to where the motion ends; move it",
-    min_value=float(record.t[0]),
-    max_value=float(record.t[-1]),
-    step=record.dt,
-    format="%.4g",
-    key="crop",
+# A range slider: its value, the (start, end) pair set in the session above.
+window = cast(
+    tuple[float, float],
+    crop_column.slider(
+        "Time window analysed (s): proposed from the release to where the motion ends; move it",
+        min_value=float(record.t[0]),
+        max_value=float(record.t[-1]),
+        step=record.dt,
+        format="%.4g",
+        key="crop",
+    ),
 )
 crop_column.caption(f"Proposed window: {segment.reason}")
 detrend = detrend_column.radio(

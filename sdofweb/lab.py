@@ -843,8 +843,9 @@ def _is_time_like(channel: Channel) -> bool:
     return readers._is_time(channel.name.split(": ", 1)[-1])
 
 
-def _source_bytes(source: object) -> tuple[object, str | None]:
-    """A path's bytes and name, or the source itself."""
+def _source_bytes(source: object) -> tuple[str | bytes, str | None]:
+    """The contents (bytes or text) of a path, a file-like object or the data itself, and the
+    file's name where it has one."""
     if isinstance(source, os.PathLike) or (
         isinstance(source, str)
         and "\n" not in source
@@ -860,7 +861,18 @@ def _source_bytes(source: object) -> tuple[object, str | None]:
                 return handle.read(), os.path.basename(path)
         except OSError as error:
             raise ValueError(f"the file {path!r} could not be read ({error})") from None
-    return source, getattr(source, "name", None) if not isinstance(source, str) else None
+    if isinstance(source, (str, bytes)):
+        return source, None
+    name = getattr(source, "name", None)
+    read = getattr(source, "read", None)
+    contents = (
+        read() if callable(read) else bytes(source) if isinstance(source, bytearray) else None
+    )
+    if not isinstance(contents, (str, bytes)):
+        raise ValueError(
+            f"source must be a path, bytes, text or an open file, got {type(source).__name__}"
+        )
+    return contents, name if isinstance(name, str) else None
 
 
 def identify_file(
