@@ -71,8 +71,7 @@ if config.x0 == 0.0 and config.v0 == 0.0:
     st.info("Give the mass an initial displacement x₀ first.")
 else:
     score = phenomena.score_return(osc, x0=config.x0, v0=config.v0)
-    close = abs(score.zeta - 1.0) <= phenomena.CRITICAL_TOLERANCE
-    (st.success if close else st.warning)(score.feedback)
+    (st.success if score.on_target else st.warning)(score.feedback)
     st.caption(
         "Settling time: the last time |x| exceeds 2 % of the largest excursion |x| reached "
         "(|x₀| when v₀ = 0); overshoot: the mass passes equilibrium to the other side."

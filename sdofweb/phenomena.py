@@ -34,6 +34,7 @@ __all__ = [
     "buildup_time",
     "damping_regimes",
     "extrema",
+    "fastest_return_zeta",
     "log_decrement_reading",
     "resonance_envelope",
     "return_to_rest",
@@ -48,7 +49,8 @@ REGIME_ZETAS = (0.2, 1.0, 2.0)
 BISECTIONS = 64
 #: Band of the settling time, as a fraction of the largest excursion.
 SETTLING_BAND = 0.02
-#: |ζ − 1| within which the challenge counts the damping as critical.
+#: |ζ − ζ*| / ζ* within which the challenge counts the damping as the fastest without overshoot
+#: (ζ* = 1, critical damping, for a release from rest; see :func:`fastest_return_zeta`).
 CRITICAL_TOLERANCE = 0.02
 
 
@@ -305,6 +307,11 @@ class ReturnScore:
         The same for critical damping with the same m, k, x0, v0, in s.
     feedback : str
         A sentence for the student.
+    target_zeta : float
+        The damping ratio ζ* that returns fastest without overshoot from this start
+        (:func:`fastest_return_zeta`): 1 from rest, above 1 when critical damping overshoots.
+    on_target : bool
+        True when |ζ − ζ*| <= :data:`CRITICAL_TOLERANCE` · ζ*.
     """
 
     zeta: float
@@ -313,6 +320,8 @@ class ReturnScore:
     settling_time: float
     critical_settling_time: float
     feedback: str
+    target_zeta: float = 1.0
+    on_target: bool = False
 
 
 #: Extrema stepped over from the closed-form estimate before the settling search gives up.
@@ -441,6 +450,41 @@ def return_to_rest(osc: Oscillator, *, x0: float, v0: float, band: float = SETTL
     return _aperiodic_return(osc, x0, v0, band)
 
 
+def fastest_return_zeta(osc: Oscillator, *, x0: float, v0: float) -> float:
+    """The damping ratio ζ* that returns the mass from x0, v0 fastest without overshoot.
+
+    Below ζ = 1 every motion crosses equilibrium. From ζ = 1 up, x = C1 e^{p1 t} + C2 e^{p2 t}
+    (slow root p1, fast p2 = −ωn(ζ + √(ζ² − 1)); critically damped, (x0 + (v0 + ωn x0) t)
+    e^{−ωn t}) crosses it when the slow part has the sign opposite to x0, that is when
+    v0/x0 < p2: a mass thrown towards equilibrium faster than ωn|x0| overshoots at critical
+    damping. The least damping that does not, where the slow mode drops out (v0 = p2 x0), is
+    ζ* = (r + 1/r)/2 with r = −v0/(ωn x0), and it is the fastest: above it the slow mode
+    returns, with |p1| smaller the larger ζ.
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system (its ωn; its damping is not used).
+    x0, v0 : float
+        Initial displacement in m and velocity in m/s.
+
+    Returns
+    -------
+    float
+        ζ*, dimensionless: 1 unless r > 1 (then (r + 1/r)/2 > 1).
+
+    Examples
+    --------
+    >>> fastest_return_zeta(Oscillator(m=2.0, c=8.0, k=8.0), x0=0.3, v0=-1.0)  # r = 5/3
+    1.1333333333333333
+    """
+    x0, v0 = _checks.finite("x0", x0), _checks.finite("v0", v0)
+    if x0 == 0.0:
+        return 1.0
+    ratio = -v0 / (osc.omega_n * x0)
+    return 0.5 * (ratio + 1.0 / ratio) if ratio > 1.0 else 1.0
+
+
 def score_return(osc: Oscillator, *, x0: float, v0: float) -> ReturnScore:
     """Score the challenge "set c so the mass returns fastest without overshoot".
 
@@ -471,17 +515,38 @@ def score_return(osc: Oscillator, *, x0: float, v0: float) -> ReturnScore:
         )
     else:
         text = f"no overshoot; the mass settles in {settling:.3g} s."
-    if abs(zeta - 1.0) <= CRITICAL_TOLERANCE:
-        advice = " Critically damped: the fastest return without overshoot for a release from rest."
-    elif zeta < 1.0:
-        advice = " Increase c towards c_c."
+    target = fastest_return_zeta(osc, x0=x0, v0=v0)
+    on_target = abs(zeta - target) <= CRITICAL_TOLERANCE * target
+    if target == 1.0:
+        goal, aim, why = "critical damping", "c_c", ""
     else:
+        goal, aim = f"ζ = {target:.3g}", f"{target * c_c:.3g} N·s/m"
+        why = (
+            " Thrown towards equilibrium faster than ωn|x₀|, the mass overshoots even at critical"
+            f" damping: the fastest return without overshoot is at ζ = (r + 1/r)/2 = {target:.3g},"
+            f" r = −v₀/(ωn x₀) = {-v0 / (osc.omega_n * x0):.3g}."
+        )
+    if on_target:
+        advice = f" On target: {goal} returns fastest without overshoot from this start."
+    elif zeta < target:
+        advice = f"{why} Increase c towards {aim}."
+    else:
+        _, target_settling = return_to_rest(
+            Oscillator.from_zeta(m=osc.m, k=osc.k, zeta=target), x0=x0, v0=v0
+        )
         advice = (
-            f" It creeps back: critical damping settles in {critical_settling:.3g} s."
-            " Decrease c towards c_c."
+            f"{why} It creeps back: {goal} settles in {target_settling:.3g} s."
+            f" Decrease c towards {aim}."
         )
     return ReturnScore(
-        zeta, overshoot > 0.0, overshoot, settling, critical_settling, head + text + advice
+        zeta,
+        overshoot > 0.0,
+        overshoot,
+        settling,
+        critical_settling,
+        head + text + advice,
+        target,
+        on_target,
     )
 
 

@@ -85,7 +85,7 @@ def test_fig_5_2_regimes_and_roots_by_hand():
     current = locus["data"][3]
     # Critical damping c = 48 N·s/m, ωn = 12 rad/s: the double root −12 exactly.
     assert list(decode(current["x"])) == [-12.0, -12.0] and list(decode(current["y"])) == [0, 0]
-    assert "Critically damped" in body(at)
+    assert "On target: critical damping" in body(at)
 
 
 def test_decrement_metrics_match_the_exact_value():

@@ -14,6 +14,7 @@ from sdofweb.phenomena import (
     buildup_time,
     damping_regimes,
     extrema,
+    fastest_return_zeta,
     log_decrement_reading,
     resonance_envelope,
     return_to_rest,
@@ -131,8 +132,40 @@ def test_critical_damping_scores_best_without_overshoot():
         assert score.overshoot == (zeta < 1.0)
     no_overshoot = {z: s.settling_time for z, s in scores.items() if not s.overshoot}
     assert min(no_overshoot, key=no_overshoot.get) == 1.0
-    assert "Critically damped" in scores[1.0].feedback
+    assert "On target: critical damping" in scores[1.0].feedback and scores[1.0].on_target
     assert "Increase c" in scores[0.8].feedback and "Decrease c" in scores[1.5].feedback
+
+
+def test_where_critical_damping_overshoots_the_challenge_aims_above_it():
+    # m = 2, k = 8 (ωn = 2), x0 = 0.3 m, v0 = −1 m/s: critically damped, x = (0.3 − 0.4 t) e^{−2t}
+    # crosses 0 at t = 0.75 s. The slow mode drops out where v0 = p2 x0, p2 = −ωn(ζ + √(ζ² − 1)):
+    # ζ + √(ζ² − 1) = 1/0.6, ζ* = (5/3 + 3/5)/2 = 17/15, c* = 17/15 · 8 = 9.067 N·s/m.
+    def score(zeta):
+        return score_return(sw.Oscillator.from_zeta(m=2.0, k=8.0, zeta=zeta), x0=0.3, v0=-1.0)
+
+    osc = sw.Oscillator.from_zeta(m=2.0, k=8.0, zeta=1.0)
+    assert fastest_return_zeta(osc, x0=0.3, v0=-1.0) == pytest.approx(17 / 15, rel=1e-15, abs=0)
+    assert score(1.0).overshoot and not score(1.0).on_target
+    for zeta in (1.0, 1.05, 1.1):  # "Decrease c towards c_c" at 1.05 and 1.1 before
+        assert "Increase c towards 9.07 N·s/m" in score(zeta).feedback
+    assert "Decrease c towards 9.07 N·s/m" in score(1.5).feedback
+    assert score(17 / 15).on_target and "On target: ζ = 1.13" in score(17 / 15).feedback
+    # ζ* is where the overshoot ends and the fastest return without it (sampled in ζ).
+    grid = np.linspace(1.0, 2.0, 301)
+    returns = [
+        return_to_rest(sw.Oscillator.from_zeta(m=2.0, k=8.0, zeta=z), x0=0.3, v0=-1.0) for z in grid
+    ]
+    clean = [
+        (settling, z) for z, (over, settling) in zip(grid, returns, strict=True) if over < 1e-12
+    ]
+    assert min(z for _, z in clean) == pytest.approx(17 / 15, abs=grid[1] - grid[0])
+    assert min(clean)[1] == pytest.approx(17 / 15, abs=grid[1] - grid[0])
+
+
+@pytest.mark.parametrize(("x0", "v0"), [(0.3, 0.0), (0.3, 0.5), (0.3, -0.6), (0.0, 1.0)])
+def test_from_rest_or_slower_than_omega_n_x0_critical_damping_is_the_aim(x0, v0):
+    osc = sw.Oscillator.from_zeta(m=2.0, k=8.0, zeta=1.0)
+    assert fastest_return_zeta(osc, x0=x0, v0=v0) == 1.0
 
 
 def test_overshoot_fraction_by_hand():
