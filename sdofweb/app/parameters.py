@@ -429,6 +429,14 @@ class Config:
     parts: bool = False
 
     def __post_init__(self) -> None:
+        if self.damping_mode not in DAMPING_MODES:
+            raise ValueError(
+                f"damping_mode must be one of {', '.join(DAMPING_MODES)}, got {self.damping_mode!r}"
+            )
+        for name in ("m", "k", "c", "zeta", "x0", "v0", "P0", "omega"):
+            _checks.finite(name, getattr(self, name))
+        if self.duration is not None:
+            _checks.finite("duration", self.duration)
         if 0.0 < self.omega < _checks.MIN_POSITIVE:
             object.__setattr__(self, "omega", 0.0)
         follows = self.duration is None if self.duration_follows is None else self.duration_follows

@@ -317,3 +317,12 @@ def test_a_subnormal_forcing_frequency_is_a_static_load():
     assert Config(P0=1.0, omega=1e-320).omega == 0.0
     assert Config(P0=1.0, omega=1e-30).omega == 1e-30
     assert Config(c=1e-320).c == 1e-320  # the core takes a subnormal c: H stays exact
+
+
+@pytest.mark.parametrize(
+    ("values", "named"),
+    [({"damping_mode": "x"}, "damping_mode"), ({"v0": math.nan}, "v0"), ({"m": math.inf}, "m")],
+)
+def test_a_config_refuses_what_no_page_can_draw(values, named):
+    with pytest.raises(ValueError, match=named):
+        Config(**values)

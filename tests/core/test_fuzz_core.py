@@ -331,6 +331,22 @@ BY_NAME.update(  # the exercises, their feedback and the shared link
         "uses": st.frozensets(st.sampled_from(["m", "k", "damping", "x0", "v0", "P0", "omega"])),
         "link": st.sampled_from(["http://192.168.1.20:8501/time_response?m=2", ""]) | st.text(),
         "latex": st.sampled_from([r"\omega_n", r"P_0\lvert H\rvert", "c_c"]) | st.text(max_size=12),
+        "damping_mode": st.sampled_from(["c", "zeta"]) | st.text(max_size=5),
+        "duration_follows": st.none() | st.booleans(),
+        "parts": st.booleans(),
+        "motion": _built(
+            lambda m, k, x0: importlib.import_module("sdofweb.friction").coulomb_free_response(
+                importlib.import_module("sdofweb").Oscillator(m=m, c=0.0, k=k),
+                friction=0.2,
+                static_friction=0.2,
+                x0=x0,
+                v0=0.0,
+                t=np.linspace(0.0, 10.0, 11),
+            ),
+            m=st.sampled_from([0.5, 2.0]),
+            k=st.sampled_from([8.0, 100.0]),
+            x0=st.sampled_from([0.3, -0.31, 0.0]),
+        ),
     }
 )
 COLUMN_NAMES = st.one_of(
