@@ -733,14 +733,23 @@ def _advice(fit: DecayFit, decrement: Decrement | None, structure: float, sample
             "Only the least-squares fit is shown: the peak method needs two clear peaks a cycle "
             "apart, which this window does not have."
         )
-    apart = _ratio(abs(decrement.zeta - fit.zeta), math.hypot(decrement.zeta_se, fit.zeta_se))
-    verdict = (
-        "The two estimates agree within their standard errors"
-        if apart <= DISAGREEMENT_SE
-        else f"The two estimates of ζ are {apart:.0f} standard errors apart"
-    )
+    gap = abs(decrement.zeta - fit.zeta)
+    apart = _ratio(gap, math.hypot(decrement.zeta_se, fit.zeta_se))
+    if structure == 0.0 and apart > DISAGREEMENT_SE:
+        # No noise: the standard errors are rounding, and the gap (7e-7 for 2001 samples of
+        # m = 2, c = 1, k = 8 over 20 s, "8594095223 standard errors") is the peaks' own error.
+        verdict = (
+            f"The record holds no noise, so the standard errors are rounding and do not measure"
+            f" the gap: the two estimates of ζ differ by {gap:.2g}, the error of the peak"
+            f" method's crests (each a parabola through the samples near it)"
+        )
+    elif apart <= DISAGREEMENT_SE:
+        verdict = "The two estimates agree within their standard errors"
+    else:
+        verdict = f"The two estimates of ζ are {apart:.0f} standard errors apart"
+    spread = "" if structure == 0.0 else f" ± {decrement.zeta_se:.2g}"  # no noise: no spread
     peaks = (
-        f"the peaks give ζ = {decrement.zeta:.4g} ± {decrement.zeta_se:.2g} from two crests "
+        f"the peaks give ζ = {decrement.zeta:.4g}{spread} from two crests "
         f"{decrement.n_cycles} cycles apart"
     )
     if structure > MAX_RESIDUAL_TO_NOISE:

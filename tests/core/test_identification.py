@@ -519,3 +519,18 @@ def test_any_values_raise_only_value_error(values):
         assert "\n" not in str(error)
     else:
         assert math.isfinite(result.fit.omega_n) and result.fit.zeta >= -1e-9
+
+
+def test_an_exact_record_does_not_count_standard_errors_of_rounding():
+    # m = 2, c = 1, k = 8: ζ = 1/(2√16) = 0.125 exactly, 2001 exact samples over 20 s. The fit
+    # finds ζ to rounding; its and the peaks' standard errors are rounding (no noise), so the
+    # peaks' 7e-7 gap was "8594095223 standard errors apart".
+    osc = sw.Oscillator(m=2.0, c=1.0, k=8.0)
+    t = np.linspace(0.0, 20.0, 2001)
+    result = identify_free_decay(t, sw.free_response(osc, x0=0.3, v0=0.5, t=t).x)
+    assert result.fit.zeta == pytest.approx(0.125, rel=1e-14, abs=0.0)
+    assert "standard errors apart" not in result.advice
+    gap = abs(result.decrement.zeta - result.fit.zeta)
+    assert 1e-8 < gap < 1e-5
+    assert "The record holds no noise" in result.advice and f"differ by {gap:.2g}" in result.advice
+    assert f"the peaks give ζ = {result.decrement.zeta:.4g} from two crests" in result.advice
