@@ -135,11 +135,14 @@ def test_page_renders_at_every_edge(page):
 
 
 def test_the_sweep_reads_each_link():
-    """The reused session really takes each configuration: k as the link gives it."""
+    """The reused session really takes each configuration, as the link gives it (the ζ slider
+    holds 1 − 1e-9 and 1 + 1e-9, not a rounded neighbour)."""
     at = AppTest.from_file(str(APP), default_timeout=60)
     for query in (
         EDGES["undamped resonance at omega_n = sqrt 2"],
         EDGES["zeta = 1 exactly, driven at omega_n"],
+        EDGES["zeta = 1 - 1e-9, free"],
+        EDGES["zeta = 1 + 1e-9, driven"],
     ):
         at.query_params.clear()
         for name, value in query.items():
@@ -147,4 +150,6 @@ def test_the_sweep_reads_each_link():
         if "_sdofweb_ready" in at.session_state:
             del at.session_state["_sdofweb_ready"]
         at.switch_page("pages/time_response.py").run()
-        assert at.session_state["k"] == float(query["k"])
+        for name in ("m", "k", "zeta", "omega"):
+            if name in query:
+                assert at.session_state[name] == float(query[name]), name
