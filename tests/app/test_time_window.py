@@ -130,6 +130,9 @@ def test_near_critical_damping_the_window_holds_the_motion(zeta):
     at = start({"damping_mode": "zeta", "m": "1", "k": "1", "zeta": repr(zeta), "x0": "0.3"})
     assert window(at) == 5.0
     assert not [w.value for w in at.warning if "More periods" in w.value]
+    # No crest of the motion meets the envelope in the window ("the crests decay inside
+    # ±1.789e+04 e^(−1t) m" at 1 − 1e-9).
+    assert not [c.value for c in at.caption if "crests decay inside" in c.value]
     axis, motion = _displacement_axis_extent(at)
     # Critically damped, (0.3 + 0.8 t) e^{−t} peaks at t = 0.625 s at 0.8 e^{−0.625} = 0.4282 m.
     assert motion == pytest.approx(0.4282, rel=5e-3, abs=0.0)

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from sdofweb import elements, energy, frequency, phenomena, transmissibility
-from sdofweb.app import mechanism
+from sdofweb.app import mechanism, regimes
 from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import amplification_peak
 from sdofweb.oscillator import Oscillator
@@ -94,6 +94,12 @@ def time_response(config: Config, comparison_c: Sequence[float] = ()) -> str:
             text += f"from x₀ = {_n(config.x0)} m it returns to rest without oscillating"
         elif osc.c == 0.0:
             text += f"it oscillates with constant amplitude {_n(amplitude_phase[0])} m"
+        elif regimes.free_envelope(config) is None:  # its envelope never meets it in the window
+            text += (
+                f"it swings so slowly beside its decay (ωd = {_n(osc.omega_d)} rad/s against "
+                f"σ = {_n(osc.sigma)} 1/s) that it returns to rest almost as a critically "
+                "damped motion does"
+            )
         else:
             text += f"the crests decay inside ±{_n(amplitude_phase[0])} e^(−{_n(osc.sigma)}t) m"
     if comparison_c:
