@@ -435,14 +435,16 @@ class Config:
     parts: bool = False
 
     def __post_init__(self) -> None:
+        if self.damping_mode not in DAMPING_MODES:
+            raise ValueError(
+                f"damping_mode must be one of {', '.join(DAMPING_MODES)}, got {self.damping_mode!r}"
+            )
         for name in ("m", "k"):
             _checks.positive(name, getattr(self, name))
         for name in ("c", "zeta", "omega"):
             _checks.non_negative(name, getattr(self, name))
         for name in ("x0", "v0", "P0"):
             _checks.finite(name, getattr(self, name))
-        if self.damping_mode not in ("c", "zeta"):
-            raise ValueError(f'damping_mode must be "c" or "zeta", got {self.damping_mode!r}')
         if self.duration is not None:
             _checks.positive("duration", self.duration)
         if 0.0 < self.omega < _checks.MIN_POSITIVE:
