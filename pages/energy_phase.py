@@ -50,3 +50,4 @@ if config.forced and omega > 0.0 and steady_exists:
 figure = charts_teaching.phase_portrait_figure(response, ellipse=ellipse)
 caption = captions.phase_portrait(config.x0, config.v0, osc, forced=config.forced and omega > 0)
 ui.chart(figure, key="phase_chart", caption=caption)
+ui.csv_download(response)

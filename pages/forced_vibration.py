@@ -84,6 +84,7 @@ figure = charts_teaching.forced_figure(
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)
+ui.csv_download(response)
 for fact in facts:
     st.markdown(fact)
 

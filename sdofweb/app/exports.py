@@ -69,8 +69,8 @@ def file_stem(page: str, chart: str | None, config: Config, uses: Set[str]) -> s
         The sidebar's configuration.
     uses : set of str
         The sidebar controls the page uses: the system m, k, c is named only if it uses
-        :data:`SYSTEM` (on other pages the sidebar's system is not what the charts show), and
-        P0, ω only if it uses :data:`FORCED` and a force acts.
+        :data:`SYSTEM` (on other pages the sidebar's system is not what the charts show), then
+        x0 and v0 if it uses them, and P0, ω only if it uses :data:`FORCED` and a force acts.
 
     Returns
     -------
@@ -84,9 +84,9 @@ def file_stem(page: str, chart: str | None, config: Config, uses: Set[str]) -> s
         parts.append(name.replace("_", "-"))
     named: tuple[str, ...] = ()
     if SYSTEM <= uses:
-        named = (
-            ("m", "k", "c", "P0", "omega") if FORCED <= uses and config.forced else ("m", "k", "c")
-        )
+        named = ("m", "k", "c")
+        named += tuple(q for q in ("x0", "v0") if q in uses)  # where the start is drawn
+        named += ("P0", "omega") if FORCED <= uses and config.forced else ()
     parts += [f"{q}={format_number(_value(config, q), _SIGNIFICANT_DIGITS)}" for q in named]
     return "_".join(parts)
 

@@ -89,6 +89,12 @@ def test_file_names_follow_the_page_the_chart_and_the_system():
         == "damping-regimes_locus_m=1_k=1_c=0"
     )
     assert stem("identify", "decay_chart", forced, frozenset()) == "identify_decay"
+    assert (  # where the start is drawn, x0 and v0 name the file too
+        stem(
+            "energy_phase", "energy_chart", Config(x0=-0.25, v0=0.0), exports.FORCED | {"x0", "v0"}
+        )
+        == "energy-phase_m=2_k=8_c=1_x0=-0.25_v0=0"
+    )
     assert stem("stiffness_elements", "springs_chart", free, {"m"}) == "stiffness-elements_springs"
     assert stem("time_response", "time_chart", Config(m=1 / 3), exports.SYSTEM).startswith(
         "time-response_m=0.3333_"
@@ -108,15 +114,15 @@ def _image_options(at: AppTest) -> list[dict]:
 @pytest.mark.parametrize(
     ("query", "page", "names"),
     [
-        ({"m": "1"}, None, ["time-response_m=1_k=8_c=1"]),
+        ({"m": "1"}, None, ["time-response_m=1_k=8_c=1_x0=0.3_v0=0.5"]),
         (
             {"preset": "beats"},
             "pages/forced_vibration.py",
             [
-                "forced-vibration_m=1_k=1_c=0_P0=0.1_omega=0.9",
-                "forced-vibration_lag_m=1_k=1_c=0_P0=0.1_omega=0.9",
-                "forced-vibration_transmissibility_m=1_k=1_c=0_P0=0.1_omega=0.9",
-                "forced-vibration_base_m=1_k=1_c=0_P0=0.1_omega=0.9",
+                "forced-vibration_m=1_k=1_c=0_x0=0_v0=0_P0=0.1_omega=0.9",
+                "forced-vibration_lag_m=1_k=1_c=0_x0=0_v0=0_P0=0.1_omega=0.9",
+                "forced-vibration_transmissibility_m=1_k=1_c=0_x0=0_v0=0_P0=0.1_omega=0.9",
+                "forced-vibration_base_m=1_k=1_c=0_x0=0_v0=0_P0=0.1_omega=0.9",
             ],
         ),
         ({}, "pages/identify.py", ["identify_decay"]),
@@ -154,3 +160,16 @@ def test_figures_name_local_fonts_only_and_draw_every_sample():
     assert len(spec["data"]) == 5 and all(
         trace["line"]["simplify"] is False for trace in spec["data"]
     )
+
+
+@pytest.mark.parametrize(
+    "page", ["pages/time_response.py", "pages/forced_vibration.py", "pages/energy_phase.py"]
+)
+def test_every_page_of_the_sidebars_motion_offers_its_csv(page):
+    """The pages that draw x(t) of the sidebar's system: the same button, the same header block
+    (:func:`exports.time_series_csv`), the file named after the page and the system."""
+    at = AppTest.from_file(APP, default_timeout=30).run()
+    at.switch_page(str(ROOT / page)).run()
+    assert not at.exception
+    buttons = [b for b in at.get("download_button") if b.proto.label == "Download t, x, v, a as CSV"]
+    assert len(buttons) == 1

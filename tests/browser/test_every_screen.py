@@ -128,8 +128,9 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
     }
     assert sizes["sidebar labels"] and sizes["slider values"], sizes
     assert not any(small.values()), small
-    contrasts = page.evaluate(CONTRAST_JS)
-    assert contrasts and min(contrasts) >= AA_CONTRAST, contrasts
+    contrasts = page.evaluate(CONTRAST_JS)  # of the sliders the page uses (not greyed out)
+    assert bool(contrasts) == bool(entry.controls), contrasts
+    assert min(contrasts, default=AA_CONTRAST) >= AA_CONTRAST, contrasts
 
     assert page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollTop") == 0
     assert in_view(boxes["share"], width, height), boxes

@@ -66,7 +66,7 @@ def test_the_charts_png_is_named_after_the_system_and_reads_as_on_screen(
     with wide_page.expect_download() as download_info:
         chart.locator(".modebar-btn[data-title*='PNG' i]").click()
     download = download_info.value
-    assert download.suggested_filename == "time-response_m=1_k=8_c=1.png"
+    assert download.suggested_filename == "time-response_m=1_k=8_c=1_x0=0.3_v0=0.5.png"
     saved = artifacts_dir / "export-time-response.png"
     download.save_as(saved)
     box = chart.locator(".main-svg").first.bounding_box()
@@ -93,7 +93,7 @@ def test_the_csv_is_named_after_the_system_and_records_it(wide_page, app_url):
     with wide_page.expect_download() as download_info:
         wide_page.get_by_role("button", name="Download t, x, v, a as CSV").click()
     download = download_info.value
-    assert download.suggested_filename == "time-response_m=1_k=8_c=1.csv"
+    assert download.suggested_filename == "time-response_m=1_k=8_c=1_x0=0.3_v0=0.5.csv"
     text = open(download.path(), encoding="utf-8").read()
     table = pd.read_csv(io.StringIO(text), comment="#")
     assert list(table.columns) == ["t (s)", "x (m)", "v (m/s)", "a (m/s^2)"]
