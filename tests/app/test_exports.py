@@ -171,5 +171,7 @@ def test_every_page_of_the_sidebars_motion_offers_its_csv(page):
     at = AppTest.from_file(APP, default_timeout=30).run()
     at.switch_page(str(ROOT / page)).run()
     assert not at.exception
-    buttons = [b for b in at.get("download_button") if b.proto.label == "Download t, x, v, a as CSV"]
+    buttons = [
+        b for b in at.get("download_button") if b.proto.label == "Download t, x, v, a as CSV"
+    ]
     assert len(buttons) == 1

@@ -317,4 +317,4 @@ def test_base_excitation_at_undamped_resonance_has_no_steady_amplitude():
 def test_preset_note_only_on_its_own_page():
     at = start("energy_phase")  # the default Fig. 4.1.1 preset belongs to the time page
     assert not at.info or all("Fig. 4.1.1" not in info.value for info in at.info)
-    assert any("Preset: Paper Fig. 4.1.1" in caption.value for caption in at.caption)
+    assert any("Preset: Fig. 4.1.1: free decay." in caption.value for caption in at.caption)

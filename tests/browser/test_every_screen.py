@@ -69,6 +69,12 @@ CONTRAST_JS = """() => {
 }"""
 
 
+#: The top (px) of each unbreakable piece of the first formula on the page (KaTeX's ``.base``
+#: boxes): more than one top, and the formula is broken over lines.
+EQUATION_LINES_JS = """() => [...document.querySelector('[data-testid=stMain] .katex-html')
+    .querySelectorAll(':scope > .base')].map(part => Math.round(part.getBoundingClientRect().top))"""
+
+
 def box(locator) -> dict[str, float]:
     found = locator.bounding_box()
     assert found is not None, locator
@@ -131,6 +137,10 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
     contrasts = page.evaluate(CONTRAST_JS)  # of the sliders the page uses (not greyed out)
     assert bool(contrasts) == bool(entry.controls), contrasts
     assert min(contrasts, default=AA_CONTRAST) >= AA_CONTRAST, contrasts
+
+    if entry.url_path == "time_response":  # the side column's equation of motion, unbroken
+        tops = page.evaluate(EQUATION_LINES_JS)
+        assert len(set(tops)) == 1, tops
 
     assert page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollTop") == 0
     assert in_view(boxes["share"], width, height), boxes

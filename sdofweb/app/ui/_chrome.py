@@ -127,7 +127,7 @@ def page_header(
                 icon=":material/school:",
             )
         if preset is not None and elsewhere:  # name it, and link to its page
-            st.caption(f"Preset: {preset.title}.", width="content")
+            st.caption(f"Preset: {preset.name}.", width="content")  # short: one row at 16 px
             st.page_link(
                 f"pages/{preset.page}.py",
                 label="Open the page this preset is for",
@@ -147,8 +147,8 @@ def page_header(
 
 def equations_markdown(motion: str, general: str, numeric: str) -> str:
     """The equation of motion and the solution (general form, then with numbers) as Markdown
-    with inline LaTeX: a formula breaks after its = and + signs, so it fits a narrow column or a
-    phone.
+    with inline LaTeX: the equation of motion and the general form each stay on one line, the
+    numbers break after their = and + signs, so it fits a narrow column or a phone.
 
     Parameters
     ----------
@@ -166,9 +166,11 @@ def equations_markdown(motion: str, general: str, numeric: str) -> str:
     """
     general_side = general.removeprefix("x(t) = ")
     numeric_side = numeric.removeprefix("x(t) = ")
+    # Braces make a group KaTeX never breaks: the equation of motion and the general solution
+    # stay whole (a narrow column broke "2ẍ + 1ẋ +" from "8x = 0"); the numbers may break.
     return (
-        f"Equation of motion: ${motion}$  \n"
-        f"Solution, t in s and angles in rad: $x(t) = {general_side} = {numeric_side}$"
+        f"Equation of motion: ${{{motion}}}$  \n"
+        f"Solution, t in s and angles in rad: $x(t) = {{{general_side}}} = {numeric_side}$"
     )
 
 
