@@ -72,7 +72,8 @@ CONTRAST_JS = """() => {
 #: The top (px) of each unbreakable piece of the first formula on the page (KaTeX's ``.base``
 #: boxes): more than one top, and the formula is broken over lines.
 EQUATION_LINES_JS = """() => [...document.querySelector('[data-testid=stMain] .katex-html')
-    .querySelectorAll(':scope > .base')].map(part => Math.round(part.getBoundingClientRect().top))"""
+    .querySelectorAll(':scope > .base')]
+    .map(part => Math.round(part.getBoundingClientRect().top))"""
 
 
 def box(locator) -> dict[str, float]:
