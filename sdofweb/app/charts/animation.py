@@ -295,7 +295,7 @@ def _energy_axis(scale_J: float, lowest: float) -> dict:
     return {"range": [bottom, top], "fixedrange": True, "zeroline": True, **ticks}
 
 
-def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figure:
+def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figure:
     """The mechanism moving with x(t), arrows for v and P on the mass, energy bars and x(t).
 
     Plotly frames run in the browser: play at the playback's speed or a quarter of it, pause, go
