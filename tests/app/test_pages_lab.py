@@ -102,8 +102,9 @@ def test_examples_show_the_cores_identification(identify_page, name):
     metrics = {m.label: m.value for m in at.metric}
     assert metrics["stiffness k = m ωₙ²"] == f"{system.k:.5g} N/m"
     assert result.advice in [i.value for i in at.info]  # which estimate to trust, and why
-    assert "Reveal the true system" in at.expander[0].label
-    assert f"{example.truth['zeta']:.6g}" in at.expander[0].markdown[0].value
+    reveal = [box for box in at.expander if "Reveal the true system" in box.label]
+    assert len(reveal) == 1
+    assert f"{example.truth['zeta']:.6g}" in reveal[0].markdown[0].value
 
 
 def test_crop_detrend_and_cycles_reach_the_core(identify_page):
