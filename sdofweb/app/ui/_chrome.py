@@ -116,7 +116,7 @@ def page_header(
         the session has opened the Guide.
     """
     elsewhere = preset is not None and preset.page != page
-    with st.container(horizontal=True, vertical_alignment="center", gap="medium"):
+    with st.container(horizontal=True, vertical_alignment="center", gap="small"):  # one row
         st.title(title, anchor=False, width="content")
         if badges:
             st.markdown(badges, width="content")
