@@ -156,11 +156,11 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
 
 def test_the_keyboards_focus_is_a_ring_round_the_slider_thumb(screen, app_url):
     _, page = screen
-    open_drawn(page, app_url)
+    open_drawn(page, f"{app_url}/energy_phase")
     page.get_by_role("button", name="Share with the class").focus()
     for _ in range(12):  # past the preset picker to the mass slider
         page.keyboard.press("Tab")
-        if page.evaluate("() => document.activeElement.getAttribute('role')") == "slider":
+        if page.evaluate("() => document.activeElement.type") == "range":  # a slider's input
             break
     label = page.evaluate("() => document.activeElement.getAttribute('aria-label')")
     assert label == "Mass m (kg)"
