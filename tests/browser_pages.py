@@ -12,9 +12,9 @@ DRAWN_JS = """() => document.querySelector('[data-testid=stApp]')
         .every(chart => chart.querySelector('.js-plotly-plot')?._fullData?.length)"""
 
 
-def open_drawn(page, url: str) -> None:
-    """Open ``url`` in the Playwright ``page`` and wait until its title, its widgets and all its
-    charts are drawn."""
+def open_drawn(page, url: str, timeout_ms: float = TIMEOUT_MS) -> None:
+    """Open ``url`` in the Playwright ``page`` and wait (at most ``timeout_ms`` for each step)
+    until its title, its widgets and all its charts are drawn."""
     page.goto(url)
-    page.locator("[data-testid=stMain] h1").first.wait_for(timeout=TIMEOUT_MS)
-    page.wait_for_function(DRAWN_JS, polling=10, timeout=TIMEOUT_MS)
+    page.locator("[data-testid=stMain] h1").first.wait_for(timeout=timeout_ms)
+    page.wait_for_function(DRAWN_JS, polling=10, timeout=timeout_ms)

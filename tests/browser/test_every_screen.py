@@ -33,6 +33,8 @@ CHART_BELOW_THE_FOLD = {
     ("beams", "1366x768"),
 }
 SMALLEST_TEXT_PX = 16.0
+#: Patience for a page load (ms): this module opens every page three times, on a shared machine.
+LOAD_MS = 90_000
 AA_CONTRAST = 4.5
 
 #: Font sizes (px) of what a student reads: sidebar labels, slider values, captions, main text.
@@ -114,7 +116,7 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
     size, page = screen
     width, height = SCREENS[size]
     folder, found = measured
-    open_drawn(page, f"{app_url}/{entry.url_path}")
+    open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
     page.screenshot(path=folder / f"{entry.url_path}-{size}.png")
     boxes = {
         "share": box(page.get_by_role("button", name="Share with the class")),
@@ -156,7 +158,7 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
 
 def test_the_keyboards_focus_is_a_ring_round_the_slider_thumb(screen, app_url):
     _, page = screen
-    open_drawn(page, f"{app_url}/energy_phase")
+    open_drawn(page, f"{app_url}/energy_phase", LOAD_MS)
     page.get_by_role("button", name="Share with the class").focus()
     for _ in range(12):  # past the preset picker to the mass slider
         page.keyboard.press("Tab")
@@ -188,7 +190,7 @@ def test_after_check_the_feedback_and_the_tries_are_in_view(browser, app_url, me
     folder, found = measured
     context = browser.new_context(viewport={"width": 1366, "height": 768})
     page = context.new_page()
-    open_drawn(page, f"{app_url}/exercises")
+    open_drawn(page, f"{app_url}/exercises", LOAD_MS)
     answers = page.get_by_test_id("stForm").get_by_role("textbox")
     for i in range(answers.count()):
         answers.nth(i).fill("1")  # wrong: a hint, and a try counted
@@ -217,7 +219,7 @@ def test_no_page_scrolls_sideways_on_a_phone(browser, app_url, measured):
     page = context.new_page()
     wide = {}
     for entry in shell.PAGES:
-        open_drawn(page, f"{app_url}/{entry.url_path}")
+        open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
         page.screenshot(path=folder / f"{entry.url_path}-{width}x{height}.png")
         scroll = page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollWidth")
         if scroll > width:

@@ -25,6 +25,12 @@ _CHOICE = "_exercise_choice"  # (kind, seed) last shown, for a return to the pag
 _WRITTEN = "_exercise_written"  # the exercise and seed parameters the page last put in the URL
 _PROGRESS = "_exercise_progress"  # (kind, seed) → Progress
 _ICONS = {"right": ":material/check_circle:", "wrong": ":material/cancel:"}
+#: How an answer is checked: in each entry's help (a line under the entries pushed the feedback
+#: and the tries below the fold of a laptop).
+_TOLERANCE = (
+    "A number is right within 1 % of the key (a phase lag within 1 % or 0.5°). A decimal comma "
+    "and a unit after the number are read."
+)
 _PLACEHOLDERS = {
     "rad/s": "e.g. 7.3 or 1.16 Hz",
     "s": "e.g. 0.86 or 860 ms",
@@ -114,11 +120,11 @@ def answer_form(exercise: Exercise) -> Progress:
                 typed.append(column.radio(answer.label, answer.choices, index=None, key=key))
             else:
                 placeholder = _PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
-                typed.append(column.text_input(answer.label, key=key, placeholder=placeholder))
-        st.caption(
-            "A number is right within 1 % of the key (a phase lag within 1 % or 0.5°). A decimal "
-            "comma and a unit after the number are read."
-        )
+                typed.append(
+                    column.text_input(
+                        answer.label, key=key, placeholder=placeholder, help=_TOLERANCE
+                    )
+                )
         if st.form_submit_button("Check my answer", type="primary", key=f"check-{stem}"):
             progress.check(exercise, typed)
     if progress.typed is None:
@@ -132,16 +138,18 @@ def answer_form(exercise: Exercise) -> Progress:
             st.caption(line.note)
     if not progress.solution_open and progress.tries:
         left = TRIES_BEFORE_SOLUTION - progress.tries
-        st.caption(
-            f"Try {progress.tries} of {TRIES_BEFORE_SOLUTION}: the worked solution opens after "
-            f"{left} more, or now if you ask."
-        )
-        st.button(
-            "Show the worked solution",
-            key=f"solution-{stem}",
-            on_click=progress.ask_for_solution,
-            icon=":material/lightbulb:",
-        )
+        with st.container(horizontal=True, vertical_alignment="center"):  # one row: in view
+            st.button(
+                "Show the worked solution",
+                key=f"solution-{stem}",
+                on_click=progress.ask_for_solution,
+                icon=":material/lightbulb:",
+            )
+            st.caption(
+                f"Try {progress.tries} of {TRIES_BEFORE_SOLUTION}: the worked solution opens "
+                f"after {left} more, or now if you ask.",
+                width="content",
+            )
     return progress
 
 
