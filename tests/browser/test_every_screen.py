@@ -33,6 +33,8 @@ CHART_BELOW_THE_FOLD = {
     ("beams", "1366x768"),
 }
 SMALLEST_TEXT_PX = 16.0
+#: Patience for a page load (ms): this module opens every page three times, on a shared machine.
+LOAD_MS = 90_000
 AA_CONTRAST = 4.5
 
 #: Font sizes (px) of what a student reads: sidebar labels, slider values, captions, main text.
@@ -67,6 +69,13 @@ CONTRAST_JS = """() => {
             return (hi + 0.05) / (lo + 0.05);
         });
 }"""
+
+
+#: The top (px) of each unbreakable piece of the first formula on the page (KaTeX's ``.base``
+#: boxes): more than one top, and the formula is broken over lines.
+EQUATION_LINES_JS = """() => [...document.querySelector('[data-testid=stMain] .katex-html')
+    .querySelectorAll(':scope > .base')]
+    .map(part => Math.round(part.getBoundingClientRect().top))"""
 
 
 def box(locator) -> dict[str, float]:
@@ -107,7 +116,7 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
     size, page = screen
     width, height = SCREENS[size]
     folder, found = measured
-    open_drawn(page, f"{app_url}/{entry.url_path}")
+    open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
     page.screenshot(path=folder / f"{entry.url_path}-{size}.png")
     boxes = {
         "share": box(page.get_by_role("button", name="Share with the class")),
@@ -128,8 +137,13 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
     }
     assert sizes["sidebar labels"] and sizes["slider values"], sizes
     assert not any(small.values()), small
-    contrasts = page.evaluate(CONTRAST_JS)
-    assert contrasts and min(contrasts) >= AA_CONTRAST, contrasts
+    contrasts = page.evaluate(CONTRAST_JS)  # of the sliders the page uses (not greyed out)
+    assert bool(contrasts) == bool(entry.controls), contrasts
+    assert min(contrasts, default=AA_CONTRAST) >= AA_CONTRAST, contrasts
+
+    if entry.url_path == "time_response":  # the side column's equation of motion, unbroken
+        tops = page.evaluate(EQUATION_LINES_JS)
+        assert len(set(tops)) == 1, tops
 
     assert page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollTop") == 0
     assert in_view(boxes["share"], width, height), boxes
@@ -144,11 +158,11 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
 
 def test_the_keyboards_focus_is_a_ring_round_the_slider_thumb(screen, app_url):
     _, page = screen
-    open_drawn(page, app_url)
+    open_drawn(page, f"{app_url}/energy_phase", LOAD_MS)
     page.get_by_role("button", name="Share with the class").focus()
     for _ in range(12):  # past the preset picker to the mass slider
         page.keyboard.press("Tab")
-        if page.evaluate("() => document.activeElement.getAttribute('role')") == "slider":
+        if page.evaluate("() => document.activeElement.type") == "range":  # a slider's input
             break
     label = page.evaluate("() => document.activeElement.getAttribute('aria-label')")
     assert label == "Mass m (kg)"
@@ -176,7 +190,7 @@ def test_after_check_the_feedback_and_the_tries_are_in_view(browser, app_url, me
     folder, found = measured
     context = browser.new_context(viewport={"width": 1366, "height": 768})
     page = context.new_page()
-    open_drawn(page, f"{app_url}/exercises")
+    open_drawn(page, f"{app_url}/exercises", LOAD_MS)
     answers = page.get_by_test_id("stForm").get_by_role("textbox")
     for i in range(answers.count()):
         answers.nth(i).fill("1")  # wrong: a hint, and a try counted
@@ -205,7 +219,7 @@ def test_no_page_scrolls_sideways_on_a_phone(browser, app_url, measured):
     page = context.new_page()
     wide = {}
     for entry in shell.PAGES:
-        open_drawn(page, f"{app_url}/{entry.url_path}")
+        open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
         page.screenshot(path=folder / f"{entry.url_path}-{width}x{height}.png")
         scroll = page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollWidth")
         if scroll > width:

@@ -107,10 +107,14 @@ def answer_form(exercise: Exercise) -> Progress:
             if answer.choices:
                 typed.append(column.radio(answer.label, answer.choices, index=None, key=key))
             else:
-                typed.append(
-                    column.text_input(answer.label, key=key, placeholder=answer.placeholder)
+                typed.append(  # how precisely to work in each entry's help: a line under the
+                    column.text_input(  # entries pushed the feedback below a laptop's fold
+                        answer.label,
+                        key=key,
+                        placeholder=answer.placeholder,
+                        help=precision_text(exercise),
+                    )
                 )
-        st.caption(precision_text(exercise))
         if st.form_submit_button("Check my answer", type="primary", key=f"check-{stem}"):
             progress.check(exercise, typed)
     if progress.typed is None:
@@ -127,16 +131,18 @@ def answer_form(exercise: Exercise) -> Progress:
         st.caption("Not counted as a try: a check counts once every box holds a number.")
     if not progress.solution_open and progress.tries:
         left = TRIES_BEFORE_SOLUTION - progress.tries
-        st.caption(
-            f"Try {progress.tries} of {TRIES_BEFORE_SOLUTION}: the worked solution opens after "
-            f"{left} more, or now if you ask."
-        )
-        st.button(
-            "Show the worked solution",
-            key=f"solution-{stem}",
-            on_click=progress.ask_for_solution,
-            icon=":material/lightbulb:",
-        )
+        with st.container(horizontal=True, vertical_alignment="center"):  # one row: in view
+            st.button(
+                "Show the worked solution",
+                key=f"solution-{stem}",
+                on_click=progress.ask_for_solution,
+                icon=":material/lightbulb:",
+            )
+            st.caption(
+                f"Try {progress.tries} of {TRIES_BEFORE_SOLUTION}: the worked solution opens "
+                f"after {left} more, or now if you ask.",
+                width="content",
+            )
     return progress
 
 
