@@ -385,6 +385,9 @@ class Animation:
         A finer sampling of the same motion over the animated window, for the x(t) plot.
     drawing : Drawing
         Scale and posture of the drawn mechanism.
+    held_energy : float
+        Potential energy in J of the mass held still at x = 1 m (the energy bars while the mass
+        is dragged show this times x²).
     """
 
     playback: Playback
@@ -393,6 +396,7 @@ class Animation:
     force: np.ndarray
     curve: Response
     drawing: Drawing
+    held_energy: float
 
 
 #: Samples of the x(t) curve drawn under the animation.
@@ -444,4 +448,5 @@ def animate(
     deflection = None if g is None else elements.static_deflection(osc.m, osc.k, g)
     force = P0 * np.sin(omega * plan.times)
     drawing = drawing_for(curve.x, deflection)
-    return Animation(plan, keyframes, balance, force, curve, drawing)
+    held = energy.energy_balance(osc, t=np.zeros(1), x0=1.0, v0=0.0).potential[0]
+    return Animation(plan, keyframes, balance, force, curve, drawing, float(held))

@@ -118,6 +118,39 @@ class Quantity:
         """
         return math.isfinite(value) and self.minimum <= value <= self.maximum
 
+    def on_step(self, value: float) -> float:
+        """``value`` moved onto the control's own grid, as a slider set by hand would give it.
+
+        A value set by pointing (a drag, a ruler tick at ``-0.5 + 0.05 · 14``) lands between the
+        slider's steps, or a float's width beside one (0.20000000000000007); this returns the
+        nearest multiple of :attr:`step` within [minimum, maximum], written as its decimal
+        (0.2). A logarithmic quantity keeps its value, clipped to the range: its slider offers
+        any value of the exact entry.
+
+        Parameters
+        ----------
+        value : float
+            A finite value in the quantity's unit.
+
+        Returns
+        -------
+        float
+            The nearest multiple of ``step``, clipped to [minimum, maximum], rounded to the
+            decimals of ``step``.
+
+        Raises
+        ------
+        ValueError
+            If ``value`` is not a finite number.
+        """
+        value = _checks.finite(self.name, value)
+        kept = min(max(value, self.minimum), self.maximum)
+        if self.log_scale:
+            return kept
+        decimals = next(d for d in range(16) if round(self.step, d) == self.step)
+        stepped = round(round(kept / self.step) * self.step, decimals)
+        return min(max(stepped, self.minimum), self.maximum)
+
 
 #: Every numeric sidebar quantity, by URL name, in sidebar order.
 QUANTITIES: dict[str, Quantity] = {

@@ -29,6 +29,7 @@ __all__ = [
     "MOVING_TRACES",
     "RULER_NAME",
     "animation_figure",
+    "handles",
     "slider_times",
 ]
 
@@ -293,6 +294,64 @@ def _energy_axis(scale_J: float, lowest: float) -> dict:
     else:
         ticks = {"tickvals": [0.0], "ticktext": ["0"]}
     return {"range": [bottom, top], "fixedrange": True, "zeroline": True, **ticks}
+
+
+def handles(animation: mech.Animation, forced: bool) -> dict:
+    """What the page's script needs to let the mass be dragged and the clock be read.
+
+    Every moving part is an affine function of the displacement x held (in plot coordinates
+    along the motion): the mass's base, the spring's vertex spacing and the arrows' start (the
+    mass's centre), each given as ``[value at x = 0, change per m]`` from :class:`Drawing`
+    itself, so that the script adds no geometry of its own. Held still, the energy bars show
+    ½kx² alone, ``held_energy`` thousandths of the largest energy per m².
+
+    Parameters
+    ----------
+    animation : Animation
+        From :func:`sdofweb.app.mechanism.animate`.
+    forced : bool
+        Whether a force arrow is drawn (the fourth moving trace).
+
+    Returns
+    -------
+    dict
+        JSON numbers: the plot axis the motion runs along, the affine maps, the reach of the
+        drag (± the drawing's scale, in m), the box of the lane the mass slides in, the moving
+        traces' indices, the keyframe step and speed (the clock), and the start x₀ in m.
+    """
+    drawing, plan = animation.drawing, animation.playback
+    posture = _Posture(drawing)
+    d, scale = posture.direction, drawing.scale
+
+    def affine(method) -> list[float]:
+        at_zero, at_scale = (d * float(method(np.array([x]))[0]) for x in (0.0, scale))
+        return [at_zero, (at_scale - at_zero) / scale]
+
+    face = affine(drawing.face)
+    far_face = d * float(drawing.face(np.array([drawing.sign * scale]))[0])
+    near_face = d * float(drawing.face(np.array([-drawing.sign * scale]))[0])
+    block = d * mech.BLOCK_LENGTH
+    lane = sorted([near_face, far_face, near_face + block, far_face + block])
+    names = [name for name in MOVING_TRACES if forced or name != "force arrow"]
+    scale_J = animation.balance.scale
+    return {
+        "along": posture.along_key,
+        "face": face,
+        "block": block,
+        "spacing": affine(drawing.spring_spacing),
+        "centre": affine(drawing.centre),
+        "reach": scale,
+        "lane_along": [lane[0], lane[-1]],
+        "lane_across": [-0.5 * mech.BLOCK_WIDTH, 0.5 * mech.BLOCK_WIDTH],
+        "line_across": [mech.RULER_ACROSS - 0.2, 0.5 * mech.BLOCK_WIDTH + 0.2],
+        "traces": {name: index for index, name in enumerate(names)},
+        "held_energy": animation.held_energy / scale_J * ENERGY_UNITS if scale_J > 0 else 0.0,
+        "step": plan.step,
+        "speed": plan.speed,
+        "count": plan.count,
+        "decimals": _time_decimals(plan.step),
+        "x0": float(animation.keyframes.x[0]),
+    }
 
 
 def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figure:
@@ -587,6 +646,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
         modebar={"remove": ["zoom", "pan", "zoomin", "zoomout", "autoscale", "resetscale"]},
         barmode="overlay",
         bargap=0.15,
+        meta={"apparatus": handles(animation, forced)},
     )
     layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=30, r=30)
     return base.figure(traces, layout, frames)

@@ -28,6 +28,7 @@ __all__ = [
     "forced",
     "frequency_response",
     "hanging",
+    "hanging_hidden",
     "phase_lag",
     "phase_portrait",
     "roots",
@@ -395,15 +396,16 @@ def phase_portrait(x0: float, v0: float, osc: Oscillator, *, forced: bool) -> st
     return f"{start}, {shape}."
 
 
-def animation(animation: mechanism.Animation, omega_n: float) -> str:
+def animation(animation: mechanism.Animation, omega_n: float | None) -> str:
     """Caption of the animated mass-spring-damper.
 
     Parameters
     ----------
     animation : Animation
         From :func:`sdofweb.app.mechanism.animate`.
-    omega_n : float
-        Natural frequency in rad/s.
+    omega_n : float or None
+        Natural frequency in rad/s; None leaves it out (a mystery system's, which the class is
+        to measure).
 
     Returns
     -------
@@ -412,9 +414,10 @@ def animation(animation: mechanism.Animation, omega_n: float) -> str:
     """
     x, plan, balance = animation.curve.x, animation.playback, animation.balance
     speed = "real time" if plan.speed == 1.0 else f"{_n(plan.speed)}× real time (slow motion)"
+    frequency = "" if omega_n is None else f", natural frequency ωn = {_n(omega_n)} rad/s"
     return (
         f"The mass moving between {_n(float(np.min(x)))} m and {_n(float(np.max(x)))} m over "
-        f"0 to {_n(plan.end)} s, natural frequency ωn = {_n(omega_n)} rad/s, played at {speed}. "
+        f"0 to {_n(plan.end)} s{frequency}, played at {speed}. "
         f"At the end: kinetic {_n(float(balance.kinetic[-1]))} J, potential "
         f"{_n(float(balance.potential[-1]))} J, dissipated {_n(float(balance.dissipated[-1]))} J, "
         f"put in by the force {_n(float(balance.input_work[-1]))} J (E₀ = {_n(balance.initial)} J)."
@@ -456,7 +459,10 @@ def animation_notes(animation: mechanism.Animation, duration: float) -> str:
         )
     return (
         f"Drawn to scale along the motion: the ruler spans ±{_n(drawing.scale)} m about the "
-        f"equilibrium; click one of its ticks to start the mass there (x₀). {arrows} The bars "
+        f"equilibrium; drag the mass and let go to start it there from rest (x₀ on the "
+        f"slider's step, v₀ = 0), or click a tick to start there. The stopwatch runs on the "
+        f"animation's clock, and the dashed reference line, dragged along the motion, reads on "
+        f"the ruler's scale. {arrows} The bars "
         f"are the kinetic and potential energy, the energy the damper has dissipated and the work "
         f"the force has put in, all from the exact solution. Keyframes every {_n(plan.step)} s, "
         f"blended smoothly in between.{cut}"
@@ -486,4 +492,25 @@ def hanging(osc: Oscillator, g: float) -> str:
         f"there. Gravity shifts the equilibrium but not the frequency: the spring's extra pull "
         f"kΔ cancels the weight mg, so m x″ + c x′ + k x = P(t) as before, and "
         f"ωn = √(g/Δ) = √(k/m) = {_n(omega_n)} rad/s."
+    )
+
+
+def hanging_hidden(g: float) -> str:
+    """The hung mass of a system whose m or k is hidden: what gravity gives to measure.
+
+    Parameters
+    ----------
+    g : float
+        Acceleration of gravity in m/s².
+
+    Returns
+    -------
+    str
+        That the mass rests Δ = mg/k lower, and how Δ and g give ωn, without their numbers.
+    """
+    return (
+        f"Hung under gravity g = {_n(g)} m/s², the mass rests Δ = mg/k below the unstretched "
+        "spring's end (the dashed Δ), and x is measured (upward) from there. Gravity shifts the "
+        "equilibrium but not the frequency: measure Δ and the period, and check ωn = √(g/Δ) = "
+        "2π/Tn on another world."
     )

@@ -8,6 +8,7 @@ Each job has a module of its own; this package re-exports what the pages use:
 - ``_figures``: drawing a chart, and the figures shared between sessions;
 - ``_downloads``: the names of a page's files, its CSV;
 - ``_process``: what a server process does for all its sessions (memory, imports);
+- ``apparatus``: the animation's handles (the mass dragged, a stopwatch, a reference line);
 - ``shell``: the page list, the navigation, how a page starts;
 - ``share``, ``exercise``, ``lab``, ``models``: the share dialog and the pieces of some pages.
 
@@ -26,7 +27,7 @@ from sdofweb.app.ui._chrome import (
     regime_badges,
 )
 from sdofweb.app.ui._downloads import CHART_CONFIG, csv_download, download_stem
-from sdofweb.app.ui._figures import FIGURES, chart, clicked_start, shared_figure
+from sdofweb.app.ui._figures import FIGURES, chart, shared_figure
 from sdofweb.app.ui._process import (
     PAGE_LIBRARIES,
     RELEASE_INTERVAL_S,
@@ -43,6 +44,7 @@ from sdofweb.app.ui._sidebar import (
     sidebar_stale,
     sync_url,
 )
+from sdofweb.app.ui.apparatus import clicked_start
 
 __all__ = [
     "CHART_CONFIG",

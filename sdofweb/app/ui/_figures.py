@@ -4,17 +4,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable
 
-import numpy as np
 import streamlit as st
 
 from sdofweb.app.charts.cache import FigureCache
 from sdofweb.app.ui._downloads import _IMAGE_OPTIONS, CHART_CONFIG, download_stem
-from sdofweb.app.ui._sidebar import send_to_sidebar
 
 __all__ = [
     "FIGURES",
     "chart",
-    "clicked_start",
     "shared_figure",
 ]
 
@@ -76,29 +73,3 @@ def chart(figure, *, key: str, caption: str, on_select=None) -> None:
             figure, key=key, config=config, on_select=on_select, selection_mode="points"
         )
     st.caption(caption)
-
-
-def clicked_start(key: str):
-    """An ``on_select`` callback for the chart ``key``: a clicked ruler tick becomes x₀.
-
-    The ruler's ticks are the chart's only points with ``customdata``, which holds the tick's
-    displacement in m; a click elsewhere is ignored.
-
-    Parameters
-    ----------
-    key : str
-        The chart's Streamlit key.
-
-    Returns
-    -------
-    callable
-        The callback, which loads the clicked displacement into the sidebar's x₀.
-    """
-
-    def set_start() -> None:
-        points = st.session_state[key].selection.points
-        ticks = [point["customdata"] for point in points if point.get("customdata") is not None]
-        if ticks:
-            send_to_sidebar(x0=float(np.ravel(ticks[-1])[0]))
-
-    return set_start

@@ -2,6 +2,7 @@
 meet a widget's key)."""
 
 __all__ = [
+    "AUTOPLAY",
     "GUIDE_SEEN",
     "IGNORED",
     "LAST_PAGE",
@@ -22,3 +23,4 @@ LAST_PAGE = "_sdofweb_last_page"
 PAGE = "_sdofweb_page"  # the URL path of the page shown (for the names of downloads)
 PAGE_USES = "_sdofweb_page_uses"  # the sidebar controls it uses
 SIDEBAR_STALE = "_sdofweb_sidebar_stale"
+AUTOPLAY = "_sdofweb_autoplay"  # the animation plays from the x0 just set by pointing (a token)
