@@ -1,0 +1,212 @@
+"""The animation as an apparatus, in Chromium: the mass dragged by a mouse and by a finger, a
+stopwatch timing the default system, the reference line, two systems played together.
+
+Positions are read from what is drawn (bounding boxes of the mass, the ruler's ticks, the
+reference line), never from the script's own numbers; the period is checked against the exact
+damped period 2π/ωd of Fig. 4.1.1 (m = 2 kg, k = 8 N/m, c = 1 N·s/m), worked by hand.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import pytest
+from playwright.sync_api import expect
+
+PLOT = "[data-testid=stPlotlyChart] .js-plotly-plot"
+MASS = f"{PLOT} g.barlayer g.trace path"
+
+#: Centres in CSS px of the first chart's ruler ticks, with the displacement each stands for (m).
+TICKS_JS = """() => {
+    const gd = document.querySelector('PLOT');
+    const k = gd._fullData.findIndex(t => t.name === 'ruler');
+    const layer = [...gd.querySelectorAll('g.scatterlayer g.trace')]
+        .find(g => g.__data__ && g.__data__[0] && g.__data__[0].trace.index === k);
+    return [...layer.querySelectorAll('path.point')].map((p, i) => {
+        const box = p.getBoundingClientRect();
+        return [box.x + box.width / 2, box.y + box.height / 2, gd._fullData[k].customdata[i]];
+    });
+}""".replace("PLOT", PLOT)
+
+#: The clock texts of every animation chart on the page.
+CLOCKS_JS = f"""() => [...document.querySelectorAll('{PLOT}')].map(gd =>
+    [...gd.querySelectorAll('g.textpoint text')].map(t => t.textContent)
+        .find(t => t.startsWith('t = ')))"""
+
+#: Resolves at the next time the mass's face (its left edge) crosses the reference line's
+#: centre moving right, watched on every animation frame.
+NEXT_CROSSING_JS = f"""() => new Promise(resolve => {{
+    const line = document.querySelector('.sdof-line').getBoundingClientRect();
+    const at = line.left + line.width / 2;
+    let before = null;
+    function tick() {{
+        const face = document.querySelector('{MASS}').getBoundingClientRect().left;
+        if (before !== null && before < at && face >= at) resolve(face);
+        else {{ before = face; requestAnimationFrame(tick); }}
+    }}
+    requestAnimationFrame(tick);
+}})"""
+
+#: The exact damped period of the default system: ωd = √(k/m) √(1 − ζ²), ζ = c / (2√(km)) = 1/8.
+DAMPED_PERIOD = 2.0 * math.pi / (2.0 * math.sqrt(1.0 - 1.0 / 64.0))
+
+
+def open_animation(page, url: str) -> None:
+    page.goto(url)
+    expect(page.get_by_test_id("stApp")).to_have_attribute(
+        "data-test-script-state", "notRunning", timeout=60_000
+    )
+    page.wait_for_selector(".sdof-lane", state="attached", timeout=60_000)
+    page.wait_for_function(
+        f"document.querySelector('{MASS}')", polling=10, timeout=60_000
+    )
+    page.locator(PLOT).first.scroll_into_view_if_needed()
+
+
+def metres_per_px(page) -> tuple[float, float]:
+    """The ruler's scale: (px of x = 0, metres per px), from its end ticks' bounding boxes."""
+    ticks = page.evaluate(TICKS_JS)
+    (x_low, _, low), (x_high, _, high) = ticks[0], ticks[-1]
+    per_px = (high - low) / (x_high - x_low)
+    return x_low - low / per_px, per_px
+
+
+def url_value(page, name: str) -> str:
+    return page.evaluate(f"new URLSearchParams(location.search).get('{name}')")
+
+
+def clock(page) -> float:
+    return float(page.evaluate(CLOCKS_JS)[0].removeprefix("t = ").removesuffix(" s"))
+
+
+def assert_started_at(page, x0_text: str, zero_px: float, per_px: float) -> None:
+    """The sidebar's x₀ is on its 0.001 m step, and the mass then moves off without Play."""
+    assert re.fullmatch(r"-?\d+(\.\d{1,3})?", x0_text), x0_text  # on the slider's step
+    assert url_value(page, "v0") == "0"  # held still, then let go
+    page.wait_for_function(
+        f"""() => {{
+            const t = ({CLOCKS_JS})()[0];
+            return t && parseFloat(t.slice(4)) >= 0.5;
+        }}""",
+        polling=10,
+        timeout=60_000,
+    )
+    assert clock(page) >= 0.5  # the motion started by itself
+
+
+def test_dragging_the_mass_with_a_mouse_sets_x0_and_lets_it_go(page, app_url):
+    open_animation(page, f"{app_url}/animation")
+    zero_px, per_px = metres_per_px(page)
+    mass = page.locator(MASS).first.bounding_box()
+    # At t = 0 the face is at x0 = 0.3 m on the ruler.
+    assert (mass["x"] - zero_px) * per_px == pytest.approx(0.3, abs=0.01)
+    grab_x, grab_y = mass["x"] + mass["width"] / 2, mass["y"] + mass["height"] / 2
+    page.mouse.move(grab_x, grab_y)
+    page.mouse.down()
+    dx = -round(0.42 / per_px)  # 0.42 m to the left: to x ≈ −0.12 m
+    page.mouse.move(grab_x + dx, grab_y, steps=12)
+    held = page.locator(MASS).first.bounding_box()
+    expected = 0.3 + dx * per_px
+    assert (held["x"] - zero_px) * per_px == pytest.approx(expected, abs=0.01)  # it follows
+    page.mouse.up()
+    page.wait_for_function(
+        "new URLSearchParams(location.search).get('x0') !== '0.3'", polling=10, timeout=60_000
+    )
+    x0_text = url_value(page, "x0")
+    assert float(x0_text) == pytest.approx(expected, abs=0.008)  # within a px of the drag
+    assert_started_at(page, x0_text, zero_px, per_px)
+
+
+def test_dragging_the_mass_with_a_finger_on_a_phone(phone_page, app_url, artifacts_dir):
+    page = phone_page
+    open_animation(page, f"{app_url}/animation")
+    zero_px, per_px = metres_per_px(page)
+    mass = page.locator(MASS).first.bounding_box()
+    start = (mass["x"] + mass["width"] / 2, mass["y"] + mass["height"] / 2)
+    dx = -round(0.5 / per_px)
+    cdp = page.context.new_cdp_session(page)
+
+    def touch(kind: str, x: float, y: float) -> None:
+        points = [] if kind == "touchEnd" else [{"x": x, "y": y, "id": 1}]
+        cdp.send("Input.dispatchTouchEvent", {"type": kind, "touchPoints": points})
+
+    touch("touchStart", *start)
+    for i in range(1, 13):
+        touch("touchMove", start[0] + dx * i / 12, start[1])
+        page.wait_for_timeout(16)
+    page.screenshot(path=artifacts_dir / "phone-animation-held.png")
+    touch("touchEnd", start[0] + dx, start[1])
+    page.wait_for_function(
+        "new URLSearchParams(location.search).get('x0') !== '0.3'", polling=10, timeout=60_000
+    )
+    x0_text = url_value(page, "x0")
+    assert float(x0_text) == pytest.approx(0.3 + dx * per_px, abs=2.5 * per_px)
+    assert_started_at(page, x0_text, zero_px, per_px)
+
+
+def test_a_ruler_click_lands_on_the_step_and_plays(page, app_url):
+    open_animation(page, f"{app_url}/animation")
+    x, y, value = page.evaluate(TICKS_JS)[14]
+    assert value == pytest.approx(0.2, abs=1e-12) and value != 0.2  # 0.20000000000000007
+    page.mouse.click(x, y)
+    page.wait_for_function(
+        "new URLSearchParams(location.search).get('x0') === '0.2'", polling=10, timeout=60_000
+    )
+    page.wait_for_function(
+        f"() => parseFloat(({CLOCKS_JS})()[0].slice(4)) >= 0.5", polling=10, timeout=60_000
+    )
+
+
+def test_the_stopwatch_measures_the_damped_period(page, app_url):
+    open_animation(page, f"{app_url}/animation")
+    page.get_by_text("▶ play (1×)").click()
+    start = page.get_by_role("button", name="Start")
+    page.evaluate(NEXT_CROSSING_JS)
+    start.click()
+    for _ in range(2):  # two periods: the face crosses x = 0 moving right once per period
+        page.evaluate(NEXT_CROSSING_JS)
+    page.get_by_role("button", name="Stop").click()
+    measured = float(page.locator(".sdof-tools").get_attribute("data-seconds"))
+    assert measured / 2.0 == pytest.approx(DAMPED_PERIOD, rel=0.02)  # 3.166 s
+
+
+def test_the_reference_line_reads_on_the_ruler(page, app_url):
+    open_animation(page, f"{app_url}/animation")
+    zero_px, per_px = metres_per_px(page)
+    line = page.locator(".sdof-line").first.bounding_box()
+    centre = line["x"] + line["width"] / 2
+    assert (centre - zero_px) * per_px == pytest.approx(0.0, abs=0.01)  # starts at x = 0
+    page.mouse.move(centre, line["y"] + line["height"] / 2)
+    page.mouse.down()
+    page.mouse.move(centre + round(-0.25 / per_px), line["y"] + line["height"] / 2, steps=8)
+    page.mouse.up()
+    moved = page.locator(".sdof-line").first.bounding_box()
+    at = (moved["x"] + moved["width"] / 2 - zero_px) * per_px
+    assert at == pytest.approx(-0.25, abs=0.01)
+    label = float(page.locator(".sdof-line span").first.text_content().removesuffix(" m"))
+    assert label == pytest.approx(at, abs=0.01)
+
+
+def test_two_systems_play_together_each_with_its_energy_bars(page, app_url):
+    open_animation(page, f"{app_url}/animation")
+    page.get_by_text("Compare · mystery system").click()
+    page.get_by_text("A second system beside it").click()
+    page.wait_for_function(f"document.querySelectorAll('{PLOT}').length === 2", timeout=60_000)
+    expect(page.get_by_test_id("stApp")).to_have_attribute(
+        "data-test-script-state", "notRunning", timeout=60_000
+    )
+    page.keyboard.press("Escape")
+    page.wait_for_timeout(500)
+    charts = page.locator(PLOT)
+    boxes = [charts.nth(i).bounding_box() for i in range(2)]
+    assert boxes[0]["x"] + boxes[0]["width"] <= boxes[1]["x"] + 1  # side by side
+    bars = page.evaluate(
+        f"""() => [...document.querySelectorAll('{PLOT}')].map(gd =>
+            gd._fullData.filter(t => t.name === 'energy').map(t => t.x.length))"""
+    )
+    assert bars == [[4], [4]]
+    page.get_by_text("▶ play (1×)").first.click()
+    page.wait_for_timeout(1500)
+    clocks = [float(t.removeprefix("t = ").removesuffix(" s")) for t in page.evaluate(CLOCKS_JS)]
+    assert clocks[0] >= 0.8 and clocks[1] == pytest.approx(clocks[0], abs=0.15), clocks
