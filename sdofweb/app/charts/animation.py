@@ -47,6 +47,9 @@ MAX_SLIDER_STEPS = 40
 #: Margins in px: the toolbar above the plots, then below them the time axis, buttons and slider.
 MARGIN_TOP, MARGIN_BOTTOM = 24, 160
 _BUTTONS_BELOW, _SLIDER_BELOW = 56, 98  # px from the plots' bottom to the buttons and the slider
+#: Side margins in px: x(t)'s tick labels and title on the left, the energy axis's on the right,
+#: both outside the plots (inside, they sat on the curve and under the E₀ line).
+MARGIN_LEFT, MARGIN_RIGHT = 52, 66
 _DECIMALS = 4  # drawing units to 1e-4 of the scale: far below a pixel
 _INK = COLOURS["family"]
 DIMENSION_ACROSS = -2.1  # hung: the static deflection's dimension line, left of the ruler
@@ -579,13 +582,14 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
             fixedrange=True,
             tickfont={"size": FONT_SIZE - 5},
             tickangle=-90,
+            tickmode="array",
+            tickvals=list(ENERGY_LABELS),
         ),
         yaxis3=base.axis(
             "energy (J)",
             domain=energy_domain[1],
             anchor="x3",
             side="right",
-            ticklabelposition="inside",
             automargin=False,
             **_energy_axis(scale_J, float(energies.min(initial=0.0))),
         ),
@@ -599,7 +603,6 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
             zeroline=True,
             range=[-1.15 * x_extent, 1.15 * x_extent],
             exponentformat="power",
-            ticklabelposition="inside",
             automargin=False,
         ),
         shapes=[
@@ -648,5 +651,5 @@ def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figu
         bargap=0.15,
         meta={"apparatus": handles(animation, forced)},
     )
-    layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=30, r=30)
+    layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=MARGIN_LEFT, r=MARGIN_RIGHT)
     return base.figure(traces, layout, frames)
