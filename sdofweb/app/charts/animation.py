@@ -49,7 +49,7 @@ MARGIN_TOP, MARGIN_BOTTOM = 24, 160
 _BUTTONS_BELOW, _SLIDER_BELOW = 56, 98  # px from the plots' bottom to the buttons and the slider
 #: Side margins in px: x(t)'s tick labels and title on the left, the energy axis's on the right,
 #: both outside the plots (inside, they sat on the curve and under the E₀ line).
-MARGIN_LEFT, MARGIN_RIGHT = 52, 66
+MARGIN_LEFT, MARGIN_RIGHT = 46, 66
 _DECIMALS = 4  # drawing units to 1e-4 of the scale: far below a pixel
 _INK = COLOURS["family"]
 DIMENSION_ACROSS = -2.1  # hung: the static deflection's dimension line, left of the ruler
