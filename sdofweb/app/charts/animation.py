@@ -29,6 +29,7 @@ __all__ = [
     "MOVING_TRACES",
     "RULER_NAME",
     "animation_figure",
+    "handles",
     "slider_times",
 ]
 
@@ -46,6 +47,9 @@ MAX_SLIDER_STEPS = 40
 #: Margins in px: the toolbar above the plots, then below them the time axis, buttons and slider.
 MARGIN_TOP, MARGIN_BOTTOM = 24, 160
 _BUTTONS_BELOW, _SLIDER_BELOW = 56, 98  # px from the plots' bottom to the buttons and the slider
+#: Side margins in px: x(t)'s tick labels and title on the left, the energy axis's on the right,
+#: both outside the plots (inside, they sat on the curve and under the E₀ line).
+MARGIN_LEFT, MARGIN_RIGHT = 46, 66
 _DECIMALS = 4  # drawing units to 1e-4 of the scale: far below a pixel
 _INK = COLOURS["family"]
 DIMENSION_ACROSS = -2.1  # hung: the static deflection's dimension line, left of the ruler
@@ -295,6 +299,64 @@ def _energy_axis(scale_J: float, lowest: float) -> dict:
     return {"range": [bottom, top], "fixedrange": True, "zeroline": True, **ticks}
 
 
+def handles(animation: mech.Animation, forced: bool) -> dict:
+    """What the page's script needs to let the mass be dragged and the clock be read.
+
+    Every moving part is an affine function of the displacement x held (in plot coordinates
+    along the motion): the mass's base, the spring's vertex spacing and the arrows' start (the
+    mass's centre), each given as ``[value at x = 0, change per m]`` from :class:`Drawing`
+    itself, so that the script adds no geometry of its own. Held still, the energy bars show
+    ½kx² alone, ``held_energy`` thousandths of the largest energy per m².
+
+    Parameters
+    ----------
+    animation : Animation
+        From :func:`sdofweb.app.mechanism.animate`.
+    forced : bool
+        Whether a force arrow is drawn (the fourth moving trace).
+
+    Returns
+    -------
+    dict
+        JSON numbers: the plot axis the motion runs along, the affine maps, the reach of the
+        drag (± the drawing's scale, in m), the box of the lane the mass slides in, the moving
+        traces' indices, the keyframe step and speed (the clock), and the start x₀ in m.
+    """
+    drawing, plan = animation.drawing, animation.playback
+    posture = _Posture(drawing)
+    d, scale = posture.direction, drawing.scale
+
+    def affine(method) -> list[float]:
+        at_zero, at_scale = (d * float(method(np.array([x]))[0]) for x in (0.0, scale))
+        return [at_zero, (at_scale - at_zero) / scale]
+
+    face = affine(drawing.face)
+    far_face = d * float(drawing.face(np.array([drawing.sign * scale]))[0])
+    near_face = d * float(drawing.face(np.array([-drawing.sign * scale]))[0])
+    block = d * mech.BLOCK_LENGTH
+    lane = sorted([near_face, far_face, near_face + block, far_face + block])
+    names = [name for name in MOVING_TRACES if forced or name != "force arrow"]
+    scale_J = animation.balance.scale
+    return {
+        "along": posture.along_key,
+        "face": face,
+        "block": block,
+        "spacing": affine(drawing.spring_spacing),
+        "centre": affine(drawing.centre),
+        "reach": scale,
+        "lane_along": [lane[0], lane[-1]],
+        "lane_across": [-0.5 * mech.BLOCK_WIDTH, 0.5 * mech.BLOCK_WIDTH],
+        "line_across": [mech.RULER_ACROSS - 0.2, 0.5 * mech.BLOCK_WIDTH + 0.2],
+        "traces": {name: index for index, name in enumerate(names)},
+        "held_energy": animation.held_energy / scale_J * ENERGY_UNITS if scale_J > 0 else 0.0,
+        "step": plan.step,
+        "speed": plan.speed,
+        "count": plan.count,
+        "decimals": _time_decimals(plan.step),
+        "x0": float(animation.keyframes.x[0]),
+    }
+
+
 def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figure:
     """The mechanism moving with x(t), arrows for v and P on the mass, energy bars and x(t).
 
@@ -520,13 +582,14 @@ def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figu
             fixedrange=True,
             tickfont={"size": FONT_SIZE - 5},
             tickangle=-90,
+            tickmode="array",
+            tickvals=list(ENERGY_LABELS),
         ),
         yaxis3=base.axis(
             "energy (J)",
             domain=energy_domain[1],
             anchor="x3",
             side="right",
-            ticklabelposition="inside",
             automargin=False,
             **_energy_axis(scale_J, float(energies.min(initial=0.0))),
         ),
@@ -540,7 +603,6 @@ def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figu
             zeroline=True,
             range=[-1.15 * x_extent, 1.15 * x_extent],
             exponentformat="power",
-            ticklabelposition="inside",
             automargin=False,
         ),
         shapes=[
@@ -587,6 +649,7 @@ def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figu
         modebar={"remove": ["zoom", "pan", "zoomin", "zoomout", "autoscale", "resetscale"]},
         barmode="overlay",
         bargap=0.15,
+        meta={"apparatus": handles(animation, forced)},
     )
-    layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=30, r=30)
+    layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=MARGIN_LEFT, r=MARGIN_RIGHT)
     return base.figure(traces, layout, frames)
