@@ -349,6 +349,7 @@ BY_NAME.update(  # the exercises, their feedback and the shared link
         "damping_mode": st.sampled_from(["c", "zeta", "", "C"]),
         "duration_follows": st.booleans(),
         "parts": st.booleans(),
+        "number": small_ints,  # a mystery system's number
         "motion": _built(
             _lazy("friction", "coulomb_free_response"),
             osc=oscillators,
@@ -530,6 +531,9 @@ IN_RANGE_SCALARS: dict[str, st.SearchStrategy] = {
 }
 IN_RANGE_BY_NAME: dict[str, st.SearchStrategy] = {
     "osc": moderate_oscillators,
+    "number": st.deferred(
+        lambda: st.integers(1, len(importlib.import_module("sdofweb.app.inquiry").MYSTERIES))
+    ),
     "motion": st.builds(
         lambda osc, t, share: importlib.import_module("sdofweb.friction").coulomb_free_response(
             osc, friction=share * osc.k, x0=1.0, v0=0.0, t=t

@@ -66,12 +66,24 @@ class Mystery:
         return "kg" if self.hidden == "m" else "N/m"
 
     def given(self) -> str:
-        """What the class is told, e.g. ``"k = 8 N/m, c = 0.4 N·s/m; m = ? kg"``."""
+        """What the class is told.
+
+        Returns
+        -------
+        str
+            The known values and the hidden one, e.g. ``"k = 8 N/m, c = 0.4 N·s/m; m = ? kg"``.
+        """
         known = f"k = {self.k:g} N/m" if self.hidden == "m" else f"m = {self.m:g} kg"
         return f"{known}, c = {self.c:g} N·s/m; {self.hidden} = ? {self.hidden_unit}"
 
     def revealed(self) -> str:
-        """The answer with the periods it gives, for checking a measurement."""
+        """The answer with the periods it gives, for checking a measurement.
+
+        Returns
+        -------
+        str
+            The hidden value with its unit, Tn and Td in s and ζ.
+        """
         osc = self.oscillator
         periods = 2.0 * math.pi / osc.omega_n, 2.0 * math.pi / osc.omega_d
         return (

@@ -103,9 +103,11 @@ def released(key: str) -> None:
         The component's key.
     """
     value = (st.session_state[key].get("released") or {}).get("x0")
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return
     try:
-        x0 = parameters.QUANTITIES["x0"].on_step(value)
-    except (TypeError, ValueError):
+        x0 = parameters.QUANTITIES["x0"].on_step(float(value))
+    except ValueError:
         return
     start(x0, v0=0.0)
 
