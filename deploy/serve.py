@@ -65,15 +65,6 @@ MALLOC_ENVIRONMENT = {
 }
 
 
-# Streamlit looks up this machine's public address on the internet (an HTTP request to an IP-echo
-# host, through `requests`) when a websocket arrives from a foreign Origin, and at start-up when it
-# listens on 0.0.0.0; the DNS lookup before it has no timeout (20 s with a resolver that never
-# answers), and the websocket's lookup runs on the event loop that serves every session. Streamlit
-# has no option to skip it. `requests` honours these proxy variables, and nothing listens on
-# 127.0.0.1:9, so the lookup fails at once and nothing leaves the machine.
-OFFLINE_ENVIRONMENT = {"HTTP_PROXY": "http://127.0.0.1:9", "HTTPS_PROXY": "http://127.0.0.1:9"}
-
-
 def load_config(path: Path = DEFAULT_CONFIG) -> dict[str, dict[str, object]]:
     """Read a Streamlit configuration file (TOML sections of options).
 
@@ -176,9 +167,8 @@ def app_command(port: int, *, flags: list[str], extra_flags: tuple[str, ...] = (
 
 def app_settings() -> dict[str, str]:
     """The variables every app process gets on top of its parent's environment: the malloc
-    settings (an operator's own setting of the same name wins) and :data:`OFFLINE_ENVIRONMENT`."""
-    malloc = {name: os.environ.get(name, value) for name, value in MALLOC_ENVIRONMENT.items()}
-    return {**malloc, **OFFLINE_ENVIRONMENT}
+    settings (an operator's own setting of the same name wins)."""
+    return {name: os.environ.get(name, value) for name, value in MALLOC_ENVIRONMENT.items()}
 
 
 def app_environment(cookie_secret: str) -> dict[str, str]:
@@ -488,7 +478,7 @@ http {{
         location ^~ /component/ {{
 {proxy}        }}
         # Not for the public: the process's metrics, the agent API (off), Cloud's script check.
-        # An operator on the machine reads /_stcore/metrics from an app's loopback port.
+        # The apps refuse them too (sdofweb.app.ui.server.NOT_PUBLIC); nginx asks none of them.
         location = /_stcore/metrics {{
             return 404;
         }}

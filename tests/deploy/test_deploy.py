@@ -276,6 +276,11 @@ def probe_foreign_origin(command: list[str], extra_env: dict[str, str]) -> dict[
             time.sleep(0.1)
         visitor.join(60)
         outcome["worst_health_s"] = worst
+        try:
+            with urllib.request.urlopen(f"{url}/_stcore/metrics", timeout=10) as reply:
+                outcome["metrics"] = reply.status
+        except urllib.error.HTTPError as refused:
+            outcome["metrics"] = refused.code
     finally:
         serve.stop_processes(app)
         resolver.close()
@@ -322,14 +327,21 @@ def readme_class_command() -> tuple[list[str], dict[str, str]]:
     return [sys.executable, "-m", *words[len(prefixes) :]], env
 
 
-@pytest.mark.parametrize("launch", ["the-readme-class-command", "a-deployment-app-process"])
+@pytest.mark.parametrize(
+    "launch", ["the-plain-command", "the-readme-class-command", "a-deployment-app-process"]
+)
 def test_a_foreign_origin_makes_the_server_look_nothing_up(namespace_without_dns, launch):
     """Streamlit's origin check (server_util.is_url_from_allowed_origins) falls through to
     net_util.get_internal_ip (a UDP connect to 8.8.8.8) and get_external_ip (an HTTP request to
     an IP-echo host, whose DNS lookup no timeout bounds) on the event loop that serves every
-    session; on 0.0.0.0 the start-up banner does the same. Nothing may leave the machine."""
+    session; on 0.0.0.0 the start-up banner does the same. Nothing may leave the machine, and
+    no visitor reads the process's metrics. The plain ``streamlit run app.py`` has no variable
+    and no flag but the port (the issue: 20 s frozen, metrics served)."""
     port = serve.free_port()
-    if launch == "the-readme-class-command":
+    if launch == "the-plain-command":
+        command = [sys.executable, "-m", "streamlit", "run", "app.py", "--server.port", str(port)]
+        env = {name: "" for name in ("HTTP_PROXY", "HTTPS_PROXY", "http_proxy", "https_proxy")}
+    elif launch == "the-readme-class-command":
         command, env = readme_class_command()
         command += ["--server.port", str(port)]
     else:
@@ -339,6 +351,7 @@ def test_a_foreign_origin_makes_the_server_look_nothing_up(namespace_without_dns
     assert seen["foreign"].startswith("refused"), seen
     assert seen["dns_queries"] == 0, seen
     assert seen["startup_s"] < 10 and seen["worst_health_s"] < 1.0, seen
+    assert seen["metrics"] == 404, seen
 
 
 # -- K=2 behind nginx -------------------------------------------------------------------------
@@ -671,8 +684,8 @@ def test_metrics_and_the_agent_api_are_not_public(deployment):
         status, headers, _ = _status(deployment.url, path)
         assert status == 404, path
         assert UPSTREAM not in headers, path  # no app was asked
-    port = deployment.app_ports[0]  # an operator on the machine still reads them directly
-    assert _status(f"http://127.0.0.1:{port}", "/_stcore/metrics")[0] == 200
+    port = deployment.app_ports[0]  # nor from the process itself (app.py's gate)
+    assert _status(f"http://127.0.0.1:{port}", "/_stcore/metrics")[0] == 404
 
 
 SECURITY_HEADERS = ("content-security-policy", "x-frame-options", "x-content-type-options")

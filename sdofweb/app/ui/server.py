@@ -1,0 +1,124 @@
+"""How ``streamlit run app.py`` serves the app: Streamlit's own server, as an ``st.App``, with a
+gate in front of it that keeps a classroom's server to itself.
+
+``app.py`` is both the script every session runs and, when ``streamlit run`` imports it to serve
+it, the module that builds the server (``app = st.App(...)``, with :func:`middleware`). So the
+plain command, with no variable or flag, gets what a class needs:
+
+- **No lookup of the machine's public address.** Streamlit asks an IP-echo host on the internet
+  for it (through ``requests``, whose DNS lookup has no timeout) to print an "External URL" when it
+  listens on 0.0.0.0, and to compare with the Origin of a websocket from another site, on the
+  event loop that serves every session: on a network whose DNS never answers the whole server
+  froze for 20 s. :func:`never_look_up_public_address` makes the address unknown, so a foreign
+  Origin is refused at once (Streamlit's other checks, localhost, ``server.corsAllowedOrigins``
+  and ``browser.serverAddress``, need no lookup). Streamlit prints its banner before it imports
+  ``app.py``, so ``.streamlit/config.toml`` turns it off (``logger.hideWelcomeMessage``) and
+  :func:`print_addresses` prints the local and network addresses instead.
+- **No operational endpoints for visitors.** ``/_stcore/metrics`` (the sessions and caches of the
+  process), the agent API and the script health check answer 404 (:data:`NOT_PUBLIC`).
+
+The deployment (``deploy/serve.py``) starts the same ``streamlit run app.py`` behind nginx.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Awaitable, Callable, MutableMapping
+from typing import Any
+
+from starlette.middleware import Middleware
+from streamlit import config, net_util
+from streamlit.web.server import server_util
+
+__all__ = ["NOT_PUBLIC", "Gate", "middleware", "never_look_up_public_address", "print_addresses"]
+
+Scope = MutableMapping[str, Any]
+Message = MutableMapping[str, Any]
+Receive = Callable[[], Awaitable[Message]]
+Send = Callable[[Message], Awaitable[None]]
+ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
+
+#: Paths (exact, or a prefix when ending in ``/``) that no visitor is answered on.
+NOT_PUBLIC = ("/_stcore/metrics", "/_stcore/agent/", "/_stcore/script-health-check")
+
+
+def _not_public(path: str) -> bool:
+    return any(
+        path.startswith(entry) if entry.endswith("/") else path in (entry, entry + "/")
+        for entry in NOT_PUBLIC
+    )
+
+
+class Gate:
+    """ASGI middleware in front of Streamlit's server: a request for a path in
+    :data:`NOT_PUBLIC` gets 404 and never reaches Streamlit; everything else passes untouched
+    (websocket messages included, at no cost per message).
+
+    Parameters
+    ----------
+    app : ASGI application
+        Streamlit's server.
+    """
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        """Answer 404 for :data:`NOT_PUBLIC`, pass anything else to Streamlit."""
+        if scope["type"] == "http" and _not_public(scope["path"]):
+            await send(
+                {
+                    "type": "http.response.start",
+                    "status": 404,
+                    "headers": [(b"content-type", b"text/plain; charset=utf-8")],
+                }
+            )
+            await send({"type": "http.response.body", "body": b"404: Not Found"})
+            return
+        if scope["type"] == "websocket" and _not_public(scope["path"]):
+            await send({"type": "websocket.close", "code": 1008})
+            return
+        await self.app(scope, receive, send)
+
+
+def _unknown_public_address() -> None:
+    return None
+
+
+def never_look_up_public_address() -> None:
+    """Make this machine's public address unknown to Streamlit, so it never asks the internet.
+
+    Replaces ``streamlit.net_util.get_external_ip`` (used by the start-up banner and by the
+    websocket origin check, both looking it up on the internet) with a function returning
+    ``None``, which is what Streamlit itself returns when the lookup fails.
+    ``tests/deploy/test_deploy.py`` counts the DNS queries of a server in a network without DNS.
+    """
+    setattr(net_util, "get_external_ip", _unknown_public_address)  # noqa: B010
+
+
+def middleware() -> list[Middleware]:
+    """The middleware ``app.py`` gives ``st.App``: the :class:`Gate`.
+
+    Returns
+    -------
+    list of starlette.middleware.Middleware
+        For ``st.App(..., middleware=...)``.
+    """
+    return [Middleware(Gate)]
+
+
+def print_addresses() -> None:
+    """Print where the app answers, as Streamlit's banner does but with no "External URL": the
+    configured address, or on 0.0.0.0 (all interfaces) this machine's local and network URLs.
+    The network address is the one a route to the internet would leave from (a UDP socket's
+    ``connect``, which sends nothing); none is printed on a machine without such a route."""
+    address = str(config.get_option("server.address") or "localhost")
+    if address in ("0.0.0.0", "::"):  # noqa: S104
+        urls = [("Local URL", server_util.get_url("localhost"))]
+        network = net_util.get_internal_ip()
+        if network and network != "127.0.0.1":
+            urls.append(("Network URL", server_util.get_url(network)))
+    else:
+        urls = [("URL", server_util.get_url(address))]
+    lines = ["", "  You can now view sdofweb in your browser.", ""]
+    lines += [f"  {name}: {url}" for name, url in urls]
+    print("\n".join([*lines, ""]), flush=True)
