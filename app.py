@@ -6,7 +6,8 @@ across pages. The pages are the files in ``pages/``, listed in :data:`sdofweb.ap
 
 ``streamlit run app.py`` first imports this file as a module, finds ``app`` and serves it: the
 same script behind :mod:`sdofweb.app.ui.server`'s gate, with no lookup of the machine's public
-address (so the plain command is safe for a class, with no variable or flag).
+address and uploads kept off the disk (so the plain command is safe for a class, with no
+variable or flag).
 """
 
 import streamlit as st
@@ -19,5 +20,6 @@ else:
     from sdofweb.app.ui import server
 
     server.never_look_up_public_address()
+    server.keep_uploads_in_memory()
     server.print_addresses()
     app = st.App(__file__, middleware=server.middleware())

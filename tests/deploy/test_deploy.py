@@ -541,9 +541,58 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
     assert victim_pid not in deployment.app_pids()
 
 
+def test_a_hung_process_is_routed_around_within_5_s_and_restarted(deployment):
+    """A process that stops (SIGSTOP) still accepts connections on its port and stays RUNNING
+    for supervisord: before deploy/watch.py its students waited forever, and new visitors
+    hashed to it got no page. Now its student is on the other process within 5 s, new
+    visitors are served meanwhile, and the process is running again with a new pid."""
+    addresses = [f"127.0.0.1:{port}" for port in deployment.app_ports]
+    victim_address, survivor_address = addresses
+
+    async def scenario():
+        sessions = await _sessions_on_both(deployment.url, per_process=1)
+        victim, survivor = sessions[victim_address][0], sessions[survivor_address][0]
+        victim_pid = deployment.app_pids()[0]
+        os.kill(victim_pid, signal.SIGSTOP)
+        stopped = time.monotonic()
+        try:
+
+            async def newcomer() -> float:
+                session = StreamlitSession(deployment.url, timeout_s=20)
+                await session.open()
+                assert (await session.rerun()).ok
+                await session.close()
+                return time.monotonic() - stopped
+
+            newcomers = [asyncio.create_task(newcomer()) for _ in range(6)]
+            assert await victim.wait_closed(5), "the hung process's websocket stayed open"
+            await victim.open(load_page=False)  # the frontend reconnects by itself
+            moved_s = time.monotonic() - stopped
+            assert victim.upgrade_headers[UPSTREAM].split(", ")[-1] == survivor_address
+            await victim.reload()
+            assert (await victim.rerun()).ok
+            working_s = time.monotonic() - stopped
+            assert survivor.connected and (await survivor.set_slider("x0", 0.25)).ok
+            served_s = await asyncio.gather(*newcomers)
+        finally:
+            with contextlib.suppress(ProcessLookupError):  # if it was never killed
+                os.kill(victim_pid, signal.SIGCONT)
+        await victim.close()
+        await survivor.close()
+        return victim_pid, moved_s, working_s, served_s
+
+    victim_pid, moved_s, working_s, served_s = _run(scenario())
+    print(f"moved after {moved_s:.2f} s, working after {working_s:.2f} s, newcomers {served_s}")
+    assert moved_s < 5.0
+    assert max(served_s) < 8.0, served_s  # each a page, a websocket and a first rerun
+    serve.wait_healthy(f"http://{victim_address}", deployment.supervisor, timeout_s=30)
+    assert victim_pid not in deployment.app_pids()
+    assert "app-0" in (deployment.run_dir / "watch.log").read_text()
+
+
 def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
     pids = deployment.pids()
-    assert sorted(pids) == ["app-0", "app-1", "nginx"]
+    assert sorted(pids) == ["app-0", "app-1", "nginx", "watch"]
     for pid in pids.values():  # each a child of supervisord, which serve.py started
         stat = Path(f"/proc/{pid}/stat").read_text()
         assert int(stat.rsplit(")", 1)[1].split()[1]) == deployment.supervisor.pid

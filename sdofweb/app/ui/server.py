@@ -14,6 +14,10 @@ plain command, with no variable or flag, gets what a class needs:
   and ``browser.serverAddress``, need no lookup). Streamlit prints its banner before it imports
   ``app.py``, so ``.streamlit/config.toml`` turns it off (``logger.hideWelcomeMessage``) and
   :func:`print_addresses` prints the local and network addresses instead.
+- **Uploads in memory.** Streamlit's upload handler parses the body with Starlette, which puts
+  any file over 1 MB in a temporary file; on a full disk every upload then failed with an error
+  500 that the page shows as "AxiosError". :func:`keep_uploads_in_memory` keeps a file up to
+  ``server.maxUploadSize`` in memory (the handler reads it all into memory next anyway).
 - **No operational endpoints for visitors.** ``/_stcore/metrics`` (the sessions and caches of the
   process), the agent API and the script health check answer 404 (:data:`NOT_PUBLIC`).
 
@@ -25,11 +29,19 @@ from __future__ import annotations
 from collections.abc import Awaitable, Callable, MutableMapping
 from typing import Any
 
+from starlette.formparsers import MultiPartParser
 from starlette.middleware import Middleware
 from streamlit import config, net_util
 from streamlit.web.server import server_util
 
-__all__ = ["NOT_PUBLIC", "Gate", "middleware", "never_look_up_public_address", "print_addresses"]
+__all__ = [
+    "NOT_PUBLIC",
+    "Gate",
+    "keep_uploads_in_memory",
+    "middleware",
+    "never_look_up_public_address",
+    "print_addresses",
+]
 
 Scope = MutableMapping[str, Any]
 Message = MutableMapping[str, Any]
@@ -95,6 +107,20 @@ def never_look_up_public_address() -> None:
     setattr(net_util, "get_external_ip", _unknown_public_address)  # noqa: B010
 
 
+def keep_uploads_in_memory() -> int:
+    """Let Starlette's multipart parser keep an uploaded file of up to ``server.maxUploadSize``
+    MB (plus 1 MB) in memory instead of a temporary file on disk.
+
+    Returns
+    -------
+    int
+        The new spool size, in bytes.
+    """
+    limit = (int(config.get_option("server.maxUploadSize")) + 1) * 1024 * 1024
+    MultiPartParser.spool_max_size = max(MultiPartParser.spool_max_size, limit)
+    return MultiPartParser.spool_max_size
+
+
 def middleware() -> list[Middleware]:
     """The middleware ``app.py`` gives ``st.App``: the :class:`Gate`.
 
@@ -112,7 +138,7 @@ def print_addresses() -> None:
     The network address is the one a route to the internet would leave from (a UDP socket's
     ``connect``, which sends nothing); none is printed on a machine without such a route."""
     address = str(config.get_option("server.address") or "localhost")
-    if address in ("0.0.0.0", "::"):  # noqa: S104
+    if address in ("0.0.0.0", "::"):
         urls = [("Local URL", server_util.get_url("localhost"))]
         network = net_util.get_internal_ip()
         if network and network != "127.0.0.1":
