@@ -14,6 +14,7 @@ import gzip
 import http.client
 import itertools
 import json
+import math
 import os
 import re
 import shlex
@@ -389,6 +390,28 @@ def test_generated_nginx_config_is_valid(deployment):
     assert check.returncode == 0, check.stderr
 
 
+def test_every_log_is_rotated(tmp_path):
+    """nginx wrote its access log to a file of its own, never rotated, in the run folder that
+    also buffered the uploads. Every log now goes through supervisord, which rotates it."""
+    import configparser
+
+    run = serve.Deployment(processes=2, port=serve.free_port(), run_dir=tmp_path / "run")
+    run.static_dir = tmp_path / "static"
+    conf = configparser.RawConfigParser()
+    conf.read(run.configure())
+    programs = [section for section in conf.sections() if section.startswith("program:")]
+    assert sorted(programs) == ["program:app-0", "program:app-1", "program:nginx", "program:watch"]
+    for section in programs:
+        assert int(conf[section]["stdout_logfile_maxbytes"]) <= 10 * 1024 * 1024, section
+        assert int(conf[section]["stdout_logfile_backups"]) >= 1, section
+        assert conf[section]["redirect_stderr"] == "true", section  # nothing unrotated
+    assert int(conf["supervisord"]["logfile_maxbytes"]) <= 10 * 1024 * 1024
+    nginx_conf = (run.run_dir / "nginx.conf").read_text()
+    logs = re.findall(r"^\s*(access_log|error_log)\s+(\S+)", nginx_conf, re.MULTILINE)
+    assert sorted(logs) == [("access_log", "/dev/stdout"), ("error_log", "stderr")]
+    assert serve.nginx_command(run.run_dir)[-2:] == ["-e", "stderr"]
+
+
 def test_app_processes_run_with_the_malloc_settings(deployment):
     """Read before any test kills a process (a restarted one has a new pid)."""
     for pid in deployment.app_pids():
@@ -602,6 +625,100 @@ def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
         time.sleep(0.2)
     assert deployment.pids()["nginx"] not in (0, pids["nginx"])
     serve.wait_healthy(deployment.url, deployment.supervisor, timeout_s=30)
+
+
+@pytest.fixture
+def full_folder():
+    """A folder on a small tmpfs of its own, for a run folder that fills up."""
+    if os.geteuid() != 0:
+        pytest.skip("mounting a tmpfs needs root")
+    folder = Path(tempfile.mkdtemp(prefix="sdofweb-test-full-"))
+    mounted = subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "size=32m,mode=0755", "tmpfs", str(folder)],
+        capture_output=True,
+        text=True,
+    )
+    if mounted.returncode != 0:
+        pytest.skip(f"no tmpfs here: {mounted.stderr.strip()}")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", "-l", str(folder)], check=False)
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _fill(folder: Path) -> int:
+    """Write zeros into ``folder`` until the disk is full; the bytes written."""
+    written = 0
+    with (folder / "filler").open("wb", buffering=0) as filler:
+        with contextlib.suppress(OSError):
+            while True:
+                written += filler.write(b"\0" * 65536)
+    return written
+
+
+def _upload(url: str, session: StreamlitSession, name: str, data: bytes) -> int:
+    """PUT one file as the page's uploader does (multipart, XSRF token); the answer's status."""
+    boundary = "sdofwebboundary"
+    body = (
+        (
+            f'--{boundary}\r\nContent-Disposition: form-data; name="file"; filename="{name}"\r\n'
+            "Content-Type: text/csv\r\n\r\n"
+        ).encode()
+        + data
+        + f"\r\n--{boundary}--\r\n".encode()
+    )
+    request = urllib.request.Request(
+        f"{url}/_stcore/upload_file/{session.session_id}/{name}",
+        data=body,
+        method="PUT",
+        headers={
+            "Cookie": session.cookie_header,
+            "X-Xsrftoken": session._cookie("_streamlit_xsrf"),
+            "Content-Type": f"multipart/form-data; boundary={boundary}",
+            "Origin": url,
+        },
+    )
+    try:
+        with urllib.request.urlopen(request, timeout=30) as reply:
+            return reply.status
+    except urllib.error.HTTPError as failed:
+        return failed.code
+
+
+def test_a_full_run_folder_still_takes_a_students_upload(full_folder, monkeypatch):
+    """nginx kept an upload's body in a file of the run folder, and Starlette each file over
+    1 MB in a temporary file (TMPDIR, the same disk in the image): on a full disk every upload
+    failed with 500, which the page shows as "Error: AxiosError: Request failed with status
+    code 500". Uploads now stay in memory: the student's record arrives."""
+    monkeypatch.setenv("TMPDIR", str(full_folder))
+    static = Path(tempfile.mkdtemp(prefix="sdofweb-test-static-"))
+    run = serve.Deployment(
+        processes=1, port=serve.free_port(), run_dir=full_folder / "run", static_dir=static
+    )
+    record = b"t,x\n" + b"".join(
+        f"{i * 1e-3:.3f},{math.sin(i / 50):.6f}\n".encode() for i in range(150_000)
+    )
+    assert len(record) > 2_000_000  # over every in-memory buffer the defaults had
+    try:
+        run.start()
+
+        async def scenario() -> list[int]:
+            session = StreamlitSession(run.url, timeout_s=20)
+            await session.open()
+            assert (await session.rerun()).ok
+            statuses = [await asyncio.to_thread(_upload, run.url, session, "before.csv", record)]
+            assert _fill(full_folder) > 0
+            statuses.append(await asyncio.to_thread(_upload, run.url, session, "full.csv", record))
+            assert (await session.rerun()).ok  # the page still works
+            await session.close()
+            return statuses
+
+        statuses = _run(scenario())
+    finally:
+        run.stop()
+        shutil.rmtree(static, ignore_errors=True)
+    assert statuses == [204, 204], statuses
 
 
 # -- what a fresh student downloads --------------------------------------------------------------
