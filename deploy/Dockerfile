@@ -31,7 +31,7 @@ RUN pip install --no-cache-dir ".[deploy]" \
 USER 10001
 EXPOSE 8080
 HEALTHCHECK --interval=30s --timeout=5s \
-    CMD ["python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8080/_stcore/health', timeout=4)"]
+    CMD ["python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8080/_sdofweb/ready', timeout=4)"]
 # K = 2 app processes: give the container 2 cores (Kubernetes: requests.cpu 2).
 CMD ["python", "deploy/serve.py", "--processes", "2", "--listen", "0.0.0.0", "--port", "8080", \
      "--run-dir", "/tmp/sdofweb", "--static-dir", "/opt/sdofweb/static"]

@@ -70,6 +70,13 @@ UPSTREAM_READ_TIMEOUT_S = 10
 #: Seconds an open websocket may be silent before nginx closes it: the apps ping every 30 s
 #: (Streamlit's ``server.websocketPingInterval``).
 WEBSOCKET_READ_TIMEOUT_S = 75
+#: nginx's own answer, asking no app: the pod's liveness (a hung app is deploy/watch.py's job, so
+#: a busy or hung process never restarts the whole pod).
+ALIVE_PATH = "/_sdofweb/alive"
+#: Health of the first app process that answers within :data:`READY_TIMEOUT_S`, trying each in
+#: turn: the pod's readiness (ready while one process serves).
+READY_PATH = "/_sdofweb/ready"
+READY_TIMEOUT_S = 2
 # glibc malloc for the app processes (an operator's own setting in the environment wins). Every
 # rerun runs on its own thread, and by default each thread may get a malloc arena of its own and
 # freed arrays stay in the heap, so the memory of a class that has left is not given back.
@@ -506,6 +513,20 @@ http {{
 {proxy(UPSTREAM_READ_TIMEOUT_S)}        }}
         location ^~ /component/ {{
 {proxy(UPSTREAM_READ_TIMEOUT_S)}        }}
+        # Probes of the machine (Kubernetes, Docker): nginx itself, and any app answering.
+        location = {ALIVE_PATH} {{
+            default_type text/plain;
+            return 200 "ok";
+        }}
+        location = {READY_PATH} {{
+            proxy_pass http://sdofweb_apps/_stcore/health;
+            proxy_http_version 1.1;
+            proxy_set_header Connection "";
+            proxy_connect_timeout 1s;
+            proxy_read_timeout {READY_TIMEOUT_S}s;
+            proxy_next_upstream error timeout http_502 http_503;
+            proxy_next_upstream_tries 0;
+{upstream_header}        }}
         # Not for the public: the process's metrics, the agent API (off), Cloud's script check.
         # The apps refuse them too (sdofweb.app.ui.server.NOT_PUBLIC); nginx asks none of them.
         location = /_stcore/metrics {{

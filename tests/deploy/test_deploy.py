@@ -808,11 +808,11 @@ def test_a_fresh_student_downloads_at_most_3_mb_and_nothing_when_coming_back(dep
 # -- addresses that are not pages, and headers ----------------------------------------------------
 
 
-def _status(url: str, path: str) -> tuple[int, dict[str, str], str]:
+def _status(url: str, path: str, **headers: str) -> tuple[int, dict[str, str], str]:
     """GET ``path`` exactly as written (no normalisation of dot segments or escapes)."""
     connection = http.client.HTTPConnection(url.removeprefix("http://"), timeout=10)
     try:
-        connection.request("GET", path)
+        connection.request("GET", path, headers=headers)
         reply = connection.getresponse()
         headers = {name.lower(): value for name, value in reply.getheaders()}
         return reply.status, headers, reply.read().decode(errors="replace")
@@ -948,13 +948,22 @@ def manifests() -> list[dict]:
 def test_the_kubernetes_manifests_are_valid_for_their_schemas(manifests, version):
     kubernetes_validate = pytest.importorskip("kubernetes_validate")
     kinds = [document["kind"] for document in manifests]
-    assert kinds == ["Deployment", "Service", "Ingress", "PodDisruptionBudget"]
+    for kind in ("Deployment", "Service", "Ingress", "PodDisruptionBudget"):
+        assert kind in kinds
+    assert "HorizontalPodAutoscaler" in kinds
     for document in manifests:  # strict: an unknown or misspelt field is an error
         kubernetes_validate.validate(document, version, strict=True)
 
 
+def _sdofweb(manifests: list[dict], kind: str) -> dict:
+    (document,) = [d for d in manifests if d["kind"] == kind and d["metadata"]["name"] == "sdofweb"]
+    return document
+
+
 def test_kubernetes_keeps_a_browser_on_one_pod_by_cookie(manifests):
-    deployment, service, ingress, budget = manifests
+    deployment, service, ingress = (
+        _sdofweb(manifests, kind) for kind in ("Deployment", "Service", "Ingress")
+    )
     notes = ingress["metadata"]["annotations"]
     assert notes["nginx.ingress.kubernetes.io/affinity"] == "cookie"  # not the client address
     assert notes["nginx.ingress.kubernetes.io/session-cookie-name"] != serve.ROUTE_COOKIE
@@ -968,8 +977,76 @@ def test_kubernetes_keeps_a_browser_on_one_pod_by_cookie(manifests):
     assert container["args"][:2] == ["python", "deploy/serve.py"]
     assert int(container["resources"]["requests"]["cpu"]) == options.processes  # one per core
     assert container["ports"][0]["containerPort"] == options.port
-    assert container["readinessProbe"]["httpGet"]["path"] == "/_stcore/health"
     mount = container["volumeMounts"][0]["mountPath"]
     assert options.cookie_secret_file.parent == Path(mount)  # one secret for every pod
     assert pod["volumes"][0]["secret"]["secretName"] == "sdofweb-cookie-secret"
-    assert budget["spec"]["minAvailable"] < deployment["spec"]["replicas"]
+    # a browser whose pod was replaced is given another pod and a new cookie
+    assert notes["nginx.ingress.kubernetes.io/session-cookie-change-on-failure"] == "true"
+
+
+def test_kubernetes_scales_on_cpu_spreads_pods_and_lets_a_drain_proceed(manifests):
+    """Before: a fixed 3 replicas, nothing keeping pods on different nodes, minAvailable 2."""
+    deployment, budget, scaler = (
+        _sdofweb(manifests, kind)
+        for kind in ("Deployment", "PodDisruptionBudget", "HorizontalPodAutoscaler")
+    )
+    assert "replicas" not in deployment["spec"]  # the autoscaler's, not kubectl apply's
+    assert scaler["spec"]["scaleTargetRef"] == {
+        "apiVersion": "apps/v1",
+        "kind": "Deployment",
+        "name": deployment["metadata"]["name"],
+    }
+    (metric,) = scaler["spec"]["metrics"]
+    assert metric["resource"]["name"] == "cpu"
+    assert metric["resource"]["target"]["type"] == "Utilization"
+    assert scaler["spec"]["minReplicas"] >= 2  # one node lost is not the class lost
+    labels = deployment["spec"]["template"]["metadata"]["labels"]
+    spread = deployment["spec"]["template"]["spec"]["topologySpreadConstraints"]
+    assert "kubernetes.io/hostname" in {rule["topologyKey"] for rule in spread}
+    for rule in spread:
+        assert rule["labelSelector"]["matchLabels"].items() <= labels.items()
+        assert rule["maxSkew"] == 1
+    # A drain evicts a pod only while the budget allows one to go, at every replica count.
+    assert budget["spec"]["selector"]["matchLabels"].items() <= labels.items()
+    for replicas in range(scaler["spec"]["minReplicas"], scaler["spec"]["maxReplicas"] + 1):
+        if "minAvailable" in budget["spec"]:
+            allowed = replicas - int(budget["spec"]["minAvailable"])
+        else:
+            allowed = int(budget["spec"]["maxUnavailable"])
+        assert allowed >= 1, replicas
+
+
+def test_kubernetes_probes_judge_the_pod_not_one_busy_process(manifests, deployment):
+    """The probes went through the pod's nginx to a random process with a 1 s timeout: a busy
+    class failed 11 of 100, a hung process about half, and three in a row restarted the pod.
+    Alive is now nginx's own answer; ready is any process answering within 2 s."""
+    (container,) = _sdofweb(manifests, "Deployment")["spec"]["template"]["spec"]["containers"]
+    live, ready = container["livenessProbe"], container["readinessProbe"]
+    assert live["httpGet"]["path"] == serve.ALIVE_PATH
+    assert ready["httpGet"]["path"] == container["startupProbe"]["httpGet"]["path"]
+    assert ready["httpGet"]["path"] == serve.READY_PATH
+    assert ready["timeoutSeconds"] > 2 * serve.READY_TIMEOUT_S  # both processes tried (K = 2)
+    assert live["periodSeconds"] * live["failureThreshold"] >= 60  # a minute before a restart
+    victim_address = f"127.0.0.1:{deployment.app_ports[0]}"
+    route = next(  # a route cookie that nginx sends to the victim first
+        cookie
+        for cookie in (f"{ROUTE_COOKIE_PREFIX}probe{n}" for n in range(200))
+        if _status(deployment.url, "/_stcore/health", Cookie=cookie)[1][UPSTREAM] == victim_address
+    )
+    victim = deployment.app_pids()[0]
+    os.kill(victim, signal.SIGSTOP)  # the watch kills it after 2 s: probe before that
+    try:
+        answers = []
+        for path in (serve.ALIVE_PATH, serve.READY_PATH):
+            asked = time.monotonic()
+            status, headers, body = _status(deployment.url, path, Cookie=route)
+            answers.append((status, time.monotonic() - asked, body, headers.get(UPSTREAM)))
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(victim, signal.SIGCONT)
+    assert answers[1][3].startswith(victim_address), answers  # asked the hung one first
+    for status, took_s, body, _ in answers:
+        assert status == 200 and body == "ok", answers
+        assert took_s < ready["timeoutSeconds"], answers
+    assert answers[0][1] < 0.5  # nginx alone
+    serve.wait_healthy(f"http://127.0.0.1:{deployment.app_ports[0]}", deployment.supervisor, 30)
