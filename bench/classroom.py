@@ -14,8 +14,16 @@ what the teacher says), sending the state of every widget as the browser does, a
 slider's fragment (a sidebar slider reruns its own fragment, whose callback reruns the page's).
 Latency is measured from sending ``rerun_script`` to receiving ``script_finished``; a rerun counts
 as completed when it finished successfully, drew no exception, redrew the chart and the page shows
-the value sent. Server CPU and RSS are read from ``/proc`` before the sessions open, while they run
-and after they close; after closing, the bench waits for Streamlit's disconnected-session time
+the value sent. Every scheduled move that did not complete is a failure: one that failed, one
+never sent because the student's last move was still running at the end of the drive, and every
+move of a session that never loaded. Server CPU and RSS are read from ``/proc`` before the
+sessions open, while they run and after they close. The CPU per move is given twice: the app
+processes' own (``/proc/PID/stat`` of the apps, from the first session opening to the last
+closing, page loads included, divided by the moves completed) and the bench's figure (every
+server process, nginx included, during the drive only). With ``--teacher-tab`` a real Chromium
+tab (1280x720) is open on the page throughout, as the teacher's projector, and presses a key on
+its mass slider every ``--teacher-every`` seconds: key press to chart redrawn is reported.
+ after closing, the bench waits for Streamlit's disconnected-session time
 ``server.disconnectedSessionTTL`` (default 120 s; the app process this bench starts gets ``--ttl``,
 10 s by default), then lets two more visitors come and go 12 s apart: the session store drops
 expired sessions only when it is next written to (the first visitor's leaving), and the app gives
@@ -127,6 +135,7 @@ class StudentLog:
     page_load_s: float | None = None
     latencies_s: list[float] = field(default_factory=list)
     scheduled: int = 0
+    sent: int = 0
     in_flight: bool = False
     failures: list[str] = field(default_factory=list)
 
@@ -148,6 +157,9 @@ async def student(
     values drawn from ``values`` (by slider key)."""
     rng = random.Random(index)
     session = StreamlitSession(url, timeout_s=timeout_s)
+    # the moves this student makes, whatever happens to the session (a failed load misses all)
+    first_at = drive_from + rng.uniform(0.0, interval)
+    log.scheduled = max(0, math.ceil((drive_until - first_at) / interval))
     await asyncio.sleep(max(0.0, start_at - time.perf_counter()))
     try:
         await session.open()
@@ -156,8 +168,6 @@ async def student(
         if not page.ok:
             log.failures.append(f"page load: status {page.status}, {page.exceptions}")
             return
-        first_at = drive_from + rng.uniform(0.0, interval)
-        log.scheduled = max(0, math.ceil((drive_until - first_at) / interval))
         for step in range(log.scheduled):
             # a student whose last move is still being drawn waits for it (as the tab does);
             # moves that would start after the end of the drive are missed, not sent late
@@ -168,6 +178,7 @@ async def student(
             grid, now = DRIVEN_SLIDERS[key][2], session.slider_value(key)
             value = rng.choice([v for v in values[key] if abs(v - now) > grid / 2])  # a move
             log.in_flight = True
+            log.sent += 1
             result = await session.set_slider(key, value)
             log.in_flight = False
             shown = session.slider_value(key)
@@ -184,6 +195,54 @@ async def student(
     finally:
         await closing.wait()
         await session.close()
+
+
+# -- the teacher's tab ----------------------------------------------------------------------
+
+
+class TeacherTab(threading.Thread):
+    """A headless Chromium tab (1280x720) open on ``url``, as the teacher's projector: it presses
+    a key on the mass slider every ``every_s`` seconds while :attr:`pressing` is set and records
+    the key press to chart redrawn (``bench/interaction.py``'s measure)."""
+
+    def __init__(self, url: str, every_s: float) -> None:
+        super().__init__(daemon=True)
+        self.url, self.every_s = url, every_s
+        self.ready, self.pressing, self.done = (
+            threading.Event(),
+            threading.Event(),
+            threading.Event(),
+        )
+        self.key_to_chart_s: list[float] = []
+        self.error = ""
+
+    def run(self) -> None:
+        """Open the tab, press while asked, close it when :attr:`done` is set."""
+        try:
+            import interaction
+            from playwright.sync_api import sync_playwright
+
+            with sync_playwright() as playwright:
+                browser = playwright.chromium.launch(
+                    executable_path=interaction.CHROMIUM, args=interaction.CHROMIUM_ARGS
+                )
+                context = browser.new_context(viewport={"width": 1280, "height": 720})
+                context.add_init_script(interaction.INIT_SCRIPT)
+                page = context.new_page()
+                interaction._open(page, self.url)
+                self.ready.set()
+                row, presses = interaction.Row("teacher"), 0
+                while not self.done.wait(self.every_s):
+                    if self.pressing.is_set():
+                        key = "ArrowRight" if presses % 2 == 0 else "ArrowLeft"
+                        interaction._press(page, interaction.MASS_LABEL, key, row, record=True)
+                        presses += 1
+                self.key_to_chart_s = [ms / 1e3 for ms in row.to_chart_ms]
+                browser.close()
+        except Exception as error:  # the class goes on; the report says what happened
+            self.error = f"(the tab failed: {type(error).__name__}: {error})"[:300]
+        finally:
+            self.ready.set()
 
 
 # -- one run --------------------------------------------------------------------------------
@@ -207,28 +266,38 @@ class Report:
     duration_s: float
     reruns_scheduled: int
     reruns_completed: int
+    moves_failed: int  # scheduled and not completed: failed, never sent, or of a failed session
+    moves_not_sent: int  # of those, never sent (the student's previous move still running)
     failures: list[str]
     page_load_median_s: float
     page_load_max_s: float
     latency_median_s: float
     latency_p95_s: float
+    latency_p99_s: float
     latency_max_s: float
     reruns_per_s: float
     cpu_percent_mean: float
     cpu_seconds_per_rerun: float
+    app_cpu_seconds_per_rerun: float
+    nginx_cpu_percent: float
     rss_before_mb: float
     rss_sessions_open_mb: float
     rss_peak_mb: float
     rss_after_close_mb: float
     rss_after_ttl_mb: float | None
     per_session_mb: float
+    load_average_start: tuple[float, float, float]
     load_average: tuple[float, float, float]
     client_cpu_percent: float
+    teacher_tab_presses: int = 0
+    teacher_key_to_chart_median_s: float = float("nan")
+    teacher_key_to_chart_p95_s: float = float("nan")
+    teacher_tab_error: str = ""
 
     @property
     def all_completed(self) -> bool:
-        """Every scheduled rerun completed and nothing failed."""
-        return not self.failures and self.reruns_completed == self.reruns_scheduled
+        """Every scheduled move completed and nothing failed."""
+        return not self.failures and self.moves_failed == 0
 
     def text(self) -> str:
         """A short human-readable summary."""
@@ -237,22 +306,37 @@ class Report:
             f"== {self.label}: {self.sessions} sessions, a slider move every {self.interval_s:g} s"
             f" each to {self.values} values, for {self.duration_s:g} s",
             f"reruns completed      {self.reruns_completed} of {self.reruns_scheduled}"
-            f" ({self.reruns_per_s:.1f}/s), failures: {len(self.failures)}",
-            f"latency               median {self.latency_median_s * 1e3:.0f} ms, p95"
-            f" {self.latency_p95_s * 1e3:.0f} ms, max {self.latency_max_s * 1e3:.0f} ms",
+            f" ({self.reruns_per_s:.1f}/s), failures: {self.moves_failed} moves did not"
+            f" complete ({self.moves_not_sent} never sent)",
+            f"latency               p50 {self.latency_median_s * 1e3:.0f} ms, p95"
+            f" {self.latency_p95_s * 1e3:.0f} ms, p99 {self.latency_p99_s * 1e3:.0f} ms,"
+            f" max {self.latency_max_s * 1e3:.0f} ms",
             f"page load             median {self.page_load_median_s * 1e3:.0f} ms,"
             f" max {self.page_load_max_s * 1e3:.0f} ms",
-            f"server CPU            {self.cpu_percent_mean:.0f} % of one core during the drive,"
-            f" {self.cpu_seconds_per_rerun * 1e3:.0f} ms CPU per rerun",
+            f"server CPU            {self.cpu_percent_mean:.0f} % of one core during the drive"
+            f" (nginx {self.nginx_cpu_percent:.0f} %)",
+            f"CPU per move          {self.app_cpu_seconds_per_rerun * 1e3:.1f} ms from /proc of the"
+            f" app processes (the class's whole stay), {self.cpu_seconds_per_rerun * 1e3:.1f} ms"
+            f" the bench's figure (every server process, the drive only)",
             f"server RSS            before {self.rss_before_mb:.1f} MB, sessions open"
             f" {self.rss_sessions_open_mb:.1f} MB, peak {self.rss_peak_mb:.1f} MB,"
             f" after close {self.rss_after_close_mb:.1f} MB, after the TTL {ttl}",
             f"memory per session    {self.per_session_mb:.2f} MB",
             "load average          "
+            + " ".join(f"{x:.2f}" for x in self.load_average_start)
+            + " at the start, "
             + " ".join(f"{x:.2f}" for x in self.load_average)
-            + f" (this bench's own sessions: {self.client_cpu_percent:.0f} % of one core)",
+            + f" at the end (this bench's own sessions: {self.client_cpu_percent:.0f} % of one"
+            " core)",
             f"verdict               {'all reruns completed' if self.all_completed else 'FAILED'}",
         ]
+        if self.teacher_tab_presses or self.teacher_tab_error:
+            lines.insert(
+                -1,
+                f"teacher's tab         {self.teacher_tab_presses} key presses, to chart redrawn"
+                f" p50 {self.teacher_key_to_chart_median_s * 1e3:.0f} ms, p95"
+                f" {self.teacher_key_to_chart_p95_s * 1e3:.0f} ms {self.teacher_tab_error}",
+            )
         lines += [f"  failure: {failure}" for failure in self.failures[:10]]
         return "\n".join(lines)
 
@@ -271,8 +355,12 @@ async def classroom(
     values: str = "random",
     choices: int = 5,
     backends: list[str] | None = None,
+    app_pids: list[int] | None = None,
+    teacher_every_s: float | None = None,
 ) -> Report:
-    """Run the class against ``url``; ``pids`` are the server processes to watch.
+    """Run the class against ``url``; ``pids`` are the server processes to watch, ``app_pids``
+    the app processes among them (default: all). With ``teacher_every_s``, a real browser tab
+    is open as the teacher's (:class:`TeacherTab`).
 
     ``backends`` are the app processes' own URLs (default: ``url``). The teacher's tab before the
     class and the visitors after the TTL open each of them: every process imports the app on its
@@ -285,8 +373,16 @@ async def classroom(
         for value in (0.1, 0.2, 0.3):
             await warm.set_slider("x0", value)
         await warm.close()
+    app_pids = app_pids or pids
+    teacher = None
+    if teacher_every_s:
+        teacher = TeacherTab(url, teacher_every_s)
+        teacher.start()
+        await asyncio.to_thread(teacher.ready.wait, 120)
     await asyncio.sleep(1.0)
     rss_before = rss_mb(pids)
+    load_start = os.getloadavg()
+    app_cpu_before = cpu_seconds(app_pids)
 
     logs = [StudentLog() for _ in range(sessions)]
     closing = asyncio.Event()
@@ -314,19 +410,29 @@ async def classroom(
     sampler = Sampler(pids)
     sampling = asyncio.create_task(sampler.run())
     cpu_start, drive_start = cpu_seconds(pids), time.perf_counter()
+    app_cpu_start = cpu_seconds(app_pids)
     client_cpu_start = time.process_time()
+    if teacher:
+        teacher.pressing.set()
     await asyncio.sleep(max(0.0, drive_until - time.perf_counter()))
+    if teacher:
+        teacher.pressing.clear()
     # let the last reruns end (bounded by the rerun timeout)
     settle_until = time.perf_counter() + timeout_s
     while time.perf_counter() < settle_until and any(log.in_flight for log in logs):
         await asyncio.sleep(0.05)
     cpu_used, drive_wall = cpu_seconds(pids) - cpu_start, time.perf_counter() - drive_start
+    nginx_cpu = cpu_used - (cpu_seconds(app_pids) - app_cpu_start)
     client_cpu = time.process_time() - client_cpu_start
     sampling.cancel()
     await asyncio.sleep(1.0)
     rss_open = rss_mb(pids)
     closing.set()
     await asyncio.gather(*tasks, return_exceptions=True)
+    app_cpu_stay = cpu_seconds(app_pids) - app_cpu_before
+    if teacher:
+        teacher.done.set()
+        await asyncio.to_thread(teacher.join, 60)
     await asyncio.sleep(2.0)
     rss_closed = rss_mb(pids)
     rss_ttl = None
@@ -349,31 +455,43 @@ async def classroom(
     page_loads = [log.page_load_s for log in logs if log.page_load_s is not None]
     failures = [f"session {i}: {f}" for i, log in enumerate(logs) for f in log.failures]
     failures += [f"session {i}: never loaded" for i, log in enumerate(logs) if not log.page_load_s]
+    scheduled = sum(log.scheduled for log in logs)
+    pressed = teacher.key_to_chart_s if teacher else []
     return Report(
         label=label,
         sessions=sessions,
         values=values if values == "random" else f"{choices} {values}",
         interval_s=interval,
         duration_s=duration,
-        reruns_scheduled=sum(log.scheduled for log in logs),
+        reruns_scheduled=scheduled,
         reruns_completed=len(latencies),
+        moves_failed=scheduled - len(latencies),
+        moves_not_sent=sum(log.scheduled - log.sent for log in logs),
         failures=failures,
         page_load_median_s=statistics.median(page_loads) if page_loads else float("nan"),
         page_load_max_s=max(page_loads, default=float("nan")),
         latency_median_s=statistics.median(latencies) if latencies else float("nan"),
         latency_p95_s=_percentile(latencies, 0.95),
+        latency_p99_s=_percentile(latencies, 0.99),
         latency_max_s=max(latencies, default=float("nan")),
         reruns_per_s=len(latencies) / drive_wall,
         cpu_percent_mean=100.0 * cpu_used / drive_wall,
         cpu_seconds_per_rerun=cpu_used / max(1, len(latencies)),
+        app_cpu_seconds_per_rerun=app_cpu_stay / max(1, len(latencies)),
+        nginx_cpu_percent=100.0 * nginx_cpu / drive_wall,
         rss_before_mb=rss_before,
         rss_sessions_open_mb=rss_open,
         rss_peak_mb=max(sampler.rss, default=rss_open),
         rss_after_close_mb=rss_closed,
         rss_after_ttl_mb=rss_ttl,
         per_session_mb=(rss_open - rss_before) / sessions,
+        load_average_start=load_start,
         load_average=os.getloadavg(),
         client_cpu_percent=100.0 * client_cpu / drive_wall,
+        teacher_tab_presses=len(pressed),
+        teacher_key_to_chart_median_s=statistics.median(pressed) if pressed else float("nan"),
+        teacher_key_to_chart_p95_s=_percentile(pressed, 0.95),
+        teacher_tab_error=teacher.error if teacher else "",
     )
 
 
@@ -384,7 +502,7 @@ def _ttl_flags(ttl: float) -> tuple[str, ...]:
     return ("--server.disconnectedSessionTTL", str(int(ttl)))
 
 
-def start_single(ttl: float, stack: list) -> tuple[str, list[int], list[str]]:
+def start_single(ttl: float, stack: list) -> tuple[str, list[int], list[str], list[int]]:
     """One app process with the production configuration; its URL and pid."""
     port = serve.free_port()
     process = serve.start_app(
@@ -397,11 +515,14 @@ def start_single(ttl: float, stack: list) -> tuple[str, list[int], list[str]]:
     stack.append(lambda: serve.stop_processes(process))
     url = f"http://127.0.0.1:{port}"
     serve.wait_healthy(url, process, serve.HEALTH_TIMEOUT_S)
-    return url, [process.pid], [url]
+    return url, [process.pid], [url], [process.pid]
 
 
-def start_deployment(processes: int, ttl: float, stack: list) -> tuple[str, list[int], list[str]]:
-    """K app processes behind nginx: the URL, the pids of the apps and nginx, the apps' URLs."""
+def start_deployment(
+    processes: int, ttl: float, stack: list
+) -> tuple[str, list[int], list[str], list[int]]:
+    """K app processes behind nginx: the URL, the pids of the apps and nginx, the apps' URLs,
+    the apps' pids."""
     deployment = serve.Deployment(
         processes=processes, port=serve.free_port(), extra_flags=_ttl_flags(ttl)
     )
@@ -411,7 +532,8 @@ def start_deployment(processes: int, ttl: float, stack: list) -> tuple[str, list
     children = Path(f"/proc/{nginx_pid}/task/{nginx_pid}/children")
     nginx_pids = [nginx_pid, *map(int, children.read_text().split())]
     backends = [f"http://127.0.0.1:{port}" for port in deployment.app_ports]
-    return deployment.url, deployment.app_pids() + nginx_pids, backends
+    apps = deployment.app_pids()
+    return deployment.url, apps + nginx_pids, backends, apps
 
 
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -444,6 +566,19 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
     )
     parser.add_argument("--choices", type=int, default=5, help="values per slider (teacher)")
     parser.add_argument("--timeout", type=float, default=30.0, help="s one rerun may take")
+    parser.add_argument(
+        "--teacher-tab",
+        action="store_true",
+        help="keep a real Chromium tab open as the teacher's, pressing a key on a slider",
+    )
+    parser.add_argument(
+        "--teacher-every", type=float, default=3.0, help="s between the teacher tab's presses"
+    )
+    parser.add_argument(
+        "--only-deployment",
+        action="store_true",
+        help="with --processes, run against the K processes behind nginx only",
+    )
     parser.add_argument("--hard-cap", type=float, help="s after which the run is ended")
     parser.add_argument("--json", type=Path, help="write the figures to this file")
     return parser.parse_args(argv)
@@ -463,7 +598,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run the bench; see the module docstring."""
     args = _parse_args(argv)
     ttl = None if args.ttl < 0 else args.ttl
-    runs = 1 + (args.processes > 0)
+    runs = 1 + (args.processes > 0) - (args.processes > 0 and args.only_deployment)
     per_run = args.ramp + args.duration + 3 * args.timeout + (ttl or 0) + RELEASE_PAUSE_S + 30
     hard_cap = args.hard_cap or runs * per_run + 120
 
@@ -486,28 +621,26 @@ def main(argv: list[str] | None = None) -> int:
         timeout_s=args.timeout,
         values=args.values,
         choices=args.choices,
+        teacher_every_s=args.teacher_every if args.teacher_tab else None,
     )
+
+    def run(url, pids, backends, app_pids, label) -> None:
+        kwargs.update(label=label, ttl=ttl, backends=backends, app_pids=app_pids)
+        reports.append(asyncio.run(classroom(url, pids, **kwargs)))
+        print(reports[-1].text(), flush=True)
+
     try:
         if args.url:
-            url, pids, backends = args.url, args.pid, [args.url]
-            label = f"server at {args.url}"
-        else:
-            url, pids, backends = start_single(ttl or 0, cleanup)
-            label = "one app process"
-        reports.append(
-            asyncio.run(classroom(url, pids, label=label, ttl=ttl, backends=backends, **kwargs))
-        )
-        print(reports[-1].text(), flush=True)
-        if args.processes:
+            run(args.url, args.pid, [args.url], args.pid, f"server at {args.url}")
+        elif not (args.processes and args.only_deployment):
+            run(*start_single(ttl or 0, cleanup), "one app process")
+        if args.processes and not args.url:
             while cleanup:
                 cleanup.pop()()
-            url, pids, backends = start_deployment(args.processes, ttl or 0, cleanup)
-            label = f"{args.processes} app processes behind nginx"
-            reports.append(
-                asyncio.run(classroom(url, pids, label=label, ttl=ttl, backends=backends, **kwargs))
-            )
-            print(reports[-1].text(), flush=True)
-            print(_gain(reports[0], reports[1]), flush=True)
+            started = start_deployment(args.processes, ttl or 0, cleanup)
+            run(*started, f"{args.processes} app processes behind nginx")
+            if len(reports) == 2:
+                print(_gain(reports[0], reports[1]), flush=True)
     except HardCapReached as error:
         print(f"bench stopped: {error}", file=sys.stderr)
         return 2
