@@ -19,19 +19,20 @@ never sent because the student's last move was still running at the end of the d
 move of a session that never loaded. Server CPU and RSS are read from ``/proc`` before the
 sessions open, while they run and after they close. The CPU per move is given twice: the app
 processes' own (``/proc/PID/stat`` of the apps, from the first session opening to the last
-closing, page loads included, divided by the moves completed) and the bench's figure (every
-server process, nginx included, during the drive only). With ``--teacher-tab`` a real Chromium
-tab (1280x720) is open on the page throughout, as the teacher's projector, and presses a key on
-its mass slider every ``--teacher-every`` seconds: key press to chart redrawn is reported.
- after closing, the bench waits for Streamlit's disconnected-session time
-``server.disconnectedSessionTTL`` (default 120 s; the app process this bench starts gets ``--ttl``,
-10 s by default), then lets two more visitors come and go 12 s apart: the session store drops
-expired sessions only when it is next written to (the first visitor's leaving), and the app gives
-memory back on a rerun at most every 10 s (``sdofweb.app.ui.release_memory``; the second visitor).
+closing, page loads included, divided by the moves completed, the teacher's tab's too) and the
+bench's figure (every server process, nginx included, during the drive only). With
+``--teacher-tab`` a real Chromium tab (1280x720) is open on the page throughout, as the
+teacher's projector, and presses a key on its mass slider every ``--teacher-every`` seconds: key
+press to chart redrawn is reported. After closing, the bench waits for Streamlit's
+disconnected-session time ``server.disconnectedSessionTTL`` (default 120 s; the app process this
+bench starts gets ``--ttl``, 10 s by default), then lets two more visitors come and go 12 s
+apart: the session store drops expired sessions only when it is next written to (the first
+visitor's leaving), and the app gives memory back on a rerun at most every 10 s
+(``sdofweb.app.ui.release_memory``; the second visitor).
 
 Everything runs on loopback and stops by itself: a hard cap (``--hard-cap``, default: the phases'
 sum plus two minutes) ends the run, and every process the bench started, whatever happens.
-Exit status 0 when every rerun completed, 1 otherwise, 2 when the hard cap was hit.
+Exit status 0 when every move completed, 1 otherwise, 2 when the hard cap was hit.
 """
 
 from __future__ import annotations
@@ -477,7 +478,7 @@ async def classroom(
         reruns_per_s=len(latencies) / drive_wall,
         cpu_percent_mean=100.0 * cpu_used / drive_wall,
         cpu_seconds_per_rerun=cpu_used / max(1, len(latencies)),
-        app_cpu_seconds_per_rerun=app_cpu_stay / max(1, len(latencies)),
+        app_cpu_seconds_per_rerun=app_cpu_stay / max(1, len(latencies) + len(pressed)),
         nginx_cpu_percent=100.0 * nginx_cpu / drive_wall,
         rss_before_mb=rss_before,
         rss_sessions_open_mb=rss_open,
