@@ -1016,6 +1016,41 @@ def test_kubernetes_scales_on_cpu_spreads_pods_and_lets_a_drain_proceed(manifest
         assert allowed >= 1, replicas
 
 
+_SCALING_SENTENCE = (
+    r"CPU per move (?P<cpu_ms>[\d.]+) ms, a move every (?P<every_s>[\d.]+) s a student: a core"
+    r" busy at most (?P<busy>\d+) % holds (?P<per_core>\d+) students; a pod \((?P<cores>\d+)"
+    r" cores\) holds (?P<per_pod>\d+); a lecture of (?P<lecture>\d+) needs (?P<pods>\d+) pods"
+)
+SCALING = re.compile(_SCALING_SENTENCE.replace(" ", r"\s+"))  # whatever its line breaks
+
+
+def test_the_scaling_arithmetic_of_the_readme_holds_and_the_autoscaler_follows_it(manifests):
+    """deploy/README.md's students per core and pods per lecture, from the CPU per move it
+    measured, and the manifests that carry them out."""
+    readme = (REPO / "deploy" / "README.md").read_text()
+    (line,) = [m.groupdict() for m in SCALING.finditer(readme)]
+    cpu_ms, every_s = float(line["cpu_ms"]), float(line["every_s"])
+    busy, per_core, cores = int(line["busy"]), int(line["per_core"]), int(line["cores"])
+    per_pod, lecture, pods = int(line["per_pod"]), int(line["lecture"]), int(line["pods"])
+    # a student asks cpu_ms of CPU every every_s s; a core gives busy % of its 1000 ms a second
+    assert per_core * cpu_ms / every_s <= busy * 10 < (per_core + 1) * cpu_ms / every_s
+    assert per_pod == per_core * cores
+    assert (pods - 1) * per_pod < lecture <= pods * per_pod
+    # the CPU per move is the measured one, not an optimistic one: at least the capacity table's
+    # median of the app processes' own figure
+    measured = [float(x) for x in re.findall(r"\| ([\d.]+) ms \(apps\)", readme)]
+    assert len(measured) >= 3 and cpu_ms >= sorted(measured)[len(measured) // 2]
+    deployment, scaler = (
+        _sdofweb(manifests, kind) for kind in ("Deployment", "HorizontalPodAutoscaler")
+    )
+    (container,) = deployment["spec"]["template"]["spec"]["containers"]
+    assert int(container["resources"]["requests"]["cpu"]) == cores
+    assert serve._parse_args(container["args"][2:]).processes == cores
+    (metric,) = scaler["spec"]["metrics"]
+    assert metric["resource"]["target"]["averageUtilization"] == busy
+    assert scaler["spec"]["minReplicas"] >= 2 and scaler["spec"]["maxReplicas"] >= pods
+
+
 def test_kubernetes_probes_judge_the_pod_not_one_busy_process(manifests, deployment):
     """The probes went through the pod's nginx to a random process with a 1 s timeout: a busy
     class failed 11 of 100, a hung process about half, and three in a row restarted the pod.
