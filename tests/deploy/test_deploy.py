@@ -102,7 +102,11 @@ def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
         max_upload_mb=20,
     )
     # all that is not a frontend file (/_stcore/stream, uploads, media) goes to the one upstream
-    assert set(re.findall(r"proxy_pass (\S+);", text)) == {"http://sdofweb_apps"}
+    # (and the readiness probe, to any of them)
+    assert set(re.findall(r"proxy_pass (\S+);", text)) == {
+        "http://sdofweb_apps",
+        "http://sdofweb_apps/_stcore/health",
+    }
     assert "hash $sdofweb_route consistent;" in text
     assert "server 127.0.0.1:9001" in text and "server 127.0.0.1:9002" in text
     assert "proxy_set_header Upgrade $http_upgrade;" in text
