@@ -293,23 +293,15 @@ def probe_foreign_origin(command: list[str], extra_env: dict[str, str]) -> dict[
     return outcome
 
 
-def _probe_in(namespace: str, command: list[str], extra_env: dict[str, str]) -> dict:
+def _in_namespace(namespace: str, function: str, *args: object) -> dict:
+    """Run this module's ``function(*args)`` in the network namespace; what it returned."""
     code = (
         f"import json, sys; sys.path.insert(0, {str(Path(__file__).parent)!r}); "
         "import test_deploy; "
-        f"print(json.dumps(test_deploy.probe_foreign_origin(*json.loads(sys.argv[1]))))"
+        f"print(json.dumps(test_deploy.{function}(*json.loads(sys.argv[1]))))"
     )
     run = subprocess.run(
-        [
-            "ip",
-            "netns",
-            "exec",
-            namespace,
-            sys.executable,
-            "-c",
-            code,
-            json.dumps([command, extra_env]),
-        ],
+        ["ip", "netns", "exec", namespace, sys.executable, "-c", code, json.dumps(args)],
         capture_output=True,
         text=True,
         timeout=240,
@@ -352,7 +344,7 @@ def test_a_foreign_origin_makes_the_server_look_nothing_up(namespace_without_dns
     else:
         flags = serve.streamlit_flags(serve.load_config())
         command, env = serve.app_command(port, flags=flags), serve.app_environment("secret")
-    seen = _probe_in(namespace_without_dns, command, env)
+    seen = _in_namespace(namespace_without_dns, "probe_foreign_origin", command, env)
     assert seen["foreign"].startswith("refused"), seen
     assert seen["dns_queries"] == 0, seen
     assert seen["startup_s"] < 10 and seen["worst_health_s"] < 1.0, seen
@@ -568,24 +560,27 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
     assert victim_pid not in deployment.app_pids()
 
 
-def test_a_hung_process_is_routed_around_within_5_s_and_restarted(deployment):
-    """A process that stops (SIGSTOP) still accepts connections on its port and stays RUNNING
-    for supervisord: before deploy/watch.py its students waited forever, and new visitors
-    hashed to it got no page. Now its student is on the other process within 5 s, new
-    visitors are served meanwhile, and the process is running again with a new pid."""
-    addresses = [f"127.0.0.1:{port}" for port in deployment.app_ports]
-    victim_address, survivor_address = addresses
+def hung_process_outcome() -> dict[str, object]:
+    """Run inside the namespace: K = 2 behind nginx, one session on each process, then SIGSTOP
+    the first process and six newcomers arrive. Returns the times seen (s after the stop)."""
+    run = serve.Deployment(
+        processes=2,
+        port=serve.free_port(),
+        expose_upstream=True,
+        run_dir=Path(tempfile.mkdtemp(prefix="sdofweb-test-hung-")),
+    )
 
-    async def scenario():
-        sessions = await _sessions_on_both(deployment.url, per_process=1)
+    async def scenario():  # once started: the addresses are set below
+
+        sessions = await _sessions_on_both(run.url, per_process=1)
         victim, survivor = sessions[victim_address][0], sessions[survivor_address][0]
-        victim_pid = deployment.app_pids()[0]
+        victim_pid = run.app_pids()[0]
         os.kill(victim_pid, signal.SIGSTOP)
         stopped = time.monotonic()
         try:
 
             async def newcomer() -> float:
-                session = StreamlitSession(deployment.url, timeout_s=20)
+                session = StreamlitSession(run.url, timeout_s=20)
                 await session.open()
                 assert (await session.rerun()).ok
                 await session.close()
@@ -608,13 +603,37 @@ def test_a_hung_process_is_routed_around_within_5_s_and_restarted(deployment):
         await survivor.close()
         return victim_pid, moved_s, working_s, served_s
 
-    victim_pid, moved_s, working_s, served_s = _run(scenario())
-    print(f"moved after {moved_s:.2f} s, working after {working_s:.2f} s, newcomers {served_s}")
-    assert moved_s < 5.0
-    assert max(served_s) < 8.0, served_s  # each a page, a websocket and a first rerun
-    serve.wait_healthy(f"http://{victim_address}", deployment.supervisor, timeout_s=30)
-    assert victim_pid not in deployment.app_pids()
-    assert "app-0" in (deployment.run_dir / "watch.log").read_text()
+    try:
+        run.start()
+        victim_address, survivor_address = (f"127.0.0.1:{port}" for port in run.app_ports)
+        victim_pid, moved_s, working_s, served_s = _run(scenario())
+        serve.wait_healthy(f"http://{victim_address}", run.supervisor, timeout_s=30)
+        return {
+            "moved_s": moved_s,
+            "working_s": working_s,
+            "newcomers_s": served_s,
+            "restarted": victim_pid not in run.app_pids(),
+            "watch_log": (run.run_dir / "watch.log").read_text(),
+        }
+    finally:
+        run.stop()
+        shutil.rmtree(run.run_dir, ignore_errors=True)
+
+
+def test_a_hung_process_is_routed_around_within_5_s_and_restarted(namespace_without_dns):
+    """A process that stops (SIGSTOP) still accepts connections on its port and stays RUNNING
+    for supervisord: before deploy/watch.py its students waited forever, and new visitors
+    hashed to it got no page. Now its student is on the other process within 5 s, new
+    visitors are served meanwhile, and the process is running again with a new pid. In a
+    network with loopback only, as a classroom's server may be."""
+    if not HAVE_NGINX:
+        pytest.skip("nginx not found: apt-get install -y nginx")
+    seen = _in_namespace(namespace_without_dns, "hung_process_outcome")
+    print(seen)
+    assert seen["moved_s"] < 5.0, seen
+    assert max(seen["newcomers_s"]) < 8.0, seen  # each a page, a websocket and a first rerun
+    assert seen["restarted"], seen
+    assert "app-0" in seen["watch_log"] and "stalled" in seen["watch_log"], seen
 
 
 def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
