@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import RESONANT_TERM, base, sweep
+from sdofweb.app.charts import base, forced_part_names, sweep
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -129,11 +129,14 @@ def regimes_figure(
     curves : sequence of RegimeCurve
         From :func:`sdofweb.phenomena.damping_regimes`; each legend names its regime, ζ and c.
     swept : sequence of RegimeCurve, optional
-        The same system at each ζ of :data:`REGIME_SWEEP_ZETAS`, on evenly spaced times: a chart
-        slider then steps a dotted curve through them in the browser (frames ``"zeta i"``).
+        The same system at each ζ of the slider's steps (:data:`REGIME_SWEEP_ZETAS` with the
+        sidebar's ζ among them), in increasing ζ, on evenly spaced times: a chart slider then
+        steps a dotted curve through them in the browser (frames ``"zeta i"``).
     zeta_now : float, optional
         The sidebar's ζ: its curve among ``curves`` is drawn thicker, its legend entry starts
-        "this system"; the slider starts at the nearest step and its read-out names it.
+        "this system"; the slider starts at the nearest step and its read-out names it. At a
+        step that reads the same (:func:`sweep.steps_with` puts ζ among the steps), the swept
+        curve is left empty until the slider moves.
     height : int
         Figure height in px.
 
@@ -166,19 +169,21 @@ def regimes_figure(
         return base.figure(traces, layout)
     zetas = [c.oscillator.zeta for c in swept]
     active = sweep.nearest(zetas, zeta_now if zeta_now is not None else zetas[0])
+    data = [[{"y": c.response.x.astype(np.float32)}] for c in swept]
+    if zeta_now is not None and sweep.reads_the_same(zetas[active], zeta_now):
+        data = sweep.hide_at(data, active)  # at the sidebar's ζ: the system's own curve alone
     t = swept[active].response.t
     traces.append(
         _swept_curve(
-            t, swept[active].response.x, "chart slider's ζ (below; not saved)", _x_hover("slider")
+            t, data[active][0]["y"], "chart slider's ζ (below; not saved)", _x_hover("slider")
         )
     )
     extent = max(float(np.max(np.abs(c.response.x), initial=0.0)) for c in (*curves, *swept))
     layout["yaxis"]["range"] = [-1.1 * extent, 1.1 * extent] if extent else None
-    data = [[{"y": c.response.x.astype(np.float32)}] for c in swept]
     layout["sliders"] = [
         sweep.slider(
             "zeta",
-            REGIME_SWEEP_ZETAS,
+            zetas,
             active=active,
             symbol="ζ",
             sidebar_value=zeta_now if zeta_now is not None else zetas[active],
@@ -329,8 +334,10 @@ def forced_figure(
     envelope: tuple[np.ndarray, str] | None = None,
     events: Sequence[tuple[float, str]] = (),
     swept: Sequence[Response] = (),
+    betas: Sequence[float] = SWEEP_BETAS,
     beta_now: float | None = None,
     resonant: bool = False,
+    damped: bool = True,
     height: int = base.MAIN_HEIGHT,
 ) -> go.Figure:
     """Total, steady and transient displacement on one time axis, with the force on a second axis.
@@ -348,15 +355,22 @@ def forced_figure(
     events : sequence of (float, str)
         Times in s marked by vertical dotted lines with a label (beat maxima, 95 % build-up...).
     swept : sequence of Response, optional
-        The total response at each β = ω/ωn of :data:`SWEEP_BETAS` (same P0, x0, v0), on evenly
-        spaced times: a chart slider then steps a dotted curve through them in the browser
-        (frames ``"beta i"``), the displacement axis following each curve's size.
+        The total response at each β = ω/ωn of ``betas`` (same P0, x0, v0), on evenly spaced
+        times: a chart slider then steps a dotted curve through them in the browser (frames
+        ``"beta i"``), the displacement axis following each curve's size.
+    betas : sequence of float
+        The frequency ratios of ``swept``, one per curve, increasing: :data:`SWEEP_BETAS` with
+        the sidebar's β among them (:func:`sweep.steps_with`).
     beta_now : float, optional
-        The sidebar's β: the slider starts at the nearest step and its read-out names it.
+        The sidebar's β: the slider starts at the nearest step and its read-out names it; at a
+        step that reads the same, the swept curve is left empty until the slider moves.
     resonant : bool
         The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
         ``response.steady`` is then no steady state but the particular solution growing as t,
         and its legend says so (:data:`sdofweb.app.charts.RESONANT_TERM`).
+    damped : bool
+        Whether c > 0: without damping the parts are named forced and free, not steady and
+        transient (:func:`sdofweb.app.charts.forced_part_names`).
     height : int
         Figure height in px.
 
@@ -368,9 +382,7 @@ def forced_figure(
     """
     t = response.t
     force_t = _sine_times(t, omega)
-    particular, total = ("steady state x_p", "total x = steady + transient")
-    if resonant:
-        particular, total = (RESONANT_TERM, "total x = x_p + transient")
+    total, particular, free = forced_part_names(damped=damped, resonant=resonant)
     traces = [
         base.line(t, response.x, total, COLOURS["x"], _x_hover("total")),
         base.line(
@@ -378,16 +390,16 @@ def forced_figure(
             response.steady.x,
             particular,
             COLOURS["steady"],
-            _x_hover("resonant term" if resonant else "steady"),
+            _x_hover("x_p"),
             dash="dash",
             width=2,
         ),
         base.line(
             t,
             response.transient.x,
-            "transient (free) part",
+            free,
             COLOURS["transient"],
-            _x_hover("transient"),
+            _x_hover("free part"),
             dash="dot",
             width=2,
         ),
@@ -474,27 +486,31 @@ def forced_figure(
     layout["margin"]["r"] = 90
     if not swept:
         return base.figure(traces, layout)
-    active = sweep.nearest(SWEEP_BETAS, beta_now if beta_now is not None else 1.0)
-    t_swept = swept[active].t
-    traces.append(
-        _swept_curve(
-            t_swept,
-            swept[active].x,
-            "chart slider's β (below; not saved)",
-            _x_hover("slider"),
-            COLOURS["a"],  # the transient part has the sweep's usual colour here
-        )
-    )
+    if len(betas) != len(swept):
+        raise ValueError(f"betas has {len(betas)} entries for {len(swept)} swept curves")
+    active = sweep.nearest(betas, beta_now if beta_now is not None else 1.0)
     data, ranges = [], []
     for curve in swept:
         data.append([{"y": curve.x.astype(np.float32)}])
         extent = max(x_extent, float(np.max(np.abs(curve.x), initial=0.0)))
         ranges.append({"yaxis": {"range": [-1.15 * extent, 1.15 * extent]}})
+    if beta_now is not None and f"{betas[active]:.3g}" == f"{beta_now:.3g}":
+        data = sweep.hide_at(data, active)  # at the sidebar's β: the system's own curve alone
+    t_swept = swept[active].t
+    traces.append(
+        _swept_curve(
+            t_swept,
+            data[active][0]["y"],
+            "chart slider's β (below; not saved)",
+            _x_hover("slider"),
+            COLOURS["a"],  # the transient part has the sweep's usual colour here
+        )
+    )
     layout["yaxis"]["range"] = ranges[active]["yaxis"]["range"]
     layout["sliders"] = [
         sweep.slider(
             "beta",
-            SWEEP_BETAS,
+            betas,
             active=active,
             symbol="β",
             sidebar_value=beta_now if beta_now is not None else SWEEP_BETAS[active],

@@ -28,6 +28,7 @@ __all__ = [
     "forced",
     "frequency_response",
     "hanging",
+    "no_force_parts",
     "phase_lag",
     "phase_portrait",
     "roots",
@@ -54,14 +55,18 @@ def _system(osc: Oscillator) -> str:
 
 
 def _steady(osc: Oscillator, P0: float, omega: float) -> str:
-    """The steady state under P0 sin(ωt), or its absence at undamped resonance."""
+    """The steady state under P0 sin(ωt); without damping the forced part, which is no steady
+    state beside a free part that never dies out, or its growth at resonance."""
     if frequency.undamped_resonance(osc, omega):
         return (
             f"at ω = ωn there is no steady state: the amplitude grows at P₀/(2mωn) = "
             f"{_n(P0 / (2.0 * osc.m * osc.omega_n))} m/s"
         )
     amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
-    return f"steady amplitude {_n(amplitude)} m lagging the force by {_n(math.degrees(lag))}°"
+    motion = f"{_n(amplitude)} m lagging the force by {_n(math.degrees(lag))}°"
+    if osc.c > 0.0:
+        return f"steady amplitude {motion}"
+    return f"forced part x_p of amplitude {motion}, beside a free part that never dies out"
 
 
 def time_response(config: Config, comparison_c: Sequence[float] = ()) -> str:
@@ -238,7 +243,9 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     """
     parts = "Total, steady and transient x"
     if frequency.undamped_resonance(osc, omega):
-        parts = "Total x, the resonant term x_p growing as t, and the transient"
+        parts = "Total x, the resonant term x_p growing as t, and the free part"
+    elif not osc.c > 0.0:
+        parts = "Total x, the forced part x_p and the free part, neither dying out without damping"
     text = (
         f"{parts} for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
         f"(ωn = {_n(osc.omega_n)} rad/s, ζ = {_n(osc.zeta)}); {_steady(osc, P0, omega)}"
@@ -246,6 +253,28 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     if beat_period is not None:
         text += f"; beat period {_n(beat_period)} s"
     return text + "."
+
+
+def no_force_parts(osc: Oscillator) -> str:
+    """What the parts of an unforced motion are (the time page, parts asked for, P₀ = 0).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+
+    Returns
+    -------
+    str
+        With damping the motion is all transient; without, it is a free vibration that never
+        dies out, neither transient nor steady.
+    """
+    if osc.c > 0.0:
+        return "No force acts (P₀ = 0): the motion is all transient, there is no steady part."
+    return (
+        "No force acts (P₀ = 0): the motion is all free vibration, and without damping it never "
+        "dies out: neither a transient nor a steady part."
+    )
 
 
 def phase_lag(amplitude: float, lag: float, omega: float) -> str:
