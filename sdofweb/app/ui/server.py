@@ -43,11 +43,11 @@ __all__ = [
     "print_addresses",
 ]
 
-Scope = MutableMapping[str, Any]
-Message = MutableMapping[str, Any]
-Receive = Callable[[], Awaitable[Message]]
-Send = Callable[[Message], Awaitable[None]]
-ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
+_Scope = MutableMapping[str, Any]
+_Message = MutableMapping[str, Any]
+_Receive = Callable[[], Awaitable[_Message]]
+_Send = Callable[[_Message], Awaitable[None]]
+_ASGIApp = Callable[[_Scope, _Receive, _Send], Awaitable[None]]
 
 #: Paths (exact, or a prefix when ending in ``/``) that no visitor is answered on.
 NOT_PUBLIC = ("/_stcore/metrics", "/_stcore/agent/", "/_stcore/script-health-check")
@@ -71,10 +71,10 @@ class Gate:
         Streamlit's server.
     """
 
-    def __init__(self, app: ASGIApp) -> None:
+    def __init__(self, app: _ASGIApp) -> None:
         self.app = app
 
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+    async def __call__(self, scope: _Scope, receive: _Receive, send: _Send) -> None:
         """Answer 404 for :data:`NOT_PUBLIC`, pass anything else to Streamlit."""
         if scope["type"] == "http" and _not_public(scope["path"]):
             await send(
