@@ -177,8 +177,11 @@ class _Term:
             sign = 1.0 if self.wave == "cosh" else -1.0
             slow, fast = np.exp((self.rate - decay) * t), np.exp(-(self.rate + decay) * t)
             return scale * 0.5 * (slow + sign * fast)
-        wave = {"": np.ones_like, "cos": np.cos, "sin": np.sin}[self.wave]
-        return scale * np.exp(-decay * t) * wave(self.rate * t - self.phase)
+        envelope = scale * np.exp(-decay * t)
+        if not self.wave:
+            return envelope
+        wave = np.cos if self.wave == "cos" else np.sin
+        return envelope * wave(self.rate * t - self.phase)
 
 
 @dataclass(frozen=True)
@@ -214,13 +217,24 @@ def _printed(value: float) -> float:
     return float(f"{value:.{DIGITS}g}")
 
 
-def _term(coefficient: float, **numbers: float) -> _Term:
-    """A term with every number rounded as printed."""
-    rounded = {
-        name: _printed(value) if isinstance(value, float) else value
-        for name, value in numbers.items()
-    }
-    return _Term(_printed(coefficient), **rounded)
+def _term(
+    coefficient: float,
+    *,
+    wave: str = "",
+    rate: float = 0.0,
+    phase: float = 0.0,
+    power: int = 0,
+    decay: float = 0.0,
+) -> _Term:
+    """A :class:`_Term` with every number rounded as printed."""
+    return _Term(
+        _printed(coefficient),
+        wave=wave,
+        rate=_printed(rate),
+        phase=_printed(phase),
+        power=power,
+        decay=_printed(decay),
+    )
 
 
 def _free_forms(osc: Oscillator, x_start: float, v_start: float) -> list[_Form]:
@@ -228,7 +242,9 @@ def _free_forms(osc: Oscillator, x_start: float, v_start: float) -> list[_Form]:
     sigma = osc.sigma
     if osc.regime in ("undamped", "underdamped"):
         omega_d = osc.omega_d
-        amplitude, phase = osc.free_amplitude_phase(x_start, v_start)
+        amplitude_phase = osc.free_amplitude_phase(x_start, v_start)
+        assert amplitude_phase is not None, "an undamped or underdamped motion oscillates"
+        amplitude, phase = amplitude_phase
         quadrature = (v_start + sigma * x_start) / omega_d
         if osc.regime == "undamped":
             phased = _Form(
