@@ -10,6 +10,7 @@ from sdofweb.app.charts import sweep
 from sdofweb.app.charts import teaching as charts_teaching
 from sdofweb.app.content import captions
 from sdofweb.app.ui import shell
+from sdofweb.response import forced_response
 
 shell.ensure()
 
@@ -34,7 +35,7 @@ if not config.forced or omega == 0.0:  # P₀ or ω set to 0 here (the page open
     st.stop()
 
 t = config.times()
-response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
+response = forced_response(osc, P0=P0, omega=omega, t=t, x0=config.x0, v0=config.v0)
 story = regimes.forced_story(osc, omega)
 envelope, events, facts, period = None, [], [], None
 if story == "undamped resonance":
@@ -60,6 +61,7 @@ if envelope is not None and (config.x0 or config.v0):
     envelope = None
     facts.append("The envelope drawn assumes a start from rest: set x₀ = v₀ = 0 to see it.")
 kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0}
+betas, _ = sweep.steps_with(charts_teaching.SWEEP_BETAS, omega / osc.omega_n)
 swept = [
     energy.motion(
         osc,
@@ -67,7 +69,7 @@ swept = [
         omega=beta * osc.omega_n,
         **kwargs,
     )
-    for beta in charts_teaching.SWEEP_BETAS
+    for beta in betas
 ]
 figure = charts_teaching.forced_figure(
     response,
@@ -76,11 +78,14 @@ figure = charts_teaching.forced_figure(
     envelope=envelope,
     events=events,
     swept=swept,
+    betas=betas,
     beta_now=omega / osc.omega_n,
     resonant=story == "undamped resonance",
+    damped=osc.c > 0.0,
 )
 caption = captions.forced(osc, P0=P0, omega=omega, beat_period=period)
 ui.chart(figure, key="forced_chart", caption=caption)
+ui.csv_download(response)
 for fact in facts:
     st.markdown(fact)
 

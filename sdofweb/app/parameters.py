@@ -118,6 +118,39 @@ class Quantity:
         """
         return math.isfinite(value) and self.minimum <= value <= self.maximum
 
+    def on_step(self, value: float) -> float:
+        """``value`` moved onto the control's own grid, as a slider set by hand would give it.
+
+        A value set by pointing (a drag, a ruler tick at ``-0.5 + 0.05 · 14``) lands between the
+        slider's steps, or a float's width beside one (0.20000000000000007); this returns the
+        nearest multiple of :attr:`step` within [minimum, maximum], written as its decimal
+        (0.2). A logarithmic quantity keeps its value, clipped to the range: its slider offers
+        any value of the exact entry.
+
+        Parameters
+        ----------
+        value : float
+            A finite value in the quantity's unit.
+
+        Returns
+        -------
+        float
+            The nearest multiple of ``step``, clipped to [minimum, maximum], rounded to the
+            decimals of ``step``.
+
+        Raises
+        ------
+        ValueError
+            If ``value`` is not a finite number.
+        """
+        value = _checks.finite(self.name, value)
+        kept = min(max(value, self.minimum), self.maximum)
+        if self.log_scale:
+            return kept
+        decimals = next(d for d in range(16) if round(self.step, d) == self.step)
+        stepped = round(round(kept / self.step) * self.step, decimals)
+        return min(max(stepped, self.minimum), self.maximum)
+
 
 #: Every numeric sidebar quantity, by URL name, in sidebar order.
 QUANTITIES: dict[str, Quantity] = {
@@ -413,6 +446,12 @@ class Config:
         ``replace`` needs ``duration_follows=False`` as well.
     parts : bool
         Whether the time page also draws the steady and transient parts of a forced response.
+
+    Raises
+    ------
+    ValueError
+        If m, k or a given duration is not positive, c, ζ or ω is negative, any number is not
+        finite, or ``damping_mode`` is neither ``"c"`` nor ``"zeta"``.
     """
 
     m: float = QUANTITIES["m"].start
@@ -433,10 +472,14 @@ class Config:
             raise ValueError(
                 f"damping_mode must be one of {', '.join(DAMPING_MODES)}, got {self.damping_mode!r}"
             )
-        for name in ("m", "k", "c", "zeta", "x0", "v0", "P0", "omega"):
+        for name in ("m", "k"):
+            _checks.positive(name, getattr(self, name))
+        for name in ("c", "zeta", "omega"):
+            _checks.non_negative(name, getattr(self, name))
+        for name in ("x0", "v0", "P0"):
             _checks.finite(name, getattr(self, name))
         if self.duration is not None:
-            _checks.finite("duration", self.duration)
+            _checks.positive("duration", self.duration)
         if 0.0 < self.omega < _checks.MIN_POSITIVE:
             object.__setattr__(self, "omega", 0.0)
         follows = self.duration is None if self.duration_follows is None else self.duration_follows
@@ -627,8 +670,9 @@ PRESETS: tuple[Preset, ...] = (
         "fig-4.1.1",
         "Paper Fig. 4.1.1: lightly damped free vibration",
         Config(),
-        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: "
-        "displacement, velocity and acceleration decay inside the envelope ±X e^(−σt).",
+        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: the "
+        "displacement decays inside the envelope ±X e^(−σt); velocity and acceleration decay at "
+        "the same rate σ, inside envelopes of their own.",
         "The paper titles this section free vibration without damping, but its script uses "
         "c = 1 N·s/m (ζ = 0.125), so the motion it plots decays.",
         name="Fig. 4.1.1: free decay",
@@ -671,8 +715,9 @@ PRESETS: tuple[Preset, ...] = (
         ),
         "m = 1 kg, k = 1 N/m, ζ = 0.1 driven at resonance ω = ωn = 1 rad/s: the frequency page "
         "shows this system over the paper's family ζ = 0.1 … 1.0.",
-        "The paper's script labels the phase plot's axis 'magnitude', and plots arg H from 0 down "
-        "to −180° rather than the phase lag.",
+        "The paper's script labels the phase plot's axis 'magnitude'. (It plots arg H, from 0 "
+        "down to −180°: not an error but the other sign convention, the lag ψ = −arg H shown "
+        "here.)",
         page="frequency_response",
         name="Fig. 7.1: FRF, ζ = 0.1",
     ),
@@ -716,7 +761,7 @@ PRESETS: tuple[Preset, ...] = (
         "critical-damping",
         "Classic: critical damping (ζ = 1)",
         Config(m=1.0, k=1.0, damping_mode="zeta", zeta=1.0, x0=0.1, v0=0.0, duration=10.0),
-        "ζ = 1 exactly: the fastest return to rest without overshoot.",
+        "ζ = 1 exactly, released from rest: the fastest return to rest without overshoot.",
         name="Critical damping, ζ = 1",
     ),
 )

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -177,11 +178,12 @@ class _Term:
             sign = 1.0 if self.wave == "cosh" else -1.0
             slow, fast = np.exp((self.rate - decay) * t), np.exp(-(self.rate + decay) * t)
             return scale * 0.5 * (slow + sign * fast)
-        envelope = scale * np.exp(-decay * t)
-        if not self.wave:
-            return envelope
-        wave = np.cos if self.wave == "cos" else np.sin
-        return envelope * wave(self.rate * t - self.phase)
+        waves: dict[str, Callable[[np.ndarray], np.ndarray]] = {
+            "": np.ones_like,
+            "cos": np.cos,
+            "sin": np.sin,
+        }
+        return scale * np.exp(-decay * t) * waves[self.wave](self.rate * t - self.phase)
 
 
 @dataclass(frozen=True)
@@ -226,14 +228,9 @@ def _term(
     power: int = 0,
     decay: float = 0.0,
 ) -> _Term:
-    """A :class:`_Term` with every number rounded as printed."""
+    """A term with every number rounded as printed (the fields of :class:`_Term`)."""
     return _Term(
-        _printed(coefficient),
-        wave=wave,
-        rate=_printed(rate),
-        phase=_printed(phase),
-        power=power,
-        decay=_printed(decay),
+        _printed(coefficient), wave, _printed(rate), _printed(phase), power, _printed(decay)
     )
 
 
@@ -243,7 +240,7 @@ def _free_forms(osc: Oscillator, x_start: float, v_start: float) -> list[_Form]:
     if osc.regime in ("undamped", "underdamped"):
         omega_d = osc.omega_d
         amplitude_phase = osc.free_amplitude_phase(x_start, v_start)
-        assert amplitude_phase is not None, "an undamped or underdamped motion oscillates"
+        assert amplitude_phase is not None  # None only when ζ >= 1
         amplitude, phase = amplitude_phase
         quadrature = (v_start + sigma * x_start) / omega_d
         if osc.regime == "undamped":
