@@ -1,8 +1,10 @@
 """The package ships ``py.typed``, so its annotations must hold: mypy, in its default mode and
-with the settings of pyproject.toml, finds no error in the core or the app layer."""
+with the settings of pyproject.toml, finds no error in the core, the app layer, the pages or
+``app.py`` (the files pyproject.toml lists)."""
 
 from __future__ import annotations
 
+import tomllib
 from pathlib import Path
 
 from mypy import api as mypy_api
@@ -10,9 +12,13 @@ from mypy import api as mypy_api
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_mypy_finds_no_error_in_the_package():
-    report, errors, status = mypy_api.run(
-        ["--config-file", str(ROOT / "pyproject.toml"), str(ROOT / "sdofweb")]
-    )
+def test_mypy_checks_the_package_the_pages_and_the_entry_point():
+    files = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mypy"]["files"]
+    assert {"sdofweb", "pages", "app.py"} <= set(files)
+
+
+def test_mypy_finds_no_error(monkeypatch):
+    monkeypatch.chdir(ROOT)
+    report, errors, status = mypy_api.run(["--config-file", str(ROOT / "pyproject.toml")])
     assert status == 0, report + errors
     assert report.startswith("Success"), report
