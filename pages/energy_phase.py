@@ -27,7 +27,7 @@ chart_column, side_column = st.columns([0.74, 0.26])
 with side_column:
     end = f"{t[-1]:.4g} s"
     st.metric("initial energy E₀", f"{balance.initial:.5g} J")
-    if P0 and omega:
+    if config.forced:
         st.metric(f"work of the force W = ∫Pv dt by {end}", f"{balance.input_work[-1]:.5g} J")
     st.metric(f"dissipated D = ∫cv²dt by {end}", f"{balance.dissipated[-1]:.5g} J")
     st.metric(f"KE + PE at {end}", f"{balance.mechanical[-1]:.5g} J")
@@ -45,8 +45,8 @@ st.subheader("Phase portrait")
 response = energy.motion(osc, t=t, x0=config.x0, v0=config.v0, P0=P0, omega=omega)
 ellipse = None
 steady_exists = not (osc.c == 0.0 and osc.k == osc.m * omega * omega)
-if config.forced and omega > 0.0 and steady_exists:
+if config.forced and steady_exists:
     ellipse = energy.steady_ellipse(osc, P0=P0, omega=omega)
 figure = charts_teaching.phase_portrait_figure(response, ellipse=ellipse)
-caption = captions.phase_portrait(config.x0, config.v0, osc, forced=config.forced and omega > 0)
+caption = captions.phase_portrait(config.x0, config.v0, osc, forced=config.forced)
 ui.chart(figure, key="phase_chart", caption=caption)

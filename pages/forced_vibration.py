@@ -20,7 +20,7 @@ omega, P0 = config.omega, config.P0
 ui.page_header(
     "Forced vibration", page="forced_vibration", preset=parameters.matching_preset(config)
 )
-if not config.forced or omega == 0.0:  # P₀ or ω set to 0 here (the page opens driven)
+if not config.forced:  # P₀ or ω set to 0 here (the page opens driven)
     st.info(
         "No force acts: set P₀ > 0 and ω > 0 in the sidebar, pick a preset, or drive this system."
     )

@@ -29,7 +29,10 @@ envelope = None
 if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
     envelope = (amplitude_phase[0], osc.sigma)
 comparison_c = preset.comparison_c if preset else ()
-others = [dataclasses.replace(config, c=c, duration_follows=False) for c in comparison_c]
+others = [
+    dataclasses.replace(config, damping_mode="c", damping=c, duration_follows=False)
+    for c in comparison_c
+]
 comparisons = [
     (f"x, c = {other.c:g} N·s/m ({other.oscillator.regime})", other.response()) for other in others
 ]

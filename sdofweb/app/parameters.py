@@ -373,22 +373,28 @@ def following_duration(oscillator: Oscillator) -> float:
     return next((g for g in slider_grid(quantity) if g >= window), quantity.maximum)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Config:
     """One configuration of the app: the oscillator, initial conditions, forcing and duration.
 
-    Attributes
+    The damping is held once, as the sidebar takes it: a coefficient c or a ratio ζ, as
+    ``damping_mode`` says; the other one is derived (:attr:`c`, :attr:`zeta`). Every argument
+    is a keyword, and a left-out one takes the sidebar's default (:data:`QUANTITIES`).
+
+    Parameters
     ----------
     m : float
         Mass in kg.
     k : float
         Stiffness in N/m.
-    damping_mode : str
-        ``"c"`` when damping is given by ``c``, ``"zeta"`` when given by ``zeta``.
-    c : float
-        Damping coefficient in N·s/m (used when ``damping_mode == "c"``).
-    zeta : float
-        Damping ratio, dimensionless (used when ``damping_mode == "zeta"``).
+    damping_mode : str, optional
+        ``"c"`` or ``"zeta"``. Left out: ``"zeta"`` when only ``zeta`` is given, else ``"c"``.
+    damping : float, optional
+        The damping in the mode's unit: c in N·s/m or ζ (dimensionless). Left out, the mode's
+        own keyword below, or its default.
+    c, zeta : float, optional
+        The damping as a coefficient in N·s/m or as a ratio, read only when ``damping`` is left
+        out (the one of the mode; given both, ``damping_mode`` chooses).
     x0 : float
         Initial displacement in m.
     v0 : float
@@ -397,48 +403,104 @@ class Config:
         Force amplitude in N of P(t) = P0 sin(ωt); 0 for free vibration.
     omega : float
         Forcing circular frequency ω in rad/s.
-    duration : float
-        Simulated time span in s, starting at t = 0. Left out (None), the window follows the
-        system: :func:`following_duration` of m, k and c.
-    duration_follows : bool
+    duration : float, optional
+        Simulated time span in s, starting at t = 0. Left out, the window follows the system:
+        :func:`following_duration` of m, k and c.
+    duration_follows : bool, optional
         True when the duration follows the system. Left out, it is True exactly when no
-        duration is given. It sticks through :func:`dataclasses.replace`: replacing m, k or c
-        of a following configuration moves its window too, and setting a duration by
+        duration is given. It sticks through :func:`dataclasses.replace`: replacing m, k or the
+        damping of a following configuration moves its window too, and setting a duration by
         ``replace`` needs ``duration_follows=False`` as well.
     parts : bool
         Whether the time page also draws the steady and transient parts of a forced response.
+
+    Raises
+    ------
+    TypeError
+        If ``damping`` is given together with ``c`` or ``zeta`` (the damping is given once).
+    ValueError
+        If ``damping_mode`` is neither ``"c"`` nor ``"zeta"``, or m, k or the damping is out of
+        the oscillator's range (:class:`~sdofweb.oscillator.Oscillator`).
     """
 
-    m: float = QUANTITIES["m"].start
-    k: float = QUANTITIES["k"].start
-    damping_mode: str = "c"
-    c: float = QUANTITIES["c"].start
-    zeta: float = QUANTITIES["zeta"].start
-    x0: float = QUANTITIES["x0"].start
-    v0: float = QUANTITIES["v0"].start
-    P0: float = QUANTITIES["P0"].start
-    omega: float = QUANTITIES["omega"].start
-    duration: float = None  # type: ignore[assignment]  # None: set by __post_init__
-    duration_follows: bool = None  # type: ignore[assignment]  # None: set by __post_init__
-    parts: bool = False
+    m: float
+    k: float
+    damping_mode: str
+    damping: float
+    x0: float
+    v0: float
+    P0: float
+    omega: float
+    duration: float
+    duration_follows: bool
+    parts: bool
 
-    def __post_init__(self) -> None:
-        follows = self.duration is None if self.duration_follows is None else self.duration_follows
-        object.__setattr__(self, "duration_follows", bool(follows))
+    def __init__(
+        self,
+        *,
+        m: float = QUANTITIES["m"].start,
+        k: float = QUANTITIES["k"].start,
+        damping_mode: str | None = None,
+        damping: float | None = None,
+        c: float | None = None,
+        zeta: float | None = None,
+        x0: float = QUANTITIES["x0"].start,
+        v0: float = QUANTITIES["v0"].start,
+        P0: float = QUANTITIES["P0"].start,
+        omega: float = QUANTITIES["omega"].start,
+        duration: float | None = None,
+        duration_follows: bool | None = None,
+        parts: bool = False,
+    ) -> None:
+        if damping is not None and (c is not None or zeta is not None):
+            raise TypeError("give the damping once: as damping (in damping_mode's unit), c or zeta")
+        if damping_mode is None:
+            damping_mode = "zeta" if zeta is not None and c is None else "c"
+        if damping_mode not in DAMPING_MODES:
+            raise ValueError(f"damping_mode must be 'c' or 'zeta', got {damping_mode!r}")
+        if damping is None:
+            given = c if damping_mode == "c" else zeta
+            damping = QUANTITIES[damping_mode].start if given is None else given
+        follows = duration is None if duration_follows is None else duration_follows
+        values = {
+            "m": m,
+            "k": k,
+            "damping_mode": damping_mode,
+            "damping": damping,
+            "x0": x0,
+            "v0": v0,
+            "P0": P0,
+            "omega": omega,
+            "duration": duration,
+            "duration_follows": bool(follows),
+            "parts": parts,
+        }
+        for name, value in values.items():
+            object.__setattr__(self, name, value)
         if follows:
             object.__setattr__(self, "duration", following_duration(self.oscillator))
 
-    @property
+    @functools.cached_property
     def oscillator(self) -> Oscillator:
-        """The :class:`~sdofweb.oscillator.Oscillator`, damping read as ``damping_mode`` says."""
+        """The :class:`~sdofweb.oscillator.Oscillator` of m, k and the damping (built once)."""
         if self.damping_mode == "zeta":
-            return Oscillator.from_zeta(m=self.m, k=self.k, zeta=self.zeta)
-        return Oscillator(m=self.m, c=self.c, k=self.k)
+            return Oscillator.from_zeta(m=self.m, k=self.k, zeta=self.damping)
+        return Oscillator(m=self.m, c=self.damping, k=self.k)
+
+    @property
+    def c(self) -> float:
+        """The damping coefficient in N·s/m: as given, or ζ c_c when damping is given as ζ."""
+        return self.damping if self.damping_mode == "c" else self.oscillator.c
+
+    @property
+    def zeta(self) -> float:
+        """The damping ratio (dimensionless): as given, or c / c_c when damping is given as c."""
+        return self.damping if self.damping_mode == "zeta" else self.oscillator.zeta
 
     @property
     def forced(self) -> bool:
-        """True when a force acts (P0 ≠ 0 and ω > 0); a force of frequency 0 is a static load."""
-        return self.P0 != 0.0
+        """True when a force acts: P0 ≠ 0 and ω > 0 (P0 sin(ωt) with ω = 0 is no force at all)."""
+        return self.P0 != 0.0 and self.omega > 0.0
 
     def times(self) -> np.ndarray:
         """Evenly spaced times in s from 0 to ``duration``, enough to draw the fastest motion.
@@ -498,7 +560,7 @@ class Config:
         return (self.sample_count() - 1) / (duration * fastest / (2.0 * math.pi))
 
     def response(self) -> Response | ForcedResponse:
-        """The exact response over :meth:`times`: free when P0 = 0, otherwise forced.
+        """The exact response over :meth:`times`: forced when a force acts (:attr:`forced`), else free.
 
         Returns
         -------
@@ -904,9 +966,6 @@ def parse_query(params: Mapping[str, str]) -> ParsedQuery:
     if unknown:
         plural = "s" if unknown > 1 else ""
         ignored.append(Ignored("unknown", f"{unknown} unknown parameter{plural}"))
-    config = dataclasses.replace(base, **values)
-    if active_mode == "c" and "c" not in values and base.damping_mode == "zeta":
-        config = dataclasses.replace(config, c=base.oscillator.c)
-    if active_mode == "zeta" and "zeta" not in values and base.damping_mode == "c":
-        config = dataclasses.replace(config, zeta=base.oscillator.zeta)
-    return ParsedQuery(config, tuple(ignored))
+    values["damping_mode"] = active_mode  # the damping given, else the base's in that form
+    values["damping"] = values.pop(active_mode, getattr(base, active_mode))
+    return ParsedQuery(dataclasses.replace(base, **values), tuple(ignored))

@@ -103,6 +103,6 @@ def test_a_system_left_at_rest_stays_at_zero():
     assert latex.solution(config)[1] == "x(t) = 0"
     critical = dataclasses.replace(CASES["critical free"], x0=0.0)
     assert latex.solution(critical)[1] == "x(t) = 0"
-    forced = dataclasses.replace(config, P0=1.0, omega=2.0, c=0.0)
+    forced = dataclasses.replace(config, P0=1.0, omega=2.0, damping=0.0)
     # At rest and driven at resonance: x = (P0/2k)(sin 2t − 2t cos 2t), by hand, P0/2k = 1/16.
     assert latex.solution(forced)[1] == r"x(t) = 0.0625\cos(2\,t - 1.571) - 0.125\,t\cos(2\,t)"

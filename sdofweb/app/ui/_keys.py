@@ -2,6 +2,7 @@
 meet a widget's key)."""
 
 __all__ = [
+    "CONFIG",
     "GUIDE_SEEN",
     "IGNORED",
     "LAST_PAGE",
@@ -13,6 +14,7 @@ __all__ = [
     "WRITTEN",
 ]
 
+CONFIG = "_sdofweb_config"  # the configuration the sidebar shows, read once per run
 READY = "_sdofweb_ready"  # the URL has been read into the sidebar
 IGNORED = "_sdofweb_ignored"  # the link's values that were ignored, to say so once
 NOTICE = "_sdofweb_notice"  # a note for the top of the page, shown once

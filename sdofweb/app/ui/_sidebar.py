@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any
 
 import streamlit as st
 
 from sdofweb.app import parameters
-from sdofweb.app.parameters import QUANTITIES, Config, Quantity
+from sdofweb.app.parameters import DAMPING_MODES, QUANTITIES, Config, Quantity
 from sdofweb.app.ui import _keys as keys
 
 __all__ = [
@@ -58,6 +57,26 @@ def _write_config(config: Config) -> None:
     st.session_state["parts"] = config.parts
 
 
+def _read_config() -> Config:
+    """Read the configuration from the sidebar's values in the session, and keep it for the run.
+
+    Called once per run, where the values can have changed: by :func:`sidebar` on a run of the
+    whole app, and by the sidebar's callbacks, which run before the fragments they rerun. Every
+    other reader takes the one kept (:func:`current_config`).
+    """
+    state = st.session_state
+    mode = state["damping_mode"]  # the other damping's widget is not drawn: its state is gone
+    config = Config(
+        damping_mode=mode,
+        damping=float(state[mode]),
+        parts=bool(state["parts"]),
+        duration_follows=bool(state.get("duration_follows", True)),
+        **{name: float(state[name]) for name in QUANTITIES if name not in DAMPING_MODES},
+    )
+    state[keys.CONFIG] = config
+    return config
+
+
 def current_config() -> Config:
     """The configuration in the sidebar (call after :func:`sidebar` in the same run).
 
@@ -66,22 +85,9 @@ def current_config() -> Config:
     Config
         The quantities, ``damping_mode``, ``parts`` and ``duration_follows`` held in the session
         (a duration that follows is that of :func:`~sdofweb.app.parameters.following_duration`),
-        with both c and ζ filled in: the one not shown is derived from the other.
+        as read once in this run.
     """
-    state = st.session_state
-    mode = state["damping_mode"]
-    inactive = "c" if mode == "zeta" else "zeta"  # its widget is not drawn, so its state is gone
-    values: dict[str, Any] = {name: float(state[name]) for name in QUANTITIES if name != inactive}
-    config = Config(
-        damping_mode=mode,
-        parts=bool(state["parts"]),
-        duration_follows=bool(state.get("duration_follows", True)),
-        **values,
-    )
-    osc = config.oscillator
-    if mode == "c":
-        return dataclasses.replace(config, zeta=osc.zeta)
-    return dataclasses.replace(config, c=osc.c)
+    return st.session_state[keys.CONFIG]
 
 
 def _fragments_showing(name: str) -> list[str]:
@@ -111,10 +117,12 @@ def _changed(name: str, source: str | None = None) -> None:
         state[name] = state[source]
     if name == "duration":  # a duration moved by hand stops following the system
         state["duration_follows"] = False
+    _read_config()
     st.rerun(_fragments_showing(name))
 
 
 def _follows_changed() -> None:
+    _read_config()
     st.rerun(_fragments_showing("duration"))
 
 
@@ -290,15 +298,14 @@ def send_to_sidebar(**values: float) -> None:
         st.session_state[keys.NOTICE] = _clipped_notice(clipped)
 
 
-def _drive_if_free() -> None:
+def _drive_if_free(config: Config) -> None:
     """Give a configuration without a force (P0 = 0, or ω = 0) the force of
     :func:`parameters.drive`, in the sidebar's state before its widgets are drawn, and say so."""
-    config = current_config()
-    if config.forced and config.omega > 0.0:
+    if config.forced:
         return
     values = parameters.drive(config)
     clipped = _load(values)
-    driven = current_config()
+    driven = _read_config()
     was_zero = "P₀" if config.P0 == 0.0 else "ω"
     notice = (
         f"Opened driven: {was_zero} was 0, so the sidebar and link now say P₀ = {driven.P0:.4g} N "
@@ -379,8 +386,9 @@ def sidebar(
         The configuration it shows (:func:`current_config`).
     """
     _load_url_once()
+    config = _read_config()
     if drive:
-        _drive_if_free()
+        _drive_if_free(config)
     st.session_state[keys.PAGE_USES] = uses
     ignored = st.session_state.pop(keys.IGNORED, ())
     if ignored:
@@ -404,7 +412,7 @@ def sidebar(
             _quantity_fragment(name, uses, exact)
         _controls_note(uses)
         _more_controls(uses)
-    return current_config()
+    return current_config()  # as read above (the widgets drawn change nothing)
 
 
 def _quantity_fragment(name: str, uses: frozenset[str], exact: bool) -> None:
