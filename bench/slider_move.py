@@ -231,18 +231,23 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, help="write the figures to this file")
     args = parser.parse_args(argv)
     trees = ([args.before.resolve()] if args.before else []) + [REPO]
-    results = asyncio.run(
-        measure(trees, slider=args.slider, page=args.page, moves=args.moves)
-    )
+    results = asyncio.run(measure(trees, slider=args.slider, page=args.page, moves=args.moves))
     for result in results:
-        counted = ", ".join(f"{name} {value:g}" for name, value in result["objects_per_move"].items())
+        counted = ", ".join(
+            f"{name} {value:g}" for name, value in result["objects_per_move"].items()
+        )
         print(
             f"{result['tree']}: {result['cpu_ms_per_move']:.1f} ms CPU per move of "
             f"{args.slider} ({result['moves']} moves), {result['script_runs_per_move']:g} script "
             f"runs per move; per move: {counted}"
         )
     loads = results[0]["load_average_before"], results[0]["load_average_after"]
-    print("load average before " + " ".join(f"{x:.2f}" for x in loads[0]) + ", after " + " ".join(f"{x:.2f}" for x in loads[1]))
+    print(
+        "load average before "
+        + " ".join(f"{x:.2f}" for x in loads[0])
+        + ", after "
+        + " ".join(f"{x:.2f}" for x in loads[1])
+    )
     if args.json:
         args.json.write_text(json.dumps(results, indent=2))
     return 0

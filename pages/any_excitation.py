@@ -25,9 +25,7 @@ def number(column, label: str, value: float, key: str, low: float = -1e6) -> flo
     return column.number_input(label, low, 1e6, value, format="%g", key=key)
 
 
-@st.cache_data(max_entries=16, show_spinner=False)
-def random_record(m: float, c: float, k: float, rms: float, band: float, seed: int):
-    osc = Oscillator(m=m, c=c, k=k)
+def random_record(osc: Oscillator, rms: float, band: float, seed: int):
     t = np.arange(RANDOM_SAMPLES) / (2.5 * max(band, 8.0) * osc.f_n)
     forcing = ex.random_force(t, rms=rms, bandwidth=band * osc.f_n, seed=seed)
     response = ex.excitation_response(osc, forcing)
@@ -46,7 +44,12 @@ try:
         rms = number(left, "RMS force (N)", 1.0, "ex_rms", 0.0)
         band = middle.number_input("band edge f_max/fₙ (–)", 0.01, 100.0, 4.0, key="ex_band")
         seed = int(right.number_input("seed", 0, 2**31, 0, key="ex_seed"))
-        forcing, response, spectra = random_record(osc.m, osc.c, osc.k, rms, band, seed)
+        forcing, response, spectra = ui.memo(
+            "random_record",
+            (osc, rms, band, seed),
+            lambda: random_record(osc, rms, band, seed),
+            across_sessions=True,
+        )
     else:
         t = config.times()
         amplitude = number(left, LABELS.get(kind, "F₀ (N)"), 1.0, "ex_F")

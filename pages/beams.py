@@ -16,10 +16,17 @@ from sdofweb.oscillator import Oscillator
 shell.ensure()
 
 config = ui.current_config()
-# Parameters only (nothing a visitor uploads), so results can be shared between sessions.
-receptance = st.cache_data(max_entries=64)(beams.receptance)
-sdof_valid_from = st.cache_data(max_entries=32)(beams.sdof_valid_from)
-tip_mass_study = st.cache_data(max_entries=32)(beams.tip_mass_study)
+
+
+def sdof_valid_from(tolerance: float, *, massless_beam: bool = False) -> float:
+    return ui.memo(  # parameters only (nothing a visitor uploads): shared between sessions
+        "sdof_valid_from",
+        (tolerance, massless_beam),
+        lambda: beams.sdof_valid_from(tolerance, massless_beam=massless_beam),
+        across_sessions=True,
+    )
+
+
 st.title("Beams: natural frequencies and mode shapes")
 st.markdown(
     "A uniform Euler–Bernoulli beam vibrates in modes φ_r(x) at ω_r = (β_r L)² √(EI/(ρA L⁴)), "
@@ -54,7 +61,12 @@ cantilever = dataclasses.replace(beam, ends="clamped-free")
 if ends != "clamped-free":
     st.caption("This study uses the same beam clamped at x = 0 and free at x = L.")
 tip, tolerance = ui_lab.tip_mass_entries()
-study = tip_mass_study(cantilever, np.geomspace(1e-3, 1e3, 121) * cantilever.mass)
+study = ui.memo(
+    "tip_mass_study",
+    cantilever,
+    lambda: beams.tip_mass_study(cantilever, np.geomspace(1e-3, 1e3, 121) * cantilever.mass),
+    across_sessions=True,
+)
 now = beams.tip_mass_study(cantilever, tip)
 k = elements.cantilever_stiffness(cantilever.EI, 1.0, length)
 m_eff = elements.effective_mass(tip, cantilever.mass, "cantilever")
@@ -94,8 +106,13 @@ high = max(1.3 * natural[count - 1], 2.0 * config.omega)
 natural = natural[natural <= high]
 omega = charts_lab.resonance_grid(natural, zeta, low, high)
 points = {"x_out": x_out * length, "x_in": x_in * length, "zeta": zeta}
-response = receptance(beam, omega, **points)
-forcing = (config.omega, complex(receptance(beam, config.omega, **points)))
+response = ui.memo(  # the grid follows from the beam, its modes, ζ, and the sidebar's ω
+    "beam_receptance",
+    (beam, count, config.omega, tuple(points.items())),
+    lambda: beams.receptance(beam, omega, **points),
+    across_sessions=True,
+)
+forcing = (config.omega, complex(beams.receptance(beam, config.omega, **points)))
 sdof = None
 if ends == "clamped-free" and x_in == x_out == 1.0:
     single = Oscillator.from_zeta(m=elements.effective_mass(0.0, beam.mass), k=k, zeta=zeta)

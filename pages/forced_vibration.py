@@ -60,16 +60,17 @@ elif at_resonance and osc.zeta < 0.3:
 if envelope is not None and (config.x0 or config.v0):
     envelope = None
     facts.append("The envelope drawn assumes a start from rest: set x₀ = v₀ = 0 to see it.")
+swept_times = sweep.sweep_times(t, most=charts_teaching.FORCED_SWEEP_SAMPLES)
 kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0}
-swept = [
-    energy.motion(
-        osc,
-        t=sweep.sweep_times(t, most=charts_teaching.FORCED_SWEEP_SAMPLES),
-        omega=beta * osc.omega_n,
-        **kwargs,
-    )
-    for beta in charts_teaching.SWEEP_BETAS
-]
+swept = ui.memo(  # the same for every ω: the sweep's frequencies are β ωn
+    "forced_sweep",
+    (osc, config.x0, config.v0, P0, swept_times[-1], swept_times.size),
+    lambda: tuple(
+        energy.motion(osc, t=swept_times, omega=beta * osc.omega_n, **kwargs)
+        for beta in charts_teaching.SWEEP_BETAS
+    ),
+    across_sessions=True,
+)
 figure = charts_teaching.forced_figure(
     response,
     P0=P0,

@@ -16,12 +16,13 @@ ui.page_header(
     "Frequency response", page="frequency_response", preset=parameters.matching_preset(config)
 )
 ui.chart(
-    ui.shared_figure(
+    ui.memo(
         "frequency_response",
         (osc, config.omega),
         lambda: charts.frequency_response_figure(
             osc, config.omega, swept=True, height=charts.FREQUENCY_HEIGHT
         ),
+        across_sessions=True,
     ),
     key="frequency_chart",
     caption=captions.frequency_response(osc, config.omega, charts.FRF_FAMILY_ZETAS),

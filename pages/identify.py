@@ -22,18 +22,22 @@ source = ui_lab.record_source()
 if source is None:
     st.stop()
 digest = ui_lab.fingerprint(source.data)
-layout = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_layout", digest, lambda: measurement.table_layout(source.data)
+layout = ui_lab.attempt(  # what a visitor uploads stays in the session
+    lambda: ui.memo(
+        "lab_layout",
+        digest,
+        lambda: measurement.table_layout(source.data),
+        across_sessions=False,
     )
 )
 st.caption(f"Read as: {layout.describe()}.")
 options = ui_lab.read_controls(layout, source)
 record = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_record",
+    lambda: ui.memo(
+        "lab_record",
         (digest, tuple(options.items())),
         lambda: measurement.read_record(source.data, **options),
+        across_sessions=False,
     )
 )
 for note in record.notes:
@@ -66,8 +70,8 @@ n_cycles = cycles_column.number_input(
     "Cycles n for δ (empty: all)", min_value=1, value=None, step=1, key="n_cycles"
 )
 result = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_identification",
+    lambda: ui.memo(
+        "lab_identification",
         (digest, tuple(options.items()), window, detrend, n_cycles),
         lambda: identification.identify_free_decay(
             record.t,
@@ -77,6 +81,7 @@ result = ui_lab.attempt(
             detrend=detrend,
             n_cycles=n_cycles,
         ),
+        across_sessions=False,
     )
 )
 fit = result.fit

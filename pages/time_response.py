@@ -39,7 +39,7 @@ comparisons = [
 name = f"x, c = {osc.c:.4g} N·s/m ({osc.regime})" if comparisons else "displacement x"
 chart_column, side_column = st.columns([0.7, 0.3])
 with chart_column:
-    figure = ui.shared_figure(  # all of it follows from config
+    figure = ui.memo(  # all of it follows from config
         "time_response",
         config,
         lambda: charts.time_response_figure(
@@ -50,6 +50,7 @@ with chart_column:
             comparisons=comparisons,
             name=name,
         ),
+        across_sessions=True,
     )
     caption = captions.time_response(config, [other.c for other in others])
     ui.chart(figure, key="time_chart", caption=caption)

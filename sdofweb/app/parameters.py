@@ -560,7 +560,8 @@ class Config:
         return (self.sample_count() - 1) / (duration * fastest / (2.0 * math.pi))
 
     def response(self) -> Response | ForcedResponse:
-        """The exact response over :meth:`times`: forced when a force acts (:attr:`forced`), else free.
+        """The exact response over :meth:`times`: forced when a force acts (:attr:`forced`), else
+        free.
 
         Returns
         -------

@@ -23,7 +23,10 @@ def _time_figure(config: Config, comparison_c=()) -> go.Figure:
     osc = config.oscillator
     amplitude = osc.free_amplitude_phase(config.x0, config.v0)
     envelope = (amplitude[0], osc.sigma) if amplitude and osc.c > 0 and not config.forced else None
-    comparisons = [(f"c = {c}", dataclasses.replace(config, damping_mode="c", damping=c).response()) for c in comparison_c]
+    comparisons = [
+        (f"c = {c}", dataclasses.replace(config, damping_mode="c", damping=c).response())
+        for c in comparison_c
+    ]
     return charts.time_response_figure(
         config.response(), envelope=envelope, parts=True, comparisons=comparisons
     )

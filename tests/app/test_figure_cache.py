@@ -1,4 +1,4 @@
-"""The figures shared between sessions (sdofweb.app.charts.cache and ui.shared_figure): a figure
+"""The figures shared between sessions (sdofweb.app.memo, charts.cache and ui.memo): a figure
 asked for twice is kept and then shared, one asked for once is not kept, any other input builds
 its own figure, the bounds hold under any sequence of requests and threads, Streamlit leaves a
 shared figure as it was, and in the running app the sessions after the second with the same
@@ -26,10 +26,18 @@ from plotly_spec import trace_xy
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import charts, parameters, ui
-from sdofweb.app.charts.cache import FigureCache, SharedFigure
+from sdofweb.app.charts.cache import SharedFigure, held_bytes, prepared
+from sdofweb.app.memo import SharedStore
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
+
+
+def FigureCache(*, max_entries: int, max_bytes: int) -> SharedStore:
+    """A shared store as the app's (:data:`ui.SHARED`): figures kept as shared figures."""
+    return SharedStore(
+        max_entries=max_entries, max_bytes=max_bytes, prepare=prepared, size=held_bytes
+    )
 
 
 def marked(label: object, points: int = 10) -> go.Figure:
@@ -297,9 +305,9 @@ def test_streamlit_reads_a_shared_figure_and_leaves_it_as_it_was():
 
 @pytest.fixture
 def empty_cache():
-    ui.FIGURES.clear()
-    yield ui.FIGURES
-    ui.FIGURES.clear()
+    ui.SHARED.clear()
+    yield ui.SHARED
+    ui.SHARED.clear()
 
 
 def visit(query: dict[str, str] | None = None) -> AppTest:

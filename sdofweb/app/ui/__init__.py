@@ -5,7 +5,8 @@ Each job has a module of its own; this package re-exports what the pages use:
 - ``_sidebar``: the shared sidebar, its binding to the URL, the configuration it shows;
 - ``_chrome``: what a page shows around its chart (header, equations, derived quantities,
   learning aids);
-- ``_figures``: drawing a chart, and the figures shared between sessions;
+- ``_figures``: drawing a chart;
+- ``_memo``: keeping what is computed, shared between sessions or per session;
 - ``_downloads``: the names of a page's files, its CSV;
 - ``_process``: what a server process does for all its sessions (memory, imports);
 - ``shell``: the page list, the navigation, how a page starts;
@@ -26,7 +27,8 @@ from sdofweb.app.ui._chrome import (
     regime_badges,
 )
 from sdofweb.app.ui._downloads import CHART_CONFIG, csv_download, download_stem
-from sdofweb.app.ui._figures import FIGURES, chart, clicked_start, shared_figure
+from sdofweb.app.ui._figures import chart, clicked_start
+from sdofweb.app.ui._memo import SESSION_ENTRIES, SHARED, memo
 from sdofweb.app.ui._process import (
     PAGE_LIBRARIES,
     RELEASE_INTERVAL_S,
@@ -46,10 +48,11 @@ from sdofweb.app.ui._sidebar import (
 
 __all__ = [
     "CHART_CONFIG",
-    "FIGURES",
     "PAGE_FRAGMENT",
     "PAGE_LIBRARIES",
     "RELEASE_INTERVAL_S",
+    "SESSION_ENTRIES",
+    "SHARED",
     "chart",
     "clicked_start",
     "csv_download",
@@ -63,13 +66,13 @@ __all__ = [
     "import_page_libraries",
     "learning_aids",
     "linked_preset_page",
+    "memo",
     "note_visit",
     "notice_markdown",
     "page_header",
     "regime_badges",
     "release_memory",
     "send_to_sidebar",
-    "shared_figure",
     "sidebar",
     "sidebar_stale",
     "sync_url",

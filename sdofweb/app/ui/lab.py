@@ -1,10 +1,9 @@
-"""Streamlit pieces of the lab pages: where a record comes from, how it is read, per-session memos,
-and the beam page's entries.
+"""Streamlit pieces of the lab pages: where a record comes from, how it is read, and the beam
+page's entries.
 
 Nothing a visitor uploads or pastes is written to disk or shared between sessions: the bytes stay
 in the upload widget (Streamlit keeps them in memory for the session), and what is computed from
-them is memoised in ``st.session_state``, one entry per slot, which ends with the session.
-(``st.cache_data`` would share the results with every session and keep them after this one.)
+them is kept in the session (:func:`sdofweb.app.ui.memo` with ``across_sessions=False``).
 """
 
 from __future__ import annotations
@@ -45,7 +44,6 @@ __all__ = [
     "reset_on_change",
     "reveal_truth",
     "section_input",
-    "session_memo",
     "system_from_mass",
     "tip_mass_entries",
 ]
@@ -146,37 +144,6 @@ def fingerprint(data: bytes | str) -> str:
     """
     raw = data.encode("utf-8", "surrogatepass") if isinstance(data, str) else bytes(data)
     return hashlib.sha256(raw).hexdigest()
-
-
-def session_memo(slot: str, key: object, compute: Callable[[], T]) -> T:
-    """``compute()`` once per ``key`` for this session: the last result is kept in ``slot``.
-
-    Parameters
-    ----------
-    slot : str
-        The ``st.session_state`` key that holds the last key and its result.
-    key : object
-        What the result depends on, e.g. a :func:`fingerprint` and the options; compared with
-        ``==`` to the key held.
-    compute : callable
-        Takes no arguments; called when ``key`` differs from the one held (or none is).
-
-    Returns
-    -------
-    T
-        The result held for ``key``, or ``compute()``'s, which then replaces it in ``slot``.
-
-    Raises
-    ------
-    ValueError
-        From ``compute``: it propagates and nothing is kept.
-    """
-    held = st.session_state.get(slot)
-    if held is not None and held[0] == key:
-        return held[1]
-    value = compute()
-    st.session_state[slot] = (key, value)
-    return value
 
 
 def reset_on_change(tag: str, identity: object, defaults: dict[str, object]) -> None:
