@@ -173,8 +173,9 @@ def _run_page(page: st.Page) -> None:
         st.rerun()
     ui.sync_url()
     # Streamlit lets a page run once per run of the app (a private flag, no public way around
-    # it); a rerun of this fragment alone runs it again. Every AppTest that moves a sidebar
-    # slider and reads the page (tests/app/test_app.py, test_time_window.py) holds it.
+    # it); a rerun of this fragment alone runs it again. pyproject.toml pins the tested minor;
+    # tests/app/test_streamlit_pin.py and every AppTest that moves a sidebar slider and reads
+    # the page (tests/app/test_app.py, test_time_window.py) hold it.
     page._can_be_called = True
     _running.active = True
     try:
