@@ -1,4 +1,4 @@
-"""What the charts' Figure construction costs, built without validation and by Plotly's public API.
+"""What the charts' Figure construction costs: the app's plain figures against Plotly's objects.
 
 Run: ``python bench/figures.py`` (about a minute). For the main chart of each page, with its
 page's default system or preset, prints the median time in ms of
@@ -7,15 +7,17 @@ page's default system or preset, prints the median time in ms of
 - ``served``: that, then what ``st.plotly_chart`` does with the figure on every rerun
   (``to_dict()`` and ``plotly.io.to_json(..., validate=False)``);
 
-for three ways of making the ``go.Figure`` from the builder's plain dicts:
+for four ways of making the figure from the builder's plain dicts:
 
+- ``plain``: :class:`sdofweb.app.charts.base.PlainFigure`, the dicts with their arrays encoded
+  once and no Plotly objects built for them (what the app does; Plotly's public API only);
 - ``unvalidated``: ``go.Figure(..., _validate=False)``, frames as unvalidated ``go.Frame`` objects
-  put in ``_frame_objs`` (Plotly's private attributes; what the app does);
+  put in ``_frame_objs`` (Plotly's private attributes; what the app did before);
 - ``public``: ``go.Figure({"data": ..., "layout": ..., "frames": ...})``, every property validated
   (each frame's traces given their type, which the app's frames leave out);
 - ``skip_invalid``: the same with ``skip_invalid=True`` (still validated, invalid ones dropped);
 
-and the ratios public / unvalidated.
+and the ratios unvalidated / plain and public / plain. Every way sends the same JSON (parsed).
 """
 
 from __future__ import annotations
@@ -50,8 +52,19 @@ def _public(traces, layout, frames=None, *, skip_invalid=False) -> go.Figure:
     return go.Figure(spec, skip_invalid=skip_invalid)
 
 
+def _unvalidated(traces, layout, frames=None) -> go.Figure:
+    for trace in traces:
+        if trace.get("type", "scatter") == "scatter" and "lines" in trace.get("mode", "lines"):
+            trace["line"] = {**trace.get("line", {}), "simplify": False}
+    built = go.Figure({"data": traces, "layout": layout}, _validate=False)
+    if frames:
+        built._frame_objs = tuple(go.Frame(frame, _validate=False) for frame in frames)
+    return built
+
+
 VARIANTS: dict[str, Callable[..., go.Figure]] = {
-    "unvalidated": base.figure,
+    "plain": base.figure,
+    "unvalidated": _unvalidated,
     "public": _public,
     "skip_invalid": lambda traces, layout, frames=None: _public(
         traces, layout, frames, skip_invalid=True
@@ -147,7 +160,7 @@ def main(repeats: int = 15) -> None:
     print(f"plotly {plotly.__version__}; median of {repeats} runs in ms; load {os.getloadavg()}")
     names = list(VARIANTS)
     header = "".join(f"{f'{n} build':>20}{f'{n} served':>20}" for n in names)
-    print(f"{'chart':<36}{header}{'public/unvalidated build, served':>36}")
+    print(f"{'chart':<36}{header}{'served: unvalidated, public / plain':>36}")
     for chart, build in CHARTS.items():
         cells = []
         for variant in VARIANTS.values():
@@ -156,8 +169,8 @@ def main(repeats: int = 15) -> None:
                 cells.append(median_ms(build, repeats))
                 cells.append(median_ms(lambda build=build: _served(build), repeats))
             finally:
-                base.figure = VARIANTS["unvalidated"]
-        ratios = f"{cells[2] / cells[0]:.1f}, {cells[3] / cells[1]:.1f}"
+                base.figure = VARIANTS["plain"]
+        ratios = ", ".join(f"{cells[i] / cells[1]:.1f}" for i in (3, 5))
         print(f"{chart:<36}" + "".join(f"{cell:>20.1f}" for cell in cells) + f"{ratios:>36}")
 
 

@@ -5,7 +5,7 @@ way in to both: values computed from the sidebar's and the pages' parameters alo
 every session of the process, in a :class:`SharedStore` (a class opening the teacher's link asks
 for the same charts); values computed from what a visitor uploads or pastes stay in the visitor's
 session. This module holds the shared store; it imports neither Streamlit nor Plotly (what a
-figure needs when it is kept comes in through ``prepare`` and ``size``).
+figure counts for comes in through ``size``).
 
 A value is kept from its second request on. One asked for once (a student dragging a slider to a
 value nobody else picks) is not kept: every value kept lives long for Python's garbage collector,
@@ -32,7 +32,7 @@ import numpy as np
 
 __all__ = ["SharedStore", "StoreStats", "array_bytes"]
 
-T = TypeVar("T")
+_T = TypeVar("_T")
 
 
 def array_bytes(value: Any) -> int:
@@ -95,8 +95,6 @@ class SharedStore:
         Most values held.
     max_bytes : int
         Most bytes held (each value's ``size``), added up over the values.
-    prepare : callable, optional
-        Turns a computed value into the one kept and handed out (default: the value itself).
     size : callable, optional
         The bytes a kept value counts for (default: :func:`array_bytes`).
     """
@@ -106,7 +104,6 @@ class SharedStore:
         *,
         max_entries: int,
         max_bytes: int,
-        prepare: Callable[[Any], Any] | None = None,
         size: Callable[[Any], int] = array_bytes,
     ) -> None:
         if max_entries < 1:
@@ -115,7 +112,6 @@ class SharedStore:
             raise ValueError(f"max_bytes must be at least 1, got {max_bytes!r}")
         self.max_entries = max_entries
         self.max_bytes = max_bytes
-        self._prepare = prepare
         self._size = size
         self._values: OrderedDict[Hashable, tuple[Any, int]] = OrderedDict()
         self._asked: OrderedDict[int, None] = OrderedDict()  # hashes of keys not held
@@ -124,7 +120,7 @@ class SharedStore:
         self._misses = 0
         self._lock = threading.Lock()
 
-    def get(self, key: Hashable, compute: Callable[[], T]) -> T:
+    def get(self, key: Hashable, compute: Callable[[], _T]) -> _T:
         """The value for ``key``: the one held, or ``compute()``'s, which is kept if ``key`` was
         asked for lately.
 
@@ -139,8 +135,8 @@ class SharedStore:
         Returns
         -------
         object
-            The value (after ``prepare`` when kept), shared with every other caller of the same
-            key: use it, never change it. A value larger than ``max_bytes`` is not kept.
+            The value, shared with every other caller of the same key: use it, never change
+            it. A value larger than ``max_bytes`` is not kept.
         """
         with self._lock:
             held = self._values.get(key)
@@ -160,8 +156,6 @@ class SharedStore:
         if not asked_before:
             return compute()
         value = compute()
-        if self._prepare is not None:
-            value = self._prepare(value)
         size = self._size(value)
         if size > self.max_bytes:
             return value

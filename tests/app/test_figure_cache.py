@@ -1,4 +1,4 @@
-"""The figures shared between sessions (sdofweb.app.memo, charts.cache and ui.memo): a figure
+"""The figures shared between sessions (sdofweb.app.memo and ui.memo): a figure
 asked for twice is kept and then shared, one asked for once is not kept, any other input builds
 its own figure, the bounds hold under any sequence of requests and threads, Streamlit leaves a
 shared figure as it was, and in the running app the sessions after the second with the same
@@ -26,25 +26,22 @@ from plotly_spec import trace_xy
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import charts, parameters, ui
-from sdofweb.app.charts.cache import SharedFigure, held_bytes, prepared
+from sdofweb.app.charts import base
 from sdofweb.app.memo import SharedStore
+from sdofweb.app.ui._memo import held_bytes
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
 
 
 def FigureCache(*, max_entries: int, max_bytes: int) -> SharedStore:
-    """A shared store as the app's (:data:`ui.SHARED`): figures kept as shared figures."""
-    return SharedStore(
-        max_entries=max_entries, max_bytes=max_bytes, prepare=prepared, size=held_bytes
-    )
+    """A shared store as the app's (:data:`ui.SHARED`): a figure counted by its arrays' text."""
+    return SharedStore(max_entries=max_entries, max_bytes=max_bytes, size=held_bytes)
 
 
 def marked(label: object, points: int = 10) -> go.Figure:
     """A figure that says which key it was built for (its title) and holds ``points`` float64s."""
-    return go.Figure(
-        {"data": [{"type": "scatter", "y": np.zeros(points)}], "layout": {"title": repr(label)}}
-    )
+    return base.figure([{"type": "scatter", "y": np.zeros(points)}], {"title": repr(label)})
 
 
 def text_bytes(points: int) -> int:
@@ -84,10 +81,10 @@ def test_a_figure_asked_for_again_is_kept_and_then_shared():
     cache, builds = FigureCache(max_entries=4, max_bytes=10**6), Builds()
     key = ("time_response", parameters.Config())
     first = cache.get(key, builds(key))
-    assert cache.stats().entries == 0 and not isinstance(first, SharedFigure)  # asked once
+    assert cache.stats().entries == 0  # asked once
     second = cache.get(("time_response", parameters.Config()), builds(key))  # equal, not same
     third = cache.get(key, builds(key))
-    assert isinstance(second, SharedFigure) and third is second and builds.calls == [key, key]
+    assert third is second is not first and builds.calls == [key, key]
     assert cache.stats() == dataclasses.replace(cache.stats(), entries=1, hits=1, misses=2)
 
 
@@ -240,28 +237,28 @@ def test_threads_each_get_the_figure_of_their_own_key(eager_thread_switches):
 
 
 def test_nbytes_adds_up_the_base64_text_of_the_arrays_of_traces_and_frames():
-    figure = go.Figure(
-        {
-            "data": [
-                {"type": "scatter", "x": np.arange(50, dtype=np.int32), "y": np.ones(100)},
-                {"type": "scatter", "y": np.ones(3, dtype=np.float32), "name": "a name"},
-            ],
-            "frames": [{"data": [{"type": "scatter", "y": np.ones(25)}]}],
-        }
+    figure = base.figure(
+        [
+            {"type": "scatter", "x": np.arange(50, dtype=np.int32), "y": np.ones(100)},
+            {"type": "scatter", "y": np.ones(3, dtype=np.float32), "name": "a name"},
+        ],
+        {},
+        [{"data": [{"y": np.ones(25)}]}],
     )
     # base64: 4 characters for every 3 bytes begun; arrays of 200, 800, 12 and 200 bytes
-    assert SharedFigure.share(figure).nbytes == 4 * (67 + 267 + 4 + 67)
+    assert figure.nbytes == 4 * (67 + 267 + 4 + 67)
+    assert held_bytes(figure) == figure.nbytes and held_bytes((np.ones(3), [np.ones(2)])) == 40
 
 
 def test_a_shared_figure_is_drawn_as_the_figure_it_was_built_as():
-    """Its dict is Plotly's own for an identical figure built apart, frames included, and every
-    call gives containers of its own."""
+    """Its dict is that of an identical figure built apart, frames included (that it is Plotly's
+    own: tests/app/test_plain_figure.py), and every call gives containers of its own."""
     config = parameters.Config(omega=2.5)
 
     def build() -> go.Figure:
         return charts.frequency_response_figure(config.oscillator, config.omega, swept=True)
 
-    shared = SharedFigure.share(build())
+    shared = build()
     expected = build().to_dict()
     assert expected["frames"] and shared.to_dict() == expected
     assert plotly.io.to_json(shared) == plotly.io.to_json(build())
@@ -285,9 +282,7 @@ def test_streamlit_reads_a_shared_figure_and_leaves_it_as_it_was():
     """What st.plotly_chart does with a figure (Streamlit 1.68, elements/plotly_chart.py): the
     figure's dict via plotly.tools, then its JSON. The held figure must come out unchanged."""
     config = parameters.Config()
-    figure = SharedFigure.share(
-        charts.time_response_figure(config.response(), envelope=(0.3, 0.25))
-    )
+    figure = charts.time_response_figure(config.response(), envelope=(0.3, 0.25))
     before = copy.deepcopy(figure.to_dict())
     arrays_before = [np.array(trace.y, copy=True) for trace in figure.data]
     specs = set()

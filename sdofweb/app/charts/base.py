@@ -1,16 +1,20 @@
 """The look shared by every figure: Okabe–Ito colours, projector-sized fonts, axes, lines, figures.
 
-Plotly only; no Streamlit. Figures are built from plain dicts without Plotly's per-property
-validation, by Plotly's private ``_validate=False`` and ``_frame_objs`` (Plotly has no public way):
-bench/figures.py measures 2 to 7 times the build time with validation, 2 to 67 ms more per chart
-and rerun. So pyproject.toml pins the Plotly minor release tested (tests/app/test_plotly_pin.py),
-and the tests rebuild each figure with validation on, so a misspelt property still fails there.
+Plotly only; no Streamlit. A chart is a :class:`PlainFigure`: the plain dicts its builder made,
+with the numpy arrays encoded once as Plotly sends them, and no Plotly objects built for them.
+Building Plotly's objects costs 2 to 7 times as much with property validation, and Plotly's own
+``to_dict`` deep-copies and re-encodes the figure every time ``st.plotly_chart`` draws it
+(bench/figures.py measures the ways). Only Plotly's public API is used: the figure is a
+``go.Figure`` whose ``to_dict`` gives the dict Plotly would give, and the tests build each figure
+again with validation on, so a misspelt property still fails there.
 """
 
 from __future__ import annotations
 
+import base64
 import math
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import plotly.graph_objects as go
@@ -27,12 +31,15 @@ __all__ = [
     "MAIN_HEIGHT",
     "SYMMETRIC_TICK_COUNTS",
     "TOOLBAR_HEIGHT",
+    "TYPED_ARRAY_DTYPES",
+    "PlainFigure",
     "axis",
     "figure",
     "layout",
     "line",
     "symmetric_axes",
     "time_axis",
+    "typed_array",
 ]
 
 #: Okabe–Ito colours (readable by colour-blind viewers), by role; none is black or yellow, so each
@@ -238,12 +245,183 @@ def line(x, y, name: str, colour: str, hover: str, *, dash="solid", width=2.5, *
     }
 
 
-def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -> go.Figure:
-    """A Figure from plain dicts without Plotly's per-property validation; every line is drawn
-    through every sample.
+#: Plotly.js's names of the numpy dtypes it takes as typed arrays (Plotly 7's ``to_dict`` sends
+#: every numpy array of these dtypes so; others go as JSON lists).
+TYPED_ARRAY_DTYPES = {
+    "int8": "i1",
+    "uint8": "u1",
+    "int16": "i2",
+    "uint16": "u2",
+    "int32": "i4",
+    "uint32": "u4",
+    "float32": "f4",
+    "float64": "f8",
+}
+_UNENCODED_KEYS = frozenset({"geojson", "layer", "layers", "range"})  # Plotly sends these as given
+_INTEGER_WIDTHS = (np.int8, np.int16, np.int32)  # a 64-bit integer array goes as the narrowest
+_UNSIGNED_WIDTHS = (np.uint8, np.uint16, np.uint32)
 
-    Plotly validates frames even when the figure is built with ``_validate=False`` (0.6 s for 120
-    frames here), so they are attached as unvalidated Frame objects (45 ms).
+
+def typed_array(values: np.ndarray) -> dict | np.ndarray:
+    """A numpy array as the typed array ``{"dtype", "bdata"[, "shape"]}`` Plotly sends for it.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        The array, in its own unit.
+
+    Returns
+    -------
+    dict or numpy.ndarray
+        ``{"dtype": "f8", "bdata": <base64 of its bytes>}`` (and ``"shape"`` for more than one
+        dimension); a 64-bit integer array in the narrowest integer type holding its values. An
+        empty array, one of another dtype, or 64-bit integers beyond 32 bits: the array itself
+        (sent as a JSON list).
+    """
+    if values.size == 0:
+        return values
+    if values.dtype in (np.int64, np.uint64):
+        low, high = values.min(), values.max()
+        widths = _INTEGER_WIDTHS if values.dtype == np.int64 else _UNSIGNED_WIDTHS
+        fits = [w for w in widths if np.iinfo(w).min <= low and high <= np.iinfo(w).max]
+        if not fits:
+            return values
+        values = values.astype(fits[0])
+    dtype = TYPED_ARRAY_DTYPES.get(str(values.dtype))
+    if dtype is None:
+        return values
+    encoded = {
+        "dtype": dtype,
+        "bdata": base64.b64encode(np.ascontiguousarray(values).tobytes()).decode(),
+    }
+    if values.ndim > 1:
+        encoded["shape"] = str(values.shape)[1:-1]
+    return encoded
+
+
+def _encoded(item: Any) -> Any:
+    """A copy of nested dicts and lists with every array a dict holds as a :func:`typed_array`
+    (an array directly in a list is left as it is, as Plotly leaves it)."""
+    if isinstance(item, dict):
+        return {
+            key: typed_array(value)
+            if isinstance(value, np.ndarray) and key not in _UNENCODED_KEYS
+            else _encoded(value)
+            for key, value in item.items()
+        }
+    if isinstance(item, (list, tuple)):
+        return [_encoded(value) for value in item] if isinstance(item, list) else item
+    return item
+
+
+def _copy_tree(item: Any) -> Any:
+    """A copy of nested dicts and lists; their leaves (strings and numbers) are shared."""
+    if isinstance(item, dict):
+        return {key: _copy_tree(value) for key, value in item.items()}
+    if isinstance(item, list):
+        return [_copy_tree(value) for value in item]
+    return item
+
+
+def _array_text_bytes(item: Any) -> int:
+    """Characters of the base64 text of every typed array (``{"dtype", "bdata"}``) in ``item``."""
+    if isinstance(item, dict):
+        own = len(item["bdata"]) if isinstance(item.get("bdata"), str) else 0
+        return own + sum(_array_text_bytes(value) for value in item.values())
+    if isinstance(item, list):
+        return sum(_array_text_bytes(value) for value in item)
+    return 0
+
+
+def _typed_frame(frame: dict, traces: list[dict]) -> dict:
+    """A frame whose traces name the type of the trace each one sets (Plotly's validation takes
+    a typeless trace for a scatter; plotly.js keeps the trace's own, so the app leaves it out)."""
+    indices = frame.get("traces", range(len(frame.get("data", []))))
+    data = [
+        {"type": traces[i].get("type", "scatter"), **trace}
+        for i, trace in zip(indices, frame.get("data", []), strict=True)
+    ]
+    return {**frame, "data": data}
+
+
+_BUILT = "_built"  # a PlainFigure's attribute, set once Plotly's constructor is done
+
+
+class PlainFigure(go.Figure):
+    """A figure held as the plain dicts it was built from, drawn without building Plotly's objects.
+
+    Its :meth:`to_dict` returns what Plotly's own would for the same dicts, from a dict made
+    once (numpy arrays as typed arrays): ``st.plotly_chart``, ``plotly.io.to_json`` and
+    ``Figure.to_json`` all go through it. Reading ``data``, ``layout`` or ``frames`` builds the
+    figure the Plotly way, every property validated, once (the tests read them; the app only
+    draws). A figure is shared between sessions as it is (:func:`sdofweb.app.ui.memo`): it is
+    never changed once built, and each ``to_dict`` call gets containers of its own.
+
+    Parameters
+    ----------
+    traces : list of dict
+        The traces (numpy arrays for the data).
+    layout : dict
+        The layout.
+    frames : list of dict, optional
+        Animation frames, their traces without a type (plotly.js keeps each trace's own).
+    """
+
+    def __init__(self, traces: list[dict], layout: dict, frames: list[dict] | None = None) -> None:
+        super().__init__()  # an empty Plotly figure: nothing in it to validate
+        spec: dict[str, Any] = {"data": traces, "layout": layout}
+        if frames:
+            spec["frames"] = frames
+        self._spec = spec
+        self._sent = _encoded(spec)
+        self._built: go.Figure | None = None
+
+    def to_dict(self) -> dict:
+        """The figure as Plotly sends it (arrays as base64 typed arrays), in new containers.
+
+        Returns
+        -------
+        dict
+            ``{"data": [...], "layout": {...}}``, and ``"frames"`` if it has any.
+        """
+        return _copy_tree(self._sent)
+
+    def _validated(self) -> go.Figure:
+        if self._built is None:
+            spec = dict(self._spec)
+            if "frames" in spec:
+                spec["frames"] = [_typed_frame(frame, spec["data"]) for frame in spec["frames"]]
+            self._built = go.Figure(spec)
+        return self._built
+
+    # Plotly's own constructor reads these of the empty figure; once it is done they are the
+    # validated figure's.
+    @property
+    def data(self) -> tuple:
+        """The traces as Plotly's validated trace objects (built once, on the first read)."""
+        return self._validated().data if _BUILT in self.__dict__ else super().data
+
+    @property
+    def layout(self) -> go.Layout:
+        """The layout as Plotly's validated object (built once, on the first read)."""
+        return self._validated().layout if _BUILT in self.__dict__ else super().layout
+
+    @property
+    def frames(self) -> tuple:
+        """The frames as Plotly's validated objects (built once, on the first read)."""
+        return self._validated().frames if _BUILT in self.__dict__ else super().frames
+
+    @property
+    def nbytes(self) -> int:
+        """Characters of the base64 text of its arrays: most of its JSON, and about a quarter of
+        the memory it holds (measured with ``tracemalloc``: the time chart's 20 kB of array text
+        are in 28 kB of JSON and 78 kB resident; the frequency chart's 98 kB, 129 kB, 353 kB)."""
+        return _array_text_bytes(self._sent)
+
+
+def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -> PlainFigure:
+    """A figure from plain dicts (a :class:`PlainFigure`); every line is drawn through every
+    sample.
 
     Plotly simplifies a line by default: it drops the samples within max(width, 3)/4 px (0.75 px
     for most lines here) of the chord between the ones it keeps, which the toolbar's PNG, drawn
@@ -261,13 +439,10 @@ def figure(traces: list[dict], layout: dict, frames: list[dict] | None = None) -
 
     Returns
     -------
-    plotly.graph_objects.Figure
+    PlainFigure
         The figure.
     """
     for trace in traces:
         if trace.get("type", "scatter") == "scatter" and "lines" in trace.get("mode", "lines"):
             trace["line"] = {**trace.get("line", {}), "simplify": False}
-    built = go.Figure({"data": traces, "layout": layout}, _validate=False)
-    if frames:
-        built._frame_objs = tuple(go.Frame(frame, _validate=False) for frame in frames)
-    return built
+    return PlainFigure(traces, layout, frames)

@@ -5,8 +5,8 @@ The rule, decided where each value is asked for (``across_sessions``):
 - **shared between sessions**: values computed from the app's parameters alone (the sidebar's
   configuration, a page's own numbers and choices). A class mostly opens the teacher's link, so
   many sessions ask for the same charts. They are kept in :data:`SHARED`, one bounded store for
-  the process (:class:`sdofweb.app.memo.SharedStore`): a value from its second request on, a
-  figure as a :class:`~sdofweb.app.charts.cache.SharedFigure` whose JSON form is computed once.
+  the process (:class:`sdofweb.app.memo.SharedStore`), a value from its second request on (a
+  figure, a :class:`~sdofweb.app.charts.base.PlainFigure`, holds its JSON form already).
 - **per session**: values computed from what a visitor uploads or pastes, which no other session
   may see. They are kept in the visitor's ``st.session_state``, the last
   :data:`SESSION_ENTRIES` of each name, and end with the session. Nothing is written to disk.
@@ -19,22 +19,40 @@ from __future__ import annotations
 
 from collections import OrderedDict
 from collections.abc import Callable, Hashable
-from typing import TypeVar
+from typing import Any, TypeVar
 
 import streamlit as st
 
-from sdofweb.app.charts.cache import held_bytes, prepared
-from sdofweb.app.memo import SharedStore
+from sdofweb.app.charts.base import PlainFigure
+from sdofweb.app.memo import SharedStore, array_bytes
 
-__all__ = ["SESSION_ENTRIES", "SHARED", "memo"]
+__all__ = ["SESSION_ENTRIES", "SHARED", "held_bytes", "memo"]
 
-T = TypeVar("T")
+_T = TypeVar("_T")
+
+
+def held_bytes(value: Any) -> int:
+    """What a value counts for in :data:`SHARED`'s byte bound.
+
+    Parameters
+    ----------
+    value : object
+        A value to keep.
+
+    Returns
+    -------
+    int
+        A figure's :attr:`~sdofweb.app.charts.base.PlainFigure.nbytes` (its arrays' base64 text),
+        else the bytes of the value's numpy arrays (:func:`sdofweb.app.memo.array_bytes`).
+    """
+    return value.nbytes if isinstance(value, PlainFigure) else array_bytes(value)
+
 
 #: The values shared by every session of this process: up to 256 values and 8 MB (a figure
 #: counted by its arrays' base64 text, any other value by its numpy arrays' bytes), about 32 MB
 #: resident. A class on the teacher's values needs a few dozen; a class dragging sliders
 #: anywhere shares few anyway.
-SHARED = SharedStore(max_entries=256, max_bytes=8_000_000, prepare=prepared, size=held_bytes)
+SHARED = SharedStore(max_entries=256, max_bytes=8_000_000, size=held_bytes)
 
 #: Values of each name a session keeps: the one shown and the one before (a setting changed
 #: and changed back costs nothing).
@@ -43,7 +61,7 @@ SESSION_ENTRIES = 2
 _SESSION_SLOT = "_sdofweb_memo"  # session state: {name: OrderedDict(inputs: value)}
 
 
-def memo(name: str, inputs: Hashable, compute: Callable[[], T], *, across_sessions: bool) -> T:
+def memo(name: str, inputs: Hashable, compute: Callable[[], _T], *, across_sessions: bool) -> _T:
     """``compute()``'s value for ``inputs``, kept by the rule of the module.
 
     Parameters
@@ -65,8 +83,7 @@ def memo(name: str, inputs: Hashable, compute: Callable[[], T], *, across_sessio
     Returns
     -------
     object
-        The value kept or just computed (a figure kept for all sessions is a
-        :class:`~sdofweb.app.charts.cache.SharedFigure`): draw it or read it, never change it.
+        The value kept or just computed: draw it or read it, never change it.
 
     Raises
     ------
