@@ -2,13 +2,16 @@
 
     python bench/slider_move.py                         # 200 moves of c on the time page
     python bench/slider_move.py --before /tmp/old-tree  # the same on another checkout, alternating
-    python bench/slider_move.py --slider x0 --moves 100 --page frequency_response
+    python bench/slider_move.py --slider x0 --random      # every move to a new value
+    python bench/slider_move.py --slider omega --page forced_vibration
 
 Each tree (this checkout, and with ``--before`` another one, e.g. ``git archive main`` unpacked)
 gets one Streamlit process with the production flags (``deploy/config.toml``) and one session
 spoken over Streamlit's websocket (``bench/streamlit_session.py``), which opens the page and then
-moves the slider back and forth between two neighbouring values, as a key press does. The trees'
-moves alternate in blocks of 10, so that a change of the machine's load falls on both alike.
+moves the slider back and forth between two neighbouring values, as a key press does (so the
+charts of both values are soon shared, ``sdofweb.app.ui.memo``), or with ``--random`` to a random
+value of its range each time (every chart new). The trees' moves alternate in blocks of 10, so
+that a change of the machine's load falls on both alike.
 
 For each tree it prints:
 
@@ -29,6 +32,7 @@ import argparse
 import asyncio
 import json
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -45,6 +49,8 @@ from classroom import cpu_seconds  # noqa: E402
 from streamlit_session import RunResult, StreamlitSession  # noqa: E402
 
 BLOCK = 10  # moves of one tree before the other's turn
+PLAIN_SLIDERS = {"x0": (-1.0, 1.0, 0.001), "v0": (-10.0, 10.0, 0.01)}  # key: min, max, step
+RANDOM = random.Random(23)
 
 #: Run in the counting process before Streamlit starts: wraps the classes and ``current_config``
 #: to count, and writes the counts to ``$SDOFWEB_COUNTS`` every 50 ms.
@@ -141,15 +147,22 @@ class Session(StreamlitSession):
             self.finished += 1
         super()._handle(message)
 
-    async def move(self, key: str, step: int) -> RunResult:
-        """Move the slider ``key`` by ``step`` grid places (plain or select slider)."""
+    async def move(self, key: str, step: int | None) -> RunResult:
+        """Move the slider ``key`` by ``step`` grid places (plain or select slider), or with
+        ``step=None`` to a random place of its grid."""
         widget = self.widgets[key]
         if widget.HasField("double_array_value"):
-            low, high, grid = {"x0": (-1.0, 1.0, 0.001), "v0": (-10.0, 10.0, 0.01)}[key]
-            value = min(max(widget.double_array_value.data[0] + step * grid, low), high)
+            low, high, grid = PLAIN_SLIDERS[key]
+            if step is None:
+                value = RANDOM.uniform(low, high)
+            else:
+                value = min(max(widget.double_array_value.data[0] + step * grid, low), high)
             return await self.set_slider(key, round(value / grid) * grid)
         options = self.options[key]
-        index = options.index(widget.string_array_value.data[0]) + step
+        if step is None:
+            index = RANDOM.randrange(len(options))
+        else:
+            index = options.index(widget.string_array_value.data[0]) + step
         widget.string_array_value.data[:] = [options[min(max(index, 0), len(options) - 1)]]
         return await self.rerun(fragment_id=self.widget_fragments.get(key, ""))
 
@@ -164,14 +177,19 @@ async def _open(server: Server, page: str) -> Session:
     return session
 
 
-async def _moves(session: Session, key: str, count: int, done: int) -> None:
+async def _moves(
+    session: Session, key: str, count: int, done: int, *, random_values: bool = False
+) -> None:
     for index in range(done, done + count):
-        result = await session.move(key, 1 if index % 2 == 0 else -1)
+        step = None if random_values else 1 if index % 2 == 0 else -1
+        result = await session.move(key, step)
         if not result.ok:
             raise RuntimeError(f"a move failed: {result.exceptions}")
 
 
-async def measure(trees: list[Path], *, slider: str, page: str, moves: int) -> list[dict]:
+async def measure(
+    trees: list[Path], *, slider: str, page: str, moves: int, random_values: bool = False
+) -> list[dict]:
     """CPU per move (alternating trees), then runs and objects per move in counting processes."""
     servers = [Server(tree) for tree in trees]
     try:
@@ -184,7 +202,7 @@ async def measure(trees: list[Path], *, slider: str, page: str, moves: int) -> l
         for done in range(0, moves, BLOCK):
             for i, (server, session) in enumerate(zip(servers, sessions, strict=True)):
                 start, finished = cpu_seconds([server.process.pid]), session.finished
-                await _moves(session, slider, BLOCK, done)
+                await _moves(session, slider, BLOCK, done, random_values=random_values)
                 cpu[i] += cpu_seconds([server.process.pid]) - start
                 runs[i] += session.finished - finished
         load_after = os.getloadavg()
@@ -202,7 +220,7 @@ async def measure(trees: list[Path], *, slider: str, page: str, moves: int) -> l
                 await _moves(session, slider, 6, 0)
                 before = server.read_counts()
                 counted = 20
-                await _moves(session, slider, counted, 0)
+                await _moves(session, slider, counted, 0, random_values=random_values)
                 after = server.read_counts()
                 await session.close()
             finally:
@@ -228,10 +246,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--page", default="", help="url path of the page (default: the root)")
     parser.add_argument("--moves", type=int, default=200, help="measured moves per tree")
     parser.add_argument("--before", type=Path, help="another checkout to measure alongside")
+    parser.add_argument("--random", action="store_true", help="each move to a random value")
     parser.add_argument("--json", type=Path, help="write the figures to this file")
     args = parser.parse_args(argv)
     trees = ([args.before.resolve()] if args.before else []) + [REPO]
-    results = asyncio.run(measure(trees, slider=args.slider, page=args.page, moves=args.moves))
+    results = asyncio.run(
+        measure(
+            trees, slider=args.slider, page=args.page, moves=args.moves, random_values=args.random
+        )
+    )
     for result in results:
         counted = ", ".join(
             f"{name} {value:g}" for name, value in result["objects_per_move"].items()
