@@ -35,7 +35,7 @@ __all__ = ["SharedStore", "StoreStats", "array_bytes"]
 _T = TypeVar("_T")
 
 
-def array_bytes(value: Any) -> int:
+def array_bytes(value: object) -> int:
     """Bytes of the numpy arrays in ``value``, through tuples, lists, dicts and dataclasses.
 
     Parameters
