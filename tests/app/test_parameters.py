@@ -274,3 +274,28 @@ def test_time_grid_resolves_the_fastest_motion():
     assert fast.sample_count() == parameters.CHART_MAX_SAMPLES
     expected = 2000 / (20.0 * 100 / (2 * math.pi))
     assert fast.samples_per_period() == pytest.approx(expected, rel=1e-12, abs=0.0)
+
+
+def test_the_damping_is_held_once_in_the_form_it_is_given():
+    """c and ζ derived by hand: c = ζ · 2√(km), with 2√(km) = 4 N·s/m for m = 1 kg, k = 4 N/m."""
+    by_ratio = Config(m=1.0, k=4.0, damping_mode="zeta", zeta=0.1)
+    assert (by_ratio.damping, by_ratio.zeta) == (0.1, 0.1)
+    assert by_ratio.c == pytest.approx(0.4, rel=1e-15, abs=0.0)
+    stiffer = dataclasses.replace(by_ratio, k=16.0)  # ζ kept, c = 0.1 · 2√16 = 0.8 N·s/m
+    assert stiffer.zeta == 0.1 and stiffer.c == pytest.approx(0.8, rel=1e-15, abs=0.0)
+    by_coefficient = Config(m=1.0, k=4.0, c=3.0)
+    assert (by_coefficient.damping_mode, by_coefficient.c) == ("c", 3.0)
+    assert by_coefficient.zeta == pytest.approx(0.75, rel=1e-15, abs=0.0)
+    assert dataclasses.replace(by_coefficient, k=16.0).c == 3.0  # c kept, ζ = 3/8
+    # the form not given is not held: it cannot tell two configurations apart
+    assert Config(damping_mode="zeta", zeta=0.1, c=5.0) == Config(damping_mode="zeta", zeta=0.1)
+    assert by_ratio.oscillator is by_ratio.oscillator  # built once
+
+
+def test_damping_given_twice_or_in_an_unknown_form_is_refused():
+    with pytest.raises(TypeError, match="give the damping once"):
+        Config(damping=1.0, c=2.0)
+    with pytest.raises(TypeError, match="give the damping once"):
+        dataclasses.replace(Config(), c=2.0)  # replace passes the damping held as well
+    with pytest.raises(ValueError, match="damping_mode must be 'c' or 'zeta', got 'eta'"):
+        Config(damping_mode="eta")
