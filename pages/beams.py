@@ -105,14 +105,15 @@ low = min(natural[0] / 10.0, config.omega / 2.0) if config.omega > 0 else natura
 high = max(1.3 * natural[count - 1], 2.0 * config.omega)
 natural = natural[natural <= high]
 omega = charts_lab.resonance_grid(natural, zeta, low, high)
-points = {"x_out": x_out * length, "x_in": x_in * length, "zeta": zeta}
+x_out_m, x_in_m = x_out * length, x_in * length  # m along the beam
 response = ui.memo(  # the grid follows from the beam, its modes, ζ, and the sidebar's ω
     "beam_receptance",
-    (beam, count, config.omega, tuple(points.items())),
-    lambda: beams.receptance(beam, omega, **points),
+    (beam, count, config.omega, x_out_m, x_in_m, zeta),
+    lambda: beams.receptance(beam, omega, x_out=x_out_m, x_in=x_in_m, zeta=zeta),
     across_sessions=True,
 )
-forcing = (config.omega, complex(beams.receptance(beam, config.omega, **points)))
+at_omega = beams.receptance(beam, config.omega, x_out=x_out_m, x_in=x_in_m, zeta=zeta)
+forcing = (config.omega, complex(at_omega))
 sdof = None
 if ends == "clamped-free" and x_in == x_out == 1.0:
     single = Oscillator.from_zeta(m=elements.effective_mass(0.0, beam.mass), k=k, zeta=zeta)

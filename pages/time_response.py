@@ -4,7 +4,7 @@ import dataclasses
 
 import streamlit as st
 
-from sdofweb.app import charts, derived, parameters, ui
+from sdofweb.app import charts, derived, parameters, regimes, ui
 from sdofweb.app.content import captions, latex
 from sdofweb.app.ui import shell
 from sdofweb.frequency import undamped_resonance
@@ -24,10 +24,7 @@ ui.page_header(
     badges=ui.regime_badges(osc.regime, forced=config.forced, resonant=resonant),
     start_here=True,
 )
-amplitude_phase = osc.free_amplitude_phase(config.x0, config.v0)
-envelope = None
-if not config.forced and osc.c > 0.0 and amplitude_phase is not None:
-    envelope = (amplitude_phase[0], osc.sigma)
+envelope = regimes.free_envelope(config)
 comparison_c = preset.comparison_c if preset else ()
 others = [
     dataclasses.replace(config, damping_mode="c", damping=c, duration_follows=False)
@@ -47,6 +44,7 @@ with chart_column:
             envelope=envelope,
             parts=config.parts,
             resonant=resonant,
+            damped=osc.c > 0.0,
             comparisons=comparisons,
             name=name,
         ),
@@ -55,7 +53,7 @@ with chart_column:
     caption = captions.time_response(config, [other.c for other in others])
     ui.chart(figure, key="time_chart", caption=caption)
     if config.parts and not config.forced:
-        st.caption("No force acts (P₀ = 0): the motion is all transient, there is no steady part.")
+        st.caption(captions.no_force_parts(osc))
     if config.samples_per_period() < 10:
         st.warning(
             "More periods than the chart can draw faithfully: shorten the duration to see the "

@@ -40,7 +40,7 @@ __all__ = [
     "QUANTITIES",
     "SAMPLES_PER_PERIOD",
     "WINDOW_DECAY",
-    "WINDOW_PERIODS",
+    "WINDOW_MOST_PERIODS",
     "Config",
     "Ignored",
     "ParsedQuery",
@@ -117,6 +117,39 @@ class Quantity:
             Whether the slider, the exact entry and the URL accept ``value``.
         """
         return math.isfinite(value) and self.minimum <= value <= self.maximum
+
+    def on_step(self, value: float) -> float:
+        """``value`` moved onto the control's own grid, as a slider set by hand would give it.
+
+        A value set by pointing (a drag, a ruler tick at ``-0.5 + 0.05 · 14``) lands between the
+        slider's steps, or a float's width beside one (0.20000000000000007); this returns the
+        nearest multiple of :attr:`step` within [minimum, maximum], written as its decimal
+        (0.2). A logarithmic quantity keeps its value, clipped to the range: its slider offers
+        any value of the exact entry.
+
+        Parameters
+        ----------
+        value : float
+            A finite value in the quantity's unit.
+
+        Returns
+        -------
+        float
+            The nearest multiple of ``step``, clipped to [minimum, maximum], rounded to the
+            decimals of ``step``.
+
+        Raises
+        ------
+        ValueError
+            If ``value`` is not a finite number.
+        """
+        value = _checks.finite(self.name, value)
+        kept = min(max(value, self.minimum), self.maximum)
+        if self.log_scale:
+            return kept
+        decimals = next(d for d in range(16) if round(self.step, d) == self.step)
+        stepped = round(round(kept / self.step) * self.step, decimals)
+        return min(max(stepped, self.minimum), self.maximum)
 
 
 #: Every numeric sidebar quantity, by URL name, in sidebar order.
@@ -247,7 +280,8 @@ def slider_centre(quantity: Quantity, value: float) -> float:
     Returns
     -------
     float
-        ``value`` when it is > 0; for 0, the grid's floor times 100 (1 N·s/m for c, 0.1 for ζ).
+        ``value`` when it is at least the grid's floor; for 0, the floor times 100 (1 N·s/m
+        for c, 0.1 for ζ); for a value between (a link's c = 1e-320), the floor itself.
 
     Raises
     ------
@@ -255,7 +289,9 @@ def slider_centre(quantity: Quantity, value: float) -> float:
         If ``value`` is not a real number within ±1e30.
     """
     value = _checks.finite(quantity.name, value)
-    return value if value > 0.0 else 100.0 * quantity.grid_floor
+    if value <= 0.0:
+        return 100.0 * quantity.grid_floor
+    return max(value, quantity.grid_floor)
 
 
 def slider_options(
@@ -332,8 +368,9 @@ def format_number(value: float, digits: int = 6) -> str:
 #: The time window that follows the system lasts until the slowest mode's envelope has decayed
 #: to this fraction of its start (about 1 %) ...
 WINDOW_DECAY = 0.01
-#: ... but, when the motion oscillates, at least and at most this many damped periods.
-WINDOW_PERIODS = (2.0, 15.0)
+#: ... but, when the motion oscillates, at most this many damped periods (an undamped motion,
+#: which never decays, gets that many).
+WINDOW_MOST_PERIODS = 15.0
 
 
 def following_duration(oscillator: Oscillator) -> float:
@@ -341,10 +378,12 @@ def following_duration(oscillator: Oscillator) -> float:
 
     The slowest mode's envelope e^{Re(s₁) t} decays to :data:`WINDOW_DECAY`: after ln(100)/σ when
     underdamped, ln(100)/|s₁| for the slow root s₁ when overdamped, ln(100)/ωₙ when critically
-    damped. When the motion oscillates the window holds :data:`WINDOW_PERIODS` damped periods
-    at least and at most (an undamped motion, which never decays, gets the most). The result is
-    rounded up to the duration slider's grid (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10ⁿ s), a
-    number a person reads, and kept within the slider's range.
+    damped, so the window is continuous in ζ through 1 (σ and |s₁| both tend to ωₙ). When the
+    motion oscillates the window holds :data:`WINDOW_MOST_PERIODS` damped periods at most (an
+    undamped motion, which never decays, gets that many); it is not stretched to hold a number
+    of periods, which near ζ = 1 (a damped period of 2π/ωd → ∞) would draw the motion in its
+    first sample. The result is rounded up to the duration slider's grid (1, 1.2, 1.5, 2, 2.5,
+    3, 4, 5, 6, 8 × 10ⁿ s), a number a person reads, and kept within the slider's range.
 
     Parameters
     ----------
@@ -360,15 +399,14 @@ def following_duration(oscillator: Oscillator) -> float:
     --------
     >>> following_duration(Oscillator(m=2.0, c=1.0, k=8.0))  # ln(100)/0.25 = 18.4 s
     20.0
-    >>> following_duration(Oscillator(m=1.2, c=30.0, k=500.0))  # 2 periods of 0.39 s
-    0.8
+    >>> following_duration(Oscillator(m=1.2, c=30.0, k=500.0))  # ln(100)/12.5 = 0.368 s
+    0.4
     """
     decay_rate = -oscillator.roots[0].real  # of the slowest mode, 1/s; 0 when undamped
     window = math.log(1.0 / WINDOW_DECAY) / decay_rate if decay_rate > 0.0 else math.inf
     period = oscillator.period_d
     if period is not None:
-        fewest, most = WINDOW_PERIODS
-        window = min(max(window, fewest * period), most * period)
+        window = min(window, WINDOW_MOST_PERIODS * period)
     quantity = QUANTITIES["duration"]
     return next((g for g in slider_grid(quantity) if g >= window), quantity.maximum)
 
@@ -402,7 +440,8 @@ class Config:
     P0 : float
         Force amplitude in N of P(t) = P0 sin(ωt); 0 for free vibration.
     omega : float
-        Forcing circular frequency ω in rad/s.
+        Forcing circular frequency ω in rad/s; one below 1e-30 rad/s (a period beyond 6e30 s,
+        past what the core divides by) is 0, a static load: a link's ``omega=1e-320`` gives 0.
     duration : float, optional
         Simulated time span in s, starting at t = 0. Left out, the window follows the system:
         :func:`following_duration` of m, k and c.
@@ -419,8 +458,8 @@ class Config:
     TypeError
         If ``damping`` is given together with ``c`` or ``zeta`` (the damping is given once).
     ValueError
-        If ``damping_mode`` is neither ``"c"`` nor ``"zeta"``, or m, k or the damping is out of
-        the oscillator's range (:class:`~sdofweb.oscillator.Oscillator`).
+        If m, k or a given duration is not positive, the damping or ω is negative, any number
+        is not finite, or ``damping_mode`` is neither ``"c"`` nor ``"zeta"``.
     """
 
     m: float
@@ -457,21 +496,24 @@ class Config:
         if damping_mode is None:
             damping_mode = "zeta" if zeta is not None and c is None else "c"
         if damping_mode not in DAMPING_MODES:
-            raise ValueError(f"damping_mode must be 'c' or 'zeta', got {damping_mode!r}")
+            raise ValueError(
+                f"damping_mode must be one of {', '.join(DAMPING_MODES)}, got {damping_mode!r}"
+            )
         if damping is None:
             given = c if damping_mode == "c" else zeta
             damping = QUANTITIES[damping_mode].start if given is None else given
+        omega = _checks.non_negative("omega", omega)
         follows = duration is None if duration_follows is None else duration_follows
         values = {
-            "m": m,
-            "k": k,
+            "m": _checks.positive("m", m),
+            "k": _checks.positive("k", k),
             "damping_mode": damping_mode,
-            "damping": damping,
-            "x0": x0,
-            "v0": v0,
-            "P0": P0,
-            "omega": omega,
-            "duration": duration,
+            "damping": _checks.non_negative(damping_mode, damping),
+            "x0": _checks.finite("x0", x0),
+            "v0": _checks.finite("v0", v0),
+            "P0": _checks.finite("P0", P0),
+            "omega": 0.0 if omega < _checks.MIN_POSITIVE else omega,
+            "duration": None if duration is None else _checks.positive("duration", duration),
             "duration_follows": bool(follows),
             "parts": parts,
         }
@@ -543,20 +585,25 @@ class Config:
         )
 
     def samples_per_period(self) -> float:
-        """Samples per period of the fastest motion; below about 10 the drawn curve aliases.
+        """Samples per period of the fastest oscillation drawn; below about 10 the curve aliases.
 
         Returns
         -------
         float
-            (:meth:`sample_count` − 1) divided by the number of periods of max(ωn, ω) in the
-            duration (ω only when a force acts).
+            (:meth:`sample_count` − 1) divided by the number of periods of max(ωd, ω) in the
+            duration (ωd in rad/s when the motion oscillates, ω only when a force acts; ωd,
+            not ωn: near ζ = 1⁻ the damped period 2π/ωd is far longer than the window); inf
+            when nothing oscillates (a free motion critically damped or overdamped).
 
         Raises
         ------
         ValueError
             If the duration, ω or the oscillator's parameters are out of range.
         """
-        duration, fastest = self._span()
+        duration, _ = self._span()
+        fastest = max(self.oscillator.omega_d, self.omega if self.forced else 0.0)
+        if fastest == 0.0:
+            return math.inf
         return (self.sample_count() - 1) / (duration * fastest / (2.0 * math.pi))
 
     def response(self) -> Response | ForcedResponse:
@@ -669,8 +716,9 @@ PRESETS: tuple[Preset, ...] = (
         "fig-4.1.1",
         "Paper Fig. 4.1.1: lightly damped free vibration",
         Config(),
-        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: "
-        "displacement, velocity and acceleration decay inside the envelope ±X e^(−σt).",
+        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: the "
+        "displacement decays inside the envelope ±X e^(−σt); velocity and acceleration decay at "
+        "the same rate σ, inside envelopes of their own.",
         "The paper titles this section free vibration without damping, but its script uses "
         "c = 1 N·s/m (ζ = 0.125), so the motion it plots decays.",
         name="Fig. 4.1.1: free decay",
@@ -713,8 +761,9 @@ PRESETS: tuple[Preset, ...] = (
         ),
         "m = 1 kg, k = 1 N/m, ζ = 0.1 driven at resonance ω = ωn = 1 rad/s: the frequency page "
         "shows this system over the paper's family ζ = 0.1 … 1.0.",
-        "The paper's script labels the phase plot's axis 'magnitude', and plots arg H from 0 down "
-        "to −180° rather than the phase lag.",
+        "The paper's script labels the phase plot's axis 'magnitude'. (It plots arg H, from 0 "
+        "down to −180°: not an error but the other sign convention, the lag ψ = −arg H shown "
+        "here.)",
         page="frequency_response",
         name="Fig. 7.1: FRF, ζ = 0.1",
     ),
@@ -758,7 +807,7 @@ PRESETS: tuple[Preset, ...] = (
         "critical-damping",
         "Classic: critical damping (ζ = 1)",
         Config(m=1.0, k=1.0, damping_mode="zeta", zeta=1.0, x0=0.1, v0=0.0, duration=10.0),
-        "ζ = 1 exactly: the fastest return to rest without overshoot.",
+        "ζ = 1 exactly, released from rest: the fastest return to rest without overshoot.",
         name="Critical damping, ζ = 1",
     ),
 )

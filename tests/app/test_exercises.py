@@ -21,8 +21,9 @@ from hypothesis import strategies as st
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import parameters
-from sdofweb.app.content import exercises
-from sdofweb.app.content.exercises import KINDS, judge, make_exercise
+from sdofweb.app.content import answer_sheet, answers, exercises, feedback
+from sdofweb.app.content.answers import judge
+from sdofweb.app.content.exercises import KINDS, make_exercise
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
@@ -182,7 +183,9 @@ def mistaken(exercise: exercises.Exercise) -> list[tuple[int, str, mp.mpf]]:
         m, k, c = read(q, "m", "kg"), read(q, "k", "N/m"), read(q, "c", "N·s/m")
         P0, omega = _forcing(q)
         omega_n, zeta = mp.sqrt(k / m), c / (2 * mp.sqrt(k * m))
-        beta, beta_d = omega / omega_n, omega / (omega_n * mp.sqrt(1 - zeta**2))
+        # β = ω/ωd for ω/ωn is not a listed mistake: it moves β by about ζ²/2, inside the
+        # rounding of 3-figure work for most damping ratios drawn
+        beta = omega / omega_n
 
         def amplitude_mm(ratio, damping):
             return 1000 * P0 / k / mp.sqrt((1 - ratio**2) ** 2 + (2 * damping * ratio) ** 2)
@@ -194,12 +197,13 @@ def mistaken(exercise: exercises.Exercise) -> list[tuple[int, str, mp.mpf]]:
             (0, "static deflection only", 1000 * P0 / k),
             (0, "metres for millimetres", amplitude_mm(beta, zeta) / 1000),
             (0, "c for ζ", amplitude_mm(beta, c)),
-            (0, "damped for natural frequency", amplitude_mm(beta_d, zeta)),
             (0, "damping left out", 1000 * P0 / k / abs(1 - beta**2)),
             (1, "radians for degrees", mp.atan2(2 * zeta * beta, 1 - beta**2)),
             (1, "c for ζ", lag_deg(beta, c)),
-            (1, "damped for natural frequency", lag_deg(beta_d, zeta)),
-            (1, "atan for atan2", mp.degrees(mp.atan(2 * zeta * beta / (1 - beta**2)))),
+            # atan is atan2 below resonance: a mistake only above it
+            *[(1, "atan for atan2", mp.degrees(mp.atan(2 * zeta * beta / (1 - beta**2))))][
+                : int(beta > 1)
+            ],
         ]
     if kind == "beat_period":
         m, k = read(q, "m", "kg"), read(q, "k", "N/m")
@@ -251,7 +255,7 @@ def test_decrement_peaks_are_the_exact_crests_of_the_free_decay(seed):
 
 
 @pytest.mark.parametrize("kind", KINDS)
-def test_right_is_called_right_and_five_percent_off_wrong(kind):
+def test_right_within_the_tolerance_and_wrong_just_outside_it(kind):
     for seed in SEEDS:
         for answer in make_exercise(kind, seed).answers:
             if answer.choices:
@@ -260,21 +264,13 @@ def test_right_is_called_right_and_five_percent_off_wrong(kind):
                     answer.check(other) for other in answer.choices if other != answer.value
                 )
                 continue
-            value = answer.value
-            assert (
-                answer.check(value) and answer.check(value * 1.009) and answer.check(value * 0.991)
-            )
-            off = max(0.05 * abs(value), 2.0 * answer.absolute_tolerance)
-            assert not answer.check(value + off) and not answer.check(value - off)
+            value, tolerance = float(answer.value), answer.tolerance
+            assert 0.0 < tolerance <= exercises.MAX_TOLERANCE
+            inside, outside = value * 0.999 * tolerance, value * 1.001 * tolerance
+            assert answer.check(value) and answer.check(value + inside)
+            assert answer.check(value - inside)
+            assert not answer.check(value + outside) and not answer.check(value - outside)
             assert not answer.check(None) and not answer.check(math.nan)
-
-
-def test_the_phase_lag_accepts_half_a_degree():
-    answer = make_exercise("steady_state", 0).answers[1]
-    assert answer.unit == "°" and answer.tolerance_text == "within 1 % or 0.5°"
-    assert answer.check(answer.value + 0.49) and not answer.check(
-        answer.value + 0.51 + 0.01 * answer.value
-    )
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -310,7 +306,8 @@ SEED_40 = {
     "critical_damping": {"m": 5.1, "k": 390.0},
     "decrement": {"m": 0.67, "k": 16.0, "zeta": 0.038},
     "beat_period": {"m": 1.0, "k": 55.0, "P0": 0.91, "omega": 6.1},
-    "steady_state": {"m": 6.0, "k": 650.0, "c": 36.0, "P0": 3.2, "omega": 13.7},
+    # drawn again since: its first draw left the damping out within the rounding of 3 figures
+    "steady_state": {"m": 0.85, "k": 4.3, "c": 1.3, "P0": 0.13, "omega": 4.48},
 }
 
 
@@ -352,16 +349,17 @@ def _distinct_mistakes(exercise: exercises.Exercise):
 
 @pytest.mark.parametrize("kind", [kind for kind in KINDS if kind != "regime"])
 def test_each_usual_mistake_is_named_without_giving_the_key(kind):
-    named = set()
+    named, listed = set(), set()
     for seed in MISTAKE_SEEDS:
         exercise = make_exercise(kind, seed)
+        listed |= {name for _, name, _ in mistaken(exercise)}
         for answer, name, value in _distinct_mistakes(exercise):
             verdict = judge(answer, value)
             assert not verdict.right and verdict.mistake == name, (seed, name, verdict)
             assert f"{float(answer.value):.4g}" not in verdict.message
             assert "key" not in verdict.message and "%" not in verdict.message.replace("% s", "")
             named.add(name)
-    assert named == {name for _, name, _ in mistaken(make_exercise(kind, 0))}  # each one tried
+    assert named == listed  # each one tried
 
 
 def test_a_wrong_sign_is_named():
@@ -395,7 +393,7 @@ def test_after_the_solution_a_wrong_answer_gets_the_key_and_a_rounded_deviation(
     ],
 )
 def test_deviation_reads_as_a_person_would_write_it(given, key, text):
-    assert exercises.deviation_text(given, key) == text
+    assert answers.deviation_text(given, key) == text
 
 
 @given(
@@ -403,7 +401,7 @@ def test_deviation_reads_as_a_person_would_write_it(given, key, text):
     error=st.floats(-0.01, 0.01),
 )
 def test_deviation_of_a_right_answer_never_reads_minus_zero(key, error):
-    text = exercises.deviation_text(key * (1.0 + error), key)
+    text = answers.deviation_text(key * (1.0 + error), key)
     assert "-" not in text and "0.00" not in text
     number = re.match(r"[\d.]+", text.removeprefix("within "))
     assert number and len(number.group().replace(".", "").lstrip("0")) <= 2
@@ -431,10 +429,10 @@ def answer_with(at: AppTest, exercise: exercises.Exercise, values: list) -> None
     at.button(key=f"check-{stem}").click().run()
 
 
-def wrong(answer: exercises.Answer):
+def wrong(answer: answers.Answer):
     if answer.choices:
         return next(choice for choice in answer.choices if choice != answer.value)
-    return repr(answer.value * 1.05 + 2.0 * answer.absolute_tolerance)
+    return repr(answer.value * (1.0 + 2.0 * answer.tolerance + 0.05))
 
 
 def shown_text(at: AppTest) -> str:
@@ -610,7 +608,7 @@ def test_a_bad_exercise_or_seed_in_a_link_is_named_and_the_defaults_used():
     )
     assert "<b>" not in warning
     assert at.selectbox(key="exercise_kind").value == next(iter(KINDS))
-    assert at.number_input(key="exercise_seed").value == exercises.DEFAULT_SEED
+    assert at.number_input(key="exercise_seed").value == answer_sheet.DEFAULT_SEED
 
 
 @pytest.mark.parametrize(
@@ -629,7 +627,7 @@ def test_a_bad_exercise_or_seed_in_a_link_is_named_and_the_defaults_used():
     ],
 )
 def test_exercise_from_query(params, kind, seed, ignored):
-    parsed = exercises.exercise_from_query(params)
+    parsed = answer_sheet.exercise_from_query(params)
     assert (parsed.kind, parsed.seed) == (kind, seed)
     assert tuple(item.name for item in parsed.ignored) == ignored
 
@@ -638,7 +636,7 @@ def test_answer_sheet_prints_links_and_keys_that_open_and_match():
     command = [
         sys.executable,
         "-m",
-        "sdofweb.app.content.exercises",
+        "sdofweb.app.content.answer_sheet",
         "--seeds",
         "1-3,7",
         "--url",
@@ -659,7 +657,7 @@ def test_answer_sheet_prints_links_and_keys_that_open_and_match():
     for kind, seed, link, label, key, unit, accepted in rows[1:]:
         parts = urlsplit(link)
         assert (parts.scheme, parts.netloc, parts.path) == ("http", "192.0.2.7:8501", "/exercises")
-        opened = exercises.exercise_from_query(dict(parse_qsl(parts.query)))
+        opened = answer_sheet.exercise_from_query(dict(parse_qsl(parts.query)))
         assert (opened.kind, opened.seed, opened.ignored) == (kind, int(seed), ())
         exercise = make_exercise(kind, int(seed))
         index = [a.label for a in exercise.answers].index(label)
@@ -674,7 +672,7 @@ def test_answer_sheet_prints_links_and_keys_that_open_and_match():
 
 def test_answer_sheet_refuses_bad_seeds_with_a_message():
     result = subprocess.run(
-        [sys.executable, "-m", "sdofweb.app.content.exercises", "--seeds", "5-1"],
+        [sys.executable, "-m", "sdofweb.app.content.answer_sheet", "--seeds", "5-1"],
         capture_output=True,
         text=True,
         cwd=ROOT,
@@ -688,13 +686,13 @@ def test_answer_sheet_refuses_bad_seeds_with_a_message():
     ("text", "seeds"), [("1-3", [1, 2, 3]), ("4", [4]), ("1-2, 9", [1, 2, 9]), ("0-0", [0])]
 )
 def test_parse_seeds(text, seeds):
-    assert exercises.parse_seeds(text) == seeds
+    assert answer_sheet.parse_seeds(text) == seeds
 
 
 @pytest.mark.parametrize("text", ["", "a", "3-1", "-1", "1-", "1e3", str(exercises.MAX_SEED + 1)])
 def test_parse_seeds_refuses_with_a_value_error(text):
     with pytest.raises(ValueError, match="seeds"):
-        exercises.parse_seeds(text)
+        answer_sheet.parse_seeds(text)
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -707,15 +705,15 @@ def test_every_exercise_system_fits_the_sidebar(kind):
 
 
 def test_relative_error_by_hand_and_beyond_float64():
-    assert exercises.relative_error(1.5, -2.0) == 1.75  # (1.5 + 2)/2
-    assert exercises.relative_error(-3.0, 0.0) == math.inf
-    assert exercises.relative_error(0.0, 0.0) == 0.0
+    assert answers.relative_error(1.5, -2.0) == 1.75  # (1.5 + 2)/2
+    assert answers.relative_error(-3.0, 0.0) == math.inf
+    assert answers.relative_error(0.0, 0.0) == 0.0
     # 1e300 against 1e-30: about 1e330, beyond float64
-    assert exercises.relative_error(1e300, 1e-30) == math.inf
+    assert answers.relative_error(1e300, 1e-30) == math.inf
     # −1.7e308 against 1.7e308 is −2 (the difference −3.4e308 overflows; it gave −inf)
-    assert exercises.relative_error(-1.7e308, 1.7e308) == -2.0
-    assert exercises.relative_error(1.7e308, -1.7e308) == 2.0
-    assert exercises.relative_error(-1.7976931348623157e308, 1e308) == pytest.approx(
+    assert answers.relative_error(-1.7e308, 1.7e308) == -2.0
+    assert answers.relative_error(1.7e308, -1.7e308) == 2.0
+    assert answers.relative_error(-1.7976931348623157e308, 1e308) == pytest.approx(
         -2.7976931348623157, rel=4e-16, abs=0
     )
 
@@ -726,4 +724,167 @@ def test_relative_error_by_hand_and_beyond_float64():
 def test_relative_error_of_a_non_finite_number_is_refused_by_name(given, key, name):
     # (−0 − inf)/inf was NaN
     with pytest.raises(ValueError, match=f"{name} must be finite"):
-        exercises.relative_error(given, key)
+        answers.relative_error(given, key)
+
+
+# Marking fairly, over a few hundred seeds of every exercise.
+
+#: Seeds on which the marking properties are held.
+FAIR_SEEDS = range(300)
+NUMERIC_KINDS = [kind for kind in KINDS if kind != "regime"]
+
+
+@pytest.mark.parametrize("kind", NUMERIC_KINDS)
+def test_no_usual_mistake_is_marked_right_and_each_is_named_as_itself(kind):
+    """Each usual mistake, computed here from the printed numbers by the wrong formula, is wrong
+    and recognised as itself, not as another mistake, on every seed."""
+    for seed in FAIR_SEEDS:
+        exercise = make_exercise(kind, seed)
+        for index, name, value in mistaken(exercise):
+            answer = exercise.answers[index]
+            verdict = judge(answer, float(value))
+            assert not verdict.right, (seed, name, float(value), answer.value)
+            assert verdict.mistake == name, (seed, name, verdict.mistake)
+
+
+def three_figures(value) -> float:
+    """``value`` rounded to 3 significant figures, as a student writes each step."""
+    return float(f"{float(value):.3g}")
+
+
+def honest_work(exercise: exercises.Exercise) -> list[list[float]]:
+    """Each answer worked from the printed numbers by the textbook's routes, every intermediate
+    (2π, g and 4π² too) rounded to 3 significant figures: the answers by each route."""
+    r, q, kind = three_figures, exercise.question, exercise.kind
+    two_pi = r(2 * math.pi)
+
+    def num(name: str, unit: str) -> float:
+        return float(read(q, name, unit))
+
+    if kind == "natural_frequency":
+        m, k = num("m", "kg"), num("k", "N/m")
+        omega_n = r(math.sqrt(r(k / m)))
+        return [[omega_n], [r(two_pi / omega_n), r(two_pi * r(math.sqrt(r(m / k))))]]
+    if kind == "critical_damping":
+        m, k = num("m", "kg"), num("k", "N/m")
+        omega_n = r(math.sqrt(r(k / m)))
+        return [[r(2 * r(math.sqrt(r(k * m)))), r(r(2 * m) * omega_n)]]
+    if kind == "undamped_amplitude":
+        m, k, x0, v0 = num("m", "kg"), num("k", "N/m"), num("x₀", "m"), num("v₀", "m/s")
+        from_blow = r(v0 / r(math.sqrt(r(k / m))))
+        return [[r(math.sqrt(r(r(x0**2) + r(from_blow**2))))]]
+    if kind == "damped_vibration":
+        m, k, c = num("m", "kg"), num("k", "N/m"), num("c", "N·s/m")
+        omega_n = r(math.sqrt(r(k / m)))
+        sigma = r(c / r(2 * m))
+        zetas = [r(c / r(2 * r(math.sqrt(r(k * m))))), r(sigma / omega_n)]
+        omega_d = [r(omega_n * r(math.sqrt(r(1 - r(zetas[0] ** 2)))))]
+        omega_d.append(r(math.sqrt(r(r(k / m) - r(sigma**2)))))
+        return [[omega_n], zetas, omega_d]
+    if kind == "decrement":
+        cycles, first, later = _decrement_reading(q)
+        delta = r(r(math.log(r(float(first) / float(later)))) / cycles)
+        exact = r(delta / r(math.sqrt(r(r(4 * math.pi**2) + r(delta**2)))))
+        return [[delta], [exact, r(delta / two_pi)]]  # ζ ≈ δ/2π for small damping
+    if kind == "steady_state":
+        m, k, c = num("m", "kg"), num("k", "N/m"), num("c", "N·s/m")
+        P0, omega = (float(v) for v in _forcing(q))
+        beta = r(omega / r(math.sqrt(r(k / m))))
+        zeta = r(c / r(2 * r(math.sqrt(r(k * m)))))
+        below, across = r(1 - r(beta**2)), r(r(2 * zeta) * beta)
+        amplitude = 1000 * r(r(P0 / k) / r(math.sqrt(r(r(below**2) + r(across**2)))))
+        lag = r(math.degrees(math.atan2(across, below)))  # a calculator in degrees
+        by_tangent = r(math.degrees(math.atan(r(across / below))))
+        if below < 0:
+            by_tangent = r(by_tangent + 180)
+        return [[amplitude], [lag, by_tangent]]
+    if kind == "beat_period":
+        m, k = num("m", "kg"), num("k", "N/m")
+        omega = float(re.search(r"sin\(([\d.e-]+) t\)", q).group(1))
+        return [[r(two_pi / r(abs(r(math.sqrt(r(k / m))) - omega)))]]
+    if kind == "cantilever":
+        E = num("E", "GPa") * 1e9
+        length, M = num("l", "m"), num("M", "kg")
+        b, h = num("b", "mm") / 1000, num("h", "mm") / 1000
+        second_moment = r(r(b * r(h**3)) / 12)
+        k = r(r(3 * r(E * second_moment)) / r(length**3))
+        deflection = r(r(M * r(9.80665)) / k)
+        return [
+            [k],
+            [1000 * deflection],
+            [r(math.sqrt(r(r(9.80665) / deflection))), r(math.sqrt(r(k / M)))],
+        ]
+    raise AssertionError(kind)
+
+
+@pytest.mark.parametrize("kind", NUMERIC_KINDS)
+def test_honest_three_figure_work_is_accepted(kind):
+    for seed in FAIR_SEEDS:
+        exercise = make_exercise(kind, seed)
+        for answer, routes in zip(exercise.answers, honest_work(exercise), strict=True):
+            for worked in routes:
+                assert answer.check(worked), (seed, answer.label, worked, answer.value)
+
+
+def test_the_phase_lag_tolerance_is_relative():
+    """0.5° either side was ±14 % at ψ = 3.58°: the window is a share of the lag, so 0.5° off
+    is refused wherever that share is smaller (56 of the 300 seeds), and never 6 % wide."""
+    lags = [make_exercise("steady_state", seed).answers[1] for seed in FAIR_SEEDS]
+    for seed, lag in zip(FAIR_SEEDS, lags, strict=True):
+        value = float(lag.value)
+        assert not lag.check(1.06 * value) and not lag.check(0.94 * value), (seed, value)
+    refused = 0
+    for seed, lag in zip(FAIR_SEEDS, lags, strict=True):
+        value = float(lag.value)
+        half_degree_accepted = lag.check(value + 0.5) and lag.check(value - 0.5)
+        assert half_degree_accepted == (0.5 <= lag.tolerance * value), (seed, value)
+        refused += not half_degree_accepted
+    assert refused >= 30
+
+
+@pytest.mark.parametrize("kind", NUMERIC_KINDS)
+def test_a_placeholder_shows_the_form_never_a_number(kind):
+    for seed in range(40):
+        for answer in make_exercise(kind, seed).answers:
+            assert answer.placeholder and not re.search(r"\d", answer.placeholder), answer
+
+
+@pytest.mark.parametrize("query", [{}, {"exercise": "bogus", "seed": "-3"}])
+def test_the_default_exercise_gives_nothing_away_in_its_boxes(query):
+    at = AppTest.from_file(APP, default_timeout=60)
+    for name, value in query.items():
+        at.query_params[name] = value
+    at.run()
+    at.switch_page("pages/exercises.py").run()
+    assert not at.exception
+    exercise = make_exercise(next(iter(KINDS)), answer_sheet.DEFAULT_SEED)
+    placeholders = [box.proto.placeholder for box in at.text_input if box.key.startswith("answer")]
+    assert len(placeholders) == len(exercise.answers)
+    for answer, placeholder in zip(exercise.answers, placeholders, strict=True):
+        assert answer.unit in placeholder and not re.search(r"\d", placeholder), placeholder
+
+
+def test_an_unreadable_box_never_costs_a_try():
+    exercise = make_exercise("natural_frequency", 1)
+    progress = feedback.Progress()
+    wrong_period = repr(1.3 * float(exercise.answers[1].value))
+    for typed in (["7,303 rad/s", wrong_period], ["", wrong_period], ["7,303", "0.5"]):
+        progress.check(exercise, typed)
+    assert progress.tries == 0 and not progress.solution_open
+    progress.check(exercise, ["7.303", wrong_period])
+    assert progress.tries == 1
+
+
+def test_the_page_says_how_precisely_to_work_and_an_unreadable_box_is_not_a_try():
+    exercise = make_exercise("natural_frequency", 1)
+    at = start_exercise("natural_frequency", 1)
+    captions = "\n".join(caption.value for caption in at.caption)
+    assert f"{exercises.WORKING_FIGURES} significant figures" in captions
+    for answer in exercise.answers:
+        assert answer.tolerance_text in captions
+    wrong_period = repr(1.3 * float(exercise.answers[1].value))
+    for _ in range(answers.TRIES_BEFORE_SOLUTION + 1):
+        answer_with(at, exercise, ["7,303 rad/s", wrong_period])
+        assert not at.exception and not at.latex  # no solution opened
+    assert not any("Try" in caption.value for caption in at.caption)
+    assert any("Not counted as a try" in caption.value for caption in at.caption)

@@ -19,6 +19,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import sdofweb
 import sdofweb as sw
 from sdofweb import examples, identification, measurement
 from sdofweb.identification import added_mass_method, identify_free_decay
@@ -37,12 +38,20 @@ def _decay(omega_n=10.0, zeta=0.03, amplitude=1.0, phase=0.4, offset=0.0, dt=0.0
 # The shipped examples -----------------------------------------------------------------------------
 
 
+def _example_record(example):
+    """The example's record as the Identify page reads it (its column, else the one chosen)."""
+    column = example.read_options.get("value_column")
+    found = sdofweb.identify_file(example.data, column=column if isinstance(column, str) else None)
+    return found.result.record
+
+
 @pytest.mark.parametrize("name", examples.example_names())
 def test_examples_recover_their_true_parameters(name):
     example = examples.load_example(name)
     truth = example.truth
-    record = measurement.read_record(example.data, **example.read_options)
-    fit = identify_free_decay(record.t, record.y).fit
+    record = _example_record(example)
+    start = 3.0 if name == "phone-pendulum-zip" else None  # held still before the release
+    fit = identify_free_decay(record.t, record.y, t_start=start).fit
     assert fit.omega_n == pytest.approx(truth["omega_n"], rel=5e-3, abs=0)
     assert fit.zeta == pytest.approx(truth["zeta"], rel=5e-2, abs=0)
     assert abs(fit.omega_n - truth["omega_n"]) < 3 * fit.omega_n_se
@@ -55,8 +64,9 @@ def test_examples_recover_their_true_parameters(name):
 @pytest.mark.parametrize("name", examples.example_names())
 def test_examples_decrement_estimate(name):
     example = examples.load_example(name)
-    record = measurement.read_record(example.data, **example.read_options)
-    decrement = identify_free_decay(record.t, record.y).decrement
+    record = _example_record(example)
+    start = 3.0 if name == "phone-pendulum-zip" else None
+    decrement = identify_free_decay(record.t, record.y, t_start=start).decrement
     assert decrement.omega_n == pytest.approx(example.truth["omega_n"], rel=1e-2, abs=0)
     assert decrement.zeta == pytest.approx(example.truth["zeta"], rel=0.05, abs=0)
     assert decrement.n_cycles >= 5
@@ -73,10 +83,11 @@ def test_shipped_files_are_what_the_generator_writes():
     spec = importlib.util.spec_from_file_location("make_examples", ROOT / "bench/make_examples.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    for file, text in module.build().items():
+    for file, contents in module.build().items():
         shipped = (ROOT / "sdofweb" / "data" / file).read_bytes()
-        assert shipped == text.encode("utf-8"), file
-        assert len(shipped) < 60_000
+        assert shipped == (contents if isinstance(contents, bytes) else contents.encode()), file
+        # The phone's zip holds five columns of noisy numbers, which deflate little.
+        assert len(shipped) < (130_000 if file.endswith(".zip") else 60_000)
 
 
 def test_unknown_example():
@@ -519,3 +530,18 @@ def test_any_values_raise_only_value_error(values):
         assert "\n" not in str(error)
     else:
         assert math.isfinite(result.fit.omega_n) and result.fit.zeta >= -1e-9
+
+
+def test_an_exact_record_does_not_count_standard_errors_of_rounding():
+    # m = 2, c = 1, k = 8: ζ = 1/(2√16) = 0.125 exactly, 2001 exact samples over 20 s. The fit
+    # finds ζ to rounding; its and the peaks' standard errors are rounding (no noise), so the
+    # peaks' 7e-7 gap was "8594095223 standard errors apart".
+    osc = sw.Oscillator(m=2.0, c=1.0, k=8.0)
+    t = np.linspace(0.0, 20.0, 2001)
+    result = identify_free_decay(t, sw.free_response(osc, x0=0.3, v0=0.5, t=t).x)
+    assert result.fit.zeta == pytest.approx(0.125, rel=1e-14, abs=0.0)
+    assert "standard errors apart" not in result.advice
+    gap = abs(result.decrement.zeta - result.fit.zeta)
+    assert 1e-8 < gap < 1e-5
+    assert "The record holds no noise" in result.advice and f"differ by {gap:.2g}" in result.advice
+    assert f"the peaks give ζ = {result.decrement.zeta:.4g} from two crests" in result.advice

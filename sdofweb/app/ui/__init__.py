@@ -9,6 +9,7 @@ Each job has a module of its own; this package re-exports what the pages use:
 - ``_memo``: keeping what is computed, shared between sessions or per session;
 - ``_downloads``: the names of a page's files, its CSV;
 - ``_process``: what a server process does for all its sessions (memory, imports);
+- ``apparatus``: the animation's handles (the mass dragged, a stopwatch, a reference line);
 - ``shell``: the page list, the navigation, how a page starts;
 - ``share``, ``exercise``, ``lab``, ``models``: the share dialog and the pieces of some pages.
 
@@ -27,7 +28,7 @@ from sdofweb.app.ui._chrome import (
     regime_badges,
 )
 from sdofweb.app.ui._downloads import CHART_CONFIG, csv_download, download_stem
-from sdofweb.app.ui._figures import chart, clicked_start
+from sdofweb.app.ui._figures import chart
 from sdofweb.app.ui._memo import SESSION_ENTRIES, SHARED, memo
 from sdofweb.app.ui._process import (
     PAGE_LIBRARIES,
@@ -45,6 +46,7 @@ from sdofweb.app.ui._sidebar import (
     sidebar_stale,
     sync_url,
 )
+from sdofweb.app.ui.apparatus import clicked_start
 
 __all__ = [
     "CHART_CONFIG",

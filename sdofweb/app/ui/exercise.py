@@ -13,9 +13,11 @@ from __future__ import annotations
 
 import streamlit as st
 
-from sdofweb.app import charts
+from sdofweb.app import charts, regimes
 from sdofweb.app.content import exercises
-from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise
+from sdofweb.app.content.answer_sheet import DEFAULT_SEED, exercise_from_query, exercise_query
+from sdofweb.app.content.answers import TRIES_BEFORE_SOLUTION
+from sdofweb.app.content.exercises import Exercise, precision_text
 from sdofweb.app.content.feedback import Progress, assess
 from sdofweb.app.ui import chart
 
@@ -25,14 +27,6 @@ _CHOICE = "_exercise_choice"  # (kind, seed) last shown, for a return to the pag
 _WRITTEN = "_exercise_written"  # the exercise and seed parameters the page last put in the URL
 _PROGRESS = "_exercise_progress"  # (kind, seed) → Progress
 _ICONS = {"right": ":material/check_circle:", "wrong": ":material/cancel:"}
-_PLACEHOLDERS = {
-    "rad/s": "e.g. 7.3 or 1.16 Hz",
-    "s": "e.g. 0.86 or 860 ms",
-    "m": "e.g. 0,125 or 125 mm",
-    "mm": "e.g. 14 or 0.014 m",
-    "°": "e.g. 44 or 0.77 rad",
-    "": "e.g. 0.05 or 5 %",
-}
 
 
 def choose_exercise() -> Exercise:
@@ -49,12 +43,12 @@ def choose_exercise() -> Exercise:
     state = st.session_state
     url = {name: st.query_params[name] for name in ("exercise", "seed") if name in st.query_params}
     if url and url != state.get(_WRITTEN):
-        parsed = exercises.exercise_from_query(url)
+        parsed = exercise_from_query(url)
         state["exercise_kind"], state["exercise_seed"] = parsed.kind, parsed.seed
         if parsed.ignored:
             reasons = "; ".join(item.reason for item in parsed.ignored)
             st.warning(f"Some link values were ignored: {reasons}.", icon=":material/warning:")
-    kind, seed = state.get(_CHOICE, (next(iter(exercises.KINDS)), exercises.DEFAULT_SEED))
+    kind, seed = state.get(_CHOICE, (next(iter(exercises.KINDS)), DEFAULT_SEED))
     state.setdefault("exercise_kind", kind)
     state.setdefault("exercise_seed", seed)
     kinds = list(exercises.KINDS)
@@ -75,7 +69,7 @@ def choose_exercise() -> Exercise:
         )
     )
     state[_CHOICE] = (kind, seed)
-    written = exercises.exercise_query(kind, seed)
+    written = exercise_query(kind, seed)
     if url != written:
         st.query_params.update(written)
     state[_WRITTEN] = written
@@ -104,42 +98,51 @@ def answer_form(exercise: Exercise) -> Progress:
     stem = f"{exercise.kind}-{exercise.seed}"
     with st.form(key=f"form-{stem}"):
         typed = []
-        for index, answer in enumerate(exercise.answers):
+        # Side by side: the feedback and the tries below stay on one screen after a check.
+        columns = st.columns(len(exercise.answers), vertical_alignment="bottom")
+        for index, (answer, column) in enumerate(zip(exercise.answers, columns, strict=True)):
             key = f"answer-{stem}-{index}"
             if key not in st.session_state and progress.typed is not None:
                 st.session_state[key] = progress.typed[index]  # back on this exercise
             if answer.choices:
-                typed.append(st.radio(answer.label, answer.choices, index=None, key=key))
+                typed.append(column.radio(answer.label, answer.choices, index=None, key=key))
             else:
-                placeholder = _PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
-                typed.append(st.text_input(answer.label, key=key, placeholder=placeholder))
-        st.caption(
-            "A number is right within 1 % of the key (a phase lag within 1 % or 0.5°). A decimal "
-            "comma and a unit after the number are read."
-        )
+                typed.append(  # how precisely to work in each entry's help: a line under the
+                    column.text_input(  # entries pushed the feedback below a laptop's fold
+                        answer.label,
+                        key=key,
+                        placeholder=answer.placeholder,
+                        help=precision_text(exercise),
+                    )
+                )
         if st.form_submit_button("Check my answer", type="primary", key=f"check-{stem}"):
             progress.check(exercise, typed)
     if progress.typed is None:
         return progress
-    for line in assess(exercise, progress.typed, revealed=progress.solution_open):
+    lines = assess(exercise, progress.typed, revealed=progress.solution_open)
+    for line in lines:
         if line.kind == "request":
             st.warning(line.text, icon=":material/edit:")
             continue
         (st.success if line.kind == "right" else st.error)(line.text, icon=_ICONS[line.kind])
         if line.note:
             st.caption(line.note)
+    if any(line.kind == "request" for line in lines) and not progress.solution_open:
+        st.caption("Not counted as a try: a check counts once every box holds a number.")
     if not progress.solution_open and progress.tries:
         left = TRIES_BEFORE_SOLUTION - progress.tries
-        st.caption(
-            f"Try {progress.tries} of {TRIES_BEFORE_SOLUTION}: the worked solution opens after "
-            f"{left} more, or now if you ask."
-        )
-        st.button(
-            "Show the worked solution",
-            key=f"solution-{stem}",
-            on_click=progress.ask_for_solution,
-            icon=":material/lightbulb:",
-        )
+        with st.container(horizontal=True, vertical_alignment="center"):  # one row: in view
+            st.button(
+                "Show the worked solution",
+                key=f"solution-{stem}",
+                on_click=progress.ask_for_solution,
+                icon=":material/lightbulb:",
+            )
+            st.caption(
+                f"Try {progress.tries} of {TRIES_BEFORE_SOLUTION}: the worked solution opens "
+                f"after {left} more, or now if you ask.",
+                width="content",
+            )
     return progress
 
 
@@ -161,13 +164,12 @@ def worked_solution(exercise: Exercise, progress: Progress) -> None:
     for line in exercise.solution:
         st.latex(line)
     config = exercise.config
-    osc = config.oscillator
     if exercise.chart == "frequency":
-        figure = charts.frequency_response_figure(osc, config.omega)
+        figure = charts.frequency_response_figure(config.oscillator, config.omega)
     else:
-        start = osc.free_amplitude_phase(config.x0, config.v0)
-        envelope = (start[0], osc.sigma) if osc.c > 0.0 and start and not config.forced else None
-        figure = charts.time_response_figure(config.response(), envelope=envelope)
+        figure = charts.time_response_figure(
+            config.response(), envelope=regimes.free_envelope(config)
+        )
     chart(figure, key="exercise_chart", caption=exercise.caption)
     st.page_link(
         "pages/time_response.py",
