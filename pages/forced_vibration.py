@@ -20,7 +20,7 @@ omega, P0 = config.omega, config.P0
 ui.page_header(
     "Forced vibration", page="forced_vibration", preset=parameters.matching_preset(config)
 )
-if not config.forced or omega == 0.0:  # P₀ or ω set to 0 here (the page opens driven)
+if not config.forced:  # P₀ or ω set to 0 here (the page opens driven)
     st.info(
         "No force acts: set P₀ > 0 and ω > 0 in the sidebar, pick a preset, or drive this system."
     )
@@ -60,15 +60,23 @@ elif story == "build-up":
 if envelope is not None and (config.x0 or config.v0):
     envelope = None
     facts.append("The envelope drawn assumes a start from rest: set x₀ = v₀ = 0 to see it.")
+swept_times = sweep.sweep_times(t, most=charts_teaching.FORCED_SWEEP_SAMPLES)
 kwargs = {"x0": config.x0, "v0": config.v0, "P0": P0}
+round_steps = ui.memo(  # the same for every ω: the round steps' frequencies are β ωn
+    "forced_sweep",
+    (osc, config.x0, config.v0, P0, swept_times[-1], swept_times.size),
+    lambda: tuple(
+        energy.motion(osc, t=swept_times, omega=beta * osc.omega_n, **kwargs)
+        for beta in charts_teaching.SWEEP_BETAS
+    ),
+    across_sessions=True,
+)
+at_step = dict(zip(charts_teaching.SWEEP_BETAS, round_steps, strict=True))
 betas, _ = sweep.steps_with(charts_teaching.SWEEP_BETAS, omega / osc.omega_n)
-swept = [
-    energy.motion(
-        osc,
-        t=sweep.sweep_times(t, most=charts_teaching.FORCED_SWEEP_SAMPLES),
-        omega=beta * osc.omega_n,
-        **kwargs,
-    )
+swept = [  # and the sidebar's own β, when it is not a round step
+    at_step[beta]
+    if beta in at_step
+    else energy.motion(osc, t=swept_times, omega=beta * osc.omega_n, **kwargs)
     for beta in betas
 ]
 figure = charts_teaching.forced_figure(

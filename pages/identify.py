@@ -25,11 +25,12 @@ st.expander(
 )
 source = ui_lab.record_source() or st.stop()  # nothing chosen yet: nothing more to show
 digest = ui_lab.fingerprint(source.data)
-dataset = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_dataset",
+dataset = ui_lab.attempt(  # what a visitor uploads stays in the session
+    lambda: ui.memo(
+        "lab_dataset",
         digest,
         lambda: readers.read_dataset(source.data, file_name=source.name),
+        across_sessions=False,
     )
 )
 count = len(dataset.channels)
@@ -37,21 +38,30 @@ st.caption(f"Read as {dataset.format}: {count} measured column{'s' if count > 1 
 for note in dataset.notes:
     st.info(f"Note: {ui_lab.markdown_text(note)}.", icon=":material/info:")
 proposal = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_proposal", (digest, source.identity), lambda: ui_lab.proposed_channel(dataset, source)
+    lambda: ui.memo(
+        "lab_proposal",
+        (digest, source.identity),
+        lambda: ui_lab.proposed_channel(dataset, source),
+        across_sessions=False,
     )
 )
 column = ui_lab.column_choice(dataset, source, proposal)
 record = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_record", (digest, column), lambda: lab.channel_record(dataset.channels[column])
+    lambda: ui.memo(
+        "lab_record",
+        (digest, column),
+        lambda: lab.channel_record(dataset.channels[column]),
+        across_sessions=False,
     )
 )
 for note in record.notes:
     st.info(f"Note: {note}.", icon=":material/info:")
 segment = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_segment", (digest, column), lambda: lab.free_decay_segment(record.t, record.y)
+    lambda: ui.memo(
+        "lab_segment",
+        (digest, column),
+        lambda: lab.free_decay_segment(record.t, record.y),
+        across_sessions=False,
     )
 )
 proposed = (segment.t_start, segment.t_end)
@@ -89,12 +99,13 @@ n_cycles = cycles_column.number_input(
 # and forth between axes) apply to it; a window moved by hand is fitted as it is.
 asked = (None, None) if tuple(window) == proposed else tuple(window)
 found = ui_lab.attempt(
-    lambda: ui_lab.session_memo(
-        "_lab_identification",
+    lambda: ui.memo(
+        "lab_identification",
         (digest, column, asked, detrend, n_cycles),
         lambda: lab.identify_record(
             record, t_start=asked[0], t_end=asked[1], detrend=detrend, n_cycles=n_cycles
         ),
+        across_sessions=False,
     )
 )
 result = found.identification

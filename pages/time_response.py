@@ -26,14 +26,17 @@ ui.page_header(
 )
 envelope = regimes.free_envelope(config)
 comparison_c = preset.comparison_c if preset else ()
-others = [dataclasses.replace(config, c=c, duration_follows=False) for c in comparison_c]
+others = [
+    dataclasses.replace(config, damping_mode="c", damping=c, duration_follows=False)
+    for c in comparison_c
+]
 comparisons = [
     (f"x, c = {other.c:g} N·s/m ({other.oscillator.regime})", other.response()) for other in others
 ]
 name = f"x, c = {osc.c:.4g} N·s/m ({osc.regime})" if comparisons else "displacement x"
 chart_column, side_column = st.columns([0.7, 0.3])
 with chart_column:
-    figure = ui.shared_figure(  # all of it follows from config
+    figure = ui.memo(  # all of it follows from config
         "time_response",
         config,
         lambda: charts.time_response_figure(
@@ -45,6 +48,7 @@ with chart_column:
             comparisons=comparisons,
             name=name,
         ),
+        across_sessions=True,
     )
     caption = captions.time_response(config, [other.c for other in others])
     ui.chart(figure, key="time_chart", caption=caption)
