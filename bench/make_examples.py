@@ -146,7 +146,6 @@ SPECS = [
 ]
 
 
-
 def _phyphox_zip(spec: dict) -> bytes:
     """phyphox's "CSV (zip)" export of a phone hung as a pendulum of length L: Raw Data.csv (x
     along the swing, y along the string: g plus the centripetal L θ'², twice a swing; z across),

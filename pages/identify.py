@@ -16,7 +16,10 @@ st.markdown(
     r"$A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to every sample gives ζ, $\omega_d$ "
     r"and $\omega_n$ with standard errors; the peaks give the classroom estimate, the logarithmic "
     r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles. The same ζ and ωₙ come out of "
-    "any of the three quantities. Noise, beats or a forced vibration are refused, not fitted."
+    "any of the three quantities. The file is read as your app exports it (phyphox, PASCO, "
+    "Vernier, CASSY, LabVIEW, Tracker, Arduino, MATLAB, WAV, Excel); the column with the strongest "
+    "free decay and the window from the release to where the motion ends are proposed, and you "
+    "can change both. Noise and a forced vibration are refused; beats and aliasing are flagged."
 )
 source = ui_lab.record_source()
 if source is None:

@@ -15,7 +15,8 @@ portrait), ``sdofweb.phenomena`` (damping regimes, resonance build-up, beats, de
 ``sdofweb.hanging`` (the mass hung under gravity), ``sdofweb.hysteretic``, ``sdofweb.excitation``
 (any forcing, exact discretisation), ``sdofweb.measurement`` and ``sdofweb.identification``
 (measured free decays), ``sdofweb.readers`` and ``sdofweb.lab`` (the files students export,
-the column and the window chosen: :func:`identify_file` in one call), ``sdofweb.examples`` (shipped records) and ``sdofweb.beams``.
+the column and the window chosen: :func:`identify_file` in one call), ``sdofweb.examples``
+(shipped records) and ``sdofweb.beams``.
 
 Input range, the same for every function of the core: every input is limited to |value| <= 1e30 in
 SI units; m, k and every other quantity that must be > 0 and is divided by (lengths, EI, periods,

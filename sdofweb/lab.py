@@ -13,9 +13,10 @@ The steps the Identify page takes, and :func:`identify_file` takes in one call:
 4. :func:`identify_record` fits the window (:func:`sdofweb.identification.identify_free_decay`)
    and, when the fit leaves structure (a second mode, hum, drift), fits the record band-passed
    around the strongest line too and keeps the closer fit, saying so (a record refused as it is
-   stays refused: a filter rings, and filtered noise would look like a decay); it flags a window with fewer than
-   :data:`ALIAS_SAMPLES_PER_CYCLE` samples a cycle (an alias of a faster motion looks the same)
-   and compares viscous with dry-friction (Coulomb) damping on the crests (:func:`damping_models`);
+   stays refused: a filter rings, and filtered noise would look like a decay); it flags a
+   window with fewer than :data:`ALIAS_SAMPLES_PER_CYCLE` samples a cycle (an alias of a faster
+   motion looks the same) and compares viscous with dry-friction (Coulomb) damping on the crests
+   (:func:`damping_models`);
 5. :func:`choose_channel` proposes the column with the strongest free decay, and warns when
    another oscillates at another frequency (a phone pendulum's radial a_x at twice the swing's).
 """
@@ -356,19 +357,18 @@ def _band_passed(y: np.ndarray, rate: float, band: tuple[float, float]) -> np.nd
     return signal.sosfiltfilt(sos, centred, padlen=padding) * scale
 
 
-def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
-    """The smoothed Hilbert envelope of y around its strongest line, that line in Hz, and the
-    band-passed signal."""
+def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float]:
+    """The smoothed Hilbert envelope of y around its strongest line, and that line in Hz."""
     rate = (t.size - 1) / (t[-1] - t[0])
     frequency = _strongest_line(t, y)
     passed = _band_passed(y, rate, _band(frequency, rate))
     envelope = np.abs(signal.hilbert(passed))
-    period = max(int(round(rate / frequency)), 1)
+    period = max(round(rate / frequency), 1)
     if period > 1 and period < envelope.size:
         kernel = np.ones(period) / period
         envelope = np.convolve(np.pad(envelope, period, mode="edge"), kernel, mode="same")
         envelope = envelope[period:-period]
-    return envelope, frequency, passed
+    return envelope, frequency
 
 
 def free_decay_segment(t: np.ndarray, y: np.ndarray) -> Segment:
@@ -393,9 +393,9 @@ def free_decay_segment(t: np.ndarray, y: np.ndarray) -> Segment:
     """
     times, values = identification._signal(t, y)
     values = values / _unit_scale(values)  # the window does not depend on the scale
-    envelope, frequency, passed = _envelope(times, values)
+    envelope, frequency = _envelope(times, values)
     rate = (times.size - 1) / (times[-1] - times[0])
-    period = max(int(round(rate / frequency)), 1)
+    period = max(round(rate / frequency), 1)
     top = _release_top(envelope, period)
     # The release: the largest crest of the oscillation within a period of the envelope's top.
     low, high = max(top - 2 * period, 0), min(top + period + 1, values.size)
@@ -545,10 +545,10 @@ def _alias_check(result: Identification) -> str | None:
         )
     if per_cycle < ALIAS_SAMPLES_PER_CYCLE:
         return (
-            f"Only {per_cycle:.2g} samples a cycle of the {frequency:.3g} Hz found: a motion faster "
-            f"than half the sampling rate ({0.5 * rate:.3g} Hz) would show here as this slower "
-            f"one (for instance {rate - frequency:.3g} Hz as {frequency:.3g} Hz), with another ζ; "
-            "trust neither ζ nor fn until a record at ten samples a cycle or more agrees."
+            f"Only {per_cycle:.2g} samples a cycle of the {frequency:.3g} Hz found: a motion "
+            f"faster than half the sampling rate ({0.5 * rate:.3g} Hz) would show here as this "
+            f"slower one (for instance {rate - frequency:.3g} Hz as {frequency:.3g} Hz), with "
+            "another ζ; trust neither ζ nor fn until a record at ten samples a cycle or more agrees."
         )
     return None
 
@@ -608,7 +608,9 @@ def identify_record(
         result = identification.identify_free_decay(
             record.t, record.y, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
         )
-        structured = any(remark.startswith("The fit leaves a residual") for remark in result.warnings)
+        structured = any(
+            remark.startswith("The fit leaves a residual") for remark in result.warnings
+        )
     except ValueError:
         # Refused as it is, a record is not fitted band-passed: a filter rings at its band's
         # centre, so filtered noise or two tones would come out as a confident free decay.
@@ -645,8 +647,10 @@ def identify_record(
     if alias:
         warnings.append(alias)
     damping = damping_models(result)
-    if damping is not None and damping.better == "Coulomb" and (
-        damping.coulomb_rms < 0.5 * damping.viscous_rms
+    if (
+        damping is not None
+        and damping.better == "Coulomb"
+        and (damping.coulomb_rms < 0.5 * damping.viscous_rms)
     ):
         warnings.append(
             "The amplitude falls in a straight line, by "
@@ -674,8 +678,13 @@ def _score(record: Record) -> tuple[float, float] | ValueError:
         if rate < 20.0 * _strongest_line(record.t, record.y):
             every = 1
         record = Record(
-            record.t[::every], record.y[::every], record.quantity, record.unit,
-            record.time_name, record.value_name, record.notes,
+            record.t[::every],
+            record.y[::every],
+            record.quantity,
+            record.unit,
+            record.time_name,
+            record.value_name,
+            record.notes,
         )
     try:
         found = identify_record(record)
@@ -835,7 +844,9 @@ def _is_time_like(channel: Channel) -> bool:
 def _source_bytes(source: object) -> tuple[object, str | None]:
     """A path's bytes and name, or the source itself."""
     if isinstance(source, os.PathLike) or (
-        isinstance(source, str) and "\n" not in source and len(source) < 4096
+        isinstance(source, str)
+        and "\n" not in source
+        and len(source) < 4096
         and os.path.isfile(source)
     ):
         path = os.fspath(source)

@@ -524,7 +524,9 @@ def _columns_in_python(
         fields = _fields(table.lines[row], table.layout.delimiter)
         for j, (index, role) in enumerate(zip(indices, roles, strict=True)):
             # A row cut short (a shorter run beside a longer one) holds no field here.
-            value = _number(fields[index], table.layout.decimal_comma) if index < len(fields) else None
+            value = (
+                _number(fields[index], table.layout.decimal_comma) if index < len(fields) else None
+            )
             if value is None:
                 raise _field_error(table, row, index, role)
             values[i, j] = value

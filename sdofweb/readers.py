@@ -488,8 +488,30 @@ def unit_of(name: str) -> str:
 
 #: Units a name may give after its last "_" (``x_mm``, ``az_g``, ``time_ms``).
 _UNIT_WORDS = {
-    "s", "ms", "us", "µs", "min", "millis", "micros", "m", "cm", "mm", "um", "µm", "rad",
-    "deg", "v", "mv", "g", "n", "hz", "ms2", "mps", "mps2", "rads", "degs",
+    "s",
+    "ms",
+    "us",
+    "µs",
+    "min",
+    "millis",
+    "micros",
+    "m",
+    "cm",
+    "mm",
+    "um",
+    "µm",
+    "rad",
+    "deg",
+    "v",
+    "mv",
+    "g",
+    "n",
+    "hz",
+    "ms2",
+    "mps",
+    "mps2",
+    "rads",
+    "degs",
 }
 
 _TIME_FACTORS = {"s": 1.0, "sec": 1.0, "ms": 1e-3, "millis": 1e-3, "µs": 1e-6, "us": 1e-6}
@@ -791,7 +813,8 @@ def _mat(raw: bytes) -> Dataset:
             continue
         if vector.size in by_length:
             time_name = by_length[vector.size]
-            t = vectors[time_name] * _time_factor(time_name.rsplit(".", 1)[-1], vectors[time_name], notes)
+            leaf = time_name.rsplit(".", 1)[-1]
+            t = vectors[time_name] * _time_factor(leaf, vectors[time_name], notes)
         elif rate is not None:
             time_name = f"sample rate {rate:g} Hz"
             t = np.arange(vector.size) / rate
@@ -941,12 +964,15 @@ def _lvm(text: str) -> Dataset:
     # The header gives each channel's unit (Y_Unit_Label, one per value column, in order).
     labels = [label for label in header.get("Y_Unit_Label", []) if label]
     value_names = [name for name in names if not _is_time(name)]
-    units = dict(zip(value_names, labels))
+    units = dict(zip(value_names, labels, strict=False))  # a label may be missing
     channels = [
         Channel(
-            channel.name, channel.t, channel.y,
+            channel.name,
+            channel.t,
+            channel.y,
             _LVM_UNITS.get(units[channel.name], units[channel.name])
-            if channel.name in units else channel.unit,
+            if channel.name in units
+            else channel.unit,
             channel.time_name,
         )
         for channel in channels

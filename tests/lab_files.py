@@ -65,7 +65,7 @@ def independent(t: np.ndarray, y: np.ndarray, t_start: float, t_end: float) -> I
     k = int(np.argmax(magnitude[1:])) + 1
     a, b, c = np.log(magnitude[k - 1 : k + 2])
     f_d = frequencies[k] + 0.5 * (a - c) / (a - 2 * b + c) * (frequencies[1] - frequencies[0])
-    period = int(round(1.0 / (f_d * step)))
+    period = round(1.0 / (f_d * step))
     envelope = np.abs(signal.hilbert(y))[period:-period]
     slope = np.polyfit(grid[period:-period], np.log(envelope), 1)[0]
     sigma = -slope
@@ -108,6 +108,7 @@ def graphical_analysis(t: np.ndarray, x: np.ndarray) -> bytes:
 
 def cmbl(t: np.ndarray, x: np.ndarray, *, compress: bool = False) -> bytes:
     """Logger Pro's .cmbl: XML of data sets, each column's cells one number a line."""
+
     def column(name: str, units: str, values: np.ndarray) -> str:
         cells = "\n".join(f"{v:.6g}" for v in values)
         return (
@@ -153,7 +154,7 @@ def tracker_marked(t: np.ndarray, x: np.ndarray, y: np.ndarray, *, comma: bool =
 def arduino_millis(t: np.ndarray, x: np.ndarray, header: str | None = "millis,x") -> bytes:
     """An Arduino logger's serial output: integer ``millis()`` stamps and a reading."""
     lines = [header] if header else []
-    lines += [f"{int(round(a * 1000))},{b:.5f}" for a, b in zip(t, x, strict=True)]
+    lines += [f"{round(a * 1000)},{b:.5f}" for a, b in zip(t, x, strict=True)]
     return ("\n".join(lines) + "\n").encode()
 
 

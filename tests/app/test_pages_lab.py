@@ -129,9 +129,7 @@ def test_crop_detrend_and_cycles_reach_the_core(identify_page):
     at.radio(key="detrend").set_value("linear").run()
     at.number_input(key="n_cycles").set_value(5).run()
     healthy(at)
-    result = example_fit(
-        "rig-displacement", t_start=0.5, t_end=2.0, detrend="linear", n_cycles=5
-    )
+    result = example_fit("rig-displacement", t_start=0.5, t_end=2.0, detrend="linear", n_cycles=5)
     decay = charts(at)["decay_chart"]
     np.testing.assert_array_equal(decode(decay["data"][1]["x"]), result.t)
     assert "over n = 5 cycles" in text(at)

@@ -69,11 +69,12 @@ LAB_FILES = {
         "application/zip",
         "Acceleration x (m/s^2)",
     ),
-    "PASCO two runs": (
-        "runs.csv", examples.load_example("pasco-two-runs").data, "text/csv", None
-    ),
+    "PASCO two runs": ("runs.csv", examples.load_example("pasco-two-runs").data, "text/csv", None),
     "Tracker pendulum": (
-        "8047.txt", (DATA / "tracker_pendulum_8047.txt").read_bytes(), "text/plain", "x"
+        "8047.txt",
+        (DATA / "tracker_pendulum_8047.txt").read_bytes(),
+        "text/plain",
+        "x",
     ),
     "LabVIEW lvm": ("short.lvm", (DATA / "labview_short.lvm").read_bytes(), "text/plain", None),
 }

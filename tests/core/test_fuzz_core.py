@@ -444,6 +444,8 @@ def _on_beam(ends: str) -> st.SearchStrategy:
 
 
 any_ends = st.sampled_from(["clamped-free", "pinned-pinned", "free-free"])
+
+
 def _identified(record):
     try:
         return importlib.import_module("sdofweb.identification").identify_free_decay(

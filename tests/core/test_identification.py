@@ -19,8 +19,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import sdofweb as sw
 import sdofweb
+import sdofweb as sw
 from sdofweb import examples, identification, measurement
 from sdofweb.identification import added_mass_method, identify_free_decay
 

@@ -36,7 +36,10 @@ def test_the_independent_analysis_of_the_tracker_pendulum():
 
 FORMATS = {
     "pasco": ("PASCO / Graphical Analysis CSV", lambda: files.pasco_runs(T, X)),
-    "graphical analysis": ("PASCO / Graphical Analysis CSV", lambda: files.graphical_analysis(T, X)),
+    "graphical analysis": (
+        "PASCO / Graphical Analysis CSV",
+        lambda: files.graphical_analysis(T, X),
+    ),
     "cmbl": ("Vernier .cmbl", lambda: files.cmbl(T, X)),
     "cmbl gzip": ("Vernier .cmbl", lambda: files.cmbl(T, X, compress=True)),
     "cassy": ("CASSY Lab text", lambda: files.cassy(T, X)),
@@ -142,8 +145,11 @@ def test_phyphox_zip_reads_raw_data_skips_meta_and_the_nan_padding():
 def test_the_spherical_pendulum_says_what_is_wrong():
     """The phone swings in an ellipse: y's amplitude falls and grows again, x's and z's fits do
     not stand out of their residuals; refused, naming the energy going back and forth."""
-    with pytest.raises(ValueError, match="no column holds a free decay; Acceleration y .*: this "
-                       "is not one free decay: the amplitude falls and grows again 3 times"):
+    message = (
+        r"no column holds a free decay; Acceleration y \(m/s\^2\): this is not one free decay: "
+        r"the amplitude falls and grows again 3 times"
+    )
+    with pytest.raises(ValueError, match=message):
         sdofweb.identify_file(files.phyphox_zip())
     with pytest.raises(ValueError, match="this is not one free decay: the amplitude falls and"):
         sdofweb.identify_file(files.phyphox_zip(), column="Acceleration y")

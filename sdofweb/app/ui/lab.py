@@ -33,12 +33,12 @@ from sdofweb.readers import Dataset
 
 __all__ = [
     "SOURCES",
+    "UPLOAD_TYPES",
     "Source",
     "T",
-    "UPLOAD_TYPES",
     "attempt",
-    "column_choice",
     "beam_entries",
+    "column_choice",
     "fingerprint",
     "markdown_text",
     "mode_table",
@@ -58,7 +58,17 @@ T = TypeVar("T")
 
 #: The file names the uploader takes (the format is then found from the contents).
 UPLOAD_TYPES = (
-    "csv", "txt", "tsv", "dat", "zip", "lvm", "cmbl", "mat", "wav", "xlsx", "xls",
+    "csv",
+    "txt",
+    "tsv",
+    "dat",
+    "zip",
+    "lvm",
+    "cmbl",
+    "mat",
+    "wav",
+    "xlsx",
+    "xls",
 )
 
 #: Where the record comes from, by the value of the ``source`` widget.
