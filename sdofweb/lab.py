@@ -548,7 +548,8 @@ def _alias_check(result: Identification) -> str | None:
             f"Only {per_cycle:.2g} samples a cycle of the {frequency:.3g} Hz found: a motion "
             f"faster than half the sampling rate ({0.5 * rate:.3g} Hz) would show here as this "
             f"slower one (for instance {rate - frequency:.3g} Hz as {frequency:.3g} Hz), with "
-            "another ζ; trust neither ζ nor fn until a record at ten samples a cycle or more agrees."
+            "another ζ; trust neither ζ nor fn until a record at ten samples a cycle or more "
+            "agrees."
         )
     return None
 
