@@ -908,7 +908,7 @@ def identify_file(
     >>> y = np.exp(-0.05 * 2 * np.pi * t) * np.cos(2 * np.pi * t)
     >>> text = "time (s),x (m)\\n" + "".join(f"{a:.2f},{b:.6f}\\n" for a, b in zip(t, y))
     >>> found = sdofweb.identify_file(text.encode())
-    >>> round(found.result.identification.fit.zeta, 3), found.channel.name
+    >>> round(float(found.result.identification.fit.zeta), 3), found.channel.name
     (0.05, 'x (m)')
     """
     data, name = _source_bytes(source)

@@ -201,7 +201,7 @@ def _raw(data: object) -> tuple[bytes | None, str | None]:
     return raw, None
 
 
-def read_dataset(data: str | bytes, *, file_name: str | None = None) -> Dataset:
+def read_dataset(data: object, *, file_name: str | None = None) -> Dataset:
     """Read any of the :data:`FORMATS` into channels, finding the format from the contents.
 
     Parameters
@@ -330,8 +330,9 @@ def _split(line: str, delimiter: str) -> list[str]:
 def _is_data(fields: list[str], decimal_comma: bool) -> bool:
     """A row of numbers and missing cells; a row of missing cells only (phyphox pads a shorter
     buffer with ``NaN``) when it has a delimiter's worth of them."""
-    values = [_cell(field, decimal_comma) for field in fields]
-    if not all(v is not None for v in values):
+    cells = [_cell(field, decimal_comma) for field in fields]
+    values = [v for v in cells if v is not None]
+    if len(values) < len(cells):
         return False
     return any(not math.isnan(v) for v in values) or (
         len(values) >= 2 and any(field.strip().strip('"') for field in fields)
