@@ -31,7 +31,8 @@ CSV = "time_s,displacement_mm\n" + "".join(
 def _upload_page(page, app_url):
     page.goto(f"{app_url}/identify")
     expect(page.get_by_text("Lab: identify from a free decay").first).to_be_visible(timeout=20_000)
-    page.get_by_text("Upload a file", exact=True).click()
+    # The first run draws the default example's figures: over 30 s on a loaded machine.
+    page.get_by_text("Upload a file", exact=True).click(timeout=90_000)
     return page.locator("[data-testid=stFileUploaderDropzoneInput]")
 
 
@@ -91,13 +92,13 @@ def test_lab_files_are_read_in_the_browser(page, app_url, artifacts_dir, case):
         warning = page.locator(
             "[data-testid=stAlertContentWarning] [data-testid=stMarkdownContainer]"
         )
-        expect(warning.first).to_be_visible(timeout=20_000)
+        expect(warning.first).to_be_visible(timeout=90_000)
         assert warning.first.inner_text().replace("\u2060", "") == str(error)
         expect(page.get_by_text("Read as LabVIEW .lvm: 2 measured columns.")).to_be_visible()
         return
     fit = found.result.identification.fit
     expect(page.get_by_text(charts_lab.value_with_error(fit.zeta, fit.zeta_se))).to_be_visible(
-        timeout=30_000
+        timeout=90_000
     )
     expect(page.get_by_text(f"Read as {found.dataset.format}", exact=False)).to_be_visible()
     if column is not None:
