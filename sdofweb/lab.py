@@ -801,14 +801,17 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
         )
     # A column refused but oscillating at twice the chosen frequency is the swing's radial
     # motion (the bob rising twice a swing): said, as for a fitted one.
+    named = set()
     for index, other in lines.items():
         if abs(other / frequency - 2.0) < 2.0 * _OTHER_FREQUENCY:
+            named.add(dataset.channels[index].name)
             warnings.append(
                 f"{dataset.channels[index].name} oscillates at {other:.4g} Hz, "
                 f"{other / frequency:.3g} times the {frequency:.4g} Hz of the column chosen "
                 "(twice the frequency: a pendulum's radial motion or acceleration, or a "
                 "magnitude, oscillates twice a swing); no free decay was fitted to it."
             )
+    refused = [name for name in refused if name not in named]  # each column said once
     if refused:
         shown = ", ".join(refused[:6]) + (", ..." if len(refused) > 6 else "")
         warnings.append(f"No free decay was found in {shown}.")
