@@ -13,9 +13,9 @@ The steps the Identify page takes, and :func:`identify_file` takes in one call:
 4. :func:`identify_record` fits the window (:func:`sdofweb.identification.identify_free_decay`)
    and, when the fit leaves structure (a second mode, hum, drift), fits the record band-passed
    around the strongest line too and keeps the closer fit, saying so (a record refused as it is
-   stays refused: a filter rings, and filtered noise would look like a decay); it flags a window
-   with fewer than :data:`ALIAS_SAMPLES_PER_CYCLE` samples a cycle (an alias of a faster motion
-   looks the same) and compares viscous with dry-friction (Coulomb) damping on the crests
+   stays refused: a filter rings, and filtered noise would look like a decay); it flags a
+   window with fewer than :data:`ALIAS_SAMPLES_PER_CYCLE` samples a cycle (an alias of a faster
+   motion looks the same) and compares viscous with dry-friction (Coulomb) damping on the crests
    (:func:`damping_models`);
 5. :func:`choose_channel` proposes the column with the strongest free decay, and warns when
    another oscillates at another frequency (a phone pendulum's radial a_x at twice the swing's).
@@ -357,9 +357,8 @@ def _band_passed(y: np.ndarray, rate: float, band: tuple[float, float]) -> np.nd
     return signal.sosfiltfilt(sos, centred, padlen=padding) * scale
 
 
-def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float, np.ndarray]:
-    """The smoothed Hilbert envelope of y around its strongest line, that line in Hz, and the
-    band-passed signal."""
+def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float]:
+    """The smoothed Hilbert envelope of y around its strongest line, and that line in Hz."""
     rate = (t.size - 1) / (t[-1] - t[0])
     frequency = _strongest_line(t, y)
     passed = _band_passed(y, rate, _band(frequency, rate))
@@ -369,7 +368,7 @@ def _envelope(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, float, np.ndarr
         kernel = np.ones(period) / period
         envelope = np.convolve(np.pad(envelope, period, mode="edge"), kernel, mode="same")
         envelope = envelope[period:-period]
-    return envelope, frequency, passed
+    return envelope, frequency
 
 
 def free_decay_segment(t: np.ndarray, y: np.ndarray) -> Segment:
@@ -394,7 +393,7 @@ def free_decay_segment(t: np.ndarray, y: np.ndarray) -> Segment:
     """
     times, values = identification._signal(t, y)
     values = values / _unit_scale(values)  # the window does not depend on the scale
-    envelope, frequency, _passed = _envelope(times, values)
+    envelope, frequency = _envelope(times, values)
     rate = (times.size - 1) / (times[-1] - times[0])
     period = max(round(rate / frequency), 1)
     top = _release_top(envelope, period)
@@ -547,10 +546,10 @@ def _alias_check(result: Identification) -> str | None:
     if per_cycle < ALIAS_SAMPLES_PER_CYCLE:
         return (
             f"Only {per_cycle:.2g} samples a cycle of the {frequency:.3g} Hz found: a motion "
-            "faster "
-            f"than half the sampling rate ({0.5 * rate:.3g} Hz) would show here as this slower "
-            f"one (for instance {rate - frequency:.3g} Hz as {frequency:.3g} Hz), with another ζ; "
-            "trust neither ζ nor fn until a record at ten samples a cycle or more agrees."
+            f"faster than half the sampling rate ({0.5 * rate:.3g} Hz) would show here as this "
+            f"slower one (for instance {rate - frequency:.3g} Hz as {frequency:.3g} Hz), with "
+            "another ζ; trust neither ζ nor fn until a record at ten samples a cycle or more "
+            "agrees."
         )
     return None
 
@@ -802,14 +801,17 @@ def choose_channel(dataset: Dataset) -> tuple[int, tuple[str, ...]]:
         )
     # A column refused but oscillating at twice the chosen frequency is the swing's radial
     # motion (the bob rising twice a swing): said, as for a fitted one.
+    named = set()
     for index, other in lines.items():
         if abs(other / frequency - 2.0) < 2.0 * _OTHER_FREQUENCY:
+            named.add(dataset.channels[index].name)
             warnings.append(
                 f"{dataset.channels[index].name} oscillates at {other:.4g} Hz, "
                 f"{other / frequency:.3g} times the {frequency:.4g} Hz of the column chosen "
                 "(twice the frequency: a pendulum's radial motion or acceleration, or a "
                 "magnitude, oscillates twice a swing); no free decay was fitted to it."
             )
+    refused = [name for name in refused if name not in named]  # each column said once
     if refused:
         shown = ", ".join(refused[:6]) + (", ..." if len(refused) > 6 else "")
         warnings.append(f"No free decay was found in {shown}.")
@@ -843,9 +845,8 @@ def _is_time_like(channel: Channel) -> bool:
     return readers._is_time(channel.name.split(": ", 1)[-1])
 
 
-def _source_bytes(source: object) -> tuple[str | bytes, str | None]:
-    """The contents (bytes or text) of a path, a file-like object or the data itself, and the
-    file's name where it has one."""
+def _source_bytes(source: object) -> tuple[object, str | None]:
+    """A path's bytes and name, or the source itself."""
     if isinstance(source, os.PathLike) or (
         isinstance(source, str)
         and "\n" not in source
@@ -861,18 +862,7 @@ def _source_bytes(source: object) -> tuple[str | bytes, str | None]:
                 return handle.read(), os.path.basename(path)
         except OSError as error:
             raise ValueError(f"the file {path!r} could not be read ({error})") from None
-    if isinstance(source, (str, bytes)):
-        return source, None
-    name = getattr(source, "name", None)
-    read = getattr(source, "read", None)
-    contents = (
-        read() if callable(read) else bytes(source) if isinstance(source, bytearray) else None
-    )
-    if not isinstance(contents, (str, bytes)):
-        raise ValueError(
-            f"source must be a path, bytes, text or an open file, got {type(source).__name__}"
-        )
-    return contents, name if isinstance(name, str) else None
+    return source, getattr(source, "name", None) if not isinstance(source, str) else None
 
 
 def identify_file(
@@ -921,7 +911,7 @@ def identify_file(
     >>> y = np.exp(-0.05 * 2 * np.pi * t) * np.cos(2 * np.pi * t)
     >>> text = "time (s),x (m)\\n" + "".join(f"{a:.2f},{b:.6f}\\n" for a, b in zip(t, y))
     >>> found = sdofweb.identify_file(text.encode())
-    >>> round(found.result.identification.fit.zeta, 3), found.channel.name
+    >>> round(float(found.result.identification.fit.zeta), 3), found.channel.name
     (0.05, 'x (m)')
     """
     data, name = _source_bytes(source)

@@ -201,7 +201,7 @@ def _raw(data: object) -> tuple[bytes | None, str | None]:
     return raw, None
 
 
-def read_dataset(data: str | bytes, *, file_name: str | None = None) -> Dataset:
+def read_dataset(data: object, *, file_name: str | None = None) -> Dataset:
     """Read any of the :data:`FORMATS` into channels, finding the format from the contents.
 
     Parameters
@@ -814,9 +814,8 @@ def _mat(raw: bytes) -> Dataset:
             continue
         if vector.size in by_length:
             time_name = by_length[vector.size]
-            t = vectors[time_name] * _time_factor(
-                time_name.rsplit(".", 1)[-1], vectors[time_name], notes
-            )
+            leaf = time_name.rsplit(".", 1)[-1]
+            t = vectors[time_name] * _time_factor(leaf, vectors[time_name], notes)
         elif rate is not None:
             time_name = f"sample rate {rate:g} Hz"
             t = np.arange(vector.size) / rate
@@ -966,7 +965,7 @@ def _lvm(text: str) -> Dataset:
     # The header gives each channel's unit (Y_Unit_Label, one per value column, in order).
     labels = [label for label in header.get("Y_Unit_Label", []) if label]
     value_names = [name for name in names if not _is_time(name)]
-    units = dict(zip(value_names, labels, strict=False))
+    units = dict(zip(value_names, labels, strict=False))  # a label may be missing
     channels = [
         Channel(
             channel.name,
