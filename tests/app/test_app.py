@@ -85,7 +85,7 @@ def test_every_preset_runs_and_states_its_note(page):
             assert len(stories) == 1
         else:  # elsewhere the page names the preset and links to its page
             assert stories == [] and not any(preset.note in text for text in texts(at))
-            assert any(preset.title in caption.value for caption in at.caption)
+            assert any(f"Preset: {preset.name}." in caption.value for caption in at.caption)
         for name in QUANTITIES:
             if name not in ("c", "zeta") or name == preset.config.damping_mode:
                 assert at.session_state[name] == getattr(preset.config, name), name
