@@ -50,6 +50,9 @@ PAGE_SETUP = {
 def _elements(node) -> list[bytes]:
     """Every element and block of ``node``'s tree, serialised, in order."""
     proto = getattr(node, "proto", None)
+    if proto is not None and "deferred_file_id" in proto.DESCRIPTOR.fields_by_name:
+        proto = type(proto).FromString(proto.SerializeToString())  # a copy: AppTest's own stays
+        proto.ClearField("deferred_file_id")  # a CSV written on click: a new id on every run
     found = [proto.SerializeToString(deterministic=True)] if proto is not None else []
     for child in getattr(node, "children", {}).values():
         found += _elements(child)
