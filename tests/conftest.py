@@ -9,6 +9,7 @@ runs the core alone.
 
 from pathlib import Path
 
+import databases
 import pytest
 from hypothesis import HealthCheck, settings
 
@@ -58,3 +59,19 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config) -> None:
         terminalreporter.section("accuracy against the 60-digit mpmath reference")
         for line in lines:
             terminalreporter.write_line(line)
+
+
+@pytest.fixture(scope="session")
+def postgres_url():
+    """The URL of a throwaway PostgreSQL server's ``postgres`` database, for the session
+    (skipped without the server's binaries unless ``SDOFWEB_REQUIRE_POSTGRES=1``)."""
+    with databases.postgres_server() as url:
+        yield url
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def database_url(request, tmp_path):
+    """A new empty database's URL: a SQLite file, then a PostgreSQL database."""
+    if request.param == "sqlite":
+        return f"sqlite:///{tmp_path / 'classroom.sqlite3'}"
+    return databases.new_database(request.getfixturevalue("postgres_url"))
