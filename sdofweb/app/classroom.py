@@ -42,6 +42,7 @@ Bounded and safe:
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import csv
 import hashlib
@@ -49,6 +50,7 @@ import hmac
 import io
 import json
 import math
+import os
 import secrets
 import time
 import unicodedata
@@ -93,7 +95,10 @@ __all__ = [
     "Summary",
     "Try",
     "clean_text",
+    "configured_url",
     "default_url",
+    "escape_markdown",
+    "main",
     "make_engine",
     "teacher_token",
 ]
@@ -444,6 +449,31 @@ def clean_text(text: object, limit: int) -> str:
     return " ".join(kept.split())[:limit].strip()
 
 
+def escape_markdown(text: str) -> str:
+    r"""``text`` shown literally by Streamlit's Markdown: every punctuation mark that Markdown or
+    its extensions (``:emoji:``, ``$math$``, ``~~strike~~``) could read is backslash-escaped.
+
+    Parameters
+    ----------
+    text : str
+        A nickname or any other text a visitor typed.
+
+    Returns
+    -------
+    str
+        The text with a backslash before each ASCII punctuation mark (CommonMark removes it).
+
+    Examples
+    --------
+    >>> escape_markdown("**Ada** <b>")
+    '\\*\\*Ada\\*\\* \\<b\\>'
+    """
+    return "".join(f"\\{ch}" if ch in _MARKDOWN_PUNCTUATION else ch for ch in text)
+
+
+_MARKDOWN_PUNCTUATION = frozenset("!\"#$%&'()*+,-./:;<=>?@[\\]^_`{|}~")
+
+
 def teacher_token(teacher_key: str, code: str) -> str:
     """The teacher token of a class: HMAC-SHA-256 of the code under the teacher key, in hex.
 
@@ -707,6 +737,33 @@ class ClassStore:
             raise NotTeacher("this is not the teacher's key for that class, or the class ended")
         return int(row.id)
 
+    def sessions_of(self, teacher_key: str) -> list[str]:
+        """The codes of the open sessions that ``teacher_key`` started, newest first (a teacher
+        who reloaded the page finds their class again by typing the key).
+
+        Parameters
+        ----------
+        teacher_key : str
+            The server's teacher key.
+
+        Returns
+        -------
+        list of str
+            Class codes whose stored hash is that of :func:`teacher_token` under the key.
+        """
+        query = (
+            sa.select(class_sessions.c.code, class_sessions.c.teacher_hash)
+            .where(class_sessions.c.expires_at > self.clock())
+            .order_by(class_sessions.c.id.desc())
+        )
+        with self._reading() as connection:
+            rows = connection.execute(query).all()
+        return [
+            row.code
+            for row in rows
+            if hmac.compare_digest(row.teacher_hash, _hash(teacher_token(teacher_key, row.code)))
+        ]
+
     def is_teacher(self, code: str, token: str) -> bool:
         """Whether ``token`` opens the dashboard of class ``code`` (open and not expired)."""
         try:
@@ -787,9 +844,7 @@ class ClassStore:
         with self.engine.begin() as connection:
             session_id = self._teachers(connection, code, token)
             connection.execute(
-                questions.update()
-                .where(questions.c.session_id == session_id)
-                .values(closed=True)
+                questions.update().where(questions.c.session_id == session_id).values(closed=True)
             )
             result = connection.execute(
                 questions.insert().values(
@@ -959,7 +1014,12 @@ class ClassStore:
             follow = connection.execute(
                 sa.select(follows.c.number).where(follows.c.session_id == session_id)
             ).scalar()
-        return (None if question is None else tuple(question), follow)
+        shown = (
+            None
+            if question is None
+            else (question.id, bool(question.revealed), bool(question.closed))
+        )
+        return (shown, follow)
 
     # ---- answers -------------------------------------------------------------------------
 
@@ -1125,7 +1185,8 @@ class ClassStore:
             choices=dict(Counter(a.choice for a in readable.values() if a.choice is not None)),
             tries=len(tries),
             names=tuple(
-                (name, latest[student].category) for student, name in roster.items()
+                (name, latest[student].category)
+                for student, name in roster.items()
                 if student in latest
             ),
             question=None if row is None else _question(row),
@@ -1167,8 +1228,18 @@ class ClassStore:
         out = io.StringIO()
         writer = csv.writer(out, lineterminator="\n")
         writer.writerow(
-            ["question", "exercise", "seed", "student", "nickname", "try", "typed", "category",
-             "mistake", "time"]
+            [
+                "question",
+                "exercise",
+                "seed",
+                "student",
+                "nickname",
+                "try",
+                "typed",
+                "category",
+                "mistake",
+                "time",
+            ]
         )
         numbers = {q: i for i, q in enumerate(dict.fromkeys(r.question for r in rows), start=1)}
         count: Counter[tuple[int, str]] = Counter()
@@ -1218,9 +1289,7 @@ class ClassStore:
             row = {"page": str(page)[:60], "query": _json(values), "sent_at": self.clock()}
             if number is None:
                 number = 1
-                connection.execute(
-                    follows.insert().values(session_id=session_id, number=1, **row)
-                )
+                connection.execute(follows.insert().values(session_id=session_id, number=1, **row))
             else:
                 number += 1
                 connection.execute(
@@ -1240,3 +1309,44 @@ class ClassStore:
                 sa.select(follows).where(follows.c.session_id == session_id)
             ).first()
         return None if row is None else Follow(row.number, row.page, json.loads(row.query))
+
+
+def configured_url(environ: Mapping[str, str], folder: Path) -> str:
+    """The database URL the server uses: :data:`DATABASE_ENV` if set, else :func:`default_url`.
+
+    Parameters
+    ----------
+    environ : Mapping of str to str
+        The environment (``os.environ``).
+    folder : Path
+        The data folder of the default SQLite file.
+
+    Returns
+    -------
+    str
+    """
+    return environ.get(DATABASE_ENV) or default_url(folder)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m sdofweb.app.classroom``: print the teacher key of the class database.
+
+    The key is :data:`TEACHER_KEY_ENV` when set, else the one the database keeps (made on first
+    use). The database is :data:`DATABASE_ENV`'s, else ``data/classroom.sqlite3`` in the working
+    folder, as the app finds it when started there.
+
+    Returns
+    -------
+    int
+        The exit status, 0.
+    """
+    parser = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
+    parser.parse_args(argv)
+    store = ClassStore(configured_url(os.environ, Path("data")))
+    print(store.teacher_key(os.environ.get(TEACHER_KEY_ENV)))
+    store.engine.dispose()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

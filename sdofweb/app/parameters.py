@@ -791,9 +791,10 @@ class ParsedQuery:
     ignored: tuple[Ignored, ...]
 
 
-#: URL parameters that a page reads for itself (the Exercises page's exercise and seed): the
-#: sidebar keeps them in the URL beside its own, and :func:`parse_query` leaves them alone.
-PAGE_PARAMETERS = ("exercise", "seed")
+#: URL parameters that a page reads for itself (the Exercises page's exercise and seed, the Class
+#: page's class code and student id): the sidebar keeps them in the URL beside its own, and
+#: :func:`parse_query` leaves them alone.
+PAGE_PARAMETERS = ("exercise", "seed", "code", "student")
 
 _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
 _MAX_TEXT = 40

@@ -62,8 +62,10 @@ def browser_context_args(browser_context_args):
 
 
 @contextlib.contextmanager
-def streamlit_server():
-    """A new Streamlit process running app.py on a free loopback port; yields its base URL."""
+def streamlit_server(env: dict[str, str] | None = None):
+    """A new Streamlit process running app.py on a free loopback port; yields its base URL.
+
+    ``env`` adds environment variables (the class database and teacher key, for instance)."""
     port = serve.free_port()
     process = subprocess.Popen(
         [
@@ -82,6 +84,7 @@ def streamlit_server():
             "false",
         ],
         cwd=REPO,
+        env={**os.environ, **(env or {})},
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
@@ -98,6 +101,12 @@ def app_url():
     """Base URL of the Streamlit server the browser tests share."""
     with streamlit_server() as base_url:
         yield base_url
+
+
+@pytest.fixture(scope="session")
+def start_server():
+    """:func:`streamlit_server`, for a test that needs a server with settings of its own."""
+    return streamlit_server
 
 
 @pytest.fixture

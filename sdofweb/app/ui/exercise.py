@@ -11,21 +11,31 @@ keeps the last exercise and seed. Tries are kept per exercise and seed for the s
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import streamlit as st
 
 from sdofweb.app import charts
 from sdofweb.app.content import exercises
 from sdofweb.app.content.exercises import TRIES_BEFORE_SOLUTION, Exercise
-from sdofweb.app.content.feedback import Progress, assess
+from sdofweb.app.content.feedback import Line, Progress, assess
 from sdofweb.app.ui import chart
 
-__all__ = ["answer_form", "choose_exercise", "worked_solution"]
+__all__ = [
+    "PLACEHOLDERS",
+    "answer_form",
+    "choose_exercise",
+    "feedback",
+    "solution",
+    "worked_solution",
+]
 
 _CHOICE = "_exercise_choice"  # (kind, seed) last shown, for a return to the page
 _WRITTEN = "_exercise_written"  # the exercise and seed parameters the page last put in the URL
 _PROGRESS = "_exercise_progress"  # (kind, seed) → Progress
 _ICONS = {"right": ":material/check_circle:", "wrong": ":material/cancel:"}
-_PLACEHOLDERS = {
+#: What an empty box shows, by the answer's unit: how a number may be typed.
+PLACEHOLDERS = {
     "rad/s": "e.g. 7.3 or 1.16 Hz",
     "s": "e.g. 0.86 or 860 ms",
     "m": "e.g. 0,125 or 125 mm",
@@ -111,7 +121,7 @@ def answer_form(exercise: Exercise) -> Progress:
             if answer.choices:
                 typed.append(st.radio(answer.label, answer.choices, index=None, key=key))
             else:
-                placeholder = _PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
+                placeholder = PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
                 typed.append(st.text_input(answer.label, key=key, placeholder=placeholder))
         st.caption(
             "A number is right within 1 % of the key (a phase lag within 1 % or 0.5°). A decimal "
@@ -121,13 +131,7 @@ def answer_form(exercise: Exercise) -> Progress:
             progress.check(exercise, typed)
     if progress.typed is None:
         return progress
-    for line in assess(exercise, progress.typed, revealed=progress.solution_open):
-        if line.kind == "request":
-            st.warning(line.text, icon=":material/edit:")
-            continue
-        (st.success if line.kind == "right" else st.error)(line.text, icon=_ICONS[line.kind])
-        if line.note:
-            st.caption(line.note)
+    feedback(assess(exercise, progress.typed, revealed=progress.solution_open))
     if not progress.solution_open and progress.tries:
         left = TRIES_BEFORE_SOLUTION - progress.tries
         st.caption(
@@ -141,6 +145,23 @@ def answer_form(exercise: Exercise) -> Progress:
             icon=":material/lightbulb:",
         )
     return progress
+
+
+def feedback(lines: Sequence[Line]) -> None:
+    """The feedback on each box: a request in yellow, a verdict in green or red, what was read.
+
+    Parameters
+    ----------
+    lines : sequence of Line
+        From :func:`~sdofweb.app.content.feedback.assess`.
+    """
+    for line in lines:
+        if line.kind == "request":
+            st.warning(line.text, icon=":material/edit:")
+            continue
+        (st.success if line.kind == "right" else st.error)(line.text, icon=_ICONS[line.kind])
+        if line.note:
+            st.caption(line.note)
 
 
 def worked_solution(exercise: Exercise, progress: Progress) -> None:
@@ -158,6 +179,19 @@ def worked_solution(exercise: Exercise, progress: Progress) -> None:
     st.subheader("Worked solution")
     if not progress.solved and not progress.asked:
         st.caption(f"After {TRIES_BEFORE_SOLUTION} tries, here is how it goes.")
+    solution(exercise, chart_key="exercise_chart")
+
+
+def solution(exercise: Exercise, *, chart_key: str) -> None:
+    """The worked solution's lines, the chart of the system and a link to it.
+
+    Parameters
+    ----------
+    exercise : Exercise
+        The exercise: its solution lines, chart, caption and configuration.
+    chart_key : str
+        The chart's element key.
+    """
     for line in exercise.solution:
         st.latex(line)
     config = exercise.config
@@ -168,7 +202,7 @@ def worked_solution(exercise: Exercise, progress: Progress) -> None:
         start = osc.free_amplitude_phase(config.x0, config.v0)
         envelope = (start[0], osc.sigma) if osc.c > 0.0 and start and not config.forced else None
         figure = charts.time_response_figure(config.response(), envelope=envelope)
-    chart(figure, key="exercise_chart", caption=exercise.caption)
+    chart(figure, key=chart_key, caption=exercise.caption)
     st.page_link(
         "pages/time_response.py",
         label="Open this system on the Time response page",

@@ -7,6 +7,8 @@ run (the sidebar's and, on the Exercises page, the exercise and seed), so the li
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import streamlit as st
 from streamlit import config
 
@@ -15,6 +17,7 @@ from sdofweb.app import sharing
 __all__ = [
     "QR_WIDTH_PX",
     "current_link",
+    "link_and_qr",
     "share_control",
 ]
 
@@ -32,7 +35,7 @@ def _public_address() -> str | None:
     return sharing.public_base(address, int(config.get_option("browser.serverPort")))
 
 
-def current_link(page_path: str) -> sharing.SharedLink:
+def current_link(page_path: str, query: Mapping[str, str] | None = None) -> sharing.SharedLink:
     """The link to this page with the current URL query, as other machines should open it.
 
     Parameters
@@ -40,23 +43,48 @@ def current_link(page_path: str) -> sharing.SharedLink:
     page_path : str
         The page's URL path (``""`` for the default page), used when the browser has not told
         the server its address.
+    query : Mapping of str to str, optional
+        The link's query instead of the current URL's (the Class page's student link).
 
     Returns
     -------
     SharedLink
         The page's address as the browser reports it, else as the request's headers give it,
         else ``/<page_path>``; a loopback host replaced by ``browser.serverAddress`` when that is
-        set; ``local_only`` when the link still names a loopback host.
+        set; ``local_only`` when the link still names a loopback host. The current query
+        never passes on a student's id (the Class page's ``student``).
     """
     page_url = st.context.url or sharing.page_url_from_headers(st.context.headers, page_path)
     return sharing.shared_link(
-        page_url or f"/{page_path}", st.query_params.to_dict(), public_address=_public_address()
+        page_url or f"/{page_path}",
+        _without_student(st.query_params.to_dict()) if query is None else query,
+        public_address=_public_address(),
     )
+
+
+def _without_student(query: dict[str, str]) -> dict[str, str]:
+    """The query without the Class page's ``student``: a student's id opens their own tries."""
+    return {name: value for name, value in query.items() if name != "student"}
 
 
 @st.dialog("Share with the class", width="large")
 def _share_dialog(page_path: str) -> None:
     link = current_link(page_path)
+    link_and_qr(link)
+    st.caption(
+        "Scan the code with a phone's camera, or copy the link: it opens this page with the same "
+        "values on any machine."
+    )
+
+
+def link_and_qr(link: sharing.SharedLink) -> None:
+    """A link's QR code (:data:`QR_WIDTH_PX` wide), its text, and a warning if it is local only.
+
+    Parameters
+    ----------
+    link : SharedLink
+        From :func:`current_link`.
+    """
     st.image(sharing.qr_svg(link.url), width=QR_WIDTH_PX)
     st.code(link.url, language=None, wrap_lines=True)
     if link.local_only:
@@ -67,10 +95,6 @@ def _share_dialog(page_path: str) -> None:
             "`--browser.serverAddress` set to that address.",
             icon=":material/warning:",
         )
-    st.caption(
-        "Scan the code with a phone's camera, or copy the link: it opens this page with the same "
-        "values on any machine."
-    )
 
 
 def share_control(page_path: str) -> None:

@@ -24,7 +24,7 @@ from pathlib import Path
 import streamlit as st
 
 from sdofweb.app import ui
-from sdofweb.app.ui import share
+from sdofweb.app.ui import classroom, share
 
 __all__ = [
     "DEFAULT_PAGE",
@@ -78,6 +78,7 @@ _NONE: frozenset[str] = frozenset()
 PAGES: tuple[PageEntry, ...] = (
     PageEntry("pages/guide.py", "Guide", _NONE),
     PageEntry("pages/exercises.py", "Exercises", _NONE),
+    PageEntry("pages/classroom.py", "Class", _NONE),
     PageEntry("pages/time_response.py", "Time", _DRIVEN | {"parts"}),
     PageEntry("pages/frequency_response.py", "Frequency", _SYSTEM | {"P0", "omega"}),
     PageEntry("pages/damping_regimes.py", "Regimes", _FREE),
@@ -136,8 +137,9 @@ def _navigation() -> tuple[st.Page, PageEntry, bool]:
     return page, entry, page is root
 
 
-def _draw() -> st.Page:
-    """The page config, the navigation and the shared sidebar; returns the page to show."""
+def _draw() -> tuple[st.Page, str]:
+    """The page config, the navigation and the shared sidebar; returns the page to show and
+    its URL path (``""`` for the root)."""
     ui.import_page_libraries()  # before any figure: a half-imported pandas breaks Plotly
     st.set_page_config(
         page_title="sdofweb: SDOF vibrations", layout="wide", initial_sidebar_state=SIDEBAR_WIDTH
@@ -150,11 +152,13 @@ def _draw() -> st.Page:
     linked = ui.linked_preset_page()
     if linked is not None and at_root and linked != entry.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
-    ui.sidebar(entry.controls, drive=entry.opens_driven and opened)
-    share.share_control("" if at_root else entry.url_path)
+    config = ui.sidebar(entry.controls, drive=entry.opens_driven and opened)
+    page_path = "" if at_root else entry.url_path
+    share.share_control(page_path)
+    classroom.follow_control(page_path, config.to_query())
     ui.learning_aids(entry.url_path)
     ui.release_memory()
-    return page
+    return page, page_path
 
 
 def run() -> None:
@@ -164,8 +168,10 @@ def run() -> None:
     it (with the slider's own fragment) instead of the whole app, and so do the page's own
     widgets, so a rerun sends the page and not the navigation and the sidebar again.
     """
-    page = _draw()
+    page, page_path = _draw()
     st.fragment(_run_page, key=ui.PAGE_FRAGMENT)(page)
+    # After the page: the Class page has noted what it shows, which the watch compares with.
+    classroom.watch(page_path, {entry.url_path: entry.path for entry in PAGES})
 
 
 def _run_page(page: st.Page) -> None:
