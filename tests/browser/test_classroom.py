@@ -129,9 +129,7 @@ def test_a_teacher_and_three_students(browser, class_url, watch_errors, artifact
     _answer(mistaken, mistake, period)
     expect(mistaken.get_by_text("square root forgotten?")).to_be_visible(timeout=TIMEOUT_MS)
     _answer(nonsense, "banana", "a while")
-    expect(nonsense.get_by_text("1 try sent; every one is kept.")).to_be_visible(
-        timeout=TIMEOUT_MS
-    )
+    expect(nonsense.get_by_text("1 try sent; every one is kept.")).to_be_visible(timeout=TIMEOUT_MS)
 
     expect(_metric(teacher, "Joined")).to_have_text("3", timeout=TIMEOUT_MS)
     expect(_metric(teacher, "Answered")).to_have_text("3", timeout=TIMEOUT_MS)
@@ -146,6 +144,11 @@ def test_a_teacher_and_three_students(browser, class_url, watch_errors, artifact
     expect(teacher.get_by_test_id("stDataFrame")).to_be_visible(timeout=TIMEOUT_MS)
     teacher.screenshot(path=artifacts_dir / "class-teacher-1280x720.png")
 
+    # joining and answering leave the sidebar's system alone (joining once reset it to minima)
+    expect(mistaken.get_by_role("slider", name="Mass m (kg)")).to_have_attribute(
+        "aria-valuetext", "2"
+    )
+    assert dict(parse_qsl(urlsplit(mistaken.url).query))["m"] == "2"
     mistaken.reload()  # a reload finds the student and the try in the database
     expect(mistaken.get_by_label("natural frequency ωn (rad/s)")).to_have_value(
         mistake, timeout=TIMEOUT_MS

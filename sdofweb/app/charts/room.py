@@ -160,7 +160,7 @@ def spread_figure(
             ticktext=["0.01", "0.1", "1", "10", "100"],
             tickangle=0,
         ),
-        yaxis=base.axis("students", rangemode="tozero"),
+        yaxis=base.axis("students", rangemode="tozero", tick0=0, dtick=_step(shown.size)),
         shapes=[
             {
                 "type": "line",

@@ -182,7 +182,8 @@ def join_form() -> None:
         st.error(f"{error}.", icon=":material/error:")
         return
     _became_student(joined)
-    st.query_params.from_dict({"student": joined.id})
+    # The student's view puts the id into the URL: changed here, in the run that reruns, the
+    # URL made the browser send every sidebar slider at its minimum on the next interaction.
     st.rerun()
 
 

@@ -1,0 +1,117 @@
+"""The Class page under AppTest: a teacher and students as separate sessions on one database.
+
+Each session is its own AppTest (as two browser tabs are two Streamlit sessions); the database is
+a SQLite file per test (``SDOFWEB_CLASS_DB``), the teacher key is set (``SDOFWEB_TEACHER_KEY``).
+The oracles are the exercise's printed numbers worked by hand and what a student typed.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import pytest
+from streamlit.testing.v1 import AppTest
+
+from sdofweb.app import classroom
+from sdofweb.app.content.exercises import make_exercise
+
+APP = Path(__file__).resolve().parents[2] / "app.py"
+PAGE = "pages/classroom.py"
+KEY = "a key for the tests"
+
+
+@pytest.fixture(autouse=True)
+def class_database(tmp_path, monkeypatch):
+    url = f"sqlite:///{tmp_path / 'classroom.sqlite3'}"
+    monkeypatch.setenv(classroom.DATABASE_ENV, url)
+    monkeypatch.setenv(classroom.TEACHER_KEY_ENV, KEY)
+    return url
+
+
+def _open(query: dict[str, str] | None = None) -> AppTest:
+    at = AppTest.from_file(str(APP), default_timeout=60)
+    at.run()
+    at.switch_page(PAGE)
+    for name, value in (query or {}).items():
+        at.query_params[name] = value
+    return at.run()
+
+
+def _button(at: AppTest, label: str):
+    return next(button for button in at.button if button.label == label)
+
+
+def _texts(at: AppTest) -> str:
+    return "\n".join(element.value for element in at.markdown)
+
+
+def _teacher() -> tuple[AppTest, str]:
+    at = _open()
+    at.text_input(key="teacher_key_typed").input(KEY)
+    _button(at, "Sign in as the teacher").click().run()
+    _button(at, "Start a class").click().run()
+    code = next(metric.value for metric in at.metric if metric.label == "Class code")
+    return at, code
+
+
+def test_a_wrong_key_starts_nothing():
+    at = _open()
+    at.text_input(key="teacher_key_typed").input("a guess")
+    _button(at, "Sign in as the teacher").click().run()
+    assert [error.value for error in at.error] == ["That is not this server's teacher key."]
+    assert not any(button.label == "Start a class" for button in at.button)
+    assert not at.exception
+
+
+def test_a_student_joins_answers_and_finds_the_try_after_a_reload():
+    teacher, code = _teacher()
+    assert re.fullmatch(f"[{classroom.CODE_ALPHABET}]{{6}}", code)
+    _button(teacher, "Ask the room").click().run()  # natural frequency, seed 1
+    config = make_exercise("natural_frequency", 1).config
+    omega = math.sqrt(config.k / config.m)  # by hand from the exercise's m and k
+
+    student = _open({"code": code})
+    assert student.text_input(key="join_code").value == code  # the student link fills it in
+    student.text_input(key="join_nickname").input("**Ada** :red[x]")
+    _button(student, "Join the class").click().run()
+    student_id = student.query_params["student"]
+    assert re.fullmatch("[0-9a-f]{32}", student_id)
+    shown = _texts(student)
+    assert "you are \\*\\*Ada\\*\\* \\:red\\[x\\]" in shown  # escaped: shown as typed
+    boxes = [box for box in student.text_input if box.key.startswith("class-")]
+    boxes[0].input(f"{omega * omega:.5g}")  # k/m: the square root forgotten
+    boxes[1].input(f"{2 * math.pi / omega:.5g}")
+    _button(student, "Send my answer").click().run()
+    assert any("square root forgotten?" in error.value for error in student.error)
+    assert "1 try sent; every one is kept." in [c.value for c in student.caption]
+
+    teacher.run()
+    metrics = {metric.label: metric.value for metric in teacher.metric}
+    assert (metrics["Joined"], metrics["Answered"], metrics["Right"]) == ("1", "1", "0")
+    assert "**Usual mistakes:** 1 · square root forgotten" in _texts(teacher)
+    assert "Ada" not in _texts(teacher)  # names hidden by default
+
+    again = _open({"student": student_id})  # a reload: a new session, the id in the URL
+    boxes = [box for box in again.text_input if box.key.startswith("class-")]
+    assert boxes[0].value == f"{omega * omega:.5g}"
+    assert "1 try sent; every one is kept." in [c.value for c in again.caption]
+    assert not again.exception and not teacher.exception
+
+
+def test_an_unknown_student_link_asks_to_join_again():
+    at = _open({"student": "<script>alert(1)</script>"})
+    assert not at.exception
+    assert [w.value for w in at.warning][-1].startswith("This student link's class has ended")
+    assert "student" not in at.query_params
+    assert any(button.label == "Join the class" for button in at.button)
+
+
+def test_a_wrong_code_is_refused_with_a_message():
+    at = _open()
+    at.text_input(key="join_code").input("ZZZZZZ")
+    _button(at, "Join the class").click().run()
+    assert [e.value for e in at.error] == [
+        "no open class has this code: check it with your teacher."
+    ]
