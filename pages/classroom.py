@@ -3,6 +3,7 @@ students join with the code or the QR code, answer, and keep every try through a
 
 import streamlit as st
 
+from sdofweb.app import ui
 from sdofweb.app.ui import classroom as class_ui
 from sdofweb.app.ui import shell
 
@@ -23,3 +24,4 @@ else:
     class_ui.join_form()
     with st.expander("I am the teacher"):
         class_ui.teacher_sign_in()
+class_ui.system_line(ui.current_config())

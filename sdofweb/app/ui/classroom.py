@@ -34,6 +34,7 @@ from sdofweb.app.charts import room
 from sdofweb.app.classroom import ClassError, ClassStore, Question, RateLimited
 from sdofweb.app.content import exercises
 from sdofweb.app.content.feedback import assess
+from sdofweb.app.parameters import QUANTITIES, Config
 from sdofweb.app.ui import chart, share
 from sdofweb.app.ui import exercise as exercise_ui
 
@@ -46,6 +47,7 @@ __all__ = [
     "store",
     "student",
     "student_view",
+    "system_line",
     "teacher",
     "teacher_key",
     "teacher_sign_in",
@@ -309,7 +311,7 @@ def _shown(question: Question | None) -> tuple[int, bool, bool] | None:
 
 
 def watch(page_path: str, pages: Mapping[str, str]) -> None:
-    """For a student: the "Follow the teacher" toggle in the sidebar, and a look at the class
+    """For a student, under the page: the "Follow the teacher" toggle, and a look at the class
     every :data:`WATCH_S` s: a new "Follow me" opens the teacher's page with the teacher's
     system (while the toggle is on); on the Class page a new question, a reveal or a close
     draws the page again. Does nothing for anyone else.
@@ -324,20 +326,21 @@ def watch(page_path: str, pages: Mapping[str, str]) -> None:
     found = st.session_state.get(_STUDENT)
     if found is None:
         return
-    with st.sidebar:
-        st.toggle(
-            f"Follow the teacher (class {found.code})",
-            key=_FOLLOWING,
-            help="While on, the teacher's Follow me opens the teacher's page and system here.",
+    st.divider()
+    toggle, back = st.columns([0.5, 0.5])
+    toggle.toggle(
+        f"Follow the teacher (class {found.code})",
+        key=_FOLLOWING,
+        help="While on, the teacher's Follow me opens the teacher's page and system here.",
+    )
+    if page_path != PAGE_PATH:
+        back.page_link(
+            f"pages/{PAGE_PATH}.py",
+            label="Back to the class question",
+            query_params={"student": found.id},
+            icon=":material/groups:",
         )
-        if page_path != PAGE_PATH:
-            st.page_link(
-                f"pages/{PAGE_PATH}.py",
-                label="Back to the class question",
-                query_params={"student": found.id},
-                icon=":material/groups:",
-            )
-        st.fragment(_look, run_every=WATCH_S)(found.code, page_path, dict(pages))
+    st.fragment(_look, run_every=WATCH_S)(found.code, page_path, dict(pages))
 
 
 def _look(code: str, page_path: str, pages: dict[str, str]) -> None:
@@ -353,6 +356,20 @@ def _look(code: str, page_path: str, pages: dict[str, str]) -> None:
 
 
 # ---- the teacher --------------------------------------------------------------------------
+
+
+def system_line(config: Config) -> None:
+    """A caption with the sidebar's system, which the teacher's Follow me sends (the Class page
+    lists every sidebar control: its greyed-out sliders lost their values in the browser
+    whenever the page's polling fragment ran, so they stay live here)."""
+    parts = [
+        f"{QUANTITIES[name].label} = {value}" if name in QUANTITIES else f"{name} = {value}"
+        for name, value in config.to_query().items()
+        if name != "damping_mode"
+    ]
+    if config.duration_follows:
+        parts.append("the duration follows the system")
+    st.caption("The sidebar's system (what a teacher's Follow me sends): " + "; ".join(parts) + ".")
 
 
 def follow_control(page_path: str, query: Mapping[str, str]) -> None:

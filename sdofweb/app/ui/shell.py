@@ -78,7 +78,7 @@ _NONE: frozenset[str] = frozenset()
 PAGES: tuple[PageEntry, ...] = (
     PageEntry("pages/guide.py", "Guide", _NONE),
     PageEntry("pages/exercises.py", "Exercises", _NONE),
-    PageEntry("pages/classroom.py", "Class", _NONE),
+    PageEntry("pages/classroom.py", "Class", _DRIVEN | {"parts"}),
     PageEntry("pages/time_response.py", "Time", _DRIVEN | {"parts"}),
     PageEntry("pages/frequency_response.py", "Frequency", _SYSTEM | {"P0", "omega"}),
     PageEntry("pages/damping_regimes.py", "Regimes", _FREE),
@@ -169,12 +169,10 @@ def run() -> None:
     widgets, so a rerun sends the page and not the navigation and the sidebar again.
     """
     page, page_path = _draw()
-    st.fragment(_run_page, key=ui.PAGE_FRAGMENT)(page)
-    # After the page: the Class page has noted what it shows, which the watch compares with.
-    classroom.watch(page_path, {entry.url_path: entry.path for entry in PAGES})
+    st.fragment(_run_page, key=ui.PAGE_FRAGMENT)(page, page_path)
 
 
-def _run_page(page: st.Page) -> None:
+def _run_page(page: st.Page, page_path: str) -> None:
     if ui.sidebar_stale():  # a page's callback changed the sidebar: draw it all again
         st.rerun()
     ui.sync_url()
@@ -187,6 +185,9 @@ def _run_page(page: st.Page) -> None:
         page.run()
     finally:
         _running.active = False
+    # After the page, which has noted what it shows; inside the page's fragment, since a
+    # fragment polling in the sidebar made the browser reset the sidebar's sliders to minima.
+    classroom.watch(page_path, {entry.url_path: entry.path for entry in PAGES})
 
 
 def ensure() -> None:
