@@ -855,7 +855,7 @@ class ClassStore:
                     **values,
                 )
             )
-            return int(result.inserted_primary_key[0])
+            return int(result.inserted_primary_key[0])  # type: ignore[index]  # an INSERT's key
 
     def push_exercise(self, code: str, token: str, kind: str, seed: int | None) -> int:
         """Push an exercise to the class (closing the question before it).
@@ -1340,7 +1340,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         The exit status, 0.
     """
-    parser = argparse.ArgumentParser(description=main.__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description="Print the teacher key of the class database.")
     parser.parse_args(argv)
     store = ClassStore(configured_url(os.environ, Path("data")))
     print(store.teacher_key(os.environ.get(TEACHER_KEY_ENV)))

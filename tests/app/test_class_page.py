@@ -115,3 +115,14 @@ def test_a_wrong_code_is_refused_with_a_message():
     assert [e.value for e in at.error] == [
         "no open class has this code: check it with your teacher."
     ]
+
+
+def test_the_command_prints_the_key_the_page_asks_for(class_database, monkeypatch, capsys):
+    monkeypatch.delenv(classroom.TEACHER_KEY_ENV)
+    assert classroom.main([]) == 0
+    printed = capsys.readouterr().out.strip()
+    assert printed == classroom.ClassStore(class_database).teacher_key()  # kept in the database
+    at = _open()
+    at.text_input(key="teacher_key_typed").input(printed)
+    _button(at, "Sign in as the teacher").click().run()
+    assert any(button.label == "Start a class" for button in at.button)

@@ -445,3 +445,11 @@ def postgres_store(postgres_url):
 def test_property_postgresql_counts_equal_a_model(postgres_store, actions):
     store, clock = postgres_store  # one database; each example is a class of its own
     _check_against_model(store, clock, actions)
+
+
+def test_a_key_finds_the_classes_it_started_and_no_other(store, clock):
+    first, other, second = (store.start_session(k) for k in (KEY, "another key", KEY))
+    assert store.sessions_of(KEY) == [second.code, first.code]  # newest first
+    assert store.sessions_of("another key") == [other.code]
+    clock.now += classroom.SESSION_HOURS * 3600.0 + 1.0
+    assert store.sessions_of(KEY) == []  # expired

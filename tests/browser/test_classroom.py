@@ -176,7 +176,8 @@ def test_a_teacher_and_three_students(browser, class_url, watch_errors, artifact
     mass = slider.get_attribute("aria-valuetext")
     teacher.get_by_role("button", name="Follow me").click()
     for page in (right, mistaken):
-        page.wait_for_url(re.compile(r"/time_response\?"), timeout=TIMEOUT_MS)
+        # the Time page, at the root like the teacher's, with the teacher's mass
+        page.wait_for_url(re.compile(rf"/(time_response)?\?.*\bm={mass}\b"), timeout=TIMEOUT_MS)
         expect(page.get_by_role("slider", name="Mass m (kg)")).to_have_attribute(
             "aria-valuetext", mass, timeout=TIMEOUT_MS
         )

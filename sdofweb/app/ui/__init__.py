@@ -9,7 +9,9 @@ Each job has a module of its own; this package re-exports what the pages use:
 - ``_downloads``: the names of a page's files, its CSV;
 - ``_process``: what a server process does for all its sessions (memory, imports);
 - ``shell``: the page list, the navigation, how a page starts;
-- ``share``, ``exercise``, ``lab``, ``models``: the share dialog and the pieces of some pages.
+- ``share``, ``exercise``, ``lab``, ``models``: the share dialog and the pieces of some pages;
+- ``classroom``: the Class page (joining, the student's question, the teacher's dashboard) and
+  what a class session adds to every page (Follow me, the student's watch).
 
 See ``docs/architecture.md`` for how a slider move flows from the widget to the chart.
 """

@@ -166,7 +166,8 @@ def run() -> None:
 
     The page is the keyed fragment :data:`ui.PAGE_FRAGMENT`: a sidebar slider's callback reruns
     it (with the slider's own fragment) instead of the whole app, and so do the page's own
-    widgets, so a rerun sends the page and not the navigation and the sidebar again.
+    widgets, so a rerun sends the page and not the navigation and the sidebar again. Under the
+    page, a student in a class gets the class's watch (:func:`classroom.watch`).
     """
     page, page_path = _draw()
     st.fragment(_run_page, key=ui.PAGE_FRAGMENT)(page, page_path)
