@@ -11,7 +11,9 @@ Each job has a module of its own; this package re-exports what the pages use:
 - ``_process``: what a server process does for all its sessions (memory, imports);
 - ``apparatus``: the animation's handles (the mass dragged, a stopwatch, a reference line);
 - ``shell``: the page list, the navigation, how a page starts;
-- ``share``, ``exercise``, ``lab``, ``models``: the share dialog and the pieces of some pages.
+- ``share``, ``exercise``, ``lab``, ``models``: the share dialog and the pieces of some pages;
+- ``classroom``: the Class page (joining, the student's question, the teacher's dashboard) and
+  what a class session adds to every page (Follow me, the student's watch).
 
 See ``docs/architecture.md`` for how a slider move flows from the widget to the chart.
 """

@@ -11,6 +11,8 @@ keeps the last exercise and seed. Tries are kept per exercise and seed for the s
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import streamlit as st
 
 from sdofweb.app import charts, regimes
@@ -18,10 +20,16 @@ from sdofweb.app.content import exercises
 from sdofweb.app.content.answer_sheet import DEFAULT_SEED, exercise_from_query, exercise_query
 from sdofweb.app.content.answers import TRIES_BEFORE_SOLUTION
 from sdofweb.app.content.exercises import Exercise, precision_text
-from sdofweb.app.content.feedback import Progress, assess
+from sdofweb.app.content.feedback import Line, Progress, assess
 from sdofweb.app.ui import chart
 
-__all__ = ["answer_form", "choose_exercise", "worked_solution"]
+__all__ = [
+    "answer_form",
+    "choose_exercise",
+    "feedback",
+    "solution",
+    "worked_solution",
+]
 
 _CHOICE = "_exercise_choice"  # (kind, seed) last shown, for a return to the page
 _WRITTEN = "_exercise_written"  # the exercise and seed parameters the page last put in the URL
@@ -119,16 +127,7 @@ def answer_form(exercise: Exercise) -> Progress:
             progress.check(exercise, typed)
     if progress.typed is None:
         return progress
-    lines = assess(exercise, progress.typed, revealed=progress.solution_open)
-    for line in lines:
-        if line.kind == "request":
-            st.warning(line.text, icon=":material/edit:")
-            continue
-        (st.success if line.kind == "right" else st.error)(line.text, icon=_ICONS[line.kind])
-        if line.note:
-            st.caption(line.note)
-    if any(line.kind == "request" for line in lines) and not progress.solution_open:
-        st.caption("Not counted as a try: a check counts once every box holds a number.")
+    feedback(assess(exercise, progress.typed, revealed=progress.solution_open))
     if not progress.solution_open and progress.tries:
         left = TRIES_BEFORE_SOLUTION - progress.tries
         with st.container(horizontal=True, vertical_alignment="center"):  # one row: in view
@@ -146,6 +145,25 @@ def answer_form(exercise: Exercise) -> Progress:
     return progress
 
 
+def feedback(lines: Sequence[Line]) -> None:
+    """The feedback on each box: a request in yellow, a verdict in green or red, what was read.
+
+    Parameters
+    ----------
+    lines : sequence of Line
+        From :func:`~sdofweb.app.content.feedback.assess`.
+    """
+    for line in lines:
+        if line.kind == "request":
+            st.warning(line.text, icon=":material/edit:")
+            continue
+        (st.success if line.kind == "right" else st.error)(line.text, icon=_ICONS[line.kind])
+        if line.note:
+            st.caption(line.note)
+    if any(line.kind == "request" for line in lines):
+        st.caption("Not counted as a try: a check counts once every box holds a number.")
+
+
 def worked_solution(exercise: Exercise, progress: Progress) -> None:
     """The worked solution, the chart of the system and a link to it, once the solution is open.
 
@@ -161,6 +179,19 @@ def worked_solution(exercise: Exercise, progress: Progress) -> None:
     st.subheader("Worked solution")
     if not progress.solved and not progress.asked:
         st.caption(f"After {TRIES_BEFORE_SOLUTION} tries, here is how it goes.")
+    solution(exercise, chart_key="exercise_chart")
+
+
+def solution(exercise: Exercise, *, chart_key: str) -> None:
+    """The worked solution's lines, the chart of the system and a link to it.
+
+    Parameters
+    ----------
+    exercise : Exercise
+        The exercise: its solution lines, chart, caption and configuration.
+    chart_key : str
+        The chart's element key.
+    """
     for line in exercise.solution:
         st.latex(line)
     config = exercise.config
@@ -170,7 +201,7 @@ def worked_solution(exercise: Exercise, progress: Progress) -> None:
         figure = charts.time_response_figure(
             config.response(), envelope=regimes.free_envelope(config)
         )
-    chart(figure, key="exercise_chart", caption=exercise.caption)
+    chart(figure, key=chart_key, caption=exercise.caption)
     st.page_link(
         "pages/time_response.py",
         label="Open this system on the Time response page",
