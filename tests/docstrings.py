@@ -114,9 +114,13 @@ def docstring_errors(dotted: str, target: object) -> list[str]:
                     for entry in doc[section]
                     for part in entry.name.split(",")
                 }
+        try:
+            parameters = inspect.signature(target).parameters.items()
+        except ValueError:  # an exception class built on a builtin: its message, no fields
+            parameters = {}.items()
         fields = [
             name
-            for name, parameter in inspect.signature(target).parameters.items()
+            for name, parameter in parameters
             if not name.startswith("_")
             and parameter.kind not in (parameter.VAR_POSITIONAL, parameter.VAR_KEYWORD)
         ]

@@ -46,9 +46,14 @@ from sdofweb.oscillator import Oscillator
 
 # The core is every module outside sdofweb.app (pyproject.toml's import contracts hold that
 # boundary); the app's numpy layers below its charts and ui are fuzzed too. The Plotly and
-# Streamlit layers, and the charts' text alternatives (sentences about result objects the core
-# made), are tested elsewhere.
-NOT_FUZZED = ("sdofweb.app.charts", "sdofweb.app.ui", "sdofweb.app.content.captions")
+# Streamlit layers, the charts' text alternatives (sentences about result objects the core
+# made) and the class store (whose calls write to a database) are tested elsewhere.
+NOT_FUZZED = (
+    "sdofweb.app.charts",
+    "sdofweb.app.ui",
+    "sdofweb.app.content.captions",
+    "sdofweb.app.classroom",  # a database store: its own tests hold it on SQLite and PostgreSQL
+)
 
 
 def _modules(path: list[str], prefix: str) -> list[str]:

@@ -94,12 +94,19 @@ __all__ = [
     "Student",
     "Summary",
     "Try",
+    "answers",
+    "class_sessions",
     "clean_text",
     "configured_url",
     "default_url",
     "escape_markdown",
+    "follows",
     "main",
     "make_engine",
+    "questions",
+    "schema_version",
+    "settings",
+    "students",
     "teacher_token",
 ]
 
@@ -260,7 +267,17 @@ class RateLimited(ClassError):
 
 @dataclass(frozen=True)
 class Started:
-    """A new class session: ``code`` for the room, ``token`` for the teacher's dashboard."""
+    """A new class session.
+
+    Attributes
+    ----------
+    code : str
+        The class code the room joins with.
+    token : str
+        The teacher's token, which opens the dashboard.
+    expires_at : float
+        When the session expires, in seconds since the epoch (UTC).
+    """
 
     code: str
     token: str
@@ -269,8 +286,19 @@ class Started:
 
 @dataclass(frozen=True)
 class Student:
-    """A student in a class: the random ``id`` (their key to their tries), the class ``code``,
-    their ``number`` in joining order and their optional ``nickname``."""
+    """A student in a class.
+
+    Attributes
+    ----------
+    id : str
+        Random, the student's key to their own tries.
+    code : str
+        The class code.
+    number : int
+        The student's number in joining order, from 1.
+    nickname : str
+        Optional, ``""`` when none was given.
+    """
 
     id: str
     code: str
@@ -365,8 +393,17 @@ class Question:
 
 @dataclass(frozen=True)
 class Try:
-    """One stored try and its feedback: ``category`` (one of :data:`CATEGORIES`), the usual
-    ``mistake``'s name or ``""``, and the feedback ``lines`` the student reads."""
+    """One stored try and its feedback.
+
+    Attributes
+    ----------
+    category : str
+        One of :data:`CATEGORIES`.
+    mistake : str
+        The usual mistake's name, or ``""``.
+    lines : tuple of Line
+        The feedback lines the student reads.
+    """
 
     category: str
     mistake: str
@@ -375,8 +412,17 @@ class Try:
 
 @dataclass(frozen=True)
 class Follow:
-    """The teacher's latest "Follow me": the ``page`` (URL path) and its ``query`` (the
-    configuration's URL parameters); ``number`` counts the presses."""
+    """The teacher's latest "Follow me".
+
+    Attributes
+    ----------
+    number : int
+        How many times the teacher has pressed it in this class.
+    page : str
+        The page's URL path.
+    query : dict of str to str
+        The configuration's URL parameters (m, k, c, ...).
+    """
 
     number: int
     page: str
@@ -533,6 +579,7 @@ def make_engine(url: str) -> Engine:
     Returns
     -------
     Engine
+        The engine, configured as above.
     """
     parsed = sa.engine.make_url(url)
     if parsed.get_backend_name() != "sqlite":
@@ -765,7 +812,20 @@ class ClassStore:
         ]
 
     def is_teacher(self, code: str, token: str) -> bool:
-        """Whether ``token`` opens the dashboard of class ``code`` (open and not expired)."""
+        """Whether ``token`` opens the dashboard of class ``code`` (open and not expired).
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+        token : str
+            The teacher token the class was started with.
+
+        Returns
+        -------
+        bool
+            True when ``token`` is the teacher's and the class is open.
+        """
         try:
             with self._reading() as connection:
                 self._teachers(connection, code, token)
@@ -774,7 +834,15 @@ class ClassStore:
         return True
 
     def delete_session(self, code: str, token: str) -> None:
-        """Delete the session and everything in it: students, questions, tries, follow-me."""
+        """Delete the session and everything in it: students, questions, tries, follow-me.
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+        token : str
+            The teacher token the class was started with.
+        """
         with self.engine.begin() as connection:
             session_id = self._teachers(connection, code, token)
             connection.execute(class_sessions.delete().where(class_sessions.c.id == session_id))
@@ -827,7 +895,18 @@ class ClassStore:
         return Student(student_id, str(code).strip().upper(), count + 1, name)
 
     def student(self, student_id: str) -> Student | None:
-        """The student with this id, if their class is still open (a reload finds them)."""
+        """The student with this id, if their class is still open (a reload finds them).
+
+        Parameters
+        ----------
+        student_id : str
+            The student's id (from :meth:`join`).
+
+        Returns
+        -------
+        Student or None
+            The student, or None when the id is unknown or the class has expired.
+        """
         query = (
             sa.select(students.c.number, students.c.nickname, class_sessions.c.code)
             .join(class_sessions, students.c.session_id == class_sessions.c.id)
@@ -966,7 +1045,18 @@ class ClassStore:
         )
 
     def current_question(self, code: str) -> Question | None:
-        """The latest question pushed to class ``code`` (closed or not), or None."""
+        """The latest question pushed to class ``code`` (closed or not), or None.
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+
+        Returns
+        -------
+        Question or None
+            The latest question, or None before the first.
+        """
         with self._reading() as connection:
             session_id = self._session_id(connection, code)
             if session_id is None:
@@ -990,17 +1080,44 @@ class ClassStore:
             connection.execute(questions.update().where(questions.c.id == latest).values(**flags))
 
     def reveal(self, code: str, token: str) -> None:
-        """Show the key and the worked solution of the current question to everyone."""
+        """Show the key and the worked solution of the current question to everyone.
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+        token : str
+            The teacher token the class was started with.
+        """
         self._set_flag(code, token, revealed=True)
 
     def close(self, code: str, token: str) -> None:
-        """Close the current question to new tries."""
+        """Close the current question to new tries.
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+        token : str
+            The teacher token the class was started with.
+        """
         self._set_flag(code, token, closed=True)
 
     def stamp(self, code: str) -> tuple[object, ...]:
         """What a student's screen depends on: the current question, whether it is revealed or
         closed, and the follow-me count; changes when the screen must be drawn again (one
-        small read, for a watcher polling every few seconds)."""
+        small read, for a watcher polling every few seconds).
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+
+        Returns
+        -------
+        tuple
+            A value that changes exactly when a student's screen must be drawn again.
+        """
         with self._reading() as connection:
             session_id = self._session_id(connection, code)
             if session_id is None:
@@ -1114,7 +1231,20 @@ class ClassStore:
         raise RateLimited((1.0 - float(allowance)) / TRIES_PER_S)
 
     def tries(self, student_id: str, question_id: int) -> list[tuple[str, ...]]:
-        """What the student typed at each try of the question, oldest first (their own only)."""
+        """What the student typed at each try of the question, oldest first (their own only).
+
+        Parameters
+        ----------
+        student_id : str
+            The student's id (from :meth:`join`).
+        question_id : int
+            The question's id.
+
+        Returns
+        -------
+        list of tuple of str
+            The boxes as typed, one tuple per try.
+        """
         query = (
             sa.select(answers.c.typed)
             .where(answers.c.student_id == str(student_id)[:32])
@@ -1128,6 +1258,18 @@ class ClassStore:
 
     def summary(self, code: str, token: str) -> Summary:
         """The dashboard of the current question (see :class:`Summary`).
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+        token : str
+            The teacher token the class was started with.
+
+        Returns
+        -------
+        Summary
+            The counts, the distribution against the key and the usual mistakes.
 
         Raises
         ------
@@ -1198,6 +1340,18 @@ class ClassStore:
         Columns: ``question, exercise, seed, student, nickname, try, typed, category, mistake,
         time`` (UTC, ISO 8601); text cells that a spreadsheet would read as a formula start with
         an apostrophe.
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+        token : str
+            The teacher token the class was started with.
+
+        Returns
+        -------
+        str
+            The CSV text, with a header row.
 
         Raises
         ------
@@ -1300,7 +1454,18 @@ class ClassStore:
         return int(number)
 
     def following(self, code: str) -> Follow | None:
-        """The teacher's latest "Follow me" in class ``code``, or None."""
+        """The teacher's latest "Follow me" in class ``code``, or None.
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+
+        Returns
+        -------
+        Follow or None
+            The teacher's system and page, or None when the teacher has not pressed it.
+        """
         with self._reading() as connection:
             session_id = self._session_id(connection, code)
             if session_id is None:
@@ -1324,6 +1489,7 @@ def configured_url(environ: Mapping[str, str], folder: Path) -> str:
     Returns
     -------
     str
+        A SQLAlchemy database URL.
     """
     return environ.get(DATABASE_ENV) or default_url(folder)
 
@@ -1334,6 +1500,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     The key is :data:`TEACHER_KEY_ENV` when set, else the one the database keeps (made on first
     use). The database is :data:`DATABASE_ENV`'s, else ``data/classroom.sqlite3`` in the working
     folder, as the app finds it when started there.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command's arguments (default: ``sys.argv[1:]``).
 
     Returns
     -------

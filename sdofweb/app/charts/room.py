@@ -107,6 +107,7 @@ def spread_figure(
     Returns
     -------
     plotly.graph_objects.Figure
+        The answers' spread against the key, with labelled axes.
     """
     if choices is not None:
         options = list(choices)

@@ -93,7 +93,13 @@ def _open(url: str) -> ClassStore:
 
 
 def store() -> ClassStore:
-    """The class store of this server (opened, and migrated, once per process)."""
+    """The class store of this server (opened, and migrated, once per process).
+
+    Returns
+    -------
+    ClassStore
+        The store on the server's database (:func:`sdofweb.app.classroom.configured_url`).
+    """
     return _open(_database_url())
 
 
@@ -107,7 +113,13 @@ def _server_key(url: str, configured: str | None) -> str:
 
 def teacher_key() -> str:
     """The server's teacher key: ``SDOFWEB_TEACHER_KEY``, else the secret ``teacher_key``, else
-    the one the database keeps (printed in the server's log the first time it is asked for)."""
+    the one the database keeps (printed in the server's log the first time it is asked for).
+
+    Returns
+    -------
+    str
+        The key a teacher types to start a class.
+    """
     configured = os.environ.get(classroom.TEACHER_KEY_ENV) or _secret("teacher_key")
     return _server_key(_database_url(), configured)
 
@@ -116,7 +128,13 @@ def teacher_key() -> str:
 
 
 def student() -> classroom.Student | None:
-    """The student this session is, if any: joined here, or found by the URL's ``student``."""
+    """The student this session is, if any: joined here, or found by the URL's ``student``.
+
+    Returns
+    -------
+    Student or None
+        The student, or None for a session that has not joined a class.
+    """
     state = st.session_state
     known = state.get(_STUDENT)
     if known is not None:
@@ -145,7 +163,13 @@ def _became_student(found: classroom.Student) -> None:
 
 
 def teacher() -> tuple[str, str] | None:
-    """The (class code, teacher token) this session's teacher shows, if any."""
+    """The class this session's teacher runs, if any.
+
+    Returns
+    -------
+    tuple of str or None
+        (class code, teacher token), or None when this session started no class.
+    """
     return st.session_state.get(_TEACHER)
 
 
@@ -360,7 +384,13 @@ def _look(code: str, page_path: str, pages: dict[str, str]) -> None:
 def system_line(config: Config) -> None:
     """A caption with the sidebar's system, which the teacher's Follow me sends (the Class page
     lists every sidebar control: its greyed-out sliders lost their values in the browser
-    whenever the page's polling fragment ran, so they stay live here)."""
+    whenever the page's polling fragment ran, so they stay live here).
+
+    Parameters
+    ----------
+    config : Config
+        The sidebar's configuration.
+    """
     parts = [
         f"{QUANTITIES[name].label} = {value}" if name in QUANTITIES else f"{name} = {value}"
         for name, value in config.to_query().items()
