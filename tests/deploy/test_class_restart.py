@@ -129,14 +129,16 @@ def test_killing_an_app_process_loses_no_try(class_deployment):
         students = []
         for number in range(STUDENTS):
             page = browser.new_context(viewport={"width": 1280, "height": 720}).new_page()
-            response = page.goto(f"{deployment.url}/classroom?code={started.code}")
+            page.goto(f"{deployment.url}/classroom?code={started.code}")
             idle(page)
             page.get_by_role("button", name="Join the class").click()
             expect(page.get_by_role("button", name="Send my answer")).to_be_visible(
                 timeout=TIMEOUT_MS
             )
             send(page, number, 1)
-            students.append((page, response.headers[UPSTREAM].split(", ")[-1]))
+            # the process behind this browser's route cookie (the page itself is nginx's file)
+            health = page.request.get(f"{deployment.url}/_stcore/health")
+            students.append((page, health.headers[UPSTREAM].split(", ")[-1]))
 
         victim = students[0][1]
         os.kill(deployment.app_pids()[addresses.index(victim)], signal.SIGKILL)
