@@ -13,8 +13,10 @@ from sdofweb.oscillator import Oscillator
 
 shell.ensure()
 
-KINDS = ("step", "impulse", "rectangular pulse", "ramp", "square wave", "sawtooth", "harmonic")
-KINDS += ("random",)
+KINDS = (
+    *("step", "impulse", "rectangular pulse", "ramp", "square wave", "sawtooth", "harmonic"),
+    "random",
+)
 RANDOM_SAMPLES = 2**14  # record length; 2.5 samples per cycle of the band edge, ≥ 20 per period
 SERIES = {"square wave": ex.square_wave_series, "sawtooth": ex.sawtooth_series}
 LABELS = {"impulse": "impulse I (N·s)", "ramp": "slope (N/s)"}
@@ -25,9 +27,7 @@ def number(column, label: str, value: float, key: str, low: float = -1e6) -> flo
     return column.number_input(label, low, 1e6, value, format="%g", key=key)
 
 
-@st.cache_data(max_entries=16, show_spinner=False)
-def random_record(m: float, c: float, k: float, rms: float, band: float, seed: int):
-    osc = Oscillator(m=m, c=c, k=k)
+def random_record(osc: Oscillator, rms: float, band: float, seed: int):
     t = np.arange(RANDOM_SAMPLES) / (2.5 * max(band, 8.0) * osc.f_n)
     forcing = ex.random_force(t, rms=rms, bandwidth=band * osc.f_n, seed=seed)
     response = ex.excitation_response(osc, forcing)
@@ -36,17 +36,21 @@ def random_record(m: float, c: float, k: float, rms: float, band: float, seed: i
 
 config = ui.current_config()
 osc = config.oscillator
-st.title("Any excitation")
-st.latex(r"m\ddot x + c\dot x + kx = f(t)")
-kind = st.selectbox("Forcing", KINDS, key="ex_kind")
-left, middle, right, last = st.columns(4, vertical_alignment="bottom")
+ui.page_header("Any excitation", page="any_excitation", badges=r"$m\ddot x + c\dot x + kx = f(t)$")
+choice, left, middle, right, last = st.columns(5, vertical_alignment="bottom")
+kind = choice.selectbox("Forcing", KINDS, key="ex_kind")
 series = steady = spectra = None
 try:
     if kind == "random":
         rms = number(left, "RMS force (N)", 1.0, "ex_rms", 0.0)
         band = middle.number_input("band edge f_max/fₙ (–)", 0.01, 100.0, 4.0, key="ex_band")
         seed = int(right.number_input("seed", 0, 2**31, 0, key="ex_seed"))
-        forcing, response, spectra = random_record(osc.m, osc.c, osc.k, rms, band, seed)
+        forcing, response, spectra = ui.memo(
+            "random_record",
+            (osc, rms, band, seed),
+            lambda: random_record(osc, rms, band, seed),
+            across_sessions=True,
+        )
     else:
         t = config.times()
         amplitude = number(left, LABELS.get(kind, "F₀ (N)"), 1.0, "ex_F")

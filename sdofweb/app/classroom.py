@@ -62,7 +62,7 @@ from pathlib import Path
 import sqlalchemy as sa
 from sqlalchemy.engine import Connection, Engine
 
-from sdofweb.app.content import exercises
+from sdofweb.app.content import answer_sheet, exercises
 from sdofweb.app.content.exercises import Answer, Exercise, make_exercise
 from sdofweb.app.content.feedback import Line, assess
 from sdofweb.app.content.reading import read_answer
@@ -348,14 +348,14 @@ class Question:
         if self.kind != "prediction":
             return make_exercise(self.kind, self.seed_for(student_id))
         value: float | str = self.key if self.choices else float(self.key)
-        tolerance = 0.0 if self.choices else self.tolerance * abs(float(self.key))
+        tolerance = 0.0 if self.choices else self.tolerance  # relative, as the exercises'
         answer = Answer(
             label=self.prompt,
             symbol="",
             unit=self.unit,
             value=value,
             choices=self.choices,
-            absolute_tolerance=tolerance,
+            tolerance=tolerance,
             hint="Think it through with the chart in mind, then try again.",
         )
         return Exercise(
@@ -880,7 +880,7 @@ class ClassStore:
             If ``kind`` or ``seed`` is not an exercise's (from
             :func:`~sdofweb.app.content.exercises.make_exercise`).
         """
-        make_exercise(kind, exercises.DEFAULT_SEED if seed is None else seed)  # validates
+        make_exercise(kind, answer_sheet.DEFAULT_SEED if seed is None else seed)  # validates
         return self._push(
             code,
             token,

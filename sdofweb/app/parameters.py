@@ -40,7 +40,7 @@ __all__ = [
     "QUANTITIES",
     "SAMPLES_PER_PERIOD",
     "WINDOW_DECAY",
-    "WINDOW_PERIODS",
+    "WINDOW_MOST_PERIODS",
     "Config",
     "Ignored",
     "ParsedQuery",
@@ -117,6 +117,39 @@ class Quantity:
             Whether the slider, the exact entry and the URL accept ``value``.
         """
         return math.isfinite(value) and self.minimum <= value <= self.maximum
+
+    def on_step(self, value: float) -> float:
+        """``value`` moved onto the control's own grid, as a slider set by hand would give it.
+
+        A value set by pointing (a drag, a ruler tick at ``-0.5 + 0.05 · 14``) lands between the
+        slider's steps, or a float's width beside one (0.20000000000000007); this returns the
+        nearest multiple of :attr:`step` within [minimum, maximum], written as its decimal
+        (0.2). A logarithmic quantity keeps its value, clipped to the range: its slider offers
+        any value of the exact entry.
+
+        Parameters
+        ----------
+        value : float
+            A finite value in the quantity's unit.
+
+        Returns
+        -------
+        float
+            The nearest multiple of ``step``, clipped to [minimum, maximum], rounded to the
+            decimals of ``step``.
+
+        Raises
+        ------
+        ValueError
+            If ``value`` is not a finite number.
+        """
+        value = _checks.finite(self.name, value)
+        kept = min(max(value, self.minimum), self.maximum)
+        if self.log_scale:
+            return kept
+        decimals = next(d for d in range(16) if round(self.step, d) == self.step)
+        stepped = round(round(kept / self.step) * self.step, decimals)
+        return min(max(stepped, self.minimum), self.maximum)
 
 
 #: Every numeric sidebar quantity, by URL name, in sidebar order.
@@ -247,7 +280,8 @@ def slider_centre(quantity: Quantity, value: float) -> float:
     Returns
     -------
     float
-        ``value`` when it is > 0; for 0, the grid's floor times 100 (1 N·s/m for c, 0.1 for ζ).
+        ``value`` when it is at least the grid's floor; for 0, the floor times 100 (1 N·s/m
+        for c, 0.1 for ζ); for a value between (a link's c = 1e-320), the floor itself.
 
     Raises
     ------
@@ -255,7 +289,9 @@ def slider_centre(quantity: Quantity, value: float) -> float:
         If ``value`` is not a real number within ±1e30.
     """
     value = _checks.finite(quantity.name, value)
-    return value if value > 0.0 else 100.0 * quantity.grid_floor
+    if value <= 0.0:
+        return 100.0 * quantity.grid_floor
+    return max(value, quantity.grid_floor)
 
 
 def slider_options(
@@ -332,8 +368,9 @@ def format_number(value: float, digits: int = 6) -> str:
 #: The time window that follows the system lasts until the slowest mode's envelope has decayed
 #: to this fraction of its start (about 1 %) ...
 WINDOW_DECAY = 0.01
-#: ... but, when the motion oscillates, at least and at most this many damped periods.
-WINDOW_PERIODS = (2.0, 15.0)
+#: ... but, when the motion oscillates, at most this many damped periods (an undamped motion,
+#: which never decays, gets that many).
+WINDOW_MOST_PERIODS = 15.0
 
 
 def following_duration(oscillator: Oscillator) -> float:
@@ -341,10 +378,12 @@ def following_duration(oscillator: Oscillator) -> float:
 
     The slowest mode's envelope e^{Re(s₁) t} decays to :data:`WINDOW_DECAY`: after ln(100)/σ when
     underdamped, ln(100)/|s₁| for the slow root s₁ when overdamped, ln(100)/ωₙ when critically
-    damped. When the motion oscillates the window holds :data:`WINDOW_PERIODS` damped periods
-    at least and at most (an undamped motion, which never decays, gets the most). The result is
-    rounded up to the duration slider's grid (1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10ⁿ s), a
-    number a person reads, and kept within the slider's range.
+    damped, so the window is continuous in ζ through 1 (σ and |s₁| both tend to ωₙ). When the
+    motion oscillates the window holds :data:`WINDOW_MOST_PERIODS` damped periods at most (an
+    undamped motion, which never decays, gets that many); it is not stretched to hold a number
+    of periods, which near ζ = 1 (a damped period of 2π/ωd → ∞) would draw the motion in its
+    first sample. The result is rounded up to the duration slider's grid (1, 1.2, 1.5, 2, 2.5,
+    3, 4, 5, 6, 8 × 10ⁿ s), a number a person reads, and kept within the slider's range.
 
     Parameters
     ----------
@@ -360,35 +399,40 @@ def following_duration(oscillator: Oscillator) -> float:
     --------
     >>> following_duration(Oscillator(m=2.0, c=1.0, k=8.0))  # ln(100)/0.25 = 18.4 s
     20.0
-    >>> following_duration(Oscillator(m=1.2, c=30.0, k=500.0))  # 2 periods of 0.39 s
-    0.8
+    >>> following_duration(Oscillator(m=1.2, c=30.0, k=500.0))  # ln(100)/12.5 = 0.368 s
+    0.4
     """
     decay_rate = -oscillator.roots[0].real  # of the slowest mode, 1/s; 0 when undamped
     window = math.log(1.0 / WINDOW_DECAY) / decay_rate if decay_rate > 0.0 else math.inf
     period = oscillator.period_d
     if period is not None:
-        fewest, most = WINDOW_PERIODS
-        window = min(max(window, fewest * period), most * period)
+        window = min(window, WINDOW_MOST_PERIODS * period)
     quantity = QUANTITIES["duration"]
     return next((g for g in slider_grid(quantity) if g >= window), quantity.maximum)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Config:
     """One configuration of the app: the oscillator, initial conditions, forcing and duration.
 
-    Attributes
+    The damping is held once, as the sidebar takes it: a coefficient c or a ratio ζ, as
+    ``damping_mode`` says; the other one is derived (:attr:`c`, :attr:`zeta`). Every argument
+    is a keyword, and a left-out one takes the sidebar's default (:data:`QUANTITIES`).
+
+    Parameters
     ----------
     m : float
         Mass in kg.
     k : float
         Stiffness in N/m.
-    damping_mode : str
-        ``"c"`` when damping is given by ``c``, ``"zeta"`` when given by ``zeta``.
-    c : float
-        Damping coefficient in N·s/m (used when ``damping_mode == "c"``).
-    zeta : float
-        Damping ratio, dimensionless (used when ``damping_mode == "zeta"``).
+    damping_mode : str, optional
+        ``"c"`` or ``"zeta"``. Left out: ``"zeta"`` when only ``zeta`` is given, else ``"c"``.
+    damping : float, optional
+        The damping in the mode's unit: c in N·s/m or ζ (dimensionless). Left out, the mode's
+        own keyword below, or its default.
+    c, zeta : float, optional
+        The damping as a coefficient in N·s/m or as a ratio, read only when ``damping`` is left
+        out (the one of the mode; given both, ``damping_mode`` chooses).
     x0 : float
         Initial displacement in m.
     v0 : float
@@ -396,49 +440,109 @@ class Config:
     P0 : float
         Force amplitude in N of P(t) = P0 sin(ωt); 0 for free vibration.
     omega : float
-        Forcing circular frequency ω in rad/s.
-    duration : float
-        Simulated time span in s, starting at t = 0. Left out (None), the window follows the
-        system: :func:`following_duration` of m, k and c.
-    duration_follows : bool
+        Forcing circular frequency ω in rad/s; one below 1e-30 rad/s (a period beyond 6e30 s,
+        past what the core divides by) is 0, a static load: a link's ``omega=1e-320`` gives 0.
+    duration : float, optional
+        Simulated time span in s, starting at t = 0. Left out, the window follows the system:
+        :func:`following_duration` of m, k and c.
+    duration_follows : bool, optional
         True when the duration follows the system. Left out, it is True exactly when no
-        duration is given. It sticks through :func:`dataclasses.replace`: replacing m, k or c
-        of a following configuration moves its window too, and setting a duration by
+        duration is given. It sticks through :func:`dataclasses.replace`: replacing m, k or the
+        damping of a following configuration moves its window too, and setting a duration by
         ``replace`` needs ``duration_follows=False`` as well.
     parts : bool
         Whether the time page also draws the steady and transient parts of a forced response.
+
+    Raises
+    ------
+    TypeError
+        If ``damping`` is given together with ``c`` or ``zeta`` (the damping is given once).
+    ValueError
+        If m, k or a given duration is not positive, the damping or ω is negative, any number
+        is not finite, or ``damping_mode`` is neither ``"c"`` nor ``"zeta"``.
     """
 
-    m: float = QUANTITIES["m"].start
-    k: float = QUANTITIES["k"].start
-    damping_mode: str = "c"
-    c: float = QUANTITIES["c"].start
-    zeta: float = QUANTITIES["zeta"].start
-    x0: float = QUANTITIES["x0"].start
-    v0: float = QUANTITIES["v0"].start
-    P0: float = QUANTITIES["P0"].start
-    omega: float = QUANTITIES["omega"].start
-    duration: float = None  # type: ignore[assignment]  # None: set by __post_init__
-    duration_follows: bool = None  # type: ignore[assignment]  # None: set by __post_init__
-    parts: bool = False
+    m: float
+    k: float
+    damping_mode: str
+    damping: float
+    x0: float
+    v0: float
+    P0: float
+    omega: float
+    duration: float
+    duration_follows: bool
+    parts: bool
 
-    def __post_init__(self) -> None:
-        follows = self.duration is None if self.duration_follows is None else self.duration_follows
-        object.__setattr__(self, "duration_follows", bool(follows))
+    def __init__(
+        self,
+        *,
+        m: float = QUANTITIES["m"].start,
+        k: float = QUANTITIES["k"].start,
+        damping_mode: str | None = None,
+        damping: float | None = None,
+        c: float | None = None,
+        zeta: float | None = None,
+        x0: float = QUANTITIES["x0"].start,
+        v0: float = QUANTITIES["v0"].start,
+        P0: float = QUANTITIES["P0"].start,
+        omega: float = QUANTITIES["omega"].start,
+        duration: float | None = None,
+        duration_follows: bool | None = None,
+        parts: bool = False,
+    ) -> None:
+        if damping is not None and (c is not None or zeta is not None):
+            raise TypeError("give the damping once: as damping (in damping_mode's unit), c or zeta")
+        if damping_mode is None:
+            damping_mode = "zeta" if zeta is not None and c is None else "c"
+        if damping_mode not in DAMPING_MODES:
+            raise ValueError(
+                f"damping_mode must be one of {', '.join(DAMPING_MODES)}, got {damping_mode!r}"
+            )
+        if damping is None:
+            given = c if damping_mode == "c" else zeta
+            damping = QUANTITIES[damping_mode].start if given is None else given
+        omega = _checks.non_negative("omega", omega)
+        follows = duration is None if duration_follows is None else duration_follows
+        values = {
+            "m": _checks.positive("m", m),
+            "k": _checks.positive("k", k),
+            "damping_mode": damping_mode,
+            "damping": _checks.non_negative(damping_mode, damping),
+            "x0": _checks.finite("x0", x0),
+            "v0": _checks.finite("v0", v0),
+            "P0": _checks.finite("P0", P0),
+            "omega": 0.0 if omega < _checks.MIN_POSITIVE else omega,
+            "duration": None if duration is None else _checks.positive("duration", duration),
+            "duration_follows": bool(follows),
+            "parts": parts,
+        }
+        for name, value in values.items():
+            object.__setattr__(self, name, value)
         if follows:
             object.__setattr__(self, "duration", following_duration(self.oscillator))
 
-    @property
+    @functools.cached_property
     def oscillator(self) -> Oscillator:
-        """The :class:`~sdofweb.oscillator.Oscillator`, damping read as ``damping_mode`` says."""
+        """The :class:`~sdofweb.oscillator.Oscillator` of m, k and the damping (built once)."""
         if self.damping_mode == "zeta":
-            return Oscillator.from_zeta(m=self.m, k=self.k, zeta=self.zeta)
-        return Oscillator(m=self.m, c=self.c, k=self.k)
+            return Oscillator.from_zeta(m=self.m, k=self.k, zeta=self.damping)
+        return Oscillator(m=self.m, c=self.damping, k=self.k)
+
+    @property
+    def c(self) -> float:
+        """The damping coefficient in N·s/m: as given, or ζ c_c when damping is given as ζ."""
+        return self.damping if self.damping_mode == "c" else self.oscillator.c
+
+    @property
+    def zeta(self) -> float:
+        """The damping ratio (dimensionless): as given, or c / c_c when damping is given as c."""
+        return self.damping if self.damping_mode == "zeta" else self.oscillator.zeta
 
     @property
     def forced(self) -> bool:
-        """True when a force acts (P0 ≠ 0 and ω > 0); a force of frequency 0 is a static load."""
-        return self.P0 != 0.0
+        """True when a force acts: P0 ≠ 0 and ω > 0 (P0 sin(ωt) with ω = 0 is no force at all)."""
+        return self.P0 != 0.0 and self.omega > 0.0
 
     def times(self) -> np.ndarray:
         """Evenly spaced times in s from 0 to ``duration``, enough to draw the fastest motion.
@@ -481,24 +585,30 @@ class Config:
         )
 
     def samples_per_period(self) -> float:
-        """Samples per period of the fastest motion; below about 10 the drawn curve aliases.
+        """Samples per period of the fastest oscillation drawn; below about 10 the curve aliases.
 
         Returns
         -------
         float
-            (:meth:`sample_count` − 1) divided by the number of periods of max(ωn, ω) in the
-            duration (ω only when a force acts).
+            (:meth:`sample_count` − 1) divided by the number of periods of max(ωd, ω) in the
+            duration (ωd in rad/s when the motion oscillates, ω only when a force acts; ωd,
+            not ωn: near ζ = 1⁻ the damped period 2π/ωd is far longer than the window); inf
+            when nothing oscillates (a free motion critically damped or overdamped).
 
         Raises
         ------
         ValueError
             If the duration, ω or the oscillator's parameters are out of range.
         """
-        duration, fastest = self._span()
+        duration, _ = self._span()
+        fastest = max(self.oscillator.omega_d, self.omega if self.forced else 0.0)
+        if fastest == 0.0:
+            return math.inf
         return (self.sample_count() - 1) / (duration * fastest / (2.0 * math.pi))
 
     def response(self) -> Response | ForcedResponse:
-        """The exact response over :meth:`times`: free when P0 = 0, otherwise forced.
+        """The exact response over :meth:`times`: forced when a force acts (:attr:`forced`), else
+        free.
 
         Returns
         -------
@@ -606,8 +716,9 @@ PRESETS: tuple[Preset, ...] = (
         "fig-4.1.1",
         "Paper Fig. 4.1.1: lightly damped free vibration",
         Config(),
-        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: "
-        "displacement, velocity and acceleration decay inside the envelope ±X e^(−σt).",
+        "m = 2 kg, k = 8 N/m, c = 1 N·s/m released from x₀ = 0.3 m with v₀ = 0.5 m/s: the "
+        "displacement decays inside the envelope ±X e^(−σt); velocity and acceleration decay at "
+        "the same rate σ, inside envelopes of their own.",
         "The paper titles this section free vibration without damping, but its script uses "
         "c = 1 N·s/m (ζ = 0.125), so the motion it plots decays.",
         name="Fig. 4.1.1: free decay",
@@ -650,8 +761,9 @@ PRESETS: tuple[Preset, ...] = (
         ),
         "m = 1 kg, k = 1 N/m, ζ = 0.1 driven at resonance ω = ωn = 1 rad/s: the frequency page "
         "shows this system over the paper's family ζ = 0.1 … 1.0.",
-        "The paper's script labels the phase plot's axis 'magnitude', and plots arg H from 0 down "
-        "to −180° rather than the phase lag.",
+        "The paper's script labels the phase plot's axis 'magnitude'. (It plots arg H, from 0 "
+        "down to −180°: not an error but the other sign convention, the lag ψ = −arg H shown "
+        "here.)",
         page="frequency_response",
         name="Fig. 7.1: FRF, ζ = 0.1",
     ),
@@ -695,7 +807,7 @@ PRESETS: tuple[Preset, ...] = (
         "critical-damping",
         "Classic: critical damping (ζ = 1)",
         Config(m=1.0, k=1.0, damping_mode="zeta", zeta=1.0, x0=0.1, v0=0.0, duration=10.0),
-        "ζ = 1 exactly: the fastest return to rest without overshoot.",
+        "ζ = 1 exactly, released from rest: the fastest return to rest without overshoot.",
         name="Critical damping, ζ = 1",
     ),
 )
@@ -905,9 +1017,6 @@ def parse_query(params: Mapping[str, str]) -> ParsedQuery:
     if unknown:
         plural = "s" if unknown > 1 else ""
         ignored.append(Ignored("unknown", f"{unknown} unknown parameter{plural}"))
-    config = dataclasses.replace(base, **values)
-    if active_mode == "c" and "c" not in values and base.damping_mode == "zeta":
-        config = dataclasses.replace(config, c=base.oscillator.c)
-    if active_mode == "zeta" and "zeta" not in values and base.damping_mode == "c":
-        config = dataclasses.replace(config, zeta=base.oscillator.zeta)
-    return ParsedQuery(config, tuple(ignored))
+    values["damping_mode"] = active_mode  # the damping given, else the base's in that form
+    values["damping"] = values.pop(active_mode, getattr(base, active_mode))
+    return ParsedQuery(dataclasses.replace(base, **values), tuple(ignored))

@@ -85,7 +85,7 @@ def test_every_preset_runs_and_states_its_note(page):
             assert len(stories) == 1
         else:  # elsewhere the page names the preset and links to its page
             assert stories == [] and not any(preset.note in text for text in texts(at))
-            assert any(preset.title in caption.value for caption in at.caption)
+            assert any(f"Preset: {preset.name}." in caption.value for caption in at.caption)
         for name in QUANTITIES:
             if name not in ("c", "zeta") or name == preset.config.damping_mode:
                 assert at.session_state[name] == getattr(preset.config, name), name
@@ -185,7 +185,7 @@ def test_plotted_forced_response_is_the_cores_in_zeta_mode():
     at.session_state["parts"] = True  # as the "More" box's toggle sets it
     at.run()
     names = [trace["name"] for trace in chart(at)]
-    assert "steady part of x" in names and "transient part of x" in names
+    assert "steady state x_p" in names and "transient (free) part" in names  # ζ = 0.05
     assert url(at)["parts"] == "1"
 
 

@@ -181,7 +181,10 @@ def test_a_prediction_by_number_and_by_choice(store, clock):
         "unreadable",
     ]
     assert store.summary(started.code, started.token).latest == {
-        "right": 0, "mistake": 0, "wrong": 0, "unreadable": 1
+        "right": 0,
+        "mistake": 0,
+        "wrong": 0,
+        "unreadable": 1,
     }
     choice = store.push_prediction(
         started.code,
@@ -305,8 +308,16 @@ def test_the_csv_holds_every_try_and_no_formula(store):
     store.push_prediction(started.code, started.token, "-1 or +1?", 1.0)
     rows = list(csv.reader(io.StringIO(store.results_csv(started.code, started.token))))
     assert rows[0] == [
-        "question", "exercise", "seed", "student", "nickname", "try", "typed", "category",
-        "mistake", "time",
+        "question",
+        "exercise",
+        "seed",
+        "student",
+        "nickname",
+        "try",
+        "typed",
+        "category",
+        "mistake",
+        "time",
     ]
     assert [row[:6] for row in rows[1:]] == [
         ["1", "regime", "3", "1", "'=HYPERLINK(1)", "1"],
@@ -340,9 +351,9 @@ def test_the_store_outlives_its_process(database_url, clock):
     assert second.tries(student.id, question) == [("overdamped",)]
     assert second.summary(started.code, started.token).answered == 1
     with second.engine.connect() as connection:
-        assert connection.execute(sa.select(classroom.schema_version.c.version)).scalars().all() == [
-            len(classroom.MIGRATIONS)
-        ]
+        assert connection.execute(
+            sa.select(classroom.schema_version.c.version)
+        ).scalars().all() == [len(classroom.MIGRATIONS)]
 
 
 def test_writers_in_parallel_lose_nothing(database_url):
@@ -358,7 +369,7 @@ def test_writers_in_parallel_lose_nothing(database_url):
         try:
             for choice in ("overdamped", "underdamped", "critically damped", "overdamped"):
                 store.answer(student.id, question, [choice])
-        except BaseException as error:  # noqa: BLE001  (reported below)
+        except BaseException as error:
             errors.append(error)
         finally:
             store.engine.dispose()

@@ -9,6 +9,7 @@ import re
 import time
 from pathlib import Path
 
+import lab_files
 import markdown_it
 import mpmath
 import numpy as np
@@ -18,7 +19,8 @@ from hypothesis import strategies as hs
 from plotly_spec import decode, figure
 from streamlit.testing.v1 import AppTest
 
-from sdofweb import beams, examples, identification, measurement
+import sdofweb
+from sdofweb import beams, examples, identification, lab, measurement, readers
 from sdofweb.app.charts import lab as charts_lab
 from sdofweb.app.ui.lab import markdown_text
 from sdofweb.measurement import MAX_BYTES
@@ -65,11 +67,25 @@ def shown(markdown: str) -> str:
     return re.sub(r"\\(.)", r"\1", markdown).replace("\u2060", "")
 
 
-def core_message(data, **options) -> str:
+def core_message(data) -> str:
+    """The message of the page's path, :func:`sdofweb.identify_file`."""
     with pytest.raises(ValueError) as error:
-        record = measurement.read_record(data, **options)
-        identification.identify_free_decay(record.t, record.y)
+        sdofweb.identify_file(data.encode() if isinstance(data, str) else data)
     return str(error.value)
+
+
+def page_fit(data, column=None, **window):
+    """What the page identifies: the core's path with the proposed (or a given) window."""
+    found = sdofweb.identify_file(data.encode() if isinstance(data, str) else data, column=column)
+    if window:
+        return lab.identify_record(found.result.record, **window).identification
+    return found.result.identification
+
+
+def example_fit(name, **window):
+    example = examples.load_example(name)
+    column = example.read_options.get("value_column")
+    return page_fit(example.data, column if isinstance(column, str) else None, **window)
 
 
 # Examples ---------------------------------------------------------------------------------------
@@ -85,10 +101,10 @@ def test_examples_show_the_cores_identification(identify_page, name):
     at = identify_page
     at.selectbox(key="example").set_value(name).run()
     healthy(at)
-    assert not at.warning
+    if name != "phone-pendulum-zip":  # its y (at twice the swing) and z (noise) are warned of
+        assert not at.warning
     example = examples.load_example(name)
-    record = measurement.read_record(example.data, **example.read_options)
-    result = identification.identify_free_decay(record.t, record.y)
+    result = example_fit(name)
     fit = result.fit
     shown = text(at)
     for value, error in ((fit.zeta, fit.zeta_se), (fit.omega_n, fit.omega_n_se)):
@@ -102,8 +118,8 @@ def test_examples_show_the_cores_identification(identify_page, name):
     metrics = {m.label: m.value for m in at.metric}
     assert metrics["stiffness k = m ωₙ²"] == f"{system.k:.5g} N/m"
     assert result.advice in [i.value for i in at.info]  # which estimate to trust, and why
-    assert "Reveal the true system" in at.expander[0].label
-    assert f"{example.truth['zeta']:.6g}" in at.expander[0].markdown[0].value
+    (reveal,) = [box for box in at.expander if "Reveal the true system" in box.label]
+    assert f"{example.truth['zeta']:.6g}" in reveal.markdown[0].value
 
 
 def test_crop_detrend_and_cycles_reach_the_core(identify_page):
@@ -113,11 +129,7 @@ def test_crop_detrend_and_cycles_reach_the_core(identify_page):
     at.radio(key="detrend").set_value("linear").run()
     at.number_input(key="n_cycles").set_value(5).run()
     healthy(at)
-    example = examples.load_example("rig-displacement")
-    record = measurement.read_record(example.data, **example.read_options)
-    result = identification.identify_free_decay(
-        record.t, record.y, t_start=0.5, t_end=2.0, detrend="linear", n_cycles=5
-    )
+    result = example_fit("rig-displacement", t_start=0.5, t_end=2.0, detrend="linear", n_cycles=5)
     decay = charts(at)["decay_chart"]
     np.testing.assert_array_equal(decode(decay["data"][1]["x"]), result.t)
     assert "over n = 5 cycles" in text(at)
@@ -134,9 +146,7 @@ def test_load_into_sidebar_and_the_added_mass_method(identify_page):
     at.selectbox(key="example").set_value("vibrometer-velocity").run()
     at.button(key="load_sidebar").click().run()
     healthy(at)
-    example = examples.load_example("vibrometer-velocity")
-    record = measurement.read_record(example.data, **example.read_options)
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = example_fit("vibrometer-velocity").fit
     system = identification.oscillator_from_mass(0.2, fit.omega_n, fit.zeta)
     assert at.session_state["m"] == pytest.approx(system.m, rel=1e-12, abs=0)
     assert at.session_state["c"] == pytest.approx(system.c, rel=1e-12, abs=0)
@@ -183,7 +193,6 @@ BAD_FILES = {
     "empty": "",
     "one column": "x\n" + "\n".join(f"{v:.6g}" for v in X),
     "only a header": "time,displacement\n",
-    "NaN": GOOD.replace(f"\n{T[5]:.6g},{X[5]:.6g}\n", f"\n{T[5]:.6g},NaN\n"),
     "text in numbers": GOOD.replace(f"\n{T[7]:.6g},{X[7]:.6g}\n", f"\n{T[7]:.6g},0.0O3\n"),
     "decimal commas with comma delimiter": "t,x\n"
     + "".join(f"{a:.2f},{b:.5f}\n".replace(".", ",") for a, b in zip(T, X, strict=True)),
@@ -195,9 +204,14 @@ BAD_FILES = {
         t=np.arange(2001) * 0.002,
         y=np.convolve(np.random.default_rng(1095).standard_normal(2020), np.ones(20) / 20, "valid"),
     ),
-    "two undamped tones": _csv(t=T, y=np.cos(40 * T) + np.cos(44 * T)),
     "ragged line": GOOD.replace(f"\n{T[9]:.6g},", f"\n{T[9]:.6g},1,"),
 }
+
+
+#: Read, not refused: a missing cell (phyphox pads buffers with NaN) drops its sample, said in a
+#: note; two close tones beating are flagged, the window stopping where the amplitude grows again.
+NAN_CELL = GOOD.replace(f"\n{T[5]:.6g},{X[5]:.6g}\n", f"\n{T[5]:.6g},NaN\n")
+BEATS = _csv(t=T, y=np.cos(40 * T) + np.cos(44 * T))
 
 
 @pytest.fixture(scope="module")
@@ -220,6 +234,93 @@ def test_bad_upload_gives_one_line_warning(upload_page, case):
     assert at.warning[0].value == markdown_text(core_message(BAD_FILES[case]))
     assert "\n" not in at.warning[0].value
     assert not at.get("plotly_chart")
+
+
+LAB_UPLOADS = {
+    "Raw Data.zip": lambda: lab_files.phyphox_zip(padded_buffer=False),
+    "runs.csv": lambda: lab_files.pasco_runs(*lab_files.tracker_columns()[:2]),
+    "pendulum.cmbl": lambda: lab_files.cmbl(*lab_files.tracker_columns()[:2]),
+    "cassy.txt": lambda: lab_files.cassy(*lab_files.tracker_columns()[:2]),
+    "tracker.txt": lambda: lab_files.tracker_marked(*lab_files.tracker_columns()),
+    "logger.csv": lambda: lab_files.arduino_millis(*lab_files.tracker_columns()[:2]),
+    "run.mat": lambda: lab_files.mat_struct(*lab_files.tracker_columns()[:2]),
+    "sheet.xlsx": lambda: lab_files.xlsx(*lab_files.tracker_columns()[:2]),
+    "short.lvm": lambda: lab_files.LVM.read_bytes(),
+}
+
+
+@pytest.mark.parametrize("name", list(LAB_UPLOADS))
+def test_lab_files_are_read_on_the_page(upload_page, name):
+    data = LAB_UPLOADS[name]()
+    at = _upload(upload_page, name, data)
+    healthy(at)
+    try:
+        found = sdofweb.identify_file(data)
+    except ValueError as error:  # the LabVIEW file's 10 samples and the spherical pendulum
+        assert [w.value for w in at.warning] == [markdown_text(str(error))]
+        return
+    fit = found.result.identification.fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert names_shown(at) == list(found.dataset.names)
+    assert at.selectbox(key="column").value == found.dataset.names.index(found.channel.name)
+    segment = found.result.segment
+    assert at.slider(key="crop").value == (segment.t_start, segment.t_end)
+    assert f"Proposed window: {segment.reason}" in text(at)
+
+
+def names_shown(at: AppTest) -> list[str]:
+    return list(at.selectbox(key="column").options)
+
+
+def test_the_window_and_the_column_can_be_moved(upload_page):
+    data = lab_files.pasco_runs(*lab_files.tracker_columns()[:2])
+    at = _upload(upload_page, "runs.csv", data)
+    at.slider(key="crop").set_value((10.0, 60.0)).run()
+    healthy(at)
+    record = sdofweb.identify_file(data).result.record
+    moved = lab.identify_record(record, t_start=10.0, t_end=60.0).identification
+    assert charts_lab.value_with_error(moved.fit.zeta, moved.fit.zeta_se) in text(at)
+    decay = charts(at)["decay_chart"]
+    drawn = charts_lab.thin(moved.t, moved.y)[0]  # the window, thinned to what is drawn
+    np.testing.assert_array_equal(decode(decay["data"][1]["x"]), drawn)
+    assert drawn[0] == moved.t[0] and drawn[-1] == moved.t[-1]
+    other_run = 1 - at.selectbox(key="column").value
+    at.selectbox(key="column").set_value(other_run).run()  # the other run: its own window
+    healthy(at)
+    other = sdofweb.identify_file(data, column=other_run)
+    segment = other.result.segment
+    assert at.slider(key="crop").value == (segment.t_start, segment.t_end)
+    fit = other.result.identification.fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+
+
+def test_another_column_on_the_same_times_gets_its_own_window(upload_page):
+    """The phone's three axes share their times (the slider's range stays): the window moved by
+    hand on x goes back to the proposal when y is chosen."""
+    data = examples.load_example("phone-pendulum-zip").data
+    at = _upload(upload_page, "Raw Data.zip", data)
+    at.slider(key="crop").set_value((5.0, 20.0)).run()
+    at.selectbox(key="column").set_value(1).run()
+    channel = readers.read_dataset(data).channels[1]
+    record = lab.channel_record(channel)
+    segment = lab.free_decay_segment(record.t, record.y)
+    assert at.slider(key="crop").value == (segment.t_start, segment.t_end)
+    assert (segment.t_start, segment.t_end) != (5.0, 20.0)
+
+
+def test_a_missing_cell_drops_its_sample_and_says_so(upload_page):
+    at = _upload(upload_page, "nan.csv", NAN_CELL.encode())
+    healthy(at)
+    assert not at.warning
+    assert any("resampled to a uniform 10 ms step" in i.value for i in at.info)
+    fit = page_fit(NAN_CELL).fit
+    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+
+
+def test_beats_are_flagged_not_taken_for_a_decay(upload_page):
+    at = _upload(upload_page, "beats.csv", BEATS.encode())
+    healthy(at)
+    assert any("two close frequencies beating" in shown(w.value) for w in at.warning)
 
 
 def test_markdown_in_a_bad_file_reaches_the_page_escaped(upload_page):
@@ -291,10 +392,7 @@ def test_good_layouts_are_identified(upload_page, case, data, options):
     at = _upload(upload_page, "rig.csv", data.encode())
     healthy(at)
     assert not at.warning
-    record = measurement.read_record(
-        data, **measurement.suggested_read_options(measurement.table_layout(data))
-    )
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = page_fit(data).fit
     assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
     assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4, abs=0)
 
@@ -306,8 +404,7 @@ def test_values_near_the_float64_limits_are_identified(upload_page, scale):
     at = _upload(upload_page, "scaled.csv", data.encode())
     healthy(at)
     assert not at.warning
-    record = measurement.read_record(data)
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = page_fit(data).fit
     assert fit.zeta_se > 0 and charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
 
 
@@ -318,8 +415,7 @@ def test_two_cycles_in_40_samples_show_the_fit(upload_page):
     at = _upload(upload_page, "short.csv", data.encode())
     healthy(at)
     assert not at.warning
-    record = measurement.read_record(data)
-    fit = identification.identify_free_decay(record.t, record.y).fit
+    fit = page_fit(data).fit
     assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
     assert any("needs two clear peaks" in i.value for i in at.info)
     assert at.get("plotly_chart")
@@ -332,7 +428,7 @@ def test_uneven_sampling_is_resampled_and_the_note_shown(upload_page):
     data = _csv(t=t, y=0.004 * np.exp(-0.2 * t) * np.cos(2 * np.pi * 2.0 * t))
     at = _upload(upload_page, "phone.csv", data.encode())
     healthy(at)
-    note = measurement.read_record(data).notes[0]
+    note = sdofweb.identify_file(data.encode()).result.record.notes[0]
     assert at.info[0].value == f"Note: {note}."
     assert at.get("plotly_chart")
 
@@ -451,3 +547,37 @@ def test_sections_and_a_bad_tube(beams_page, shape):
         at.number_input(key="beam_di").set_value(16.0).run()
     at.selectbox(key="beam_section").set_value("rectangle").run()
     healthy(at)
+
+
+def test_the_apps_own_csv_is_identified_with_the_mass_its_header_states():
+    """The Time page's CSV of the default system m = 2 kg, k = 8 N/m, c = 1 N·s/m, pasted: the
+    fit gives ωₙ = √(k/m) = 2 rad/s and ζ = 0.125, and with the header's m = 2 kg, k = m ωₙ² =
+    8 N/m and c = 2ζ√(km) = 1 N·s/m (with 1 kg both came out halved)."""
+    from sdofweb.app import exports
+    from sdofweb.app.parameters import Config
+
+    config = Config()
+    assert (config.m, config.k, config.c) == (2.0, 8.0, 1.0)
+    text_csv = exports.time_series_csv(config.response(), config, "http://host/time_response")
+    at = start(IDENTIFY)
+    at.radio(key="source").set_value("paste").run()
+    at.text_area(key="paste").input(text_csv.decode()).run()
+    healthy(at)
+    assert at.number_input(key="known_m").value == 2.0
+    assert any("the file's header block says so" in c.value for c in at.caption)
+    metrics = {metric.label: metric.value for metric in at.metric}
+    k = float(metrics["stiffness k = m ωₙ²"].removesuffix(" N/m"))
+    c = float(metrics["damping c = 2ζ√(km)"].removesuffix(" N·s/m"))
+    assert k == pytest.approx(8.0, rel=1e-3, abs=0)
+    assert c == pytest.approx(1.0, rel=1e-3, abs=0)
+
+
+def test_header_values_read_only_the_blocks_own_lines():
+    from sdofweb.app import exports
+
+    block = (
+        "# m = 2.5 kg\n# k = 1e3 N/m\n# c = nan N s/m\n# x0 = 1 kg\n# P0 = 3 N\nt,x\n# m = 9 kg\n"
+    )
+    assert exports.header_values(block) == {"m": 2.5, "k": 1000.0, "P0": 3.0}
+    assert exports.header_values(b"\xff\xfe# m = 2 kg") == {}
+    assert exports.header_values("t,x\n0,1\n") == {}

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from sdofweb import elements, energy, frequency, phenomena, transmissibility
-from sdofweb.app import mechanism
+from sdofweb.app import mechanism, regimes
 from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import amplification_peak
 from sdofweb.oscillator import Oscillator
@@ -28,6 +28,8 @@ __all__ = [
     "forced",
     "frequency_response",
     "hanging",
+    "hanging_hidden",
+    "no_force_parts",
     "phase_lag",
     "phase_portrait",
     "roots",
@@ -54,14 +56,18 @@ def _system(osc: Oscillator) -> str:
 
 
 def _steady(osc: Oscillator, P0: float, omega: float) -> str:
-    """The steady state under P0 sin(ωt), or its absence at undamped resonance."""
+    """The steady state under P0 sin(ωt); without damping the forced part, which is no steady
+    state beside a free part that never dies out, or its growth at resonance."""
     if frequency.undamped_resonance(osc, omega):
         return (
             f"at ω = ωn there is no steady state: the amplitude grows at P₀/(2mωn) = "
             f"{_n(P0 / (2.0 * osc.m * osc.omega_n))} m/s"
         )
     amplitude, lag = energy.steady_amplitude_phase(osc, P0=P0, omega=omega)
-    return f"steady amplitude {_n(amplitude)} m lagging the force by {_n(math.degrees(lag))}°"
+    motion = f"{_n(amplitude)} m lagging the force by {_n(math.degrees(lag))}°"
+    if osc.c > 0.0:
+        return f"steady amplitude {motion}"
+    return f"forced part x_p of amplitude {motion}, beside a free part that never dies out"
 
 
 def time_response(config: Config, comparison_c: Sequence[float] = ()) -> str:
@@ -94,6 +100,12 @@ def time_response(config: Config, comparison_c: Sequence[float] = ()) -> str:
             text += f"from x₀ = {_n(config.x0)} m it returns to rest without oscillating"
         elif osc.c == 0.0:
             text += f"it oscillates with constant amplitude {_n(amplitude_phase[0])} m"
+        elif regimes.free_envelope(config) is None:  # its envelope never meets it in the window
+            text += (
+                f"it swings so slowly beside its decay (ωd = {_n(osc.omega_d)} rad/s against "
+                f"σ = {_n(osc.sigma)} 1/s) that it returns to rest almost as a critically "
+                "damped motion does"
+            )
         else:
             text += f"the crests decay inside ±{_n(amplitude_phase[0])} e^(−{_n(osc.sigma)}t) m"
     if comparison_c:
@@ -238,7 +250,9 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     """
     parts = "Total, steady and transient x"
     if frequency.undamped_resonance(osc, omega):
-        parts = "Total x, the resonant term x_p growing as t, and the transient"
+        parts = "Total x, the resonant term x_p growing as t, and the free part"
+    elif not osc.c > 0.0:
+        parts = "Total x, the forced part x_p and the free part, neither dying out without damping"
     text = (
         f"{parts} for P₀ = {_n(P0)} N at ω = {_n(omega)} rad/s "
         f"(ωn = {_n(osc.omega_n)} rad/s, ζ = {_n(osc.zeta)}); {_steady(osc, P0, omega)}"
@@ -246,6 +260,28 @@ def forced(osc: Oscillator, *, P0: float, omega: float, beat_period: float | Non
     if beat_period is not None:
         text += f"; beat period {_n(beat_period)} s"
     return text + "."
+
+
+def no_force_parts(osc: Oscillator) -> str:
+    """What the parts of an unforced motion are (the time page, parts asked for, P₀ = 0).
+
+    Parameters
+    ----------
+    osc : Oscillator
+        The system.
+
+    Returns
+    -------
+    str
+        With damping the motion is all transient; without, it is a free vibration that never
+        dies out, neither transient nor steady.
+    """
+    if osc.c > 0.0:
+        return "No force acts (P₀ = 0): the motion is all transient, there is no steady part."
+    return (
+        "No force acts (P₀ = 0): the motion is all free vibration, and without damping it never "
+        "dies out: neither a transient nor a steady part."
+    )
 
 
 def phase_lag(amplitude: float, lag: float, omega: float) -> str:
@@ -395,15 +431,16 @@ def phase_portrait(x0: float, v0: float, osc: Oscillator, *, forced: bool) -> st
     return f"{start}, {shape}."
 
 
-def animation(animation: mechanism.Animation, omega_n: float) -> str:
+def animation(animation: mechanism.Animation, omega_n: float | None) -> str:
     """Caption of the animated mass-spring-damper.
 
     Parameters
     ----------
     animation : Animation
         From :func:`sdofweb.app.mechanism.animate`.
-    omega_n : float
-        Natural frequency in rad/s.
+    omega_n : float or None
+        Natural frequency in rad/s; None leaves it out (a mystery system's, which the class is
+        to measure).
 
     Returns
     -------
@@ -412,9 +449,10 @@ def animation(animation: mechanism.Animation, omega_n: float) -> str:
     """
     x, plan, balance = animation.curve.x, animation.playback, animation.balance
     speed = "real time" if plan.speed == 1.0 else f"{_n(plan.speed)}× real time (slow motion)"
+    frequency = "" if omega_n is None else f", natural frequency ωn = {_n(omega_n)} rad/s"
     return (
         f"The mass moving between {_n(float(np.min(x)))} m and {_n(float(np.max(x)))} m over "
-        f"0 to {_n(plan.end)} s, natural frequency ωn = {_n(omega_n)} rad/s, played at {speed}. "
+        f"0 to {_n(plan.end)} s{frequency}, played at {speed}. "
         f"At the end: kinetic {_n(float(balance.kinetic[-1]))} J, potential "
         f"{_n(float(balance.potential[-1]))} J, dissipated {_n(float(balance.dissipated[-1]))} J, "
         f"put in by the force {_n(float(balance.input_work[-1]))} J (E₀ = {_n(balance.initial)} J)."
@@ -456,7 +494,10 @@ def animation_notes(animation: mechanism.Animation, duration: float) -> str:
         )
     return (
         f"Drawn to scale along the motion: the ruler spans ±{_n(drawing.scale)} m about the "
-        f"equilibrium; click one of its ticks to start the mass there (x₀). {arrows} The bars "
+        f"equilibrium; drag the mass and let go to start it there from rest (x₀ on the "
+        f"slider's step, v₀ = 0), or click a tick to start there. The stopwatch runs on the "
+        f"animation's clock, and the dashed reference line, dragged along the motion, reads on "
+        f"the ruler's scale. {arrows} The bars "
         f"are the kinetic and potential energy, the energy the damper has dissipated and the work "
         f"the force has put in, all from the exact solution. Keyframes every {_n(plan.step)} s, "
         f"blended smoothly in between.{cut}"
@@ -486,4 +527,25 @@ def hanging(osc: Oscillator, g: float) -> str:
         f"there. Gravity shifts the equilibrium but not the frequency: the spring's extra pull "
         f"kΔ cancels the weight mg, so m x″ + c x′ + k x = P(t) as before, and "
         f"ωn = √(g/Δ) = √(k/m) = {_n(omega_n)} rad/s."
+    )
+
+
+def hanging_hidden(g: float) -> str:
+    """The hung mass of a system whose m or k is hidden: what gravity gives to measure.
+
+    Parameters
+    ----------
+    g : float
+        Acceleration of gravity in m/s².
+
+    Returns
+    -------
+    str
+        That the mass rests Δ = mg/k lower, and how Δ and g give ωn, without their numbers.
+    """
+    return (
+        f"Hung under gravity g = {_n(g)} m/s², the mass rests Δ = mg/k below the unstretched "
+        "spring's end (the dashed Δ), and x is measured (upward) from there. Gravity shifts the "
+        "equilibrium but not the frequency: measure Δ and the period, and check ωn = √(g/Δ) = "
+        "2π/Tn on another world."
     )

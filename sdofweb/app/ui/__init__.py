@@ -5,9 +5,11 @@ Each job has a module of its own; this package re-exports what the pages use:
 - ``_sidebar``: the shared sidebar, its binding to the URL, the configuration it shows;
 - ``_chrome``: what a page shows around its chart (header, equations, derived quantities,
   learning aids);
-- ``_figures``: drawing a chart, and the figures shared between sessions;
+- ``_figures``: drawing a chart;
+- ``_memo``: keeping what is computed, shared between sessions or per session;
 - ``_downloads``: the names of a page's files, its CSV;
 - ``_process``: what a server process does for all its sessions (memory, imports);
+- ``apparatus``: the animation's handles (the mass dragged, a stopwatch, a reference line);
 - ``shell``: the page list, the navigation, how a page starts;
 - ``share``, ``exercise``, ``lab``, ``models``: the share dialog and the pieces of some pages;
 - ``classroom``: the Class page (joining, the student's question, the teacher's dashboard) and
@@ -28,7 +30,8 @@ from sdofweb.app.ui._chrome import (
     regime_badges,
 )
 from sdofweb.app.ui._downloads import CHART_CONFIG, csv_download, download_stem
-from sdofweb.app.ui._figures import FIGURES, chart, clicked_start, shared_figure
+from sdofweb.app.ui._figures import chart
+from sdofweb.app.ui._memo import SESSION_ENTRIES, SHARED, memo
 from sdofweb.app.ui._process import (
     PAGE_LIBRARIES,
     RELEASE_INTERVAL_S,
@@ -45,13 +48,15 @@ from sdofweb.app.ui._sidebar import (
     sidebar_stale,
     sync_url,
 )
+from sdofweb.app.ui.apparatus import clicked_start
 
 __all__ = [
     "CHART_CONFIG",
-    "FIGURES",
     "PAGE_FRAGMENT",
     "PAGE_LIBRARIES",
     "RELEASE_INTERVAL_S",
+    "SESSION_ENTRIES",
+    "SHARED",
     "chart",
     "clicked_start",
     "csv_download",
@@ -65,13 +70,13 @@ __all__ = [
     "import_page_libraries",
     "learning_aids",
     "linked_preset_page",
+    "memo",
     "note_visit",
     "notice_markdown",
     "page_header",
     "regime_badges",
     "release_memory",
     "send_to_sidebar",
-    "shared_figure",
     "sidebar",
     "sidebar_stale",
     "sync_url",

@@ -2,6 +2,8 @@
 meet a widget's key)."""
 
 __all__ = [
+    "AUTOPLAY",
+    "CONFIG",
     "GUIDE_SEEN",
     "IGNORED",
     "LAST_PAGE",
@@ -13,6 +15,7 @@ __all__ = [
     "WRITTEN",
 ]
 
+CONFIG = "_sdofweb_config"  # the configuration the sidebar shows, read once per run
 READY = "_sdofweb_ready"  # the URL has been read into the sidebar
 IGNORED = "_sdofweb_ignored"  # the link's values that were ignored, to say so once
 NOTICE = "_sdofweb_notice"  # a note for the top of the page, shown once
@@ -22,3 +25,4 @@ LAST_PAGE = "_sdofweb_last_page"
 PAGE = "_sdofweb_page"  # the URL path of the page shown (for the names of downloads)
 PAGE_USES = "_sdofweb_page_uses"  # the sidebar controls it uses
 SIDEBAR_STALE = "_sdofweb_sidebar_stale"
+AUTOPLAY = "_sdofweb_autoplay"  # the animation plays from the x0 just set by pointing (a token)

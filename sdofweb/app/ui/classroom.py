@@ -32,7 +32,7 @@ import streamlit as st
 from sdofweb.app import classroom, sharing
 from sdofweb.app.charts import room
 from sdofweb.app.classroom import ClassError, ClassStore, Question, RateLimited
-from sdofweb.app.content import exercises
+from sdofweb.app.content import answer_sheet, exercises
 from sdofweb.app.content.feedback import assess
 from sdofweb.app.parameters import QUANTITIES, Config
 from sdofweb.app.ui import chart, share
@@ -262,12 +262,11 @@ def student_view(found: classroom.Student) -> None:
             if answer.choices:
                 typed.append(st.radio(answer.label, answer.choices, index=None, key=key))
             else:
-                placeholder = exercise_ui.PLACEHOLDERS.get(answer.unit, "e.g. 1500 or 1.5e3")
                 typed.append(
                     st.text_input(
                         answer.label,
                         key=key,
-                        placeholder=placeholder,
+                        placeholder=answer.placeholder,
                         max_chars=classroom.TYPED_LENGTH,
                     )
                 )
@@ -517,7 +516,7 @@ def _options(question: Question) -> tuple[str, ...]:
     """The options of the question's first box (a choice), or ``()`` for a number."""
     if question.kind == "prediction":
         return question.choices
-    seed = exercises.DEFAULT_SEED if question.seed is None else question.seed
+    seed = answer_sheet.DEFAULT_SEED if question.seed is None else question.seed
     return exercises.make_exercise(question.kind, seed).answers[0].choices
 
 
@@ -558,7 +557,7 @@ def _ask(code: str, token: str) -> None:
                 "Seed for everyone",
                 min_value=0,
                 max_value=exercises.MAX_SEED,
-                value=exercises.DEFAULT_SEED,
+                value=answer_sheet.DEFAULT_SEED,
                 step=1,
                 key="class_exercise_seed",
             )

@@ -152,9 +152,9 @@ def _draw() -> tuple[st.Page, str]:
     linked = ui.linked_preset_page()
     if linked is not None and at_root and linked != entry.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
-    config = ui.sidebar(entry.controls, drive=entry.opens_driven and opened)
     page_path = "" if at_root else entry.url_path
-    share.share_control(page_path)
+    share.share_control(page_path)  # first: in view on every screen
+    config = ui.sidebar(entry.controls, drive=entry.opens_driven and opened)
     classroom.follow_control(page_path, config.to_query())
     ui.learning_aids(entry.url_path)
     ui.release_memory()
@@ -178,8 +178,9 @@ def _run_page(page: st.Page, page_path: str) -> None:
         st.rerun()
     ui.sync_url()
     # Streamlit lets a page run once per run of the app (a private flag, no public way around
-    # it); a rerun of this fragment alone runs it again. Every AppTest that moves a sidebar
-    # slider and reads the page (tests/app/test_app.py, test_time_window.py) holds it.
+    # it); a rerun of this fragment alone runs it again. pyproject.toml pins the tested minor;
+    # tests/app/test_streamlit_pin.py and every AppTest that moves a sidebar slider and reads
+    # the page (tests/app/test_app.py, test_time_window.py) hold it.
     page._can_be_called = True
     _running.active = True
     try:
