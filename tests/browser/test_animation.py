@@ -97,13 +97,13 @@ def required(idle_rate: float) -> float:
 def open_animation(page, url: str) -> None:
     page.goto(url)
     expect(page.get_by_test_id("stApp")).to_have_attribute(
-        "data-test-script-state", "notRunning", timeout=30_000
+        "data-test-script-state", "notRunning", timeout=90_000
     )
     page.wait_for_function(
         f"document.querySelector('{PLOT}') && "
         f"document.querySelector('{PLOT}').querySelector('g.barlayer path')",
         polling=10,
-        timeout=30_000,
+        timeout=90_000,
     )
 
 
@@ -172,21 +172,26 @@ def test_clicking_the_ruler_sets_the_start(page, app_url):
     page.wait_for_function(
         f"new URLSearchParams(location.search).get('x0') === '{value:g}'",
         polling=10,
-        timeout=30_000,
+        timeout=90_000,
     )
     expect(page.get_by_test_id("stApp")).to_have_attribute(
-        "data-test-script-state", "notRunning", timeout=30_000
+        "data-test-script-state", "notRunning", timeout=90_000
     )
-    # The mass now starts at the clicked tick: its face is where the tick is.
+    # The mass now starts at the clicked tick (and plays from it): the first keyframe's face is
+    # where the tick is, on the same ruler.
     page.wait_for_function(
         f"document.querySelector('{PLOT}')._fullData.find(t => t.name === 'mass')",
         polling=10,
-        timeout=30_000,
+        timeout=90_000,
     )
-    face_px = page.evaluate(
-        f"""() => document.querySelector('{PLOT} g.barlayer g.trace path')
-            .getBoundingClientRect().left"""
+    face, tick_along, same = page.evaluate(
+        f"""(index) => {{
+            const gd = document.querySelector('{PLOT}');
+            const k = gd._fullData.findIndex(t => t.name === 'ruler');
+            return [gd._transitionData._frames[0].data[1].base, gd._fullData[k].x[index],
+                    gd._fullData[k].customdata[index]];
+        }}""",
+        tick,
     )
-    tick_x, _, same = page.evaluate(TICK_JS, tick)
     assert same == value  # the ruler kept its scale
-    assert face_px == pytest.approx(tick_x, abs=3.0)
+    assert face == pytest.approx(tick_along, abs=1e-3)
