@@ -15,9 +15,15 @@ sets ``sdofweb_route`` to a random value, and nginx picks the process with
 the session) reach the same process. When that process is down, nginx passes the request to
 another one.
 
+supervisord also runs ``deploy/watch.py``, which probes every app process's health on its own
+port and has supervisord restart one that hangs (see there); nginx gives up on a process that
+does not answer within :data:`UPSTREAM_READ_TIMEOUT_S` and passes the request to another.
+
 The run folder holds ``nginx.conf``, ``supervisord.conf``, the logs (``app-<i>.log``,
-``nginx-error.log``, ``nginx-access.log``, ``supervisord.log``) and ``serve.json`` (URL, ports and
-process ids) for tools such as ``bench/classroom.py``. ``--configure-only`` writes the folder and
+``nginx.log``, ``watch.log``, ``supervisord.log``, each rotated by supervisord at
+:data:`LOG_MAX_BYTES`) and ``serve.json`` (URL, ports and process ids) for tools such as
+``bench/classroom.py``. Uploads and answers pass through nginx in memory, so a full disk does not
+fail them. ``--configure-only`` writes the folder and
 prints the supervisord command, for an operator who runs supervisord from an init system. Stop
 with Ctrl-C or SIGTERM: supervisord stops everything it started.
 """
@@ -53,6 +59,24 @@ DEFAULT_CONFIG = REPO / "deploy" / "config.toml"
 ROUTE_COOKIE = "sdofweb_route"
 NGINX = "nginx"
 HEALTH_TIMEOUT_S = 60.0
+#: Size at which supervisord starts a new log file (the old one kept as ``<name>.1``, ...).
+LOG_MAX_BYTES = 10 * 1024 * 1024
+#: How many old log files supervisord keeps of each log.
+LOG_BACKUPS = 3
+#: Seconds nginx waits for an app's answer to a request, or between two of its writes: a
+#: rerun on a busy process answers within 3 s at p99 (deploy/README.md, Load), an upload's
+#: answer comes once its body is read; a hung process is killed by deploy/watch.py first.
+UPSTREAM_READ_TIMEOUT_S = 10
+#: Seconds an open websocket may be silent before nginx closes it: the apps ping every 30 s
+#: (Streamlit's ``server.websocketPingInterval``).
+WEBSOCKET_READ_TIMEOUT_S = 75
+#: nginx's own answer, asking no app: the pod's liveness (a hung app is deploy/watch.py's job, so
+#: a busy or hung process never restarts the whole pod).
+ALIVE_PATH = "/_sdofweb/alive"
+#: Health of the first app process that answers within :data:`READY_TIMEOUT_S`, trying each in
+#: turn: the pod's readiness (ready while one process serves).
+READY_PATH = "/_sdofweb/ready"
+READY_TIMEOUT_S = 2
 # glibc malloc for the app processes (an operator's own setting in the environment wins). Every
 # rerun runs on its own thread, and by default each thread may get a malloc arena of its own and
 # freed arrays stay in the heap, so the memory of a class that has left is not given back.
@@ -63,15 +87,6 @@ MALLOC_ENVIRONMENT = {
     "MALLOC_MMAP_THRESHOLD_": "65536",
     "MALLOC_TRIM_THRESHOLD_": "131072",
 }
-
-
-# Streamlit looks up this machine's public address on the internet (an HTTP request to an IP-echo
-# host, through `requests`) when a websocket arrives from a foreign Origin, and at start-up when it
-# listens on 0.0.0.0; the DNS lookup before it has no timeout (20 s with a resolver that never
-# answers), and the websocket's lookup runs on the event loop that serves every session. Streamlit
-# has no option to skip it. `requests` honours these proxy variables, and nothing listens on
-# 127.0.0.1:9, so the lookup fails at once and nothing leaves the machine.
-OFFLINE_ENVIRONMENT = {"HTTP_PROXY": "http://127.0.0.1:9", "HTTPS_PROXY": "http://127.0.0.1:9"}
 
 
 def load_config(path: Path = DEFAULT_CONFIG) -> dict[str, dict[str, object]]:
@@ -176,9 +191,8 @@ def app_command(port: int, *, flags: list[str], extra_flags: tuple[str, ...] = (
 
 def app_settings() -> dict[str, str]:
     """The variables every app process gets on top of its parent's environment: the malloc
-    settings (an operator's own setting of the same name wins) and :data:`OFFLINE_ENVIRONMENT`."""
-    malloc = {name: os.environ.get(name, value) for name, value in MALLOC_ENVIRONMENT.items()}
-    return {**malloc, **OFFLINE_ENVIRONMENT}
+    settings (an operator's own setting of the same name wins)."""
+    return {name: os.environ.get(name, value) for name, value in MALLOC_ENVIRONMENT.items()}
 
 
 def app_environment(cookie_secret: str) -> dict[str, str]:
@@ -370,31 +384,40 @@ def nginx_config(
         )
     )
     route_cookie = "            add_header Set-Cookie $sdofweb_route_cookie always;\n"
-    proxy = f"""            proxy_pass http://sdofweb_apps;
+
+    def proxy(read_timeout_s: int) -> str:
+        return f"""            proxy_pass http://sdofweb_apps;
             proxy_http_version 1.1;
             proxy_set_header Upgrade $http_upgrade;
             proxy_set_header Connection $connection_upgrade;
             proxy_set_header Host $http_host;
             proxy_set_header X-Forwarded-For $proxy_add_x_forwarded_for;
             proxy_set_header X-Forwarded-Proto $scheme;
-            proxy_connect_timeout 2s;
-            proxy_read_timeout 1h;
-            proxy_send_timeout 1h;
+            proxy_connect_timeout 1s;
+            proxy_read_timeout {read_timeout_s}s;
+            proxy_send_timeout {read_timeout_s}s;
             proxy_next_upstream error timeout http_502 http_503;
+            proxy_next_upstream_tries 2;
 {route_cookie}{upstream_header}{headers}"""
+
     return f"""# Generated by deploy/serve.py; edits are lost on the next start.
 daemon off;
 worker_processes 1;
 pid {run_dir / "nginx.pid"};
-error_log {run_dir / "nginx-error.log"} warn;
+# Both logs go to supervisord, which writes them to nginx.log and rotates it.
+error_log stderr warn;
 
 events {{
     worker_connections 4096;
 }}
 
 http {{
-    access_log {run_dir / "nginx-access.log"} combined buffer=64k flush=5s;
+    access_log /dev/stdout combined buffer=64k flush=5s;
 {temp}
+    # Request bodies (uploads) and answers stay in memory, never in the run folder: a full disk
+    # would otherwise fail every upload with an error 500 that the page shows as "AxiosError".
+    client_body_buffer_size {max_upload_mb + 1}m;
+    proxy_max_temp_file_size 0;
     server_tokens off;
     include /etc/nginx/mime.types;
     default_type application/octet-stream;
@@ -440,6 +463,7 @@ http {{
         hash $sdofweb_route consistent;
 {servers}
         keepalive 16;
+        keepalive_timeout 60s;
     }}
 
     server {{
@@ -481,14 +505,30 @@ http {{
         }}
 
         # What the apps serve: the websocket, health, host config, uploads; media; components.
+        location = /_stcore/stream {{
+{proxy(WEBSOCKET_READ_TIMEOUT_S)}        }}
         location ^~ /_stcore/ {{
-{proxy}        }}
+{proxy(UPSTREAM_READ_TIMEOUT_S)}        }}
         location ^~ /media/ {{
-{proxy}        }}
+{proxy(UPSTREAM_READ_TIMEOUT_S)}        }}
         location ^~ /component/ {{
-{proxy}        }}
+{proxy(UPSTREAM_READ_TIMEOUT_S)}        }}
+        # Probes of the machine (Kubernetes, Docker): nginx itself, and any app answering.
+        location = {ALIVE_PATH} {{
+            default_type text/plain;
+            return 200 "ok";
+        }}
+        location = {READY_PATH} {{
+            proxy_pass http://sdofweb_apps/_stcore/health;
+            proxy_http_version 1.1;
+            proxy_set_header Connection "";
+            proxy_connect_timeout 1s;
+            proxy_read_timeout {READY_TIMEOUT_S}s;
+            proxy_next_upstream error timeout http_502 http_503;
+            proxy_next_upstream_tries 0;
+{upstream_header}        }}
         # Not for the public: the process's metrics, the agent API (off), Cloud's script check.
-        # An operator on the machine reads /_stcore/metrics from an app's loopback port.
+        # The apps refuse them too (sdofweb.app.ui.server.NOT_PUBLIC); nginx asks none of them.
         location = /_stcore/metrics {{
             return 404;
         }}
@@ -508,10 +548,21 @@ http {{
 
 
 def nginx_command(run_dir: Path) -> list[str]:
-    """nginx in the foreground with the run folder's configuration and error log (``-e``: its
-    own first messages too, so nothing is written outside the folder, even as a non-root user)."""
+    """nginx in the foreground with the run folder's configuration, its error log on standard
+    error (``-e``: its own first messages too, so nothing is written outside the folder, even as
+    a non-root user)."""
     conf = run_dir / "nginx.conf"
-    return [NGINX, "-p", str(run_dir), "-c", str(conf), "-e", str(run_dir / "nginx-error.log")]
+    return [NGINX, "-p", str(run_dir), "-c", str(conf), "-e", "stderr"]
+
+
+WATCH_SCRIPT = REPO / "deploy" / "watch.py"
+
+
+def watch_command(app_ports: list[int], run_dir: Path) -> list[str]:
+    """The command of ``deploy/watch.py`` for the app processes on ``app_ports`` (programs
+    ``app-0``, ...), which restarts one that stops answering."""
+    programs = [f"app-{index}={app_port}" for index, app_port in enumerate(app_ports)]
+    return [sys.executable, str(WATCH_SCRIPT), "--run-dir", str(run_dir), *programs]
 
 
 def _supervisor_value(text: str) -> str:
@@ -519,9 +570,15 @@ def _supervisor_value(text: str) -> str:
 
 
 def supervisord_config(
-    app_commands: list[list[str]], *, run_dir: Path, environment: dict[str, str]
+    app_commands: list[list[str]],
+    *,
+    run_dir: Path,
+    environment: dict[str, str],
+    watch: list[str] | None = None,
 ) -> str:
-    """The supervisord configuration: every app process and nginx, each restarted when it exits.
+    """The supervisord configuration: every app process, nginx and the watch, each restarted
+    when it exits; every log in the run folder, rotated at :data:`LOG_MAX_BYTES` keeping
+    :data:`LOG_BACKUPS` old files.
 
     Parameters
     ----------
@@ -533,7 +590,10 @@ def supervisord_config(
         Variables for the app processes on top of supervisord's own environment
         (:func:`app_settings`). The cookie secret is not written here: the app processes inherit
         it from supervisord's environment.
+    watch : list of str, optional
+        The :func:`watch_command` (program ``watch``); none without it.
     """
+    rotation = f"stdout_logfile_maxbytes={LOG_MAX_BYTES}\nstdout_logfile_backups={LOG_BACKUPS}\n"
     app_environment_line = ",".join(
         f'{name}="{_supervisor_value(value)}"' for name, value in environment.items()
     )
@@ -543,7 +603,7 @@ command={_supervisor_value(shlex.join(command))}
 directory={REPO}
 environment={app_environment_line}
 stdout_logfile={run_dir / f"app-{index}.log"}
-redirect_stderr=true
+{rotation}redirect_stderr=true
 autorestart=true
 startsecs=1
 startretries=10
@@ -556,18 +616,32 @@ killasgroup=true
     programs.append(
         f"""[program:nginx]
 command={shlex.join(nginx_command(run_dir))}
-stdout_logfile={run_dir / "nginx-stdout.log"}
-redirect_stderr=true
+stdout_logfile={run_dir / "nginx.log"}
+{rotation}redirect_stderr=true
 autorestart=true
 startsecs=1
 stopwaitsecs=10
 """
     )
+    if watch:
+        programs.append(
+            f"""[program:watch]
+command={_supervisor_value(shlex.join(watch))}
+directory={REPO}
+stdout_logfile={run_dir / "watch.log"}
+{rotation}redirect_stderr=true
+autorestart=true
+startsecs=1
+stopwaitsecs=5
+"""
+        )
     return f"""; Generated by deploy/serve.py; edits are lost on the next start.
 ; Run with: supervisord -n -c {run_dir / "supervisord.conf"}  (STREAMLIT_SERVER_COOKIE_SECRET set)
 [supervisord]
 nodaemon=true
 logfile={run_dir / "supervisord.log"}
+logfile_maxbytes={LOG_MAX_BYTES}
+logfile_backups={LOG_BACKUPS}
 pidfile={run_dir / "supervisord.pid"}
 childlogdir={run_dir}
 
@@ -655,7 +729,12 @@ class Deployment:
         ]
         supervisor_conf = self.run_dir / "supervisord.conf"
         supervisor_conf.write_text(
-            supervisord_config(commands, run_dir=self.run_dir, environment=app_settings())
+            supervisord_config(
+                commands,
+                run_dir=self.run_dir,
+                environment=app_settings(),
+                watch=watch_command(self.app_ports, self.run_dir),
+            )
         )
         return supervisor_conf
 

@@ -18,8 +18,11 @@ MATCHES = ("same peak: c = ηk/ωₙ, so ζ = η/2", "the sidebar's viscous damp
 
 config = ui.current_config()
 m, k, omega, sidebar = config.m, config.k, config.omega, config.oscillator
-st.title("Hysteretic (structural) damping")
-st.latex(r"m\ddot x + k(1 + i\eta)\,x = P_0 e^{i\omega t}")
+ui.page_header(
+    "Hysteretic (structural) damping",
+    page="hysteretic_damping",
+    badges=r"$m\ddot x + k(1 + i\eta)\,x = P_0 e^{i\omega t}$",
+)
 left, right = st.columns([0.35, 0.65], vertical_alignment="bottom")
 eta = left.number_input("loss factor η (–)", 0.0, 10.0, 0.5, step=0.01, format="%g", key="hy_eta")
 match = right.radio("Viscous damping drawn beside it", MATCHES, horizontal=True, key="hy_match")
@@ -33,8 +36,9 @@ try:
 except ValueError as error:
     st.warning(f"No frequency response for these values: {error}.")
     st.stop()
-st.caption(
-    "Same peak: this damper loses as much per cycle at ω = ωₙ as the hysteretic element, so "
+explanation = (  # under the chart, which stands first on one screen
+    "Same height at resonance: this damper loses as much per cycle at ω = ωₙ as the "
+    "hysteretic element, so "
     "both give k|H| = 1/η there (the viscous maximum, 1/(η√(1 − η²/4)), is a little higher and "
     "a little lower in ω). Away from resonance they part: a damper's loss per cycle πcωX² grows "
     "with ω, the hysteretic πηkX² does not, so the hysteretic lag tends to atan η, not 0, as "
@@ -57,13 +61,14 @@ caption = (
     f"the hysteretic k|H| = 1/η = {resonant}, its lag 90°."
 )
 ui.chart(figure, key="hysteretic_chart", caption=caption)
+st.caption(explanation)
 
 st.subheader("At the forcing frequency")
 if omega == 0.0:
     st.info("Set a forcing frequency ω > 0 in the sidebar to see c_eq and the hysteresis loop.")
     st.stop()
 P0 = config.P0 if config.P0 > 0.0 else 1.0
-at_omega = hysteretic.hysteretic_receptance(m=m, k=k, eta=eta, omega=omega)
+at_omega = complex(hysteretic.hysteretic_receptance(m=m, k=k, eta=eta, omega=omega))
 c_eq = float(hysteretic.hysteretic_equivalent_damping(k=k, eta=eta, omega=omega))
 columns = st.columns(4)
 columns[0].metric("c_eq = ηk/ω", f"{c_eq:.4g} N·s/m")
@@ -80,7 +85,7 @@ try:
             label,
             hysteretic.damping_loop(
                 k=k,
-                amplitude=P0 * abs(frequency_response(viscous, omega)),
+                amplitude=P0 * abs(complex(frequency_response(viscous, omega))),
                 omega=omega,
                 c=viscous.c,
             ),

@@ -68,9 +68,7 @@ def open_animation(page, url: str) -> None:
         "data-test-script-state", "notRunning", timeout=60_000
     )
     page.wait_for_selector(".sdof-lane", state="attached", timeout=60_000)
-    page.wait_for_function(
-        f"document.querySelector('{MASS}')", polling=10, timeout=60_000
-    )
+    page.wait_for_function(f"document.querySelector('{MASS}')", polling=10, timeout=60_000)
     page.locator(PLOT).first.scroll_into_view_if_needed()
 
 

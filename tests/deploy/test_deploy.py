@@ -14,6 +14,7 @@ import gzip
 import http.client
 import itertools
 import json
+import math
 import os
 import re
 import shlex
@@ -101,7 +102,11 @@ def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
         max_upload_mb=20,
     )
     # all that is not a frontend file (/_stcore/stream, uploads, media) goes to the one upstream
-    assert set(re.findall(r"proxy_pass (\S+);", text)) == {"http://sdofweb_apps"}
+    # (and the readiness probe, to any of them)
+    assert set(re.findall(r"proxy_pass (\S+);", text)) == {
+        "http://sdofweb_apps",
+        "http://sdofweb_apps/_stcore/health",
+    }
     assert "hash $sdofweb_route consistent;" in text
     assert "server 127.0.0.1:9001" in text and "server 127.0.0.1:9002" in text
     assert "proxy_set_header Upgrade $http_upgrade;" in text
@@ -276,6 +281,11 @@ def probe_foreign_origin(command: list[str], extra_env: dict[str, str]) -> dict[
             time.sleep(0.1)
         visitor.join(60)
         outcome["worst_health_s"] = worst
+        try:
+            with urllib.request.urlopen(f"{url}/_stcore/metrics", timeout=10) as reply:
+                outcome["metrics"] = reply.status
+        except urllib.error.HTTPError as refused:
+            outcome["metrics"] = refused.code
     finally:
         serve.stop_processes(app)
         resolver.close()
@@ -283,23 +293,15 @@ def probe_foreign_origin(command: list[str], extra_env: dict[str, str]) -> dict[
     return outcome
 
 
-def _probe_in(namespace: str, command: list[str], extra_env: dict[str, str]) -> dict:
+def _in_namespace(namespace: str, function: str, *args: object) -> dict:
+    """Run this module's ``function(*args)`` in the network namespace; what it returned."""
     code = (
         f"import json, sys; sys.path.insert(0, {str(Path(__file__).parent)!r}); "
         "import test_deploy; "
-        f"print(json.dumps(test_deploy.probe_foreign_origin(*json.loads(sys.argv[1]))))"
+        f"print(json.dumps(test_deploy.{function}(*json.loads(sys.argv[1]))))"
     )
     run = subprocess.run(
-        [
-            "ip",
-            "netns",
-            "exec",
-            namespace,
-            sys.executable,
-            "-c",
-            code,
-            json.dumps([command, extra_env]),
-        ],
+        ["ip", "netns", "exec", namespace, sys.executable, "-c", code, json.dumps(args)],
         capture_output=True,
         text=True,
         timeout=240,
@@ -322,23 +324,31 @@ def readme_class_command() -> tuple[list[str], dict[str, str]]:
     return [sys.executable, "-m", *words[len(prefixes) :]], env
 
 
-@pytest.mark.parametrize("launch", ["the-readme-class-command", "a-deployment-app-process"])
+@pytest.mark.parametrize(
+    "launch", ["the-plain-command", "the-readme-class-command", "a-deployment-app-process"]
+)
 def test_a_foreign_origin_makes_the_server_look_nothing_up(namespace_without_dns, launch):
     """Streamlit's origin check (server_util.is_url_from_allowed_origins) falls through to
     net_util.get_internal_ip (a UDP connect to 8.8.8.8) and get_external_ip (an HTTP request to
     an IP-echo host, whose DNS lookup no timeout bounds) on the event loop that serves every
-    session; on 0.0.0.0 the start-up banner does the same. Nothing may leave the machine."""
+    session; on 0.0.0.0 the start-up banner does the same. Nothing may leave the machine, and
+    no visitor reads the process's metrics. The plain ``streamlit run app.py`` has no variable
+    and no flag but the port (the issue: 20 s frozen, metrics served)."""
     port = serve.free_port()
-    if launch == "the-readme-class-command":
+    if launch == "the-plain-command":
+        command = [sys.executable, "-m", "streamlit", "run", "app.py", "--server.port", str(port)]
+        env = {name: "" for name in ("HTTP_PROXY", "HTTPS_PROXY", "http_proxy", "https_proxy")}
+    elif launch == "the-readme-class-command":
         command, env = readme_class_command()
         command += ["--server.port", str(port)]
     else:
         flags = serve.streamlit_flags(serve.load_config())
         command, env = serve.app_command(port, flags=flags), serve.app_environment("secret")
-    seen = _probe_in(namespace_without_dns, command, env)
+    seen = _in_namespace(namespace_without_dns, "probe_foreign_origin", command, env)
     assert seen["foreign"].startswith("refused"), seen
     assert seen["dns_queries"] == 0, seen
     assert seen["startup_s"] < 10 and seen["worst_health_s"] < 1.0, seen
+    assert seen["metrics"] == 404, seen
 
 
 # -- K=2 behind nginx -------------------------------------------------------------------------
@@ -374,6 +384,28 @@ def test_generated_nginx_config_is_valid(deployment):
         timeout=30,
     )
     assert check.returncode == 0, check.stderr
+
+
+def test_every_log_is_rotated(tmp_path):
+    """nginx wrote its access log to a file of its own, never rotated, in the run folder that
+    also buffered the uploads. Every log now goes through supervisord, which rotates it."""
+    import configparser
+
+    run = serve.Deployment(processes=2, port=serve.free_port(), run_dir=tmp_path / "run")
+    run.static_dir = tmp_path / "static"
+    conf = configparser.RawConfigParser()
+    conf.read(run.configure())
+    programs = [section for section in conf.sections() if section.startswith("program:")]
+    assert sorted(programs) == ["program:app-0", "program:app-1", "program:nginx", "program:watch"]
+    for section in programs:
+        assert int(conf[section]["stdout_logfile_maxbytes"]) <= 10 * 1024 * 1024, section
+        assert int(conf[section]["stdout_logfile_backups"]) >= 1, section
+        assert conf[section]["redirect_stderr"] == "true", section  # nothing unrotated
+    assert int(conf["supervisord"]["logfile_maxbytes"]) <= 10 * 1024 * 1024
+    nginx_conf = (run.run_dir / "nginx.conf").read_text()
+    logs = re.findall(r"^\s*(access_log|error_log)\s+(\S+)", nginx_conf, re.MULTILINE)
+    assert sorted(logs) == [("access_log", "/dev/stdout"), ("error_log", "stderr")]
+    assert serve.nginx_command(run.run_dir)[-2:] == ["-e", "stderr"]
 
 
 def test_app_processes_run_with_the_malloc_settings(deployment):
@@ -528,9 +560,85 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
     assert victim_pid not in deployment.app_pids()
 
 
+def hung_process_outcome() -> dict[str, object]:
+    """Run inside the namespace: K = 2 behind nginx, one session on each process, then SIGSTOP
+    the first process and six newcomers arrive. Returns the times seen (s after the stop)."""
+    run = serve.Deployment(
+        processes=2,
+        port=serve.free_port(),
+        expose_upstream=True,
+        run_dir=Path(tempfile.mkdtemp(prefix="sdofweb-test-hung-")),
+    )
+
+    async def scenario():  # once started: the addresses are set below
+
+        sessions = await _sessions_on_both(run.url, per_process=1)
+        victim, survivor = sessions[victim_address][0], sessions[survivor_address][0]
+        victim_pid = run.app_pids()[0]
+        os.kill(victim_pid, signal.SIGSTOP)
+        stopped = time.monotonic()
+        try:
+
+            async def newcomer() -> float:
+                session = StreamlitSession(run.url, timeout_s=20)
+                await session.open()
+                assert (await session.rerun()).ok
+                await session.close()
+                return time.monotonic() - stopped
+
+            newcomers = [asyncio.create_task(newcomer()) for _ in range(6)]
+            assert await victim.wait_closed(5), "the hung process's websocket stayed open"
+            await victim.open(load_page=False)  # the frontend reconnects by itself
+            moved_s = time.monotonic() - stopped
+            assert victim.upgrade_headers[UPSTREAM].split(", ")[-1] == survivor_address
+            await victim.reload()
+            assert (await victim.rerun()).ok
+            working_s = time.monotonic() - stopped
+            assert survivor.connected and (await survivor.set_slider("x0", 0.25)).ok
+            served_s = await asyncio.gather(*newcomers)
+        finally:
+            with contextlib.suppress(ProcessLookupError):  # if it was never killed
+                os.kill(victim_pid, signal.SIGCONT)
+        await victim.close()
+        await survivor.close()
+        return victim_pid, moved_s, working_s, served_s
+
+    try:
+        run.start()
+        victim_address, survivor_address = (f"127.0.0.1:{port}" for port in run.app_ports)
+        victim_pid, moved_s, working_s, served_s = _run(scenario())
+        serve.wait_healthy(f"http://{victim_address}", run.supervisor, timeout_s=30)
+        return {
+            "moved_s": moved_s,
+            "working_s": working_s,
+            "newcomers_s": served_s,
+            "restarted": victim_pid not in run.app_pids(),
+            "watch_log": (run.run_dir / "watch.log").read_text(),
+        }
+    finally:
+        run.stop()
+        shutil.rmtree(run.run_dir, ignore_errors=True)
+
+
+def test_a_hung_process_is_routed_around_within_5_s_and_restarted(namespace_without_dns):
+    """A process that stops (SIGSTOP) still accepts connections on its port and stays RUNNING
+    for supervisord: before deploy/watch.py its students waited forever, and new visitors
+    hashed to it got no page. Now its student is on the other process within 5 s, new
+    visitors are served meanwhile, and the process is running again with a new pid. In a
+    network with loopback only, as a classroom's server may be."""
+    if not HAVE_NGINX:
+        pytest.skip("nginx not found: apt-get install -y nginx")
+    seen = _in_namespace(namespace_without_dns, "hung_process_outcome")
+    print(seen)
+    assert seen["moved_s"] < 5.0, seen
+    assert max(seen["newcomers_s"]) < 8.0, seen  # each a page, a websocket and a first rerun
+    assert seen["restarted"], seen
+    assert "app-0" in seen["watch_log"] and "stalled" in seen["watch_log"], seen
+
+
 def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
     pids = deployment.pids()
-    assert sorted(pids) == ["app-0", "app-1", "nginx"]
+    assert sorted(pids) == ["app-0", "app-1", "nginx", "watch"]
     for pid in pids.values():  # each a child of supervisord, which serve.py started
         stat = Path(f"/proc/{pid}/stat").read_text()
         assert int(stat.rsplit(")", 1)[1].split()[1]) == deployment.supervisor.pid
@@ -540,6 +648,100 @@ def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
         time.sleep(0.2)
     assert deployment.pids()["nginx"] not in (0, pids["nginx"])
     serve.wait_healthy(deployment.url, deployment.supervisor, timeout_s=30)
+
+
+@pytest.fixture
+def full_folder():
+    """A folder on a small tmpfs of its own, for a run folder that fills up."""
+    if os.geteuid() != 0:
+        pytest.skip("mounting a tmpfs needs root")
+    folder = Path(tempfile.mkdtemp(prefix="sdofweb-test-full-"))
+    mounted = subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "size=32m,mode=0755", "tmpfs", str(folder)],
+        capture_output=True,
+        text=True,
+    )
+    if mounted.returncode != 0:
+        pytest.skip(f"no tmpfs here: {mounted.stderr.strip()}")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", "-l", str(folder)], check=False)
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _fill(folder: Path) -> int:
+    """Write zeros into ``folder`` until the disk is full; the bytes written."""
+    written = 0
+    with (folder / "filler").open("wb", buffering=0) as filler:
+        with contextlib.suppress(OSError):
+            while True:
+                written += filler.write(b"\0" * 65536)
+    return written
+
+
+def _upload(url: str, session: StreamlitSession, name: str, data: bytes) -> int:
+    """PUT one file as the page's uploader does (multipart, XSRF token); the answer's status."""
+    boundary = "sdofwebboundary"
+    body = (
+        (
+            f'--{boundary}\r\nContent-Disposition: form-data; name="file"; filename="{name}"\r\n'
+            "Content-Type: text/csv\r\n\r\n"
+        ).encode()
+        + data
+        + f"\r\n--{boundary}--\r\n".encode()
+    )
+    request = urllib.request.Request(
+        f"{url}/_stcore/upload_file/{session.session_id}/{name}",
+        data=body,
+        method="PUT",
+        headers={
+            "Cookie": session.cookie_header,
+            "X-Xsrftoken": session._cookie("_streamlit_xsrf"),
+            "Content-Type": f"multipart/form-data; boundary={boundary}",
+            "Origin": url,
+        },
+    )
+    try:
+        with urllib.request.urlopen(request, timeout=30) as reply:
+            return reply.status
+    except urllib.error.HTTPError as failed:
+        return failed.code
+
+
+def test_a_full_run_folder_still_takes_a_students_upload(full_folder, monkeypatch):
+    """nginx kept an upload's body in a file of the run folder, and Starlette each file over
+    1 MB in a temporary file (TMPDIR, the same disk in the image): on a full disk every upload
+    failed with 500, which the page shows as "Error: AxiosError: Request failed with status
+    code 500". Uploads now stay in memory: the student's record arrives."""
+    monkeypatch.setenv("TMPDIR", str(full_folder))
+    static = Path(tempfile.mkdtemp(prefix="sdofweb-test-static-"))
+    run = serve.Deployment(
+        processes=1, port=serve.free_port(), run_dir=full_folder / "run", static_dir=static
+    )
+    record = b"t,x\n" + b"".join(
+        f"{i * 1e-3:.3f},{math.sin(i / 50):.6f}\n".encode() for i in range(150_000)
+    )
+    assert len(record) > 2_000_000  # over every in-memory buffer the defaults had
+    try:
+        run.start()
+
+        async def scenario() -> list[int]:
+            session = StreamlitSession(run.url, timeout_s=20)
+            await session.open()
+            assert (await session.rerun()).ok
+            statuses = [await asyncio.to_thread(_upload, run.url, session, "before.csv", record)]
+            assert _fill(full_folder) > 0
+            statuses.append(await asyncio.to_thread(_upload, run.url, session, "full.csv", record))
+            assert (await session.rerun()).ok  # the page still works
+            await session.close()
+            return statuses
+
+        statuses = _run(scenario())
+    finally:
+        run.stop()
+        shutil.rmtree(static, ignore_errors=True)
+    assert statuses == [204, 204], statuses
 
 
 # -- what a fresh student downloads --------------------------------------------------------------
@@ -629,11 +831,11 @@ def test_a_fresh_student_downloads_at_most_3_mb_and_nothing_when_coming_back(dep
 # -- addresses that are not pages, and headers ----------------------------------------------------
 
 
-def _status(url: str, path: str) -> tuple[int, dict[str, str], str]:
+def _status(url: str, path: str, **headers: str) -> tuple[int, dict[str, str], str]:
     """GET ``path`` exactly as written (no normalisation of dot segments or escapes)."""
     connection = http.client.HTTPConnection(url.removeprefix("http://"), timeout=10)
     try:
-        connection.request("GET", path)
+        connection.request("GET", path, headers=headers)
         reply = connection.getresponse()
         headers = {name.lower(): value for name, value in reply.getheaders()}
         return reply.status, headers, reply.read().decode(errors="replace")
@@ -671,8 +873,8 @@ def test_metrics_and_the_agent_api_are_not_public(deployment):
         status, headers, _ = _status(deployment.url, path)
         assert status == 404, path
         assert UPSTREAM not in headers, path  # no app was asked
-    port = deployment.app_ports[0]  # an operator on the machine still reads them directly
-    assert _status(f"http://127.0.0.1:{port}", "/_stcore/metrics")[0] == 200
+    port = deployment.app_ports[0]  # nor from the process itself (app.py's gate)
+    assert _status(f"http://127.0.0.1:{port}", "/_stcore/metrics")[0] == 404
 
 
 SECURITY_HEADERS = ("content-security-policy", "x-frame-options", "x-content-type-options")
@@ -769,13 +971,22 @@ def manifests() -> list[dict]:
 def test_the_kubernetes_manifests_are_valid_for_their_schemas(manifests, version):
     kubernetes_validate = pytest.importorskip("kubernetes_validate")
     kinds = [document["kind"] for document in manifests]
-    assert kinds == ["Deployment", "Service", "Ingress", "PodDisruptionBudget"]
+    for kind in ("Deployment", "Service", "Ingress", "PodDisruptionBudget"):
+        assert kind in kinds
+    assert "HorizontalPodAutoscaler" in kinds
     for document in manifests:  # strict: an unknown or misspelt field is an error
         kubernetes_validate.validate(document, version, strict=True)
 
 
+def _sdofweb(manifests: list[dict], kind: str) -> dict:
+    (document,) = [d for d in manifests if d["kind"] == kind and d["metadata"]["name"] == "sdofweb"]
+    return document
+
+
 def test_kubernetes_keeps_a_browser_on_one_pod_by_cookie(manifests):
-    deployment, service, ingress, budget = manifests
+    deployment, service, ingress = (
+        _sdofweb(manifests, kind) for kind in ("Deployment", "Service", "Ingress")
+    )
     notes = ingress["metadata"]["annotations"]
     assert notes["nginx.ingress.kubernetes.io/affinity"] == "cookie"  # not the client address
     assert notes["nginx.ingress.kubernetes.io/session-cookie-name"] != serve.ROUTE_COOKIE
@@ -789,8 +1000,111 @@ def test_kubernetes_keeps_a_browser_on_one_pod_by_cookie(manifests):
     assert container["args"][:2] == ["python", "deploy/serve.py"]
     assert int(container["resources"]["requests"]["cpu"]) == options.processes  # one per core
     assert container["ports"][0]["containerPort"] == options.port
-    assert container["readinessProbe"]["httpGet"]["path"] == "/_stcore/health"
     mount = container["volumeMounts"][0]["mountPath"]
     assert options.cookie_secret_file.parent == Path(mount)  # one secret for every pod
     assert pod["volumes"][0]["secret"]["secretName"] == "sdofweb-cookie-secret"
-    assert budget["spec"]["minAvailable"] < deployment["spec"]["replicas"]
+    # a browser whose pod was replaced is given another pod and a new cookie
+    assert notes["nginx.ingress.kubernetes.io/session-cookie-change-on-failure"] == "true"
+
+
+def test_kubernetes_scales_on_cpu_spreads_pods_and_lets_a_drain_proceed(manifests):
+    """Before: a fixed 3 replicas, nothing keeping pods on different nodes, minAvailable 2."""
+    deployment, budget, scaler = (
+        _sdofweb(manifests, kind)
+        for kind in ("Deployment", "PodDisruptionBudget", "HorizontalPodAutoscaler")
+    )
+    assert "replicas" not in deployment["spec"]  # the autoscaler's, not kubectl apply's
+    assert scaler["spec"]["scaleTargetRef"] == {
+        "apiVersion": "apps/v1",
+        "kind": "Deployment",
+        "name": deployment["metadata"]["name"],
+    }
+    (metric,) = scaler["spec"]["metrics"]
+    assert metric["resource"]["name"] == "cpu"
+    assert metric["resource"]["target"]["type"] == "Utilization"
+    assert scaler["spec"]["minReplicas"] >= 2  # one node lost is not the class lost
+    labels = deployment["spec"]["template"]["metadata"]["labels"]
+    spread = deployment["spec"]["template"]["spec"]["topologySpreadConstraints"]
+    assert "kubernetes.io/hostname" in {rule["topologyKey"] for rule in spread}
+    for rule in spread:
+        assert rule["labelSelector"]["matchLabels"].items() <= labels.items()
+        assert rule["maxSkew"] == 1
+    # A drain evicts a pod only while the budget allows one to go, at every replica count.
+    assert budget["spec"]["selector"]["matchLabels"].items() <= labels.items()
+    for replicas in range(scaler["spec"]["minReplicas"], scaler["spec"]["maxReplicas"] + 1):
+        if "minAvailable" in budget["spec"]:
+            allowed = replicas - int(budget["spec"]["minAvailable"])
+        else:
+            allowed = int(budget["spec"]["maxUnavailable"])
+        assert allowed >= 1, replicas
+
+
+_SCALING_SENTENCE = (
+    r"CPU per move (?P<cpu_ms>[\d.]+) ms, a move every (?P<every_s>[\d.]+) s a student: a core"
+    r" busy at most (?P<busy>\d+) % holds (?P<per_core>\d+) students; a pod \((?P<cores>\d+)"
+    r" cores\) holds (?P<per_pod>\d+); a lecture of (?P<lecture>\d+) needs (?P<pods>\d+) pods"
+)
+SCALING = re.compile(_SCALING_SENTENCE.replace(" ", r"\s+"))  # whatever its line breaks
+
+
+def test_the_scaling_arithmetic_of_the_readme_holds_and_the_autoscaler_follows_it(manifests):
+    """deploy/README.md's students per core and pods per lecture, from the CPU per move it
+    measured, and the manifests that carry them out."""
+    readme = (REPO / "deploy" / "README.md").read_text()
+    (line,) = [m.groupdict() for m in SCALING.finditer(readme)]
+    cpu_ms, every_s = float(line["cpu_ms"]), float(line["every_s"])
+    busy, per_core, cores = int(line["busy"]), int(line["per_core"]), int(line["cores"])
+    per_pod, lecture, pods = int(line["per_pod"]), int(line["lecture"]), int(line["pods"])
+    # a student asks cpu_ms of CPU every every_s s; a core gives busy % of its 1000 ms a second
+    assert per_core * cpu_ms / every_s <= busy * 10 < (per_core + 1) * cpu_ms / every_s
+    assert per_pod == per_core * cores
+    assert (pods - 1) * per_pod < lecture <= pods * per_pod
+    # the CPU per move is the measured one, not an optimistic one: at least the capacity table's
+    # median of the app processes' own figure
+    measured = [float(x) for x in re.findall(r"\| ([\d.]+) ms \(apps\)", readme)]
+    assert len(measured) >= 3 and cpu_ms >= sorted(measured)[len(measured) // 2]
+    deployment, scaler = (
+        _sdofweb(manifests, kind) for kind in ("Deployment", "HorizontalPodAutoscaler")
+    )
+    (container,) = deployment["spec"]["template"]["spec"]["containers"]
+    assert int(container["resources"]["requests"]["cpu"]) == cores
+    assert serve._parse_args(container["args"][2:]).processes == cores
+    (metric,) = scaler["spec"]["metrics"]
+    assert metric["resource"]["target"]["averageUtilization"] == busy
+    assert scaler["spec"]["minReplicas"] >= 2 and scaler["spec"]["maxReplicas"] >= pods
+
+
+def test_kubernetes_probes_judge_the_pod_not_one_busy_process(manifests, deployment):
+    """The probes went through the pod's nginx to a random process with a 1 s timeout: a busy
+    class failed 11 of 100, a hung process about half, and three in a row restarted the pod.
+    Alive is now nginx's own answer; ready is any process answering within 2 s."""
+    (container,) = _sdofweb(manifests, "Deployment")["spec"]["template"]["spec"]["containers"]
+    live, ready = container["livenessProbe"], container["readinessProbe"]
+    assert live["httpGet"]["path"] == serve.ALIVE_PATH
+    assert ready["httpGet"]["path"] == container["startupProbe"]["httpGet"]["path"]
+    assert ready["httpGet"]["path"] == serve.READY_PATH
+    assert ready["timeoutSeconds"] > 2 * serve.READY_TIMEOUT_S  # both processes tried (K = 2)
+    assert live["periodSeconds"] * live["failureThreshold"] >= 60  # a minute before a restart
+    victim_address = f"127.0.0.1:{deployment.app_ports[0]}"
+    route = next(  # a route cookie that nginx sends to the victim first
+        cookie
+        for cookie in (f"{ROUTE_COOKIE_PREFIX}probe{n}" for n in range(200))
+        if _status(deployment.url, "/_stcore/health", Cookie=cookie)[1][UPSTREAM] == victim_address
+    )
+    victim = deployment.app_pids()[0]
+    os.kill(victim, signal.SIGSTOP)  # the watch kills it after 2 s: probe before that
+    try:
+        answers = []
+        for path in (serve.ALIVE_PATH, serve.READY_PATH):
+            asked = time.monotonic()
+            status, headers, body = _status(deployment.url, path, Cookie=route)
+            answers.append((status, time.monotonic() - asked, body, headers.get(UPSTREAM)))
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(victim, signal.SIGCONT)
+    assert answers[1][3].startswith(victim_address), answers  # asked the hung one first
+    for status, took_s, body, _ in answers:
+        assert status == 200 and body == "ok", answers
+        assert took_s < ready["timeoutSeconds"], answers
+    assert answers[0][1] < 0.5  # nginx alone
+    serve.wait_healthy(f"http://127.0.0.1:{deployment.app_ports[0]}", deployment.supervisor, 30)

@@ -357,7 +357,7 @@ def handles(animation: mech.Animation, forced: bool) -> dict:
     }
 
 
-def animation_figure(animation: mech.Animation, *, height: int = 580) -> go.Figure:
+def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figure:
     """The mechanism moving with x(t), arrows for v and P on the mass, energy bars and x(t).
 
     Plotly frames run in the browser: play at the playback's speed or a quarter of it, pause, go

@@ -18,7 +18,8 @@ from typing import Any, TypeVar
 
 import streamlit as st
 
-from sdofweb import beams, elements, examples, identification
+from sdofweb import beams, elements, examples, identification, lab
+from sdofweb.app import exports
 from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
 from sdofweb.measurement import (
@@ -29,16 +30,20 @@ from sdofweb.measurement import (
     suggested_read_options,
 )
 from sdofweb.oscillator import Oscillator
+from sdofweb.readers import Dataset
 
 __all__ = [
     "SOURCES",
+    "UPLOAD_TYPES",
     "Source",
     "T",
     "attempt",
     "beam_entries",
+    "column_choice",
     "fingerprint",
     "markdown_text",
     "mode_table",
+    "proposed_channel",
     "read_controls",
     "receptance_entries",
     "record_source",
@@ -51,6 +56,21 @@ __all__ = [
 ]
 
 T = TypeVar("T")
+
+#: The file names the uploader takes (the format is then found from the contents).
+UPLOAD_TYPES = (
+    "csv",
+    "txt",
+    "tsv",
+    "dat",
+    "zip",
+    "lvm",
+    "cmbl",
+    "mat",
+    "wav",
+    "xlsx",
+    "xls",
+)
 
 #: Where the record comes from, by the value of the ``source`` widget.
 SOURCES = {"example": "Try an example", "upload": "Upload a file", "paste": "Paste columns"}
@@ -75,11 +95,14 @@ class Source:
         Changes when another file or example is chosen (not when pasted text is edited).
     example : Example or None
         The shipped example, with its true parameters, when one is chosen.
+    name : str or None
+        The uploaded file's name (a MATLAB v4 file is known by it alone), else None.
     """
 
     data: bytes | str
     identity: str
     example: Example | None
+    name: str | None = None
 
 
 def markdown_text(text: str) -> str:
@@ -220,8 +243,9 @@ def record_source() -> Source | None:
         return Source(example.data, f"example:{example.name}", example)
     if choice == "upload":
         upload = st.file_uploader(
-            f"CSV or text file of time and one measured quantity (at most {MAX_BYTES / 1e6:g} MB)",
-            type=["csv", "txt"],
+            "A record: CSV or text, a phyphox zip, PASCO, Vernier (.cmbl), CASSY, LabVIEW (.lvm), "
+            f"Tracker, MATLAB (.mat), WAV or Excel (at most {MAX_BYTES / 1e6:g} MB)",
+            type=list(UPLOAD_TYPES),
             key="upload",
         )
         st.caption(
@@ -240,10 +264,11 @@ def record_source() -> Source | None:
             return None
         if upload is None:
             st.info(
-                "Choose a file: comma, semicolon, tab or space separated, with or without a header."
+                "Choose a file as your app exports it: comma, semicolon, tab or space separated "
+                "text, with or without a header, or one of the formats above."
             )
             return None
-        return Source(upload.getvalue(), f"upload:{upload.file_id}", None)
+        return Source(upload.getvalue(), f"upload:{upload.file_id}", None, upload.name)
     text = st.text_area(
         "Paste columns (from a spreadsheet or a text file)",
         key="paste",
@@ -301,6 +326,70 @@ def read_controls(layout: TableLayout, source: Source) -> dict[str, Any]:
     return chosen
 
 
+def proposed_channel(dataset: Dataset, source: Source) -> tuple[int, tuple[str, ...]]:
+    """The channel to start from and what was said in choosing it.
+
+    An example's own column when it names one; else :func:`sdofweb.lab.choose_channel`'s.
+
+    Parameters
+    ----------
+    dataset : Dataset
+        The file as read.
+    source : Source
+        The record; an example's ``read_options["value_column"]`` is its column.
+
+    Returns
+    -------
+    index : int
+        Into ``dataset.channels``.
+    remarks : tuple of str
+        One line each: why this channel, other channels at other frequencies.
+
+    Raises
+    ------
+    ValueError
+        When no channel holds a free decay, with what is wrong with the first.
+    """
+    if source.example is not None:
+        wanted = source.example.read_options.get("value_column")
+        if isinstance(wanted, str) and wanted in dataset.names:
+            return dataset.names.index(wanted), ()
+    index, warnings = lab.choose_channel(dataset)
+    reason = f"Proposed: {dataset.names[index]}, the column with the strongest free decay."
+    return index, (reason, *warnings)
+
+
+def column_choice(dataset: Dataset, source: Source, proposal: tuple[int, tuple[str, ...]]) -> int:
+    """The measured-column picker, set to the proposed channel whenever the record changes.
+
+    Parameters
+    ----------
+    dataset : Dataset
+        The file as read: its channels' names are the choices.
+    source : Source
+        The record; its ``identity`` says when to reset the choice.
+    proposal : tuple
+        :func:`proposed_channel`'s index and remarks, shown under the picker.
+
+    Returns
+    -------
+    int
+        The chosen channel's index.
+    """
+    names = dataset.names
+    index, remarks = proposal
+    reset_on_change("column", (source.identity, names), {"column": index})
+    chosen = st.selectbox(
+        "Measured column", range(len(names)), format_func=names.__getitem__, key="column"
+    )
+    for remark in remarks:
+        if remark.startswith("Proposed:"):
+            st.caption(markdown_text(remark))
+        else:
+            st.warning(markdown_text(remark), icon=":material/warning:")
+    return chosen
+
+
 def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
     """The mass entry (known m, or the added-mass method) and the oscillator it gives with the fit.
 
@@ -311,8 +400,9 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
     fit : DecayFit
         The identified free decay: ζ, ωn in rad/s and fn in Hz (f₁ when none is typed).
     source : Source
-        The record; an example's true m in kg is the known mass's default (else 1 kg), reset
-        when another record is chosen.
+        The record; an example's true m in kg is the known mass's default, else the m of the
+        header block of a CSV the app saved (:func:`sdofweb.app.exports.header_values`), else
+        1 kg; reset when another record is chosen.
 
     Returns
     -------
@@ -321,7 +411,11 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
         N/m and c in N·s/m follow. A ValueError is shown as a warning and stops the page.
     """
     example = source.example
-    reset_on_change("mass", source.identity, {"known_m": example.truth["m"] if example else 1.0})
+    header_mass = exports.header_values(source.data).get("m") if example is None else None
+    if header_mass is not None and header_mass < 1e-6:  # below the entry's smallest mass
+        header_mass = None
+    known = example.truth["m"] if example else header_mass or 1.0
+    reset_on_change("mass", source.identity, {"known_m": known})
     method = st.radio(
         "Mass from",
         ["known", "added"],
@@ -331,6 +425,8 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
     )
     if method == "known":
         m = st.number_input("Mass m (kg)", min_value=1e-6, format="%g", key="known_m")
+        if header_mass is not None:
+            st.caption(f"m = {header_mass:.6g} kg to begin with: the file's header block says so.")
         return attempt(lambda: identification.oscillator_from_mass(m, fit.omega_n, fit.zeta))
     f1_column, f2_column, mass_column = st.columns(3)
     f1 = f1_column.number_input(
