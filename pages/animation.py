@@ -44,7 +44,7 @@ with st.container(horizontal=True, vertical_alignment="center", gap="small"):
             key="mystery",
         )
         reveal = st.toggle("Reveal the hidden value", key="reveal", disabled=number is None)
-    apparatus.apparatus(config.x0)
+    narrow = apparatus.apparatus(config.x0)
 
 g = inquiry.BODIES[body or "Earth"] if hung else None
 mystery = None if number is None else inquiry.mystery(number)
@@ -67,7 +67,7 @@ for index, (osc, column) in enumerate(zip(systems, columns, strict=True)):
         if compare:
             st.markdown(f"**ζ = {osc.zeta:.3g}**")
         ui.chart(
-            charts_animation.animation_figure(animation),
+            charts_animation.animation_figure(animation, narrow=narrow and not compare),
             key=key,
             caption=captions.animation(animation, None if mystery else osc.omega_n),
             on_select=ui.clicked_start(key),

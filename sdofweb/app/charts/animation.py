@@ -49,7 +49,13 @@ MARGIN_TOP, MARGIN_BOTTOM = 24, 160
 _BUTTONS_BELOW, _SLIDER_BELOW = 56, 98  # px from the plots' bottom to the buttons and the slider
 #: Side margins in px: x(t)'s tick labels and title on the left, the energy axis's on the right,
 #: both outside the plots (inside, they sat on the curve and under the E₀ line).
-MARGIN_LEFT, MARGIN_RIGHT = 46, 66
+MARGIN_LEFT, MARGIN_RIGHT = 60, 66
+#: A chart narrower than this (px, a phone) is drawn narrow (``animation_figure(narrow=True)``):
+#: this tall, with these side margins, the mechanism in the top 44 % of the plot area and x(t) and
+#: the energy bars in the bottom 44 %. The mechanism's height follows its width (a drawing unit
+#: is as long across as along), so on a phone it is short; the shorter figure lets it fill the
+#: width with little blank below, and the play buttons fit in 360 px.
+NARROW_BELOW, NARROW_HEIGHT, NARROW_MARGINS = 600, 460, (56, 56)
 _DECIMALS = 4  # drawing units to 1e-4 of the scale: far below a pixel
 _INK = COLOURS["family"]
 DIMENSION_ACROSS = -2.1  # hung: the static deflection's dimension line, left of the ruler
@@ -354,10 +360,13 @@ def handles(animation: mech.Animation, forced: bool) -> dict:
         "count": plan.count,
         "decimals": _time_decimals(plan.step),
         "x0": float(animation.keyframes.x[0]),
+        "narrow_below": NARROW_BELOW,
     }
 
 
-def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figure:
+def animation_figure(
+    animation: mech.Animation, *, height: int = 560, narrow: bool = False
+) -> go.Figure:
     """The mechanism moving with x(t), arrows for v and P on the mass, energy bars and x(t).
 
     Plotly frames run in the browser: play at the playback's speed or a quarter of it, pause, go
@@ -370,6 +379,9 @@ def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figu
         From :func:`sdofweb.app.mechanism.animate`.
     height : int
         Figure height in px.
+    narrow : bool
+        Drawn for a chart narrower than :data:`NARROW_BELOW` px (a phone): lying down, the
+        figure is :data:`NARROW_HEIGHT` px tall instead, the mechanism filling the width.
 
     Returns
     -------
@@ -652,4 +664,11 @@ def animation_figure(animation: mech.Animation, *, height: int = 560) -> go.Figu
         meta={"apparatus": handles(animation, forced)},
     )
     layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=MARGIN_LEFT, r=MARGIN_RIGHT)
+    if narrow and not posture.hung:
+        layout["height"] = NARROW_HEIGHT
+        layout["margin"].update(l=NARROW_MARGINS[0], r=NARROW_MARGINS[1])
+        layout["yaxis"]["domain"] = [0.56, 1.0]
+        layout["xaxis2"]["domain"], layout["yaxis2"]["domain"] = [0.0, 0.66], [0.0, 0.44]
+        layout["xaxis3"]["domain"], layout["yaxis3"]["domain"] = [0.76, 1.0], [0.0, 0.44]
+        layout["updatemenus"][0]["x"] = -0.1  # the buttons start under the x(t) axis's labels
     return base.figure(traces, layout, frames)

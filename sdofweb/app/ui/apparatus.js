@@ -3,9 +3,11 @@
 // every number of the drawing comes from the figure's layout.meta.apparatus
 // (sdofweb.app.charts.animation.handles), every number of the control from the data sent.
 export default function (component) {
-  const { data, setTriggerValue, parentElement } = component;
+  const { data, setStateValue, setTriggerValue, parentElement } = component;
   const PLOT = "[data-testid=stPlotlyChart] .js-plotly-plot";
   const shared = (window.sdofwebApparatus ||= { played: null });
+  // One apparatus at a time: a new render replaces the last one's panel, overlays and timers.
+  if (shared.stop) shared.stop();
   const control = data.control; // {min, max, step, decimals}: the sidebar's x0 slider
   const attached = new Map(); // graph div -> {overlay, cleanup}
   const STILL = { mode: "immediate", frame: { duration: 0, redraw: false }, transition: { duration: 0 } };
@@ -280,6 +282,17 @@ export default function (component) {
       }
     });
     present.forEach((gd) => attached.has(gd) || attach(gd));
+    // A phone: tell the page once the chart's width is known, so that it draws the narrow
+    // layout (a relayout here would be undone by the chart's own redraw).
+    if (present.length) {
+      const app = apparatusOf(present[0]);
+      const width = present[0].clientWidth;
+      const narrow = width > 0 && width < app.narrow_below;
+      if (width > 0 && narrow !== Boolean(data.narrow) && shared.sentNarrow !== narrow) {
+        shared.sentNarrow = narrow;
+        setStateValue("narrow", narrow);
+      }
+    }
     // Released or clicked: play from the new start as soon as every chart shows it.
     if (data.play && shared.played !== data.play && present.length) {
       const ready = present.every((gd) => Math.abs(apparatusOf(gd).x0 - data.x0) < 1e-9);
@@ -295,10 +308,14 @@ export default function (component) {
   const scanner = setInterval(scan, 100);
   scan();
   requestAnimationFrame(tick);
-  return () => {
+  const stop = () => {
+    if (stopped) return;
     stopped = true;
     clearInterval(scanner);
     attached.forEach((entry) => entry.cleanup());
     panel.remove();
+    if (shared.stop === stop) shared.stop = null;
   };
+  shared.stop = stop;
+  return stop;
 }

@@ -126,7 +126,7 @@ def start(x0: float, **more: float) -> None:
     st.session_state[keys.AUTOPLAY] = time.time_ns()
 
 
-def apparatus(x0: float, key: str = "apparatus") -> None:
+def apparatus(x0: float, key: str = "apparatus") -> bool:
     """Draw the stopwatch's controls here and give the page's animation charts their handles.
 
     Parameters
@@ -136,17 +136,30 @@ def apparatus(x0: float, key: str = "apparatus") -> None:
         follows a drag or a ruler click).
     key : str
         The component's key.
+
+    Returns
+    -------
+    bool
+        Whether the charts are narrower than
+        :data:`sdofweb.app.charts.animation.NARROW_BELOW` px (a phone), as the script measured
+        them; False until it has.
     """
     play = st.session_state.pop(keys.AUTOPLAY, None)
+    state = st.session_state.get(key) or {}
+    narrow = state.get("narrow") is True
     _mount(
         key=key,
         data={
             "control": control_data(parameters.QUANTITIES["x0"]),
             "play": play,
             "x0": x0,
+            "narrow": narrow,
         },
+        default={"narrow": False},
         on_released_change=lambda: released(key),
+        on_narrow_change=lambda: None,
     )
+    return narrow
 
 
 def clicked_start(key: str):
