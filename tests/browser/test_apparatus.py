@@ -220,3 +220,49 @@ def test_two_systems_play_together_each_with_its_energy_bars(page, app_url):
     page.wait_for_timeout(1500)
     clocks = [float(t.removeprefix("t = ").removesuffix(" s")) for t in page.evaluate(CLOCKS_JS)]
     assert clocks[0] > 0.0 and clocks[1] == pytest.approx(clocks[0], abs=0.15), clocks
+
+
+def test_on_a_phone_the_chart_reads_clearly(phone_page, app_url, artifacts_dir):
+    page = phone_page
+    open_animation(page, f"{app_url}/animation")
+    page.wait_for_function(
+        f"document.querySelector('{PLOT}').layout.height === 460", timeout=60_000
+    )
+    page.wait_for_timeout(500)
+    page.screenshot(path=artifacts_dir / "phone-animation-apparatus.png", full_page=True)
+    found = page.evaluate(
+        f"""() => {{
+            const gd = document.querySelector('{PLOT}');
+            const box = e => {{ const b = e.getBoundingClientRect();
+                return {{l: b.left, t: b.top, r: b.right, b: b.bottom}}; }};
+            const texts = s => [...gd.querySelectorAll(s)]
+                .map(e => ({{...box(e), text: e.textContent}}));
+            return {{
+                curve: box(gd.querySelector('.x2y2 .nsewdrag, .xy2 .nsewdrag') ||
+                           gd.querySelector('g.x2y2 rect, g.xy2 rect')),
+                yticks: texts('g.y2tick text'),
+                bars: texts('g.x3tick text'),
+                energy: texts('g.y3tick text'),
+                notes: texts('g.annotation-text-g text, g.annotation text'),
+                ruler: texts('g.annotation text').filter(t => t.text === '0.5'),
+                chart: box(gd),
+            }};
+        }}"""
+    )
+    # x(t)'s tick labels sit left of its plot, not on the curve.
+    assert found["yticks"] and all(t["r"] <= found["curve"]["l"] + 1 for t in found["yticks"])
+    # Every energy bar is labelled.
+    assert [t["text"] for t in found["bars"]] == ["½mv²", "½kx²", "∫cv²dt", "∫Pv dt"]
+    # E₀ clear of the energy axis's tick labels.
+    (e0,) = [t for t in found["notes"] if t["text"] == "E₀"]
+    for tick in found["energy"]:
+        assert (
+            e0["r"] <= tick["l"]
+            or e0["l"] >= tick["r"]
+            or e0["b"] <= tick["t"]
+            or e0["t"] >= tick["b"]
+        )
+    # The mechanism, then x(t) close below it: no blank strip of a quarter of the screen.
+    ruler_bottom = max(t["b"] for t in found["ruler"])
+    assert found["curve"]["t"] - ruler_bottom <= 90, (ruler_bottom, found["curve"])
+    assert found["chart"]["r"] <= 390
