@@ -47,17 +47,24 @@ export default function (component) {
   };
   const reading = () =>
     watch.elapsed + (watch.running ? Math.max(0, watchedTime() - watch.since) : 0);
+  // Written only when it changes: a write on every frame costs the animation its frame rate.
+  const shownText = (element, text) => { if (element.textContent !== text) element.textContent = text; };
   function showWatch() {
-    face.textContent = `${reading().toFixed(2)} s`;
-    startButton.textContent = watch.running ? "Stop" : "Start";
-    panel.dataset.seconds = reading().toFixed(4);
-    panel.dataset.running = watch.running ? "true" : "false";
+    const seconds = reading();
+    shownText(face, `${seconds.toFixed(2)} s`);
+    shownText(startButton, watch.running ? "Stop" : "Start");
+    panel.dataset.seconds = seconds.toFixed(4);
+  }
+  function run() {
+    if (stopped) return;
+    showWatch();
+    if (watch.running) requestAnimationFrame(run);
   }
   startButton.addEventListener("click", () => {
     if (watch.running) watch.elapsed += Math.max(0, watchedTime() - watch.since);
     else watch.since = watchedTime();
     watch.running = !watch.running;
-    showWatch();
+    run();
   });
   panel.querySelector(".sdof-reset").addEventListener("click", () => {
     watch.running = false;
@@ -70,12 +77,6 @@ export default function (component) {
     shared.lineOn = lineSwitch.checked;
     attached.forEach(({ overlay }) => overlay.line.classList.toggle("sdof-hidden", !lineSwitch.checked));
   });
-  function tick() {
-    if (stopped) return;
-    showWatch();
-    attached.forEach((entry, gd) => entry.place());
-    requestAnimationFrame(tick);
-  }
 
   // ---- Plot coordinates <-> pixels of the mechanism's axes, relative to the graph div.
   function axes(gd, app) {
@@ -256,6 +257,8 @@ export default function (component) {
     const onSlider = (event) => {
       if (event.interaction) others().forEach((g) => quiet(Plotly.animate(g, ...event.step.args)));
     };
+    gd.on("plotly_afterplot", place);
+    gd.on("plotly_relayout", place);
     gd.on("plotly_animatingframe", onFrame);
     gd.on("plotly_animationinterrupted", onInterrupt);
     gd.on("plotly_buttonclicked", onButton);
@@ -263,6 +266,8 @@ export default function (component) {
     const cleanup = () => {
       overlay.remove();
       if (gd.removeListener) {
+        gd.removeListener("plotly_afterplot", place);
+        gd.removeListener("plotly_relayout", place);
         gd.removeListener("plotly_animatingframe", onFrame);
         gd.removeListener("plotly_animationinterrupted", onInterrupt);
         gd.removeListener("plotly_buttonclicked", onButton);
@@ -270,6 +275,7 @@ export default function (component) {
       }
     };
     attached.set(gd, { overlay, place, cleanup });
+    place();
   }
 
   function scan() {
@@ -305,13 +311,16 @@ export default function (component) {
       }
     }
   }
-  const scanner = setInterval(scan, 100);
+  const scanner = setInterval(scan, 200);
+  const placeAll = () => attached.forEach((entry) => entry.place());
+  window.addEventListener("resize", placeAll);
   scan();
-  requestAnimationFrame(tick);
+  run();
   const stop = () => {
     if (stopped) return;
     stopped = true;
     clearInterval(scanner);
+    window.removeEventListener("resize", placeAll);
     attached.forEach((entry) => entry.cleanup());
     panel.remove();
     if (shared.stop === stop) shared.stop = null;
