@@ -3,9 +3,11 @@
 // every number of the drawing comes from the figure's layout.meta.apparatus
 // (sdofweb.app.charts.animation.handles), every number of the control from the data sent.
 export default function (component) {
-  const { data, setTriggerValue, parentElement } = component;
+  const { data, setStateValue, setTriggerValue, parentElement } = component;
   const PLOT = "[data-testid=stPlotlyChart] .js-plotly-plot";
   const shared = (window.sdofwebApparatus ||= { played: null });
+  // One apparatus at a time: a new render replaces the last one's panel, overlays and timers.
+  if (shared.stop) shared.stop();
   const control = data.control; // {min, max, step, decimals}: the sidebar's x0 slider
   const attached = new Map(); // graph div -> {overlay, cleanup}
   const STILL = { mode: "immediate", frame: { duration: 0, redraw: false }, transition: { duration: 0 } };
@@ -45,17 +47,24 @@ export default function (component) {
   };
   const reading = () =>
     watch.elapsed + (watch.running ? Math.max(0, watchedTime() - watch.since) : 0);
+  // Written only when it changes: a write on every frame costs the animation its frame rate.
+  const shownText = (element, text) => { if (element.textContent !== text) element.textContent = text; };
   function showWatch() {
-    face.textContent = `${reading().toFixed(2)} s`;
-    startButton.textContent = watch.running ? "Stop" : "Start";
-    panel.dataset.seconds = reading().toFixed(4);
-    panel.dataset.running = watch.running ? "true" : "false";
+    const seconds = reading();
+    shownText(face, `${seconds.toFixed(2)} s`);
+    shownText(startButton, watch.running ? "Stop" : "Start");
+    panel.dataset.seconds = seconds.toFixed(4);
+  }
+  function run() {
+    if (stopped) return;
+    showWatch();
+    if (watch.running) requestAnimationFrame(run);
   }
   startButton.addEventListener("click", () => {
     if (watch.running) watch.elapsed += Math.max(0, watchedTime() - watch.since);
     else watch.since = watchedTime();
     watch.running = !watch.running;
-    showWatch();
+    run();
   });
   panel.querySelector(".sdof-reset").addEventListener("click", () => {
     watch.running = false;
@@ -68,12 +77,6 @@ export default function (component) {
     shared.lineOn = lineSwitch.checked;
     attached.forEach(({ overlay }) => overlay.line.classList.toggle("sdof-hidden", !lineSwitch.checked));
   });
-  function tick() {
-    if (stopped) return;
-    showWatch();
-    attached.forEach((entry, gd) => entry.place());
-    requestAnimationFrame(tick);
-  }
 
   // ---- Plot coordinates <-> pixels of the mechanism's axes, relative to the graph div.
   function axes(gd, app) {
@@ -254,6 +257,8 @@ export default function (component) {
     const onSlider = (event) => {
       if (event.interaction) others().forEach((g) => quiet(Plotly.animate(g, ...event.step.args)));
     };
+    gd.on("plotly_afterplot", place);
+    gd.on("plotly_relayout", place);
     gd.on("plotly_animatingframe", onFrame);
     gd.on("plotly_animationinterrupted", onInterrupt);
     gd.on("plotly_buttonclicked", onButton);
@@ -261,6 +266,8 @@ export default function (component) {
     const cleanup = () => {
       overlay.remove();
       if (gd.removeListener) {
+        gd.removeListener("plotly_afterplot", place);
+        gd.removeListener("plotly_relayout", place);
         gd.removeListener("plotly_animatingframe", onFrame);
         gd.removeListener("plotly_animationinterrupted", onInterrupt);
         gd.removeListener("plotly_buttonclicked", onButton);
@@ -268,6 +275,7 @@ export default function (component) {
       }
     };
     attached.set(gd, { overlay, place, cleanup });
+    place();
   }
 
   function scan() {
@@ -280,6 +288,17 @@ export default function (component) {
       }
     });
     present.forEach((gd) => attached.has(gd) || attach(gd));
+    // A phone: tell the page once the chart's width is known, so that it draws the narrow
+    // layout (a relayout here would be undone by the chart's own redraw).
+    if (present.length) {
+      const app = apparatusOf(present[0]);
+      const width = present[0].clientWidth;
+      const narrow = width > 0 && width < app.narrow_below;
+      if (width > 0 && narrow !== Boolean(data.narrow) && shared.sentNarrow !== narrow) {
+        shared.sentNarrow = narrow;
+        setStateValue("narrow", narrow);
+      }
+    }
     // Released or clicked: play from the new start as soon as every chart shows it.
     if (data.play && shared.played !== data.play && present.length) {
       const ready = present.every((gd) => Math.abs(apparatusOf(gd).x0 - data.x0) < 1e-9);
@@ -292,13 +311,20 @@ export default function (component) {
       }
     }
   }
-  const scanner = setInterval(scan, 100);
+  const scanner = setInterval(scan, 200);
+  const placeAll = () => attached.forEach((entry) => entry.place());
+  window.addEventListener("resize", placeAll);
   scan();
-  requestAnimationFrame(tick);
-  return () => {
+  run();
+  const stop = () => {
+    if (stopped) return;
     stopped = true;
     clearInterval(scanner);
+    window.removeEventListener("resize", placeAll);
     attached.forEach((entry) => entry.cleanup());
     panel.remove();
+    if (shared.stop === stop) shared.stop = null;
   };
+  shared.stop = stop;
+  return stop;
 }
