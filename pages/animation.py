@@ -22,7 +22,7 @@ with st.container(horizontal=True, vertical_alignment="center", gap="small"):
             list(inquiry.BODIES),
             default="Earth",
             key="body",
-            format_func=lambda name: f"{name} {inquiry.BODIES[name]:.3g} m/s²",
+            format_func=lambda name: f"{name} {inquiry.BODIES[name]:g} m/s²",
             label_visibility="collapsed",
         )
         if hung

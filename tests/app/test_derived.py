@@ -72,7 +72,7 @@ def test_quantities_that_do_not_apply_are_none():
 def test_undamped_extremes_have_an_infinite_quality_factor_and_no_nan(m, k, omega_n):
     # The fuzz's inputs at the edges of the input range: Q = 1/(2ζ) is ∞ for c = 0 (the table
     # shows ∞); every other value is finite: ωn = √(k/m), c_c = 2√(km), δ = 0, at rest X = 0.
-    config = Config(m=m, k=k, c=0.0, x0=0.0, v0=0.0, P0=0.0, omega=0.0, duration=0.0)
+    config = Config(m=m, k=k, c=0.0, x0=0.0, v0=0.0, P0=0.0, omega=0.0, duration=1.0)
     values = {item.symbol: item.value for item in derived_quantities(config)}
     assert values.pop("Q") == math.inf
     assert values[r"\omega_n"] == pytest.approx(omega_n, rel=1e-15, abs=0)

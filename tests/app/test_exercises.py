@@ -878,10 +878,10 @@ def test_an_unreadable_box_never_costs_a_try():
 def test_the_page_says_how_precisely_to_work_and_an_unreadable_box_is_not_a_try():
     exercise = make_exercise("natural_frequency", 1)
     at = start_exercise("natural_frequency", 1)
-    captions = "\n".join(caption.value for caption in at.caption)
-    assert f"{exercises.WORKING_FIGURES} significant figures" in captions
+    helps = "\n".join(box.help for box in at.text_input)  # each entry's help says how to work
+    assert f"{exercises.WORKING_FIGURES} significant figures" in helps
     for answer in exercise.answers:
-        assert answer.tolerance_text in captions
+        assert answer.tolerance_text in helps
     wrong_period = repr(1.3 * float(exercise.answers[1].value))
     for _ in range(answers.TRIES_BEFORE_SOLUTION + 1):
         answer_with(at, exercise, ["7,303 rad/s", wrong_period])

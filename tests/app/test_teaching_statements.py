@@ -144,8 +144,10 @@ def test_the_hung_mass_label_gives_the_gravity_the_code_uses():
     at = AppTest.from_file(APP, default_timeout=60).run()
     at.switch_page(str(ROOT / "pages" / "animation.py")).run()
     assert not at.exception
-    [label] = [toggle.label for toggle in at.toggle if toggle.key == "hung"]
-    assert f"g = {elements.STANDARD_GRAVITY:g} m/s²" in label and "9.81 " not in label
+    at.toggle(key="hung").set_value(True).run()
+    [choices] = [control.options for control in at.get("button_group")]  # the body's gravity
+    assert f"Earth {elements.STANDARD_GRAVITY:g} m/s²" in choices
+    assert not any("9.81 " in choice for choice in choices)
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.1])

@@ -178,7 +178,7 @@ def test_the_stopwatch_measures_the_damped_period(page, app_url):
     expect(page.get_by_role("button", name="Start")).to_be_visible()  # stopped
     measured = float(page.locator(".sdof-tools").get_attribute("data-seconds"))
     print(f"\nstopwatch: two periods {measured:.4f} s (load {os.getloadavg()[0]:.2f})")
-    assert measured / 2.0 == pytest.approx(DAMPED_PERIOD, rel=0.02)  # 3.166 s
+    assert measured / 2.0 == pytest.approx(DAMPED_PERIOD, rel=0.02, abs=0)  # 3.166 s
 
 
 def test_the_reference_line_reads_on_the_ruler(page, app_url):
