@@ -25,7 +25,9 @@ START_JS = """() => {
     function tick(now) {
         const layer = [...plot.querySelectorAll('g.scatterlayer g.trace')]
             .find(g => g.__data__ && g.__data__[0] && g.__data__[0].trace.index === k);
-        window.__sweep.push([now, layer.querySelector('path.js-line').getAttribute('d')]);
+        // At the sidebar's own value the swept curve is empty (the system's curve stands alone).
+        const line = layer && layer.querySelector('path.js-line');
+        window.__sweep.push([now, line ? line.getAttribute('d') : '']);
         if (window.__sweeping) requestAnimationFrame(tick);
     }
     requestAnimationFrame(tick);
@@ -40,9 +42,12 @@ STEP_TIMES_JS = """async () => {
     const plot = [...document.querySelectorAll('[data-testid=stPlotlyChart] .js-plotly-plot')]
         .find(p => p._fullLayout && p._fullLayout.sliders && p._fullLayout.sliders.length);
     const k = plot._fullData.findIndex(t => t.name.startsWith("chart slider"));
-    const path = () => [...plot.querySelectorAll('g.scatterlayer g.trace')]
-        .find(g => g.__data__ && g.__data__[0] && g.__data__[0].trace.index === k)
-        .querySelector('path.js-line').getAttribute('d');
+    const path = () => {
+        const layer = [...plot.querySelectorAll('g.scatterlayer g.trace')]
+            .find(g => g.__data__ && g.__data__[0] && g.__data__[0].trace.index === k);
+        const line = layer && layer.querySelector('path.js-line');
+        return line ? line.getAttribute('d') : '';
+    };
     const names = plot._fullLayout.sliders[0].steps.map(step => step.args[0][0]);
     const options = {frame: {duration: 0, redraw: false}, transition: {duration: 0},
                      mode: 'immediate'};

@@ -365,7 +365,7 @@ def handles(animation: mech.Animation, forced: bool) -> dict:
 
 
 def animation_figure(
-    animation: mech.Animation, *, height: int = 560, narrow: bool = False
+    animation: mech.Animation, *, height: int = 480, narrow: bool = False
 ) -> go.Figure:
     """The mechanism moving with x(t), arrows for v and P on the mass, energy bars and x(t).
 
