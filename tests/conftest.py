@@ -12,7 +12,6 @@ collected, so ``python -m pytest -m core`` runs there too.
 import importlib.util
 from pathlib import Path
 
-import databases
 import pytest
 from hypothesis import HealthCheck, settings
 
@@ -32,7 +31,13 @@ def _folder(path: Path) -> str:
 
 
 APP_INSTALLED = all(importlib.util.find_spec(name) for name in ("streamlit", "plotly"))
-NEEDS_THE_APP = (TESTS / "app", TESTS / "browser", TESTS / "deploy", PACKAGE / "app")
+NEEDS_THE_APP = (
+    TESTS / "app",
+    TESTS / "browser",
+    TESTS / "deploy",
+    TESTS / "databases.py",  # SQLAlchemy, for the class store's tests
+    PACKAGE / "app",
+)
 
 
 class _WithoutTheApp:
@@ -93,6 +98,8 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config) -> None:
 def postgres_url():
     """The URL of a throwaway PostgreSQL server's ``postgres`` database, for the session
     (skipped without the server's binaries unless ``SDOFWEB_REQUIRE_POSTGRES=1``)."""
+    import databases  # SQLAlchemy: the app extra's, not the core's
+
     with databases.postgres_server() as url:
         yield url
 
@@ -102,4 +109,6 @@ def database_url(request, tmp_path):
     """A new empty database's URL: a SQLite file, then a PostgreSQL database."""
     if request.param == "sqlite":
         return f"sqlite:///{tmp_path / 'classroom.sqlite3'}"
+    import databases
+
     return databases.new_database(request.getfixturevalue("postgres_url"))

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pytest
 from scipy import signal
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -211,8 +212,9 @@ def wav(x: np.ndarray, rate: int) -> bytes:
 
 
 def xlsx(t: np.ndarray, x: np.ndarray) -> bytes:
-    """An Excel workbook (phyphox's default export is one), a header row and two columns."""
-    import openpyxl
+    """An Excel workbook (phyphox's default export is one), a header row and two columns
+    (written with openpyxl, the app extra's: the test is skipped on an install of the core)."""
+    openpyxl = pytest.importorskip("openpyxl", reason="writing an .xlsx needs openpyxl")
 
     book = openpyxl.Workbook()
     sheet = book.active

@@ -200,7 +200,9 @@ def test_preset_chosen_with_the_keyboard_applies(page, app_url, console_errors):
     _wait_for_run(page)
 
     expect(picker).to_have_value("Beats: ω near ωn")
-    expect(page.get_by_test_id("stMain").get_by_text("Preset: Beats: ω near ωn").first).to_be_visible()
+    expect(
+        page.get_by_test_id("stMain").get_by_text("Preset: Beats: ω near ωn").first
+    ).to_be_visible()
     assert _slider_text(page, "Mass m (kg)") == "1"
     assert _slider_text(page, "Forcing frequency ω (rad/s)") == "0.9"
     displacement = _charts(page)[0][0]
