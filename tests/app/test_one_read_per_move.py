@@ -12,6 +12,8 @@ from streamlit.testing.v1 import AppTest
 
 from sdofweb import energy, oscillator
 from sdofweb.app import parameters, ui
+from sdofweb.app.charts import sweep
+from sdofweb.app.charts import teaching as charts_teaching
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
@@ -72,9 +74,16 @@ def test_the_forced_page_keeps_its_swept_motions_for_every_omega(monkeypatch):
         at.select_slider(key="omega").set_value(omega).run()
         assert not at.exception, [e.value for e in at.exception]
     swept = sum(1 for size in calls if size == 401)  # the sweep's 401 samples
-    # the page's first run computed the 18 motions (kept from a second request on), the first
-    # move computes and keeps them, the other four find them
-    assert swept == 18, calls
+    # the page's first run computed the 18 round steps' motions (kept from a second request
+    # on), the first move computes and keeps them, the other four find them; each move computes
+    # the sidebar's own β beside them when it is not a round step
+    omega_n = parameters.Config().oscillator.omega_n
+    own = sum(
+        1
+        for omega in (1.2, 2.0, 2.5, 3.0, 4.0)
+        if not any(sweep.reads_the_same(b, omega / omega_n) for b in charts_teaching.SWEEP_BETAS)
+    )
+    assert swept == 18 + own, calls
     ui.SHARED.clear()
 
 

@@ -94,6 +94,7 @@ def float_decisions(source: str) -> list[tuple[int, str]]:
 
 def _app_sources():
     skip = {
+        "sdofweb/app/classroom.py",  # SQL expressions (column == value), not physics
         "sdofweb/app/content/answers.py",
         "sdofweb/app/content/exercises.py",
         "sdofweb/app/ui/exercise.py",

@@ -224,6 +224,12 @@ NOTICES: dict[str, tuple[str, ...]] = {
         "The seed fixes your system: the same seed gives the same numbers to check with others, "
         "and the link in the address bar opens your exercise and seed anywhere.",
     ),
+    "classroom": (
+        "Answer before the key is shown: the teacher sees how the room answered, how many made "
+        "each usual mistake, and no names unless they choose to show them.",
+        "Every try is kept: a reload, a lost connection or a restarted server brings back what "
+        "you typed and how many tries you have had.",
+    ),
     "time_response": (
         "In free underdamped motion the displacement touches the dashed envelope ±X e^(−σt) a "
         "time arcsin(ζ)/ωd after each crest, so the crests sit just inside it and fall by the "
