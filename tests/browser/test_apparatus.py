@@ -153,6 +153,10 @@ def test_dragging_the_mass_with_a_finger_on_a_phone(phone_page, app_url, artifac
     assert_started_at(page, x0_text, zero_px, per_px)
 
 
+@pytest.mark.xfail(
+    reason="timed out waiting for the motion in the parallel suite; passes alone (issue 25)",
+    strict=False,
+)
 def test_a_ruler_click_lands_on_the_step_and_plays(page, app_url):
     open_animation(page, f"{app_url}/animation")
     x, y, value = page.evaluate(TICKS_JS)[14]

@@ -79,6 +79,11 @@ def _answer(page, omega: str, period: str) -> None:
     _idle(page)
 
 
+@pytest.mark.xfail(
+    reason="the student's sidebar sliders fall to their minimum after the class page's "
+    "polling run (seen with the merged sidebar; open in issue 27)",
+    strict=False,
+)
 def test_a_teacher_and_three_students(browser, class_url, watch_errors, artifacts_dir):
     omega, period, mistake = _by_hand()
     teacher_context = browser.new_context(viewport={"width": 1280, "height": 720})

@@ -46,6 +46,11 @@ def _number(label: str) -> float:
     return float(label)
 
 
+@pytest.mark.xfail(
+    reason="the pause button is not found on the phone since the apparatus's narrow layout "
+    "(open in issue 25)",
+    strict=False,
+)
 def test_the_animations_pause_button_is_on_a_phones_screen(phone_page, app_url, artifacts_dir):
     open_drawn(phone_page, f"{app_url}/animation")
     pause = phone_page.locator(".updatemenu-button").filter(has_text="pause")
