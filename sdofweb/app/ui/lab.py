@@ -13,7 +13,7 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, TypeVar
+from typing import TypeVar
 
 import streamlit as st
 
@@ -23,10 +23,6 @@ from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
 from sdofweb.measurement import (
     MAX_BYTES,
-    QUANTITY_UNITS,
-    TIME_UNITS,
-    TableLayout,
-    suggested_read_options,
 )
 from sdofweb.oscillator import Oscillator
 from sdofweb.readers import Dataset
@@ -43,7 +39,6 @@ __all__ = [
     "markdown_text",
     "mode_table",
     "proposed_channel",
-    "read_controls",
     "receptance_entries",
     "record_source",
     "reset_on_change",
@@ -246,51 +241,6 @@ def record_source() -> Source | None:
         st.info("Paste a time column and a value column, one sample per line.")
         return None
     return Source(text, "paste", None)
-
-
-def read_controls(layout: TableLayout, source: Source) -> dict[str, Any]:
-    """Column, unit and quantity choices, set to the example's or guessed from the header.
-
-    They are reset to those defaults when another record is chosen or its columns change.
-
-    Parameters
-    ----------
-    layout : TableLayout
-        The record's layout; its ``names`` label the column choices.
-    source : Source
-        The record: an example's read options are the defaults, and its ``identity`` says when
-        to reset them.
-
-    Returns
-    -------
-    dict
-        Keyword arguments for :func:`sdofweb.measurement.read_record`.
-    """
-    names = layout.names
-    if source.example is not None:
-        defaults = dict(source.example.read_options)
-        for role in ("time_column", "value_column"):
-            if isinstance(defaults[role], str):
-                defaults[role] = names.index(defaults[role])
-    else:
-        defaults = suggested_read_options(layout)
-    reset_on_change("read", (source.identity, names), defaults)
-    columns = st.columns(5)
-    chosen: dict[str, Any] = {
-        "time_column": columns[0].selectbox(
-            "Time column", range(len(names)), format_func=names.__getitem__, key="time_column"
-        ),
-        "value_column": columns[1].selectbox(
-            "Measured column", range(len(names)), format_func=names.__getitem__, key="value_column"
-        ),
-        "time_unit": columns[2].selectbox("Time in", list(TIME_UNITS), key="time_unit"),
-        "quantity": columns[3].selectbox("Measured quantity", list(QUANTITY_UNITS), key="quantity"),
-    }
-    units = list(QUANTITY_UNITS[chosen["quantity"]])
-    if st.session_state.get("value_unit") not in units:
-        st.session_state["value_unit"] = units[0]
-    chosen["value_unit"] = columns[4].selectbox("Measured in", units, key="value_unit")
-    return chosen
 
 
 def proposed_channel(dataset: Dataset, source: Source) -> tuple[int, tuple[str, ...]]:
