@@ -54,9 +54,50 @@ class _WithoutTheApp:
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    """Without Streamlit and Plotly, collect the core's tests only."""
+    """Without Streamlit and Plotly, collect the core's tests only. With them, name the type
+    check's report file before any worker starts, so that every worker finds it."""
     if not APP_INSTALLED:
         config.pluginmanager.register(_WithoutTheApp(), "sdofweb-without-the-app")
+    elif not hasattr(config, "workerinput"):
+        import typecheck
+
+        typecheck.report_path()
+
+
+_TYPE_CHECK = pytest.StashKey[object]()
+
+
+def _start_the_type_check(config: pytest.Config, ids) -> None:
+    """Start mypy beside the tests once collection shows its test will run (see typecheck)."""
+    import typecheck
+
+    if _TYPE_CHECK not in config.stash and any(i == typecheck.TEST_ID for i in ids):
+        config.stash[_TYPE_CHECK] = typecheck.start(typecheck.report_path())
+
+
+def pytest_collection_finish(session: pytest.Session) -> None:
+    """Without workers, the session's own collection decides."""
+    if APP_INSTALLED and not hasattr(session.config, "workerinput"):
+        _start_the_type_check(session.config, [item.nodeid for item in session.items])
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_xdist_node_collection_finished(node, ids) -> None:
+    """With pytest-xdist, the first worker's collection decides, in the controller."""
+    _start_the_type_check(node.config, ids)
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    """A check still running when the session ends (stopped early) is stopped with it, and the
+    report's folder goes."""
+    check = config.stash.get(_TYPE_CHECK, None)
+    if check is not None and check.poll() is None:
+        check.kill()
+        check.wait()
+    if APP_INSTALLED and not hasattr(config, "workerinput"):
+        import typecheck
+
+        typecheck.remove_report()
 
 
 def pytest_collection_modifyitems(config, items):

@@ -7,7 +7,7 @@ from __future__ import annotations
 import tomllib
 from pathlib import Path
 
-from mypy import api as mypy_api
+import typecheck
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -17,8 +17,8 @@ def test_mypy_checks_the_package_the_pages_and_the_entry_point():
     assert {"sdofweb", "pages", "app.py"} <= set(files)
 
 
-def test_mypy_finds_no_error(monkeypatch):
-    monkeypatch.chdir(ROOT)
-    report, errors, status = mypy_api.run(["--config-file", str(ROOT / "pyproject.toml")])
+def test_mypy_finds_no_error():
+    """The check itself runs beside the other tests from the start of the session (typecheck)."""
+    report, errors, status = typecheck.result(typecheck.report_path())
     assert status == 0, report + errors
     assert report.startswith("Success"), report
