@@ -100,10 +100,18 @@ def pytest_unconfigure(config: pytest.Config) -> None:
         typecheck.remove_report()
 
 
+#: The order the folders run in: the slowest tests (a browser, a deployment) first, so that a
+#: parallel run's workers finish together on the many short tests of the app and the core.
+RUN_ORDER = ("browser", "deploy", "app", "core")
+
+
 def pytest_collection_modifyitems(config, items):
-    """Mark each test with its folder (doctests with their module's layer)."""
-    for item in items:
-        item.add_marker(_folder(Path(item.path).resolve()))
+    """Mark each test with its folder (doctests with their module's layer), and run the folders
+    in :data:`RUN_ORDER` (each folder's tests keep their order)."""
+    folders = {item: _folder(Path(item.path).resolve()) for item in items}
+    for item, folder in folders.items():
+        item.add_marker(folder)
+    items.sort(key=lambda item: RUN_ORDER.index(folders[item]))
 
 
 settings.register_profile(
