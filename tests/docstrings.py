@@ -1,7 +1,12 @@
-"""What a public module promises, checked for the core (``tests/core/test_docstrings.py``,
-``tests/core/test_api.py``) and for the app layer (``tests/app/test_app_api.py``): ``__all__``
-lists exactly the names the module defines, and each exported function, method, class and
-property has a numpydoc docstring that ``numpydoc.validate`` accepts on the checks below.
+"""What a module promises, checked for the core (``tests/core/test_docstrings.py``,
+``tests/core/test_api.py``) and for the app layer (``tests/app/test_app_api.py``).
+
+A public module (no part of its dotted name starts with ``_``) is API: ``__all__`` lists exactly
+the names the module defines, and each exported function, method, class and property has a
+numpydoc docstring that ``numpydoc.validate`` accepts on the checks below. A private module
+(``sdofweb.app.ui._sidebar``, ``sdofweb.app._store`` …) is not API: it and each function and
+class it offers the rest of the package need a docstring saying what they are for, nothing
+more.
 """
 
 from __future__ import annotations
@@ -20,15 +25,13 @@ import sdofweb
 CHECKS = {"GL06", "GL07", "GL08", "SS01", "PR01", "PR02", "PR04", "PR07", "RT01", "RT03"}
 
 
-def public_modules(*, app: bool) -> list[str]:
-    """Every public module of the core (all of ``sdofweb`` outside ``sdofweb.app``) or of the
-    app layer, found on disk (nothing is imported: the core's list needs no Streamlit)."""
+def _modules(*, app: bool) -> list[str]:
+    """Every module of the core (all of ``sdofweb`` outside ``sdofweb.app``) or of the app layer,
+    found on disk (nothing is imported: the core's list needs no Streamlit)."""
 
     def walk(folder: Path, prefix: str) -> list[str]:
         found = []
         for info in pkgutil.iter_modules([str(folder)], prefix):
-            if info.name.rpartition(".")[2].startswith("_"):
-                continue
             found.append(info.name)
             if info.ispkg:
                 found += walk(folder / info.name.rpartition(".")[2], info.name + ".")
@@ -38,6 +41,33 @@ def public_modules(*, app: bool) -> list[str]:
     if app:
         return [name for name in names if name.startswith("sdofweb.app")]
     return ["sdofweb", *(name for name in names if not name.startswith("sdofweb.app"))]
+
+
+def is_private(name: str) -> bool:
+    """Whether the dotted module ``name`` is private: a part of it starts with ``_``."""
+    return any(part.startswith("_") for part in name.split("."))
+
+
+def public_modules(*, app: bool) -> list[str]:
+    """Every public module of the core or of the app layer: the API."""
+    return [name for name in _modules(app=app) if not is_private(name)]
+
+
+def private_modules(*, app: bool) -> list[str]:
+    """Every private module of the core or of the app layer: docstrings, no API."""
+    return [name for name in _modules(app=app) if is_private(name)]
+
+
+def undocumented(name: str) -> list[str]:
+    """The module ``name`` itself and the functions and classes it offers the rest of the package
+    (their names do not start with ``_``) that have no docstring."""
+    module = importlib.import_module(name)
+    missing = [] if (module.__doc__ or "").strip() else [name]
+    for node in ast.parse(inspect.getsource(module)).body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            if not node.name.startswith("_") and not (ast.get_docstring(node) or "").strip():
+                missing.append(f"{name}.{node.name}")
+    return missing
 
 
 def defined_names(module) -> set[str]:

@@ -25,9 +25,10 @@ from plotly_spec import figure as spec_figure
 from plotly_spec import trace_xy
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import charts, parameters, ui
+from sdofweb.app import charts, parameters
 from sdofweb.app.charts import base
 from sdofweb.app.memo import SharedStore
+from sdofweb.app.ui import _memo
 from sdofweb.app.ui._memo import held_bytes
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -35,7 +36,7 @@ APP = str(ROOT / "app.py")
 
 
 def FigureCache(*, max_entries: int, max_bytes: int) -> SharedStore:
-    """A shared store as the app's (:data:`ui.SHARED`): a figure counted by its arrays' text."""
+    """A shared store as the app's (:data:`_memo.SHARED`): a figure counted by its arrays' text."""
     return SharedStore(max_entries=max_entries, max_bytes=max_bytes, size=held_bytes)
 
 
@@ -300,9 +301,9 @@ def test_streamlit_reads_a_shared_figure_and_leaves_it_as_it_was():
 
 @pytest.fixture
 def empty_cache():
-    ui.SHARED.clear()
-    yield ui.SHARED
-    ui.SHARED.clear()
+    _memo.SHARED.clear()
+    yield _memo.SHARED
+    _memo.SHARED.clear()
 
 
 def visit(query: dict[str, str] | None = None) -> AppTest:

@@ -12,9 +12,9 @@ import pytest
 from scipy.optimize import brentq
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import parameters, ui
+from sdofweb.app import parameters
 from sdofweb.app.content import guide
-from sdofweb.app.ui import shell
+from sdofweb.app.ui import _chrome, shell
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import free_response
 
@@ -147,7 +147,7 @@ def test_the_sidebar_offers_each_pages_notice_and_the_glossary_built_when_opened
         boxes = {expander.label: expander for expander in at.sidebar.expander}
         assert {"What to notice on this page", "Glossary of symbols"} <= set(boxes), page
         assert not any(box.markdown for box in boxes.values()), "built only when opened"
-        assert guide.NOTICES[page][0] in ui.notice_markdown(page)
+        assert guide.NOTICES[page][0] in _chrome.notice_markdown(page)
 
 
 def test_the_guide_page_shows_every_step_with_its_equation_and_links():

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import ui
+from sdofweb.app.ui import _memo
 
 
 def _script() -> None:
@@ -38,13 +38,13 @@ def session(keys: list[int], *, shared: bool) -> list[int]:
 
 @pytest.fixture(autouse=True)
 def empty_store():
-    ui.SHARED.clear()
+    _memo.SHARED.clear()
     yield
-    ui.SHARED.clear()
+    _memo.SHARED.clear()
 
 
 def test_a_session_keeps_the_last_two_values_of_a_name():
-    assert ui.SESSION_ENTRIES == 2
+    assert _memo.SESSION_ENTRIES == 2
     # 1, 2 computed; 1 found; 3 computed and 2, the least recent, dropped; 1 found; 2 computed
     assert session([1, 2, 1, 3, 1, 2], shared=False) == [1, 2, 3, 2]
 
@@ -52,11 +52,11 @@ def test_a_session_keeps_the_last_two_values_of_a_name():
 def test_what_a_session_keeps_no_other_session_sees():
     assert session([7, 7], shared=False) == [7]
     assert session([7], shared=False) == [7]
-    assert ui.SHARED.stats().entries == 0
+    assert _memo.SHARED.stats().entries == 0
 
 
 def test_a_shared_value_is_kept_from_its_second_request_and_found_by_other_sessions():
     assert session([5], shared=True) == [5]  # asked once: computed, not kept
     assert session([5], shared=True) == [5]  # asked again: computed and kept
     assert session([5, 5], shared=True) == []  # another session finds it
-    assert ui.SHARED.stats().entries == 1
+    assert _memo.SHARED.stats().entries == 1

@@ -11,9 +11,10 @@ import pytest
 from streamlit.testing.v1 import AppTest
 
 from sdofweb import energy, oscillator
-from sdofweb.app import parameters, ui
+from sdofweb.app import parameters
 from sdofweb.app.charts import sweep
 from sdofweb.app.charts import teaching as charts_teaching
+from sdofweb.app.ui import _memo
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
@@ -63,7 +64,7 @@ def test_a_slider_move_builds_one_configuration_and_one_system(built, name, page
 
 
 def test_the_forced_page_keeps_its_swept_motions_for_every_omega(monkeypatch):
-    ui.SHARED.clear()
+    _memo.SHARED.clear()
     at = visit("pages/forced_vibration.py", {"P0": "1", "omega": "1.5"})
     calls: list[int] = []
     original = energy.motion
@@ -84,7 +85,7 @@ def test_the_forced_page_keeps_its_swept_motions_for_every_omega(monkeypatch):
         if not any(sweep.reads_the_same(b, omega / omega_n) for b in charts_teaching.SWEEP_BETAS)
     )
     assert swept == 18 + own, calls
-    ui.SHARED.clear()
+    _memo.SHARED.clear()
 
 
 def test_a_force_at_zero_frequency_is_no_force():

@@ -7,8 +7,9 @@ from sdofweb.app.parameters import QUANTITIES
 SCRIPT = """
 import streamlit as st
 from sdofweb.app import ui
-ui.sidebar()
-ui.sync_url()
+from sdofweb.app.ui import _sidebar
+_sidebar.sidebar()
+_sidebar.sync_url()
 st.button("Use in sidebar", key="load", on_click=ui.send_to_sidebar, kwargs=VALUES)
 st.write(ui.current_config().oscillator.k)
 """

@@ -6,35 +6,20 @@ traces given by ``x0`` and ``dx`` instead of a repeated time array, transparent 
 fixed font colour, so that they follow the host's light or dark theme. Colours: Okabe–Ito.
 
 The package's modules each draw one page's figures; the two main figures live in ``_time`` and
-``_frequency`` and are re-exported here.
+``_frequency`` (private: their helpers are the charts' own) and the builders are re-exported
+here.
 """
 
 from sdofweb.app.charts._frequency import (
-    BETA_RANGE,
-    FAMILY_POINTS,
     FREQUENCY_HEIGHT,
     FRF_FAMILY_ZETAS,
-    FRF_SWEEP_ZETAS,
     frequency_response_figure,
 )
-from sdofweb.app.charts._time import (
-    COMPARISON_DASHES,
-    RESONANT_TERM,
-    UNDAMPED_FREE_PART,
-    forced_part_names,
-    time_response_figure,
-)
+from sdofweb.app.charts._time import time_response_figure
 
 __all__ = [
-    "BETA_RANGE",
-    "COMPARISON_DASHES",
-    "FAMILY_POINTS",
     "FREQUENCY_HEIGHT",
     "FRF_FAMILY_ZETAS",
-    "FRF_SWEEP_ZETAS",
-    "RESONANT_TERM",
-    "UNDAMPED_FREE_PART",
-    "forced_part_names",
     "frequency_response_figure",
     "time_response_figure",
 ]

@@ -15,7 +15,8 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base, forced_part_names, sweep
+from sdofweb.app.charts import base, sweep
+from sdofweb.app.charts._time import forced_part_names
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
@@ -367,10 +368,10 @@ def forced_figure(
     resonant : bool
         The forcing is at undamped resonance (:func:`sdofweb.frequency.undamped_resonance`):
         ``response.steady`` is then no steady state but the particular solution growing as t,
-        and its legend says so (:data:`sdofweb.app.charts.RESONANT_TERM`).
+        and its legend says so (:data:`sdofweb.app.charts._time.RESONANT_TERM`).
     damped : bool
         Whether c > 0: without damping the parts are named forced and free, not steady and
-        transient (:func:`sdofweb.app.charts.forced_part_names`).
+        transient (:func:`sdofweb.app.charts._time.forced_part_names`).
     height : int
         Figure height in px.
 

@@ -1,6 +1,7 @@
 """The app's Streamlit pieces, the only part of sdofweb that imports Streamlit.
 
-Each job has a module of its own; this package re-exports what the pages use:
+Each job has a module of its own, private to the ui (a leading ``_``), and this package
+re-exports the few functions a page calls; the shell (``shell.run``) uses the private modules:
 
 - ``_sidebar``: the shared sidebar, its binding to the URL, the configuration it shows;
 - ``_chrome``: what a page shows around its chart (header, equations, derived quantities,
@@ -23,61 +24,26 @@ from sdofweb.app.ui._chrome import (
     display_equation,
     equations_markdown,
     forcing_summary,
-    learning_aids,
-    note_visit,
-    notice_markdown,
     page_header,
     regime_badges,
 )
-from sdofweb.app.ui._downloads import CHART_CONFIG, csv_download, download_stem
+from sdofweb.app.ui._downloads import csv_download
 from sdofweb.app.ui._figures import chart
-from sdofweb.app.ui._memo import SESSION_ENTRIES, SHARED, memo
-from sdofweb.app.ui._process import (
-    PAGE_LIBRARIES,
-    RELEASE_INTERVAL_S,
-    import_page_libraries,
-    release_memory,
-)
-from sdofweb.app.ui._sidebar import (
-    PAGE_FRAGMENT,
-    current_config,
-    follow_link,
-    linked_preset_page,
-    send_to_sidebar,
-    sidebar,
-    sidebar_stale,
-    sync_url,
-)
+from sdofweb.app.ui._memo import memo
+from sdofweb.app.ui._sidebar import current_config, send_to_sidebar
 from sdofweb.app.ui.apparatus import clicked_start
 
 __all__ = [
-    "CHART_CONFIG",
-    "PAGE_FRAGMENT",
-    "PAGE_LIBRARIES",
-    "RELEASE_INTERVAL_S",
-    "SESSION_ENTRIES",
-    "SHARED",
     "chart",
     "clicked_start",
     "csv_download",
     "current_config",
     "derived_table",
     "display_equation",
-    "download_stem",
     "equations_markdown",
-    "follow_link",
     "forcing_summary",
-    "import_page_libraries",
-    "learning_aids",
-    "linked_preset_page",
     "memo",
-    "note_visit",
-    "notice_markdown",
     "page_header",
     "regime_badges",
-    "release_memory",
     "send_to_sidebar",
-    "sidebar",
-    "sidebar_stale",
-    "sync_url",
 ]

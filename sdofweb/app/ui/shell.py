@@ -23,8 +23,7 @@ from pathlib import Path
 
 import streamlit as st
 
-from sdofweb.app import ui
-from sdofweb.app.ui import classroom, share
+from sdofweb.app.ui import _chrome, _process, _sidebar, classroom, share
 
 __all__ = [
     "DEFAULT_PAGE",
@@ -140,43 +139,43 @@ def _navigation() -> tuple[st.Page, PageEntry, bool]:
 def _draw() -> tuple[st.Page, str]:
     """The page config, the navigation and the shared sidebar; returns the page to show and
     its URL path (``""`` for the root)."""
-    ui.import_page_libraries()  # before any figure: a half-imported pandas breaks Plotly
+    _process.import_page_libraries()  # before any figure: a half-imported pandas breaks Plotly
     st.set_page_config(
         page_title="sdofweb: SDOF vibrations", layout="wide", initial_sidebar_state=SIDEBAR_WIDTH
     )
     page, entry, at_root = _navigation()
     st.session_state[_SHELL_DRAWN] = True
     st.html(STYLE)
-    ui.follow_link()
-    opened = ui.note_visit(entry.url_path)
-    linked = ui.linked_preset_page()
+    _sidebar.follow_link()
+    opened = _chrome.note_visit(entry.url_path)
+    linked = _sidebar.linked_preset_page()
     if linked is not None and at_root and linked != entry.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
     page_path = "" if at_root else entry.url_path
     share.share_control(page_path)  # first: in view on every screen
-    config = ui.sidebar(entry.controls, drive=entry.opens_driven and opened)
+    config = _sidebar.sidebar(entry.controls, drive=entry.opens_driven and opened)
     classroom.follow_control(page_path, config.to_query())
-    ui.learning_aids(entry.url_path)
-    ui.release_memory()
+    _chrome.learning_aids(entry.url_path)
+    _process.release_memory()
     return page, page_path
 
 
 def run() -> None:
     """The entry point's whole work: the shared parts, then the chosen page in a fragment.
 
-    The page is the keyed fragment :data:`ui.PAGE_FRAGMENT`: a sidebar slider's callback reruns
-    it (with the slider's own fragment) instead of the whole app, and so do the page's own
+    The page is the keyed fragment :data:`_sidebar.PAGE_FRAGMENT`: a sidebar slider's callback
+    reruns it (with the slider's own fragment) instead of the whole app, and so do the page's own
     widgets, so a rerun sends the page and not the navigation and the sidebar again. Under the
     page, a student in a class gets the class's watch (:func:`classroom.watch`).
     """
     page, page_path = _draw()
-    st.fragment(_run_page, key=ui.PAGE_FRAGMENT)(page, page_path)
+    st.fragment(_run_page, key=_sidebar.PAGE_FRAGMENT)(page, page_path)
 
 
 def _run_page(page: st.Page, page_path: str) -> None:
-    if ui.sidebar_stale():  # a page's callback changed the sidebar: draw it all again
+    if _sidebar.sidebar_stale():  # a page's callback changed the sidebar: draw it all again
         st.rerun()
-    ui.sync_url()
+    _sidebar.sync_url()
     # Streamlit lets a page run once per run of the app (a private flag, no public way around
     # it); a rerun of this fragment alone runs it again. pyproject.toml pins the tested minor;
     # tests/app/test_streamlit_pin.py and every AppTest that moves a sidebar slider and reads
