@@ -57,10 +57,12 @@ NOT_FUZZED = (
 
 
 def _modules(path: list[str], prefix: str) -> list[str]:
-    """Public modules and packages under ``path``, recursively, without importing them."""
+    """Public modules and packages under ``path``, recursively, without importing them, and the
+    app's private ones (its internals take the URL's and the forms' values too)."""
     found = []
     for info in pkgutil.iter_modules(path, prefix):
-        if info.name.rpartition(".")[2].startswith("_") or info.name.startswith(NOT_FUZZED):
+        core_private = info.name.rpartition(".")[2].startswith("_") and ".app." not in info.name
+        if core_private or info.name.startswith(NOT_FUZZED):
             continue
         found.append(info.name)
         if info.ispkg:
@@ -811,7 +813,7 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "transmissibility.transmissibility": {"result"},  # inf at ζ = 0, β = 1
     "transmissibility.unbalance_ratio": {"result"},
     "beams.tip_mass_study": {"omega_massless_beam"},  # √(k/M), infinite at M = 0
-    "app.content.answers.relative_error": {"result"},  # inf for a key of 0
+    "app.content._answers.relative_error": {"result"},  # inf for a key of 0
     "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
     "phenomena.score_return": {"settling_time"},
     "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0

@@ -20,9 +20,10 @@ from hypothesis import given
 from hypothesis import strategies as st
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import parameters
-from sdofweb.app.content import answer_sheet, answers, exercises, feedback
-from sdofweb.app.content.answers import judge
+from sdofweb.app import _query
+from sdofweb.app.content import _answers as answers
+from sdofweb.app.content import answer_sheet, exercises, feedback
+from sdofweb.app.content._answers import judge
 from sdofweb.app.content.exercises import KINDS, make_exercise
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -572,7 +573,7 @@ def test_page_links_to_the_exercise_system_with_a_query_the_app_accepts():
     at = start_exercise("natural_frequency", 4)
     answer_with(at, exercise, [f"{float(a.value):.6g}" for a in exercise.answers])
     [link] = at.get("page_link")
-    parsed = parameters.parse_query(dict(parse_qsl(link.proto.query_string)))
+    parsed = _query.parse_query(dict(parse_qsl(link.proto.query_string)))
     assert parsed.ignored == () and parsed.config == exercise.config
 
 
@@ -699,7 +700,7 @@ def test_parse_seeds_refuses_with_a_value_error(text):
 def test_every_exercise_system_fits_the_sidebar(kind):
     for seed in SEEDS:
         config = make_exercise(kind, seed).config
-        parsed = parameters.parse_query(config.to_query())
+        parsed = _query.parse_query(config.to_query())
         assert parsed.ignored == (), (seed, parsed.ignored)
         assert parsed.config == config
 
@@ -883,7 +884,7 @@ def test_the_page_says_how_precisely_to_work_and_an_unreadable_box_is_not_a_try(
     for answer in exercise.answers:
         assert answer.tolerance_text in helps
     wrong_period = repr(1.3 * float(exercise.answers[1].value))
-    for _ in range(answers.TRIES_BEFORE_SOLUTION + 1):
+    for _ in range(feedback.TRIES_BEFORE_SOLUTION + 1):
         answer_with(at, exercise, ["7,303 rad/s", wrong_period])
         assert not at.exception and not at.latex  # no solution opened
     assert not any("Try" in caption.value for caption in at.caption)

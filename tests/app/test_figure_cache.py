@@ -1,4 +1,4 @@
-"""The figures shared between sessions (sdofweb.app.memo and ui.memo): a figure
+"""The figures shared between sessions (sdofweb.app._store and ui.memo): a figure
 asked for twice is kept and then shared, one asked for once is not kept, any other input builds
 its own figure, the bounds hold under any sequence of requests and threads, Streamlit leaves a
 shared figure as it was, and in the running app the sessions after the second with the same
@@ -26,8 +26,8 @@ from plotly_spec import trace_xy
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import charts, parameters
+from sdofweb.app._store import SharedStore
 from sdofweb.app.charts import base
-from sdofweb.app.memo import SharedStore
 from sdofweb.app.ui import _memo
 from sdofweb.app.ui._memo import held_bytes
 

@@ -12,7 +12,7 @@ import pytest
 from scipy.optimize import brentq
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import parameters
+from sdofweb.app import _query, parameters
 from sdofweb.app.content import guide
 from sdofweb.app.ui import _chrome, shell
 from sdofweb.oscillator import Oscillator
@@ -59,7 +59,7 @@ def test_each_step_has_two_or_three_sentences_an_equation_and_a_link(step):
 def test_every_link_opens_an_existing_page_with_a_query_parsed_in_full(link):
     assert (ROOT / link.path).is_file()
     assert link.page in APP_PAGES
-    parsed = parameters.parse_query(link.query)
+    parsed = _query.parse_query(link.query)
     assert parsed.ignored == ()
     url = urlsplit(link.url)
     assert url.path == f"/{link.page}"
@@ -73,7 +73,7 @@ def test_the_undamped_links_give_an_undamped_system():
     undamped = [link for link in LINKS if link.query.get("c") == "0"]
     assert len(undamped) == 3
     for link in undamped:
-        assert parameters.parse_query(link.query).config.oscillator.regime == "undamped"
+        assert _query.parse_query(link.query).config.oscillator.regime == "undamped"
 
 
 def test_the_links_reach_every_paper_preset():

@@ -11,7 +11,8 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from sdofweb.app import parameters
-from sdofweb.app.parameters import PRESETS, QUANTITIES, Config, parse_number, parse_query
+from sdofweb.app._query import Ignored, parse_number, parse_query
+from sdofweb.app.parameters import PRESETS, QUANTITIES, Config
 from sdofweb.oscillator import Oscillator
 
 PAPER_PRESETS = ("fig-4.1.1", "fig-5.2", "fig-6.1.2", "fig-7.1")
@@ -218,7 +219,7 @@ def test_url_round_trip_reproduces_the_configuration(values, mode, parts, follow
 )
 def test_bad_values_are_ignored_with_a_reason_that_never_echoes_text(text, reason):
     result = parse_number(QUANTITIES["m"], text)
-    assert isinstance(result, parameters.Ignored)
+    assert isinstance(result, Ignored)
     assert result.reason == reason
 
 
@@ -285,7 +286,7 @@ def test_damping_mode_decides_which_damping_is_read():
 
 def test_unknown_parameters_are_counted_not_named():
     parsed = parse_query({"<script>": "1", "utm_source": "x"})
-    assert parsed.ignored == (parameters.Ignored("unknown", "2 unknown parameters"),)
+    assert parsed.ignored == (Ignored("unknown", "2 unknown parameters"),)
 
 
 def test_time_grid_resolves_the_fastest_motion():
@@ -336,7 +337,8 @@ def test_a_subnormal_c_in_a_link_gets_a_slider():
 
 def test_a_subnormal_forcing_frequency_is_a_static_load():
     """ω = 1e-320 from a link is a static load (ω = 0); 1e-30, the core's floor, is kept."""
-    from sdofweb.app.parameters import Config, parse_number
+    from sdofweb.app._query import parse_number
+    from sdofweb.app.parameters import Config
 
     assert parse_number(QUANTITIES["omega"], "1e-320") == 1e-320
     assert Config(P0=1.0, omega=1e-320).omega == 0.0

@@ -15,8 +15,9 @@ import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
+from sdofweb.app._query import Ignored
 from sdofweb.app.content.exercises import KINDS, MAX_SEED, make_exercise
-from sdofweb.app.parameters import Ignored, format_number
+from sdofweb.app.parameters import format_number
 
 __all__ = [
     "DEFAULT_SEED",

@@ -6,7 +6,7 @@ same system; its answers come from the core (:class:`~sdofweb.oscillator.Oscilla
 :func:`~sdofweb.frequency.frequency_response`, :func:`~sdofweb.phenomena.beat_period`,
 :mod:`~sdofweb.elements`...), each with the tolerance that honest work to
 :data:`WORKING_FIGURES` significant figures needs and the usual mistakes
-(:mod:`sdofweb.app.content.answers`). Links to an exercise and the teacher's answer sheet are in
+(:mod:`sdofweb.app.content._answers`). Links to an exercise and the teacher's answer sheet are in
 :mod:`sdofweb.app.content.answer_sheet`. No Streamlit here.
 
 >>> exercise = make_exercise("natural_frequency", seed=7)
@@ -29,7 +29,7 @@ import numpy as np
 
 from sdofweb import elements, phenomena
 from sdofweb.app.content import latex
-from sdofweb.app.content.answers import Answer, Mistake
+from sdofweb.app.content._answers import Answer, Mistake
 from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import frequency_response, phase_lag
 from sdofweb.oscillator import Oscillator

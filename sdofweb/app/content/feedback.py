@@ -8,7 +8,7 @@ The rules, for each exercise and seed:
   counted (pressing the button twice on the same answers is one try): an empty or unreadable box
   never costs a try, whatever the other boxes hold;
 - the worked solution opens when every answer is right, when the student asks for it after a try,
-  or after :data:`~sdofweb.app.content.answers.TRIES_BEFORE_SOLUTION` tries; it then stays open.
+  or after :data:`TRIES_BEFORE_SOLUTION` tries; it then stays open.
 
 >>> from sdofweb.app.content.exercises import make_exercise
 >>> exercise = make_exercise("beat_period", 2)
@@ -26,11 +26,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from sdofweb.app.content.answers import TRIES_BEFORE_SOLUTION, judge
+from sdofweb.app.content._answers import judge
 from sdofweb.app.content.exercises import Exercise
 from sdofweb.app.content.reading import read_answer
 
-__all__ = ["Line", "Progress", "assess"]
+__all__ = ["TRIES_BEFORE_SOLUTION", "Line", "Progress", "assess"]
+
+#: Tries after which the worked solution opens by itself.
+TRIES_BEFORE_SOLUTION = 3
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ The rule, decided where each value is asked for (``across_sessions``):
 - **shared between sessions**: values computed from the app's parameters alone (the sidebar's
   configuration, a page's own numbers and choices). A class mostly opens the teacher's link, so
   many sessions ask for the same charts. They are kept in :data:`SHARED`, one bounded store for
-  the process (:class:`sdofweb.app.memo.SharedStore`), a value from its second request on (a
+  the process (:class:`sdofweb.app._store.SharedStore`), a value from its second request on (a
   figure, a :class:`~sdofweb.app.charts.base.PlainFigure`, holds its JSON form already).
 - **per session**: values computed from what a visitor uploads or pastes, which no other session
   may see. They are kept in the visitor's ``st.session_state``, the last
@@ -23,8 +23,8 @@ from typing import Any, TypeVar
 
 import streamlit as st
 
+from sdofweb.app._store import SharedStore, array_bytes
 from sdofweb.app.charts.base import PlainFigure
-from sdofweb.app.memo import SharedStore, array_bytes
 
 __all__ = ["SESSION_ENTRIES", "SHARED", "held_bytes", "memo"]
 
@@ -43,7 +43,7 @@ def held_bytes(value: Any) -> int:
     -------
     int
         A figure's :attr:`~sdofweb.app.charts.base.PlainFigure.nbytes` (its arrays' base64 text),
-        else the bytes of the value's numpy arrays (:func:`sdofweb.app.memo.array_bytes`).
+        else the bytes of the value's numpy arrays (:func:`sdofweb.app._store.array_bytes`).
     """
     return value.nbytes if isinstance(value, PlainFigure) else array_bytes(value)
 

@@ -16,7 +16,7 @@ import math
 
 import streamlit as st
 
-from sdofweb.app import parameters
+from sdofweb.app import _query, parameters
 from sdofweb.app.parameters import DAMPING_MODES, QUANTITIES, Config, Quantity
 from sdofweb.app.ui import _keys as keys
 
@@ -337,7 +337,7 @@ def _load_url_once() -> None:
     """On a session's first run, read the URL into the sidebar and remember what was ignored."""
     if keys.READY in st.session_state:
         return
-    parsed = parameters.parse_query(st.query_params.to_dict())
+    parsed = _query.parse_query(st.query_params.to_dict())
     _write_config(parsed.config)
     st.session_state[keys.IGNORED] = parsed.ignored
     st.session_state[keys.READY] = True
@@ -450,7 +450,7 @@ def sync_url() -> None:
     """Write the sidebar's configuration into the URL (done by every run of a page)."""
     query = current_config().to_query()
     current = st.query_params.to_dict()
-    pages_own = {name: current[name] for name in parameters.PAGE_PARAMETERS if name in current}
+    pages_own = {name: current[name] for name in _query.PAGE_PARAMETERS if name in current}
     if current != {**query, **pages_own}:
         st.query_params.from_dict({**query, **pages_own})
     st.session_state[keys.WRITTEN] = query
@@ -474,14 +474,14 @@ def follow_link() -> None:
     The sidebar reads the URL on a session's first run only, then writes its values into it; a
     non-empty URL that differs from what it wrote last comes from a link (the Guide's page links),
     so the next :func:`sidebar` reads it again. An empty one comes from a page switch, which clears
-    the URL, and is left alone. A page's own parameters (``parameters.PAGE_PARAMETERS``) are the
+    the URL, and is left alone. A page's own parameters (``_query.PAGE_PARAMETERS``) are the
     page's business and not compared. Call it before :func:`sidebar`.
     """
     written = st.session_state.get(keys.WRITTEN)
     current = {
         name: value
         for name, value in st.query_params.to_dict().items()
-        if name not in parameters.PAGE_PARAMETERS
+        if name not in _query.PAGE_PARAMETERS
     }
     if written is not None and current and current != written:  # a page switch clears the URL
         st.session_state.pop(keys.READY, None)

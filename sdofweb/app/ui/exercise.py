@@ -18,9 +18,8 @@ import streamlit as st
 from sdofweb.app import charts, regimes
 from sdofweb.app.content import exercises
 from sdofweb.app.content.answer_sheet import DEFAULT_SEED, exercise_from_query, exercise_query
-from sdofweb.app.content.answers import TRIES_BEFORE_SOLUTION
 from sdofweb.app.content.exercises import Exercise, precision_text
-from sdofweb.app.content.feedback import Line, Progress, assess
+from sdofweb.app.content.feedback import TRIES_BEFORE_SOLUTION, Line, Progress, assess
 from sdofweb.app.ui import chart
 
 __all__ = [

@@ -20,7 +20,6 @@ from dataclasses import dataclass
 from sdofweb.app.parameters import format_number
 
 __all__ = [
-    "TRIES_BEFORE_SOLUTION",
     "Answer",
     "Mistake",
     "Verdict",
@@ -28,9 +27,6 @@ __all__ = [
     "judge",
     "relative_error",
 ]
-
-#: Tries after which the worked solution opens by itself.
-TRIES_BEFORE_SOLUTION = 3
 
 
 def _spaced(unit: str) -> str:
