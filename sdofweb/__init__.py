@@ -22,7 +22,7 @@ Input range, the same for every function of the core: every input is limited to 
 SI units; m, k and every other quantity that must be > 0 and is divided by (lengths, EI, periods,
 time steps) >= 1e-30; damping c and other quantities that may be 0 have no lower bound (subnormal
 damping is the undamped oscillator); integer counts at most 100000. Outside it a ValueError names
-the parameter and the bound (``sdofweb._checks``).
+the parameter and the bound (the checks: :mod:`sdofweb.validation`).
 """
 
 import importlib

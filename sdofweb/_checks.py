@@ -11,69 +11,42 @@ at most ``MAX_VALUES`` values, checked before anything is copied.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterator
 from contextlib import contextmanager
-from numbers import Integral, Real
+from numbers import Integral
 
 import numpy as np
 
-#: The largest number of time samples one call accepts; beyond this a call would exhaust memory.
-MAX_VALUES = 50_000_000
+from sdofweb.validation import (
+    MAX_MAGNITUDE,
+    MAX_VALUES,
+    MIN_POSITIVE,
+    finite,
+    finite_array,
+    non_negative,
+    positive,
+)
+from sdofweb.validation import _number_array as _number_array
 
-#: The largest magnitude of any physical input, in SI units (s, m, kg, N, rad/s, Pa, ...).
-MAX_MAGNITUDE = 1e30
-
-#: The smallest value of a quantity that must be > 0 and is divided by (m, k, lengths, EI, ...).
-MIN_POSITIVE = 1e-30
+__all__ = [
+    "MAX_COUNT",
+    "MAX_MAGNITUDE",
+    "MAX_VALUES",
+    "MIN_POSITIVE",
+    "count",
+    "finite",
+    "finite_array",
+    "float64_range",
+    "frequency_array",
+    "in_float64",
+    "non_negative",
+    "non_negative_array",
+    "positive",
+    "time_array",
+]
 
 #: The largest integer count (harmonics, points, modes, cycles, n) one call accepts.
 MAX_COUNT = 100_000
-
-
-def _in_range(name: str, number: float) -> float:
-    if not math.isfinite(number):
-        raise ValueError(f"{name} must be finite, got {number!r}")
-    if abs(number) > MAX_MAGNITUDE:
-        raise ValueError(f"{name} must be within ±{MAX_MAGNITUDE:g} (SI units), got {number!r}")
-    return number
-
-
-def finite(name: str, value: object) -> float:
-    """Return ``value`` as a float, or raise ValueError unless it is a real number in range.
-
-    In range means finite and ``|value| <= MAX_MAGNITUDE`` (1e30 in SI units).
-    """
-    if isinstance(value, (bool, np.bool_)) or not isinstance(
-        value, (Real, np.floating, np.integer)
-    ):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    try:
-        number = float(value)
-    except OverflowError:  # an integer beyond float64
-        raise ValueError(f"{name} must be finite, got {value!r}") from None
-    return _in_range(name, number)
-
-
-def positive(name: str, value: object) -> float:
-    """Return ``value`` as a float, or raise ValueError unless 1e-30 <= value <= 1e30 (SI units)."""
-    number = finite(name, value)
-    if number <= 0.0:
-        raise ValueError(f"{name} must be > 0, got {number!r}")
-    if number < MIN_POSITIVE:
-        raise ValueError(f"{name} must be >= {MIN_POSITIVE:g} (SI units), got {number!r}")
-    return number
-
-
-def non_negative(name: str, value: object) -> float:
-    """Return ``value`` as a float, or raise ValueError unless 0 <= value <= MAX_MAGNITUDE.
-
-    No lower bound beyond 0: a subnormal value (damping 1e-310 N·s/m) is accepted.
-    """
-    number = finite(name, value)
-    if number < 0.0:
-        raise ValueError(f"{name} must be >= 0, got {number!r}")
-    return number
 
 
 def count(name: str, value: object, minimum: int = 0, maximum: int = MAX_COUNT) -> int:
@@ -86,33 +59,6 @@ def count(name: str, value: object, minimum: int = 0, maximum: int = MAX_COUNT) 
     if number > maximum:
         raise ValueError(f"{name} must be <= {maximum}, got {number!r}")
     return number
-
-
-def _number_array(name: str, values: object, what: str, *, signed: bool = False) -> np.ndarray:
-    """``values`` as a float64 array in range (>= 0 unless ``signed``), its size checked first."""
-    if isinstance(values, np.ndarray) and values.size > MAX_VALUES:
-        raise ValueError(f"{name} must have at most {MAX_VALUES} values, got {values.size}")
-    try:
-        array = np.asarray(values, dtype=np.float64)
-    except (TypeError, ValueError, OverflowError):
-        raise ValueError(f"{name} must be {what}, got {type(values).__name__}") from None
-    if array.size > MAX_VALUES:
-        raise ValueError(f"{name} must have at most {MAX_VALUES} values, got {array.size}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got NaN or infinity in {name}")
-    if array.size and float(np.max(np.abs(array))) > MAX_MAGNITUDE:
-        raise ValueError(
-            f"{name} must be within ±{MAX_MAGNITUDE:g} (SI units), "
-            f"got {name} = {float(array.flat[np.argmax(np.abs(array))])!r}"
-        )
-    if not signed and array.size and array.min() < 0.0:
-        raise ValueError(f"{name} must be >= 0, got {name} = {float(array.min())!r}")
-    return array
-
-
-def finite_array(name: str, values: object, what: str = "numbers") -> np.ndarray:
-    """Return ``values`` as a float64 array, any shape, of numbers within ±1e30, or raise."""
-    return _number_array(name, values, what, signed=True)
 
 
 def non_negative_array(name: str, values: object, what: str = "numbers") -> np.ndarray:

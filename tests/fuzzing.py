@@ -254,6 +254,7 @@ BY_NAME: dict[str, st.SearchStrategy] = {
     "element": st.sampled_from(["cantilever", "axial rod", "spring", "", "cantilever "]),
     "detrend": st.sampled_from(["none", "mean", "linear", "quadratic", ""]),
     "text": st.text(max_size=20),
+    "what": st.text(max_size=20),  # what an array holds, for a message
     # A few wrong names, not st.text: the catalogue holds three names, and an unbounded hostile
     # draw would crowd them out.
     "name": st.sampled_from(

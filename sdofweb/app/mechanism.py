@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sdofweb import _checks, elements, energy
+from sdofweb import elements, energy, validation
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import Response
@@ -124,8 +124,8 @@ def round_scale(largest: float) -> float:
     float
         The smallest of 1, 2, 5 × 10^e m that is >= ``largest`` (1 m when the motion is nil).
     """
-    largest = _checks.non_negative("largest", largest)
-    if largest < _checks.MIN_POSITIVE:
+    largest = validation.non_negative("largest", largest)
+    if largest < validation.MIN_POSITIVE:
         return 1.0
     return _round_up(largest)
 
@@ -149,8 +149,10 @@ class Drawing:
     hung: bool = False
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "scale", _checks.positive("scale", self.scale))
-        object.__setattr__(self, "deflection", _checks.non_negative("deflection", self.deflection))
+        object.__setattr__(self, "scale", validation.positive("scale", self.scale))
+        object.__setattr__(
+            self, "deflection", validation.non_negative("deflection", self.deflection)
+        )
 
     @property
     def sign(self) -> float:
@@ -196,7 +198,7 @@ class Drawing:
         ValueError
             If a displacement is not a finite number.
         """
-        x = _checks.finite_array("x", x, "displacements in m")
+        x = validation.finite_array("x", x, "displacements in m")
         return self.equilibrium + self.sign * (x / self.scale)
 
     def spring_spacing(self, x: np.ndarray) -> np.ndarray:
@@ -270,7 +272,7 @@ def arrow_lengths(values: np.ndarray) -> np.ndarray:
     numpy.ndarray
         Lengths in drawing units, zero everywhere when every value is zero.
     """
-    values = _checks.finite_array("values", values)
+    values = validation.finite_array("values", values)
     largest = float(np.max(np.abs(values), initial=0.0))
     if largest == 0.0:
         return np.zeros_like(values)
@@ -292,7 +294,9 @@ def drawing_for(x: np.ndarray, deflection: float | None = None) -> Drawing:
     Drawing
         Scaled by :func:`round_scale` of max |x|.
     """
-    largest = float(np.max(np.abs(_checks.finite_array("x", x, "displacements in m")), initial=0.0))
+    largest = float(
+        np.max(np.abs(validation.finite_array("x", x, "displacements in m")), initial=0.0)
+    )
     if deflection is None:
         return Drawing(round_scale(largest))
     return Drawing(round_scale(largest), deflection=deflection, hung=True)
@@ -355,8 +359,8 @@ def playback(duration: float, fastest_omega: float) -> Playback:
     Playback
         The keyframe step, the speed and the keyframe count (2 to MAX_KEYFRAMES).
     """
-    duration = _checks.positive("duration", duration)
-    period = 2.0 * math.pi / _checks.positive("fastest_omega", fastest_omega)
+    duration = validation.positive("duration", duration)
+    period = 2.0 * math.pi / validation.positive("fastest_omega", fastest_omega)
     coarsest = _round_down(period / KEYFRAMES_PER_PERIOD)
     speed = min(1.0, _round_down(MAX_RATE * coarsest, _SPEEDS))
     wanted = _round_down(speed / WANTED_RATE)
@@ -439,7 +443,7 @@ def animate(
         From :func:`playback`, :func:`sdofweb.energy.motion` and
         :func:`sdofweb.energy.energy_balance`.
     """
-    fastest = max(osc.omega_n, _checks.non_negative("omega", omega))
+    fastest = max(osc.omega_n, validation.non_negative("omega", omega))
     plan = playback(duration, fastest)
     kwargs = {"x0": x0, "v0": v0, "P0": P0, "omega": omega}
     keyframes = energy.motion(osc, t=plan.times, **kwargs)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sdofweb import _checks
+from sdofweb import validation
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import ForcedResponse, Response, forced_response, free_response
 
@@ -133,7 +133,7 @@ class Quantity:
         ValueError
             If ``value`` is not a finite number.
         """
-        value = _checks.finite(self.name, value)
+        value = validation.finite(self.name, value)
         kept = min(max(value, self.minimum), self.maximum)
         if self.log_scale:
             return kept
@@ -252,8 +252,8 @@ def in_fine_zone(value: float, centre: float) -> bool:
     ValueError
         If ``value`` or ``centre`` is not a positive number within 1e-30 … 1e30.
     """
-    value = _checks.positive("value", value)
-    centre = _checks.positive("centre", centre)
+    value = validation.positive("value", value)
+    centre = validation.positive("centre", centre)
     return abs(math.log10(value) - math.log10(centre)) <= FINE_DECADES + 1e-9
 
 
@@ -278,7 +278,7 @@ def slider_centre(quantity: Quantity, value: float) -> float:
     ValueError
         If ``value`` is not a real number within ±1e30.
     """
-    value = _checks.finite(quantity.name, value)
+    value = validation.finite(quantity.name, value)
     if value <= 0.0:
         return 100.0 * quantity.grid_floor
     return max(value, quantity.grid_floor)
@@ -311,9 +311,9 @@ def slider_options(
     tuple of float
         Increasing values within the quantity's range.
     """
-    value = _checks.finite(quantity.name, value)
+    value = validation.finite(quantity.name, value)
     centre = (
-        slider_centre(quantity, value) if centre is None else _checks.positive("centre", centre)
+        slider_centre(quantity, value) if centre is None else validation.positive("centre", centre)
     )
     label = format_number(value)
     always = _always_offered(quantity)
@@ -492,18 +492,18 @@ class Config:
         if damping is None:
             given = c if damping_mode == "c" else zeta
             damping = QUANTITIES[damping_mode].start if given is None else given
-        omega = _checks.non_negative("omega", omega)
+        omega = validation.non_negative("omega", omega)
         follows = duration is None if duration_follows is None else duration_follows
         values = {
-            "m": _checks.positive("m", m),
-            "k": _checks.positive("k", k),
+            "m": validation.positive("m", m),
+            "k": validation.positive("k", k),
             "damping_mode": damping_mode,
-            "damping": _checks.non_negative(damping_mode, damping),
-            "x0": _checks.finite("x0", x0),
-            "v0": _checks.finite("v0", v0),
-            "P0": _checks.finite("P0", P0),
-            "omega": 0.0 if omega < _checks.MIN_POSITIVE else omega,
-            "duration": None if duration is None else _checks.positive("duration", duration),
+            "damping": validation.non_negative(damping_mode, damping),
+            "x0": validation.finite("x0", x0),
+            "v0": validation.finite("v0", v0),
+            "P0": validation.finite("P0", P0),
+            "omega": 0.0 if omega < validation.MIN_POSITIVE else omega,
+            "duration": None if duration is None else validation.positive("duration", duration),
             "duration_follows": bool(follows),
             "parts": parts,
         }
@@ -547,8 +547,8 @@ class Config:
 
     def _span(self) -> tuple[float, float]:
         """The duration in s and the fastest circular frequency in rad/s, both range-checked."""
-        duration = _checks.positive("duration", self.duration)
-        omega = _checks.non_negative("omega", self.omega) if self.forced else 0.0
+        duration = validation.positive("duration", self.duration)
+        omega = validation.non_negative("omega", self.omega) if self.forced else 0.0
         return duration, max(self.oscillator.omega_n, omega)
 
     def sample_count(self) -> int:
@@ -833,8 +833,8 @@ def drive(config: Config) -> dict[str, float]:
     ValueError
         If the configuration's P0 or ω is not a finite number.
     """
-    P0 = _checks.finite("P0", config.P0)
-    omega = _checks.finite("omega", config.omega)
+    P0 = validation.finite("P0", config.P0)
+    omega = validation.finite("omega", config.omega)
     deflection = 0.5 * abs(config.x0) or DRIVE_DEFLECTION
     omega_n = config.oscillator.omega_n
     return {

@@ -33,7 +33,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import sdofweb
-from sdofweb import _checks
+from sdofweb import _checks, validation
 from sdofweb.oscillator import Oscillator
 
 TARGETS = targets(CORE_MODULES)
@@ -150,7 +150,8 @@ LIMITED = [
 
 @pytest.mark.parametrize(("name", "call"), LIMITED, ids=[name for name, _ in LIMITED])
 def test_more_samples_than_the_limit_is_a_value_error(monkeypatch, name, call):
-    monkeypatch.setattr(_checks, "MAX_VALUES", 1000)
+    monkeypatch.setattr(_checks, "MAX_VALUES", 1000)  # time arrays
+    monkeypatch.setattr(validation, "MAX_VALUES", 1000)  # other arrays
     call(np.linspace(0.0, 1.0, 1000))  # at the limit: fine
     with pytest.raises(ValueError, match="at most 1000"):
         call(np.linspace(0.0, 1.0, 1001))

@@ -9,6 +9,8 @@ import warnings
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from numpy.testing import assert_array_equal
 
 from sdofweb import (
@@ -223,3 +225,71 @@ def test_extreme_windows_stay_finite_without_warnings(zeta, periods):
                 r = forced_response(osc, P0=k, omega=beta * osc.omega_n, t=t, x0=1.0, v0=-1.0)
                 for part in (r, r.steady, r.transient):
                     assert all(np.all(np.isfinite(getattr(part, q))) for q in "xva")
+
+
+# --- the public checks (sdofweb.validation), for code built on the core ----------------------
+
+
+def test_the_public_checks_accept_the_stated_range_edges_exactly():
+    from sdofweb import validation
+
+    # the bounds written out by hand (the module docstring's 1e-30 and 1e30), not its constants
+    assert validation.positive("m", 1e-30) == 1e-30
+    assert validation.positive("m", 1e30) == 1e30
+    assert validation.non_negative("c", 5e-324) == 5e-324  # subnormal damping is accepted
+    assert validation.non_negative("c", 0.0) == 0.0
+    assert validation.finite("x0", -1e30) == -1e30
+    three = validation.finite("n", np.int64(3))
+    assert three == 3.0 and type(three) is float
+
+
+@pytest.mark.parametrize(
+    ("check", "value", "shown"),
+    [
+        ("positive", 0.0, "0.0"),
+        ("positive", 9.9e-31, "9.9e-31"),
+        ("positive", 1.0000000000000002e30, "1.0000000000000002e+30"),
+        ("positive", math.nan, "nan"),
+        ("non_negative", -5e-324, "-5e-324"),
+        ("non_negative", math.inf, "inf"),
+        ("finite", True, "True"),
+        ("finite", "1.0", "'1.0'"),
+        ("finite", 10**400, "1" + "0" * 400),
+    ],
+)
+def test_the_public_checks_refuse_naming_the_parameter_and_the_value(check, value, shown):
+    from sdofweb import validation
+
+    with pytest.raises(ValueError, match=rf"^k\b.*{re.escape(shown)}"):
+        getattr(validation, check)("k", value)
+
+
+def test_the_public_array_check_keeps_the_shape_and_refuses_what_is_out_of_range():
+    from sdofweb import validation
+
+    array = validation.finite_array("x", [[1, -2], [3, 4]])
+    assert array.dtype == np.float64 and array.shape == (2, 2)
+    assert_array_equal(array, [[1.0, -2.0], [3.0, 4.0]])
+    with pytest.raises(ValueError, match=r"^x must be finite"):
+        validation.finite_array("x", [1.0, math.nan])
+    with pytest.raises(ValueError, match=r"^x must be within ±1e\+30.*-2e\+30"):
+        validation.finite_array("x", [1.0, -2e30])
+    with pytest.raises(ValueError, match=r"^x must be displacements in m, got dict"):
+        validation.finite_array("x", {"a": 1}, "displacements in m")
+
+
+@given(
+    st.one_of(
+        st.floats(allow_nan=False, allow_infinity=True),
+        st.floats(min_value=1e-32, max_value=1e-28),  # about the lower bound
+        st.floats(min_value=1e28, max_value=1e32),  # about the upper bound
+    )
+)
+def test_positive_accepts_exactly_the_values_from_1e_minus_30_to_1e30(value):
+    from sdofweb import validation
+
+    if 1e-30 <= value <= 1e30:
+        assert validation.positive("m", value) == value
+    else:
+        with pytest.raises(ValueError, match=r"^m must"):
+            validation.positive("m", value)
