@@ -254,7 +254,19 @@ def in_fine_zone(value: float, centre: float) -> bool:
     """
     value = validation.positive("value", value)
     centre = validation.positive("centre", centre)
-    return abs(math.log10(value) - math.log10(centre)) <= FINE_DECADES + 1e-9
+    return _within_fine_zone(math.log10(value), math.log10(centre))
+
+
+def _within_fine_zone(log_value: float, log_centre: float) -> bool:
+    """:func:`in_fine_zone` on the decimal logarithms of the value and of the centre."""
+    return abs(log_value - log_centre) <= FINE_DECADES + 1e-9
+
+
+@functools.cache
+def _grid_logs(quantity: Quantity) -> tuple[tuple[float, float], ...]:
+    """Each value of :func:`slider_grid` with its decimal logarithm (-inf for 0), computed once:
+    a slider's options are asked for on every move."""
+    return tuple((g, math.log10(g) if g > 0.0 else -math.inf) for g in slider_grid(quantity))
 
 
 def slider_centre(quantity: Quantity, value: float) -> float:
@@ -317,10 +329,11 @@ def slider_options(
     )
     label = format_number(value)
     always = _always_offered(quantity)
+    log_centre = math.log10(centre)
     offered = [
         g
-        for g in slider_grid(quantity)
-        if (g in always or in_fine_zone(g, centre))
+        for g, log_g in _grid_logs(quantity)
+        if (g in always or _within_fine_zone(log_g, log_centre))
         and not (math.isclose(g, value, rel_tol=1e-5) and format_number(g) == label)
     ]
     return tuple(sorted([*offered, float(value)]))
