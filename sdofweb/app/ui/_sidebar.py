@@ -93,13 +93,15 @@ def current_config() -> Config:
 def _fragments_showing(name: str) -> list[str]:
     """The keyed fragments that show what a change of the quantity ``name`` (already in the
     session) changes: its own slider, the page, the preset picker if the matching preset
-    changed, and for m, k and the damping, the damping line and a duration that follows them."""
+    changed, for m and k the damping's slider (its line gives the damping in the other form),
+    and for m, k and the damping a duration that follows them."""
     state = st.session_state
     shown = [_fragment_key(name), PAGE_FRAGMENT]
     if getattr(parameters.matching_preset(current_config()), "key", None) != state["preset"]:
         shown.append("preset")
+    if name in ("m", "k"):
+        shown.append(_fragment_key(state["damping_mode"]))
     if name in ("m", "k", "c", "zeta"):
-        shown.append("damping_note")
         if state.get("duration_follows", True):
             shown.append(_fragment_key("duration"))
     return shown
@@ -201,6 +203,7 @@ def _format_option(value: float) -> str:
 def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
     """A slider (logarithmic grid where the quantity spans decades), and with ``exact`` an entry
     for the exact number below it; drawn in a keyed fragment of its own (see :func:`sidebar`).
+    Under the damping's slider, the damping in the other form (:func:`_damping_note`).
 
     No columns: each column is a message of its own to the browser, and the sidebar's eight
     quantities in columns cost a rerun 24 more messages.
@@ -248,6 +251,8 @@ def _quantity_input(quantity: Quantity, *, disabled: bool, exact: bool) -> None:
             args=(name, exact_key),
             label_visibility="collapsed",
         )
+    if name in DAMPING_MODES:
+        _damping_note()
     if name == "duration":
         st.toggle(
             "Duration follows m, k and c",
@@ -367,10 +372,11 @@ def sidebar(
     and a note above the page says so: the sidebar and the link show the force drawn.
     While the duration follows the system it is set from m, k and c before its slider is drawn.
 
-    The preset picker, each quantity's slider (with its exact entry) and the damping line are
-    keyed fragments: moving a slider reruns what shows it (:func:`_fragments_showing`): the
-    slider, the preset, the page (the fragment :data:`PAGE_FRAGMENT`), and for m, k and c the
-    damping line and the duration; the rest of the sidebar is not sent again.
+    The preset picker and each quantity's slider (with its exact entry; the damping's with the
+    damping in the other form under it) are keyed fragments: moving a slider reruns what shows
+    it (:func:`_fragments_showing`): the slider, the preset, the page (the fragment
+    :data:`PAGE_FRAGMENT`), for m and k the damping's slider, and for m, k and c the duration;
+    the rest of the sidebar is not sent again.
 
     Parameters
     ----------
@@ -405,10 +411,7 @@ def sidebar(
     exact = bool(state.get("exact_values", False))
     with st.sidebar:
         st.fragment(_preset_picker, key="preset")()
-        for name in ("m", "k", state["damping_mode"]):
-            _quantity_fragment(name, uses, exact)
-        st.fragment(_damping_note, key="damping_note")()
-        for name in ("x0", "v0", "P0", "omega", "duration"):
+        for name in ("m", "k", state["damping_mode"], "x0", "v0", "P0", "omega", "duration"):
             _quantity_fragment(name, uses, exact)
         _controls_note(uses)
         _more_controls(uses)
@@ -438,7 +441,7 @@ def _preset_picker() -> None:
 
 
 def _damping_note() -> None:
-    """The damping in the other form: ζ for a given c, or c for a given ζ."""
+    """The damping in the other form: ζ for a given c, or c for a given ζ (and c_c)."""
     osc = current_config().oscillator
     if st.session_state["damping_mode"] == "c":
         st.caption(f"ζ = {osc.zeta:.4g}, c_c = {osc.c_critical:.4g} N·s/m")
