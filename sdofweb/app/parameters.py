@@ -1,28 +1,23 @@
 """The classroom app's configuration: every sidebar quantity, its limits, the presets, the URL form.
 
 This module is the single source of truth for defaults, ranges and presets; the sidebar, the URL
-parser and the tests all read it. It imports neither Streamlit nor Plotly.
+parser (:mod:`sdofweb.app._query`) and the tests all read it. It imports neither Streamlit nor
+Plotly.
 
 >>> config = Config()
 >>> config.m, config.k, config.c, config.oscillator.regime
 (2.0, 8.0, 1.0, 'underdamped')
->>> parse_query({"m": "3", "k": "<script>"}).ignored
-(Ignored(name='k', reason='k is not a number'),)
 """
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import math
-import re
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
-from sdofweb import _checks
+from sdofweb import validation
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import ForcedResponse, Response, forced_response, free_response
 
@@ -33,7 +28,6 @@ __all__ = [
     "DRIVE_DEFLECTION",
     "FINE_DECADES",
     "GRID_MANTISSAS",
-    "PAGE_PARAMETERS",
     "PRESETS",
     "PRESETS_BY_KEY",
     "PRESET_NAME_LENGTH",
@@ -42,8 +36,6 @@ __all__ = [
     "WINDOW_DECAY",
     "WINDOW_MOST_PERIODS",
     "Config",
-    "Ignored",
-    "ParsedQuery",
     "Preset",
     "Quantity",
     "control_of",
@@ -52,8 +44,6 @@ __all__ = [
     "format_number",
     "in_fine_zone",
     "matching_preset",
-    "parse_number",
-    "parse_query",
     "slider_centre",
     "slider_grid",
     "slider_options",
@@ -143,7 +133,7 @@ class Quantity:
         ValueError
             If ``value`` is not a finite number.
         """
-        value = _checks.finite(self.name, value)
+        value = validation.finite(self.name, value)
         kept = min(max(value, self.minimum), self.maximum)
         if self.log_scale:
             return kept
@@ -262,9 +252,21 @@ def in_fine_zone(value: float, centre: float) -> bool:
     ValueError
         If ``value`` or ``centre`` is not a positive number within 1e-30 … 1e30.
     """
-    value = _checks.positive("value", value)
-    centre = _checks.positive("centre", centre)
-    return abs(math.log10(value) - math.log10(centre)) <= FINE_DECADES + 1e-9
+    value = validation.positive("value", value)
+    centre = validation.positive("centre", centre)
+    return _within_fine_zone(math.log10(value), math.log10(centre))
+
+
+def _within_fine_zone(log_value: float, log_centre: float) -> bool:
+    """:func:`in_fine_zone` on the decimal logarithms of the value and of the centre."""
+    return abs(log_value - log_centre) <= FINE_DECADES + 1e-9
+
+
+@functools.cache
+def _grid_logs(quantity: Quantity) -> tuple[tuple[float, float], ...]:
+    """Each value of :func:`slider_grid` with its decimal logarithm (-inf for 0), computed once:
+    a slider's options are asked for on every move."""
+    return tuple((g, math.log10(g) if g > 0.0 else -math.inf) for g in slider_grid(quantity))
 
 
 def slider_centre(quantity: Quantity, value: float) -> float:
@@ -288,7 +290,7 @@ def slider_centre(quantity: Quantity, value: float) -> float:
     ValueError
         If ``value`` is not a real number within ±1e30.
     """
-    value = _checks.finite(quantity.name, value)
+    value = validation.finite(quantity.name, value)
     if value <= 0.0:
         return 100.0 * quantity.grid_floor
     return max(value, quantity.grid_floor)
@@ -321,16 +323,17 @@ def slider_options(
     tuple of float
         Increasing values within the quantity's range.
     """
-    value = _checks.finite(quantity.name, value)
+    value = validation.finite(quantity.name, value)
     centre = (
-        slider_centre(quantity, value) if centre is None else _checks.positive("centre", centre)
+        slider_centre(quantity, value) if centre is None else validation.positive("centre", centre)
     )
     label = format_number(value)
     always = _always_offered(quantity)
+    log_centre = math.log10(centre)
     offered = [
         g
-        for g in slider_grid(quantity)
-        if (g in always or in_fine_zone(g, centre))
+        for g, log_g in _grid_logs(quantity)
+        if (g in always or _within_fine_zone(log_g, log_centre))
         and not (math.isclose(g, value, rel_tol=1e-5) and format_number(g) == label)
     ]
     return tuple(sorted([*offered, float(value)]))
@@ -502,18 +505,18 @@ class Config:
         if damping is None:
             given = c if damping_mode == "c" else zeta
             damping = QUANTITIES[damping_mode].start if given is None else given
-        omega = _checks.non_negative("omega", omega)
+        omega = validation.non_negative("omega", omega)
         follows = duration is None if duration_follows is None else duration_follows
         values = {
-            "m": _checks.positive("m", m),
-            "k": _checks.positive("k", k),
+            "m": validation.positive("m", m),
+            "k": validation.positive("k", k),
             "damping_mode": damping_mode,
-            "damping": _checks.non_negative(damping_mode, damping),
-            "x0": _checks.finite("x0", x0),
-            "v0": _checks.finite("v0", v0),
-            "P0": _checks.finite("P0", P0),
-            "omega": 0.0 if omega < _checks.MIN_POSITIVE else omega,
-            "duration": None if duration is None else _checks.positive("duration", duration),
+            "damping": validation.non_negative(damping_mode, damping),
+            "x0": validation.finite("x0", x0),
+            "v0": validation.finite("v0", v0),
+            "P0": validation.finite("P0", P0),
+            "omega": 0.0 if omega < validation.MIN_POSITIVE else omega,
+            "duration": None if duration is None else validation.positive("duration", duration),
             "duration_follows": bool(follows),
             "parts": parts,
         }
@@ -557,8 +560,8 @@ class Config:
 
     def _span(self) -> tuple[float, float]:
         """The duration in s and the fastest circular frequency in rad/s, both range-checked."""
-        duration = _checks.positive("duration", self.duration)
-        omega = _checks.non_negative("omega", self.omega) if self.forced else 0.0
+        duration = validation.positive("duration", self.duration)
+        omega = validation.non_negative("omega", self.omega) if self.forced else 0.0
         return duration, max(self.oscillator.omega_n, omega)
 
     def sample_count(self) -> int:
@@ -633,7 +636,7 @@ class Config:
         dict of str to str
             ``damping_mode``, then each quantity of :data:`QUANTITIES` in its unit (``"2"`` for
             2.0) but the unused one of c and ζ and a following duration, then ``parts=1`` when the
-            parts are drawn; :func:`parse_query` reads it back.
+            parts are drawn; :func:`sdofweb.app._query.parse_query` reads it back.
         """
         inactive = "c" if self.damping_mode == "zeta" else "zeta"
         query = {"damping_mode": self.damping_mode}
@@ -843,8 +846,8 @@ def drive(config: Config) -> dict[str, float]:
     ValueError
         If the configuration's P0 or ω is not a finite number.
     """
-    P0 = _checks.finite("P0", config.P0)
-    omega = _checks.finite("omega", config.omega)
+    P0 = validation.finite("P0", config.P0)
+    omega = validation.finite("omega", config.omega)
     deflection = 0.5 * abs(config.x0) or DRIVE_DEFLECTION
     omega_n = config.oscillator.omega_n
     return {
@@ -868,155 +871,3 @@ def matching_preset(config: Config) -> Preset | None:
         ``config``; None when there is none.
     """
     return next((p for p in PRESETS if p.config.same_system(config)), None)
-
-
-@dataclass(frozen=True)
-class Ignored:
-    """A URL parameter that was not used, and why (a sentence that never quotes raw input).
-
-    Attributes
-    ----------
-    name : str
-        The parameter's name, e.g. ``"k"``; ``"unknown"`` for all unknown names together.
-    reason : str
-        Why it was not used, e.g. ``"k is not a number"``.
-    """
-
-    name: str
-    reason: str
-
-
-@dataclass(frozen=True)
-class ParsedQuery:
-    """The result of :func:`parse_query`.
-
-    Attributes
-    ----------
-    config : Config
-        Defaults, then the preset if one was named, then every valid value from the URL.
-    ignored : tuple of Ignored
-        What was not used, one entry per parameter; unknown parameter names are counted in a
-        single entry named ``"unknown"`` and are never repeated.
-    """
-
-    config: Config
-    ignored: tuple[Ignored, ...]
-
-
-#: URL parameters that a page reads for itself (the Exercises page's exercise and seed, the Class
-#: page's class code and student id): the sidebar keeps them in the URL beside its own, and
-#: :func:`parse_query` leaves them alone.
-PAGE_PARAMETERS = ("exercise", "seed", "code", "student")
-
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
-_MAX_TEXT = 40
-
-
-def parse_number(quantity: Quantity, text: str) -> float | Ignored:
-    """Read one URL value for ``quantity``: a float within range, or the reason it is ignored.
-
-    Parameters
-    ----------
-    quantity : Quantity
-        The quantity the value is for.
-    text : str
-        The raw URL value.
-
-    Returns
-    -------
-    float or Ignored
-        The value in the quantity's unit, or an :class:`Ignored` whose reason quotes the value only
-        when it is a well-formed number (so hostile text is never echoed).
-    """
-    name = quantity.name
-    stripped = text.strip()
-    if not stripped:
-        return Ignored(name, f"{name} is empty")
-    if len(stripped) > _MAX_TEXT or not _NUMBER.fullmatch(stripped):
-        lowered = stripped.lower().lstrip("+-")
-        if lowered in ("nan", "inf", "infinity"):
-            return Ignored(name, f"{name} is not finite")
-        return Ignored(name, f"{name} is not a number")
-    value = float(stripped)
-    if not math.isfinite(value):
-        return Ignored(name, f"{name} is not finite")
-    unit = f" {quantity.unit}" if quantity.unit else ""
-    if value < quantity.minimum:
-        return Ignored(
-            name,
-            f"{name} = {format_number(value)} is below the minimum "
-            f"{format_number(quantity.minimum)}{unit}",
-        )
-    if value > quantity.maximum:
-        return Ignored(
-            name,
-            f"{name} = {format_number(value)} is above the maximum "
-            f"{format_number(quantity.maximum)}{unit}",
-        )
-    return value
-
-
-def parse_query(params: Mapping[str, str]) -> ParsedQuery:
-    """Turn URL query parameters into a :class:`Config` and a list of what was ignored.
-
-    Parameters
-    ----------
-    params : Mapping of str to str
-        Query parameters as Streamlit gives them (last value of each name). Any may be missing.
-        ``preset`` names a preset to start from; ``damping_mode`` is ``"c"`` or ``"zeta"``; the
-        numeric names are those of :data:`QUANTITIES`. If ``damping_mode`` is absent, damping is
-        read from ``zeta`` when only ``zeta`` is given, otherwise from ``c``. The names in
-        :data:`PAGE_PARAMETERS` belong to a page and are neither read nor counted as unknown.
-
-    Returns
-    -------
-    ParsedQuery
-        Never raises for any input strings.
-    """
-    ignored: list[Ignored] = []
-    base = Config()
-    preset_key = params.get("preset")
-    if preset_key is not None:
-        if preset_key in PRESETS_BY_KEY:
-            base = PRESETS_BY_KEY[preset_key].config
-        else:
-            ignored.append(Ignored("preset", "preset is not one of the known presets"))
-    values: dict[str, Any] = {}  # Config fields of several types, by name
-    mode = params.get("damping_mode")
-    if mode is None:
-        if "zeta" in params and "c" not in params:
-            values["damping_mode"] = "zeta"
-        elif "c" in params:
-            values["damping_mode"] = "c"
-    elif mode in DAMPING_MODES:
-        values["damping_mode"] = mode
-    else:
-        ignored.append(Ignored("damping_mode", "damping_mode is neither c nor zeta"))
-    active_mode = values.get("damping_mode", base.damping_mode)
-    for name, quantity in QUANTITIES.items():
-        if name not in params:
-            continue
-        if name in ("c", "zeta") and name != active_mode:
-            ignored.append(Ignored(name, f"{name} is unused: damping is given as {active_mode}"))
-            continue
-        parsed = parse_number(quantity, str(params[name]))
-        if isinstance(parsed, Ignored):
-            ignored.append(parsed)
-        else:
-            values[name] = parsed
-            if name == "duration":  # a duration in the link wins over the following window
-                values["duration_follows"] = False
-    parts = params.get("parts")
-    if parts is not None:
-        if parts in ("0", "1"):
-            values["parts"] = parts == "1"
-        else:
-            ignored.append(Ignored("parts", "parts is neither 0 nor 1"))
-    known = {"preset", "damping_mode", "parts", *QUANTITIES, *PAGE_PARAMETERS}
-    unknown = sum(1 for name in params if name not in known)
-    if unknown:
-        plural = "s" if unknown > 1 else ""
-        ignored.append(Ignored("unknown", f"{unknown} unknown parameter{plural}"))
-    values["damping_mode"] = active_mode  # the damping given, else the base's in that form
-    values["damping"] = values.pop(active_mode, getattr(base, active_mode))
-    return ParsedQuery(dataclasses.replace(base, **values), tuple(ignored))
