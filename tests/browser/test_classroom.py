@@ -22,7 +22,10 @@ import zxingcpp
 from PIL import Image
 from playwright.sync_api import expect
 
+from sdofweb.app.classroom import ClassStore
 from sdofweb.app.content.exercises import make_exercise
+from sdofweb.app.parameters import QUANTITIES
+from sdofweb.app.ui.classroom import WATCH_S
 
 TIMEOUT_MS = 30_000
 KEY = "a key for the tests"
@@ -30,13 +33,17 @@ NICKNAME = "Ada"
 
 
 @pytest.fixture(params=["sqlite", "postgresql"])
-def class_url(request, tmp_path, start_server):
-    """An app server on a new class database: a SQLite file, then a PostgreSQL database."""
+def class_database(request, tmp_path):
+    """A new class database: a SQLite file, then a PostgreSQL database."""
     if request.param == "sqlite":
-        database = f"sqlite:///{tmp_path / 'classroom.sqlite3'}"
-    else:
-        database = databases.new_database(request.getfixturevalue("postgres_url"))
-    env = {"SDOFWEB_CLASS_DB": database, "SDOFWEB_TEACHER_KEY": KEY}
+        return f"sqlite:///{tmp_path / 'classroom.sqlite3'}"
+    return databases.new_database(request.getfixturevalue("postgres_url"))
+
+
+@pytest.fixture
+def class_url(class_database, start_server):
+    """An app server on :func:`class_database`, with the teacher key :data:`KEY`."""
+    env = {"SDOFWEB_CLASS_DB": class_database, "SDOFWEB_TEACHER_KEY": KEY}
     with start_server(env) as base_url:
         yield base_url
 
@@ -79,11 +86,57 @@ def _answer(page, omega: str, period: str) -> None:
     _idle(page)
 
 
-@pytest.mark.xfail(
-    reason="the student's sidebar sliders fall to their minimum after the class page's "
-    "polling run (seen with the merged sidebar; open in issue 27)",
-    strict=False,
-)
+#: The browser loads the sliders' code (a chunk of Streamlit's own) when a page first draws one.
+SLIDER_CODE = re.compile(r"/static/js/Slider\.[^/]*\.js$")
+
+
+def _sidebar_sliders(page) -> dict[str, str]:
+    """The value each slider of the sidebar shows, by its label."""
+    sliders = page.get_by_test_id("stSidebar").get_by_role("slider")
+    return {
+        slider.get_attribute("aria-label"): slider.get_attribute("aria-valuetext")
+        for slider in sliders.all()
+    }
+
+
+def test_a_student_keeps_the_sidebar_through_the_class_pages_looks(
+    browser, class_database, class_url
+):
+    """A student whose browser gets the sliders' code late (a slow phone, a busy laptop) joins,
+    then the Class page looks at the class twice: the sidebar keeps the system it showed, and
+    the link says it. (The sliders, drawn only once their code had arrived, took the values of
+    the run after joining, which did not carry them, and fell to their minima; the next look
+    sent those minima back to the server.)"""
+    started = ClassStore(class_database).start_session(KEY)
+    ClassStore(class_database).push_exercise(started.code, started.token, "natural_frequency", 1)
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    page = context.new_page()
+    held = []
+    page.route(SLIDER_CODE, held.append)
+    page.goto(f"{class_url}/classroom?code={started.code}")
+    _idle(page)
+    shown = dict(parse_qsl(urlsplit(page.url).query))
+    expected = {QUANTITIES[name].label: shown[name] for name in ("m", "k", "c", "x0", "v0", "P0")}
+    page.get_by_role("button", name="Join the class").click()
+    expect(page.get_by_role("button", name="Send my answer")).to_be_visible(timeout=TIMEOUT_MS)
+    _idle(page)
+    assert held, "the sliders' code was never asked for"
+    for request in held:
+        request.continue_()
+    expect(page.get_by_test_id("stSidebar").get_by_role("slider")).to_have_count(8)
+    page.wait_for_timeout(2.5 * WATCH_S * 1000)  # two looks at the class
+    _idle(page)
+    sliders = _sidebar_sliders(page)
+    assert {label: sliders[label] for label in expected} == expected
+    expect(page.get_by_role("switch", name="Duration follows m, k and c")).to_be_checked()
+    after = dict(parse_qsl(urlsplit(page.url).query))
+    assert {name: after[name] for name in ("m", "k", "c", "x0", "v0", "P0")} == {
+        name: shown[name] for name in ("m", "k", "c", "x0", "v0", "P0")
+    }
+    assert "duration" not in after  # still following the system
+    context.close()
+
+
 def test_a_teacher_and_three_students(browser, class_url, watch_errors, artifacts_dir):
     omega, period, mistake = _by_hand()
     teacher_context = browser.new_context(viewport={"width": 1280, "height": 720})

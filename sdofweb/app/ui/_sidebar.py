@@ -403,6 +403,7 @@ def sidebar(
     state = st.session_state
     state.pop(keys.SIDEBAR_STALE, None)  # drawn now
     exact = bool(state.get("exact_values", False))
+    _resend_values(("m", "k", state["damping_mode"], "x0", "v0", "P0", "omega", "duration"))
     with st.sidebar:
         st.fragment(_preset_picker, key="preset")()
         for name in ("m", "k", state["damping_mode"]):
@@ -413,6 +414,21 @@ def sidebar(
         _controls_note(uses)
         _more_controls(uses)
     return current_config()  # as read above (the widgets drawn change nothing)
+
+
+def _resend_values(names: tuple[str, ...]) -> None:
+    """Send the browser the values of the quantities ``names`` and of the duration's toggle with
+    this run's widgets (set in the session before they are drawn), not only the widgets.
+
+    The browser draws a slider once it has loaded the sliders' code, with the widget of the
+    latest run; a widget that does not carry its value then starts at its minimum, and the next
+    run of any fragment sends that minimum back. A run after a student joined a class did that.
+    Only whole runs resend: a slider's own fragment reruns after a move on the drawn slider.
+    """
+    state = st.session_state
+    for name in names:
+        state[name] = state[name]
+    state["duration_follows"] = state.get("duration_follows", True)
 
 
 def _quantity_fragment(name: str, uses: frozenset[str], exact: bool) -> None:
