@@ -83,7 +83,13 @@ def documented_objects(modules: list[str]) -> dict[str, object]:
     for dotted, item in sorted(found.items()):
         objects[dotted] = item
         if inspect.isclass(item):
-            for member_name, member in vars(item).items():
+            members = {  # its own and those of the package's classes it is built from
+                name: member
+                for base in reversed(item.__mro__)
+                if base.__module__.startswith("sdofweb")
+                for name, member in vars(base).items()
+            }
+            for member_name, member in members.items():
                 is_member = isinstance(member, (staticmethod, classmethod, property))
                 if not member_name.startswith("_") and (is_member or inspect.isfunction(member)):
                     objects[f"{dotted}.{member_name}"] = member

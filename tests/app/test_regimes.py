@@ -93,8 +93,8 @@ def float_decisions(source: str) -> list[tuple[int, str]]:
 
 
 def _app_sources():
-    skip = {
-        "sdofweb/app/classroom.py",  # SQL expressions (column == value), not physics
+    skip = {  # the class store: SQL expressions (column == value), not physics
+        *(str(path.relative_to(ROOT)) for path in (ROOT / "sdofweb/app/classroom").glob("*.py")),
         "sdofweb/app/content/answers.py",
         "sdofweb/app/content/exercises.py",
         "sdofweb/app/ui/exercise.py",
