@@ -286,7 +286,8 @@ def build_static_files(target: Path) -> Path:
     return target
 
 
-NOT_FOUND_PAGE = REPO / "deploy" / "not-found.html"
+#: The page of an address that is no page (the apps answer it too: sdofweb.app.ui.server).
+NOT_FOUND_PAGE = REPO / "sdofweb" / "app" / "ui" / "not-found.html"
 _INLINE_SCRIPT = re.compile(r"<script>(.*?)</script>", re.DOTALL)
 
 
@@ -336,6 +337,7 @@ def nginx_config(
     static_dir: Path,
     max_upload_mb: int,
     expose_upstream: bool = False,
+    page_names: frozenset[str] | None = None,
 ) -> str:
     """The nginx configuration: the frontend's files served compressed and cached, the rest
     proxied with affinity by routing cookie, websocket upgrade and an upload cap.
@@ -358,7 +360,18 @@ def nginx_config(
     expose_upstream : bool
         Add a response header ``X-Sdofweb-Upstream`` naming the process that answered (for
         tests and diagnosis; leave off in class).
+    page_names : frozenset of str, optional
+        The pages' URL paths (default: the app's, ``sdofweb.app.ui.server.page_url_paths``);
+        the page is served at these only, any other address gets the not-found page.
     """
+    if page_names is None:
+        from sdofweb.app.ui.server import page_url_paths
+
+        page_names = page_url_paths()
+    named = sorted(name for name in page_names if name)
+    if not all(re.fullmatch(r"[A-Za-z0-9_-]+", name) for name in named):
+        raise ValueError(f"page_names must be letters, digits, _ and -: {named}")
+    pages = "|".join(named)
     servers = "\n".join(
         f"        server 127.0.0.1:{app_port} max_fails=1 fail_timeout=5s;"
         for app_port in app_ports
@@ -470,12 +483,14 @@ http {{
         listen {listen}:{port};
         client_max_body_size {max_upload_mb + 1}m;
         root {static_dir};
-        if ($sdofweb_foreign_origin) {{
+        # The headers of what no location answers: a refused Origin (403), an address too long
+        # (414) or malformed (400), read before any location is chosen.
+{headers}        if ($sdofweb_foreign_origin) {{
             return 403;
         }}
         # Any address that is not the app's gets a page saying so (Streamlit itself answers every
         # unknown path with its page, whose scripts then resolve under the wrong folder: blank).
-        error_page 400 404 /_sdofweb/not-found.html;
+        error_page 400 404 414 /_sdofweb/not-found.html;
         location = /_sdofweb/not-found.html {{
             internal;
             alias {run_dir / "not-found.html"};
@@ -494,15 +509,16 @@ http {{
             gzip_static on;
             add_header Cache-Control "no-cache";
 {headers}        }}
-        # The page itself, at the root and at each page's path: checked again on every visit.
-        location ~ "^/[A-Za-z0-9_-]*$" {{
+        # The page itself, at the root and at each page's path (exact case: Streamlit would show
+        # its "Page not found" pop-up for another): checked again on every visit.
+        location ~ "^/({pages})?$" {{
             gzip_static on;
             try_files /index.html =404;
             add_header Cache-Control "no-cache";
 {route_cookie}{headers}        }}
-        location ~ "^/([A-Za-z0-9_-]+)/$" {{
+        location ~ "^/({pages})/$" {{
             return 301 /$1$is_args$args;
-        }}
+{headers}        }}
 
         # What the apps serve: the websocket, health, host config, uploads; media; components.
         location = /_stcore/stream {{

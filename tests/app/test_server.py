@@ -78,3 +78,50 @@ def test_an_upload_up_to_the_limit_stays_in_memory(monkeypatch):
         assert MultiPartParser.spool_max_size == 21 * 1024 * 1024
     finally:
         config.set_option("server.maxUploadSize", before)
+
+
+#: Every page's address, from the files in pages/ (Streamlit names a page by its file's stem).
+PAGE_ADDRESSES = sorted(
+    f"/{p.stem}" for p in (server.NOT_FOUND_PAGE.parents[3] / "pages").glob("*.py")
+)
+
+
+@pytest.mark.parametrize(
+    "path",
+    ["/Identify", "/nope", "/nope/", "/time_response/extra", "/TIME_RESPONSE", "/start", "/etc/x"],
+)
+def test_an_address_that_is_no_page_gets_the_not_found_page(path):
+    sent, asked = _through_gate("http", path)
+    assert not asked
+    assert sent[0]["status"] == 404
+    assert (b"content-type", b"text/html; charset=utf-8") in sent[0]["headers"]
+    body = sent[1]["body"].decode()
+    assert "not a page of sdofweb" in body and 'href="/"' in body and "<script" not in body
+
+
+@pytest.mark.parametrize(
+    "path",
+    [
+        "/",
+        *PAGE_ADDRESSES,
+        "/identify/",  # Streamlit redirects it to the page
+        "/favicon.png",
+        "/manifest.json",
+        "/static/js/index.js",
+        "/media/abc.png",
+        "/component/x/index.html",
+        "/app/static/x.png",
+        "/oauth2callback",
+        "/auth/login",
+    ],
+)
+def test_pages_and_streamlits_own_addresses_reach_streamlit(path):
+    sent, asked = _through_gate("http", path)
+    assert asked and sent == [], path
+
+
+def test_a_base_url_path_is_taken_into_account():
+    assert server.is_no_page("/class/nope", "class")
+    assert not server.is_no_page("/class/identify", "/class/")
+    assert not server.is_no_page("/class", "class")
+    assert not server.is_no_page("/elsewhere", "class")  # not under the app: Streamlit answers

@@ -851,6 +851,10 @@ def _status(url: str, path: str, **headers: str) -> tuple[int, dict[str, str], s
         "/etc/passwd",  # what a browser makes of /%2e%2e/%2e%2e/etc/passwd
         "/%2e%2e/%2e%2e/etc/passwd",
         "/static/js/no-such-file.js",
+        "/Identify",  # a page's name in the wrong case: Streamlit's "Page not found" pop-up
+        "/nope",
+        "/nope/",
+        "/start",  # the root page's internal name
     ],
 )
 def test_an_address_that_is_no_page_gets_a_clear_page_not_a_blank_one(deployment, path):
@@ -859,6 +863,27 @@ def test_an_address_that_is_no_page_gets_a_clear_page_not_a_blank_one(deployment
     assert headers["content-type"].startswith("text/html")
     assert "not a page of sdofweb" in body and 'href="/"' in body, body[:500]
     assert "<script" not in body
+
+
+def test_the_plain_streamlit_run_answers_a_mistyped_page_with_the_not_found_page():
+    with streamlit_run() as app:
+        for path in ("/Identify", "/nope", "/time_response/extra"):
+            status, headers, body = _status(app.url, path)
+            assert status == 404 and headers["content-type"].startswith("text/html"), path
+            assert "not a page of sdofweb" in body and 'href="/"' in body, path
+        status, _, body = _status(app.url, "/identify")
+        assert status == 200 and "static/js/index." in body
+
+
+#: Every page's address, from the files in pages/ (Streamlit names a page by its file's stem).
+PAGE_ADDRESSES = sorted(f"/{path.stem}" for path in (REPO / "pages").glob("*.py"))
+
+
+def test_every_page_is_served_at_its_address(deployment):
+    assert len(PAGE_ADDRESSES) >= 15
+    for path in ["/", *PAGE_ADDRESSES]:
+        status, _, body = _status(deployment.url, path)
+        assert status == 200 and "static/js/index." in body, path
 
 
 def test_a_page_path_with_a_slash_is_sent_to_the_page(deployment):
@@ -889,6 +914,24 @@ def test_every_answer_carries_the_security_headers(deployment, path):
     assert "frame-ancestors 'self'" in policy and "object-src 'none'" in policy
     assert "'unsafe-eval'" not in policy and "'unsafe-inline'" not in policy.split("; ")[1]
     assert headers["x-frame-options"] == "SAMEORIGIN"
+
+
+@pytest.mark.parametrize(
+    ("path", "headers", "expected"),
+    [
+        ("/time_response/?m=3", {}, 301),  # nginx's redirect to the page
+        ("/" + "x" * 9000, {}, 414),  # longer than nginx's header buffers (8 kB)
+        ("/_stcore/health", {"Origin": "http://elsewhere.example"}, 403),
+    ],
+    ids=["301", "414", "403"],
+)
+def test_nginx_s_own_answers_carry_the_security_headers(deployment, path, headers, expected):
+    status, seen, _ = _status(deployment.url, path, **headers)
+    assert status == expected
+    for name in SECURITY_HEADERS:
+        assert name in seen, (expected, name)
+    assert "frame-ancestors 'self'" in seen["content-security-policy"]
+    assert seen["x-frame-options"] == "SAMEORIGIN"
 
 
 #: Pages whose elements differ in what they need: KaTeX, the data editor's canvas, the file

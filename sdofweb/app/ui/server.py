@@ -20,26 +20,38 @@ plain command, with no variable or flag, gets what a class needs:
   ``server.maxUploadSize`` in memory (the handler reads it all into memory next anyway).
 - **No operational endpoints for visitors.** ``/_stcore/metrics`` (the sessions and caches of the
   process), the agent API and the script health check answer 404 (:data:`NOT_PUBLIC`).
+- **An address that is no page says so.** Streamlit answers every unknown address with its page:
+  ``/nope`` or ``/Identify`` (pages are named in lower case) then shows its "Page not found"
+  pop-up over the start page, and ``/time_response/extra`` is blank (the page's relative script
+  addresses point into a folder that does not exist). The gate answers them with
+  ``not-found.html`` and a 404 (:func:`is_no_page`), as nginx does in the deployment.
 
 The deployment (``deploy/serve.py``) starts the same ``streamlit run app.py`` behind nginx.
 """
 
 from __future__ import annotations
 
+import functools
+import os
 from collections.abc import Awaitable, Callable, MutableMapping
+from pathlib import Path
 from typing import Any
 
 from starlette.formparsers import MultiPartParser
 from starlette.middleware import Middleware
-from streamlit import config, net_util
+from streamlit import config, file_util, net_util
 from streamlit.web.server import server_util
 
 __all__ = [
+    "NOT_FOUND_PAGE",
     "NOT_PUBLIC",
+    "STREAMLIT_ADDRESSES",
     "Gate",
+    "is_no_page",
     "keep_uploads_in_memory",
     "middleware",
     "never_look_up_public_address",
+    "page_url_paths",
     "print_addresses",
 ]
 
@@ -53,6 +65,60 @@ _ASGIApp = Callable[[_Scope, _Receive, _Send], Awaitable[None]]
 NOT_PUBLIC = ("/_stcore/metrics", "/_stcore/agent/", "/_stcore/script-health-check")
 
 
+#: The page a visitor gets for an address that is no page of the app (nginx serves it too).
+NOT_FOUND_PAGE = Path(__file__).with_name("not-found.html")
+#: First path segments of Streamlit's own addresses that are not pages: its server's routes
+#: (``_stcore``, ``media``, ``component``, ``app/static``, ``auth``, ``oauth2callback``) and the
+#: frontend's files (``static/...``; the files at its root are found on disk).
+STREAMLIT_ADDRESSES = frozenset(
+    {"_stcore", "static", "media", "component", "app", "auth", "oauth2callback"}
+)
+
+
+@functools.cache
+def page_url_paths() -> frozenset[str]:
+    """The URL path of every page (``""`` for the root, ``"time_response"``, ...), from
+    :data:`sdofweb.app.ui.shell.PAGES` (imported on first use: it imports the whole ui)."""
+    from sdofweb.app.ui.shell import PAGES
+
+    return frozenset({"", *(entry.url_path for entry in PAGES)})
+
+
+@functools.cache
+def _frontend_root_files() -> frozenset[str]:
+    folder = file_util.get_static_dir()
+    return frozenset(name for name in os.listdir(folder) if os.path.isfile(f"{folder}/{name}"))
+
+
+def is_no_page(path: str, base_url_path: str = "") -> bool:
+    """Whether Streamlit would answer ``path`` with its page though no page has that address.
+
+    Parameters
+    ----------
+    path : str
+        The request's path, e.g. ``"/Identify"``.
+    base_url_path : str
+        Streamlit's ``server.baseUrlPath`` (the app's addresses start with it).
+
+    Returns
+    -------
+    bool
+        ``True`` for an address under the app that is neither a page (:func:`page_url_paths`,
+        exact case, a trailing slash allowed: Streamlit redirects it) nor one of Streamlit's
+        own (:data:`STREAMLIT_ADDRESSES`, a file at the frontend's root).
+    """
+    base = "/" + base_url_path.strip("/") if base_url_path.strip("/") else ""
+    if not path.startswith(base + "/") and path != base:
+        return False  # not under the app: Streamlit's own answer stands
+    segments = path[len(base) :].strip("/").split("/")
+    first = segments[0]
+    if first in STREAMLIT_ADDRESSES:
+        return False
+    if len(segments) == 1:
+        return first not in page_url_paths() and first not in _frontend_root_files()
+    return True
+
+
 def _not_public(path: str) -> bool:
     return any(
         path.startswith(entry) if entry.endswith("/") else path in (entry, entry + "/")
@@ -62,8 +128,9 @@ def _not_public(path: str) -> bool:
 
 class Gate:
     """ASGI middleware in front of Streamlit's server: a request for a path in
-    :data:`NOT_PUBLIC` gets 404 and never reaches Streamlit; everything else passes untouched
-    (websocket messages included, at no cost per message).
+    :data:`NOT_PUBLIC` gets 404 and never reaches Streamlit, a page asked for at an address that
+    is no page (:func:`is_no_page`) gets :data:`NOT_FOUND_PAGE` with a 404; everything else
+    passes untouched (websocket messages included, at no cost per message).
 
     Parameters
     ----------
@@ -85,6 +152,30 @@ class Gate:
                 }
             )
             await send({"type": "http.response.body", "body": b"404: Not Found"})
+            return
+        if (
+            scope["type"] == "http"
+            and scope.get("method", "GET") in ("GET", "HEAD")
+            and is_no_page(scope["path"], str(config.get_option("server.baseUrlPath") or ""))
+        ):
+            body = NOT_FOUND_PAGE.read_bytes()
+            await send(
+                {
+                    "type": "http.response.start",
+                    "status": 404,
+                    "headers": [
+                        (b"content-type", b"text/html; charset=utf-8"),
+                        (b"content-length", str(len(body)).encode()),
+                        (b"cache-control", b"no-cache"),
+                    ],
+                }
+            )
+            await send(
+                {
+                    "type": "http.response.body",
+                    "body": b"" if scope.get("method") == "HEAD" else body,
+                }
+            )
             return
         if scope["type"] == "websocket" and _not_public(scope["path"]):
             await send({"type": "websocket.close", "code": 1008})
