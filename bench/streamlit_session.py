@@ -24,6 +24,7 @@ library, ``websockets`` and ``streamlit.proto`` (both ship with Streamlit) are n
 from __future__ import annotations
 
 import asyncio
+import email.message
 import http.cookiejar
 import time
 import urllib.request
@@ -40,6 +41,16 @@ SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_SUCCESSFULLY
 FRAGMENT_SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_FRAGMENT_RUN_SUCCESSFULLY
 FINISHED_EARLY_FOR_RERUN = ForwardMsg.ScriptFinishedStatus.FINISHED_EARLY_FOR_RERUN
 _SLIDER, _SELECT_SLIDER = 1, 2  # Slider.Type values
+
+
+@dataclass
+class _Answer:
+    """An HTTP answer's headers as ``http.cookiejar`` reads them (``info()``)."""
+
+    headers: email.message.Message
+
+    def info(self) -> email.message.Message:
+        return self.headers
 
 
 class SessionError(RuntimeError):
@@ -160,7 +171,8 @@ class StreamlitSession:
             reply.read()
             self.health_headers = {name.lower(): value for name, value in reply.headers.items()}
 
-    def _cookie(self, name: str) -> str:
+    def cookie(self, name: str) -> str:
+        """The value of the cookie ``name`` (empty when there is none)."""
         return next((cookie.value for cookie in self._cookies if cookie.name == name), "")
 
     @property
@@ -179,7 +191,7 @@ class StreamlitSession:
         parts = urlsplit(self.base_url)
         scheme = "wss" if parts.scheme == "https" else "ws"
         # The frontend's list: subprotocol, XSRF token (the cookie's value), session to resume.
-        subprotocols = ["streamlit", self._cookie("_streamlit_xsrf") or "-"]
+        subprotocols = ["streamlit", self.cookie("_streamlit_xsrf") or "-"]
         if self.session_id:
             subprotocols.append(self.session_id)
         headers = {"Origin": f"{parts.scheme}://{parts.netloc}"}
@@ -193,8 +205,17 @@ class StreamlitSession:
             open_timeout=self.timeout_s,
             ping_interval=None,
         )
-        self.upgrade_headers = {k.lower(): v for k, v in self._ws.response.headers.raw_items()}
+        raw = list(self._ws.response.headers.raw_items())
+        self.upgrade_headers = {k.lower(): v for k, v in raw}
+        self._keep_cookies(raw, f"{parts.scheme}://{parts.netloc}{parts.path}/_stcore/stream")
         self._reader = asyncio.create_task(self._read_forever())
+
+    def _keep_cookies(self, headers, url: str) -> None:
+        """Keep the cookies a websocket handshake's answer sets, as a browser does."""
+        answer = email.message.Message()
+        for name, value in headers:
+            answer[name] = value
+        self._cookies.extract_cookies(_Answer(answer), urllib.request.Request(url))
 
     async def reload(self) -> None:
         """Reload the tab: same cookies, a new page and session, widgets back to their start."""

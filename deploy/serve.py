@@ -8,12 +8,13 @@ foreground; supervisord starts every app process and nginx and starts again any 
 Each app process runs ``streamlit run app.py`` on its own loopback port with every option of
 ``deploy/config.toml`` as a command-line flag and one cookie secret shared by all (inherited from
 supervisord's environment as ``STREAMLIT_SERVER_COOKIE_SECRET``, so that it shows in no command
-line and no file). Session affinity: the first response to a visitor without a routing cookie
-sets ``sdofweb_route`` to a random value, and nginx picks the process with
-``hash $sdofweb_route consistent``, so the page, its websocket ``/_stcore/stream``, its uploads
+line and no file). Session affinity: the routing cookie ``sdofweb_route`` names a process
+(``app-0``, ...): a visitor without it gets a random one, and nginx sends every request of that
+browser to it, so the page, its websocket ``/_stcore/stream``, its uploads
 ``/_stcore/upload_file/...`` and its media files (all kept in the memory of the process that owns
 the session) reach the same process. When that process is down, nginx passes the request to
-another one.
+another one, and the websocket's answer sets the cookie to the process that took it, where the
+session now lives.
 
 supervisord also runs ``deploy/watch.py``, which probes every app process's health on its own
 port and has supervisord restart one that hangs (see there); nginx gives up on a process that
@@ -67,6 +68,8 @@ LOG_BACKUPS = 3
 #: rerun on a busy process answers within 3 s at p99 (deploy/README.md, Load), an upload's
 #: answer comes once its body is read; a hung process is killed by deploy/watch.py first.
 UPSTREAM_READ_TIMEOUT_S = 10
+#: Seconds nginx sends no request to a process after one failed (then it tries it again).
+UPSTREAM_FAIL_TIMEOUT_S = 5
 #: Seconds an open websocket may be silent before nginx closes it: the apps ping every 30 s
 #: (Streamlit's ``server.websocketPingInterval``).
 WEBSOCKET_READ_TIMEOUT_S = 75
@@ -130,6 +133,12 @@ def streamlit_flags(config: dict[str, dict[str, object]]) -> list[str]:
         for option, value in options.items():
             flags += [f"--{section}.{option}", _flag_value(value)]
     return flags
+
+
+def route_name(index: int) -> str:
+    """The routing cookie's value for app process ``index`` (``"app-0"``, ...; its supervisord
+    program has the same name)."""
+    return f"app-{index}"
 
 
 def free_port(host: str = "127.0.0.1") -> int:
@@ -372,9 +381,34 @@ def nginx_config(
     if not all(re.fullmatch(r"[A-Za-z0-9_-]+", name) for name in named):
         raise ValueError(f"page_names must be letters, digits, _ and -: {named}")
     pages = "|".join(named)
-    servers = "\n".join(
-        f"        server 127.0.0.1:{app_port} max_fails=1 fail_timeout=5s;"
-        for app_port in app_ports
+    failing = f"max_fails=1 fail_timeout={UPSTREAM_FAIL_TIMEOUT_S}s"
+    servers = "\n".join(f"        server 127.0.0.1:{app_port} {failing};" for app_port in app_ports)
+    routes = [route_name(index) for index in range(len(app_ports))]
+    # one upstream per process: the process itself, the others as backups when it is down
+    process_upstreams = "\n".join(
+        f"    upstream sdofweb_{route.replace('-', '_')} {{\n"
+        f"        server 127.0.0.1:{app_port} {failing};\n"
+        + "".join(
+            f"        server 127.0.0.1:{other} {failing} backup;\n"
+            for other in app_ports
+            if other != app_port
+        )
+        + "        keepalive 16;\n        keepalive_timeout 60s;\n    }"
+        for route, app_port in zip(routes, app_ports, strict=True)
+    )
+    shares = [f"{100 / len(routes):.2f}%" for _ in routes[:-1]] + ["*"]
+    new_route = "\n".join(
+        f"        {share:<7} {route};" for share, route in zip(shares, routes, strict=True)
+    )
+    known_routes = "\n".join(f"        {route:<7} {route};" for route in routes)
+    known_route_cookies = "\n".join(f'        {route:<7} "";' for route in routes)
+    route_upstreams = "\n".join(
+        f"        {route:<7} sdofweb_{route.replace('-', '_')};" for route in routes
+    )
+    served_routes = "\n".join(
+        f'        "~(^|, )127\\.0\\.0\\.1:{app_port}$" '
+        f'"{ROUTE_COOKIE}={route}; Path=/; HttpOnly; SameSite=Lax";'
+        for route, app_port in zip(routes, app_ports, strict=True)
     )
     upstream_header = (
         "            add_header X-Sdofweb-Upstream $upstream_addr always;\n"
@@ -397,9 +431,10 @@ def nginx_config(
         )
     )
     route_cookie = "            add_header Set-Cookie $sdofweb_route_cookie always;\n"
+    served_cookie = "            add_header Set-Cookie $sdofweb_served_route_cookie always;\n"
 
-    def proxy(read_timeout_s: int) -> str:
-        return f"""            proxy_pass http://sdofweb_apps;
+    def proxy(read_timeout_s: int, cookie: str = route_cookie) -> str:
+        return f"""            proxy_pass http://$sdofweb_upstream;
             proxy_http_version 1.1;
             proxy_set_header Upgrade $http_upgrade;
             proxy_set_header Connection $connection_upgrade;
@@ -411,7 +446,7 @@ def nginx_config(
             proxy_send_timeout {read_timeout_s}s;
             proxy_next_upstream error timeout http_502 http_503;
             proxy_next_upstream_tries 2;
-{route_cookie}{upstream_header}{headers}"""
+{cookie}{upstream_header}{headers}"""
 
     return f"""# Generated by deploy/serve.py; edits are lost on the next start.
 daemon off;
@@ -452,15 +487,29 @@ http {{
         ""      "";
     }}
 
-    # Session affinity. A visitor without the routing cookie gets a random route (the request
-    # id) and a cookie holding it; every later request of that browser (page, websocket,
-    # uploads, media) hashes to the same process.
+    # Session affinity. The routing cookie names the process of the browser's session
+    # (app-0, ...): every request of that browser (page, websocket, uploads, media) goes to it,
+    # or to another process while it is down. A visitor without the cookie (or with one naming
+    # no process) gets a random process and a cookie naming it.
+    split_clients "$request_id" $sdofweb_new_route {{
+{new_route}
+    }}
     map $cookie_{ROUTE_COOKIE} $sdofweb_route {{
-        ""      $request_id;
-        default $cookie_{ROUTE_COOKIE};
+{known_routes}
+        default $sdofweb_new_route;
     }}
     map $cookie_{ROUTE_COOKIE} $sdofweb_route_cookie {{
-        ""      "{ROUTE_COOKIE}=$request_id; Path=/; HttpOnly; SameSite=Lax";
+{known_route_cookies}
+        default "{ROUTE_COOKIE}=$sdofweb_new_route; Path=/; HttpOnly; SameSite=Lax";
+    }}
+    map $sdofweb_route $sdofweb_upstream {{
+{route_upstreams}
+    }}
+    # The websocket's answer names the process that took it, where the session now lives: after
+    # its own process was down, a browser is pinned to the one that took it over, so that its
+    # uploads and media follow its session there once its first process is back.
+    map $upstream_addr $sdofweb_served_route_cookie {{
+{served_routes}
         default "";
     }}
 
@@ -472,10 +521,11 @@ http {{
         default                              1;
     }}
 
+{process_upstreams}
+    # Any process (the readiness probe).
     upstream sdofweb_apps {{
-        hash $sdofweb_route consistent;
 {servers}
-        keepalive 16;
+        keepalive 4;
         keepalive_timeout 60s;
     }}
 
@@ -522,7 +572,7 @@ http {{
 
         # What the apps serve: the websocket, health, host config, uploads; media; components.
         location = /_stcore/stream {{
-{proxy(WEBSOCKET_READ_TIMEOUT_S)}        }}
+{proxy(WEBSOCKET_READ_TIMEOUT_S, served_cookie)}        }}
         location ^~ /_stcore/ {{
 {proxy(UPSTREAM_READ_TIMEOUT_S)}        }}
         location ^~ /media/ {{

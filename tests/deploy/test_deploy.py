@@ -101,14 +101,16 @@ def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
         static_dir=serve.streamlit_static_dir(),
         max_upload_mb=20,
     )
-    # all that is not a frontend file (/_stcore/stream, uploads, media) goes to the one upstream
-    # (and the readiness probe, to any of them)
+    # all that is not a frontend file (/_stcore/stream, uploads, media) goes to the process the
+    # routing cookie names (and the readiness probe, to any of them)
     assert set(re.findall(r"proxy_pass (\S+);", text)) == {
-        "http://sdofweb_apps",
+        "http://$sdofweb_upstream",
         "http://sdofweb_apps/_stcore/health",
     }
-    assert "hash $sdofweb_route consistent;" in text
-    assert "server 127.0.0.1:9001" in text and "server 127.0.0.1:9002" in text
+    for name, first, backup in (("app_0", 9001, 9002), ("app_1", 9002, 9001)):
+        block = re.search(rf"upstream sdofweb_{name} {{(.*?)}}", text, re.DOTALL).group(1)
+        servers = re.findall(r"server 127\.0\.0\.1:(\d+) [^;]*?( backup)?;", block)
+        assert servers == [(str(first), ""), (str(backup), " backup")], block
     assert "proxy_set_header Upgrade $http_upgrade;" in text
     assert "proxy_set_header Connection $connection_upgrade;" in text
     assert "proxy_set_header Host $http_host;" in text  # the app's same-origin check needs it
@@ -560,6 +562,54 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
     assert victim_pid not in deployment.app_pids()
 
 
+def test_the_route_cookie_follows_the_session_when_its_process_comes_back(deployment):
+    """A process down, its students' websockets reconnect to another process (a new session
+    there); once the process is back, their uploads must reach the process of their session,
+    not the one their cookie named first (which answered them with HTTP 400)."""
+    rpc = deployment._rpc()
+
+    async def scenario():
+        sessions = await _sessions_on_both(deployment.url, per_process=1)
+        addresses = [f"127.0.0.1:{port}" for port in deployment.app_ports]
+        victim_address, survivor_address = addresses
+        student = sessions[victim_address][0]
+        first_cookie = student.cookie(serve.ROUTE_COOKIE)
+        rpc.stopProcess("app-0")  # down until started again: the reconnect cannot land on it
+        try:
+            assert await student.wait_closed(10)
+            await student.open(load_page=False)  # the frontend reconnects by itself
+            assert student.upgrade_headers[UPSTREAM].split(", ")[-1] == survivor_address
+            assert (await student.rerun()).ok
+        finally:
+            rpc.startProcess("app-0")
+        serve.wait_healthy(f"http://{victim_address}", deployment.supervisor, timeout_s=30)
+        await asyncio.sleep(serve.UPSTREAM_FAIL_TIMEOUT_S + 1)  # nginx asks the victim again
+        assert student.cookie(serve.ROUTE_COOKIE) != first_cookie
+        upload = urllib.request.Request(
+            f"{deployment.url}/_stcore/upload_file/{student.session_id}/file-1",
+            data=b"--x--\r\n",
+            method="PUT",
+            headers={"Cookie": student.cookie_header, "Content-Type": "multipart/form-data"},
+        )
+        try:
+            with urllib.request.urlopen(upload, timeout=10) as reply:
+                answered_by = reply.headers[UPSTREAM]
+        except urllib.error.HTTPError as refused:  # no XSRF token: refused, by the owner
+            answered_by = refused.headers[UPSTREAM]
+        assert answered_by == survivor_address
+        for number in range(3):  # and so does everything else, the process being back
+            await student.close()
+            await student.open(load_page=False)
+            assert student.upgrade_headers[UPSTREAM] == survivor_address, number
+            assert (await student.rerun()).ok
+        await student.close()
+        for session in sessions[survivor_address]:
+            await session.close()
+
+    _run(scenario())
+    deployment.write_state()
+
+
 def hung_process_outcome() -> dict[str, object]:
     """Run inside the namespace: K = 2 behind nginx, one session on each process, then SIGSTOP
     the first process and six newcomers arrive. Returns the times seen (s after the stop)."""
@@ -697,7 +747,7 @@ def _upload(url: str, session: StreamlitSession, name: str, data: bytes) -> int:
         method="PUT",
         headers={
             "Cookie": session.cookie_header,
-            "X-Xsrftoken": session._cookie("_streamlit_xsrf"),
+            "X-Xsrftoken": session.cookie("_streamlit_xsrf"),
             "Content-Type": f"multipart/form-data; boundary={boundary}",
             "Origin": url,
         },
