@@ -126,9 +126,24 @@ def test_killing_an_app_process_loses_no_try(class_deployment):
                 timeout=TIMEOUT_MS
             )
 
+        def watch_websockets(page) -> list[str]:
+            """The process that answered each websocket handshake of ``page``, in order."""
+            answered: list[str] = []
+            cdp = page.context.new_cdp_session(page)
+            cdp.on(
+                "Network.webSocketHandshakeResponseReceived",
+                lambda event: answered.append(
+                    {k.lower(): v for k, v in event["response"]["headers"].items()}[UPSTREAM]
+                ),
+            )
+            cdp.send("Network.enable")
+            return answered
+
         students = []
+        websockets = []
         for number in range(STUDENTS):
             page = browser.new_context(viewport={"width": 1280, "height": 720}).new_page()
+            websockets.append(watch_websockets(page))
             page.goto(f"{deployment.url}/classroom?code={started.code}")
             idle(page)
             page.get_by_role("button", name="Join the class").click()
@@ -149,6 +164,13 @@ def test_killing_an_app_process_loses_no_try(class_deployment):
             )
             expect(page.get_by_text("1 try sent; every one is kept.")).to_be_visible()
             send(page, number, 2)
+        # the killed process is back (and nginx asks it again): each browser's requests still
+        # reach the process of its session, the one that took its last websocket
+        serve.wait_healthy(f"http://{victim}", deployment.supervisor, timeout_s=30)
+        page.wait_for_timeout((serve.UPSTREAM_FAIL_TIMEOUT_S + 1) * 1000)
+        for number, (page, _) in enumerate(students):
+            health = page.request.get(f"{deployment.url}/_stcore/health")
+            assert health.headers[UPSTREAM].split(", ")[-1] == websockets[number][-1], number
         return [upstream for _, upstream in students], victim
 
     upstreams, victim = _in_chromium(work)
