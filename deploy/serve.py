@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import argparse
 import base64
+import contextlib
 import gzip
 import hashlib
 import importlib.metadata
@@ -76,6 +77,10 @@ WEBSOCKET_READ_TIMEOUT_S = 75
 #: nginx's own answer, asking no app: the pod's liveness (a hung app is deploy/watch.py's job, so
 #: a busy or hung process never restarts the whole pod).
 ALIVE_PATH = "/_sdofweb/alive"
+#: The state of every app process (``status.json``, written by ``deploy/watch.py``), served by
+#: nginx to this machine only (a FATAL process is listed under ``"fatal"``).
+PROCESSES_PATH = "/_sdofweb/processes"
+STATUS_FILE = "status.json"
 #: Health of the first app process that answers within :data:`READY_TIMEOUT_S`, trying each in
 #: turn: the pod's readiness (ready while one process serves).
 READY_PATH = "/_sdofweb/ready"
@@ -593,6 +598,15 @@ http {{
             proxy_next_upstream error timeout http_502 http_503;
             proxy_next_upstream_tries 0;
 {upstream_header}        }}
+        # The state of every app process (deploy/watch.py writes it), for this machine only.
+        location = {PROCESSES_PATH} {{
+            allow 127.0.0.1;
+            allow ::1;
+            deny all;
+            default_type application/json;
+            alias {run_dir / STATUS_FILE};
+            add_header Cache-Control "no-store" always;
+{headers}        }}
         # Not for the public: the process's metrics, the agent API (off), Cloud's script check.
         # The apps refuse them too (sdofweb.app.ui.server.NOT_PUBLIC); nginx asks none of them.
         location = /_stcore/metrics {{
@@ -641,6 +655,7 @@ def supervisord_config(
     run_dir: Path,
     environment: dict[str, str],
     watch: list[str] | None = None,
+    user: str | None = None,
 ) -> str:
     """The supervisord configuration: every app process, nginx and the watch, each restarted
     when it exits; every log in the run folder, rotated at :data:`LOG_MAX_BYTES` keeping
@@ -658,6 +673,9 @@ def supervisord_config(
         it from supervisord's environment.
     watch : list of str, optional
         The :func:`watch_command` (program ``watch``); none without it.
+    user : str, optional
+        The account supervisord switches to before it starts anything (its ``user`` option;
+        it must be started as root for that). Default: it stays who started it.
     """
     rotation = f"stdout_logfile_maxbytes={LOG_MAX_BYTES}\nstdout_logfile_backups={LOG_BACKUPS}\n"
     app_environment_line = ",".join(
@@ -705,7 +723,7 @@ stopwaitsecs=5
 ; Run with: supervisord -n -c {run_dir / "supervisord.conf"}  (STREAMLIT_SERVER_COOKIE_SECRET set)
 [supervisord]
 nodaemon=true
-logfile={run_dir / "supervisord.log"}
+{f"user={user}" + chr(10) if user else ""}logfile={run_dir / "supervisord.log"}
 logfile_maxbytes={LOG_MAX_BYTES}
 logfile_backups={LOG_BACKUPS}
 pidfile={run_dir / "supervisord.pid"}
@@ -747,6 +765,9 @@ class Deployment:
     static_dir : Path, optional
         Folder of the frontend's files and their gzips (:func:`build_static_files`; default:
         ``static`` in the run folder, filled at start).
+    user : str, optional
+        Account that supervisord, nginx and the app processes run as, when started as root
+        (the run folder is given to it); see :func:`account_to_run_as`.
     """
 
     processes: int = 2
@@ -758,6 +779,7 @@ class Deployment:
     expose_upstream: bool = False
     run_dir: Path | None = None
     static_dir: Path | None = None
+    user: str | None = None
     app_ports: list[int] = field(default_factory=list)
     supervisor: subprocess.Popen | None = None
 
@@ -800,8 +822,12 @@ class Deployment:
                 run_dir=self.run_dir,
                 environment=app_settings(),
                 watch=watch_command(self.app_ports, self.run_dir),
+                user=self.user,
             )
         )
+        if self.user:
+            for path in [self.run_dir, *self.run_dir.rglob("*")]:
+                shutil.chown(path, self.user, None)
         return supervisor_conf
 
     def start(self) -> None:
@@ -852,6 +878,80 @@ class Deployment:
         stop_processes(self.supervisor, grace_s=30.0)
 
 
+def account_to_run_as(requested: str | None, euid: int, sudo_user: str | None) -> str | None:
+    """The account supervisord should switch to, or ``None`` to stay who started it.
+
+    Parameters
+    ----------
+    requested : str or None
+        ``--user`` as given.
+    euid : int
+        The effective user id of this process (``os.geteuid()``).
+    sudo_user : str or None
+        ``$SUDO_USER``: who ran ``sudo python deploy/serve.py``.
+
+    Returns
+    -------
+    str or None
+        Not root: ``None`` (nothing to switch; ``--user`` is refused). Root: ``--user``, else the
+        account behind sudo; ``--user root`` keeps root (``None``).
+
+    Raises
+    ------
+    ValueError
+        Started as root with neither ``--user`` nor sudo's account, or ``--user`` given by
+        another account than root.
+    """
+    if euid != 0:
+        if requested:
+            raise ValueError(f"--user {requested} needs serve.py started as root (euid {euid})")
+        return None
+    account = requested or sudo_user
+    if not account:
+        raise ValueError(
+            "serve.py was started as root: every app process would run as root on this machine. "
+            "Start it as your own account, or pass --user NAME (the account to run as; "
+            "--user root to keep root)"
+        )
+    return None if account == "root" else account
+
+
+def fatal_changes(status: dict, fatal_before: set[str]) -> tuple[set[str], list[str]]:
+    """What to tell the operator about the app processes since the last look.
+
+    Parameters
+    ----------
+    status : dict
+        ``status.json`` as deploy/watch.py writes it (``{"processes": ..., "fatal": [...]}``).
+    fatal_before : set of str
+        The programs that were FATAL at the last look.
+
+    Returns
+    -------
+    fatal : set of str
+        The programs FATAL now.
+    lines : list of str
+        One line per program that became FATAL (with supervisord's reason) or runs again.
+    """
+    fatal = set(status.get("fatal", []))
+    processes = status.get("processes", {})
+    lines = [
+        f"sdofweb: {name} is FATAL: supervisord gave up starting it "
+        f"({processes.get(name, {}).get('description', '')}); see {name}.log in the run folder. "
+        f"deploy/watch.py starts it again every 30 s"
+        for name in sorted(fatal - fatal_before)
+    ]
+    lines += [
+        f"sdofweb: {name} is {processes.get(name, {}).get('state', 'UNKNOWN')} again"
+        for name in sorted(fatal_before - fatal)
+    ]
+    return fatal, lines
+
+
+#: Seconds between two looks of serve.py at ``status.json``.
+STATUS_POLL_S = 2.0
+
+
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--processes", "-k", type=int, default=2, help="app processes (K)")
@@ -864,6 +964,11 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
         help="file holding the shared cookie secret (default: a fresh random secret)",
     )
     parser.add_argument("--run-dir", type=Path, help="folder for the configuration and logs")
+    parser.add_argument(
+        "--user",
+        help="when started as root: the account to run everything as (default: the account "
+        "behind sudo; root is refused unless named: --user root)",
+    )
     parser.add_argument(
         "--static-dir",
         type=Path,
@@ -900,6 +1005,15 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
 def main(argv: list[str] | None = None) -> int:
     """Start the deployment and keep it running until SIGINT or SIGTERM."""
     args = _parse_args(argv)
+    try:
+        user = account_to_run_as(args.user, os.geteuid(), os.environ.get("SUDO_USER"))
+    except ValueError as refused:
+        # --configure-only as root (an image's build step, a service's set-up) only writes the
+        # folder: the init system's own account option says whom supervisord runs as
+        if not (args.configure_only and args.user is None):
+            print(f"sdofweb: {refused}", file=sys.stderr)
+            return 2
+        user = None
     extra: list[str] = []
     for item in args.streamlit_flag:
         name, _, value = item.partition("=")
@@ -914,6 +1028,7 @@ def main(argv: list[str] | None = None) -> int:
         run_dir=args.run_dir,
         static_dir=args.static_dir,
         app_ports=list(args.app_ports or []),
+        user=user,
     )
     if args.cookie_secret_file:
         deployment.cookie_secret = args.cookie_secret_file.read_text().strip()
@@ -934,7 +1049,14 @@ def main(argv: list[str] | None = None) -> int:
             f"run folder: {deployment.run_dir}",
             flush=True,
         )
-        deployment.supervisor.wait()
+        fatal: set[str] = set()
+        status_path = deployment.run_dir / STATUS_FILE
+        while deployment.supervisor.poll() is None:
+            with contextlib.suppress(OSError, ValueError):  # not yet written, or being replaced
+                fatal, lines = fatal_changes(json.loads(status_path.read_text()), fatal)
+                for line in lines:
+                    print(line, file=sys.stderr, flush=True)
+            time.sleep(STATUS_POLL_S)
         print("sdofweb: supervisord exited; stopping", file=sys.stderr, flush=True)
         return 1
     except KeyboardInterrupt:

@@ -19,12 +19,17 @@ Killing closes its sockets: nginx sees its websockets end and passes each reconn
 another process (``proxy_next_upstream``), so a student on a hung process is moved within about
 :data:`STALLED_S` plus a reconnect. A process supervisord gave up on (FATAL) is reported in this
 program's log and started again every :data:`FATAL_RETRY_S` seconds.
+
+After every round the state of each app process is written to ``status.json`` in the run folder
+(:func:`write_status`): ``deploy/serve.py`` prints on its console when a process becomes FATAL
+or runs again, and nginx serves the file to this machine only at ``/_sdofweb/processes``.
 """
 
 from __future__ import annotations
 
 import argparse
 import concurrent.futures
+import json
 import os
 import sys
 import time
@@ -46,6 +51,8 @@ STALLED_CPU_S = 0.02
 UNRESPONSIVE_S = 30.0
 #: Seconds between two attempts to start a process that supervisord marked FATAL.
 FATAL_RETRY_S = 30.0
+#: The file in the run folder that holds every app process's state (:func:`write_status`).
+STATUS_FILE = "status.json"
 
 
 def cpu_seconds(pid: int) -> float:
@@ -130,7 +137,49 @@ def log(message: str) -> None:
     print(f"{stamp} watch: {message}", flush=True)
 
 
-def watch(ports: dict[str, int], socket_path: Path, *, rounds: int | None = None) -> None:
+def write_status(path: Path, infos: dict[str, dict], ports: dict[str, int], now: float) -> None:
+    """Write the state of every app process to ``path`` (JSON, replaced in one step).
+
+    Parameters
+    ----------
+    path : Path
+        The file (``status.json`` in the run folder).
+    infos : dict
+        supervisord's process info by program name (``getAllProcessInfo``).
+    ports : dict
+        The app processes' program names and ports.
+    now : float
+        Seconds since the epoch, written as ``"checked"``.
+
+    The file holds ``{"checked": ..., "processes": {name: {"state", "pid", "port",
+    "description"}}, "fatal": [names]}``; a program supervisord does not know is ``"UNKNOWN"``.
+    """
+    processes = {
+        name: {
+            "state": infos.get(name, {}).get("statename", "UNKNOWN"),
+            "pid": infos.get(name, {}).get("pid", 0),
+            "port": port,
+            "description": infos.get(name, {}).get("description", ""),
+        }
+        for name, port in ports.items()
+    }
+    status = {
+        "checked": now,
+        "processes": processes,
+        "fatal": [name for name, state in processes.items() if state["state"] == "FATAL"],
+    }
+    partial = path.with_name(path.name + ".new")
+    partial.write_text(json.dumps(status, indent=2))
+    partial.replace(path)
+
+
+def watch(
+    ports: dict[str, int],
+    socket_path: Path,
+    *,
+    rounds: int | None = None,
+    status_path: Path | None = None,
+) -> None:
     """Probe every process of ``ports`` (program name -> loopback port) until stopped.
 
     Parameters
@@ -141,6 +190,8 @@ def watch(ports: dict[str, int], socket_path: Path, *, rounds: int | None = None
         supervisord's unix socket.
     rounds : int, optional
         Stop after this many rounds (default: never).
+    status_path : Path, optional
+        Where :func:`write_status` writes after every round (default: nowhere).
     """
     verdicts = {name: Verdict() for name in ports}
     fatal_tried: dict[str, float] = {}
@@ -161,11 +212,17 @@ def watch(ports: dict[str, int], socket_path: Path, *, rounds: int | None = None
                 for name in ports
                 if name in infos and infos[name]["statename"] == "RUNNING"
             }
+            if status_path is not None:
+                write_status(status_path, infos, ports, time.time())
             for name in ports:
                 state = infos.get(name, {}).get("statename")
                 if state == "FATAL" and round_started - fatal_tried.get(name, -1e9) > FATAL_RETRY_S:
                     fatal_tried[name] = round_started
-                    log(f"{name} is FATAL (supervisord gave up starting it): starting it again")
+                    why = infos[name].get("description", "")
+                    log(
+                        f"{name} is FATAL (supervisord gave up starting it: {why}); "
+                        "starting it again"
+                    )
                     try:
                         supervisor_rpc(socket_path).startProcess(name, False)
                     except xmlrpc.client.Error as refused:
@@ -206,7 +263,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     ports = dict(args.programs)
     log(f"watching {', '.join(f'{name} on {port}' for name, port in ports.items())}")
-    watch(ports, args.run_dir / "supervisor.sock")
+    watch(ports, args.run_dir / "supervisor.sock", status_path=args.run_dir / STATUS_FILE)
     return 0
 
 

@@ -686,6 +686,23 @@ def test_a_hung_process_is_routed_around_within_5_s_and_restarted(namespace_with
     assert "app-0" in seen["watch_log"] and "stalled" in seen["watch_log"], seen
 
 
+def test_the_state_of_every_process_is_served_to_this_machine(deployment):
+    deadline = time.monotonic() + 10
+    while True:  # deploy/watch.py writes it after its first round
+        try:
+            with urllib.request.urlopen(deployment.url + serve.PROCESSES_PATH, timeout=5) as reply:
+                status = json.loads(reply.read())
+                break
+        except urllib.error.HTTPError:
+            assert time.monotonic() < deadline, "no status.json within 10 s"
+            time.sleep(0.5)
+    assert UPSTREAM not in {name.lower() for name in reply.headers}  # nginx's file, no app
+    assert status["fatal"] == []
+    assert set(status["processes"]) == {"app-0", "app-1"}
+    assert [status["processes"][f"app-{i}"]["port"] for i in range(2)] == deployment.app_ports
+    assert all(process["state"] == "RUNNING" for process in status["processes"].values())
+
+
 def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
     pids = deployment.pids()
     assert sorted(pids) == ["app-0", "app-1", "nginx", "watch"]
