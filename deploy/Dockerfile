@@ -7,6 +7,11 @@
 #
 # Each container draws its own cookie secret unless given one: with more than one replica, give
 # them all the same file (`--cookie-secret-file`; Kubernetes: a Secret, see deploy/kubernetes/).
+# The base image by tag only: pin it by digest on a machine that reaches Docker Hub, with the
+# digest of the image index (every platform) that `docker buildx imagetools inspect
+# python:3.11-slim-bookworm` prints under "Digest:", as
+#     FROM python:3.11-slim-bookworm@sha256:<that digest>
+# (tests/deploy/test_deploy.py expects it; the tag is rebuilt about monthly, so bump it then).
 FROM python:3.11-slim-bookworm
 
 # Debian's nginx, as on the teacher's machine. Debian stable's point releases are the pin.

@@ -1042,6 +1042,20 @@ def _exec_form(instruction: str) -> list[str]:
     return json.loads(line.removeprefix(f"{instruction} "))
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="the digest of python:3.11-slim-bookworm cannot be read here: no Docker daemon and no "
+    "registry reachable, and a digest copied from elsewhere could not be checked; pin it where "
+    "Docker Hub answers (the command is in deploy/Dockerfile) and remove this mark",
+)
+def test_the_base_image_is_pinned_by_digest():
+    """A tag names whatever was pushed last; a digest names one image, every build the same."""
+    base = [row for row in DOCKERFILE.read_text().splitlines() if row.startswith("FROM ")]
+    assert base and all(
+        re.fullmatch(r"FROM \S+:\S+@sha256:[0-9a-f]{64}( AS \S+)?", row) for row in base
+    )
+
+
 def test_the_dockerfile_passes_hadolint_and_starts_serve_py():
     hadolint = shutil.which("hadolint")
     if hadolint is None:
