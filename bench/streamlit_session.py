@@ -41,6 +41,7 @@ SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_SUCCESSFULLY
 FRAGMENT_SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_FRAGMENT_RUN_SUCCESSFULLY
 FINISHED_EARLY_FOR_RERUN = ForwardMsg.ScriptFinishedStatus.FINISHED_EARLY_FOR_RERUN
 _SLIDER, _SELECT_SLIDER = 1, 2  # Slider.Type values
+_CAPTION = 2  # Markdown.Type.CAPTION
 
 
 @dataclass
@@ -111,6 +112,15 @@ def _widget_value(kind: str, element) -> WidgetState | None:
         state.double_value = element.value if element.set_value else element.default
     elif kind == "checkbox":
         state.bool_value = element.value if element.set_value else element.default
+    elif kind == "text_input":
+        if element.set_value:
+            if not element.HasField("value"):
+                return None
+            state.string_value = element.value
+        elif element.HasField("default"):
+            state.string_value = element.default
+        else:
+            return None
     elif kind in ("selectbox", "radio"):
         if element.set_value and element.HasField("raw_value"):
             state.string_value = element.raw_value
@@ -125,7 +135,7 @@ def _widget_value(kind: str, element) -> WidgetState | None:
 
 def _user_key(widget_id: str) -> str:
     """The ``key=`` given in the script, which Streamlit appends to the widget id."""
-    return widget_id.rsplit("-", 1)[-1]
+    return widget_id.split("-", 2)[-1]  # "$$ID-<hash>-<key>"; the key may hold "-"
 
 
 class StreamlitSession:
@@ -151,6 +161,10 @@ class StreamlitSession:
         self.http_headers: dict[str, str] = {}  # of the page, lower-case names
         self.health_headers: dict[str, str] = {}  # of the health check the page then asks for
         self.upgrade_headers: dict[str, str] = {}  # of the websocket handshake's response
+        self.buttons: dict[str, tuple[str, str]] = {}  # label: (widget id, its fragment)
+        self.metrics: dict[str, str] = {}  # st.metric label: its value, as last drawn
+        self.captions: list[str] = []  # the text of st.caption elements of the last run
+        self.auto_reruns: dict[str, float] = {}  # fragment id: seconds between its reruns
         self._cookies = http.cookiejar.CookieJar()
         self._ws = None
         self._reader: asyncio.Task | None = None
@@ -158,6 +172,7 @@ class StreamlitSession:
         self._run: RunResult | None = None
         self._run_started = 0.0
         self._drawn: set[str] = set()
+        self._ids: dict[str, str] = {}  # user key: the widget id last drawn
 
     # -- connection -------------------------------------------------------------------------
 
@@ -269,6 +284,12 @@ class StreamlitSession:
                 self.session_id = message.new_session.initialize.session_id
         elif kind == "page_info_changed":
             self.query_string = message.page_info_changed.query_string
+        elif kind == "navigation":  # the page the run showed (new_session names app.py's)
+            self.page_script_hash = message.navigation.page_script_hash
+        elif kind == "auto_rerun":
+            self.auto_reruns[message.auto_rerun.fragment_id] = message.auto_rerun.interval
+        elif kind == "stop_auto_rerun":
+            self.auto_reruns.clear()
         elif kind == "delta" and message.delta.WhichOneof("type") == "new_element":
             element_kind = message.delta.new_element.WhichOneof("type")
             element = getattr(message.delta.new_element, element_kind)
@@ -277,6 +298,12 @@ class StreamlitSession:
                 if element_kind == "exception":
                     self._run.exceptions.append(f"{element.type}: {element.message}")
                     self._run.exception_traces.append("\n".join(element.stack_trace))
+            if element_kind == "button":
+                self.buttons[element.label] = (element.id, message.delta.fragment_id)
+            elif element_kind == "metric":
+                self.metrics[element.label] = element.body
+            elif element_kind == "markdown" and element.element_type == _CAPTION:
+                self.captions.append(element.body)
             if getattr(element, "id", ""):
                 self._remember(element_kind, element, message.delta.fragment_id)
         elif kind == "script_finished" and self._pending is not None and self._run is not None:
@@ -300,6 +327,7 @@ class StreamlitSession:
     def _remember(self, kind: str, element, fragment_id: str) -> None:
         """Keep a drawn widget's value as the frontend does: the server's if it set one."""
         key = _user_key(element.id)
+        self._ids[key] = element.id
         self._drawn.add(key)
         self.widget_fragments[key] = fragment_id
         known = self.widgets.get(key)
@@ -311,7 +339,9 @@ class StreamlitSession:
         else:
             self.widgets[key] = state
 
-    async def rerun(self, *, fragment_id: str = "") -> RunResult:
+    async def rerun(
+        self, *, fragment_id: str = "", trigger: str = "", auto: bool = False
+    ) -> RunResult:
         """Send ``rerun_script`` with every widget's state and wait for ``script_finished``.
 
         Parameters
@@ -319,6 +349,11 @@ class StreamlitSession:
         fragment_id : str, optional
             Rerun this fragment only, as the frontend asks when a widget inside it changed
             (default: the whole app, as a page load or a widget outside every fragment does).
+        trigger : str, optional
+            Widget id of a button pressed for this run only (a form's submit button sends the
+            form's values with it).
+        auto : bool
+            A rerun the page asks for by itself (a fragment's ``run_every``).
         """
         if not self.connected:
             raise SessionError("not connected")
@@ -331,7 +366,13 @@ class StreamlitSession:
         state.context_info.timezone = "UTC"
         state.context_info.locale = "en-US"
         state.context_info.url = f"{self.base_url}/{self.page_name}"
+        state.is_auto_rerun = auto
         state.widget_states.widgets.extend(self.widgets.values())
+        if trigger:
+            state.widget_states.widgets.append(WidgetState(id=trigger, trigger_value=True))
+        self.captions = []
+        if not fragment_id:  # the whole page is drawn again: only what it draws stays
+            self.buttons = {}
         self._pending = asyncio.get_running_loop().create_future()
         self._run = RunResult(latency_s=float("nan"), status=-1)
         self._drawn: set[str] = set()
@@ -350,6 +391,22 @@ class StreamlitSession:
             raise SessionError(f"no plain slider with key {key!r} on the page")
         widget.double_array_value.data[:] = [value]
         return await self.rerun(fragment_id=self.widget_fragments.get(key, ""))
+
+    def set_text(self, key: str, value: str) -> None:
+        """Type ``value`` into the text input ``key`` (sent with the next rerun, as a form's
+        boxes are sent with its submit button)."""
+        widget = self.widgets.get(key)
+        if widget is None:
+            widget = self.widgets[key] = WidgetState(id=self._ids[key])
+        widget.string_value = value
+
+    async def press(self, label: str) -> RunResult:
+        """Press the button labelled ``label`` (a form's submit button included) and rerun
+        what it belongs to: its fragment, or the whole app."""
+        if label not in self.buttons:
+            raise SessionError(f"no button {label!r} on the page: {sorted(self.buttons)}")
+        widget_id, fragment_id = self.buttons[label]
+        return await self.rerun(fragment_id=fragment_id, trigger=widget_id)
 
     def slider_value(self, key: str) -> float:
         """The value the page holds for the plain slider ``key``."""
