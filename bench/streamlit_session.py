@@ -24,6 +24,7 @@ library, ``websockets`` and ``streamlit.proto`` (both ship with Streamlit) are n
 from __future__ import annotations
 
 import asyncio
+import email.message
 import http.cookiejar
 import time
 import urllib.request
@@ -40,6 +41,17 @@ SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_SUCCESSFULLY
 FRAGMENT_SUCCESS = ForwardMsg.ScriptFinishedStatus.FINISHED_FRAGMENT_RUN_SUCCESSFULLY
 FINISHED_EARLY_FOR_RERUN = ForwardMsg.ScriptFinishedStatus.FINISHED_EARLY_FOR_RERUN
 _SLIDER, _SELECT_SLIDER = 1, 2  # Slider.Type values
+_CAPTION = 2  # Markdown.Type.CAPTION
+
+
+@dataclass
+class _Answer:
+    """An HTTP answer's headers as ``http.cookiejar`` reads them (``info()``)."""
+
+    headers: email.message.Message
+
+    def info(self) -> email.message.Message:
+        return self.headers
 
 
 class SessionError(RuntimeError):
@@ -100,6 +112,15 @@ def _widget_value(kind: str, element) -> WidgetState | None:
         state.double_value = element.value if element.set_value else element.default
     elif kind == "checkbox":
         state.bool_value = element.value if element.set_value else element.default
+    elif kind == "text_input":
+        if element.set_value:
+            if not element.HasField("value"):
+                return None
+            state.string_value = element.value
+        elif element.HasField("default"):
+            state.string_value = element.default
+        else:
+            return None
     elif kind in ("selectbox", "radio"):
         if element.set_value and element.HasField("raw_value"):
             state.string_value = element.raw_value
@@ -114,7 +135,7 @@ def _widget_value(kind: str, element) -> WidgetState | None:
 
 def _user_key(widget_id: str) -> str:
     """The ``key=`` given in the script, which Streamlit appends to the widget id."""
-    return widget_id.rsplit("-", 1)[-1]
+    return widget_id.split("-", 2)[-1]  # "$$ID-<hash>-<key>"; the key may hold "-"
 
 
 class StreamlitSession:
@@ -140,6 +161,10 @@ class StreamlitSession:
         self.http_headers: dict[str, str] = {}  # of the page, lower-case names
         self.health_headers: dict[str, str] = {}  # of the health check the page then asks for
         self.upgrade_headers: dict[str, str] = {}  # of the websocket handshake's response
+        self.buttons: dict[str, tuple[str, str]] = {}  # label: (widget id, its fragment)
+        self.metrics: dict[str, str] = {}  # st.metric label: its value, as last drawn
+        self.captions: list[str] = []  # the text of st.caption elements of the last run
+        self.auto_reruns: dict[str, float] = {}  # fragment id: seconds between its reruns
         self._cookies = http.cookiejar.CookieJar()
         self._ws = None
         self._reader: asyncio.Task | None = None
@@ -147,6 +172,7 @@ class StreamlitSession:
         self._run: RunResult | None = None
         self._run_started = 0.0
         self._drawn: set[str] = set()
+        self._ids: dict[str, str] = {}  # user key: the widget id last drawn
 
     # -- connection -------------------------------------------------------------------------
 
@@ -160,7 +186,8 @@ class StreamlitSession:
             reply.read()
             self.health_headers = {name.lower(): value for name, value in reply.headers.items()}
 
-    def _cookie(self, name: str) -> str:
+    def cookie(self, name: str) -> str:
+        """The value of the cookie ``name`` (empty when there is none)."""
         return next((cookie.value for cookie in self._cookies if cookie.name == name), "")
 
     @property
@@ -179,7 +206,7 @@ class StreamlitSession:
         parts = urlsplit(self.base_url)
         scheme = "wss" if parts.scheme == "https" else "ws"
         # The frontend's list: subprotocol, XSRF token (the cookie's value), session to resume.
-        subprotocols = ["streamlit", self._cookie("_streamlit_xsrf") or "-"]
+        subprotocols = ["streamlit", self.cookie("_streamlit_xsrf") or "-"]
         if self.session_id:
             subprotocols.append(self.session_id)
         headers = {"Origin": f"{parts.scheme}://{parts.netloc}"}
@@ -193,8 +220,17 @@ class StreamlitSession:
             open_timeout=self.timeout_s,
             ping_interval=None,
         )
-        self.upgrade_headers = {k.lower(): v for k, v in self._ws.response.headers.raw_items()}
+        raw = list(self._ws.response.headers.raw_items())
+        self.upgrade_headers = {k.lower(): v for k, v in raw}
+        self._keep_cookies(raw, f"{parts.scheme}://{parts.netloc}{parts.path}/_stcore/stream")
         self._reader = asyncio.create_task(self._read_forever())
+
+    def _keep_cookies(self, headers, url: str) -> None:
+        """Keep the cookies a websocket handshake's answer sets, as a browser does."""
+        answer = email.message.Message()
+        for name, value in headers:
+            answer[name] = value
+        self._cookies.extract_cookies(_Answer(answer), urllib.request.Request(url))
 
     async def reload(self) -> None:
         """Reload the tab: same cookies, a new page and session, widgets back to their start."""
@@ -248,6 +284,12 @@ class StreamlitSession:
                 self.session_id = message.new_session.initialize.session_id
         elif kind == "page_info_changed":
             self.query_string = message.page_info_changed.query_string
+        elif kind == "navigation":  # the page the run showed (new_session names app.py's)
+            self.page_script_hash = message.navigation.page_script_hash
+        elif kind == "auto_rerun":
+            self.auto_reruns[message.auto_rerun.fragment_id] = message.auto_rerun.interval
+        elif kind == "stop_auto_rerun":
+            self.auto_reruns.clear()
         elif kind == "delta" and message.delta.WhichOneof("type") == "new_element":
             element_kind = message.delta.new_element.WhichOneof("type")
             element = getattr(message.delta.new_element, element_kind)
@@ -256,6 +298,12 @@ class StreamlitSession:
                 if element_kind == "exception":
                     self._run.exceptions.append(f"{element.type}: {element.message}")
                     self._run.exception_traces.append("\n".join(element.stack_trace))
+            if element_kind == "button":
+                self.buttons[element.label] = (element.id, message.delta.fragment_id)
+            elif element_kind == "metric":
+                self.metrics[element.label] = element.body
+            elif element_kind == "markdown" and element.element_type == _CAPTION:
+                self.captions.append(element.body)
             if getattr(element, "id", ""):
                 self._remember(element_kind, element, message.delta.fragment_id)
         elif kind == "script_finished" and self._pending is not None and self._run is not None:
@@ -279,6 +327,7 @@ class StreamlitSession:
     def _remember(self, kind: str, element, fragment_id: str) -> None:
         """Keep a drawn widget's value as the frontend does: the server's if it set one."""
         key = _user_key(element.id)
+        self._ids[key] = element.id
         self._drawn.add(key)
         self.widget_fragments[key] = fragment_id
         known = self.widgets.get(key)
@@ -290,7 +339,9 @@ class StreamlitSession:
         else:
             self.widgets[key] = state
 
-    async def rerun(self, *, fragment_id: str = "") -> RunResult:
+    async def rerun(
+        self, *, fragment_id: str = "", trigger: str = "", auto: bool = False
+    ) -> RunResult:
         """Send ``rerun_script`` with every widget's state and wait for ``script_finished``.
 
         Parameters
@@ -298,6 +349,11 @@ class StreamlitSession:
         fragment_id : str, optional
             Rerun this fragment only, as the frontend asks when a widget inside it changed
             (default: the whole app, as a page load or a widget outside every fragment does).
+        trigger : str, optional
+            Widget id of a button pressed for this run only (a form's submit button sends the
+            form's values with it).
+        auto : bool
+            A rerun the page asks for by itself (a fragment's ``run_every``).
         """
         if not self.connected:
             raise SessionError("not connected")
@@ -310,7 +366,13 @@ class StreamlitSession:
         state.context_info.timezone = "UTC"
         state.context_info.locale = "en-US"
         state.context_info.url = f"{self.base_url}/{self.page_name}"
+        state.is_auto_rerun = auto
         state.widget_states.widgets.extend(self.widgets.values())
+        if trigger:
+            state.widget_states.widgets.append(WidgetState(id=trigger, trigger_value=True))
+        self.captions = []
+        if not fragment_id:  # the whole page is drawn again: only what it draws stays
+            self.buttons = {}
         self._pending = asyncio.get_running_loop().create_future()
         self._run = RunResult(latency_s=float("nan"), status=-1)
         self._drawn: set[str] = set()
@@ -329,6 +391,22 @@ class StreamlitSession:
             raise SessionError(f"no plain slider with key {key!r} on the page")
         widget.double_array_value.data[:] = [value]
         return await self.rerun(fragment_id=self.widget_fragments.get(key, ""))
+
+    def set_text(self, key: str, value: str) -> None:
+        """Type ``value`` into the text input ``key`` (sent with the next rerun, as a form's
+        boxes are sent with its submit button)."""
+        widget = self.widgets.get(key)
+        if widget is None:
+            widget = self.widgets[key] = WidgetState(id=self._ids[key])
+        widget.string_value = value
+
+    async def press(self, label: str) -> RunResult:
+        """Press the button labelled ``label`` (a form's submit button included) and rerun
+        what it belongs to: its fragment, or the whole app."""
+        if label not in self.buttons:
+            raise SessionError(f"no button {label!r} on the page: {sorted(self.buttons)}")
+        widget_id, fragment_id = self.buttons[label]
+        return await self.rerun(fragment_id=fragment_id, trigger=widget_id)
 
     def slider_value(self, key: str) -> float:
         """The value the page holds for the plain slider ``key``."""
