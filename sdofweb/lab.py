@@ -38,7 +38,9 @@ from sdofweb.readers import Channel, Dataset
 
 __all__ = [
     "ALIAS_SAMPLES_PER_CYCLE",
+    "DECIMATED_SAMPLES_PER_CYCLE",
     "MAX_BRIDGED_STEPS",
+    "MAX_FIT_SAMPLES",
     "MAX_SCORED_CHANNELS",
     "MIN_SAMPLES_PER_CYCLE",
     "UNITS",
@@ -91,6 +93,13 @@ ALIAS_SAMPLES_PER_CYCLE = 10.0
 #: Gaps up to this many sampling steps (a few unmarked video frames) are bridged by straight
 #: lines; a wider one is refused (a pause: choose a window on one side of it).
 MAX_BRIDGED_STEPS = 12.0
+
+#: A record longer than this is decimated before the fit (:func:`channel_record`): a million
+#: samples cost a fit about 0.4 GB and several seconds, and tell no more about ζ and fn.
+MAX_FIT_SAMPLES = 200_000
+
+#: Decimation keeps at least this many samples a cycle of the record's strongest line.
+DECIMATED_SAMPLES_PER_CYCLE = 40.0
 
 #: The most channels :func:`choose_channel` fits to choose one (a PASCO file can hold 50).
 MAX_SCORED_CHANNELS = 60
@@ -268,7 +277,8 @@ def channel_record(channel: Channel) -> Record:
     -------
     Record
         ``quantity`` and ``unit`` from :func:`quantity_of`; ``notes`` say when uneven sampling
-        was interpolated or gaps were bridged.
+        was interpolated, gaps were bridged, or a record of more than :data:`MAX_FIT_SAMPLES`
+        samples was decimated.
 
     Raises
     ------
@@ -308,6 +318,10 @@ def channel_record(channel: Channel) -> Record:
             f"resampled to a uniform {step * 1e3:.4g} ms step by linear interpolation{bridged}"
         )
         t = grid
+    if t.size > MAX_FIT_SAMPLES:
+        t, y, note = _decimated(t, y)
+        if note:
+            notes.append(note)
     return Record(
         t=t,
         y=y,
@@ -319,11 +333,38 @@ def channel_record(channel: Channel) -> Record:
     )
 
 
-def _strongest_line(t: np.ndarray, y: np.ndarray) -> float:
-    """The strongest spectral line in Hz, above three cycles over the record (drift excluded)."""
+def _decimated(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, str]:
+    """A long record brought to at most :data:`MAX_FIT_SAMPLES` samples by an anti-aliased,
+    zero-phase decimation (:func:`scipy.signal.decimate`, FIR), keeping at least
+    :data:`DECIMATED_SAMPLES_PER_CYCLE` samples a cycle of its strongest line; unchanged (and no
+    note) when that leaves no whole factor of 2 or more."""
+    rate = (t.size - 1) / (t[-1] - t[0])
+    frequency = _strongest_line(t, y, padding=1)
+    factor = min(
+        math.ceil(t.size / MAX_FIT_SAMPLES),
+        math.floor(rate / (DECIMATED_SAMPLES_PER_CYCLE * frequency)),
+    )
+    if factor < 2:
+        return t, y, ""
+    scale = _unit_scale(y)
+    kept = signal.decimate(y / scale, factor, ftype="fir", zero_phase=True) * scale
+    times = t[::factor][: kept.size]
+    note = (
+        f"{t.size:,} samples at {rate:.5g} Hz, {rate / frequency:.0f} a cycle of the strongest "
+        f"line ({frequency:.4g} Hz): decimated by {factor} to {kept.size:,} samples at "
+        f"{rate / factor:.5g} Hz (low-pass against aliasing, zero phase) before the fit and the "
+        f"plot; beyond {MAX_FIT_SAMPLES:,} samples a record costs the server memory and time, and "
+        f"{rate / factor / frequency:.0f} samples a cycle tell as much about ζ and fn"
+    )
+    return times, kept, note
+
+
+def _strongest_line(t: np.ndarray, y: np.ndarray, *, padding: int = 4) -> float:
+    """The strongest spectral line in Hz, above three cycles over the record (drift excluded),
+    from an FFT zero-padded to ``padding`` times the record's length (rounded up to a power of 2)."""
     step = (t[-1] - t[0]) / (t.size - 1)
     detrended = signal.detrend(y / _unit_scale(y))
-    size = max(2 ** math.ceil(math.log2(t.size)) * 4, 256)
+    size = max(2 ** math.ceil(math.log2(t.size)) * padding, 256)
     spectrum = np.abs(np.fft.rfft(detrended * np.hanning(t.size), size))
     frequencies = np.fft.rfftfreq(size, step)
     spectrum[frequencies < 3.0 / (t[-1] - t[0])] = 0.0

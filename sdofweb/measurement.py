@@ -299,8 +299,8 @@ def _choose_delimiter(sample: list[str]) -> tuple[str, bool]:
     return " ", True
 
 
-def _split_lines(text: str) -> list[str]:
-    """The text's lines, after checking in C that there are not too many or too long ones."""
+def _check_line_count(text: str) -> None:
+    """Refuse a text of more than :data:`MAX_LINES` lines (counted in C, nothing split)."""
     breaks = sum(text.count(mark) for mark in _LINE_BREAKS) - text.count("\r\n")
     count = breaks + (not text.endswith(tuple(_LINE_BREAKS)))
     if count > MAX_LINES:
@@ -308,6 +308,11 @@ def _split_lines(text: str) -> list[str]:
             f"the file has {count:,} lines, over the {MAX_LINES:,} limit; crop the record or "
             "record at a lower sample rate"
         )
+
+
+def _split_lines(text: str) -> list[str]:
+    """The text's lines, after checking in C that there are not too many or too long ones."""
+    _check_line_count(text)
     lines = text.splitlines()
     if max(map(len, lines), default=0) > MAX_LINE_CHARS:
         number, line = next((i, x) for i, x in enumerate(lines, 1) if len(x) > MAX_LINE_CHARS)

@@ -32,6 +32,7 @@ from __future__ import annotations
 import csv
 import gzip
 import io
+import itertools
 import math
 import re
 import zipfile
@@ -370,7 +371,121 @@ class _Table:
     notes: list[str]
 
 
+#: Characters the fast reader hands numpy's C parser at a time (about 30,000 lines of a
+#: two-column record): what is held as Python strings at once, whatever the file's size.
+_BLOCK_CHARS = 1 << 21
+#: Lines looked at for the header, and characters at the end and in the middle for the sample
+#: the delimiter is chosen from (as :func:`_sample_lines` takes them from a list of every line).
+_HEAD_LINES = 200
+_TAIL_CHARS = 60_000
+_MIDDLE_CHARS = 6_000
+
+
+def _plain(line: str) -> bool:
+    """A line that counts: not blank, not a comment."""
+    return bool(line.strip()) and line.lstrip()[:1] not in "#%"
+
+
+def _fast_table(text: str) -> _Table | None:
+    """A clean table (a header, then rows of numbers of one width to the end, no quotes, no
+    empty cell) read by numpy's C parser a block at a time, without a Python string for every
+    line and cell; None when the file is not one, and the line-by-line reader then reads it and
+    names what is wrong.
+
+    A 900,000-row record is held as its text and the float table only: the Python lists of
+    every line and cell the line-by-line reader builds cost about 0.5 GB for it.
+    """
+    others = (mark for mark in measurement._LINE_BREAKS if mark not in ("\n", "\r\n", "\r"))
+    if '"' in text or text.count("\r") != text.count("\r\n") or any(map(text.__contains__, others)):
+        return None  # quotes, or lines not ended by \n: the line-by-line reader's cases
+    measurement._check_line_count(text)
+    head_end = 0
+    for _ in range(_HEAD_LINES):
+        found = text.find("\n", head_end)
+        if found < 0:
+            return None  # a short file: the line-by-line reader is as quick
+        head_end = found + 1
+    head = text[:head_end].splitlines()
+    middle = len(text) // 2
+    sample = [
+        line
+        for line in (
+            text[-_TAIL_CHARS:].splitlines()[1:] + text[middle : middle + _MIDDLE_CHARS].splitlines()[1:-1]
+        )
+        if _plain(line)
+    ]
+    delimiter, comma = _choose_delimiter(_sample_lines(sample))
+    plain = [(number, line) for number, line in enumerate(head, 1) if _plain(line)]
+    data = [
+        len(fields) >= 2 and _is_data(fields, comma)
+        for fields in (_split(line, delimiter) for _, line in plain)
+    ]
+    if not data or not data[-1]:
+        return None
+    start = len(data) - data[::-1].index(False) if False in data else 0
+    if any(data[:start]) or len(data) - start < _HEAD_LINES // 2:
+        return None  # numbers in the header, or a table cut by a bad line
+    header_line = plain[start - 1][1] if start else ""
+    first_line = plain[start][0]
+    data_start = 0
+    for _ in range(first_line - 1):
+        data_start = text.find("\n", data_start) + 1
+    blocks = []
+    position = data_start
+    width = None
+    while position < len(text):
+        if position + _BLOCK_CHARS >= len(text):
+            stop = len(text)
+        else:
+            stop = text.rfind("\n", position, position + _BLOCK_CHARS) + 1
+            if stop <= position:
+                return None  # a line longer than a block: refused line by line
+        lines = text[position:stop].splitlines()
+        position = stop
+        if max(map(len, lines), default=0) > measurement.MAX_LINE_CHARS:
+            return None
+        if any(map(str.__contains__, lines, itertools.repeat("#"))) or any(
+            map(str.__contains__, lines, itertools.repeat("%"))
+        ):
+            lines = [line for line in lines if _plain(line)]
+        if comma:
+            lines = [line.replace(",", ".") for line in lines]
+        try:
+            block = np.loadtxt(
+                lines,
+                delimiter=None if delimiter == " " else delimiter,
+                ndmin=2,
+                comments=None,
+                encoding=None,
+            )
+        except ValueError:
+            return None
+        if block.size == 0:
+            continue
+        if width is None:
+            width = block.shape[1]
+        if block.shape[1] != width:
+            return None
+        blocks.append(block)
+    if width is None or width > measurement.MAX_COLUMNS:
+        return None
+    values = np.concatenate(blocks) if len(blocks) > 1 else blocks[0]
+    del blocks
+    values[~np.isfinite(values)] = np.nan
+    names = [f"column {j + 1}" for j in range(width)]
+    if header_line:
+        header = [field.strip().strip('"').strip() for field in _split(header_line, delimiter)]
+        while header and not header[-1]:
+            header.pop()
+        if 0 < len(header) <= width:
+            names[: len(header)] = [name or names[j] for j, name in enumerate(header)]
+    return _Table(names, values, first_line, [])
+
+
 def _text_table(text: str) -> _Table:
+    fast = _fast_table(text)
+    if fast is not None:
+        return fast
     lines = measurement._split_lines(text)
     numbered = [
         (i + 1, line)
@@ -610,7 +725,7 @@ def _dataset(format_name: str, channels: list[Channel], notes: list[str]) -> Dat
 def _delimited(text: str) -> Dataset:
     table = _text_table(text)
     notes = list(table.notes)
-    lines = text.lstrip("\ufeff").splitlines()
+    lines = text.lstrip("\ufeff")[: 41 * measurement.MAX_LINE_CHARS].splitlines()[:40]
     first = lines[0].strip() if lines else ""
     if any(re.match(r"(?i)^(min|max)\s*=", line.strip()) for line in lines[:40]):
         kind = "CASSY Lab text"
