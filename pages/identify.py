@@ -1,5 +1,7 @@
-"""Lab: identify ζ, ωd and ωn from a measured free decay, then k and c from a mass."""
+"""Lab: identify ζ, ωd and ωn from a measured free decay, then k and c from a mass or κ and c
+from a moment of inertia, when the record's unit says which."""
 
+import dataclasses
 from typing import cast
 
 import streamlit as st
@@ -7,6 +9,7 @@ import streamlit as st
 from sdofweb import identification, lab, readers
 from sdofweb.app import ui
 from sdofweb.app.charts import lab as charts_lab
+from sdofweb.app.content import lab as content_lab
 from sdofweb.app.ui import lab as ui_lab
 from sdofweb.app.ui import shell
 
@@ -17,7 +20,8 @@ st.title("Lab: identify from a free decay")
 st.expander(
     "The method: a least-squares fit, and δ from the peaks", icon=":material/help:"
 ).markdown(
-    "Record a free decay (displacement, velocity or acceleration). A least-squares fit of "
+    "Record a free decay (a displacement, velocity or acceleration, an angle or angular rate, "
+    "a voltage or counts). A least-squares fit of "
     r"$A e^{-\sigma t}\cos(\omega_d t - \varphi) + y_{off}$ to every sample gives ζ, $\omega_d$ "
     r"and $\omega_n$ with standard errors; the peaks give the classroom estimate, the logarithmic "
     r"decrement $\delta = \frac{1}{n}\ln(x_0/x_n)$ over n cycles. The same ζ and ωₙ come out of "
@@ -49,11 +53,12 @@ proposal = ui_lab.attempt(
     )
 )
 column = ui_lab.column_choice(dataset, source, proposal)
+unit = ui_lab.unit_choice(dataset.channels[column], source)
 record = ui_lab.attempt(
     lambda: ui.memo(
         "lab_record",
-        (digest, column),
-        lambda: lab.channel_record(dataset.channels[column]),
+        (digest, column, unit),
+        lambda: lab.channel_record(dataclasses.replace(dataset.channels[column], unit=unit)),
         across_sessions=False,
     )
 )
@@ -62,7 +67,7 @@ for note in record.notes:
 segment = ui_lab.attempt(
     lambda: ui.memo(
         "lab_segment",
-        (digest, column),
+        (digest, column, unit),
         lambda: lab.free_decay_segment(record.t, record.y),
         across_sessions=False,
     )
@@ -104,7 +109,7 @@ asked = (None, None) if tuple(window) == proposed else tuple(window)
 found = ui_lab.attempt(
     lambda: ui.memo(
         "lab_identification",
-        (digest, column, asked, detrend, n_cycles),
+        (digest, column, unit, asked, detrend, n_cycles),
         lambda: lab.identify_record(
             record, t_start=asked[0], t_end=asked[1], detrend=detrend, n_cycles=n_cycles
         ),
@@ -123,12 +128,7 @@ caption = (
     f"rad/s, ωd = {fit.omega_d:.4g} rad/s; residual rms {fit.rms_residual:.3g} {record.unit}."
 )
 ui.chart(charts_lab.decay_figure(record, result), key="decay_chart", caption=caption)
-rows = ["| quantity | from the peaks | least-squares fit ± standard error |", "|---|---|---|"]
-rows += [
-    f"| {name} | {peaks} | {fitted} |"
-    for name, peaks, fitted in charts_lab.identification_rows(result)
-]
-st.markdown("\n".join(rows))
+st.markdown(content_lab.identification_table(result))
 st.info(result.advice, icon=":material/info:")
 st.caption(
     f"{result.t.size} samples at {record.sample_rate:.5g} Hz from {result.t[0]:.4g} s to "
@@ -136,18 +136,4 @@ st.caption(
     f"{fit.rms_residual:.3g} {record.unit})."
 )
 
-st.subheader("Stiffness k and damping c from a mass")
-example = source.example
-system = ui_lab.system_from_mass(fit, source)
-mass_metric, stiffness_metric, damping_metric = st.columns(3)
-mass_metric.metric("mass m", f"{system.m:.5g} kg")
-stiffness_metric.metric("stiffness k = m ωₙ²", f"{system.k:.5g} N/m")
-damping_metric.metric("damping c = 2ζ√(km)", f"{system.c:.5g} N·s/m")
-st.button(
-    "Load m, c, k into the sidebar",
-    key="load_sidebar",
-    on_click=ui.send_to_sidebar,
-    kwargs={"m": system.m, "c": system.c, "k": system.k},
-)
-if example is not None:
-    ui_lab.reveal_truth(example, fit, system)
+ui_lab.stiffness_and_damping(fit, source, found.identified)

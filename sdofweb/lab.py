@@ -23,6 +23,7 @@ The steps the Identify page takes, and :func:`identify_file` takes in one call:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass
@@ -38,6 +39,7 @@ from sdofweb.readers import Channel, Dataset
 
 __all__ = [
     "ALIAS_SAMPLES_PER_CYCLE",
+    "ANGULAR_QUANTITIES",
     "DECIMATED_SAMPLES_PER_CYCLE",
     "MAX_BRIDGED_STEPS",
     "MAX_FIT_SAMPLES",
@@ -45,6 +47,8 @@ __all__ = [
     "MIN_SAMPLES_PER_CYCLE",
     "UNITS",
     "DampingModels",
+    "Identified",
+    "LINEAR_QUANTITIES",
     "FileIdentification",
     "RecordIdentification",
     "Segment",
@@ -55,6 +59,7 @@ __all__ = [
     "identify_file",
     "identify_record",
     "quantity_of",
+    "what_is_identified",
 ]
 
 #: Units read from a column's name: (quantity, SI unit, factor to it). A name without a known
@@ -79,9 +84,22 @@ UNITS: dict[str, tuple[str, str, float]] = {
     "rad/s": ("angular rate", "rad/s", 1.0),
     "°/s": ("angular rate", "rad/s", math.pi / 180.0),
     "deg/s": ("angular rate", "rad/s", math.pi / 180.0),
+    "rpm": ("angular rate", "rad/s", math.pi / 30.0),
+    "rad/s^2": ("angular acceleration", "rad/s²", 1.0),
+    "rad/s²": ("angular acceleration", "rad/s²", 1.0),
+    "°/s^2": ("angular acceleration", "rad/s²", math.pi / 180.0),
+    "deg/s^2": ("angular acceleration", "rad/s²", math.pi / 180.0),
     "v": ("voltage", "V", 1.0),
     "mv": ("voltage", "V", 1e-3),
+    "counts": ("signal", "counts", 1.0),
+    "count": ("signal", "counts", 1.0),
+    "cts": ("signal", "counts", 1.0),
 }
+
+#: The quantities of a translation (a mass on a spring) and of a rotation (a torsion pendulum,
+#: a rotary sensor's angle): what k and c mean for each (:func:`what_is_identified`).
+LINEAR_QUANTITIES = ("displacement", "velocity", "acceleration")
+ANGULAR_QUANTITIES = ("angle", "angular rate", "angular acceleration")
 
 #: Fewer samples than this a cycle are refused: the frequency cannot be told from its aliases.
 MIN_SAMPLES_PER_CYCLE = 2.5
@@ -154,6 +172,95 @@ class Segment:
 
 
 @dataclass(frozen=True)
+class Identified:
+    """What a record of a quantity identifies: ωn and ζ always, k and c only for a known motion.
+
+    ζ and ωn come from the shape of the decay, whatever the unit measured (a scale factor, an
+    offset such as gravity in an accelerometer's reading, a derivative: all decay alike). The
+    stiffness and the damping coefficient need the inertia of the coordinate the record is a
+    measure of: a mass in kg for a translation, a moment of inertia in kg·m² for a rotation.
+
+    Attributes
+    ----------
+    motion : str
+        ``"translation"``, ``"rotation"`` or ``""`` when the quantity does not tell (a voltage,
+        counts, a signal without a unit).
+    inertia, inertia_symbol, inertia_unit : str
+        ``"mass"``, ``"m"``, ``"kg"``, or ``"moment of inertia"``, ``"J"``, ``"kg·m²"``;
+        empty without a motion.
+    stiffness_unit, damping_unit : str
+        ``"N/m"`` and ``"N·s/m"``, or ``"N·m/rad"`` and ``"N·m·s/rad"``; empty without a motion.
+    sentence : str
+        What is identified and why, one or two sentences for the page.
+    """
+
+    motion: str
+    inertia: str
+    inertia_symbol: str
+    inertia_unit: str
+    stiffness_unit: str
+    damping_unit: str
+    sentence: str
+
+
+def what_is_identified(quantity: str, unit: str = "") -> Identified:
+    """What a record of ``quantity`` identifies: ωn and ζ, and k and c in which units.
+
+    Parameters
+    ----------
+    quantity : str
+        As :func:`quantity_of` gives it (``"displacement"``, ``"angle"``, ``"voltage"``, ...).
+    unit : str
+        The record's unit, quoted in the sentence (``"V"``, ``"counts"``).
+
+    Returns
+    -------
+    Identified
+        Translation for a displacement, velocity or acceleration (k in N/m, c in N·s/m from a
+        mass in kg), rotation for an angle, angular rate or angular acceleration (κ in N·m/rad,
+        c in N·m·s/rad from a moment of inertia in kg·m²), neither for anything else.
+    """
+    article = "An" if quantity[:1] in ("a", "e", "i", "o", "u") else "A"
+    if quantity in LINEAR_QUANTITIES:
+        return Identified(
+            "translation",
+            "mass",
+            "m",
+            "kg",
+            "N/m",
+            "N·s/m",
+            f"{article} {quantity} record identifies ωn and ζ; with the mass m in kg it gives the "
+            "stiffness k = m ωn² in N/m and the damping coefficient c = 2ζ√(km) in N·s/m.",
+        )
+    if quantity in ANGULAR_QUANTITIES:
+        return Identified(
+            "rotation",
+            "moment of inertia",
+            "J",
+            "kg·m²",
+            "N·m/rad",
+            "N·m·s/rad",
+            f"{article} {quantity} record (a rotation: a torsion pendulum, a rotary sensor) identifies "
+            "ωn and ζ; with the moment of inertia J in kg·m² it gives the torsional stiffness "
+            "κ = J ωn² in N·m/rad and the damping coefficient c = 2ζ√(κJ) in N·m·s/rad, not "
+            "N/m and N·s/m.",
+        )
+    measured = f"{article.lower()} {quantity} in {unit}" if unit else f"{article.lower()} {quantity} without a unit"
+    return Identified(
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        f"The record is {measured}: ωn and ζ are identified (they do not depend on the unit "
+        "measured), but k and c are not shown, since the record does not say whether it "
+        "measures a translation (k in N/m from a mass) or a rotation (κ in N·m/rad from a "
+        "moment of inertia); name the column's unit (m, m/s², g, rad, °) to get them.",
+    )
+
+
+@dataclass(frozen=True)
 class DampingModels:
     """Viscous against dry-friction damping, judged on the crests of the window.
 
@@ -208,6 +315,8 @@ class RecordIdentification:
     warnings : tuple of str
         What makes the result doubtful beyond the fit's own warnings (aliasing, regrowth,
         dry friction).
+    identified : Identified
+        What the record's quantity identifies: ωn and ζ, and k and c in which units, if any.
     """
 
     record: Record
@@ -217,6 +326,7 @@ class RecordIdentification:
     damping: DampingModels | None
     choices: tuple[str, ...]
     warnings: tuple[str, ...]
+    identified: Identified
 
 
 @dataclass(frozen=True)
@@ -709,6 +819,7 @@ def identify_record(
         damping=damping,
         choices=tuple(choices),
         warnings=tuple(warnings),
+        identified=what_is_identified(record.quantity, record.unit),
     )
 
 
@@ -910,6 +1021,7 @@ def identify_file(
     source: object,
     *,
     column: int | str | None = None,
+    unit: str | None = None,
     t_start: float | None = None,
     t_end: float | None = None,
     detrend: str = "equilibrium",
@@ -928,6 +1040,10 @@ def identify_file(
     column : int or str, optional
         The channel: an index, a name or a part of a name (``"Run #2"``, ``"y"``); by default
         the one with the strongest free decay.
+    unit : str, optional
+        The column's unit when its name gives none (or gives a wrong one): ``"mm/s"``, ``"°"``,
+        ``"V"``, as :func:`quantity_of` reads it; it decides what is identified beyond ωn and ζ
+        (:func:`what_is_identified`).
     t_start, t_end : float, optional
         The window in s; by default the proposed one (release to noise).
     detrend : str
@@ -968,6 +1084,9 @@ def identify_file(
     else:
         channel = dataset.channel(column)
         choices.append(f"Column: {channel.name}, as asked.")
+    if unit is not None:
+        channel = dataclasses.replace(channel, unit=unit)
+        choices.append(f"Unit: {unit}, as asked.")
     record = channel_record(channel)
     result = identify_record(record, t_start=t_start, t_end=t_end, detrend=detrend)
     return FileIdentification(

@@ -11,6 +11,7 @@ from plotly_spec import decode
 
 from sdofweb import beams, examples, identification, measurement
 from sdofweb.app.charts import lab as charts_lab
+from sdofweb.app.content import lab as content_lab
 
 CANTILEVER = beams.Beam(EI=53.9, mass_per_length=0.975, length=0.5)
 
@@ -95,7 +96,7 @@ def test_thin_keeps_every_extreme():
     ],
 )
 def test_value_with_error(value, error, text):
-    assert charts_lab.value_with_error(value, error) == text
+    assert content_lab.value_with_error(value, error) == text
 
 
 def test_decay_figure_draws_the_cores_window_fit_and_peaks():
@@ -124,7 +125,7 @@ def test_decay_figure_draws_the_cores_window_fit_and_peaks():
 
 def test_identification_rows_show_both_estimates():
     _, result = _identified()
-    rows = charts_lab.identification_rows(result)
+    rows = content_lab.identification_rows(result)
     assert len(rows) == 6
     zeta_row = rows[0]
     assert zeta_row[1] == f"{result.decrement.zeta:.5g}"

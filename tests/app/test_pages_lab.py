@@ -22,6 +22,7 @@ from streamlit.testing.v1 import AppTest
 import sdofweb
 from sdofweb import beams, examples, identification, lab, measurement, readers
 from sdofweb.app.charts import lab as charts_lab
+from sdofweb.app.content import lab as content_lab
 from sdofweb.app.ui.lab import markdown_text
 from sdofweb.measurement import MAX_BYTES
 
@@ -74,9 +75,11 @@ def core_message(data) -> str:
     return str(error.value)
 
 
-def page_fit(data, column=None, **window):
+def page_fit(data, column=None, unit=None, **window):
     """What the page identifies: the core's path with the proposed (or a given) window."""
-    found = sdofweb.identify_file(data.encode() if isinstance(data, str) else data, column=column)
+    found = sdofweb.identify_file(
+        data.encode() if isinstance(data, str) else data, column=column, unit=unit
+    )
     if window:
         return lab.identify_record(found.result.record, **window).identification
     return found.result.identification
@@ -85,7 +88,10 @@ def page_fit(data, column=None, **window):
 def example_fit(name, **window):
     example = examples.load_example(name)
     column = example.read_options.get("value_column")
-    return page_fit(example.data, column if isinstance(column, str) else None, **window)
+    # The page offers the example's unit when the file's header names none.
+    named = readers.read_dataset(example.data).channels[0].unit
+    unit = None if named else example.read_options.get("value_unit")
+    return page_fit(example.data, column if isinstance(column, str) else None, unit, **window)
 
 
 # Examples ---------------------------------------------------------------------------------------
@@ -108,7 +114,7 @@ def test_examples_show_the_cores_identification(identify_page, name):
     fit = result.fit
     shown = text(at)
     for value, error in ((fit.zeta, fit.zeta_se), (fit.omega_n, fit.omega_n_se)):
-        assert charts_lab.value_with_error(value, error) in shown
+        assert content_lab.value_with_error(value, error) in shown
     # ... and within the core tests' tolerances of the true system.
     assert fit.omega_n == pytest.approx(example.truth["omega_n"], rel=5e-3, abs=0)
     assert fit.zeta == pytest.approx(example.truth["zeta"], rel=5e-2, abs=0)
@@ -260,7 +266,7 @@ def test_lab_files_are_read_on_the_page(upload_page, name):
         assert [w.value for w in at.warning] == [markdown_text(str(error))]
         return
     fit = found.result.identification.fit
-    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert content_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
     assert names_shown(at) == list(found.dataset.names)
     assert at.selectbox(key="column").value == found.dataset.names.index(found.channel.name)
     segment = found.result.segment
@@ -279,7 +285,7 @@ def test_the_window_and_the_column_can_be_moved(upload_page):
     healthy(at)
     record = sdofweb.identify_file(data).result.record
     moved = lab.identify_record(record, t_start=10.0, t_end=60.0).identification
-    assert charts_lab.value_with_error(moved.fit.zeta, moved.fit.zeta_se) in text(at)
+    assert content_lab.value_with_error(moved.fit.zeta, moved.fit.zeta_se) in text(at)
     decay = charts(at)["decay_chart"]
     drawn = charts_lab.thin(moved.t, moved.y)[0]  # the window, thinned to what is drawn
     np.testing.assert_array_equal(decode(decay["data"][1]["x"]), drawn)
@@ -291,7 +297,7 @@ def test_the_window_and_the_column_can_be_moved(upload_page):
     segment = other.result.segment
     assert at.slider(key="crop").value == (segment.t_start, segment.t_end)
     fit = other.result.identification.fit
-    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert content_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
 
 
 def test_another_column_on_the_same_times_gets_its_own_window(upload_page):
@@ -314,7 +320,7 @@ def test_a_missing_cell_drops_its_sample_and_says_so(upload_page):
     assert not at.warning
     assert any("resampled to a uniform 10 ms step" in i.value for i in at.info)
     fit = page_fit(NAN_CELL).fit
-    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert content_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
 
 
 def test_beats_are_flagged_not_taken_for_a_decay(upload_page):
@@ -393,7 +399,7 @@ def test_good_layouts_are_identified(upload_page, case, data, options):
     healthy(at)
     assert not at.warning
     fit = page_fit(data).fit
-    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert content_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
     assert fit.omega_n == pytest.approx(math.hypot(0.2, 4 * math.pi), rel=1e-4, abs=0)
 
 
@@ -405,7 +411,7 @@ def test_values_near_the_float64_limits_are_identified(upload_page, scale):
     healthy(at)
     assert not at.warning
     fit = page_fit(data).fit
-    assert fit.zeta_se > 0 and charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert fit.zeta_se > 0 and content_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
 
 
 def test_two_cycles_in_40_samples_show_the_fit(upload_page):
@@ -416,7 +422,7 @@ def test_two_cycles_in_40_samples_show_the_fit(upload_page):
     healthy(at)
     assert not at.warning
     fit = page_fit(data).fit
-    assert charts_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
+    assert content_lab.value_with_error(fit.zeta, fit.zeta_se) in text(at)
     assert any("needs two clear peaks" in i.value for i in at.info)
     assert at.get("plotly_chart")
 

@@ -19,6 +19,7 @@ from playwright.sync_api import expect
 import sdofweb
 from sdofweb import examples
 from sdofweb.app.charts import lab as charts_lab
+from sdofweb.app.content import lab as content_lab
 
 REPO = Path(__file__).resolve().parents[2]
 T = np.arange(600) * 0.005  # s
@@ -41,7 +42,7 @@ def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir
     picker.set_input_files({"name": "rig.csv", "mimeType": "text/csv", "buffer": CSV.encode()})
     result = sdofweb.identify_file(CSV.encode()).result.identification  # the page's path
     fit = result.fit
-    expected = charts_lab.value_with_error(fit.zeta, fit.zeta_se)
+    expected = content_lab.value_with_error(fit.zeta, fit.zeta_se)
     expect(page.get_by_text(expected)).to_be_visible(timeout=20_000)
     expect(page.locator("[data-testid=stPlotlyChart]").first).to_be_visible()
     page.wait_for_function(
@@ -97,7 +98,7 @@ def test_lab_files_are_read_in_the_browser(page, app_url, artifacts_dir, case):
         expect(page.get_by_text("Read as LabVIEW .lvm: 2 measured columns.")).to_be_visible()
         return
     fit = found.result.identification.fit
-    expect(page.get_by_text(charts_lab.value_with_error(fit.zeta, fit.zeta_se))).to_be_visible(
+    expect(page.get_by_text(content_lab.value_with_error(fit.zeta, fit.zeta_se))).to_be_visible(
         timeout=90_000
     )
     expect(page.get_by_text(f"Read as {found.dataset.format}", exact=False)).to_be_visible()

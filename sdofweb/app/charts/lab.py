@@ -28,13 +28,11 @@ __all__ = [
     "MAX_POINTS",
     "beam_receptance_figure",
     "decay_figure",
-    "identification_rows",
     "mode_animation_figure",
     "mode_shapes_figure",
     "resonance_grid",
     "thin",
     "tip_mass_figure",
-    "value_with_error",
 ]
 
 #: Points per drawn trace of a measured record (a chart's width in px shows fewer): the decay
@@ -88,71 +86,6 @@ def _log_ticks(values: np.ndarray) -> dict:
     if high <= 10**3.5 * low and base.LOG_TICKS[0] <= low and high <= base.LOG_TICKS[-1]:
         return {"tickvals": base.LOG_TICKS}
     return {"dtick": max(1, math.ceil(math.log10(high / low) / 6.0)), "exponentformat": "power"}
-
-
-def value_with_error(value: float, error: float) -> str:
-    """``value ± error`` with the error to two significant digits and the value to match.
-
-    Parameters
-    ----------
-    value, error : float
-        An estimate and its standard error, in the same unit.
-
-    Returns
-    -------
-    str
-        E.g. ``"0.020002 ± 0.000018"``; six significant digits alone when the error is not a
-        positive finite number.
-    """
-    if not (math.isfinite(error) and error > 0.0 and math.isfinite(value)):
-        return f"{value:.6g}"
-    decimals = 1 - math.floor(math.log10(error))
-    if decimals > 0:
-        decimals = min(decimals, 15)
-        return f"{value:.{decimals}f} ± {error:.{decimals}f}"
-    scale = 10.0 ** (-decimals)
-    return f"{round(value / scale) * scale:.0f} ± {round(error / scale) * scale:.0f}"
-
-
-def identification_rows(result: Identification) -> list[tuple[str, str, str]]:
-    """The two estimates side by side: (quantity with unit, from the peaks, from the fit ± s.e.).
-
-    Parameters
-    ----------
-    result : Identification
-        From :func:`sdofweb.identification.identify_free_decay`.
-
-    Returns
-    -------
-    list of tuple of str
-        Rows for ζ, ωd, ωn, fₙ, σ and δ (names with inline LaTeX, for Markdown); "—" where an
-        estimate does not give the quantity (all of the peaks' column without two clear peaks).
-    """
-    peaks, fit = result.decrement, result.fit
-    if peaks is None:
-        from_peaks = ["—"] * 6
-    else:
-        from_peaks = [
-            f"{peaks.zeta:.5g}",
-            f"{peaks.omega_d:.6g}",
-            f"{peaks.omega_n:.6g}",
-            f"{peaks.omega_n / _TWO_PI:.6g}",
-            "—",
-            f"{peaks.log_decrement:.5g}",
-        ]
-    span = "" if peaks is None else f" over n = {peaks.n_cycles} cycles"
-    from_fit = [
-        ("damping ratio $\\zeta$ (–)", value_with_error(fit.zeta, fit.zeta_se)),
-        (
-            "damped natural frequency $\\omega_d$ (rad/s)",
-            value_with_error(fit.omega_d, fit.omega_d_se),
-        ),
-        ("natural frequency $\\omega_n$ (rad/s)", value_with_error(fit.omega_n, fit.omega_n_se)),
-        ("natural frequency $f_n$ (Hz)", value_with_error(fit.f_n, fit.omega_n_se / _TWO_PI)),
-        ("decay rate $\\sigma = \\zeta\\omega_n$ (1/s)", value_with_error(fit.sigma, fit.sigma_se)),
-        (f"log decrement $\\delta${span} (–)", "—"),
-    ]
-    return [(name, peak, fitted) for (name, fitted), peak in zip(from_fit, from_peaks, strict=True)]
 
 
 def resonance_grid(

@@ -19,16 +19,19 @@ import streamlit as st
 
 from sdofweb import beams, elements, examples, identification, lab
 from sdofweb.app import exports
+from sdofweb.app.ui._sidebar import send_to_sidebar
 from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
 from sdofweb.measurement import (
     MAX_BYTES,
 )
 from sdofweb.oscillator import Oscillator
-from sdofweb.readers import Dataset
+from sdofweb.readers import Channel, Dataset
 
 __all__ = [
+    "DEFAULT_INERTIA",
     "SOURCES",
+    "UNIT_CHOICES",
     "UPLOAD_TYPES",
     "Source",
     "T",
@@ -44,8 +47,10 @@ __all__ = [
     "reset_on_change",
     "reveal_truth",
     "section_input",
+    "stiffness_and_damping",
     "system_from_mass",
     "tip_mass_entries",
+    "unit_choice",
 ]
 
 T = TypeVar("T")
@@ -276,6 +281,43 @@ def proposed_channel(dataset: Dataset, source: Source) -> tuple[int, tuple[str, 
     return index, (reason, *warnings)
 
 
+#: The units offered when a column's name gives none (``""``: a signal in its own units).
+UNIT_CHOICES = ("", "m", "mm", "m/s", "mm/s", "m/s^2", "g", "rad", "°", "rad/s", "°/s", "V", "counts")
+
+
+def unit_choice(channel: Channel, source: Source) -> str:
+    """The unit of the measured column: the one its name gives, else the visitor's choice.
+
+    Parameters
+    ----------
+    channel : Channel
+        The chosen channel.
+    source : Source
+        The record: an example's ``read_options["value_unit"]`` is the unit offered first.
+
+    Returns
+    -------
+    str
+        A unit :func:`sdofweb.lab.quantity_of` knows, or ``""`` (a signal without a unit).
+    """
+    if channel.unit:
+        return channel.unit
+    wanted = source.example.read_options.get("value_unit") if source.example else None
+    first = wanted if wanted in UNIT_CHOICES else ""
+    reset_on_change("unit", (source.identity, channel.name), {"value_unit": first})
+    names = {unit: f"{unit} ({lab.quantity_of(unit)[0]})" for unit in UNIT_CHOICES if unit}
+    names[""] = "none (a signal in its own units)"
+    return str(
+        st.selectbox(
+            f"Unit of {markdown_text(channel.name)}: the file names none (ωn and ζ do not depend "
+            "on it; k and c do)",
+            UNIT_CHOICES,
+            format_func=names.__getitem__,
+            key="value_unit",
+        )
+    )
+
+
 def column_choice(dataset: Dataset, source: Source, proposal: tuple[int, tuple[str, ...]]) -> int:
     """The measured-column picker, set to the proposed channel whenever the record changes.
 
@@ -305,6 +347,64 @@ def column_choice(dataset: Dataset, source: Source, proposal: tuple[int, tuple[s
         else:
             st.warning(markdown_text(remark), icon=":material/warning:")
     return chosen
+
+
+#: The moment of inertia J offered first for a rotation, in kg·m² (a disc of 0.1 kg and 0.14 m
+#: radius, about a rotary sensor's torsion pendulum).
+DEFAULT_INERTIA = 1e-3
+
+
+def stiffness_and_damping(fit: DecayFit, source: Source, identified: lab.Identified) -> None:
+    """What the record identifies beyond ωn and ζ: k and c from a mass for a translation, κ and
+    c from a moment of inertia for a rotation, nothing (and why) for a voltage or counts.
+
+    Parameters
+    ----------
+    fit : DecayFit
+        The identified free decay.
+    source : Source
+        The record (an example's true system is revealed below a translation's k and c).
+    identified : sdofweb.lab.Identified
+        What the record's quantity identifies (:func:`sdofweb.lab.what_is_identified`).
+    """
+    if not identified.motion:
+        st.subheader("Stiffness and damping coefficient: not from this record")
+        st.info(identified.sentence, icon=":material/info:")
+        return
+    if identified.motion == "rotation":
+        st.subheader("Torsional stiffness κ and damping c from a moment of inertia")
+        st.caption(identified.sentence)
+        reset_on_change("inertia", source.identity, {"known_J": DEFAULT_INERTIA})
+        inertia = st.number_input(
+            "Moment of inertia J (kg·m²)", min_value=1e-9, format="%g", key="known_J"
+        )
+        system = attempt(
+            lambda: identification.oscillator_from_mass(inertia, fit.omega_n, fit.zeta)
+        )
+        inertia_metric, stiffness_metric, damping_metric = st.columns(3)
+        inertia_metric.metric("moment of inertia J", f"{system.m:.5g} kg·m²")
+        stiffness_metric.metric("torsional stiffness κ = J ωₙ²", f"{system.k:.5g} N·m/rad")
+        damping_metric.metric("damping c = 2ζ√(κJ)", f"{system.c:.5g} N·m·s/rad")
+        st.caption(
+            "The sidebar's model is a mass on a spring (kg, N/m, N·s/m): a rotation's J, κ and "
+            "c are not loaded into it."
+        )
+        return
+    st.subheader("Stiffness k and damping c from a mass")
+    st.caption(identified.sentence)
+    system = system_from_mass(fit, source)
+    mass_metric, stiffness_metric, damping_metric = st.columns(3)
+    mass_metric.metric("mass m", f"{system.m:.5g} kg")
+    stiffness_metric.metric("stiffness k = m ωₙ²", f"{system.k:.5g} N/m")
+    damping_metric.metric("damping c = 2ζ√(km)", f"{system.c:.5g} N·s/m")
+    st.button(
+        "Load m, c, k into the sidebar",
+        key="load_sidebar",
+        on_click=send_to_sidebar,
+        kwargs={"m": system.m, "c": system.c, "k": system.k},
+    )
+    if source.example is not None:
+        reveal_truth(source.example, fit, system)
 
 
 def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:

@@ -1,0 +1,95 @@
+"""The lab pages' text: an estimate with its standard error, and the table of what a free decay
+identified (Markdown with inline LaTeX, for the page to show). No Streamlit, no Plotly."""
+
+from __future__ import annotations
+
+import math
+
+from sdofweb.identification import Identification
+
+__all__ = ["identification_rows", "identification_table", "value_with_error"]
+
+_TWO_PI = 2.0 * math.pi
+
+
+def value_with_error(value: float, error: float) -> str:
+    """``value ± error`` with the error to two significant digits and the value to match.
+
+    Parameters
+    ----------
+    value, error : float
+        An estimate and its standard error, in the same unit.
+
+    Returns
+    -------
+    str
+        E.g. ``"0.020002 ± 0.000018"``; six significant digits alone when the error is not a
+        positive finite number.
+    """
+    if not (math.isfinite(error) and error > 0.0 and math.isfinite(value)):
+        return f"{value:.6g}"
+    decimals = 1 - math.floor(math.log10(error))
+    if decimals > 0:
+        decimals = min(decimals, 15)
+        return f"{value:.{decimals}f} ± {error:.{decimals}f}"
+    scale = 10.0 ** (-decimals)
+    return f"{round(value / scale) * scale:.0f} ± {round(error / scale) * scale:.0f}"
+
+
+def identification_rows(result: Identification) -> list[tuple[str, str, str]]:
+    """The two estimates side by side: (quantity with unit, from the peaks, from the fit ± s.e.).
+
+    Parameters
+    ----------
+    result : Identification
+        From :func:`sdofweb.identification.identify_free_decay`.
+
+    Returns
+    -------
+    list of tuple of str
+        Rows for ζ, ωd, ωn, fₙ, σ and δ (names with inline LaTeX, for Markdown); "—" where an
+        estimate does not give the quantity (all of the peaks' column without two clear peaks).
+    """
+    peaks, fit = result.decrement, result.fit
+    if peaks is None:
+        from_peaks = ["—"] * 6
+    else:
+        from_peaks = [
+            f"{peaks.zeta:.5g}",
+            f"{peaks.omega_d:.6g}",
+            f"{peaks.omega_n:.6g}",
+            f"{peaks.omega_n / _TWO_PI:.6g}",
+            "—",
+            f"{peaks.log_decrement:.5g}",
+        ]
+    span = "" if peaks is None else f" over n = {peaks.n_cycles} cycles"
+    from_fit = [
+        ("damping ratio $\\zeta$ (–)", value_with_error(fit.zeta, fit.zeta_se)),
+        (
+            "damped natural frequency $\\omega_d$ (rad/s)",
+            value_with_error(fit.omega_d, fit.omega_d_se),
+        ),
+        ("natural frequency $\\omega_n$ (rad/s)", value_with_error(fit.omega_n, fit.omega_n_se)),
+        ("natural frequency $f_n$ (Hz)", value_with_error(fit.f_n, fit.omega_n_se / _TWO_PI)),
+        ("decay rate $\\sigma = \\zeta\\omega_n$ (1/s)", value_with_error(fit.sigma, fit.sigma_se)),
+        (f"log decrement $\\delta${span} (–)", "—"),
+    ]
+    return [(name, peak, fitted) for (name, fitted), peak in zip(from_fit, from_peaks, strict=True)]
+
+
+def identification_table(result: Identification) -> str:
+    """:func:`identification_rows` as a Markdown table, the peaks beside the fit.
+
+    Parameters
+    ----------
+    result : Identification
+        From :func:`sdofweb.identification.identify_free_decay`.
+
+    Returns
+    -------
+    str
+        A header row and one row per quantity.
+    """
+    rows = ["| quantity | from the peaks | least-squares fit ± standard error |", "|---|---|---|"]
+    rows += [f"| {name} | {peaks} | {fitted} |" for name, peaks, fitted in identification_rows(result)]
+    return "\n".join(rows)
