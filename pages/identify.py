@@ -130,6 +130,15 @@ caption = (
 ui.chart(charts_lab.decay_figure(record, result), key="decay_chart", caption=caption)
 st.markdown(content_lab.identification_table(result))
 st.info(result.advice, icon=":material/info:")
+if found.damping is not None:
+    st.subheader("Viscous damping or dry friction?")
+    ui.chart(
+        charts_lab.damping_figure(found.damping, fit.zeta, record.unit),
+        key="damping_chart",
+        caption=content_lab.damping_verdict(
+            found.damping, record.unit, found.identified, fit.omega_n
+        ),
+    )
 st.caption(
     f"{result.t.size} samples at {record.sample_rate:.5g} Hz from {result.t[0]:.4g} s to "
     f"{result.t[-1]:.4g} s; the standard errors assume white noise (rms residual "

@@ -54,6 +54,7 @@ __all__ = [
     "Segment",
     "channel_record",
     "choose_channel",
+    "coulomb_local_zeta",
     "damping_models",
     "free_decay_segment",
     "identify_file",
@@ -136,6 +137,8 @@ _STRONG_REGROWTH = 1.5
 _STILL_FALLING = 0.7
 #: A floor above this share of the release amplitude is no noise floor: the motion goes on.
 _FLOOR_SHARE = 0.25
+#: Crests below this share of the largest are not used to tell viscous from dry friction.
+_CREST_SHARE = 0.1
 #: Band-pass around the strongest line: from f0 / _BAND to f0 * _BAND.
 _BAND = 1.5
 #: Two channels' frequencies differ when their ratio is further than this from 1.
@@ -282,6 +285,10 @@ class DampingModels:
         damping, growing as the amplitude falls for dry friction.
     local_amplitude : numpy.ndarray
         The mean amplitude of each pair, in the record's unit.
+    friction_displacement : float
+        F/k for dry friction: the drop per cycle over 4 ωn^p, with p = 0, 1, 2 for a position,
+        a rate and an acceleration (their crests fall by 4F/k, 4F/k·ωn and 4F/k·ωn² a cycle),
+        in m for a translation and rad for a rotation; NaN for a voltage or counts.
     """
 
     crest_times: np.ndarray
@@ -292,6 +299,44 @@ class DampingModels:
     drop_per_cycle: float
     local_zeta: np.ndarray
     local_amplitude: np.ndarray
+    friction_displacement: float
+
+
+#: The power p of ωn between a quantity's crest drop and F/k (4F/k·ωn^p a cycle).
+_DERIVATIVE_ORDER = {
+    "displacement": 0,
+    "angle": 0,
+    "velocity": 1,
+    "angular rate": 1,
+    "acceleration": 2,
+    "angular acceleration": 2,
+}
+
+
+def coulomb_local_zeta(amplitude: np.ndarray, drop_per_cycle: float) -> np.ndarray:
+    """The ζ that crests a cycle apart show under dry friction, at their mean amplitude.
+
+    The crests fall by D = 4F/k a cycle, so a pair of mean amplitude A is A + D/2 and
+    A − D/2, and ln((A + D/2) / (A − D/2)) / 2π ≈ D / (2πA) grows as the amplitude falls
+    (a viscous damper gives the same ζ at every amplitude).
+
+    Parameters
+    ----------
+    amplitude : numpy.ndarray
+        Mean amplitudes, in the unit of ``drop_per_cycle``, > D/2.
+    drop_per_cycle : float
+        D, the fall of the crests per cycle, >= 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        ζ (dimensionless), NaN where the amplitude is not above D/2.
+    """
+    amplitude = np.asarray(amplitude, float)
+    half = 0.5 * drop_per_cycle
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta = np.log((amplitude + half) / (amplitude - half)) / _TWO_PI
+    return np.where(amplitude > half, zeta, np.nan)
 
 
 @dataclass(frozen=True)
@@ -621,17 +666,21 @@ def _count_regrowths(growing: np.ndarray) -> int:
     return int(rises.size + (1 if growing[0] else 0))
 
 
-def damping_models(result: Identification) -> DampingModels | None:
+def damping_models(result: Identification, quantity: str = "displacement") -> DampingModels | None:
     """Viscous or dry friction? The crests of the window against an exponential and a straight
     envelope.
 
     Viscous damping makes the amplitude fall by the same factor each cycle, dry (Coulomb)
-    friction by the same amount, 4F/k a cycle (:mod:`sdofweb.friction`).
+    friction by the same amount, 4F/k a cycle (:mod:`sdofweb.friction`). Each envelope is fitted
+    to the crests above a tenth of the largest by least squares, with two parameters; the one
+    with the smaller rms misfit explains the record better.
 
     Parameters
     ----------
     result : Identification
         A fitted window.
+    quantity : str
+        What the record measures (:data:`UNITS`), for F/k.
 
     Returns
     -------
@@ -655,6 +704,11 @@ def damping_models(result: Identification) -> DampingModels | None:
                 kept[-1] = (index, value)
             continue
         kept.append((index, value))
+    # Crests below a tenth of the largest are left out: there noise, and the stick at the end
+    # (a dry-friction oscillator stops anywhere within F_s/k of its centre), would weigh as much
+    # as the decay itself.
+    tallest = max(abs(value) for _, value in kept)
+    kept = [(index, value) for index, value in kept if abs(value) >= _CREST_SHARE * tallest]
     if len(kept) < 4:
         return None
     times = result.t[[i for i, _ in kept]]
@@ -663,7 +717,10 @@ def damping_models(result: Identification) -> DampingModels | None:
         return None
     scale = float(np.max(amplitudes))  # fitted at about 1: no overflow at 1e300
     scaled = amplitudes / scale
-    log_fit = np.polyfit(times, np.log(scaled), 1)
+    # Both envelopes are fitted to the crests by least squares in the record's unit, so their
+    # rms misfits compare: the exponential through its logarithm weighted by the amplitude
+    # (δ ln A = δA / A), the straight line directly; two parameters each.
+    log_fit = np.polyfit(times, np.log(scaled), 1, w=scaled)
     viscous = np.exp(np.polyval(log_fit, times))
     line_fit = np.polyfit(times, scaled, 1) * scale
     straight = np.polyval(line_fit / scale, times)
@@ -681,6 +738,11 @@ def damping_models(result: Identification) -> DampingModels | None:
         drop_per_cycle=float(-line_fit[0] * period),
         local_zeta=local,
         local_amplitude=0.5 * (pairs[0] + pairs[1]),
+        friction_displacement=(
+            float(-line_fit[0] * period) / (4.0 * result.fit.omega_n ** _DERIVATIVE_ORDER[quantity])
+            if quantity in _DERIVATIVE_ORDER
+            else math.nan
+        ),
     )
 
 
@@ -798,7 +860,7 @@ def identify_record(
     alias = _alias_check(result)
     if alias:
         warnings.append(alias)
-    damping = damping_models(result)
+    damping = damping_models(result, record.quantity)
     if (
         damping is not None
         and damping.better == "Coulomb"

@@ -19,6 +19,7 @@ from sdofweb.app.charts import base
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.beams import ModeShapes, TipMassStudy
 from sdofweb.identification import Identification
+from sdofweb.lab import DampingModels, coulomb_local_zeta
 from sdofweb.measurement import Record
 
 __all__ = [
@@ -27,6 +28,7 @@ __all__ = [
     "FRAMES_PER_CYCLE",
     "MAX_POINTS",
     "beam_receptance_figure",
+    "damping_figure",
     "decay_figure",
     "mode_animation_figure",
     "mode_shapes_figure",
@@ -205,6 +207,69 @@ def decay_figure(record: Record, result: Identification, *, height: int = 520) -
         xaxis2=base.axis("time t (s)", anchor="y2", matches="x"),
         yaxis2=base.axis(f"residual ({unit})", domain=[0.0, 0.26], zeroline=True),
         shapes=[window],
+    )
+    return base.figure(traces, layout)
+
+
+def damping_figure(damping: DampingModels, zeta: float, unit: str, *, height: int = 380) -> go.Figure:
+    """ζ against amplitude: the crests a cycle apart, and what viscous and dry friction predict.
+
+    Parameters
+    ----------
+    damping : sdofweb.lab.DampingModels
+        The window's crests and both envelopes.
+    zeta : float
+        The viscous fit's ζ (dimensionless), drawn flat.
+    unit : str
+        The record's unit, for the amplitude axis.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: 0 ζ from each pair of crests, 1 viscous (flat), 2 dry friction
+        (:func:`sdofweb.lab.coulomb_local_zeta` with the straight envelope's drop).
+    """
+    amplitude = damping.local_amplitude
+    finite = np.isfinite(damping.local_zeta)
+    low, high = float(np.min(amplitude)), float(np.max(amplitude))
+    grid = np.linspace(low, high, 200)
+    drop = damping.drop_per_cycle
+    hover = f"amplitude = %{{x:.4g}} {unit}<br>ζ = %{{y:.4g}}<extra>%{{fullData.name}}</extra>"
+    traces = [
+        {
+            "type": "scatter",
+            "x": amplitude[finite],
+            "y": damping.local_zeta[finite],
+            "mode": "markers",
+            "name": "ζ = ln(A<sub>i</sub>/A<sub>i+2</sub>)/2π from crests a cycle apart",
+            "marker": {"color": COLOURS["x"], "size": 9, "symbol": "circle"},
+            "hovertemplate": hover,
+        },
+        base.line(
+            grid,
+            np.full(grid.size, zeta),
+            f"viscous: the same ζ = {zeta:.3g} at every amplitude",
+            COLOURS["envelope"],
+            hover,
+            dash="dash",
+            width=3,
+        ),
+        base.line(
+            grid,
+            coulomb_local_zeta(grid, drop) if drop > 0.0 else np.full(grid.size, np.nan),
+            f"dry friction: crests fall by {drop:.3g} {unit} a cycle",
+            COLOURS["a"],
+            hover,
+            dash="dot",
+            width=3,
+        ),
+    ]
+    layout = base.layout(
+        height,
+        xaxis=base.axis(f"amplitude of the crests ({unit})"),
+        yaxis=base.axis("damping ratio ζ (–)", rangemode="tozero"),
     )
     return base.figure(traces, layout)
 

@@ -5,9 +5,11 @@ from __future__ import annotations
 
 import math
 
+from sdofweb.elements import STANDARD_GRAVITY
 from sdofweb.identification import Identification
+from sdofweb.lab import DampingModels, Identified
 
-__all__ = ["identification_rows", "identification_table", "value_with_error"]
+__all__ = ["damping_verdict", "identification_rows", "identification_table", "value_with_error"]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -93,3 +95,47 @@ def identification_table(result: Identification) -> str:
     rows = ["| quantity | from the peaks | least-squares fit ± standard error |", "|---|---|---|"]
     rows += [f"| {name} | {peaks} | {fitted} |" for name, peaks, fitted in identification_rows(result)]
     return "\n".join(rows)
+
+
+def damping_verdict(damping: DampingModels, unit: str, identified: Identified, omega_n: float) -> str:
+    """Which damping explains the crests better, with the misfits, and what dry friction means.
+
+    Parameters
+    ----------
+    damping : sdofweb.lab.DampingModels
+        The crests against both envelopes.
+    unit : str
+        The record's unit.
+    identified : sdofweb.lab.Identified
+        What the record measures (a translation gives μ, a rotation F/k in rad).
+    omega_n : float
+        The identified natural frequency in rad/s.
+
+    Returns
+    -------
+    str
+        Two or three sentences, Markdown without user text.
+    """
+    said = (
+        f"The crests above a tenth of the largest, fitted by least squares with two parameters "
+        f"each: rms misfit {damping.viscous_rms:.3g} {unit} for an exponential envelope "
+        f"(viscous damping, the same ζ at every amplitude) against {damping.coulomb_rms:.3g} "
+        f"{unit} for a straight one (dry friction, the crests falling by the same amount "
+        f"{damping.drop_per_cycle:.3g} {unit} a cycle). "
+    )
+    if damping.better == "viscous":
+        return said + "Viscous damping explains the record better: the ζ above holds."
+    said += "Dry (Coulomb) friction explains the record better: ζ grows as the amplitude falls. "
+    friction = damping.friction_displacement
+    if identified.motion == "translation" and math.isfinite(friction):
+        mu = friction * omega_n**2 / STANDARD_GRAVITY
+        said += (
+            f"The crests fall by 4F/k a cycle, so F/k = {friction:.3g} m; for a body sliding on "
+            f"a level surface (F = μ m g) μ = (F/k) ωn²/g = {mu:.3g}."
+        )
+    elif identified.motion == "rotation" and math.isfinite(friction):
+        said += (
+            f"The crests fall by 4T/κ a cycle, so the friction torque T over the torsional "
+            f"stiffness κ is {friction:.3g} rad."
+        )
+    return said

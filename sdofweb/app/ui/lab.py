@@ -301,6 +301,8 @@ def unit_choice(channel: Channel, source: Source) -> str:
         A unit :func:`sdofweb.lab.quantity_of` knows, or ``""`` (a signal without a unit).
     """
     if channel.unit:
+        # Not drawn, the entry loses its state: set it again when it is drawn next.
+        reset_on_change("unit", None, {})
         return channel.unit
     wanted = source.example.read_options.get("value_unit") if source.example else None
     first = wanted if wanted in UNIT_CHOICES else ""
@@ -367,6 +369,11 @@ def stiffness_and_damping(fit: DecayFit, source: Source, identified: lab.Identif
     identified : sdofweb.lab.Identified
         What the record's quantity identifies (:func:`sdofweb.lab.what_is_identified`).
     """
+    # An entry not drawn loses its state: it is set again when it is drawn next.
+    if identified.motion != "rotation":
+        reset_on_change("inertia", None, {})
+    if identified.motion != "translation":
+        reset_on_change("mass", None, {})
     if not identified.motion:
         st.subheader("Stiffness and damping coefficient: not from this record")
         st.info(identified.sentence, icon=":material/info:")
