@@ -64,16 +64,27 @@ record = ui_lab.attempt(
 )
 for note in record.notes:
     st.info(f"Note: {note}.", icon=":material/info:")
+lines = ui_lab.attempt(
+    lambda: ui.memo(
+        "lab_lines",
+        (digest, column, unit),
+        lambda: lab.spectral_lines(record.t, record.y),
+        across_sessions=False,
+    )
+)
+mode = ui_lab.mode_choice(lines, (source.identity, column))
 segment = ui_lab.attempt(
     lambda: ui.memo(
         "lab_segment",
-        (digest, column, unit),
-        lambda: lab.free_decay_segment(record.t, record.y),
+        (digest, column, unit, mode),
+        lambda: lab.identify_record(record, mode=mode).segment
+        if mode is not None
+        else lab.free_decay_segment(record.t, record.y),
         across_sessions=False,
     )
 )
 proposed = (segment.t_start, segment.t_end)
-ui_lab.reset_on_change("crop", (source.identity, column), {"crop": proposed})
+ui_lab.reset_on_change("crop", (source.identity, column, mode), {"crop": proposed})
 crop_column, detrend_column, cycles_column = st.columns([0.5, 0.3, 0.2])
 # A range slider: its value, the (start, end) pair set in the session above.
 window = cast(
@@ -109,9 +120,14 @@ asked = (None, None) if tuple(window) == proposed else tuple(window)
 found = ui_lab.attempt(
     lambda: ui.memo(
         "lab_identification",
-        (digest, column, unit, asked, detrend, n_cycles),
+        (digest, column, unit, mode, asked, detrend, n_cycles),
         lambda: lab.identify_record(
-            record, t_start=asked[0], t_end=asked[1], detrend=detrend, n_cycles=n_cycles
+            record,
+            t_start=asked[0],
+            t_end=asked[1],
+            detrend=detrend,
+            n_cycles=n_cycles,
+            mode=mode,
         ),
         across_sessions=False,
     )

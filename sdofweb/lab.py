@@ -43,6 +43,8 @@ __all__ = [
     "DECIMATED_SAMPLES_PER_CYCLE",
     "MAX_BRIDGED_STEPS",
     "MAX_FIT_SAMPLES",
+    "MAX_MODES",
+    "MODE_LINE_SHARE",
     "MAX_SCORED_CHANNELS",
     "MIN_SAMPLES_PER_CYCLE",
     "UNITS",
@@ -60,6 +62,7 @@ __all__ = [
     "identify_file",
     "identify_record",
     "quantity_of",
+    "spectral_lines",
     "what_is_identified",
 ]
 
@@ -137,6 +140,12 @@ _STRONG_REGROWTH = 1.5
 _STILL_FALLING = 0.7
 #: A floor above this share of the release amplitude is no noise floor: the motion goes on.
 _FLOOR_SHARE = 0.25
+#: A spectral line this high against the strongest is another mode (:func:`spectral_lines`).
+MODE_LINE_SHARE = 0.1
+
+#: The most modes :func:`spectral_lines` reports.
+MAX_MODES = 4
+
 #: Crests below this share of the largest are not used to tell viscous from dry friction.
 _CREST_SHARE = 0.1
 #: Band-pass around the strongest line: from f0 / _BAND to f0 * _BAND.
@@ -529,6 +538,41 @@ def _strongest_line(t: np.ndarray, y: np.ndarray, *, padding: int = 4) -> float:
     return float(frequencies[line])
 
 
+def spectral_lines(t: np.ndarray, y: np.ndarray) -> tuple[float, ...]:
+    """The record's separate spectral lines in Hz, strongest first: its modes.
+
+    A line counts when its peak in the Hann-windowed spectrum is at least
+    :data:`MODE_LINE_SHARE` of the strongest and it lies outside the band-pass
+    (:func:`identify_record`) of every stronger line; drift (below three cycles over the
+    record) is left out.
+
+    Parameters
+    ----------
+    t, y : numpy.ndarray
+        A uniform record: times in s and values.
+
+    Returns
+    -------
+    tuple of float
+        At most :data:`MAX_MODES` frequencies in Hz; one for a single free decay.
+    """
+    step = (t[-1] - t[0]) / (t.size - 1)
+    detrended = signal.detrend(y / _unit_scale(y))
+    size = max(2 ** math.ceil(math.log2(t.size)) * 2, 256)
+    spectrum = np.abs(np.fft.rfft(detrended * np.hanning(t.size), size))
+    frequencies = np.fft.rfftfreq(size, step)
+    spectrum[frequencies < 3.0 / (t[-1] - t[0])] = 0.0
+    peaks, _ = signal.find_peaks(spectrum, height=MODE_LINE_SHARE * float(np.max(spectrum)))
+    lines: list[float] = []
+    for peak in peaks[np.argsort(spectrum[peaks])[::-1]]:
+        frequency = float(frequencies[peak])
+        if all(not (line / _BAND < frequency < line * _BAND) for line in lines):
+            lines.append(frequency)
+        if len(lines) == MAX_MODES:
+            break
+    return tuple(lines)
+
+
 def _band(frequency: float, rate: float) -> tuple[float, float]:
     nyquist = 0.5 * rate
     return frequency / _BAND, min(frequency * _BAND, 0.95 * nyquist)
@@ -767,6 +811,39 @@ def _alias_check(result: Identification) -> str | None:
     return None
 
 
+#: A band-passed record is a free decay only when its amplitude falls below this share of
+#: where it starts, within the window: a steady vibration filtered is one steady tone.
+_DECAYED_SHARE = 0.5
+
+#: A band-passed record's first and last cycles, and those after the release, are the
+#: filter's transients (zero phase spreads them both ways): left out of a proposed window.
+_SETTLING_CYCLES = 3
+
+
+def _settled(
+    record: Record,
+    frequency: float,
+    start: float,
+    end: float,
+    t_start: float | None,
+    t_end: float | None,
+) -> dict[str, float]:
+    """The window without the band-pass filter's transients (unless set by hand)."""
+    settle = _SETTLING_CYCLES / frequency
+    if t_start is None:
+        start = min(start + settle, end)
+    if t_end is None:
+        end = max(min(end, record.t[-1] - settle), start)
+    return {"t_start": float(start), "t_end": float(end)}
+
+
+def _without_noise_check(result: Identification) -> Identification:
+    """A band-passed fit without the residual-to-noise remark: the filter removes the noise
+    that remark measures the residual against, so it would always fire."""
+    kept = tuple(w for w in result.warnings if not w.startswith("The fit leaves a residual"))
+    return dataclasses.replace(result, warnings=kept)
+
+
 def _regrowth_message(segment: Segment) -> str:
     return (
         f"the amplitude falls and grows again {segment.regrowths} times: energy goes back and "
@@ -783,8 +860,13 @@ def identify_record(
     t_end: float | None = None,
     detrend: str = "equilibrium",
     n_cycles: int | None = None,
+    mode: float | None = None,
 ) -> RecordIdentification:
     """Identify a record's free decay in the proposed (or a given) window, as the page does.
+
+    A record of several modes (:func:`spectral_lines`: a struck rod, a beam) that is refused as
+    it is, is fitted band-passed around its strongest line (zero phase), and ``choices`` says
+    so; ``mode`` asks for another of its lines.
 
     Parameters
     ----------
@@ -796,6 +878,9 @@ def identify_record(
         As :func:`sdofweb.identification.identify_free_decay` takes it.
     n_cycles : int, optional
         Cycles for the log decrement, as :func:`sdofweb.identification.identify_free_decay`.
+    mode : float, optional
+        A line in Hz (one of :func:`spectral_lines`) to band-pass the record around before the
+        window is proposed and the fit made; by default none unless needed as said above.
 
     Returns
     -------
@@ -808,31 +893,76 @@ def identify_record(
         With one line saying what is wrong with the record: no oscillation, energy going back
         and forth between axes, too few samples a cycle, no free decay standing out.
     """
-    segment = free_decay_segment(record.t, record.y)
+    rate = record.sample_rate
+    values = record.y
+    choices = []
+    if mode is not None:
+        if not (isinstance(mode, (int, float)) and 0.0 < mode < 0.5 * rate):
+            raise ValueError(
+                f"mode = {mode!r} Hz is no line of this record: choose one between 0 and half "
+                f"the sampling rate ({0.5 * rate:.4g} Hz)"
+            )
+        asked = _band(float(mode), rate)
+        values = _band_passed(record.y, rate, asked)
+        choices.append(
+            f"Band-pass {asked[0]:.4g} to {asked[1]:.4g} Hz around the line at {mode:.4g} Hz, "
+            "as asked (zero phase: a Butterworth filter run forwards and backwards): ζ and fn "
+            "are that mode's."
+        )
+    segment = free_decay_segment(record.t, values)
     start = segment.t_start if t_start is None else t_start
     end = segment.t_end if t_end is None else t_end
-    choices = []
+    if mode is not None:
+        start, end = _settled(record, float(mode), start, end, t_start, t_end).values()
     if t_start is None or t_end is None:
         choices.append(f"Window: {segment.reason}")
     warnings = []
     if segment.regrowths >= 2 and t_start is None and t_end is None:
         raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}")
-    band = None
+    band = asked if mode is not None else None
     try:
         result = identification.identify_free_decay(
-            record.t, record.y, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
+            record.t, values, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
         )
-        structured = any(
+        structured = mode is None and any(
             remark.startswith("The fit leaves a residual") for remark in result.warnings
         )
-    except ValueError:
-        # Refused as it is, a record is not fitted band-passed: a filter rings at its band's
-        # centre, so filtered noise or two tones would come out as a confident free decay.
+    except ValueError as refusal:
+        # Refused as it is, a record is fitted band-passed only when it holds several separate
+        # lines (modes): a filter rings at its band's centre, so filtered noise would come out
+        # as a confident free decay.
         if segment.regrowths >= 2:
             raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}") from None
-        raise
+        lines = spectral_lines(record.t, record.y) if mode is None else ()
+        if len(lines) < 2:
+            raise
+        band = _band(segment.frequency, rate)
+        try:
+            result = identification.identify_free_decay(
+                record.t,
+                _band_passed(record.y, rate, band),
+                detrend=detrend,
+                n_cycles=n_cycles,
+                **_settled(record, segment.frequency, start, end, t_start, t_end),
+            )
+        except ValueError:
+            raise refusal from None
+        span = float(result.t[-1] - result.t[0])
+        if math.exp(-result.fit.sigma * span) > _DECAYED_SHARE:
+            # Filtered, a steady vibration (forced, or several tones) is one steady tone.
+            raise refusal from None
+        shown = ", ".join(f"{line:.4g}" for line in sorted(lines))
+        choices.append(
+            f"Band-pass {band[0]:.4g} to {band[1]:.4g} Hz around the strongest line "
+            f"({segment.frequency:.4g} Hz) before the fit, zero phase (a Butterworth filter run "
+            f"forwards and backwards): the record holds {len(lines)} modes (lines at {shown} "
+            f"Hz) and is no single free decay as it is ({refusal}); ζ and fn are those of the "
+            f"mode at {segment.frequency:.4g} Hz; the filter's transients, "
+            f"{_SETTLING_CYCLES} cycles at each end of the record and after the release, are "
+            "left out of the window."
+        )
+        structured = False
     if structured:
-        rate = record.sample_rate
         band = _band(segment.frequency, rate)
         passed = _band_passed(record.y, rate, band)
         try:
@@ -851,6 +981,8 @@ def identify_record(
                 )
             else:
                 band = None
+    if band is not None:
+        result = _without_noise_check(result)
     if segment.regrowths == 1 and t_start is None and t_end is None:
         warnings.append(
             f"The amplitude grows again after {segment.t_end:.4g} s, and the window stops there: "

@@ -40,6 +40,7 @@ __all__ = [
     "column_choice",
     "fingerprint",
     "markdown_text",
+    "mode_choice",
     "mode_table",
     "proposed_channel",
     "receptance_entries",
@@ -318,6 +319,36 @@ def unit_choice(channel: Channel, source: Source) -> str:
             key="value_unit",
         )
     )
+
+
+def mode_choice(lines: tuple[float, ...], identity: object) -> float | None:
+    """With several modes, which one to band-pass around; nothing is drawn for one mode.
+
+    Parameters
+    ----------
+    lines : tuple of float
+        The record's modes in Hz, strongest first (:func:`sdofweb.lab.spectral_lines`).
+    identity : object
+        The record and column: the choice goes back to automatic when they change.
+
+    Returns
+    -------
+    float or None
+        The line in Hz asked for, or None (the strongest, band-passed only when needed).
+    """
+    if len(lines) < 2:
+        reset_on_change("mode", None, {})
+        return None
+    reset_on_change("mode", identity, {"mode": None})
+    shown = {None: f"automatic: the strongest ({lines[0]:.4g} Hz), filtered when needed"}
+    shown |= {line: f"the mode at {line:.4g} Hz (band-pass around it)" for line in lines}
+    chosen = st.selectbox(
+        f"The record holds {len(lines)} modes: fit which?",
+        list(shown),
+        format_func=shown.__getitem__,
+        key="mode",
+    )
+    return None if chosen is None else float(chosen)
 
 
 def column_choice(dataset: Dataset, source: Source, proposal: tuple[int, tuple[str, ...]]) -> int:
