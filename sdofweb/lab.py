@@ -41,17 +41,17 @@ __all__ = [
     "ALIAS_SAMPLES_PER_CYCLE",
     "ANGULAR_QUANTITIES",
     "DECIMATED_SAMPLES_PER_CYCLE",
+    "LINEAR_QUANTITIES",
     "MAX_BRIDGED_STEPS",
     "MAX_FIT_SAMPLES",
     "MAX_MODES",
-    "MODE_LINE_SHARE",
     "MAX_SCORED_CHANNELS",
     "MIN_SAMPLES_PER_CYCLE",
+    "MODE_LINE_SHARE",
     "UNITS",
     "DampingModels",
-    "Identified",
-    "LINEAR_QUANTITIES",
     "FileIdentification",
+    "Identified",
     "RecordIdentification",
     "Segment",
     "channel_record",
@@ -252,12 +252,17 @@ def what_is_identified(quantity: str, unit: str = "") -> Identified:
             "kg·m²",
             "N·m/rad",
             "N·m·s/rad",
-            f"{article} {quantity} record (a rotation: a torsion pendulum, a rotary sensor) identifies "
+            f"{article} {quantity} record (a rotation: a torsion pendulum, a rotary sensor) "
+            "identifies "
             "ωn and ζ; with the moment of inertia J in kg·m² it gives the torsional stiffness "
             "κ = J ωn² in N·m/rad and the damping coefficient c = 2ζ√(κJ) in N·m·s/rad, not "
             "N/m and N·s/m.",
         )
-    measured = f"{article.lower()} {quantity} in {unit}" if unit else f"{article.lower()} {quantity} without a unit"
+    measured = (
+        f"{article.lower()} {quantity} in {unit}"
+        if unit
+        else f"{article.lower()} {quantity} without a unit"
+    )
     return Identified(
         "",
         "",
@@ -525,7 +530,7 @@ def _decimated(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, st
 
 def _strongest_line(t: np.ndarray, y: np.ndarray, *, padding: int = 4) -> float:
     """The strongest spectral line in Hz, above three cycles over the record (drift excluded),
-    from an FFT zero-padded to ``padding`` times the record's length (rounded up to a power of 2)."""
+    from an FFT zero-padded to ``padding`` times the record's length (up to a power of 2)."""
     step = (t[-1] - t[0]) / (t.size - 1)
     detrended = signal.detrend(y / _unit_scale(y))
     size = max(2 ** math.ceil(math.log2(t.size)) * padding, 256)
@@ -934,7 +939,9 @@ def identify_record(
         if segment.regrowths >= 2:
             raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}") from None
         lines = spectral_lines(record.t, record.y) if mode is None else ()
-        if len(lines) < 2:
+        if len(lines) < 2 or segment.regrowths:
+            # One line, or an amplitude that grows again around the strongest (energy coming
+            # back from another axis or mode): no free decay in a band either.
             raise
         band = _band(segment.frequency, rate)
         try:

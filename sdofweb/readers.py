@@ -410,7 +410,8 @@ def _fast_table(text: str) -> _Table | None:
     sample = [
         line
         for line in (
-            text[-_TAIL_CHARS:].splitlines()[1:] + text[middle : middle + _MIDDLE_CHARS].splitlines()[1:-1]
+            text[-_TAIL_CHARS:].splitlines()[1:]
+            + text[middle : middle + _MIDDLE_CHARS].splitlines()[1:-1]
         )
         if _plain(line)
     ]

@@ -29,7 +29,9 @@ def test_two_modes_are_fitted_one_at_a_time():
     assert not at.exception and not at.error
     (said,) = [i.value for i in at.info if i.value.startswith("Band-pass")]
     assert "holds 2 modes" in said and "mode at 5.005 Hz" in said
-    chart_caption = next(c.value for c in at.caption if c.value.startswith("The record, the window"))
+    chart_caption = next(
+        c.value for c in at.caption if c.value.startswith("The record, the window")
+    )
     # The mode written into the record: ζ = 0.01 and ωn = 2π·5 = 31.42 rad/s.
     assert "ζ = 0.0099" in chart_caption or "ζ = 0.01" in chart_caption
     assert "ωn = 31.42 rad/s" in chart_caption
@@ -38,7 +40,9 @@ def test_two_modes_are_fitted_one_at_a_time():
     (other,) = [o for o in choice.options if "31.3" in o]
     choice.select(other).run()
     assert not at.exception and not at.error
-    chart_caption = next(c.value for c in at.caption if c.value.startswith("The record, the window"))
+    chart_caption = next(
+        c.value for c in at.caption if c.value.startswith("The record, the window")
+    )
     omega = float(chart_caption.split("ωn = ")[1].split(" rad/s")[0])
     zeta = float(chart_caption.split("ζ = ")[1].split(",")[0])
     assert omega == pytest.approx(2 * math.pi * 31.35, rel=1e-3, abs=0)

@@ -70,7 +70,10 @@ def test_an_angle_gives_the_torsional_stiffness_from_a_moment_of_inertia(page):
 
 @pytest.mark.parametrize(
     ("header", "scale", "said"),
-    [("time (s),U (V)", 0.8, "a voltage in V"), ("t (s),encoder (counts)", 400, "a signal in counts")],
+    [
+        ("time (s),U (V)", 0.8, "a voltage in V"),
+        ("t (s),encoder (counts)", 400, "a signal in counts"),
+    ],
     ids=["volts", "counts"],
 )
 def test_volts_and_counts_give_zeta_and_omega_n_but_no_k_or_c(page, header, scale, said):

@@ -18,7 +18,6 @@ from playwright.sync_api import expect
 
 import sdofweb
 from sdofweb import examples
-from sdofweb.app.charts import lab as charts_lab
 from sdofweb.app.content import lab as content_lab
 
 REPO = Path(__file__).resolve().parents[2]

@@ -75,20 +75,26 @@ def _layouts():
     t = np.arange(400) * 0.01
     y = np.exp(-0.3 * t) * np.cos(2 * np.pi * 1.3 * t)
     a = -y * 40.0
-    comma = [f"{u:.3f},{v:.6f},{w:.5f}" for u, v, w in zip(t, y, a)]
-    padded = comma[:300] + [f"{u:.3f},{v:.6f},NaN" for u, v in zip(t[300:], y[300:])]
+    comma = [f"{u:.3f},{v:.6f},{w:.5f}" for u, v, w in zip(t, y, a, strict=True)]
+    padded = comma[:300] + [f"{u:.3f},{v:.6f},NaN" for u, v in zip(t[300:], y[300:], strict=True)]
     yield "comma", "Time (s),x (m),a (m/s^2)\n" + "\n".join(comma) + "\n"
     yield "crlf", "Time (s),x (m),a (m/s^2)\r\n" + "\r\n".join(comma)
     yield "nan padding", "Time (s),x (m),a (m/s^2)\n" + "\n".join(padded)
-    yield "semicolon decimal comma", "\ufeffZeit (s);x (m);a (m/s^2)\n" + "\n".join(
-        line.replace(",", ";").replace(".", ",") for line in comma
+    yield (
+        "semicolon decimal comma",
+        "\ufeffZeit (s);x (m);a (m/s^2)\n"
+        + "\n".join(line.replace(",", ";").replace(".", ",") for line in comma),
     )
-    yield "tab with header block", "# logger\nrate\t100 Hz\n\ntime (s)\tx (m)\ta (g)\n" + "\n".join(
-        line.replace(",", "\t") for line in comma
+    yield (
+        "tab with header block",
+        "# logger\nrate\t100 Hz\n\ntime (s)\tx (m)\ta (g)\n"
+        + "\n".join(line.replace(",", "\t") for line in comma),
     )
     yield "spaces, no header", "\n".join(line.replace(",", "   ") for line in comma)
-    yield "millis", "millis,angle (deg)\n" + "\n".join(
-        f"{round(u * 1000)},{v * 30:.4f}" for u, v in zip(t, y)
+    yield (
+        "millis",
+        "millis,angle (deg)\n"
+        + "\n".join(f"{round(u * 1000)},{v * 30:.4f}" for u, v in zip(t, y, strict=True)),
     )
 
 

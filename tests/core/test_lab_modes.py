@@ -20,7 +20,9 @@ def _mode(amplitude, f_n, zeta):
 
 
 def _record(y):
-    return Record(t=T, y=y, quantity="displacement", unit="m", time_name="t", value_name="x", notes=())
+    return Record(
+        t=T, y=y, quantity="displacement", unit="m", time_name="t", value_name="x", notes=()
+    )
 
 
 # A cantilever's second mode is 6.27 times its first (β₂L/β₁L)² = (4.694/1.875)²; 13 Hz is
@@ -60,7 +62,8 @@ def test_the_other_mode_can_be_asked_for():
     "y",
     [
         np.random.default_rng(5).standard_normal(T.size),
-        np.cos(2 * np.pi * 5 * T) + 0.5 * np.cos(2 * np.pi * 31 * T)
+        np.cos(2 * np.pi * 5 * T)
+        + 0.5 * np.cos(2 * np.pi * 31 * T)
         + 0.01 * np.random.default_rng(6).standard_normal(T.size),
     ],
     ids=["white noise", "two steady tones"],
@@ -73,7 +76,7 @@ def test_noise_and_steady_tones_stay_refused(y):
 def test_a_struck_rod_file_is_identified_through_identify_file():
     first, second = CASES[0]
     y = _mode(*first) + _mode(*second)
-    text = "time (s),a (m/s^2)\n" + "".join(f"{a:.4f},{b:.6f}\n" for a, b in zip(T, y))
+    text = "time (s),a (m/s^2)\n" + "".join(f"{a:.4f},{b:.6f}\n" for a, b in zip(T, y, strict=True))
     fit = sdofweb.identify_file(text.encode()).result.identification.fit
     assert fit.f_n == pytest.approx(5.0, rel=1e-4, abs=0)
     assert fit.zeta == pytest.approx(0.01, rel=0.01, abs=0)

@@ -14,7 +14,8 @@ SHAPE = np.exp(-0.03 * 2 * math.pi * 1.2 * T) * np.cos(2 * math.pi * 1.2 * T)
 
 
 def _file(header, values):
-    return (header + "\n" + "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(T, values))).encode()
+    rows = "".join(f"{a:.2f},{b:.8g}\n" for a, b in zip(T, values, strict=True))
+    return (header + "\n" + rows).encode()
 
 
 def test_degrees_and_radians_identify_the_same_decay():
@@ -73,11 +74,20 @@ def test_a_rotation_gives_kappa_in_newton_metre_per_radian(quantity):
     assert "not N/m" in said.sentence
 
 
-@pytest.mark.parametrize(("header", "said"), [("U (V)", "a voltage in V"), ("n (counts)", "a signal in counts"), ("reading", "a signal without a unit")])
+@pytest.mark.parametrize(
+    ("header", "said"),
+    [
+        ("U (V)", "a voltage in V"),
+        ("n (counts)", "a signal in counts"),
+        ("reading", "a signal without a unit"),
+    ],
+)
 def test_volts_counts_and_no_unit_identify_zeta_and_omega_n_only(header, said):
     found = sdofweb.identify_file(_file(f"time (s),{header}", 3.0 + SHAPE)).result
     assert found.identified.motion == "" and found.identified.stiffness_unit == ""
-    assert said in found.identified.sentence and "k and c are not shown" in found.identified.sentence
+    assert (
+        said in found.identified.sentence and "k and c are not shown" in found.identified.sentence
+    )
     fit = found.identification.fit
     # The decay written above: ζ = 0.03 and fd = 1.2 Hz, so fn = 1.2 / √(1 − 0.03²).
     assert fit.zeta == pytest.approx(0.03, rel=1e-3, abs=0)
@@ -85,7 +95,7 @@ def test_volts_counts_and_no_unit_identify_zeta_and_omega_n_only(header, said):
 
 
 def test_the_unit_can_be_given_when_the_file_names_none():
-    data = "".join(f"{a:.2f}\t{b:.8g}\n" for a, b in zip(T, 150.0 * SHAPE)).encode()
+    data = "".join(f"{a:.2f}\t{b:.8g}\n" for a, b in zip(T, 150.0 * SHAPE, strict=True)).encode()
     plain = sdofweb.identify_file(data).result
     given = sdofweb.identify_file(data, unit="mm/s")
     assert plain.identified.motion == ""

@@ -211,7 +211,9 @@ def decay_figure(record: Record, result: Identification, *, height: int = 520) -
     return base.figure(traces, layout)
 
 
-def damping_figure(damping: DampingModels, zeta: float, unit: str, *, height: int = 380) -> go.Figure:
+def damping_figure(
+    damping: DampingModels, zeta: float, unit: str, *, height: int = 380
+) -> go.Figure:
     """ζ against amplitude: the crests a cycle apart, and what viscous and dry friction predict.
 
     Parameters

@@ -93,11 +93,15 @@ def identification_table(result: Identification) -> str:
         A header row and one row per quantity.
     """
     rows = ["| quantity | from the peaks | least-squares fit ± standard error |", "|---|---|---|"]
-    rows += [f"| {name} | {peaks} | {fitted} |" for name, peaks, fitted in identification_rows(result)]
+    rows += [
+        f"| {name} | {peaks} | {fitted} |" for name, peaks, fitted in identification_rows(result)
+    ]
     return "\n".join(rows)
 
 
-def damping_verdict(damping: DampingModels, unit: str, identified: Identified, omega_n: float) -> str:
+def damping_verdict(
+    damping: DampingModels, unit: str, identified: Identified, omega_n: float
+) -> str:
     """Which damping explains the crests better, with the misfits, and what dry friction means.
 
     Parameters

@@ -283,7 +283,21 @@ def proposed_channel(dataset: Dataset, source: Source) -> tuple[int, tuple[str, 
 
 
 #: The units offered when a column's name gives none (``""``: a signal in its own units).
-UNIT_CHOICES = ("", "m", "mm", "m/s", "mm/s", "m/s^2", "g", "rad", "°", "rad/s", "°/s", "V", "counts")
+UNIT_CHOICES = (
+    "",
+    "m",
+    "mm",
+    "m/s",
+    "mm/s",
+    "m/s^2",
+    "g",
+    "rad",
+    "°",
+    "rad/s",
+    "°/s",
+    "V",
+    "counts",
+)
 
 
 def unit_choice(channel: Channel, source: Source) -> str:
@@ -340,7 +354,9 @@ def mode_choice(lines: tuple[float, ...], identity: object) -> float | None:
         reset_on_change("mode", None, {})
         return None
     reset_on_change("mode", identity, {"mode": None})
-    shown = {None: f"automatic: the strongest ({lines[0]:.4g} Hz), filtered when needed"}
+    shown: dict[float | None, str] = {
+        None: f"automatic: the strongest ({lines[0]:.4g} Hz), filtered when needed"
+    }
     shown |= {line: f"the mode at {line:.4g} Hz (band-pass around it)" for line in lines}
     chosen = st.selectbox(
         f"The record holds {len(lines)} modes: fit which?",
