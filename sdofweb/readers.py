@@ -387,7 +387,7 @@ def _plain(line: str) -> bool:
 
 
 def _fast_table(text: str) -> _Table | None:
-    """A clean table (a header, then rows of numbers of one width to the end, no quotes, no
+    """A clean table (a header, then rows of numbers of one width to the end, no quoted or
     empty cell) read by numpy's C parser a block at a time, without a Python string for every
     line and cell; None when the file is not one, and the line-by-line reader then reads it and
     names what is wrong.
@@ -396,8 +396,8 @@ def _fast_table(text: str) -> _Table | None:
     every line and cell the line-by-line reader builds cost about 0.5 GB for it.
     """
     others = (mark for mark in measurement._LINE_BREAKS if mark not in ("\n", "\r\n", "\r"))
-    if '"' in text or text.count("\r") != text.count("\r\n") or any(map(text.__contains__, others)):
-        return None  # quotes, or lines not ended by \n: the line-by-line reader's cases
+    if text.count("\r") != text.count("\r\n") or any(map(text.__contains__, others)):
+        return None  # lines not ended by \n: the line-by-line reader's case
     measurement._check_line_count(text)
     head_end = 0
     for _ in range(_HEAD_LINES):
@@ -431,6 +431,8 @@ def _fast_table(text: str) -> _Table | None:
     data_start = 0
     for _ in range(first_line - 1):
         data_start = text.find("\n", data_start) + 1
+    if text.find('"', data_start) >= 0:
+        return None  # quoted cells: the line-by-line reader's case (a quoted header is read)
     blocks = []
     position = data_start
     width = None

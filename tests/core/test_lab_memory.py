@@ -90,6 +90,7 @@ def _layouts():
         "# logger\nrate\t100 Hz\n\ntime (s)\tx (m)\ta (g)\n"
         + "\n".join(line.replace(",", "\t") for line in comma),
     )
+    yield "phyphox quoted header", '"Time (s)","x (m)","a (m/s^2)"\n' + "\n".join(comma)
     yield "spaces, no header", "\n".join(line.replace(",", "   ") for line in comma)
     yield (
         "millis",
