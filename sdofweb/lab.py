@@ -23,6 +23,7 @@ The steps the Identify page takes, and :func:`identify_file` takes in one call:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass
@@ -38,21 +39,31 @@ from sdofweb.readers import Channel, Dataset
 
 __all__ = [
     "ALIAS_SAMPLES_PER_CYCLE",
+    "ANGULAR_QUANTITIES",
+    "DECIMATED_SAMPLES_PER_CYCLE",
+    "LINEAR_QUANTITIES",
     "MAX_BRIDGED_STEPS",
+    "MAX_FIT_SAMPLES",
+    "MAX_MODES",
     "MAX_SCORED_CHANNELS",
     "MIN_SAMPLES_PER_CYCLE",
+    "MODE_LINE_SHARE",
     "UNITS",
     "DampingModels",
     "FileIdentification",
+    "Identified",
     "RecordIdentification",
     "Segment",
     "channel_record",
     "choose_channel",
+    "coulomb_local_zeta",
     "damping_models",
     "free_decay_segment",
     "identify_file",
     "identify_record",
     "quantity_of",
+    "spectral_lines",
+    "what_is_identified",
 ]
 
 #: Units read from a column's name: (quantity, SI unit, factor to it). A name without a known
@@ -77,9 +88,22 @@ UNITS: dict[str, tuple[str, str, float]] = {
     "rad/s": ("angular rate", "rad/s", 1.0),
     "°/s": ("angular rate", "rad/s", math.pi / 180.0),
     "deg/s": ("angular rate", "rad/s", math.pi / 180.0),
+    "rpm": ("angular rate", "rad/s", math.pi / 30.0),
+    "rad/s^2": ("angular acceleration", "rad/s²", 1.0),
+    "rad/s²": ("angular acceleration", "rad/s²", 1.0),
+    "°/s^2": ("angular acceleration", "rad/s²", math.pi / 180.0),
+    "deg/s^2": ("angular acceleration", "rad/s²", math.pi / 180.0),
     "v": ("voltage", "V", 1.0),
     "mv": ("voltage", "V", 1e-3),
+    "counts": ("signal", "counts", 1.0),
+    "count": ("signal", "counts", 1.0),
+    "cts": ("signal", "counts", 1.0),
 }
+
+#: The quantities of a translation (a mass on a spring) and of a rotation (a torsion pendulum,
+#: a rotary sensor's angle): what k and c mean for each (:func:`what_is_identified`).
+LINEAR_QUANTITIES = ("displacement", "velocity", "acceleration")
+ANGULAR_QUANTITIES = ("angle", "angular rate", "angular acceleration")
 
 #: Fewer samples than this a cycle are refused: the frequency cannot be told from its aliases.
 MIN_SAMPLES_PER_CYCLE = 2.5
@@ -91,6 +115,13 @@ ALIAS_SAMPLES_PER_CYCLE = 10.0
 #: Gaps up to this many sampling steps (a few unmarked video frames) are bridged by straight
 #: lines; a wider one is refused (a pause: choose a window on one side of it).
 MAX_BRIDGED_STEPS = 12.0
+
+#: A record longer than this is decimated before the fit (:func:`channel_record`): a million
+#: samples cost a fit about 0.4 GB and several seconds, and tell no more about ζ and fn.
+MAX_FIT_SAMPLES = 200_000
+
+#: Decimation keeps at least this many samples a cycle of the record's strongest line.
+DECIMATED_SAMPLES_PER_CYCLE = 40.0
 
 #: The most channels :func:`choose_channel` fits to choose one (a PASCO file can hold 50).
 MAX_SCORED_CHANNELS = 60
@@ -109,6 +140,14 @@ _STRONG_REGROWTH = 1.5
 _STILL_FALLING = 0.7
 #: A floor above this share of the release amplitude is no noise floor: the motion goes on.
 _FLOOR_SHARE = 0.25
+#: A spectral line this high against the strongest is another mode (:func:`spectral_lines`).
+MODE_LINE_SHARE = 0.1
+
+#: The most modes :func:`spectral_lines` reports.
+MAX_MODES = 4
+
+#: Crests below this share of the largest are not used to tell viscous from dry friction.
+_CREST_SHARE = 0.1
 #: Band-pass around the strongest line: from f0 / _BAND to f0 * _BAND.
 _BAND = 1.5
 #: Two channels' frequencies differ when their ratio is further than this from 1.
@@ -145,6 +184,100 @@ class Segment:
 
 
 @dataclass(frozen=True)
+class Identified:
+    """What a record of a quantity identifies: ωn and ζ always, k and c only for a known motion.
+
+    ζ and ωn come from the shape of the decay, whatever the unit measured (a scale factor, an
+    offset such as gravity in an accelerometer's reading, a derivative: all decay alike). The
+    stiffness and the damping coefficient need the inertia of the coordinate the record is a
+    measure of: a mass in kg for a translation, a moment of inertia in kg·m² for a rotation.
+
+    Attributes
+    ----------
+    motion : str
+        ``"translation"``, ``"rotation"`` or ``""`` when the quantity does not tell (a voltage,
+        counts, a signal without a unit).
+    inertia, inertia_symbol, inertia_unit : str
+        ``"mass"``, ``"m"``, ``"kg"``, or ``"moment of inertia"``, ``"J"``, ``"kg·m²"``;
+        empty without a motion.
+    stiffness_unit, damping_unit : str
+        ``"N/m"`` and ``"N·s/m"``, or ``"N·m/rad"`` and ``"N·m·s/rad"``; empty without a motion.
+    sentence : str
+        What is identified and why, one or two sentences for the page.
+    """
+
+    motion: str
+    inertia: str
+    inertia_symbol: str
+    inertia_unit: str
+    stiffness_unit: str
+    damping_unit: str
+    sentence: str
+
+
+def what_is_identified(quantity: str, unit: str = "") -> Identified:
+    """What a record of ``quantity`` identifies: ωn and ζ, and k and c in which units.
+
+    Parameters
+    ----------
+    quantity : str
+        As :func:`quantity_of` gives it (``"displacement"``, ``"angle"``, ``"voltage"``, ...).
+    unit : str
+        The record's unit, quoted in the sentence (``"V"``, ``"counts"``).
+
+    Returns
+    -------
+    Identified
+        Translation for a displacement, velocity or acceleration (k in N/m, c in N·s/m from a
+        mass in kg), rotation for an angle, angular rate or angular acceleration (κ in N·m/rad,
+        c in N·m·s/rad from a moment of inertia in kg·m²), neither for anything else.
+    """
+    article = "An" if quantity[:1] in ("a", "e", "i", "o", "u") else "A"
+    if quantity in LINEAR_QUANTITIES:
+        return Identified(
+            "translation",
+            "mass",
+            "m",
+            "kg",
+            "N/m",
+            "N·s/m",
+            f"{article} {quantity} record identifies ωn and ζ; with the mass m in kg it gives the "
+            "stiffness k = m ωn² in N/m and the damping coefficient c = 2ζ√(km) in N·s/m.",
+        )
+    if quantity in ANGULAR_QUANTITIES:
+        return Identified(
+            "rotation",
+            "moment of inertia",
+            "J",
+            "kg·m²",
+            "N·m/rad",
+            "N·m·s/rad",
+            f"{article} {quantity} record (a rotation: a torsion pendulum, a rotary sensor) "
+            "identifies "
+            "ωn and ζ; with the moment of inertia J in kg·m² it gives the torsional stiffness "
+            "κ = J ωn² in N·m/rad and the damping coefficient c = 2ζ√(κJ) in N·m·s/rad, not "
+            "N/m and N·s/m.",
+        )
+    measured = (
+        f"{article.lower()} {quantity} in {unit}"
+        if unit
+        else f"{article.lower()} {quantity} without a unit"
+    )
+    return Identified(
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        f"The record is {measured}: ωn and ζ are identified (they do not depend on the unit "
+        "measured), but k and c are not shown, since the record does not say whether it "
+        "measures a translation (k in N/m from a mass) or a rotation (κ in N·m/rad from a "
+        "moment of inertia); name the column's unit (m, m/s², g, rad, °) to get them.",
+    )
+
+
+@dataclass(frozen=True)
 class DampingModels:
     """Viscous against dry-friction damping, judged on the crests of the window.
 
@@ -166,6 +299,10 @@ class DampingModels:
         damping, growing as the amplitude falls for dry friction.
     local_amplitude : numpy.ndarray
         The mean amplitude of each pair, in the record's unit.
+    friction_displacement : float
+        F/k for dry friction: the drop per cycle over 4 ωn^p, with p = 0, 1, 2 for a position,
+        a rate and an acceleration (their crests fall by 4F/k, 4F/k·ωn and 4F/k·ωn² a cycle),
+        in m for a translation and rad for a rotation; NaN for a voltage or counts.
     """
 
     crest_times: np.ndarray
@@ -176,6 +313,44 @@ class DampingModels:
     drop_per_cycle: float
     local_zeta: np.ndarray
     local_amplitude: np.ndarray
+    friction_displacement: float
+
+
+#: The power p of ωn between a quantity's crest drop and F/k (4F/k·ωn^p a cycle).
+_DERIVATIVE_ORDER = {
+    "displacement": 0,
+    "angle": 0,
+    "velocity": 1,
+    "angular rate": 1,
+    "acceleration": 2,
+    "angular acceleration": 2,
+}
+
+
+def coulomb_local_zeta(amplitude: np.ndarray, drop_per_cycle: float) -> np.ndarray:
+    """The ζ that crests a cycle apart show under dry friction, at their mean amplitude.
+
+    The crests fall by D = 4F/k a cycle, so a pair of mean amplitude A is A + D/2 and
+    A − D/2, and ln((A + D/2) / (A − D/2)) / 2π ≈ D / (2πA) grows as the amplitude falls
+    (a viscous damper gives the same ζ at every amplitude).
+
+    Parameters
+    ----------
+    amplitude : numpy.ndarray
+        Mean amplitudes, in the unit of ``drop_per_cycle``, > D/2.
+    drop_per_cycle : float
+        D, the fall of the crests per cycle, >= 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        ζ (dimensionless), NaN where the amplitude is not above D/2.
+    """
+    amplitude = np.asarray(amplitude, float)
+    half = 0.5 * drop_per_cycle
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta = np.log((amplitude + half) / (amplitude - half)) / _TWO_PI
+    return np.where(amplitude > half, zeta, np.nan)
 
 
 @dataclass(frozen=True)
@@ -199,6 +374,8 @@ class RecordIdentification:
     warnings : tuple of str
         What makes the result doubtful beyond the fit's own warnings (aliasing, regrowth,
         dry friction).
+    identified : Identified
+        What the record's quantity identifies: ωn and ζ, and k and c in which units, if any.
     """
 
     record: Record
@@ -208,6 +385,7 @@ class RecordIdentification:
     damping: DampingModels | None
     choices: tuple[str, ...]
     warnings: tuple[str, ...]
+    identified: Identified
 
 
 @dataclass(frozen=True)
@@ -268,7 +446,8 @@ def channel_record(channel: Channel) -> Record:
     -------
     Record
         ``quantity`` and ``unit`` from :func:`quantity_of`; ``notes`` say when uneven sampling
-        was interpolated or gaps were bridged.
+        was interpolated, gaps were bridged, or a record of more than :data:`MAX_FIT_SAMPLES`
+        samples was decimated.
 
     Raises
     ------
@@ -308,6 +487,10 @@ def channel_record(channel: Channel) -> Record:
             f"resampled to a uniform {step * 1e3:.4g} ms step by linear interpolation{bridged}"
         )
         t = grid
+    if t.size > MAX_FIT_SAMPLES:
+        t, y, note = _decimated(t, y)
+        if note:
+            notes.append(note)
     return Record(
         t=t,
         y=y,
@@ -319,11 +502,38 @@ def channel_record(channel: Channel) -> Record:
     )
 
 
-def _strongest_line(t: np.ndarray, y: np.ndarray) -> float:
-    """The strongest spectral line in Hz, above three cycles over the record (drift excluded)."""
+def _decimated(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, str]:
+    """A long record brought to at most :data:`MAX_FIT_SAMPLES` samples by an anti-aliased,
+    zero-phase decimation (:func:`scipy.signal.decimate`, FIR), keeping at least
+    :data:`DECIMATED_SAMPLES_PER_CYCLE` samples a cycle of its strongest line; unchanged (and no
+    note) when that leaves no whole factor of 2 or more."""
+    rate = (t.size - 1) / (t[-1] - t[0])
+    frequency = _strongest_line(t, y, padding=1)
+    factor = min(
+        math.ceil(t.size / MAX_FIT_SAMPLES),
+        math.floor(rate / (DECIMATED_SAMPLES_PER_CYCLE * frequency)),
+    )
+    if factor < 2:
+        return t, y, ""
+    scale = _unit_scale(y)
+    kept = signal.decimate(y / scale, factor, ftype="fir", zero_phase=True) * scale
+    times = t[::factor][: kept.size]
+    note = (
+        f"{t.size:,} samples at {rate:.5g} Hz, {rate / frequency:.0f} a cycle of the strongest "
+        f"line ({frequency:.4g} Hz): decimated by {factor} to {kept.size:,} samples at "
+        f"{rate / factor:.5g} Hz (low-pass against aliasing, zero phase) before the fit and the "
+        f"plot; beyond {MAX_FIT_SAMPLES:,} samples a record costs the server memory and time, and "
+        f"{rate / factor / frequency:.0f} samples a cycle tell as much about ζ and fn"
+    )
+    return times, kept, note
+
+
+def _strongest_line(t: np.ndarray, y: np.ndarray, *, padding: int = 4) -> float:
+    """The strongest spectral line in Hz, above three cycles over the record (drift excluded),
+    from an FFT zero-padded to ``padding`` times the record's length (up to a power of 2)."""
     step = (t[-1] - t[0]) / (t.size - 1)
     detrended = signal.detrend(y / _unit_scale(y))
-    size = max(2 ** math.ceil(math.log2(t.size)) * 4, 256)
+    size = max(2 ** math.ceil(math.log2(t.size)) * padding, 256)
     spectrum = np.abs(np.fft.rfft(detrended * np.hanning(t.size), size))
     frequencies = np.fft.rfftfreq(size, step)
     spectrum[frequencies < 3.0 / (t[-1] - t[0])] = 0.0
@@ -331,6 +541,41 @@ def _strongest_line(t: np.ndarray, y: np.ndarray) -> float:
     if spectrum[line] <= 0.0:
         raise ValueError("the record does not oscillate: choose the column of the free decay")
     return float(frequencies[line])
+
+
+def spectral_lines(t: np.ndarray, y: np.ndarray) -> tuple[float, ...]:
+    """The record's separate spectral lines in Hz, strongest first: its modes.
+
+    A line counts when its peak in the Hann-windowed spectrum is at least
+    :data:`MODE_LINE_SHARE` of the strongest and it lies outside the band-pass
+    (:func:`identify_record`) of every stronger line; drift (below three cycles over the
+    record) is left out.
+
+    Parameters
+    ----------
+    t, y : numpy.ndarray
+        A uniform record: times in s and values.
+
+    Returns
+    -------
+    tuple of float
+        At most :data:`MAX_MODES` frequencies in Hz; one for a single free decay.
+    """
+    step = (t[-1] - t[0]) / (t.size - 1)
+    detrended = signal.detrend(y / _unit_scale(y))
+    size = max(2 ** math.ceil(math.log2(t.size)) * 2, 256)
+    spectrum = np.abs(np.fft.rfft(detrended * np.hanning(t.size), size))
+    frequencies = np.fft.rfftfreq(size, step)
+    spectrum[frequencies < 3.0 / (t[-1] - t[0])] = 0.0
+    peaks, _ = signal.find_peaks(spectrum, height=MODE_LINE_SHARE * float(np.max(spectrum)))
+    lines: list[float] = []
+    for peak in peaks[np.argsort(spectrum[peaks])[::-1]]:
+        frequency = float(frequencies[peak])
+        if all(not (line / _BAND < frequency < line * _BAND) for line in lines):
+            lines.append(frequency)
+        if len(lines) == MAX_MODES:
+            break
+    return tuple(lines)
 
 
 def _band(frequency: float, rate: float) -> tuple[float, float]:
@@ -470,17 +715,21 @@ def _count_regrowths(growing: np.ndarray) -> int:
     return int(rises.size + (1 if growing[0] else 0))
 
 
-def damping_models(result: Identification) -> DampingModels | None:
+def damping_models(result: Identification, quantity: str = "displacement") -> DampingModels | None:
     """Viscous or dry friction? The crests of the window against an exponential and a straight
     envelope.
 
     Viscous damping makes the amplitude fall by the same factor each cycle, dry (Coulomb)
-    friction by the same amount, 4F/k a cycle (:mod:`sdofweb.friction`).
+    friction by the same amount, 4F/k a cycle (:mod:`sdofweb.friction`). Each envelope is fitted
+    to the crests above a tenth of the largest by least squares, with two parameters; the one
+    with the smaller rms misfit explains the record better.
 
     Parameters
     ----------
     result : Identification
         A fitted window.
+    quantity : str
+        What the record measures (:data:`UNITS`), for F/k.
 
     Returns
     -------
@@ -504,6 +753,11 @@ def damping_models(result: Identification) -> DampingModels | None:
                 kept[-1] = (index, value)
             continue
         kept.append((index, value))
+    # Crests below a tenth of the largest are left out: there noise, and the stick at the end
+    # (a dry-friction oscillator stops anywhere within F_s/k of its centre), would weigh as much
+    # as the decay itself.
+    tallest = max(abs(value) for _, value in kept)
+    kept = [(index, value) for index, value in kept if abs(value) >= _CREST_SHARE * tallest]
     if len(kept) < 4:
         return None
     times = result.t[[i for i, _ in kept]]
@@ -512,7 +766,10 @@ def damping_models(result: Identification) -> DampingModels | None:
         return None
     scale = float(np.max(amplitudes))  # fitted at about 1: no overflow at 1e300
     scaled = amplitudes / scale
-    log_fit = np.polyfit(times, np.log(scaled), 1)
+    # Both envelopes are fitted to the crests by least squares in the record's unit, so their
+    # rms misfits compare: the exponential through its logarithm weighted by the amplitude
+    # (δ ln A = δA / A), the straight line directly; two parameters each.
+    log_fit = np.polyfit(times, np.log(scaled), 1, w=scaled)
     viscous = np.exp(np.polyval(log_fit, times))
     line_fit = np.polyfit(times, scaled, 1) * scale
     straight = np.polyval(line_fit / scale, times)
@@ -530,6 +787,11 @@ def damping_models(result: Identification) -> DampingModels | None:
         drop_per_cycle=float(-line_fit[0] * period),
         local_zeta=local,
         local_amplitude=0.5 * (pairs[0] + pairs[1]),
+        friction_displacement=(
+            float(-line_fit[0] * period) / (4.0 * result.fit.omega_n ** _DERIVATIVE_ORDER[quantity])
+            if quantity in _DERIVATIVE_ORDER
+            else math.nan
+        ),
     )
 
 
@@ -554,6 +816,39 @@ def _alias_check(result: Identification) -> str | None:
     return None
 
 
+#: A band-passed record is a free decay only when its amplitude falls below this share of
+#: where it starts, within the window: a steady vibration filtered is one steady tone.
+_DECAYED_SHARE = 0.5
+
+#: A band-passed record's first and last cycles, and those after the release, are the
+#: filter's transients (zero phase spreads them both ways): left out of a proposed window.
+_SETTLING_CYCLES = 3
+
+
+def _settled(
+    record: Record,
+    frequency: float,
+    start: float,
+    end: float,
+    t_start: float | None,
+    t_end: float | None,
+) -> dict[str, float]:
+    """The window without the band-pass filter's transients (unless set by hand)."""
+    settle = _SETTLING_CYCLES / frequency
+    if t_start is None:
+        start = min(start + settle, end)
+    if t_end is None:
+        end = max(min(end, record.t[-1] - settle), start)
+    return {"t_start": float(start), "t_end": float(end)}
+
+
+def _without_noise_check(result: Identification) -> Identification:
+    """A band-passed fit without the residual-to-noise remark: the filter removes the noise
+    that remark measures the residual against, so it would always fire."""
+    kept = tuple(w for w in result.warnings if not w.startswith("The fit leaves a residual"))
+    return dataclasses.replace(result, warnings=kept)
+
+
 def _regrowth_message(segment: Segment) -> str:
     return (
         f"the amplitude falls and grows again {segment.regrowths} times: energy goes back and "
@@ -570,8 +865,13 @@ def identify_record(
     t_end: float | None = None,
     detrend: str = "equilibrium",
     n_cycles: int | None = None,
+    mode: float | None = None,
 ) -> RecordIdentification:
     """Identify a record's free decay in the proposed (or a given) window, as the page does.
+
+    A record of several modes (:func:`spectral_lines`: a struck rod, a beam) that is refused as
+    it is, is fitted band-passed around its strongest line (zero phase), and ``choices`` says
+    so; ``mode`` asks for another of its lines.
 
     Parameters
     ----------
@@ -583,6 +883,9 @@ def identify_record(
         As :func:`sdofweb.identification.identify_free_decay` takes it.
     n_cycles : int, optional
         Cycles for the log decrement, as :func:`sdofweb.identification.identify_free_decay`.
+    mode : float, optional
+        A line in Hz (one of :func:`spectral_lines`) to band-pass the record around before the
+        window is proposed and the fit made; by default none unless needed as said above.
 
     Returns
     -------
@@ -595,31 +898,78 @@ def identify_record(
         With one line saying what is wrong with the record: no oscillation, energy going back
         and forth between axes, too few samples a cycle, no free decay standing out.
     """
-    segment = free_decay_segment(record.t, record.y)
+    rate = record.sample_rate
+    values = record.y
+    choices = []
+    if mode is not None:
+        if not (isinstance(mode, (int, float)) and 0.0 < mode < 0.5 * rate):
+            raise ValueError(
+                f"mode = {mode!r} Hz is no line of this record: choose one between 0 and half "
+                f"the sampling rate ({0.5 * rate:.4g} Hz)"
+            )
+        asked = _band(float(mode), rate)
+        values = _band_passed(record.y, rate, asked)
+        choices.append(
+            f"Band-pass {asked[0]:.4g} to {asked[1]:.4g} Hz around the line at {mode:.4g} Hz, "
+            "as asked (zero phase: a Butterworth filter run forwards and backwards): ζ and fn "
+            "are that mode's."
+        )
+    segment = free_decay_segment(record.t, values)
     start = segment.t_start if t_start is None else t_start
     end = segment.t_end if t_end is None else t_end
-    choices = []
+    if mode is not None:
+        start, end = _settled(record, float(mode), start, end, t_start, t_end).values()
     if t_start is None or t_end is None:
         choices.append(f"Window: {segment.reason}")
     warnings = []
     if segment.regrowths >= 2 and t_start is None and t_end is None:
         raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}")
-    band = None
+    band = asked if mode is not None else None
     try:
         result = identification.identify_free_decay(
-            record.t, record.y, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
+            record.t, values, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
         )
-        structured = any(
+        structured = mode is None and any(
             remark.startswith("The fit leaves a residual") for remark in result.warnings
         )
-    except ValueError:
-        # Refused as it is, a record is not fitted band-passed: a filter rings at its band's
-        # centre, so filtered noise or two tones would come out as a confident free decay.
+    except ValueError as refusal:
+        # Refused as it is, a record is fitted band-passed only when it holds several separate
+        # lines (modes): a filter rings at its band's centre, so filtered noise would come out
+        # as a confident free decay.
         if segment.regrowths >= 2:
             raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}") from None
-        raise
+        lines = spectral_lines(record.t, record.y) if mode is None else ()
+        if len(lines) < 2 or segment.regrowths:
+            # One line, or an amplitude that grows again around the strongest (energy coming
+            # back from another axis or mode): no free decay in a band either.
+            raise
+        band = _band(segment.frequency, rate)
+        try:
+            result = identification.identify_free_decay(
+                record.t,
+                _band_passed(record.y, rate, band),
+                detrend=detrend,
+                n_cycles=n_cycles,
+                **_settled(record, segment.frequency, start, end, t_start, t_end),
+            )
+        except ValueError:
+            raise refusal from None
+        span = float(result.t[-1] - result.t[0])
+        if math.exp(-result.fit.sigma * span) > _DECAYED_SHARE:
+            # Filtered, a steady vibration (forced, or several tones) is one steady tone.
+            raise refusal from None
+        shown = ", ".join(f"{line:.4g}" for line in sorted(lines))
+        choices.append(
+            f"Band-pass {band[0]:.4g} to {band[1]:.4g} Hz around the strongest line "
+            f"({segment.frequency:.4g} Hz) before the fit, zero phase (a Butterworth filter run "
+            f"forwards and backwards): the record holds {len(lines)} modes (lines at {shown} "
+            f"Hz) and is no single free decay as it is ({refusal}); ζ and fn are those of the "
+            f"mode at {segment.frequency:.4g} Hz; the filter's transients, "
+            f"{_SETTLING_CYCLES} cycles at each end of the record and after the release, are "
+            "left out of the window."
+        )
+        structured = False
     if structured:
-        rate = record.sample_rate
         band = _band(segment.frequency, rate)
         passed = _band_passed(record.y, rate, band)
         try:
@@ -638,6 +988,8 @@ def identify_record(
                 )
             else:
                 band = None
+    if band is not None:
+        result = _without_noise_check(result)
     if segment.regrowths == 1 and t_start is None and t_end is None:
         warnings.append(
             f"The amplitude grows again after {segment.t_end:.4g} s, and the window stops there: "
@@ -647,7 +999,7 @@ def identify_record(
     alias = _alias_check(result)
     if alias:
         warnings.append(alias)
-    damping = damping_models(result)
+    damping = damping_models(result, record.quantity)
     if (
         damping is not None
         and damping.better == "Coulomb"
@@ -668,6 +1020,7 @@ def identify_record(
         damping=damping,
         choices=tuple(choices),
         warnings=tuple(warnings),
+        identified=what_is_identified(record.quantity, record.unit),
     )
 
 
@@ -869,6 +1222,7 @@ def identify_file(
     source: object,
     *,
     column: int | str | None = None,
+    unit: str | None = None,
     t_start: float | None = None,
     t_end: float | None = None,
     detrend: str = "equilibrium",
@@ -887,6 +1241,10 @@ def identify_file(
     column : int or str, optional
         The channel: an index, a name or a part of a name (``"Run #2"``, ``"y"``); by default
         the one with the strongest free decay.
+    unit : str, optional
+        The column's unit when its name gives none (or gives a wrong one): ``"mm/s"``, ``"°"``,
+        ``"V"``, as :func:`quantity_of` reads it; it decides what is identified beyond ωn and ζ
+        (:func:`what_is_identified`).
     t_start, t_end : float, optional
         The window in s; by default the proposed one (release to noise).
     detrend : str
@@ -927,6 +1285,9 @@ def identify_file(
     else:
         channel = dataset.channel(column)
         choices.append(f"Column: {channel.name}, as asked.")
+    if unit is not None:
+        channel = dataclasses.replace(channel, unit=unit)
+        choices.append(f"Unit: {unit}, as asked.")
     record = channel_record(channel)
     result = identify_record(record, t_start=t_start, t_end=t_end, detrend=detrend)
     return FileIdentification(
