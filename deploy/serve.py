@@ -8,12 +8,13 @@ foreground; supervisord starts every app process and nginx and starts again any 
 Each app process runs ``streamlit run app.py`` on its own loopback port with every option of
 ``deploy/config.toml`` as a command-line flag and one cookie secret shared by all (inherited from
 supervisord's environment as ``STREAMLIT_SERVER_COOKIE_SECRET``, so that it shows in no command
-line and no file). Session affinity: the first response to a visitor without a routing cookie
-sets ``sdofweb_route`` to a random value, and nginx picks the process with
-``hash $sdofweb_route consistent``, so the page, its websocket ``/_stcore/stream``, its uploads
+line and no file). Session affinity: the routing cookie ``sdofweb_route`` names a process
+(``app-0``, ...): a visitor without it gets a random one, and nginx sends every request of that
+browser to it, so the page, its websocket ``/_stcore/stream``, its uploads
 ``/_stcore/upload_file/...`` and its media files (all kept in the memory of the process that owns
 the session) reach the same process. When that process is down, nginx passes the request to
-another one.
+another one, and the websocket's answer sets the cookie to the process that took it, where the
+session now lives.
 
 supervisord also runs ``deploy/watch.py``, which probes every app process's health on its own
 port and has supervisord restart one that hangs (see there); nginx gives up on a process that
@@ -32,6 +33,7 @@ from __future__ import annotations
 
 import argparse
 import base64
+import contextlib
 import gzip
 import hashlib
 import importlib.metadata
@@ -67,12 +69,18 @@ LOG_BACKUPS = 3
 #: rerun on a busy process answers within 3 s at p99 (deploy/README.md, Load), an upload's
 #: answer comes once its body is read; a hung process is killed by deploy/watch.py first.
 UPSTREAM_READ_TIMEOUT_S = 10
+#: Seconds nginx sends no request to a process after one failed (then it tries it again).
+UPSTREAM_FAIL_TIMEOUT_S = 5
 #: Seconds an open websocket may be silent before nginx closes it: the apps ping every 30 s
 #: (Streamlit's ``server.websocketPingInterval``).
 WEBSOCKET_READ_TIMEOUT_S = 75
 #: nginx's own answer, asking no app: the pod's liveness (a hung app is deploy/watch.py's job, so
 #: a busy or hung process never restarts the whole pod).
 ALIVE_PATH = "/_sdofweb/alive"
+#: The state of every app process (``status.json``, written by ``deploy/watch.py``), served by
+#: nginx to this machine only (a FATAL process is listed under ``"fatal"``).
+PROCESSES_PATH = "/_sdofweb/processes"
+STATUS_FILE = "status.json"
 #: Health of the first app process that answers within :data:`READY_TIMEOUT_S`, trying each in
 #: turn: the pod's readiness (ready while one process serves).
 READY_PATH = "/_sdofweb/ready"
@@ -130,6 +138,12 @@ def streamlit_flags(config: dict[str, dict[str, object]]) -> list[str]:
         for option, value in options.items():
             flags += [f"--{section}.{option}", _flag_value(value)]
     return flags
+
+
+def route_name(index: int) -> str:
+    """The routing cookie's value for app process ``index`` (``"app-0"``, ...; its supervisord
+    program has the same name)."""
+    return f"app-{index}"
 
 
 def free_port(host: str = "127.0.0.1") -> int:
@@ -286,7 +300,8 @@ def build_static_files(target: Path) -> Path:
     return target
 
 
-NOT_FOUND_PAGE = REPO / "deploy" / "not-found.html"
+#: The page of an address that is no page (the apps answer it too: sdofweb.app.ui.server).
+NOT_FOUND_PAGE = REPO / "sdofweb" / "app" / "ui" / "not-found.html"
 _INLINE_SCRIPT = re.compile(r"<script>(.*?)</script>", re.DOTALL)
 
 
@@ -336,6 +351,7 @@ def nginx_config(
     static_dir: Path,
     max_upload_mb: int,
     expose_upstream: bool = False,
+    page_names: frozenset[str] | None = None,
 ) -> str:
     """The nginx configuration: the frontend's files served compressed and cached, the rest
     proxied with affinity by routing cookie, websocket upgrade and an upload cap.
@@ -358,10 +374,46 @@ def nginx_config(
     expose_upstream : bool
         Add a response header ``X-Sdofweb-Upstream`` naming the process that answered (for
         tests and diagnosis; leave off in class).
+    page_names : frozenset of str, optional
+        The pages' URL paths (default: the app's, ``sdofweb.app.ui.server.page_url_paths``);
+        the page is served at these only, any other address gets the not-found page.
     """
-    servers = "\n".join(
-        f"        server 127.0.0.1:{app_port} max_fails=1 fail_timeout=5s;"
-        for app_port in app_ports
+    if page_names is None:
+        from sdofweb.app.ui.server import page_url_paths
+
+        page_names = page_url_paths()
+    named = sorted(name for name in page_names if name)
+    if not all(re.fullmatch(r"[A-Za-z0-9_-]+", name) for name in named):
+        raise ValueError(f"page_names must be letters, digits, _ and -: {named}")
+    pages = "|".join(named)
+    failing = f"max_fails=1 fail_timeout={UPSTREAM_FAIL_TIMEOUT_S}s"
+    servers = "\n".join(f"        server 127.0.0.1:{app_port} {failing};" for app_port in app_ports)
+    routes = [route_name(index) for index in range(len(app_ports))]
+    # one upstream per process: the process itself, the others as backups when it is down
+    process_upstreams = "\n".join(
+        f"    upstream sdofweb_{route.replace('-', '_')} {{\n"
+        f"        server 127.0.0.1:{app_port} {failing};\n"
+        + "".join(
+            f"        server 127.0.0.1:{other} {failing} backup;\n"
+            for other in app_ports
+            if other != app_port
+        )
+        + "        keepalive 16;\n        keepalive_timeout 60s;\n    }"
+        for route, app_port in zip(routes, app_ports, strict=True)
+    )
+    shares = [f"{100 / len(routes):.2f}%" for _ in routes[:-1]] + ["*"]
+    new_route = "\n".join(
+        f"        {share:<7} {route};" for share, route in zip(shares, routes, strict=True)
+    )
+    known_routes = "\n".join(f"        {route:<7} {route};" for route in routes)
+    known_route_cookies = "\n".join(f'        {route:<7} "";' for route in routes)
+    route_upstreams = "\n".join(
+        f"        {route:<7} sdofweb_{route.replace('-', '_')};" for route in routes
+    )
+    served_routes = "\n".join(
+        f'        "~(^|, )127\\.0\\.0\\.1:{app_port}$" '
+        f'"{ROUTE_COOKIE}={route}; Path=/; HttpOnly; SameSite=Lax";'
+        for route, app_port in zip(routes, app_ports, strict=True)
     )
     upstream_header = (
         "            add_header X-Sdofweb-Upstream $upstream_addr always;\n"
@@ -384,9 +436,10 @@ def nginx_config(
         )
     )
     route_cookie = "            add_header Set-Cookie $sdofweb_route_cookie always;\n"
+    served_cookie = "            add_header Set-Cookie $sdofweb_served_route_cookie always;\n"
 
-    def proxy(read_timeout_s: int) -> str:
-        return f"""            proxy_pass http://sdofweb_apps;
+    def proxy(read_timeout_s: int, cookie: str = route_cookie) -> str:
+        return f"""            proxy_pass http://$sdofweb_upstream;
             proxy_http_version 1.1;
             proxy_set_header Upgrade $http_upgrade;
             proxy_set_header Connection $connection_upgrade;
@@ -398,7 +451,7 @@ def nginx_config(
             proxy_send_timeout {read_timeout_s}s;
             proxy_next_upstream error timeout http_502 http_503;
             proxy_next_upstream_tries 2;
-{route_cookie}{upstream_header}{headers}"""
+{cookie}{upstream_header}{headers}"""
 
     return f"""# Generated by deploy/serve.py; edits are lost on the next start.
 daemon off;
@@ -439,15 +492,29 @@ http {{
         ""      "";
     }}
 
-    # Session affinity. A visitor without the routing cookie gets a random route (the request
-    # id) and a cookie holding it; every later request of that browser (page, websocket,
-    # uploads, media) hashes to the same process.
+    # Session affinity. The routing cookie names the process of the browser's session
+    # (app-0, ...): every request of that browser (page, websocket, uploads, media) goes to it,
+    # or to another process while it is down. A visitor without the cookie (or with one naming
+    # no process) gets a random process and a cookie naming it.
+    split_clients "$request_id" $sdofweb_new_route {{
+{new_route}
+    }}
     map $cookie_{ROUTE_COOKIE} $sdofweb_route {{
-        ""      $request_id;
-        default $cookie_{ROUTE_COOKIE};
+{known_routes}
+        default $sdofweb_new_route;
     }}
     map $cookie_{ROUTE_COOKIE} $sdofweb_route_cookie {{
-        ""      "{ROUTE_COOKIE}=$request_id; Path=/; HttpOnly; SameSite=Lax";
+{known_route_cookies}
+        default "{ROUTE_COOKIE}=$sdofweb_new_route; Path=/; HttpOnly; SameSite=Lax";
+    }}
+    map $sdofweb_route $sdofweb_upstream {{
+{route_upstreams}
+    }}
+    # The websocket's answer names the process that took it, where the session now lives: after
+    # its own process was down, a browser is pinned to the one that took it over, so that its
+    # uploads and media follow its session there once its first process is back.
+    map $upstream_addr $sdofweb_served_route_cookie {{
+{served_routes}
         default "";
     }}
 
@@ -459,10 +526,11 @@ http {{
         default                              1;
     }}
 
+{process_upstreams}
+    # Any process (the readiness probe).
     upstream sdofweb_apps {{
-        hash $sdofweb_route consistent;
 {servers}
-        keepalive 16;
+        keepalive 4;
         keepalive_timeout 60s;
     }}
 
@@ -470,12 +538,14 @@ http {{
         listen {listen}:{port};
         client_max_body_size {max_upload_mb + 1}m;
         root {static_dir};
-        if ($sdofweb_foreign_origin) {{
+        # The headers of what no location answers: a refused Origin (403), an address too long
+        # (414) or malformed (400), read before any location is chosen.
+{headers}        if ($sdofweb_foreign_origin) {{
             return 403;
         }}
         # Any address that is not the app's gets a page saying so (Streamlit itself answers every
         # unknown path with its page, whose scripts then resolve under the wrong folder: blank).
-        error_page 400 404 /_sdofweb/not-found.html;
+        error_page 400 404 414 /_sdofweb/not-found.html;
         location = /_sdofweb/not-found.html {{
             internal;
             alias {run_dir / "not-found.html"};
@@ -494,19 +564,20 @@ http {{
             gzip_static on;
             add_header Cache-Control "no-cache";
 {headers}        }}
-        # The page itself, at the root and at each page's path: checked again on every visit.
-        location ~ "^/[A-Za-z0-9_-]*$" {{
+        # The page itself, at the root and at each page's path (exact case: Streamlit would show
+        # its "Page not found" pop-up for another): checked again on every visit.
+        location ~ "^/({pages})?$" {{
             gzip_static on;
             try_files /index.html =404;
             add_header Cache-Control "no-cache";
 {route_cookie}{headers}        }}
-        location ~ "^/([A-Za-z0-9_-]+)/$" {{
+        location ~ "^/({pages})/$" {{
             return 301 /$1$is_args$args;
-        }}
+{headers}        }}
 
         # What the apps serve: the websocket, health, host config, uploads; media; components.
         location = /_stcore/stream {{
-{proxy(WEBSOCKET_READ_TIMEOUT_S)}        }}
+{proxy(WEBSOCKET_READ_TIMEOUT_S, served_cookie)}        }}
         location ^~ /_stcore/ {{
 {proxy(UPSTREAM_READ_TIMEOUT_S)}        }}
         location ^~ /media/ {{
@@ -527,6 +598,15 @@ http {{
             proxy_next_upstream error timeout http_502 http_503;
             proxy_next_upstream_tries 0;
 {upstream_header}        }}
+        # The state of every app process (deploy/watch.py writes it), for this machine only.
+        location = {PROCESSES_PATH} {{
+            allow 127.0.0.1;
+            allow ::1;
+            deny all;
+            default_type application/json;
+            alias {run_dir / STATUS_FILE};
+            add_header Cache-Control "no-store" always;
+{headers}        }}
         # Not for the public: the process's metrics, the agent API (off), Cloud's script check.
         # The apps refuse them too (sdofweb.app.ui.server.NOT_PUBLIC); nginx asks none of them.
         location = /_stcore/metrics {{
@@ -575,6 +655,7 @@ def supervisord_config(
     run_dir: Path,
     environment: dict[str, str],
     watch: list[str] | None = None,
+    user: str | None = None,
 ) -> str:
     """The supervisord configuration: every app process, nginx and the watch, each restarted
     when it exits; every log in the run folder, rotated at :data:`LOG_MAX_BYTES` keeping
@@ -592,6 +673,9 @@ def supervisord_config(
         it from supervisord's environment.
     watch : list of str, optional
         The :func:`watch_command` (program ``watch``); none without it.
+    user : str, optional
+        The account supervisord switches to before it starts anything (its ``user`` option;
+        it must be started as root for that). Default: it stays who started it.
     """
     rotation = f"stdout_logfile_maxbytes={LOG_MAX_BYTES}\nstdout_logfile_backups={LOG_BACKUPS}\n"
     app_environment_line = ",".join(
@@ -639,7 +723,7 @@ stopwaitsecs=5
 ; Run with: supervisord -n -c {run_dir / "supervisord.conf"}  (STREAMLIT_SERVER_COOKIE_SECRET set)
 [supervisord]
 nodaemon=true
-logfile={run_dir / "supervisord.log"}
+{f"user={user}" + chr(10) if user else ""}logfile={run_dir / "supervisord.log"}
 logfile_maxbytes={LOG_MAX_BYTES}
 logfile_backups={LOG_BACKUPS}
 pidfile={run_dir / "supervisord.pid"}
@@ -681,6 +765,9 @@ class Deployment:
     static_dir : Path, optional
         Folder of the frontend's files and their gzips (:func:`build_static_files`; default:
         ``static`` in the run folder, filled at start).
+    user : str, optional
+        Account that supervisord, nginx and the app processes run as, when started as root
+        (the run folder is given to it); see :func:`account_to_run_as`.
     """
 
     processes: int = 2
@@ -692,6 +779,7 @@ class Deployment:
     expose_upstream: bool = False
     run_dir: Path | None = None
     static_dir: Path | None = None
+    user: str | None = None
     app_ports: list[int] = field(default_factory=list)
     supervisor: subprocess.Popen | None = None
 
@@ -734,8 +822,12 @@ class Deployment:
                 run_dir=self.run_dir,
                 environment=app_settings(),
                 watch=watch_command(self.app_ports, self.run_dir),
+                user=self.user,
             )
         )
+        if self.user:
+            for path in [self.run_dir, *self.run_dir.rglob("*")]:
+                shutil.chown(path, self.user, None)
         return supervisor_conf
 
     def start(self) -> None:
@@ -786,6 +878,80 @@ class Deployment:
         stop_processes(self.supervisor, grace_s=30.0)
 
 
+def account_to_run_as(requested: str | None, euid: int, sudo_user: str | None) -> str | None:
+    """The account supervisord should switch to, or ``None`` to stay who started it.
+
+    Parameters
+    ----------
+    requested : str or None
+        ``--user`` as given.
+    euid : int
+        The effective user id of this process (``os.geteuid()``).
+    sudo_user : str or None
+        ``$SUDO_USER``: who ran ``sudo python deploy/serve.py``.
+
+    Returns
+    -------
+    str or None
+        Not root: ``None`` (nothing to switch; ``--user`` is refused). Root: ``--user``, else the
+        account behind sudo; ``--user root`` keeps root (``None``).
+
+    Raises
+    ------
+    ValueError
+        Started as root with neither ``--user`` nor sudo's account, or ``--user`` given by
+        another account than root.
+    """
+    if euid != 0:
+        if requested:
+            raise ValueError(f"--user {requested} needs serve.py started as root (euid {euid})")
+        return None
+    account = requested or sudo_user
+    if not account:
+        raise ValueError(
+            "serve.py was started as root: every app process would run as root on this machine. "
+            "Start it as your own account, or pass --user NAME (the account to run as; "
+            "--user root to keep root)"
+        )
+    return None if account == "root" else account
+
+
+def fatal_changes(status: dict, fatal_before: set[str]) -> tuple[set[str], list[str]]:
+    """What to tell the operator about the app processes since the last look.
+
+    Parameters
+    ----------
+    status : dict
+        ``status.json`` as deploy/watch.py writes it (``{"processes": ..., "fatal": [...]}``).
+    fatal_before : set of str
+        The programs that were FATAL at the last look.
+
+    Returns
+    -------
+    fatal : set of str
+        The programs FATAL now.
+    lines : list of str
+        One line per program that became FATAL (with supervisord's reason) or runs again.
+    """
+    fatal = set(status.get("fatal", []))
+    processes = status.get("processes", {})
+    lines = [
+        f"sdofweb: {name} is FATAL: supervisord gave up starting it "
+        f"({processes.get(name, {}).get('description', '')}); see {name}.log in the run folder. "
+        f"deploy/watch.py starts it again every 30 s"
+        for name in sorted(fatal - fatal_before)
+    ]
+    lines += [
+        f"sdofweb: {name} is {processes.get(name, {}).get('state', 'UNKNOWN')} again"
+        for name in sorted(fatal_before - fatal)
+    ]
+    return fatal, lines
+
+
+#: Seconds between two looks of serve.py at ``status.json``.
+STATUS_POLL_S = 2.0
+
+
 def _parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--processes", "-k", type=int, default=2, help="app processes (K)")
@@ -798,6 +964,11 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
         help="file holding the shared cookie secret (default: a fresh random secret)",
     )
     parser.add_argument("--run-dir", type=Path, help="folder for the configuration and logs")
+    parser.add_argument(
+        "--user",
+        help="when started as root: the account to run everything as (default: the account "
+        "behind sudo; root is refused unless named: --user root)",
+    )
     parser.add_argument(
         "--static-dir",
         type=Path,
@@ -834,6 +1005,15 @@ def _parse_args(argv: list[str] | None) -> argparse.Namespace:
 def main(argv: list[str] | None = None) -> int:
     """Start the deployment and keep it running until SIGINT or SIGTERM."""
     args = _parse_args(argv)
+    try:
+        user = account_to_run_as(args.user, os.geteuid(), os.environ.get("SUDO_USER"))
+    except ValueError as refused:
+        # --configure-only as root (an image's build step, a service's set-up) only writes the
+        # folder: the init system's own account option says whom supervisord runs as
+        if not (args.configure_only and args.user is None):
+            print(f"sdofweb: {refused}", file=sys.stderr)
+            return 2
+        user = None
     extra: list[str] = []
     for item in args.streamlit_flag:
         name, _, value = item.partition("=")
@@ -848,6 +1028,7 @@ def main(argv: list[str] | None = None) -> int:
         run_dir=args.run_dir,
         static_dir=args.static_dir,
         app_ports=list(args.app_ports or []),
+        user=user,
     )
     if args.cookie_secret_file:
         deployment.cookie_secret = args.cookie_secret_file.read_text().strip()
@@ -868,7 +1049,14 @@ def main(argv: list[str] | None = None) -> int:
             f"run folder: {deployment.run_dir}",
             flush=True,
         )
-        deployment.supervisor.wait()
+        fatal: set[str] = set()
+        status_path = deployment.run_dir / STATUS_FILE
+        while deployment.supervisor.poll() is None:
+            with contextlib.suppress(OSError, ValueError):  # not yet written, or being replaced
+                fatal, lines = fatal_changes(json.loads(status_path.read_text()), fatal)
+                for line in lines:
+                    print(line, file=sys.stderr, flush=True)
+            time.sleep(STATUS_POLL_S)
         print("sdofweb: supervisord exited; stopping", file=sys.stderr, flush=True)
         return 1
     except KeyboardInterrupt:

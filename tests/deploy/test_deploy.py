@@ -101,14 +101,16 @@ def test_nginx_config_routes_every_request_of_a_browser_to_one_process():
         static_dir=serve.streamlit_static_dir(),
         max_upload_mb=20,
     )
-    # all that is not a frontend file (/_stcore/stream, uploads, media) goes to the one upstream
-    # (and the readiness probe, to any of them)
+    # all that is not a frontend file (/_stcore/stream, uploads, media) goes to the process the
+    # routing cookie names (and the readiness probe, to any of them)
     assert set(re.findall(r"proxy_pass (\S+);", text)) == {
-        "http://sdofweb_apps",
+        "http://$sdofweb_upstream",
         "http://sdofweb_apps/_stcore/health",
     }
-    assert "hash $sdofweb_route consistent;" in text
-    assert "server 127.0.0.1:9001" in text and "server 127.0.0.1:9002" in text
+    for name, first, backup in (("app_0", 9001, 9002), ("app_1", 9002, 9001)):
+        block = re.search(rf"upstream sdofweb_{name} {{(.*?)}}", text, re.DOTALL).group(1)
+        servers = re.findall(r"server 127\.0\.0\.1:(\d+) [^;]*?( backup)?;", block)
+        assert servers == [(str(first), ""), (str(backup), " backup")], block
     assert "proxy_set_header Upgrade $http_upgrade;" in text
     assert "proxy_set_header Connection $connection_upgrade;" in text
     assert "proxy_set_header Host $http_host;" in text  # the app's same-origin check needs it
@@ -560,6 +562,54 @@ def test_killing_one_process_moves_its_sessions_and_spares_the_others(deployment
     assert victim_pid not in deployment.app_pids()
 
 
+def test_the_route_cookie_follows_the_session_when_its_process_comes_back(deployment):
+    """A process down, its students' websockets reconnect to another process (a new session
+    there); once the process is back, their uploads must reach the process of their session,
+    not the one their cookie named first (which answered them with HTTP 400)."""
+    rpc = deployment._rpc()
+
+    async def scenario():
+        sessions = await _sessions_on_both(deployment.url, per_process=1)
+        addresses = [f"127.0.0.1:{port}" for port in deployment.app_ports]
+        victim_address, survivor_address = addresses
+        student = sessions[victim_address][0]
+        first_cookie = student.cookie(serve.ROUTE_COOKIE)
+        rpc.stopProcess("app-0")  # down until started again: the reconnect cannot land on it
+        try:
+            assert await student.wait_closed(10)
+            await student.open(load_page=False)  # the frontend reconnects by itself
+            assert student.upgrade_headers[UPSTREAM].split(", ")[-1] == survivor_address
+            assert (await student.rerun()).ok
+        finally:
+            rpc.startProcess("app-0")
+        serve.wait_healthy(f"http://{victim_address}", deployment.supervisor, timeout_s=30)
+        await asyncio.sleep(serve.UPSTREAM_FAIL_TIMEOUT_S + 1)  # nginx asks the victim again
+        assert student.cookie(serve.ROUTE_COOKIE) != first_cookie
+        upload = urllib.request.Request(
+            f"{deployment.url}/_stcore/upload_file/{student.session_id}/file-1",
+            data=b"--x--\r\n",
+            method="PUT",
+            headers={"Cookie": student.cookie_header, "Content-Type": "multipart/form-data"},
+        )
+        try:
+            with urllib.request.urlopen(upload, timeout=10) as reply:
+                answered_by = reply.headers[UPSTREAM]
+        except urllib.error.HTTPError as refused:  # no XSRF token: refused, by the owner
+            answered_by = refused.headers[UPSTREAM]
+        assert answered_by == survivor_address
+        for number in range(3):  # and so does everything else, the process being back
+            await student.close()
+            await student.open(load_page=False)
+            assert student.upgrade_headers[UPSTREAM] == survivor_address, number
+            assert (await student.rerun()).ok
+        await student.close()
+        for session in sessions[survivor_address]:
+            await session.close()
+
+    _run(scenario())
+    deployment.write_state()
+
+
 def hung_process_outcome() -> dict[str, object]:
     """Run inside the namespace: K = 2 behind nginx, one session on each process, then SIGSTOP
     the first process and six newcomers arrive. Returns the times seen (s after the stop)."""
@@ -636,6 +686,23 @@ def test_a_hung_process_is_routed_around_within_5_s_and_restarted(namespace_with
     assert "app-0" in seen["watch_log"] and "stalled" in seen["watch_log"], seen
 
 
+def test_the_state_of_every_process_is_served_to_this_machine(deployment):
+    deadline = time.monotonic() + 10
+    while True:  # deploy/watch.py writes it after its first round
+        try:
+            with urllib.request.urlopen(deployment.url + serve.PROCESSES_PATH, timeout=5) as reply:
+                status = json.loads(reply.read())
+                break
+        except urllib.error.HTTPError:
+            assert time.monotonic() < deadline, "no status.json within 10 s"
+            time.sleep(0.5)
+    assert UPSTREAM not in {name.lower() for name in reply.headers}  # nginx's file, no app
+    assert status["fatal"] == []
+    assert set(status["processes"]) == {"app-0", "app-1"}
+    assert [status["processes"][f"app-{i}"]["port"] for i in range(2)] == deployment.app_ports
+    assert all(process["state"] == "RUNNING" for process in status["processes"].values())
+
+
 def test_supervisord_runs_every_part_and_starts_nginx_again(deployment):
     pids = deployment.pids()
     assert sorted(pids) == ["app-0", "app-1", "nginx", "watch"]
@@ -697,7 +764,7 @@ def _upload(url: str, session: StreamlitSession, name: str, data: bytes) -> int:
         method="PUT",
         headers={
             "Cookie": session.cookie_header,
-            "X-Xsrftoken": session._cookie("_streamlit_xsrf"),
+            "X-Xsrftoken": session.cookie("_streamlit_xsrf"),
             "Content-Type": f"multipart/form-data; boundary={boundary}",
             "Origin": url,
         },
@@ -851,6 +918,10 @@ def _status(url: str, path: str, **headers: str) -> tuple[int, dict[str, str], s
         "/etc/passwd",  # what a browser makes of /%2e%2e/%2e%2e/etc/passwd
         "/%2e%2e/%2e%2e/etc/passwd",
         "/static/js/no-such-file.js",
+        "/Identify",  # a page's name in the wrong case: Streamlit's "Page not found" pop-up
+        "/nope",
+        "/nope/",
+        "/start",  # the root page's internal name
     ],
 )
 def test_an_address_that_is_no_page_gets_a_clear_page_not_a_blank_one(deployment, path):
@@ -859,6 +930,27 @@ def test_an_address_that_is_no_page_gets_a_clear_page_not_a_blank_one(deployment
     assert headers["content-type"].startswith("text/html")
     assert "not a page of sdofweb" in body and 'href="/"' in body, body[:500]
     assert "<script" not in body
+
+
+def test_the_plain_streamlit_run_answers_a_mistyped_page_with_the_not_found_page():
+    with streamlit_run() as app:
+        for path in ("/Identify", "/nope", "/time_response/extra"):
+            status, headers, body = _status(app.url, path)
+            assert status == 404 and headers["content-type"].startswith("text/html"), path
+            assert "not a page of sdofweb" in body and 'href="/"' in body, path
+        status, _, body = _status(app.url, "/identify")
+        assert status == 200 and "static/js/index." in body
+
+
+#: Every page's address, from the files in pages/ (Streamlit names a page by its file's stem).
+PAGE_ADDRESSES = sorted(f"/{path.stem}" for path in (REPO / "pages").glob("*.py"))
+
+
+def test_every_page_is_served_at_its_address(deployment):
+    assert len(PAGE_ADDRESSES) >= 15
+    for path in ["/", *PAGE_ADDRESSES]:
+        status, _, body = _status(deployment.url, path)
+        assert status == 200 and "static/js/index." in body, path
 
 
 def test_a_page_path_with_a_slash_is_sent_to_the_page(deployment):
@@ -889,6 +981,24 @@ def test_every_answer_carries_the_security_headers(deployment, path):
     assert "frame-ancestors 'self'" in policy and "object-src 'none'" in policy
     assert "'unsafe-eval'" not in policy and "'unsafe-inline'" not in policy.split("; ")[1]
     assert headers["x-frame-options"] == "SAMEORIGIN"
+
+
+@pytest.mark.parametrize(
+    ("path", "headers", "expected"),
+    [
+        ("/time_response/?m=3", {}, 301),  # nginx's redirect to the page
+        ("/" + "x" * 9000, {}, 414),  # longer than nginx's header buffers (8 kB)
+        ("/_stcore/health", {"Origin": "http://elsewhere.example"}, 403),
+    ],
+    ids=["301", "414", "403"],
+)
+def test_nginx_s_own_answers_carry_the_security_headers(deployment, path, headers, expected):
+    status, seen, _ = _status(deployment.url, path, **headers)
+    assert status == expected
+    for name in SECURITY_HEADERS:
+        assert name in seen, (expected, name)
+    assert "frame-ancestors 'self'" in seen["content-security-policy"]
+    assert seen["x-frame-options"] == "SAMEORIGIN"
 
 
 #: Pages whose elements differ in what they need: KaTeX, the data editor's canvas, the file
@@ -930,6 +1040,20 @@ def _exec_form(instruction: str) -> list[str]:
     text = DOCKERFILE.read_text().replace("\\\n", " ")
     line = [row for row in text.splitlines() if row.startswith(f"{instruction} ")][-1]
     return json.loads(line.removeprefix(f"{instruction} "))
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="the digest of python:3.11-slim-bookworm cannot be read here: no Docker daemon and no "
+    "registry reachable, and a digest copied from elsewhere could not be checked; pin it where "
+    "Docker Hub answers (the command is in deploy/Dockerfile) and remove this mark",
+)
+def test_the_base_image_is_pinned_by_digest():
+    """A tag names whatever was pushed last; a digest names one image, every build the same."""
+    base = [row for row in DOCKERFILE.read_text().splitlines() if row.startswith("FROM ")]
+    assert base and all(
+        re.fullmatch(r"FROM \S+:\S+@sha256:[0-9a-f]{64}( AS \S+)?", row) for row in base
+    )
 
 
 def test_the_dockerfile_passes_hadolint_and_starts_serve_py():
