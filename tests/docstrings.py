@@ -27,11 +27,14 @@ CHECKS = {"GL06", "GL07", "GL08", "SS01", "PR01", "PR02", "PR04", "PR07", "RT01"
 
 def _modules(*, app: bool) -> list[str]:
     """Every module of the core (all of ``sdofweb`` outside ``sdofweb.app``) or of the app layer,
-    found on disk (nothing is imported: the core's list needs no Streamlit)."""
+    found on disk (nothing is imported: the core's list needs no Streamlit). A package's
+    ``__main__`` (``python -m sdofweb.app.classroom``) is a command, not a module to import."""
 
     def walk(folder: Path, prefix: str) -> list[str]:
         found = []
         for info in pkgutil.iter_modules([str(folder)], prefix):
+            if info.name.endswith(".__main__"):
+                continue
             found.append(info.name)
             if info.ispkg:
                 found += walk(folder / info.name.rpartition(".")[2], info.name + ".")
