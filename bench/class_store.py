@@ -269,9 +269,10 @@ def through_the_app(args) -> int:
             )
             await teacher
 
-        cpu_before = cpu_seconds(pids)
+        cpu_before, own_before = cpu_seconds(pids), time.process_time()
         asyncio.run(the_class())
         class_cpu = cpu_seconds(pids) - cpu_before
+        own_cpu = time.process_time() - own_before
         loads.append(Path("/proc/loadavg").read_text().split()[0])
         # the dashboard's own cost: the teacher alone, then nobody, for the same time
         alone: list[tuple[float, int, float]] = []
@@ -334,6 +335,7 @@ def through_the_app(args) -> int:
             max(lags, default=math.nan),
         ],
         "dashboard_refreshes": len(shown),
+        "bench_cpu_s": own_cpu,
         "app_cpu_per_answer_s": class_cpu / answers,
         "dashboard_refresh_cpu_s": refresh_cpu,
         "dashboard_cpu_per_answer_s": refresh_cpu * len(shown) / answers,
@@ -364,6 +366,11 @@ def through_the_app(args) -> int:
         f"the whole class (joins and watches included); the dashboard "
         f"{refresh_cpu * 1e3:.1f} ms a refresh, {report['dashboard_cpu_per_answer_s'] * 1e3:.2f} "
         f"ms per answer"
+    )
+    print(
+        f"the bench's own CPU during the class: {own_cpu:.1f} s "
+        f"({own_cpu / (end - start) * 100:.0f} % of one core; on the same machine it competes "
+        "with the app processes)"
     )
     for failure in seen["failures"][:10]:
         print(f"failure: {failure}")
