@@ -19,6 +19,7 @@ from sdofweb.app.charts import base
 from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.beams import ModeShapes, TipMassStudy
 from sdofweb.identification import Identification
+from sdofweb.lab import DampingModels, coulomb_local_zeta
 from sdofweb.measurement import Record
 
 __all__ = [
@@ -27,14 +28,13 @@ __all__ = [
     "FRAMES_PER_CYCLE",
     "MAX_POINTS",
     "beam_receptance_figure",
+    "damping_figure",
     "decay_figure",
-    "identification_rows",
     "mode_animation_figure",
     "mode_shapes_figure",
     "resonance_grid",
     "thin",
     "tip_mass_figure",
-    "value_with_error",
 ]
 
 #: Points per drawn trace of a measured record (a chart's width in px shows fewer): the decay
@@ -88,71 +88,6 @@ def _log_ticks(values: np.ndarray) -> dict:
     if high <= 10**3.5 * low and base.LOG_TICKS[0] <= low and high <= base.LOG_TICKS[-1]:
         return {"tickvals": base.LOG_TICKS}
     return {"dtick": max(1, math.ceil(math.log10(high / low) / 6.0)), "exponentformat": "power"}
-
-
-def value_with_error(value: float, error: float) -> str:
-    """``value ± error`` with the error to two significant digits and the value to match.
-
-    Parameters
-    ----------
-    value, error : float
-        An estimate and its standard error, in the same unit.
-
-    Returns
-    -------
-    str
-        E.g. ``"0.020002 ± 0.000018"``; six significant digits alone when the error is not a
-        positive finite number.
-    """
-    if not (math.isfinite(error) and error > 0.0 and math.isfinite(value)):
-        return f"{value:.6g}"
-    decimals = 1 - math.floor(math.log10(error))
-    if decimals > 0:
-        decimals = min(decimals, 15)
-        return f"{value:.{decimals}f} ± {error:.{decimals}f}"
-    scale = 10.0 ** (-decimals)
-    return f"{round(value / scale) * scale:.0f} ± {round(error / scale) * scale:.0f}"
-
-
-def identification_rows(result: Identification) -> list[tuple[str, str, str]]:
-    """The two estimates side by side: (quantity with unit, from the peaks, from the fit ± s.e.).
-
-    Parameters
-    ----------
-    result : Identification
-        From :func:`sdofweb.identification.identify_free_decay`.
-
-    Returns
-    -------
-    list of tuple of str
-        Rows for ζ, ωd, ωn, fₙ, σ and δ (names with inline LaTeX, for Markdown); "—" where an
-        estimate does not give the quantity (all of the peaks' column without two clear peaks).
-    """
-    peaks, fit = result.decrement, result.fit
-    if peaks is None:
-        from_peaks = ["—"] * 6
-    else:
-        from_peaks = [
-            f"{peaks.zeta:.5g}",
-            f"{peaks.omega_d:.6g}",
-            f"{peaks.omega_n:.6g}",
-            f"{peaks.omega_n / _TWO_PI:.6g}",
-            "—",
-            f"{peaks.log_decrement:.5g}",
-        ]
-    span = "" if peaks is None else f" over n = {peaks.n_cycles} cycles"
-    from_fit = [
-        ("damping ratio $\\zeta$ (–)", value_with_error(fit.zeta, fit.zeta_se)),
-        (
-            "damped natural frequency $\\omega_d$ (rad/s)",
-            value_with_error(fit.omega_d, fit.omega_d_se),
-        ),
-        ("natural frequency $\\omega_n$ (rad/s)", value_with_error(fit.omega_n, fit.omega_n_se)),
-        ("natural frequency $f_n$ (Hz)", value_with_error(fit.f_n, fit.omega_n_se / _TWO_PI)),
-        ("decay rate $\\sigma = \\zeta\\omega_n$ (1/s)", value_with_error(fit.sigma, fit.sigma_se)),
-        (f"log decrement $\\delta${span} (–)", "—"),
-    ]
-    return [(name, peak, fitted) for (name, fitted), peak in zip(from_fit, from_peaks, strict=True)]
 
 
 def resonance_grid(
@@ -272,6 +207,71 @@ def decay_figure(record: Record, result: Identification, *, height: int = 520) -
         xaxis2=base.axis("time t (s)", anchor="y2", matches="x"),
         yaxis2=base.axis(f"residual ({unit})", domain=[0.0, 0.26], zeroline=True),
         shapes=[window],
+    )
+    return base.figure(traces, layout)
+
+
+def damping_figure(
+    damping: DampingModels, zeta: float, unit: str, *, height: int = 380
+) -> go.Figure:
+    """ζ against amplitude: the crests a cycle apart, and what viscous and dry friction predict.
+
+    Parameters
+    ----------
+    damping : sdofweb.lab.DampingModels
+        The window's crests and both envelopes.
+    zeta : float
+        The viscous fit's ζ (dimensionless), drawn flat.
+    unit : str
+        The record's unit, for the amplitude axis.
+    height : int
+        Figure height in px.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Traces: 0 ζ from each pair of crests, 1 viscous (flat), 2 dry friction
+        (:func:`sdofweb.lab.coulomb_local_zeta` with the straight envelope's drop).
+    """
+    amplitude = damping.local_amplitude
+    finite = np.isfinite(damping.local_zeta)
+    low, high = float(np.min(amplitude)), float(np.max(amplitude))
+    grid = np.linspace(low, high, 200)
+    drop = damping.drop_per_cycle
+    hover = f"amplitude = %{{x:.4g}} {unit}<br>ζ = %{{y:.4g}}<extra>%{{fullData.name}}</extra>"
+    traces = [
+        {
+            "type": "scatter",
+            "x": amplitude[finite],
+            "y": damping.local_zeta[finite],
+            "mode": "markers",
+            "name": "ζ = ln(A<sub>i</sub>/A<sub>i+2</sub>)/2π from crests a cycle apart",
+            "marker": {"color": COLOURS["x"], "size": 9, "symbol": "circle"},
+            "hovertemplate": hover,
+        },
+        base.line(
+            grid,
+            np.full(grid.size, zeta),
+            f"viscous: the same ζ = {zeta:.3g} at every amplitude",
+            COLOURS["envelope"],
+            hover,
+            dash="dash",
+            width=3,
+        ),
+        base.line(
+            grid,
+            coulomb_local_zeta(grid, drop) if drop > 0.0 else np.full(grid.size, np.nan),
+            f"dry friction: crests fall by {drop:.3g} {unit} a cycle",
+            COLOURS["a"],
+            hover,
+            dash="dot",
+            width=3,
+        ),
+    ]
+    layout = base.layout(
+        height,
+        xaxis=base.axis(f"amplitude of the crests ({unit})"),
+        yaxis=base.axis("damping ratio ζ (–)", rangemode="tozero"),
     )
     return base.figure(traces, layout)
 
