@@ -104,3 +104,18 @@ def test_an_acceleration_with_g_gives_k_and_c_from_a_mass(page):
     )
     assert metrics["stiffness k = m ωₙ²"].endswith(" N/m")
     assert [b for b in page.button if b.key == "load_sidebar"]
+
+
+def test_a_long_record_is_decimated_and_the_page_says_so(page):
+    t = np.arange(220_000) / 5000.0  # 44 s at 5 kHz of a 1.5 Hz decay: 3333 samples a cycle
+    y = np.exp(-ZETA_TRUE * 2 * math.pi * F_TRUE * t) * np.cos(W_D * t)
+    text = "time (s),x (mm)\n" + "".join(
+        f"{a:.4f},{b:.6f}\n" for a, b in zip(t.tolist(), y.tolist(), strict=True)
+    )
+    _paste(page, text)
+    (note,) = [i.value for i in page.info if "decimated by" in i.value]
+    assert "220,000 samples" in note and "decimated by 2 to 110,000 samples" in note
+    fit = sdofweb.identify_file(text.encode()).result.identification.fit
+    shown = "\n".join(m.value for m in page.markdown)
+    assert content_lab.value_with_error(fit.zeta, fit.zeta_se) in shown
+    assert fit.zeta == pytest.approx(ZETA_TRUE, rel=1e-3, abs=0)
