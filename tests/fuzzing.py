@@ -57,10 +57,12 @@ NOT_FUZZED = (
 
 
 def _modules(path: list[str], prefix: str) -> list[str]:
-    """Public modules and packages under ``path``, recursively, without importing them."""
+    """Public modules and packages under ``path``, recursively, without importing them, and the
+    app's private ones (its internals take the URL's and the forms' values too)."""
     found = []
     for info in pkgutil.iter_modules(path, prefix):
-        if info.name.rpartition(".")[2].startswith("_") or info.name.startswith(NOT_FUZZED):
+        core_private = info.name.rpartition(".")[2].startswith("_") and ".app." not in info.name
+        if core_private or info.name.startswith(NOT_FUZZED):
             continue
         found.append(info.name)
         if info.ispkg:
@@ -252,6 +254,7 @@ BY_NAME: dict[str, st.SearchStrategy] = {
     "element": st.sampled_from(["cantilever", "axial rod", "spring", "", "cantilever "]),
     "detrend": st.sampled_from(["none", "mean", "linear", "quadratic", ""]),
     "text": st.text(max_size=20),
+    "what": st.text(max_size=20),  # what an array holds, for a message
     # A few wrong names, not st.text: the catalogue holds three names, and an unbounded hostile
     # draw would crowd them out.
     "name": st.sampled_from(
@@ -811,7 +814,7 @@ ALLOWED_INFINITIES: dict[str, set[str]] = {
     "transmissibility.transmissibility": {"result"},  # inf at ζ = 0, β = 1
     "transmissibility.unbalance_ratio": {"result"},
     "beams.tip_mass_study": {"omega_massless_beam"},  # √(k/M), infinite at M = 0
-    "app.content.answers.relative_error": {"result"},  # inf for a key of 0
+    "app.content._answers.relative_error": {"result"},  # inf for a key of 0
     "phenomena.return_to_rest": {"result"},  # settling time inf when c = 0
     "phenomena.score_return": {"settling_time"},
     "phenomena.steady_resonant_amplitude": {"result"},  # P0/(c ωn): inf when c = 0

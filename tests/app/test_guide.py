@@ -12,9 +12,9 @@ import pytest
 from scipy.optimize import brentq
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import parameters, ui
+from sdofweb.app import _query, parameters
 from sdofweb.app.content import guide
-from sdofweb.app.ui import shell
+from sdofweb.app.ui import _chrome, shell
 from sdofweb.oscillator import Oscillator
 from sdofweb.response import free_response
 
@@ -59,7 +59,7 @@ def test_each_step_has_two_or_three_sentences_an_equation_and_a_link(step):
 def test_every_link_opens_an_existing_page_with_a_query_parsed_in_full(link):
     assert (ROOT / link.path).is_file()
     assert link.page in APP_PAGES
-    parsed = parameters.parse_query(link.query)
+    parsed = _query.parse_query(link.query)
     assert parsed.ignored == ()
     url = urlsplit(link.url)
     assert url.path == f"/{link.page}"
@@ -73,7 +73,7 @@ def test_the_undamped_links_give_an_undamped_system():
     undamped = [link for link in LINKS if link.query.get("c") == "0"]
     assert len(undamped) == 3
     for link in undamped:
-        assert parameters.parse_query(link.query).config.oscillator.regime == "undamped"
+        assert _query.parse_query(link.query).config.oscillator.regime == "undamped"
 
 
 def test_the_links_reach_every_paper_preset():
@@ -147,7 +147,7 @@ def test_the_sidebar_offers_each_pages_notice_and_the_glossary_built_when_opened
         boxes = {expander.label: expander for expander in at.sidebar.expander}
         assert {"What to notice on this page", "Glossary of symbols"} <= set(boxes), page
         assert not any(box.markdown for box in boxes.values()), "built only when opened"
-        assert guide.NOTICES[page][0] in ui.notice_markdown(page)
+        assert guide.NOTICES[page][0] in _chrome.notice_markdown(page)
 
 
 def test_the_guide_page_shows_every_step_with_its_equation_and_links():
