@@ -95,7 +95,10 @@ with controls:
         )
     )
     proposed = (segment.t_start, segment.t_end)
-    ui_lab.reset_on_change("crop", (source.identity, column, mode), {"crop": proposed})
+    # Back to the proposed window when the record changes (another file, column or mode, or
+    # pasted text of another time span); editing values in pasted text keeps a moved window.
+    span = (float(record.t[0]), float(record.t[-1]))
+    ui_lab.reset_on_change("crop", (source.identity, column, mode, span), {"crop": proposed})
     # A range slider: its value, the (start, end) pair set in the session above.
     window = cast(
         tuple[float, float],
