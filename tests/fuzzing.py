@@ -52,6 +52,7 @@ NOT_FUZZED = (
     "sdofweb.app.charts",
     "sdofweb.app.ui",
     "sdofweb.app.content.captions",
+    "sdofweb.app.content.lab",  # text from the lab's results, read on the Identify page's tests
     "sdofweb.app.classroom",  # a database store: its own tests hold it on SQLite and PostgreSQL
 )
 
