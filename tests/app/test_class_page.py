@@ -126,3 +126,69 @@ def test_the_command_prints_the_key_the_page_asks_for(class_database, monkeypatc
     at.text_input(key="teacher_key_typed").input(printed)
     _button(at, "Sign in as the teacher").click().run()
     assert any(button.label == "Start a class" for button in at.button)
+
+
+# ---- sign-in with the institution's account (st.login, configured in the secrets) -----------
+
+#: Streamlit's own ``[auth]`` section for one OpenID Connect provider (never contacted here).
+AUTH = {
+    "redirect_uri": "http://localhost:8501/oauth2callback",
+    "cookie_secret": "a cookie secret for the tests",
+    "client_id": "sdofweb",
+    "client_secret": "a client secret for the tests",
+    "server_metadata_url": "https://id.uni.example/.well-known/openid-configuration",
+}
+TEACHERS = ["ada@uni.example", "grace@uni.example"]
+
+
+def _open_as(user: dict[str, object], secrets: dict[str, object] | None = None) -> AppTest:
+    """The Class page's teacher part, for a visitor ``user`` (``st.user``) under ``secrets``."""
+    at = AppTest.from_file(str(APP), default_timeout=60)
+    for name, value in {"auth": AUTH, "teacher_emails": TEACHERS, **(secrets or {})}.items():
+        at.secrets[name] = value
+    at.user = user
+    at.run()
+    at.switch_page(PAGE)
+    return at.run()
+
+
+def _labels(at: AppTest) -> list[str]:
+    return [button.label for button in at.button]
+
+
+def test_without_sign_in_configured_only_the_key_recognises_a_teacher():
+    at = _open_as({"is_logged_in": True, "email": TEACHERS[0]}, {"auth": {}})
+    assert "Start a class" not in _labels(at)
+    assert "Sign in with your institution's account" not in _labels(at)
+    assert any(button.label == "Sign in as the teacher" for button in at.get("button"))
+
+
+def test_a_visitor_not_signed_in_is_offered_the_sign_in_and_the_key():
+    at = _open_as({"is_logged_in": False})
+    assert "Sign in with your institution's account" in _labels(at)
+    assert "Start a class" not in _labels(at)
+    assert at.text_input(key="teacher_key_typed") is not None
+
+
+def test_a_signed_in_address_not_listed_starts_nothing():
+    at = _open_as({"is_logged_in": True, "email": "mallory@uni.example"})
+    assert "Start a class" not in _labels(at)
+    assert any("not one of this server's teachers" in w.value for w in at.warning)
+    assert "Sign out" in _labels(at)
+
+
+def test_a_listed_teacher_signed_in_starts_a_class_that_is_theirs_alone():
+    ada = _open_as({"is_logged_in": True, "email": "Ada@Uni.example"})  # the provider's case
+    _button(ada, "Start a class").click().run()
+    code = next(metric.value for metric in ada.metric if metric.label == "Class code")
+    again = _open_as({"is_logged_in": True, "email": "ada@uni.example"})  # a reload, signed in
+    assert f"Class {code}" in _labels(again)
+    grace = _open_as({"is_logged_in": True, "email": "grace@uni.example"})
+    assert "Start a class" in _labels(grace)
+    assert f"Class {code}" not in _labels(grace)
+    keyed = _open()  # the server's key opens its own classes, not a signed-in teacher's
+    keyed.text_input(key="teacher_key_typed").input(KEY)
+    _button(keyed, "Sign in as the teacher").click().run()
+    assert f"Class {code}" not in _labels(keyed)
+    _button(again, f"Class {code}").click().run()
+    assert next(metric.value for metric in again.metric if metric.label == "Joined") == "0"

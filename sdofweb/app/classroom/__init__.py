@@ -41,7 +41,12 @@ Bounded and safe:
 """
 
 from sdofweb.app.classroom._answers import BURST, MAX_STUDENTS, MAX_TRIES, TRIES_PER_S
-from sdofweb.app.classroom._base import TEACHER_KEY_ENV, teacher_token
+from sdofweb.app.classroom._base import (
+    TEACHER_KEY_ENV,
+    is_listed_teacher,
+    signed_in_teacher_key,
+    teacher_token,
+)
 from sdofweb.app.classroom._questions import MAX_CHOICES
 from sdofweb.app.classroom._records import (
     CATEGORIES,
@@ -111,11 +116,13 @@ __all__ = [
     "default_url",
     "escape_markdown",
     "follows",
+    "is_listed_teacher",
     "main",
     "make_engine",
     "questions",
     "schema_version",
     "settings",
+    "signed_in_teacher_key",
     "students",
     "teacher_token",
 ]

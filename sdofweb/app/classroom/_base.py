@@ -5,7 +5,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import hmac
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 
 import sqlalchemy as sa
 from sqlalchemy.engine import Connection, Engine
@@ -15,6 +15,8 @@ from sdofweb.app.classroom._schema import _READ_ONLY, CODE_LENGTH, class_session
 
 __all__ = [
     "TEACHER_KEY_ENV",
+    "is_listed_teacher",
+    "signed_in_teacher_key",
     "teacher_token",
 ]
 
@@ -41,6 +43,57 @@ def teacher_token(teacher_key: str, code: str) -> str:
         64 hex digits.
     """
     return hmac.new(teacher_key.encode(), code.encode(), hashlib.sha256).hexdigest()
+
+
+def is_listed_teacher(email: object, teachers: Sequence[str]) -> bool:
+    """Whether an address the identity provider vouched for is one of the server's teachers.
+
+    Parameters
+    ----------
+    email : object
+        ``st.user.email`` after ``st.login`` (anything but a non-empty string is nobody).
+    teachers : sequence of str
+        The addresses of the server's teachers (the secret ``teacher_emails``).
+
+    Returns
+    -------
+    bool
+        True when ``email`` is among ``teachers``, compared without case and surrounding spaces.
+
+    Examples
+    --------
+    >>> is_listed_teacher("Ada@Uni.example ", ["ada@uni.example"])
+    True
+    >>> is_listed_teacher("", [""])
+    False
+    """
+    if not isinstance(email, str) or not email.strip():
+        return False
+    address = email.strip().casefold()
+    return any(address == str(teacher).strip().casefold() for teacher in teachers)
+
+
+def signed_in_teacher_key(server_key: str, email: str) -> str:
+    """The teacher key of a teacher recognised by their institution's sign-in (``st.login``).
+
+    Each signed-in teacher has a key of their own, an HMAC of their address under the server's
+    key: the classes they start are theirs alone (:meth:`ClassStore.sessions_of` finds them after
+    a reload), and nobody learns the server's key.
+
+    Parameters
+    ----------
+    server_key : str
+        The server's teacher key.
+    email : str
+        The teacher's address, as the identity provider gave it (case is ignored).
+
+    Returns
+    -------
+    str
+        64 hex digits, the same for the same teacher on every process sharing the server's key.
+    """
+    message = f"signed-in:{email.strip().casefold()}".encode()
+    return hmac.new(server_key.encode(), message, hashlib.sha256).hexdigest()
 
 
 def _hash(token: str) -> str:

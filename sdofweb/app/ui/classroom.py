@@ -12,7 +12,12 @@ Who is who, for this browser tab's session:
   ``SDOFWEB_TEACHER_KEY`` or the secret ``teacher_key``, else a key the database keeps, printed in
   the server's log and by ``python -m sdofweb.app.classroom``). The key starts a class and
   reopens the classes it started; the session then holds the class code and its teacher token.
-  The token never appears in a URL: a reload asks for the key again.
+  The token never appears in a URL: a reload asks for the key again;
+- or, where the secrets configure Streamlit's sign-in (an ``[auth]`` section for an OpenID
+  Connect provider) and list ``teacher_emails``, a **teacher** signed in with ``st.login`` as one
+  of those addresses. Such a teacher gets a key of their own
+  (:func:`~sdofweb.app.classroom.signed_in_teacher_key`), so their classes are theirs alone, and a
+  reload finds them signed in still.
 
 The database is :func:`store`'s: the setting ``SDOFWEB_CLASS_DB`` or the secret
 ``class_database`` (a SQLAlchemy URL, e.g. ``postgresql+psycopg://user:password@host/db``),
@@ -70,13 +75,31 @@ _SHOWN = "_class_shown"  # what the student's Class page showed: (question, reve
 _FOLLOWING = "class_follow"  # the student's toggle: follow the teacher's screen
 
 
-def _secret(name: str) -> str | None:
-    """A value of Streamlit's secrets (``.streamlit/secrets.toml``), None without it."""
+def _secret_value(name: str) -> object:
+    """A value of Streamlit's secrets (``.streamlit/secrets.toml``) as read, None without it."""
     try:
-        value = st.secrets.get(name)
+        return st.secrets.get(name)
     except FileNotFoundError:  # no secrets file at all
         return None
+
+
+def _secret(name: str) -> str | None:
+    """A text of Streamlit's secrets, None without it."""
+    value = _secret_value(name)
     return str(value) if value else None
+
+
+def _listed_teachers() -> tuple[str, ...] | None:
+    """The addresses of the teachers ``st.login`` recognises (the secret ``teacher_emails``);
+    None unless the secrets configure Streamlit's sign-in (``[auth]``) and list them."""
+    listed = _secret_value("teacher_emails")
+    if not _secret_value("auth") or not listed:
+        return None
+    if isinstance(listed, str):
+        listed = [listed]
+    if not isinstance(listed, (list, tuple)):
+        return None
+    return tuple(str(address) for address in listed if str(address).strip())
 
 
 def _database_url() -> str:
@@ -213,9 +236,37 @@ def join_form() -> None:
     st.rerun()
 
 
+def _signed_in_key() -> str | None:
+    """Where the secrets configure it, sign-in with the institution's account (``st.login``):
+    the key of a listed teacher signed in; otherwise None, after the sign-in button or, for
+    someone signed in but not listed, a warning and a button to sign out."""
+    teachers = _listed_teachers()
+    if teachers is None:
+        return None
+    if not st.user.is_logged_in:
+        if st.button("Sign in with your institution's account", icon=":material/login:"):
+            st.login()
+        return None
+    email = st.user.get("email")
+    if classroom.is_listed_teacher(email, teachers):
+        return classroom.signed_in_teacher_key(teacher_key(), str(email))
+    shown = classroom.escape_markdown(str(email or "an account without an address"))
+    st.warning(
+        f"Signed in as {shown}, which is not one of this server's teachers.",
+        icon=":material/warning:",
+    )
+    if st.button("Sign out", icon=":material/logout:"):
+        st.logout()
+    return None
+
+
 def teacher_sign_in() -> None:
-    """The teacher key, then: start a class, or reopen one this key started."""
+    """Sign-in with the institution's account where configured, or the teacher key; then: start a
+    class, or reopen one this teacher started."""
     state = st.session_state
+    signed_in = None if _KEY in state else _signed_in_key()
+    if signed_in is not None:
+        state[_KEY] = signed_in
     if _KEY not in state:
         with st.form("teacher_key_form"):
             typed = st.text_input("Teacher key", type="password", key="teacher_key_typed")
