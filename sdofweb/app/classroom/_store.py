@@ -85,7 +85,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         The exit status, 0.
     """
-    parser = argparse.ArgumentParser(description="Print the teacher key of the class database.")
+    parser = argparse.ArgumentParser(
+        prog="python -m sdofweb.app.classroom",
+        description="Print the teacher key of the class database.",
+    )
     parser.parse_args(argv)
     store = ClassStore(configured_url(os.environ, Path("data")))
     print(store.teacher_key(os.environ.get(TEACHER_KEY_ENV)))
