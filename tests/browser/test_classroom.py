@@ -114,6 +114,7 @@ def test_a_student_keeps_the_sidebar_through_the_class_pages_looks(
     held = []
     page.route(SLIDER_CODE, held.append)
     page.goto(f"{class_url}/classroom?code={started.code}")
+    expect(page).to_have_url(re.compile(r"[?&]m="), timeout=TIMEOUT_MS)  # the sidebar's system
     _idle(page)
     shown = dict(parse_qsl(urlsplit(page.url).query))
     expected = {QUANTITIES[name].label: shown[name] for name in ("m", "k", "c", "x0", "v0", "P0")}
