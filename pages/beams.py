@@ -28,24 +28,28 @@ def sdof_valid_from(tolerance: float, *, massless_beam: bool = False) -> float:
 
 
 st.title("Beams: natural frequencies and mode shapes")
-st.markdown(
-    "A uniform Euler–Bernoulli beam vibrates in modes φ_r(x) at ω_r = (β_r L)² √(EI/(ρA L⁴)), "
-    "β_r L the roots of its frequency equation. Each mode is an oscillator of its own; one mass "
-    "on one spring is the first of them."
-)
-beam = ui_lab.beam_entries()
+# The beam's entries fill a row of their own; folded, they leave the animation on the first
+# screen (1280×720) beside the text, the modes and their table.
+with st.expander("The beam: its ends, material, section and length"):
+    beam = ui_lab.beam_entries()
 ends, length = beam.ends, beam.length
 
-count = st.slider("Modes shown", 1, 8, 5, key="beam_modes")
-shapes = beams.mode_shapes(beam, np.linspace(0.0, length, 201), count)
 table_column, animation_column = st.columns([0.4, 0.6])
+with table_column:
+    st.markdown(
+        "A uniform Euler–Bernoulli beam vibrates in modes φ_r(x) at "
+        "ω_r = (β_r L)² √(EI/(ρA L⁴)), β_r L the roots of its frequency equation. Each mode is "
+        "an oscillator of its own; one mass on one spring is the first of them."
+    )
+    count = st.slider("Modes shown", 1, 8, 5, key="beam_modes")
+    mode = st.radio("Animate mode", range(1, count + 1), horizontal=True, key="beam_animate")
+shapes = beams.mode_shapes(beam, np.linspace(0.0, length, 201), count)
 table_column.markdown(ui_lab.mode_table(shapes))
 if ends == "free-free":
     table_column.caption(
         "Free-free beams also move as rigid bodies (two modes at 0 Hz), not listed."
     )
 with animation_column:
-    mode = st.radio("Animate mode", range(1, count + 1), horizontal=True, key="beam_animate")
     ui.chart(
         charts_lab.mode_animation_figure(shapes, mode, ends),
         key="beam_animation",

@@ -15,6 +15,30 @@ shell.ensure()
 
 config = ui.current_config()
 st.title("Stiffness elements")
+# The springs first: their chart on the first screen (1280×720); the element, whose entries
+# fill a screen of their own, below.
+st.subheader("Springs in series and in parallel")
+editor, chart = st.columns([0.3, 0.7], gap="large")
+values = ui_models.spring_stiffnesses(editor)
+try:
+    series, parallel = el.springs_in_series(values), el.springs_in_parallel(values)
+except ValueError as error:
+    editor.warning(f"Each spring needs a stiffness > 0 N/m (empty rows are skipped): {error}.")
+else:
+    editor.markdown(
+        f"Series (the same force through each): 1/k = Σ 1/kᵢ, **k = {series:.5g} N/m**.  \n"
+        f"Parallel (the same deflection of each): k = Σ kᵢ = **{parallel:.5g} N/m**."
+    )
+    figure = charts_models.springs_figure(values, series=series, parallel=parallel)
+    with chart:
+        ui.chart(
+            figure,
+            key="springs_chart",
+            caption=f"Bars: the springs k = {', '.join(f'{value:.5g}' for value in values)} N/m, "
+            f"in series {series:.5g} N/m, in parallel {parallel:.5g} N/m.",
+        )
+
+st.subheader("An element from its material and geometry")
 st.caption("Dimensions in mm, moduli in GPa, density in kg/m³; results in SI units.")
 inputs, results = st.columns([0.42, 0.58], gap="large")
 with inputs:
@@ -70,24 +94,3 @@ if model is not None:
         f"Sends k = {k:.5g} {unit} and m = {share}{meaning}; "
         "damping, start and forcing stay as they are."
     )
-
-st.subheader("Springs in series and in parallel")
-editor, chart = st.columns([0.3, 0.7], gap="large")
-values = ui_models.spring_stiffnesses(editor)
-try:
-    series, parallel = el.springs_in_series(values), el.springs_in_parallel(values)
-except ValueError as error:
-    editor.warning(f"Each spring needs a stiffness > 0 N/m (empty rows are skipped): {error}.")
-else:
-    editor.markdown(
-        f"Series (the same force through each): 1/k = Σ 1/kᵢ, **k = {series:.5g} N/m**.  \n"
-        f"Parallel (the same deflection of each): k = Σ kᵢ = **{parallel:.5g} N/m**."
-    )
-    figure = charts_models.springs_figure(values, series=series, parallel=parallel)
-    with chart:
-        ui.chart(
-            figure,
-            key="springs_chart",
-            caption=f"Bars: the springs k = {', '.join(f'{value:.5g}' for value in values)} N/m, "
-            f"in series {series:.5g} N/m, in parallel {parallel:.5g} N/m.",
-        )

@@ -140,7 +140,7 @@ def test_impossible_elements_warn(settings, message):
     at.run()
     healthy(at)
     assert any(message in w.value for w in at.warning)
-    assert "Series" in text(at)  # the springs below still work
+    assert "Series" in text(at)  # the springs still work
 
 
 def test_springs_by_hand_and_garbage_in_the_list_only_warns():

@@ -15,6 +15,8 @@ import re
 import pytest
 from playwright.sync_api import expect
 
+from sdofweb.app.charts.animation import NARROW_HEIGHT
+
 PLOT = "[data-testid=stPlotlyChart] .js-plotly-plot"
 MASS = f"{PLOT} g.barlayer g.trace path"
 
@@ -270,3 +272,26 @@ def test_on_a_phone_the_chart_reads_clearly(phone_page, app_url, artifacts_dir):
     ruler_bottom = max(t["b"] for t in found["ruler"])
     assert found["curve"]["t"] - ruler_bottom <= 90, (ruler_bottom, found["curve"])
     assert found["chart"]["r"] <= 390
+
+
+def test_a_phone_that_comes_back_to_the_animation_sees_it_narrow_at_once(phone_page, app_url):
+    """Away to another page and back by the navigation: the first drawing is the narrow one
+    (it was drawn wide, and stayed wide, when the page forgot what the script had measured)."""
+    page = phone_page
+    open_animation(page, f"{app_url}/animation")
+    narrow = f"document.querySelector('{PLOT}')?._fullLayout?.height === {NARROW_HEIGHT}"
+    page.wait_for_function(narrow, polling=50, timeout=60_000)
+    for path in ("damping_regimes", "animation"):
+        expand = page.get_by_test_id("stExpandSidebarButton")
+        if expand.count():  # the sidebar is closed
+            expand.click()
+        page.locator(f"[data-testid=stSidebarNav] a[href$='/{path}']").click()
+        page.wait_for_url(f"**/{path}*", timeout=60_000)
+        expect(page.get_by_test_id("stApp")).to_have_attribute(
+            "data-test-script-state", "notRunning", timeout=60_000
+        )
+    page.wait_for_function(
+        f"document.querySelector('{PLOT}')?._fullLayout?.height", polling=10, timeout=60_000
+    )
+    first = page.evaluate(f"document.querySelector('{PLOT}')._fullLayout.height")
+    assert first == NARROW_HEIGHT

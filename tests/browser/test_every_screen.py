@@ -22,15 +22,10 @@ from sdofweb.app.ui import shell
 SCREENS = {"1280x720": (1280, 720), "1366x768": (1366, 768)}
 PHONE = (390, 844)
 #: Pages whose first chart does not yet fit above the fold at these sizes: their controls come
-#: first (Identify's record and reading, Beams' beam and modes, Stiffness's element). Strict, so
-#: that the day one fits, the test says so.
+#: first (Identify's record and reading). Strict, so that the day one fits, the test says so.
 CHART_BELOW_THE_FOLD = {
-    ("stiffness_elements", "1280x720"),
-    ("stiffness_elements", "1366x768"),
     ("identify", "1280x720"),
     ("identify", "1366x768"),
-    ("beams", "1280x720"),
-    ("beams", "1366x768"),
 }
 SMALLEST_TEXT_PX = 16.0
 #: Patience for a page load (ms): this module opens every page three times, on a shared machine.

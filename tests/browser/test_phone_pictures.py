@@ -6,6 +6,16 @@ from __future__ import annotations
 
 import pytest
 from browser_pages import open_drawn
+from playwright.sync_api import expect
+
+from sdofweb.app.charts.animation import NARROW_HEIGHT
+
+#: The animation chart is drawn in its narrow layout (``arg``: its height in px) with its buttons.
+NARROW_DRAWN_JS = """(height) => {
+    const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
+    return gd?._fullLayout?.height === height && document.querySelectorAll('.updatemenu-button')
+        .length === 4;
+}"""
 
 #: Boxes (x, right, y, bottom in CSS px) of every legend entry's text and of its chart.
 LEGENDS_JS = """() => [...document.querySelectorAll('[data-testid=stPlotlyChart]')].map(chart => {
@@ -46,18 +56,18 @@ def _number(label: str) -> float:
     return float(label)
 
 
-@pytest.mark.xfail(
-    reason="the pause button is not found on the phone since the apparatus's narrow layout "
-    "(open in issue 25)",
-    strict=False,
-)
 def test_the_animations_pause_button_is_on_a_phones_screen(phone_page, app_url, artifacts_dir):
     open_drawn(phone_page, f"{app_url}/animation")
-    pause = phone_page.locator(".updatemenu-button").filter(has_text="pause")
-    found = pause.bounding_box()
+    # The page draws the narrow layout once the script has measured the chart: wait for it.
+    phone_page.wait_for_function(NARROW_DRAWN_JS, arg=NARROW_HEIGHT, polling=50, timeout=30_000)
+    buttons = phone_page.locator(".updatemenu-button")
+    expect(buttons).to_have_count(4)
     phone_page.screenshot(path=artifacts_dir / "phone-animation.png")
-    assert found is not None
-    assert 0 <= found["x"] and found["x"] + found["width"] <= 390, found
+    for i in range(4):  # play, 0.25×, pause, ↺: each whole on the screen
+        found = buttons.nth(i).bounding_box()
+        assert found is not None, buttons.nth(i).text_content()
+        assert 0 <= found["x"] and found["x"] + found["width"] <= 390, found
+    assert "pause" in buttons.nth(2).text_content()
 
 
 def test_no_equation_of_the_guide_is_cut_on_a_phone(phone_page, app_url, artifacts_dir):

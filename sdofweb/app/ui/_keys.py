@@ -7,6 +7,7 @@ __all__ = [
     "GUIDE_SEEN",
     "IGNORED",
     "LAST_PAGE",
+    "NARROW",
     "NOTICE",
     "PAGE",
     "PAGE_USES",
@@ -26,3 +27,4 @@ PAGE = "_sdofweb_page"  # the URL path of the page shown (for the names of downl
 PAGE_USES = "_sdofweb_page_uses"  # the sidebar controls it uses
 SIDEBAR_STALE = "_sdofweb_sidebar_stale"
 AUTOPLAY = "_sdofweb_autoplay"  # the animation plays from the x0 just set by pointing (a token)
+NARROW = "_sdofweb_narrow"  # the animation charts measured narrower than a phone's (a bool)

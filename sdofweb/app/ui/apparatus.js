@@ -12,6 +12,8 @@ export default function (component) {
   const attached = new Map(); // graph div -> {overlay, cleanup}
   const STILL = { mode: "immediate", frame: { duration: 0, redraw: false }, transition: { duration: 0 } };
   let stopped = false;
+  let sentNarrow = null; // the width reported by this render: narrow or not
+  const MAIN_COLUMN = "[data-testid=stMainBlockContainer]";
 
   const apparatusOf = (gd) => gd.layout && gd.layout.meta && gd.layout.meta.apparatus;
   const charts = () => [...document.querySelectorAll(PLOT)].filter(apparatusOf);
@@ -278,6 +280,14 @@ export default function (component) {
     place();
   }
 
+  // The width (px) inside the page's main column's padding, 0 before it is laid out.
+  function columnWidth() {
+    const column = document.querySelector(MAIN_COLUMN);
+    if (!column) return 0;
+    const style = getComputedStyle(column);
+    return column.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+  }
+
   function scan() {
     if (stopped) return;
     const present = charts();
@@ -288,16 +298,15 @@ export default function (component) {
       }
     });
     present.forEach((gd) => attached.has(gd) || attach(gd));
-    // A phone: tell the page once the chart's width is known, so that it draws the narrow
-    // layout (a relayout here would be undone by the chart's own redraw).
-    if (present.length) {
-      const app = apparatusOf(present[0]);
-      const width = present[0].clientWidth;
-      const narrow = width > 0 && width < app.narrow_below;
-      if (width > 0 && narrow !== Boolean(data.narrow) && shared.sentNarrow !== narrow) {
-        shared.sentNarrow = narrow;
-        setStateValue("narrow", narrow);
-      }
+    // A phone: tell the page the width, so that it draws the narrow layout (a relayout here
+    // would be undone by the chart's own redraw). Measured on the page's column before the
+    // chart is drawn (the chart spans it), so the narrow layout can come with the first draw;
+    // sent once per value and render (the page answers with a new render).
+    const width = present.length ? present[0].clientWidth : columnWidth();
+    const narrow = width > 0 && width < data.narrow_below;
+    if (width > 0 && narrow !== Boolean(data.narrow) && sentNarrow !== narrow) {
+      sentNarrow = narrow;
+      setStateValue("narrow", narrow);
     }
     // Released or clicked: play from the new start as soon as every chart shows it.
     if (data.play && shared.played !== data.play && present.length) {

@@ -24,10 +24,19 @@ import numpy as np
 import streamlit as st
 
 from sdofweb.app import parameters
+from sdofweb.app.charts import animation as charts_animation
 from sdofweb.app.ui import _keys as keys
 from sdofweb.app.ui._sidebar import send_to_sidebar
 
-__all__ = ["COMPONENT", "apparatus", "clicked_start", "control_data", "released", "start"]
+__all__ = [
+    "COMPONENT",
+    "apparatus",
+    "clicked_start",
+    "control_data",
+    "measured",
+    "released",
+    "start",
+]
 
 #: The component's registered name (unique in the app).
 COMPONENT = "sdofweb_apparatus"
@@ -145,8 +154,7 @@ def apparatus(x0: float, key: str = "apparatus") -> bool:
         them; False until it has.
     """
     play = st.session_state.pop(keys.AUTOPLAY, None)
-    state = st.session_state.get(key) or {}
-    narrow = state.get("narrow") is True
+    narrow = st.session_state.get(keys.NARROW) is True
     _mount(
         key=key,
         data={
@@ -154,12 +162,27 @@ def apparatus(x0: float, key: str = "apparatus") -> bool:
             "play": play,
             "x0": x0,
             "narrow": narrow,
+            "narrow_below": charts_animation.NARROW_BELOW,
         },
         default={"narrow": False},
         on_released_change=lambda: released(key),
-        on_narrow_change=lambda: None,
+        on_narrow_change=lambda: measured(key),
     )
     return narrow
+
+
+def measured(key: str) -> None:
+    """The component's callback: the width it measured, narrow or not, kept for the session.
+
+    Kept apart from the component's own state, which Streamlit forgets on a page without it, so
+    that coming back to the animation draws it narrow at once on a phone.
+
+    Parameters
+    ----------
+    key : str
+        The component's key.
+    """
+    st.session_state[keys.NARROW] = (st.session_state[key] or {}).get("narrow") is True
 
 
 def clicked_start(key: str):
