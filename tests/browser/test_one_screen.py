@@ -231,7 +231,7 @@ def test_damping_regimes_draws_this_systems_curve(page, app_url):
         ".map(trace => trace.name)"
     )
     # ζ = 3/(2√16) = 0.375, among the three regimes ζ = 0.2, 1 and 2.
-    assert "this system: underdamped, ζ = 0.375 (c = 3 N·s/m)" in names
+    assert "this system:<br>underdamped, ζ = 0.375 (c = 3 N·s/m)" in names
     assert len(names) == 5 and names[-1].startswith("chart slider's ζ")  # 3 regimes, it, slider
 
 

@@ -84,7 +84,9 @@ def test_no_equation_of_the_guide_is_cut_on_a_phone(phone_page, app_url, artifac
     assert phone_page.evaluate("() => document.scrollingElement.scrollWidth") <= 390
 
 
-@pytest.mark.parametrize("path", ["energy_phase", "time_response", "frequency_response"])
+@pytest.mark.parametrize(
+    "path", ["energy_phase", "time_response", "frequency_response", "damping_regimes"]
+)
 def test_no_legend_entry_is_cut_on_a_phone(phone_page, app_url, artifacts_dir, path):
     open_drawn(phone_page, f"{app_url}/{path}")
     phone_page.screenshot(path=artifacts_dir / f"phone-{path}.png", full_page=True)

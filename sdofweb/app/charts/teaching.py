@@ -134,8 +134,8 @@ def regimes_figure(
         steps a dotted curve through them in the browser (frames ``"zeta i"``).
     zeta_now : float, optional
         The sidebar's ζ: its curve among ``curves`` is drawn thicker, its legend entry starts
-        "this system"; the slider starts at the nearest step and its read-out names it. At a
-        step that reads the same (:func:`sweep.steps_with` puts ζ among the steps), the swept
+        "this system:" on a line of its own (the entry fits a phone's width); the slider starts
+        at the nearest step and its read-out names it. At a step that reads the same (:func:`sweep.steps_with` puts ζ among the steps), the swept
         curve is left empty until the slider moves.
     height : int
         Figure height in px.
@@ -153,7 +153,7 @@ def regimes_figure(
                 base.line(
                     c.response.t,
                     c.response.x,
-                    f"this system: {c.label}" if mine else c.label,
+                    f"this system:<br>{c.label}" if mine else c.label,
                     FAMILY_COLOURS[i % len(FAMILY_COLOURS)],
                     _x_hover(f"ζ = {c.oscillator.zeta:.3g}"),
                     dash="solid" if mine else DASHES[(i + 1) % len(DASHES)],
