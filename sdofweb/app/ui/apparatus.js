@@ -112,6 +112,15 @@ export default function (component) {
     return Number((Math.round(kept / control.step) * control.step).toFixed(control.decimals));
   };
 
+  // Where a key moves a value x (m) along the ruler, null for a key that does not move it.
+  const KEY_STEP = 10 * control.step; // m: 0.01 m, a fifth of the ruler's ticks
+  function keyTarget(key, x, reach) {
+    const moves = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10 };
+    if (key === "Home") return -reach;
+    if (key === "End") return reach;
+    return key in moves ? x + moves[key] * KEY_STEP : null;
+  }
+
   // The drawing held still at displacement x (m): every moving trace from the affine maps.
   function hold(gd, x) {
     const app = apparatusOf(gd);
@@ -135,8 +144,8 @@ export default function (component) {
     const overlay = document.createElement("div");
     overlay.className = "sdof-overlay";
     overlay.innerHTML = `
-      <div class="sdof-lane" role="slider" tabindex="-1" aria-label="drag the mass to set x₀"></div>
-      <div class="sdof-line" role="slider" tabindex="-1" aria-label="reference line"><i></i><span></span></div>
+      <div class="sdof-lane" role="slider" tabindex="0" aria-label="the mass on the ruler, x₀ (m): arrow keys move it, Enter lets it go"></div>
+      <div class="sdof-line" role="slider" tabindex="0" aria-label="reference line on the ruler (m)"><i></i><span></span></div>
       <div class="sdof-held sdof-hidden"></div>`;
     const lane = overlay.querySelector(".sdof-lane");
     const line = overlay.querySelector(".sdof-line");
@@ -222,6 +231,48 @@ export default function (component) {
     lane.addEventListener("pointerup", release);
     lane.addEventListener("pointercancel", release);
 
+    // The keyboard: arrow keys (Page Up/Down ten times as far, Home/End the ends) move the held
+    // mass along the ruler by KEY_STEP m, on the slider's step; Enter or Space lets it go;
+    // Escape puts it back.
+    let keyed = null;
+    lane.addEventListener("keydown", (event) => {
+      const app = apparatusOf(gd);
+      if (!app) return;
+      if (event.key === "Enter" || event.key === " ") {
+        event.preventDefault();
+        if (keyed === null) return;
+        const x = keyed;
+        keyed = null;
+        held.classList.add("sdof-hidden");
+        setTriggerValue("released", { x0: x, at: Date.now() });
+        return;
+      }
+      if (event.key === "Escape" && keyed !== null) {
+        keyed = null;
+        held.classList.add("sdof-hidden");
+        charts().forEach((g) => hold(g, apparatusOf(g).x0));
+        return;
+      }
+      const from = keyed === null ? app.x0 : keyed;
+      const to = keyTarget(event.key, from, app.reach);
+      if (to === null) return;
+      event.preventDefault();
+      if (keyed === null) charts().forEach((g) => quiet(Plotly.animate(g, [null], STILL)));
+      keyed = onStep(to);
+      held.textContent = `x₀ = ${keyed.toFixed(control.decimals)} m`;
+      held.classList.remove("sdof-hidden");
+      const lanePx = lane.getBoundingClientRect(), rect = gd.getBoundingClientRect();
+      Object.assign(held.style, { left: `${lanePx.left - rect.left}px`, top: `${lanePx.top - rect.top - 30}px` });
+      lane.setAttribute("aria-valuenow", String(keyed));
+      lane.setAttribute("aria-valuetext", held.textContent);
+      charts().forEach((g) => hold(g, keyed));
+    });
+    lane.addEventListener("blur", () => {
+      if (keyed === null) return;
+      keyed = null;
+      held.classList.add("sdof-hidden");
+    });
+
     // The reference line: dragged along the motion, it reads on the ruler's scale.
     let sliding = false;
     line.addEventListener("pointerdown", (event) => {
@@ -235,6 +286,18 @@ export default function (component) {
       const x = (axes(gd, app).alongAt(event) - app.face[0]) / app.face[1];
       const reach = 1.2 * app.reach;
       lineState.x = Number(Math.min(reach, Math.max(-reach, x)).toFixed(control.decimals));
+      place();
+    });
+    line.addEventListener("keydown", (event) => {
+      const app = apparatusOf(gd);
+      if (!app) return;
+      const reach = 1.2 * app.reach;
+      const to = keyTarget(event.key, lineState.x, reach);
+      if (to === null) return;
+      event.preventDefault();
+      lineState.x = Number(Math.min(reach, Math.max(-reach, to)).toFixed(control.decimals));
+      line.setAttribute("aria-valuenow", String(lineState.x));
+      line.setAttribute("aria-valuetext", `${lineState.x.toFixed(control.decimals)} m`);
       place();
     });
     const endSlide = () => { sliding = false; };

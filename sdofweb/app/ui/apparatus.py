@@ -56,6 +56,8 @@ _CSS = """
 .sdof-overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; }
 .sdof-lane { position: absolute; pointer-events: auto; cursor: grab; touch-action: none; }
 .sdof-lane:active { cursor: grabbing; }
+.sdof-lane:focus-visible, .sdof-line:focus-visible { outline: 3px solid #1a56c4;
+  outline-offset: 2px; }
 .sdof-line { position: absolute; pointer-events: auto; cursor: ew-resize; touch-action: none; }
 .sdof-line i { position: absolute; left: 50%; top: 0; bottom: 0; border-left: 2px dashed #CC79A7;
   transform: translateX(-1px); }

@@ -24,7 +24,7 @@ from pathlib import Path
 import streamlit as st
 
 from sdofweb.app import ui
-from sdofweb.app.ui import classroom, share
+from sdofweb.app.ui import chart_keys, classroom, share
 
 __all__ = [
     "DEFAULT_PAGE",
@@ -187,6 +187,7 @@ def _run_page(page: st.Page, page_path: str) -> None:
         page.run()
     finally:
         _running.active = False
+    chart_keys.chart_keys()  # the keyboard for the charts' own sliders and buttons
     # After the page, which has noted what it shows; inside the page's fragment, since a
     # fragment polling in the sidebar made the browser reset the sidebar's sliders to minima.
     classroom.watch(page_path, {entry.url_path: entry.path for entry in PAGES})
