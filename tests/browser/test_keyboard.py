@@ -28,12 +28,13 @@ CHART_JS = """() => { const gd = document.activeElement.closest('.js-plotly-plot
             y: Array.from(last.y || []).slice(0, 50)}; }"""
 
 #: The animation's clock text ("t = 1.2 s") in seconds.
-CLOCK_JS = """() => { const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
+CLOCK_JS = """() => {
+    const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
     const t = [...gd.querySelectorAll('g.textpoint text')].map(t => t.textContent)
         .find(t => t.startsWith('t = '));
     return parseFloat(t.slice(4)); }"""
 
-LOAD_MS = 90_000  # a page load on a shared machine
+LOAD_MS = 180_000  # a page load on a shared machine (the animation took over 90 s at load 24)
 TABS = 60  # at most this many Tab presses from the page's title to the control
 
 
@@ -102,8 +103,7 @@ def test_the_animation_by_keyboard_alone(page, app_url):
     page.wait_for_function(f"() => ({CLOCK_JS})() > 0", polling=20, timeout=10_000)
     assert page.evaluate(CHART_JS)["active"] == 2
     # ↺ 0 s (Shift+Tab back to it), Enter: the clock at 0.
-    for _ in range(1):
-        page.keyboard.press("Shift+Tab")
+    page.keyboard.press("Shift+Tab")
     assert page.evaluate(FOCUS_JS)["name"] == "↺ 0 s"
     page.keyboard.press("Enter")
     page.wait_for_function(f"() => ({CLOCK_JS})() === 0", polling=20, timeout=10_000)
@@ -126,7 +126,7 @@ def test_the_animation_by_keyboard_alone(page, app_url):
     )
 
     # The reference line: three presses right, 0.03 m on the ruler's scale.
-    for _ in range(4):
+    for _ in range(3):
         page.keyboard.press("Shift+Tab")
     assert page.evaluate(FOCUS_JS)["name"].startswith("reference line")
     for _ in range(3):
@@ -145,8 +145,10 @@ def test_the_animation_by_keyboard_alone(page, app_url):
     )
     assert page.evaluate("new URLSearchParams(location.search).get('v0')") == "0"
     page.wait_for_function(
-        f"""() => {{ const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
-            return Math.abs(gd.layout.meta.apparatus.x0 - 0.25) < 1e-9 && ({CLOCK_JS})() >= 0.5; }}""",
+        f"""() => {{
+            const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
+            const x0 = gd.layout.meta.apparatus.x0;
+            return Math.abs(x0 - 0.25) < 1e-9 && ({CLOCK_JS})() >= 0.5; }}""",
         polling=20,
         timeout=60_000,
     )  # drawn from the new x₀ and moving off without Play

@@ -135,8 +135,9 @@ def regimes_figure(
     zeta_now : float, optional
         The sidebar's ζ: its curve among ``curves`` is drawn thicker, its legend entry starts
         "this system:" on a line of its own (the entry fits a phone's width); the slider starts
-        at the nearest step and its read-out names it. At a step that reads the same (:func:`sweep.steps_with` puts ζ among the steps), the swept
-        curve is left empty until the slider moves.
+        at the nearest step and its read-out names it. At a step that reads the same
+        (:func:`sweep.steps_with` puts ζ among the steps), the swept curve is left empty until
+        the slider moves.
     height : int
         Figure height in px.
 
