@@ -30,7 +30,11 @@ SAMPLE_JS = """async (ms) => {
             const mass = gd.querySelector('g.barlayer g.trace path');
             const clock = [...gd.querySelectorAll('g.textpoint text')]
                 .map(t => t.textContent).find(t => t.startsWith('t = '));
-            samples.push([now, mass ? mass.getAttribute('d') : null, clock || null]);
+            // The apparatus's own clock: the simulated time the drawing shows (s).
+            const c = gd.sdofClock, wall = performance.now();
+            const shown = !c ? null : c.duration <= 0 ? c.to
+                : c.from + (c.to - c.from) * Math.min(1, Math.max(0, (wall - c.wall) / c.duration));
+            samples.push([now, mass ? mass.getAttribute('d') : null, clock || null, shown]);
             if (now - start < ms) requestAnimationFrame(tick); else resolve();
         }
         requestAnimationFrame(tick);
@@ -75,11 +79,16 @@ def rates(samples: list) -> dict:
     changes = [b[0] for a, b in itertools.pairwise(samples) if b[1] != a[1]]
     gaps = [b - a for a, b in itertools.pairwise(changes)]
     clock = _clock_seconds(samples[-1][2]) - _clock_seconds(samples[0][2])
+    shown = [sample[3] for sample in samples if sample[3] is not None]
     return {
         "distinct_per_s": len(changes) / span_s,
         "longest_gap_ms": max(gaps, default=float("inf")),
         "clock_speed": clock / span_s,
         "frames_per_s": len(samples) / span_s,
+        # simulated seconds per second on the apparatus's own clock (not the 0.1 s clock text)
+        "own_clock_speed": (shown[-1] - shown[0]) / span_s if len(shown) > 1 else float("nan"),
+        # the share of the frames the browser drew that showed the mass somewhere new
+        "new_per_frame": len(changes) / max(len(samples) - 1, 1),
     }
 
 
@@ -131,20 +140,21 @@ def test_animation_plays_smoothly_in_true_time_without_the_server(page, app_url,
     assert [e for e in console_errors if e != "pageerror: undefined"] == []
 
 
-@pytest.mark.xfail(
-    reason="the 0.25x clock read 0.242 beside the other worker's load in the parallel suite; "
-    "passes alone (issue 25)",
-    strict=False,
-)
 def test_slow_motion_of_a_fast_system_is_smooth_too(page, app_url):
+    """Measured against the page's own frames and the apparatus's own clock in the same window,
+    so that a machine under load (fewer frames for everything) does not read as a jerky
+    animation: nearly every frame drawn shows the mass somewhere new, and the simulated time
+    runs at a quarter of the frames' time."""
     open_animation(page, f"{app_url}/animation?preset=fig-5.2")  # ωn = 12 rad/s: ¼× speed
-    idle = page.evaluate(IDLE_RATE_JS, 1000)
+    page.wait_for_selector(".sdof-lane", state="attached", timeout=90_000)  # the clock's script
     page.get_by_text("▶ play (0.25×)").click()
-    page.wait_for_timeout(300)
+    page.wait_for_function(  # playing: the apparatus's clock has left 0
+        f"document.querySelector('{PLOT}').sdofClock?.to > 0", polling=20, timeout=30_000
+    )
     measured = rates(page.evaluate(SAMPLE_JS, 2000))
-    report("animation, Fig. 5.2 at 0.25×", {"idle frames/s": idle, **measured})
-    assert measured["distinct_per_s"] >= required(idle), measured
-    assert 0.75 * 0.25 <= measured["clock_speed"] <= 1.06 * 0.25, measured
+    report("animation, Fig. 5.2 at 0.25×", measured)
+    assert measured["new_per_frame"] >= 0.8, measured
+    assert 0.75 * 0.25 <= measured["own_clock_speed"] <= 1.06 * 0.25, measured
 
 
 def test_the_slider_scrubs_in_the_browser(page, app_url):

@@ -155,23 +155,25 @@ def test_dragging_the_mass_with_a_finger_on_a_phone(phone_page, app_url, artifac
     assert_started_at(page, x0_text, zero_px, per_px)
 
 
-@pytest.mark.xfail(
-    reason="timed out waiting for the motion in the parallel suite; passes alone (issue 25)",
-    strict=False,
-)
 def test_a_ruler_click_lands_on_the_step_and_plays(page, app_url):
+    """Each wait is on a state: the URL on the step, the chart drawn from it, then its own
+    clock running (no sleeps; generous limits for a machine under load)."""
     open_animation(page, f"{app_url}/animation")
     x, y, value = page.evaluate(TICKS_JS)[14]
     assert value == pytest.approx(0.2, abs=1e-12) and value != 0.2  # 0.20000000000000007
     page.mouse.click(x, y)
     page.wait_for_function(
-        "new URLSearchParams(location.search).get('x0') === '0.2'", polling=10, timeout=60_000
+        "new URLSearchParams(location.search).get('x0') === '0.2'", polling=20, timeout=90_000
     )
-    page.wait_for_function(
-        f"() => {{ const t = ({CLOCKS_JS})()[0]; return t && parseFloat(t.slice(4)) >= 0.5; }}",
-        polling=10,
-        timeout=60_000,
+    page.wait_for_function(  # the chart redrawn from the new start
+        f"Math.abs(document.querySelector('{PLOT}')?.layout?.meta?.apparatus?.x0 - 0.2) < 1e-9",
+        polling=20,
+        timeout=90_000,
     )
+    page.wait_for_function(  # and moving off on its own clock
+        f"document.querySelector('{PLOT}').sdofClock?.to >= 0.5", polling=20, timeout=90_000
+    )
+    assert clock(page) > 0.0  # the clock drawn on the chart runs too
 
 
 def test_the_stopwatch_measures_the_damped_period(page, app_url):

@@ -155,7 +155,9 @@ def apparatus(x0: float, key: str = "apparatus") -> bool:
         :data:`sdofweb.app.charts.animation.NARROW_BELOW` px (a phone), as the script measured
         them; False until it has.
     """
-    play = st.session_state.pop(keys.AUTOPLAY, None)
+    # Kept, not taken: a render the browser replaces before it has drawn the new start (a rerun
+    # after it, under load) would otherwise lose the play; the script plays each token once.
+    play = st.session_state.get(keys.AUTOPLAY)
     narrow = st.session_state.get(keys.NARROW) is True
     _mount(
         key=key,
