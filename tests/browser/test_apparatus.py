@@ -15,6 +15,8 @@ import re
 import pytest
 from playwright.sync_api import expect
 
+from sdofweb.app.charts.animation import NARROW_HEIGHT
+
 PLOT = "[data-testid=stPlotlyChart] .js-plotly-plot"
 MASS = f"{PLOT} g.barlayer g.trace path"
 
@@ -154,22 +156,29 @@ def test_dragging_the_mass_with_a_finger_on_a_phone(phone_page, app_url, artifac
 
 
 @pytest.mark.xfail(
-    reason="timed out waiting for the motion in the parallel suite; passes alone (issue 25)",
+    reason="not a timing failure: at 1600x1000 a click on the centre of tick 14 (0.2 m) sets "
+    "x0 = 0.25, the next tick's value, with or without load (open in issue 25)",
     strict=False,
 )
 def test_a_ruler_click_lands_on_the_step_and_plays(page, app_url):
+    """Each wait is on a state: the URL on the step, the chart drawn from it, then its own
+    clock running (no sleeps; generous limits for a machine under load)."""
     open_animation(page, f"{app_url}/animation")
     x, y, value = page.evaluate(TICKS_JS)[14]
     assert value == pytest.approx(0.2, abs=1e-12) and value != 0.2  # 0.20000000000000007
     page.mouse.click(x, y)
     page.wait_for_function(
-        "new URLSearchParams(location.search).get('x0') === '0.2'", polling=10, timeout=60_000
+        "new URLSearchParams(location.search).get('x0') === '0.2'", polling=20, timeout=90_000
     )
-    page.wait_for_function(
-        f"() => {{ const t = ({CLOCKS_JS})()[0]; return t && parseFloat(t.slice(4)) >= 0.5; }}",
-        polling=10,
-        timeout=60_000,
+    page.wait_for_function(  # the chart redrawn from the new start
+        f"Math.abs(document.querySelector('{PLOT}')?.layout?.meta?.apparatus?.x0 - 0.2) < 1e-9",
+        polling=20,
+        timeout=90_000,
     )
+    page.wait_for_function(  # and moving off on its own clock
+        f"document.querySelector('{PLOT}').sdofClock?.to >= 0.5", polling=20, timeout=90_000
+    )
+    assert clock(page) > 0.0  # the clock drawn on the chart runs too
 
 
 def test_the_stopwatch_measures_the_damped_period(page, app_url):
@@ -270,3 +279,26 @@ def test_on_a_phone_the_chart_reads_clearly(phone_page, app_url, artifacts_dir):
     ruler_bottom = max(t["b"] for t in found["ruler"])
     assert found["curve"]["t"] - ruler_bottom <= 90, (ruler_bottom, found["curve"])
     assert found["chart"]["r"] <= 390
+
+
+def test_a_phone_that_comes_back_to_the_animation_sees_it_narrow_at_once(phone_page, app_url):
+    """Away to another page and back by the navigation: the first drawing is the narrow one
+    (it was drawn wide, and stayed wide, when the page forgot what the script had measured)."""
+    page = phone_page
+    open_animation(page, f"{app_url}/animation")
+    narrow = f"document.querySelector('{PLOT}')?._fullLayout?.height === {NARROW_HEIGHT}"
+    page.wait_for_function(narrow, polling=50, timeout=60_000)
+    for path in ("damping_regimes", "animation"):
+        expand = page.get_by_test_id("stExpandSidebarButton")
+        if expand.count():  # the sidebar is closed
+            expand.click()
+        page.locator(f"[data-testid=stSidebarNav] a[href$='/{path}']").click()
+        page.wait_for_url(f"**/{path}*", timeout=60_000)
+        expect(page.get_by_test_id("stApp")).to_have_attribute(
+            "data-test-script-state", "notRunning", timeout=60_000
+        )
+    page.wait_for_function(
+        f"document.querySelector('{PLOT}')?._fullLayout?.height", polling=10, timeout=60_000
+    )
+    first = page.evaluate(f"document.querySelector('{PLOT}')._fullLayout.height")
+    assert first == NARROW_HEIGHT

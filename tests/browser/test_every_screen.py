@@ -21,15 +21,6 @@ from sdofweb.app.ui import shell
 
 SCREENS = {"1280x720": (1280, 720), "1366x768": (1366, 768)}
 PHONE = (390, 844)
-#: Pages whose first chart does not yet fit above the fold at these sizes: their controls come
-#: first (Beams' beam and modes, Stiffness's element). Strict, so that the day one fits, the
-#: test says so.
-CHART_BELOW_THE_FOLD = {
-    ("stiffness_elements", "1280x720"),
-    ("stiffness_elements", "1366x768"),
-    ("beams", "1280x720"),
-    ("beams", "1366x768"),
-}
 SMALLEST_TEXT_PX = 16.0
 #: Patience for a page load (ms): this module opens every page three times, on a shared machine.
 LOAD_MS = 90_000
@@ -148,9 +139,6 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
     assert in_view(boxes["duration"], width, height), boxes
     if "first chart" not in boxes:
         return
-    if (entry.url_path, size) in CHART_BELOW_THE_FOLD:
-        assert not in_view(boxes["first chart"], width, height), f"fits now: {boxes}"
-        pytest.xfail(f"first chart below the fold: {boxes['first chart']}")
     assert in_view(boxes["first chart"], width, height), boxes
 
 

@@ -12,6 +12,8 @@ export default function (component) {
   const attached = new Map(); // graph div -> {overlay, cleanup}
   const STILL = { mode: "immediate", frame: { duration: 0, redraw: false }, transition: { duration: 0 } };
   let stopped = false;
+  let sentNarrow = null; // the width reported by this render: narrow or not
+  const MAIN_COLUMN = "[data-testid=stMainBlockContainer]";
 
   const apparatusOf = (gd) => gd.layout && gd.layout.meta && gd.layout.meta.apparatus;
   const charts = () => [...document.querySelectorAll(PLOT)].filter(apparatusOf);
@@ -110,6 +112,15 @@ export default function (component) {
     return Number((Math.round(kept / control.step) * control.step).toFixed(control.decimals));
   };
 
+  // Where a key moves a value x (m) along the ruler, null for a key that does not move it.
+  const KEY_STEP = 10 * control.step; // m: 0.01 m, a fifth of the ruler's ticks
+  function keyTarget(key, x, reach) {
+    const moves = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10 };
+    if (key === "Home") return -reach;
+    if (key === "End") return reach;
+    return key in moves ? x + moves[key] * KEY_STEP : null;
+  }
+
   // The drawing held still at displacement x (m): every moving trace from the affine maps.
   function hold(gd, x) {
     const app = apparatusOf(gd);
@@ -133,8 +144,8 @@ export default function (component) {
     const overlay = document.createElement("div");
     overlay.className = "sdof-overlay";
     overlay.innerHTML = `
-      <div class="sdof-lane" role="slider" tabindex="-1" aria-label="drag the mass to set x₀"></div>
-      <div class="sdof-line" role="slider" tabindex="-1" aria-label="reference line"><i></i><span></span></div>
+      <div class="sdof-lane" role="slider" tabindex="0" aria-label="the mass on the ruler, x₀ (m): arrow keys move it, Enter lets it go"></div>
+      <div class="sdof-line" role="slider" tabindex="0" aria-label="reference line on the ruler (m)"><i></i><span></span></div>
       <div class="sdof-held sdof-hidden"></div>`;
     const lane = overlay.querySelector(".sdof-lane");
     const line = overlay.querySelector(".sdof-line");
@@ -220,6 +231,48 @@ export default function (component) {
     lane.addEventListener("pointerup", release);
     lane.addEventListener("pointercancel", release);
 
+    // The keyboard: arrow keys (Page Up/Down ten times as far, Home/End the ends) move the held
+    // mass along the ruler by KEY_STEP m, on the slider's step; Enter or Space lets it go;
+    // Escape puts it back.
+    let keyed = null;
+    lane.addEventListener("keydown", (event) => {
+      const app = apparatusOf(gd);
+      if (!app) return;
+      if (event.key === "Enter" || event.key === " ") {
+        event.preventDefault();
+        if (keyed === null) return;
+        const x = keyed;
+        keyed = null;
+        held.classList.add("sdof-hidden");
+        setTriggerValue("released", { x0: x, at: Date.now() });
+        return;
+      }
+      if (event.key === "Escape" && keyed !== null) {
+        keyed = null;
+        held.classList.add("sdof-hidden");
+        charts().forEach((g) => hold(g, apparatusOf(g).x0));
+        return;
+      }
+      const from = keyed === null ? app.x0 : keyed;
+      const to = keyTarget(event.key, from, app.reach);
+      if (to === null) return;
+      event.preventDefault();
+      if (keyed === null) charts().forEach((g) => quiet(Plotly.animate(g, [null], STILL)));
+      keyed = onStep(to);
+      held.textContent = `x₀ = ${keyed.toFixed(control.decimals)} m`;
+      held.classList.remove("sdof-hidden");
+      const lanePx = lane.getBoundingClientRect(), rect = gd.getBoundingClientRect();
+      Object.assign(held.style, { left: `${lanePx.left - rect.left}px`, top: `${lanePx.top - rect.top - 30}px` });
+      lane.setAttribute("aria-valuenow", String(keyed));
+      lane.setAttribute("aria-valuetext", held.textContent);
+      charts().forEach((g) => hold(g, keyed));
+    });
+    lane.addEventListener("blur", () => {
+      if (keyed === null) return;
+      keyed = null;
+      held.classList.add("sdof-hidden");
+    });
+
     // The reference line: dragged along the motion, it reads on the ruler's scale.
     let sliding = false;
     line.addEventListener("pointerdown", (event) => {
@@ -233,6 +286,18 @@ export default function (component) {
       const x = (axes(gd, app).alongAt(event) - app.face[0]) / app.face[1];
       const reach = 1.2 * app.reach;
       lineState.x = Number(Math.min(reach, Math.max(-reach, x)).toFixed(control.decimals));
+      place();
+    });
+    line.addEventListener("keydown", (event) => {
+      const app = apparatusOf(gd);
+      if (!app) return;
+      const reach = 1.2 * app.reach;
+      const to = keyTarget(event.key, lineState.x, reach);
+      if (to === null) return;
+      event.preventDefault();
+      lineState.x = Number(Math.min(reach, Math.max(-reach, to)).toFixed(control.decimals));
+      line.setAttribute("aria-valuenow", String(lineState.x));
+      line.setAttribute("aria-valuetext", `${lineState.x.toFixed(control.decimals)} m`);
       place();
     });
     const endSlide = () => { sliding = false; };
@@ -278,6 +343,14 @@ export default function (component) {
     place();
   }
 
+  // The width (px) inside the page's main column's padding, 0 before it is laid out.
+  function columnWidth() {
+    const column = document.querySelector(MAIN_COLUMN);
+    if (!column) return 0;
+    const style = getComputedStyle(column);
+    return column.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+  }
+
   function scan() {
     if (stopped) return;
     const present = charts();
@@ -288,16 +361,15 @@ export default function (component) {
       }
     });
     present.forEach((gd) => attached.has(gd) || attach(gd));
-    // A phone: tell the page once the chart's width is known, so that it draws the narrow
-    // layout (a relayout here would be undone by the chart's own redraw).
-    if (present.length) {
-      const app = apparatusOf(present[0]);
-      const width = present[0].clientWidth;
-      const narrow = width > 0 && width < app.narrow_below;
-      if (width > 0 && narrow !== Boolean(data.narrow) && shared.sentNarrow !== narrow) {
-        shared.sentNarrow = narrow;
-        setStateValue("narrow", narrow);
-      }
+    // A phone: tell the page the width, so that it draws the narrow layout (a relayout here
+    // would be undone by the chart's own redraw). Measured on the page's column before the
+    // chart is drawn (the chart spans it), so the narrow layout can come with the first draw;
+    // sent once per value and render (the page answers with a new render).
+    const width = present.length ? present[0].clientWidth : columnWidth();
+    const narrow = width > 0 && width < data.narrow_below;
+    if (width > 0 && narrow !== Boolean(data.narrow) && sentNarrow !== narrow) {
+      sentNarrow = narrow;
+      setStateValue("narrow", narrow);
     }
     // Released or clicked: play from the new start as soon as every chart shows it.
     if (data.play && shared.played !== data.play && present.length) {

@@ -24,10 +24,19 @@ import numpy as np
 import streamlit as st
 
 from sdofweb.app import parameters
+from sdofweb.app.charts import animation as charts_animation
 from sdofweb.app.ui import _keys as keys
 from sdofweb.app.ui._sidebar import send_to_sidebar
 
-__all__ = ["COMPONENT", "apparatus", "clicked_start", "control_data", "released", "start"]
+__all__ = [
+    "COMPONENT",
+    "apparatus",
+    "clicked_start",
+    "control_data",
+    "measured",
+    "released",
+    "start",
+]
 
 #: The component's registered name (unique in the app).
 COMPONENT = "sdofweb_apparatus"
@@ -47,6 +56,8 @@ _CSS = """
 .sdof-overlay { position: absolute; inset: 0; pointer-events: none; z-index: 2; }
 .sdof-lane { position: absolute; pointer-events: auto; cursor: grab; touch-action: none; }
 .sdof-lane:active { cursor: grabbing; }
+.sdof-lane:focus-visible, .sdof-line:focus-visible { outline: 3px solid #1a56c4;
+  outline-offset: 2px; }
 .sdof-line { position: absolute; pointer-events: auto; cursor: ew-resize; touch-action: none; }
 .sdof-line i { position: absolute; left: 50%; top: 0; bottom: 0; border-left: 2px dashed #CC79A7;
   transform: translateX(-1px); }
@@ -144,9 +155,10 @@ def apparatus(x0: float, key: str = "apparatus") -> bool:
         :data:`sdofweb.app.charts.animation.NARROW_BELOW` px (a phone), as the script measured
         them; False until it has.
     """
-    play = st.session_state.pop(keys.AUTOPLAY, None)
-    state = st.session_state.get(key) or {}
-    narrow = state.get("narrow") is True
+    # Kept, not taken: a render the browser replaces before it has drawn the new start (a rerun
+    # after it, under load) would otherwise lose the play; the script plays each token once.
+    play = st.session_state.get(keys.AUTOPLAY)
+    narrow = st.session_state.get(keys.NARROW) is True
     _mount(
         key=key,
         data={
@@ -154,12 +166,27 @@ def apparatus(x0: float, key: str = "apparatus") -> bool:
             "play": play,
             "x0": x0,
             "narrow": narrow,
+            "narrow_below": charts_animation.NARROW_BELOW,
         },
         default={"narrow": False},
         on_released_change=lambda: released(key),
-        on_narrow_change=lambda: None,
+        on_narrow_change=lambda: measured(key),
     )
     return narrow
+
+
+def measured(key: str) -> None:
+    """The component's callback: the width it measured, narrow or not, kept for the session.
+
+    Kept apart from the component's own state, which Streamlit forgets on a page without it, so
+    that coming back to the animation draws it narrow at once on a phone.
+
+    Parameters
+    ----------
+    key : str
+        The component's key.
+    """
+    st.session_state[keys.NARROW] = (st.session_state[key] or {}).get("narrow") is True
 
 
 def clicked_start(key: str):
