@@ -177,7 +177,7 @@ spec:
       app.kubernetes.io/name: sdofweb
 ---
 # Pods from the CPU they use against their request (2 cores): a core holds its students at p95
-# 250 ms up to about 60 % busy (deploy/README.md, "How many students a core holds"); past that
+# 250 ms up to about 53 % busy (deploy/README.md, "How many students a core holds"); past that
 # a pod is added. Up at once when a class arrives, down only after 10 quiet minutes and one pod
 # at a time: a pod removed takes its students' sessions with it.
 apiVersion: autoscaling/v2
@@ -199,7 +199,7 @@ spec:
         name: cpu
         target:
           type: Utilization
-          averageUtilization: 60
+          averageUtilization: 53
   behavior:
     scaleUp:
       stabilizationWindowSeconds: 0
