@@ -3,13 +3,13 @@
 Run: ``python bench/figures.py`` (about a minute). For the main chart of each page, with its
 page's default system or preset, prints the median time in ms of
 
-- ``build``: the chart builder's call, ending in :func:`sdofweb.app.charts.base.figure`;
+- ``build``: the chart builder's call, ending in :func:`sdofweb.app.charts._base.figure`;
 - ``served``: that, then what ``st.plotly_chart`` does with the figure on every rerun
   (``to_dict()`` and ``plotly.io.to_json(..., validate=False)``);
 
 for four ways of making the figure from the builder's plain dicts:
 
-- ``plain``: :class:`sdofweb.app.charts.base.PlainFigure`, the dicts with their arrays encoded
+- ``plain``: :class:`sdofweb.app.charts._base.PlainFigure`, the dicts with their arrays encoded
   once and no Plotly objects built for them (what the app does; Plotly's public API only);
 - ``unvalidated``: ``go.Figure(..., _validate=False)``, frames as unvalidated ``go.Frame`` objects
   put in ``_frame_objs`` (Plotly's private attributes; what the app did before);
@@ -33,8 +33,9 @@ import plotly.io
 
 from sdofweb import energy, phenomena
 from sdofweb.app import charts, mechanism, parameters
+from sdofweb.app.charts import _base as base
 from sdofweb.app.charts import animation as charts_animation
-from sdofweb.app.charts import base, sweep, teaching
+from sdofweb.app.charts import sweep, teaching
 
 
 def _typed(frame: dict, traces: list[dict]) -> dict:

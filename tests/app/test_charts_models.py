@@ -17,7 +17,7 @@ import sdofweb as sw
 from sdofweb import excitation as ex
 from sdofweb import friction as fr
 from sdofweb import hysteretic as hy
-from sdofweb.app.charts import base
+from sdofweb.app.charts import _base as base
 from sdofweb.app.charts import models as cm
 
 OSC = sw.Oscillator(m=2.0, c=1.0, k=8.0)

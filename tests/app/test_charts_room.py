@@ -1,4 +1,4 @@
-"""The class dashboard's figures (sdofweb.app.charts.room) and the escaping of visitors' text.
+"""The class dashboard's figures (sdofweb.app.charts._room) and the escaping of visitors' text.
 
 Counts are checked against numbers written in the test; the histogram's bins against where a
 ratio must fall by hand (1 in the bin centred on the key); every figure is rebuilt with Plotly's
@@ -18,7 +18,7 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 from markdown_it import MarkdownIt
 
-from sdofweb.app.charts import room
+from sdofweb.app.charts import _room as room
 from sdofweb.app.classroom import escape_markdown
 
 

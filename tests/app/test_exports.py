@@ -14,7 +14,7 @@ import pytest
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import charts, exports, parameters
-from sdofweb.app.charts import base
+from sdofweb.app.charts import _base as base
 from sdofweb.app.parameters import Config
 
 ROOT = Path(__file__).resolve().parents[2]

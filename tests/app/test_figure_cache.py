@@ -27,7 +27,7 @@ from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import charts, parameters
 from sdofweb.app._store import SharedStore
-from sdofweb.app.charts import base
+from sdofweb.app.charts import _base as base
 from sdofweb.app.ui import _memo
 from sdofweb.app.ui._memo import held_bytes
 

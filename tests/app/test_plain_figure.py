@@ -1,4 +1,4 @@
-"""The charts' figures (``charts.base.PlainFigure``) send what Plotly itself would: for every main
+"""The charts' figures (``charts._base.PlainFigure``) send what Plotly itself would: for every main
 chart, its dict equals the dict of the figure Plotly builds from the same plain dicts with every
 property validated (Plotly's public API, an independent encoder); each numpy dtype is encoded as
 Plotly's own ``to_dict`` encodes it; Streamlit draws the figure through its ``to_dict``; and
@@ -19,7 +19,7 @@ from hypothesis import given
 from hypothesis.extra import numpy as hnp
 from plotly.utils import PlotlyJSONEncoder
 
-from sdofweb.app.charts import base
+from sdofweb.app.charts import _base as base
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
 import figures as bench_figures  # bench/figures.py: the main chart of each page

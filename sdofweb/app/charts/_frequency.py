@@ -9,7 +9,8 @@ import math
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base, sweep
+from sdofweb.app.charts import _base as base
+from sdofweb.app.charts import sweep
 from sdofweb.frequency import amplification, amplification_peak, phase_lag
 from sdofweb.oscillator import Oscillator
 

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base
+from sdofweb.app.charts import _base as base
 from sdofweb.response import ForcedResponse, Response
 
 __all__ = ["COMPARISON_DASHES", "ENVELOPE_HEADROOM", "RESONANT_TERM", "time_response_figure"]

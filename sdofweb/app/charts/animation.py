@@ -18,8 +18,8 @@ import numpy as np
 import plotly.graph_objects as go
 
 from sdofweb.app import mechanism as mech
-from sdofweb.app.charts import base
-from sdofweb.app.charts.base import COLOURS, FONT_SIZE
+from sdofweb.app.charts import _base as base
+from sdofweb.app.charts._base import COLOURS, FONT_SIZE
 
 __all__ = [
     "DIMENSION_ACROSS",

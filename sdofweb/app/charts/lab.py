@@ -15,8 +15,8 @@ import math
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base
-from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
+from sdofweb.app.charts import _base as base
+from sdofweb.app.charts._base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.beams import ModeShapes, TipMassStudy
 from sdofweb.identification import Identification
 from sdofweb.lab import DampingModels, coulomb_local_zeta

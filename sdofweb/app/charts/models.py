@@ -1,7 +1,7 @@
 """Plotly figures of the model pages: springs, dry friction, hysteretic damping, any excitation.
 
 Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
-:data:`sdofweb.app.charts.base.COLOURS` and :data:`sdofweb.app.charts.base.FAMILY_COLOURS`), paired
+:data:`~sdofweb.app.charts._base.COLOURS`, :data:`~sdofweb.app.charts._base.FAMILY_COLOURS`), paired
 with line dashes or marker symbols so that no curve is told apart by colour alone. Every axis title
 carries its unit and every hover its units. Figures are built from plain dicts without Plotly's
 per-property validation (the tests rebuild them with validation on)."""
@@ -14,8 +14,8 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base
-from sdofweb.app.charts.base import COLOURS, FONT_SIZE
+from sdofweb.app.charts import _base as base
+from sdofweb.app.charts._base import COLOURS, FONT_SIZE
 from sdofweb.excitation import Forcing, HarmonicResponse, RandomResponseSpectra
 from sdofweb.friction import DecayComparison, FrictionResponse
 from sdofweb.hysteretic import DampingLoop

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from sdofweb.app.charts.base import FONT_SIZE
+from sdofweb.app.charts._base import FONT_SIZE
 
 __all__ = [
     "SLIDER_MARGIN",

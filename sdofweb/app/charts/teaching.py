@@ -3,7 +3,7 @@ transmissibility, energy and the phase plane (the animated mechanism is in
 :mod:`sdofweb.app.charts.animation`).
 
 Core results in, ``go.Figure`` out; no Streamlit. Colours are Okabe–Ito (from
-:data:`sdofweb.app.charts.base.COLOURS`), every axis title carries its unit and every hover its
+:data:`sdofweb.app.charts._base.COLOURS`), every axis title carries its unit and every hover its
 units. Figures are built from plain dicts without Plotly's per-property validation (the tests
 rebuild them with validation on)."""
 
@@ -15,9 +15,10 @@ from collections.abc import Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base, sweep
+from sdofweb.app.charts import _base as base
+from sdofweb.app.charts import sweep
+from sdofweb.app.charts._base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.app.charts._time import forced_part_names
-from sdofweb.app.charts.base import COLOURS, DASHES, FAMILY_COLOURS, FONT_SIZE
 from sdofweb.energy import EnergyBalance
 from sdofweb.oscillator import Oscillator
 from sdofweb.phenomena import DecrementReading, RegimeCurve, RootLocus

@@ -6,7 +6,7 @@ The rule, decided where each value is asked for (``across_sessions``):
   configuration, a page's own numbers and choices). A class mostly opens the teacher's link, so
   many sessions ask for the same charts. They are kept in :data:`SHARED`, one bounded store for
   the process (:class:`sdofweb.app._store.SharedStore`), a value from its second request on (a
-  figure, a :class:`~sdofweb.app.charts.base.PlainFigure`, holds its JSON form already).
+  figure, a :class:`~sdofweb.app.charts._base.PlainFigure`, holds its JSON form already).
 - **per session**: values computed from what a visitor uploads or pastes, which no other session
   may see. They are kept in the visitor's ``st.session_state``, the last
   :data:`SESSION_ENTRIES` of each name, and end with the session. Nothing is written to disk.
@@ -24,7 +24,7 @@ from typing import Any, TypeVar
 import streamlit as st
 
 from sdofweb.app._store import SharedStore, array_bytes
-from sdofweb.app.charts.base import PlainFigure
+from sdofweb.app.charts import PlainFigure
 
 __all__ = ["SESSION_ENTRIES", "SHARED", "held_bytes", "memo"]
 
@@ -42,7 +42,7 @@ def held_bytes(value: Any) -> int:
     Returns
     -------
     int
-        A figure's :attr:`~sdofweb.app.charts.base.PlainFigure.nbytes` (its arrays' base64 text),
+        A figure's :attr:`~sdofweb.app.charts._base.PlainFigure.nbytes` (its arrays' base64 text),
         else the bytes of the value's numpy arrays (:func:`sdofweb.app._store.array_bytes`).
     """
     return value.nbytes if isinstance(value, PlainFigure) else array_bytes(value)

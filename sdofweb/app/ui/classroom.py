@@ -35,7 +35,7 @@ from pathlib import Path
 import streamlit as st
 
 from sdofweb.app import classroom, sharing
-from sdofweb.app.charts import room
+from sdofweb.app.charts import CATEGORY_LABELS, answers_figure, spread_figure
 from sdofweb.app.classroom import ClassError, ClassStore, Question, RateLimited
 from sdofweb.app.content import answer_sheet, exercises
 from sdofweb.app.content.feedback import assess
@@ -566,16 +566,16 @@ def _dashboard(code: str, token: str, link: sharing.SharedLink) -> None:
         return
     figures = st.columns(2)
     with figures[0]:
-        chart(room.answers_figure(summary.latest), key="class_answers", caption=_caption(summary))
+        chart(answers_figure(summary.latest), key="class_answers", caption=_caption(summary))
     with figures[1]:
         options = _options(question)
         if options:
             choices = {option: summary.choices.get(option, 0) for option in options}
             key = question.key if question.revealed else ""
-            figure = room.spread_figure(choices=choices, key=key)
+            figure = spread_figure(choices=choices, key=key)
             spread = ", ".join(f"{n} chose {option}" for option, n in choices.items())
         else:
-            figure = room.spread_figure(summary.ratios)
+            figure = spread_figure(summary.ratios)
             spread = _spread_caption(summary.ratios)
         chart(figure, key="class_spread", caption=spread)
     if summary.mistakes:
@@ -587,7 +587,7 @@ def _dashboard(code: str, token: str, link: sharing.SharedLink) -> None:
         st.dataframe(
             {
                 "student": [name for name, _ in summary.names],
-                "latest try": [room.CATEGORY_LABELS[kind] for _, kind in summary.names],
+                "latest try": [CATEGORY_LABELS[kind] for _, kind in summary.names],
             },
             hide_index=True,
         )
@@ -602,9 +602,7 @@ def _options(question: Question) -> tuple[str, ...]:
 
 
 def _caption(summary: classroom.Summary) -> str:
-    parts = [
-        f"{summary.latest[name]} {room.CATEGORY_LABELS[name]}" for name in room.CATEGORY_LABELS
-    ]
+    parts = [f"{summary.latest[name]} {CATEGORY_LABELS[name]}" for name in CATEGORY_LABELS]
     return f"Latest try of the {summary.answered} students who answered: " + ", ".join(parts) + "."
 
 

@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base
+from sdofweb.app.charts import _base as base
 
 __all__ = [
     "CATEGORY_COLOURS",
