@@ -13,7 +13,8 @@ import pandas as pd
 import pytest
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import charts, exports, parameters
+from sdofweb.app import _exports as exports
+from sdofweb.app import charts, parameters
 from sdofweb.app.charts import _base as base
 from sdofweb.app.parameters import Config
 

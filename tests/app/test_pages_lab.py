@@ -559,7 +559,7 @@ def test_the_apps_own_csv_is_identified_with_the_mass_its_header_states():
     """The Time page's CSV of the default system m = 2 kg, k = 8 N/m, c = 1 N·s/m, pasted: the
     fit gives ωₙ = √(k/m) = 2 rad/s and ζ = 0.125, and with the header's m = 2 kg, k = m ωₙ² =
     8 N/m and c = 2ζ√(km) = 1 N·s/m (with 1 kg both came out halved)."""
-    from sdofweb.app import exports
+    from sdofweb.app import _exports as exports
     from sdofweb.app.parameters import Config
 
     config = Config()
@@ -579,7 +579,7 @@ def test_the_apps_own_csv_is_identified_with_the_mass_its_header_states():
 
 
 def test_header_values_read_only_the_blocks_own_lines():
-    from sdofweb.app import exports
+    from sdofweb.app import _exports as exports
 
     block = (
         "# m = 2.5 kg\n# k = 1e3 N/m\n# c = nan N s/m\n# x0 = 1 kg\n# P0 = 3 N\nt,x\n# m = 9 kg\n"

@@ -14,7 +14,7 @@ import pytest
 import zxingcpp
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import sharing
+from sdofweb.app import _sharing as sharing
 from sdofweb.app.content.exercises import make_exercise
 from sdofweb.app.ui import shell
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import streamlit as st
 
-from sdofweb.app import exports
+from sdofweb.app import _exports as exports
 from sdofweb.app.ui import _keys as keys
 from sdofweb.app.ui import share
 from sdofweb.app.ui._sidebar import current_config

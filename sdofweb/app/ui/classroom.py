@@ -34,7 +34,8 @@ from pathlib import Path
 
 import streamlit as st
 
-from sdofweb.app import classroom, sharing
+from sdofweb.app import _sharing as sharing
+from sdofweb.app import classroom
 from sdofweb.app.charts import CATEGORY_LABELS, answers_figure, spread_figure
 from sdofweb.app.classroom import ClassError, ClassStore, Question, RateLimited
 from sdofweb.app.content import answer_sheet, exercises

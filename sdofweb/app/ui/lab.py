@@ -18,7 +18,7 @@ from typing import TypeVar
 import streamlit as st
 
 from sdofweb import beams, elements, examples, identification, lab
-from sdofweb.app import exports
+from sdofweb.app import _exports as exports
 from sdofweb.app.ui._sidebar import send_to_sidebar
 from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
@@ -472,7 +472,7 @@ def system_from_mass(fit: DecayFit, source: Source) -> Oscillator:
         The identified free decay: ζ, ωn in rad/s and fn in Hz (f₁ when none is typed).
     source : Source
         The record; an example's true m in kg is the known mass's default, else the m of the
-        header block of a CSV the app saved (:func:`sdofweb.app.exports.header_values`), else
+        header block of a CSV the app saved (:func:`sdofweb.app._exports.header_values`), else
         1 kg; reset when another record is chosen.
 
     Returns

@@ -12,7 +12,7 @@ from collections.abc import Mapping
 import streamlit as st
 from streamlit import config
 
-from sdofweb.app import sharing
+from sdofweb.app import _sharing as sharing
 
 __all__ = [
     "QR_WIDTH_PX",
