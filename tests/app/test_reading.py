@@ -12,7 +12,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from sdofweb.app.content.reading import read_answer
+from sdofweb.app.content._reading import read_answer
 
 mp.mp.dps = 30
 UNITS = ("rad/s", "s", "m", "mm", "N/m", "N·s/m", "°", "")

@@ -29,9 +29,9 @@ from sdofweb.app.classroom._schema import (
     questions,
     students,
 )
+from sdofweb.app.content import read_answer
 from sdofweb.app.content.exercises import Exercise
 from sdofweb.app.content.feedback import Line, assess
-from sdofweb.app.content.reading import read_answer
 
 __all__ = [
     "BURST",

@@ -12,9 +12,8 @@ import sqlalchemy as sa
 from sdofweb.app.classroom._base import _Connected
 from sdofweb.app.classroom._records import ClassError, Follow, Question, _question, clean_text
 from sdofweb.app.classroom._schema import PROMPT_LENGTH, _json, follows, questions
-from sdofweb.app.content import answer_sheet
+from sdofweb.app.content import answer_sheet, read_answer
 from sdofweb.app.content.exercises import make_exercise
-from sdofweb.app.content.reading import read_answer
 
 __all__ = [
     "MAX_CHOICES",

@@ -27,8 +27,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from sdofweb.app.content._answers import judge
+from sdofweb.app.content._reading import read_answer
 from sdofweb.app.content.exercises import Exercise
-from sdofweb.app.content.reading import read_answer
 
 __all__ = ["TRIES_BEFORE_SOLUTION", "Line", "Progress", "assess"]
 
