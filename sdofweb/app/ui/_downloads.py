@@ -6,7 +6,7 @@ import streamlit as st
 
 from sdofweb.app import _exports as exports
 from sdofweb.app.ui import _keys as keys
-from sdofweb.app.ui import share
+from sdofweb.app.ui import _share as share
 from sdofweb.app.ui._sidebar import current_config
 from sdofweb.response import Response
 

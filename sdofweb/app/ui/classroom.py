@@ -41,7 +41,8 @@ from sdofweb.app.classroom import ClassError, ClassStore, Question, RateLimited
 from sdofweb.app.content import answer_sheet, exercises
 from sdofweb.app.content.feedback import assess
 from sdofweb.app.parameters import QUANTITIES, Config
-from sdofweb.app.ui import chart, share
+from sdofweb.app.ui import _share as share
+from sdofweb.app.ui import chart
 from sdofweb.app.ui import exercise as exercise_ui
 
 __all__ = [

@@ -23,7 +23,8 @@ from pathlib import Path
 
 import streamlit as st
 
-from sdofweb.app.ui import _chrome, _process, _sidebar, classroom, share
+from sdofweb.app.ui import _chrome, _process, _sidebar, classroom
+from sdofweb.app.ui import _share as share
 
 __all__ = [
     "DEFAULT_PAGE",
