@@ -15,6 +15,7 @@ import pytest
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import classroom
+from sdofweb.app.classroom import _sessions
 from sdofweb.app.content.exercises import make_exercise
 
 APP = Path(__file__).resolve().parents[2] / "app.py"
@@ -67,7 +68,7 @@ def test_a_wrong_key_starts_nothing():
 
 def test_a_student_joins_answers_and_finds_the_try_after_a_reload():
     teacher, code = _teacher()
-    assert re.fullmatch(f"[{classroom.CODE_ALPHABET}]{{6}}", code)
+    assert re.fullmatch(f"[{_sessions.CODE_ALPHABET}]{{6}}", code)
     _button(teacher, "Ask the room").click().run()  # natural frequency, seed 1
     config = make_exercise("natural_frequency", 1).config
     omega = math.sqrt(config.k / config.m)  # by hand from the exercise's m and k

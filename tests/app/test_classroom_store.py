@@ -21,7 +21,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sdofweb.app import classroom
-from sdofweb.app.classroom import ClassError, ClassStore, NotTeacher, RateLimited
+from sdofweb.app.classroom import (
+    ClassError,
+    ClassStore,
+    NotTeacher,
+    RateLimited,
+    _answers,
+    _records,
+    _schema,
+    _sessions,
+)
 from sdofweb.app.content.exercises import make_exercise
 
 KEY = "a teacher key"
@@ -62,7 +71,7 @@ def _boxes(seed: int, omega: float) -> list[str]:
 
 def test_a_class_code_is_short_and_opens_no_dashboard(store):
     started = store.start_session(KEY)
-    assert re.fullmatch(f"[{classroom.CODE_ALPHABET}]{{6}}", started.code)
+    assert re.fullmatch(f"[{_sessions.CODE_ALPHABET}]{{6}}", started.code)
     assert started.token == classroom.teacher_token(KEY, started.code)
     assert store.is_teacher(started.code, started.token)
     for guess in (started.code, "", classroom.teacher_token("another key", started.code)):
@@ -78,7 +87,7 @@ def test_a_class_code_is_short_and_opens_no_dashboard(store):
 def test_only_the_token_hash_is_stored(store):
     started = store.start_session(KEY)
     with store.engine.connect() as connection:
-        row = connection.execute(sa.select(classroom.class_sessions)).one()
+        row = connection.execute(sa.select(_schema.class_sessions)).one()
     assert started.token not in tuple(str(value) for value in row)
     assert KEY not in tuple(str(value) for value in row)
 
@@ -250,14 +259,14 @@ def test_a_flooding_student_is_slowed(store, clock):
     started = store.start_session(KEY)
     question = store.push_exercise(started.code, started.token, "regime", 3)
     student = store.join(started.code)
-    for _ in range(classroom.BURST):
+    for _ in range(_answers.BURST):
         store.answer(student.id, question, ["overdamped"])
     with pytest.raises(RateLimited) as refused:
         store.answer(student.id, question, ["overdamped"])
-    assert refused.value.retry_after_s == pytest.approx(1.0 / classroom.TRIES_PER_S, abs=1e-9)
-    clock.now += 1.0 / classroom.TRIES_PER_S
+    assert refused.value.retry_after_s == pytest.approx(1.0 / _answers.TRIES_PER_S, abs=1e-9)
+    clock.now += 1.0 / _answers.TRIES_PER_S
     store.answer(student.id, question, ["overdamped"])
-    assert store.summary(started.code, started.token).tries == classroom.BURST + 1
+    assert store.summary(started.code, started.token).tries == _answers.BURST + 1
     other = store.join(started.code)  # another student is not slowed
     store.answer(other.id, question, ["overdamped"])
 
@@ -266,7 +275,7 @@ def test_tries_per_question_are_bounded(store, clock):
     started = store.start_session(KEY)
     question = store.push_exercise(started.code, started.token, "regime", 3)
     student = store.join(started.code)
-    for _ in range(classroom.MAX_TRIES):
+    for _ in range(_answers.MAX_TRIES):
         clock.now += 10.0
         store.answer(student.id, question, ["overdamped"])
     clock.now += 10.0
@@ -288,7 +297,7 @@ def test_sessions_expire_and_the_teacher_deletes_them(store, clock):
     with store.engine.connect() as connection:
         count = {
             table.name: connection.execute(sa.select(sa.func.count()).select_from(table)).scalar()
-            for table in (classroom.class_sessions, classroom.students, classroom.answers)
+            for table in (_schema.class_sessions, _schema.students, _schema.answers)
         }
     assert count == {"class_sessions": 1, "students": 0, "answers": 0}
     store.join(kept.code)
@@ -296,7 +305,7 @@ def test_sessions_expire_and_the_teacher_deletes_them(store, clock):
     with pytest.raises(ClassError):
         store.join(kept.code)
     with store.engine.connect() as connection:
-        assert connection.execute(sa.select(sa.func.count(classroom.students.c.id))).scalar() == 0
+        assert connection.execute(sa.select(sa.func.count(_schema.students.c.id))).scalar() == 0
 
 
 def test_the_csv_holds_every_try_and_no_formula(store):
@@ -323,7 +332,7 @@ def test_the_csv_holds_every_try_and_no_formula(store):
         ["1", "regime", "3", "1", "'=HYPERLINK(1)", "1"],
         ["1", "regime", "3", "1", "'=HYPERLINK(1)", "2"],
     ]
-    assert {row[7] for row in rows[1:]} <= set(classroom.CATEGORIES)
+    assert {row[7] for row in rows[1:]} <= set(_records.CATEGORIES)
 
 
 def test_follow_me_counts_the_presses(store):
@@ -332,7 +341,7 @@ def test_follow_me_counts_the_presses(store):
     assert store.follow(started.code, started.token, "time_response", {"m": "2", "k": "8"}) == 1
     assert store.follow(started.code, started.token, "energy_phase", {"m": "3"}) == 2
     follow = store.following(started.code)
-    assert follow == classroom.Follow(2, "energy_phase", {"m": "3"})
+    assert follow == _records.Follow(2, "energy_phase", {"m": "3"})
     with pytest.raises(NotTeacher):
         store.follow(started.code, started.code, "guide", {})
 
@@ -351,9 +360,9 @@ def test_the_store_outlives_its_process(database_url, clock):
     assert second.tries(student.id, question) == [("overdamped",)]
     assert second.summary(started.code, started.token).answered == 1
     with second.engine.connect() as connection:
-        assert connection.execute(
-            sa.select(classroom.schema_version.c.version)
-        ).scalars().all() == [len(classroom.MIGRATIONS)]
+        assert connection.execute(sa.select(_schema.schema_version.c.version)).scalars().all() == [
+            len(_schema.MIGRATIONS)
+        ]
 
 
 def test_writers_in_parallel_lose_nothing(database_url):
@@ -406,13 +415,13 @@ def _check_against_model(store: ClassStore, clock: Clock, actions) -> None:
     question = store.push_exercise(started.code, started.token, "regime", 3)
     assert make_exercise("regime", 3).answers[0].value == "underdamped"
     room = [store.join(started.code) for _ in range(5)]
-    bucket = {s.id: (float(classroom.BURST), clock.now) for s in room}
+    bucket = {s.id: (float(_answers.BURST), clock.now) for s in room}
     stored: dict[str, list[str]] = {s.id: [] for s in room}
     for index, sent, wait in actions:
         clock.now += wait
         student = room[index]
         allowance, checked = bucket[student.id]
-        filled = min(float(classroom.BURST), allowance + (clock.now - checked) * 0.5)
+        filled = min(float(_answers.BURST), allowance + (clock.now - checked) * 0.5)
         if filled >= 1.0:
             assert store.answer(student.id, question, [_TYPED[sent]]).category == sent
             bucket[student.id] = (filled - 1.0, clock.now)
@@ -424,7 +433,7 @@ def _check_against_model(store: ClassStore, clock: Clock, actions) -> None:
     latest = [tries[-1] for tries in stored.values() if tries]
     assert summary.tries == sum(len(tries) for tries in stored.values())
     assert summary.answered == len(latest)
-    assert summary.latest == {name: latest.count(name) for name in classroom.CATEGORIES}
+    assert summary.latest == {name: latest.count(name) for name in _records.CATEGORIES}
     for student in room:
         assert [t[0] for t in store.tries(student.id, question)] == [
             _TYPED[sent] or "" for sent in stored[student.id]
@@ -434,7 +443,7 @@ def _check_against_model(store: ClassStore, clock: Clock, actions) -> None:
 @settings(max_examples=30)
 @given(actions=_ACTIONS)
 def test_property_sqlite_counts_equal_a_model(actions):
-    assert classroom.TRIES_PER_S == 0.5  # the model's rate
+    assert _answers.TRIES_PER_S == 0.5  # the model's rate
     clock = Clock()
     store = ClassStore("sqlite://", clock=clock)
     _check_against_model(store, clock, actions)
@@ -462,5 +471,5 @@ def test_a_key_finds_the_classes_it_started_and_no_other(store, clock):
     first, other, second = (store.start_session(k) for k in (KEY, "another key", KEY))
     assert store.sessions_of(KEY) == [second.code, first.code]  # newest first
     assert store.sessions_of("another key") == [other.code]
-    clock.now += classroom.SESSION_HOURS * 3600.0 + 1.0
+    clock.now += _sessions.SESSION_HOURS * 3600.0 + 1.0
     assert store.sessions_of(KEY) == []  # expired

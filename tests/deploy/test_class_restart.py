@@ -24,7 +24,7 @@ import pytest
 import sqlalchemy as sa
 
 from sdofweb.app import classroom
-from sdofweb.app.classroom import ClassStore
+from sdofweb.app.classroom import ClassStore, _schema
 from sdofweb.app.content.exercises import make_exercise
 
 REPO = Path(__file__).resolve().parents[2]
@@ -177,9 +177,9 @@ def test_killing_an_app_process_loses_no_try(class_deployment):
     assert upstreams.count(victim) >= 1  # at least the first student lost their process
     with store.engine.connect() as connection:
         rows = connection.execute(
-            sa.select(classroom.answers.c.student_id, classroom.answers.c.typed)
-            .where(classroom.answers.c.question_id == question)
-            .order_by(classroom.answers.c.id)
+            sa.select(_schema.answers.c.student_id, _schema.answers.c.typed)
+            .where(_schema.answers.c.question_id == question)
+            .order_by(_schema.answers.c.id)
         ).all()
     assert len(rows) == 2 * STUDENTS
     assert len({student for student, _ in rows}) == STUDENTS

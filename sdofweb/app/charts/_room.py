@@ -23,7 +23,7 @@ __all__ = [
 
 #: Height in px of each dashboard figure: two side by side under the counts fit a 1280×720 screen.
 ROOM_HEIGHT = 250
-#: The dashboard's words for the store's categories (:data:`sdofweb.app.classroom.CATEGORIES`).
+#: The dashboard's words for the store's categories (``CATEGORIES`` of the class store's records).
 CATEGORY_LABELS = {
     "right": "right",
     "mistake": "a usual mistake",

@@ -123,7 +123,7 @@ def store() -> ClassStore:
     Returns
     -------
     ClassStore
-        The store on the server's database (:func:`sdofweb.app.classroom.configured_url`).
+        The store on the server's database (:func:`~sdofweb.app.classroom._schema.configured_url`).
     """
     return _open(_database_url())
 
