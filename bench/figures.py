@@ -32,7 +32,8 @@ import plotly.graph_objects as go
 import plotly.io
 
 from sdofweb import energy, phenomena
-from sdofweb.app import charts, mechanism, parameters
+from sdofweb.app import _mechanism as mechanism
+from sdofweb.app import charts, parameters
 from sdofweb.app.charts import _base as base
 from sdofweb.app.charts import animation as charts_animation
 from sdofweb.app.charts import sweep, teaching

@@ -3,7 +3,7 @@ and measured: drag the mass, time it, compare two, hang it on another world, fin
 
 import streamlit as st
 
-from sdofweb.app import inquiry, mechanism, parameters, ui
+from sdofweb.app import animate, inquiry, parameters, ui
 from sdofweb.app.charts import animation as charts_animation
 from sdofweb.app.content import captions
 from sdofweb.app.ui import apparatus, shell
@@ -59,9 +59,7 @@ if mystery is not None:
     )
 columns = st.columns(len(systems)) if compare else [st.container()]
 for index, (osc, column) in enumerate(zip(systems, columns, strict=True)):
-    animation = mechanism.animate(
-        osc, x0=config.x0, v0=config.v0, P0=P0, omega=omega, duration=duration, g=g
-    )
+    animation = animate(osc, x0=config.x0, v0=config.v0, P0=P0, omega=omega, duration=duration, g=g)
     key = "animation_chart" if index == 0 else f"animation_chart_{index + 1}"
     with column:
         if compare:

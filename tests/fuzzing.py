@@ -580,7 +580,7 @@ IN_RANGE_BY_NAME: dict[str, st.SearchStrategy] = {
     "text": st.floats(-1e6, 1e6).map(repr),
     "name": st.sampled_from(importlib.import_module("sdofweb.examples").example_names()),
     "data": csv_tables,
-    "layout": st.builds(_lazy("app.mechanism", "Layout"), amplitude=moderate),
+    "layout": st.builds(_lazy("app._mechanism", "Layout"), amplitude=moderate),
     "beam": moderate_beams,
     "forcing": st.builds(
         _lazy("excitation", "step_force"), t=moderate_times, amplitude=moderate, start=moderate

@@ -8,8 +8,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from sdofweb.app import _mechanism as mech
 from sdofweb.app import inquiry
-from sdofweb.app import mechanism as mech
 from sdofweb.app.charts import animation as charts_animation
 from sdofweb.app.parameters import QUANTITIES
 from sdofweb.oscillator import Oscillator

@@ -17,7 +17,7 @@ import pytest
 from streamlit.testing.v1 import AppTest
 
 from sdofweb import phenomena
-from sdofweb.app import mechanism
+from sdofweb.app import _mechanism as mechanism
 from sdofweb.app.content import captions
 from sdofweb.app.parameters import Config
 from sdofweb.app.ui import shell

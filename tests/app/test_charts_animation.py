@@ -12,7 +12,7 @@ from numpy.testing import assert_allclose
 from plotly_spec import decode
 
 import sdofweb as sw
-from sdofweb.app import mechanism as mech
+from sdofweb.app import _mechanism as mech
 from sdofweb.app.charts import animation as ca
 from sdofweb.app.parameters import PRESETS
 

@@ -10,7 +10,7 @@ from numpy.testing import assert_allclose
 
 import sdofweb as sw
 from sdofweb import energy
-from sdofweb.app import mechanism as mech
+from sdofweb.app import _mechanism as mech
 from sdofweb.app.parameters import PRESETS
 
 X = np.array([-0.37, -0.1, 0.0, 0.2, 0.37])

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.mechanism import round_scale
+from sdofweb.app._mechanism import round_scale
 
 __all__ = [
     "COLOURS",

@@ -1,7 +1,7 @@
 """The animated mass-spring-damper: the drawn mechanism, energy bars and x(t), played in a browser.
 
 Plotly's own animation runs it with no server round trip. Each keyframe (an exact sample of the
-motion, :mod:`sdofweb.app.mechanism`) changes only the moving traces, each by one or two numbers:
+motion, :mod:`sdofweb.app._mechanism`) changes only the moving traces, each by one or two numbers:
 the spring's vertex spacing, the base of the bar that draws the mass and the dashpot cylinder riding
 on it, the arrows' ends, the four energy bars, the clock and the playhead on x(t). Plotly blends
 linearly from one keyframe to the next over the wall time between them (``transition`` with linear
@@ -17,7 +17,7 @@ import math
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app import mechanism as mech
+from sdofweb.app import _mechanism as mech
 from sdofweb.app.charts import _base as base
 from sdofweb.app.charts._base import COLOURS, FONT_SIZE
 
@@ -317,7 +317,7 @@ def handles(animation: mech.Animation, forced: bool) -> dict:
     Parameters
     ----------
     animation : Animation
-        From :func:`sdofweb.app.mechanism.animate`.
+        From :func:`sdofweb.app.animate`.
     forced : bool
         Whether a force arrow is drawn (the fourth moving trace).
 
@@ -376,7 +376,7 @@ def animation_figure(
     Parameters
     ----------
     animation : Animation
-        From :func:`sdofweb.app.mechanism.animate`.
+        From :func:`sdofweb.app.animate`.
     height : int
         Figure height in px.
     narrow : bool

@@ -13,7 +13,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from sdofweb import elements, energy, frequency, phenomena, transmissibility
-from sdofweb.app import mechanism, regimes
+from sdofweb.app import _mechanism as mechanism
+from sdofweb.app import regimes
 from sdofweb.app.parameters import Config, format_number
 from sdofweb.frequency import amplification_peak
 from sdofweb.oscillator import Oscillator
@@ -437,7 +438,7 @@ def animation(animation: mechanism.Animation, omega_n: float | None) -> str:
     Parameters
     ----------
     animation : Animation
-        From :func:`sdofweb.app.mechanism.animate`.
+        From :func:`sdofweb.app.animate`.
     omega_n : float or None
         Natural frequency in rad/s; None leaves it out (a mystery system's, which the class is
         to measure).
@@ -465,7 +466,7 @@ def animation_notes(animation: mechanism.Animation, duration: float) -> str:
     Parameters
     ----------
     animation : Animation
-        From :func:`sdofweb.app.mechanism.animate`.
+        From :func:`sdofweb.app.animate`.
     duration : float
         The duration asked for in the sidebar, in s.
 
