@@ -126,7 +126,7 @@ def _image_options(at: AppTest) -> list[dict]:
                 "forced-vibration_base_m=1_k=1_c=0_x0=0_v0=0_P0=0.1_omega=0.9",
             ],
         ),
-        ({}, "pages/identify.py", ["identify_decay"]),
+        ({}, "pages/identify.py", ["identify_decay", "identify_damping"]),
     ],
 )
 def test_every_charts_png_is_named_after_its_page_and_system(query, page, names):
