@@ -13,7 +13,7 @@ from scipy.integrate import solve_ivp
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app.parameters import PRESETS
-from sdofweb.app.ui import notice_markdown
+from sdofweb.app.ui._chrome import notice_markdown
 
 ROOT = Path(__file__).resolve().parents[2]
 ENTRY = str(ROOT / "app.py")
