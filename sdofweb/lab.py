@@ -29,7 +29,7 @@ import os
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal
+from scipy import optimize, signal
 
 from sdofweb import identification, measurement, readers
 from sdofweb.elements import STANDARD_GRAVITY
@@ -849,6 +849,197 @@ def _without_noise_check(result: Identification) -> Identification:
     return dataclasses.replace(result, warnings=kept)
 
 
+#: Mains frequencies in Hz: a hum is a steady line at one of them or a harmonic (or its alias).
+MAINS_FREQUENCIES = (50.0, 60.0)
+#: Harmonics of the mains looked for (a rectifier's hum holds the second and third).
+_MAINS_HARMONICS = 3
+#: Mains frequency wanders by up to this much in Hz; the hum's line is looked for within it.
+_MAINS_WANDER = 0.5
+#: A hum line is removed when its amplitude is this many standard errors (of a tone fitted to
+#: the record's own spread) high.
+_HUM_SIGNIFICANCE = 6.0
+#: Drift is taken out by a high-pass filter at the strongest line over this factor.
+_DRIFT_CUTOFF = 3.0
+#: A drift (what the high-pass takes out) whose range is above this share of the decay's
+#: amplitude is removed.
+_DRIFT_SHARE = 0.02
+#: Noisy records with more samples a cycle than twice this are averaged down to about this many.
+_AVERAGED_SAMPLES_PER_CYCLE = 20
+
+
+def _mains_hum(t: np.ndarray, y: np.ndarray, frequency: float) -> tuple[np.ndarray, list[float]]:
+    """The record without its mains hum, and the hum lines removed (in Hz, as sampled).
+
+    Each mains frequency and harmonic (:data:`MAINS_FREQUENCIES`), folded into the sampled band
+    (50 Hz sampled at 100 Hz is a line at the Nyquist frequency), away from the decay's band, is
+    found within :data:`_MAINS_WANDER` Hz on a zero-padded spectrum, refined, and subtracted as
+    a steady tone fitted by least squares when it stands out. Subtracting a fitted tone leaves
+    white noise white (a filter would colour it, and the fit's standard errors assume white).
+    """
+    rate = (t.size - 1) / (t[-1] - t[0])
+    duration = float(t[-1] - t[0])
+    tau = t - t[0]
+    removed: list[float] = []
+    low, high = _band(frequency, rate)
+    cleaned = y - np.mean(y)
+    for base in MAINS_FREQUENCIES:
+        for harmonic in range(1, _MAINS_HARMONICS + 1):
+            line = harmonic * base
+            line = abs(line - rate * round(line / rate))  # the alias sampled
+            near_decay = low / _BAND < line < high * _BAND and abs(line - frequency) > 1.0
+            if not (3.0 / duration < line <= 0.5 * rate) or near_decay:
+                continue
+            if any(abs(line - found) < _MAINS_WANDER for found in removed):
+                continue
+            found = _tone_frequency(tau, cleaned, line, rate)
+            design = np.column_stack([np.cos(_TWO_PI * found * tau), np.sin(_TWO_PI * found * tau)])
+            coefficients = np.linalg.lstsq(design, cleaned, rcond=None)[0]
+            amplitude = math.hypot(*coefficients)
+            error = float(np.std(cleaned)) * math.sqrt(2.0 / t.size)
+            if amplitude > _HUM_SIGNIFICANCE * error and _steady(design, cleaned):
+                cleaned = cleaned - design @ coefficients
+                removed.append(found)
+    return cleaned + np.mean(y), removed
+
+
+def _steady(design: np.ndarray, y: np.ndarray) -> bool:
+    """Whether the tone of ``design`` has about the same amplitude (within a third) in each half
+    of the record: a hum does, a decay (even at 50 Hz) does not."""
+    half = y.size // 2
+    first = math.hypot(*np.linalg.lstsq(design[:half], y[:half], rcond=None)[0])
+    second = math.hypot(*np.linalg.lstsq(design[half:], y[half:], rcond=None)[0])
+    return abs(first - second) < max(first, second) / 3.0
+
+
+def _tone_frequency(tau: np.ndarray, y: np.ndarray, near: float, rate: float) -> float:
+    """The strongest line within :data:`_MAINS_WANDER` Hz of ``near``, in Hz: the peak of an
+    8-times zero-padded spectrum, refined by the bounded maximum of the periodogram."""
+    size = 2 ** math.ceil(math.log2(tau.size)) * 8
+    spectrum = np.abs(np.fft.rfft(y, size))
+    frequencies = np.fft.rfftfreq(size, 1.0 / rate)
+    inside = np.flatnonzero(np.abs(frequencies - near) <= _MAINS_WANDER)
+    if not inside.size:
+        return near
+    peak = float(frequencies[inside[np.argmax(spectrum[inside])]])
+    step = float(frequencies[1])
+
+    def power(f: float) -> float:
+        return -abs(np.sum(y * np.exp(-2j * math.pi * f * tau))) ** 2
+
+    nyquist = 0.5 * rate
+    found = optimize.minimize_scalar(
+        power,
+        bounds=(max(peak - step, 0.0), min(peak + step, nyquist)),
+        method="bounded",
+        options={"xatol": 1e-4 * step},
+    )
+    return float(found.x)
+
+
+def _cleaned_fit(
+    record: Record,
+    segment: Segment,
+    start: float,
+    end: float,
+    t_start: float | None,
+    t_end: float | None,
+    detrend: str,
+    n_cycles: int | None,
+) -> tuple[Identification, list[str]] | None:
+    """The fit of the record with its mains hum, slow drift and white noise taken out, and what
+    was done (one sentence); None when there is nothing to take out or the fit is still refused
+    or still leaves structure.
+
+    Unlike a band-pass, none of these makes noise look like a free decay or colours it, so the
+    fit's checks (a decay standing out of its residual, a residual that is only noise) and its
+    standard errors still hold: the hum is subtracted as fitted steady tones
+    (:func:`_mains_hum`); the white noise is averaged down in blocks of q samples (means of
+    independent samples stay independent, with q times less variance), keeping
+    :data:`_AVERAGED_SAMPLES_PER_CYCLE` samples a cycle; a drift is taken out by a zero-phase
+    high-pass at the strongest line over :data:`_DRIFT_CUTOFF`, whose transients (its first
+    cycles after the release and at the ends) are left out of the window.
+    """
+    frequency = segment.frequency
+    t, y = record.t, record.y
+    scale = _unit_scale(y)
+    y = y / scale
+    notes = []
+    y, hum = _mains_hum(t, y, frequency)
+    if hum:
+        lines = ", ".join(f"{line:.4g}" for line in hum)
+        notes.append(f"mains hum subtracted (steady tones at {lines} Hz fitted by least squares)")
+        # The hum can be the strongest line: the window is proposed again without it.
+        segment = free_decay_segment(t, y)
+        frequency = segment.frequency
+        start = segment.t_start if t_start is None else start
+        end = segment.t_end if t_end is None else end
+    rate = (t.size - 1) / (t[-1] - t[0])
+    per_cycle = rate / frequency
+    block = math.floor(per_cycle / _AVERAGED_SAMPLES_PER_CYCLE)
+    if block >= 2 and t.size // block >= 4 * identification.MIN_WINDOW_SAMPLES:
+        count = t.size // block
+        t = t[: count * block].reshape(count, block).mean(axis=1)
+        y = y[: count * block].reshape(count, block).mean(axis=1)
+        notes.append(
+            f"the noise averaged down: means of {block} samples each ({rate:.4g} Hz to "
+            f"{rate / block:.4g} Hz, {per_cycle / block:.0f} a cycle), which keeps white noise "
+            f"white with {math.sqrt(block):.2g} times less spread"
+        )
+        rate = rate / block
+    nyquist = 0.5 * rate
+    cutoff = frequency / _DRIFT_CUTOFF
+    window = dict(t_start=start, t_end=end)
+    if cutoff < nyquist:
+        sos = signal.butter(2, cutoff / nyquist, btype="highpass", output="sos")
+        padding = min(3 * (2 * sos.shape[0] + 1) * 3, y.size - 1)
+        passed = signal.sosfiltfilt(sos, y - np.mean(y), padlen=padding)
+        drift = (y - np.mean(y)) - passed
+        settled = _settled(record, frequency, start, end, t_start, t_end)
+        inside = (t >= settled["t_start"]) & (t <= settled["t_end"])
+        amplitude = float(np.max(np.abs(passed[inside]))) if inside.any() else 0.0
+        # Low-passed white noise wanders too, by about its rms times √(2 cutoff / rate).
+        noise = _spread(np.diff(y, 2)) / math.sqrt(6.0) * math.sqrt(2.0 * cutoff / rate)
+        wander = float(np.ptp(drift[inside])) if inside.any() else 0.0
+        if wander > max(_DRIFT_SHARE * amplitude, 8.0 * noise):
+            y = passed
+            window = settled
+            notes.append(
+                f"a slow drift of {np.ptp(drift[inside]) * scale:.3g} {record.unit} taken out by "
+                f"a high-pass at {cutoff:.3g} Hz (zero phase), its transients "
+                f"({_SETTLING_CYCLES} cycles after the release and at the ends) left out of the "
+                "window"
+            )
+    if not notes:
+        return None
+    try:
+        result = identification.identify_free_decay(
+            t, y * scale, detrend=detrend, n_cycles=n_cycles, **window
+        )
+    except ValueError:
+        return None
+    if any(remark.startswith("The fit leaves a residual") for remark in result.warnings):
+        return None
+    sentence = "; ".join(notes)
+    return result, [f"Before the fit, {sentence}: the decay is plain, but not in the raw record."]
+
+
+def _noise_refusal(refusal: ValueError, record: Record, segment: Segment) -> ValueError:
+    """The refusal, with what to do when white noise hides the decay."""
+    message = str(refusal)
+    if not message.startswith("no free decay stands out"):
+        return refusal
+    inside = (record.t >= segment.t_start) & (record.t <= segment.t_end)
+    y = record.y[inside]
+    noise = _spread(np.diff(y, 2)) / math.sqrt(6.0)
+    swing = 0.5 * float(np.ptp(y[: max(int(record.sample_rate / segment.frequency), 2)]))
+    share = f"{100 * noise / swing:.0f} % of the first swing" if swing > 0 else "all of it"
+    return ValueError(
+        f"{message}. The record's noise (rms {noise:.3g} {record.unit}, {share}) hides the decay "
+        f"even with {record.sample_rate / segment.frequency:.0f} samples a cycle averaged: "
+        "record a larger swing, hold the sensor firmer or closer to the motion, or sample faster"
+    )
+
+
 def _regrowth_message(segment: Segment) -> str:
     return (
         f"the amplitude falls and grows again {segment.regrowths} times: energy goes back and "
@@ -925,6 +1116,8 @@ def identify_record(
     if segment.regrowths >= 2 and t_start is None and t_end is None:
         raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}")
     band = asked if mode is not None else None
+    refusal: ValueError | None = None
+    cleaned: tuple[Identification, list[str]] | None = None
     try:
         result = identification.identify_free_decay(
             record.t, values, t_start=start, t_end=end, detrend=detrend, n_cycles=n_cycles
@@ -932,17 +1125,26 @@ def identify_record(
         structured = mode is None and any(
             remark.startswith("The fit leaves a residual") for remark in result.warnings
         )
-    except ValueError as refusal:
-        # Refused as it is, a record is fitted band-passed only when it holds several separate
-        # lines (modes): a filter rings at its band's centre, so filtered noise would come out
-        # as a confident free decay.
+    except ValueError as error:
+        # Refused as it is, a record is first fitted with its hum, drift and noise taken out
+        # (:func:`_cleaned_fit`: nothing that makes noise look like a decay); then band-passed
+        # only when it holds several separate lines (modes): a filter rings at its band's
+        # centre, so filtered noise would come out as a confident free decay.
         if segment.regrowths >= 2:
             raise ValueError(f"this is not one free decay: {_regrowth_message(segment)}") from None
+        refusal = error
+        if mode is None and not segment.regrowths:
+            cleaned = _cleaned_fit(record, segment, start, end, t_start, t_end, detrend, n_cycles)
+        if cleaned is not None:
+            result, notes = cleaned
+            choices += notes
+            structured = False
+    if cleaned is None and refusal is not None:
         lines = spectral_lines(record.t, record.y) if mode is None else ()
         if len(lines) < 2 or segment.regrowths:
             # One line, or an amplitude that grows again around the strongest (energy coming
             # back from another axis or mode): no free decay in a band either.
-            raise
+            raise _noise_refusal(refusal, record, segment)
         band = _band(segment.frequency, rate)
         try:
             result = identification.identify_free_decay(
@@ -969,6 +1171,12 @@ def identify_record(
             "left out of the window."
         )
         structured = False
+    if structured and not segment.regrowths:
+        cleaned = _cleaned_fit(record, segment, start, end, t_start, t_end, detrend, n_cycles)
+        if cleaned is not None:
+            result, notes = cleaned
+            choices += notes
+            structured = False
     if structured:
         band = _band(segment.frequency, rate)
         passed = _band_passed(record.y, rate, band)
