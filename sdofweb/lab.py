@@ -1155,11 +1155,11 @@ def identify_record(
                 **_settled(record, segment.frequency, start, end, t_start, t_end),
             )
         except ValueError:
-            raise refusal from None
+            raise _noise_refusal(refusal, record, segment) from None
         span = float(result.t[-1] - result.t[0])
         if math.exp(-result.fit.sigma * span) > _DECAYED_SHARE:
             # Filtered, a steady vibration (forced, or several tones) is one steady tone.
-            raise refusal from None
+            raise _noise_refusal(refusal, record, segment) from None
         shown = ", ".join(f"{line:.4g}" for line in sorted(lines))
         choices.append(
             f"Band-pass {band[0]:.4g} to {band[1]:.4g} Hz around the strongest line "
