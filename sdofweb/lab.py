@@ -29,7 +29,7 @@ import os
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize, signal
+from scipy import interpolate, optimize, signal
 
 from sdofweb import identification, measurement, readers
 from sdofweb.elements import STANDARD_GRAVITY
@@ -955,7 +955,8 @@ def _cleaned_fit(
     standard errors still hold: the hum is subtracted as fitted steady tones
     (:func:`_mains_hum`); the white noise is averaged down in blocks of q samples (means of
     independent samples stay independent, with q times less variance), keeping
-    :data:`_AVERAGED_SAMPLES_PER_CYCLE` samples a cycle; a drift is taken out by a zero-phase
+    :data:`_AVERAGED_SAMPLES_PER_CYCLE` samples a cycle, and the fit is kept only when it leaves
+    white noise in the record before averaging too (:func:`_white_at_full_rate`); a drift is taken out by a zero-phase
     high-pass at the strongest line over :data:`_DRIFT_CUTOFF`, whose transients (its first
     cycles after the release and at the ends) are left out of the window.
     """
@@ -974,18 +975,6 @@ def _cleaned_fit(
         start = segment.t_start if t_start is None else start
         end = segment.t_end if t_end is None else end
     rate = (t.size - 1) / (t[-1] - t[0])
-    per_cycle = rate / frequency
-    block = math.floor(per_cycle / _AVERAGED_SAMPLES_PER_CYCLE)
-    if block >= 2 and t.size // block >= 4 * identification.MIN_WINDOW_SAMPLES:
-        count = t.size // block
-        t = t[: count * block].reshape(count, block).mean(axis=1)
-        y = y[: count * block].reshape(count, block).mean(axis=1)
-        notes.append(
-            f"the noise averaged down: means of {block} samples each ({rate:.4g} Hz to "
-            f"{rate / block:.4g} Hz, {per_cycle / block:.0f} a cycle), which keeps white noise "
-            f"white with {math.sqrt(block):.2g} times less spread"
-        )
-        rate = rate / block
     nyquist = 0.5 * rate
     cutoff = frequency / _DRIFT_CUTOFF
     window = dict(t_start=start, t_end=end)
@@ -1004,11 +993,24 @@ def _cleaned_fit(
             y = passed
             window = settled
             notes.append(
-                f"a slow drift of {np.ptp(drift[inside]) * scale:.3g} {record.unit} taken out by "
+                f"a slow drift of {wander * scale:.3g} {record.unit} taken out by "
                 f"a high-pass at {cutoff:.3g} Hz (zero phase), its transients "
                 f"({_SETTLING_CYCLES} cycles after the release and at the ends) left out of the "
                 "window"
             )
+    full_t, full_y = t, y
+    per_cycle = rate / frequency
+    block = math.floor(per_cycle / _AVERAGED_SAMPLES_PER_CYCLE)
+    averaged = block >= 2 and t.size // block >= 4 * identification.MIN_WINDOW_SAMPLES
+    if averaged:
+        count = t.size // block
+        t = t[: count * block].reshape(count, block).mean(axis=1)
+        y = y[: count * block].reshape(count, block).mean(axis=1)
+        notes.append(
+            f"the noise averaged down: means of {block} samples each ({rate:.4g} Hz to "
+            f"{rate / block:.4g} Hz, {per_cycle / block:.0f} a cycle), which keeps white noise "
+            f"white with {math.sqrt(block):.2g} times less spread"
+        )
     if not notes:
         return None
     try:
@@ -1019,8 +1021,25 @@ def _cleaned_fit(
         return None
     if any(remark.startswith("The fit leaves a residual") for remark in result.warnings):
         return None
+    if averaged and not _white_at_full_rate(result, full_t, full_y * scale):
+        return None
     sentence = "; ".join(notes)
     return result, [f"Before the fit, {sentence}: the decay is plain, but not in the raw record."]
+
+
+def _white_at_full_rate(result: Identification, t: np.ndarray, y: np.ndarray) -> bool:
+    """Whether a fit made on block means leaves only white noise in the record before averaging.
+
+    Averaging brings any other line (a second mode) near the new Nyquist frequency, where the
+    fit's white-noise check (second differences) cannot tell it from noise; at the full rate it
+    can. The fitted curve is carried to the full rate by a cubic spline.
+    """
+    inside = (t >= result.t[0]) & (t <= result.t[-1])
+    curve = interpolate.CubicSpline(result.t, result.fitted)(t[inside])
+    residual = y[inside] - curve
+    noise = _spread(np.diff(residual, 2)) / math.sqrt(6.0)
+    rms = math.sqrt(float(np.mean(residual**2)))
+    return rms <= identification.MAX_RESIDUAL_TO_NOISE * noise
 
 
 def _noise_refusal(refusal: ValueError, record: Record, segment: Segment) -> ValueError:
