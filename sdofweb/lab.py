@@ -850,7 +850,7 @@ def _without_noise_check(result: Identification) -> Identification:
 
 
 #: Mains frequencies in Hz: a hum is a steady line at one of them or a harmonic (or its alias).
-MAINS_FREQUENCIES = (50.0, 60.0)
+_MAINS_FREQUENCIES = (50.0, 60.0)
 #: Harmonics of the mains looked for (a rectifier's hum holds the second and third).
 _MAINS_HARMONICS = 3
 #: Mains frequency wanders by up to this much in Hz; the hum's line is looked for within it.
@@ -870,7 +870,7 @@ _AVERAGED_SAMPLES_PER_CYCLE = 20
 def _mains_hum(t: np.ndarray, y: np.ndarray, frequency: float) -> tuple[np.ndarray, list[float]]:
     """The record without its mains hum, and the hum lines removed (in Hz, as sampled).
 
-    Each mains frequency and harmonic (:data:`MAINS_FREQUENCIES`), folded into the sampled band
+    Each mains frequency and harmonic (:data:`_MAINS_FREQUENCIES`), folded into the sampled band
     (50 Hz sampled at 100 Hz is a line at the Nyquist frequency), away from the decay's band, is
     found within :data:`_MAINS_WANDER` Hz on a zero-padded spectrum, refined, and subtracted as
     a steady tone fitted by least squares when it stands out. Subtracting a fitted tone leaves
@@ -882,7 +882,7 @@ def _mains_hum(t: np.ndarray, y: np.ndarray, frequency: float) -> tuple[np.ndarr
     removed: list[float] = []
     low, high = _band(frequency, rate)
     cleaned = y - np.mean(y)
-    for base in MAINS_FREQUENCIES:
+    for base in _MAINS_FREQUENCIES:
         for harmonic in range(1, _MAINS_HARMONICS + 1):
             line = harmonic * base
             line = abs(line - rate * round(line / rate))  # the alias sampled
