@@ -147,9 +147,8 @@ with controls:
         )
     )
     result = found.identification
-    for choice in found.choices:
-        if choice.startswith("Band-pass"):
-            st.info(choice, icon=":material/info:")
+    for note in content_lab.processing_notes(found.choices):
+        st.info(note, icon=":material/info:")
     for remark in (*found.warnings, *result.warnings):
         st.warning(remark, icon=":material/warning:")
 fit = result.fit

@@ -4,14 +4,42 @@ identified (Markdown with inline LaTeX, for the page to show). No Streamlit, no 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from sdofweb.elements import STANDARD_GRAVITY
 from sdofweb.identification import Identification
 from sdofweb.lab import DampingModels, Identified
 
-__all__ = ["damping_verdict", "identification_rows", "identification_table", "value_with_error"]
+__all__ = [
+    "damping_verdict",
+    "identification_rows",
+    "identification_table",
+    "processing_notes",
+    "value_with_error",
+]
+
+#: How the lab's choices that changed the record before the fit begin (sdofweb.lab): a band-pass
+#: around one spectral line, or hum, drift or noise taken out.
+_PROCESSING = ("Band-pass", "Before the fit")
 
 _TWO_PI = 2.0 * math.pi
+
+
+def processing_notes(choices: Sequence[str]) -> list[str]:
+    """The lab's choices that changed the record before the fit, which the page shows as notes
+    (the column and the window it chose are shown on the record's chart instead).
+
+    Parameters
+    ----------
+    choices : sequence of str
+        What ``sdofweb.lab`` chose, in its words.
+
+    Returns
+    -------
+    list of str
+        The band-pass and the cleaning (hum, drift, noise) sentences, in their order.
+    """
+    return [choice for choice in choices if choice.startswith(_PROCESSING)]
 
 
 def value_with_error(value: float, error: float) -> str:
