@@ -3,8 +3,9 @@
 Each of P worker processes (as the app's K processes would) opens the same database and plays
 N/P students: every student joins, then sends one try (right, a usual mistake or nonsense, in
 turn) at a random moment within the answering window; meanwhile the main process reads the
-dashboard every 2 s as the teacher's page does. Printed: the time of a join and of a try (median,
-p95, max), the dashboard's read time and how far it lagged behind the last try, the CPU seconds
+dashboard as the teacher's page does: the class's stamp every second, the summary when the stamp
+moved. Printed: the time of a join and of a try (median, p95, max), the dashboard's read time
+(stamp and summary) and how far it lagged behind the last try, the CPU seconds
 per try (workers and dashboard), and the load average beside them. The database is a SQLite
 file (the default) or a PostgreSQL URL given with ``--url``.
 
@@ -16,8 +17,8 @@ websocket (``bench/streamlit_session.py``, as a browser speaks it) that opens th
 ``/classroom?code=...``, presses "Join the class", reruns the page's class watch every 2 s as the
 browser does (the fragment's ``run_every``), and at its moment types its answer and presses "Send
 my answer"; the teacher is a session on the same page, signed in with the teacher key, whose
-dashboard reruns every 2 s and whose "Tries" count is read at each rerun. Printed: join and
-answer times (median, p95, max; an answer's time is from the press to the page's "1 try sent"),
+dashboard reruns every second (its ``run_every``) and whose "Tries" count is read at each
+rerun. Printed: join and answer times (median, p95, max; an answer's time is from the press to the page's "1 try sent"),
 how long after a try was stored the dashboard showed it (median, p95, max), every try stored or
 not, the app processes' CPU per answer from ``/proc`` (the whole class, joins and watches
 included), and the CPU of the dashboard per answer: a dashboard refresh's CPU, measured with the
@@ -106,7 +107,7 @@ def _quantiles(values: list[float]) -> str:
 
 #: What the Class page says once a student's first try is stored.
 FIRST_TRY = "1 try sent; every one is kept."
-#: How far the dashboard may lag behind a stored try (its refresh is every 2 s).
+#: How far the dashboard may lag behind a stored try (it looks at the class every second).
 DASHBOARD_BOUND_S = 2.0
 
 
@@ -429,14 +430,18 @@ def main() -> None:
     ]
     for worker in workers:
         worker.start()
-    reads = []
+    reads, summaries, stamp = [], 0, None
     dashboard_cpu = time.process_time()
     end = start + args.join + args.window + 5.0
     while time.time() < end:
         began = time.perf_counter()
-        store.summary(started.code, started.token)
+        moved = store.dashboard_stamp(started.code)
+        if moved != stamp:
+            stamp = moved
+            store.summary(started.code, started.token)
+            summaries += 1
         reads.append(time.perf_counter() - began)
-        time.sleep(2.0)
+        time.sleep(1.0)
     dashboard_cpu = time.process_time() - dashboard_cpu
     results = [out.get() for _ in workers]
     for worker in workers:
@@ -459,7 +464,8 @@ def main() -> None:
     print(f"join: {_quantiles(joins)}")
     print(f"try (judged and stored): {_quantiles(tries)}")
     print(
-        f"dashboard read ({len(reads)} reads, every 2 s): {_quantiles(reads)}; "
+        f"dashboard read ({len(reads)} looks every second, {summaries} summaries): "
+        f"{_quantiles(reads)}; "
         f"after the last try: {final_read * 1e3:.1f} ms"
     )
     print(

@@ -235,6 +235,40 @@ def test_reveal_close_and_the_stamp_a_watcher_reads(store):
         store.answer(store.join(started.code).id, question, ["underdamped"])
 
 
+def test_the_dashboard_stamp_moves_exactly_when_the_summary_does(store):
+    """Each event the dashboard shows moves the stamp; reads, a watcher's look, a follow-me and
+    the other class's tries do not (the summary would be the same, so it is not read again)."""
+    started = store.start_session(KEY)
+    other = store.start_session(KEY)
+    other_question = store.push_exercise(other.code, other.token, "regime", 3)
+    stamps = [store.dashboard_stamp(started.code)]
+
+    def moved() -> bool:
+        stamps.append(store.dashboard_stamp(started.code))
+        return stamps[-1] != stamps[-2]
+
+    ada = store.join(started.code, "Ada")
+    assert moved()  # joined: 1
+    question = store.push_exercise(started.code, started.token, "regime", 3)
+    assert moved()
+    store.answer(ada.id, question, ["no idea"])
+    assert moved()  # a try
+    store.answer(ada.id, question, ["underdamped"])
+    assert moved()  # another try of the same student: the Tries count changed
+    store.summary(started.code, started.token)
+    store.stamp(started.code)
+    store.follow(started.code, started.token, "time_response", {"m": "2"})
+    store.answer(store.join(other.code).id, other_question, ["underdamped"])
+    assert not moved()
+    store.reveal(started.code, started.token)
+    assert moved()
+    store.close(started.code, started.token)
+    assert moved()
+    assert len(set(stamps)) == len(stamps) - 1  # no stamp came back
+    store.delete_session(started.code, started.token)
+    assert store.dashboard_stamp(started.code) == (None,)
+
+
 def test_a_student_answers_only_their_own_class(store):
     first, second = store.start_session(KEY), store.start_session(KEY)
     question = store.push_exercise(first.code, first.token, "regime", 3)

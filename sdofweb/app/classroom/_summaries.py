@@ -25,6 +25,47 @@ def _spreadsheet_safe(text: str) -> str:
 class _Summaries(_Connected):
     """The teacher's dashboard and the session's results as CSV (part of :class:`ClassStore`)."""
 
+    def dashboard_stamp(self, code: str) -> tuple[object, ...]:
+        """What the dashboard depends on, in one small read: the current question, whether it
+        is revealed or closed, the students joined and the newest try; the dashboard polls it
+        every second and reads the :meth:`summary` only when it changed.
+
+        Parameters
+        ----------
+        code : str
+            The class code.
+
+        Returns
+        -------
+        tuple
+            A value that changes whenever :meth:`summary` would (``(None,)`` for a class that
+            ended).
+        """
+        with self._reading() as connection:
+            session_id = self._session_id(connection, code)
+            if session_id is None:
+                return (None,)
+            question = connection.execute(
+                sa.select(questions.c.id, questions.c.revealed, questions.c.closed)
+                .where(questions.c.session_id == session_id)
+                .order_by(questions.c.id.desc())
+                .limit(1)
+            ).first()
+            joined = connection.execute(
+                sa.select(sa.func.count()).where(students.c.session_id == session_id)
+            ).scalar_one()
+            newest = None
+            if question is not None:
+                newest = connection.execute(
+                    sa.select(sa.func.max(answers.c.id)).where(answers.c.question_id == question.id)
+                ).scalar()
+        shown = (
+            None
+            if question is None
+            else (question.id, bool(question.revealed), bool(question.closed))
+        )
+        return (shown, joined, newest)
+
     def summary(self, code: str, token: str) -> Summary:
         """The dashboard of the current question (see :class:`Summary`).
 

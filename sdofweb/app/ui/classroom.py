@@ -63,15 +63,19 @@ __all__ = [
 #: The Class page's URL path.
 PAGE_PATH = "classroom"
 #: Seconds between two looks of a student's screen at the class (a new question, a reveal, a
-#: "Follow me"), and between two updates of the teacher's dashboard.
+#: "Follow me").
 WATCH_S = 2.0
-DASHBOARD_S = 2.0
+#: Seconds between two looks of the teacher's dashboard at the class's stamp
+#: (:meth:`~sdofweb.app.classroom.ClassStore.dashboard_stamp`): a stored try is on the
+#: dashboard at most this plus one refresh later; the summary is read only when the stamp moved.
+DASHBOARD_S = 1.0
 
 _STUDENT = "_class_student"  # session state: the Student, once joined
 _TEACHER = "_class_teacher"  # session state: (code, token) of the class the teacher shows
 _KEY = "_class_key"  # session state: the teacher key, once typed right
 _FOLLOW_SEEN = "_class_follow_seen"  # the "Follow me" count this student has acted on
 _SHOWN = "_class_shown"  # what the student's Class page showed: (question, revealed, closed)
+_SUMMARY = "_class_summary"  # the teacher's dashboard: ((code, stamp), Summary) last read
 _FOLLOWING = "class_follow"  # the student's toggle: follow the teacher's screen
 
 
@@ -517,7 +521,7 @@ def _join_dialog(link, code: str) -> None:  # type: ignore[no-untyped-def]
 def _dashboard(code: str, token: str, link: sharing.SharedLink) -> None:
     """The counts, the actions, the figures and the usual mistakes (redrawn every
     :data:`DASHBOARD_S` s, and at once after an action)."""
-    summary = store().summary(code, token)
+    summary = _current_summary(code, token)
     question = summary.question
     counts = st.columns([1.3, 1, 1, 1, 1])
     counts[0].metric("Class code", code)
@@ -591,6 +595,19 @@ def _dashboard(code: str, token: str, link: sharing.SharedLink) -> None:
             },
             hide_index=True,
         )
+
+
+def _current_summary(code: str, token: str) -> classroom.Summary:
+    """The class's summary: read again only when the class's stamp moved since the last read
+    (a try stored, a student joined, a question asked, revealed or closed)."""
+    state = st.session_state
+    stamp = (code, store().dashboard_stamp(code))
+    kept = state.get(_SUMMARY)
+    if kept is not None and kept[0] == stamp:
+        return kept[1]
+    summary = store().summary(code, token)  # read after the stamp: never older than it
+    state[_SUMMARY] = (stamp, summary)
+    return summary
 
 
 def _options(question: Question) -> tuple[str, ...]:
