@@ -18,8 +18,8 @@ websocket (``bench/streamlit_session.py``, as a browser speaks it) that opens th
 browser does (the fragment's ``run_every``), and at its moment types its answer and presses "Send
 my answer"; the teacher is a session on the same page, signed in with the teacher key, whose
 dashboard reruns every second (its ``run_every``) and whose "Tries" count is read at each
-rerun. Printed: join and answer times (median, p95, max; an answer's time is from the press to the page's "1 try sent"),
-how long after a try was stored the dashboard showed it (median, p95, max), every try stored or
+rerun. Printed: join and answer times (median, p95, max; an answer's time is from the press
+to the page's "1 try sent"), how long after a try was stored the dashboard showed it (median, p95, max), every try stored or
 not, the app processes' CPU per answer from ``/proc`` (the whole class, joins and watches
 included), and the CPU of the dashboard per answer: a dashboard refresh's CPU, measured with the
 teacher's session alone on the processes after the class (less the processes' idle CPU), times
