@@ -15,16 +15,16 @@ With ``--through-app`` the class goes through the deployment instead (``deploy/s
 processes behind nginx, one SQLite file): each student is a real Streamlit session over the
 websocket (``bench/streamlit_session.py``, as a browser speaks it) that opens the student link
 ``/classroom?code=...``, presses "Join the class", reruns the page's class watch every 2 s as the
-browser does (the fragment's ``run_every``), and at its moment types its answer and presses "Send
-my answer"; the teacher is a session on the same page, signed in with the teacher key, whose
-dashboard reruns every second (its ``run_every``) and whose "Tries" count is read at each
-rerun. Printed: join and answer times (median, p95, max; an answer's time is from the press
-to the page's "1 try sent"), how long after a try was stored the dashboard showed it (median, p95, max), every try stored or
-not, the app processes' CPU per answer from ``/proc`` (the whole class, joins and watches
-included), and the CPU of the dashboard per answer: a dashboard refresh's CPU, measured with the
-teacher's session alone on the processes after the class (less the processes' idle CPU), times
-the class's refreshes (from the first join to the end), divided by the answers. Exit status 1
-when a try is missing, a student failed, or the dashboard lagged more than 2 s behind a try.
+browser does (the fragment's ``run_every``), and at its moment types its answer and presses "Send my
+answer"; the teacher is a session on the same page, signed in with the teacher key, whose dashboard
+reruns every second (its ``run_every``) and whose "Tries" count is read at each rerun. Printed: join
+and answer times (median, p95, max; an answer's time is from the press to the page's "1 try sent"),
+how long after a try was stored the dashboard showed it (median, p95, max), every try stored or not,
+the app processes' CPU per answer from ``/proc`` (the whole class, joins and watches included), and
+the CPU of the dashboard per answer: a dashboard refresh's CPU, measured with the teacher's session
+alone on the processes after the class (less the processes' idle CPU), times the class's refreshes
+(from the first join to the end), divided by the answers. Exit status 1 when a try is missing, a
+student failed, or the dashboard lagged more than 2 s behind a try.
 
     python bench/class_store.py --through-app --students 300 --processes 2 --join 60 --window 30
 """
