@@ -235,9 +235,7 @@ def join_form() -> None:
         st.error(f"{error}.", icon=":material/error:")
         return
     _became_student(joined)
-    # The student's view puts the id into the URL: changed here, in the run that reruns, the
-    # URL made the browser send every sidebar slider at its minimum on the next interaction.
-    st.rerun()
+    st.rerun()  # the student's view, which puts the id into the URL
 
 
 def _signed_in_key() -> str | None:
@@ -437,9 +435,8 @@ def _look(code: str, page_path: str, pages: dict[str, str]) -> None:
 
 
 def system_line(config: Config) -> None:
-    """A caption with the sidebar's system, which the teacher's Follow me sends (the Class page
-    lists every sidebar control: its greyed-out sliders lost their values in the browser
-    whenever the page's polling fragment ran, so they stay live here).
+    """A caption with the sidebar's system, which the teacher's Follow me sends (listing every
+    quantity, the Class page uses every sidebar control: none is greyed out here).
 
     Parameters
     ----------

@@ -186,8 +186,8 @@ def _run_page(page: st.Page, page_path: str) -> None:
         page.run()
     finally:
         _running.active = False
-    # After the page, which has noted what it shows; inside the page's fragment, since a
-    # fragment polling in the sidebar made the browser reset the sidebar's sliders to minima.
+    # After the page, which has noted what it shows (the Class page its question); inside the
+    # page's fragment, so that each rerun of the page draws the class's watch under it again.
     classroom.watch(page_path, {entry.url_path: entry.path for entry in PAGES})
 
 
