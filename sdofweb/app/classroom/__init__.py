@@ -11,8 +11,12 @@ The data lives in a database through SQLAlchemy Core: SQLite by default (a file 
 the app, WAL mode and a busy timeout so that several app processes on one machine share it), or
 PostgreSQL (``postgresql+psycopg://...``) for several machines. The schema is created and
 migrated when a store opens (:data:`MIGRATIONS`, the version kept in the ``schema_version``
-table): a list of steps is all five tables need; alembic would earn its place with branches of
+table): a list of steps is all its tables need; alembic would earn its place with branches of
 migrations or autogeneration, which this schema does not have.
+
+A student's latest upload on the Identify page is kept too (its bytes, at most
+:data:`UPLOAD_BYTES`, the page's upload limit), so that it outlives a reload and an app process
+restart; it is the student's alone and is deleted with their class.
 
 Bounded and safe:
 
@@ -52,6 +56,7 @@ from sdofweb.app.classroom._records import (
     CATEGORIES,
     ClassError,
     Follow,
+    KeptUpload,
     NotTeacher,
     Question,
     RateLimited,
@@ -69,6 +74,8 @@ from sdofweb.app.classroom._schema import (
     NICKNAME_LENGTH,
     PROMPT_LENGTH,
     TYPED_LENGTH,
+    UPLOAD_BYTES,
+    UPLOAD_NAME_LENGTH,
     answers,
     class_sessions,
     configured_url,
@@ -79,6 +86,7 @@ from sdofweb.app.classroom._schema import (
     schema_version,
     settings,
     students,
+    uploads,
 )
 from sdofweb.app.classroom._sessions import CODE_ALPHABET, SESSION_HOURS
 from sdofweb.app.classroom._store import ClassStore, main
@@ -99,9 +107,12 @@ __all__ = [
     "TEACHER_KEY_ENV",
     "TRIES_PER_S",
     "TYPED_LENGTH",
+    "UPLOAD_BYTES",
+    "UPLOAD_NAME_LENGTH",
     "ClassError",
     "ClassStore",
     "Follow",
+    "KeptUpload",
     "NotTeacher",
     "Question",
     "RateLimited",
@@ -125,4 +136,5 @@ __all__ = [
     "signed_in_teacher_key",
     "students",
     "teacher_token",
+    "uploads",
 ]

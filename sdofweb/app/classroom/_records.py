@@ -20,6 +20,7 @@ __all__ = [
     "CATEGORIES",
     "ClassError",
     "Follow",
+    "KeptUpload",
     "NotTeacher",
     "Question",
     "RateLimited",
@@ -220,6 +221,25 @@ class Follow:
     number: int
     page: str
     query: dict[str, str]
+
+
+@dataclass(frozen=True)
+class KeptUpload:
+    """A student's upload as the class store keeps it.
+
+    Attributes
+    ----------
+    name : str
+        The file's name as uploaded (cleaned).
+    data : bytes
+        The file's bytes.
+    stored_at : float
+        When it was kept, s since the epoch (UTC).
+    """
+
+    name: str
+    data: bytes
+    stored_at: float
 
 
 @dataclass(frozen=True)

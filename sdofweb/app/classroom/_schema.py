@@ -10,6 +10,8 @@ from pathlib import Path
 import sqlalchemy as sa
 from sqlalchemy.engine import Connection, Engine
 
+from sdofweb.measurement import MAX_BYTES
+
 __all__ = [
     "CODE_LENGTH",
     "DATABASE_ENV",
@@ -17,6 +19,8 @@ __all__ = [
     "NICKNAME_LENGTH",
     "PROMPT_LENGTH",
     "TYPED_LENGTH",
+    "UPLOAD_BYTES",
+    "UPLOAD_NAME_LENGTH",
     "answers",
     "class_sessions",
     "configured_url",
@@ -27,6 +31,7 @@ __all__ = [
     "schema_version",
     "settings",
     "students",
+    "uploads",
 ]
 
 #: Environment variable holding the database URL (``sqlite:///path`` or
@@ -37,6 +42,9 @@ NICKNAME_LENGTH = 24
 #: Longest text kept per answer box (the reader itself refuses more than 60 characters).
 TYPED_LENGTH = 60
 PROMPT_LENGTH = 300
+#: Largest upload kept for a student, bytes: the Identify page's upload limit.
+UPLOAD_BYTES = MAX_BYTES
+UPLOAD_NAME_LENGTH = 120
 _READ_ONLY = "classroom_read_only"  # execution option: the transaction only reads
 
 _metadata = sa.MetaData()
@@ -137,14 +145,32 @@ follows = sa.Table(
     sa.Column("sent_at", sa.Float, nullable=False),
 )
 
+uploads = sa.Table(
+    "uploads",
+    _metadata,
+    sa.Column(
+        "student_id",
+        sa.String(32),
+        sa.ForeignKey("students.id", ondelete="CASCADE"),
+        primary_key=True,  # a student's latest upload only
+    ),
+    sa.Column("name", sa.String(UPLOAD_NAME_LENGTH), nullable=False),
+    sa.Column("data", sa.LargeBinary, nullable=False),
+    sa.Column("stored_at", sa.Float, nullable=False),
+)
+
 
 def _create_tables(connection: Connection) -> None:
     _metadata.create_all(connection, tables=[settings, class_sessions, students, questions])
     _metadata.create_all(connection, tables=[answers, follows])
 
 
+def _create_uploads(connection: Connection) -> None:
+    _metadata.create_all(connection, tables=[uploads])
+
+
 #: The schema's migrations in order: step i brings the schema from version i to i + 1.
-MIGRATIONS: tuple[Callable[[Connection], None], ...] = (_create_tables,)
+MIGRATIONS: tuple[Callable[[Connection], None], ...] = (_create_tables, _create_uploads)
 
 
 def default_url(folder: Path) -> str:

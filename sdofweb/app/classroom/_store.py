@@ -23,6 +23,7 @@ from sdofweb.app.classroom._schema import (
 )
 from sdofweb.app.classroom._sessions import _Sessions
 from sdofweb.app.classroom._summaries import _Summaries
+from sdofweb.app.classroom._uploads import _Uploads
 
 __all__ = [
     "ClassStore",
@@ -30,7 +31,7 @@ __all__ = [
 ]
 
 
-class ClassStore(_Sessions, _Questions, _Answers, _Summaries):
+class ClassStore(_Sessions, _Questions, _Answers, _Summaries, _Uploads):
     """The class sessions in one database (see :mod:`sdofweb.app.classroom`).
 
     Parameters
