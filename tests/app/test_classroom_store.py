@@ -498,3 +498,81 @@ def test_a_key_finds_the_classes_it_started_and_no_other(store, clock):
     assert store.sessions_of("another key") == [other.code]
     clock.now += classroom.SESSION_HOURS * 3600.0 + 1.0
     assert store.sessions_of(KEY) == []  # expired
+
+
+# ---- a student's kept upload --------------------------------------------------------------
+
+
+def _upload_rows(store: ClassStore) -> int:
+    with store.engine.connect() as connection:
+        return connection.execute(
+            sa.select(sa.func.count()).select_from(classroom.uploads)
+        ).scalar()
+
+
+def test_a_students_upload_is_kept_for_them_alone_and_replaced(store):
+    started = store.start_session(KEY)
+    ada, bob = store.join(started.code, "Ada"), store.join(started.code, "Bob")
+    record = bytes(range(256)) * 4096  # 1 MiB holding every byte value, NUL included
+    store.keep_upload(ada.id, "  Raw Data.zip\x00", record)
+    kept = store.kept_upload(ada.id)
+    assert (kept.name, kept.data) == ("Raw Data.zip", record)
+    assert store.kept_upload(bob.id) is None
+    assert store.kept_upload("0" * 32) is None
+    store.keep_upload(ada.id, "second.csv", b"t,x\n0,1\n")
+    assert (store.kept_upload(ada.id).name, store.kept_upload(ada.id).data) == (
+        "second.csv",
+        b"t,x\n0,1\n",
+    )
+    assert _upload_rows(store) == 1  # the latest file only
+    store.forget_upload(ada.id)
+    assert store.kept_upload(ada.id) is None
+    assert _upload_rows(store) == 0
+
+
+def test_an_upload_over_the_limit_or_of_no_class_is_refused(store):
+    started = store.start_session(KEY)
+    ada = store.join(started.code)
+    assert classroom.UPLOAD_BYTES == 20_000_000  # the Identify page's limit, 20 MB
+    with pytest.raises(ClassError, match=r"20\.0 MB, more than the 20 MB"):
+        store.keep_upload(ada.id, "huge.csv", b"x" * (classroom.UPLOAD_BYTES + 1))
+    with pytest.raises(ClassError, match="join again"):
+        store.keep_upload("f" * 32, "a.csv", b"1,2")
+    assert _upload_rows(store) == 0
+
+
+def test_an_upload_goes_with_its_class(store, clock):
+    ended, expiring = store.start_session(KEY), store.start_session(KEY, hours=1.0)
+    ada, bob = store.join(ended.code), store.join(expiring.code)
+    store.keep_upload(ada.id, "a.csv", b"1,2")
+    store.keep_upload(bob.id, "b.csv", b"3,4")
+    store.delete_session(ended.code, ended.token)
+    assert store.kept_upload(ada.id) is None
+    assert _upload_rows(store) == 1
+    clock.now += 3601.0
+    assert store.kept_upload(bob.id) is None  # expired: not given back
+    store.start_session(KEY)  # deletes the expired classes, and their uploads with them
+    assert _upload_rows(store) == 0
+
+
+def test_an_upload_outlives_the_store_and_a_database_of_version_1_is_migrated(database_url, clock):
+    """A database made before uploads were kept (schema version 1) gets the table on opening,
+    keeping its classes; a new store (a restarted process) gives a kept upload back."""
+    engine = classroom.make_engine(database_url)
+    with engine.begin() as connection:
+        classroom.MIGRATIONS[0](connection)
+        classroom.schema_version.create(connection)
+        connection.execute(classroom.schema_version.insert().values(version=1))
+    engine.dispose()
+    old = sa.inspect(classroom.make_engine(database_url)).get_table_names()
+    assert "uploads" not in old and "students" in old
+    first = ClassStore(database_url, clock=clock)
+    student = first.join(first.start_session(KEY).code)
+    first.keep_upload(student.id, "decay.csv", b"t,x\n0,1\n")
+    first.engine.dispose()
+    second = ClassStore(database_url, clock=clock)
+    assert second.kept_upload(student.id).data == b"t,x\n0,1\n"
+    with second.engine.connect() as connection:
+        version = connection.execute(sa.select(classroom.schema_version.c.version)).scalar()
+    assert version == len(classroom.MIGRATIONS) == 2
+    second.engine.dispose()

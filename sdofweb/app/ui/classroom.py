@@ -8,6 +8,9 @@ Who is who, for this browser tab's session:
   (``?student=…``), so a reload, a lost connection or another app process finds the student and
   every try again in the database; nothing else identifies a student (no account, an optional
   nickname);
+- a student's latest upload on the Identify page is kept in the database too
+  (:func:`student_upload`), and the Identify page's URL carries the id as the Class page's does,
+  so a reload or another app process gives the file back;
 - a **teacher** typed the server's teacher key (:func:`teacher_key`: the setting
   ``SDOFWEB_TEACHER_KEY`` or the secret ``teacher_key``, else a key the database keeps, printed in
   the server's log and by ``python -m sdofweb.app.classroom``). The key starts a class and
@@ -33,10 +36,11 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import streamlit as st
+from streamlit.runtime.uploaded_file_manager import UploadedFile
 
 from sdofweb.app import classroom, sharing
 from sdofweb.app.charts import room
-from sdofweb.app.classroom import ClassError, ClassStore, Question, RateLimited
+from sdofweb.app.classroom import ClassError, ClassStore, KeptUpload, Question, RateLimited
 from sdofweb.app.content import answer_sheet, exercises
 from sdofweb.app.content.feedback import assess
 from sdofweb.app.parameters import QUANTITIES, Config
@@ -49,8 +53,10 @@ __all__ = [
     "WATCH_S",
     "follow_control",
     "join_form",
+    "kept_upload_note",
     "store",
     "student",
+    "student_upload",
     "student_view",
     "system_line",
     "teacher",
@@ -76,6 +82,7 @@ _KEY = "_class_key"  # session state: the teacher key, once typed right
 _FOLLOW_SEEN = "_class_follow_seen"  # the "Follow me" count this student has acted on
 _SHOWN = "_class_shown"  # what the student's Class page showed: (question, revealed, closed)
 _SUMMARY = "_class_summary"  # the teacher's dashboard: ((code, stamp), Summary) last read
+_UPLOAD_KEPT = "_class_upload_kept"  # the file id of the picker's file this session kept
 _FOLLOWING = "class_follow"  # the student's toggle: follow the teacher's screen
 
 
@@ -370,6 +377,65 @@ def student_view(found: classroom.Student) -> None:
         st.caption(f"{count} {'try' if count == 1 else 'tries'} sent; every one is kept.")
     if question.revealed:
         _revealed(question, exercise)
+
+
+def student_upload(upload: UploadedFile | None) -> KeptUpload | None:
+    """For a student, on the Identify page: keep the picker's file in the class store, or give
+    back the file kept before a reload or an app process restart. Puts the student's id into the
+    page's URL, as the Class page does. Does nothing for anyone else.
+
+    Parameters
+    ----------
+    upload : UploadedFile or None
+        What the file picker holds in this run (None when empty, or when the browser lists a
+        file this process does not hold: the process was restarted since the upload).
+
+    Returns
+    -------
+    KeptUpload or None
+        The kept file, when the picker holds none and this session did not remove it; else None
+        (the picker's file, if any, is the record).
+    """
+    found = student()
+    if found is None:
+        return None
+    if st.query_params.get("student") != found.id:
+        st.query_params["student"] = found.id  # a reload finds the student, and the file
+    state = st.session_state
+    if upload is not None:
+        if state.get(_UPLOAD_KEPT) != upload.file_id and upload.size <= classroom.UPLOAD_BYTES:
+            try:
+                store().keep_upload(found.id, upload.name, upload.getvalue())
+            except ClassError as error:
+                st.warning(f"Not kept for the class: {error}.", icon=":material/warning:")
+                return None
+            state[_UPLOAD_KEPT] = upload.file_id
+        return None
+    if state.pop(_UPLOAD_KEPT, None) is not None:  # removed from the picker here: forget it
+        store().forget_upload(found.id)
+        return None
+    return store().kept_upload(found.id)
+
+
+def kept_upload_note(kept: KeptUpload) -> None:
+    """Under the empty file picker: which file was given back, and a button to forget it.
+
+    Parameters
+    ----------
+    kept : KeptUpload
+        The student's kept file (from :func:`student_upload`).
+    """
+    found = student()
+    code = found.code if found is not None else ""
+    st.info(
+        f"Your file {classroom.escape_markdown(kept.name)} ({len(kept.data) / 1e3:,.0f} kB), kept "
+        f"for class {code}: a reload or a server restart brings it back. Choose another file to "
+        "replace it.",
+        icon=":material/cloud_done:",
+    )
+    if found is not None and st.button("Forget this file", icon=":material/delete:"):
+        store().forget_upload(found.id)
+        st.rerun()
 
 
 def _revealed(question: Question, exercise: exercises.Exercise) -> None:

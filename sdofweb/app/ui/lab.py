@@ -3,7 +3,10 @@ page's entries.
 
 Nothing a visitor uploads or pastes is written to disk or shared between sessions: the bytes stay
 in the upload widget (Streamlit keeps them in memory for the session), and what is computed from
-them is kept in the session (:func:`sdofweb.app.ui.memo` with ``across_sessions=False``).
+them is kept in the session (:func:`sdofweb.app.ui.memo` with ``across_sessions=False``). The one
+exception is a student in a class: their latest upload is kept in the class's database for them
+alone, until the class ends (:func:`sdofweb.app.ui.classroom.student_upload`), so that a reload
+or an app process restart gives it back.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ import streamlit as st
 
 from sdofweb import beams, elements, examples, identification, lab
 from sdofweb.app import exports
+from sdofweb.app.ui import classroom
 from sdofweb.app.ui._sidebar import send_to_sidebar
 from sdofweb.examples import Example
 from sdofweb.identification import DecayFit
@@ -216,11 +220,23 @@ def record_source() -> Source | None:
             type=list(UPLOAD_TYPES),
             key="upload",
         )
-        st.caption(
-            f"Uploads are capped at {MAX_BYTES / 1e6:g} MB (about a million rows). The file is "
-            "kept in this browser session's memory only, never written to disk, and is gone when "
-            "the session ends."
-        )
+        kept = classroom.student_upload(upload)
+        found = classroom.student()
+        if found is None:
+            st.caption(
+                f"Uploads are capped at {MAX_BYTES / 1e6:g} MB (about a million rows). The file "
+                "is kept in this browser session's memory only, never written to disk, and is "
+                "gone when the session ends."
+            )
+        else:
+            st.caption(
+                f"Uploads are capped at {MAX_BYTES / 1e6:g} MB (about a million rows). In class "
+                f"{found.code} your latest file is kept in the class's database, for you alone, "
+                "until the class ends."
+            )
+        if upload is None and kept is not None:
+            classroom.kept_upload_note(kept)
+            return Source(kept.data, f"kept:{kept.stored_at!r}", None, kept.name)
         if upload is None and st.session_state.get("upload") is not None:
             # The browser still lists a file this server process does not hold (Streamlit's
             # DeletedFile): the process was restarted since the upload.
