@@ -8,10 +8,12 @@ The oracles are the exercise's printed numbers worked by hand and what a student
 from __future__ import annotations
 
 import math
+import os
 import re
 from pathlib import Path
 
 import pytest
+import sqlalchemy as sa
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import classroom
@@ -192,3 +194,84 @@ def test_a_listed_teacher_signed_in_starts_a_class_that_is_theirs_alone():
     assert f"Class {code}" not in _labels(keyed)
     _button(again, f"Class {code}").click().run()
     assert next(metric.value for metric in again.metric if metric.label == "Joined") == "0"
+
+
+# ---- a student's upload on the Identify page ------------------------------------------------
+
+IDENTIFY = "pages/identify.py"
+
+
+def _decay_csv() -> bytes:
+    """A free decay of σ = 0.2 1/s and ωd = 4π rad/s sampled at 100 Hz for 4 s, as text."""
+    rows = ["t,x"]
+    for index in range(400):
+        t = index * 0.01
+        rows.append(f"{t:.6g},{0.004 * math.exp(-0.2 * t) * math.cos(4 * math.pi * t):.6g}")
+    return ("\n".join(rows) + "\n").encode()
+
+
+def _identify_text(at: AppTest) -> str:
+    """The page's texts as shown: Markdown's backslash escapes resolved."""
+    kinds = ("markdown", "caption", "info", "metric")
+    texts = "\n".join(str(getattr(e, "value", "")) for kind in kinds for e in getattr(at, kind))
+    return re.sub(r"\\(.)", r"\1", texts)
+
+
+def _zeta_shown(at: AppTest) -> str:
+    """The ζ the Identify page prints for the decay (the text of its fit's ζ ± se)."""
+    from sdofweb import identify_file
+    from sdofweb.app.content import lab as content_lab
+
+    fit = identify_file(_decay_csv()).result.identification.fit
+    # by hand: ζ = σ / √(σ² + ωd²) for the record's σ and ωd
+    assert fit.zeta == pytest.approx(0.2 / math.hypot(0.2, 4 * math.pi), rel=0.02, abs=0.0)
+    return content_lab.value_with_error(fit.zeta, fit.zeta_se)
+
+
+def test_a_students_upload_is_identified_again_after_a_reload_or_a_restart():
+    _, code = _teacher()
+    student = _open({"code": code})
+    _button(student, "Join the class").click().run()
+    student_id = student.query_params["student"]
+    student.switch_page(IDENTIFY)
+    student.query_params.clear()  # the navigation opens the page without the Class page's query
+    student.run()
+    assert student.query_params["student"] == student_id  # the Identify page's URL carries it
+    student.radio(key="source").set_value("upload").run()
+    assert "In class " + code in _identify_text(student)
+    student.file_uploader(key="upload").set_value(("decay.csv", _decay_csv(), "text/csv")).run()
+    assert not student.exception and not student.error
+    zeta = _zeta_shown(student)
+    assert zeta in _identify_text(student)
+
+    # A reload, or another app process after a restart: a new session with the page's URL.
+    again = AppTest.from_file(str(APP), default_timeout=60)
+    again.query_params["student"] = student_id
+    again.run()
+    again.switch_page(IDENTIFY).run()
+    again.radio(key="source").set_value("upload").run()
+    assert not again.exception and not again.error
+    shown = _identify_text(again)
+    assert "Your file decay.csv" in shown and f"kept for class {code}" in shown
+    assert zeta in shown  # the kept file, identified again
+
+    _button(again, "Forget this file").click().run()
+    assert "Your file decay.csv" not in _identify_text(again)
+    assert classroom.ClassStore(os.environ[classroom.DATABASE_ENV]).kept_upload(student_id) is None
+
+
+def test_a_visitor_outside_a_class_keeps_nothing(class_database):
+    at = _open()
+    at.switch_page(IDENTIFY).run()
+    at.radio(key="source").set_value("upload").run()
+    at.file_uploader(key="upload").set_value(("decay.csv", _decay_csv(), "text/csv")).run()
+    assert not at.exception and not at.error
+    assert "never written to disk" in _identify_text(at)
+    assert "student" not in at.query_params
+    engine = classroom.make_engine(class_database)
+    with engine.connect() as connection:
+        assert classroom.uploads.name not in sa.inspect(connection).get_table_names() or (
+            connection.execute(sa.select(sa.func.count()).select_from(classroom.uploads)).scalar()
+            == 0
+        )
+    engine.dispose()

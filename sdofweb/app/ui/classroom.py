@@ -4,13 +4,12 @@ dashboard, and "Follow me" on every page.
 Who is who, for this browser tab's session:
 
 - a **student** joined with the class code (typed, or from the student link ``/classroom?code=…``
-  the QR code holds) and got a random id. The id is kept in the Class page's URL
-  (``?student=…``), so a reload, a lost connection or another app process finds the student and
-  every try again in the database; nothing else identifies a student (no account, an optional
-  nickname);
+  the QR code holds) and got a random id. The id is kept in the URL of every page the student
+  opens (``?student=…``), so a reload, a lost connection or another app process finds the
+  student and every try again in the database; nothing else identifies a student (no account,
+  an optional nickname);
 - a student's latest upload on the Identify page is kept in the database too
-  (:func:`student_upload`), and the Identify page's URL carries the id as the Class page's does,
-  so a reload or another app process gives the file back;
+  (:func:`student_upload`), so a reload or another app process gives the file back;
 - a **teacher** typed the server's teacher key (:func:`teacher_key`: the setting
   ``SDOFWEB_TEACHER_KEY`` or the secret ``teacher_key``, else a key the database keeps, printed in
   the server's log and by ``python -m sdofweb.app.classroom``). The key starts a class and
@@ -189,6 +188,13 @@ def student() -> classroom.Student | None:
     return found
 
 
+def _carry_id(found: classroom.Student) -> None:
+    """Put the student's id into the page's URL (``?student=``, nothing personal), so that a
+    reload, a lost connection or another app process finds the student again on any page."""
+    if st.query_params.get("student") != found.id:
+        st.query_params["student"] = found.id
+
+
 def _became_student(found: classroom.Student) -> None:
     state = st.session_state
     state[_STUDENT] = found
@@ -317,8 +323,7 @@ def student_view(found: classroom.Student) -> None:
     found : Student
         This session's student.
     """
-    if st.query_params.get("student") != found.id:
-        st.query_params["student"] = found.id  # back on the page: a reload finds the student
+    _carry_id(found)
     st.markdown(f"**Class {found.code}** · you are {_name(found)}")
     question = store().current_question(found.code)
     st.session_state[_SHOWN] = _shown(question)
@@ -399,8 +404,7 @@ def student_upload(upload: UploadedFile | None) -> KeptUpload | None:
     found = student()
     if found is None:
         return None
-    if st.query_params.get("student") != found.id:
-        st.query_params["student"] = found.id  # a reload finds the student, and the file
+    _carry_id(found)
     state = st.session_state
     if upload is not None:
         if state.get(_UPLOAD_KEPT) != upload.file_id and upload.size <= classroom.UPLOAD_BYTES:
@@ -465,9 +469,10 @@ def watch(page_path: str, pages: Mapping[str, str]) -> None:
     pages : Mapping of str to str
         Page file (``"pages/time_response.py"``) by URL path, for the pages a teacher may send.
     """
-    found = st.session_state.get(_STUDENT)
+    found = student()
     if found is None:
         return
+    _carry_id(found)
     st.divider()
     toggle, back = st.columns([0.5, 0.5])
     toggle.toggle(
