@@ -4,7 +4,9 @@ their work back on a reload.
 K = 2 app processes behind nginx (deploy/serve.py) share one SQLite file. Four students join in
 Chromium through nginx and answer; the process serving the first student is killed (SIGKILL);
 every student reloads and finds their typed answer and their try count, answers again, and the
-database holds every try. The oracle is what each student typed and how many times they sent it.
+database holds every try; the first student had uploaded a record on the Identify page, and after
+the kill and a reload the page gives it back and identifies it again. The oracle is what each
+student typed and how many times they sent it, and the ζ the core identifies in the record.
 Needs Debian's nginx and chromium (skipped with a message without them).
 """
 
@@ -101,6 +103,26 @@ def _typed(number: int) -> tuple[str, str]:
     return f"{omega * (1.5 + number):.4f}", f"{2 * math.pi / omega:.4f}"
 
 
+def _decay_csv() -> bytes:
+    """A free decay of σ = 0.2 1/s and ωd = 4π rad/s sampled at 100 Hz for 4 s, as text."""
+    rows = ["t,x"]
+    for index in range(400):
+        t = index * 0.01
+        rows.append(f"{t:.6g},{0.004 * math.exp(-0.2 * t) * math.cos(4 * math.pi * t):.6g}")
+    return ("\n".join(rows) + "\n").encode()
+
+
+def _zeta_text() -> str:
+    """The ζ ± se the Identify page prints for :func:`_decay_csv`, from the core's fit."""
+    from sdofweb import identify_file
+    from sdofweb.app.content import lab as content_lab
+
+    fit = identify_file(_decay_csv()).result.identification.fit
+    # by hand: ζ = σ / √(σ² + ωd²) for the record's σ and ωd
+    assert fit.zeta == pytest.approx(0.2 / math.hypot(0.2, 4 * math.pi), rel=0.02, abs=0.0)
+    return content_lab.value_with_error(fit.zeta, fit.zeta_se)
+
+
 def test_killing_an_app_process_loses_no_try(class_deployment):
     deployment, database = class_deployment
     store = ClassStore(database)
@@ -139,8 +161,22 @@ def test_killing_an_app_process_loses_no_try(class_deployment):
             cdp.send("Network.enable")
             return answered
 
+        def upload_shown(page, student_id: str, upload: bool) -> None:
+            """On the Identify page: the record (uploaded now, or given back) identified."""
+            page.goto(f"{deployment.url}/identify?student={student_id}")
+            idle(page)
+            page.get_by_text("Upload a file", exact=True).click()
+            if upload:
+                page.locator("input[type=file]").set_input_files(
+                    files=[{"name": "decay.csv", "mimeType": "text/csv", "buffer": _decay_csv()}]
+                )
+            else:
+                expect(page.get_by_text("Your file decay.csv")).to_be_visible(timeout=TIMEOUT_MS)
+            expect(page.get_by_text(_zeta_text()).first).to_be_visible(timeout=TIMEOUT_MS)
+
         students = []
         websockets = []
+        student_ids: list[str] = []
         for number in range(STUDENTS):
             page = browser.new_context(viewport={"width": 1280, "height": 720}).new_page()
             websockets.append(watch_websockets(page))
@@ -150,7 +186,10 @@ def test_killing_an_app_process_loses_no_try(class_deployment):
             expect(page.get_by_role("button", name="Send my answer")).to_be_visible(
                 timeout=TIMEOUT_MS
             )
+            student_ids.append(re.search(r"student=([0-9a-f]{32})", page.url).group(1))
             send(page, number, 1)
+            if number == 0:  # the victim's student has a record on the Identify page too
+                upload_shown(page, student_ids[0], upload=True)
             # the process behind this browser's route cookie (the page itself is nginx's file)
             health = page.request.get(f"{deployment.url}/_stcore/health")
             students.append((page, health.headers[UPSTREAM].split(", ")[-1]))
@@ -158,6 +197,9 @@ def test_killing_an_app_process_loses_no_try(class_deployment):
         victim = students[0][1]
         os.kill(deployment.app_pids()[addresses.index(victim)], signal.SIGKILL)
         for number, (page, _) in enumerate(students):
+            if number == 0:  # the upload is back after the kill, then the Class page
+                upload_shown(page, student_ids[0], upload=False)
+                page.goto(f"{deployment.url}/classroom?student={student_ids[0]}")
             page.reload()  # on the survivor, or on the victim once supervisord restarted it
             expect(page.get_by_label("natural frequency ωn (rad/s)")).to_have_value(
                 _typed(number)[0], timeout=TIMEOUT_MS
