@@ -11,8 +11,12 @@ The data lives in a database through SQLAlchemy Core: SQLite by default (a file 
 the app, WAL mode and a busy timeout so that several app processes on one machine share it), or
 PostgreSQL (``postgresql+psycopg://...``) for several machines. The schema is created and
 migrated when a store opens (``MIGRATIONS``, the version kept in the ``schema_version``
-table): a list of steps is all five tables need; alembic would earn its place with branches of
+table): a list of steps is all its tables need; alembic would earn its place with branches of
 migrations or autogeneration, which this schema does not have.
+
+A student's latest upload on the Identify page is kept too (its bytes, at most
+:data:`UPLOAD_BYTES`, the page's upload limit), so that it outlives a reload and an app process
+restart; it is the student's alone and is deleted with their class.
 
 Bounded and safe:
 
@@ -48,6 +52,7 @@ from sdofweb.app.classroom._base import (
 )
 from sdofweb.app.classroom._records import (
     ClassError,
+    KeptUpload,
     NotTeacher,
     Question,
     RateLimited,
@@ -61,6 +66,7 @@ from sdofweb.app.classroom._schema import (
     NICKNAME_LENGTH,
     PROMPT_LENGTH,
     TYPED_LENGTH,
+    UPLOAD_BYTES,
     default_url,
 )
 from sdofweb.app.classroom._store import ClassStore, main
@@ -72,8 +78,10 @@ __all__ = [
     "PROMPT_LENGTH",
     "TEACHER_KEY_ENV",
     "TYPED_LENGTH",
+    "UPLOAD_BYTES",
     "ClassError",
     "ClassStore",
+    "KeptUpload",
     "NotTeacher",
     "Question",
     "RateLimited",

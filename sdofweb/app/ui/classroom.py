@@ -4,10 +4,12 @@ dashboard, and "Follow me" on every page.
 Who is who, for this browser tab's session:
 
 - a **student** joined with the class code (typed, or from the student link ``/classroom?code=…``
-  the QR code holds) and got a random id. The id is kept in the Class page's URL
-  (``?student=…``), so a reload, a lost connection or another app process finds the student and
-  every try again in the database; nothing else identifies a student (no account, an optional
-  nickname);
+  the QR code holds) and got a random id. The id is kept in the URL of every page the student
+  opens (``?student=…``), so a reload, a lost connection or another app process finds the
+  student and every try again in the database; nothing else identifies a student (no account,
+  an optional nickname);
+- a student's latest upload on the Identify page is kept in the database too
+  (:func:`student_upload`), so a reload or another app process gives the file back;
 - a **teacher** typed the server's teacher key (:func:`teacher_key`: the setting
   ``SDOFWEB_TEACHER_KEY`` or the secret ``teacher_key``, else a key the database keeps, printed in
   the server's log and by ``python -m sdofweb.app.classroom``). The key starts a class and
@@ -33,11 +35,12 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import streamlit as st
+from streamlit.runtime.uploaded_file_manager import UploadedFile
 
 from sdofweb.app import _sharing as sharing
 from sdofweb.app import classroom
 from sdofweb.app.charts import CATEGORY_LABELS, answers_figure, spread_figure
-from sdofweb.app.classroom import ClassError, ClassStore, Question, RateLimited
+from sdofweb.app.classroom import ClassError, ClassStore, KeptUpload, Question, RateLimited
 from sdofweb.app.content import answer_sheet, exercises
 from sdofweb.app.content.feedback import assess
 from sdofweb.app.parameters import QUANTITIES, Config
@@ -51,8 +54,10 @@ __all__ = [
     "WATCH_S",
     "follow_control",
     "join_form",
+    "kept_upload_note",
     "store",
     "student",
+    "student_upload",
     "student_view",
     "system_line",
     "teacher",
@@ -65,15 +70,20 @@ __all__ = [
 #: The Class page's URL path.
 PAGE_PATH = "classroom"
 #: Seconds between two looks of a student's screen at the class (a new question, a reveal, a
-#: "Follow me"), and between two updates of the teacher's dashboard.
+#: "Follow me").
 WATCH_S = 2.0
-DASHBOARD_S = 2.0
+#: Seconds between two looks of the teacher's dashboard at the class's stamp
+#: (:meth:`~sdofweb.app.classroom.ClassStore.dashboard_stamp`): a stored try is on the
+#: dashboard at most this plus one refresh later; the summary is read only when the stamp moved.
+DASHBOARD_S = 1.0
 
 _STUDENT = "_class_student"  # session state: the Student, once joined
 _TEACHER = "_class_teacher"  # session state: (code, token) of the class the teacher shows
 _KEY = "_class_key"  # session state: the teacher key, once typed right
 _FOLLOW_SEEN = "_class_follow_seen"  # the "Follow me" count this student has acted on
 _SHOWN = "_class_shown"  # what the student's Class page showed: (question, revealed, closed)
+_SUMMARY = "_class_summary"  # the teacher's dashboard: ((code, stamp), Summary) last read
+_UPLOAD_KEPT = "_class_upload_kept"  # the file id of the picker's file this session kept
 _FOLLOWING = "class_follow"  # the student's toggle: follow the teacher's screen
 
 
@@ -180,6 +190,13 @@ def student() -> classroom.Student | None:
     return found
 
 
+def _carry_id(found: classroom.Student) -> None:
+    """Put the student's id into the page's URL (``?student=``, nothing personal), so that a
+    reload, a lost connection or another app process finds the student again on any page."""
+    if st.query_params.get("student") != found.id:
+        st.query_params["student"] = found.id
+
+
 def _became_student(found: classroom.Student) -> None:
     state = st.session_state
     state[_STUDENT] = found
@@ -233,9 +250,7 @@ def join_form() -> None:
         st.error(f"{error}.", icon=":material/error:")
         return
     _became_student(joined)
-    # The student's view puts the id into the URL: changed here, in the run that reruns, the
-    # URL made the browser send every sidebar slider at its minimum on the next interaction.
-    st.rerun()
+    st.rerun()  # the student's view, which puts the id into the URL
 
 
 def _signed_in_key() -> str | None:
@@ -310,8 +325,7 @@ def student_view(found: classroom.Student) -> None:
     found : Student
         This session's student.
     """
-    if st.query_params.get("student") != found.id:
-        st.query_params["student"] = found.id  # back on the page: a reload finds the student
+    _carry_id(found)
     st.markdown(f"**Class {found.code}** · you are {_name(found)}")
     question = store().current_question(found.code)
     st.session_state[_SHOWN] = _shown(question)
@@ -372,6 +386,64 @@ def student_view(found: classroom.Student) -> None:
         _revealed(question, exercise)
 
 
+def student_upload(upload: UploadedFile | None) -> KeptUpload | None:
+    """For a student, on the Identify page: keep the picker's file in the class store, or give
+    back the file kept before a reload or an app process restart. Puts the student's id into the
+    page's URL, as the Class page does. Does nothing for anyone else.
+
+    Parameters
+    ----------
+    upload : UploadedFile or None
+        What the file picker holds in this run (None when empty, or when the browser lists a
+        file this process does not hold: the process was restarted since the upload).
+
+    Returns
+    -------
+    KeptUpload or None
+        The kept file, when the picker holds none and this session did not remove it; else None
+        (the picker's file, if any, is the record).
+    """
+    found = student()
+    if found is None:
+        return None
+    _carry_id(found)
+    state = st.session_state
+    if upload is not None:
+        if state.get(_UPLOAD_KEPT) != upload.file_id and upload.size <= classroom.UPLOAD_BYTES:
+            try:
+                store().keep_upload(found.id, upload.name, upload.getvalue())
+            except ClassError as error:
+                st.warning(f"Not kept for the class: {error}.", icon=":material/warning:")
+                return None
+            state[_UPLOAD_KEPT] = upload.file_id
+        return None
+    if state.pop(_UPLOAD_KEPT, None) is not None:  # removed from the picker here: forget it
+        store().forget_upload(found.id)
+        return None
+    return store().kept_upload(found.id)
+
+
+def kept_upload_note(kept: KeptUpload) -> None:
+    """Under the empty file picker: which file was given back, and a button to forget it.
+
+    Parameters
+    ----------
+    kept : KeptUpload
+        The student's kept file (from :func:`student_upload`).
+    """
+    found = student()
+    code = found.code if found is not None else ""
+    st.info(
+        f"Your file {classroom.escape_markdown(kept.name)} ({len(kept.data) / 1e3:,.0f} kB), kept "
+        f"for class {code}: a reload or a server restart brings it back. Choose another file to "
+        "replace it.",
+        icon=":material/cloud_done:",
+    )
+    if found is not None and st.button("Forget this file", icon=":material/delete:"):
+        store().forget_upload(found.id)
+        st.rerun()
+
+
 def _revealed(question: Question, exercise: exercises.Exercise) -> None:
     st.subheader("The key")
     for answer in exercise.answers:
@@ -399,9 +471,10 @@ def watch(page_path: str, pages: Mapping[str, str]) -> None:
     pages : Mapping of str to str
         Page file (``"pages/time_response.py"``) by URL path, for the pages a teacher may send.
     """
-    found = st.session_state.get(_STUDENT)
+    found = student()
     if found is None:
         return
+    _carry_id(found)
     st.divider()
     toggle, back = st.columns([0.5, 0.5])
     toggle.toggle(
@@ -435,9 +508,8 @@ def _look(code: str, page_path: str, pages: dict[str, str]) -> None:
 
 
 def system_line(config: Config) -> None:
-    """A caption with the sidebar's system, which the teacher's Follow me sends (the Class page
-    lists every sidebar control: its greyed-out sliders lost their values in the browser
-    whenever the page's polling fragment ran, so they stay live here).
+    """A caption with the sidebar's system, which the teacher's Follow me sends (listing every
+    quantity, the Class page uses every sidebar control: none is greyed out here).
 
     Parameters
     ----------
@@ -519,7 +591,7 @@ def _join_dialog(link, code: str) -> None:  # type: ignore[no-untyped-def]
 def _dashboard(code: str, token: str, link: sharing.SharedLink) -> None:
     """The counts, the actions, the figures and the usual mistakes (redrawn every
     :data:`DASHBOARD_S` s, and at once after an action)."""
-    summary = store().summary(code, token)
+    summary = _current_summary(code, token)
     question = summary.question
     counts = st.columns([1.3, 1, 1, 1, 1])
     counts[0].metric("Class code", code)
@@ -593,6 +665,19 @@ def _dashboard(code: str, token: str, link: sharing.SharedLink) -> None:
             },
             hide_index=True,
         )
+
+
+def _current_summary(code: str, token: str) -> classroom.Summary:
+    """The class's summary: read again only when the class's stamp moved since the last read
+    (a try stored, a student joined, a question asked, revealed or closed)."""
+    state = st.session_state
+    stamp = (code, store().dashboard_stamp(code))
+    kept = state.get(_SUMMARY)
+    if kept is not None and kept[0] == stamp:
+        return kept[1]
+    summary = store().summary(code, token)  # read after the stamp: never older than it
+    state[_SUMMARY] = (stamp, summary)
+    return summary
 
 
 def _options(question: Question) -> tuple[str, ...]:

@@ -188,8 +188,8 @@ def _run_page(page: st.Page, page_path: str) -> None:
     finally:
         _running.active = False
     chart_keys.chart_keys()  # the keyboard for the charts' own sliders and buttons
-    # After the page, which has noted what it shows; inside the page's fragment, since a
-    # fragment polling in the sidebar made the browser reset the sidebar's sliders to minima.
+    # After the page, which has noted what it shows (the Class page its question); inside the
+    # page's fragment, so that each rerun of the page draws the class's watch under it again.
     classroom.watch(page_path, {entry.url_path: entry.path for entry in PAGES})
 
 
