@@ -155,11 +155,6 @@ def test_dragging_the_mass_with_a_finger_on_a_phone(phone_page, app_url, artifac
     assert_started_at(page, x0_text, zero_px, per_px)
 
 
-@pytest.mark.xfail(
-    reason="not a timing failure: at 1600x1000 a click on the centre of tick 14 (0.2 m) sets "
-    "x0 = 0.25, the next tick's value, with or without load (open in issue 25)",
-    strict=False,
-)
 def test_a_ruler_click_lands_on_the_step_and_plays(page, app_url):
     """Each wait is on a state: the URL on the step, the chart drawn from it, then its own
     clock running (no sleeps; generous limits for a machine under load)."""
@@ -179,6 +174,35 @@ def test_a_ruler_click_lands_on_the_step_and_plays(page, app_url):
         f"document.querySelector('{PLOT}').sdofClock?.to >= 0.5", polling=20, timeout=90_000
     )
     assert clock(page) > 0.0  # the clock drawn on the chart runs too
+
+
+#: Records the index of the ruler point Plotly picks on each hover of the first chart.
+PICKED_JS = f"""() => {{
+    const gd = document.querySelector('{PLOT}');
+    window.sdofPicked = [];
+    gd.on('plotly_hover', e => e.points.filter(p => p.data.name === 'ruler')
+        .forEach(p => window.sdofPicked.push(p.pointIndex)));
+}}"""
+
+
+@pytest.mark.parametrize("phone", [False, True], ids=["1600x1000", "phone"])
+def test_the_pointer_on_a_tick_picks_that_tick(request, app_url, phone):
+    """Ticks closer than a marker's radius (5.25 px apart at 1600 px) once tied in Plotly's
+    pick, and the later tick won: the centre of tick 14 (0.2 m) read and set 0.25."""
+    page = request.getfixturevalue("phone_page" if phone else "page")
+    open_animation(page, f"{app_url}/animation")
+    ticks = page.evaluate(TICKS_JS)
+    spacing = math.dist(ticks[0][:2], ticks[1][:2])
+    print(f"\nruler ticks {spacing:.2f} px apart (load {os.getloadavg()[0]:.2f})")
+    page.evaluate(PICKED_JS)
+    picked = []
+    for x, y, _ in ticks:
+        page.mouse.move(x, y)
+        page.wait_for_function("window.sdofPicked.length > 0", polling=10, timeout=10_000)
+        picked.append(page.evaluate("window.sdofPicked.at(-1)"))
+        page.mouse.move(x, y - 200)  # off the ruler: the next tick is a new hover
+        page.evaluate("window.sdofPicked = []")
+    assert picked == list(range(len(ticks)))
 
 
 def test_the_stopwatch_measures_the_damped_period(page, app_url):

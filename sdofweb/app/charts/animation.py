@@ -60,6 +60,8 @@ _DECIMALS = 4  # drawing units to 1e-4 of the scale: far below a pixel
 _INK = COLOURS["family"]
 DIMENSION_ACROSS = -2.1  # hung: the static deflection's dimension line, left of the ruler
 _NO_FILL = "rgba(0,0,0,0)"
+#: Size in px of the ruler's clickable points: Plotly's smallest hover radius (3 px) doubled.
+_CLICK_SIZE = 6
 
 
 def _rounded(values) -> list[float]:
@@ -144,30 +146,49 @@ def _piston(drawing: mech.Drawing, posture: _Posture) -> dict:
     return _part("dashpot piston (fixed)", COLOURS["transient"], **posture.points(along, across))
 
 
-def _ruler(drawing: mech.Drawing, posture: _Posture) -> dict:
-    """The ruler beside the motion: clickable ticks from −scale to +scale."""
+def _ruler(drawing: mech.Drawing, posture: _Posture) -> list[dict]:
+    """The ruler beside the motion, ticks from −scale to +scale, and the points a click picks.
+
+    The drawn ticks take no hover: Plotly picks the point nearest the pointer less its marker's
+    radius, and inside a marker counts every point as ``1 − 3/radius`` px away, the later point
+    winning a tie, so that on a ruler with ticks closer than about a radius (5.25 px apart at
+    1600 px wide) a click on a 10 px tick picked the next one. The clickable points (named
+    :data:`RULER_NAME`, carrying x in m as ``customdata``) sit on the ticks, invisible, with
+    Plotly's smallest radius, :data:`_CLICK_SIZE` / 2, inside which every point counts as 0 px
+    away: the tick under the pointer is picked while the next is farther than that radius.
+    """
     x, along = drawing.ruler()
     major = np.arange(x.size) % (mech.RULER_TICKS // 2) == 0
-    across = np.full(x.size, mech.RULER_ACROSS)
     symbol = "line-ew" if posture.hung else "line-ns"
+    points = posture.points(along, np.full(x.size, mech.RULER_ACROSS))
     ticks = {
         "type": "scatter",
         "mode": "markers",
-        "name": RULER_NAME,
-        **posture.points(along, across),
-        "customdata": x,
+        "name": "ruler ticks",
+        **points,
         "marker": {
             "symbol": symbol,
             "size": np.where(major, 18, 10),
             "line": {"width": 2, "color": _INK},
             "color": _INK,
         },
-        "selected": {"marker": {"opacity": 1}},
-        "unselected": {"marker": {"opacity": 1}},
+        "hoverinfo": "skip",
+        "showlegend": False,
+    }
+    invisible = {"marker": {"opacity": 0}}
+    targets = {
+        "type": "scatter",
+        "mode": "markers",
+        "name": RULER_NAME,
+        **points,
+        "customdata": x,
+        "marker": {"symbol": symbol, "size": _CLICK_SIZE, "opacity": 0, "color": _INK},
+        "selected": invisible,
+        "unselected": invisible,
         "hovertemplate": "x₀ = %{customdata:.3g} m: click to start here<extra></extra>",
         "showlegend": False,
     }
-    return ticks
+    return [ticks, targets]
 
 
 def _marks(drawing: mech.Drawing, posture: _Posture) -> dict:
@@ -488,7 +509,7 @@ def animation_figure(
             **posture.points([0.0, mech.SPRING_LEAD], [mech.SPRING_ACROSS] * 2),
         ),
         _piston(drawing, posture),
-        _ruler(drawing, posture),
+        *_ruler(drawing, posture),
         _marks(drawing, posture),
         base.line(
             animation.curve.t,
