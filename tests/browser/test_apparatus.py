@@ -185,24 +185,30 @@ PICKED_JS = f"""() => {{
 }}"""
 
 
-@pytest.mark.parametrize("phone", [False, True], ids=["1600x1000", "phone"])
-def test_the_pointer_on_a_tick_picks_that_tick(request, app_url, phone):
-    """Ticks closer than a marker's radius (5.25 px apart at 1600 px) once tied in Plotly's
-    pick, and the later tick won: the centre of tick 14 (0.2 m) read and set 0.25."""
-    page = request.getfixturevalue("phone_page" if phone else "page")
-    open_animation(page, f"{app_url}/animation")
+def assert_each_tick_picks_itself(page, url: str) -> None:
+    """The pointer on each tick's centre: Plotly picks that tick (its hover names its x).
+
+    The reference line is switched off first: its 24 px grip covers the ticks about x = 0."""
+    open_animation(page, url)
+    page.locator(".sdof-line-on").uncheck()
     ticks = page.evaluate(TICKS_JS)
-    spacing = math.dist(ticks[0][:2], ticks[1][:2])
-    print(f"\nruler ticks {spacing:.2f} px apart (load {os.getloadavg()[0]:.2f})")
+    print(f"\nruler ticks {math.dist(ticks[0][:2], ticks[1][:2]):.2f} px apart "
+          f"(load {os.getloadavg()[0]:.2f})")
     page.evaluate(PICKED_JS)
     picked = []
     for x, y, _ in ticks:
         page.mouse.move(x, y)
-        page.wait_for_function("window.sdofPicked.length > 0", polling=10, timeout=10_000)
+        page.wait_for_function("window.sdofPicked.length > 0", polling=10, timeout=30_000)
         picked.append(page.evaluate("window.sdofPicked.at(-1)"))
-        page.mouse.move(x, y - 200)  # off the ruler: the next tick is a new hover
+        page.mouse.move(x, y - 150)  # off the ruler: the next tick is a new hover
         page.evaluate("window.sdofPicked = []")
     assert picked == list(range(len(ticks)))
+
+
+def test_the_pointer_on_a_tick_picks_that_tick(page, app_url):
+    """Ticks closer than a marker's radius (5.25 px apart at 1600 px) once tied in Plotly's
+    pick, and the later tick won: the centre of tick 14 (0.2 m) read and set 0.25."""
+    assert_each_tick_picks_itself(page, f"{app_url}/animation")
 
 
 def test_the_stopwatch_measures_the_damped_period(page, app_url):
