@@ -13,8 +13,9 @@ import pandas as pd
 import pytest
 from streamlit.testing.v1 import AppTest
 
-from sdofweb.app import charts, exports, parameters
-from sdofweb.app.charts import base
+from sdofweb.app import _exports as exports
+from sdofweb.app import charts, parameters
+from sdofweb.app.charts import _base as base
 from sdofweb.app.parameters import Config
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -125,7 +126,7 @@ def _image_options(at: AppTest) -> list[dict]:
                 "forced-vibration_base_m=1_k=1_c=0_x0=0_v0=0_P0=0.1_omega=0.9",
             ],
         ),
-        ({}, "pages/identify.py", ["identify_decay"]),
+        ({}, "pages/identify.py", ["identify_decay", "identify_damping"]),
     ],
 )
 def test_every_charts_png_is_named_after_its_page_and_system(query, page, names):

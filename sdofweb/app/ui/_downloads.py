@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import streamlit as st
 
-from sdofweb.app import exports
+from sdofweb.app import _exports as exports
 from sdofweb.app.ui import _keys as keys
-from sdofweb.app.ui import share
+from sdofweb.app.ui import _share as share
 from sdofweb.app.ui._sidebar import current_config
 from sdofweb.response import Response
 

@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from sdofweb.app.charts import base
+from sdofweb.app.charts import _base as base
 
 __all__ = [
     "CATEGORY_COLOURS",
@@ -23,7 +23,7 @@ __all__ = [
 
 #: Height in px of each dashboard figure: two side by side under the counts fit a 1280×720 screen.
 ROOM_HEIGHT = 250
-#: The dashboard's words for the store's categories (:data:`sdofweb.app.classroom.CATEGORIES`).
+#: The dashboard's words for the store's categories (``CATEGORIES`` of the class store's records).
 CATEGORY_LABELS = {
     "right": "right",
     "mistake": "a usual mistake",
