@@ -924,7 +924,7 @@ def _tone_frequency(tau: np.ndarray, y: np.ndarray, near: float, rate: float) ->
     step = float(frequencies[1])
 
     def power(f: float) -> float:
-        return -abs(np.sum(y * np.exp(-2j * math.pi * f * tau))) ** 2
+        return -(abs(np.sum(y * np.exp(-2j * math.pi * f * tau))) ** 2)
 
     nyquist = 0.5 * rate
     found = optimize.minimize_scalar(
@@ -956,9 +956,9 @@ def _cleaned_fit(
     (:func:`_mains_hum`); the white noise is averaged down in blocks of q samples (means of
     independent samples stay independent, with q times less variance), keeping
     :data:`_AVERAGED_SAMPLES_PER_CYCLE` samples a cycle, and the fit is kept only when it leaves
-    white noise in the record before averaging too (:func:`_white_at_full_rate`); a drift is taken out by a zero-phase
-    high-pass at the strongest line over :data:`_DRIFT_CUTOFF`, whose transients (its first
-    cycles after the release and at the ends) are left out of the window.
+    white noise in the record before averaging too (:func:`_white_at_full_rate`); a drift is
+    taken out by a zero-phase high-pass at the strongest line over :data:`_DRIFT_CUTOFF`, whose
+    transients (its first cycles after the release and at the ends) are left out of the window.
     """
     frequency = segment.frequency
     t, y = record.t, record.y

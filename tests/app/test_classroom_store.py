@@ -514,9 +514,7 @@ def test_a_key_finds_the_classes_it_started_and_no_other(store, clock):
 
 def _upload_rows(store: ClassStore) -> int:
     with store.engine.connect() as connection:
-        return connection.execute(
-            sa.select(sa.func.count()).select_from(_schema.uploads)
-        ).scalar()
+        return connection.execute(sa.select(sa.func.count()).select_from(_schema.uploads)).scalar()
 
 
 def test_a_students_upload_is_kept_for_them_alone_and_replaced(store):

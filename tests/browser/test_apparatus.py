@@ -192,8 +192,10 @@ def assert_each_tick_picks_itself(page, url: str) -> None:
     open_animation(page, url)
     page.locator(".sdof-line-on").uncheck()
     ticks = page.evaluate(TICKS_JS)
-    print(f"\nruler ticks {math.dist(ticks[0][:2], ticks[1][:2]):.2f} px apart "
-          f"(load {os.getloadavg()[0]:.2f})")
+    print(
+        f"\nruler ticks {math.dist(ticks[0][:2], ticks[1][:2]):.2f} px apart "
+        f"(load {os.getloadavg()[0]:.2f})"
+    )
     page.evaluate(PICKED_JS)
     picked = []
     for x, y, _ in ticks:

@@ -29,7 +29,8 @@ def _decay(fn, zeta, rate, rng):
 
 
 def _file(t, y):
-    return ("time (s),x (m)\n" + "".join(f"{a:.6f},{b:.6g}\n" for a, b in zip(t, y))).encode()
+    rows = "".join(f"{a:.6f},{b:.6g}\n" for a, b in zip(t, y, strict=True))
+    return ("time (s),x (m)\n" + rows).encode()
 
 
 def _check(found, zeta, fn, said):
