@@ -299,10 +299,10 @@ class DampingModels:
         damping, growing as the amplitude falls for dry friction.
     local_amplitude : numpy.ndarray
         The mean amplitude of each pair, in the record's unit.
-    friction_displacement : float
+    friction_displacement : float or None
         F/k for dry friction: the drop per cycle over 4 ωn^p, with p = 0, 1, 2 for a position,
         a rate and an acceleration (their crests fall by 4F/k, 4F/k·ωn and 4F/k·ωn² a cycle),
-        in m for a translation and rad for a rotation; NaN for a voltage or counts.
+        in m for a translation and rad for a rotation; None for a voltage or counts.
     """
 
     crest_times: np.ndarray
@@ -313,7 +313,7 @@ class DampingModels:
     drop_per_cycle: float
     local_zeta: np.ndarray
     local_amplitude: np.ndarray
-    friction_displacement: float
+    friction_displacement: float | None
 
 
 #: The power p of ωn between a quantity's crest drop and F/k (4F/k·ωn^p a cycle).
@@ -344,13 +344,31 @@ def coulomb_local_zeta(amplitude: np.ndarray, drop_per_cycle: float) -> np.ndarr
     Returns
     -------
     numpy.ndarray
-        ζ (dimensionless), NaN where the amplitude is not above D/2.
+        ζ (dimensionless), one for each amplitude.
+
+    Raises
+    ------
+    ValueError
+        If ``drop_per_cycle`` is negative or not finite, or an amplitude is not above D/2.
     """
-    amplitude = np.asarray(amplitude, float)
-    half = 0.5 * drop_per_cycle
-    with np.errstate(divide="ignore", invalid="ignore"):
-        zeta = np.log((amplitude + half) / (amplitude - half)) / _TWO_PI
-    return np.where(amplitude > half, zeta, np.nan)
+    drop = float(drop_per_cycle)
+    if not (math.isfinite(drop) and drop >= 0.0):
+        raise ValueError(f"drop_per_cycle must be finite and >= 0, got {drop_per_cycle!r}")
+    amplitude = _finite_values("amplitude", amplitude)
+    half = 0.5 * drop
+    if amplitude.size and float(np.min(amplitude)) <= half:
+        raise ValueError(
+            f"amplitude must be above half the drop per cycle ({half:g}), "
+            f"got amplitude = {float(np.min(amplitude))!r}"
+        )
+    with np.errstate(over="ignore", divide="ignore"):
+        zeta = np.log1p(2.0 * half / (amplitude - half)) / _TWO_PI
+    if not np.all(np.isfinite(zeta)):
+        raise ValueError(
+            f"amplitude must be above half the drop per cycle ({half:g}) by more than rounding, "
+            f"got amplitude = {float(np.min(amplitude))!r}"
+        )
+    return zeta
 
 
 @dataclass(frozen=True)
@@ -560,13 +578,26 @@ def spectral_lines(t: np.ndarray, y: np.ndarray) -> tuple[float, ...]:
     -------
     tuple of float
         At most :data:`MAX_MODES` frequencies in Hz; one for a single free decay.
+
+    Raises
+    ------
+    ValueError
+        If ``t`` and ``y`` are not finite, of one size of at least 4 samples, with ``t``
+        increasing.
     """
-    step = (t[-1] - t[0]) / (t.size - 1)
-    detrended = signal.detrend(y / _unit_scale(y))
+    t, y = _finite_values("t", t), _finite_values("y", y)
+    if t.size != y.size or t.size < 4:
+        raise ValueError(f"t and y must hold the same 4 or more samples, got {t.size} and {y.size}")
+    span = float(t[-1]) - float(t[0])  # Python floats: an overflow gives inf, not a warning
+    if not (span > 0.0 and math.isfinite(span * 4 * t.size)):
+        raise ValueError(f"t must increase over a finite span, got t from {t[0]!r} to {t[-1]!r}")
+    step = span / (t.size - 1)
+    peak = float(np.max(np.abs(y)))
+    detrended = signal.detrend(y / peak if peak > 0.0 else y)
     size = max(2 ** math.ceil(math.log2(t.size)) * 2, 256)
     spectrum = np.abs(np.fft.rfft(detrended * np.hanning(t.size), size))
     frequencies = np.fft.rfftfreq(size, step)
-    spectrum[frequencies < 3.0 / (t[-1] - t[0])] = 0.0
+    spectrum[frequencies < 3.0 / span] = 0.0
     peaks, _ = signal.find_peaks(spectrum, height=MODE_LINE_SHARE * float(np.max(spectrum)))
     lines: list[float] = []
     for peak in peaks[np.argsort(spectrum[peaks])[::-1]]:
@@ -576,6 +607,18 @@ def spectral_lines(t: np.ndarray, y: np.ndarray) -> tuple[float, ...]:
         if len(lines) == MAX_MODES:
             break
     return tuple(lines)
+
+
+def _finite_values(name: str, values: object) -> np.ndarray:
+    """``values`` as a flat float64 array of finite numbers of any size (a record may hold
+    1e300: no magnitude bound here), or a ValueError naming ``name``."""
+    try:
+        array = np.asarray(values, dtype=np.float64).ravel()
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"{name} must be numbers, got {type(values).__name__}") from None
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite, got NaN or infinity in {name}")
+    return array
 
 
 def _band(frequency: float, rate: float) -> tuple[float, float]:
@@ -790,7 +833,7 @@ def damping_models(result: Identification, quantity: str = "displacement") -> Da
         friction_displacement=(
             float(-line_fit[0] * period) / (4.0 * result.fit.omega_n ** _DERIVATIVE_ORDER[quantity])
             if quantity in _DERIVATIVE_ORDER
-            else math.nan
+            else None
         ),
     )
 

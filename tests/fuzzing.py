@@ -400,6 +400,8 @@ csv_tables = st.integers(2, 4).flatmap(
 
 # The same parameter name meaning another thing in one function.
 BY_FUNCTION: dict[str, dict[str, st.SearchStrategy]] = {
+    "coulomb_local_zeta": {"amplitude": float_arrays()},
+    "identify_record": {"mode": st.one_of(st.none(), extreme_floats)},
     "suggested_read_options": {
         "layout": _built(
             _lazy("measurement", "table_layout"), data=st.one_of(BY_NAME["data"], csv_tables)
@@ -412,6 +414,8 @@ QUANTITY_NAMES = {"quantity"}  # a parameters.Quantity, or a label string in mea
 def _quantity_strategy(function: Callable) -> st.SearchStrategy:
     if function.__module__.endswith("measurement"):
         return st.sampled_from(["displacement", "velocity", "acceleration", "", "mood"])
+    if function.__module__.endswith(".lab"):  # what a record measures (lab.UNITS), or nonsense
+        return st.sampled_from(["displacement", "angle", "angular rate", "voltage", "", "mood"])
     from sdofweb.app.parameters import QUANTITIES
 
     return st.sampled_from(list(QUANTITIES.values()))
@@ -524,6 +528,7 @@ LAB_CALLS: dict[str, st.SearchStrategy] = {
     "readers.read_dataset": decay_files.map(lambda data: {"data": data}),
     "lab.identify_file": decay_files.map(lambda data: {"source": data}),
     "lab.free_decay_segment": decays.map(lambda record: dict(zip("ty", record, strict=True))),
+    "lab.spectral_lines": decays.map(lambda record: dict(zip("ty", record, strict=True))),
     "lab.channel_record": channels.map(lambda channel: {"channel": channel}),
     "lab.choose_channel": datasets.map(lambda dataset: {"dataset": dataset}),
     "lab.identify_record": lab_records.map(lambda record: {"record": record}),
@@ -663,6 +668,13 @@ def _random_response(osc: Oscillator, forcing_arguments: dict, segment: int) -> 
 undamped_oscillators = st.builds(Oscillator, m=moderate, c=st.just(0.0), k=moderate)
 # Parameters whose valid range is narrower in one function, by label.
 IN_RANGE_BY_FUNCTION: dict[str, dict[str, st.SearchStrategy]] = {
+    "validation.finite": {"value": st.floats(-1e30, 1e30)},
+    "validation.positive": {"value": st.floats(1e-300, 1e30)},
+    "validation.non_negative": {"value": st.floats(0.0, 1e30)},
+    "lab.coulomb_local_zeta": {
+        "amplitude": moderate_arrays,
+        "drop_per_cycle": st.floats(0.0, 0.19),  # below twice the smallest amplitude, 0.1
+    },
     "app.content.answer_sheet.parse_seeds": {
         "text": st.lists(
             st.tuples(st.integers(0, 900), st.integers(0, 99)), min_size=1, max_size=4
@@ -978,6 +990,8 @@ def parameters_without_strategy(targets: list[tuple[str, Callable]]) -> set[str]
         for parameter in _fuzzable_parameters(function):
             annotation = str(parameter.annotation)
             if parameter.name in BY_NAME or parameter.name in QUANTITY_NAMES:
+                continue
+            if parameter.name in BY_FUNCTION.get(function.__name__, {}):
                 continue
             if annotation not in ("float", "'float'", "object"):
                 unknown.add(f"{label}({parameter.name}: {annotation})")

@@ -86,4 +86,7 @@ def test_coulomb_local_zeta_against_its_limits():
     assert lab.coulomb_local_zeta(np.array([0.003]), 0.002)[0] == pytest.approx(
         math.log(2) / (2 * math.pi), rel=1e-12, abs=0
     )
-    assert np.isnan(lab.coulomb_local_zeta(np.array([0.001]), drop)[0])
+    with pytest.raises(ValueError, match="amplitude must be above half the drop"):
+        lab.coulomb_local_zeta(np.array([0.001]), drop)  # 0.001 m is below D/2 = 0.002 m
+    with pytest.raises(ValueError, match="drop_per_cycle"):
+        lab.coulomb_local_zeta(np.array([1.0]), -0.1)

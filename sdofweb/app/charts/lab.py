@@ -238,6 +238,7 @@ def damping_figure(
     low, high = float(np.min(amplitude)), float(np.max(amplitude))
     grid = np.linspace(low, high, 200)
     drop = damping.drop_per_cycle
+    dry = grid[grid > 0.5 * drop] if drop > 0.0 else grid[:0]  # where the model has a ζ
     hover = f"amplitude = %{{x:.4g}} {unit}<br>ζ = %{{y:.4g}}<extra>%{{fullData.name}}</extra>"
     traces = [
         {
@@ -259,8 +260,8 @@ def damping_figure(
             width=3,
         ),
         base.line(
-            grid,
-            coulomb_local_zeta(grid, drop) if drop > 0.0 else np.full(grid.size, np.nan),
+            dry,
+            coulomb_local_zeta(dry, drop),
             f"dry friction: crests fall by {drop:.3g} {unit} a cycle",
             COLOURS["a"],
             hover,

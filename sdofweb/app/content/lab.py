@@ -159,13 +159,13 @@ def damping_verdict(
         return said + "Viscous damping explains the record better: the ζ above holds."
     said += "Dry (Coulomb) friction explains the record better: ζ grows as the amplitude falls. "
     friction = damping.friction_displacement
-    if identified.motion == "translation" and math.isfinite(friction):
+    if identified.motion == "translation" and friction is not None:
         mu = friction * omega_n**2 / STANDARD_GRAVITY
         said += (
             f"The crests fall by 4F/k a cycle, so F/k = {friction:.3g} m; for a body sliding on "
             f"a level surface (F = μ m g) μ = (F/k) ωn²/g = {mu:.3g}."
         )
-    elif identified.motion == "rotation" and math.isfinite(friction):
+    elif identified.motion == "rotation" and friction is not None:
         said += (
             f"The crests fall by 4T/κ a cycle, so the friction torque T over the torsional "
             f"stiffness κ is {friction:.3g} rad."
