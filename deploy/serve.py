@@ -309,8 +309,10 @@ def content_security_policy(index_html: str) -> str:
     """The Content-Security-Policy of every answer: the app's own origin only.
 
     Scripts from this origin, plus the inline scripts of Streamlit's ``index.html`` by their
-    SHA-256 (one, ``window.prerenderReady = false``, in 1.68); WebAssembly may be compiled (the
-    frontend does on every page) but no script may ``eval``. Styles may be inline
+    SHA-256 (one, ``window.prerenderReady = false``, in 1.68), and the ``blob:`` URLs through
+    which the frontend runs the app's own components' scripts (the charts' keyboard and the
+    apparatus: a page can only make them from a script it already runs); WebAssembly may be
+    compiled (the frontend does on every page) but no script may ``eval``. Styles may be inline
     (the frontend's CSS-in-JS and Plotly set them); images, fonts and workers also from ``data:``
     or ``blob:`` URLs the page makes itself. No other site may frame the app, and it loads no
     plugin.
@@ -327,7 +329,7 @@ def content_security_policy(index_html: str) -> str:
     return "; ".join(
         [
             "default-src 'self'",
-            f"script-src 'self' 'wasm-unsafe-eval' {hashes}".rstrip(),
+            f"script-src 'self' 'wasm-unsafe-eval' blob: {hashes}".rstrip(),
             "style-src 'self' 'unsafe-inline'",
             "img-src 'self' data: blob:",
             "font-src 'self' data:",

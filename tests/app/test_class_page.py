@@ -269,7 +269,7 @@ def test_a_visitor_outside_a_class_keeps_nothing(class_database):
     assert not at.exception and not at.error
     assert "never written to disk" in _identify_text(at)
     assert "student" not in at.query_params
-    engine = classroom.make_engine(class_database)
+    engine = _schema.make_engine(class_database)
     with engine.connect() as connection:
         assert _schema.uploads.name not in sa.inspect(connection).get_table_names() or (
             connection.execute(sa.select(sa.func.count()).select_from(_schema.uploads)).scalar()

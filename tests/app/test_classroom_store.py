@@ -565,13 +565,13 @@ def test_an_upload_goes_with_its_class(store, clock):
 def test_an_upload_outlives_the_store_and_a_database_of_version_1_is_migrated(database_url, clock):
     """A database made before uploads were kept (schema version 1) gets the table on opening,
     keeping its classes; a new store (a restarted process) gives a kept upload back."""
-    engine = classroom.make_engine(database_url)
+    engine = _schema.make_engine(database_url)
     with engine.begin() as connection:
-        classroom.MIGRATIONS[0](connection)
-        classroom.schema_version.create(connection)
-        connection.execute(classroom.schema_version.insert().values(version=1))
+        _schema.MIGRATIONS[0](connection)
+        _schema.schema_version.create(connection)
+        connection.execute(_schema.schema_version.insert().values(version=1))
     engine.dispose()
-    old = sa.inspect(classroom.make_engine(database_url)).get_table_names()
+    old = sa.inspect(_schema.make_engine(database_url)).get_table_names()
     assert "uploads" not in old and "students" in old
     first = ClassStore(database_url, clock=clock)
     student = first.join(first.start_session(KEY).code)
@@ -580,6 +580,6 @@ def test_an_upload_outlives_the_store_and_a_database_of_version_1_is_migrated(da
     second = ClassStore(database_url, clock=clock)
     assert second.kept_upload(student.id).data == b"t,x\n0,1\n"
     with second.engine.connect() as connection:
-        version = connection.execute(sa.select(classroom.schema_version.c.version)).scalar()
-    assert version == len(classroom.MIGRATIONS) == 2
+        version = connection.execute(sa.select(_schema.schema_version.c.version)).scalar()
+    assert version == len(_schema.MIGRATIONS) == 2
     second.engine.dispose()
