@@ -427,9 +427,13 @@ def _run(coroutine):
 
 
 async def _sessions_on_both(url: str, per_process: int = 2) -> dict[str, list[StreamlitSession]]:
-    """Open sessions (fresh browsers) until each upstream has ``per_process`` of them."""
+    """Open sessions (fresh browsers) until each upstream has ``per_process`` of them. While
+    only one upstream has answered, the next visitor waits half a second: a process restarted
+    by the test before is left out by nginx for ``UPSTREAM_FAIL_TIMEOUT_S`` after its failures."""
     by_upstream: dict[str, list[StreamlitSession]] = {}
     for _ in range(40):
+        if len(by_upstream) == 1:
+            await asyncio.sleep(0.5)
         session = StreamlitSession(url, timeout_s=20)
         await session.open()
         upstream = session.health_headers[UPSTREAM]  # the page itself comes from nginx
