@@ -3,9 +3,9 @@
 Frame rates are measured the way a viewer sees them: the drawn mass (its bar's SVG path) is read on
 every ``requestAnimationFrame`` for two seconds and the distinct positions are counted. This
 machine has 2 cores shared with other work, and under load Chromium itself gets fewer animation
-frames; so each test first measures the idle page's own frame rate and asks for 30 distinct
-positions a second, or 80 % of the idle rate when that is below 37.5 frames a second (the load is
-then the limit, not the animation).
+frames (62 a second idle, 24 while the suite ran in CI); so each test counts the frames the page
+got in the same two seconds and asks for 30 distinct positions a second, or 80 % of those frames
+when they are fewer than 37.5 a second (the load is then the limit, not the animation).
 """
 
 from __future__ import annotations
@@ -41,20 +41,6 @@ SAMPLE_JS = """async (ms) => {
     });
     return samples;
 }""".replace("PLOT", PLOT)
-
-#: Animation frames the idle page gets in ``ms`` milliseconds, per second.
-IDLE_RATE_JS = """async (ms) => {
-    let frames = 0;
-    const start = performance.now();
-    await new Promise(resolve => {
-        function tick(now) {
-            frames++;
-            if (now - start < ms) requestAnimationFrame(tick); else resolve();
-        }
-        requestAnimationFrame(tick);
-    });
-    return 1000 * frames / (performance.now() - start);
-}"""
 
 #: Centre in CSS px of the ruler's tick ``index``, and the displacement it stands for (m).
 TICK_JS = """(index) => {
@@ -99,8 +85,9 @@ def report(name: str, figures: dict) -> None:
     print(f"\n{name}: {shown} (load {load:.2f})")
 
 
-def required(idle_rate: float) -> float:
-    return min(REQUIRED_RATE, 0.8 * idle_rate)
+def required(frame_rate: float) -> float:
+    """Distinct positions a second asked of an animation that got ``frame_rate`` frames a second."""
+    return min(REQUIRED_RATE, 0.8 * frame_rate)
 
 
 def open_animation(page, url: str) -> None:
@@ -120,13 +107,12 @@ def test_animation_plays_smoothly_in_true_time_without_the_server(page, app_url,
     frames_sent = []
     page.on("websocket", lambda ws: ws.on("framesent", frames_sent.append))
     open_animation(page, f"{app_url}/animation")
-    idle = page.evaluate(IDLE_RATE_JS, 1000)
     sent_before = len(frames_sent)
     page.get_by_text("▶ play (1×)").click()
     page.wait_for_timeout(300)
     measured = rates(page.evaluate(SAMPLE_JS, 2000))
-    report("animation, Fig. 4.1.1 at 1×", {"idle frames/s": idle, **measured})
-    assert measured["distinct_per_s"] >= required(idle), measured
+    report("animation, Fig. 4.1.1 at 1×", measured)
+    assert measured["distinct_per_s"] >= required(measured["frames_per_s"]), measured
     # True time: the clock gains a second per second. It can only fall behind (a late frame),
     # by at most about one animation frame per 0.1 s keyframe under load.
     assert 0.75 <= measured["clock_speed"] <= 1.06, measured

@@ -21,11 +21,11 @@ FOCUS_JS = """() => { const e = document.activeElement; const s = getComputedSty
             name: e.getAttribute('aria-label') || e.textContent.trim(),
             ring: [s.outlineStyle, parseFloat(s.outlineWidth)]}; }"""
 
-#: The focused control's chart: its first slider's active step and the last trace's y values.
+#: The focused control's chart: its first slider's active step and every trace's y values, as
+#: JSON (NaN, where a curve has a gap, becomes null, so that two drawings compare by value).
 CHART_JS = """() => { const gd = document.activeElement.closest('.js-plotly-plot');
-    const last = gd._fullData[gd._fullData.length - 1];
     return {active: gd._fullLayout.sliders[0].active, steps: gd._fullLayout.sliders[0].steps.length,
-            y: Array.from(last.y || []).slice(0, 50)}; }"""
+            y: JSON.stringify(gd._fullData.map(t => Array.from(t.y || [])))}; }"""
 
 #: The animation's clock text ("t = 1.2 s") in seconds.
 CLOCK_JS = """() => {
@@ -38,10 +38,12 @@ LOAD_MS = 180_000  # a page load on a shared machine (the animation took over 90
 TABS = 60  # at most this many Tab presses from the page's title to the control
 
 
-def tab_to(page, wanted) -> dict:
-    """Press Tab from where the focus is until ``wanted(focus)`` holds; the focus found."""
+def tab_to(page, wanted, key: str = "Tab") -> dict:
+    """Press Tab (or ``key``, e.g. Shift+Tab) from where the focus is until ``wanted(focus)``
+    holds; the focus found. The count is not fixed: Streamlit adds the chart's toolbar (its
+    Fullscreen button) to the order while the pointer is over the chart."""
     for _ in range(TABS):
-        page.keyboard.press("Tab")
+        page.keyboard.press(key)
         focus = page.evaluate(FOCUS_JS)
         if wanted(focus):
             return focus
@@ -73,8 +75,11 @@ def test_tab_reaches_the_chart_slider_and_the_arrow_keys_move_it(page, app_url, 
     page.wait_for_function(
         f"() => ({CHART_JS})().active === {before['active'] + 1}", polling=20, timeout=10_000
     )
-    after = page.evaluate(CHART_JS)
-    assert after["y"] != before["y"]  # the swept curve redrawn at the next step
+    # The swept curve redrawn at the next step: Plotly applies the frame on an animation frame of
+    # its own after it has moved the slider, so the new curve is awaited, not read at once.
+    page.wait_for_function(
+        f"(y) => ({CHART_JS})().y !== y", arg=before["y"], polling=20, timeout=10_000
+    )
     page.keyboard.press("End")
     page.wait_for_function(
         f"() => ({CHART_JS})().active === {before['steps'] - 1}", polling=20, timeout=10_000
@@ -103,20 +108,15 @@ def test_the_animation_by_keyboard_alone(page, app_url):
     page.wait_for_function(f"() => ({CLOCK_JS})() > 0", polling=20, timeout=10_000)
     assert page.evaluate(CHART_JS)["active"] == 2
     # ↺ 0 s (Shift+Tab back to it), Enter: the clock at 0.
-    page.keyboard.press("Shift+Tab")
-    assert page.evaluate(FOCUS_JS)["name"] == "↺ 0 s"
+    tab_to(page, lambda f: f["name"] == "↺ 0 s", "Shift+Tab")
     page.keyboard.press("Enter")
     page.wait_for_function(f"() => ({CLOCK_JS})() === 0", polling=20, timeout=10_000)
     # ▶ play with Enter: the clock runs on its own.
-    for _ in range(3):
-        page.keyboard.press("Shift+Tab")
-    assert page.evaluate(FOCUS_JS)["name"].startswith("▶ play")
+    tab_to(page, lambda f: f["name"].startswith("▶ play"), "Shift+Tab")
     page.keyboard.press("Enter")
     page.wait_for_function(f"() => ({CLOCK_JS})() >= 0.5", polling=20, timeout=30_000)
     # ❚❚ pause with Space: the clock stops and stays.
-    page.keyboard.press("Tab")
-    page.keyboard.press("Tab")
-    assert page.evaluate(FOCUS_JS)["name"] == "❚❚ pause"
+    tab_to(page, lambda f: f["name"] == "❚❚ pause")
     page.keyboard.press(" ")
     page.wait_for_function(
         f"""() => new Promise(done => {{ const a = ({CLOCK_JS})();
@@ -126,16 +126,13 @@ def test_the_animation_by_keyboard_alone(page, app_url):
     )
 
     # The reference line: three presses right, 0.03 m on the ruler's scale.
-    for _ in range(3):
-        page.keyboard.press("Shift+Tab")
-    assert page.evaluate(FOCUS_JS)["name"].startswith("reference line")
+    tab_to(page, lambda f: f["name"].startswith("reference line"), "Shift+Tab")
     for _ in range(3):
         page.keyboard.press("ArrowRight")
     expect(page.locator(".sdof-line span").first).to_have_text("0.030 m")
 
     # The mass on the ruler: five presses left from x₀ = 0.3 m, Enter lets it go at 0.25 m.
-    page.keyboard.press("Shift+Tab")
-    assert page.evaluate(FOCUS_JS)["name"].startswith("the mass on the ruler")
+    tab_to(page, lambda f: f["name"].startswith("the mass on the ruler"), "Shift+Tab")
     for _ in range(5):
         page.keyboard.press("ArrowLeft")
     expect(page.locator(".sdof-held").first).to_have_text("x₀ = 0.250 m")
