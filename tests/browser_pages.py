@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from playwright.sync_api import expect
+
 TIMEOUT_MS = 30_000
 
 #: Every chart has drawn its data, no widget is still a placeholder, the script has finished.
@@ -18,3 +20,23 @@ def open_drawn(page, url: str, timeout_ms: float = TIMEOUT_MS) -> None:
     page.goto(url)
     page.locator("[data-testid=stMain] h1").first.wait_for(timeout=timeout_ms)
     page.wait_for_function(DRAWN_JS, polling=10, timeout=timeout_ms)
+
+
+#: Horizontal overflow of the document and, when it is open, of the sidebar's content, in CSS px.
+OVERFLOW_JS = """() => { const page = document.scrollingElement.scrollWidth - window.innerWidth;
+    const content = document.querySelector('[data-testid=stSidebarContent]');
+    const sidebar = document.querySelector('[data-testid=stSidebar]');
+    const open = sidebar && sidebar.getAttribute('data-collapsed') === 'false';
+    const inner = open && content ? content.scrollWidth - content.clientWidth : 0;
+    return {page, sidebar: inner, open}; }"""
+
+
+def open_sidebar(page, timeout_ms: float = TIMEOUT_MS) -> None:
+    """Open the sidebar (on a narrow screen it starts folded) and let it slide in."""
+    expand = page.get_by_test_id("stExpandSidebarButton")
+    if expand.count():
+        expand.first.click()
+    expect(page.get_by_test_id("stSidebar")).to_have_attribute(
+        "data-collapsed", "false", timeout=timeout_ms
+    )
+    page.wait_for_timeout(400)  # the sidebar slides in

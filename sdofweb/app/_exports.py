@@ -29,7 +29,9 @@ __all__ = [
     "HEADER_LINES_READ",
     "SYSTEM",
     "SYSTEM_QUANTITIES",
+    "figure_title",
     "file_stem",
+    "header_lines",
     "header_values",
     "time_series_csv",
 ]
@@ -82,13 +84,81 @@ def file_stem(page: str, chart: str | None, config: Config, uses: Set[str]) -> s
     name = (chart or "").removesuffix("_chart")
     if name and name not in page.split("_"):
         parts.append(name.replace("_", "-"))
-    named: tuple[str, ...] = ()
-    if SYSTEM <= uses:
-        named = ("m", "k", "c")
-        named += tuple(q for q in ("x0", "v0") if q in uses)  # where the start is drawn
-        named += ("P0", "omega") if FORCED <= uses and config.forced else ()
-    parts += [f"{q}={format_number(_value(config, q), _SIGNIFICANT_DIGITS)}" for q in named]
+    parts += [
+        f"{q}={format_number(_value(config, q), _SIGNIFICANT_DIGITS)}" for q in _named(config, uses)
+    ]
     return "_".join(parts)
+
+
+def _named(config: Config, uses: Set[str]) -> tuple[str, ...]:
+    """The quantities a page's files and figures are named after (see :func:`file_stem`)."""
+    if not SYSTEM <= uses:
+        return ()
+    named: tuple[str, ...] = ("m", "k", "c")
+    named += tuple(q for q in ("x0", "v0") if q in uses)  # where the start is drawn
+    return named + (("P0", "omega") if FORCED <= uses and config.forced else ())
+
+
+#: How a figure's title writes each quantity's symbol.
+_SYMBOLS = {"m": "m", "k": "k", "c": "c", "x0": "x₀", "v0": "v₀", "P0": "P₀", "omega": "ω"}
+
+
+def figure_title(page_title: str, config: Config, uses: Set[str]) -> str:
+    """The title of an exported figure: the page and, where it shows it, the system.
+
+    Parameters
+    ----------
+    page_title : str
+        The page's title, e.g. ``"Time response"``.
+    config : Config
+        The sidebar's configuration.
+    uses : set of str
+        The sidebar controls the page uses (the system is named by :func:`file_stem`'s rule).
+
+    Returns
+    -------
+    str
+        E.g. ``"Time response: m = 2 kg, k = 8 N/m, c = 1 N·s/m, x₀ = 0.3 m, v₀ = 0.5 m/s"``;
+        the page's title alone where the charts do not show the sidebar's system.
+
+    Examples
+    --------
+    >>> figure_title("Energy", Config(), SYSTEM)
+    'Energy: m = 2 kg, k = 8 N/m, c = 1 N·s/m'
+    >>> figure_title("Beams", Config(), frozenset())
+    'Beams'
+    """
+    named = [
+        f"{_SYMBOLS[q]} = {format_number(_value(config, q), _SIGNIFICANT_DIGITS)} "
+        f"{QUANTITIES[q].unit}"
+        for q in _named(config, uses)
+    ]
+    return f"{page_title}: {', '.join(named)}" if named else page_title
+
+
+def header_lines(what: str, config: Config | None, link: str) -> list[str]:
+    """The ``#`` block that opens every CSV the app writes.
+
+    Parameters
+    ----------
+    what : str
+        What the file holds, e.g. ``"time response of ..."``.
+    config : Config or None
+        The system the data is of: m, k, c, x0, v0, P0 and ω are written with their units
+        (exact values, read back by :func:`header_values`); None where the page's data is not
+        of the sidebar's system.
+    link : str
+        The page's link with this configuration in its query.
+
+    Returns
+    -------
+    list of str
+        The lines, without line ends, each starting with ``#``.
+    """
+    lines = [f"# sdofweb {what}"]
+    if config is not None:
+        lines += [f"# {q} = {_value(config, q)!r} {_ascii_unit(q)}" for q in SYSTEM_QUANTITIES]
+    return [*lines, f"# link: {link}"]
 
 
 #: Most leading lines :func:`header_values` reads: the header block is about a dozen.
@@ -158,12 +228,8 @@ def time_series_csv(response: Response, config: Config, link: str) -> bytes:
     bytes
         The file, UTF-8 (ASCII but for the link).
     """
-    lines = [
-        "# sdofweb time response of m x'' + c x' + k x = P0 sin(omega t), from x(0) = x0, "
-        "x'(0) = v0"
-    ]
-    lines += [f"# {q} = {_value(config, q)!r} {_ascii_unit(q)}" for q in SYSTEM_QUANTITIES]
-    lines.append(f"# link: {link}")
+    what = "time response of m x'' + c x' + k x = P0 sin(omega t), from x(0) = x0, x'(0) = v0"
+    lines = header_lines(what, config, link)
     skipped = len(lines) + 2  # this block, the reading line and the column names
     lines.append(
         f'# read: pandas.read_csv(path, comment="#"), '

@@ -17,6 +17,7 @@ from sdofweb.app import _exports as exports
 from sdofweb.app import charts, parameters
 from sdofweb.app.charts import _base as base
 from sdofweb.app.parameters import Config
+from sdofweb.app.ui import shell
 
 ROOT = Path(__file__).resolve().parents[2]
 APP = str(ROOT / "app.py")
@@ -176,3 +177,41 @@ def test_every_page_of_the_sidebars_motion_offers_its_csv(page):
         b for b in at.get("download_button") if b.proto.label == "Download t, x, v, a as CSV"
     ]
     assert len(buttons) == 1
+
+
+def test_every_chart_gives_its_exports_a_title_a_caption_and_the_header_block():
+    """What the browser writes into a chart's PNG and CSV (``chart_tools.js``), on every page:
+    the page's title with the system where the page shows it, the chart's own caption, and the
+    CSV's header block, whose system :func:`exports.header_values` reads back."""
+    at = AppTest.from_file(APP, default_timeout=60).run()
+    seen, driven = 0, False
+    for entry in shell.PAGES:  # in the navigation's order, in one session
+        at.switch_page(entry.path).run()
+        assert not at.exception, entry.path
+        driven = driven or entry.url_path == "forced_vibration"  # it loads P0 = 1.2 N
+        shows_system = exports.SYSTEM <= set(entry.controls)
+        captions = [caption.value for caption in at.caption]
+        heading = at.title[0].value if at.title else entry.title
+        for options in _image_options(at):
+            seen += 1
+            told = options["sdofweb"]
+            assert told["caption"] in captions, (entry.path, told["caption"])
+            header = told["header"]
+            assert header[0] == f"# sdofweb chart data: {told['title']}"
+            assert re.fullmatch(r"# link: \S*/" + entry.url_path + r"\?\S+", header[-1])
+            if shows_system:  # the default system, named and recorded
+                assert told["title"] == f"{heading}: " + ", ".join(
+                    ["m = 2 kg", "k = 8 N/m", "c = 1 N·s/m"]
+                    + ["x₀ = 0.3 m", "v₀ = 0.5 m/s"] * ("x0" in entry.controls)
+                    + ["P₀ = 1.2 N", "ω = 1.5 rad/s"] * (driven and "P0" in entry.controls)
+                ), entry.path
+                assert exports.header_values("\n".join(header)) == pytest.approx(
+                    {"m": 2.0, "k": 8.0, "c": 1.0, "x0": 0.3, "v0": 0.5, "omega": 1.5}
+                    | {"P0": 1.2 if driven else 0.0},
+                    rel=0,
+                    abs=0,
+                )
+            else:  # the sidebar's system is not what these charts show: none is named
+                assert told["title"] in (entry.title, heading)
+                assert exports.header_values("\n".join(header)) == {}
+    assert seen >= 20  # charts on 12 pages

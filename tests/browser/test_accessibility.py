@@ -2,14 +2,14 @@
 
 Keyboard: from the top of the main page, Tab alone reaches the preset picker, the mass slider and
 the page links of the top navigation; arrow keys change the slider and the chart redraws; a Guide
-link followed with Enter opens its page with its preset in the sidebar. Phone (390 px) and 200 %
-zoom (640 CSS px): no horizontal scrolling of the page or of the opened sidebar, on the main,
-Guide and Exercises pages.
+link followed with Enter opens its page with its preset in the sidebar. 200 % zoom (640 CSS px):
+no horizontal scrolling of the page or of the opened sidebar, on the main, Guide and Exercises
+pages (a phone's width is measured on every page in ``test_every_screen.py``).
 """
 
 from __future__ import annotations
 
-import pytest
+from browser_pages import OVERFLOW_JS, open_sidebar
 from playwright.sync_api import Page, expect
 
 TIMEOUT_MS = 30_000
@@ -25,13 +25,6 @@ FIRST_CHART_Y_JS = """() => {
     const plot = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
     return plot && plot._fullData && plot._fullData.length
         ? Array.from(plot._fullData[0].y).slice(0, 200) : null; }"""
-#: Horizontal overflow of the document and, when it is open, of the sidebar's content, in CSS px.
-OVERFLOW_JS = """() => { const page = document.scrollingElement.scrollWidth - window.innerWidth;
-    const content = document.querySelector('[data-testid=stSidebarContent]');
-    const sidebar = document.querySelector('[data-testid=stSidebar]');
-    const open = sidebar && sidebar.getAttribute('data-collapsed') === 'false';
-    const inner = open && content ? content.scrollWidth - content.clientWidth : 0;
-    return {page, sidebar: inner, open}; }"""
 
 
 def wait_for_app(page: Page) -> None:
@@ -111,43 +104,15 @@ def test_a_guide_link_followed_with_the_keyboard_opens_its_page_with_the_preset(
     )
 
 
-def open_sidebar(page: Page) -> None:
-    expand = page.get_by_test_id("stExpandSidebarButton")
-    if expand.count():
-        expand.first.click()
-    expect(page.get_by_test_id("stSidebar")).to_have_attribute(
-        "data-collapsed", "false", timeout=TIMEOUT_MS
-    )
-    page.wait_for_timeout(400)  # the sidebar slides in
-
-
 PAGES = ("", "guide", "exercises")
 
 
-@pytest.mark.parametrize("path", PAGES, ids=["main", "guide", "exercises"])
-def test_phone_width_has_no_horizontal_scrolling(phone_page, app_url, artifacts_dir, path):
-    phone_page.goto(f"{app_url}/{path}")
-    wait_for_app(phone_page)
-    if path == "":  # the main page's chart, drawn at phone width
-        expect(phone_page.locator("[data-testid=stPlotlyChart] .main-svg").first).to_be_visible(
-            timeout=TIMEOUT_MS
-        )
-    overflow = phone_page.evaluate(OVERFLOW_JS)
-    assert overflow["page"] <= 0, overflow
-    if path == "":
-        phone_page.screenshot(path=artifacts_dir / "phone.png")
-    open_sidebar(phone_page)
-    overflow = phone_page.evaluate(OVERFLOW_JS)
-    assert overflow["open"] and overflow["page"] <= 0 and overflow["sidebar"] <= 0, overflow
-    phone_page.screenshot(path=artifacts_dir / f"phone-sidebar-{path or 'main'}.png")
-
-
-@pytest.mark.parametrize("path", PAGES, ids=["main", "guide", "exercises"])
-def test_200_percent_zoom_has_no_horizontal_scrolling(zoomed_page, app_url, artifacts_dir, path):
-    zoomed_page.goto(f"{app_url}/{path}")
-    wait_for_app(zoomed_page)
-    assert zoomed_page.evaluate(OVERFLOW_JS)["page"] <= 0
-    open_sidebar(zoomed_page)
-    overflow = zoomed_page.evaluate(OVERFLOW_JS)
-    assert overflow["page"] <= 0 and overflow["sidebar"] <= 0, overflow
-    zoomed_page.screenshot(path=artifacts_dir / f"zoom-200-{path or 'main'}.png")
+def test_200_percent_zoom_has_no_horizontal_scrolling(zoomed_page, app_url, artifacts_dir):
+    for path in PAGES:
+        zoomed_page.goto(f"{app_url}/{path}")
+        wait_for_app(zoomed_page)
+        assert zoomed_page.evaluate(OVERFLOW_JS)["page"] <= 0, path
+        open_sidebar(zoomed_page)
+        overflow = zoomed_page.evaluate(OVERFLOW_JS)
+        assert overflow["page"] <= 0 and overflow["sidebar"] <= 0, (path, overflow)
+        zoomed_page.screenshot(path=artifacts_dir / f"zoom-200-{path or 'main'}.png")

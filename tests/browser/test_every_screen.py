@@ -1,9 +1,11 @@
 """Every page on a projector, a laptop and a phone, measured in Chromium: at 1280×720 and 1366×768
-the page's first chart, the "Share with the class" button and the Duration slider are in view with
-no scrolling; what a student reads (sidebar labels, slider values, captions) is at least 16 px and
-the slider values pass WCAG AA contrast on the sidebar's grey; the keyboard's focus is drawn as a
-ring; after Check on Exercises the feedback and the tries are in view. At 390×844 no page scrolls
-sideways.
+the page's first chart, the "Share with the class" button, a slider for each of m, k, c, x₀, v₀,
+P₀ and ω and the Duration slider are in view with no scrolling, and every page is one click away
+in one row of the top navigation; what a student reads (sidebar labels, slider values, captions)
+is at least 16 px and the slider values pass WCAG AA contrast on the sidebar's grey; every
+chart's toolbar offers its data as CSV; the keyboard's focus is drawn as a ring; after Check on
+Exercises the feedback and the tries are in view. At 390×844 no page scrolls sideways, nor the
+opened sidebar of the main, Guide and Exercises pages.
 
 One page per screen size is reused for every check (a page load is the cost). Each test writes
 its screenshots and what it measured to ``test-artifacts/every-screen/``.
@@ -14,13 +16,34 @@ from __future__ import annotations
 import json
 
 import pytest
-from browser_pages import DRAWN_JS, TIMEOUT_MS, open_drawn
+from browser_pages import DRAWN_JS, OVERFLOW_JS, TIMEOUT_MS, open_drawn, open_sidebar
 from playwright.sync_api import expect
 
 from sdofweb.app.ui import shell
 
 SCREENS = {"1280x720": (1280, 720), "1366x768": (1366, 768)}
+#: The sidebar's system sliders, on screen on every page.
+SLIDERS = (
+    "Mass m (kg)",
+    "Stiffness k (N/m)",
+    "Damping c (N·s/m)",
+    "Initial displacement x₀ (m)",
+    "Initial velocity v₀ (m/s)",
+    "Force amplitude P₀ (N)",
+    "Forcing frequency ω (rad/s)",
+    "Duration (s)",
+)
+#: The main pages' main charts, by their keys: the first chart of the page.
+MAIN_CHARTS = {
+    "time_response": "time_chart",
+    "frequency_response": "frequency_chart",
+    "damping_regimes": "regimes_chart",
+    "forced_vibration": "forced_chart",
+    "energy_phase": "energy_chart",
+}
 PHONE = (390, 844)
+#: Pages whose opened sidebar is measured on the phone too: the main page, Guide, Exercises.
+SIDEBAR_OPENED = ("time_response", "guide", "exercises")
 SMALLEST_TEXT_PX = 16.0
 #: Patience for a page load (ms): this module opens every page three times, on a shared machine.
 LOAD_MS = 90_000
@@ -92,33 +115,47 @@ def measured(artifacts_dir):
 
 
 @pytest.fixture(scope="module", params=list(SCREENS))
-def screen(request, browser):
-    """One page of the given size, reused by every test of this module at that size."""
+def screen(request, browser, watch_errors):
+    """One page of the given size, reused by every test of this module at that size, and the
+    live list of its JavaScript and console errors (a test clears it before it opens a page)."""
     width, height = SCREENS[request.param]
     context = browser.new_context(viewport={"width": width, "height": height})
-    yield request.param, context.new_page()
+    page = context.new_page()
+    yield request.param, page, watch_errors(page)
     context.close()
 
 
 @pytest.mark.parametrize("entry", shell.PAGES, ids=[entry.url_path for entry in shell.PAGES])
-def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, measured, entry):
-    size, page = screen
+def test_the_first_chart_share_and_the_sliders_are_on_one_screen(screen, app_url, measured, entry):
+    size, page, errors = screen
     width, height = SCREENS[size]
     folder, found = measured
+    errors.clear()
     open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
     page.screenshot(path=folder / f"{entry.url_path}-{size}.png")
-    boxes = {
-        "share": box(page.get_by_role("button", name="Share with the class")),
-        "duration": box(
-            page.get_by_test_id("stSlider").filter(
-                has=page.get_by_label("Duration (s)", exact=True)
-            )
-        ),
-    }
+    boxes = {"share": box(page.get_by_role("button", name="Share with the class"))}
+    for label in SLIDERS:
+        slider = page.get_by_test_id("stSlider").filter(has=page.get_by_label(label, exact=True))
+        boxes[label] = box(slider)
     charts = page.locator("[data-testid=stMain] [data-testid=stPlotlyChart]")
     if charts.count():
         boxes["first chart"] = box(charts.first)
-    found[f"{entry.url_path} {size}"] = boxes
+    page.wait_for_function(  # every chart's toolbar offers its data as CSV beside its PNG
+        """(n) => document.querySelectorAll('[data-testid=stMain] [data-testid=stPlotlyChart]'
+            + ' .modebar-btn.sdof-csv').length === n""",
+        arg=charts.count(),
+        timeout=TIMEOUT_MS,
+    )
+    main_chart = MAIN_CHARTS.get(entry.url_path)
+    if main_chart:  # the first chart is the page's main one
+        main = box(page.locator(f".st-key-{main_chart} [data-testid=stPlotlyChart]"))
+        assert main == boxes["first chart"], (main_chart, boxes)
+    links = page.get_by_test_id("stTopNav").get_by_test_id("stTopNavLink")
+    expect(links).to_have_count(len(shell.PAGES))
+    assert page.get_by_test_id("stTopNavSection").count() == 0, "pages folded under 'N more'"
+    navigation = {links.nth(i).inner_text(): box(links.nth(i)) for i in range(links.count())}
+    assert list(navigation) == [page_entry.title for page_entry in shell.PAGES]
+    found[f"{entry.url_path} {size}"] = {**boxes, "navigation": navigation}
     sizes = page.evaluate(TEXT_SIZES_JS)
     small = {
         kind: [(text, px) for text, px in items if px < SMALLEST_TEXT_PX]
@@ -134,16 +171,32 @@ def test_the_first_chart_share_and_duration_are_on_one_screen(screen, app_url, m
         tops = page.evaluate(EQUATION_LINES_JS)
         assert len(set(tops)) == 1, tops
 
+    if entry.url_path == "forced_vibration":  # the default is free: the page loads a force
+        page.wait_for_function("() => location.search.includes('P0=1.2&')", polling=10)
+        expect(page.get_by_role("slider", name="Force amplitude P₀ (N)")).to_have_attribute(
+            "aria-valuetext", "1.2"
+        )
+        expect(page.get_by_text("Opened driven")).to_be_visible()
+        names = page.evaluate(
+            "() => document.querySelector('.st-key-forced_chart .js-plotly-plot')._fullData"
+            ".map(trace => trace.name)"
+        )
+        assert "force P = 1.2 sin(1.5 t) N (right axis)" in names  # k · x₀/2 = 8 · 0.15 N
+
+    assert page.evaluate("() => [scrollX, scrollY]") == [0, 0]
     assert page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollTop") == 0
-    assert in_view(boxes["share"], width, height), boxes
-    assert in_view(boxes["duration"], width, height), boxes
-    if "first chart" not in boxes:
-        return
-    assert in_view(boxes["first chart"], width, height), boxes
+    dialogs = page.get_by_role("dialog")
+    assert dialogs.count() == 0, dialogs.first.inner_text()
+    for name, measured_box in boxes.items():
+        assert in_view(measured_box, width, height), (name, boxes)
+    for title, measured_box in navigation.items():  # one row, all in view
+        assert in_view(measured_box, width, height), (title, measured_box)
+        assert measured_box["y"] + measured_box["height"] <= 60, (title, measured_box)
+    assert errors == []
 
 
 def test_the_keyboards_focus_is_a_ring_round_the_slider_thumb(screen, app_url):
-    _, page = screen
+    _, page, _ = screen
     open_drawn(page, f"{app_url}/energy_phase", LOAD_MS)
     page.get_by_role("button", name="Share with the class").focus()
     for _ in range(12):  # past the preset picker to the mass slider
@@ -203,13 +256,22 @@ def test_no_page_scrolls_sideways_on_a_phone(browser, app_url, measured):
         viewport={"width": width, "height": height}, has_touch=True, is_mobile=True
     )
     page = context.new_page()
-    wide = {}
+    wide, sidebars = {}, {}
     for entry in shell.PAGES:
         open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
         page.screenshot(path=folder / f"{entry.url_path}-{width}x{height}.png")
         scroll = page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollWidth")
-        if scroll > width:
-            wide[entry.url_path] = scroll
+        overflow = page.evaluate(OVERFLOW_JS)
+        if scroll > width or overflow["page"] > 0:
+            wide[entry.url_path] = (scroll, overflow)
+        if entry.url_path in SIDEBAR_OPENED:  # and the opened sidebar fits the phone too
+            open_sidebar(page, LOAD_MS)
+            sidebars[entry.url_path] = page.evaluate(OVERFLOW_JS)
+            page.screenshot(path=folder / f"{entry.url_path}-sidebar-{width}x{height}.png")
     found["phone scroll widths over 390"] = wide
+    found["phone, sidebar opened"] = sidebars
     assert wide == {}
+    assert sidebars.keys() == set(SIDEBAR_OPENED)
+    for path, overflow in sidebars.items():
+        assert overflow["open"] and overflow["page"] <= 0 and overflow["sidebar"] <= 0, path
     context.close()

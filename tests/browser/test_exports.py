@@ -1,15 +1,22 @@
-"""Downloads from the browser: the toolbar's PNG of a chart and the time page's CSV, each named
-after the page and the system; the PNG reads as the chart does, the CSV records the system."""
+"""Downloads from the browser: the toolbar's PNG and CSV of a chart and the time page's CSV, each
+named after the page and the system. The PNG reads as the chart does, with the system in its
+title and the chart's caption, and without the chart's own slider; the chart's CSV holds the
+plotted curves, checked against the textbook's |H| and ψ evaluated in mpmath, after the header
+block that records the system."""
 
 from __future__ import annotations
 
+import csv as csv_module
 import io
 import struct
 from urllib.parse import parse_qsl, urlsplit
 
+import mpmath
 import pandas as pd
 import pytest
 from browser_pages import open_drawn
+
+from sdofweb.app import _exports as exports
 
 #: A 1920×1080 screen: the time chart's legend fits one row, its last entry at the legend's edge.
 WIDE = {"width": 1920, "height": 1080}
@@ -45,6 +52,19 @@ LAID_OUT_JS = """() => {
 }"""
 
 
+#: What the toolbar's camera exports of the first chart (``chart_tools.js``): its size, title,
+#: controls and traces.
+EXPORTED_JS = """() => {
+    const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
+    const figure = window.sdofwebChartTools.exportFigure(gd);
+    const heading = figure.layout.annotations.slice(-2).map(a => a.text);
+    return {width: figure.width, height: figure.height, title: heading.join('<br>'),
+            controls: figure.layout.sliders.length + figure.layout.updatemenus.length,
+            names: figure.data.map(trace => trace.name),
+            shown: gd.data.map(trace => trace.name)};
+}"""
+
+
 @pytest.fixture
 def wide_page(browser):
     context = browser.new_context(viewport=WIDE, accept_downloads=True)
@@ -57,10 +77,21 @@ def _png_size(data: bytes) -> tuple[int, int]:
     return struct.unpack(">II", data[16:24])  # IHDR: width, height
 
 
+def open_with_tools(page, url: str) -> None:
+    """Open ``url`` and wait until the charts' tools have equipped every chart's toolbar."""
+    open_drawn(page, url)
+    page.wait_for_function(
+        "() => [...document.querySelectorAll('[data-testid=stPlotlyChart] .modebar')]"
+        ".every(bar => bar.querySelector('.sdof-csv'))",
+        polling=20,
+        timeout=30_000,
+    )
+
+
 def test_the_charts_png_is_named_after_the_system_and_reads_as_on_screen(
     wide_page, browser, app_url, artifacts_dir
 ):
-    open_drawn(wide_page, f"{app_url}/time_response?{SYSTEM}")
+    open_with_tools(wide_page, f"{app_url}/time_response?{SYSTEM}")
     chart = wide_page.locator("[data-testid=stPlotlyChart]").first
     chart.hover()
     with wide_page.expect_download() as download_info:
@@ -70,8 +101,15 @@ def test_the_charts_png_is_named_after_the_system_and_reads_as_on_screen(
     saved = artifacts_dir / "export-time-response.png"
     download.save_as(saved)
     box = chart.locator(".main-svg").first.bounding_box()
+    exported = wide_page.evaluate(EXPORTED_JS)
     width, height = _png_size(saved.read_bytes())  # at twice the chart's size (within a px)
-    assert abs(width - 2 * box["width"]) < 2 and abs(height - 2 * box["height"]) < 2
+    assert abs(width - 2 * box["width"]) < 2
+    assert abs(height - 2 * exported["height"]) < 2  # the chart, and its title above it
+    assert exported["height"] > box["height"] + 40
+    assert exported["title"].startswith(
+        "<b>Time response: m = 1 kg, k = 8 N/m, c = 1 N·s/m, x₀ = 0.3 m, v₀ = 0.5 m/s</b>"
+    )
+    assert "x, v, a against t for m = 1 kg" in exported["title"]  # the caption under it
 
     svg = wide_page.evaluate(EXPORT_SVG_JS)
     samples = wide_page.evaluate(
@@ -107,3 +145,76 @@ def test_the_csv_is_named_after_the_system_and_records_it(wide_page, app_url):
     assert urlsplit(link).path == shown.path
     assert dict(parse_qsl(urlsplit(link).query)) == dict(parse_qsl(shown.query))
     assert {"m": "1", "k": "8", "c": "1"}.items() <= dict(parse_qsl(urlsplit(link).query)).items()
+
+
+def _amplification(beta: float, zeta: float) -> float:
+    """k|H| = 1/√((1 − β²)² + (2ζβ)²), evaluated in mpmath at 30 digits."""
+    with mpmath.workdps(30):
+        b, z = mpmath.mpf(beta), mpmath.mpf(zeta)
+        return float(1 / mpmath.sqrt((1 - b**2) ** 2 + (2 * z * b) ** 2))
+
+
+def _lag_degrees(beta: float, zeta: float) -> float:
+    """ψ = atan2(2ζβ, 1 − β²) in degrees, in mpmath."""
+    with mpmath.workdps(30):
+        b, z = mpmath.mpf(beta), mpmath.mpf(zeta)
+        return float(mpmath.degrees(mpmath.atan2(2 * z * b, 1 - b**2)))
+
+
+def test_the_frequency_charts_png_leaves_its_slider_out_and_its_csv_holds_the_curves(
+    wide_page, app_url, artifacts_dir
+):
+    open_with_tools(wide_page, f"{app_url}/frequency_response")
+    chart = wide_page.locator("[data-testid=stPlotlyChart]").first
+    chart.hover()
+    exported = wide_page.evaluate(EXPORTED_JS)
+    assert exported["controls"] == 0  # the ζ slider stays on the page
+    assert any(name.startswith("chart slider") for name in exported["shown"])
+    assert not any(name.startswith("chart slider") for name in exported["names"])
+    assert exported["title"].startswith(
+        "<b>Frequency response: m = 2 kg, k = 8 N/m, c = 1 N·s/m</b>"
+    )
+    with wide_page.expect_download() as download_info:
+        chart.locator(".modebar-btn[data-title*='PNG' i]").click()
+    png = download_info.value
+    assert png.suggested_filename == "frequency-response_m=2_k=8_c=1.png"
+    png.save_as(artifacts_dir / "export-frequency-response.png")
+    assert _png_size(open(png.path(), "rb").read()) == (
+        2 * exported["width"],
+        2 * exported["height"],
+    )
+
+    with wide_page.expect_download() as download_info:
+        chart.locator(".modebar-btn.sdof-csv").click()
+    csv = download_info.value
+    assert csv.suggested_filename == "frequency-response_m=2_k=8_c=1.csv"
+    text = open(csv.path(), encoding="utf-8").read()
+    assert exports.header_values(text) == {
+        "m": 2.0,
+        "k": 8.0,
+        "c": 1.0,
+        "x0": 0.3,
+        "v0": 0.5,
+        "P0": 0.0,
+        "omega": 1.5,
+    }
+    names, *rows = list(
+        csv_module.reader(line for line in text.splitlines() if not line.startswith("#"))
+    )
+    assert not [name for name in names if "chart slider" in name], names
+    assert "this system (sidebar), ζ = 0.125: k|H| (–)" in names, names
+    beta = "frequency ratio β = ω/ωₙ"
+    gain = names.index("this system (sidebar), ζ = 0.125: k|H| (–)")
+    lag = names.index("this system (sidebar), ζ = 0.125: lag ψ (°)")
+    family = [name for name in names if name.startswith("paper's family")]
+    assert len(set(family)) == 20  # each curve of the family named by its ζ
+    assert "paper's family ζ = 0.1 … 1.0 (ζ = 0.1): k|H| (–)" in family
+    zeta = 1 / (2 * (2 * 8) ** 0.5)  # c / (2√(km)) = 0.125
+    for column, exact in [(gain, _amplification), (lag, _lag_degrees)]:
+        # a curve's x is the nearest column before it that holds an x
+        x_column = max(i for i in range(column) if names[i] == beta)
+        points = [(float(row[x_column]), float(row[column])) for row in rows if row[column]]
+        assert len(points) > 200, names[column]
+        for b, y in points:
+            # the curves travel as float32: 2e-6 of the value covers β's and y's rounding
+            assert y == pytest.approx(exact(b, zeta), rel=2e-6, abs=1e-9), (names[column], b)

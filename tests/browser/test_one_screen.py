@@ -1,40 +1,20 @@
-"""One screen for a lecture hall, measured in Chromium: on a 1280×720 or 1366×768 projector, with
-no scrolling, a slider for each of m, k, c, x₀, v₀, P₀ and ω and the whole main chart are in view
-on the five main pages, and every page is one click away in the top navigation.
+"""The sidebar and the page's own controls on a lecture hall's screen, in Chromium: the controls a
+page does not use greyed out, a drag of k that stays on the grid, preset names shown whole, the
+links a newcomer follows, the Stiffness page's values shown whole at 1280×720 and 1366×768.
+(What every page shows on one screen is measured in ``test_every_screen.py``.)
 
-Every test reads bounding boxes (CSS px, relative to the window) and writes what it measured to
-``test-artifacts/one-screen/boxes.json`` beside its screenshots.
+Bounding boxes are CSS px, relative to the window.
 """
 
 from __future__ import annotations
-
-import json
 
 import pytest
 from browser_pages import DRAWN_JS, TIMEOUT_MS, open_drawn
 from playwright.sync_api import expect
 
 from sdofweb.app.parameters import PRESET_NAME_LENGTH, PRESETS
-from sdofweb.app.ui import shell
 
 SIZES = [(1280, 720), (1366, 768)]
-SLIDERS = (
-    "Mass m (kg)",
-    "Stiffness k (N/m)",
-    "Damping c (N·s/m)",
-    "Initial displacement x₀ (m)",
-    "Initial velocity v₀ (m/s)",
-    "Force amplitude P₀ (N)",
-    "Forcing frequency ω (rad/s)",
-)
-#: Page path (with a driven system where the default draws no chart) and its main chart's key.
-MAIN_CHARTS = {
-    "time_response": "time_chart",
-    "frequency_response": "frequency_chart",
-    "damping_regimes": "regimes_chart",
-    "forced_vibration?preset=beats": "forced_chart",
-    "energy_phase": "energy_chart",
-}
 
 
 def box(locator) -> dict[str, float]:
@@ -47,98 +27,6 @@ def assert_in_view(name: str, found: dict[str, float], width: int, height: int) 
     right, bottom = found["x"] + found["width"], found["y"] + found["height"]
     assert found["x"] >= 0 and found["y"] >= 0, (name, found)
     assert right <= width and bottom <= height, (name, found, (width, height))
-
-
-@pytest.fixture(scope="module")
-def measured(artifacts_dir):
-    """What the tests of this module measured, written to boxes.json at the end."""
-    folder = artifacts_dir / "one-screen"
-    folder.mkdir(exist_ok=True)
-    boxes: dict[str, dict] = {}
-    yield folder, boxes
-    (folder / "boxes.json").write_text(json.dumps(boxes, indent=1, ensure_ascii=False))
-
-
-@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
-@pytest.mark.parametrize("path", MAIN_CHARTS, ids=[p.split("?")[0] for p in MAIN_CHARTS])
-def test_the_controls_and_the_whole_main_chart_are_on_one_screen(
-    browser, app_url, measured, watch_errors, path, width, height
-):
-    folder, boxes = measured
-    context = browser.new_context(viewport={"width": width, "height": height})
-    page = context.new_page()
-    errors = watch_errors(page)
-    open_drawn(page, f"{app_url}/{path}")
-    name = path.split("?")[0]
-    page.screenshot(path=folder / f"{name}-{width}x{height}.png")
-    found = {}
-    for label in SLIDERS:
-        slider = page.get_by_test_id("stSlider").filter(has=page.get_by_label(label, exact=True))
-        found[label] = box(slider)
-    chart = page.locator(f".st-key-{MAIN_CHARTS[path]} [data-testid=stPlotlyChart]")
-    found["main chart"] = box(chart)
-    boxes[f"{name} {width}x{height}"] = found
-    for label, measured_box in found.items():
-        assert_in_view(label, measured_box, width, height)
-    assert page.evaluate("() => [scrollX, scrollY]") == [0, 0]
-    assert page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollTop") == 0
-    dialogs = page.get_by_role("dialog")
-    assert dialogs.count() == 0, dialogs.first.inner_text()
-    assert errors == []
-    context.close()
-
-
-@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
-def test_forced_page_opens_driven_on_one_screen_with_the_sidebar_and_link_agreeing(
-    browser, app_url, measured, watch_errors, width, height
-):
-    """The default system is free (P₀ = 0): the Forced page loads a force into the sidebar."""
-    folder, boxes = measured
-    context = browser.new_context(viewport={"width": width, "height": height})
-    page = context.new_page()
-    errors = watch_errors(page)
-    open_drawn(page, f"{app_url}/forced_vibration")
-    page.wait_for_function("() => location.search.includes('P0=1.2&')", polling=10)
-    expect(page.get_by_role("slider", name="Force amplitude P₀ (N)")).to_have_attribute(
-        "aria-valuetext", "1.2"
-    )
-    expect(page.get_by_text("Opened driven")).to_be_visible()
-    names = page.evaluate(
-        "() => document.querySelector('.st-key-forced_chart .js-plotly-plot')._fullData"
-        ".map(trace => trace.name)"
-    )
-    assert "force P = 1.2 sin(1.5 t) N (right axis)" in names  # k · x₀/2 = 8 · 0.15 N
-    page.screenshot(path=folder / f"forced_vibration-opened-{width}x{height}.png")
-    found = {}
-    for label in SLIDERS:
-        slider = page.get_by_test_id("stSlider").filter(has=page.get_by_label(label, exact=True))
-        found[label] = box(slider)
-    found["main chart"] = box(page.locator(".st-key-forced_chart [data-testid=stPlotlyChart]"))
-    boxes[f"forced_vibration opened {width}x{height}"] = found
-    for label, measured_box in found.items():
-        assert_in_view(label, measured_box, width, height)
-    assert errors == []
-    context.close()
-
-
-@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
-def test_every_page_is_one_click_away_in_the_top_navigation(
-    browser, app_url, measured, width, height
-):
-    _, boxes = measured
-    context = browser.new_context(viewport={"width": width, "height": height})
-    page = context.new_page()
-    open_drawn(page, app_url)
-    links = page.get_by_test_id("stTopNav").get_by_test_id("stTopNavLink")
-    expect(links).to_have_count(len(shell.PAGES))
-    assert page.get_by_test_id("stTopNavSection").count() == 0, "pages folded under 'N more'"
-    found = {links.nth(i).inner_text(): box(links.nth(i)) for i in range(links.count())}
-    assert list(found) == [entry.title for entry in shell.PAGES]
-    for title, measured_box in found.items():
-        assert_in_view(title, measured_box, width, height)
-        assert measured_box["y"] + measured_box["height"] <= 60, (title, measured_box)  # one row
-    boxes[f"navigation {width}x{height}"] = found
-    context.close()
 
 
 def test_the_sidebar_greys_out_the_controls_a_page_does_not_use(page, app_url):
@@ -184,16 +72,26 @@ def test_a_60_px_drag_moves_k_by_a_factor_of_5_at_most(page, app_url):
     assert 8.0 < moved <= 40.0, moved
 
 
+#: For each name, its width in the preset picker against the picker's own width (px): the name
+#: set as the input's value, as the picker shows the chosen preset, then the first one back.
+PICKER_WIDTHS_JS = """(names) => {
+    const input = document.querySelector('[data-testid=stSidebar] input[aria-label=Preset]');
+    const shown = input.value;
+    const widths = names.map(name => { input.value = name;
+        return [name, input.scrollWidth, input.clientWidth]; });
+    input.value = shown;
+    return widths;
+}"""
+
+
 def test_preset_names_show_whole_in_the_picker(page, app_url):
     page.set_viewport_size({"width": 1280, "height": 720})
-    open_drawn(page, app_url)
-    picker = page.get_by_role("combobox", name="Preset")  # a text input showing the name
-    for preset in PRESETS:
-        assert len(preset.name) <= PRESET_NAME_LENGTH
-        open_drawn(page, f"{app_url}/{preset.page}?preset={preset.key}")
-        expect(picker).to_have_value(preset.name)
-        widths = picker.evaluate("e => [e.scrollWidth, e.clientWidth]")
-        assert widths[0] <= widths[1], (preset.name, widths)
+    open_drawn(page, f"{app_url}/{PRESETS[0].page}?preset={PRESETS[0].key}")
+    expect(page.get_by_role("combobox", name="Preset")).to_have_value(PRESETS[0].name)
+    assert all(len(preset.name) <= PRESET_NAME_LENGTH for preset in PRESETS)
+    widths = page.evaluate(PICKER_WIDTHS_JS, [preset.name for preset in PRESETS])
+    assert len(widths) == len(PRESETS)
+    assert [w for w in widths if w[1] > w[2]] == [], widths
 
 
 def test_the_link_to_a_presets_page_looks_like_a_link(page, app_url):

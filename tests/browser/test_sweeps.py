@@ -36,8 +36,8 @@ START_JS = """() => {
 }"""
 STOP_JS = "() => { window.__sweeping = false; return window.__sweep; }"
 
-#: Step through every frame as the slider does, and time each from the call to the animation
-#: frame in which the new curve is drawn (ms).
+#: Step through every frame as the slider does; for each, the time from the call to the
+#: animation frame in which the new curve is drawn (ms) and how many animation frames that took.
 STEP_TIMES_JS = """async () => {
     const plot = [...document.querySelectorAll('[data-testid=stPlotlyChart] .js-plotly-plot')]
         .find(p => p._fullLayout && p._fullLayout.sliders && p._fullLayout.sliders.length);
@@ -53,17 +53,19 @@ STEP_TIMES_JS = """async () => {
                      mode: 'immediate'};
     await Plotly.animate(plot, [names[0]], options);
     await new Promise(r => requestAnimationFrame(r));
-    const times = [];
+    const times = [], frames = [];
     for (const name of names.slice(1)) {  // each differs from the one before
         const before = path();
         const start = performance.now();
         Plotly.animate(plot, [name], options);
-        for (let i = 0; i < 120 && path() === before; i++) {
+        let waited = 0;
+        for (; waited < 120 && path() === before; waited++) {
             await new Promise(r => requestAnimationFrame(r));
         }
         times.push(performance.now() - start);
+        frames.push(waited);
     }
-    return times;
+    return {times, frames};
 }"""
 
 PAGES = [  # page, swept symbol, the slider's last value
@@ -107,7 +109,8 @@ def test_a_drag_sweeps_the_curve_in_the_browser(page, app_url, path, symbol, las
     assert len(frames_sent) == sent_before  # no message to the server
     assert page.url == url  # the sidebar's values, in the URL, unchanged
     assert read_out.text_content().startswith(f"slider {symbol} = {last};")  # at the far end
-    step_times = page.evaluate(STEP_TIMES_JS)
+    stepped = page.evaluate(STEP_TIMES_JS)
+    step_times = stepped["times"]
     report(
         f"sweep on {path}",
         {
@@ -116,9 +119,12 @@ def test_a_drag_sweeps_the_curve_in_the_browser(page, app_url, path, symbol, las
             "drag: median ms between curves": statistics.median(intervals),
             "step to drawn: median ms": statistics.median(step_times),
             "longest ms": max(step_times),
+            "step to drawn: median animation frames": statistics.median(stepped["frames"]),
         },
     )
-    # Each step is drawn one or two animation frames after the call (33 ms at 60 frames a
-    # second); a rerun through the server takes about 200 ms on an idle machine.
-    assert statistics.median(step_times) < 100.0
+    # Each step is drawn within two animation frames of the call (33 ms at 60 frames a second;
+    # a rerun through the server takes about 200 ms on an idle machine). Counted in the page's
+    # own frames, which a loaded machine spaces out (a median of 118 ms a step while the suite
+    # shared 2 cores with other work).
+    assert statistics.median(stepped["frames"]) <= 2, stepped
     assert len(frames_sent) == sent_before

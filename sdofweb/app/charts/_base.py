@@ -73,7 +73,7 @@ FONT_FAMILY = "Arial, Helvetica, sans-serif"
 TOOLBAR_HEIGHT = 30
 #: Height in px of each page's main chart (time response, frequency response, damping regimes,
 #: forced vibration, energy): with the compact page header above it, the whole chart stays on a
-#: 1280×720 screen (tests/browser/test_one_screen.py measures it).
+#: 1280×720 screen (tests/browser/test_every_screen.py measures it).
 MAIN_HEIGHT = 500
 #: Tick values of a log axis: a 1-2-5 sequence reads better than Plotly's minor log labels.
 LOG_TICKS = np.array([m * 10.0**e for e in range(-4, 5) for m in (1.0, 2.0, 5.0)])

@@ -92,6 +92,7 @@ def _swept_traces(
             mode="lines",
             name="chart slider's ζ (below; not saved)",
             legendgroup="sweep",
+            meta=sweep.SWEPT_META,
             showlegend=False,  # the slider's read-out names it; the legend keeps two rows
             line={"color": sweep.SWEEP_COLOUR, "width": 3, "dash": "dot"},
             hovertemplate=f"β = %{{x:.3g}}<br>%{{y:.4g}}{unit}<extra>chart slider</extra>",

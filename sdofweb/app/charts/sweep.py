@@ -18,6 +18,7 @@ __all__ = [
     "SLIDER_MARGIN",
     "SWEEP_COLOUR",
     "SWEEP_SAMPLES",
+    "SWEPT_META",
     "frames",
     "hide_at",
     "nearest",
@@ -31,6 +32,9 @@ __all__ = [
 SWEEP_COLOUR = "#CC79A7"
 #: Most samples of a swept time curve (each frame sends them as float32).
 SWEEP_SAMPLES = 601
+#: The ``meta`` of a trace that only a chart slider draws: an exported figure or its CSV, which
+#: are of the saved system, leave it out (``sdofweb/app/ui/chart_tools.js``).
+SWEPT_META = {"control": "chart slider"}
 #: Margin in px under the plots for a sweep slider and its read-out.
 SLIDER_MARGIN = 92
 

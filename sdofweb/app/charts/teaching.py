@@ -112,9 +112,8 @@ def _swept_curve(
     t: np.ndarray, x: np.ndarray, name: str, hover: str, colour: str = sweep.SWEEP_COLOUR
 ) -> dict:
     """The chart slider's curve: thick, dotted, against evenly spaced t (s)."""
-    return _on_time_axis(
-        base.line(t, x.astype(np.float32), name, colour, hover, dash="dot", width=4), t
-    )
+    curve = base.line(t, x.astype(np.float32), name, colour, hover, dash="dot", width=4)
+    return _on_time_axis({**curve, "meta": sweep.SWEPT_META}, t)
 
 
 def regimes_figure(

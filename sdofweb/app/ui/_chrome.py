@@ -62,15 +62,18 @@ def regime_badges(regime: str, *, forced: bool, resonant: bool = False) -> str:
     return text
 
 
-def note_visit(page_name: str) -> bool:
+def note_visit(page_name: str, title: str) -> bool:
     """Remember that this session has opened the page ``page_name`` (the Guide ends the
     newcomer's start link of :func:`page_header`) and that it is the page shown (downloads are
-    named after it); call it on every run of the whole app.
+    named after it, exported figures titled after it until :func:`page_header` gives its
+    heading); call it on every run of the whole app.
 
     Parameters
     ----------
     page_name : str
         The page's file name without ``.py``, e.g. ``"guide"``.
+    title : str
+        The page's title in the navigation, e.g. ``"Guide"``.
 
     Returns
     -------
@@ -80,6 +83,7 @@ def note_visit(page_name: str) -> bool:
     """
     state = st.session_state
     state[keys.PAGE] = page_name
+    state[keys.PAGE_TITLE] = title
     if page_name == "guide":
         state[keys.GUIDE_SEEN] = True
     opened = state.get(keys.LAST_PAGE) != page_name
@@ -116,6 +120,7 @@ def page_header(
         the session has opened the Guide.
     """
     elsewhere = preset is not None and preset.page != page
+    st.session_state[keys.PAGE_TITLE] = title  # exported figures are titled after it
     with st.container(horizontal=True, vertical_alignment="center", gap="small"):  # one row
         st.title(title, anchor=False, width="content")
         if badges:

@@ -1,4 +1,9 @@
-"""Downloads: the names of a page's files, its CSV, the charts' PNG options."""
+"""Downloads: the names of a page's files, its CSV, what a chart's own exports say.
+
+Every chart's toolbar downloads the chart as a PNG and its plotted data as a CSV; the browser
+writes both (``chart_tools.js``) from what :func:`image_options` gives it: the file's name, the
+figure's title and caption, and the CSV's header block.
+"""
 
 from __future__ import annotations
 
@@ -14,11 +19,12 @@ __all__ = [
     "CHART_CONFIG",
     "csv_download",
     "download_stem",
+    "image_options",
 ]
 
 
 #: Plotly configuration of every chart: no logo, and a toolbar PNG at twice the screen resolution
-#: (:func:`chart` names the PNG after the page, the chart and the system).
+#: (:func:`image_options` adds its name, title and caption).
 _IMAGE_OPTIONS: dict[str, object] = {"scale": 2}
 
 
@@ -46,6 +52,39 @@ def download_stem(chart_key: str | None = None) -> str:
         current_config(),
         state.get(keys.PAGE_USES, frozenset()),
     )
+
+
+def image_options(chart_key: str, caption: str) -> dict[str, object]:
+    """The toolbar's export options of a chart (Plotly's ``toImageButtonOptions``).
+
+    Parameters
+    ----------
+    chart_key : str
+        The chart's widget key, e.g. ``"time_chart"``.
+    caption : str
+        What the chart shows (Markdown), printed under the exported figure's title.
+
+    Returns
+    -------
+    dict
+        Plotly's ``scale`` and ``filename`` (:func:`download_stem`), and under ``"sdofweb"`` what
+        ``chart_tools.js`` writes into the files: the figure's ``title`` (the page and the
+        system, :func:`exports.figure_title`), its ``caption``, and the CSV's ``header`` lines
+        (:func:`exports.header_lines`: the system only where the page shows it).
+    """
+    state = st.session_state
+    page = state.get(keys.PAGE, "sdofweb")
+    uses = state.get(keys.PAGE_USES, frozenset())
+    config = current_config()
+    shows_system = exports.SYSTEM <= uses
+    title = exports.figure_title(state.get(keys.PAGE_TITLE, page), config, uses)
+    link = share.current_link(page).url
+    header = exports.header_lines(f"chart data: {title}", config if shows_system else None, link)
+    return {
+        **_IMAGE_OPTIONS,
+        "filename": download_stem(chart_key),
+        "sdofweb": {"title": title, "caption": caption, "header": header},
+    }
 
 
 def csv_download(response: Response) -> None:

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import streamlit as st
 
-from sdofweb.app.ui._downloads import _IMAGE_OPTIONS, CHART_CONFIG, download_stem
+from sdofweb.app.ui._downloads import CHART_CONFIG, image_options
 
 __all__ = ["chart"]
 
 
 def chart(figure, *, key: str, caption: str, on_select=None) -> None:
-    """Draw a Plotly figure with :data:`CHART_CONFIG` (its PNG named by :func:`download_stem`),
-    and below it its text alternative.
+    """Draw a Plotly figure with :data:`CHART_CONFIG` (its toolbar's PNG and CSV described by
+    :func:`image_options`), and below it its text alternative.
 
     Parameters
     ----------
@@ -25,8 +25,7 @@ def chart(figure, *, key: str, caption: str, on_select=None) -> None:
         Called (before the rerun) when a point of the chart is clicked; the clicked points are
         then in ``st.session_state[key].selection.points``.
     """
-    image = {**_IMAGE_OPTIONS, "filename": download_stem(key)}
-    config = {**CHART_CONFIG, "toImageButtonOptions": image}
+    config = {**CHART_CONFIG, "toImageButtonOptions": image_options(key, caption)}
     if on_select is None:
         st.plotly_chart(figure, key=key, config=config)
     else:

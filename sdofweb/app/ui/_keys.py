@@ -10,6 +10,7 @@ __all__ = [
     "NARROW",
     "NOTICE",
     "PAGE",
+    "PAGE_TITLE",
     "PAGE_USES",
     "READY",
     "SIDEBAR_STALE",
@@ -24,6 +25,7 @@ WRITTEN = "_sdofweb_written"  # the query the sidebar last wrote into the URL
 GUIDE_SEEN = "_sdofweb_guide_seen"
 LAST_PAGE = "_sdofweb_last_page"
 PAGE = "_sdofweb_page"  # the URL path of the page shown (for the names of downloads)
+PAGE_TITLE = "_sdofweb_page_title"  # its heading (for the titles of exported figures)
 PAGE_USES = "_sdofweb_page_uses"  # the sidebar controls it uses
 SIDEBAR_STALE = "_sdofweb_sidebar_stale"
 AUTOPLAY = "_sdofweb_autoplay"  # the animation plays from the x0 just set by pointing (a token)

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import streamlit as st
 
-from sdofweb.app.ui import _chrome, _process, _sidebar, chart_keys, classroom
+from sdofweb.app.ui import _chrome, _process, _sidebar, chart_tools, classroom
 from sdofweb.app.ui import _share as share
 
 __all__ = [
@@ -148,7 +148,7 @@ def _draw() -> tuple[st.Page, str]:
     st.session_state[_SHELL_DRAWN] = True
     st.html(STYLE)
     _sidebar.follow_link()
-    opened = _chrome.note_visit(entry.url_path)
+    opened = _chrome.note_visit(entry.url_path, entry.title)
     linked = _sidebar.linked_preset_page()
     if linked is not None and at_root and linked != entry.path:  # the root with a preset
         st.switch_page(linked, query_params=st.query_params.to_dict())
@@ -187,7 +187,7 @@ def _run_page(page: st.Page, page_path: str) -> None:
         page.run()
     finally:
         _running.active = False
-    chart_keys.chart_keys()  # the keyboard for the charts' own sliders and buttons
+    chart_tools.chart_tools()  # the keyboard and the exports of the charts
     # After the page, which has noted what it shows (the Class page its question); inside the
     # page's fragment, so that each rerun of the page draws the class's watch under it again.
     classroom.watch(page_path, {entry.url_path: entry.path for entry in PAGES})
