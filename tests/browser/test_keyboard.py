@@ -27,12 +27,12 @@ CHART_JS = """() => { const gd = document.activeElement.closest('.js-plotly-plot
     return {active: gd._fullLayout.sliders[0].active, steps: gd._fullLayout.sliders[0].steps.length,
             y: JSON.stringify(gd._fullData.map(t => Array.from(t.y || [])))}; }"""
 
-#: The animation's clock text ("t = 1.2 s") in seconds.
+#: The animation's clock text ("t = 1.2 s") in seconds (NaN while the chart is being redrawn).
 CLOCK_JS = """() => {
     const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
-    const t = [...gd.querySelectorAll('g.textpoint text')].map(t => t.textContent)
+    const t = [...(gd ? gd.querySelectorAll('g.textpoint text') : [])].map(t => t.textContent)
         .find(t => t.startsWith('t = '));
-    return parseFloat(t.slice(4)); }"""
+    return t ? parseFloat(t.slice(4)) : NaN; }"""
 
 LOAD_MS = 180_000  # a page load on a shared machine (the animation took over 90 s at load 24)
 TABS = 60  # at most this many Tab presses from the page's title to the control
@@ -105,8 +105,8 @@ def test_the_animation_by_keyboard_alone(page, app_url):
     # The time slider: two steps along, the clock shows the second keyframe's time.
     page.keyboard.press("ArrowRight")
     page.keyboard.press("ArrowRight")
+    page.wait_for_function(f"() => ({CHART_JS})().active === 2", polling=20, timeout=10_000)
     page.wait_for_function(f"() => ({CLOCK_JS})() > 0", polling=20, timeout=10_000)
-    assert page.evaluate(CHART_JS)["active"] == 2
     # ↺ 0 s (Shift+Tab back to it), Enter: the clock at 0.
     tab_to(page, lambda f: f["name"] == "↺ 0 s", "Shift+Tab")
     page.keyboard.press("Enter")
@@ -144,7 +144,7 @@ def test_the_animation_by_keyboard_alone(page, app_url):
     page.wait_for_function(
         f"""() => {{
             const gd = document.querySelector('[data-testid=stPlotlyChart] .js-plotly-plot');
-            const x0 = gd.layout.meta.apparatus.x0;
+            const x0 = gd?.layout?.meta?.apparatus?.x0;  // the chart is redrawn meanwhile
             return Math.abs(x0 - 0.25) < 1e-9 && ({CLOCK_JS})() >= 0.5; }}""",
         polling=20,
         timeout=60_000,
