@@ -168,19 +168,75 @@ PHONE_VIEWPORT = {"width": 390, "height": 844}
 ZOOMED_VIEWPORT = {"width": 640, "height": 450}
 
 
+@pytest.fixture(scope="session")
+def shared_contexts(browser, browser_context_args):
+    """Browser contexts the tests of a worker share, one per kind of device: ``get(
+    device_scale_factor=1, is_mobile=False, has_touch=False)``.
+
+    A page opened in a context that has loaded the app before takes its scripts from the
+    context's cache (4.7 MB of Plotly among them, compiled once): a page load about 1 s
+    sooner than in a new context, and no new context's own renderer to start. Each test still
+    opens pages of its own (:func:`new_page`), and the cookies are cleared after it.
+    """
+    made: dict[tuple, object] = {}
+
+    def get(device_scale_factor: float = 1, is_mobile: bool = False, has_touch: bool = False):
+        key = (device_scale_factor, is_mobile, has_touch)
+        if key not in made:
+            made[key] = browser.new_context(
+                **browser_context_args,
+                device_scale_factor=device_scale_factor,
+                is_mobile=is_mobile,
+                has_touch=has_touch,
+            )
+        return made[key]
+
+    yield get
+    for context in made.values():
+        context.close()
+
+
 @pytest.fixture
-def phone_page(browser):
+def new_page(shared_contexts):
+    """``open(viewport=None, **device)``: a new page of the given size in the shared context of
+    its kind of device (:func:`shared_contexts`); closed, and the cookies cleared, after the
+    test."""
+    opened = []
+
+    def open_page(viewport: dict[str, int] | None = None, **device):
+        context = shared_contexts(**device)
+        page = context.new_page()
+        if viewport is not None:
+            page.set_viewport_size(viewport)
+        opened.append(page)
+        return page
+
+    yield open_page
+    for page in opened:
+        context = page.context
+        page.close()
+        context.clear_cookies()
+
+
+@pytest.fixture
+def context(shared_contexts):
+    """The shared desktop context in place of a new one per test (pytest-playwright's ``page``
+    opens its page here); the test's pages are closed and the cookies cleared after it."""
+    context = shared_contexts()
+    before = set(context.pages)
+    yield context
+    for page in set(context.pages) - before:
+        page.close()
+    context.clear_cookies()
+
+
+@pytest.fixture
+def phone_page(new_page):
     """A page 390×844 CSS px wide, touch enabled, at device pixel ratio 2."""
-    context = browser.new_context(
-        viewport=PHONE_VIEWPORT, device_scale_factor=2, has_touch=True, is_mobile=True
-    )
-    yield context.new_page()
-    context.close()
+    return new_page(PHONE_VIEWPORT, device_scale_factor=2, has_touch=True, is_mobile=True)
 
 
 @pytest.fixture
-def zoomed_page(browser):
+def zoomed_page(new_page):
     """A page as a 1280×900 window shows it at 200 % zoom (640×450 CSS px, pixel ratio 2)."""
-    context = browser.new_context(viewport=ZOOMED_VIEWPORT, device_scale_factor=2)
-    yield context.new_page()
-    context.close()
+    return new_page(ZOOMED_VIEWPORT, device_scale_factor=2)

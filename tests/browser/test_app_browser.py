@@ -248,14 +248,13 @@ def _nav_links(page: Page) -> dict[str, str]:
 
 
 @pytest.fixture(scope="module")
-def tour(browser, app_url, watch_errors):
+def tour(shared_contexts, app_url, watch_errors):
     """One tab on the app for visiting the pages through the top navigation (no reload per page)."""
-    context = browser.new_context(viewport={"width": 1600, "height": 1000})
-    page = context.new_page()
+    page = shared_contexts().new_page()
     errors = watch_errors(page)
     _open(page, app_url)
     yield page, errors
-    context.close()
+    page.close()
 
 
 def _visit(page: Page, path: str, title: str, screenshot: Path) -> None:

@@ -3,9 +3,10 @@ the page's first chart, the "Share with the class" button, a slider for each of 
 P₀ and ω and the Duration slider are in view with no scrolling, and every page is one click away
 in one row of the top navigation; what a student reads (sidebar labels, slider values, captions)
 is at least 16 px and the slider values pass WCAG AA contrast on the sidebar's grey; every
-chart's toolbar offers its data as CSV; the keyboard's focus is drawn as a ring; after Check on
-Exercises the feedback and the tries are in view. At 390×844 no page scrolls sideways, nor the
-opened sidebar of the main, Guide and Exercises pages.
+chart's toolbar offers its data as CSV; no page, nor its rerun after a slider moved, requests
+anything outside loopback (a classroom without internet); the keyboard's focus is drawn as a
+ring; after Check on Exercises the feedback and the tries are in view. At 390×844 no page scrolls
+sideways, nor the opened sidebar of the main, Guide and Exercises pages.
 
 One page per screen size is reused for every check (a page load is the cost). Each test writes
 its screenshots and what it measured to ``test-artifacts/every-screen/``.
@@ -14,6 +15,7 @@ its screenshots and what it measured to ``test-artifacts/every-screen/``.
 from __future__ import annotations
 
 import json
+from urllib.parse import urlsplit
 
 import pytest
 from browser_pages import DRAWN_JS, OVERFLOW_JS, TIMEOUT_MS, open_drawn, open_sidebar
@@ -90,6 +92,15 @@ EQUATION_LINES_JS = """() => [...document.querySelector('[data-testid=stMain] .k
     .map(part => Math.round(part.getBoundingClientRect().top))"""
 
 
+LOOPBACK_HOSTS = {"127.0.0.1", "localhost", "::1", "[::1]"}
+LOCAL_SCHEMES = {"data", "blob", "about"}
+
+
+def _outside_loopback(url: str) -> bool:
+    parts = urlsplit(url)
+    return parts.scheme not in LOCAL_SCHEMES and parts.hostname not in LOOPBACK_HOSTS
+
+
 def box(locator) -> dict[str, float]:
     found = locator.bounding_box()
     assert found is not None, locator
@@ -115,22 +126,27 @@ def measured(artifacts_dir):
 
 
 @pytest.fixture(scope="module", params=list(SCREENS))
-def screen(request, browser, watch_errors):
-    """One page of the given size, reused by every test of this module at that size, and the
-    live list of its JavaScript and console errors (a test clears it before it opens a page)."""
+def screen(request, shared_contexts, watch_errors):
+    """One page of the given size, reused by every test of this module at that size, with the
+    live lists of its JavaScript and console errors and of the URLs it requested (a test clears
+    them before it opens a page)."""
     width, height = SCREENS[request.param]
-    context = browser.new_context(viewport={"width": width, "height": height})
-    page = context.new_page()
-    yield request.param, page, watch_errors(page)
-    context.close()
+    page = shared_contexts().new_page()
+    page.set_viewport_size({"width": width, "height": height})
+    requested: list[str] = []  # every request's URL, websockets included
+    page.on("request", lambda sent: requested.append(sent.url))
+    page.on("websocket", lambda socket: requested.append(socket.url))
+    yield request.param, page, watch_errors(page), requested
+    page.close()
 
 
 @pytest.mark.parametrize("entry", shell.PAGES, ids=[entry.url_path for entry in shell.PAGES])
 def test_the_first_chart_share_and_the_sliders_are_on_one_screen(screen, app_url, measured, entry):
-    size, page, errors = screen
+    size, page, errors, requested = screen
     width, height = SCREENS[size]
     folder, found = measured
     errors.clear()
+    requested.clear()
     open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
     page.screenshot(path=folder / f"{entry.url_path}-{size}.png")
     boxes = {"share": box(page.get_by_role("button", name="Share with the class"))}
@@ -192,11 +208,22 @@ def test_the_first_chart_share_and_the_sliders_are_on_one_screen(screen, app_url
     for title, measured_box in navigation.items():  # one row, all in view
         assert in_view(measured_box, width, height), (title, measured_box)
         assert measured_box["y"] + measured_box["height"] <= 60, (title, measured_box)
+
+    # A classroom without internet: the page, and a rerun after a slider moved, request nothing
+    # outside loopback (Chromium's resolver fails every other name: none is even tried).
+    enabled = page.locator("[data-testid=stSidebar] input[type=range]:not([disabled])")
+    if size == "1280x720" and enabled.count():
+        enabled.first.focus()
+        enabled.first.press("ArrowRight")
+        page.wait_for_function(DRAWN_JS, polling=10, timeout=LOAD_MS)
+    assert any(url.endswith("/_stcore/stream") for url in requested), requested  # recorded
+    outside = sorted({url for url in requested if _outside_loopback(url)})
+    assert outside == [], outside
     assert errors == []
 
 
 def test_the_keyboards_focus_is_a_ring_round_the_slider_thumb(screen, app_url):
-    _, page, _ = screen
+    _, page, _, _ = screen
     open_drawn(page, f"{app_url}/energy_phase", LOAD_MS)
     page.get_by_role("button", name="Share with the class").focus()
     for _ in range(12):  # past the preset picker to the mass slider
@@ -225,10 +252,9 @@ def test_the_keyboards_focus_is_a_ring_round_the_slider_thumb(screen, app_url):
     assert ring[0] == "solid" and ring[1] >= 3.0, ring
 
 
-def test_after_check_the_feedback_and_the_tries_are_in_view(browser, app_url, measured):
+def test_after_check_the_feedback_and_the_tries_are_in_view(new_page, app_url, measured):
     folder, found = measured
-    context = browser.new_context(viewport={"width": 1366, "height": 768})
-    page = context.new_page()
+    page = new_page({"width": 1366, "height": 768})
     open_drawn(page, f"{app_url}/exercises", LOAD_MS)
     answers = page.get_by_test_id("stForm").get_by_role("textbox")
     for i in range(answers.count()):
@@ -246,16 +272,12 @@ def test_after_check_the_feedback_and_the_tries_are_in_view(browser, app_url, me
     found["exercises checked 1366x768"] = boxes
     for name, measured_box in boxes.items():
         assert in_view(measured_box, 1366, 768), (name, boxes)
-    context.close()
 
 
-def test_no_page_scrolls_sideways_on_a_phone(browser, app_url, measured):
+def test_no_page_scrolls_sideways_on_a_phone(new_page, app_url, measured):
     folder, found = measured
     width, height = PHONE
-    context = browser.new_context(
-        viewport={"width": width, "height": height}, has_touch=True, is_mobile=True
-    )
-    page = context.new_page()
+    page = new_page({"width": width, "height": height}, has_touch=True, is_mobile=True)
     wide, sidebars = {}, {}
     for entry in shell.PAGES:
         open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
@@ -274,4 +296,3 @@ def test_no_page_scrolls_sideways_on_a_phone(browser, app_url, measured):
     assert sidebars.keys() == set(SIDEBAR_OPENED)
     for path, overflow in sidebars.items():
         assert overflow["open"] and overflow["page"] <= 0 and overflow["sidebar"] <= 0, path
-    context.close()

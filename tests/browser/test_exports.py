@@ -66,10 +66,8 @@ EXPORTED_JS = """() => {
 
 
 @pytest.fixture
-def wide_page(browser):
-    context = browser.new_context(viewport=WIDE, accept_downloads=True)
-    yield context.new_page()
-    context.close()
+def wide_page(new_page):
+    return new_page(WIDE)
 
 
 def _png_size(data: bytes) -> tuple[int, int]:

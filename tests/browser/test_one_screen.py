@@ -148,9 +148,8 @@ def _choose(page, label: str, option: str) -> None:
 
 
 @pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
-def test_stiffness_metrics_show_their_whole_values_and_units(browser, app_url, width, height):
-    context = browser.new_context(viewport={"width": width, "height": height})
-    page = context.new_page()
+def test_stiffness_metrics_show_their_whole_values_and_units(new_page, app_url, width, height):
+    page = new_page({"width": width, "height": height})
     open_drawn(page, f"{app_url}/stiffness_elements")
     values = page.get_by_test_id("stMetricValue")
     expect(values.first).to_be_visible()
@@ -166,4 +165,3 @@ def test_stiffness_metrics_show_their_whole_values_and_units(browser, app_url, w
     shown["shaft"] = values.all_inner_texts()
     assert page.evaluate(CUT_METRICS_JS) == [], shown
     assert any(text.endswith("N·m/rad") for text in shown["shaft"]), shown
-    context.close()

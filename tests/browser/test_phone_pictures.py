@@ -99,9 +99,8 @@ def test_no_legend_entry_is_cut_on_a_phone(phone_page, app_url, artifacts_dir, p
 @pytest.mark.parametrize(
     "viewport", [{"width": 390, "height": 844}, {"width": 1024, "height": 768}], ids=str
 )
-def test_nothing_written_covers_the_resonance_peak(browser, app_url, artifacts_dir, viewport):
-    context = browser.new_context(viewport=viewport)
-    page = context.new_page()
+def test_nothing_written_covers_the_resonance_peak(new_page, app_url, artifacts_dir, viewport):
+    page = new_page(viewport)
     open_drawn(page, f"{app_url}/frequency_response?preset=fig-7.1")
     found = page.evaluate(PEAK_JS)
     point = found["point"]
@@ -114,7 +113,6 @@ def test_nothing_written_covers_the_resonance_peak(browser, app_url, artifacts_d
             or point["bottom"] <= text["top"]
         )
         assert apart, (text, point)
-    context.close()
 
 
 @pytest.mark.parametrize(

@@ -27,10 +27,11 @@ CHARTS_DRAWN_JS = """() => {
 
 
 @pytest.fixture(scope="module")
-def readme_page(browser):
-    context = browser.new_context(viewport={"width": 1280, "height": 720})
-    yield context.new_page()
-    context.close()
+def readme_page(shared_contexts):
+    page = shared_contexts().new_page()
+    page.set_viewport_size({"width": 1280, "height": 720})
+    yield page
+    page.close()
 
 
 @pytest.mark.parametrize("name", SHOTS)
