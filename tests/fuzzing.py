@@ -349,6 +349,7 @@ BY_NAME.update(  # the exercises, their feedback and the shared link
             max_size=4,
         ),
         "page_path": st.text(max_size=10),
+        "page_title": st.text(max_size=20),
         "address": st.text(max_size=20),
         "port": st.none() | small_ints,
         "page_url": st.sampled_from(["http://127.0.0.1:8501/x", "https://a.b/c?d=1"]) | st.text(),

@@ -21,7 +21,7 @@ from collections.abc import Set
 
 import numpy as np
 
-from sdofweb.app.parameters import QUANTITIES, Config, format_number
+from sdofweb.app.parameters import QUANTITIES, Config, control_of, format_number
 from sdofweb.response import Response
 
 __all__ = [
@@ -136,7 +136,9 @@ def figure_title(page_title: str, config: Config, uses: Set[str]) -> str:
     return f"{page_title}: {', '.join(named)}" if named else page_title
 
 
-def header_lines(what: str, config: Config | None, link: str) -> list[str]:
+def header_lines(
+    what: str, config: Config | None, link: str, uses: Set[str] | None = None
+) -> list[str]:
     """The ``#`` block that opens every CSV the app writes.
 
     Parameters
@@ -149,15 +151,27 @@ def header_lines(what: str, config: Config | None, link: str) -> list[str]:
         of the sidebar's system.
     link : str
         The page's link with this configuration in its query.
+    uses : set of str, optional
+        The sidebar controls the data depends on (a page's): only their quantities are written;
+        all of them when None.
 
     Returns
     -------
     list of str
         The lines, without line ends, each starting with ``#``.
+
+    Examples
+    --------
+    >>> header_lines("frequency response", Config(), "/frequency_response?m=2", {"m"})
+    ['# sdofweb frequency response', '# m = 2.0 kg', '# link: /frequency_response?m=2']
     """
     lines = [f"# sdofweb {what}"]
     if config is not None:
-        lines += [f"# {q} = {_value(config, q)!r} {_ascii_unit(q)}" for q in SYSTEM_QUANTITIES]
+        lines += [
+            f"# {q} = {_value(config, q)!r} {_ascii_unit(q)}"
+            for q in SYSTEM_QUANTITIES
+            if uses is None or control_of(q) in uses
+        ]
     return [*lines, f"# link: {link}"]
 
 

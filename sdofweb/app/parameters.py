@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Set
 from dataclasses import dataclass
 
 import numpy as np
@@ -626,10 +627,16 @@ class Config:
             )
         return free_response(self.oscillator, x0=self.x0, v0=self.v0, t=t)
 
-    def to_query(self) -> dict[str, str]:
+    def to_query(self, controls: Set[str] | None = None) -> dict[str, str]:
         """The URL query parameters that reproduce this configuration (shortest exact floats).
 
         A duration that follows the system is left out, so the link's window follows it too.
+
+        Parameters
+        ----------
+        controls : set of str, optional
+            Only the values of these controls of :data:`CONTROLS` (a page's, for a link to what
+            it shows); every control when None.
 
         Returns
         -------
@@ -637,13 +644,23 @@ class Config:
             ``damping_mode``, then each quantity of :data:`QUANTITIES` in its unit (``"2"`` for
             2.0) but the unused one of c and ζ and a following duration, then ``parts=1`` when the
             parts are drawn; :func:`sdofweb.app._query.parse_query` reads it back.
+
+        Examples
+        --------
+        >>> Config().to_query({"m", "k"})
+        {'m': '2', 'k': '8'}
         """
+        chosen = CONTROLS.keys() if controls is None else controls
         inactive = "c" if self.damping_mode == "zeta" else "zeta"
-        query = {"damping_mode": self.damping_mode}
+        query = {"damping_mode": self.damping_mode} if "damping" in chosen else {}
         for name in QUANTITIES:
-            if name != inactive and not (name == "duration" and self.duration_follows):
+            if (
+                name != inactive
+                and control_of(name) in chosen
+                and not (name == "duration" and self.duration_follows)
+            ):
                 query[name] = _exact_text(getattr(self, name))
-        if self.parts:
+        if self.parts and "parts" in chosen:
             query["parts"] = "1"
         return query
 

@@ -7,6 +7,7 @@ import io
 import json
 import re
 from pathlib import Path
+from urllib.parse import parse_qs, urlsplit
 
 import numpy as np
 import pandas as pd
@@ -14,7 +15,7 @@ import pytest
 from streamlit.testing.v1 import AppTest
 
 from sdofweb.app import _exports as exports
-from sdofweb.app import charts, parameters
+from sdofweb.app import _query, charts, parameters
 from sdofweb.app.charts import _base as base
 from sdofweb.app.parameters import Config
 from sdofweb.app.ui import shell
@@ -198,19 +199,25 @@ def test_every_chart_gives_its_exports_a_title_a_caption_and_the_header_block():
             assert told["caption"] in captions, (entry.path, told["caption"])
             header = told["header"]
             assert header[0] == f"# sdofweb chart data: {told['title']}"
-            assert re.fullmatch(r"# link: \S*/" + entry.url_path + r"\?\S+", header[-1])
+            link = re.fullmatch(r"# link: (\S*/" + entry.url_path + r"(\?\S+)?)", header[-1])
+            assert link, header[-1]
+            # The link and the block hold the page's controls alone: one it greys out changes
+            # nothing it shows (tests/app/test_page_controls.py).
+            linked = {parameters.control_of(name) for name in parse_qs(urlsplit(link[1]).query)}
+            pages_own = {"damping_mode", *_query.PAGE_PARAMETERS}
+            assert linked - pages_own <= set(entry.controls), entry.path
             if shows_system:  # the default system, named and recorded
                 assert told["title"] == f"{heading}: " + ", ".join(
                     ["m = 2 kg", "k = 8 N/m", "c = 1 N·s/m"]
                     + ["x₀ = 0.3 m", "v₀ = 0.5 m/s"] * ("x0" in entry.controls)
                     + ["P₀ = 1.2 N", "ω = 1.5 rad/s"] * (driven and "P0" in entry.controls)
                 ), entry.path
-                assert exports.header_values("\n".join(header)) == pytest.approx(
-                    {"m": 2.0, "k": 8.0, "c": 1.0, "x0": 0.3, "v0": 0.5, "omega": 1.5}
-                    | {"P0": 1.2 if driven else 0.0},
-                    rel=0,
-                    abs=0,
-                )
+                system = {"m": 2.0, "k": 8.0, "c": 1.0, "x0": 0.3, "v0": 0.5, "omega": 1.5}
+                system["P0"] = 1.2 if driven else 0.0
+                shown = {
+                    q: v for q, v in system.items() if parameters.control_of(q) in entry.controls
+                }
+                assert exports.header_values("\n".join(header)) == shown, entry.path
             else:  # the sidebar's system is not what these charts show: none is named
                 assert told["title"] in (entry.title, heading)
                 assert exports.header_values("\n".join(header)) == {}

@@ -187,15 +187,9 @@ def test_the_frequency_charts_png_leaves_its_slider_out_and_its_csv_holds_the_cu
     csv = download_info.value
     assert csv.suggested_filename == "frequency-response_m=2_k=8_c=1.csv"
     text = open(csv.path(), encoding="utf-8").read()
-    assert exports.header_values(text) == {
-        "m": 2.0,
-        "k": 8.0,
-        "c": 1.0,
-        "x0": 0.3,
-        "v0": 0.5,
-        "P0": 0.0,
-        "omega": 1.5,
-    }
+    # The page's controls alone: the frequency response does not depend on x0 and v0.
+    assert exports.header_values(text) == {"m": 2.0, "k": 8.0, "c": 1.0, "P0": 0.0, "omega": 1.5}
+    assert "x0=" not in text and "v0=" not in text
     names, *rows = list(
         csv_module.reader(line for line in text.splitlines() if not line.startswith("#"))
     )

@@ -78,8 +78,10 @@ def image_options(chart_key: str, caption: str) -> dict[str, object]:
     config = current_config()
     shows_system = exports.SYSTEM <= uses
     title = exports.figure_title(state.get(keys.PAGE_TITLE, page), config, uses)
-    link = share.current_link(page).url
-    header = exports.header_lines(f"chart data: {title}", config if shows_system else None, link)
+    link = share.link_to_what_shows(page, config, uses).url
+    header = exports.header_lines(
+        f"chart data: {title}", config if shows_system else None, link, uses
+    )
     return {
         **_IMAGE_OPTIONS,
         "filename": download_stem(chart_key),

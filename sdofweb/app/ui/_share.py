@@ -7,17 +7,20 @@ run (the sidebar's and, on the Exercises page, the exercise and seed), so the li
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Set
 
 import streamlit as st
 from streamlit import config
 
+from sdofweb.app import _query
 from sdofweb.app import _sharing as sharing
+from sdofweb.app.parameters import Config
 
 __all__ = [
     "QR_WIDTH_PX",
     "current_link",
     "link_and_qr",
+    "link_to_what_shows",
     "share_control",
 ]
 
@@ -60,6 +63,30 @@ def current_link(page_path: str, query: Mapping[str, str] | None = None) -> shar
         _without_student(st.query_params.to_dict()) if query is None else query,
         public_address=_public_address(),
     )
+
+
+def link_to_what_shows(page_path: str, system: Config, controls: Set[str]) -> sharing.SharedLink:
+    """The link to what a page shows: its controls' values and the page's own parameters.
+
+    Parameters
+    ----------
+    page_path : str
+        The page's URL path, as for :func:`current_link`.
+    system : Config
+        The sidebar's configuration.
+    controls : set of str
+        The sidebar controls the page uses (``PageEntry.controls``): the others are left out,
+        so that a control the page greys out changes nothing the page shows.
+
+    Returns
+    -------
+    SharedLink
+        As :func:`current_link`, its query ``system.to_query(controls)`` and the page's own
+        parameters of the current URL (``_query.PAGE_PARAMETERS``, never a student's id).
+    """
+    current = _without_student(st.query_params.to_dict())
+    own = {name: current[name] for name in _query.PAGE_PARAMETERS if name in current}
+    return current_link(page_path, {**system.to_query(controls), **own})
 
 
 def _without_student(query: dict[str, str]) -> dict[str, str]:
