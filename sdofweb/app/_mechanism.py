@@ -40,6 +40,7 @@ __all__ = [
     "KEYFRAMES_PER_PERIOD",
     "MAX_DRAWN_DEFLECTION",
     "MAX_KEYFRAMES",
+    "NARROW_RULER_TICKS",
     "REST_LENGTH",
     "RULER_ACROSS",
     "RULER_TICKS",
@@ -74,8 +75,9 @@ ARROW_LENGTH = 1.4
 VELOCITY_ACROSS, FORCE_ACROSS = 0.8, 1.2
 #: Across offset of the ruler (below the mass lying down, left of it hung), in drawing units.
 RULER_ACROSS = -0.9
-#: Ruler ticks between x = −scale and x = +scale (every quarter of them is labelled).
-RULER_TICKS = 20
+#: Ruler ticks between x = −scale and x = +scale (the ends and the middle labelled), and on a
+#: phone, where 20 would lie about 3 px apart.
+RULER_TICKS, NARROW_RULER_TICKS = 20, 10
 #: The longest static deflection drawn to scale, in drawing units; a longer one is shortened.
 MAX_DRAWN_DEFLECTION = 2.0
 
@@ -233,15 +235,28 @@ class Drawing:
         """
         return self.face(x) + 0.5 * BLOCK_LENGTH
 
-    def ruler(self) -> tuple[np.ndarray, np.ndarray]:
+    def ruler(self, ticks: int = RULER_TICKS) -> tuple[np.ndarray, np.ndarray]:
         """The ruler's ticks: displacements in m from −scale to +scale, and where the face is then.
+
+        Parameters
+        ----------
+        ticks : int
+            Intervals between the end ticks (:data:`RULER_TICKS`, or on a phone
+            :data:`NARROW_RULER_TICKS`), at least 1.
 
         Returns
         -------
         tuple of numpy.ndarray
-            ``(x, along)``, each of shape (RULER_TICKS + 1,): x in m, along in units.
+            ``(x, along)``, each of shape (ticks + 1,): x in m, along in units.
+
+        Raises
+        ------
+        ValueError
+            If ``ticks`` is not an integer >= 1.
         """
-        x = np.linspace(-self.scale, self.scale, RULER_TICKS + 1)
+        if isinstance(ticks, bool) or not isinstance(ticks, int) or ticks < 1:
+            raise ValueError(f"ticks must be an integer >= 1, got {ticks!r}")
+        x = np.linspace(-self.scale, self.scale, ticks + 1)
         return x, self.face(x)
 
 

@@ -8,6 +8,7 @@ damped period 2π/ωd of Fig. 4.1.1 (m = 2 kg, k = 8 N/m, c = 1 N·s/m), worked 
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import re
@@ -186,11 +187,9 @@ PICKED_JS = f"""() => {{
 
 
 def assert_each_tick_picks_itself(page, url: str) -> None:
-    """The pointer on each tick's centre: Plotly picks that tick (its hover names its x).
-
-    The reference line is switched off first: its 24 px grip covers the ticks about x = 0."""
+    """The pointer on each tick's centre: Plotly picks that tick (its hover names its x), the
+    reference line crossing the ruler at x = 0 letting the pointer through."""
     open_animation(page, url)
-    page.locator(".sdof-line-on").uncheck()
     ticks = page.evaluate(TICKS_JS)
     print(
         f"\nruler ticks {math.dist(ticks[0][:2], ticks[1][:2]):.2f} px apart "
@@ -232,9 +231,20 @@ def test_the_reference_line_reads_on_the_ruler(page, app_url):
     line = page.locator(".sdof-line").first.bounding_box()
     centre = line["x"] + line["width"] / 2
     assert (centre - zero_px) * per_px == pytest.approx(0.0, abs=0.01)  # starts at x = 0
-    page.mouse.move(centre, line["y"] + line["height"] / 2)
+    # The line lets the pointer through to the ruler's ticks and the mass it crosses ...
+    on_line = page.evaluate(
+        """(ticks) => ticks.filter(([x, y]) =>
+            document.elementFromPoint(x, y).closest('.sdof-line')).map(([, , m]) => m)""",
+        page.evaluate(TICKS_JS),
+    )
+    assert on_line == []
+    # ... and is dragged by its label, its handle.
+    handle = page.locator(".sdof-line span").first.bounding_box()
+    assert handle["height"] >= 24 and handle["width"] >= 44  # a finger's target
+    grip_y = handle["y"] + handle["height"] / 2
+    page.mouse.move(centre, grip_y)
     page.mouse.down()
-    page.mouse.move(centre + round(-0.25 / per_px), line["y"] + line["height"] / 2, steps=8)
+    page.mouse.move(centre + round(-0.25 / per_px), grip_y, steps=8)
     page.mouse.up()
     moved = page.locator(".sdof-line").first.bounding_box()
     at = (moved["x"] + moved["width"] / 2 - zero_px) * per_px
@@ -311,6 +321,13 @@ def test_on_a_phone_the_chart_reads_clearly(phone_page, app_url, artifacts_dir):
     ruler_bottom = max(t["b"] for t in found["ruler"])
     assert found["curve"]["t"] - ruler_bottom <= 90, (ruler_bottom, found["curve"])
     assert found["chart"]["r"] <= 390
+    # The mechanism spans the chart's width (246 of 358 px with the desktop's margins), and
+    # its ruler's ticks lie far enough apart to tell (3.0 px with the desktop's 20 ticks).
+    mechanism = page.evaluate(f"() => document.querySelector('{PLOT}')._fullLayout.xaxis._length")
+    assert mechanism >= 0.85 * (found["chart"]["r"] - found["chart"]["l"]), (mechanism, found)
+    ticks = page.evaluate(TICKS_JS)
+    apart = min(b[0] - a[0] for a, b in itertools.pairwise(ticks))
+    assert apart >= 6.0, apart
 
 
 def test_a_phone_that_comes_back_to_the_animation_sees_it_narrow_at_once(phone_page, app_url):

@@ -4,6 +4,8 @@ log-axis labels that read 0.5 as 0.5."""
 
 from __future__ import annotations
 
+import itertools
+
 import pytest
 from browser_pages import open_drawn
 from playwright.sync_api import expect
@@ -129,3 +131,37 @@ def test_log_axes_read_in_full(page, app_url, path, key, axis):
     labels = page.evaluate(LOG_LABELS_JS, [key, axis])
     values = [_number(text) for text in labels if text]
     assert len(values) >= 3 and values == sorted(values), labels
+
+
+def test_the_stiffness_bars_labels_read_whole_on_a_phone(phone_page, app_url, artifacts_dir):
+    """Each bar's value and unit inside the chart, clear of the others' (in one line,
+    "11000 N/m" ran past the chart's right edge and "3000 N/m" over "2000 N/m")."""
+    open_drawn(phone_page, f"{app_url}/stiffness_elements")
+    chart = phone_page.locator("[data-testid=stPlotlyChart]").first
+    chart.scroll_into_view_if_needed()
+    chart.screenshot(path=artifacts_dir / "phone-stiffness-bars.png")
+    found = chart.evaluate(
+        """chart => {
+            const box = e => { const r = e.getBoundingClientRect();
+                return {left: r.left, right: r.right, top: r.top, bottom: r.bottom}; };
+            return {chart: box(chart), labels: [...chart.querySelectorAll('text.bartext')]
+                .map(t => ({...box(t), text: t.textContent}))};
+        }"""
+    )
+    labels, frame = found["labels"], found["chart"]
+    assert [label["text"] for label in labels] == [
+        "2000N/m",
+        "3000N/m",
+        "6000N/m",
+        "1000N/m",
+        "11000N/m",
+    ], labels  # the default springs; the two lines' texts run together in textContent
+    for label in labels:
+        assert frame["left"] <= label["left"] and label["right"] <= frame["right"], label
+    for one, other in itertools.pairwise(labels):
+        apart = (
+            one["right"] <= other["left"]
+            or one["bottom"] <= other["top"]
+            or other["bottom"] <= one["top"]
+        )
+        assert apart, (one, other)

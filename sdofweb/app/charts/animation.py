@@ -27,6 +27,7 @@ __all__ = [
     "ENERGY_UNITS",
     "MAX_SLIDER_STEPS",
     "MOVING_TRACES",
+    "NARROW_DOMAINS",
     "RULER_NAME",
     "animation_figure",
     "handles",
@@ -54,8 +55,13 @@ MARGIN_LEFT, MARGIN_RIGHT = 60, 66
 #: this tall, with these side margins, the mechanism in the top 44 % of the plot area and x(t) and
 #: the energy bars in the bottom 44 %. The mechanism's height follows its width (a drawing unit
 #: is as long across as along), so on a phone it is short; the shorter figure lets it fill the
-#: width with little blank below, and the play buttons fit in 360 px.
-NARROW_BELOW, NARROW_HEIGHT, NARROW_MARGINS = 600, 460, (56, 56)
+#: width with little blank below, and the play buttons fit in 360 px. The side margins are
+#: small so that the mechanism spans the chart's whole width (with the desktop's 56 px margins it
+#: spanned 246 of 358 px): x(t)'s and the energy's tick labels and titles lie inside the plot
+#: area instead, beside the domains :data:`NARROW_DOMAINS` leave them (56 px of a 320 px phone).
+NARROW_BELOW, NARROW_HEIGHT, NARROW_MARGINS = 600, 460, (8, 8)
+#: Narrow: the x domains of x(t) and of the energy bars, as fractions of the plot area's width.
+NARROW_DOMAINS = {"xaxis2": [0.18, 0.58], "xaxis3": [0.65, 0.84]}
 _DECIMALS = 4  # drawing units to 1e-4 of the scale: far below a pixel
 _INK = COLOURS["family"]
 DIMENSION_ACROSS = -2.1  # hung: the static deflection's dimension line, left of the ruler
@@ -146,7 +152,7 @@ def _piston(drawing: mech.Drawing, posture: _Posture) -> dict:
     return _part("dashpot piston (fixed)", COLOURS["transient"], **posture.points(along, across))
 
 
-def _ruler(drawing: mech.Drawing, posture: _Posture) -> list[dict]:
+def _ruler(drawing: mech.Drawing, posture: _Posture, count: int) -> list[dict]:
     """The ruler beside the motion, ticks from −scale to +scale, and the points a click picks.
 
     The drawn ticks take no hover: Plotly picks the point nearest the pointer less its marker's
@@ -157,8 +163,8 @@ def _ruler(drawing: mech.Drawing, posture: _Posture) -> list[dict]:
     Plotly's smallest radius, :data:`_CLICK_SIZE` / 2, inside which every point counts as 0 px
     away: the tick under the pointer is picked while the next is farther than that radius.
     """
-    x, along = drawing.ruler()
-    major = np.arange(x.size) % (mech.RULER_TICKS // 2) == 0
+    x, along = drawing.ruler(count)
+    major = np.arange(x.size) % (count // 2) == 0
     symbol = "line-ew" if posture.hung else "line-ns"
     points = posture.points(along, np.full(x.size, mech.RULER_ACROSS))
     ticks = {
@@ -253,10 +259,10 @@ def _label(posture: _Posture, along: float, across: float, text: str, colour: st
     }
 
 
-def _labels(drawing: mech.Drawing, posture: _Posture, forced: bool) -> list[dict]:
+def _labels(drawing: mech.Drawing, posture: _Posture, forced: bool, ticks: int) -> list[dict]:
     """The ruler's numbers, each arrow's name at the start of its lane, and hung, the Δ."""
-    x, along = drawing.ruler()
-    major = np.arange(x.size) % (mech.RULER_TICKS // 2) == 0
+    x, along = drawing.ruler(ticks)
+    major = np.arange(x.size) % (ticks // 2) == 0
     if posture.hung:
         ruler_place = {"xanchor": "right", "yanchor": "middle"}
         ruler_across, lane_along = mech.RULER_ACROSS - 0.2, 0.3
@@ -414,6 +420,8 @@ def animation_figure(
     plan, keys, drawing = animation.playback, animation.keyframes, animation.drawing
     posture = _Posture(drawing)
     forced = bool(np.any(animation.force))
+    lying_narrow = narrow and not posture.hung
+    ruler_ticks = mech.NARROW_RULER_TICKS if lying_narrow else mech.RULER_TICKS
     face = drawing.face(keys.x)
     spacing = drawing.spring_spacing(keys.x)
     centre = drawing.centre(keys.x)
@@ -509,7 +517,7 @@ def animation_figure(
             **posture.points([0.0, mech.SPRING_LEAD], [mech.SPRING_ACROSS] * 2),
         ),
         _piston(drawing, posture),
-        *_ruler(drawing, posture),
+        *_ruler(drawing, posture, ruler_ticks),
         _marks(drawing, posture),
         base.line(
             animation.curve.t,
@@ -575,6 +583,7 @@ def animation_figure(
         "zeroline": False,
         "fixedrange": True,
         "constrain": "domain",
+        "automargin": False,  # nothing shown: no margin wanted (on a phone it took 45 px)
     }
     if posture.hung:
         mechanism_axes = {
@@ -651,7 +660,7 @@ def animation_figure(
             }
         ],
         annotations=[
-            *_labels(drawing, posture, forced),
+            *_labels(drawing, posture, forced, ruler_ticks),
             {
                 "text": "E₀",
                 "xref": "x3 domain",
@@ -685,11 +694,12 @@ def animation_figure(
         meta={"apparatus": handles(animation, forced)},
     )
     layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=MARGIN_LEFT, r=MARGIN_RIGHT)
-    if narrow and not posture.hung:
+    if lying_narrow:
         layout["height"] = NARROW_HEIGHT
         layout["margin"].update(l=NARROW_MARGINS[0], r=NARROW_MARGINS[1])
         layout["yaxis"]["domain"] = [0.56, 1.0]
-        layout["xaxis2"]["domain"], layout["yaxis2"]["domain"] = [0.0, 0.66], [0.0, 0.44]
-        layout["xaxis3"]["domain"], layout["yaxis3"]["domain"] = [0.76, 1.0], [0.0, 0.44]
-        layout["updatemenus"][0]["x"] = -0.1  # the buttons start under the x(t) axis's labels
+        layout["xaxis2"]["domain"], layout["yaxis2"]["domain"] = NARROW_DOMAINS["xaxis2"], [0, 0.44]
+        layout["xaxis3"]["domain"], layout["yaxis3"]["domain"] = NARROW_DOMAINS["xaxis3"], [0, 0.44]
+        for name in NARROW_DOMAINS:  # their labels lie inside the plot area, beside the domains
+            layout[name]["automargin"] = False
     return base.figure(traces, layout, frames)

@@ -110,8 +110,10 @@ def springs_figure(
             "y": y,
             "name": name,
             "marker": {"color": colour, "pattern": {"shape": pattern}},
-            "texttemplate": "%{y:.5~g} N/m",
+            # The unit under the number: one line was wider than a phone's bar (11000 N/m cut).
+            "texttemplate": "%{y:.5~g}<br>N/m",
             "textposition": "outside",
+            "cliponaxis": False,
             "hovertemplate": "%{x}: %{y:.6g} N/m<extra></extra>",
         }
         for x, y, name, colour, pattern in bars

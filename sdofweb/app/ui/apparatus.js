@@ -273,11 +273,13 @@ export default function (component) {
       held.classList.add("sdof-hidden");
     });
 
-    // The reference line: dragged along the motion, it reads on the ruler's scale.
+    // The reference line: dragged by its label (the handle) along the motion, it reads on the
+    // ruler's scale. The line itself lets the pointer through, to the mass and the ruler's ticks
+    // it crosses.
     let sliding = false;
     line.addEventListener("pointerdown", (event) => {
       event.preventDefault();
-      line.setPointerCapture(event.pointerId);
+      event.target.setPointerCapture(event.pointerId);
       sliding = true;
     });
     line.addEventListener("pointermove", (event) => {

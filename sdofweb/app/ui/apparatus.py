@@ -58,12 +58,14 @@ _CSS = """
 .sdof-lane:active { cursor: grabbing; }
 .sdof-lane:focus-visible, .sdof-line:focus-visible { outline: 3px solid #1a56c4;
   outline-offset: 2px; }
-.sdof-line { position: absolute; pointer-events: auto; cursor: ew-resize; touch-action: none; }
+.sdof-line { position: absolute; pointer-events: none; }
 .sdof-line i { position: absolute; left: 50%; top: 0; bottom: 0; border-left: 2px dashed #CC79A7;
   transform: translateX(-1px); }
-.sdof-line span { position: absolute; left: 50%; top: -22px; transform: translateX(-50%);
-  font-size: 14px; color: #CC79A7; white-space: nowrap; font-family: Arial, sans-serif; }
-.sdof-line.sdof-across { cursor: ns-resize; }
+.sdof-line span { position: absolute; left: 50%; top: -30px; transform: translateX(-50%);
+  font-size: 16px; line-height: 24px; padding: 0 6px; color: #A8447D; white-space: nowrap;
+  font-family: Arial, sans-serif; background: rgba(255,255,255,0.9); border: 1px solid #CC79A7;
+  border-radius: 4px; pointer-events: auto; cursor: ew-resize; touch-action: none; }
+.sdof-line.sdof-across span { cursor: ns-resize; }
 .sdof-line.sdof-across i { left: 0; right: 0; top: 50%; bottom: auto; border-left: 0;
   border-top: 2px dashed #CC79A7; transform: translateY(-1px); }
 .sdof-line.sdof-across span { left: auto; right: 100%; top: 50%; transform: translateY(-50%); }
