@@ -217,12 +217,14 @@ def test_the_stopwatch_measures_the_damped_period(page, app_url):
     # it reads the system's seconds at any playback speed.
     open_animation(page, f"{app_url}/animation")
     page.get_by_text("▶ 0.25×").click()
-    # Two periods: the face crosses x = 0 moving right once per period.
-    page.evaluate(TIME_CROSSINGS_JS, 2)
+    # One period: the face crosses x = 0 moving right once per period. Each end errs by at most
+    # a drawn frame's time, 42 ms at CI's 24 frames a second: 10 ms of the system's time at ¼×,
+    # 0.7 % of the period at the two ends together.
+    page.evaluate(TIME_CROSSINGS_JS, 1)
     expect(page.get_by_role("button", name="Start")).to_be_visible()  # stopped
     measured = float(page.locator(".sdof-tools").get_attribute("data-seconds"))
-    print(f"\nstopwatch: two periods {measured:.4f} s (load {os.getloadavg()[0]:.2f})")
-    assert measured / 2.0 == pytest.approx(DAMPED_PERIOD, rel=0.02, abs=0)  # 3.166 s
+    print(f"\nstopwatch: one period {measured:.4f} s (load {os.getloadavg()[0]:.2f})")
+    assert measured == pytest.approx(DAMPED_PERIOD, rel=0.02, abs=0)  # 3.166 s
 
 
 def test_the_reference_line_reads_on_the_ruler(page, app_url):

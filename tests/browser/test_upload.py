@@ -1,5 +1,6 @@
-"""The lab page in Chromium: a CSV uploaded through the file picker is identified; 21 MB is refused;
-Markdown in a file is shown as text; an upload lost when the server restarts is said.
+"""The lab page in Chromium: a CSV uploaded through the file picker is identified; every lab format
+is read in turn on one page; 21 MB is refused; Markdown in a file is shown as text; an upload
+lost when the server restarts is said.
 
 The shared server runs app.py with the repository's ``.streamlit/config.toml``, so the upload cap
 tested is the app's own.
@@ -11,8 +12,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import lab_files
 import numpy as np
-import pytest
 import serve  # deploy/serve.py, put on the path by conftest.py
 from playwright.sync_api import expect
 
@@ -62,7 +63,12 @@ def test_uploaded_csv_is_identified(page, app_url, console_errors, artifacts_dir
 
 
 DATA = REPO / "tests" / "data"
-#: Files as students bring them: (file name, bytes, MIME type, the column the page proposes).
+T_TRACKER, X_TRACKER, Y_TRACKER = lab_files.tracker_columns()
+#: Files as students bring them, every format the lab reads, in an order where each differs from
+#: the one before in its format's name (so that each check waits for the new file's result):
+#: (file name, bytes, MIME type, the column the page proposes). The real ones come from public
+#: repositories (tests/data/README.md), the others are written in their exporters' documented
+#: layouts from the real Tracker record (tests/lab_files.py).
 LAB_FILES = {
     "phyphox zip": (
         "Raw Data.zip",
@@ -71,40 +77,82 @@ LAB_FILES = {
         "Acceleration x (m/s^2)",
     ),
     "PASCO two runs": ("runs.csv", examples.load_example("pasco-two-runs").data, "text/csv", None),
-    "Tracker pendulum": (
+    "Vernier cmbl": ("pendulum.cmbl", lab_files.cmbl(T_TRACKER, X_TRACKER), "text/xml", None),
+    "Tracker pendulum (real)": (
         "8047.txt",
         (DATA / "tracker_pendulum_8047.txt").read_bytes(),
         "text/plain",
         "x",
     ),
-    "LabVIEW lvm": ("short.lvm", (DATA / "labview_short.lvm").read_bytes(), "text/plain", None),
+    "CASSY": ("cassy.txt", lab_files.cassy(T_TRACKER, X_TRACKER), "text/plain", None),
+    "Graphical Analysis": (
+        "ga.csv",
+        lab_files.graphical_analysis(T_TRACKER, X_TRACKER),
+        "text/csv",
+        None,
+    ),
+    "Arduino millis": ("log.csv", lab_files.arduino_millis(T_TRACKER, X_TRACKER), "text/csv", None),
+    "MATLAB mat": (
+        "run.mat",
+        lab_files.mat_struct(T_TRACKER, X_TRACKER),
+        "application/octet-stream",
+        None,
+    ),
+    "WAV": (
+        "sound.wav",
+        lab_files.wav(np.interp(np.arange(0, 140, 1 / 30), T_TRACKER, X_TRACKER), 30),
+        "audio/wav",
+        None,
+    ),
+    "Excel xlsx": (
+        "book.xlsx",
+        lab_files.xlsx(T_TRACKER, X_TRACKER),
+        "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet",
+        None,
+    ),
+    "LabVIEW lvm (real)": (
+        "short.lvm",
+        (DATA / "labview_short.lvm").read_bytes(),
+        "text/plain",
+        None,
+    ),
 }
 
 
-@pytest.mark.parametrize("case", list(LAB_FILES))
-def test_lab_files_are_read_in_the_browser(page, app_url, artifacts_dir, case):
-    name, data, mime, column = LAB_FILES[case]
+def test_every_lab_format_is_read_in_the_browser(page, app_url, artifacts_dir):
+    """Each file uploaded in turn on one Identify page, as a student trying one after another:
+    the page says which format it read and shows the ζ the library's own path gives (or, for
+    the LabVIEW file of 10 samples, the library's message)."""
     picker = _upload_page(page, app_url)
-    picker.set_input_files({"name": name, "mimeType": mime, "buffer": data})
-    try:
-        found = sdofweb.identify_file(data)
-    except ValueError as error:  # the LabVIEW file holds 10 samples: read, then refused
-        warning = page.locator(
-            "[data-testid=stAlertContentWarning] [data-testid=stMarkdownContainer]"
+    seen = []
+    for case, (name, data, mime, column) in LAB_FILES.items():
+        picker.set_input_files({"name": name, "mimeType": mime, "buffer": data})
+        expect(page.get_by_test_id("stFileUploaderDropzone")).to_contain_text(name, timeout=30_000)
+        try:
+            found = sdofweb.identify_file(data)
+        except ValueError as error:  # the LabVIEW file holds 10 samples: read, then refused
+            expect(page.get_by_text("Read as LabVIEW .lvm: 2 measured columns.")).to_be_visible(
+                timeout=90_000
+            )
+            warnings = page.locator(
+                "[data-testid=stAlertContentWarning] [data-testid=stMarkdownContainer]"
+            )
+            shown = [text.replace("\u2060", "") for text in warnings.all_inner_texts()]
+            assert str(error) in shown, shown  # the page breaks lines after a colon (U+2060)
+            seen.append(case)
+            continue
+        expect(page.get_by_text(f"Read as {found.dataset.format}", exact=False)).to_be_visible(
+            timeout=90_000
         )
-        expect(warning.first).to_be_visible(timeout=90_000)
-        assert warning.first.inner_text().replace("\u2060", "") == str(error)
-        expect(page.get_by_text("Read as LabVIEW .lvm: 2 measured columns.")).to_be_visible()
-        return
-    fit = found.result.identification.fit
-    expect(page.get_by_text(content_lab.value_with_error(fit.zeta, fit.zeta_se))).to_be_visible(
-        timeout=90_000
-    )
-    expect(page.get_by_text(f"Read as {found.dataset.format}", exact=False)).to_be_visible()
-    if column is not None:
-        assert found.channel.name == column
-    expect(page.get_by_text("Proposed window: From", exact=False)).to_be_visible()
-    page.screenshot(path=artifacts_dir / f"lab-file-{case.replace(' ', '-')}.png")
+        fit = found.result.identification.fit
+        zeta = content_lab.value_with_error(fit.zeta, fit.zeta_se)
+        expect(page.get_by_text(zeta)).to_be_visible(timeout=90_000)
+        if column is not None:
+            assert found.channel.name == column
+        expect(page.get_by_text("Proposed window: From", exact=False)).to_be_visible()
+        page.screenshot(path=artifacts_dir / f"lab-file-{case.replace(' ', '-')}.png")
+        seen.append(case)
+    assert seen == list(LAB_FILES)
 
 
 #: Markdown a hostile file can hold: an image fetched from a host of its choice, a link.
