@@ -40,3 +40,11 @@ def open_sidebar(page, timeout_ms: float = TIMEOUT_MS) -> None:
         "data-collapsed", "false", timeout=timeout_ms
     )
     page.wait_for_timeout(400)  # the sidebar slides in
+
+
+def close_sidebar(page, timeout_ms: float = TIMEOUT_MS) -> None:
+    """Fold the sidebar again: Streamlit keeps it open for the pages the tab opens next."""
+    page.get_by_test_id("stSidebarCollapseButton").locator("button").click()
+    expect(page.get_by_test_id("stSidebar")).to_have_attribute(
+        "data-collapsed", "true", timeout=timeout_ms
+    )

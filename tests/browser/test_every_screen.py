@@ -18,7 +18,14 @@ import json
 from urllib.parse import urlsplit
 
 import pytest
-from browser_pages import DRAWN_JS, OVERFLOW_JS, TIMEOUT_MS, open_drawn, open_sidebar
+from browser_pages import (
+    DRAWN_JS,
+    OVERFLOW_JS,
+    TIMEOUT_MS,
+    close_sidebar,
+    open_drawn,
+    open_sidebar,
+)
 from playwright.sync_api import expect
 
 from sdofweb.app.ui import shell
@@ -281,6 +288,7 @@ def test_no_page_scrolls_sideways_on_a_phone(new_page, app_url, measured):
     wide, sidebars = {}, {}
     for entry in shell.PAGES:
         open_drawn(page, f"{app_url}/{entry.url_path}", LOAD_MS)
+        expect(page.get_by_test_id("stSidebar")).to_have_attribute("data-collapsed", "true")
         page.screenshot(path=folder / f"{entry.url_path}-{width}x{height}.png")
         scroll = page.evaluate("() => document.querySelector('[data-testid=stMain]').scrollWidth")
         overflow = page.evaluate(OVERFLOW_JS)
@@ -290,6 +298,7 @@ def test_no_page_scrolls_sideways_on_a_phone(new_page, app_url, measured):
             open_sidebar(page, LOAD_MS)
             sidebars[entry.url_path] = page.evaluate(OVERFLOW_JS)
             page.screenshot(path=folder / f"{entry.url_path}-sidebar-{width}x{height}.png")
+            close_sidebar(page, LOAD_MS)  # the next page opens as a student's phone would
     found["phone scroll widths over 390"] = wide
     found["phone, sidebar opened"] = sidebars
     assert wide == {}
