@@ -36,6 +36,7 @@ NEEDS_THE_APP = (
     TESTS / "browser",
     TESTS / "deploy",
     TESTS / "databases.py",  # SQLAlchemy, for the class store's tests
+    TESTS / "browser_pages.py",  # Playwright, for the browser tests' pages
     PACKAGE / "app",
 )
 
