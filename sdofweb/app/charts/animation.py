@@ -694,6 +694,8 @@ def animation_figure(
         meta={"apparatus": handles(animation, forced)},
     )
     layout["margin"].update(t=MARGIN_TOP, b=MARGIN_BOTTOM, l=MARGIN_LEFT, r=MARGIN_RIGHT)
+    if narrow and posture.hung:  # x(t) lies right of the mechanism: the buttons start at the edge
+        layout["margin"].update(l=NARROW_MARGINS[0])
     if lying_narrow:
         layout["height"] = NARROW_HEIGHT
         layout["margin"].update(l=NARROW_MARGINS[0], r=NARROW_MARGINS[1])

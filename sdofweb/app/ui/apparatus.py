@@ -63,12 +63,12 @@ _CSS = """
   transform: translateX(-1px); }
 .sdof-line span { position: absolute; left: 50%; top: -30px; transform: translateX(-50%);
   font-size: 16px; line-height: 24px; padding: 0 6px; color: #A8447D; white-space: nowrap;
-  font-family: Arial, sans-serif; background: rgba(255,255,255,0.9); border: 1px solid #CC79A7;
+  font-family: Arial, sans-serif; background: rgba(255,255,255,0.7); border: 1px solid #CC79A7;
   border-radius: 4px; pointer-events: auto; cursor: ew-resize; touch-action: none; }
 .sdof-line.sdof-across span { cursor: ns-resize; }
 .sdof-line.sdof-across i { left: 0; right: 0; top: 50%; bottom: auto; border-left: 0;
   border-top: 2px dashed #CC79A7; transform: translateY(-1px); }
-.sdof-line.sdof-across span { left: auto; right: 100%; top: 50%; transform: translateY(-50%); }
+.sdof-line.sdof-across span { left: 100%; top: 50%; transform: translateY(-50%); margin-left: 4px; }
 .sdof-held { position: absolute; font-size: 16px; font-family: Arial, sans-serif;
   background: rgba(255,255,255,0.85); color: #222; padding: 0 0.3rem; border-radius: 0.25rem; }
 .sdof-hidden { display: none; }
