@@ -126,6 +126,10 @@ def test_every_lab_format_is_read_in_the_browser(page, app_url, artifacts_dir):
     picker = _upload_page(page, app_url)
     seen = []
     for case, (name, data, mime, column) in LAB_FILES.items():
+        # As a student would, the next file once the page has drawn this one's results.
+        expect(page.get_by_test_id("stApp")).to_have_attribute(
+            "data-test-script-state", "notRunning", timeout=90_000
+        )
         picker.set_input_files({"name": name, "mimeType": mime, "buffer": data})
         expect(page.get_by_test_id("stFileUploaderDropzone")).to_contain_text(name, timeout=30_000)
         try:
