@@ -5,11 +5,12 @@ exercise with one seed; the students open the link the QR code holds (decoded fr
 screenshot), join, and answer: one right, one with the usual mistake k/m (square root
 forgotten), one nonsense. The oracle is the exercise's own printed numbers worked by hand
 (ωn = √(k/m), τ = 2π/ωn), not the store. The dashboard's counts, a student's reload, the reveal
-and "Follow me" are checked on the rendered pages. The class of four runs on a throwaway
-PostgreSQL server, the database of a class served by several machines (skipped with a message
-without Debian's postgresql); a student's pages on a SQLite file, the default. Both databases
-run every test of the class store (tests/app/test_classroom_store.py), and two app processes
-share one SQLite file through a process killed mid-class (tests/deploy/test_class_restart.py).
+and "Follow me" are checked on the rendered pages. The class of four runs on both databases: a
+SQLite file, the default, and a throwaway PostgreSQL server, the database of a class served by
+several machines (skipped with a message without Debian's postgresql); a student's pages on a
+SQLite file. Both databases run every test of the class store
+(tests/app/test_classroom_store.py), and two app processes share one SQLite file through a
+process killed mid-class (tests/deploy/test_class_restart.py).
 """
 
 from __future__ import annotations
@@ -142,7 +143,6 @@ def test_a_student_keeps_the_sidebar_through_the_class_pages_looks(
     context.close()
 
 
-@pytest.mark.parametrize("class_database", ["postgresql"], indirect=True)
 def test_a_teacher_and_three_students(browser, class_url, watch_errors, artifacts_dir):
     omega, period, mistake = _by_hand()
     teacher_context = browser.new_context(viewport={"width": 1280, "height": 720})
