@@ -249,6 +249,8 @@ def test_nbytes_adds_up_the_base64_text_of_the_arrays_of_traces_and_frames():
     # base64: 4 characters for every 3 bytes begun; arrays of 200, 800, 12 and 200 bytes
     assert figure.nbytes == 4 * (67 + 267 + 4 + 67)
     assert held_bytes(figure) == figure.nbytes and held_bytes((np.ones(3), [np.ones(2)])) == 40
+    # A figure kept with the motion it draws (the Forced page's) counts as both.
+    assert held_bytes((np.ones(3), figure, ("a fact",))) == 24 + figure.nbytes
 
 
 def test_a_shared_figure_is_drawn_as_the_figure_it_was_built_as():

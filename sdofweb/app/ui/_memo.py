@@ -43,9 +43,14 @@ def held_bytes(value: Any) -> int:
     -------
     int
         A figure's :attr:`~sdofweb.app.charts._base.PlainFigure.nbytes` (its arrays' base64 text),
-        else the bytes of the value's numpy arrays (:func:`sdofweb.app._store.array_bytes`).
+        also inside a tuple or list (a page keeps a motion with its chart), else the bytes of the
+        value's numpy arrays (:func:`sdofweb.app._store.array_bytes`).
     """
-    return value.nbytes if isinstance(value, PlainFigure) else array_bytes(value)
+    if isinstance(value, PlainFigure):
+        return value.nbytes
+    if isinstance(value, (tuple, list)):
+        return sum(held_bytes(item) for item in value)
+    return array_bytes(value)
 
 
 #: The values shared by every session of this process: up to 256 values and 8 MB (a figure
