@@ -159,6 +159,29 @@ def test_every_lab_format_is_read_in_the_browser(page, app_url, artifacts_dir):
     assert seen == list(LAB_FILES)
 
 
+def test_files_uploaded_in_quick_succession_never_break_the_connection(page, app_url):
+    """Three files in turn, a new one every 0.4 s, four rounds, as an impatient student: with
+    Streamlit's default (the browser forgets a chart 2 runs after drawing it) a chart sent as a
+    reference after that showed "Connection error: Cached ForwardMsg MISS" about once in 12
+    uploads; the app's configuration keeps charts for 20 runs."""
+    files = [
+        ("a.cmbl", lab_files.cmbl(T_TRACKER, X_TRACKER)),
+        ("8047.txt", (DATA / "tracker_pendulum_8047.txt").read_bytes()),
+        ("c.txt", lab_files.cassy(T_TRACKER, X_TRACKER)),
+    ]
+    picker = _upload_page(page, app_url)
+    for round_ in range(4):
+        for name, data in files:
+            picker.set_input_files({"name": name, "mimeType": "text/plain", "buffer": data})
+            page.wait_for_timeout(400)
+            assert page.get_by_text("Connection error").count() == 0, (round_, name)
+    expect(page.get_by_test_id("stApp")).to_have_attribute(
+        "data-test-script-state", "notRunning", timeout=90_000
+    )
+    expect(page.get_by_text("Read as CASSY Lab text", exact=False)).to_be_visible()
+    assert page.get_by_text("Connection error").count() == 0
+
+
 #: Markdown a hostile file can hold: an image fetched from a host of its choice, a link.
 IMAGE = "![x](http://127.0.0.1:8699/hdr.png)"
 LINK = "[click me](http://127.0.0.1:8699/link)"
